@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(drogue VERSION 0.1.0 LANGUAGES CXX)
+
+# drogue: a tumbling forebody and a drogue parachute on an elastic tether, in the 1974
+# Euler-angle formulation (legacy_euler/) and a quaternion Newton-Euler one (core/).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DROGUE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DROGUE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)          # only ceres::Jet (header) is used
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(Boost REQUIRED)          # Boost.Odeint, header-only
+
+# Strict warnings on our own code only (PRIVATE on each target).
+set(DROGUE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+
+# Data directories reach tests through compile definitions, never the working directory.
+set(DROGUE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(DROGUE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "The project's shared/ folder (seed, validation data, benchmark definitions)")
+
+add_subdirectory(core)
+add_subdirectory(legacy_euler)
+add_subdirectory(tools)
+
+if(DROGUE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+# drogue_core: every physical model both formulations share, plus the quaternion formulation.
+add_library(drogue_core
+  # (sources, one per line; keep sorted)
+  units.cc
+)
+add_library(drogue::core ALIAS drogue_core)
+target_include_directories(drogue_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Ceres is used for its header-only ceres::Jet; include its headers without linking glog.
+get_target_property(_ceres_inc Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(drogue_core SYSTEM PUBLIC ${_ceres_inc})
+target_link_libraries(drogue_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus Boost::headers)
+target_compile_options(drogue_core PRIVATE ${DROGUE_WARNINGS})

@@ -1,0 +1,7 @@
+# drogue_legacy_euler: the 1974 program's Euler-angle equations, PIVERT, RK4 and freeze.
+add_library(drogue_legacy_euler
+  simulation.cc
+)
+add_library(drogue::legacy_euler ALIAS drogue_legacy_euler)
+target_link_libraries(drogue_legacy_euler PUBLIC drogue::core)
+target_compile_options(drogue_legacy_euler PRIVATE ${DROGUE_WARNINGS})

@@ -1,0 +1,5 @@
+add_executable(drogue
+  main.cc
+)
+target_link_libraries(drogue PRIVATE drogue::core drogue::legacy_euler CLI11::CLI11)
+target_compile_options(drogue PRIVATE ${DROGUE_WARNINGS})
