@@ -1,5 +1,6 @@
 # drogue_legacy_euler: the 1974 program's Euler-angle equations, PIVERT, RK4 and freeze.
 add_library(drogue_legacy_euler
+  equations_of_motion.cc
   simulation.cc
 )
 add_library(drogue::legacy_euler ALIAS drogue_legacy_euler)

@@ -3,6 +3,11 @@ include(GoogleTest)
 
 # drogue_add_test(NAME SOURCE [LIBS...]): one GoogleTest binary per test file.
 function(drogue_add_test name source)
+  # While several people add tests at once a listed file may not exist yet: say so loudly.
+  if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
+    message(WARNING "drogue_add_test: ${source} does not exist; ${name} not built")
+    return()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE drogue::core drogue::legacy_euler GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
@@ -12,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(equations_of_motion_test legacy_euler/equations_of_motion_test.cc)
 drogue_add_test(units_test core/units_test.cc)
 
 if(DROGUE_BUILD_BENCHMARKS)
