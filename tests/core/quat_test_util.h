@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Helpers shared by the quaternion-formulation tests: a small CSV reader for the validation
+/// tables (header row + numeric rows) and attitude error measures.
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace drogue::core::test {
+
+/// A numeric table read from a CSV with one header row.
+class CsvTable {
+ public:
+  explicit CsvTable(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot open " + path);
+    std::string line;
+    std::getline(in, line);
+    std::stringstream header(line);
+    std::string name;
+    int index = 0;
+    while (std::getline(header, name, ',')) {
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+      if (columns_.count(name) == 0) columns_[name] = index;  // first of duplicate names
+      ++index;
+    }
+    while (std::getline(in, line)) {
+      if (line.empty() || line == "\r") continue;
+      std::stringstream row(line);
+      std::string cell;
+      std::vector<double> values;
+      while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+      rows_.push_back(std::move(values));
+    }
+  }
+  std::size_t rows() const { return rows_.size(); }
+  double operator()(std::size_t row, const std::string& column) const {
+    const auto it = columns_.find(column);
+    if (it == columns_.end()) throw std::runtime_error("no column " + column);
+    return rows_.at(row).at(static_cast<std::size_t>(it->second));
+  }
+  bool has(const std::string& column) const { return columns_.count(column) != 0; }
+
+ private:
+  std::map<std::string, int> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+/// Rotation angle [rad] between two attitudes (sign of q irrelevant); no sqrt of zero: the
+/// angle comes from atan2 of the vector and scalar parts of the relative quaternion.
+inline double AttitudeErrorAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  const Eigen::Quaterniond d = a.conjugate() * b;
+  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+}
+
+inline std::string SharedPath(const std::string& relative) {
+  return std::string(DROGUE_SHARED_DIR) + "/" + relative;
+}
+
+}  // namespace drogue::core::test
