@@ -17,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(integrators_test core/integrators_test.cc)
 drogue_add_test(tethered_system_test core/tethered_system_test.cc)
 drogue_add_test(atmosphere_test core/atmosphere_test.cc)
 drogue_add_test(rigid_body_dynamics_test core/rigid_body_dynamics_test.cc)
