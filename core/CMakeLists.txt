@@ -1,6 +1,8 @@
 # drogue_core: every physical model both formulations share, plus the quaternion formulation.
 add_library(drogue_core
   # (sources, one per line; keep sorted)
+  aero_loads.cc
+  aero_table.cc
   atmosphere.cc
   output_schema.cc
   units.cc

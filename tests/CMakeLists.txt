@@ -17,6 +17,8 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(aero_loads_test core/aero_loads_test.cc)
+drogue_add_test(aero_table_test core/aero_table_test.cc)
 drogue_add_test(integrators_test core/integrators_test.cc)
 drogue_add_test(tethered_system_test core/tethered_system_test.cc)
 drogue_add_test(atmosphere_test core/atmosphere_test.cc)
