@@ -36,7 +36,9 @@ class CsvTable {
       std::stringstream row(line);
       std::string cell;
       std::vector<double> values;
-      while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+      while (std::getline(row, cell, ',')) {
+        values.push_back(cell.empty() || cell == "\r" ? std::nan("") : std::stod(cell));
+      }
       rows_.push_back(std::move(values));
     }
   }
