@@ -4,6 +4,8 @@ add_library(drogue_core
   aero_loads.cc
   aero_table.cc
   atmosphere.cc
+  io/case_fields.cc
+  io/deck.cc
   output_schema.cc
   units.cc
 )

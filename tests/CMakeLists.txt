@@ -17,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(deck_test io/deck_test.cc)
 drogue_add_test(nesc_single_body_test core/nesc_single_body_test.cc)
 drogue_add_test(aero_loads_test core/aero_loads_test.cc)
 drogue_add_test(aero_table_test core/aero_table_test.cc)
