@@ -7,6 +7,7 @@ add_library(drogue_core
   io/case_fields.cc
   io/deck.cc
   output_schema.cc
+  parachute_inflation.cc
   units.cc
 )
 add_library(drogue::core ALIAS drogue_core)
