@@ -1,6 +1,7 @@
 # drogue_core: every physical model both formulations share, plus the quaternion formulation.
 add_library(drogue_core
   # (sources, one per line; keep sorted)
+  added_mass.cc
   aero_loads.cc
   aero_table.cc
   atmosphere.cc

@@ -28,6 +28,7 @@ drogue_add_test(rigid_body_dynamics_test core/rigid_body_dynamics_test.cc)
 drogue_add_test(equations_of_motion_test legacy_euler/equations_of_motion_test.cc)
 drogue_add_test(units_test core/units_test.cc)
 drogue_add_test(parachute_inflation_test core/parachute_inflation_test.cc)
+drogue_add_test(added_mass_test core/added_mass_test.cc)
 
 if(DROGUE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
