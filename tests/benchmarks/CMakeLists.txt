@@ -1,2 +1,5 @@
 find_package(benchmark REQUIRED)
 # (benchmarks, one per line)
+add_executable(tethered_pair_benchmark tethered_pair_benchmark.cc)
+target_link_libraries(tethered_pair_benchmark PRIVATE benchmark::benchmark drogue::core)
+target_compile_options(tethered_pair_benchmark PRIVATE ${DROGUE_WARNINGS})
