@@ -5,10 +5,12 @@ add_library(drogue_core
   aero_loads.cc
   aero_table.cc
   atmosphere.cc
+  automatic_step.cc
   io/case_fields.cc
   io/deck.cc
   output_schema.cc
   parachute_inflation.cc
+  tether_spring.cc
   units.cc
 )
 add_library(drogue::core ALIAS drogue_core)

@@ -29,6 +29,8 @@ drogue_add_test(equations_of_motion_test legacy_euler/equations_of_motion_test.c
 drogue_add_test(units_test core/units_test.cc)
 drogue_add_test(parachute_inflation_test core/parachute_inflation_test.cc)
 drogue_add_test(added_mass_test core/added_mass_test.cc)
+drogue_add_test(automatic_step_test core/automatic_step_test.cc)
+drogue_add_test(tether_spring_test core/tether_spring_test.cc)
 
 if(DROGUE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
