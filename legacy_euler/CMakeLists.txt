@@ -2,6 +2,7 @@
 add_library(drogue_legacy_euler
   equations_of_motion.cc
   simulation.cc
+  subr.cc
 )
 add_library(drogue::legacy_euler ALIAS drogue_legacy_euler)
 target_link_libraries(drogue_legacy_euler PUBLIC drogue::core)

@@ -1,5 +1,9 @@
 add_executable(drogue
   main.cc
+  case_loading.cc
+  convert_command.cc
+  run_command.cc
+  run_summary.cc
 )
 target_link_libraries(drogue PRIVATE drogue::core drogue::legacy_euler CLI11::CLI11)
 target_compile_options(drogue PRIVATE ${DROGUE_WARNINGS})

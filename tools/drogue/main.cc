@@ -1,8 +1,17 @@
 #include <CLI/CLI.hpp>
 
+#include "tools/drogue/convert_command.h"
+#include "tools/drogue/run_command.h"
+
 int main(int argc, char** argv) {
   CLI::App app{"drogue: a tumbling forebody and a drogue parachute on an elastic tether"};
   app.require_subcommand(1);
+  drogue::tools::RunOptions run_options;
+  CLI::App* run = drogue::tools::RegisterRunCommand(app, run_options);
+  drogue::tools::ConvertOptions convert_options;
+  CLI::App* convert = drogue::tools::RegisterConvertCommand(app, convert_options);
   CLI11_PARSE(app, argc, argv);
+  if (run->parsed()) return drogue::tools::RunRunCommand(run_options);
+  if (convert->parsed()) return drogue::tools::RunConvertCommand(convert_options);
   return 0;
 }

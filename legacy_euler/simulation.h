@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// The 1974 main program: initialisation from the case, the RK4 loop with the listing's DT
+/// control (DT1, DT1/5 within ETA1 of θ = ±90°, halving during inflation), output every DTP
+/// integrations, termination at TTT or below HHH (checked at output rows, as the listing
+/// does), and the freeze-window bookkeeping.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/case.h"
+#include "core/output_schema.h"
+#include "legacy_euler/subr.h"
+
+namespace drogue::legacy_euler {
+
+/// Why a run stopped.
+enum class EndReason {
+  kTime,      ///< T > TTT ("RUN ENDED BY CONSTRAINTS")
+  kAltitude,  ///< Z < HHH ("RUN ENDED BY CONSTRAINTS")
+  kError,     ///< a RunError part-way (NaN, singular system …); rows so far are kept
+};
+
+/// One passage through the freeze window 1 − |sin θ| < EPSI.
+struct FreezeWindow {
+  double t_enter = 0;        ///< [s] first SUBR evaluation with held accelerations
+  double t_exit = 0;         ///< [s] first evaluation after it without
+  double true_enter = 0;     ///< [s] crossing of 1 − |sin θ| = EPSI, interpolated in steps
+  double true_exit = 0;      ///< [s]
+  double tniny = 0;          ///< [s] what the listing's TNINY counted during the window
+  int frozen_evaluations = 0;  ///< SUBR calls that held the accelerations
+};
+
+/// Run summary printed on stdout and used by `drogue compare`.
+struct RunSummary {
+  EndReason reason = EndReason::kTime;
+  std::string error;       ///< the RunError message when reason == kError
+  double t_end = 0;        ///< [s]
+  int steps = 0;           ///< integration steps taken
+  std::size_t rows = 0;    ///< output rows written
+  double peak_tens = 0;    ///< [N] peak tether tension over all step starts
+  double peak_tens_time = 0;  ///< [s]
+  double tniny = 0;        ///< [s] the listing's TNINY at the end
+  double true_frozen_time = 0;  ///< [s] the time actually spent in the window(s)
+  int frozen_steps = 0;    ///< steps whose first evaluation held the accelerations
+  std::vector<FreezeWindow> windows;
+  std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
+  double dt1 = 0;          ///< [s] the step used (DT1)
+};
+
+/// Receives each output row as soon as it is computed (SI, radians).
+using RowSink = std::function<void(const core::OutputRow&)>;
+
+/// Initial legacy state from the case (listing lines ~2230–2780).
+LegacyState InitialLegacyState(const core::Case& c, const Subr& subr, const Trig74& trig);
+
+/// Runs one case with the 1974 formulation. Never throws core::RunError: a failure part-way
+/// ends the run with reason kError after the rows already written.
+RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink);
+
+}  // namespace drogue::legacy_euler

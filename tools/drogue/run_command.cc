@@ -1,0 +1,69 @@
+#include "tools/drogue/run_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "core/error.h"
+#include "core/io/text_report.h"
+#include "core/io/trajectory_csv.h"
+#include "core/units.h"
+#include "legacy_euler/simulation.h"
+#include "tools/drogue/case_loading.h"
+#include "tools/drogue/run_summary.h"
+
+namespace drogue::tools {
+
+CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
+  CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
+  sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  sub->add_option("--model", options.model, "Formulation")
+      ->check(CLI::IsMember({"legacy", "quaternion"}));
+  sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
+  sub->add_option("--report", options.report_path, "1974 block report (text)");
+  sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)");
+  sub->add_flag("--double-trig", options.double_trig,
+                "Legacy trigonometry in double instead of the 1974 single precision");
+  sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
+  return sub;
+}
+
+int RunRunCommand(const RunOptions& options) {
+  try {
+    const core::Case c = LoadCase(options.case_path, options.case_index);
+    std::unique_ptr<core::io::TrajectoryCsvWriter> csv;
+    if (!options.csv_path.empty()) {
+      csv = std::make_unique<core::io::TrajectoryCsvWriter>(options.csv_path, c.units);
+    }
+    std::ofstream report_file;
+    std::unique_ptr<core::io::TextReportWriter> report;
+    if (!options.report_path.empty()) {
+      report_file.open(options.report_path);
+      if (!report_file) throw core::InputError("cannot write the report '" + options.report_path + "'");
+      report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
+    }
+    if (options.model != "legacy") {
+      throw core::InputError("--model " + options.model + ": not available yet in this build");
+    }
+    legacy_euler::LegacyOptions lo;
+    lo.single_precision_trig = !options.double_trig;
+    lo.dt1_override = options.dt1;
+    const legacy_euler::RunSummary s =
+        legacy_euler::RunLegacy(c, lo, [&](const core::OutputRow& row) {
+          if (csv) csv->Write(row);
+          if (report) report->Write(row);
+        });
+    if (report) report->Close(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
+                                                                          : "RUN ENDED BY CONSTRAINTS.");
+    PrintRunSummary(std::cout, c, s);
+    return s.reason == legacy_euler::EndReason::kError ? 3 : 0;
+  } catch (const core::InputError& e) {
+    std::cerr << "drogue run: " << e.what() << '\n';
+    return 2;
+  } catch (const core::RunError& e) {
+    std::cerr << "drogue run: " << e.what() << '\n';
+    return 3;
+  }
+}
+
+}  // namespace drogue::tools

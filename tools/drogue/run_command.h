@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`.
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace drogue::tools {
+
+/// Options of `drogue run`.
+struct RunOptions {
+  std::string case_path;
+  std::string model = "legacy";
+  std::string csv_path;
+  std::string report_path;
+  std::optional<double> dt1;   ///< [s] DT1 override for step studies (legacy)
+  bool double_trig = false;    ///< evaluate the legacy trigonometry in double precision
+  int case_index = 1;          ///< which case of a stacked deck (1-based)
+};
+
+/// Registers the subcommand; `options` must outlive the app.
+CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options);
+
+/// Runs it; returns the process exit code (errors are printed naming the field).
+int RunRunCommand(const RunOptions& options);
+
+}  // namespace drogue::tools

@@ -1,0 +1,17 @@
+#pragma once
+/// @file
+/// The run summary printed on stdout after a run.
+
+#include <ostream>
+
+#include "core/case.h"
+#include "legacy_euler/simulation.h"
+
+namespace drogue::tools {
+
+/// End reason, peak TENS and its time, TNINY (as counted and true), frozen steps, windows,
+/// table-edge clamping — in the case's units.
+void PrintRunSummary(std::ostream& out, const core::Case& c,
+                     const legacy_euler::RunSummary& s);
+
+}  // namespace drogue::tools
