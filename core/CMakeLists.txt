@@ -8,6 +8,8 @@ add_library(drogue_core
   automatic_step.cc
   io/case_fields.cc
   io/deck.cc
+  io/read_case.cc
+  io/toml_case.cc
   io/text_report.cc
   io/trajectory_csv.cc
   output_schema.cc

@@ -18,6 +18,7 @@ endfunction()
 
 # (tests, one per line)
 drogue_add_test(deck_test io/deck_test.cc)
+drogue_add_test(toml_case_test io/toml_case_test.cc)
 drogue_add_test(nesc_single_body_test core/nesc_single_body_test.cc)
 drogue_add_test(aero_loads_test core/aero_loads_test.cc)
 drogue_add_test(aero_table_test core/aero_table_test.cc)
