@@ -58,7 +58,8 @@ struct DeceleratorAeroData {
 /// Forebody mass, geometry and aerodynamic reference (items z, aa, cc).
 struct ForebodyData {
   double weight = 0;        ///< [N] (1974: WT); mass = weight / G0
-  double ixb = 0, iyb = 0, izb = 0;     ///< [kg m²] about body axes through the c.g. (IXB …)
+  /// [kg m²] about the body axes at O (IXB …): eq. (18) is the exact kinetic energy only so.
+  double ixb = 0, iyb = 0, izb = 0;
   double ixyb = 0, ixzb = 0, iyzb = 0;  ///< [kg m²] products of inertia (IXYB …)
   double ref_area = 0;      ///< [m²] (1974: S)
   double ref_length = 0;    ///< [m] (1974: D)
