@@ -14,6 +14,7 @@ add_library(drogue_core
   io/trajectory_csv.cc
   output_schema.cc
   parachute_inflation.cc
+  quaternion_simulation.cc
   tether_spring.cc
   units.cc
 )

@@ -21,6 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -140,6 +143,37 @@ struct ConstantApparentMass {
   }
 };
 
+// ---------------------------------------------------------------------------------------
+// State-dependent models (additive extension). A tension law or apparent-mass model whose
+// values depend on more than (L, L̇) or t — the 1974 tether's CSIGP and MPL follow the
+// inflation and the air density at the forebody's altitude — may instead provide
+//   template <typename T> T CalcTension(double t, const RigidBodyKinematics<T>& forebody,
+//                                       const RigidBodyKinematics<T>& decelerator,
+//                                       const T& L, const T& L_dot) const;
+//   template <typename T> ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& forebody,
+//                                              const RigidBodyKinematics<T>& decelerator) const;
+// and the system calls these (detected at compile time) in place of the plain forms.
+// ---------------------------------------------------------------------------------------
+
+template <class Law, class T, class = void>
+struct HasStateDependentTension : std::false_type {};
+template <class Law, class T>
+struct HasStateDependentTension<
+    Law, T,
+    std::void_t<decltype(std::declval<const Law&>().CalcTension(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>&>(), std::declval<const T&>(),
+        std::declval<const T&>()))>> : std::true_type {};
+
+template <class Model, class T, class = void>
+struct HasStateDependentApparentMass : std::false_type {};
+template <class Model, class T>
+struct HasStateDependentApparentMass<
+    Model, T,
+    std::void_t<decltype(std::declval<const Model&>().template Calc<T>(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>&>()))>> : std::true_type {};
+
 /// Axisymmetric decelerator: body axes at its c.g. Po, X_pb toward the confluence point Pc.
 struct DeceleratorParameters {
   double mass{1.0};                ///< [kg] (1974: XMP)
@@ -196,6 +230,14 @@ class TetheredSystem {
   template <typename T>
   TetherState<T> CalcTether(const RigidBodyKinematics<T>& fb,
                             const RigidBodyKinematics<T>& dc) const {
+    // Time-independent laws only (a state-dependent law is given t = NaN here).
+    return CalcTether(std::numeric_limits<double>::quiet_NaN(), fb, dc);
+  }
+
+  /// Tether geometry, rate and tension at time t [s] (state-dependent laws need t).
+  template <typename T>
+  TetherState<T> CalcTether(double t, const RigidBodyKinematics<T>& fb,
+                            const RigidBodyKinematics<T>& dc) const {
     using std::sqrt;
     TetherState<T> s;
     const Vector3<T> p_BcmBt_B = p_BcmBt_B_.template cast<T>();
@@ -213,7 +255,12 @@ class TetheredSystem {
     s.length = sqrt(s.length_squared);
     const Vector3<T> v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
     s.length_rate = s.p_BtPc_I.dot(v_BtPc_I) / s.length;
-    const T tension = law_.CalcTension(s.length, s.length_rate);
+    T tension;
+    if constexpr (HasStateDependentTension<TensionLaw, T>::value) {
+      tension = law_.CalcTension(t, fb, dc, s.length, s.length_rate);
+    } else {
+      tension = law_.CalcTension(s.length, s.length_rate);
+    }
     if (ScalarValue(tension) <= 0.0) {  // tension only: a damper cannot push
       s.slack = true;
       return s;
@@ -228,7 +275,7 @@ class TetheredSystem {
     using Idx = TetheredStateIndex;
     const RigidBodyKinematics<T> fb = UnpackRigidBody<T>(x, Idx::kForebody);
     const RigidBodyKinematics<T> dc = UnpackRigidBody<T>(x, Idx::kDecelerator);
-    const TetherState<T> tether = CalcTether(fb, dc);
+    const TetherState<T> tether = CalcTether(t, fb, dc);
 
     BodyLoad<T> fb_load, dc_load;
     loads_.CalcLoads(t, fb, &dc, &fb_load, &dc_load);
@@ -254,7 +301,7 @@ class TetheredSystem {
     }
 
     WriteRigidBodyDerivative(forebody_, fb, fb_total, xdot, Idx::kForebody);
-    WriteDeceleratorDerivative(t, dc, dc_total, xdot);
+    WriteDeceleratorDerivative(t, fb, dc, dc_total, xdot);
   }
 
   /// Double-precision right-hand side in the form the integrators call.
@@ -327,12 +374,14 @@ class TetheredSystem {
   // and the inertial c.g. acceleration is R_IP (v̇_B + ω × v_B). Gravity acts on the physical
   // mass only. With no apparent mass these are the Newton–Euler equations (skipped terms).
   template <typename T>
-  void WriteDeceleratorDerivative(double t, const RigidBodyKinematics<T>& dc,
+  void WriteDeceleratorDerivative(double t, const RigidBodyKinematics<T>& fb,
+                                  const RigidBodyKinematics<T>& dc,
                                   const ForceTorqueAboutCm<T>& total,
                                   TetheredState<T>* xdot) const {
     using Idx = TetheredStateIndex;
     using RIdx = RigidBodyStateIndex;
     constexpr int o = Idx::kDecelerator;
+    static_cast<void>(fb);  // read only by state-dependent apparent-mass models
     const auto& d = parameters_.decelerator;
     TetheredState<T>& out = *xdot;
     out.template segment<3>(o + RIdx::kPx) = dc.v_IBcm_I;
@@ -345,7 +394,12 @@ class TetheredSystem {
       const Vector3<T> rhs = total.tau_Bcm_B - w.cross(h);
       out.template segment<3>(o + RIdx::kWx) = rhs.cwiseQuotient(J.template cast<T>());
     } else {
-      const ApparentMass<T> a = added_mass_.template Calc<T>(t);
+      ApparentMass<T> a;
+      if constexpr (HasStateDependentApparentMass<AddedMass, T>::value) {
+        a = added_mass_.template Calc<T>(t, fb, dc);
+      } else {
+        a = added_mass_.template Calc<T>(t);
+      }
       const Vector3<T> v_B = dc.R_IB.transpose() * dc.v_IBcm_I;
       const Vector3<T> M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
                          d.mass + a.transverse_mass);

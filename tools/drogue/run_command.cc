@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/io/text_report.h"
 #include "core/io/trajectory_csv.h"
+#include "core/quaternion_simulation.h"
 #include "core/units.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
@@ -25,6 +26,13 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_flag("--double-trig", options.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
   sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
+  sub->add_option("--integrator", options.integrator, "Quaternion integrator")
+      ->check(CLI::IsMember({"rk4", "dopri5"}));
+  sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance");
+  sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)");
+  sub->add_option("--apparent-mass-rates", options.mass_rates,
+                  "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
+      ->check(CLI::IsMember({"legacy", "kirchhoff"}));
   return sub;
 }
 
@@ -42,17 +50,30 @@ int RunRunCommand(const RunOptions& options) {
       if (!report_file) throw core::InputError("cannot write the report '" + options.report_path + "'");
       report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
     }
-    if (options.model != "legacy") {
-      throw core::InputError("--model " + options.model + ": not available yet in this build");
+    const auto write_row = [&](const core::OutputRow& row) {
+      if (csv) csv->Write(row);
+      if (report) report->Write(row);
+    };
+    if (options.model == "quaternion") {
+      core::QuaternionOptions qo;
+      qo.integrator = options.integrator == "dopri5" ? core::QuaternionIntegrator::kDormandPrince54
+                                                     : core::QuaternionIntegrator::kRk4;
+      qo.dt = options.dt1;
+      qo.rtol = options.rtol;
+      qo.atol = options.atol;
+      qo.mass_rates = options.mass_rates == "kirchhoff" ? core::ApparentMassRates::kKirchhoff
+                                                        : core::ApparentMassRates::kLegacyMassFlux;
+      const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
+      const bool failed = s.reason == core::QuaternionEndReason::kError;
+      if (report) report->Close(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
+      PrintQuaternionRunSummary(std::cout, c, s);
+      return failed ? 3 : 0;
     }
     legacy_euler::LegacyOptions lo;
     lo.single_precision_trig = !options.double_trig;
     lo.dt1_override = options.dt1;
     const legacy_euler::RunSummary s =
-        legacy_euler::RunLegacy(c, lo, [&](const core::OutputRow& row) {
-          if (csv) csv->Write(row);
-          if (report) report->Write(row);
-        });
+        legacy_euler::RunLegacy(c, lo, write_row);
     if (report) report->Close(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
                                                                           : "RUN ENDED BY CONSTRAINTS.");
     PrintRunSummary(std::cout, c, s);

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`.
+/// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`
+/// `[--integrator rk4|dopri5] [--rtol R --atol A]` (quaternion; --dt1 sets its RK4 step).
 
 #include <optional>
 #include <string>
@@ -18,6 +19,10 @@ struct RunOptions {
   std::optional<double> dt1;   ///< [s] DT1 override for step studies (legacy)
   bool double_trig = false;    ///< evaluate the legacy trigonometry in double precision
   int case_index = 1;          ///< which case of a stacked deck (1-based)
+  std::string integrator = "rk4";  ///< quaternion: rk4 | dopri5
+  double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
+  double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
+  std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
 };
 
 /// Registers the subcommand; `options` must outlive the app.

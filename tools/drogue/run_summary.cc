@@ -34,4 +34,29 @@ void PrintRunSummary(std::ostream& out, const core::Case& c,
   }
 }
 
+void PrintQuaternionRunSummary(std::ostream& out, const core::Case& c,
+                               const core::QuaternionRunSummary& s) {
+  using core::units::Dimension;
+  const auto force = core::units::UnitSymbol(Dimension::kForce, c.units);
+  const double tens = core::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
+  const char* reason = s.reason == core::QuaternionEndReason::kTime       ? "time T = TTT"
+                       : s.reason == core::QuaternionEndReason::kAltitude ? "altitude Z < HHH"
+                                                                          : "error";
+  out << "case: " << c.title << '\n'
+      << "model: quaternion, " << s.integrator;
+  if (s.dt > 0) out << " (h = " << s.dt << " s)";
+  out << "\nend: " << reason << " at T = " << s.t_end << " s after " << s.steps
+      << " steps (" << s.rejected_steps << " rejected, " << s.rhs_evaluations
+      << " evaluations), " << s.rows << " output rows every " << s.output_interval << " s\n";
+  if (!s.error.empty()) out << "error: " << s.error << '\n';
+  out << "peak TENS (at output rows): " << std::fixed << std::setprecision(0) << tens << ' '
+      << force << " at T = " << std::setprecision(4) << s.peak_tens_time << " s\n"
+      << std::defaultfloat;
+  if (s.clamping.empty()) {
+    out << "table-edge clamping: none\n";
+  } else {
+    for (const auto& line : s.clamping) out << "table-edge clamping: " << line << '\n';
+  }
+}
+
 }  // namespace drogue::tools

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "core/case.h"
+#include "core/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::tools {
@@ -13,5 +14,9 @@ namespace drogue::tools {
 /// table-edge clamping — in the case's units.
 void PrintRunSummary(std::ostream& out, const core::Case& c,
                      const legacy_euler::RunSummary& s);
+
+/// End reason, integrator and its work, peak TENS and its time, table-edge clamping.
+void PrintQuaternionRunSummary(std::ostream& out, const core::Case& c,
+                               const core::QuaternionRunSummary& s);
 
 }  // namespace drogue::tools
