@@ -8,13 +8,14 @@
 /// The estimate is an empirical formula in English units: DTT = C·√(LS·WTP/(GLOAD·WT·FSULT·
 /// AERATO)) with LS in feet, the weights in any one unit and C in s/√ft. It is evaluated in
 /// the units it was fitted in (LS converted to ft here); the equivalent SI constant would be
-/// C/√0.3048. The constant's reconstruction (OCR ".04735" → .04435) is in
-/// docs/reconstruction/parachute-and-tether.md.
+/// C/√0.3048. The constant is the OCR's .04735: with the sample's forebody weight
+/// reconstructed as WT = 163,300 lb it gives the printed FREQP = 7.234 exactly
+/// (docs/legacy-reconstruction.md, "Sample forebody weight").
 
 namespace drogue::core {
 
-/// C of DTT = C·√(LS[ft]·WTP/(GLOAD·WT·FSULT·AERATO)) [s/√ft] (reconstructed, see file note).
-inline constexpr double kListingPeriodConstant = 0.04435;
+/// C of DTT = C·√(LS[ft]·WTP/(GLOAD·WT·FSULT·AERATO)) [s/√ft] (the listing's .04735).
+inline constexpr double kListingPeriodConstant = 0.04735;
 
 /// Inputs of the estimate (SI; weights in N).
 struct AutomaticStepParams {

@@ -15,13 +15,14 @@ namespace {
 constexpr double kLbf = units::kNewtonPerPoundForce;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// The sample (seed lines 3866–3876): LS = 100 ft, WTP = 870 lb, WT = 143,300 lb, GLOAD = 3,
-// FSULT = 3, AERATO = 1. Printed FREQP = 7.234 1/s and DT1 = .0100 s.
+// The sample (seed lines 3866–3876): LS = 100 ft, WTP = 870 lb, WT = 163,300 lb (the OCR of the
+// echo reads 143,300; see docs/legacy-reconstruction.md), GLOAD = 3, FSULT = 3, AERATO = 1.
+// Printed FREQP = 7.234 1/s and DT1 = .0100 s.
 AutomaticStepParams SampleParams() {
   AutomaticStepParams p;
   p.line_length = 100.0 * units::kMetrePerFoot;
   p.decelerator_weight = 870.0 * kLbf;
-  p.forebody_weight = 143300.0 * kLbf;
+  p.forebody_weight = 163300.0 * kLbf;
   p.limit_load_factor = 3.0;
   p.ultimate_safety_factor = 3.0;
   p.line_ae_ratio = 1.0;
@@ -30,13 +31,11 @@ AutomaticStepParams SampleParams() {
 
 TEST(AutomaticStepTest, SampleFrequencyAndStep) {
   const AutomaticStep step = CalcAutomaticStep(SampleParams());
-  // Hand: DTT = .04435·√(100·870/(3·143300·3·1)) = 0.0115188 s.
-  const double dtt = 0.04435 * std::sqrt(100.0 * 870.0 / (3.0 * 143300.0 * 3.0));
+  // Hand: DTT = .04735·√(100·870/(3·163300·3·1)) = 0.0115203 s.
+  const double dtt = 0.04735 * std::sqrt(100.0 * 870.0 / (3.0 * 163300.0 * 3.0));
   EXPECT_NEAR(step.dtt, dtt, 16 * kEps * dtt);
-  // The reconstructed 4-digit constant gives FREQP = 7.23452, which F10.3 would print as
-  // 7.235, one unit above the printed 7.234: no 4-digit constant prints 7.234 exactly (see
-  // docs/reconstruction/parachute-and-tether.md). Tolerance: one unit of the last digit.
-  constexpr double kFreqpTolerance = 0.001;  // [1/s]
+  // FREQP = 7.2336, printed by F10.3 as 7.234. Tolerance: half a unit of the printed digit.
+  constexpr double kFreqpTolerance = 0.0005;  // [1/s]
   EXPECT_NEAR(step.frequency, 7.234, kFreqpTolerance);
   EXPECT_DOUBLE_EQ(step.dt1, 0.01);
 }

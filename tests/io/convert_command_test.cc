@@ -57,7 +57,7 @@ TEST(ConvertCommand, DeckToTomlAndBack) {
 
 TEST(ConvertCommand, BrokenInputFailsNamingTheField) {
   std::string text = ReadText(kSampleDeck);
-  text.replace(text.find("   143300."), 10, "      -5. ");
+  text.replace(text.find("   163300."), 10, "      -5. ");
   const std::string broken = Temp("broken.deck");
   std::ofstream(broken) << text;
   ::testing::internal::CaptureStderr();

@@ -153,7 +153,8 @@ TEST(SampleDeck, MatchesThePrintedInputListing) {
       {"XBAR", fb.p_BoBcm_B[0], Dimension::kLength, -2.0},
       {"S", fb.ref_area, Dimension::kArea, 116.26},
       {"D", fb.ref_length, Dimension::kLength, 12.167},
-      {"WT", fb.weight, Dimension::kForce, 143300.0},
+      // Printed echo (OCR) reads 143300; the printed FZ, FREQP and accelerations give 163300.
+      {"WT", fb.weight, Dimension::kForce, 163300.0},
       {"A", fb.p_BoBt_B[0], Dimension::kLength, 83.8},
       {"LTO", d.tether.lto, Dimension::kLength, 6.5},
       {"LS", d.body.ls, Dimension::kLength, 100.0},

@@ -210,15 +210,15 @@ TEST(TomlOnly, TabulatedInflationAndDamping) {
 // ---- broken TOML cases: each names the key and the value --------------------------------
 
 TEST(BrokenToml, BadNumber) {
-  ExpectError(Sample("WT = 143300.0", "WT = \"abc\""), {"broken.toml", "forebody.WT", "\"abc\" is not a number", "line"});
+  ExpectError(Sample("WT = 163300.0", "WT = \"abc\""), {"broken.toml", "forebody.WT", "\"abc\" is not a number", "line"});
 }
-TEST(BrokenToml, NaN) { ExpectError(Sample("WT = 143300.0", "WT = nan"), {"forebody.WT = nan is not a finite number"}); }
-TEST(BrokenToml, NegativeWeight) { ExpectError(Sample("WT = 143300.0", "WT = -5"), {"forebody.WT = -5 must be positive"}); }
+TEST(BrokenToml, NaN) { ExpectError(Sample("WT = 163300.0", "WT = nan"), {"forebody.WT = nan is not a finite number"}); }
+TEST(BrokenToml, NegativeWeight) { ExpectError(Sample("WT = 163300.0", "WT = -5"), {"forebody.WT = -5 must be positive"}); }
 TEST(BrokenToml, NegativeCanopyWeight) {
   ExpectError(Sample("WTC = 219.0", "WTC = -219.0"), {"decelerator.WTC = -219 must be positive"});
 }
 TEST(BrokenToml, UnknownKey) {
-  ExpectError(Sample("WT = 143300.0", "WT = 143300.0\nWTT = 1.0"), {"forebody.WTT is not a known key in [forebody]"});
+  ExpectError(Sample("WT = 163300.0", "WT = 163300.0\nWTT = 1.0"), {"forebody.WTT is not a known key in [forebody]"});
 }
 TEST(BrokenToml, UnknownSection) {
   ExpectError(Sample("[control]", "[contrl]\nX = 1\n[control]"), {"contrl is not a known key"});
@@ -249,7 +249,7 @@ TEST(BrokenToml, OptionNotBoolean) {
   ExpectError(Sample("OPSYM = false", "OPSYM = 2"), {"forebody.aero.OPSYM = 2 must be true or false"});
 }
 TEST(BrokenToml, SyntaxError) {
-  ExpectError(Sample("WT = 143300.0", "WT = = 1"), {"broken.toml", "TOML syntax error at line"});
+  ExpectError(Sample("WT = 163300.0", "WT = = 1"), {"broken.toml", "TOML syntax error at line"});
 }
 TEST(BrokenToml, DeceleratorStateInASingleBodyCase) {
   ExpectError(std::string(kSingleBody) + "VP = 10.0\n", {"initial.VP is not used without a [decelerator]"});

@@ -95,6 +95,7 @@ const std::vector<OcrCorrection> kOcrCorrections = {
     {0.46, "TPDRB", 153331.0, "TPDRB ≤ TPD = 153608; PULAN = 87 deg gives 1.534e5"},
     {0.47, "TPDRB", 157755.0, "TPD = 160081 with PULAN = 86 deg: TPDRB ≈ 1.577e5"},
     {0.47, "IXPB", 2211.5, "IXPB/SP = 1.54067 in every other row"},
+    {0.47, "THPDDE", -18.043, "probable 8→6 misread: TYPB grows 21 % from 0.46 s (3137 → 3796)"},
 };
 
 // Printed values the port does not reproduce within the targets today, with the
@@ -105,32 +106,11 @@ struct KnownDeviation {
   const char* why;
 };
 const std::vector<KnownDeviation> kKnownDeviations = {
-    {"XDD", 0.16, "forebody translational acceleration: OPOS = 1 coupling, open"},
-    {"ZDD", 0.25, "forebody translational acceleration: OPOS = 1 coupling, open"},
-    {"FZ", 0.55, "printed FZ inconsistent with printed CN, DYPR, WT; open"},
-    {"FX", 0.03, "follows V (ZDD)"},
-    {"X", 0.03, "follows XDD"},
-    {"XD", 0.01, "follows XDD"},
-    {"XP", 0.015, "follows X"},
-    {"XPD", 0.01, "follows V (ZDD)"},
-    {"ZPD", 0.01, "follows V (ZDD)"},
-    {"V", 0.01, "follows ZDD"},
-    {"AM", 0.01, "follows V"},
-    {"AMP", 0.01, "follows VP"},
-    {"DYPR", 0.015, "follows V"},
-    {"DYPRP", 0.015, "follows VP"},
-    {"LT", 0.01, "tether stretch follows the forebody deceleration"},
-    {"THEDE", 0.01, "pitch rate follows q (V)"},
-    {"OMYBE", 0.01, "= −THEDE"},
-    {"CA", 0.2, "CA at Mach 0.6–1.96 partly illegible; printed 3 decimals of a small value"},
-    {"XPDD", 2.0, "small difference of large forces (tether vs drag)"},
-    {"ZPDD", 1.5, "small difference of large forces (tether vs drag)"},
-    {"TYPB", 0.1, "decelerator damping torque, small (≈ 3e3 ft·lbf)"},
-    {"QTHEP", 0.1, "= −TYPB"},
-    {"THPDDE", 0.1, "follows TYPB"},
-    {"THEPDE", 0.07, "decelerator pitch rate, follows TYPB (0.08 deg/s at 0.47 s)"},
-    {"ALPPE", 0.7, "a few hundredths of a degree; printed 3 decimals"},
-    {"MPAS", 0.02, "printed with one decimal (2.8 ± 0.05)"},
+    {"CA", 0.08, "a small difference (.014 printed with 3 decimals) of a steep Mach slope"},
+    {"XP", 0.012, "printed as an integer; 0.95 ft at 0.46 s, as X is 0.2 ft low at 0.42 s"},
+    {"XPDD", 0.25, "residual of tether (1.2e5 lbf) and drag on 27 slug: 0.3 % of either"},
+    {"ZPDD", 0.1, "residual of tether (1.2e5 lbf) and drag on 27 slug: 0.3 % of either"},
+    {"THPDDE", 0.045, "decelerator pitch acceleration, 4 % at 0.43–0.45 s: open"},
 };
 
 TEST(SampleRunTest, ReproducesThePrintedBlocksAtT042To047) {
