@@ -3,7 +3,7 @@
 /// Body-axis aerodynamic forces and torques of the forebody and the decelerator,
 /// NASA-CR-120261 eq. 128–152 as the listing (SUBR 2620–2720, 2800–3230, 1040–1140, 2930–2934)
 /// computes them. Discrepancies between the printed equations and the listing, and how they
-/// were resolved, are in docs/reconstruction/atmosphere-and-aero.md.
+/// were resolved, are in docs/legacy-reconstruction.md.
 ///
 /// Frames (docs: DESIGN.md): B forebody body axes at O (X_b nose, Y_b left, Z_b up); P the
 /// decelerator axes at its c.g. Po (X_pb toward the confluence point). Velocities are

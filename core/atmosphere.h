@@ -7,7 +7,7 @@
 /// altitude HB, pressure PB, temperature TB, gradient A and exponent B; in a layer
 /// TEMP = 1 + A·(H − HB), T = TB·TEMP and p = PB·TEMP^B, or p = PB·exp(B·(H − HB)) when A = 0.
 /// The layer tables are kept digit for digit as the listing's DATA statements (after the
-/// OCR reconstruction in docs/reconstruction/atmosphere-and-aero.md, English units: ft,
+/// OCR reconstruction in docs/legacy-reconstruction.md, English units: ft,
 /// lbf/ft², K, 1/ft) and converted once, at compile time, to SI. The conversion is exact
 /// (0.3048 m/ft and 4.4482216152605 N/lbf are exact), so SI inside loses nothing and the
 /// stored numbers stay checkable against the listing. Above 88.743 km (geopotential) the

@@ -12,7 +12,7 @@
 /// pure function of (params, state, t, XPBD).
 ///
 /// The reconstruction of the damaged OCR (the fill-time constant, the TOIF and TOI lines, the
-/// step-halving block) is in docs/reconstruction/parachute-and-tether.md.
+/// step-halving block) is in docs/legacy-reconstruction.md.
 
 #include <array>
 #include <cmath>

@@ -15,7 +15,7 @@
 ///
 /// Everything on the path to the state derivative is templated for ceres::Jet; table
 /// segments are chosen from scalar parts (core/scalar_part.h). See
-/// docs/reconstruction/parachute-and-tether.md for the reconstruction and the choices below.
+/// docs/legacy-reconstruction.md for the reconstruction and the choices below.
 
 #include <algorithm>
 #include <cmath>

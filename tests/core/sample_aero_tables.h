@@ -2,7 +2,7 @@
 /// @file
 /// The sample problem's aerodynamic tables ("54-FT. DROGUE DEPLOYMENT", NASA-CR-120261
 /// seed lines ~3900–4210) as test fixtures, in radians. The two roll rows (0°, 360°) are
-/// printed identical. OCR notes (docs/reconstruction/atmosphere-and-aero.md): the CLM Mach
+/// printed identical. OCR notes (docs/legacy-reconstruction.md): the CLM Mach
 /// headings are garbled (".800 .900 .600 .900 …") and are AAM; CN at Mach 1.96 is headed
 /// "1.760"; CN at Mach 0.4, α = 100° reads 5.600 / 5.800 in the two rows (5.800 taken, as
 /// the other Mach numbers' rows). CA at Mach 0.6 has only 10 of 11 values legible and is

@@ -71,7 +71,7 @@ void ExpectError(const std::string& deck, std::initializer_list<const char*> par
 
 double English(double si, Dimension d) { return FromSi(si, d, UnitSystem::kEnglish); }
 
-// Card numbers of the sample deck (see docs/reconstruction/sample-case-and-input.md).
+// Card numbers of the sample deck (see docs/legacy-reconstruction.md).
 constexpr int kCardAalpfe = 3, kCardCcaRow1b = 9, kCardEpl = 178, kCardY = 180, kCardZ = 181,
               kCardAa = 182, kCardEe = 186, kCardLl = 191;
 
@@ -193,7 +193,7 @@ TEST(SampleDeck, MatchesThePrintedInputListing) {
   for (const Row& r : rows) {
     EXPECT_NEAR(English(r.si, r.d), r.printed, std::abs(r.printed) * kRoundTripRel + 1e-15) << r.name;
   }
-  // Reconstructed (not printed as such): docs/reconstruction/sample-case-and-input.md.
+  // Reconstructed (not printed as such): docs/legacy-reconstruction.md.
   EXPECT_DOUBLE_EQ(d.tether.ccrit, 0.06);     // printed .000; nomenclature 0.06 (flagged)
   EXPECT_DOUBLE_EQ(c.control.epsi, 0.0000061); // printed ".0000084" (OCR)
   EXPECT_NEAR(English(c.initial.p_IBo_I[2], Dimension::kLength), 19000.0, 19000.0 * kRoundTripRel);
