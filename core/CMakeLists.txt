@@ -6,6 +6,7 @@ add_library(drogue_core
   aero_table.cc
   atmosphere.cc
   automatic_step.cc
+  case_models.cc
   io/case_fields.cc
   io/deck.cc
   io/read_case.cc

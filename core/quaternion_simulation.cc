@@ -13,6 +13,7 @@
 #include "core/aero_table.h"
 #include "core/atmosphere.h"
 #include "core/automatic_step.h"
+#include "core/case_models.h"
 #include "core/error.h"
 #include "core/integrators.h"
 #include "core/parachute_inflation.h"
@@ -65,65 +66,6 @@ constexpr double kInertiaRateTimeStep = 1e-6;
 /// Window handed to LatchInflationState when a DP5(4) segment ends exactly on TOTRk [s]:
 /// any positive width works there since t == TOTRk; tiny so no other boundary is caught.
 constexpr double kLatchAtBoundaryWindow = 1e-9;
-
-// ---------------------------------------------------------------------------------------
-// Parameters from the Case (the same constructions as legacy_euler/subr.cc).
-// ---------------------------------------------------------------------------------------
-
-InflationParams MakeInflationParams(const Case& c) {
-  const InflationData& d = c.decelerator->inflation;
-  InflationParams p;
-  p.mode = d.automatic ? InflationMode::kAutomatic : InflationMode::kTable;
-  if (!d.automatic) {
-    for (std::size_t i = 0; i < d.ttip.size(); ++i) {
-      if (i > 0 && !(d.ttip[i] > d.ttip[i - 1])) break;  // the rest is padding
-      p.table_time.push_back(d.ttip[i]);
-      p.table_area.push_back(d.ssp[i]);
-    }
-  }
-  p.start_time = c.control.t0;
-  p.stage_offset = d.tr;
-  p.stage_area = d.spr;
-  p.overinflation = d.pct0;
-  p.porosity = d.poros;
-  ValidateInflationParams(p);
-  return p;
-}
-
-DeceleratorMassParams MakeMassParams(const Case& c) {
-  const DeceleratorData& b = c.decelerator->body;
-  DeceleratorMassParams p;
-  p.added_mass = b.added_mass;
-  p.amax1 = b.amax1;
-  p.amax2 = b.amax2;
-  p.dsx1 = b.dsx1;
-  p.dsx2 = b.dsx2;
-  p.amay1 = b.amay1;
-  p.amay2 = b.amay2;
-  p.dsy1 = b.dsy1;
-  p.dsy2 = b.dsy2;
-  p.canopy_mass = b.wtc / kListingG0;
-  p.line_mass = b.wtl / kListingG0;
-  p.line_length = b.ls;
-  p.nominal_diameter = b.dp;
-  return p;
-}
-
-QuasilinearTetherParams MakeTetherParams(const Case& c) {
-  const Case::Decelerator& d = *c.decelerator;
-  QuasilinearTetherParams p;
-  p.line_load.assign(d.tether.ps.begin(), d.tether.ps.end());
-  p.line_strain.assign(d.tether.epl.begin(), d.tether.epl.end());
-  p.tether_load.assign(d.tether.pt.begin(), d.tether.pt.end());
-  p.tether_strain.assign(d.tether.ept.begin(), d.tether.ept.end());
-  p.suspension_line_count = static_cast<int>(d.body.ns);
-  p.tether_line_count = static_cast<int>(d.tether.nt);
-  p.line_length = d.body.ls;
-  p.tether_rest_length = d.tether.lto;
-  p.damping_ratio = d.tether.ccrit;
-  ValidateQuasilinearTetherParams(p);
-  return p;
-}
 
 Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
   return Eigen::Vector3d(a[0], a[1], a[2]);
@@ -354,38 +296,23 @@ QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o) {
   if (c.decelerator) {
     m.has_decelerator = true;
     m.inflation = MakeInflationParams(c);
-    m.mass_model = MakeDeceleratorMassModel(MakeMassParams(c));
+    m.mass_model = MakeDeceleratorMassModel(MakeDeceleratorMassParams(c));
     if (c.decelerator->aero) {
       m.p_tables = MakeDeceleratorAeroTables(*c.decelerator->aero);
       m.p_params.reference_length = c.decelerator->body.dp;
       m.p_params.cg_to_confluence = m.mass_model.confluence_distance;
     }
     if (c.decelerator->tether.constant) {
-      LinearTetherParams p;
-      p.stiffness = c.decelerator->tether.constant->stiffness;
-      p.damping = c.decelerator->tether.constant->damping;
-      p.rest_length = c.decelerator->tether.lto;
-      ValidateLinearTetherParams(p);
-      m.tether_lin = p;
+      m.tether_lin = MakeLinearTetherParams(c);
     } else {
-      m.tether_q = MakeTetherParams(c);
+      m.tether_q = MakeQuasilinearTetherParams(c);
     }
   }
   return m;
 }
 
 double RunStep(const Case& c) {
-  double dt1 = c.control.dt1;
-  if (c.decelerator && c.control.automatic_step) {
-    AutomaticStepParams sp;
-    sp.line_length = c.decelerator->body.ls;
-    sp.decelerator_weight = c.decelerator->body.wtc + c.decelerator->body.wtl;
-    sp.forebody_weight = c.forebody.weight;
-    sp.limit_load_factor = c.control.gload;
-    sp.ultimate_safety_factor = c.control.fsult;
-    sp.line_ae_ratio = c.control.aerato;
-    dt1 = CalcAutomaticStep(sp).dt1;
-  }
+  const double dt1 = CaseStep(c);
   if (!(dt1 > 0)) throw InputError("item mm: DT1 = " + std::to_string(dt1) + " must be positive");
   return dt1;
 }

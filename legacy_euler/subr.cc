@@ -7,73 +7,13 @@
 #include "core/aero_loads.h"
 #include "core/aero_table.h"
 #include "core/atmosphere.h"
-#include "core/automatic_step.h"
+#include "core/case_models.h"
 #include "core/error.h"
 #include "core/parachute_inflation.h"
 #include "core/tether_spring.h"
 
 namespace drogue::legacy_euler {
-namespace {
-
 using core::col::FROZEN;
-
-core::InflationParams MakeInflationParams(const core::Case& c) {
-  const core::InflationData& d = c.decelerator->inflation;
-  core::InflationParams p;
-  p.mode = d.automatic ? core::InflationMode::kAutomatic : core::InflationMode::kTable;
-  if (!d.automatic) {
-    // The used table is the strictly increasing prefix of TTIP (the rest is padding).
-    for (std::size_t i = 0; i < d.ttip.size(); ++i) {
-      if (i > 0 && !(d.ttip[i] > d.ttip[i - 1])) break;
-      p.table_time.push_back(d.ttip[i]);
-      p.table_area.push_back(d.ssp[i]);
-    }
-  }
-  p.start_time = c.control.t0;
-  p.stage_offset = d.tr;
-  p.stage_area = d.spr;
-  p.overinflation = d.pct0;
-  p.porosity = d.poros;
-  core::ValidateInflationParams(p);
-  return p;
-}
-
-core::DeceleratorMassParams MakeMassParams(const core::Case& c) {
-  const core::DeceleratorData& b = c.decelerator->body;
-  core::DeceleratorMassParams p;
-  p.added_mass = b.added_mass;
-  p.amax1 = b.amax1;
-  p.amax2 = b.amax2;
-  p.dsx1 = b.dsx1;
-  p.dsx2 = b.dsx2;
-  p.amay1 = b.amay1;
-  p.amay2 = b.amay2;
-  p.dsy1 = b.dsy1;
-  p.dsy2 = b.dsy2;
-  p.canopy_mass = b.wtc / core::kListingG0;
-  p.line_mass = b.wtl / core::kListingG0;
-  p.line_length = b.ls;
-  p.nominal_diameter = b.dp;
-  return p;
-}
-
-core::QuasilinearTetherParams MakeTetherParams(const core::Case& c) {
-  const core::Case::Decelerator& d = *c.decelerator;
-  core::QuasilinearTetherParams p;
-  p.line_load.assign(d.tether.ps.begin(), d.tether.ps.end());
-  p.line_strain.assign(d.tether.epl.begin(), d.tether.epl.end());
-  p.tether_load.assign(d.tether.pt.begin(), d.tether.pt.end());
-  p.tether_strain.assign(d.tether.ept.begin(), d.tether.ept.end());
-  p.suspension_line_count = static_cast<int>(d.body.ns);
-  p.tether_line_count = static_cast<int>(d.tether.nt);
-  p.line_length = d.body.ls;
-  p.tether_rest_length = d.tether.lto;
-  p.damping_ratio = d.tether.ccrit;
-  core::ValidateQuasilinearTetherParams(p);
-  return p;
-}
-
-}  // namespace
 
 /// Everything SUBR computed at its last call, as the output block prints it (SI).
 struct Subr::Impl {
@@ -120,35 +60,20 @@ struct Subr::Impl {
       f_tables = core::MakeForebodyAeroTables(*c.forebody_aero);
       f_params = core::MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
     }
-    dt1 = c.control.dt1;
+    dt1 = core::CaseStep(c);
     if (c.decelerator) {
       has_p = true;
-      infl_params = MakeInflationParams(c);
-      mass_model = core::MakeDeceleratorMassModel(MakeMassParams(c));
+      infl_params = core::MakeInflationParams(c);
+      mass_model = core::MakeDeceleratorMassModel(core::MakeDeceleratorMassParams(c));
       if (c.decelerator->aero) {
         p_tables = core::MakeDeceleratorAeroTables(*c.decelerator->aero);
         p_params.reference_length = c.decelerator->body.dp;
         p_params.cg_to_confluence = mass_model.confluence_distance;
       }
       if (c.decelerator->tether.constant) {
-        core::LinearTetherParams p;
-        p.stiffness = c.decelerator->tether.constant->stiffness;
-        p.damping = c.decelerator->tether.constant->damping;
-        p.rest_length = c.decelerator->tether.lto;
-        core::ValidateLinearTetherParams(p);
-        tether_lin = p;
+        tether_lin = core::MakeLinearTetherParams(c);
       } else {
-        tether_q = MakeTetherParams(c);
-      }
-      if (c.control.automatic_step) {
-        core::AutomaticStepParams sp;
-        sp.line_length = c.decelerator->body.ls;
-        sp.decelerator_weight = c.decelerator->body.wtc + c.decelerator->body.wtl;
-        sp.forebody_weight = fb.weight;
-        sp.limit_load_factor = c.control.gload;
-        sp.ultimate_safety_factor = c.control.fsult;
-        sp.line_ae_ratio = c.control.aerato;
-        dt1 = core::CalcAutomaticStep(sp).dt1;
+        tether_q = core::MakeQuasilinearTetherParams(c);
       }
     }
     if (o.dt1_override) dt1 = *o.dt1_override;
