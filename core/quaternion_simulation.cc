@@ -16,6 +16,7 @@
 #include "core/case_models.h"
 #include "core/error.h"
 #include "core/integrators.h"
+#include "core/output_columns.h"
 #include "core/parachute_inflation.h"
 #include "core/rigid_body_dynamics.h"
 #include "core/tether_spring.h"
@@ -453,18 +454,7 @@ void FillRow(const QuaternionModel& m, const System& system, double t,
                                                   w, r[c::DYPR], r[c::AM], nullptr);
     f_aero_B = fl.f_Bo_B;
     t_aero_B = fl.t_Bo_B;
-    r[c::CA] = fl.ca;
-    r[c::CN] = fl.cn;
-    r[c::CY] = fl.cy;
-    r[c::CLM] = fl.clm;
-    r[c::CLL] = fl.cll;
-    r[c::CLN] = fl.cln;
-    r[c::CLLP] = fl.cllp;
-    r[c::CLMQ] = fl.clmq;
-    r[c::CLNR] = fl.clnr;
-    r[c::ALPE] = fl.alpha;
-    r[c::PHIIE] = fl.roll;
-    r[c::PHIAE] = fl.roll_folded;
+    WriteForebodyAeroColumns(fl, r);
   }
   r[c::TXB] = t_aero_B.x();
   r[c::TYB] = t_aero_B.y();
@@ -512,19 +502,8 @@ void FillRow(const QuaternionModel& m, const System& system, double t,
     const double vp = dc.v_IBcm_I.norm();
     r[c::AMP] = vp / env.air.atm.speed_of_sound;
     r[c::DYPRP] = 0.5 * env.air.atm.density * vp * vp;
-    r[c::SP] = env.inflation.area;
-    r[c::SPD] = env.inflation.area_rate;
-    r[c::SPRU] = env.inflation.upper_area;
-    r[c::SPRL] = env.inflation.lower_area;
-    r[c::TINT] = env.inflation.stage_start_time;
-    r[c::TFI] = env.inflation.fill_time;
-    r[c::XPBDI] = env.inflation.stage_start_velocity;
-    r[c::MPAL] = env.mass.mpal;
-    r[c::MPAS] = env.mass.mpas;
-    r[c::DMD] = env.mass.dmd;
-    r[c::QMAXPB] = env.mass.qmaxpb;
-    r[c::IXPB] = env.mass.ixpb;
-    r[c::IYPB] = env.mass.iypb;
+    WriteInflationColumns(env.inflation, r);
+    WriteDeceleratorMassColumns(env.mass, r);
 
     // Decelerator attitude from its X axis: x_P = R_IP e_x = (cψp cθp, −sψp cθp, sθp).
     const Eigen::Vector3d x_P = dc.R_IB.col(0);

@@ -9,6 +9,7 @@
 #include "core/atmosphere.h"
 #include "core/case_models.h"
 #include "core/error.h"
+#include "core/output_columns.h"
 #include "core/parachute_inflation.h"
 #include "core/tether_spring.h"
 
@@ -126,18 +127,7 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
                                                         r[col::DYPR], r[col::AM], &clamp);
     f_aero_B = fl.f_Bo_B;
     t_aero_B = fl.t_Bo_B;
-    r[col::CA] = fl.ca;
-    r[col::CN] = fl.cn;
-    r[col::CY] = fl.cy;
-    r[col::CLM] = fl.clm;
-    r[col::CLL] = fl.cll;
-    r[col::CLN] = fl.cln;
-    r[col::CLLP] = fl.cllp;
-    r[col::CLMQ] = fl.clmq;
-    r[col::CLNR] = fl.clnr;
-    r[col::ALPE] = fl.alpha;
-    r[col::PHIIE] = fl.roll;
-    r[col::PHIAE] = fl.roll_folded;
+    core::WriteForebodyAeroColumns(fl, r);
   }
   r[col::TXB] = t_aero_B.x();
   r[col::TYB] = t_aero_B.y();
@@ -164,23 +154,12 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
     const core::InflationOutput<double> infl =
         core::EvaluateInflation<double>(infl_params, infl_state, t, vp_P.x());
     infl_prev = infl;
-    r[col::SP] = infl.area;
-    r[col::SPD] = infl.area_rate;
-    r[col::SPRU] = infl.upper_area;
-    r[col::SPRL] = infl.lower_area;
-    r[col::TINT] = infl.stage_start_time;
-    r[col::TFI] = infl.fill_time;
-    r[col::XPBDI] = infl.stage_start_velocity;
+    core::WriteInflationColumns(infl, r);
 
     // Added mass and apparent inertias.
     const core::DeceleratorMassProperties<double> mp = core::CalcDeceleratorMassProperties(
         mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
-    r[col::MPAL] = mp.mpal;
-    r[col::MPAS] = mp.mpas;
-    r[col::DMD] = mp.dmd;
-    r[col::QMAXPB] = mp.qmaxpb;
-    r[col::IXPB] = mp.ixpb;
-    r[col::IYPB] = mp.iypb;
+    core::WriteDeceleratorMassColumns(mp, r);
 
     // Decelerator aerodynamics at its c.g.
     Vector3 f_aero_P = Vector3(-mp.qmaxpb, 0.0, 0.0), t_aero_P = Vector3::Zero();
