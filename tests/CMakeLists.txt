@@ -17,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(validation_cases_test validation_cases_test.cc)
 drogue_add_test(through_vertical_cases_test legacy_euler/through_vertical_cases_test.cc)
 drogue_add_test(freeze_window_test legacy_euler/freeze_window_test.cc)
 drogue_add_test(quaternion_simulation_test core/quaternion_simulation_test.cc)
