@@ -19,6 +19,7 @@ find_package(Ceres REQUIRED)          # only ceres::Jet (header) is used
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Boost REQUIRED)          # Boost.Odeint, header-only
+find_package(nlohmann_json 3 REQUIRED) # JSON reports of `drogue compare`
 
 # Strict warnings on our own code only (PRIVATE on each target).
 set(DROGUE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion

@@ -7,6 +7,8 @@ add_library(drogue_core
   atmosphere.cc
   automatic_step.cc
   case_models.cc
+  compare/compare_report.cc
+  compare/divergence.cc
   io/case_fields.cc
   io/deck.cc
   io/read_case.cc
@@ -26,3 +28,4 @@ get_target_property(_ceres_inc Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(drogue_core SYSTEM PUBLIC ${_ceres_inc})
 target_link_libraries(drogue_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus Boost::headers)
 target_compile_options(drogue_core PRIVATE ${DROGUE_WARNINGS})
+target_link_libraries(drogue_core PRIVATE nlohmann_json::nlohmann_json)  # compare reports

@@ -1,0 +1,286 @@
+#include "tools/drogue/compare_command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <system_error>
+
+#include "core/compare/compare_report.h"
+#include "core/compare/divergence.h"
+#include "core/error.h"
+#include "core/io/trajectory_csv.h"
+#include "core/quaternion_simulation.h"
+#include "legacy_euler/simulation.h"
+#include "tools/drogue/case_loading.h"
+
+#ifndef DROGUE_SCRIPTS_DIR
+#define DROGUE_SCRIPTS_DIR "scripts"
+#endif
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The legacy step near vertical is DT1/5 (ETA1 cut, listing lines 659–660): the reference
+/// writes rows on that grid so that every legacy row time has one.
+constexpr double kReferenceGridDivisor = 5.0;
+
+/// Rows of the two runs are the same time when within this fraction of the reference grid
+/// spacing: far above the legacy's accumulated rounding of t += DT (~1e-13 s over a run) and
+/// far below the spacing itself.
+constexpr double kTimeMatchFraction = 1e-6;
+
+/// cos θ below which the 1974 Euler rates of the initial body rates are undefined (the
+/// legacy's own start check, legacy_euler/simulation.cc).
+constexpr double kVerticalStartCosine = 1e-12;
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) {
+    if (ch == '\'') {
+      q += "'\\''";
+    } else {
+      q += ch;
+    }
+  }
+  return q + "'";
+}
+
+bool PythonHasMatplotlib(const std::string& python) {
+  const std::string cmd = Quote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+/// The interpreter for the plots, or empty when none imports matplotlib.
+std::string FindPython(const std::string& requested) {
+  if (!requested.empty()) return PythonHasMatplotlib(requested) ? requested : "";
+  if (const char* env = std::getenv("DROGUE_PYTHON"); env != nullptr && *env != '\0') {
+    return PythonHasMatplotlib(env) ? env : "";
+  }
+  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
+    if (PythonHasMatplotlib(candidate)) return candidate;
+  }
+  return "";
+}
+
+const char* LegacyEnd(const legacy_euler::RunSummary& s) {
+  switch (s.reason) {
+    case legacy_euler::EndReason::kTime: return "time";
+    case legacy_euler::EndReason::kAltitude: return "altitude Z < HHH";
+    case legacy_euler::EndReason::kError: return "FAILED";
+  }
+  return "";
+}
+
+const char* QuaternionEnd(const core::QuaternionRunSummary& s) {
+  switch (s.reason) {
+    case core::QuaternionEndReason::kTime: return "time";
+    case core::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
+    case core::QuaternionEndReason::kError: return "FAILED";
+  }
+  return "";
+}
+
+/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/5 up to `t_end`.
+core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
+                                        double rtol, double atol,
+                                        std::vector<core::OutputRow>* rows,
+                                        core::io::TrajectoryCsvWriter* csv) {
+  core::Case rc = c;
+  rc.control.automatic_step = false;  // the grid only: DP5(4) physics does not read DT1
+  rc.control.dt1 = dt1 / kReferenceGridDivisor;
+  rc.control.dtp = 1;
+  core::QuaternionOptions qo;
+  qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
+  qo.rtol = rtol;
+  qo.atol = atol;
+  qo.t_end = t_end;
+  return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
+    rows->push_back(r);
+    if (csv != nullptr) csv->Write(r);
+  });
+}
+
+}  // namespace
+
+CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
+  CLI::App* sub = app.add_subcommand(
+      "compare", "Run legacy and quaternion on one case; divergence and freeze-window report");
+  sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  sub->add_option("-o,--output", options.output_dir,
+                  "Output directory (created): legacy.csv, quaternion.csv, differences.csv, "
+                  "report.txt, report.json, compare_*.png")
+      ->capture_default_str();
+  sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
+  sub->add_option("--t-end", options.t_end, "Compare up to T [s] instead of the case's TTT");
+  sub->add_option("--rtol", options.rtol, "Reference DP5(4) relative tolerance")
+      ->capture_default_str();
+  sub->add_option("--atol", options.atol, "Reference DP5(4) absolute tolerance (SI state)")
+      ->capture_default_str();
+  sub->add_option("--error-factor", options.error_factor,
+                  "The reference's error estimate reruns it this much looser")
+      ->capture_default_str();
+  sub->add_option("--threshold", options.thresholds,
+                  "KEY=VALUE agreement threshold (repeatable): attitude, decelerator_axis [deg], "
+                  "body_rates [deg/s], position [ft|m], velocity [ft/s|m/s], tension, force, "
+                  "moment [% of the reference peak]. Defaults 0.1 deg, 0.1 deg/s, 0.1 ft, "
+                  "0.1 ft/s, 1 %");
+  sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_option("--python", options.python,
+                  "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
+                  "python3, /usr/bin/python3)");
+  sub->add_flag("--double-trig", options.double_trig,
+                "Legacy trigonometry in double instead of the 1974 single precision");
+  sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
+  return sub;
+}
+
+int RunCompareCommand(const CompareOptions& options) {
+  try {
+    core::Case c = LoadCase(options.case_path, options.case_index);
+    if (std::abs(std::cos(c.initial.theta)) < kVerticalStartCosine) {
+      throw core::InputError(
+          "initial.THEE = ±90 deg: the case cannot be converted; at the Euler singularity the "
+          "1974 rates (PSIDE, PHIDE) of the initial body rates are undefined, so the legacy "
+          "run cannot start and the quaternion start cannot be matched to it");
+    }
+    if (options.t_end) {
+      if (!(*options.t_end > c.control.t0)) {
+        throw core::InputError("--t-end " + std::to_string(*options.t_end) +
+                               " must be after TO = " + std::to_string(c.control.t0));
+      }
+      c.control.ttt = *options.t_end;
+    }
+    if (!(options.rtol > 0) || !(options.atol > 0) || !(options.error_factor > 1)) {
+      throw core::InputError("--rtol and --atol must be positive and --error-factor above 1");
+    }
+    core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
+    for (const std::string& spec : options.thresholds) {
+      core::compare::SetThreshold(spec, c.units, &thresholds);
+    }
+    const fs::path dir(options.output_dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) {
+      throw core::InputError("-o " + options.output_dir + ": cannot create the output directory (" +
+                             (ec ? ec.message() : std::string("not a directory")) + ")");
+    }
+
+    // Legacy run, every row kept (its FROZEN column is what the windows are checked against).
+    std::vector<core::OutputRow> legacy_rows;
+    core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
+    legacy_euler::LegacyOptions lo;
+    lo.single_precision_trig = !options.double_trig;
+    const legacy_euler::RunSummary ls = legacy_euler::RunLegacy(c, lo, [&](const core::OutputRow& r) {
+      legacy_rows.push_back(r);
+      legacy_csv.Write(r);
+    });
+
+    // Reference and its error estimate, on the legacy's DT1/5 grid up to the legacy's end.
+    const double t_end = std::min(c.control.ttt, ls.t_end);
+    std::vector<core::OutputRow> ref_rows, loose_rows;
+    core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
+    const core::QuaternionRunSummary qs =
+        RunReference(c, ls.dt1, t_end, options.rtol, options.atol, &ref_rows, &ref_csv);
+    const double loose_rtol = options.rtol * options.error_factor;
+    const double loose_atol = options.atol * options.error_factor;
+    const core::QuaternionRunSummary loose_summary =
+        RunReference(c, ls.dt1, t_end, loose_rtol, loose_atol, &loose_rows, nullptr);
+
+    const double time_tolerance = kTimeMatchFraction * ls.dt1 / kReferenceGridDivisor;
+    std::vector<core::compare::FreezeWindowInput> windows;
+    for (const legacy_euler::FreezeWindow& w : ls.windows) {
+      windows.push_back({w.t_enter, w.t_exit, w.true_enter, w.true_exit, w.tniny,
+                         w.frozen_evaluations});
+    }
+    core::compare::Divergence d =
+        core::compare::CalcDivergence(legacy_rows, ref_rows, windows, thresholds, time_tolerance);
+    core::compare::ReferenceError re;
+    re.loose_difference = core::compare::MaxDifferences(loose_rows, ref_rows, time_tolerance);
+    re.tolerance_ratio = 1.0 / options.error_factor;
+    d.reference_error = re;
+
+    core::compare::CompareContext ctx;
+    ctx.title = c.title;
+    ctx.case_path = options.case_path;
+    ctx.units = c.units;
+    ctx.t_end = t_end;
+    ctx.legacy_dt1 = ls.dt1;
+    ctx.legacy_t_end = ls.t_end;
+    ctx.legacy_end = LegacyEnd(ls) + (ls.error.empty() ? std::string() : ": " + ls.error);
+    ctx.legacy_tniny = ls.tniny;
+    ctx.legacy_true_frozen = ls.true_frozen_time;
+    ctx.legacy_peak_tens = ls.peak_tens;
+    ctx.legacy_peak_tens_time = ls.peak_tens_time;
+    ctx.reference_integrator = qs.integrator;
+    ctx.reference_rtol = options.rtol;
+    ctx.reference_atol = options.atol;
+    ctx.loose_rtol = loose_rtol;
+    ctx.loose_atol = loose_atol;
+    ctx.reference_output_interval = qs.output_interval;
+    ctx.reference_steps = qs.steps;
+    ctx.reference_end = QuaternionEnd(qs) + (qs.error.empty() ? std::string() : ": " + qs.error);
+    ctx.reference_peak_tens = qs.peak_tens;
+    ctx.reference_peak_tens_time = qs.peak_tens_time;
+
+    std::ostringstream text;
+    core::compare::WriteTextReport(text, ctx, d);
+    {
+      std::ofstream f(dir / "report.txt");
+      f << text.str();
+      std::ofstream j(dir / "report.json");
+      core::compare::WriteJsonReport(j, ctx, d);
+      std::ofstream csv(dir / "differences.csv");
+      core::compare::WriteDifferencesCsv(csv, c.units, d);
+      if (!f || !j || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write the reports");
+    }
+    if (!options.quiet) std::cout << text.str();
+    std::cout << "wrote " << (dir / "report.txt").string() << ", report.json, differences.csv, "
+              << "legacy.csv, quaternion.csv\n";
+
+    const bool failed = ls.reason == legacy_euler::EndReason::kError ||
+                        qs.reason == core::QuaternionEndReason::kError ||
+                        loose_summary.reason == core::QuaternionEndReason::kError;
+    if (failed) {
+      std::cerr << "drogue compare: a run failed part-way (legacy: " << ctx.legacy_end
+                << "; reference: " << ctx.reference_end << ")\n";
+      return 3;
+    }
+    if (options.no_plots) {
+      std::cout << "plots: skipped (--no-plots)\n";
+      return 0;
+    }
+    const std::string python = FindPython(options.python);
+    if (python.empty()) {
+      std::cerr << "drogue compare: no plotting backend: "
+                << (options.python.empty() ? std::string("python3") : options.python)
+                << " with matplotlib was not found (install python3-matplotlib, or pass "
+                   "--python PY or set DROGUE_PYTHON; --no-plots skips the plots). The text and "
+                   "JSON reports are written.\n";
+      return 4;
+    }
+    const char* script_env = std::getenv("DROGUE_PLOT_SCRIPT");
+    const std::string script = script_env != nullptr && *script_env != '\0'
+                                   ? std::string(script_env)
+                                   : std::string(DROGUE_SCRIPTS_DIR) + "/plot_compare.py";
+    const std::string cmd = Quote(python) + " " + Quote(script) + " " + Quote(dir.string());
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "drogue compare: the plot script failed (" << cmd
+                << "); the text and JSON reports are written.\n";
+      return 4;
+    }
+    return 0;
+  } catch (const core::InputError& e) {
+    std::cerr << "drogue compare: " << e.what() << '\n';
+    return 2;
+  } catch (const core::RunError& e) {
+    std::cerr << "drogue compare: " << e.what() << '\n';
+    return 3;
+  }
+}
+
+}  // namespace drogue::tools

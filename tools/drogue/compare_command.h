@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// `drogue compare CASE [-o DIR] [--t-end T] [--rtol R --atol A] [--threshold KEY=VALUE]…`
+/// `[--no-plots] [--python PY]`
+///
+/// Runs the case with the 1974 formulation (legacy) and the quaternion one (the reference:
+/// DP5(4) at a tight tolerance, its initial state converted from the legacy Euler angles and
+/// rates by the shared case), and writes into DIR:
+///
+/// - legacy.csv, quaternion.csv — both runs' rows (TrajectoryCsvWriter, case units);
+/// - differences.csv — per-quantity differences at the common rows (core/compare);
+/// - report.txt (also printed), report.json — divergence statistics, freeze windows,
+///   the reference's own estimated error (a rerun at `error_factor`× looser tolerances) and
+///   the verdicts;
+/// - compare_*.png — plots by scripts/plot_compare.py (matplotlib, Agg).
+///
+/// The reference rows are every DT1/5 (the legacy step near vertical), so every legacy row
+/// has a reference row at its time unless the inflation model halved a legacy step.
+///
+/// Exit codes: 0 the reports (and plots) are written, whatever the verdict; 2 bad use (a case
+/// that cannot be read or converted, an output directory that cannot be created, a bad
+/// threshold); 3 a run failed part-way (reports of the rows so far are still written);
+/// 4 plots were requested but no plotting backend (python3 with matplotlib) was found or the
+/// script failed — the text and JSON reports are written all the same.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace drogue::tools {
+
+/// Options of `drogue compare`.
+struct CompareOptions {
+  std::string case_path;
+  std::string output_dir = "compare_out";
+  int case_index = 1;              ///< which case of a stacked deck (1-based)
+  std::optional<double> t_end;     ///< [s] compare up to here instead of TTT
+  double rtol = 1e-10;             ///< reference DP5(4) relative tolerance
+  double atol = 1e-10;             ///< reference DP5(4) absolute tolerance (SI state)
+  double error_factor = 100.0;     ///< the error-estimate run is this much looser
+  std::vector<std::string> thresholds;  ///< KEY=VALUE overrides (report units)
+  bool no_plots = false;
+  /// Interpreter for the plot script; empty: $DROGUE_PYTHON, then the first of python3,
+  /// /usr/bin/python3 that imports matplotlib.
+  std::string python;
+  bool double_trig = false;        ///< legacy trigonometry in double precision
+  bool quiet = false;              ///< do not print the text report on stdout
+};
+
+/// Registers the subcommand; `options` must outlive the app.
+CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options);
+
+/// Runs it; returns the process exit code above (errors are printed on stderr).
+int RunCompareCommand(const CompareOptions& options);
+
+}  // namespace drogue::tools
