@@ -207,6 +207,10 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
       load = core::CalcLinearTetherLoad(*tether_lin, lt, ltd);
     }
     ks = core::ReportedStiffness(load, ks);  // KS holds while slack, as the listing
+    if (options.tension_only_tether && load.total <= 0.0) {
+      load.tension = 0.0;  // reported as the quaternion pair does: slack
+      load.total = 0.0;
+    }
     r[col::TENS] = load.tension;
     r[col::TPD] = load.total;
     r[col::KS] = ks;

@@ -25,6 +25,10 @@ struct LegacyOptions {
   bool single_precision_trig = true;
   /// Replace DT1 (for step-refinement studies); empty: the case's (or OPDT's) DT1.
   std::optional<double> dt1_override;
+  /// Clamp the tether load at zero when the damper would push (TPD < 0: slack, TENS = 0), as
+  /// the quaternion pair does; the listing lets TPD go negative. For cross-formulation
+  /// studies (docs/cross-formulation.md), where it isolates that one physics difference.
+  bool tension_only_tether = false;
 };
 
 /// The SUBR evaluation and the state it carries between calls.

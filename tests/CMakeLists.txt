@@ -17,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(cross_formulation_test cross_formulation_test.cc)
 drogue_add_test(divergence_test compare/divergence_test.cc)
 drogue_add_test(compare_command_test compare/compare_command_test.cc CLI11::CLI11 nlohmann_json::nlohmann_json)
 drogue_add_test(validation_cases_test validation_cases_test.cc)
