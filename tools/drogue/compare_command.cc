@@ -268,6 +268,7 @@ int RunCompareCommand(const CompareOptions& options) {
                                    ? std::string(script_env)
                                    : std::string(DROGUE_SCRIPTS_DIR) + "/plot_compare.py";
     const std::string cmd = Quote(python) + " " + Quote(script) + " " + Quote(dir.string());
+    std::cout.flush();  // the script's own output follows ours
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "drogue compare: the plot script failed (" << cmd
                 << "); the text and JSON reports are written.\n";

@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Plots of a `drogue compare` output directory (matplotlib, Agg backend).
+
+Usage: plot_compare.py DIR
+
+Reads DIR/legacy.csv, DIR/quaternion.csv (case units, 1974 names), DIR/differences.csv and
+DIR/report.json, and writes into DIR:
+
+  compare_attitude.png     THEE, PSIE, PHIE of both runs and the attitude difference
+  compare_rates.png        OMXBE, OMYBE, OMZBE of both runs and the body-rate difference
+  compare_trajectory.png   Z and V of both runs, the position and velocity differences
+  compare_loads.png        TENS (or the forebody force) of both runs and its difference
+  compare_differences.png  every difference series against its threshold (log scale)
+
+The legacy run's freeze windows are shaded (and marked by a line: they are often only
+milliseconds long) in every plot. Exit status 0 on success, 1 on bad use, 2 when matplotlib
+is missing.
+"""
+
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:  # the CLI checks first; this covers direct use
+    sys.stderr.write("plot_compare.py: matplotlib is not installed (python3-matplotlib)\n")
+    sys.exit(2)
+
+
+def read_csv(path):
+    """Columns of a CSV by header name, as float lists (empty cells and 'nan' -> NaN)."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        cols = {h: [] for h in header}
+        for row in reader:
+            for h, cell in zip(header, row + [""] * (len(header) - len(row))):
+                try:
+                    cols[h].append(float(cell) if cell not in ("", "nan") else math.nan)
+                except ValueError:
+                    cols[h].append(math.nan)
+    return cols
+
+
+def units(path):
+    """Column -> unit from the TrajectoryCsvWriter's `<csv>.units` file (if present)."""
+    out = {}
+    if os.path.exists(path):
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                out[row["column"]] = row["unit"]
+    return out
+
+
+def shade(ax, windows):
+    for w in windows:
+        ax.axvspan(w["t_enter_s"], w["t_exit_s"], color="tab:red", alpha=0.25, lw=0)
+        ax.axvline(0.5 * (w["t_enter_s"] + w["t_exit_s"]), color="tab:red", alpha=0.4, lw=0.8,
+                   ls=":")
+
+
+def both(ax, leg, ref, name, unit, windows, style=("-", "--")):
+    ax.plot(leg["T"], leg[name], style[0], label=f"{name} legacy", lw=1.2)
+    ax.plot(ref["T"], ref[name], style[1], label=f"{name} quaternion", lw=1.0)
+    ax.set_ylabel(f"{name} [{unit}]")
+    shade(ax, windows)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+
+
+def diff(ax, dif, key, quantities, windows, log=True):
+    col = next(c for c in dif if c.startswith(key + "["))
+    q = quantities[key]
+    vals = dif[col]
+    if log:
+        vals = [v if v > 0 else math.nan for v in vals]
+        ax.set_yscale("log")
+    ax.plot(dif["T[s]"], vals, color="k", lw=1.0, label=f"|d {key}|")
+    if q.get("applicable") and "threshold" in q:
+        ax.axhline(q["threshold"], color="tab:orange", ls="--", lw=1.0, label="threshold")
+    ax.set_ylabel(f"{key} [{q['unit']}]")
+    shade(ax, windows)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, loc="best")
+
+
+def main(argv):
+    if len(argv) != 2 or not os.path.isdir(argv[1]):
+        sys.stderr.write("usage: plot_compare.py DIR (a `drogue compare` output directory)\n")
+        return 1
+    d = argv[1]
+    leg = read_csv(os.path.join(d, "legacy.csv"))
+    ref = read_csv(os.path.join(d, "quaternion.csv"))
+    dif = read_csv(os.path.join(d, "differences.csv"))
+    with open(os.path.join(d, "report.json")) as f:
+        rep = json.load(f)
+    u = units(os.path.join(d, "legacy.csv.units"))
+    windows = rep["freeze_windows"]
+    quantities = {q["key"]: q for q in rep["quantities"]}
+    title = rep["case"]["title"]
+    written = []
+
+    def save(fig, name):
+        fig.suptitle(f"{title}: legacy (1974 Euler) vs quaternion reference"
+                     + ("" if not windows else "  (freeze windows shaded)"), fontsize=10)
+        fig.tight_layout(rect=(0, 0, 1, 0.97))
+        path = os.path.join(d, name)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(name)
+
+    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    for ax, name in zip(axs, ("THEE", "PSIE", "PHIE")):
+        both(ax, leg, ref, name, u.get(name, "deg"), windows)
+    diff(axs[3], dif, "attitude", quantities, windows)
+    axs[3].set_xlabel("T [s]")
+    save(fig, "compare_attitude.png")
+
+    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    for ax, name in zip(axs, ("OMXBE", "OMYBE", "OMZBE")):
+        both(ax, leg, ref, name, u.get(name, "deg/s"), windows)
+    diff(axs[3], dif, "body_rates", quantities, windows)
+    axs[3].set_xlabel("T [s]")
+    save(fig, "compare_rates.png")
+
+    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    both(axs[0], leg, ref, "Z", u.get("Z", ""), windows)
+    both(axs[1], leg, ref, "V", u.get("V", ""), windows)
+    diff(axs[2], dif, "position", quantities, windows)
+    diff(axs[3], dif, "velocity", quantities, windows)
+    axs[3].set_xlabel("T [s]")
+    save(fig, "compare_trajectory.png")
+
+    load = "tension" if quantities["tension"]["applicable"] else "force"
+    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    if load == "tension":
+        both(axs[0], leg, ref, "TENS", u.get("TENS", ""), windows)
+    else:
+        both(axs[0], leg, ref, "FZ", u.get("FZ", ""), windows)
+    diff(axs[1], dif, load, quantities, windows)
+    axs[1].set_xlabel("T [s]")
+    save(fig, "compare_loads.png")
+
+    keys = [q["key"] for q in rep["quantities"] if q["applicable"]]
+    fig, axs = plt.subplots(len(keys), 1, figsize=(9, 2.0 * len(keys) + 1), sharex=True,
+                            squeeze=False)
+    for ax, key in zip(axs[:, 0], keys):
+        diff(ax, dif, key, quantities, windows)
+    axs[-1, 0].set_xlabel("T [s]")
+    save(fig, "compare_differences.png")
+
+    print("plots: wrote " + ", ".join(os.path.join(d, n) for n in written))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
