@@ -17,6 +17,8 @@ add_library(drogue_core
   io/trajectory_csv.cc
   output_schema.cc
   parachute_inflation.cc
+  quaternion_jacobian.cc
+  quaternion_model.cc
   quaternion_simulation.cc
   tether_spring.cc
   units.cc

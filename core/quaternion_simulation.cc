@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/integrators.h"
 #include "core/output_columns.h"
+#include "core/quaternion_model.h"
 #include "core/parachute_inflation.h"
 #include "core/rigid_body_dynamics.h"
 #include "core/tether_spring.h"
@@ -60,313 +61,9 @@ Eigen::Vector3d EulerRatesFromBodyRates1974(const EulerAngles1974& a,
 
 namespace {
 
-/// Half-width of the central time difference for İXPB, İYPB (kKirchhoff) [s]: the mass
-/// properties are smooth in t within an inflation phase on a scale of TFI ~ 0.1–1 s, so the
-/// truncation error (∝ δ²) is ~1e-12 relative while the rounding error (∝ ε/δ) is ~1e-10.
-constexpr double kInertiaRateTimeStep = 1e-6;
 /// Window handed to LatchInflationState when a DP5(4) segment ends exactly on TOTRk [s]:
 /// any positive width works there since t == TOTRk; tiny so no other boundary is caught.
 constexpr double kLatchAtBoundaryWindow = 1e-9;
-
-Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
-  return Eigen::Vector3d(a[0], a[1], a[2]);
-}
-
-// ---------------------------------------------------------------------------------------
-// The immutable model of one run (Pinocchio's model), plus pointers to the two things the
-// run mutates between steps: the latched inflation state and the clamping log.
-// ---------------------------------------------------------------------------------------
-
-struct QuaternionModel {
-  double forebody_mass = 0;          ///< [kg] M = WT/G0
-  Eigen::Vector3d p_BoBcm_B;         ///< [m]
-  Eigen::Vector3d p_BoBt_B;          ///< [m]
-  Eigen::Matrix3d I_Bcm_B;           ///< [kg m²] about the c.g.
-  std::optional<ForebodyAeroTables> f_tables;
-  ForebodyAeroParams f_params;
-
-  bool has_decelerator = false;
-  InflationParams inflation;
-  DeceleratorMassModel mass_model;
-  std::optional<DeceleratorAeroTables> p_tables;
-  DeceleratorAeroParams p_params;
-  std::optional<QuasilinearTetherParams> tether_q;
-  std::optional<LinearTetherParams> tether_lin;
-  double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
-  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
-
-  const InflationState* inflation_state = nullptr;  ///< owned by the run
-  ClampLog* clamp = nullptr;                        ///< owned by the run
-};
-
-/// Altitude, air and gravity at O, and O's velocity.
-template <typename T>
-struct ForebodyAir {
-  Vector3<T> v_IBo_I;  ///< [m/s]
-  T altitude;          ///< [m] Z of O
-  AtmosphereSample<T> atm;
-  T g;                 ///< [m/s²]
-};
-
-template <typename T>
-ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinematics<T>& fb) {
-  ForebodyAir<T> out;
-  const Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
-  out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
-  out.altitude = fb.PointPosition(p_BcmBo_B).z();
-  out.atm = CalcAtmosphere1962(out.altitude);
-  out.g = CalcGravity(out.altitude);
-  return out;
-}
-
-/// Everything the decelerator models need at one instant.
-template <typename T>
-struct DeceleratorEnvironment {
-  ForebodyAir<T> air;
-  Vector3<T> v_P;  ///< [m/s] air-relative velocity of Po, decelerator axes (XPBD, YPBD, ZPBD)
-  InflationOutput<T> inflation;
-  DeceleratorMassProperties<T> mass;
-};
-
-template <typename T>
-DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m, double t,
-                                                     const RigidBodyKinematics<T>& fb,
-                                                     const RigidBodyKinematics<T>& dc) {
-  DeceleratorEnvironment<T> e;
-  e.air = CalcForebodyAir(m, fb);
-  e.v_P = dc.R_IB.transpose() * dc.v_IBcm_I;
-  e.inflation = EvaluateInflation<T>(m.inflation, *m.inflation_state, T(t), e.v_P.x());
-  // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
-  e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
-                                         e.inflation.area_rate, e.air.atm.density,
-                                         e.inflation.inflow_velocity);
-  return e;
-}
-
-/// The tether law: quasilinear with CSIGP and MPL of the current evaluation, or constant.
-struct CaseTetherLaw {
-  const QuaternionModel* model = nullptr;
-
-  double unstretched_length() const {
-    return model->tether_q ? model->tether_q->tether_rest_length
-                           : model->tether_lin->rest_length;
-  }
-  template <typename T>
-  TetherLoad<T> CalcLoad(double t, const RigidBodyKinematics<T>& fb,
-                         const RigidBodyKinematics<T>& dc, const T& length,
-                         const T& length_rate) const {
-    if (model->tether_lin) return CalcLinearTetherLoad(*model->tether_lin, length, length_rate);
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, dc);
-    return CalcQuasilinearTetherLoad(*model->tether_q, e.mass.csigp, length, length_rate,
-                                     e.mass.mpl);
-  }
-  template <typename T>
-  T CalcTension(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
-                const T& length, const T& length_rate) const {
-    return CalcLoad(t, fb, dc, length, length_rate).total;  // TPD = TENS + DAMP
-  }
-};
-
-/// Apparent masses and inertias from CalcDeceleratorMassProperties: MPAL, MPAS, and the part
-/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia).
-struct CaseApparentMass {
-  static constexpr bool kIsZero = false;
-  const QuaternionModel* model = nullptr;
-
-  template <typename T>
-  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& fb,
-                       const RigidBodyKinematics<T>& dc) const {
-    const QuaternionModel& m = *model;
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(m, t, fb, dc);
-    ApparentMass<T> a;
-    a.axial_mass = e.mass.mpal;
-    a.transverse_mass = e.mass.mpas;
-    a.axial_inertia = e.mass.ixpb - m.ixpb0;
-    a.transverse_inertia = e.mass.iypb - m.iypb0;
-    if (m.mass_rates == ApparentMassRates::kKirchhoff) {
-      a.axial_mass_rate = e.mass.dmd;
-      const double sp = ScalarPart(e.inflation.area);
-      a.transverse_mass_rate =
-          sp > 0 ? T(0.5 * m.mass_model.ay * e.mass.mpas * e.inflation.area_rate /
-                     e.inflation.area)
-                 : T(0.0);
-      // İXPB, İYPB: central difference in time of the area-driven properties (same air).
-      const double h = kInertiaRateTimeStep;
-      auto at = [&](double ts) {
-        const InflationOutput<T> in =
-            EvaluateInflation<T>(m.inflation, *m.inflation_state, T(ts), e.v_P.x());
-        return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
-                                             e.air.atm.density, in.inflow_velocity);
-      };
-      const DeceleratorMassProperties<T> plus = at(t + h), minus = at(t - h);
-      a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (2.0 * h);
-      a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (2.0 * h);
-    }
-    return a;
-  }
-};
-
-/// Forebody and decelerator aerodynamic loads, plus gravity g(Z) (the systems' uniform
-/// gravity is set to zero so that the listing's altitude-dependent gravity is used).
-struct CaseLoads {
-  const QuaternionModel* model = nullptr;
-
-  template <typename T>
-  void CalcLoads(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
-                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
-    using std::sqrt;
-    const QuaternionModel& m = *model;
-    const ForebodyAir<T> air = CalcForebodyAir(m, fb);
-    const Matrix3<T> R_BI = fb.R_IB.transpose();
-    // Aerodynamics at O: the force acts at O (p_BoQ_B = 0), its torque about O is a couple.
-    fb_load->p_BoQ_B.setZero();
-    fb_load->f_B.setZero();
-    fb_load->tau_B.setZero();
-    if (m.f_tables) {
-      const Vector3<T> v_B = R_BI * air.v_IBo_I;
-      const T v2 = air.v_IBo_I.squaredNorm();
-      const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
-      const T q = 0.5 * air.atm.density * v2;
-      const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(
-          m.f_params, *m.f_tables, v_B, fb.w_IB_B, q, T(v / air.atm.speed_of_sound), m.clamp);
-      fb_load->f_B = aero.f_Bo_B;
-      fb_load->tau_B = aero.t_Bo_B;
-    }
-    // Weight at the c.g., moved to O: force plus the couple p_BoBcm × W.
-    const Vector3<T> w_B = R_BI * Vector3<T>(T(0.0), T(0.0), -m.forebody_mass * air.g);
-    fb_load->f_B += w_B;
-    fb_load->tau_B += m.p_BoBcm_B.template cast<T>().cross(w_B);
-
-    if (dc == nullptr) return;
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(m, t, fb, *dc);
-    const bool legacy_flux = m.mass_rates == ApparentMassRates::kLegacyMassFlux;
-    const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
-    dc_load->p_BoQ_B.setZero();
-    dc_load->f_B = Vector3<T>(-flux_load, T(0.0), T(0.0));
-    dc_load->tau_B.setZero();
-    if (m.p_tables) {
-      const T vp2 = e.v_P.squaredNorm();
-      const T vp = ScalarPart(vp2) > 0 ? T(sqrt(vp2)) : T(0.0);
-      const T qp = 0.5 * e.air.atm.density * vp2;
-      // θ̇p of the 1974 damping term: in its kinematics ω_P,y = −θ̇p.
-      const T pitch_rate = -dc->w_IB_B.y();
-      const DeceleratorAeroLoads<T> aero = CalcDeceleratorAeroLoads<T>(
-          m.p_params, *m.p_tables, e.v_P, pitch_rate, qp, T(vp / e.air.atm.speed_of_sound),
-          e.inflation.area, flux_load, m.clamp);
-      dc_load->f_B = aero.f_Po_P;
-      dc_load->tau_B = aero.t_Po_P;
-    }
-    const Matrix3<T> R_PI = dc->R_IB.transpose();
-    dc_load->f_B +=
-        R_PI * Vector3<T>(T(0.0), T(0.0), -m.mass_model.real_mass * e.air.g);
-  }
-};
-
-using PairSystem = TetheredSystem<CaseTetherLaw, CaseLoads, CaseApparentMass>;
-using AloneSystem = SingleBodySystem<CaseLoads>;
-
-// ---------------------------------------------------------------------------------------
-// Building the model and the initial state.
-// ---------------------------------------------------------------------------------------
-
-QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o) {
-  QuaternionModel m;
-  const ForebodyData& fb = c.forebody;
-  m.forebody_mass = fb.weight / kListingG0;
-  if (!(m.forebody_mass > 0)) {
-    throw InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
-  }
-  m.p_BoBcm_B = ToVector(fb.p_BoBcm_B);
-  m.p_BoBt_B = ToVector(fb.p_BoBt_B);
-  // I_O (about the body axes at O, 1974 sign of the products) → I_cm by the parallel-axis
-  // theorem: I_O = I_cm + M (|r|² 1 − r rᵀ).
-  const Eigen::Matrix3d I_O =
-      InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
-  const Eigen::Vector3d& r = m.p_BoBcm_B;
-  m.I_Bcm_B = I_O - m.forebody_mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                       r * r.transpose());
-  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.I_Bcm_B).eigenvalues().minCoeff() <= 0) {
-    throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) is "
-                     "not positive definite");
-  }
-  if (c.forebody_aero) {
-    m.f_tables = MakeForebodyAeroTables(*c.forebody_aero);
-    m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
-  }
-  m.mass_rates = o.mass_rates;
-  if (c.decelerator) {
-    m.has_decelerator = true;
-    m.inflation = MakeInflationParams(c);
-    m.mass_model = MakeDeceleratorMassModel(MakeDeceleratorMassParams(c));
-    if (c.decelerator->aero) {
-      m.p_tables = MakeDeceleratorAeroTables(*c.decelerator->aero);
-      m.p_params.reference_length = c.decelerator->body.dp;
-      m.p_params.cg_to_confluence = m.mass_model.confluence_distance;
-    }
-    if (c.decelerator->tether.constant) {
-      m.tether_lin = MakeLinearTetherParams(c);
-    } else {
-      m.tether_q = MakeQuasilinearTetherParams(c);
-    }
-  }
-  return m;
-}
-
-double RunStep(const Case& c) {
-  const double dt1 = CaseStep(c);
-  if (!(dt1 > 0)) throw InputError("item mm: DT1 = " + std::to_string(dt1) + " must be positive");
-  return dt1;
-}
-
-void WriteBody(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Matrix3d& R_IB,
-               const Eigen::Vector3d& w_B, int offset, Eigen::VectorXd* x) {
-  using Idx = RigidBodyStateIndex;
-  x->segment<3>(offset + Idx::kPx) = p;
-  x->segment<3>(offset + Idx::kVx) = v;
-  Eigen::Quaterniond q(R_IB);
-  q.normalize();
-  if (q.w() < 0) q.coeffs() *= -1.0;  // scalar part ≥ 0 (either sign is the same attitude)
-  (*x)(offset + Idx::kQ0) = q.w();
-  (*x)(offset + Idx::kQ0 + 1) = q.x();
-  (*x)(offset + Idx::kQ0 + 2) = q.y();
-  (*x)(offset + Idx::kQ0 + 3) = q.z();
-  x->segment<3>(offset + Idx::kWx) = w_B;
-}
-
-/// Initial state (26 or 13 elements) from the case's 1974 initial conditions; the
-/// decelerator is placed as legacy_euler::InitialLegacyState places it.
-Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
-  const core::InitialState& ic = c.initial;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.has_decelerator ? 26 : 13);
-  const Eigen::Matrix3d C = RotationBIFrom1974({ic.psi, ic.theta, ic.phi});
-  const Eigen::Matrix3d R_IB = C.transpose();
-  const Eigen::Vector3d w_B = ToVector(ic.w_IB_B);
-  const Eigen::Vector3d p_IBo_I = ToVector(ic.p_IBo_I);
-  // XD = V·CGAM·CCHI, YD = V·CGAM·SCHI, ZD = V·SGAM: the velocity of O.
-  const Eigen::Vector3d v_IBo_I(ic.v * std::cos(ic.gam) * std::cos(ic.chi),
-                                ic.v * std::cos(ic.gam) * std::sin(ic.chi),
-                                ic.v * std::sin(ic.gam));
-  const Eigen::Vector3d p_IBcm_I = p_IBo_I + R_IB * m.p_BoBcm_B;
-  const Eigen::Vector3d v_IBcm_I = v_IBo_I + R_IB * w_B.cross(m.p_BoBcm_B);
-  WriteBody(p_IBcm_I, v_IBcm_I, R_IB, w_B, 0, &x);
-  if (m.has_decelerator) {
-    const double spp = std::sin(ic.psi_p), cpp = std::cos(ic.psi_p);
-    const double stp = std::sin(ic.theta_p), ctp = std::cos(ic.theta_p);
-    Eigen::Matrix3d Cp;  // [Cp] of eq. (6): R_PI
-    Cp << cpp * ctp, -spp * ctp, stp, spp, cpp, 0.0, -cpp * stp, spp * stp, ctp;
-    const Eigen::Vector3d p_IBt_I = p_IBo_I + R_IB * m.p_BoBt_B;
-    const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
-                         m.mass_model.confluence_distance;
-    const Eigen::Vector3d p_IPo_I = p_IBt_I - reach * Cp.row(0).transpose();
-    const Eigen::Vector3d v_IPo_I(ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p),
-                                  ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p),
-                                  ic.vp * std::sin(ic.gam_p));
-    // ω_P = (−ψ̇p sθp, −θ̇p, −ψ̇p cθp) (eq. 15–17; no roll of its own at the start).
-    const Eigen::Vector3d w_P(-ic.psi_p_dot * stp, -ic.theta_p_dot, -ic.psi_p_dot * ctp);
-    WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, &x);
-  }
-  return x;
-}
 
 // ---------------------------------------------------------------------------------------
 // Output rows.
@@ -741,6 +438,8 @@ QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const Quater
     summary.error = e.what();
   }
   summary.t_end = t;
+  summary.final_state = x;
+  summary.final_inflation_state = *inflation_state;
   if (m.clamp != nullptr && !m.clamp->empty()) {
     std::istringstream in(m.clamp->Summary());
     for (std::string line; std::getline(in, line);) {
@@ -760,34 +459,10 @@ QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& optio
   m.inflation_state = &inflation_state;
   m.clamp = &clamp;
   if (m.has_decelerator) {
-    // The rigid decelerator's inertia: IXPB, IYPB at T0 (the apparent-mass model carries
-    // their change as the canopy inflates). Evaluated before any latch: at T0 the automatic
-    // model is before (or at) TOTR0, where SP = SPR0.
-    const InflationOutput<double> in =
-        EvaluateInflation<double>(m.inflation, inflation_state, c.control.t0, 0.0);
-    const DeceleratorMassProperties<double> mp = CalcDeceleratorMassProperties(
-        m.mass_model, in.area, in.area_rate,
-        CalcAtmosphere1962(c.initial.p_IBo_I[2]).density, 0.0);
-    m.ixpb0 = mp.ixpb;
-    m.iypb0 = mp.iypb;
-    TetheredSystemParameters p;
-    p.forebody.mass = m.forebody_mass;
-    p.forebody.I_Bcm_B = m.I_Bcm_B;
-    p.forebody.p_BoBcm_B = m.p_BoBcm_B;
-    p.p_BoBt_B = m.p_BoBt_B;
-    p.decelerator.mass = m.mass_model.real_mass;
-    p.decelerator.axial_inertia = m.ixpb0;
-    p.decelerator.transverse_inertia = m.iypb0;
-    p.decelerator.confluence_distance = m.mass_model.confluence_distance;
-    p.g_I = Eigen::Vector3d::Zero();  // gravity g(Z) comes through CaseLoads
-    const PairSystem system(p, CaseTetherLaw{&m}, CaseLoads{&m}, CaseApparentMass{&m});
+    const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
     return Run(c, options, m, system, &inflation_state, sink);
   }
-  RigidBodyParameters body;
-  body.mass = m.forebody_mass;
-  body.I_Bcm_B = m.I_Bcm_B;
-  body.p_BoBcm_B = m.p_BoBcm_B;
-  const AloneSystem system(body, Eigen::Vector3d::Zero(), CaseLoads{&m});
+  const AloneSystem system = MakeCaseAloneSystem(m);
   return Run(c, options, m, system, &inflation_state, sink);
 }
 

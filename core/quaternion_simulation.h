@@ -30,6 +30,7 @@
 
 #include "core/case.h"
 #include "core/output_schema.h"
+#include "core/parachute_inflation.h"
 
 namespace drogue::core {
 
@@ -87,6 +88,10 @@ struct QuaternionRunSummary {
   double peak_tens = 0;       ///< [N] peak TENS over the output rows
   double peak_tens_time = 0;  ///< [s]
   std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
+  /// The state at t_end (26 or 13 elements, core/tethered_system.h order) and the inflation
+  /// latch (XPBDI) then: with them core/quaternion_jacobian.h linearizes at t_end.
+  Eigen::VectorXd final_state;
+  InflationState final_inflation_state;
 };
 
 /// Receives each output row as soon as it is computed (SI, radians).

@@ -187,9 +187,20 @@ CompositeSpringTable<T> BuildCompositeSpringTable(const QuasilinearTetherParams&
 /// distance between the confluence points), its rate ltd (LTD) and the decelerator's apparent
 /// longitudinal mass mpl (MPL). Throws RunError for csigp outside (0, 1], mpl ≤ 0, or (with
 /// TableOverrun::kError) an elongation past the table.
+///
+/// The overload with load_scale and damping_ratio takes those two as scalars T (so that a
+/// ceres::Jet gives ∂/∂ of them): the spring part TENS is load_scale times the table's (all
+/// line and tether loads scaled alike), and damping_ratio replaces p.damping_ratio. With
+/// load_scale = 1 and damping_ratio = p.damping_ratio it is the plain law, bit for bit.
 template <typename T>
 TetherLoad<T> CalcQuasilinearTetherLoad(const QuasilinearTetherParams& p, const T& csigp,
                                         const T& lt, const T& ltd, const T& mpl) {
+  return CalcQuasilinearTetherLoad(p, csigp, lt, ltd, mpl, T(1.0), T(p.damping_ratio));
+}
+template <typename T>
+TetherLoad<T> CalcQuasilinearTetherLoad(const QuasilinearTetherParams& p, const T& csigp,
+                                        const T& lt, const T& ltd, const T& mpl,
+                                        const T& load_scale, const T& damping_ratio) {
   using std::sqrt;
   TetherLoad<T> out;
   out.elongation = lt - p.tether_rest_length;
@@ -209,18 +220,25 @@ TetherLoad<T> CalcQuasilinearTetherLoad(const QuasilinearTetherParams& p, const 
     }
     out.beyond_table = true;
   }
-  out.tension = tether_internal::OnSegment(table.deflection, table.load, out.elongation, i);
+  out.tension =
+      tether_internal::OnSegment(table.deflection, table.load, out.elongation, i) * load_scale;
   out.stiffness = out.tension / out.elongation;  // secant KS; DLT > 0 here
-  out.damping_coefficient = 2.0 * p.damping_ratio * sqrt(out.stiffness * mpl);
+  out.damping_coefficient = 2.0 * damping_ratio * sqrt(out.stiffness * mpl);
   out.damping = out.damping_coefficient * ltd;
   out.total = out.tension + out.damping;
   if (!p.allow_compression && ScalarPart(out.total) < 0) out.total = T(0.0);
   return out;
 }
 
-/// The constant spring-damper tether load for length lt and rate ltd.
+/// The constant spring-damper tether load for length lt and rate ltd; the overload with
+/// stiffness_scale (a scalar T, for ∂/∂ of it) multiplies k by it (1: the plain law exactly).
 template <typename T>
 TetherLoad<T> CalcLinearTetherLoad(const LinearTetherParams& p, const T& lt, const T& ltd) {
+  return CalcLinearTetherLoad(p, lt, ltd, T(1.0));
+}
+template <typename T>
+TetherLoad<T> CalcLinearTetherLoad(const LinearTetherParams& p, const T& lt, const T& ltd,
+                                   const T& stiffness_scale) {
   TetherLoad<T> out;
   out.elongation = lt - p.rest_length;
   if (!(ScalarPart(out.elongation) > 0)) {
@@ -228,9 +246,9 @@ TetherLoad<T> CalcLinearTetherLoad(const LinearTetherParams& p, const T& lt, con
     return out;
   }
   out.taut = true;
-  out.stiffness = T(p.stiffness);
+  out.stiffness = p.stiffness * stiffness_scale;
   out.damping_coefficient = T(p.damping);
-  out.tension = p.stiffness * out.elongation;
+  out.tension = p.stiffness * out.elongation * stiffness_scale;
   out.damping = p.damping * ltd;
   out.total = out.tension + out.damping;
   if (!p.allow_compression && ScalarPart(out.total) < 0) out.total = T(0.0);

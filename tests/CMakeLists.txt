@@ -41,6 +41,7 @@ drogue_add_test(parachute_inflation_test core/parachute_inflation_test.cc)
 drogue_add_test(added_mass_test core/added_mass_test.cc)
 drogue_add_test(automatic_step_test core/automatic_step_test.cc)
 drogue_add_test(tether_spring_test core/tether_spring_test.cc)
+drogue_add_test(quaternion_jacobian_test core/quaternion_jacobian_test.cc)
 
 if(DROGUE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -3,6 +3,7 @@ add_executable(drogue
   case_loading.cc
   compare_command.cc
   convert_command.cc
+  linearize_command.cc
   run_command.cc
   run_summary.cc
 )

@@ -2,6 +2,7 @@
 
 #include "tools/drogue/compare_command.h"
 #include "tools/drogue/convert_command.h"
+#include "tools/drogue/linearize_command.h"
 #include "tools/drogue/run_command.h"
 
 int main(int argc, char** argv) {
@@ -11,11 +12,14 @@ int main(int argc, char** argv) {
   CLI::App* run = drogue::tools::RegisterRunCommand(app, run_options);
   drogue::tools::ConvertOptions convert_options;
   CLI::App* convert = drogue::tools::RegisterConvertCommand(app, convert_options);
+  drogue::tools::LinearizeOptions linearize_options;
+  CLI::App* linearize = drogue::tools::RegisterLinearizeCommand(app, linearize_options);
   drogue::tools::CompareOptions compare_options;
   CLI::App* compare = drogue::tools::RegisterCompareCommand(app, compare_options);
   CLI11_PARSE(app, argc, argv);
   if (run->parsed()) return drogue::tools::RunRunCommand(run_options);
   if (convert->parsed()) return drogue::tools::RunConvertCommand(convert_options);
+  if (linearize->parsed()) return drogue::tools::RunLinearizeCommand(linearize_options);
   if (compare->parsed()) return drogue::tools::RunCompareCommand(compare_options);
   return 0;
 }

@@ -1,0 +1,156 @@
+#include "tools/drogue/linearize_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "core/automatic_step.h"
+#include "core/error.h"
+#include "core/quaternion_jacobian.h"
+#include "core/quaternion_model.h"
+#include "core/quaternion_simulation.h"
+#include "tools/drogue/case_loading.h"
+
+namespace drogue::tools {
+namespace {
+
+/// Names of the tangent coordinates, per body (forebody B, decelerator P).
+std::string TangentName(int i) {
+  static const char* kPart[] = {"dpx_I", "dpy_I", "dpz_I", "dvx_I", "dvy_I", "dvz_I",
+                                "dthx",  "dthy",  "dthz",  "dwx",   "dwy",   "dwz"};
+  return std::string(i < core::kTangentPerBody ? "B." : "P.") + kPart[i % core::kTangentPerBody];
+}
+
+void WriteJacobian(std::ostream& out, const Eigen::MatrixXd& A, const char* sep) {
+  out << "row";
+  for (Eigen::Index j = 0; j < A.cols(); ++j) out << sep << TangentName(static_cast<int>(j));
+  out << '\n';
+  char buf[32];
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    out << TangentName(static_cast<int>(i));
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+      std::snprintf(buf, sizeof buf, "%.10g", A(i, j));
+      out << sep << buf;
+    }
+    out << '\n';
+  }
+}
+
+}  // namespace
+
+CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
+  CLI::App* sub = app.add_subcommand(
+      "linearize", "Tangent-space Jacobian and modes of the full-physics quaternion model at T");
+  sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  sub->add_option("--at", options.at, "Time T [s] in [T0, TTT] (the last output row <= T)")
+      ->required();
+  sub->add_option("--model", options.model, "Formulation (only quaternion has a Jacobian)")
+      ->check(CLI::IsMember({"quaternion"}));
+  sub->add_option("-o,--output", options.csv_path, "Write the Jacobian as CSV (SI, tangent space)");
+  sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
+  return sub;
+}
+
+int RunLinearizeCommand(const LinearizeOptions& options) {
+  try {
+    const core::Case c = LoadCase(options.case_path, options.case_index);
+    const double t0 = c.control.t0, ttt = c.control.ttt;
+    if (!(options.at >= t0 && options.at <= ttt)) {
+      std::ostringstream m;
+      m << "--at " << options.at << ": T must lie in [T0, TTT] = [" << t0 << ", " << ttt
+        << "] s of the case";
+      throw core::InputError(m.str());
+    }
+    core::QuaternionOptions qo;
+    qo.t_end = options.at;
+    core::OutputRow last{};
+    const core::QuaternionRunSummary s =
+        core::RunQuaternion(c, qo, [&](const core::OutputRow& r) { last = r; });
+    if (s.reason != core::QuaternionEndReason::kTime) {
+      std::ostringstream m;
+      m << "the run stopped at T = " << s.t_end << " s before --at " << options.at << " s"
+        << (s.error.empty() ? std::string(" (altitude HHH reached)") : ": " + s.error);
+      throw core::RunError(m.str());
+    }
+    core::QuaternionModel model = core::BuildModel(c, qo);
+    core::InflationState inflation = s.final_inflation_state;
+    core::ClampLog clamp;
+    model.inflation_state = &inflation;
+    model.clamp = &clamp;
+    const Eigen::MatrixXd A = core::CalcTangentJacobian(model, s.t_end, s.final_state);
+
+    std::cout << "case: " << c.title << '\n'
+              << "model: quaternion, RK4 (h = " << s.dt << " s) to t = " << s.t_end
+              << " s (the last output row at or before --at " << options.at << " s)\n"
+              << "Jacobian: tangent space " << A.rows() << " x " << A.cols()
+              << " (per body dp_I [m], dv_I [m/s], dth_B [rad], dw_B [rad/s]; SI)\n";
+    std::optional<core::TetherLineJacobian> line;
+    if (model.has_decelerator) {
+      line = core::CalcTetherLineJacobian(model, s.final_state);
+      namespace col = core::col;
+      std::cout << "tether (SI, from the output row): LT = " << last[col::LT]
+                << " m, TENS = " << last[col::TENS] << " N, KS = TENS/DLT = " << last[col::KS]
+                << " N/m (secant)\n"
+                << "masses: forebody M = " << model.forebody_mass
+                << " kg, decelerator MP = " << model.mass_model.real_mass
+                << " kg, MPAL = " << last[col::MPAL] << " kg, MPAS = " << last[col::MPAS]
+                << " kg\n";
+    }
+    // The 1974 program's estimate of the system frequency (OPDT = 1 inputs).
+    if (c.decelerator && c.control.gload > 0 && c.control.fsult > 0 && c.control.aerato > 0) {
+      core::AutomaticStepParams sp;
+      sp.line_length = c.decelerator->body.ls;
+      sp.decelerator_weight = c.decelerator->body.wtc + c.decelerator->body.wtl;
+      sp.forebody_weight = c.forebody.weight;
+      sp.limit_load_factor = c.control.gload;
+      sp.ultimate_safety_factor = c.control.fsult;
+      sp.line_ae_ratio = c.control.aerato;
+      const core::AutomaticStep st = core::CalcAutomaticStep(sp);
+      std::cout << "legacy estimate: FREQP = 1/(12 DTT) = " << st.frequency
+                << " Hz (DTT = " << st.dtt << " s)\n";
+    } else {
+      std::cout << "legacy estimate: FREQP not defined (needs a decelerator and GLOAD, FSULT, "
+                   "AERATO > 0)\n";
+    }
+    const std::vector<core::Mode> modes = core::CalcModes(A, line ? &*line : nullptr);
+    std::cout << "\noscillatory modes (eigenvalue pairs, by frequency):\n"
+              << "  freq [Hz]   natural [Hz]   damping ratio   Re(lambda) [1/s]   tether stretch\n";
+    char buf[160];
+    for (const core::Mode& m : modes) {
+      if (!m.oscillatory) continue;
+      std::snprintf(buf, sizeof buf, "  %9.4f   %12.4f   %13.5f   %16.6g   %14.3f\n",
+                    m.frequency, m.natural_frequency, m.damping_ratio, m.real,
+                    m.tether_stretch_share);
+      std::cout << buf;
+    }
+    std::cout << "real eigenvalues [1/s]:";
+    for (const core::Mode& m : modes) {
+      if (m.oscillatory) continue;
+      std::snprintf(buf, sizeof buf, " %.6g", m.real);
+      std::cout << buf;
+    }
+    std::cout << '\n';
+    if (options.csv_path.empty()) {
+      std::cout << "\nJacobian (rows d/dt of, columns w.r.t.):\n";
+      WriteJacobian(std::cout, A, " ");
+    } else {
+      std::ofstream csv(options.csv_path);
+      if (!csv) throw core::InputError("-o " + options.csv_path + ": cannot write the file");
+      WriteJacobian(csv, A, ",");
+      std::cout << "Jacobian written to " << options.csv_path << '\n';
+    }
+    return 0;
+  } catch (const core::InputError& e) {
+    std::cerr << "drogue linearize: " << e.what() << '\n';
+    return 2;
+  } catch (const core::RunError& e) {
+    std::cerr << "drogue linearize: " << e.what() << '\n';
+    return 3;
+  }
+}
+
+}  // namespace drogue::tools
