@@ -2,11 +2,12 @@
 // (its windows are those of the legacy FROZEN column), one reported error recomputed from the
 // two trajectory CSVs it writes, the sample case before its first passage of vertical (no
 // window, agreement), and bad use (unconvertible case, uncreatable output directory, no
-// plotting backend). The tool's sources are not a library: the files under test are compiled
-// into this test.
-#define DROGUE_SCRIPTS_DIR DROGUE_DATA_DIR "/../scripts"
-#include "tools/drogue/case_loading.cc"     // NOLINT(build/include): the unit under test
-#include "tools/drogue/compare_command.cc"  // NOLINT(build/include): the unit under test
+// plotting backend).
+#include "tools/drogue/compare_command.h"
+
+#include "core/compare/divergence.h"
+#include "core/quaternion_simulation.h"
+#include "core/units.h"
 
 #include <algorithm>
 #include <filesystem>

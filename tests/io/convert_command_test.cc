@@ -1,7 +1,6 @@
 // Tests tools/drogue/convert_command.h: `drogue convert` both ways, and its failure exit code
-// with a message naming the field. The tool's sources are not a library, so the one file
-// under test is compiled into this test.
-#include "tools/drogue/convert_command.cc"  // NOLINT(build/include): the unit under test
+// with a message naming the field.
+#include "tools/drogue/convert_command.h"
 
 #include <filesystem>
 #include <fstream>

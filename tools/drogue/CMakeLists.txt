@@ -1,12 +1,18 @@
-add_executable(drogue
-  main.cc
+# The subcommands as a library, so tests link the units they test; main.cc stays short.
+add_library(drogue_tools STATIC
   case_loading.cc
   compare_command.cc
+  comparison.cc
   convert_command.cc
   linearize_command.cc
   run_command.cc
   run_summary.cc
 )
-target_link_libraries(drogue PRIVATE drogue::core drogue::legacy_euler CLI11::CLI11)
+add_library(drogue::tools ALIAS drogue_tools)
+target_link_libraries(drogue_tools PUBLIC drogue::core drogue::legacy_euler CLI11::CLI11)
+target_compile_options(drogue_tools PRIVATE ${DROGUE_WARNINGS})
+target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+
+add_executable(drogue main.cc)
+target_link_libraries(drogue PRIVATE drogue::tools)
 target_compile_options(drogue PRIVATE ${DROGUE_WARNINGS})
-target_compile_definitions(drogue PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -15,6 +15,7 @@
 #include "core/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
+#include "tools/drogue/comparison.h"
 
 #ifndef DROGUE_SCRIPTS_DIR
 #define DROGUE_SCRIPTS_DIR "scripts"
@@ -24,19 +25,6 @@ namespace drogue::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The legacy step near vertical is DT1/5 (ETA1 cut, listing lines 659–660): the reference
-/// writes rows on that grid so that every legacy row time has one.
-constexpr double kReferenceGridDivisor = 5.0;
-
-/// Rows of the two runs are the same time when within this fraction of the reference grid
-/// spacing: far above the legacy's accumulated rounding of t += DT (~1e-13 s over a run) and
-/// far below the spacing itself.
-constexpr double kTimeMatchFraction = 1e-6;
-
-/// cos θ below which the 1974 Euler rates of the initial body rates are undefined (the
-/// legacy's own start check, legacy_euler/simulation.cc).
-constexpr double kVerticalStartCosine = 1e-12;
 
 std::string Quote(const std::string& s) {
   std::string q = "'";
@@ -85,26 +73,6 @@ const char* QuaternionEnd(const core::QuaternionRunSummary& s) {
   return "";
 }
 
-/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/5 up to `t_end`.
-core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
-                                        double rtol, double atol,
-                                        std::vector<core::OutputRow>* rows,
-                                        core::io::TrajectoryCsvWriter* csv) {
-  core::Case rc = c;
-  rc.control.automatic_step = false;  // the grid only: DP5(4) physics does not read DT1
-  rc.control.dt1 = dt1 / kReferenceGridDivisor;
-  rc.control.dtp = 1;
-  core::QuaternionOptions qo;
-  qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
-  qo.rtol = rtol;
-  qo.atol = atol;
-  qo.t_end = t_end;
-  return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
-    rows->push_back(r);
-    if (csv != nullptr) csv->Write(r);
-  });
-}
-
 }  // namespace
 
 CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
@@ -142,12 +110,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 int RunCompareCommand(const CompareOptions& options) {
   try {
     core::Case c = LoadCase(options.case_path, options.case_index);
-    if (std::abs(std::cos(c.initial.theta)) < kVerticalStartCosine) {
-      throw core::InputError(
-          "initial.THEE = ±90 deg: the case cannot be converted; at the Euler singularity the "
-          "1974 rates (PSIDE, PHIDE) of the initial body rates are undefined, so the legacy "
-          "run cannot start and the quaternion start cannot be matched to it");
-    }
+    CheckConvertible(c);
     if (options.t_end) {
       if (!(*options.t_end > c.control.t0)) {
         throw core::InputError("--t-end " + std::to_string(*options.t_end) +
@@ -170,39 +133,21 @@ int RunCompareCommand(const CompareOptions& options) {
                              (ec ? ec.message() : std::string("not a directory")) + ")");
     }
 
-    // Legacy run, every row kept (its FROZEN column is what the windows are checked against).
-    std::vector<core::OutputRow> legacy_rows;
     core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
-    legacy_euler::LegacyOptions lo;
-    lo.single_precision_trig = !options.double_trig;
-    const legacy_euler::RunSummary ls = legacy_euler::RunLegacy(c, lo, [&](const core::OutputRow& r) {
-      legacy_rows.push_back(r);
-      legacy_csv.Write(r);
-    });
-
-    // Reference and its error estimate, on the legacy's DT1/5 grid up to the legacy's end.
-    const double t_end = std::min(c.control.ttt, ls.t_end);
-    std::vector<core::OutputRow> ref_rows, loose_rows;
     core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
-    const core::QuaternionRunSummary qs =
-        RunReference(c, ls.dt1, t_end, options.rtol, options.atol, &ref_rows, &ref_csv);
+    ComparisonSettings settings;
+    settings.rtol = options.rtol;
+    settings.atol = options.atol;
+    settings.error_factor = options.error_factor;
+    settings.legacy.single_precision_trig = !options.double_trig;
+    settings.thresholds = thresholds;
+    const Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
+    const legacy_euler::RunSummary& ls = cmp.legacy;
+    const core::QuaternionRunSummary& qs = cmp.reference;
+    const core::compare::Divergence& d = cmp.divergence;
+    const double t_end = cmp.t_end;
     const double loose_rtol = options.rtol * options.error_factor;
     const double loose_atol = options.atol * options.error_factor;
-    const core::QuaternionRunSummary loose_summary =
-        RunReference(c, ls.dt1, t_end, loose_rtol, loose_atol, &loose_rows, nullptr);
-
-    const double time_tolerance = kTimeMatchFraction * ls.dt1 / kReferenceGridDivisor;
-    std::vector<core::compare::FreezeWindowInput> windows;
-    for (const legacy_euler::FreezeWindow& w : ls.windows) {
-      windows.push_back({w.t_enter, w.t_exit, w.true_enter, w.true_exit, w.tniny,
-                         w.frozen_evaluations});
-    }
-    core::compare::Divergence d =
-        core::compare::CalcDivergence(legacy_rows, ref_rows, windows, thresholds, time_tolerance);
-    core::compare::ReferenceError re;
-    re.loose_difference = core::compare::MaxDifferences(loose_rows, ref_rows, time_tolerance);
-    re.tolerance_ratio = 1.0 / options.error_factor;
-    d.reference_error = re;
 
     core::compare::CompareContext ctx;
     ctx.title = c.title;
@@ -242,10 +187,7 @@ int RunCompareCommand(const CompareOptions& options) {
     std::cout << "wrote " << (dir / "report.txt").string() << ", report.json, differences.csv, "
               << "legacy.csv, quaternion.csv\n";
 
-    const bool failed = ls.reason == legacy_euler::EndReason::kError ||
-                        qs.reason == core::QuaternionEndReason::kError ||
-                        loose_summary.reason == core::QuaternionEndReason::kError;
-    if (failed) {
+    if (cmp.failed()) {
       std::cerr << "drogue compare: a run failed part-way (legacy: " << ctx.legacy_end
                 << "; reference: " << ctx.reference_end << ")\n";
       return 3;
