@@ -4,9 +4,12 @@ add_library(drogue_tools STATIC
   compare_command.cc
   comparison.cc
   convert_command.cc
+  freeze_study.cc
   linearize_command.cc
+  plotting.cc
   run_command.cc
   run_summary.cc
+  study_command.cc
 )
 add_library(drogue::tools ALIAS drogue_tools)
 target_link_libraries(drogue_tools PUBLIC drogue::core drogue::legacy_euler CLI11::CLI11)

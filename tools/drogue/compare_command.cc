@@ -16,44 +16,13 @@
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
 #include "tools/drogue/comparison.h"
+#include "tools/drogue/plotting.h"
 
-#ifndef DROGUE_SCRIPTS_DIR
-#define DROGUE_SCRIPTS_DIR "scripts"
-#endif
 
 namespace drogue::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) {
-    if (ch == '\'') {
-      q += "'\\''";
-    } else {
-      q += ch;
-    }
-  }
-  return q + "'";
-}
-
-bool PythonHasMatplotlib(const std::string& python) {
-  const std::string cmd = Quote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
-}
-
-/// The interpreter for the plots, or empty when none imports matplotlib.
-std::string FindPython(const std::string& requested) {
-  if (!requested.empty()) return PythonHasMatplotlib(requested) ? requested : "";
-  if (const char* env = std::getenv("DROGUE_PYTHON"); env != nullptr && *env != '\0') {
-    return PythonHasMatplotlib(env) ? env : "";
-  }
-  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
-    if (PythonHasMatplotlib(candidate)) return candidate;
-  }
-  return "";
-}
 
 const char* LegacyEnd(const legacy_euler::RunSummary& s) {
   switch (s.reason) {
@@ -205,13 +174,8 @@ int RunCompareCommand(const CompareOptions& options) {
                    "JSON reports are written.\n";
       return 4;
     }
-    const char* script_env = std::getenv("DROGUE_PLOT_SCRIPT");
-    const std::string script = script_env != nullptr && *script_env != '\0'
-                                   ? std::string(script_env)
-                                   : std::string(DROGUE_SCRIPTS_DIR) + "/plot_compare.py";
-    const std::string cmd = Quote(python) + " " + Quote(script) + " " + Quote(dir.string());
-    std::cout.flush();  // the script's own output follows ours
-    if (std::system(cmd.c_str()) != 0) {
+    std::string cmd;
+    if (!RunPlotScript(python, "plot_compare.py", dir.string(), &cmd)) {
       std::cerr << "drogue compare: the plot script failed (" << cmd
                 << "); the text and JSON reports are written.\n";
       return 4;

@@ -4,6 +4,7 @@
 #include "tools/drogue/convert_command.h"
 #include "tools/drogue/linearize_command.h"
 #include "tools/drogue/run_command.h"
+#include "tools/drogue/study_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"drogue: a tumbling forebody and a drogue parachute on an elastic tether"};
@@ -16,10 +17,13 @@ int main(int argc, char** argv) {
   CLI::App* linearize = drogue::tools::RegisterLinearizeCommand(app, linearize_options);
   drogue::tools::CompareOptions compare_options;
   CLI::App* compare = drogue::tools::RegisterCompareCommand(app, compare_options);
+  drogue::tools::StudyFreezeOptions study_options;
+  CLI::App* study_freeze = drogue::tools::RegisterStudyCommand(app, study_options);
   CLI11_PARSE(app, argc, argv);
   if (run->parsed()) return drogue::tools::RunRunCommand(run_options);
   if (convert->parsed()) return drogue::tools::RunConvertCommand(convert_options);
   if (linearize->parsed()) return drogue::tools::RunLinearizeCommand(linearize_options);
   if (compare->parsed()) return drogue::tools::RunCompareCommand(compare_options);
+  if (study_freeze->parsed()) return drogue::tools::RunStudyFreezeCommand(study_options);
   return 0;
 }
