@@ -63,14 +63,15 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
       << d.legacy_rows - d.t.size() << " legacy rows past the reference end or off its grid skipped)\n\n";
 
   out << "Reference error (quaternion at rtol " << Num(c.reference_rtol) << " vs "
-      << Num(c.loose_rtol) << "; own error estimated as that difference x "
-      << Num(d.reference_error ? d.reference_error->tolerance_ratio : 0) << "):\n";
+      << Num(c.loose_rtol) << " (x " << Num(d.reference_error ? d.reference_error->tolerance_ratio : 0)
+      << "), and vs rows twice as dense (x 32/31); the larger is the estimate):\n";
   if (d.reference_error) {
     const auto est = d.reference_error->Estimate();
     for (std::size_t i = 0; i < kQuantityCount; ++i) {
       if (!d.stats[i].applicable) continue;
       out << "  " << std::left << std::setw(17) << Quantities()[i].key << std::right
           << " loose-tight " << std::setw(10) << Num(Display(i, d.reference_error->loose_difference[i], u), 3)
+          << "  grid " << std::setw(10) << Num(Display(i, d.reference_error->grid_difference[i], u), 3)
           << "  estimated " << std::setw(10) << Num(Display(i, est[i], u), 3) << " " << Unit(i, u)
           << "\n";
     }
@@ -208,6 +209,7 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
       if (d.reference_error) {
         q["reference_error_estimate"] = Display(i, d.reference_error->Estimate()[i], u);
         q["reference_loose_difference"] = Display(i, d.reference_error->loose_difference[i], u);
+        q["reference_grid_difference"] = Display(i, d.reference_error->grid_difference[i], u);
       }
     }
     quantities.push_back(q);

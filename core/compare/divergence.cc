@@ -189,7 +189,11 @@ double Difference(Quantity q, const OutputRow& a, const OutputRow& ref, Attitude
 
 std::array<double, kQuantityCount> ReferenceError::Estimate() const {
   std::array<double, kQuantityCount> e{};
-  for (std::size_t i = 0; i < kQuantityCount; ++i) e[i] = loose_difference[i] * tolerance_ratio;
+  // Richardson factor of a 5th-order method between steps h and h/2: 2⁵/(2⁵ − 1).
+  constexpr double kGridFactor = 32.0 / 31.0;
+  for (std::size_t i = 0; i < kQuantityCount; ++i) {
+    e[i] = std::max(loose_difference[i] * tolerance_ratio, grid_difference[i] * kGridFactor);
+  }
   return e;
 }
 

@@ -137,12 +137,18 @@ struct WindowReport {
   double peak_tens_reference = 0;  ///< [N] same rows, reference
 };
 
-/// The reference's own error: the same measures between the reference and a run at looser
-/// tolerance (max over the compared rows, SI); with DP5(4) error ∝ tolerance, the reference
-/// error is this times `tolerance_ratio` (tight / loose).
+/// The reference's own error, estimated two ways (max over the compared rows, SI), and the
+/// larger taken:
+/// - tolerance: the difference to a run at looser tolerance times `tolerance_ratio`
+///   (tight / loose), valid while DP5(4)'s error follows its tolerance;
+/// - grid: the difference to a run whose rows (and so whose restarts) are twice as dense.
+///   When the output grid, not the tolerance, limits the step, both tolerance runs take the
+///   same steps and the first estimate is 0; halving the grid halves the step, and for a
+///   5th-order method the error at the coarser step is then 32/31 of that difference.
 struct ReferenceError {
   std::array<double, kQuantityCount> loose_difference{};
   double tolerance_ratio = 0;
+  std::array<double, kQuantityCount> grid_difference{};
   std::array<double, kQuantityCount> Estimate() const;
 };
 

@@ -207,5 +207,17 @@ TEST(SetThreshold, OverridesInReportUnitsAndNamesBadKeys) {
   }
 }
 
+TEST(ReferenceErrorTest, TakesTheLargerOfTheToleranceAndGridEstimates) {
+  ReferenceError re;
+  re.tolerance_ratio = 0.01;
+  re.loose_difference[0] = 1e-6;  // tolerance estimate 1e-8
+  re.grid_difference[0] = 0.0;
+  re.loose_difference[1] = 0.0;   // grid-limited steps: the tolerance runs coincide
+  re.grid_difference[1] = 3.1e-7; // Richardson: 3.1e-7 · 32/31 = 3.2e-7
+  const auto e = re.Estimate();
+  EXPECT_DOUBLE_EQ(e[0], 1e-8);
+  EXPECT_NEAR(e[1], 3.2e-7, 1e-21);
+}
+
 }  // namespace
 }  // namespace drogue::core::compare

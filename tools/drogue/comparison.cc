@@ -21,14 +21,14 @@ constexpr double kTimeMatchFraction = 1e-6;
 /// legacy's own start check, legacy_euler/simulation.cc).
 constexpr double kVerticalStartCosine = 1e-12;
 
-/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/5 up to `t_end`.
+/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/(5·`refine`) up to `t_end`.
 core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
                                         double rtol, double atol,
                                         std::vector<core::OutputRow>* rows,
-                                        core::io::TrajectoryCsvWriter* csv) {
+                                        core::io::TrajectoryCsvWriter* csv, int refine = 1) {
   core::Case rc = c;
   rc.control.automatic_step = false;  // the grid only: DP5(4) physics does not read DT1
-  rc.control.dt1 = dt1 / kReferenceGridDivisor;
+  rc.control.dt1 = dt1 / (kReferenceGridDivisor * refine);
   rc.control.dtp = 1;
   core::QuaternionOptions qo;
   qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
@@ -89,6 +89,12 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
     re.loose_difference =
         core::compare::MaxDifferences(loose_rows, out.reference_rows, time_tolerance);
     re.tolerance_ratio = 1.0 / settings.error_factor;
+    std::vector<core::OutputRow> fine_rows;
+    const core::QuaternionRunSummary fine = RunReference(
+        c, dt1, out.t_end, settings.rtol, settings.atol, &fine_rows, nullptr, /*refine=*/2);
+    if (fine.reason == core::QuaternionEndReason::kError) out.loose = fine;  // report it
+    re.grid_difference =
+        core::compare::MaxDifferences(fine_rows, out.reference_rows, time_tolerance);
     out.divergence.reference_error = re;
   }
   return out;
