@@ -175,6 +175,20 @@ TEST(CompareCommand, SampleBeforeVerticalHasNoWindowAndAgrees) {
   EXPECT_NE(out.find("no freeze window"), std::string::npos) << out;
 }
 
+TEST(CompareCommand, SampleAgreesAtDefaultThresholdsOnceTheLegacyStepIsHalved) {
+  // The tension excess above is the legacy's step error, not a formulation difference: at
+  // DT1 = 0.005 s (half the case's) every quantity agrees under the default thresholds.
+  const fs::path dir = TempDir("sample_half_step");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(Compare({kSample, "-o", dir.string(), "--no-plots", "--t-end",
+                     std::to_string(kSampleBeforeVertical), "--dt1", "0.005"}),
+            0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const json j = ReadJson(dir / "report.json");
+  EXPECT_TRUE(j["freeze_windows"].empty());
+  EXPECT_EQ(j["verdict"], "agree") << out;
+}
+
 TEST(CompareCommand, UnconvertibleCaseFailsWithExitTwo) {
   std::string text = ReadText(kFreeTumble);
   text.replace(text.find("THEE = 60.0"), 11, "THEE = 90.0");

@@ -72,6 +72,9 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "python3, /usr/bin/python3)");
   sub->add_flag("--double-trig", options.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
+  sub->add_option("--dt1", options.dt1,
+                  "Legacy step DT1 [s] instead of the case's (to tell its step error from the "
+                  "formulation's)");
   sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
   return sub;
 }
@@ -109,6 +112,12 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.atol = options.atol;
     settings.error_factor = options.error_factor;
     settings.legacy.single_precision_trig = !options.double_trig;
+    if (options.dt1) {
+      if (!(*options.dt1 > 0)) {
+        throw core::InputError("--dt1 " + std::to_string(*options.dt1) + " must be positive");
+      }
+      settings.legacy.dt1_override = options.dt1;
+    }
     settings.thresholds = thresholds;
     const Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     const legacy_euler::RunSummary& ls = cmp.legacy;

@@ -46,6 +46,7 @@ struct CompareOptions {
   /// /usr/bin/python3 that imports matplotlib.
   std::string python;
   bool double_trig = false;        ///< legacy trigonometry in double precision
+  std::optional<double> dt1;       ///< [s] legacy step override (is a divergence step error?)
   bool quiet = false;              ///< do not print the text report on stdout
 };
 
