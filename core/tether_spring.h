@@ -18,6 +18,7 @@
 /// docs/legacy-reconstruction.md for the reconstruction and the choices below.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -108,10 +109,43 @@ inline double ReportedStiffness(const TetherLoad<double>& load, double previous_
 
 namespace tether_internal {
 
+/// Points of a load–strain table kept in place by PointBuffer (the 1974 deck's 8 slots per
+/// table); the composite table of two such tables has at most 2·8 + 1 knots.
+inline constexpr std::size_t kInlineTablePoints = 8;
+inline constexpr std::size_t kInlineCompositeKnots = 2 * kInlineTablePoints + 1;
+
+/// A sequence of at most `capacity` elements (fixed at construction) stored in place when
+/// capacity ≤ kInline and on the heap otherwise: the per-evaluation tables of the quasilinear
+/// law allocate nothing for tables of the deck's size. Not copyable (it may point into itself).
+template <typename T, std::size_t kInline>
+class PointBuffer {
+ public:
+  explicit PointBuffer(std::size_t capacity) {
+    if (capacity > kInline) {
+      spill_.resize(capacity);
+      data_ = spill_.data();
+    }
+  }
+  PointBuffer(const PointBuffer&) = delete;
+  PointBuffer& operator=(const PointBuffer&) = delete;
+
+  void push_back(const T& value) { data_[size_++] = value; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const T& operator[](std::size_t i) const { return data_[i]; }
+  const T& back() const { return data_[size_ - 1]; }
+
+ private:
+  std::array<T, kInline> inline_{};
+  std::vector<T> spill_;
+  T* data_ = inline_.data();
+  std::size_t size_ = 0;
+};
+
 /// Index i ≥ 1 of the segment [xs[i−1], xs[i]] holding x (by scalar parts), clamped to the
-/// first and last segments.
-template <typename X, typename T>
-std::size_t FindSegment(const std::vector<X>& xs, const T& x) {
+/// first and last segments. Xs: std::vector or PointBuffer.
+template <class Xs, typename T>
+std::size_t FindSegment(const Xs& xs, const T& x) {
   const double v = ScalarPart(x);
   std::size_t i = 1;
   while (i + 1 < xs.size() && v > ScalarPart(xs[i])) ++i;
@@ -119,15 +153,23 @@ std::size_t FindSegment(const std::vector<X>& xs, const T& x) {
 }
 
 /// Linear interpolation (or extrapolation) of ys over xs on segment i.
-template <typename X, typename Y, typename T>
-T OnSegment(const std::vector<X>& xs, const std::vector<Y>& ys, const T& x, std::size_t i) {
+template <class Xs, class Ys, typename T>
+T OnSegment(const Xs& xs, const Ys& ys, const T& x, std::size_t i) {
   return ys[i - 1] + (ys[i] - ys[i - 1]) * ((x - xs[i - 1]) / (xs[i] - xs[i - 1]));
 }
 
-template <typename X, typename Y, typename T>
-T Interpolate(const std::vector<X>& xs, const std::vector<Y>& ys, const T& x) {
+template <class Xs, class Ys, typename T>
+T Interpolate(const Xs& xs, const Ys& ys, const T& x) {
   return OnSegment(xs, ys, x, FindSegment(xs, x));
 }
+
+/// Appends the effective series spring's knots for cone cosine csigp to `load` (PX) and
+/// `deflection` (DLX), both empty on entry with room for line_load.size() +
+/// tether_load.size() + 1 elements (std::vector or PointBuffer). Throws RunError unless
+/// 0 < csigp ≤ 1.
+template <typename T, class Knots>
+void FillCompositeSpringTable(const QuasilinearTetherParams& p, const T& csigp, Knots* load,
+                              Knots* deflection);
 
 [[noreturn]] void ThrowCone(double csigp);
 [[noreturn]] void ThrowMass(double mass);
@@ -140,26 +182,33 @@ T Interpolate(const std::vector<X>& xs, const std::vector<Y>& ys, const T& x) {
 template <typename T>
 CompositeSpringTable<T> BuildCompositeSpringTable(const QuasilinearTetherParams& p,
                                                   const T& csigp) {
-  using tether_internal::Interpolate;
+  CompositeSpringTable<T> table;
+  tether_internal::FillCompositeSpringTable(p, csigp, &table.load, &table.deflection);
+  return table;
+}
+
+template <typename T, class Knots>
+void tether_internal::FillCompositeSpringTable(const QuasilinearTetherParams& p,
+                                               const T& csigp, Knots* load,
+                                               Knots* deflection) {
   const double c = ScalarPart(csigp);
-  if (!(c > 0 && c <= 1)) tether_internal::ThrowCone(c);
+  if (!(c > 0 && c <= 1)) ThrowCone(c);
   const std::size_t ns = p.line_load.size();
   const std::size_t nt = p.tether_load.size();
-  std::vector<T> psx(ns), delsx(ns);
+  PointBuffer<T, kInlineTablePoints> psx(ns), delsx(ns);
   for (std::size_t i = 0; i < ns; ++i) {
-    psx[i] = p.line_load[i] * p.suspension_line_count * csigp;
-    delsx[i] = p.line_strain[i] * p.line_length * csigp;
+    psx.push_back(p.line_load[i] * p.suspension_line_count * csigp);
+    delsx.push_back(p.line_strain[i] * p.line_length * csigp);
   }
-  std::vector<double> ptx(nt), deltx(nt);
+  PointBuffer<double, kInlineTablePoints> ptx(nt), deltx(nt);
   for (std::size_t j = 0; j < nt; ++j) {
-    ptx[j] = p.tether_load[j] * p.tether_line_count;
-    deltx[j] = p.tether_strain[j] * p.tether_rest_length;
+    ptx.push_back(p.tether_load[j] * p.tether_line_count);
+    deltx.push_back(p.tether_strain[j] * p.tether_rest_length);
   }
   const double ptx_end = ptx.back();
   const double psx_end = ScalarPart(psx.back());
 
-  CompositeSpringTable<T> table;
-  std::vector<T> loads;
+  Knots& loads = *load;
   if (p.knots == CompositeKnots::kLegacy) {
     for (std::size_t i = 0; i < ns && ScalarPart(psx[i]) <= ptx_end; ++i) loads.push_back(psx[i]);
   } else {
@@ -176,11 +225,9 @@ CompositeSpringTable<T> BuildCompositeSpringTable(const QuasilinearTetherParams&
   }
   // The table ends at the smaller of the two tables' last loads.
   if (psx_end > ptx_end && ScalarPart(loads.back()) < ptx_end) loads.push_back(T(ptx_end));
-  for (const T& load : loads) {
-    table.load.push_back(load);
-    table.deflection.push_back(Interpolate(psx, delsx, load) + Interpolate(ptx, deltx, load));
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    deflection->push_back(Interpolate(psx, delsx, loads[k]) + Interpolate(ptx, deltx, loads[k]));
   }
-  return table;
 }
 
 /// The quasilinear tether load for cone cosine csigp (CSIGP), tether length lt (LT, the
@@ -210,18 +257,20 @@ TetherLoad<T> CalcQuasilinearTetherLoad(const QuasilinearTetherParams& p, const 
   }
   if (!(ScalarPart(mpl) > 0)) tether_internal::ThrowMass(ScalarPart(mpl));
   out.taut = true;
-  const CompositeSpringTable<T> table = BuildCompositeSpringTable(p, csigp);
-  const std::size_t i = tether_internal::FindSegment(table.deflection, out.elongation);
-  if (ScalarPart(out.elongation) > ScalarPart(table.deflection.back())) {
+  // The effective table, rebuilt per evaluation (CSIGP follows the inflation) in place.
+  using Knots = tether_internal::PointBuffer<T, tether_internal::kInlineCompositeKnots>;
+  const std::size_t capacity = p.line_load.size() + p.tether_load.size() + 1;
+  Knots px(capacity), dlx(capacity);
+  tether_internal::FillCompositeSpringTable(p, csigp, &px, &dlx);
+  const std::size_t i = tether_internal::FindSegment(dlx, out.elongation);
+  if (ScalarPart(out.elongation) > ScalarPart(dlx.back())) {
     if (p.overrun == TableOverrun::kError) {
-      tether_internal::ThrowOverrun(ScalarPart(out.elongation),
-                                    ScalarPart(table.deflection.back()),
-                                    ScalarPart(table.load.back()));
+      tether_internal::ThrowOverrun(ScalarPart(out.elongation), ScalarPart(dlx.back()),
+                                    ScalarPart(px.back()));
     }
     out.beyond_table = true;
   }
-  out.tension =
-      tether_internal::OnSegment(table.deflection, table.load, out.elongation, i) * load_scale;
+  out.tension = tether_internal::OnSegment(dlx, px, out.elongation, i) * load_scale;
   out.stiffness = out.tension / out.elongation;  // secant KS; DLT > 0 here
   out.damping_coefficient = 2.0 * damping_ratio * sqrt(out.stiffness * mpl);
   out.damping = out.damping_coefficient * ltd;
