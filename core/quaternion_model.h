@@ -133,18 +133,38 @@ struct CaseTetherLaw {
   TetherLoad<T> CalcLoad(double t, const RigidBodyKinematics<T>& fb,
                          const RigidBodyKinematics<T>& dc, const T& length,
                          const T& length_rate) const {
-    const T scale(parameters.tether_stiffness_scale);
     if (model->tether_lin) {
-      return CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
+      const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
+      return CalcLoadWith(length, length_rate, none);
     }
     const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, dc);
-    return CalcQuasilinearTetherLoad(*model->tether_q, e.mass.csigp, length, length_rate,
-                                     e.mass.mpl, scale, T(parameters.tether_damping_ratio));
+    return CalcLoadWith(length, length_rate, &e);
   }
   template <typename T>
   T CalcTension(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
                 const T& length, const T& length_rate) const {
     return CalcLoad(t, fb, dc, length, length_rate).total;  // TPD = TENS + DAMP
+  }
+  /// As CalcTension, with the evaluation's environment (CaseLoads::CalcEnvironment).
+  template <typename T>
+  T CalcTension(double, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+                const T& length, const T& length_rate,
+                const DeceleratorEnvironment<T>& e) const {
+    return CalcLoadWith(length, length_rate, &e).total;
+  }
+
+ private:
+  // The law given the environment `e` (read only by the quasilinear law; may be null for the
+  // constant one).
+  template <typename T>
+  TetherLoad<T> CalcLoadWith(const T& length, const T& length_rate,
+                             const DeceleratorEnvironment<T>* e) const {
+    const T scale(parameters.tether_stiffness_scale);
+    if (model->tether_lin) {
+      return CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
+    }
+    return CalcQuasilinearTetherLoad(*model->tether_q, e->mass.csigp, length, length_rate,
+                                     e->mass.mpl, scale, T(parameters.tether_damping_ratio));
   }
 };
 
@@ -157,8 +177,13 @@ struct CaseApparentMass {
   template <typename T>
   ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& fb,
                        const RigidBodyKinematics<T>& dc) const {
+    return Calc<T>(t, fb, dc, CalcDeceleratorEnvironment(*model, t, fb, dc));
+  }
+  /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
+  template <typename T>
+  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+                       const DeceleratorEnvironment<T>& e) const {
     const QuaternionModel& m = *model;
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(m, t, fb, dc);
     ApparentMass<T> a;
     a.axial_mass = e.mass.mpal;
     a.transverse_mass = e.mass.mpas;
@@ -188,16 +213,46 @@ struct CaseApparentMass {
 };
 
 /// Forebody and decelerator aerodynamic loads, plus gravity g(Z) (the systems' uniform
-/// gravity is set to zero so that the listing's altitude-dependent gravity is used).
+/// gravity is set to zero so that the listing's altitude-dependent gravity is used). It also
+/// provides the pair's per-evaluation environment (core/tethered_system.h): the air at O,
+/// the drag-area history and the mass properties, computed once per derivative and shared
+/// with CaseTetherLaw and CaseApparentMass.
 struct CaseLoads {
   const QuaternionModel* model = nullptr;
 
   template <typename T>
+  DeceleratorEnvironment<T> CalcEnvironment(double t, const RigidBodyKinematics<T>& fb,
+                                            const RigidBodyKinematics<T>& dc) const {
+    return CalcDeceleratorEnvironment(*model, t, fb, dc);
+  }
+
+  template <typename T>
   void CalcLoads(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
                  BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
+    if (dc == nullptr) {  // the forebody alone: its air only
+      const DeceleratorEnvironment<T>* none = nullptr;
+      CalcLoadsWith(CalcForebodyAir(*model, fb), fb, dc, none, fb_load, dc_load);
+      return;
+    }
+    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, *dc);
+    CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
+  }
+  /// As above, with the evaluation's environment `e` (of CalcEnvironment; dc is not null).
+  template <typename T>
+  void CalcLoads(double, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
+                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load,
+                 const DeceleratorEnvironment<T>& e) const {
+    CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
+  }
+
+ private:
+  // The loads given the air at O and, with a decelerator, its environment.
+  template <typename T>
+  void CalcLoadsWith(const ForebodyAir<T>& air, const RigidBodyKinematics<T>& fb,
+                     const RigidBodyKinematics<T>* dc, const DeceleratorEnvironment<T>* env,
+                     BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
     using std::sqrt;
     const QuaternionModel& m = *model;
-    const ForebodyAir<T> air = CalcForebodyAir(m, fb);
     const Matrix3<T> R_BI = fb.R_IB.transpose();
     // Aerodynamics at O: the force acts at O (p_BoQ_B = 0), its torque about O is a couple.
     fb_load->p_BoQ_B.setZero();
@@ -219,7 +274,7 @@ struct CaseLoads {
     fb_load->tau_B += m.p_BoBcm_B.template cast<T>().cross(w_B);
 
     if (dc == nullptr) return;
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(m, t, fb, *dc);
+    const DeceleratorEnvironment<T>& e = *env;
     const bool legacy_flux = m.mass_rates == ApparentMassRates::kLegacyMassFlux;
     const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
     dc_load->p_BoQ_B.setZero();

@@ -174,6 +174,62 @@ struct HasStateDependentApparentMass<
         0.0, std::declval<const RigidBodyKinematics<T>&>(),
         std::declval<const RigidBodyKinematics<T>&>()))>> : std::true_type {};
 
+// ---------------------------------------------------------------------------------------
+// Per-evaluation environment (additive extension). When the state-dependent models share
+// work — the case models all need the air at the forebody, the drag-area history and the
+// decelerator's mass properties — the Loads type may provide
+//   template <typename T> Env CalcEnvironment(double t, const RigidBodyKinematics<T>& forebody,
+//                                             const RigidBodyKinematics<T>& decelerator) const;
+// The system then computes it once per CalcDerivative and hands it (const Env&, as a last
+// argument) to whichever of these overloads exist, in place of the forms above:
+//   law.CalcTension(t, forebody, decelerator, L, L_dot, env)
+//   loads.CalcLoads(t, forebody, &decelerator, forebody_load, decelerator_load, env)
+//   added_mass.Calc<T>(t, forebody, decelerator, env)
+// Each overload must give exactly what its plain form gives: the environment is a cache.
+// ---------------------------------------------------------------------------------------
+
+/// The environment of loads types without CalcEnvironment.
+struct NoEnvironment {};
+
+template <class Loads, class T, class = void>
+struct HasEnvironment : std::false_type {};
+template <class Loads, class T>
+struct HasEnvironment<
+    Loads, T,
+    std::void_t<decltype(std::declval<const Loads&>().CalcEnvironment(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>&>()))>> : std::true_type {};
+
+template <class Law, class T, class Env, class = void>
+struct HasEnvironmentTension : std::false_type {};
+template <class Law, class T, class Env>
+struct HasEnvironmentTension<
+    Law, T, Env,
+    std::void_t<decltype(std::declval<const Law&>().CalcTension(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>&>(), std::declval<const T&>(),
+        std::declval<const T&>(), std::declval<const Env&>()))>> : std::true_type {};
+
+template <class Loads, class T, class Env, class = void>
+struct HasEnvironmentLoads : std::false_type {};
+template <class Loads, class T, class Env>
+struct HasEnvironmentLoads<
+    Loads, T, Env,
+    std::void_t<decltype(std::declval<const Loads&>().CalcLoads(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>*>(), std::declval<BodyLoad<T>*>(),
+        std::declval<BodyLoad<T>*>(), std::declval<const Env&>()))>> : std::true_type {};
+
+template <class Model, class T, class Env, class = void>
+struct HasEnvironmentApparentMass : std::false_type {};
+template <class Model, class T, class Env>
+struct HasEnvironmentApparentMass<
+    Model, T, Env,
+    std::void_t<decltype(std::declval<const Model&>().template Calc<T>(
+        0.0, std::declval<const RigidBodyKinematics<T>&>(),
+        std::declval<const RigidBodyKinematics<T>&>(), std::declval<const Env&>()))>>
+    : std::true_type {};
+
 /// Axisymmetric decelerator: body axes at its c.g. Po, X_pb toward the confluence point Pc.
 struct DeceleratorParameters {
   double mass{1.0};                ///< [kg] (1974: XMP)
@@ -238,6 +294,14 @@ class TetheredSystem {
   template <typename T>
   TetherState<T> CalcTether(double t, const RigidBodyKinematics<T>& fb,
                             const RigidBodyKinematics<T>& dc) const {
+    return CalcTether(t, fb, dc, NoEnvironment{});
+  }
+
+  /// As above, with the per-evaluation environment `env` of the loads type (see
+  /// HasEnvironment; NoEnvironment when there is none).
+  template <typename T, class Env>
+  TetherState<T> CalcTether(double t, const RigidBodyKinematics<T>& fb,
+                            const RigidBodyKinematics<T>& dc, const Env& env) const {
     using std::sqrt;
     TetherState<T> s;
     const Vector3<T> p_BcmBt_B = p_BcmBt_B_.template cast<T>();
@@ -256,9 +320,13 @@ class TetheredSystem {
     const Vector3<T> v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
     s.length_rate = s.p_BtPc_I.dot(v_BtPc_I) / s.length;
     T tension;
-    if constexpr (HasStateDependentTension<TensionLaw, T>::value) {
+    if constexpr (HasEnvironmentTension<TensionLaw, T, Env>::value) {
+      tension = law_.CalcTension(t, fb, dc, s.length, s.length_rate, env);
+    } else if constexpr (HasStateDependentTension<TensionLaw, T>::value) {
+      static_cast<void>(env);
       tension = law_.CalcTension(t, fb, dc, s.length, s.length_rate);
     } else {
+      static_cast<void>(env);
       tension = law_.CalcTension(s.length, s.length_rate);
     }
     if (ScalarValue(tension) <= 0.0) {  // tension only: a damper cannot push
@@ -275,33 +343,11 @@ class TetheredSystem {
     using Idx = TetheredStateIndex;
     const RigidBodyKinematics<T> fb = UnpackRigidBody<T>(x, Idx::kForebody);
     const RigidBodyKinematics<T> dc = UnpackRigidBody<T>(x, Idx::kDecelerator);
-    const TetherState<T> tether = CalcTether(t, fb, dc);
-
-    BodyLoad<T> fb_load, dc_load;
-    loads_.CalcLoads(t, fb, &dc, &fb_load, &dc_load);
-
-    // Forebody: gravity at the c.g., tether at Bt, external load at its point.
-    ForceTorqueAboutCm<T> fb_total;
-    const Matrix3<T> R_BI = fb.R_IB.transpose();
-    fb_total.f_B = R_BI * (parameters_.forebody.mass * parameters_.g_I).template cast<T>();
-    fb_total.Add(fb_load, parameters_.forebody.p_BoBcm_B);
-
-    // Decelerator: gravity at Po, tether at Pc, external load.
-    ForceTorqueAboutCm<T> dc_total;
-    const Matrix3<T> R_PI = dc.R_IB.transpose();
-    dc_total.f_B = R_PI * (parameters_.decelerator.mass * parameters_.g_I).template cast<T>();
-    dc_total.Add(dc_load, Eigen::Vector3d::Zero());
-
-    if (!tether.slack) {
-      // Force on Pc points from Pc toward Bt: −T u, u = p_BtPc/L; on Bt, +T u.
-      const Vector3<T> f_Bt_I = (tether.tension / tether.length) * tether.p_BtPc_I;
-      fb_total.AddForceAt(Vector3<T>(R_BI * f_Bt_I), p_BcmBt_B_.template cast<T>());
-      // Pc lies on X_pb, so this force has no moment about X_pb (the frictionless swivel).
-      dc_total.AddForceAt(Vector3<T>(-(R_PI * f_Bt_I)), p_PoPc_P_.template cast<T>());
+    if constexpr (HasEnvironment<Loads, T>::value) {
+      CalcDerivativeIn(t, fb, dc, loads_.CalcEnvironment(t, fb, dc), xdot);
+    } else {
+      CalcDerivativeIn(t, fb, dc, NoEnvironment{}, xdot);
     }
-
-    WriteRigidBodyDerivative(forebody_, fb, fb_total, xdot, Idx::kForebody);
-    WriteDeceleratorDerivative(t, fb, dc, dc_total, xdot);
   }
 
   /// Double-precision right-hand side in the form the integrators call.
@@ -367,21 +413,61 @@ class TetheredSystem {
   }
 
  private:
+  // ẋ from the two bodies' kinematics and the per-evaluation environment `env`.
+  template <typename T, class Env>
+  void CalcDerivativeIn(double t, const RigidBodyKinematics<T>& fb,
+                        const RigidBodyKinematics<T>& dc, const Env& env,
+                        TetheredState<T>* xdot) const {
+    using Idx = TetheredStateIndex;
+    const TetherState<T> tether = CalcTether(t, fb, dc, env);
+
+    BodyLoad<T> fb_load, dc_load;
+    if constexpr (HasEnvironmentLoads<Loads, T, Env>::value) {
+      loads_.CalcLoads(t, fb, &dc, &fb_load, &dc_load, env);
+    } else {
+      loads_.CalcLoads(t, fb, &dc, &fb_load, &dc_load);
+    }
+
+    // Forebody: gravity at the c.g., tether at Bt, external load at its point.
+    ForceTorqueAboutCm<T> fb_total;
+    const Matrix3<T> R_BI = fb.R_IB.transpose();
+    fb_total.f_B = R_BI * (parameters_.forebody.mass * parameters_.g_I).template cast<T>();
+    fb_total.Add(fb_load, parameters_.forebody.p_BoBcm_B);
+
+    // Decelerator: gravity at Po, tether at Pc, external load.
+    ForceTorqueAboutCm<T> dc_total;
+    const Matrix3<T> R_PI = dc.R_IB.transpose();
+    dc_total.f_B = R_PI * (parameters_.decelerator.mass * parameters_.g_I).template cast<T>();
+    dc_total.Add(dc_load, Eigen::Vector3d::Zero());
+
+    if (!tether.slack) {
+      // Force on Pc points from Pc toward Bt: −T u, u = p_BtPc/L; on Bt, +T u.
+      const Vector3<T> f_Bt_I = (tether.tension / tether.length) * tether.p_BtPc_I;
+      fb_total.AddForceAt(Vector3<T>(R_BI * f_Bt_I), p_BcmBt_B_.template cast<T>());
+      // Pc lies on X_pb, so this force has no moment about X_pb (the frictionless swivel).
+      dc_total.AddForceAt(Vector3<T>(-(R_PI * f_Bt_I)), p_PoPc_P_.template cast<T>());
+    }
+
+    WriteRigidBodyDerivative(forebody_, fb, fb_total, xdot, Idx::kForebody);
+    WriteDeceleratorDerivative(t, fb, dc, dc_total, env, xdot);
+  }
+
   // Decelerator in Kirchhoff form, decelerator axes, about Po (fluid at rest; v_B is then the
   // air-relative velocity). With M = m + diag(MPL, MPS, MPS), J = diag(IXPB, IYPB, IYPB) + J_a:
   //   M v̇_B = F_B − ω × (M v_B) − Ṁ v_B,
   //   J ω̇   = τ_B − ω × (J ω) − v_B × (M v_B) − J̇ ω,
   // and the inertial c.g. acceleration is R_IP (v̇_B + ω × v_B). Gravity acts on the physical
   // mass only. With no apparent mass these are the Newton–Euler equations (skipped terms).
-  template <typename T>
+  template <typename T, class Env>
   void WriteDeceleratorDerivative(double t, const RigidBodyKinematics<T>& fb,
                                   const RigidBodyKinematics<T>& dc,
-                                  const ForceTorqueAboutCm<T>& total,
+                                  const ForceTorqueAboutCm<T>& total, const Env& env,
                                   TetheredState<T>* xdot) const {
     using Idx = TetheredStateIndex;
     using RIdx = RigidBodyStateIndex;
     constexpr int o = Idx::kDecelerator;
     static_cast<void>(fb);  // read only by state-dependent apparent-mass models
+    static_cast<void>(env);
     const auto& d = parameters_.decelerator;
     TetheredState<T>& out = *xdot;
     out.template segment<3>(o + RIdx::kPx) = dc.v_IBcm_I;
@@ -395,7 +481,9 @@ class TetheredSystem {
       out.template segment<3>(o + RIdx::kWx) = rhs.cwiseQuotient(J.template cast<T>());
     } else {
       ApparentMass<T> a;
-      if constexpr (HasStateDependentApparentMass<AddedMass, T>::value) {
+      if constexpr (HasEnvironmentApparentMass<AddedMass, T, Env>::value) {
+        a = added_mass_.template Calc<T>(t, fb, dc, env);
+      } else if constexpr (HasStateDependentApparentMass<AddedMass, T>::value) {
         a = added_mass_.template Calc<T>(t, fb, dc);
       } else {
         a = added_mass_.template Calc<T>(t);
