@@ -9,6 +9,7 @@ add_library(drogue_core
   case_models.cc
   compare/compare_report.cc
   compare/divergence.cc
+  compare/exact_reference.cc
   io/case_fields.cc
   io/deck.cc
   io/read_case.cc

@@ -40,6 +40,62 @@ std::string Time(double t) {
 constexpr Quantity kWindowQuantities[] = {Quantity::kAttitude, Quantity::kBodyRates,
                                           Quantity::kPosition, Quantity::kVelocity};
 
+/// The series of an exact-error report, with their row labels.
+constexpr ExactSeries kExactSeries[] = {ExactSeries::kLegacyAttitude, ExactSeries::kLegacyRates,
+                                        ExactSeries::kReferenceAttitude,
+                                        ExactSeries::kReferenceRates};
+const char* ExactLabel(ExactSeries s) {
+  switch (s) {
+    case ExactSeries::kLegacyAttitude: return "legacy     attitude";
+    case ExactSeries::kLegacyRates: return "legacy     body_rates";
+    case ExactSeries::kReferenceAttitude: return "quaternion attitude";
+    case ExactSeries::kReferenceRates: return "quaternion body_rates";
+  }
+  return "";
+}
+std::size_t ExactIndex(ExactSeries s) { return static_cast<std::size_t>(ExactSeriesQuantity(s)); }
+
+/// The section "Against the exact solution" of the text report.
+void WriteExactText(std::ostream& out, UnitSystem u, const Divergence& d, const ExactErrors& e) {
+  const std::size_t att = Index(Quantity::kAttitude), rate = Index(Quantity::kBodyRates);
+  out << "\nAgainst the exact solution (" << e.path << ", "
+      << (e.frame == ExactFrame::kNesc ? "NESC axes -> 1974 by T = diag(1, -1, -1)"
+                                       : "1974 axes")
+      << "):\n";
+  out << "  rows: " << e.rows_at_samples << " at its samples, " << e.rows_interpolated
+      << " between them ("
+      << (e.interpolation == ExactInterpolation::kTorqueFree
+              ? "torque-free propagation from the nearer sample with the case's inertia; "
+                "two-sided disagreement"
+              : "slerp / linear rates; h^2/8 bound")
+      << " <= " << Num(Display(att, e.attitude_estimate, u), 3) << " " << Unit(att, u) << ", "
+      << Num(Display(rate, e.rate_estimate, u), 3) << " " << Unit(rate, u) << "), "
+      << e.rows_outside << " outside its span\n";
+  out << "  error vs exact                     max        RMS      t_max\n";
+  for (ExactSeries s : kExactSeries) {
+    const std::size_t i = ExactIndex(s);
+    const ExactStats& st = e.stats[static_cast<std::size_t>(s)];
+    std::ostringstream name;
+    name << ExactLabel(s) << " [" << Unit(i, u) << "]";
+    out << "  " << std::left << std::setw(30) << name.str() << std::right << std::setw(10)
+        << Num(Display(i, st.max, u)) << std::setw(11) << Num(Display(i, st.rms, u))
+        << std::setw(11) << Time(st.t_max) << "\n";
+  }
+  for (std::size_t k = 0; k < e.windows.size() && k < d.windows.size(); ++k) {
+    const WindowReport& w = d.windows[k];
+    out << "  window " << k + 1 << " (entry T = " << Time(w.window.t_enter) << " s): error vs exact at T = "
+        << Time(w.t_before) << " (before) -> T = " << Time(w.t_after) << " (exit), growth:\n";
+    for (ExactSeries s : kExactSeries) {
+      const std::size_t i = ExactIndex(s);
+      const WindowErrors& we = e.windows[k][static_cast<std::size_t>(s)];
+      out << "    " << std::left << std::setw(22) << ExactLabel(s) << std::right << std::setw(11)
+          << Num(Display(i, we.at_entry, u)) << " -> " << std::setw(11)
+          << Num(Display(i, we.at_exit, u)) << "  growth " << std::setw(11)
+          << Num(Display(i, we.growth, u)) << " " << Unit(i, u) << "\n";
+    }
+  }
+}
+
 }  // namespace
 
 std::string Verdict(const QuantityStats& s) {
@@ -47,7 +103,8 @@ std::string Verdict(const QuantityStats& s) {
   return s.agrees() ? "agree" : "DIVERGE";
 }
 
-void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d) {
+void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d,
+                     const ExactErrors* exact) {
   const UnitSystem u = c.units;
   const double force = units::FromSi(1.0, Dimension::kForce, u);
   const std::string force_unit(units::UnitSymbol(Dimension::kForce, u));
@@ -137,6 +194,7 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
     out << "  WARNING: FROZEN rows T = " << Time(a) << " .. " << Time(b)
         << " s belong to no window of the run summary\n";
   }
+  if (exact != nullptr) WriteExactText(out, u, d, *exact);
   out << "\nlegacy TNINY " << Num(c.legacy_tniny) << " s (true time frozen "
       << Num(c.legacy_true_frozen) << " s); peak TENS legacy " << Num(c.legacy_peak_tens * force, 6)
       << " " << force_unit << " at T = " << Time(c.legacy_peak_tens_time) << ", reference "
@@ -162,7 +220,8 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
       << (d.reference_adequate() ? "" : "; WARNING: reference not tight enough") << "\n";
 }
 
-void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d) {
+void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d,
+                     const ExactErrors* exact) {
   using nlohmann::json;
   const UnitSystem u = c.units;
   json j;
@@ -246,14 +305,61 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
   json unmatched = json::array();
   for (const auto& [a, b] : d.unmatched_frozen_spans) unmatched.push_back({a, b});
   j["unmatched_frozen_spans_s"] = unmatched;
+  if (exact != nullptr) {
+    const ExactErrors& e = *exact;
+    json je = {{"path", e.path},
+               {"frame", ExactFrameName(e.frame)},
+               {"interpolation", ExactInterpolationName(e.interpolation)},
+               {"rows_at_samples", e.rows_at_samples},
+               {"rows_interpolated", e.rows_interpolated},
+               {"rows_outside", e.rows_outside},
+               {"interpolation_attitude_estimate", Display(Index(Quantity::kAttitude), e.attitude_estimate, u)},
+               {"interpolation_body_rates_estimate", Display(Index(Quantity::kBodyRates), e.rate_estimate, u)}};
+    json stats, ew = json::array();
+    for (ExactSeries s : kExactSeries) {
+      const std::size_t i = ExactIndex(s);
+      const ExactStats& st = e.stats[static_cast<std::size_t>(s)];
+      stats[std::string(ExactSeriesKey(s))] = {{"unit", Unit(i, u)},
+                                               {"max", Display(i, st.max, u)},
+                                               {"rms", Display(i, st.rms, u)},
+                                               {"t_max_s", st.t_max},
+                                               {"max_SI", st.max}};
+    }
+    for (std::size_t k = 0; k < e.windows.size(); ++k) {
+      json jw;
+      if (k < d.windows.size()) {
+        jw["t_before_s"] = d.windows[k].t_before;
+        jw["t_after_s"] = d.windows[k].t_after;
+      }
+      for (ExactSeries s : kExactSeries) {
+        const std::size_t i = ExactIndex(s);
+        const WindowErrors& we = e.windows[k][static_cast<std::size_t>(s)];
+        jw[std::string(ExactSeriesKey(s))] = {{"unit", Unit(i, u)},
+                                              {"at_entry", Display(i, we.at_entry, u)},
+                                              {"at_exit", Display(i, we.at_exit, u)},
+                                              {"growth", Display(i, we.growth, u)}};
+      }
+      ew.push_back(jw);
+    }
+    je["errors"] = stats;
+    je["windows"] = ew;
+    j["exact"] = je;
+  }
   j["verdict"] = d.agrees() ? "agree" : "diverge";
   out << j.dump(2) << "\n";
 }
 
-void WriteDifferencesCsv(std::ostream& out, UnitSystem system, const Divergence& d) {
+void WriteDifferencesCsv(std::ostream& out, UnitSystem system, const Divergence& d,
+                         const ExactErrors* exact) {
   out << "T[s],FROZEN";
   for (std::size_t i = 0; i < kQuantityCount; ++i) {
     out << ',' << Quantities()[i].key << '[' << Unit(i, system) << ']';
+  }
+  if (exact != nullptr) {
+    for (ExactSeries s : kExactSeries) {
+      out << ",exact_" << ExactSeriesKey(s) << '[' << Unit(ExactIndex(s), system) << ']';
+    }
+    out << ",exact_interpolated";
   }
   out << '\n' << std::setprecision(10);
   for (std::size_t k = 0; k < d.t.size(); ++k) {
@@ -266,6 +372,18 @@ void WriteDifferencesCsv(std::ostream& out, UnitSystem system, const Divergence&
       } else {
         out << "nan";
       }
+    }
+    if (exact != nullptr) {
+      for (ExactSeries s : kExactSeries) {
+        const double v = exact->series[static_cast<std::size_t>(s)][k];
+        out << ',';
+        if (std::isfinite(v)) {
+          out << Display(ExactIndex(s), v, system);
+        } else {
+          out << "nan";
+        }
+      }
+      out << ',' << (exact->interpolated[k] ? 1 : 0);
     }
     out << '\n';
   }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/compare/divergence.h"
+#include "core/compare/exact_reference.h"
 #include "core/units.h"
 
 namespace drogue::core::compare {
@@ -36,15 +37,22 @@ struct CompareContext {
 };
 
 /// The text report: header, reference accuracy, one line per quantity (max, RMS, time of
-/// max, first time above threshold, verdict), the freeze windows, an overall verdict.
-void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d);
+/// max, first time above threshold, verdict), the freeze windows, with `exact` the section
+/// "Against the exact solution" (both formulations' errors, overall and per window), an
+/// overall verdict.
+void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d,
+                     const ExactErrors* exact = nullptr);
 
 /// The same content as JSON (nlohmann-json, 2-space indent).
-void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d);
+/// With `exact`, an "exact" object holding the same as the text section.
+void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d,
+                     const ExactErrors* exact = nullptr);
 
 /// CSV of the differences at the compared rows: T, FROZEN, then one column per quantity in
-/// the case's units, headed `<key>[<unit>]`; "nan" where a quantity does not apply.
-void WriteDifferencesCsv(std::ostream& out, units::UnitSystem system, const Divergence& d);
+/// the case's units, headed `<key>[<unit>]`; "nan" where a quantity does not apply. With
+/// `exact`, then `exact_<series>[<unit>]` (ExactSeriesKey) and `exact_interpolated` (0/1).
+void WriteDifferencesCsv(std::ostream& out, units::UnitSystem system, const Divergence& d,
+                         const ExactErrors* exact = nullptr);
 
 /// One verdict word per quantity: "agree", "DIVERGE" or "n/a".
 std::string Verdict(const QuantityStats& s);

@@ -76,6 +76,19 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "Legacy step DT1 [s] instead of the case's (to tell its step error from the "
                   "formulation's)");
   sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
+  sub->add_option("--epsi", options.epsi,
+                  "Legacy freeze window EPSI (1 - |sin THEE| < EPSI) instead of the case's");
+  sub->add_option("--exact", options.exact_path,
+                  "Exact attitude/body-rate history (time_s, p_rad_s q_rad_s r_rad_s, "
+                  "quat0_body_to_inertial quat1..3): report both formulations' errors against it");
+  sub->add_option("--exact-frame", options.exact_frame,
+                  "Axes of the --exact file: nesc (NESC/JSBSim, mapped by T = diag(1,-1,-1)) or "
+                  "1974")
+      ->capture_default_str();
+  sub->add_option("--exact-interp", options.exact_interp,
+                  "Between the --exact samples: torque-free (propagate with the case's inertia) "
+                  "or slerp (slerp / linear rates)")
+      ->capture_default_str();
   return sub;
 }
 
@@ -89,6 +102,28 @@ int RunCompareCommand(const CompareOptions& options) {
                                " must be after TO = " + std::to_string(c.control.t0));
       }
       c.control.ttt = *options.t_end;
+    }
+    if (options.epsi) {
+      if (!(*options.epsi > 0 && *options.epsi < 1)) {
+        throw core::InputError("--epsi " + std::to_string(*options.epsi) +
+                               " must be in (0, 1) (1 - |sin THEE| < EPSI)");
+      }
+      c.control.epsi = *options.epsi;
+    }
+    std::optional<core::compare::ExactReference> exact;
+    const std::optional<core::compare::ExactFrame> frame =
+        core::compare::ExactFrameByName(options.exact_frame);
+    const std::optional<core::compare::ExactInterpolation> interp =
+        core::compare::ExactInterpolationByName(options.exact_interp);
+    if (!frame) {
+      throw core::InputError("--exact-frame '" + options.exact_frame + "': expected nesc or 1974");
+    }
+    if (!interp) {
+      throw core::InputError("--exact-interp '" + options.exact_interp +
+                             "': expected torque-free or slerp");
+    }
+    if (!options.exact_path.empty()) {
+      exact = core::compare::ReadExactReference(options.exact_path, *frame);
     }
     if (!(options.rtol > 0) || !(options.atol > 0) || !(options.error_factor > 1)) {
       throw core::InputError("--rtol and --atol must be positive and --error-factor above 1");
@@ -119,6 +154,8 @@ int RunCompareCommand(const CompareOptions& options) {
       settings.legacy.dt1_override = options.dt1;
     }
     settings.thresholds = thresholds;
+    settings.exact = exact ? &*exact : nullptr;
+    settings.exact_interpolation = *interp;
     const Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     const legacy_euler::RunSummary& ls = cmp.legacy;
     const core::QuaternionRunSummary& qs = cmp.reference;
@@ -151,14 +188,15 @@ int RunCompareCommand(const CompareOptions& options) {
     ctx.reference_peak_tens_time = qs.peak_tens_time;
 
     std::ostringstream text;
-    core::compare::WriteTextReport(text, ctx, d);
+    const core::compare::ExactErrors* exact_errors = cmp.exact ? &*cmp.exact : nullptr;
+    core::compare::WriteTextReport(text, ctx, d, exact_errors);
     {
       std::ofstream f(dir / "report.txt");
       f << text.str();
       std::ofstream j(dir / "report.json");
-      core::compare::WriteJsonReport(j, ctx, d);
+      core::compare::WriteJsonReport(j, ctx, d, exact_errors);
       std::ofstream csv(dir / "differences.csv");
-      core::compare::WriteDifferencesCsv(csv, c.units, d);
+      core::compare::WriteDifferencesCsv(csv, c.units, d, exact_errors);
       if (!f || !j || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write the reports");
     }
     if (!options.quiet) std::cout << text.str();

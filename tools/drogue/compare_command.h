@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// `drogue compare CASE [-o DIR] [--t-end T] [--rtol R --atol A] [--threshold KEY=VALUE]…`
-/// `[--no-plots] [--python PY]`
+/// `[--no-plots] [--python PY] [--epsi E] [--exact REF.csv [--exact-frame nesc|1974]`
+/// `[--exact-interp torque-free|slerp]]`
 ///
 /// Runs the case with the 1974 formulation (legacy) and the quaternion one (the reference:
 /// DP5(4) at a tight tolerance, its initial state converted from the legacy Euler angles and
@@ -13,6 +14,11 @@
 ///   the reference's own estimated error (a rerun at `error_factor`× looser tolerances) and
 ///   the verdicts;
 /// - compare_*.png — plots by scripts/plot_compare.py (matplotlib, Agg).
+///
+/// With --exact, an exact attitude and body-rate history of a single body (the torque-free
+/// reference format, core/compare/exact_reference.h) is evaluated at every compared row and
+/// both formulations' errors against it are reported: the section "Against the exact
+/// solution" of report.txt, "exact" in report.json, exact_* columns in differences.csv.
 ///
 /// The reference rows are every DT1/5 (the legacy step near vertical), so every legacy row
 /// has a reference row at its time unless the inflation model halved a legacy step.
@@ -48,6 +54,10 @@ struct CompareOptions {
   bool double_trig = false;        ///< legacy trigonometry in double precision
   std::optional<double> dt1;       ///< [s] legacy step override (is a divergence step error?)
   bool quiet = false;              ///< do not print the text report on stdout
+  std::optional<double> epsi;      ///< [-] legacy freeze window EPSI instead of the case's
+  std::string exact_path;          ///< exact single-body history (empty: none)
+  std::string exact_frame = "nesc";           ///< its axes: nesc (mapped by T) or 1974
+  std::string exact_interp = "torque-free";   ///< between its samples: torque-free or slerp
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/rigid_body_dynamics.h"
 
 namespace drogue::tools {
 namespace {
@@ -81,6 +82,15 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
   }
   out.divergence = core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, windows,
                                                  settings.thresholds, time_tolerance);
+  if (settings.exact != nullptr) {
+    const core::ForebodyData& fb = c.forebody;
+    // Torque-free about O: the validation cases put the c.g. at O (no offsets).
+    const Eigen::Matrix3d I_B =
+        core::InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
+    out.exact = core::compare::CalcExactErrors(*settings.exact, settings.exact_interpolation,
+                                               I_B, out.legacy_rows, out.reference_rows,
+                                               out.divergence, time_tolerance);
+  }
   if (settings.error_factor > 0) {
     std::vector<core::OutputRow> loose_rows;
     out.loose = RunReference(c, dt1, out.t_end, settings.rtol * settings.error_factor,

@@ -5,10 +5,12 @@
 /// reference's own error estimated by a looser rerun, and their divergence (core/compare).
 /// Shared by `drogue compare` and `drogue study freeze`.
 
+#include <optional>
 #include <vector>
 
 #include "core/case.h"
 #include "core/compare/divergence.h"
+#include "core/compare/exact_reference.h"
 #include "core/io/trajectory_csv.h"
 #include "core/output_schema.h"
 #include "core/quaternion_simulation.h"
@@ -23,6 +25,11 @@ struct ComparisonSettings {
   double error_factor = 100.0;  ///< the error-estimate rerun is this much looser; 0: none
   legacy_euler::LegacyOptions legacy;  ///< trigonometry precision, DT1 override …
   core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
+  /// An exact single-body history to measure both formulations against (not owned; null:
+  /// none), and how it is evaluated between its samples.
+  const core::compare::ExactReference* exact = nullptr;
+  core::compare::ExactInterpolation exact_interpolation =
+      core::compare::ExactInterpolation::kTorqueFree;
 };
 
 /// What a comparison produced.
@@ -32,6 +39,7 @@ struct Comparison {
   core::QuaternionRunSummary loose;  ///< the error-estimate rerun (empty when not run)
   std::vector<core::OutputRow> legacy_rows, reference_rows;
   core::compare::Divergence divergence;
+  std::optional<core::compare::ExactErrors> exact;  ///< with ComparisonSettings::exact
   double t_end = 0;  ///< [s] compared up to here (the earlier of TTT and the legacy's end)
   bool failed() const;  ///< a run stopped with a RunError part-way
 };
