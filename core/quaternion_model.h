@@ -204,9 +204,17 @@ struct CaseApparentMass {
         return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
                                              e.air.atm.density, in.inflow_velocity);
       };
-      const DeceleratorMassProperties<T> plus = at(t + h), minus = at(t - h);
-      a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (2.0 * h);
-      a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (2.0 * h);
+      // Stay inside t's reefing stage: across a stage boundary the area history has a kink
+      // (and the next stage's XPBDI is not latched yet), so take the one-sided difference.
+      double t_hi = t + h, t_lo = t - h;
+      if (m.inflation.mode == InflationMode::kAutomatic) {
+        const int stage = inflation_internal::FindStage(m.inflation, t);
+        if (inflation_internal::FindStage(m.inflation, t_hi) != stage) t_hi = t;
+        if (inflation_internal::FindStage(m.inflation, t_lo) != stage) t_lo = t;
+      }
+      const DeceleratorMassProperties<T> plus = at(t_hi), minus = at(t_lo);
+      a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (t_hi - t_lo);
+      a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (t_hi - t_lo);
     }
     return a;
   }

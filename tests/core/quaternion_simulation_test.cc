@@ -61,6 +61,24 @@ TEST(QuaternionSimulation, SampleRunsWithRk4AndDormandPrince) {
   EXPECT_GT(b[col::TENS], 0.0);
 }
 
+TEST(QuaternionSimulation, KirchhoffApparentMassRunsFromTheFirstStageBoundary) {
+  // The sample's stage 1 starts at TOTR0 = T0: the İXPB difference at T0 must not reach into
+  // the stage whose XPBDI is latched only at the next step start (it did, and the run stopped).
+  const Case c = io::ReadCases(kSampleDeck).at(0);
+  QuaternionOptions o;
+  o.t_end = 1.0;
+  QuaternionRunSummary legacy_flux, kirchhoff;
+  RunRows(c, o, &legacy_flux);
+  o.mass_rates = ApparentMassRates::kKirchhoff;
+  RunRows(c, o, &kirchhoff);
+  // The two added-mass models are physically different: the snatch peak moves by 0.85 % (as
+  // measured when written), 60× the RK4 step error of TENS at h = 0.01 s (5e-5 relative,
+  // docs/cross-formulation.md) — a physics difference, not a numerical one.
+  constexpr double kPhysicsDifference = 3e-3;
+  EXPECT_GT(std::abs(kirchhoff.peak_tens - legacy_flux.peak_tens),
+            kPhysicsDifference * legacy_flux.peak_tens);
+}
+
 TEST(QuaternionSimulation, EulerExtractionRoundTripsAndLocksAtVertical) {
   constexpr double kRoundTrip = 1e-13;  // a few ulps of O(1) angles through sin/cos/atan2
   for (double theta : {-1.2, -0.3, 0.0, 0.7, 1.5}) {
