@@ -17,6 +17,7 @@ function(drogue_add_test name source)
 endfunction()
 
 # (tests, one per line)
+drogue_add_test(decelerator_roll_test tools/decelerator_roll_test.cc drogue::tools)
 drogue_add_test(exact_reference_test compare/exact_reference_test.cc drogue::tools nlohmann_json::nlohmann_json)
 drogue_add_test(linearize_command_test tools/linearize_command_test.cc drogue::tools)
 drogue_add_test(comparison_windows_test tools/comparison_windows_test.cc drogue::tools)
