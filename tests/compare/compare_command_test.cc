@@ -175,6 +175,18 @@ TEST(CompareCommand, SampleBeforeVerticalHasNoWindowAndAgrees) {
   EXPECT_NE(out.find("no freeze window"), std::string::npos) << out;
 }
 
+TEST(CompareCommand, SampleThroughItsPrintedOutputAgreesAtDefaultThresholds) {
+  // The report prints the sample at T = 0.42–0.47 s, "well away from θ = ±90°": up to 0.5 s
+  // there is no window and every quantity agrees at the default thresholds and the case's DT1.
+  const fs::path dir = TempDir("sample_printed");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(Compare({kSample, "-o", dir.string(), "--no-plots", "--t-end", "0.5"}), 0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const json j = ReadJson(dir / "report.json");
+  EXPECT_TRUE(j["freeze_windows"].empty());
+  EXPECT_EQ(j["verdict"], "agree") << out;
+}
+
 TEST(CompareCommand, SampleAgreesAtDefaultThresholdsOnceTheLegacyStepIsHalved) {
   // The tension excess above is the legacy's step error, not a formulation difference: at
   // DT1 = 0.005 s (half the case's) every quantity agrees under the default thresholds.
