@@ -5,6 +5,8 @@
 // plotting backend).
 #include "tools/drogue/compare_command.h"
 
+#include "tests/compare/compare_test_util.h"
+
 #include "core/compare/divergence.h"
 #include "core/quaternion_simulation.h"
 #include "core/units.h"
@@ -33,33 +35,10 @@ const std::string kSample = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_
 /// The sample's first passage of θ = 90° is at T ≈ 1.75 s; before it, no window.
 constexpr double kSampleBeforeVertical = 1.5;  // [s]
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_compare_test" / name;
-  fs::remove_all(dir);
-  return dir;
-}
-
-int Compare(std::vector<std::string> args) {
-  CLI::App app;
-  CompareOptions options;
-  RegisterCompareCommand(app, options);
-  args.insert(args.begin(), "compare");
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-  app.parse(args);
-  return RunCompareCommand(options);
-}
-
-json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path TempDir(const std::string& name) { return test::TempDir("drogue_compare_test", name); }
+using test::Compare;
+using test::ReadJson;
+using test::ReadText;
 
 /// Spans of consecutive FROZEN = 1 rows: (first frozen row T, first row after T).
 std::vector<std::pair<double, double>> FrozenSpans(const CsvTable& legacy) {

@@ -20,6 +20,8 @@
 #include "tests/core/quat_test_util.h"
 #include "tools/drogue/compare_command.h"
 
+#include "tests/compare/compare_test_util.h"
+
 namespace drogue::tools {
 namespace {
 
@@ -63,33 +65,10 @@ std::string Arg(double v) {
 /// difference of two errors: rounding of each at 1e-16 relative.
 constexpr double kRounding = 1e-14;  // [deg or deg/s] ≫ 1e-16 × the errors here (≤ 10)
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_exact_test" / name;
-  fs::remove_all(dir);
-  return dir;
-}
-
-int Compare(std::vector<std::string> args) {
-  CLI::App app;
-  CompareOptions options;
-  RegisterCompareCommand(app, options);
-  args.insert(args.begin(), "compare");
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-  app.parse(args);
-  return RunCompareCommand(options);
-}
-
-json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path TempDir(const std::string& name) { return test::TempDir("drogue_exact_test", name); }
+using test::Compare;
+using test::ReadJson;
+using test::ReadText;
 
 /// The quaternion formulation within its bound everywhere; both series reported.
 void ExpectQuaternionWithinBound(const json& e, double w0) {
