@@ -66,8 +66,7 @@ LinearTetherParams MakeLinearTetherParams(const Case& c) {
   return p;
 }
 
-double CaseStep(const Case& c) {
-  if (!(c.decelerator && c.control.automatic_step)) return c.control.dt1;
+AutomaticStepParams MakeAutomaticStepParams(const Case& c) {
   AutomaticStepParams sp;
   sp.line_length = c.decelerator->body.ls;
   sp.decelerator_weight = c.decelerator->body.wtc + c.decelerator->body.wtl;
@@ -75,7 +74,12 @@ double CaseStep(const Case& c) {
   sp.limit_load_factor = c.control.gload;
   sp.ultimate_safety_factor = c.control.fsult;
   sp.line_ae_ratio = c.control.aerato;
-  return CalcAutomaticStep(sp).dt1;
+  return sp;
+}
+
+double CaseStep(const Case& c) {
+  if (!(c.decelerator && c.control.automatic_step)) return c.control.dt1;
+  return CalcAutomaticStep(MakeAutomaticStepParams(c)).dt1;
 }
 
 }  // namespace drogue::core

@@ -25,6 +25,10 @@ QuasilinearTetherParams MakeQuasilinearTetherParams(const Case& c);
 /// The constant spring-damper of a TOML case; validated. Requires c.decelerator->tether.constant.
 LinearTetherParams MakeLinearTetherParams(const Case& c);
 
+/// The 1974 automatic-step estimate's inputs (OPDT = 1: LS, WTP, WT, GLOAD, FSULT, AERATO).
+/// Requires c.decelerator.
+AutomaticStepParams MakeAutomaticStepParams(const Case& c);
+
 /// The step DT1 [s]: the case's, or the automatic estimate when OPDT = 1 and the case has a
 /// decelerator. Not checked for sign: callers apply their override first.
 double CaseStep(const Case& c);

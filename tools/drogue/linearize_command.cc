@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/automatic_step.h"
+#include "core/case_models.h"
 #include "core/error.h"
 #include "core/quaternion_jacobian.h"
 #include "core/quaternion_model.h"
@@ -102,14 +103,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
     }
     // The 1974 program's estimate of the system frequency (OPDT = 1 inputs).
     if (c.decelerator && c.control.gload > 0 && c.control.fsult > 0 && c.control.aerato > 0) {
-      core::AutomaticStepParams sp;
-      sp.line_length = c.decelerator->body.ls;
-      sp.decelerator_weight = c.decelerator->body.wtc + c.decelerator->body.wtl;
-      sp.forebody_weight = c.forebody.weight;
-      sp.limit_load_factor = c.control.gload;
-      sp.ultimate_safety_factor = c.control.fsult;
-      sp.line_ae_ratio = c.control.aerato;
-      const core::AutomaticStep st = core::CalcAutomaticStep(sp);
+      const core::AutomaticStep st = core::CalcAutomaticStep(core::MakeAutomaticStepParams(c));
       std::cout << "legacy estimate: FREQP = 1/(12 DTT) = " << st.frequency
                 << " Hz (DTT = " << st.dtt << " s)\n";
     } else {
