@@ -163,13 +163,31 @@ T Interpolate(const Xs& xs, const Ys& ys, const T& x) {
   return OnSegment(xs, ys, x, FindSegment(xs, x));
 }
 
-/// Appends the effective series spring's knots for cone cosine csigp to `load` (PX) and
-/// `deflection` (DLX), both empty on entry with room for line_load.size() +
-/// tether_load.size() + 1 elements (std::vector or PointBuffer). Throws RunError unless
-/// 0 < csigp ≤ 1.
-template <typename T, class Knots>
-void FillCompositeSpringTable(const QuasilinearTetherParams& p, const T& csigp, Knots* load,
-                              Knots* deflection);
+/// The effective series spring's knots for one cone cosine csigp, without heap allocation
+/// for tables of the deck's size: the loads PX (all of them, at construction) and each
+/// knot's deflection DLX(k) on demand, so that a lookup evaluates only the knots up to its
+/// segment. Throws RunError unless 0 < csigp ≤ 1.
+template <typename T>
+class CompositeSpringKnots {
+ public:
+  CompositeSpringKnots(const QuasilinearTetherParams& p, const T& csigp);
+  CompositeSpringKnots(const CompositeSpringKnots&) = delete;
+  CompositeSpringKnots& operator=(const CompositeSpringKnots&) = delete;
+
+  std::size_t size() const { return load_.size(); }
+  /// [N] PX(k), k < size().
+  const T& load(std::size_t k) const { return load_[k]; }
+  /// [m] DLX(k) = the lines' deflection at PX(k) + the tether's (the same expression for every
+  /// caller, so values agree bit for bit).
+  T deflection(std::size_t k) const {
+    return Interpolate(psx_, delsx_, load_[k]) + Interpolate(ptx_, deltx_, load_[k]);
+  }
+
+ private:
+  PointBuffer<T, kInlineTablePoints> psx_, delsx_;      // lines, projected on the axis
+  PointBuffer<double, kInlineTablePoints> ptx_, deltx_;  // tether
+  PointBuffer<T, kInlineCompositeKnots> load_;
+};
 
 [[noreturn]] void ThrowCone(double csigp);
 [[noreturn]] void ThrowMass(double mass);
@@ -182,52 +200,51 @@ void FillCompositeSpringTable(const QuasilinearTetherParams& p, const T& csigp, 
 template <typename T>
 CompositeSpringTable<T> BuildCompositeSpringTable(const QuasilinearTetherParams& p,
                                                   const T& csigp) {
+  const tether_internal::CompositeSpringKnots<T> knots(p, csigp);
   CompositeSpringTable<T> table;
-  tether_internal::FillCompositeSpringTable(p, csigp, &table.load, &table.deflection);
+  for (std::size_t k = 0; k < knots.size(); ++k) {
+    table.load.push_back(knots.load(k));
+    table.deflection.push_back(knots.deflection(k));
+  }
   return table;
 }
 
-template <typename T, class Knots>
-void tether_internal::FillCompositeSpringTable(const QuasilinearTetherParams& p,
-                                               const T& csigp, Knots* load,
-                                               Knots* deflection) {
+template <typename T>
+tether_internal::CompositeSpringKnots<T>::CompositeSpringKnots(const QuasilinearTetherParams& p,
+                                                              const T& csigp)
+    : psx_(p.line_load.size()), delsx_(p.line_load.size()), ptx_(p.tether_load.size()),
+      deltx_(p.tether_load.size()), load_(p.line_load.size() + p.tether_load.size() + 1) {
   const double c = ScalarPart(csigp);
   if (!(c > 0 && c <= 1)) ThrowCone(c);
   const std::size_t ns = p.line_load.size();
   const std::size_t nt = p.tether_load.size();
-  PointBuffer<T, kInlineTablePoints> psx(ns), delsx(ns);
   for (std::size_t i = 0; i < ns; ++i) {
-    psx.push_back(p.line_load[i] * p.suspension_line_count * csigp);
-    delsx.push_back(p.line_strain[i] * p.line_length * csigp);
+    psx_.push_back(p.line_load[i] * p.suspension_line_count * csigp);
+    delsx_.push_back(p.line_strain[i] * p.line_length * csigp);
   }
-  PointBuffer<double, kInlineTablePoints> ptx(nt), deltx(nt);
   for (std::size_t j = 0; j < nt; ++j) {
-    ptx.push_back(p.tether_load[j] * p.tether_line_count);
-    deltx.push_back(p.tether_strain[j] * p.tether_rest_length);
+    ptx_.push_back(p.tether_load[j] * p.tether_line_count);
+    deltx_.push_back(p.tether_strain[j] * p.tether_rest_length);
   }
-  const double ptx_end = ptx.back();
-  const double psx_end = ScalarPart(psx.back());
+  const double ptx_end = ptx_.back();
+  const double psx_end = ScalarPart(psx_.back());
 
-  Knots& loads = *load;
   if (p.knots == CompositeKnots::kLegacy) {
-    for (std::size_t i = 0; i < ns && ScalarPart(psx[i]) <= ptx_end; ++i) loads.push_back(psx[i]);
+    for (std::size_t i = 0; i < ns && ScalarPart(psx_[i]) <= ptx_end; ++i) load_.push_back(psx_[i]);
   } else {
     std::size_t i = 0, j = 0;
     while (i < ns || j < nt) {  // merge two increasing sequences by scalar part
-      const bool take_line = j >= nt || (i < ns && ScalarPart(psx[i]) <= ptx[j]);
-      const T next = take_line ? psx[i] : T(ptx[j]);
+      const bool take_line = j >= nt || (i < ns && ScalarPart(psx_[i]) <= ptx_[j]);
+      const T next = take_line ? psx_[i] : T(ptx_[j]);
       if (take_line) ++i; else ++j;
       const double v = ScalarPart(next);
       if (v > std::min(psx_end, ptx_end)) continue;
-      if (!loads.empty() && !(v > ScalarPart(loads.back()))) continue;
-      loads.push_back(next);
+      if (!load_.empty() && !(v > ScalarPart(load_.back()))) continue;
+      load_.push_back(next);
     }
   }
   // The table ends at the smaller of the two tables' last loads.
-  if (psx_end > ptx_end && ScalarPart(loads.back()) < ptx_end) loads.push_back(T(ptx_end));
-  for (std::size_t k = 0; k < loads.size(); ++k) {
-    deflection->push_back(Interpolate(psx, delsx, loads[k]) + Interpolate(ptx, deltx, loads[k]));
-  }
+  if (psx_end > ptx_end && ScalarPart(load_.back()) < ptx_end) load_.push_back(T(ptx_end));
 }
 
 /// The quasilinear tether load for cone cosine csigp (CSIGP), tether length lt (LT, the
@@ -257,20 +274,31 @@ TetherLoad<T> CalcQuasilinearTetherLoad(const QuasilinearTetherParams& p, const 
   }
   if (!(ScalarPart(mpl) > 0)) tether_internal::ThrowMass(ScalarPart(mpl));
   out.taut = true;
-  // The effective table, rebuilt per evaluation (CSIGP follows the inflation) in place.
-  using Knots = tether_internal::PointBuffer<T, tether_internal::kInlineCompositeKnots>;
-  const std::size_t capacity = p.line_load.size() + p.tether_load.size() + 1;
-  Knots px(capacity), dlx(capacity);
-  tether_internal::FillCompositeSpringTable(p, csigp, &px, &dlx);
-  const std::size_t i = tether_internal::FindSegment(dlx, out.elongation);
-  if (ScalarPart(out.elongation) > ScalarPart(dlx.back())) {
+  // The effective table for this CSIGP (it follows the inflation), built in place; the
+  // segment search of FindSegment over DLX, evaluating DLX only up to the segment (and at the
+  // end, for the overrun test).
+  const tether_internal::CompositeSpringKnots<T> knots(p, csigp);
+  const std::size_t n = knots.size();
+  const double dlt = ScalarPart(out.elongation);
+  const T dlx_end = knots.deflection(n - 1);
+  std::size_t i = 1;
+  T dlx_lo = knots.deflection(0), dlx_hi = knots.deflection(1);
+  while (i + 1 < n && dlt > ScalarPart(dlx_hi)) {
+    ++i;
+    dlx_lo = dlx_hi;
+    dlx_hi = knots.deflection(i);
+  }
+  if (dlt > ScalarPart(dlx_end)) {
     if (p.overrun == TableOverrun::kError) {
-      tether_internal::ThrowOverrun(ScalarPart(out.elongation), ScalarPart(dlx.back()),
-                                    ScalarPart(px.back()));
+      tether_internal::ThrowOverrun(dlt, ScalarPart(dlx_end), ScalarPart(knots.load(n - 1)));
     }
     out.beyond_table = true;
   }
-  out.tension = tether_internal::OnSegment(dlx, px, out.elongation, i) * load_scale;
+  // OnSegment's expression on segment i.
+  const T& px_lo = knots.load(i - 1);
+  out.tension =
+      (px_lo + (knots.load(i) - px_lo) * ((out.elongation - dlx_lo) / (dlx_hi - dlx_lo))) *
+      load_scale;
   out.stiffness = out.tension / out.elongation;  // secant KS; DLT > 0 here
   out.damping_coefficient = 2.0 * damping_ratio * sqrt(out.stiffness * mpl);
   out.damping = out.damping_coefficient * ltd;
