@@ -7,7 +7,7 @@ namespace drogue::core {
 ForebodyAeroTables MakeForebodyAeroTables(const ForebodyAeroData& data) {
   ForebodyAeroTables t{AeroTable3("CA", data.ca), AeroTable3("CN", data.cn),
                        AeroTable3("CLM", data.clm), std::nullopt, std::nullopt, std::nullopt,
-                       std::nullopt, std::nullopt, std::nullopt};
+                       std::nullopt, std::nullopt, std::nullopt, ForebodySharedAxes{}};
   if (!data.symmetric) {
     t.cy.emplace("CY", data.cy);
     t.cll.emplace("CLL", data.cll);
@@ -18,6 +18,18 @@ ForebodyAeroTables MakeForebodyAeroTables(const ForebodyAeroData& data) {
     t.clmq.emplace("CLMQ", data.clmq_table);
     t.clnr.emplace("CLNR", data.clnr_table);
   }
+  const auto shares = [&t](const std::optional<AeroTable3>& table) {
+    return table.has_value() && table->SameAxesAs(t.ca);
+  };
+  ForebodySharedAxes& s = t.shares_ca_axes;
+  s.cn = t.cn.SameAxesAs(t.ca);
+  s.clm = t.clm.SameAxesAs(t.ca);
+  s.cy = shares(t.cy);
+  s.cll = shares(t.cll);
+  s.cln = shares(t.cln);
+  s.cllp = shares(t.cllp);
+  s.clmq = shares(t.clmq);
+  s.clnr = shares(t.clnr);
   return t;
 }
 
@@ -38,8 +50,11 @@ ForebodyAeroParams MakeForebodyAeroParams(const ForebodyAeroData& data, double r
 }
 
 DeceleratorAeroTables MakeDeceleratorAeroTables(const DeceleratorAeroData& data) {
-  return DeceleratorAeroTables{AeroTable2("CAP", data.cap), AeroTable2("CNP", data.cnp),
-                               AeroTable2("CMP", data.cmp)};
+  DeceleratorAeroTables t{AeroTable2("CAP", data.cap), AeroTable2("CNP", data.cnp),
+                          AeroTable2("CMP", data.cmp), false, false};
+  t.cnp_shares_cap_axes = t.cnp.SameAxesAs(t.cap);
+  t.cmp_shares_cap_axes = t.cmp.SameAxesAs(t.cap);
+  return t;
 }
 
 }  // namespace drogue::core

@@ -36,11 +36,19 @@ struct ForebodyAeroParams {
   double clnr = 0;  ///< [1/rad] yaw damping (1974: CLNR)
 };
 
+/// Which tables have CA's axes node for node (AeroTable3::SameAxesAs), so that a lookup
+/// reuses CA's axis positions; set by MakeForebodyAeroTables.
+struct ForebodySharedAxes {
+  bool cn = false, clm = false, cy = false, cll = false, cln = false;
+  bool cllp = false, clmq = false, clnr = false;
+};
+
 /// The forebody's coefficient tables, built and validated once from the Case.
 struct ForebodyAeroTables {
   AeroTable3 ca, cn, clm;                        ///< always present
   std::optional<AeroTable3> cy, cll, cln;        ///< when not symmetric (OPSYM = 0)
   std::optional<AeroTable3> cllp, clmq, clnr;    ///< when OPDA = 1
+  ForebodySharedAxes shares_ca_axes;             ///< lookups that reuse CA's positions
 };
 
 /// Builds the tables of `data` (throws InputError naming the table on a bad axis).
@@ -85,22 +93,30 @@ ForebodyAeroLoads<T> CalcForebodyAeroLoads(const ForebodyAeroParams& params,
   out.roll = has_cross ? T(atan2(-v_B.y(), -v_B.z())) : zero;
   out.roll_folded = (params.fold_roll && ScalarPart(out.roll) < 0.0) ? T(-out.roll) : out.roll;
   const T& phi_t = out.roll_folded;
-  out.ca = tables.ca.Interpolate(phi_t, out.alpha, mach, log);
-  out.cn = tables.cn.Interpolate(phi_t, out.alpha, mach, log);
-  out.clm = tables.clm.Interpolate(phi_t, out.alpha, mach, log);
+  // All tables are read at one point: locate it once on CA's axes and reuse that for the
+  // tables with the same axes (the same values and clamp records as separate lookups).
+  const AeroPoint3<T> at = tables.ca.Locate(phi_t, out.alpha, mach, log);
+  const auto lookup = [&](const AeroTable3& table, bool shares_ca_axes) -> T {
+    return shares_ca_axes ? table.InterpolateShared(at, phi_t, out.alpha, mach, log)
+                          : table.Interpolate(phi_t, out.alpha, mach, log);
+  };
+  const ForebodySharedAxes& shared = tables.shares_ca_axes;
+  out.ca = tables.ca.InterpolateAt(at);
+  out.cn = lookup(tables.cn, shared.cn);
+  out.clm = lookup(tables.clm, shared.clm);
   if (params.symmetric) {
     out.cy = zero;
     out.cll = zero;
     out.cln = zero;
   } else {
-    out.cy = tables.cy->Interpolate(phi_t, out.alpha, mach, log);
-    out.cll = tables.cll->Interpolate(phi_t, out.alpha, mach, log);
-    out.cln = tables.cln->Interpolate(phi_t, out.alpha, mach, log);
+    out.cy = lookup(*tables.cy, shared.cy);
+    out.cll = lookup(*tables.cll, shared.cll);
+    out.cln = lookup(*tables.cln, shared.cln);
   }
   if (params.tabulated_damping) {
-    out.cllp = tables.cllp->Interpolate(phi_t, out.alpha, mach, log);
-    out.clmq = tables.clmq->Interpolate(phi_t, out.alpha, mach, log);
-    out.clnr = tables.clnr->Interpolate(phi_t, out.alpha, mach, log);
+    out.cllp = lookup(*tables.cllp, shared.cllp);
+    out.clmq = lookup(*tables.clmq, shared.clmq);
+    out.clnr = lookup(*tables.clnr, shared.clnr);
   } else {
     out.cllp = T(params.cllp);
     out.clmq = T(params.clmq);
@@ -135,6 +151,9 @@ struct DeceleratorAeroParams {
 /// The decelerator's tables CAP, CNP, CMP over (Mach, α).
 struct DeceleratorAeroTables {
   AeroTable2 cap, cnp, cmp;
+  /// Whether CNP, CMP have CAP's axes (their lookups reuse CAP's positions); set by
+  /// MakeDeceleratorAeroTables.
+  bool cnp_shares_cap_axes = false, cmp_shares_cap_axes = false;
 };
 DeceleratorAeroTables MakeDeceleratorAeroTables(const DeceleratorAeroData& data);
 
@@ -173,9 +192,13 @@ DeceleratorAeroLoads<T> CalcDeceleratorAeroLoads(const DeceleratorAeroParams& pa
   const T cross = has_cross ? T(sqrt(cross2)) : zero;
   out.alpha = atan2(cross, v_P.x());                                  // SUBR 1070–1080
   out.roll = has_cross ? T(atan2(-v_P.y(), -v_P.z())) : zero;         // 1100–1130
-  out.cap = tables.cap.Interpolate(mach, out.alpha, log);
-  out.cnp = tables.cnp.Interpolate(mach, out.alpha, log);
-  out.cmp_table = tables.cmp.Interpolate(mach, out.alpha, log);
+  const AeroPoint2<T> at = tables.cap.Locate(mach, out.alpha, log);  // as the forebody's
+  out.cap = tables.cap.InterpolateAt(at);
+  out.cnp = tables.cnp_shares_cap_axes ? tables.cnp.InterpolateShared(at, mach, out.alpha, log)
+                                       : tables.cnp.Interpolate(mach, out.alpha, log);
+  out.cmp_table = tables.cmp_shares_cap_axes
+                      ? tables.cmp.InterpolateShared(at, mach, out.alpha, log)
+                      : tables.cmp.Interpolate(mach, out.alpha, log);
   const double dp = params.reference_length;
   out.cmp = out.cmp_table + out.cnp * (params.cg_to_confluence / dp);  // 2610
   const T s_phi = sin(out.roll);

@@ -13,6 +13,7 @@
 /// Immutable tables (built once from the Case) are kept apart from the mutable ClampLog.
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,19 @@ struct AxisPosition {
 /// Throws RunError naming the table and axis (NaN lookup).
 [[noreturn]] void ThrowNanLookup(const std::string& table, const AeroAxis& axis);
 
+/// Whether two axes have the same nodes bit for bit (not by ==, which equates −0.0 and +0.0:
+/// LocateOnAxis on either then gives the same positions and weights at any point).
+inline bool SameNodes(const AeroAxis& a, const AeroAxis& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.nodes().data(), b.nodes().data(), a.size() * sizeof(double)) == 0;
+}
+
+/// Records in `log` (when given) a lookup at xs outside `axis`, as LocateOnAxis does.
+inline void RecordIfOutside(const std::string& table, const AeroAxis& axis, double xs,
+                            ClampLog* log) {
+  if (log != nullptr && (xs < axis.front() || xs > axis.back())) log->Record(table, axis, xs);
+}
+
 /// The listing's search and weight on one axis; clamps (weight 0 or 1, constant, so zero
 /// derivative) outside and records it in `log` when given.
 template <typename T>
@@ -94,6 +108,18 @@ AxisPosition<T> LocateOnAxis(const std::string& table, const AeroAxis& axis, con
   return {i, (x - n[i - 1]) / (n[i] - n[i - 1])};
 }
 
+/// Where one lookup point falls on a table's three axes (AeroTable3::Locate).
+template <typename T>
+struct AeroPoint3 {
+  AxisPosition<T> roll, alpha, mach;
+};
+
+/// Where one lookup point falls on a table's two axes (AeroTable2::Locate).
+template <typename T>
+struct AeroPoint2 {
+  AxisPosition<T> mach, alpha;
+};
+
 /// A forebody coefficient C(φ_i, α, M) (1974: CCA(I, J, K) … read by INTERP).
 class AeroTable3 {
  public:
@@ -105,9 +131,43 @@ class AeroTable3 {
   /// Mach `mach`, as INTERP: bilinear in (φ, α) at the two Mach nodes, then linear in Mach.
   template <typename T>
   T Interpolate(const T& roll, const T& alpha, const T& mach, ClampLog* log = nullptr) const {
-    const AxisPosition<T> pi = LocateOnAxis(name_, roll_, roll, log);
-    const AxisPosition<T> pj = LocateOnAxis(name_, alpha_, alpha, log);
-    const AxisPosition<T> pk = LocateOnAxis(name_, mach_, mach, log);
+    return InterpolateAt(Locate(roll, alpha, mach, log));
+  }
+
+  /// The point's positions on the roll, alpha and Mach axes (in that order, as Interpolate
+  /// searches them: the first NaN or clamp is reported under this table's name).
+  template <typename T>
+  AeroPoint3<T> Locate(const T& roll, const T& alpha, const T& mach, ClampLog* log) const {
+    return AeroPoint3<T>{LocateOnAxis(name_, roll_, roll, log),
+                         LocateOnAxis(name_, alpha_, alpha, log),
+                         LocateOnAxis(name_, mach_, mach, log)};
+  }
+
+  /// Whether `other` has this table's axes node for node (SameNodes: so Locate gives both the
+  /// same positions at any point).
+  bool SameAxesAs(const AeroTable3& other) const {
+    return SameNodes(roll_, other.roll_) && SameNodes(alpha_, other.alpha_) &&
+           SameNodes(mach_, other.mach_);
+  }
+
+  /// Interpolate(roll, alpha, mach, log) given `located`, the point located on a table with
+  /// the same axes (SameAxesAs): the clamps are recorded under this table's name as Locate
+  /// would, and the value is the same bit for bit.
+  template <typename T>
+  T InterpolateShared(const AeroPoint3<T>& located, const T& roll, const T& alpha,
+                      const T& mach, ClampLog* log) const {
+    RecordIfOutside(name_, roll_, ScalarPart(roll), log);
+    RecordIfOutside(name_, alpha_, ScalarPart(alpha), log);
+    RecordIfOutside(name_, mach_, ScalarPart(mach), log);
+    return InterpolateAt(located);
+  }
+
+  /// The coefficient at a located point (of Locate on this table's axes).
+  template <typename T>
+  T InterpolateAt(const AeroPoint3<T>& point) const {
+    const AxisPosition<T>& pi = point.roll;
+    const AxisPosition<T>& pj = point.alpha;
+    const AxisPosition<T>& pk = point.mach;
     const std::size_t i = pi.upper, j = pj.upper, k = pk.upper;
     // INTERP: CF1 at Mach node K, CF2 at K−1; each = P(J−1) + (P(J) − P(J−1))·ALPSL with
     // P(j) = (C(I, j) − C(I−1, j))·PHISL + C(I−1, j); CF = AMSL·(CF1 − CF2) + CF2.
@@ -145,8 +205,36 @@ class AeroTable2 {
   /// two α nodes, then linear in α (SUBR 2510–2590).
   template <typename T>
   T Interpolate(const T& mach, const T& alpha, ClampLog* log = nullptr) const {
-    const AxisPosition<T> pi = LocateOnAxis(name_, mach_, mach, log);
-    const AxisPosition<T> pj = LocateOnAxis(name_, alpha_, alpha, log);
+    return InterpolateAt(Locate(mach, alpha, log));
+  }
+
+  /// The point's positions on the Mach and alpha axes (in that order, as Interpolate).
+  template <typename T>
+  AeroPoint2<T> Locate(const T& mach, const T& alpha, ClampLog* log) const {
+    return AeroPoint2<T>{LocateOnAxis(name_, mach_, mach, log),
+                         LocateOnAxis(name_, alpha_, alpha, log)};
+  }
+
+  /// Whether `other` has this table's axes node for node.
+  bool SameAxesAs(const AeroTable2& other) const {
+    return SameNodes(mach_, other.mach_) && SameNodes(alpha_, other.alpha_);
+  }
+
+  /// Interpolate(mach, alpha, log) given `located` on a table with the same axes (as
+  /// AeroTable3::InterpolateShared).
+  template <typename T>
+  T InterpolateShared(const AeroPoint2<T>& located, const T& mach, const T& alpha,
+                      ClampLog* log) const {
+    RecordIfOutside(name_, mach_, ScalarPart(mach), log);
+    RecordIfOutside(name_, alpha_, ScalarPart(alpha), log);
+    return InterpolateAt(located);
+  }
+
+  /// The coefficient at a located point (of Locate on this table's axes).
+  template <typename T>
+  T InterpolateAt(const AeroPoint2<T>& point) const {
+    const AxisPosition<T>& pi = point.mach;
+    const AxisPosition<T>& pj = point.alpha;
     const std::size_t i = pi.upper, j = pj.upper;
     const T c_lo = (at(i, j - 1) - at(i - 1, j - 1)) * pi.weight + at(i - 1, j - 1);
     const T c_hi = (at(i, j) - at(i - 1, j)) * pi.weight + at(i - 1, j);

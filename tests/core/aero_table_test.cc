@@ -184,5 +184,55 @@ TEST(AeroTableTest, JetDerivativeIsTheSegmentSlope) {
   EXPECT_EQ(clamped.v[1], 0.0);
 }
 
+// A lookup located on another table with the same axes (as the loads share CA's and CAP's
+// positions) is the separate lookup bit for bit and logs the same clamps in the same order.
+TEST(AeroTableTest, SharedLocationIsTheSeparateLookup) {
+  const AeroTable3 cn("CN", testing::SampleCn());
+  const AeroTable3 clm("CLM", testing::SampleClm());
+  ASSERT_TRUE(clm.SameAxesAs(cn));
+  const Table2 shifted = [] {
+    Table2 t = testing::SampleCap();
+    t.alpha.back() += 0.1;
+    return t;
+  }();
+  EXPECT_FALSE(AeroTable2("CAP", testing::SampleCap()).SameAxesAs(AeroTable2("X", shifted)));
+  using Jet = ceres::Jet<double, 2>;
+  // Inside, and outside on the alpha (below) and Mach (above) axes.
+  for (const double alpha : {70 * kDeg, -10 * kDeg}) {
+    for (const double mach : {0.75, 2.5}) {
+      ClampLog separate, shared;
+      const double c_separate = cn.Interpolate(0.1, alpha, mach, &separate) +
+                                clm.Interpolate(0.1, alpha, mach, &separate);
+      const AeroPoint3<double> at = cn.Locate(0.1, alpha, mach, &shared);
+      const double c_shared =
+          cn.InterpolateAt(at) + clm.InterpolateShared(at, 0.1, alpha, mach, &shared);
+      EXPECT_EQ(c_shared, c_separate);
+      ASSERT_EQ(shared.records().size(), separate.records().size());
+      for (std::size_t r = 0; r < shared.records().size(); ++r) {
+        EXPECT_EQ(shared.records()[r].table, separate.records()[r].table);
+        EXPECT_EQ(shared.records()[r].axis, separate.records()[r].axis);
+      }
+      const Jet a(alpha, 0), m(mach, 1), roll(0.1);
+      const Jet j_separate = clm.Interpolate(roll, a, m);
+      const Jet j_shared = clm.InterpolateShared(cn.Locate(roll, a, m, nullptr), roll, a, m,
+                                                 nullptr);
+      EXPECT_EQ(j_shared.a, j_separate.a);
+      EXPECT_EQ(j_shared.v[0], j_separate.v[0]);
+      EXPECT_EQ(j_shared.v[1], j_separate.v[1]);
+    }
+  }
+  const AeroTable2 cap("CAP", testing::SampleCap());
+  const AeroTable2 cnp("CNP", testing::SampleCnp());
+  ASSERT_TRUE(cnp.SameAxesAs(cap));
+  ClampLog separate, shared;
+  const double c_separate = cnp.Interpolate(3.0, -5 * kDeg, &separate);
+  const double c_shared =
+      cnp.InterpolateShared(cap.Locate(3.0, -5 * kDeg, nullptr), 3.0, -5 * kDeg, &shared);
+  EXPECT_EQ(c_shared, c_separate);
+  ASSERT_EQ(shared.records().size(), 1u);
+  EXPECT_EQ(shared.records()[0].table, "CNP");
+  EXPECT_EQ(separate.records()[0].axis, shared.records()[0].axis);
+}
+
 }  // namespace
 }  // namespace drogue::core
