@@ -60,7 +60,7 @@ TEST(ConvertCommand, BrokenInputFailsNamingTheField) {
   const std::string broken = Temp("broken.deck");
   std::ofstream(broken) << text;
   ::testing::internal::CaptureStderr();
-  EXPECT_EQ(Convert({broken, "-o", Temp("never.toml")}), 1);
+  EXPECT_EQ(Convert({broken, "-o", Temp("never.toml")}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("item z, field 1: WT = -5 must be positive"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(Temp("never.toml")));
@@ -70,7 +70,7 @@ TEST(ConvertCommand, IncompleteTomlFailsNamingTheSection) {
   const std::string toml = Temp("incomplete.toml");
   std::ofstream(toml) << "title = \"x\"\nunits = \"metric\"\n";
   ::testing::internal::CaptureStderr();
-  EXPECT_EQ(Convert({toml, "-o", Temp("incomplete.deck")}), 1);
+  EXPECT_EQ(Convert({toml, "-o", Temp("incomplete.deck")}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("forebody is missing"), std::string::npos) << err;
 }

@@ -27,10 +27,10 @@ int RunConvertCommand(const ConvertOptions& options) {
     return 0;
   } catch (const core::InputError& e) {
     std::cerr << "drogue convert: " << e.what() << '\n';
-    return 1;
+    return 2;
   } catch (const std::exception& e) {  // file system errors
     std::cerr << "drogue convert: " << e.what() << '\n';
-    return 1;
+    return 2;
   }
 }
 

@@ -20,7 +20,8 @@ struct ConvertOptions {
 /// Registers the subcommand; `options` must outlive the app.
 CLI::App* RegisterConvertCommand(CLI::App& app, ConvertOptions& options);
 
-/// Runs it; returns the process exit code (errors are printed naming the field).
+/// Runs it; returns the process exit code: 0, or 2 for bad input (printed naming the field),
+/// as the other subcommands.
 int RunConvertCommand(const ConvertOptions& options);
 
 }  // namespace drogue::tools
