@@ -18,7 +18,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)          # only ceres::Jet (header) is used
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(Boost REQUIRED)          # Boost.Odeint, header-only
 find_package(nlohmann_json 3 REQUIRED) # JSON reports of `drogue compare`
 
 # Strict warnings on our own code only (PRIVATE on each target).
@@ -30,9 +29,18 @@ set(DROGUE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(DROGUE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "The project's shared/ folder (seed, validation data, benchmark definitions)")
 
-add_subdirectory(core)
-add_subdirectory(legacy_euler)
-add_subdirectory(tools)
+include(GNUInstallDirs)
+
+# Ceres is used only for its header-only ceres::Jet: its include directories, without
+# linking glog and the solver.
+add_library(drogue_ceres_headers INTERFACE)
+get_target_property(_ceres_inc Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(drogue_ceres_headers SYSTEM INTERFACE ${_ceres_inc})
+
+add_subdirectory(core)          # models, output, numerics, quaternion, io
+add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
+add_subdirectory(core/compare)  # both formulations side by side
+add_subdirectory(tools)         # the drogue command line
 
 if(DROGUE_BUILD_TESTS)
   enable_testing()

@@ -5,5 +5,6 @@ add_library(drogue_legacy_euler
   subr.cc
 )
 add_library(drogue::legacy_euler ALIAS drogue_legacy_euler)
-target_link_libraries(drogue_legacy_euler PUBLIC drogue::core)
+set_target_properties(drogue_legacy_euler PROPERTIES EXPORT_NAME legacy_euler)
+target_link_libraries(drogue_legacy_euler PUBLIC drogue::models drogue::output)
 target_compile_options(drogue_legacy_euler PRIVATE ${DROGUE_WARNINGS})

@@ -10,7 +10,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/error.h"
+#include "core/models/error.h"
 
 namespace drogue::legacy_euler {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "legacy_euler/euler_kinematics.h"
 
 namespace drogue::legacy_euler {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/case.h"
-#include "core/output_schema.h"
+#include "core/models/case.h"
+#include "core/output/output_schema.h"
 #include "legacy_euler/subr.h"
 
 namespace drogue::legacy_euler {

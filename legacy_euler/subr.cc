@@ -3,15 +3,15 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/added_mass.h"
-#include "core/aero_loads.h"
-#include "core/aero_table.h"
-#include "core/atmosphere.h"
-#include "core/case_models.h"
-#include "core/error.h"
-#include "core/output_columns.h"
-#include "core/parachute_inflation.h"
-#include "core/tether_spring.h"
+#include "core/models/added_mass.h"
+#include "core/models/aero_loads.h"
+#include "core/models/aero_table.h"
+#include "core/models/atmosphere.h"
+#include "core/models/case_models.h"
+#include "core/models/error.h"
+#include "core/output/output_columns.h"
+#include "core/models/parachute_inflation.h"
+#include "core/models/tether_spring.h"
 
 namespace drogue::legacy_euler {
 using core::col::FROZEN;

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/case.h"
-#include "core/output_schema.h"
+#include "core/models/case.h"
+#include "core/output/output_schema.h"
 #include "legacy_euler/equations_of_motion.h"
 #include "legacy_euler/state.h"
 

@@ -9,7 +9,7 @@
 
 #include "core/compare/divergence.h"
 #include "core/compare/exact_reference.h"
-#include "core/units.h"
+#include "core/models/units.h"
 
 namespace drogue::core::compare {
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/error.h"
-#include "core/quaternion_simulation.h"
+#include "core/models/error.h"
+#include "core/quaternion/quaternion_simulation.h"
 
 namespace drogue::core::compare {
 namespace {

@@ -18,8 +18,8 @@
 
 #include <Eigen/Core>
 
-#include "core/output_schema.h"
-#include "core/units.h"
+#include "core/output/output_schema.h"
+#include "core/models/units.h"
 
 namespace drogue::core::compare {
 

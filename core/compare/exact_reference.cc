@@ -10,7 +10,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "core/error.h"
+#include "core/models/error.h"
 
 namespace drogue::core::compare {
 namespace {

@@ -22,7 +22,7 @@
 #include <Eigen/Geometry>
 
 #include "core/compare/divergence.h"
-#include "core/output_schema.h"
+#include "core/output/output_schema.h"
 
 namespace drogue::core::compare {
 

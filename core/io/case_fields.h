@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/case.h"
-#include "core/units.h"
+#include "core/models/case.h"
+#include "core/models/units.h"
 
 namespace drogue::core::io {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/case_fields.h"
 
 namespace drogue::core::io {

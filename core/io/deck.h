@@ -40,7 +40,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/case.h"
+#include "core/models/case.h"
 
 namespace drogue::core::io {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/deck.h"
 #include "core/io/toml_case.h"
 

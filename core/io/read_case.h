@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/case.h"
+#include "core/models/case.h"
 
 namespace drogue::core::io {
 

@@ -7,8 +7,8 @@
 #include <ostream>
 #include <string>
 
-#include "core/output_schema.h"
-#include "core/units.h"
+#include "core/output/output_schema.h"
+#include "core/models/units.h"
 
 namespace drogue::core::io {
 

@@ -12,7 +12,7 @@
 
 #include <toml++/toml.h>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/case_fields.h"
 
 namespace drogue::core::io {

@@ -44,7 +44,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/case.h"
+#include "core/models/case.h"
 
 namespace drogue::core::io {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iomanip>
 
-#include "core/error.h"
+#include "core/models/error.h"
 
 namespace drogue::core::io {
 

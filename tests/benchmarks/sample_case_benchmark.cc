@@ -12,10 +12,10 @@
 #include <array>
 #include <string>
 
-#include "core/integrators.h"
+#include "core/numerics/integrators.h"
 #include "core/io/read_case.h"
-#include "core/quaternion_model.h"
-#include "core/quaternion_simulation.h"
+#include "core/quaternion/quaternion_model.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "legacy_euler/subr.h"
 

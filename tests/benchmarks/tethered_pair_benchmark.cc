@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/integrators.h"
-#include "core/tethered_system.h"
+#include "core/numerics/integrators.h"
+#include "core/quaternion/tethered_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue::core {

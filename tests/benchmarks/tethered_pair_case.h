@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/tethered_system.h"
+#include "core/quaternion/tethered_system.h"
 
 namespace drogue::core::bench {
 

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/read_case.h"
-#include "core/output_schema.h"
+#include "core/output/output_schema.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::legacy_euler {

@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "core/io/read_case.h"
-#include "core/output_schema.h"
-#include "core/quaternion_simulation.h"
-#include "core/units.h"
+#include "core/output/output_schema.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "core/models/units.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::legacy_euler {

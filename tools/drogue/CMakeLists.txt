@@ -2,9 +2,7 @@
 add_library(drogue_tools STATIC
   case_loading.cc
   compare_command.cc
-  comparison.cc
   convert_command.cc
-  freeze_study.cc
   linearize_command.cc
   plotting.cc
   run_command.cc
@@ -12,7 +10,7 @@ add_library(drogue_tools STATIC
   study_command.cc
 )
 add_library(drogue::tools ALIAS drogue_tools)
-target_link_libraries(drogue_tools PUBLIC drogue::core drogue::legacy_euler CLI11::CLI11)
+target_link_libraries(drogue_tools PUBLIC drogue::compare CLI11::CLI11)
 target_compile_options(drogue_tools PRIVATE ${DROGUE_WARNINGS})
 target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 

@@ -1,6 +1,6 @@
 #include "tools/drogue/case_loading.h"
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/read_case.h"
 
 namespace drogue::tools {

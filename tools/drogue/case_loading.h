@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/case.h"
+#include "core/models/case.h"
 
 namespace drogue::tools {
 

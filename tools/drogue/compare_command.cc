@@ -10,12 +10,12 @@
 
 #include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/trajectory_csv.h"
-#include "core/quaternion_simulation.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
-#include "tools/drogue/comparison.h"
+#include "core/compare/comparison.h"
 #include "tools/drogue/plotting.h"
 
 
@@ -95,7 +95,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 int RunCompareCommand(const CompareOptions& options) {
   try {
     core::Case c = LoadCase(options.case_path, options.case_index);
-    CheckConvertible(c);
+    core::compare::CheckConvertible(c);
     if (options.t_end) {
       if (!(*options.t_end > c.control.t0)) {
         throw core::InputError("--t-end " + std::to_string(*options.t_end) +
@@ -142,7 +142,7 @@ int RunCompareCommand(const CompareOptions& options) {
 
     core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
     core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
-    ComparisonSettings settings;
+    core::compare::ComparisonSettings settings;
     settings.rtol = options.rtol;
     settings.atol = options.atol;
     settings.error_factor = options.error_factor;
@@ -156,7 +156,7 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.thresholds = thresholds;
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;
-    const Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
+    const core::compare::Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     const legacy_euler::RunSummary& ls = cmp.legacy;
     const core::QuaternionRunSummary& qs = cmp.reference;
     const core::compare::Divergence& d = cmp.divergence;

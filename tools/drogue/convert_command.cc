@@ -3,7 +3,7 @@
 #include <iostream>
 #include <vector>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/read_case.h"
 
 namespace drogue::tools {

@@ -8,12 +8,12 @@
 #include <sstream>
 #include <string>
 
-#include "core/automatic_step.h"
-#include "core/case_models.h"
-#include "core/error.h"
-#include "core/quaternion_jacobian.h"
-#include "core/quaternion_model.h"
-#include "core/quaternion_simulation.h"
+#include "core/models/automatic_step.h"
+#include "core/models/case_models.h"
+#include "core/models/error.h"
+#include "core/quaternion/quaternion_jacobian.h"
+#include "core/quaternion/quaternion_model.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "tools/drogue/case_loading.h"
 
 namespace drogue::tools {

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
-#include "core/error.h"
+#include "core/models/error.h"
 #include "core/io/text_report.h"
 #include "core/io/trajectory_csv.h"
-#include "core/quaternion_simulation.h"
-#include "core/units.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "core/models/units.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
 #include "tools/drogue/run_summary.h"

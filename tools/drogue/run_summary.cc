@@ -2,7 +2,7 @@
 
 #include <iomanip>
 
-#include "core/units.h"
+#include "core/models/units.h"
 
 namespace drogue::tools {
 

@@ -4,8 +4,8 @@
 
 #include <ostream>
 
-#include "core/case.h"
-#include "core/quaternion_simulation.h"
+#include "core/models/case.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::tools {

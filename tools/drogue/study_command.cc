@@ -6,10 +6,10 @@
 #include <sstream>
 #include <system_error>
 
-#include "core/error.h"
-#include "core/units.h"
+#include "core/models/error.h"
+#include "core/models/units.h"
 #include "tools/drogue/case_loading.h"
-#include "tools/drogue/freeze_study.h"
+#include "core/compare/freeze_study.h"
 #include "tools/drogue/plotting.h"
 
 namespace drogue::tools {
@@ -43,7 +43,7 @@ CLI::App* RegisterStudyCommand(CLI::App& app, StudyFreezeOptions& options) {
 int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
   try {
     core::Case c = LoadCase(options.case_path, options.case_index);
-    CheckConvertible(c);
+    core::compare::CheckConvertible(c);
     for (double e : options.epsi) {
       if (!(e >= 0 && e < 1)) {
         throw core::InputError("--epsi " + std::to_string(e) + ": EPSI must lie in [0, 1)");
@@ -65,26 +65,26 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     if (ec || !fs::is_directory(dir)) {
       throw core::InputError("-o " + options.output_dir + ": cannot create the output directory");
     }
-    FreezeStudySweep sweep;
+    core::compare::FreezeStudySweep sweep;
     for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::units::kRadianPerDegree);
     sweep.epsi = options.epsi;
     sweep.dt1 = options.dt1;
-    ComparisonSettings settings;
+    core::compare::ComparisonSettings settings;
     settings.rtol = options.rtol;
     settings.atol = options.atol;
     settings.error_factor = 0;  // a sweep: the reference's error is checked by `compare`
     settings.legacy.single_precision_trig = !options.double_trig;
-    const std::vector<FreezeStudyRow> rows = RunFreezeStudy(c, sweep, settings);
+    const std::vector<core::compare::FreezeStudyRow> rows = core::compare::RunFreezeStudy(c, sweep, settings);
 
     std::ostringstream text;
     text << "freeze-window study: " << c.title << " (" << options.case_path << ")\n"
          << "reference: quaternion DP5(4), rtol = " << options.rtol << ", atol = " << options.atol
          << "; growth = error at the first row after the window − error at the last before\n\n";
-    WriteFreezeStudyTable(text, rows, c.units);
+    core::compare::WriteFreezeStudyTable(text, rows, c.units);
     std::ofstream txt(dir / "freeze_study.txt");
     txt << text.str();
     std::ofstream csv(dir / "freeze_study.csv");
-    WriteFreezeStudyCsv(csv, rows, c.units);
+    core::compare::WriteFreezeStudyCsv(csv, rows, c.units);
     txt.close();
     csv.close();  // complete on disk before the plot script reads it
     if (!txt || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write");

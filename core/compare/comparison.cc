@@ -1,0 +1,113 @@
+#include "core/compare/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/models/error.h"
+#include "core/quaternion/rigid_body_dynamics.h"
+
+namespace drogue::core::compare {
+namespace {
+
+/// The legacy step near vertical is DT1/5 (ETA1 cut, listing lines 659–660): the reference
+/// writes rows on that grid so that every legacy row time has one.
+constexpr double kReferenceGridDivisor = 5.0;
+
+/// Rows of the two runs are the same time when within this fraction of the reference grid
+/// spacing: far above the legacy's accumulated rounding of t += DT (~1e-13 s over a run) and
+/// far below the spacing itself.
+constexpr double kTimeMatchFraction = 1e-6;
+
+/// cos θ below which the 1974 Euler rates of the initial body rates are undefined (the
+/// legacy's own start check, legacy_euler/simulation.cc).
+constexpr double kVerticalStartCosine = 1e-12;
+
+/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/(5·`refine`) up to `t_end`.
+core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
+                                        double rtol, double atol,
+                                        std::vector<core::OutputRow>* rows,
+                                        core::io::TrajectoryCsvWriter* csv, int refine = 1) {
+  core::Case rc = c;
+  rc.control.automatic_step = false;  // the grid only: DP5(4) physics does not read DT1
+  rc.control.dt1 = dt1 / (kReferenceGridDivisor * refine);
+  rc.control.dtp = 1;
+  core::QuaternionOptions qo;
+  qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
+  qo.rtol = rtol;
+  qo.atol = atol;
+  qo.t_end = t_end;
+  return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
+    rows->push_back(r);
+    if (csv != nullptr) csv->Write(r);
+  });
+}
+
+}  // namespace
+
+bool Comparison::failed() const {
+  return legacy.reason == legacy_euler::EndReason::kError ||
+         reference.reason == core::QuaternionEndReason::kError ||
+         loose.reason == core::QuaternionEndReason::kError;
+}
+
+void CheckConvertible(const core::Case& c) {
+  if (std::abs(std::cos(c.initial.theta)) < kVerticalStartCosine) {
+    throw core::InputError(
+        "initial.THEE = ±90 deg: the case cannot be converted; at the Euler singularity the "
+        "1974 rates (PSIDE, PHIDE) of the initial body rates are undefined, so the legacy "
+        "run cannot start and the quaternion start cannot be matched to it");
+  }
+}
+
+Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
+                         core::io::TrajectoryCsvWriter* legacy_csv,
+                         core::io::TrajectoryCsvWriter* reference_csv) {
+  CheckConvertible(c);
+  Comparison out;
+  // Legacy run, every row kept (its FROZEN column is what the windows are checked against).
+  out.legacy = legacy_euler::RunLegacy(c, settings.legacy, [&](const core::OutputRow& r) {
+    out.legacy_rows.push_back(r);
+    if (legacy_csv != nullptr) legacy_csv->Write(r);
+  });
+  // Reference and its error estimate, on the legacy's DT1/5 grid up to the legacy's end.
+  const double dt1 = out.legacy.dt1;
+  out.t_end = std::min(c.control.ttt, out.legacy.t_end);
+  out.reference = RunReference(c, dt1, out.t_end, settings.rtol, settings.atol,
+                               &out.reference_rows, reference_csv);
+  const double time_tolerance = kTimeMatchFraction * dt1 / kReferenceGridDivisor;
+  std::vector<core::compare::FreezeWindowInput> windows;
+  for (const legacy_euler::FreezeWindow& w : out.legacy.windows) {
+    windows.push_back(
+        {w.t_enter, w.t_exit, w.true_enter, w.true_exit, w.tniny, w.frozen_evaluations});
+  }
+  out.divergence = core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, windows,
+                                                 settings.thresholds, time_tolerance);
+  if (settings.exact != nullptr) {
+    const core::ForebodyData& fb = c.forebody;
+    // Torque-free about O: the validation cases put the c.g. at O (no offsets).
+    const Eigen::Matrix3d I_B =
+        core::InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
+    out.exact = core::compare::CalcExactErrors(*settings.exact, settings.exact_interpolation,
+                                               I_B, out.legacy_rows, out.reference_rows,
+                                               out.divergence, time_tolerance);
+  }
+  if (settings.error_factor > 0) {
+    std::vector<core::OutputRow> loose_rows;
+    out.loose = RunReference(c, dt1, out.t_end, settings.rtol * settings.error_factor,
+                             settings.atol * settings.error_factor, &loose_rows, nullptr);
+    core::compare::ReferenceError re;
+    re.loose_difference =
+        core::compare::MaxDifferences(loose_rows, out.reference_rows, time_tolerance);
+    re.tolerance_ratio = 1.0 / settings.error_factor;
+    std::vector<core::OutputRow> fine_rows;
+    const core::QuaternionRunSummary fine = RunReference(
+        c, dt1, out.t_end, settings.rtol, settings.atol, &fine_rows, nullptr, /*refine=*/2);
+    if (fine.reason == core::QuaternionEndReason::kError) out.loose = fine;  // report it
+    re.grid_difference =
+        core::compare::MaxDifferences(fine_rows, out.reference_rows, time_tolerance);
+    out.divergence.reference_error = re;
+  }
+  return out;
+}
+
+}  // namespace drogue::core::compare

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// One comparison run: the case through the 1974 formulation and through the quaternion
+/// reference (DP5(4) at a tight tolerance, rows on the legacy's DT1/5 grid), with the
+/// reference's own error estimated by a looser rerun, and their divergence (core/compare).
+/// Shared by `drogue compare` and `drogue study freeze`.
+
+#include <optional>
+#include <vector>
+
+#include "core/models/case.h"
+#include "core/compare/divergence.h"
+#include "core/compare/exact_reference.h"
+#include "core/io/trajectory_csv.h"
+#include "core/output/output_schema.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "legacy_euler/simulation.h"
+
+namespace drogue::core::compare {
+
+/// How to run a comparison.
+struct ComparisonSettings {
+  double rtol = 1e-10;          ///< reference DP5(4) relative tolerance
+  double atol = 1e-10;          ///< reference DP5(4) absolute tolerance (SI state)
+  double error_factor = 100.0;  ///< the error-estimate rerun is this much looser; 0: none
+  legacy_euler::LegacyOptions legacy;  ///< trigonometry precision, DT1 override …
+  core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
+  /// An exact single-body history to measure both formulations against (not owned; null:
+  /// none), and how it is evaluated between its samples.
+  const core::compare::ExactReference* exact = nullptr;
+  core::compare::ExactInterpolation exact_interpolation =
+      core::compare::ExactInterpolation::kTorqueFree;
+};
+
+/// What a comparison produced.
+struct Comparison {
+  legacy_euler::RunSummary legacy;
+  core::QuaternionRunSummary reference;
+  core::QuaternionRunSummary loose;  ///< the error-estimate rerun (empty when not run)
+  std::vector<core::OutputRow> legacy_rows, reference_rows;
+  core::compare::Divergence divergence;
+  std::optional<core::compare::ExactErrors> exact;  ///< with ComparisonSettings::exact
+  double t_end = 0;  ///< [s] compared up to here (the earlier of TTT and the legacy's end)
+  bool failed() const;  ///< a run stopped with a RunError part-way
+};
+
+/// Throws core::InputError when the case cannot be converted between the formulations: a
+/// start at θ = ±90°, where the 1974 Euler rates of the initial body rates are undefined.
+void CheckConvertible(const core::Case& c);
+
+/// Runs both formulations on `c` and compares them. Rows also go to the CSV writers when
+/// given. Calls CheckConvertible first.
+Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
+                         core::io::TrajectoryCsvWriter* legacy_csv = nullptr,
+                         core::io::TrajectoryCsvWriter* reference_csv = nullptr);
+
+}  // namespace drogue::core::compare

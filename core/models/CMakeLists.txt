@@ -1,0 +1,19 @@
+# drogue_models: every physical model both formulations share.
+add_library(drogue_models
+  added_mass.cc
+  aero_loads.cc
+  aero_table.cc
+  atmosphere.cc
+  automatic_step.cc
+  case_models.cc
+  parachute_inflation.cc
+  tether_spring.cc
+  units.cc
+)
+add_library(drogue::models ALIAS drogue_models)
+set_target_properties(drogue_models PROPERTIES EXPORT_NAME models)
+target_include_directories(drogue_models PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Ceres is used for its header-only ceres::Jet: its headers, without linking glog.
+target_link_libraries(drogue_models PUBLIC Eigen3::Eigen drogue_ceres_headers)
+target_compile_options(drogue_models PRIVATE ${DROGUE_WARNINGS})

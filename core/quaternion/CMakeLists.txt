@@ -1,0 +1,10 @@
+# drogue_quaternion: the Newton-Euler formulation of both bodies with unit quaternions.
+add_library(drogue_quaternion
+  quaternion_jacobian.cc
+  quaternion_model.cc
+  quaternion_simulation.cc
+)
+add_library(drogue::quaternion ALIAS drogue_quaternion)
+set_target_properties(drogue_quaternion PROPERTIES EXPORT_NAME quaternion)
+target_link_libraries(drogue_quaternion PUBLIC drogue::models drogue::output drogue::numerics)
+target_compile_options(drogue_quaternion PRIVATE ${DROGUE_WARNINGS})

@@ -1,0 +1,163 @@
+#include "core/quaternion/quaternion_model.h"
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "core/models/case_models.h"
+#include "core/models/error.h"
+
+namespace drogue::core {
+namespace {
+
+Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
+  return Eigen::Vector3d(a[0], a[1], a[2]);
+}
+
+}  // namespace
+
+QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o) {
+  QuaternionModel m;
+  const ForebodyData& fb = c.forebody;
+  m.forebody_mass = fb.weight / kListingG0;
+  if (!(m.forebody_mass > 0)) {
+    throw InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
+  }
+  m.p_BoBcm_B = ToVector(fb.p_BoBcm_B);
+  m.p_BoBt_B = ToVector(fb.p_BoBt_B);
+  // I_O (about the body axes at O, 1974 sign of the products) → I_cm by the parallel-axis
+  // theorem: I_O = I_cm + M (|r|² 1 − r rᵀ).
+  const Eigen::Matrix3d I_O =
+      InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
+  const Eigen::Vector3d& r = m.p_BoBcm_B;
+  m.I_Bcm_B = I_O - m.forebody_mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                       r * r.transpose());
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.I_Bcm_B).eigenvalues().minCoeff() <= 0) {
+    throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) is "
+                     "not positive definite");
+  }
+  if (c.forebody_aero) {
+    m.f_tables = MakeForebodyAeroTables(*c.forebody_aero);
+    m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
+  }
+  m.mass_rates = o.mass_rates;
+  if (c.decelerator) {
+    m.has_decelerator = true;
+    m.inflation = MakeInflationParams(c);
+    m.mass_model = MakeDeceleratorMassModel(MakeDeceleratorMassParams(c));
+    if (c.decelerator->aero) {
+      m.p_tables = MakeDeceleratorAeroTables(*c.decelerator->aero);
+      m.p_params.reference_length = c.decelerator->body.dp;
+      m.p_params.cg_to_confluence = m.mass_model.confluence_distance;
+    }
+    if (c.decelerator->tether.constant) {
+      m.tether_lin = MakeLinearTetherParams(c);
+    } else {
+      m.tether_q = MakeQuasilinearTetherParams(c);
+    }
+    // The rigid decelerator's inertia: IXPB, IYPB at T0 (the apparent-mass model carries
+    // their change as the canopy inflates). Evaluated with no latch: at T0 the automatic
+    // model is before (or at) TOTR0, where SP = SPR0.
+    const InflationState unlatched;
+    const InflationOutput<double> in =
+        EvaluateInflation<double>(m.inflation, unlatched, c.control.t0, 0.0);
+    const DeceleratorMassProperties<double> mp = CalcDeceleratorMassProperties(
+        m.mass_model, in.area, in.area_rate, CalcAtmosphere1962(c.initial.p_IBo_I[2]).density,
+        0.0);
+    m.ixpb0 = mp.ixpb;
+    m.iypb0 = mp.iypb;
+  }
+  return m;
+}
+
+double RunStep(const Case& c) {
+  const double dt1 = CaseStep(c);
+  if (!(dt1 > 0)) throw InputError("item mm: DT1 = " + std::to_string(dt1) + " must be positive");
+  return dt1;
+}
+
+namespace {
+
+void WriteBody(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Matrix3d& R_IB,
+               const Eigen::Vector3d& w_B, int offset, Eigen::VectorXd* x) {
+  using Idx = RigidBodyStateIndex;
+  x->segment<3>(offset + Idx::kPx) = p;
+  x->segment<3>(offset + Idx::kVx) = v;
+  Eigen::Quaterniond q(R_IB);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;  // scalar part ≥ 0 (either sign is the same attitude)
+  (*x)(offset + Idx::kQ0) = q.w();
+  (*x)(offset + Idx::kQ0 + 1) = q.x();
+  (*x)(offset + Idx::kQ0 + 2) = q.y();
+  (*x)(offset + Idx::kQ0 + 3) = q.z();
+  x->segment<3>(offset + Idx::kWx) = w_B;
+}
+
+}  // namespace
+
+Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
+  const core::InitialState& ic = c.initial;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.has_decelerator ? 26 : 13);
+  const Eigen::Matrix3d C = RotationBIFrom1974({ic.psi, ic.theta, ic.phi});
+  const Eigen::Matrix3d R_IB = C.transpose();
+  const Eigen::Vector3d w_B = ToVector(ic.w_IB_B);
+  const Eigen::Vector3d p_IBo_I = ToVector(ic.p_IBo_I);
+  // XD = V·CGAM·CCHI, YD = V·CGAM·SCHI, ZD = V·SGAM: the velocity of O.
+  const Eigen::Vector3d v_IBo_I(ic.v * std::cos(ic.gam) * std::cos(ic.chi),
+                                ic.v * std::cos(ic.gam) * std::sin(ic.chi),
+                                ic.v * std::sin(ic.gam));
+  const Eigen::Vector3d p_IBcm_I = p_IBo_I + R_IB * m.p_BoBcm_B;
+  const Eigen::Vector3d v_IBcm_I = v_IBo_I + R_IB * w_B.cross(m.p_BoBcm_B);
+  WriteBody(p_IBcm_I, v_IBcm_I, R_IB, w_B, 0, &x);
+  if (m.has_decelerator) {
+    const double spp = std::sin(ic.psi_p), cpp = std::cos(ic.psi_p);
+    const double stp = std::sin(ic.theta_p), ctp = std::cos(ic.theta_p);
+    Eigen::Matrix3d Cp;  // [Cp] of eq. (6): R_PI
+    Cp << cpp * ctp, -spp * ctp, stp, spp, cpp, 0.0, -cpp * stp, spp * stp, ctp;
+    const Eigen::Vector3d p_IBt_I = p_IBo_I + R_IB * m.p_BoBt_B;
+    const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
+                         m.mass_model.confluence_distance;
+    const Eigen::Vector3d p_IPo_I = p_IBt_I - reach * Cp.row(0).transpose();
+    const Eigen::Vector3d v_IPo_I(ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p),
+                                  ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p),
+                                  ic.vp * std::sin(ic.gam_p));
+    // ω_P = (−ψ̇p sθp, −θ̇p, −ψ̇p cθp) (eq. 15–17; no roll of its own at the start).
+    const Eigen::Vector3d w_P(-ic.psi_p_dot * stp, -ic.theta_p_dot, -ic.psi_p_dot * ctp);
+    WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, &x);
+  }
+  return x;
+}
+
+
+TetheredSystemParameters MakePairParameters(const QuaternionModel& m) {
+  TetheredSystemParameters p;
+  p.forebody.mass = m.forebody_mass;
+  p.forebody.I_Bcm_B = m.I_Bcm_B;
+  p.forebody.p_BoBcm_B = m.p_BoBcm_B;
+  p.p_BoBt_B = m.p_BoBt_B;
+  p.decelerator.mass = m.mass_model.real_mass;
+  p.decelerator.axial_inertia = m.ixpb0;
+  p.decelerator.transverse_inertia = m.iypb0;
+  p.decelerator.confluence_distance = m.mass_model.confluence_distance;
+  p.g_I = Eigen::Vector3d::Zero();  // gravity g(Z) comes through CaseLoads
+  return p;
+}
+
+CaseParameters<double> CaseParametersOf(const QuaternionModel& m) {
+  CaseParameters<double> p;
+  p.tether_stiffness_scale = 1.0;
+  p.tether_damping_ratio = m.tether_q ? m.tether_q->damping_ratio : 0.0;
+  return p;
+}
+
+AloneSystem MakeCaseAloneSystem(const QuaternionModel& m) {
+  RigidBodyParameters body;
+  body.mass = m.forebody_mass;
+  body.I_Bcm_B = m.I_Bcm_B;
+  body.p_BoBcm_B = m.p_BoBcm_B;
+  return AloneSystem(body, Eigen::Vector3d::Zero(), CaseLoads{&m});
+}
+
+}  // namespace drogue::core

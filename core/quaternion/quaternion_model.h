@@ -1,0 +1,348 @@
+#pragma once
+/// @file
+/// The full-physics quaternion right-hand side of a Case, as a reusable model: the immutable
+/// QuaternionModel built from the Case, the shared models wired to core/tethered_system.h
+/// (aero of both bodies, the drag-area history at the given time, apparent mass, the
+/// quasilinear tether, g(Z)), and its exact Jacobians through ceres::Jet.
+///
+/// RunQuaternion (core/quaternion_simulation.h) integrates this model; here it is exposed so
+/// that ∂ẋ/∂x and ∂ẋ/∂p can be formed at any state (linearization, modes, sensitivities).
+///
+/// Jacobian spaces (STYLE §4):
+/// - raw: ∂ẋ/∂x in the flattened state of core/tethered_system.h (26 or 13 numbers, each
+///   quaternion as 4 components Q0..Q3);
+/// - tangent: 24 (or 12) numbers, per body (δp_I, δv_I, δθ_B, δω_B), the attitude perturbed
+///   on the right, q = q̄ ⊗ exp(δθ/2) (δθ in body axes). Modes and eigenvalues belong here.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "core/models/added_mass.h"
+#include "core/models/aero_loads.h"
+#include "core/models/aero_table.h"
+#include "core/models/atmosphere.h"
+#include "core/models/case.h"
+#include "core/models/parachute_inflation.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/scalar_part.h"
+#include "core/models/tether_spring.h"
+#include "core/quaternion/tethered_system.h"
+
+namespace drogue::core {
+
+/// Half-width of the central time difference for İXPB, İYPB (kKirchhoff) [s]: the mass
+/// properties are smooth in t within an inflation phase on a scale of TFI ~ 0.1–1 s, so the
+/// truncation error (∝ δ²) is ~1e-12 relative while the rounding error (∝ ε/δ) is ~1e-10.
+constexpr double kInertiaRateTimeStep = 1e-6;
+
+// ---------------------------------------------------------------------------------------
+// The immutable model of one run (Pinocchio's model), plus pointers to the two things the
+// run mutates between steps: the latched inflation state and the clamping log.
+// ---------------------------------------------------------------------------------------
+
+struct QuaternionModel {
+  double forebody_mass = 0;          ///< [kg] M = WT/G0
+  Eigen::Vector3d p_BoBcm_B;         ///< [m]
+  Eigen::Vector3d p_BoBt_B;          ///< [m]
+  Eigen::Matrix3d I_Bcm_B;           ///< [kg m²] about the c.g.
+  std::optional<ForebodyAeroTables> f_tables;
+  ForebodyAeroParams f_params;
+
+  bool has_decelerator = false;
+  InflationParams inflation;
+  DeceleratorMassModel mass_model;
+  std::optional<DeceleratorAeroTables> p_tables;
+  DeceleratorAeroParams p_params;
+  std::optional<QuasilinearTetherParams> tether_q;
+  std::optional<LinearTetherParams> tether_lin;
+  double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
+  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
+
+  const InflationState* inflation_state = nullptr;  ///< owned by the run
+  ClampLog* clamp = nullptr;                        ///< owned by the run
+};
+
+/// Altitude, air and gravity at O, and O's velocity.
+template <typename T>
+struct ForebodyAir {
+  Vector3<T> v_IBo_I;  ///< [m/s]
+  T altitude;          ///< [m] Z of O
+  AtmosphereSample<T> atm;
+  T g;                 ///< [m/s²]
+};
+
+template <typename T>
+ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinematics<T>& fb) {
+  ForebodyAir<T> out;
+  const Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
+  out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
+  out.altitude = fb.PointPosition(p_BcmBo_B).z();
+  out.atm = CalcAtmosphere1962(out.altitude);
+  out.g = CalcGravity(out.altitude);
+  return out;
+}
+
+/// Everything the decelerator models need at one instant.
+template <typename T>
+struct DeceleratorEnvironment {
+  ForebodyAir<T> air;
+  Vector3<T> v_P;  ///< [m/s] air-relative velocity of Po, decelerator axes (XPBD, YPBD, ZPBD)
+  InflationOutput<T> inflation;
+  DeceleratorMassProperties<T> mass;
+};
+
+template <typename T>
+DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m, double t,
+                                                     const RigidBodyKinematics<T>& fb,
+                                                     const RigidBodyKinematics<T>& dc) {
+  DeceleratorEnvironment<T> e;
+  e.air = CalcForebodyAir(m, fb);
+  e.v_P = dc.R_IB.transpose() * dc.v_IBcm_I;
+  e.inflation = EvaluateInflation<T>(m.inflation, *m.inflation_state, T(t), e.v_P.x());
+  // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
+  e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
+                                         e.inflation.area_rate, e.air.atm.density,
+                                         e.inflation.inflow_velocity);
+  return e;
+}
+
+/// Parameters of the full-physics right-hand side for which ∂ẋ/∂p can be taken: they arrive
+/// as the scalar P (double, or a ceres::Jet seeded on them). CaseParametersOf(model) gives
+/// the case's values, which reproduce the plain run exactly.
+template <typename P>
+struct CaseParameters {
+  P tether_stiffness_scale{1.0};  ///< [-] multiplies the spring part TENS (and so KS)
+  P tether_damping_ratio{0.0};    ///< [-] c/c_cr of the quasilinear law (1974: CCRIT)
+};
+inline constexpr int kCaseParameterCount = 2;  ///< number of fields of CaseParameters
+
+/// The tether law: quasilinear with CSIGP and MPL of the current evaluation, or constant;
+/// its stiffness scale and damping ratio are the P-valued CaseParameters.
+template <typename P = double>
+struct CaseTetherLaw {
+  const QuaternionModel* model = nullptr;
+  CaseParameters<P> parameters;
+
+  double unstretched_length() const {
+    return model->tether_q ? model->tether_q->tether_rest_length
+                           : model->tether_lin->rest_length;
+  }
+  template <typename T>
+  TetherLoad<T> CalcLoad(double t, const RigidBodyKinematics<T>& fb,
+                         const RigidBodyKinematics<T>& dc, const T& length,
+                         const T& length_rate) const {
+    if (model->tether_lin) {
+      const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
+      return CalcLoadWith(length, length_rate, none);
+    }
+    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, dc);
+    return CalcLoadWith(length, length_rate, &e);
+  }
+  template <typename T>
+  T CalcTension(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
+                const T& length, const T& length_rate) const {
+    return CalcLoad(t, fb, dc, length, length_rate).total;  // TPD = TENS + DAMP
+  }
+  /// As CalcTension, with the evaluation's environment (CaseLoads::CalcEnvironment).
+  template <typename T>
+  T CalcTension(double, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+                const T& length, const T& length_rate,
+                const DeceleratorEnvironment<T>& e) const {
+    return CalcLoadWith(length, length_rate, &e).total;
+  }
+
+ private:
+  // The law given the environment `e` (read only by the quasilinear law; may be null for the
+  // constant one).
+  template <typename T>
+  TetherLoad<T> CalcLoadWith(const T& length, const T& length_rate,
+                             const DeceleratorEnvironment<T>* e) const {
+    const T scale(parameters.tether_stiffness_scale);
+    if (model->tether_lin) {
+      return CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
+    }
+    return CalcQuasilinearTetherLoad(*model->tether_q, e->mass.csigp, length, length_rate,
+                                     e->mass.mpl, scale, T(parameters.tether_damping_ratio));
+  }
+};
+
+/// Apparent masses and inertias from CalcDeceleratorMassProperties: MPAL, MPAS, and the part
+/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia).
+struct CaseApparentMass {
+  static constexpr bool kIsZero = false;
+  const QuaternionModel* model = nullptr;
+
+  template <typename T>
+  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& fb,
+                       const RigidBodyKinematics<T>& dc) const {
+    return Calc<T>(t, fb, dc, CalcDeceleratorEnvironment(*model, t, fb, dc));
+  }
+  /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
+  template <typename T>
+  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+                       const DeceleratorEnvironment<T>& e) const {
+    const QuaternionModel& m = *model;
+    ApparentMass<T> a;
+    a.axial_mass = e.mass.mpal;
+    a.transverse_mass = e.mass.mpas;
+    a.axial_inertia = e.mass.ixpb - m.ixpb0;
+    a.transverse_inertia = e.mass.iypb - m.iypb0;
+    if (m.mass_rates == ApparentMassRates::kKirchhoff) {
+      a.axial_mass_rate = e.mass.dmd;
+      const double sp = ScalarPart(e.inflation.area);
+      a.transverse_mass_rate =
+          sp > 0 ? T(0.5 * m.mass_model.ay * e.mass.mpas * e.inflation.area_rate /
+                     e.inflation.area)
+                 : T(0.0);
+      // İXPB, İYPB: central difference in time of the area-driven properties (same air).
+      const double h = kInertiaRateTimeStep;
+      auto at = [&](double ts) {
+        const InflationOutput<T> in =
+            EvaluateInflation<T>(m.inflation, *m.inflation_state, T(ts), e.v_P.x());
+        return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
+                                             e.air.atm.density, in.inflow_velocity);
+      };
+      // Stay inside t's reefing stage: across a stage boundary the area history has a kink
+      // (and the next stage's XPBDI is not latched yet), so take the one-sided difference.
+      double t_hi = t + h, t_lo = t - h;
+      if (m.inflation.mode == InflationMode::kAutomatic) {
+        const int stage = inflation_internal::FindStage(m.inflation, t);
+        if (inflation_internal::FindStage(m.inflation, t_hi) != stage) t_hi = t;
+        if (inflation_internal::FindStage(m.inflation, t_lo) != stage) t_lo = t;
+      }
+      const DeceleratorMassProperties<T> plus = at(t_hi), minus = at(t_lo);
+      a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (t_hi - t_lo);
+      a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (t_hi - t_lo);
+    }
+    return a;
+  }
+};
+
+/// Forebody and decelerator aerodynamic loads, plus gravity g(Z) (the systems' uniform
+/// gravity is set to zero so that the listing's altitude-dependent gravity is used). It also
+/// provides the pair's per-evaluation environment (core/tethered_system.h): the air at O,
+/// the drag-area history and the mass properties, computed once per derivative and shared
+/// with CaseTetherLaw and CaseApparentMass.
+struct CaseLoads {
+  const QuaternionModel* model = nullptr;
+
+  template <typename T>
+  DeceleratorEnvironment<T> CalcEnvironment(double t, const RigidBodyKinematics<T>& fb,
+                                            const RigidBodyKinematics<T>& dc) const {
+    return CalcDeceleratorEnvironment(*model, t, fb, dc);
+  }
+
+  template <typename T>
+  void CalcLoads(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
+                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
+    if (dc == nullptr) {  // the forebody alone: its air only
+      const DeceleratorEnvironment<T>* none = nullptr;
+      CalcLoadsWith(CalcForebodyAir(*model, fb), fb, dc, none, fb_load, dc_load);
+      return;
+    }
+    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, *dc);
+    CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
+  }
+  /// As above, with the evaluation's environment `e` (of CalcEnvironment; dc is not null).
+  template <typename T>
+  void CalcLoads(double, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
+                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load,
+                 const DeceleratorEnvironment<T>& e) const {
+    CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
+  }
+
+ private:
+  // The loads given the air at O and, with a decelerator, its environment.
+  template <typename T>
+  void CalcLoadsWith(const ForebodyAir<T>& air, const RigidBodyKinematics<T>& fb,
+                     const RigidBodyKinematics<T>* dc, const DeceleratorEnvironment<T>* env,
+                     BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
+    using std::sqrt;
+    const QuaternionModel& m = *model;
+    const Matrix3<T> R_BI = fb.R_IB.transpose();
+    // Aerodynamics at O: the force acts at O (p_BoQ_B = 0), its torque about O is a couple.
+    fb_load->p_BoQ_B.setZero();
+    fb_load->f_B.setZero();
+    fb_load->tau_B.setZero();
+    if (m.f_tables) {
+      const Vector3<T> v_B = R_BI * air.v_IBo_I;
+      const T v2 = air.v_IBo_I.squaredNorm();
+      const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
+      const T q = 0.5 * air.atm.density * v2;
+      const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(
+          m.f_params, *m.f_tables, v_B, fb.w_IB_B, q, T(v / air.atm.speed_of_sound), m.clamp);
+      fb_load->f_B = aero.f_Bo_B;
+      fb_load->tau_B = aero.t_Bo_B;
+    }
+    // Weight at the c.g., moved to O: force plus the couple p_BoBcm × W.
+    const Vector3<T> w_B = R_BI * Vector3<T>(T(0.0), T(0.0), -m.forebody_mass * air.g);
+    fb_load->f_B += w_B;
+    fb_load->tau_B += m.p_BoBcm_B.template cast<T>().cross(w_B);
+
+    if (dc == nullptr) return;
+    const DeceleratorEnvironment<T>& e = *env;
+    const bool legacy_flux = m.mass_rates == ApparentMassRates::kLegacyMassFlux;
+    const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
+    dc_load->p_BoQ_B.setZero();
+    dc_load->f_B = Vector3<T>(-flux_load, T(0.0), T(0.0));
+    dc_load->tau_B.setZero();
+    if (m.p_tables) {
+      const T vp2 = e.v_P.squaredNorm();
+      const T vp = ScalarPart(vp2) > 0 ? T(sqrt(vp2)) : T(0.0);
+      const T qp = 0.5 * e.air.atm.density * vp2;
+      // θ̇p of the 1974 damping term: in its kinematics ω_P,y = −θ̇p.
+      const T pitch_rate = -dc->w_IB_B.y();
+      const DeceleratorAeroLoads<T> aero = CalcDeceleratorAeroLoads<T>(
+          m.p_params, *m.p_tables, e.v_P, pitch_rate, qp, T(vp / e.air.atm.speed_of_sound),
+          e.inflation.area, flux_load, m.clamp);
+      dc_load->f_B = aero.f_Po_P;
+      dc_load->tau_B = aero.t_Po_P;
+    }
+    const Matrix3<T> R_PI = dc->R_IB.transpose();
+    dc_load->f_B +=
+        R_PI * Vector3<T>(T(0.0), T(0.0), -m.mass_model.real_mass * e.air.g);
+  }
+};
+
+/// The tethered pair with every model of the case; P is the scalar of its CaseParameters.
+template <typename P = double>
+using CasePairSystem = TetheredSystem<CaseTetherLaw<P>, CaseLoads, CaseApparentMass>;
+using PairSystem = CasePairSystem<double>;
+/// The forebody alone (a case without decelerator).
+using AloneSystem = SingleBodySystem<CaseLoads>;
+
+// ---------------------------------------------------------------------------------------
+// Building the model and the initial state.
+// ---------------------------------------------------------------------------------------
+
+/// The model of a Case (masses as the listing, inertia moved to the c.g., tables, inflation,
+/// apparent mass, tether law, and IXPB, IYPB at T0 as the rigid decelerator's inertia).
+/// inflation_state and clamp are left null: the owner sets them. Throws InputError.
+QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o);
+
+/// The RK4 step DT1 [s] of the case (automatic when OPDT = 1); throws InputError unless > 0.
+double RunStep(const Case& c);
+
+/// Initial state (26 or 13 elements) from the case's 1974 initial conditions; the
+/// decelerator is placed as legacy_euler::InitialLegacyState places it.
+Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m);
+
+/// The constant parameters of the pair's TetheredSystem (gravity zero: g(Z) is in CaseLoads).
+TetheredSystemParameters MakePairParameters(const QuaternionModel& m);
+
+/// The case's values of the differentiable parameters (scale 1, CCRIT of the case).
+CaseParameters<double> CaseParametersOf(const QuaternionModel& m);
+
+/// The pair system of a model with the given parameters (requires m.has_decelerator).
+template <typename P>
+CasePairSystem<P> MakeCasePairSystem(const QuaternionModel& m, const CaseParameters<P>& p) {
+  return CasePairSystem<P>(MakePairParameters(m), CaseTetherLaw<P>{&m, p}, CaseLoads{&m},
+                           CaseApparentMass{&m});
+}
+
+/// The single-body system of a model without decelerator.
+AloneSystem MakeCaseAloneSystem(const QuaternionModel& m);
+
+}  // namespace drogue::core

@@ -1,0 +1,469 @@
+#include "core/quaternion/quaternion_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "core/models/added_mass.h"
+#include "core/models/aero_loads.h"
+#include "core/models/aero_table.h"
+#include "core/models/atmosphere.h"
+#include "core/models/automatic_step.h"
+#include "core/models/case_models.h"
+#include "core/models/error.h"
+#include "core/numerics/integrators.h"
+#include "core/output/output_columns.h"
+#include "core/quaternion/quaternion_model.h"
+#include "core/models/parachute_inflation.h"
+#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/tether_spring.h"
+#include "core/quaternion/tethered_system.h"
+
+namespace drogue::core {
+
+Eigen::Matrix3d RotationBIFrom1974(const EulerAngles1974& a) {
+  const double spsi = std::sin(a.psi), cpsi = std::cos(a.psi);
+  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
+  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
+  Eigen::Matrix3d c;
+  c << cpsi * cthe, -spsi * cthe, sthe,
+      -cpsi * sthe * sphi + spsi * cphi, spsi * sthe * sphi + cpsi * cphi, cthe * sphi,
+      -cpsi * sthe * cphi - spsi * sphi, spsi * sthe * cphi - cpsi * sphi, cthe * cphi;
+  return c;
+}
+
+EulerAngles1974 ExtractEulerAngles1974(const Eigen::Matrix3d& c) {
+  EulerAngles1974 a;
+  a.theta = std::asin(std::clamp(c(0, 2), -1.0, 1.0));
+  if (std::hypot(c(0, 0), c(0, 1)) < kGimbalLockCosine) {
+    a.phi = 0.0;
+    a.psi = std::atan2(c(1, 0), c(1, 1));
+  } else {
+    a.psi = std::atan2(-c(0, 1), c(0, 0));
+    a.phi = std::atan2(c(1, 2), c(2, 2));
+  }
+  return a;
+}
+
+Eigen::Vector3d EulerRatesFromBodyRates1974(const EulerAngles1974& a,
+                                            const Eigen::Vector3d& w) {
+  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
+  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
+  const double thed = -w.y() * cphi + w.z() * sphi;
+  if (std::abs(cthe) < kGimbalLockCosine) return Eigen::Vector3d(-w.x() * sthe, thed, 0.0);
+  const double psid = -(w.y() * sphi + w.z() * cphi) / cthe;
+  return Eigen::Vector3d(psid, thed, w.x() + psid * sthe);
+}
+
+namespace {
+
+/// Window handed to LatchInflationState when a DP5(4) segment ends exactly on TOTRk [s]:
+/// any positive width works there since t == TOTRk; tiny so no other boundary is caught.
+constexpr double kLatchAtBoundaryWindow = 1e-9;
+
+// ---------------------------------------------------------------------------------------
+// Output rows.
+// ---------------------------------------------------------------------------------------
+
+/// CHIE = ATAN2(YD, XD); GAM = ATAN2(ZD, √(XD² + YD²)), π − GAM when XD < 0 (the listing).
+void PathAngles(const Eigen::Vector3d& v, double* gam, double* chi) {
+  *chi = std::atan2(v.y(), v.x());
+  *gam = std::atan2(v.z(), std::hypot(v.x(), v.y()));
+  if (v.x() < 0) *gam = units::kPi - *gam;
+}
+
+/// Ė u of the 1974 kinematics (the part of ω̇_B not from the Euler accelerations).
+Eigen::Vector3d EdotTimesRates(const EulerAngles1974& a, const Eigen::Vector3d& u) {
+  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
+  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
+  const double psid = u.x(), thed = u.y(), phid = u.z();
+  return Eigen::Vector3d(-psid * cthe * thed,
+                         psid * sthe * thed * sphi - psid * cthe * cphi * phid + thed * sphi * phid,
+                         psid * sthe * thed * cphi + psid * cthe * sphi * phid + thed * cphi * phid);
+}
+
+/// Fills every column the quaternion state defines; the rest are NaN (documented "empty").
+template <class System>
+void FillRow(const QuaternionModel& m, const System& system, double t,
+             const typename System::State& x, double* ks_reported, OutputRow* row_out) {
+  using RIdx = RigidBodyStateIndex;
+  OutputRow& r = *row_out;
+  r.fill(std::numeric_limits<double>::quiet_NaN());
+  typename System::State xdot;
+  system(t, x, xdot);
+  const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
+  const Eigen::Matrix3d R_BI = fb.R_IB.transpose();
+  const ForebodyAir<double> air = CalcForebodyAir(m, fb);
+  const Eigen::Vector3d p_BcmBo_B = -m.p_BoBcm_B;
+  const Eigen::Vector3d w = fb.w_IB_B;
+  const Eigen::Vector3d wdot = xdot.template segment<3>(RIdx::kWx);
+  const Eigen::Vector3d a_cm = xdot.template segment<3>(RIdx::kVx);
+  const Eigen::Vector3d p_O = fb.PointPosition(p_BcmBo_B);
+  const Eigen::Vector3d a_O =
+      a_cm + fb.R_IB * (wdot.cross(p_BcmBo_B) + w.cross(w.cross(p_BcmBo_B)));
+  namespace c = col;
+  r[c::T] = t;
+  r[c::X] = p_O.x();
+  r[c::Y] = p_O.y();
+  r[c::Z] = p_O.z();
+  r[c::XD] = air.v_IBo_I.x();
+  r[c::YD] = air.v_IBo_I.y();
+  r[c::ZD] = air.v_IBo_I.z();
+  r[c::XDD] = a_O.x();
+  r[c::YDD] = a_O.y();
+  r[c::ZDD] = a_O.z();
+  const double v = air.v_IBo_I.norm();
+  r[c::V] = v;
+  r[c::AM] = v / air.atm.speed_of_sound;
+  r[c::DYPR] = 0.5 * air.atm.density * v * v;
+  PathAngles(air.v_IBo_I, &r[c::GAME], &r[c::CHIE]);
+  r[c::OMXBE] = w.x();
+  r[c::OMYBE] = w.y();
+  r[c::OMZBE] = w.z();
+
+  // Euler angles, rates and accelerations of the 1974 sequence from the quaternion state.
+  const EulerAngles1974 e = ExtractEulerAngles1974(R_BI);
+  const Eigen::Vector3d rates = EulerRatesFromBodyRates1974(e, w);
+  // ω̇ = E ü + Ė u  ⇒  ü = E⁻¹ (ω̇ − Ė u), E⁻¹ applied as the rates map.
+  const Eigen::Vector3d accels = EulerRatesFromBodyRates1974(e, wdot - EdotTimesRates(e, rates));
+  r[c::PSIE] = e.psi;
+  r[c::THEE] = e.theta;
+  r[c::PHIE] = e.phi;
+  r[c::PSIDE] = rates.x();
+  r[c::THEDE] = rates.y();
+  r[c::PHIDE] = rates.z();
+  r[c::PSIDDE] = accels.x();
+  r[c::THEDDE] = accels.y();
+  r[c::PHIDDE] = accels.z();
+
+  // Forebody aerodynamics (the same call as the derivative; recomputed for its outputs).
+  Eigen::Vector3d f_aero_B = Eigen::Vector3d::Zero(), t_aero_B = Eigen::Vector3d::Zero();
+  for (auto i : {c::CA, c::CN, c::CY, c::CLM, c::CLL, c::CLN, c::CLLP, c::CLMQ, c::CLNR,
+                 c::ALPE, c::PHIIE, c::PHIAE}) {
+    r[i] = 0.0;
+  }
+  if (m.f_tables) {
+    const auto fl = CalcForebodyAeroLoads<double>(m.f_params, *m.f_tables, R_BI * air.v_IBo_I,
+                                                  w, r[c::DYPR], r[c::AM], nullptr);
+    f_aero_B = fl.f_Bo_B;
+    t_aero_B = fl.t_Bo_B;
+    WriteForebodyAeroColumns(fl, r);
+  }
+  r[c::TXB] = t_aero_B.x();
+  r[c::TYB] = t_aero_B.y();
+  r[c::TZB] = t_aero_B.z();
+  const Eigen::Vector3d f_I =
+      fb.R_IB * f_aero_B + Eigen::Vector3d(0.0, 0.0, -m.forebody_mass * air.g);
+  r[c::FX] = f_I.x();
+  r[c::FY] = f_I.y();
+  r[c::FZ] = f_I.z();
+  // Generalized torques of the Euler formulation, Eᵀ τ (eq. 139–141), for comparison.
+  {
+    const double sthe = std::sin(e.theta), cthe = std::cos(e.theta);
+    const double sphi = std::sin(e.phi), cphi = std::cos(e.phi);
+    Eigen::Matrix3d E;
+    E << -sthe, 0.0, 1.0, -cthe * sphi, -cphi, 0.0, -cthe * cphi, sphi, 0.0;
+    const Eigen::Vector3d q = E.transpose() * t_aero_B;
+    r[c::QPSI] = q.x();
+    r[c::QTHE] = q.y();
+    r[c::QPHI] = q.z();
+  }
+  r[c::TNINY] = 0.0;
+  r[c::FROZEN] = 0.0;
+  r[c::Q0] = fb.q_IB.w();
+  r[c::Q1] = fb.q_IB.x();
+  r[c::Q2] = fb.q_IB.y();
+  r[c::Q3] = fb.q_IB.z();
+
+  if constexpr (System::kSize == TetheredStateIndex::kSize) {
+    using Idx = TetheredStateIndex;
+    const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
+    const DeceleratorEnvironment<double> env = CalcDeceleratorEnvironment(m, t, fb, dc);
+    const Eigen::Matrix3d R_PI = dc.R_IB.transpose();
+    r[c::XP] = dc.p_IBcm_I.x();
+    r[c::YP] = dc.p_IBcm_I.y();
+    r[c::ZP] = dc.p_IBcm_I.z();
+    r[c::XPD] = dc.v_IBcm_I.x();
+    r[c::YPD] = dc.v_IBcm_I.y();
+    r[c::ZPD] = dc.v_IBcm_I.z();
+    const Eigen::Vector3d a_P = xdot.template segment<3>(Idx::kVpx);
+    r[c::XPDD] = a_P.x();
+    r[c::YPDD] = a_P.y();
+    r[c::ZPDD] = a_P.z();
+    double chip = 0;
+    PathAngles(dc.v_IBcm_I, &r[c::GAMPE], &chip);
+    const double vp = dc.v_IBcm_I.norm();
+    r[c::AMP] = vp / env.air.atm.speed_of_sound;
+    r[c::DYPRP] = 0.5 * env.air.atm.density * vp * vp;
+    WriteInflationColumns(env.inflation, r);
+    WriteDeceleratorMassColumns(env.mass, r);
+
+    // Decelerator attitude from its X axis: x_P = R_IP e_x = (cψp cθp, −sψp cθp, sθp).
+    const Eigen::Vector3d x_P = dc.R_IB.col(0);
+    const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
+    r[c::THEPE] = std::asin(std::clamp(x_P.z(), -1.0, 1.0));
+    r[c::PSIPE] = std::atan2(-x_P.y(), x_P.x());
+    const double horizontal2 = x_P.x() * x_P.x() + x_P.y() * x_P.y();
+    if (horizontal2 > kGimbalLockCosine * kGimbalLockCosine) {
+      r[c::THEPDE] = x_P_dot.z() / std::sqrt(horizontal2);
+      r[c::PSIPDE] = (x_P.y() * x_P_dot.x() - x_P.x() * x_P_dot.y()) / horizontal2;
+    }
+
+    for (auto i : {c::CDAP, c::CNP, c::CMP, c::ALPPE}) r[i] = 0.0;
+    Eigen::Vector3d f_aero_P(-(m.mass_rates == ApparentMassRates::kLegacyMassFlux
+                                   ? env.mass.qmaxpb
+                                   : 0.0),
+                             0.0, 0.0);
+    Eigen::Vector3d t_aero_P = Eigen::Vector3d::Zero();
+    if (m.p_tables) {
+      const auto pl = CalcDeceleratorAeroLoads<double>(
+          m.p_params, *m.p_tables, env.v_P, -dc.w_IB_B.y(), r[c::DYPRP], r[c::AMP],
+          env.inflation.area, -f_aero_P.x(), nullptr);
+      f_aero_P = pl.f_Po_P;
+      t_aero_P = pl.t_Po_P;
+      r[c::CMP] = pl.cmp;
+      r[c::CNP] = pl.cnp;
+      r[c::ALPPE] = pl.alpha;
+      r[c::CDAP] = pl.cap * env.inflation.area;
+    }
+    r[c::TYPB] = t_aero_P.y();
+    r[c::TZPB] = t_aero_P.z();
+    const Eigen::Vector3d fp_I =
+        dc.R_IB * f_aero_P + Eigen::Vector3d(0.0, 0.0, -m.mass_model.real_mass * env.air.g);
+    r[c::FXP] = fp_I.x();
+    r[c::FYP] = fp_I.y();
+    r[c::FZP] = fp_I.z();
+    r[c::QPSIP] = -t_aero_P.z() * R_PI(2, 2);  // eq. (151), as the legacy reports it
+    r[c::QTHEP] = -t_aero_P.y();               // eq. (152)
+
+    // Tether: the same geometry and law as the derivative.
+    const TetherState<double> tether = system.CalcTether(t, fb, dc);
+    const double lt = std::sqrt(tether.length_squared);
+    r[c::LT] = lt;
+    const Eigen::Vector3d p_PoPc_P = system.p_PoPc_P();
+    const Eigen::Vector3d p_BcmBt_B = system.p_BcmBt_B();
+    const Eigen::Vector3d v_BtPc_I =
+        dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
+    const double ltd = lt > 0 ? tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
+    const TetherLoad<double> load =
+        system.tension_law().CalcLoad(t, fb, dc, lt, ltd);
+    *ks_reported = ReportedStiffness(load, *ks_reported);
+    r[c::KS] = *ks_reported;
+    r[c::TENS] = tether.slack ? 0.0 : load.tension;
+    r[c::TPD] = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
+    const Eigen::Vector3d f_tether_I =
+        lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d tpd_B = R_BI * f_tether_I;
+    r[c::TPDXB] = tpd_B.x();
+    r[c::TPDRB] = std::hypot(tpd_B.y(), tpd_B.z());
+    r[c::PULAN] = lt < system.tension_law().unstretched_length()
+                      ? units::kPi
+                      : std::atan2(r[c::TPDRB], r[c::TPDXB]);
+    r[c::QP0] = dc.q_IB.w();
+    r[c::QP1] = dc.q_IB.x();
+    r[c::QP2] = dc.q_IB.y();
+    r[c::QP3] = dc.q_IB.z();
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Integration.
+// ---------------------------------------------------------------------------------------
+
+template <class System>
+double AltitudeOfO(const QuaternionModel& m, const typename System::State& x) {
+  const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
+  return fb.PointPosition(Eigen::Vector3d(-m.p_BoBcm_B)).z();
+}
+
+template <class System>
+double AxialVelocity(const typename System::State& x) {
+  if constexpr (System::kSize == TetheredStateIndex::kSize) {
+    const RigidBodyKinematics<double> dc =
+        UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
+    return (dc.R_IB.transpose() * dc.v_IBcm_I).x();
+  } else {
+    static_cast<void>(x);
+    return 0.0;
+  }
+}
+
+/// Times after t where the drag-area history has a kink or jump (given the latched state).
+std::vector<double> InflationBreakpoints(const QuaternionModel& m, const InflationState& s) {
+  std::vector<double> out;
+  if (!m.has_decelerator) return out;
+  const InflationParams& p = m.inflation;
+  if (p.mode == InflationMode::kTable) return p.table_time;
+  for (int k = 0; k < kReefingBoundaryCount; ++k) out.push_back(p.start_time + p.stage_offset[k]);
+  for (int stage = 1; stage <= 3; ++stage) {
+    if (!s.latched[static_cast<std::size_t>(stage - 1)]) continue;
+    try {
+      const inflation_internal::StageTiming st = inflation_internal::CalcStageTiming(p, s, stage);
+      out.push_back(st.tinf);
+      out.push_back(st.toi);
+      out.push_back(st.toir);
+    } catch (const RunError&) {
+      // An empty or ill-timed stage: it throws again where it matters, in the derivative.
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+template <class System>
+QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const QuaternionModel& m,
+                         const System& system, InflationState* inflation_state,
+                         const QuaternionRowSink& sink) {
+  using State = typename System::State;
+  QuaternionRunSummary summary;
+  const double dt1 = RunStep(c);
+  const double dtp = std::max(1.0, std::round(c.control.dtp));
+  const double interval = dt1 * dtp;
+  summary.output_interval = interval;
+  const double t0 = c.control.t0;
+  const double t_end = o.t_end.value_or(c.control.ttt);
+  // Output index k covers t0 + k·interval ≤ t_end; the relative slack absorbs TTT written as
+  // a decimal multiple of the interval (e.g. 0.5 = 50 × 0.01 with rounding).
+  constexpr double kGridSlack = 1e-9;
+  const long n_rows = static_cast<long>(std::floor((t_end - t0) / interval + kGridSlack));
+  State x = MakeInitialState(c, m);
+  double ks = 0;
+  OutputRow row{};
+  const auto emit = [&](double t, const State& xs) -> bool {
+    FillRow(m, system, t, xs, &ks, &row);
+    sink(row);
+    ++summary.rows;
+    if (row[col::TENS] > summary.peak_tens) {
+      summary.peak_tens = row[col::TENS];
+      summary.peak_tens_time = t;
+    }
+    return row[col::Z] < c.control.hhh;  // the listing's constraint, checked at rows
+  };
+  const auto latch = [&](double t, double window, const State& xs) {
+    if (m.has_decelerator) {
+      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), inflation_state);
+    }
+  };
+  double t = t0;
+  try {
+    if (o.integrator == QuaternionIntegrator::kRk4) {
+      summary.integrator = "RK4";
+      const double h = o.dt.value_or(dt1);
+      if (!(h > 0)) throw InputError("--dt: the RK4 step must be positive");
+      const double ratio = interval / h;
+      const long per_row = std::lround(ratio);
+      // The output interval must be a whole number of steps (to rounding of decimal inputs).
+      constexpr double kWholeStepsTolerance = 1e-6;
+      if (per_row < 1 || std::abs(ratio - static_cast<double>(per_row)) > kWholeStepsTolerance) {
+        throw InputError("--dt: DT1·DTP = " + std::to_string(interval) +
+                         " s is not a whole number of RK4 steps of " + std::to_string(h) + " s");
+      }
+      summary.dt = interval / static_cast<double>(per_row);
+      const double hh = summary.dt;
+      bool stop = emit(t, x);
+      for (long k = 1; k <= n_rows && !stop; ++k) {
+        for (long i = 0; i < per_row; ++i) {
+          const double ts = t0 + (static_cast<double>((k - 1) * per_row + i)) * hh;
+          latch(ts, hh, x);  // XPBDI at step starts, as the listing
+          summary.rhs_evaluations += Rk4Step(system, ts, hh, &x);
+          ++summary.steps;
+        }
+        t = t0 + static_cast<double>(k) * interval;
+        if (!x.allFinite()) {
+          std::ostringstream msg;
+          msg << "state became non-finite at T = " << t << " s";
+          throw RunError(msg.str());
+        }
+        stop = emit(t, x);
+        if (stop) summary.reason = QuaternionEndReason::kAltitude;
+      }
+    } else {
+      summary.integrator = "DP5(4)";
+      DormandPrinceOptions dpo;
+      dpo.rtol = o.rtol;
+      dpo.atol = o.atol;
+      double h_guess = std::min(dt1, interval);
+      const auto noop = [](double, const State&) {};
+      latch(t, kLatchAtBoundaryWindow, x);
+      bool stop = emit(t, x);
+      for (long k = 1; k <= n_rows && !stop; ++k) {
+        const double t_row = t0 + static_cast<double>(k) * interval;
+        // Segments end on every inflation breakpoint inside this output interval.
+        while (t < t_row) {
+          double t_seg = t_row;
+          for (double b : InflationBreakpoints(m, *inflation_state)) {
+            if (b > t && b < t_seg) t_seg = b;
+          }
+          DormandPrinceOptions seg = dpo;
+          seg.initial_step = std::min(h_guess, t_seg - t);
+          DormandPrince54<System, State> stepper(system, seg);
+          if constexpr (System::kSize == TetheredStateIndex::kSize) {
+            StateEvent<State> stretch;
+            stretch.g = [&](double, const State& xs) {
+              using Idx = TetheredStateIndex;
+              const auto fb = UnpackRigidBody<double>(xs, Idx::kForebody);
+              const auto dc = UnpackRigidBody<double>(xs, Idx::kDecelerator);
+              const Eigen::Vector3d p =
+                  dc.PointPosition(system.p_PoPc_P()) - fb.PointPosition(system.p_BcmBt_B());
+              const double l0 = system.tension_law().unstretched_length();
+              return p.squaredNorm() - l0 * l0;
+            };
+            stepper.AddEvent(stretch);
+          }
+          const IntegrationStats st = stepper.Integrate(t, &x, t_seg, {}, noop);
+          summary.steps += st.accepted_steps;
+          summary.rejected_steps += st.rejected_steps;
+          summary.rhs_evaluations += st.rhs_evaluations;
+          if (st.accepted_steps > 0) {
+            h_guess = (t_seg - t) / static_cast<double>(st.accepted_steps);
+          }
+          t = t_seg;
+          latch(t, kLatchAtBoundaryWindow, x);  // XPBDI exactly at TOTRk
+        }
+        if (!x.allFinite()) {
+          std::ostringstream msg;
+          msg << "state became non-finite at T = " << t << " s";
+          throw RunError(msg.str());
+        }
+        stop = emit(t, x);
+        if (stop) summary.reason = QuaternionEndReason::kAltitude;
+      }
+    }
+  } catch (const RunError& e) {
+    summary.reason = QuaternionEndReason::kError;
+    summary.error = e.what();
+  }
+  summary.t_end = t;
+  summary.final_state = x;
+  summary.final_inflation_state = *inflation_state;
+  if (m.clamp != nullptr && !m.clamp->empty()) {
+    std::istringstream in(m.clamp->Summary());
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty()) summary.clamping.push_back(line);
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
+QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
+                                   const QuaternionRowSink& sink) {
+  QuaternionModel m = BuildModel(c, options);
+  InflationState inflation_state;
+  ClampLog clamp;
+  m.inflation_state = &inflation_state;
+  m.clamp = &clamp;
+  if (m.has_decelerator) {
+    const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
+    return Run(c, options, m, system, &inflation_state, sink);
+  }
+  const AloneSystem system = MakeCaseAloneSystem(m);
+  return Run(c, options, m, system, &inflation_state, sink);
+}
+
+}  // namespace drogue::core

@@ -1,0 +1,129 @@
+#pragma once
+/// @file
+/// The quaternion formulation run from a Case: the forebody (c.g. offset, full inertia) and
+/// the decelerator as two rigid bodies with unit quaternions (core/tethered_system.h), wired to
+/// the shared models exactly as legacy_euler/subr.cc wires them for the 1974 formulation:
+///
+/// - the 1962 atmosphere and the listing's gravity g(Z) at the forebody's altitude Z (of O),
+///   for both bodies (as the listing: DENS(Z) and G feed the decelerator too);
+/// - forebody aerodynamics at O from the air-relative velocity of O in body axes and ω_IB_B;
+/// - the drag-area history, with XPBDI latched at step starts (RK4) or exactly at the reefing
+///   boundaries TOTRk (DP5(4), which also restarts at each stage's TINF, TOI, TOIR kinks);
+/// - the decelerator's apparent masses MPAL, MPS and inertias IXPB, IYPB (see
+///   ApparentMassRates for how their time rates enter);
+/// - decelerator aerodynamics at its c.g., with the pitch-rate input θ̇p of the 1974 damping
+///   term taken as −ω_y of the decelerator body (in the 1974 kinematics ω_P,y = −θ̇p exactly);
+/// - the quasilinear (or constant) tether between Bt and the confluence point Pc, with CSIGP
+///   and MPL of the current evaluation. The quaternion pair is tension only (a damper that
+///   would push is clamped to slack); the 1974 listing lets TPD go negative.
+///
+/// Masses as the listing: M = WT/G0 and MP = (WTC + WTL)/G0, G0 = 32.17 ft/s². The Case's
+/// IXB … are about the body axes at O (as eq. 18 uses them); they are moved to the c.g. with
+/// the parallel-axis theorem.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/models/case.h"
+#include "core/output/output_schema.h"
+#include "core/models/parachute_inflation.h"
+
+namespace drogue::core {
+
+/// Which integrator advances the quaternion state.
+enum class QuaternionIntegrator {
+  kRk4,              ///< classical RK4 at a fixed step (DT1 unless overridden)
+  kDormandPrince54,  ///< adaptive DP5(4), landing exactly on every output time
+};
+
+/// How the time rates of the decelerator's apparent mass and inertia enter.
+enum class ApparentMassRates {
+  /// As the 1974 program: the apparent masses and inertias are frozen in the equations of
+  /// motion (no Ṁv, J̇ω terms) and the mass flux enters as the axial load QMAXPB = DMD·XPBDR
+  /// (zero while the canopy shrinks). The default: the two formulations then share physics.
+  kLegacyMassFlux,
+  /// Kirchhoff with time-varying apparent mass: Ṁ v_B and J̇ ω in the decelerator equations,
+  /// QMAXPB not applied (Ṁ v_B carries it). Ṁ_axial = DMD and Ṁ_lateral = ½·AY·MPAS·SPD/SP
+  /// (at constant density, as DMD); İXPB, İYPB by a central difference in time of the
+  /// inflation-driven mass properties (half-width kInertiaRateTimeStep).
+  kKirchhoff,
+};
+
+/// Options of a quaternion run that are not in the Case.
+struct QuaternionOptions {
+  QuaternionIntegrator integrator = QuaternionIntegrator::kRk4;
+  /// [s] RK4 step; empty: the case's DT1. Output rows stay every DT1·DTP, so DT1·DTP must be
+  /// an integer multiple of dt.
+  std::optional<double> dt;
+  double rtol = 1e-8;  ///< DP5(4) relative tolerance
+  double atol = 1e-8;  ///< DP5(4) absolute tolerance (state in SI: m, m/s, rad/s, -)
+  /// [s] end time; empty: the case's TTT.
+  std::optional<double> t_end;
+  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
+};
+
+/// Why a quaternion run stopped.
+enum class QuaternionEndReason {
+  kTime,      ///< reached TTT
+  kAltitude,  ///< an output row had Z < HHH (that row is written, as the listing does)
+  kError,     ///< a RunError part-way; rows so far are kept
+};
+
+/// What a quaternion run did.
+struct QuaternionRunSummary {
+  QuaternionEndReason reason = QuaternionEndReason::kTime;
+  std::string error;          ///< the RunError message when reason == kError
+  std::string integrator;     ///< "RK4" or "DP5(4)"
+  double t_end = 0;           ///< [s] time of the last state
+  double dt = 0;              ///< [s] RK4 step (0 for DP5(4))
+  double output_interval = 0; ///< [s] DT1·DTP
+  long steps = 0;             ///< accepted steps
+  long rejected_steps = 0;    ///< DP5(4) only
+  long rhs_evaluations = 0;
+  std::size_t rows = 0;
+  double peak_tens = 0;       ///< [N] peak TENS over the output rows
+  double peak_tens_time = 0;  ///< [s]
+  std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
+  /// The state at t_end (26 or 13 elements, core/tethered_system.h order) and the inflation
+  /// latch (XPBDI) then: with them core/quaternion_jacobian.h linearizes at t_end.
+  Eigen::VectorXd final_state;
+  InflationState final_inflation_state;
+};
+
+/// Receives each output row as soon as it is computed (SI, radians).
+using QuaternionRowSink = std::function<void(const OutputRow&)>;
+
+/// Runs one case with the quaternion formulation. Throws InputError for a case it cannot
+/// build; a RunError part-way ends the run with reason kError after the rows written.
+QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
+                                   const QuaternionRowSink& sink);
+
+/// The 1974 Euler angles (ψ, θ, φ) [rad] of eq. 1–4.
+struct EulerAngles1974 {
+  double psi = 0, theta = 0, phi = 0;
+};
+
+/// [C] of eq. (4) (R_BI: inertial components to body components) from the 1974 angles.
+Eigen::Matrix3d RotationBIFrom1974(const EulerAngles1974& angles);
+
+/// Cosine of θ below which the extraction treats the attitude as θ = ±90° (gimbal lock):
+/// there ψ and φ are not unique; the convention is φ = 0 and ψ from C21, C22. Chosen at
+/// 1e-10 (an angle of 1e-10 rad from vertical): above it atan2 of C11, C12 (or C23, C33),
+/// which are cos θ times a unit vector, keeps ~6 significant digits.
+inline constexpr double kGimbalLockCosine = 1e-10;
+
+/// The 1974 angles from R_BI = [C]: θ = asin(C13), ψ = atan2(−C12, C11),
+/// φ = atan2(C23, C33); at gimbal lock (cos θ < kGimbalLockCosine) φ = 0 and
+/// ψ = atan2(C21, C22) (θ = +90°: C21 = sin(ψ−φ); θ = −90°: sin(ψ+φ)).
+EulerAngles1974 ExtractEulerAngles1974(const Eigen::Matrix3d& R_BI);
+
+/// Euler rates (ψ̇, θ̇, φ̇) [rad/s] from body rates w_IB_B (inverse of eq. 12–14); at gimbal
+/// lock the extraction's convention φ ≡ 0 gives φ̇ = 0, ψ̇ = −ω_x sin θ.
+Eigen::Vector3d EulerRatesFromBodyRates1974(const EulerAngles1974& angles,
+                                            const Eigen::Vector3d& w_IB_B);
+
+}  // namespace drogue::core
