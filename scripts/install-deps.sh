@@ -11,7 +11,6 @@ packages=(
   libbenchmark-dev       # Google Benchmark (speed is measured there, not in tests)
   libcli11-dev           # the drogue command line
   libtomlplusplus-dev    # TOML case files
-  libboost-dev           # Boost.Odeint (header-only) for the adaptive integrator
   nlohmann-json3-dev     # JSON reports of `drogue compare`
   python3 python3-matplotlib  # plots of `drogue compare` / `drogue study`
 )
