@@ -2,7 +2,7 @@
 /// @file
 /// The freeze-window study: how large the error of the 1974 acceleration freeze at θ = ±90°
 /// is, and how it scales with the pitch rate at passage, with EPSI (the window's width) and
-/// with the step. Each sweep point runs one comparison (tools/drogue/comparison.h) of a case
+/// with the step. Each sweep point runs one comparison (core/compare/comparison.h) of a case
 /// whose initial pitch rate, EPSI and DT1 are set from the sweep, and reports per freeze
 /// window the error growth across it against the quaternion reference.
 

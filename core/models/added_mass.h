@@ -10,7 +10,7 @@
 /// All geometric and mass relations are dimensionally homogeneous, so they are evaluated in SI
 /// (a power law fitted through two SI points is the same curve as through the same two points
 /// in English units). Density enters only as the ratio RHO/RHO0; the caller supplies RHO (the
-/// 1962 atmosphere lives in core/atmosphere.h). The reconstruction of the garbled IYPB line
+/// 1962 atmosphere lives in core/models/atmosphere.h). The reconstruction of the garbled IYPB line
 /// and of the lost DMD line is in docs/legacy-reconstruction.md.
 
 #include <cmath>

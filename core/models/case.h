@@ -6,7 +6,7 @@
 /// constant-stiffness tether). Readers (core/io/) build it; nothing mutates it during a run.
 ///
 /// Field comments give the SI unit and the 1974 name. Angles are radians here; decks and TOML
-/// files carry degrees, converted at the boundary (core/units.h).
+/// files carry degrees, converted at the boundary (core/models/units.h).
 
 #include <array>
 #include <optional>

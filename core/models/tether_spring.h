@@ -14,7 +14,7 @@
 /// total TPD = TENS + DAMP. The tether is slack (TENS = DAMP = 0) when LT ≤ LTO.
 ///
 /// Everything on the path to the state derivative is templated for ceres::Jet; table
-/// segments are chosen from scalar parts (core/scalar_part.h). See
+/// segments are chosen from scalar parts (core/models/scalar_part.h). See
 /// docs/legacy-reconstruction.md for the reconstruction and the choices below.
 
 #include <algorithm>

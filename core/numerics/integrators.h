@@ -21,7 +21,7 @@
 /// tableau, dense output, error estimate on the raw components), and it costs nothing in
 /// accuracy at the order of the method: the projection moves q radially by the step's norm
 /// error, which is orthogonal to the attitude tangent to first order. The accuracy cost is
-/// measured in tests/core/integrators_test.cc (RenormalizationCost).
+/// measured in tests/core/numerics/integrators_test.cc (RenormalizationCost).
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
 #pragma once
 /// @file
 /// Exact Jacobians of the full-physics quaternion right-hand side of a Case
-/// (core/quaternion_model.h) through ceres::Jet, and the modes of its tangent-space Jacobian.
+/// (core/quaternion/quaternion_model.h) through ceres::Jet, and the modes of its tangent-space Jacobian.
 ///
 /// Spaces (STYLE §4):
 /// - raw: ∂ẋ/∂x, n × n with n = 26 (pair) or 13 (forebody alone), each quaternion as its four
-///   components Q0..Q3 (core/tethered_system.h order);
+///   components Q0..Q3 (core/quaternion/tethered_system.h order);
 /// - tangent: m × m with m = 24 or 12; per body, in this order, δp_I (3), δv_I (3), δθ_B (3),
 ///   δω_B (3), the attitude perturbed on the right, q = q̄ ⊗ exp(δθ/2). The attitude rows are
 ///   δθ̇ = 2·vec(q⁻¹ ⊗ q̇)(x̄ ⊕ δ) − ω̄ − ω̄ × δθ (to first order; derivation in

@@ -1,15 +1,15 @@
 #pragma once
 /// @file
 /// The full-physics quaternion right-hand side of a Case, as a reusable model: the immutable
-/// QuaternionModel built from the Case, the shared models wired to core/tethered_system.h
+/// QuaternionModel built from the Case, the shared models wired to core/quaternion/tethered_system.h
 /// (aero of both bodies, the drag-area history at the given time, apparent mass, the
 /// quasilinear tether, g(Z)), and its exact Jacobians through ceres::Jet.
 ///
-/// RunQuaternion (core/quaternion_simulation.h) integrates this model; here it is exposed so
+/// RunQuaternion (core/quaternion/quaternion_simulation.h) integrates this model; here it is exposed so
 /// that ∂ẋ/∂x and ∂ẋ/∂p can be formed at any state (linearization, modes, sensitivities).
 ///
 /// Jacobian spaces (STYLE §4):
-/// - raw: ∂ẋ/∂x in the flattened state of core/tethered_system.h (26 or 13 numbers, each
+/// - raw: ∂ẋ/∂x in the flattened state of core/quaternion/tethered_system.h (26 or 13 numbers, each
 ///   quaternion as 4 components Q0..Q3);
 /// - tangent: 24 (or 12) numbers, per body (δp_I, δv_I, δθ_B, δω_B), the attitude perturbed
 ///   on the right, q = q̄ ⊗ exp(δθ/2) (δθ in body axes). Modes and eigenvalues belong here.
@@ -222,7 +222,7 @@ struct CaseApparentMass {
 
 /// Forebody and decelerator aerodynamic loads, plus gravity g(Z) (the systems' uniform
 /// gravity is set to zero so that the listing's altitude-dependent gravity is used). It also
-/// provides the pair's per-evaluation environment (core/tethered_system.h): the air at O,
+/// provides the pair's per-evaluation environment (core/quaternion/tethered_system.h): the air at O,
 /// the drag-area history and the mass properties, computed once per derivative and shared
 /// with CaseTetherLaw and CaseApparentMass.
 struct CaseLoads {

@@ -205,7 +205,7 @@ void WriteRigidBodyDerivative(const RigidBodyModel& model, const RigidBodyKinema
 }
 
 /// Renormalizes the quaternion stored at `x[offset + kQ0]` (projection onto |q| = 1 after an
-/// integration step; see core/integrators.h for why projection was chosen).
+/// integration step; see core/numerics/integrators.h for why projection was chosen).
 template <typename Derived>
 void NormalizeQuaternionAt(Eigen::MatrixBase<Derived>* x, int offset) {
   auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);

@@ -58,7 +58,7 @@ using RigidBodyStated = RigidBodyState<double>;
 //   template <typename T> T CalcTension(const T& L, const T& L_dot) const;  // L > L0 [N]
 //   template <typename T> T CalcStrainEnergy(const T& L) const;  // for conservation checks
 // The system only calls CalcTension while L > L0 and clamps its result at 0 (tension only).
-// core/tether_spring.h (the 1974 quasilinear spring) plugs in through the same interface.
+// core/models/tether_spring.h (the 1974 quasilinear spring) plugs in through the same interface.
 // ---------------------------------------------------------------------------------------
 
 /// Linear spring-damper T = k (L − L0) + c L̇ (the benchmark's tether).
@@ -82,7 +82,7 @@ struct LinearTetherLaw {
 };
 
 // ---------------------------------------------------------------------------------------
-// External loads (aerodynamics later, from core/aero_loads.h). A loads type has
+// External loads (aerodynamics later, from core/models/aero_loads.h). A loads type has
 //   template <typename T>
 //   void CalcLoads(double t, const RigidBodyKinematics<T>& forebody,
 //                  const RigidBodyKinematics<T>* decelerator,  // nullptr in single-body mode

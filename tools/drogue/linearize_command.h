@@ -3,7 +3,7 @@
 /// `drogue linearize CASE --at T [--model quaternion] [-o JACOBIAN.csv] [--case N]`: runs the
 /// case with the quaternion formulation (RK4 at DT1) to the last output time at or before T,
 /// forms the tangent-space Jacobian of the full-physics right-hand side there
-/// (core/quaternion_jacobian.h: per body δp_I, δv_I, δθ_B, δω_B; SI), and prints its
+/// (core/quaternion/quaternion_jacobian.h: per body δp_I, δv_I, δθ_B, δω_B; SI), and prints its
 /// eigenvalues as the tethered system's modes (frequency [Hz], damping ratio, the share of
 /// tether stretch in each), sorted, beside the 1974 program's FREQP estimate. The Jacobian
 /// goes to stdout, or to a CSV with -o.

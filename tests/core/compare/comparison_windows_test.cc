@@ -1,4 +1,4 @@
-// Every tumbling-booster case of data/cases/ through tools/drogue/comparison.h: the
+// Every tumbling-booster case of data/cases/ through core/compare/comparison.h: the
 // comparison finds every window the legacy run spent frozen — each window's span of FROZEN
 // rows is reported, and no FROZEN row is left outside a reported window.
 

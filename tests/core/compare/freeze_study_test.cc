@@ -1,4 +1,4 @@
-// The physics of the 1974 freeze-window error (tools/drogue/freeze_study.h), on a planar
+// The physics of the 1974 freeze-window error (core/compare/freeze_study.h), on a planar
 // tumble of the sample booster through vertical (data/cases/free_tumble_slow_planar.toml).
 //
 // Inside the window the held θ̈ misses its own change θ⃛ = (∂θ̈/∂θ)·θ̇ (the aerodynamic

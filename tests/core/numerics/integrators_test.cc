@@ -1,4 +1,4 @@
-/// Tests of core/integrators.h: RK4 order and step schedules, DP5(4) accuracy and dense
+/// Tests of core/numerics/integrators.h: RK4 order and step schedules, DP5(4) accuracy and dense
 /// output on exact output times, stop times, located events (terminal floor, slack↔taut),
 /// and the accuracy cost of renormalizing the quaternion after each step.
 

@@ -9,7 +9,7 @@
 /// - Attitude relative to the Earth-fixed local NED frame turning at ω_E about local north:
 ///   our inertial attitude is turned into that frame before the Euler angles are compared.
 /// Cases 3 (aero damping) and 4 (drag, US 1976 atmosphere, inverse-square gravity) need
-/// core/aero_loads.h and core/atmosphere.h through the same load hook; not run yet.
+/// core/models/aero_loads.h and core/models/atmosphere.h through the same load hook; not run yet.
 
 #include <array>
 #include <cmath>

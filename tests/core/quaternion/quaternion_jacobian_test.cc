@@ -1,4 +1,4 @@
-/// Tests of core/quaternion_jacobian.h: the Jet Jacobians of the sample case's full-physics
+/// Tests of core/quaternion/quaternion_jacobian.h: the Jet Jacobians of the sample case's full-physics
 /// right-hand side against central differences (raw state, tangent space, parameters) at a
 /// taut, an inflating (t < TINF) and a slack-tether state; the derivative the Jacobians
 /// differentiate is the one RunQuaternion integrates; the modes' bookkeeping.

@@ -1,4 +1,4 @@
-/// Tests of core/quaternion_simulation.h: the sample case through both integrators, the
+/// Tests of core/quaternion/quaternion_simulation.h: the sample case through both integrators, the
 /// 1974 Euler extraction, RK4's order on a smooth (torque-free, single-body) case, and energy
 /// conservation of a single body with no aerodynamics.
 

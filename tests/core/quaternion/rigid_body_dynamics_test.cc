@@ -1,4 +1,4 @@
-/// Tests of core/rigid_body_dynamics.h through the single-body system: the 1974 inertia sign
+/// Tests of core/quaternion/rigid_body_dynamics.h through the single-body system: the 1974 inertia sign
 /// convention, torque-free motion against the closed-form references of
 /// validation/torque_free_rigid_body/, conservation over 100 s, and tumbling through θ = ±90°.
 

@@ -1,4 +1,4 @@
-/// Tests of core/tethered_system.h: the benchmark pair's geometry, conservation of energy
+/// Tests of core/quaternion/tethered_system.h: the benchmark pair's geometry, conservation of energy
 /// (with tether strain energy) and of momentum, the Kirchhoff apparent-mass terms, and
 /// ceres::Jet Jacobians against central differences (taut and slack tether).
 
