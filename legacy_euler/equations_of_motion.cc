@@ -17,9 +17,8 @@ Vector3 GeneralizedTorques(const EulerSines& s, const Vector3& tau_B) {
   return CalcE(s).transpose() * tau_B;
 }
 
-ForebodyAccelerations SolveForebody(const EulerSines& s, const Matrix3& c,
-                                    const Vector3& euler_rates, const ForebodyMass& mass,
-                                    const ForebodyLoads& loads) {
+ForebodySystem AssembleForebody(const EulerSines& s, const Matrix3& c, const Vector3& euler_rates,
+                                const ForebodyMass& mass, const ForebodyLoads& loads) {
   const Matrix3 e = CalcE(s);
   const Vector3 w_B = e * euler_rates;
   const Vector3 edot_u = CalcEdotTimesRates(s, euler_rates);
@@ -33,37 +32,49 @@ ForebodyAccelerations SolveForebody(const EulerSines& s, const Matrix3& c,
   const Vector3 m_o_B = loads.tau_aero_B + loads.p_BoBt_B.cross(f_tether_B) + r.cross(weight_B);
   const Vector3 f_total_I = loads.f_I + loads.f_tether_I;
 
+  ForebodySystem sys;
+  // Rows 1–3: Eᵀ[I_O α + m r × a_O,B] = Eᵀ[M_O − ω × I_O ω],  α = E ü + Ė u.
+  sys.dd.topLeftCorner<3, 3>() = e.transpose() * i_o * e;
+  sys.ee.head<3>() = e.transpose() * (m_o_B - w_B.cross(i_o * w_B) - i_o * edot_u);
+  sys.dd.bottomRightCorner<3, 3>() = mass.m * Matrix3::Identity();
+  if (!mass.general) {
+    // OPOS = 0 (eq. 117–122): translations uncoupled.
+    sys.dd.topRightCorner<3, 3>().setZero();
+    sys.dd.bottomLeftCorner<3, 3>().setZero();
+    sys.ee.tail<3>() = f_total_I;
+    return sys;
+  }
+  // OPOS = 1 (eq. 106–108, 112–114), rows 4–6: m a_O + m Cᵀ(α × r) + m Cᵀ(ω × (ω × r)) = F.
+  const Matrix3 ct = c.transpose();
+  sys.dd.topRightCorner<3, 3>() = mass.m * e.transpose() * Skew(r) * c;
+  sys.dd.bottomLeftCorner<3, 3>() = sys.dd.topRightCorner<3, 3>().transpose();
+  sys.ee.tail<3>() = f_total_I - mass.m * ct * (edot_u.cross(r) + w_B.cross(w_B.cross(r)));
+  return sys;
+}
+
+ForebodyAccelerations SolveForebody(const EulerSines& s, const Matrix3& c,
+                                    const Vector3& euler_rates, const ForebodyMass& mass,
+                                    const ForebodyLoads& loads) {
+  const ForebodySystem sys = AssembleForebody(s, c, euler_rates, mass, loads);
   ForebodyAccelerations out;
   if (!mass.general) {
-    // OPOS = 0 (eq. 117–122): translations uncoupled; three Euler equations through PIVERT.
-    const Matrix3 dd = e.transpose() * i_o * e;
-    const Vector3 ee = e.transpose() * (m_o_B - w_B.cross(i_o * w_B) - i_o * edot_u);
+    // OPOS = 0: the three Euler equations through PIVERT, the translations directly.
+    const Matrix3 dd = sys.dd.topLeftCorner<3, 3>();
+    const Vector3 ee = sys.ee.head<3>();
     out.euler_dd = Pivert<3>(dd, ee, "FOREBODY");
-    out.a_IBo_I = f_total_I / mass.m;
+    out.a_IBo_I = sys.ee.tail<3>() / mass.m;
     return out;
   }
-
-  // OPOS = 1 (eq. 106–108, 112–114): the coupled 6×6 system through PIVERT.
-  // Rows 1–3: Eᵀ[I_O α + m r × a_O,B] = Eᵀ[M_O − ω × I_O ω],  α = E ü + Ė u.
-  // Rows 4–6: m a_O + m Cᵀ(α × r) + m Cᵀ(ω × (ω × r)) = F.
-  const Matrix3 ct = c.transpose();
-  Eigen::Matrix<double, 6, 6> dd;
-  dd.topLeftCorner<3, 3>() = e.transpose() * i_o * e;
-  dd.topRightCorner<3, 3>() = mass.m * e.transpose() * Skew(r) * c;
-  dd.bottomLeftCorner<3, 3>() = dd.topRightCorner<3, 3>().transpose();
-  dd.bottomRightCorner<3, 3>() = mass.m * Matrix3::Identity();
-  Eigen::Matrix<double, 6, 1> ee;
-  ee.head<3>() = e.transpose() * (m_o_B - w_B.cross(i_o * w_B) - i_o * edot_u);
-  ee.tail<3>() = f_total_I - mass.m * ct * (edot_u.cross(r) + w_B.cross(w_B.cross(r)));
-  const Eigen::Matrix<double, 6, 1> x = Pivert<6>(dd, ee, "FOREBODY");
+  // OPOS = 1: the coupled 6×6 system through PIVERT.
+  const Eigen::Matrix<double, 6, 1> x = Pivert<6>(sys.dd, sys.ee, "FOREBODY");
   out.euler_dd = x.head<3>();
   out.a_IBo_I = x.tail<3>();
   return out;
 }
 
-DeceleratorAccelerations SolveDecelerator(const EulerSinesP& s, const Eigen::Vector2d& rates_p,
-                                          const Vector3& v_IPo_I, const DeceleratorMass& mass,
-                                          const DeceleratorLoads& loads) {
+DeceleratorSystem AssembleDecelerator(const EulerSinesP& s, const Eigen::Vector2d& rates_p,
+                                      const Vector3& v_IPo_I, const DeceleratorMass& mass,
+                                      const DeceleratorLoads& loads) {
   const double psipd = rates_p.x(), thepd = rates_p.y();
   const double s2thep = 2.0 * s.sthep * s.cthep;
   const double ixmypb = mass.ixpb - mass.iypb;
@@ -76,11 +87,13 @@ DeceleratorAccelerations SolveDecelerator(const EulerSinesP& s, const Eigen::Vec
   const double q_tether_psi = -s.sthep * m_tether_P.x() - s.cthep * m_tether_P.z();
   const double q_tether_theta = -m_tether_P.y();
 
+  DeceleratorSystem sys;
+  sys.ddp.setZero();
   double extra_psi = 0.0, extra_theta = 0.0;
-  DeceleratorAccelerations out;
   const Vector3 f_total_I = loads.f_I + loads.f_tether_I;
   if (!mass.added_mass) {
-    out.a_IPo_I = f_total_I / mass.mp;  // eq. (123)–(125)
+    sys.ddp.bottomRightCorner<3, 3>() = mass.mp * Matrix3::Identity();  // eq. (123)–(125)
+    sys.eep.tail<3>() = f_total_I;
   } else {
     // Translational kinetic energy ½ vᵀ M_I v with M_I = Cpᵀ diag(MPL, MPS, MPS) Cp.
     const Eigen::Vector3d diag(mass.mpl, mass.mps, mass.mps);
@@ -91,19 +104,37 @@ DeceleratorAccelerations SolveDecelerator(const EulerSinesP& s, const Eigen::Vec
     const Matrix3 dm_dthe = dcp_dthe.transpose() * diag.asDiagonal() * cp +
                             cp.transpose() * diag.asDiagonal() * dcp_dthe;
     const Matrix3 m_dot = dm_dpsi * psipd + dm_dthe * thepd;
-    // d/dt(M_I v) = F  (eq. 109–111), solved by PIVERT as the listing's DDP/EEP.
-    out.a_IPo_I = Pivert<3>(m_i, f_total_I - m_dot * v_IPo_I, "PARACHUTE");
+    // d/dt(M_I v) = F  (eq. 109–111), the listing's DDP/EEP.
+    sys.ddp.bottomRightCorner<3, 3>() = m_i;
+    sys.eep.tail<3>() = f_total_I - m_dot * v_IPo_I;
     // −∂T/∂q of the translational energy enters the angular equations (eq. 115–116).
     extra_psi = 0.5 * v_IPo_I.dot(dm_dpsi * v_IPo_I);
     extra_theta = 0.5 * v_IPo_I.dot(dm_dthe * v_IPo_I);
   }
   // eq. (126)/(115): (IXPB s²θp + IYPB c²θp) ψ̈p = −(IXPB − IYPB) S2θp ψ̇p θ̇p + …
-  out.psi_p_dd = (-psipd * thepd * s2thep * ixmypb + extra_psi + q_tether_psi + loads.q_psi_p) /
-                 (mass.ixpb * s.sthep * s.sthep + mass.iypb * s.cthep * s.cthep);
+  sys.ddp(0, 0) = mass.ixpb * s.sthep * s.sthep + mass.iypb * s.cthep * s.cthep;
+  sys.eep(0) = -psipd * thepd * s2thep * ixmypb + extra_psi + q_tether_psi + loads.q_psi_p;
   // eq. (127)/(116): IYPB θ̈p = ½ (IXPB − IYPB) S2θp ψ̇p² + …
-  out.theta_p_dd =
-      (0.5 * psipd * psipd * s2thep * ixmypb + extra_theta + q_tether_theta + loads.q_theta_p) /
-      mass.iypb;
+  sys.ddp(1, 1) = mass.iypb;
+  sys.eep(1) = 0.5 * psipd * psipd * s2thep * ixmypb + extra_theta + q_tether_theta +
+               loads.q_theta_p;
+  return sys;
+}
+
+DeceleratorAccelerations SolveDecelerator(const EulerSinesP& s, const Eigen::Vector2d& rates_p,
+                                          const Vector3& v_IPo_I, const DeceleratorMass& mass,
+                                          const DeceleratorLoads& loads) {
+  const DeceleratorSystem sys = AssembleDecelerator(s, rates_p, v_IPo_I, mass, loads);
+  DeceleratorAccelerations out;
+  if (!mass.added_mass) {
+    out.a_IPo_I = sys.eep.tail<3>() / mass.mp;
+  } else {
+    const Matrix3 m_i = sys.ddp.bottomRightCorner<3, 3>();
+    const Vector3 rhs = sys.eep.tail<3>();
+    out.a_IPo_I = Pivert<3>(m_i, rhs, "PARACHUTE");  // PIVERT, as the listing's DDP/EEP
+  }
+  out.psi_p_dd = sys.eep(0) / sys.ddp(0, 0);
+  out.theta_p_dd = sys.eep(1) / sys.ddp(1, 1);
   return out;
 }
 

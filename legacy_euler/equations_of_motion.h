@@ -41,6 +41,18 @@ struct ForebodyAccelerations {
   Vector3 a_IBo_I;   ///< [m/s²] (Ẍ, Ÿ, Z̈) of O
 };
 
+/// The forebody's linear system DD·(ψ̈, θ̈, φ̈, Ẍ, Ÿ, Z̈) = EE as SUBR assembles it before
+/// PIVERT, rows in the order of the listing's DD/EE (the Lagrange equations of ψ, θ, φ, X, Y,
+/// Z). OPOS = 0: block-diagonal (the translations uncoupled, DD(4..6) = M·1, EE(4..6) = F).
+struct ForebodySystem {
+  Eigen::Matrix<double, 6, 6> dd;  ///< generalized mass matrix
+  Eigen::Matrix<double, 6, 1> ee;  ///< generalized forces minus velocity terms
+};
+
+/// Assembles the forebody equations (OPOS = 0: eq. 117–122; OPOS = 1: eq. 106–108, 112–114).
+ForebodySystem AssembleForebody(const EulerSines& s, const Matrix3& c, const Vector3& euler_rates,
+                                const ForebodyMass& mass, const ForebodyLoads& loads);
+
 /// Solves the forebody equations (OPOS = 0: eq. 117–122; OPOS = 1: eq. 106–108, 112–114).
 ForebodyAccelerations SolveForebody(const EulerSines& s, const Matrix3& c,
                                     const Vector3& euler_rates, const ForebodyMass& mass,
@@ -74,6 +86,19 @@ struct DeceleratorAccelerations {
   double theta_p_dd = 0;  ///< [rad/s²]
   Vector3 a_IPo_I;        ///< [m/s²]
 };
+
+/// The decelerator's equations DDP·(ψ̈p, θ̈p, Ẍp, Ÿp, Z̈p) = EEP as SUBR forms them (the
+/// Lagrange equations of ψp, θp, Xp, Yp, Zp): the angular rows diagonal (eq. 115–116 or
+/// 126–127), the translations MP·1 (OPAM = 0) or the listing's DDP = Cpᵀ diag(MPL, MPS, MPS) Cp.
+struct DeceleratorSystem {
+  Eigen::Matrix<double, 5, 5> ddp;  ///< generalized mass matrix
+  Eigen::Matrix<double, 5, 1> eep;  ///< generalized forces minus velocity terms
+};
+
+/// Assembles the decelerator equations; arguments as SolveDecelerator.
+DeceleratorSystem AssembleDecelerator(const EulerSinesP& s, const Eigen::Vector2d& rates_p,
+                                      const Vector3& v_IPo_I, const DeceleratorMass& mass,
+                                      const DeceleratorLoads& loads);
 
 /// Solves the decelerator equations. `rates_p` = (ψ̇p, θ̇p); `v_IPo_I` its c.g. velocity.
 DeceleratorAccelerations SolveDecelerator(const EulerSinesP& s, const Eigen::Vector2d& rates_p,

@@ -36,6 +36,7 @@ drogue_add_test(convert_command_test tools/convert_command_test.cc drogue::tools
 drogue_add_test(aero_loads_test core/models/aero_loads_test.cc)
 drogue_add_test(aero_table_test core/models/aero_table_test.cc)
 drogue_add_test(equations_of_motion_test legacy_euler/equations_of_motion_test.cc)
+drogue_add_test(lagrangian_check_test legacy_euler/lagrangian_check_test.cc)
 drogue_add_test(atmosphere_test core/models/atmosphere_test.cc)
 drogue_add_test(integrators_test core/numerics/integrators_test.cc)
 drogue_add_test(nesc_single_body_test core/quaternion/nesc_single_body_test.cc)
