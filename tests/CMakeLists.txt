@@ -52,3 +52,4 @@ drogue_add_test(quaternion_jacobian_test core/quaternion/quaternion_jacobian_tes
 if(DROGUE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+drogue_add_test(sweep_spec_test core/io/sweep_spec_test.cc)

@@ -4,6 +4,7 @@ add_library(drogue_io
   case_fields.cc
   deck.cc
   read_case.cc
+  sweep_spec.cc
   text_report.cc
   toml_case.cc
   trajectory_csv.cc

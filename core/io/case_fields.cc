@@ -119,16 +119,6 @@ std::vector<ScalarField> MakeFields() {
 constexpr std::array<std::string_view, 9> kOptionNames = {
     "OPSYM", "OPDA", "OPPRIN", "OPPLOT", "OPOS", "OPAM", "OMETRC", "OPSP", "OPDT"};
 
-bool SectionPresent(const Case& c, Section section) {
-  switch (section) {
-    case Section::kForebodyAero: return c.forebody_aero.has_value();
-    case Section::kDecelerator:
-    case Section::kTether:
-    case Section::kInflation:
-    case Section::kInitialDecel: return c.decelerator.has_value();
-    default: return true;
-  }
-}
 
 void ConvertValues(std::vector<double>& values, double factor) {
   for (double& v : values) v *= factor;
@@ -140,6 +130,17 @@ void ConvertTable3(Table3& t, double angle_factor) {
 }
 
 }  // namespace
+
+bool SectionPresent(const Case& c, Section section) {
+  switch (section) {
+    case Section::kForebodyAero: return c.forebody_aero.has_value();
+    case Section::kDecelerator:
+    case Section::kTether:
+    case Section::kInflation:
+    case Section::kInitialDecel: return c.decelerator.has_value();
+    default: return true;
+  }
+}
 
 std::string_view SectionName(Section section) {
   switch (section) {

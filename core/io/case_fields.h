@@ -35,6 +35,10 @@ enum class Section {
 /// The TOML table name of a section ("forebody.aero", "" for the top level).
 std::string_view SectionName(Section section);
 
+/// Whether `c` has the sub-struct that holds a section's quantities (a decelerator for
+/// [decelerator], [tether], [inflation] and its initial state; [forebody.aero]).
+bool SectionPresent(const Case& c, Section section);
+
 /// The sign check a value must pass, in boundary units (the factors are positive).
 enum class Check { kAny, kPositive, kNonNegative };
 
