@@ -40,6 +40,7 @@ target_include_directories(drogue_ceres_headers SYSTEM INTERFACE ${_ceres_inc})
 add_subdirectory(core)          # models, output, numerics, quaternion, io
 add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
 add_subdirectory(core/compare)  # both formulations side by side
+add_subdirectory(core/sweep)    # dispersion analysis over both formulations
 add_subdirectory(tools)         # the drogue command line
 
 if(DROGUE_BUILD_TESTS)

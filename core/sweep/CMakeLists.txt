@@ -1,0 +1,13 @@
+# drogue_sweep: dispersion analysis — sampling, the parallel runner over both formulations'
+# entry points, per-sample metrics, statistics and the sweep's outputs.
+find_package(Threads REQUIRED)
+add_library(drogue_sweep
+  inverse_normal.cc
+  sampling.cc
+)
+add_library(drogue::sweep ALIAS drogue_sweep)
+set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)
+target_link_libraries(drogue_sweep PUBLIC drogue::quaternion drogue::legacy_euler drogue::io
+                                          Threads::Threads)
+target_link_libraries(drogue_sweep PRIVATE nlohmann_json::nlohmann_json)  # summary.json
+target_compile_options(drogue_sweep PRIVATE ${DROGUE_WARNINGS})
