@@ -2,8 +2,12 @@
 # entry points, per-sample metrics, statistics and the sweep's outputs.
 find_package(Threads REQUIRED)
 add_library(drogue_sweep
+  case_overlay.cc
   inverse_normal.cc
+  run_metrics.cc
   sampling.cc
+  sweep_setup.cc
+  sweep_runner.cc
 )
 add_library(drogue::sweep ALIAS drogue_sweep)
 set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)

@@ -1,0 +1,129 @@
+#include "core/sweep/case_overlay.h"
+
+#include "core/models/error.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+Table3* ForebodyTable(Case& c, const std::string& name) {
+  if (!c.forebody_aero) return nullptr;
+  ForebodyAeroData& a = *c.forebody_aero;
+  if (name == "CCA") return &a.ca;
+  if (name == "CCN") return &a.cn;
+  if (name == "CCLM") return &a.clm;
+  if (name == "CCY") return &a.cy;
+  if (name == "CCLL") return &a.cll;
+  if (name == "CCLN") return &a.cln;
+  if (name == "CCLLP") return &a.cllp_table;
+  if (name == "CCLMQ") return &a.clmq_table;
+  if (name == "CCLNR") return &a.clnr_table;
+  return nullptr;
+}
+
+Table2* DeceleratorTable(Case& c, const std::string& name) {
+  if (!c.decelerator || !c.decelerator->aero) return nullptr;
+  DeceleratorAeroData& a = *c.decelerator->aero;
+  if (name == "CCAP") return &a.cap;
+  if (name == "CCNP") return &a.cnp;
+  if (name == "CCMP") return &a.cmp;
+  return nullptr;
+}
+
+template <typename Container>
+void Scale(Container& values, double factor) {
+  for (double& v : values) v *= factor;
+}
+
+}  // namespace
+
+CaseOverlayTarget CaseOverlayTarget::Resolve(const std::string& key, const Case& base) {
+  CaseOverlayTarget t;
+  t.key_ = key;
+  Case probe = base;  // the accessors take a mutable Case; only addresses are looked at
+  const std::string scale = "scale.";
+  if (key.compare(0, scale.size(), scale) != 0) {
+    t.kind_ = Kind::kScalar;
+    t.field_ = io::FindScalarField(key.substr(key.rfind('.') + 1));
+    if (t.field_ == nullptr) throw InputError(key + ": not a scalar of a case");
+    if (!io::SectionPresent(base, t.field_->section)) {
+      throw InputError(key + ": the base case has no [" +
+                       std::string(io::SectionName(t.field_->section)) +
+                       (t.field_->section == io::Section::kInitialDecel ? "] decelerator state"
+                                                                        : "]"));
+    }
+    t.to_si_ = units::ToSiFactor(t.field_->dimension, base.units);
+    return t;
+  }
+  const std::string rest = key.substr(scale.size());
+  if (rest == "tether.load" || rest == "lines.load") {
+    if (!base.decelerator) throw InputError(key + ": the base case has no tether");
+    if (rest == "lines.load" && base.decelerator->tether.constant) {
+      throw InputError(key + ": the base case's tether is a constant spring (KS, CS): no PS");
+    }
+    t.kind_ = rest == "tether.load" ? Kind::kTetherLoad : Kind::kLinesLoad;
+    return t;
+  }
+  const std::string fore = "forebody.";
+  if (rest.compare(0, fore.size(), fore) == 0) {
+    t.kind_ = Kind::kForebodyTable;
+    t.table_ = rest.substr(fore.size());
+    const Table3* table = ForebodyTable(probe, t.table_);
+    if (table == nullptr || table->values.empty()) {
+      throw InputError(key + ": the base case has no forebody table " + t.table_);
+    }
+    return t;
+  }
+  t.kind_ = Kind::kDeceleratorTable;
+  t.table_ = rest.substr(rest.find('.') + 1);
+  const Table2* table = DeceleratorTable(probe, t.table_);
+  if (table == nullptr || table->values.empty()) {
+    throw InputError(key + ": the base case has no decelerator table " + t.table_);
+  }
+  return t;
+}
+
+void CaseOverlayTarget::Apply(Case& c, double value) const {
+  if (kind_ == Kind::kScalar) {
+    if (std::string why = io::CheckMessage(value, field_->check); !why.empty()) {
+      throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + why);
+    }
+    *field_->ref(c) = value * to_si_;
+    return;
+  }
+  // A scale factor is a magnitude: a negative one would flip a load's sign.
+  if (!(value >= 0)) {
+    throw InputError(key_ + " = " + io::FormatNumber(value) + ": must not be negative");
+  }
+  switch (kind_) {
+    case Kind::kForebodyTable: Scale(ForebodyTable(c, table_)->values, value); break;
+    case Kind::kDeceleratorTable: Scale(DeceleratorTable(c, table_)->values, value); break;
+    case Kind::kTetherLoad: {
+      TetherData& tether = c.decelerator->tether;
+      if (tether.constant) {
+        tether.constant->stiffness *= value;
+        tether.constant->damping *= value;
+      } else {
+        Scale(tether.pt, value);
+      }
+      break;
+    }
+    case Kind::kLinesLoad: Scale(c.decelerator->tether.ps, value); break;
+    case Kind::kScalar: break;
+  }
+}
+
+double CaseOverlayTarget::BaseValue(const Case& base) const {
+  if (kind_ != Kind::kScalar) return 1.0;
+  Case probe = base;
+  return *field_->ref(probe) / to_si_;
+}
+
+std::vector<CaseOverlayTarget> ResolveTargets(const std::vector<std::string>& keys,
+                                              const Case& base) {
+  std::vector<CaseOverlayTarget> targets;
+  targets.reserve(keys.size());
+  for (const std::string& key : keys) targets.push_back(CaseOverlayTarget::Resolve(key, base));
+  return targets;
+}
+
+}  // namespace drogue::core::sweep

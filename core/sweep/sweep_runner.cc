@@ -1,0 +1,102 @@
+#include "core/sweep/sweep_runner.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "core/models/error.h"
+#include "legacy_euler/simulation.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+void Fail(SampleResult& r, const std::string& what) {
+  r.ok = false;
+  r.error += (r.error.empty() ? "" : "; ") + what;
+}
+
+}  // namespace
+
+Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                const SampleDesign& design, std::int64_t index) {
+  Case c = base;
+  for (std::size_t p = 0; p < targets.size(); ++p) {
+    const double v = design.value(index, p);
+    if (!std::isnan(v)) targets[p].Apply(c, v);
+  }
+  return c;
+}
+
+SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                       const SampleDesign& design, std::int64_t index,
+                       const SweepRunOptions& options) {
+  SampleResult result;
+  Case c;
+  try {
+    c = SampleCase(base, targets, design, index);
+  } catch (const InputError& e) {
+    Fail(result, std::string("rejected: ") + e.what());
+    return result;
+  }
+  if (RunsQuaternion(options.model)) {
+    try {
+      MetricsAccumulator acc;
+      const QuaternionRunSummary s =
+          RunQuaternion(c, options.quaternion, [&acc](const OutputRow& row) { acc.Observe(row); });
+      if (s.reason == QuaternionEndReason::kError) {
+        Fail(result, "quaternion: " + s.error);
+      } else {
+        result.quaternion = acc.values();
+      }
+    } catch (const std::exception& e) {  // InputError: a case the model cannot build
+      Fail(result, std::string("quaternion: ") + e.what());
+    }
+  }
+  if (RunsLegacy(options.model)) {
+    try {
+      MetricsAccumulator acc;
+      const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
+          c, options.legacy, [&acc](const OutputRow& row) { acc.Observe(row); });
+      acc.SetFreeze(static_cast<double>(s.windows.size()));
+      if (s.reason == legacy_euler::EndReason::kError) {
+        Fail(result, "legacy: " + s.error);
+      } else {
+        result.legacy = acc.values();
+      }
+    } catch (const std::exception& e) {
+      Fail(result, std::string("legacy: ") + e.what());
+    }
+  }
+  return result;
+}
+
+std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                                   const SampleDesign& design, const SweepRunOptions& options) {
+  const std::int64_t total = design.samples;
+  std::vector<SampleResult> results(static_cast<std::size_t>(total));
+  std::atomic<std::int64_t> next{0};
+  std::int64_t done = 0;  // guarded by progress_mutex
+  std::mutex progress_mutex;
+  auto worker = [&]() {
+    for (std::int64_t i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
+      results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, i, options);
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if (options.progress) options.progress(done, total);
+    }
+  };
+  const int n = std::max(1, options.threads);
+  if (n == 1) {
+    worker();
+    return results;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+}  // namespace drogue::core::sweep

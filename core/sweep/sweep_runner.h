@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Runs every sample of a sweep in-process on a pool of std::threads. Each sample's Case is
+/// a copy of the immutable base with its inputs applied (case_overlay.h); it is run through
+/// the formulations' own entry points, RunQuaternion and RunLegacy, which build their model
+/// and run state from the Case and share no mutable state, so any number run at once. A
+/// worker takes the next index from an atomic counter and stores its result at that index:
+/// results do not depend on the thread count or on which thread ran which sample.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/models/case.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "core/sweep/case_overlay.h"
+#include "core/sweep/run_metrics.h"
+#include "core/sweep/sampling.h"
+#include "legacy_euler/subr.h"
+
+namespace drogue::core::sweep {
+
+/// Which formulations a sweep runs.
+enum class SweepModel { kQuaternion, kLegacy, kBoth };
+
+/// Options of a sweep run.
+struct SweepRunOptions {
+  SweepModel model = SweepModel::kQuaternion;
+  int threads = 1;                        ///< worker threads (≥ 1)
+  QuaternionOptions quaternion;           ///< as `drogue run --model quaternion`
+  legacy_euler::LegacyOptions legacy;     ///< as `drogue run --model legacy`
+  /// Called after each sample with (done, total), serialized (never two at once); may be
+  /// empty. Runs on a worker thread.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// One sample's outcome.
+struct SampleResult {
+  bool ok = true;
+  /// Why it failed: "rejected: KEY = VALUE: …" (the case refused a drawn value),
+  /// "quaternion: …" / "legacy: …" (a run failed part-way or could not be built).
+  std::string error;
+  std::optional<MetricValues> quaternion;  ///< when the quaternion model ran to its end
+  std::optional<MetricValues> legacy;      ///< likewise the legacy model
+};
+
+/// Whether the model runs `model`.
+inline bool RunsQuaternion(SweepModel m) { return m != SweepModel::kLegacy; }
+inline bool RunsLegacy(SweepModel m) { return m != SweepModel::kQuaternion; }
+
+/// The Case of sample `index`: `base` with every target set to its input (NaN: left at the
+/// base). Throws InputError "KEY = VALUE: …" when a value is rejected.
+Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                const SampleDesign& design, std::int64_t index);
+
+/// Runs one sample (never throws: failures are recorded in the result).
+SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                       const SampleDesign& design, std::int64_t index,
+                       const SweepRunOptions& options);
+
+/// Runs every sample of `design` on options.threads threads; result i is sample i's.
+std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+                                   const SampleDesign& design, const SweepRunOptions& options);
+
+}  // namespace drogue::core::sweep

@@ -1,0 +1,47 @@
+#include "core/sweep/sweep_setup.h"
+
+#include "core/io/read_case.h"
+#include "core/models/error.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+std::string Prefix(const io::SweepSpec& spec) {
+  return spec.source.empty() ? std::string() : spec.source + ": ";
+}
+
+}  // namespace
+
+PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base) {
+  PreparedSweep prepared;
+  prepared.base = base;
+  for (const io::SweepSetting& s : spec.settings) {
+    try {
+      CaseOverlayTarget::Resolve(s.key, prepared.base).Apply(prepared.base, s.value);
+    } catch (const InputError& e) {
+      throw InputError(Prefix(spec) + "sweep.set: " + e.what());
+    }
+  }
+  for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
+    try {
+      prepared.targets.push_back(CaseOverlayTarget::Resolve(spec.parameters[p].key, prepared.base));
+    } catch (const InputError& e) {
+      throw InputError(Prefix(spec) + "sweep.parameters[" + std::to_string(p + 1) + "].key: " +
+                       e.what());
+    }
+  }
+  prepared.design = DesignSamples(spec);
+  return prepared;
+}
+
+PreparedSweep PrepareSweep(const io::SweepSpec& spec) {
+  Case base;
+  try {
+    base = io::ReadCase(spec.base_case_path);
+  } catch (const InputError& e) {
+    throw InputError(Prefix(spec) + "sweep.base: " + e.what());
+  }
+  return PrepareSweep(spec, base);
+}
+
+}  // namespace drogue::core::sweep

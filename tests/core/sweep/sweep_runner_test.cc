@@ -1,0 +1,164 @@
+// Tests core/sweep/sweep_runner.h: results are bit-identical for 1, 2 and 8 threads, a sample
+// whose drawn value the case rejects (or whose run fails) is recorded and the rest complete,
+// and the metrics follow the rows.
+#include "core/sweep/sweep_runner.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "core/io/read_case.h"
+#include "core/io/sweep_spec.h"
+#include "core/sweep/sweep_setup.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+const std::string kSample = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml";
+
+// The sample to 0.4 s (past line stretch and the first tension peak of the snatch), 24
+// samples, both formulations: a few tens of milliseconds per thread count.
+const char* kSpec = R"(
+[sweep]
+base = "sample_54ft_drogue.toml"
+samples = 24
+seed = 42
+latin_hypercube = true
+[sweep.set]
+"control.TTT" = 0.4
+[[sweep.parameters]]
+key = "inflation.PCT01"
+distribution = "truncated-normal"
+mean = 0.1
+sigma = 0.03
+min = 0.0
+max = 0.2
+[[sweep.parameters]]
+key = "scale.decelerator.CCAP"
+distribution = "normal"
+mean = 1.0
+sigma = 0.05
+[[sweep.parameters]]
+key = "initial.OMYBE"
+distribution = "uniform"
+min = -10
+max = 10
+)";
+
+PreparedSweep Prepare(const std::string& text) {
+  return PrepareSweep(io::ParseSweepSpec(text, std::string(DROGUE_DATA_DIR) + "/sample"));
+}
+
+/// Bitwise equality of two metric arrays (NaN equal to NaN of the same bits).
+bool SameBits(const MetricValues& a, const MetricValues& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+TEST(SweepRunner, BitIdenticalForAnyThreadCount) {
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions options;
+  options.model = SweepModel::kBoth;
+  std::vector<std::vector<SampleResult>> runs;
+  for (int threads : {1, 2, 8}) {
+    options.threads = threads;
+    runs.push_back(RunSweep(p.base, p.targets, p.design, options));
+  }
+  ASSERT_EQ(runs[0].size(), 24u);
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    for (std::size_t i = 0; i < runs[0].size(); ++i) {
+      const SampleResult& a = runs[0][i];
+      const SampleResult& b = runs[r][i];
+      ASSERT_EQ(a.ok, b.ok) << i;
+      EXPECT_EQ(a.error, b.error);
+      ASSERT_TRUE(a.quaternion && b.quaternion && a.legacy && b.legacy) << i << " " << a.error;
+      EXPECT_TRUE(SameBits(*a.quaternion, *b.quaternion)) << "sample " << i;
+      EXPECT_TRUE(SameBits(*a.legacy, *b.legacy)) << "sample " << i;
+    }
+  }
+  // The dispersion reaches the runs: the samples' peak tensions are not all one value.
+  EXPECT_NE((*runs[0][0].quaternion)[kPeakTens], (*runs[0][1].quaternion)[kPeakTens]);
+}
+
+TEST(SweepRunner, MetricsOfASampleMatchItsOwnRun) {
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions options;
+  const SampleResult r = RunSample(p.base, p.targets, p.design, 5, options);
+  ASSERT_TRUE(r.ok) << r.error;
+  // The same sample run directly: peak TENS and its time as RunQuaternion reports them.
+  const Case c = SampleCase(p.base, p.targets, p.design, 5);
+  const QuaternionRunSummary s = RunQuaternion(c, options.quaternion, [](const OutputRow&) {});
+  EXPECT_EQ((*r.quaternion)[kPeakTens], s.peak_tens);
+  EXPECT_EQ((*r.quaternion)[kPeakTensTime], s.peak_tens_time);
+  EXPECT_EQ((*r.quaternion)[kEndTime], s.t_end);
+  // Line stretch comes before the peak, the attitude there is finite, no freeze metric.
+  EXPECT_LE((*r.quaternion)[kStretchTime], (*r.quaternion)[kPeakTensTime]);
+  EXPECT_TRUE(std::isfinite((*r.quaternion)[kStretchTheta]));
+  EXPECT_TRUE(std::isnan((*r.quaternion)[kFreezeWindows]));
+}
+
+TEST(SweepRunner, RejectedSampleIsRecordedAndTheRestComplete) {
+  // CCRIT must not be negative: a normal about 0.01 with σ = 0.02 draws negatives often.
+  std::string text = kSpec;
+  text += R"(
+[[sweep.parameters]]
+key = "tether.CCRIT"
+distribution = "normal"
+mean = 0.01
+sigma = 0.02
+)";
+  const PreparedSweep p = Prepare(text);
+  SweepRunOptions options;
+  options.model = SweepModel::kLegacy;
+  options.threads = 2;
+  const std::vector<SampleResult> results = RunSweep(p.base, p.targets, p.design, options);
+  int rejected = 0, ok = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const double ccrit = p.design.value(static_cast<std::int64_t>(i), 3);
+    if (ccrit < 0) {
+      ++rejected;
+      EXPECT_FALSE(results[i].ok);
+      EXPECT_EQ(results[i].error.find("rejected: tether.CCRIT = -"), 0u) << results[i].error;
+      EXPECT_FALSE(results[i].legacy);
+    } else {
+      ++ok;
+      EXPECT_TRUE(results[i].ok) << results[i].error;
+      EXPECT_TRUE(results[i].legacy);
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(ok, 0);
+}
+
+TEST(SweepRunner, RunErrorIsRecorded) {
+  // A zero RK4 step cannot be run: every sample's quaternion model fails with its message,
+  // the legacy model still runs.
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions options;
+  options.model = SweepModel::kBoth;
+  options.quaternion.dt = 0.0;
+  const SampleResult r = RunSample(p.base, p.targets, p.design, 0, options);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error.find("quaternion: "), 0u) << r.error;
+  EXPECT_FALSE(r.quaternion);
+  EXPECT_TRUE(r.legacy);
+}
+
+TEST(SweepRunner, BaseWithoutTheKeyIsAnError) {
+  std::string text = kSpec;
+  const std::string from = "sample_54ft_drogue.toml";
+  text.replace(text.find(from), from.size(), "../cases/free_tumble_slow_planar.toml");
+  // The single-body case has no [inflation]: the first parameter is named.
+  try {
+    Prepare(text);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "sweep.parameters[1].key: inflation.PCT01: the base case has no [inflation]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace drogue::core::sweep
