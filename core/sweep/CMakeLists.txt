@@ -6,7 +6,9 @@ add_library(drogue_sweep
   inverse_normal.cc
   run_metrics.cc
   sampling.cc
+  statistics.cc
   sweep_setup.cc
+  sweep_report.cc
   sweep_runner.cc
 )
 add_library(drogue::sweep ALIAS drogue_sweep)

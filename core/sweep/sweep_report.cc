@@ -1,0 +1,203 @@
+#include "core/sweep/sweep_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/case_fields.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+/// The models run, with their result accessor.
+struct ModelColumns {
+  std::string name;
+  const std::optional<MetricValues> SampleResult::*values;
+};
+
+std::vector<ModelColumns> ModelsOf(SweepModel m) {
+  std::vector<ModelColumns> out;
+  if (RunsQuaternion(m)) out.push_back({"quaternion", &SampleResult::quaternion});
+  if (RunsLegacy(m)) out.push_back({"legacy", &SampleResult::legacy});
+  return out;
+}
+
+/// A metric is reported for a model only where it means something: the freeze metrics are
+/// the legacy formulation's.
+bool Reported(const std::string& model, std::size_t metric) {
+  return model == "legacy" || (metric != kFreezeWindows && metric != kTniny);
+}
+
+double ToCaseUnits(double si, std::size_t metric, units::UnitSystem system) {
+  return units::FromSi(si, Metrics()[metric].dimension, system);
+}
+
+std::string Number(double v) { return std::isfinite(v) ? io::FormatNumber(v) : std::string(); }
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+double InputValue(const SweepOutcome& o, std::int64_t i, std::size_t p) {
+  const double v = o.prepared->design.value(i, p);
+  return std::isnan(v) ? o.prepared->targets[p].BaseValue(o.prepared->base) : v;
+}
+
+std::string PercentileName(double p) {
+  return "P" + io::FormatNumber(p * 100.0);
+}
+
+std::size_t Failures(const SweepOutcome& o) {
+  std::size_t n = 0;
+  for (const SampleResult& r : *o.results) n += r.ok ? 0 : 1;
+  return n;
+}
+
+}  // namespace
+
+std::string ModelName(SweepModel model) {
+  switch (model) {
+    case SweepModel::kQuaternion: return "quaternion";
+    case SweepModel::kLegacy: return "legacy";
+    case SweepModel::kBoth: return "both";
+  }
+  return "";
+}
+
+std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) {
+  const units::UnitSystem system = o.prepared->base.units;
+  std::vector<MetricStatistics> out;
+  for (const ModelColumns& m : ModelsOf(o.model)) {
+    for (std::size_t k = 0; k < kNumMetrics; ++k) {
+      if (!Reported(m.name, k)) continue;
+      std::vector<double> values;
+      values.reserve(o.results->size());
+      for (const SampleResult& r : *o.results) {
+        const std::optional<MetricValues>& v = r.*m.values;
+        if (v) values.push_back(ToCaseUnits((*v)[k], k, system));
+      }
+      out.push_back({m.name + "." + std::string(Metrics()[k].name),
+                     std::string(units::UnitSymbol(Metrics()[k].dimension, system)),
+                     Summarize(values)});
+    }
+  }
+  return out;
+}
+
+void WriteSamplesCsv(std::ostream& out, const SweepOutcome& o) {
+  const units::UnitSystem system = o.prepared->base.units;
+  const std::vector<ModelColumns> models = ModelsOf(o.model);
+  out << "index,status";
+  for (const io::SweepParameter& p : o.spec->parameters) out << ',' << CsvField(p.key);
+  for (const ModelColumns& m : models) {
+    for (std::size_t k = 0; k < kNumMetrics; ++k) {
+      if (Reported(m.name, k)) out << ',' << m.name << '.' << Metrics()[k].name;
+    }
+  }
+  out << ",error\n";
+  const auto n = static_cast<std::int64_t>(o.results->size());
+  for (std::int64_t i = 0; i < n; ++i) {
+    const SampleResult& r = (*o.results)[static_cast<std::size_t>(i)];
+    out << i << ',' << (r.ok ? "ok" : "failed");
+    for (std::size_t p = 0; p < o.spec->parameters.size(); ++p) out << ',' << Number(InputValue(o, i, p));
+    for (const ModelColumns& m : models) {
+      const std::optional<MetricValues>& v = r.*m.values;
+      for (std::size_t k = 0; k < kNumMetrics; ++k) {
+        if (!Reported(m.name, k)) continue;
+        out << ',';
+        if (v) out << Number(ToCaseUnits((*v)[k], k, system));
+      }
+    }
+    out << ',' << CsvField(r.error) << '\n';
+  }
+}
+
+void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
+  nlohmann::ordered_json j;
+  j["spec"] = o.spec->source;
+  j["base_case"] = o.spec->base_case_path;
+  j["title"] = o.prepared->base.title;
+  j["units"] = o.prepared->base.units == units::UnitSystem::kMetric ? "metric" : "english";
+  j["model"] = ModelName(o.model);
+  j["samples"] = o.results->size();
+  j["seed"] = o.spec->seed;
+  j["latin_hypercube"] = o.spec->latin_hypercube;
+  j["percentile_definition"] =
+      "Hyndman-Fan type 7: linear interpolation between order statistics, h = (n-1)p";
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  for (const MetricStatistics& m : SummarizeMetrics(o)) {
+    nlohmann::ordered_json e;
+    e["unit"] = m.unit;
+    e["count"] = m.summary.count;
+    if (m.summary.count > 0) {
+      e["mean"] = m.summary.mean;
+      e["sigma"] = m.summary.sigma;
+      e["min"] = m.summary.min;
+      e["max"] = m.summary.max;
+      for (std::size_t i = 0; i < kPercentiles.size(); ++i) {
+        e[PercentileName(kPercentiles[i])] = m.summary.percentiles[i];
+      }
+    }
+    metrics[m.name] = e;
+  }
+  j["metrics"] = metrics;
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < o.results->size(); ++i) {
+    const SampleResult& r = (*o.results)[i];
+    if (!r.ok) failures.push_back({{"index", i}, {"error", r.error}});
+  }
+  j["failed"] = failures.size();
+  j["failures"] = failures;
+  out << std::setw(2) << j << '\n';
+}
+
+void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
+  const std::size_t failed = Failures(o);
+  out << "drogue sweep: " << o.spec->source << "\n"
+      << "base case:    " << o.spec->base_case_path << " (" << o.prepared->base.title << ")\n"
+      << "model:        " << ModelName(o.model) << "\n"
+      << "samples:      " << o.results->size() << " (" << failed << " failed)";
+  if (o.spec->method == io::SweepMethod::kMonteCarlo) {
+    out << ", seed " << o.spec->seed << (o.spec->latin_hypercube ? ", Latin hypercube" : "");
+  }
+  out << "\nparameters:  ";
+  for (const io::SweepParameter& p : o.spec->parameters) out << ' ' << p.key;
+  out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics)\n\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-30s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
+                "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
+                "P99.865", "max");
+  out << line;
+  for (const MetricStatistics& m : SummarizeMetrics(o)) {
+    const MetricSummary& s = m.summary;
+    if (s.count == 0) {
+      std::snprintf(line, sizeof line, "%-30s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
+    } else {
+      std::snprintf(line, sizeof line,
+                    "%-30s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
+                    m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
+                    s.percentiles[0], s.percentiles[1], s.percentiles[2], s.percentiles[3],
+                    s.percentiles[4], s.max);
+    }
+    out << line;
+  }
+  if (failed > 0) {
+    constexpr std::size_t kListed = 20;  // the rest are in samples.csv and summary.json
+    out << "\nfailures (" << failed << "):\n";
+    std::size_t listed = 0;
+    for (std::size_t i = 0; i < o.results->size() && listed < kListed; ++i) {
+      const SampleResult& r = (*o.results)[i];
+      if (r.ok) continue;
+      out << "  sample " << i << ": " << r.error << "\n";
+      ++listed;
+    }
+    if (failed > kListed) out << "  … " << failed - kListed << " more in samples.csv\n";
+  }
+}
+
+}  // namespace drogue::core::sweep

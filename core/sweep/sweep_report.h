@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The outputs of a sweep, in the base case's units (angles in degrees):
+/// - samples.csv: one row per sample — index, status (ok | failed), the inputs (the base's
+///   value where a one-at-a-time sample leaves a parameter there), every metric of each
+///   model run ("quaternion.peak_TENS", "legacy.TNINY" …; empty where undefined), error;
+/// - summary.json and summary.txt: per metric count, mean, σ, min, max and the percentiles
+///   of statistics.h (type 7), over the samples whose model ran to its end, and the failures.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/io/sweep_spec.h"
+#include "core/sweep/statistics.h"
+#include "core/sweep/sweep_runner.h"
+#include "core/sweep/sweep_setup.h"
+
+namespace drogue::core::sweep {
+
+/// Everything the outputs describe.
+struct SweepOutcome {
+  const io::SweepSpec* spec = nullptr;
+  const PreparedSweep* prepared = nullptr;
+  SweepModel model = SweepModel::kQuaternion;
+  const std::vector<SampleResult>* results = nullptr;
+};
+
+/// "quaternion", "legacy" or "both".
+std::string ModelName(SweepModel model);
+
+/// One summarized metric of one model.
+struct MetricStatistics {
+  std::string name;   ///< "quaternion.peak_TENS"
+  std::string unit;   ///< "lbf"
+  MetricSummary summary;  ///< in case units
+};
+
+/// Every metric of every model run, in samples.csv's order.
+std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& outcome);
+
+/// Writes samples.csv.
+void WriteSamplesCsv(std::ostream& out, const SweepOutcome& outcome);
+
+/// Writes summary.json.
+void WriteSummaryJson(std::ostream& out, const SweepOutcome& outcome);
+
+/// Writes summary.txt.
+void WriteSummaryText(std::ostream& out, const SweepOutcome& outcome);
+
+}  // namespace drogue::core::sweep
