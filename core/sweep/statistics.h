@@ -17,6 +17,9 @@ namespace drogue::core::sweep {
 /// The reported percentiles: P1, P50, P95, P99 and P99.865 (the one-sided 3σ level of a
 /// normal, Φ(3) = 0.99865).
 inline constexpr std::array<double, 5> kPercentiles = {0.01, 0.50, 0.95, 0.99, 0.99865};
+/// Their names in the outputs (100·p computed in double would print 99.865000000000009).
+inline constexpr std::array<const char*, 5> kPercentileNames = {"P1", "P50", "P95", "P99",
+                                                                "P99.865"};
 
 /// The type-7 percentile p ∈ [0, 1] of `sorted` (ascending, not empty).
 double Percentile(const std::vector<double>& sorted, double p);

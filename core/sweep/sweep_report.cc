@@ -48,10 +48,6 @@ double InputValue(const SweepOutcome& o, std::int64_t i, std::size_t p) {
   return std::isnan(v) ? o.prepared->targets[p].BaseValue(o.prepared->base) : v;
 }
 
-std::string PercentileName(double p) {
-  return "P" + io::FormatNumber(p * 100.0);
-}
-
 std::size_t Failures(const SweepOutcome& o) {
   std::size_t n = 0;
   for (const SampleResult& r : *o.results) n += r.ok ? 0 : 1;
@@ -140,7 +136,7 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
       e["min"] = m.summary.min;
       e["max"] = m.summary.max;
       for (std::size_t i = 0; i < kPercentiles.size(); ++i) {
-        e[PercentileName(kPercentiles[i])] = m.summary.percentiles[i];
+        e[kPercentileNames[i]] = m.summary.percentiles[i];
       }
     }
     metrics[m.name] = e;

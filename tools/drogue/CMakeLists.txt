@@ -8,9 +8,10 @@ add_library(drogue_tools STATIC
   run_command.cc
   run_summary.cc
   study_command.cc
+  sweep_command.cc
 )
 add_library(drogue::tools ALIAS drogue_tools)
-target_link_libraries(drogue_tools PUBLIC drogue::compare CLI11::CLI11)
+target_link_libraries(drogue_tools PUBLIC drogue::compare drogue::sweep CLI11::CLI11)
 target_compile_options(drogue_tools PRIVATE ${DROGUE_WARNINGS})
 target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 

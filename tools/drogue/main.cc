@@ -5,6 +5,7 @@
 #include "tools/drogue/linearize_command.h"
 #include "tools/drogue/run_command.h"
 #include "tools/drogue/study_command.h"
+#include "tools/drogue/sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"drogue: a tumbling forebody and a drogue parachute on an elastic tether"};
@@ -19,11 +20,14 @@ int main(int argc, char** argv) {
   CLI::App* compare = drogue::tools::RegisterCompareCommand(app, compare_options);
   drogue::tools::StudyFreezeOptions study_options;
   CLI::App* study_freeze = drogue::tools::RegisterStudyCommand(app, study_options);
+  drogue::tools::SweepOptions sweep_options;
+  CLI::App* sweep = drogue::tools::RegisterSweepCommand(app, sweep_options);
   CLI11_PARSE(app, argc, argv);
   if (run->parsed()) return drogue::tools::RunRunCommand(run_options);
   if (convert->parsed()) return drogue::tools::RunConvertCommand(convert_options);
   if (linearize->parsed()) return drogue::tools::RunLinearizeCommand(linearize_options);
   if (compare->parsed()) return drogue::tools::RunCompareCommand(compare_options);
   if (study_freeze->parsed()) return drogue::tools::RunStudyFreezeCommand(study_options);
+  if (sweep->parsed()) return drogue::tools::RunSweepCommand(sweep_options);
   return 0;
 }

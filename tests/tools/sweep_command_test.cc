@@ -1,0 +1,164 @@
+// Tests tools/drogue/sweep_command.h: `drogue sweep` writes samples.csv, summary.json and
+// summary.txt for a small spec; the progress bar stays out of a pipe unless asked for; each
+// class of bad input exits 2 naming the key, failed samples exit 3 and are listed.
+#include "tools/drogue/sweep_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSample = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml";
+
+fs::path Temp(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_sweep_test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A spec of 30 samples of the sample case cut at 0.6 s (past the snatch), with `extra`
+/// appended; written to a file named `name`.
+std::string WriteSpec(const std::string& name, const std::string& extra = "",
+                      const std::string& base = kSample) {
+  const fs::path path = Temp(name);
+  std::ofstream(path) << "[sweep]\nbase = \"" << base << "\"\nsamples = 30\nseed = 5\n"
+                      << "[sweep.set]\n\"control.TTT\" = 0.6\n"
+                      << "[[sweep.parameters]]\nkey = \"inflation.PCT01\"\n"
+                      << "distribution = \"uniform\"\nmin = 0.05\nmax = 0.15\n"
+                      << extra;
+  return path.string();
+}
+
+int Sweep(std::vector<std::string> args) {
+  CLI::App app;
+  SweepOptions options;
+  RegisterSweepCommand(app, options);
+  args.insert(args.begin(), "sweep");
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  app.parse(args);
+  return RunSweepCommand(options);
+}
+
+TEST(SweepCommand, WritesTheOutputs) {
+  const std::string spec = WriteSpec("good.toml");
+  const fs::path out = Temp("good_out");
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  ASSERT_EQ(Sweep({spec, "-o", out.string(), "--threads", "2", "--model", "both"}), 0);
+  const std::string stdout_text = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err, "") << "no progress bar into a pipe";
+  EXPECT_NE(stdout_text.find("quaternion.peak_TENS"), std::string::npos);
+
+  const std::string csv = ReadText(out / "samples.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 31);  // header + 30 samples
+  EXPECT_EQ(csv.find("index,status,inflation.PCT01,quaternion.peak_TENS"), 0u);
+  EXPECT_NE(csv.find("legacy.freeze_windows,legacy.TNINY,error\n"), std::string::npos);
+
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
+  EXPECT_EQ(j.at("samples").get<int>(), 30);
+  EXPECT_EQ(j.at("failed").get<int>(), 0);
+  const nlohmann::json& tens = j.at("metrics").at("quaternion.peak_TENS");
+  EXPECT_EQ(tens.at("count").get<int>(), 30);
+  EXPECT_EQ(j.at("metrics").at("legacy.peak_TENS").at("unit").get<std::string>(), "lbf");
+  const double p50 = tens.at("P50").get<double>();
+  const double p99865 = tens.at("P99.865").get<double>();
+  EXPECT_LE(p50, p99865);
+  EXPECT_EQ(ReadText(out / "summary.txt"), stdout_text);
+}
+
+TEST(SweepCommand, ProgressBarOnRequest) {
+  const std::string spec = WriteSpec("progress.toml");
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(Sweep({spec, "-o", Temp("progress_out").string(), "-q", "--progress", "always"}), 0);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("30/30 100 %"), std::string::npos) << err;
+  EXPECT_NE(err.find("ETA"), std::string::npos) << err;
+}
+
+TEST(SweepCommand, FailedSamplesExit3AndAreListed) {
+  // CCRIT ~ N(0, 0.02): about half the draws are negative, which the case rejects.
+  const std::string spec = WriteSpec("rejects.toml",
+                                     "[[sweep.parameters]]\nkey = \"tether.CCRIT\"\n"
+                                     "distribution = \"normal\"\nmean = 0.0\nsigma = 0.02\n");
+  const fs::path out = Temp("rejects_out");
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(Sweep({spec, "-o", out.string()}), 3);
+  ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("samples failed"), std::string::npos) << err;
+  const std::string text = ReadText(out / "summary.txt");
+  EXPECT_NE(text.find(": rejected: tether.CCRIT = -"), std::string::npos) << text;
+  EXPECT_NE(text.find("must not be negative"), std::string::npos) << text;
+  const std::string csv = ReadText(out / "samples.csv");
+  EXPECT_NE(csv.find(",failed,"), std::string::npos);
+  EXPECT_NE(csv.find(",ok,"), std::string::npos);
+}
+
+TEST(SweepCommand, BadInputExits2NamingTheKey) {
+  struct Bad {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Bad> cases = {
+      // a bad value in the spec
+      {{WriteSpec("bad_sigma.toml", "[[sweep.parameters]]\nkey = \"tether.CCRIT\"\n"
+                                    "distribution = \"normal\"\nmean = 0.06\nsigma = -1\n")},
+       "sweep.parameters[2].sigma = -1: must be positive"},
+      // an unknown key
+      {{WriteSpec("bad_key.toml", "[[sweep.parameters]]\nkey = \"tether.CCRITX\"\n"
+                                  "distribution = \"uniform\"\nmin = 0\nmax = 1\n")},
+       "sweep.parameters[2].key = \"tether.CCRITX\" is not a scalar of a case"},
+      // a base case that cannot be read
+      {{WriteSpec("bad_base.toml", "", "no_such_case.toml")}, "sweep.base: "},
+      // a key the base case does not have (single body: no [inflation])
+      {{WriteSpec("bad_section.toml", "",
+                  std::string(DROGUE_DATA_DIR) + "/cases/free_tumble_slow_planar.toml")},
+       "sweep.parameters[1].key: inflation.PCT01: the base case has no [inflation]"},
+      // a TOML syntax error (a table defined twice)
+      {{WriteSpec("bad_set.toml", "[sweep.set]\n")}, "TOML syntax error"},
+      // options
+      {{WriteSpec("opt.toml"), "--model", "euler"}, "--model euler: expected quaternion, legacy or both"},
+      {{WriteSpec("opt.toml"), "--threads", "0"}, "--threads 0: must be at least 1"},
+      {{Temp("missing_spec.toml").string()}, "cannot open the sweep spec"},
+  };
+  for (const Bad& b : cases) {
+    std::vector<std::string> args = b.args;
+    args.insert(args.end(), {"-o", Temp("bad_out").string()});
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(Sweep(args), 2) << b.message;
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find(b.message), std::string::npos) << "expected \"" << b.message << "\" in " << err;
+  }
+}
+
+TEST(SweepCommand, RejectedOverrideExits2) {
+  const fs::path path = Temp("bad_override.toml");
+  std::ofstream(path) << "[sweep]\nbase = \"" << kSample << "\"\nsamples = 3\nseed = 1\n"
+                      << "[sweep.set]\n\"forebody.WT\" = -5\n"
+                      << "[[sweep.parameters]]\nkey = \"inflation.PCT01\"\n"
+                      << "distribution = \"uniform\"\nmin = 0.05\nmax = 0.15\n";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(Sweep({path.string(), "-o", Temp("bad_out").string()}), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("sweep.set: forebody.WT = -5: must be positive"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace drogue::tools

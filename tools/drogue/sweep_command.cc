@@ -1,0 +1,142 @@
+#include "tools/drogue/sweep_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/io/sweep_spec.h"
+#include "core/models/error.h"
+#include "core/sweep/sweep_report.h"
+#include "core/sweep/sweep_runner.h"
+#include "core/sweep/sweep_setup.h"
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+/// The progress line on stderr: "[#####.....]  412/1000  41 %  830 /s  ETA 0.7 s".
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+  void Update(std::int64_t done, std::int64_t total) {
+    if (!enabled_) return;
+    const Clock::time_point now = Clock::now();
+    // Redraw at most every 0.1 s (and at the end): a terminal is slower than a sample.
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * done / std::max<std::int64_t>(total, 1));
+    std::fprintf(stderr, "\r[%s%s] %lld/%lld %3d %%  %.0f /s  ETA %.1f s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(),
+                 static_cast<long long>(done), static_cast<long long>(total),
+                 static_cast<int>(100 * done / std::max<std::int64_t>(total, 1)), rate, eta);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+};
+
+core::sweep::SweepModel ParseModel(const std::string& name) {
+  if (name == "quaternion") return core::sweep::SweepModel::kQuaternion;
+  if (name == "legacy") return core::sweep::SweepModel::kLegacy;
+  if (name == "both") return core::sweep::SweepModel::kBoth;
+  throw core::InputError("--model " + name + ": expected quaternion, legacy or both");
+}
+
+bool ProgressWanted(const std::string& mode) {
+  if (mode == "always") return true;
+  if (mode == "never") return false;
+  if (mode == "auto") return isatty(fileno(stderr)) != 0;
+  throw core::InputError("--progress " + mode + ": expected auto, always or never");
+}
+
+}  // namespace
+
+CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
+  CLI::App* sub = app.add_subcommand(
+      "sweep", "Monte Carlo or grid sweep of a dispersion spec: per-sample metrics, statistics");
+  sub->add_option("SPEC", options.spec_path, "Dispersion spec (*.toml)")->required();
+  sub->add_option("-o,--output", options.output_dir,
+                  "Output directory (created): samples.csv, summary.json, summary.txt")
+      ->capture_default_str();
+  sub->add_option("--threads", options.threads, "Worker threads")->capture_default_str();
+  sub->add_option("--model", options.model, "quaternion, legacy or both")->capture_default_str();
+  sub->add_option("--progress", options.progress,
+                  "Progress bar on stderr: auto (when stderr is a terminal), always, never")
+      ->capture_default_str();
+  sub->add_flag("-q,--quiet", options.quiet, "Do not print summary.txt");
+  return sub;
+}
+
+int RunSweepCommand(const SweepOptions& options) {
+  try {
+    const core::sweep::SweepModel model = ParseModel(options.model);
+    if (options.threads < 1) {
+      throw core::InputError("--threads " + std::to_string(options.threads) + ": must be at least 1");
+    }
+    const bool progress = ProgressWanted(options.progress);
+    const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
+    const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
+    const fs::path dir(options.output_dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) {
+      throw core::InputError("-o " + options.output_dir + ": cannot create the output directory (" +
+                             (ec ? ec.message() : std::string("not a directory")) + ")");
+    }
+
+    core::sweep::SweepRunOptions run;
+    run.model = model;
+    run.threads = options.threads;
+    ProgressBar bar(progress);
+    run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
+    const std::vector<core::sweep::SampleResult> results =
+        core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
+
+    core::sweep::SweepOutcome outcome;
+    outcome.spec = &spec;
+    outcome.prepared = &prepared;
+    outcome.model = model;
+    outcome.results = &results;
+    std::ostringstream text;
+    core::sweep::WriteSummaryText(text, outcome);
+    {
+      std::ofstream csv(dir / "samples.csv");
+      core::sweep::WriteSamplesCsv(csv, outcome);
+      std::ofstream json(dir / "summary.json");
+      core::sweep::WriteSummaryJson(json, outcome);
+      std::ofstream txt(dir / "summary.txt");
+      txt << text.str();
+      if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
+    }
+    if (!options.quiet) std::cout << text.str();
+    std::size_t failed = 0;
+    for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
+    if (failed > 0) {
+      std::cerr << "drogue sweep: " << failed << " of " << results.size()
+                << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
+      return 3;
+    }
+    return 0;
+  } catch (const core::InputError& e) {
+    std::cerr << "drogue sweep: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace drogue::tools

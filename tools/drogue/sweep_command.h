@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// `drogue sweep SPEC.toml -o DIR [--threads N] [--model quaternion|legacy|both] [--progress
+/// auto|always|never]`
+///
+/// Runs every sample of a dispersion spec (core/io/sweep_spec.h) in-process on N threads
+/// (core/sweep/sweep_runner.h) and writes into DIR samples.csv, summary.json and summary.txt
+/// (core/sweep/sweep_report.h); summary.txt is also printed unless --quiet. A progress bar
+/// (done/total, rate, ETA) goes to stderr when stderr is a terminal (--progress auto), never
+/// into a pipe or a file.
+///
+/// Exit codes: 0 every sample ran to its end; 2 bad use (a spec or base case that cannot be
+/// read, a key the base case does not have, a bad option, an output directory that cannot
+/// be created or written); 3 the sweep completed but one or more samples failed (a drawn
+/// value the case rejects, or a run that failed part-way) — they are listed in the outputs,
+/// which are written all the same.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace drogue::tools {
+
+/// Options of `drogue sweep`.
+struct SweepOptions {
+  std::string spec_path;
+  std::string output_dir = "sweep_out";
+  int threads = 1;
+  std::string model = "quaternion";   ///< quaternion | legacy | both
+  std::string progress = "auto";      ///< auto (stderr is a terminal) | always | never
+  bool quiet = false;                 ///< do not print summary.txt
+};
+
+/// Registers the subcommand; `options` must outlive the app.
+CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options);
+
+/// Runs it; returns the process exit code above (errors are printed on stderr).
+int RunSweepCommand(const SweepOptions& options);
+
+}  // namespace drogue::tools
