@@ -4,6 +4,7 @@ add_library(drogue_tools STATIC
   compare_command.cc
   convert_command.cc
   linearize_command.cc
+  output_directory.cc
   plotting.cc
   run_command.cc
   run_summary.cc

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <system_error>
 
 #include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
@@ -15,6 +14,7 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
+#include "tools/drogue/output_directory.h"
 #include "core/compare/comparison.h"
 #include "tools/drogue/plotting.h"
 
@@ -133,12 +133,7 @@ int RunCompareCommand(const CompareOptions& options) {
       core::compare::SetThreshold(spec, c.units, &thresholds);
     }
     const fs::path dir(options.output_dir);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) {
-      throw core::InputError("-o " + options.output_dir + ": cannot create the output directory (" +
-                             (ec ? ec.message() : std::string("not a directory")) + ")");
-    }
+    CreateOutputDirectory(options.output_dir);
 
     core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
     core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);

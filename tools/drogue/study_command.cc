@@ -9,6 +9,7 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 #include "tools/drogue/case_loading.h"
+#include "tools/drogue/output_directory.h"
 #include "core/compare/freeze_study.h"
 #include "tools/drogue/plotting.h"
 
@@ -60,11 +61,7 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
       c.control.ttt = *options.t_end;
     }
     const fs::path dir(options.output_dir);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) {
-      throw core::InputError("-o " + options.output_dir + ": cannot create the output directory");
-    }
+    CreateOutputDirectory(options.output_dir);
     core::compare::FreezeStudySweep sweep;
     for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::units::kRadianPerDegree);
     sweep.epsi = options.epsi;

@@ -14,6 +14,7 @@
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
+#include "tools/drogue/output_directory.h"
 
 namespace drogue::tools {
 namespace {
@@ -93,12 +94,7 @@ int RunSweepCommand(const SweepOptions& options) {
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
     const fs::path dir(options.output_dir);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) {
-      throw core::InputError("-o " + options.output_dir + ": cannot create the output directory (" +
-                             (ec ? ec.message() : std::string("not a directory")) + ")");
-    }
+    CreateOutputDirectory(options.output_dir);
 
     core::sweep::SweepRunOptions run;
     run.model = model;
