@@ -27,6 +27,13 @@ constexpr std::string_view kLaws[] = {"tether.load", "lines.load"};
 /// memory) is no longer a small thing and the spec is more likely a typo.
 constexpr std::int64_t kMaxSamples = 10'000'000;
 
+/// A TOML integer or float as a double; nullopt for any other node.
+std::optional<double> AsNumber(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = node.as_floating_point()) return f->get();
+  return std::nullopt;
+}
+
 /// Throws the spec's errors with its file name in front.
 class Reporter {
  public:
@@ -37,6 +44,13 @@ class Reporter {
   [[noreturn]] void FailValue(const std::string& key, double value,
                               const std::string& what) const {
     Fail(key, "= " + FormatNumber(value) + ": " + what);
+  }
+  /// The finite number `node` holds, or the error naming `key`.
+  double Finite(const toml::node& node, const std::string& key) const {
+    const std::optional<double> v = AsNumber(node);
+    if (!v) Fail(key, "must be a number");
+    if (!std::isfinite(*v)) FailValue(key, *v, "must be finite");
+    return *v;
   }
 
  private:
@@ -58,16 +72,7 @@ class Keys {
   std::optional<double> Number(std::string_view key) {
     const toml::node* n = Get(key);
     if (n == nullptr) return std::nullopt;
-    double v = 0;
-    if (const auto* i = n->as_integer()) {
-      v = static_cast<double>(i->get());
-    } else if (const auto* f = n->as_floating_point()) {
-      v = f->get();
-    } else {
-      reporter_.Fail(Name(key), "must be a number");
-    }
-    if (!std::isfinite(v)) reporter_.FailValue(Name(key), v, "must be finite");
-    return v;
+    return reporter_.Finite(*n, Name(key));
   }
   double RequiredNumber(std::string_view key, std::string_view why) {
     std::optional<double> v = Number(key);
@@ -88,17 +93,7 @@ class Keys {
     std::vector<double> out;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string where = Name(key) + "[" + std::to_string(i + 1) + "]";
-      const toml::node& e = (*a)[i];
-      double v = 0;
-      if (const auto* iv = e.as_integer()) {
-        v = static_cast<double>(iv->get());
-      } else if (const auto* fv = e.as_floating_point()) {
-        v = fv->get();
-      } else {
-        reporter_.Fail(where, "must be a number");
-      }
-      if (!std::isfinite(v)) reporter_.FailValue(where, v, "must be finite");
-      out.push_back(v);
+      out.push_back(reporter_.Finite((*a)[i], where));
     }
     return out;
   }
@@ -304,16 +299,7 @@ SweepSpec ParseSweepSpec(std::string_view text, const std::string& base_dir,
       const std::string key(k.str());
       const std::string name = "sweep.set.\"" + key + "\"";
       if (std::string why = CheckParameterKey(key); !why.empty()) r.Fail(name, why);
-      double value = 0;
-      if (const auto* i = v.as_integer()) {
-        value = static_cast<double>(i->get());
-      } else if (const auto* f = v.as_floating_point()) {
-        value = f->get();
-      } else {
-        r.Fail(name, "must be a number");
-      }
-      if (!std::isfinite(value)) r.FailValue(name, value, "must be finite");
-      spec.settings.push_back({key, value});
+      spec.settings.push_back({key, r.Finite(v, name)});
     }
   }
 

@@ -40,21 +40,17 @@ void MetricsAccumulator::Observe(const OutputRow& r) {
   const double moment = Norm3(r[c::TXB], r[c::TYB], r[c::TZB]);
   const double decel_force = Norm3(r[c::FXP], r[c::FYP], r[c::FZP]);
   const double decel_moment = std::hypot(r[c::TYPB], r[c::TZPB]);
-  if (!any_row_) {
+  const bool first = !any_row_;
+  if (first) {
     any_row_ = true;
     for (std::size_t m : {kPeakForce, kPeakMoment, kPeakDecelForce, kPeakDecelMoment,
                           kPeakTetherAxial, kPeakTetherRadial, kMaxOmx, kMaxOmy, kMaxOmz}) {
       v[m] = 0;
     }
-    v[kPeakTens] = r[c::TENS];
-    v[kPeakTensTime] = r[c::T];
-    v[kPeakTheta] = r[c::THEE];
-    v[kPeakPsi] = r[c::PSIE];
-    v[kPeakPhi] = r[c::PHIE];
     v[kMinZ] = r[c::Z];
   }
   // Strictly greater: the first row of a plateau is the peak's time.
-  if (r[c::TENS] > v[kPeakTens]) {
+  if (first || r[c::TENS] > v[kPeakTens]) {
     v[kPeakTens] = r[c::TENS];
     v[kPeakTensTime] = r[c::T];
     v[kPeakTheta] = r[c::THEE];
