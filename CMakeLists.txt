@@ -24,10 +24,10 @@ find_package(nlohmann_json 3 REQUIRED) # JSON reports of `drogue compare`
 set(DROGUE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
 
-# Data directories reach tests through compile definitions, never the working directory.
+# The data directory reaches tests through a compile definition, never the working
+# directory. Tests read nothing outside the repository (reference data:
+# data/validation/reference/).
 set(DROGUE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
-set(DROGUE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-    "The project's shared/ folder (seed, validation data, benchmark definitions)")
 
 include(GNUInstallDirs)
 

@@ -4,7 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-shared_dir="$(cd .. && pwd)/shared"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDROGUE_SHARED_DIR="${shared_dir}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"

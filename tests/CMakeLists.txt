@@ -3,15 +3,13 @@ include(GoogleTest)
 
 # drogue_add_test(NAME SOURCE [LIBS...]): one GoogleTest binary per test file.
 function(drogue_add_test name source)
-  # While several people add tests at once a listed file may not exist yet: say so loudly.
+  # A listed test that does not exist is an error: a warning let tests vanish unnoticed.
   if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
-    message(WARNING "drogue_add_test: ${source} does not exist; ${name} not built")
-    return()
+    message(FATAL_ERROR "drogue_add_test: ${source} does not exist (test ${name})")
   endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE drogue::compare GTest::gtest_main ${ARGN})
-  target_compile_definitions(${name} PRIVATE
-    DROGUE_DATA_DIR="${DROGUE_DATA_DIR}" DROGUE_SHARED_DIR="${DROGUE_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE DROGUE_DATA_DIR="${DROGUE_DATA_DIR}")
   target_compile_options(${name} PRIVATE ${DROGUE_WARNINGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -48,6 +46,9 @@ drogue_add_test(added_mass_test core/models/added_mass_test.cc)
 drogue_add_test(automatic_step_test core/models/automatic_step_test.cc)
 drogue_add_test(tether_spring_test core/models/tether_spring_test.cc)
 drogue_add_test(quaternion_jacobian_test core/quaternion/quaternion_jacobian_test.cc)
+
+# Install + find_package(drogue) from a consumer project (ctest -L package).
+add_subdirectory(package)
 
 if(DROGUE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -31,7 +31,8 @@ namespace {
 
 using core::OutputRow;
 using core::test::CsvTable;
-using core::test::SharedPath;
+using core::test::NescSimRow;
+using core::test::ReferencePath;
 namespace col = core::col;
 
 constexpr double kFt = 0.3048;  // [m/ft], exact
@@ -152,7 +153,7 @@ const std::array<std::string, 7> kBrickCols = {"quat0_body_to_inertial", "quat1"
 const std::array<std::string, 7> kCylinderCols = {"quat0_body_to_world", "quat1", "quat2", "quat3",
                                                   "wx_body_rad_s", "wy_body_rad_s",
                                                   "wz_body_rad_s"};
-const std::string kTorqueFree = "validation/torque_free_rigid_body/";
+const std::string kTorqueFree = "torque_free_rigid_body/";
 
 // Tolerances against the exact solutions. The quaternion runs use DP5(4) at 1e-11 (relative
 // and absolute): its global error after N ~ 1e3–1e4 steps is ~N·tol·|ω|·T ~ 1e-8 of a turn;
@@ -168,7 +169,7 @@ constexpr double kLegacyBrickAttitudeTol = 1e-8;  // [rad]
 
 TEST(ValidationCases, TorqueFreeBrickBothFormulations) {
   const core::Case c = ReadValidationCase("torque_free_brick.toml");
-  const CsvTable ref(SharedPath(kTorqueFree + "brick_torque_free_reference_nesc_case2_inertia.csv"));
+  const CsvTable ref(ReferencePath(kTorqueFree + "brick_torque_free_reference_nesc_case2_inertia.csv"));
   const double w0 = std::sqrt(10.0 * 10.0 + 20.0 * 20.0 + 30.0 * 30.0) * kDeg;
   const auto all = [](const OutputRow&) { return true; };
   const TorqueFreeErrors q =
@@ -188,7 +189,7 @@ TEST(ValidationCases, TorqueFreeBrickBothFormulations) {
 
 TEST(ValidationCases, TorqueFreeCylinderWithGravity) {
   const core::Case c = ReadValidationCase("torque_free_cylinder.toml");
-  const CsvTable ref(SharedPath(kTorqueFree + "axisymmetric_cylinder_free_body_reference_drake_case.csv"));
+  const CsvTable ref(ReferencePath(kTorqueFree + "axisymmetric_cylinder_free_body_reference_drake_case.csv"));
   const std::vector<OutputRow> rows = RunQuaternionRows(c);
   const TorqueFreeErrors q = CompareTorqueFree(rows, ref, 0.01, Eigen::Matrix3d::Identity(),
                                                kCylinderCols, [](const OutputRow&) { return true; });
@@ -248,7 +249,7 @@ constexpr double kLegacyTopAttitudeTol = 1e-6;  // [rad]
 
 TEST(ValidationCases, TorqueFreeTopThroughVerticalBothFormulations) {
   const core::Case c = ReadValidationCase("torque_free_top_intermediate_axis.toml");
-  const CsvTable ref(SharedPath(kTorqueFree + "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"));
+  const CsvTable ref(ReferencePath(kTorqueFree + "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"));
   const double grid = 1.0 / 60.0;
   const double w0 = std::sqrt(1.0 + 225.0 + 1.0);
   const auto all = [](const OutputRow&) { return true; };
@@ -377,15 +378,11 @@ std::vector<CsvTable> LoadSims(const std::string& folder, int case_number, const
   char stem[32];
   for (int id : ids) {
     std::snprintf(stem, sizeof stem, "/Atmos_%02d_sim_%02d.csv", case_number, id);
-    sims.emplace_back(SharedPath("validation/" + folder + stem));
+    sims.emplace_back(ReferencePath(folder + stem));
   }
   return sims;
 }
 std::size_t GridIndex(double t) { return static_cast<std::size_t>(std::lround(t / 0.01)); }
-/// Row of `s` at time t: SIM 05 writes every 0.01 s, the others every 0.1 s.
-std::size_t SimRow(const CsvTable& s, std::size_t row01, double t) {
-  return s.rows() > 1000 ? GridIndex(t) : row01;
-}
 
 struct DropComparison {
   double raw_alt = 0, corrected_alt = 0, corrected_sink = 0;  ///< worst excursions [ft], [ft/s]
@@ -406,8 +403,8 @@ DropComparison CompareDrop(const std::vector<OutputRow>& rows, const std::vector
     const std::size_t i = GridIndex(t);
     std::vector<double> alt, vd;
     for (const CsvTable& s : sims) {
-      alt.push_back(s(SimRow(s, row, t), "altitudeMsl_ft"));
-      vd.push_back(s(SimRow(s, row, t), "feVelocity_ft_s_Z"));
+      alt.push_back(s(NescSimRow(s, row, t), "altitudeMsl_ft"));
+      vd.push_back(s(NescSimRow(s, row, t), "feVelocity_ft_s_Z"));
     }
     const double dz = (ours1d.z[i] - nesc1d.z[i]) / kFt;
     const double dvz = (ours1d.vz[i] - nesc1d.vz[i]) / kFt;
@@ -482,7 +479,7 @@ TEST(ValidationCases, Nesc04SphereWithDrag) {
     const double ours[3] = {r[col::PSIE] / kDeg, r[col::THEE] / kDeg, r[col::PHIE] / kDeg};
     for (int k = 0; k < 3; ++k) {
       std::vector<double> diff;
-      for (const CsvTable& s : sims) diff.push_back(std::remainder(ours[k] - s(SimRow(s, row, t), kAngleCols[k]), 360.0));
+      for (const CsvTable& s : sims) diff.push_back(std::remainder(ours[k] - s(NescSimRow(s, row, t), kAngleCols[k]), 360.0));
       worst_angle = std::max(worst_angle, ExcursionOutsideRange(0.0, diff));
     }
   }
@@ -526,7 +523,7 @@ BrickComparison CompareBrick(const std::vector<OutputRow>& rows, const std::vect
     const Eigen::Vector3d w = kHalfTurnX * Eigen::Vector3d(r[col::OMXBE], r[col::OMYBE], r[col::OMZBE]);
     for (int i = 0; i < 3; ++i) {
       std::vector<double> v;
-      for (const CsvTable& s : sims) v.push_back(s(SimRow(s, row, t), kRateCols[i]));
+      for (const CsvTable& s : sims) v.push_back(s(NescSimRow(s, row, t), kRateCols[i]));
       b.rate = std::max(b.rate, ExcursionOutsideRange(w(i) / kDeg, v));
     }
     // NESC-axes attitude, then relative to the local NED turning at ω_E about its north axis.
@@ -538,7 +535,7 @@ BrickComparison CompareBrick(const std::vector<OutputRow>& rows, const std::vect
       std::vector<double> d;
       for (std::size_t k : attitude_sims) {
         const CsvTable& s = sims[k];
-        d.push_back(std::remainder(euler[i] - s(SimRow(s, row, t), kAngleCols[i]), 360.0));
+        d.push_back(std::remainder(euler[i] - s(NescSimRow(s, row, t), kAngleCols[i]), 360.0));
       }
       b.angle = std::max(b.angle, ExcursionOutsideRange(0.0, d));
     }

@@ -26,17 +26,17 @@ namespace drogue::tools {
 namespace {
 
 namespace fs = std::filesystem;
-using core::test::SharedPath;
+using core::test::ReferencePath;
 using nlohmann::json;
 
 const std::string kBrickCase =
     std::string(DROGUE_DATA_DIR) + "/validation/nesc_case02_tumbling_brick.toml";
 const std::string kTopCase =
     std::string(DROGUE_DATA_DIR) + "/validation/torque_free_top_intermediate_axis.toml";
-const std::string kBrickExact = SharedPath(
-    "validation/torque_free_rigid_body/brick_torque_free_reference_nesc_case2_inertia.csv");
-const std::string kTopExact = SharedPath(
-    "validation/torque_free_rigid_body/asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv");
+const std::string kBrickExact = ReferencePath(
+    "torque_free_rigid_body/brick_torque_free_reference_nesc_case2_inertia.csv");
+const std::string kTopExact = ReferencePath(
+    "torque_free_rigid_body/asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv");
 
 constexpr double kDeg = core::units::kPi / 180.0;
 

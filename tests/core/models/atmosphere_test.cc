@@ -18,7 +18,9 @@ namespace a62 = atmosphere_1962;
 constexpr double kFt = units::kMetrePerFoot;
 constexpr double kPsf = units::kNewtonPerPoundForce / (kFt * kFt);
 
-const std::string kAtmosDir = std::string(DROGUE_SHARED_DIR) + "/validation/us_standard_atmosphere/";
+// Whole copies of the shared tables (data/validation/reference/README.md).
+const std::string kAtmosDir =
+    std::string(DROGUE_DATA_DIR) + "/validation/reference/us_standard_atmosphere/";
 
 // A CSV file as rows of strings (the printed digits matter: tolerances come from them).
 std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {

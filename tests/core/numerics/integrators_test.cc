@@ -173,8 +173,8 @@ struct UnprojectedSingleBody {
 TEST(Integrators, RenormalizationCost) {
   // RK4 on the near-separatrix asymmetric top (the hardest torque-free case), with and
   // without renormalizing q after each step, against the closed-form reference.
-  const test::CsvTable ref(test::SharedPath(
-      "validation/torque_free_rigid_body/"
+  const test::CsvTable ref(test::ReferencePath(
+      "torque_free_rigid_body/"
       "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"));
   RigidBodyParameters body;
   body.I_Bcm_B = Eigen::Vector3d(10.0, 20.0, 26.0).asDiagonal();

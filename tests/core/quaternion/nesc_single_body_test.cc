@@ -28,7 +28,8 @@ namespace {
 
 using Idx = RigidBodyStateIndex;
 using test::CsvTable;
-using test::SharedPath;
+using test::NescSimRow;
+using test::ReferencePath;
 
 constexpr double kFt = 0.3048;                    // m per ft, exact
 constexpr double kSlug = 4.4482216152605 / kFt;   // kg per slug
@@ -69,7 +70,7 @@ std::vector<CsvTable> LoadSims(const std::string& folder, const std::string& ste
                                const std::vector<int>& ids) {
   std::vector<CsvTable> sims;
   for (int id : ids) {
-    sims.emplace_back(SharedPath("validation/" + folder + "/" + stem + std::to_string(id) + ".csv"));
+    sims.emplace_back(ReferencePath(folder + "/" + stem + std::to_string(id) + ".csv"));
   }
   return sims;
 }
@@ -114,7 +115,7 @@ TEST(NescCheckCases, Case01DroppedSphereAltitudeAndSinkRate) {
     const RigidBodyStated& y = ours.at(GridIndex(t));
     std::vector<double> alt, vd;
     for (const CsvTable& s : sims) {
-      const std::size_t r = s.rows() > 1000 ? GridIndex(t) : row;  // SIM 05 writes at 0.01 s
+      const std::size_t r = NescSimRow(s, row, t);
       alt.push_back(s(r, "altitudeMsl_ft"));
       vd.push_back(s(r, "feVelocity_ft_s_Z"));
     }
@@ -172,7 +173,7 @@ TEST(NescCheckCases, Case02TumblingBrickRatesAndAttitude) {
     const RigidBodyStated& y = ours.at(GridIndex(t));
     for (int i = 0; i < 3; ++i) {
       std::vector<double> v;
-      for (const CsvTable& s : rate_sims) v.push_back(s(s.rows() > 1000 ? GridIndex(t) : row, kRateCols[i]));
+      for (const CsvTable& s : rate_sims) v.push_back(s(NescSimRow(s, row, t), kRateCols[i]));
       worst_rate = std::max(worst_rate, ExcursionOutsideRange(y(Idx::kWx + i) / kDeg, v));
     }
     // Local NED turns about its north (x) axis at ω_E: R_NB = Rx(ω_E t)ᵀ R_IB.
@@ -187,7 +188,7 @@ TEST(NescCheckCases, Case02TumblingBrickRatesAndAttitude) {
       for (std::size_t k : attitude_sims) {
         const CsvTable& s = rate_sims[k];
         d.push_back(WrapDeg(euler[static_cast<std::size_t>(i)] -
-                            s(s.rows() > 1000 ? GridIndex(t) : row, kAngleCols[i])));
+                            s(NescSimRow(s, row, t), kAngleCols[i])));
       }
       worst_angle = std::max(worst_angle, ExcursionOutsideRange(0.0, d));
     }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 namespace drogue::core::test {
 
@@ -62,8 +63,19 @@ inline double AttitudeErrorAngle(const Eigen::Quaterniond& a, const Eigen::Quate
   return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
 }
 
-inline std::string SharedPath(const std::string& relative) {
-  return std::string(DROGUE_SHARED_DIR) + "/" + relative;
+/// A reference file of data/validation/reference/ ("torque_free_rigid_body/x.csv"): the trimmed
+/// in-repository copies of the shared validation data (provenance in that folder's README.md).
+inline std::string ReferencePath(const std::string& relative) {
+  return std::string(DROGUE_DATA_DIR) + "/validation/reference/" + relative;
+}
+
+/// Row `row` of a NESC simulation's file, checked to lie at time t: the trimmed files of one
+/// check case share one 0.1 s grid (data/validation/reference/README.md), so the row index of
+/// the case's first simulation is every simulation's.
+constexpr double kNescTimeMatch = 1e-6;  // [s] SIM 05 writes single-precision times
+inline std::size_t NescSimRow(const CsvTable& sim, std::size_t row, double t) {
+  EXPECT_NEAR(sim(row, "time"), t, kNescTimeMatch);
+  return row;
 }
 
 }  // namespace drogue::core::test

@@ -19,7 +19,7 @@ namespace {
 
 using test::AttitudeErrorAngle;
 using test::CsvTable;
-using test::SharedPath;
+using test::ReferencePath;
 using Idx = RigidBodyStateIndex;
 
 constexpr double kEps = 2.220446049250313e-16;
@@ -160,8 +160,8 @@ constexpr double kReferenceRtol = 1e-11;
 constexpr double kReferenceTolerance = 1e-7;
 
 TEST(RigidBodyDynamics, TorqueFreeBrickMatchesClosedForm) {
-  const CsvTable ref(SharedPath(
-      "validation/torque_free_rigid_body/brick_torque_free_reference_nesc_case2_inertia.csv"));
+  const CsvTable ref(ReferencePath(
+      "torque_free_rigid_body/brick_torque_free_reference_nesc_case2_inertia.csv"));
   // slug·ft² values of the README (only ratios matter; the 6-digit SI values carry 1e-6
   // relative rounding in the ratios, which alone would give 7e-6 rad/s errors).
   const auto r = RunAgainstReference(ref, {0.00189422, 0.006211019, 0.007194665}, "pqr",
@@ -175,7 +175,7 @@ TEST(RigidBodyDynamics, TorqueFreeBrickMatchesClosedForm) {
 }
 
 TEST(RigidBodyDynamics, TorqueFreeAsymmetricTopNearSeparatrixMatchesClosedForm) {
-  const CsvTable ref(SharedPath("validation/torque_free_rigid_body/"
+  const CsvTable ref(ReferencePath("torque_free_rigid_body/"
                                 "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"));
   const auto r = RunAgainstReference(ref, {10.0, 20.0, 26.0}, "pqr", "quat0_body_to_inertial",
                                      Eigen::Vector3d::Zero(), kReferenceRtol, false);
@@ -187,8 +187,8 @@ TEST(RigidBodyDynamics, TorqueFreeAsymmetricTopNearSeparatrixMatchesClosedForm) 
 }
 
 TEST(RigidBodyDynamics, AxisymmetricCylinderInGravityMatchesClosedForm) {
-  const CsvTable ref(SharedPath(
-      "validation/torque_free_rigid_body/axisymmetric_cylinder_free_body_reference_drake_case.csv"));
+  const CsvTable ref(ReferencePath(
+      "torque_free_rigid_body/axisymmetric_cylinder_free_body_reference_drake_case.csv"));
   // Transverse I = 0.04 about x and y, axial J = 0.02 about z; world z up, g = −9.81.
   const auto r = RunAgainstReference(ref, {0.04, 0.04, 0.02}, "w", "quat0_body_to_world",
                                      Eigen::Vector3d(0.0, 0.0, -9.81), kReferenceRtol, true);
