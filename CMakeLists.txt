@@ -32,16 +32,21 @@ set(DROGUE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GNUInstallDirs)
 
 # Ceres is used only for its header-only ceres::Jet: its include directories, without
-# linking glog and the solver.
+# linking glog and the solver. Read from Ceres::ceres when used (a generator expression),
+# so the exported drogue::ceres_headers works in a consumer after find_dependency(Ceres).
 add_library(drogue_ceres_headers INTERFACE)
-get_target_property(_ceres_inc Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(drogue_ceres_headers SYSTEM INTERFACE ${_ceres_inc})
+add_library(drogue::ceres_headers ALIAS drogue_ceres_headers)
+set_target_properties(drogue_ceres_headers PROPERTIES EXPORT_NAME ceres_headers)
+target_include_directories(drogue_ceres_headers SYSTEM INTERFACE
+  $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_subdirectory(core)          # models, output, numerics, quaternion, io
 add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
 add_subdirectory(core/compare)  # both formulations side by side
 add_subdirectory(core/sweep)    # dispersion analysis over both formulations
 add_subdirectory(tools)         # the drogue command line
+
+include(cmake/DrogueInstall.cmake)  # headers, libraries, drogue:: targets, package config
 
 if(DROGUE_BUILD_TESTS)
   enable_testing()

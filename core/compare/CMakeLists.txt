@@ -10,5 +10,7 @@ add_library(drogue_compare
 add_library(drogue::compare ALIAS drogue_compare)
 set_target_properties(drogue_compare PROPERTIES EXPORT_NAME compare)
 target_link_libraries(drogue_compare PUBLIC drogue::quaternion drogue::legacy_euler drogue::io)
-target_link_libraries(drogue_compare PRIVATE nlohmann_json::nlohmann_json)  # JSON reports
+# JSON reports. Header-only, so a build-interface dependency: the installed static library's
+# link interface does not name it and consumers need not have it.
+target_link_libraries(drogue_compare PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(drogue_compare PRIVATE ${DROGUE_WARNINGS})
