@@ -15,5 +15,5 @@ add_library(drogue::sweep ALIAS drogue_sweep)
 set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)
 target_link_libraries(drogue_sweep PUBLIC drogue::quaternion drogue::legacy_euler drogue::io
                                           Threads::Threads)
-target_link_libraries(drogue_sweep PRIVATE nlohmann_json::nlohmann_json)  # summary.json
+target_link_libraries(drogue_sweep PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # summary.json
 target_compile_options(drogue_sweep PRIVATE ${DROGUE_WARNINGS})
