@@ -15,7 +15,8 @@ namespace {
 
 // Jet sizes are fixed at compile time: one per state or tangent size.
 template <int N>
-Eigen::MatrixXd RawJacobian(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
+Eigen::MatrixXd RawJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+                            const Eigen::VectorXd& x) {
   using J = ceres::Jet<double, N>;
   VectorX<J> xj(N);
   for (int i = 0; i < N; ++i) xj(i) = J(x(i), i);
@@ -23,14 +24,15 @@ Eigen::MatrixXd RawJacobian(const QuaternionModel& m, double t, const Eigen::Vec
   CaseParameters<J> p;
   p.tether_stiffness_scale = J(p0.tether_stiffness_scale);
   p.tether_damping_ratio = J(p0.tether_damping_ratio);
-  const VectorX<J> f = CalcCaseDerivative(m, t, xj, p);
+  const VectorX<J> f = CalcCaseDerivative(m, run, t, xj, p);
   Eigen::MatrixXd A(N, N);
   for (int i = 0; i < N; ++i) A.row(i) = f(i).v.transpose();
   return A;
 }
 
 template <int N>
-Eigen::MatrixXd TangentJacobian(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
+Eigen::MatrixXd TangentJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+                                const Eigen::VectorXd& x) {
   using J = ceres::Jet<double, N>;
   VectorX<J> delta(N);
   for (int i = 0; i < N; ++i) delta(i) = J(0.0, i);
@@ -39,7 +41,7 @@ Eigen::MatrixXd TangentJacobian(const QuaternionModel& m, double t, const Eigen:
   CaseParameters<J> p;
   p.tether_stiffness_scale = J(p0.tether_stiffness_scale);
   p.tether_damping_ratio = J(p0.tether_damping_ratio);
-  const VectorX<J> tau = TangentRate(y, CalcCaseDerivative(m, t, y, p));
+  const VectorX<J> tau = TangentRate(y, CalcCaseDerivative(m, run, t, y, p));
   Eigen::MatrixXd A(N, N);
   for (int i = 0; i < N; ++i) A.row(i) = tau(i).v.transpose();
   // The reference attitude moves with ω̄: with q = q̄ ⊗ E(δθ), q̄̇ = ½ q̄ ⊗ ω̄ and
@@ -66,31 +68,33 @@ int TangentSize(const QuaternionModel& m) {
   return (m.has_decelerator ? 2 : 1) * kTangentPerBody;
 }
 
-Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
-  return CalcCaseDerivative<double>(m, t, x, CaseParametersOf(m));
+Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
+                                   const Eigen::VectorXd& x) {
+  return CalcCaseDerivative<double>(m, run, t, x, CaseParametersOf(m));
 }
 
-Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, double t,
+Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
                                      const Eigen::VectorXd& x) {
-  return m.has_decelerator ? RawJacobian<TetheredStateIndex::kSize>(m, t, x)
-                           : RawJacobian<RigidBodyStateIndex::kSize>(m, t, x);
+  return m.has_decelerator ? RawJacobian<TetheredStateIndex::kSize>(m, run, t, x)
+                           : RawJacobian<RigidBodyStateIndex::kSize>(m, run, t, x);
 }
 
-Eigen::MatrixXd CalcTangentJacobian(const QuaternionModel& m, double t,
+Eigen::MatrixXd CalcTangentJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
                                     const Eigen::VectorXd& x) {
-  return m.has_decelerator ? TangentJacobian<2 * kTangentPerBody>(m, t, x)
-                           : TangentJacobian<kTangentPerBody>(m, t, x);
+  return m.has_decelerator ? TangentJacobian<2 * kTangentPerBody>(m, run, t, x)
+                           : TangentJacobian<kTangentPerBody>(m, run, t, x);
 }
 
-Eigen::MatrixXd CalcParameterJacobian(const QuaternionModel& m, double t,
-                                      const Eigen::VectorXd& x, const CaseParameters<double>& p) {
+Eigen::MatrixXd CalcParameterJacobian(const QuaternionModel& m, QuaternionRunState& run,
+                                      double t, const Eigen::VectorXd& x,
+                                      const CaseParameters<double>& p) {
   using J = ceres::Jet<double, kCaseParameterCount>;
   VectorX<J> xj(x.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) xj(i) = J(x(i));
   CaseParameters<J> pj;
   pj.tether_stiffness_scale = J(p.tether_stiffness_scale, 0);
   pj.tether_damping_ratio = J(p.tether_damping_ratio, 1);
-  const VectorX<J> f = CalcCaseDerivative(m, t, xj, pj);
+  const VectorX<J> f = CalcCaseDerivative(m, run, t, xj, pj);
   Eigen::MatrixXd B(x.size(), kCaseParameterCount);
   for (Eigen::Index i = 0; i < x.size(); ++i) B.row(i) = f(i).v.transpose();
   return B;
@@ -103,7 +107,8 @@ TetherLineJacobian CalcTetherLineJacobian(const QuaternionModel& m, const Eigen:
   VectorX<J> delta(N);
   for (int i = 0; i < N; ++i) delta(i) = J(0.0, i);
   const VectorX<J> y = RetractState(x, delta);
-  const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
+  // The pair's geometry only (Bt and Pc); no law is evaluated, so no run state is needed.
+  const TetheredSystem<> system(MakePairParameters(m), LinearTetherLaw{});
   const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(y, TetheredStateIndex::kForebody);
   const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(y, TetheredStateIndex::kDecelerator);
   const Vector3<J> p_BtPc_I = dc.PointPosition(system.p_PoPc_P().cast<J>()) -

@@ -12,8 +12,9 @@
 ///   CalcTangentJacobian), so for this model's q̇ = ½ q ⊗ ω they read δθ̇ = δω − ω̄ × δθ.
 ///   Modes and eigenvalues are taken here.
 ///
-/// All evaluations read the model's inflation latch (m.inflation_state, which must be set)
-/// and use the time t given: during growth (t < TINF) SP, SPD, MPAL … follow t.
+/// All evaluations read the inflation latch of the run state given (run.inflation: e.g. a
+/// run's QuaternionRunSummary::final_inflation_state), record table-edge clamping in
+/// run.clamp, and use the time t given: during growth (t < TINF) SP, SPD, MPAL … follow t.
 
 #include <limits>
 #include <vector>
@@ -37,17 +38,17 @@ int TangentSize(const QuaternionModel& m);
 /// ẋ = f(t, x; p) of the case for any scalar T, x in the raw layout (StateSize elements).
 /// With p = CaseParametersOf(m) and T = double it is the derivative RunQuaternion integrates.
 template <typename T>
-VectorX<T> CalcCaseDerivative(const QuaternionModel& m, double t, const VectorX<T>& x,
-                              const CaseParameters<T>& p) {
+VectorX<T> CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
+                              const VectorX<T>& x, const CaseParameters<T>& p) {
   VectorX<T> out(x.size());
   if (m.has_decelerator) {
-    const CasePairSystem<T> system = MakeCasePairSystem(m, p);
+    const CasePairSystem<T> system = MakeCasePairSystem(m, run, p);
     const TetheredState<T> xs = x;
     TetheredState<T> xdot;
     system.CalcDerivative(t, xs, &xdot);
     out = xdot;
   } else {
-    const AloneSystem system = MakeCaseAloneSystem(m);
+    const AloneSystem system = MakeCaseAloneSystem(m, run);
     const RigidBodyState<T> xs = x;
     RigidBodyState<T> xdot;
     system.CalcDerivative(t, xs, &xdot);
@@ -57,14 +58,17 @@ VectorX<T> CalcCaseDerivative(const QuaternionModel& m, double t, const VectorX<
 }
 
 /// ẋ at the case's parameters, double.
-Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, double t, const Eigen::VectorXd& x);
+Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
+                                   const Eigen::VectorXd& x);
 
 /// ∂ẋ/∂x, raw space (n × n), exact (ceres::Jet).
-Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, double t, const Eigen::VectorXd& x);
+Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+                                     const Eigen::VectorXd& x);
 
 /// ∂ẋ/∂p (n × kCaseParameterCount; columns tether_stiffness_scale, tether_damping_ratio) at p,
 /// exact. Only the v̇ and ω̇ rows can be non-zero, so it is also ∂δ̇/∂p in the tangent space.
-Eigen::MatrixXd CalcParameterJacobian(const QuaternionModel& m, double t, const Eigen::VectorXd& x,
+Eigen::MatrixXd CalcParameterJacobian(const QuaternionModel& m, QuaternionRunState& run,
+                                      double t, const Eigen::VectorXd& x,
                                       const CaseParameters<double>& p);
 
 /// x̄ ⊕ δ: positions, velocities and rates add; each attitude q̄ ⊗ (1, δθ/2)/√(1 + |δθ|²/4),
@@ -127,7 +131,8 @@ VectorX<T> TangentRate(const VectorX<T>& y, const VectorX<T>& ydot) {
 
 /// The tangent-space Jacobian A (m × m) at (t, x̄): δ̇ = A δ for the frozen-time linearization
 /// about x̄ (x̄ raw, unit quaternions), exact (ceres::Jet).
-Eigen::MatrixXd CalcTangentJacobian(const QuaternionModel& m, double t, const Eigen::VectorXd& x);
+Eigen::MatrixXd CalcTangentJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+                                    const Eigen::VectorXd& x);
 
 /// One eigenvalue of a tangent Jacobian; an oscillatory pair is reported once (Im λ > 0).
 struct Mode {
@@ -151,7 +156,8 @@ struct TetherLineJacobian {
   double length = 0;  ///< [m] L
 };
 
-/// Throws std::invalid_argument for a model without decelerator; exact (ceres::Jet).
+/// Throws std::invalid_argument for a model without decelerator; exact (ceres::Jet). The
+/// geometry alone: it reads no run state.
 TetherLineJacobian CalcTetherLineJacobian(const QuaternionModel& m, const Eigen::VectorXd& x);
 
 /// Eigenvalues of A as modes: oscillatory pairs first, by increasing frequency, then the real

@@ -1,5 +1,6 @@
 #include "core/quaternion/quaternion_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -8,6 +9,7 @@
 
 #include "core/models/case_models.h"
 #include "core/models/error.h"
+#include "core/quaternion/quaternion_simulation.h"  // RotationBIFrom1974
 
 namespace drogue::core {
 namespace {
@@ -18,7 +20,7 @@ Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
 
 }  // namespace
 
-QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o) {
+QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   QuaternionModel m;
   const ForebodyData& fb = c.forebody;
   m.forebody_mass = fb.weight / kListingG0;
@@ -69,6 +71,12 @@ QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o) {
     m.ixpb0 = mp.ixpb;
     m.iypb0 = mp.iypb;
   }
+  m.t0 = c.control.t0;
+  m.t_final = c.control.ttt;
+  m.min_altitude = c.control.hhh;
+  m.step = RunStep(c);
+  m.output_steps = std::max(1.0, std::round(c.control.dtp));
+  m.initial_state = MakeInitialState(c, m);
   return m;
 }
 
@@ -152,12 +160,12 @@ CaseParameters<double> CaseParametersOf(const QuaternionModel& m) {
   return p;
 }
 
-AloneSystem MakeCaseAloneSystem(const QuaternionModel& m) {
+AloneSystem MakeCaseAloneSystem(const QuaternionModel& m, QuaternionRunState& run) {
   RigidBodyParameters body;
   body.mass = m.forebody_mass;
   body.I_Bcm_B = m.I_Bcm_B;
   body.p_BoBcm_B = m.p_BoBcm_B;
-  return AloneSystem(body, Eigen::Vector3d::Zero(), CaseLoads{&m});
+  return AloneSystem(body, Eigen::Vector3d::Zero(), CaseLoads{&m, &run.inflation, &run.clamp});
 }
 
 }  // namespace drogue::core

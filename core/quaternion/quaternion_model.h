@@ -8,6 +8,12 @@
 /// RunQuaternion (core/quaternion/quaternion_simulation.h) integrates this model; here it is exposed so
 /// that ∂ẋ/∂x and ∂ẋ/∂p can be formed at any state (linearization, modes, sensitivities).
 ///
+/// Model and run state (STYLE §3): a `const QuaternionModel&` holds nothing a run changes,
+/// so one model may be shared by many threads. What a run changes — the inflation latch, the
+/// clamping log, KS kept while slack — is its QuaternionRunState
+/// (core/quaternion/quaternion_run_state.h). The Case* functors below bind a model to one
+/// run's state: the systems built from them belong to that run.
+///
 /// Jacobian spaces (STYLE §4):
 /// - raw: ∂ẋ/∂x in the flattened state of core/quaternion/tethered_system.h (26 or 13 numbers, each
 ///   quaternion as 4 components Q0..Q3);
@@ -24,7 +30,8 @@
 #include "core/models/atmosphere.h"
 #include "core/models/case.h"
 #include "core/models/parachute_inflation.h"
-#include "core/quaternion/quaternion_simulation.h"
+#include "core/quaternion/quaternion_options.h"
+#include "core/quaternion/quaternion_run_state.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 #include "core/models/scalar_part.h"
 #include "core/models/tether_spring.h"
@@ -38,10 +45,11 @@ namespace drogue::core {
 constexpr double kInertiaRateTimeStep = 1e-6;
 
 // ---------------------------------------------------------------------------------------
-// The immutable model of one run (Pinocchio's model), plus pointers to the two things the
-// run mutates between steps: the latched inflation state and the clamping log.
+// The immutable model of a Case (Pinocchio's model): built once, shared by runs and threads.
 // ---------------------------------------------------------------------------------------
 
+/// Everything a quaternion run reads and never changes, built from a Case and the model
+/// options (MakeQuaternionModel).
 struct QuaternionModel {
   double forebody_mass = 0;          ///< [kg] M = WT/G0
   Eigen::Vector3d p_BoBcm_B;         ///< [m]
@@ -60,8 +68,13 @@ struct QuaternionModel {
   double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
 
-  const InflationState* inflation_state = nullptr;  ///< owned by the run
-  ClampLog* clamp = nullptr;                        ///< owned by the run
+  // The case's schedule and initial state (items mm, bb…), read by RunQuaternion.
+  double t0 = 0;            ///< [s] start time (1974: T0)
+  double t_final = 0;       ///< [s] end time (1974: TTT)
+  double min_altitude = 0;  ///< [m] the run stops at an output row with Z < HHH (1974: HHH)
+  double step = 0;          ///< [s] RK4 step (1974: DT1; automatic when OPDT = 1), > 0
+  double output_steps = 1;  ///< [-] steps per output row, DTP rounded, ≥ 1
+  Eigen::VectorXd initial_state;  ///< 26 or 13 elements at T0 (MakeInitialState)
 };
 
 /// Altitude, air and gravity at O, and O's velocity.
@@ -93,14 +106,16 @@ struct DeceleratorEnvironment {
   DeceleratorMassProperties<T> mass;
 };
 
+/// The environment at time t [s], with the run's inflation latch `inflation`.
 template <typename T>
-DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m, double t,
+DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
+                                                     const InflationState& inflation, double t,
                                                      const RigidBodyKinematics<T>& fb,
                                                      const RigidBodyKinematics<T>& dc) {
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
   e.v_P = dc.R_IB.transpose() * dc.v_IBcm_I;
-  e.inflation = EvaluateInflation<T>(m.inflation, *m.inflation_state, T(t), e.v_P.x());
+  e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
                                          e.inflation.area_rate, e.air.atm.density,
@@ -119,10 +134,12 @@ struct CaseParameters {
 inline constexpr int kCaseParameterCount = 2;  ///< number of fields of CaseParameters
 
 /// The tether law: quasilinear with CSIGP and MPL of the current evaluation, or constant;
-/// its stiffness scale and damping ratio are the P-valued CaseParameters.
+/// its stiffness scale and damping ratio are the P-valued CaseParameters. Reads the run's
+/// inflation latch.
 template <typename P = double>
 struct CaseTetherLaw {
   const QuaternionModel* model = nullptr;
+  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
   CaseParameters<P> parameters;
 
   double unstretched_length() const {
@@ -137,7 +154,8 @@ struct CaseTetherLaw {
       const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
       return CalcLoadWith(length, length_rate, none);
     }
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, dc);
+    const DeceleratorEnvironment<T> e =
+        CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc);
     return CalcLoadWith(length, length_rate, &e);
   }
   template <typename T>
@@ -169,15 +187,17 @@ struct CaseTetherLaw {
 };
 
 /// Apparent masses and inertias from CalcDeceleratorMassProperties: MPAL, MPAS, and the part
-/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia).
+/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia). Reads
+/// the run's inflation latch.
 struct CaseApparentMass {
   static constexpr bool kIsZero = false;
   const QuaternionModel* model = nullptr;
+  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
 
   template <typename T>
   ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& fb,
                        const RigidBodyKinematics<T>& dc) const {
-    return Calc<T>(t, fb, dc, CalcDeceleratorEnvironment(*model, t, fb, dc));
+    return Calc<T>(t, fb, dc, CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc));
   }
   /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
   template <typename T>
@@ -200,7 +220,7 @@ struct CaseApparentMass {
       const double h = kInertiaRateTimeStep;
       auto at = [&](double ts) {
         const InflationOutput<T> in =
-            EvaluateInflation<T>(m.inflation, *m.inflation_state, T(ts), e.v_P.x());
+            EvaluateInflation<T>(m.inflation, *inflation, T(ts), e.v_P.x());
         return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
                                              e.air.atm.density, in.inflow_velocity);
       };
@@ -224,14 +244,17 @@ struct CaseApparentMass {
 /// gravity is set to zero so that the listing's altitude-dependent gravity is used). It also
 /// provides the pair's per-evaluation environment (core/quaternion/tethered_system.h): the air at O,
 /// the drag-area history and the mass properties, computed once per derivative and shared
-/// with CaseTetherLaw and CaseApparentMass.
+/// with CaseTetherLaw and CaseApparentMass. Reads the run's inflation latch and records
+/// table-edge clamping in the run's log.
 struct CaseLoads {
   const QuaternionModel* model = nullptr;
+  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
+  ClampLog* clamp = nullptr;                  ///< the run's log (QuaternionRunState)
 
   template <typename T>
   DeceleratorEnvironment<T> CalcEnvironment(double t, const RigidBodyKinematics<T>& fb,
                                             const RigidBodyKinematics<T>& dc) const {
-    return CalcDeceleratorEnvironment(*model, t, fb, dc);
+    return CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc);
   }
 
   template <typename T>
@@ -242,7 +265,8 @@ struct CaseLoads {
       CalcLoadsWith(CalcForebodyAir(*model, fb), fb, dc, none, fb_load, dc_load);
       return;
     }
-    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(*model, t, fb, *dc);
+    const DeceleratorEnvironment<T> e =
+        CalcDeceleratorEnvironment(*model, *inflation, t, fb, *dc);
     CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
   }
   /// As above, with the evaluation's environment `e` (of CalcEnvironment; dc is not null).
@@ -272,7 +296,7 @@ struct CaseLoads {
       const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
       const T q = 0.5 * air.atm.density * v2;
       const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(
-          m.f_params, *m.f_tables, v_B, fb.w_IB_B, q, T(v / air.atm.speed_of_sound), m.clamp);
+          m.f_params, *m.f_tables, v_B, fb.w_IB_B, q, T(v / air.atm.speed_of_sound), clamp);
       fb_load->f_B = aero.f_Bo_B;
       fb_load->tau_B = aero.t_Bo_B;
     }
@@ -296,7 +320,7 @@ struct CaseLoads {
       const T pitch_rate = -dc->w_IB_B.y();
       const DeceleratorAeroLoads<T> aero = CalcDeceleratorAeroLoads<T>(
           m.p_params, *m.p_tables, e.v_P, pitch_rate, qp, T(vp / e.air.atm.speed_of_sound),
-          e.inflation.area, flux_load, m.clamp);
+          e.inflation.area, flux_load, clamp);
       dc_load->f_B = aero.f_Po_P;
       dc_load->tau_B = aero.t_Po_P;
     }
@@ -318,9 +342,10 @@ using AloneSystem = SingleBodySystem<CaseLoads>;
 // ---------------------------------------------------------------------------------------
 
 /// The model of a Case (masses as the listing, inertia moved to the c.g., tables, inflation,
-/// apparent mass, tether law, and IXPB, IYPB at T0 as the rigid decelerator's inertia).
-/// inflation_state and clamp are left null: the owner sets them. Throws InputError.
-QuaternionModel BuildModel(const Case& c, const QuaternionOptions& o);
+/// apparent mass, tether law, IXPB, IYPB at T0 as the rigid decelerator's inertia, the
+/// schedule and the initial state); of the options only mass_rates is read. Throws
+/// InputError.
+QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o);
 
 /// The RK4 step DT1 [s] of the case (automatic when OPDT = 1); throws InputError unless > 0.
 double RunStep(const Case& c);
@@ -335,14 +360,19 @@ TetheredSystemParameters MakePairParameters(const QuaternionModel& m);
 /// The case's values of the differentiable parameters (scale 1, CCRIT of the case).
 CaseParameters<double> CaseParametersOf(const QuaternionModel& m);
 
-/// The pair system of a model with the given parameters (requires m.has_decelerator).
+/// The pair system of a model with the given parameters (requires m.has_decelerator), bound
+/// to one run's state: it reads run.inflation and records clamping in run.clamp, so it is
+/// that run's (one per thread) and must not outlive m or run.
 template <typename P>
-CasePairSystem<P> MakeCasePairSystem(const QuaternionModel& m, const CaseParameters<P>& p) {
-  return CasePairSystem<P>(MakePairParameters(m), CaseTetherLaw<P>{&m, p}, CaseLoads{&m},
-                           CaseApparentMass{&m});
+CasePairSystem<P> MakeCasePairSystem(const QuaternionModel& m, QuaternionRunState& run,
+                                     const CaseParameters<P>& p) {
+  return CasePairSystem<P>(MakePairParameters(m), CaseTetherLaw<P>{&m, &run.inflation, p},
+                           CaseLoads{&m, &run.inflation, &run.clamp},
+                           CaseApparentMass{&m, &run.inflation});
 }
 
-/// The single-body system of a model without decelerator.
-AloneSystem MakeCaseAloneSystem(const QuaternionModel& m);
+/// The single-body system of a model without decelerator, bound to one run's state (as
+/// MakeCasePairSystem).
+AloneSystem MakeCaseAloneSystem(const QuaternionModel& m, QuaternionRunState& run);
 
 }  // namespace drogue::core

@@ -87,9 +87,11 @@ Eigen::Vector3d EdotTimesRates(const EulerAngles1974& a, const Eigen::Vector3d& 
 }
 
 /// Fills every column the quaternion state defines; the rest are NaN (documented "empty").
+/// Reads the run's inflation latch; keeps KS while slack in *ks_reported.
 template <class System>
-void FillRow(const QuaternionModel& m, const System& system, double t,
-             const typename System::State& x, double* ks_reported, OutputRow* row_out) {
+void FillRow(const QuaternionModel& m, const System& system, const InflationState& inflation,
+             double t, const typename System::State& x, double* ks_reported,
+             OutputRow* row_out) {
   using RIdx = RigidBodyStateIndex;
   OutputRow& r = *row_out;
   r.fill(std::numeric_limits<double>::quiet_NaN());
@@ -182,7 +184,8 @@ void FillRow(const QuaternionModel& m, const System& system, double t,
   if constexpr (System::kSize == TetheredStateIndex::kSize) {
     using Idx = TetheredStateIndex;
     const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
-    const DeceleratorEnvironment<double> env = CalcDeceleratorEnvironment(m, t, fb, dc);
+    const DeceleratorEnvironment<double> env =
+        CalcDeceleratorEnvironment(m, inflation, t, fb, dc);
     const Eigen::Matrix3d R_PI = dc.R_IB.transpose();
     r[c::XP] = dc.p_IBcm_I.x();
     r[c::YP] = dc.p_IBcm_I.y();
@@ -314,38 +317,39 @@ std::vector<double> InflationBreakpoints(const QuaternionModel& m, const Inflati
   return out;
 }
 
+/// One run of the model m with `system` (bound to `run`, MakeCasePairSystem): the run loop
+/// latches run.inflation between steps, the derivative records clamping in run.clamp.
 template <class System>
-QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const QuaternionModel& m,
-                         const System& system, InflationState* inflation_state,
+QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
+                         const System& system, QuaternionRunState& run,
                          const QuaternionRowSink& sink) {
   using State = typename System::State;
   QuaternionRunSummary summary;
-  const double dt1 = RunStep(c);
-  const double dtp = std::max(1.0, std::round(c.control.dtp));
+  const double dt1 = m.step;
+  const double dtp = m.output_steps;
   const double interval = dt1 * dtp;
   summary.output_interval = interval;
-  const double t0 = c.control.t0;
-  const double t_end = o.t_end.value_or(c.control.ttt);
+  const double t0 = m.t0;
+  const double t_end = o.t_end.value_or(m.t_final);
   // Output index k covers t0 + k·interval ≤ t_end; the relative slack absorbs TTT written as
   // a decimal multiple of the interval (e.g. 0.5 = 50 × 0.01 with rounding).
   constexpr double kGridSlack = 1e-9;
   const long n_rows = static_cast<long>(std::floor((t_end - t0) / interval + kGridSlack));
-  State x = MakeInitialState(c, m);
-  double ks = 0;
+  State x = m.initial_state;
   OutputRow row{};
   const auto emit = [&](double t, const State& xs) -> bool {
-    FillRow(m, system, t, xs, &ks, &row);
+    FillRow(m, system, run.inflation, t, xs, &run.reported_stiffness, &row);
     sink(row);
     ++summary.rows;
     if (row[col::TENS] > summary.peak_tens) {
       summary.peak_tens = row[col::TENS];
       summary.peak_tens_time = t;
     }
-    return row[col::Z] < c.control.hhh;  // the listing's constraint, checked at rows
+    return row[col::Z] < m.min_altitude;  // the listing's constraint, checked at rows
   };
   const auto latch = [&](double t, double window, const State& xs) {
     if (m.has_decelerator) {
-      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), inflation_state);
+      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), &run.inflation);
     }
   };
   double t = t0;
@@ -395,7 +399,7 @@ QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const Quater
         // Segments end on every inflation breakpoint inside this output interval.
         while (t < t_row) {
           double t_seg = t_row;
-          for (double b : InflationBreakpoints(m, *inflation_state)) {
+          for (double b : InflationBreakpoints(m, run.inflation)) {
             if (b > t && b < t_seg) t_seg = b;
           }
           DormandPrinceOptions seg = dpo;
@@ -439,9 +443,9 @@ QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const Quater
   }
   summary.t_end = t;
   summary.final_state = x;
-  summary.final_inflation_state = *inflation_state;
-  if (m.clamp != nullptr && !m.clamp->empty()) {
-    std::istringstream in(m.clamp->Summary());
+  summary.final_inflation_state = run.inflation;
+  if (!run.clamp.empty()) {
+    std::istringstream in(run.clamp.Summary());
     for (std::string line; std::getline(in, line);) {
       if (!line.empty()) summary.clamping.push_back(line);
     }
@@ -451,19 +455,24 @@ QuaternionRunSummary Run(const Case& c, const QuaternionOptions& o, const Quater
 
 }  // namespace
 
+QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOptions& options,
+                                   const QuaternionRowSink& sink) {
+  if (options.mass_rates != m.mass_rates) {
+    throw InputError("RunQuaternion: the options' mass_rates differ from the model's (a model "
+                     "option: build the model with them)");
+  }
+  QuaternionRunState run;  // everything this run changes; the model stays untouched
+  if (m.has_decelerator) {
+    const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
+    return Run(m, options, system, run, sink);
+  }
+  const AloneSystem system = MakeCaseAloneSystem(m, run);
+  return Run(m, options, system, run, sink);
+}
+
 QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
                                    const QuaternionRowSink& sink) {
-  QuaternionModel m = BuildModel(c, options);
-  InflationState inflation_state;
-  ClampLog clamp;
-  m.inflation_state = &inflation_state;
-  m.clamp = &clamp;
-  if (m.has_decelerator) {
-    const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
-    return Run(c, options, m, system, &inflation_state, sink);
-  }
-  const AloneSystem system = MakeCaseAloneSystem(m);
-  return Run(c, options, m, system, &inflation_state, sink);
+  return RunQuaternion(MakeQuaternionModel(c, options), options, sink);
 }
 
 }  // namespace drogue::core

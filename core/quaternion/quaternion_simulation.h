@@ -29,42 +29,12 @@
 #include <Eigen/Core>
 
 #include "core/models/case.h"
-#include "core/output/output_schema.h"
 #include "core/models/parachute_inflation.h"
+#include "core/output/output_schema.h"
+#include "core/quaternion/quaternion_model.h"
+#include "core/quaternion/quaternion_options.h"
 
 namespace drogue::core {
-
-/// Which integrator advances the quaternion state.
-enum class QuaternionIntegrator {
-  kRk4,              ///< classical RK4 at a fixed step (DT1 unless overridden)
-  kDormandPrince54,  ///< adaptive DP5(4), landing exactly on every output time
-};
-
-/// How the time rates of the decelerator's apparent mass and inertia enter.
-enum class ApparentMassRates {
-  /// As the 1974 program: the apparent masses and inertias are frozen in the equations of
-  /// motion (no Ṁv, J̇ω terms) and the mass flux enters as the axial load QMAXPB = DMD·XPBDR
-  /// (zero while the canopy shrinks). The default: the two formulations then share physics.
-  kLegacyMassFlux,
-  /// Kirchhoff with time-varying apparent mass: Ṁ v_B and J̇ ω in the decelerator equations,
-  /// QMAXPB not applied (Ṁ v_B carries it). Ṁ_axial = DMD and Ṁ_lateral = ½·AY·MPAS·SPD/SP
-  /// (at constant density, as DMD); İXPB, İYPB by a central difference in time of the
-  /// inflation-driven mass properties (half-width kInertiaRateTimeStep).
-  kKirchhoff,
-};
-
-/// Options of a quaternion run that are not in the Case.
-struct QuaternionOptions {
-  QuaternionIntegrator integrator = QuaternionIntegrator::kRk4;
-  /// [s] RK4 step; empty: the case's DT1. Output rows stay every DT1·DTP, so DT1·DTP must be
-  /// an integer multiple of dt.
-  std::optional<double> dt;
-  double rtol = 1e-8;  ///< DP5(4) relative tolerance
-  double atol = 1e-8;  ///< DP5(4) absolute tolerance (state in SI: m, m/s, rad/s, -)
-  /// [s] end time; empty: the case's TTT.
-  std::optional<double> t_end;
-  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
-};
 
 /// Why a quaternion run stopped.
 enum class QuaternionEndReason {
@@ -97,9 +67,18 @@ struct QuaternionRunSummary {
 /// Receives each output row as soon as it is computed (SI, radians).
 using QuaternionRowSink = std::function<void(const OutputRow&)>;
 
-/// Runs one case with the quaternion formulation. Throws InputError for a case it cannot
-/// build; a RunError part-way ends the run with reason kError after the rows written.
+/// Runs one case with the quaternion formulation: MakeQuaternionModel, then the run below.
+/// Throws InputError for a case it cannot build; a RunError part-way ends the run with
+/// reason kError after the rows written.
 QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
+                                   const QuaternionRowSink& sink);
+
+/// Runs a built model. The model is only read (each run owns its QuaternionRunState), so
+/// several threads may run one shared model at once, with the same or different options;
+/// each run's rows are bit-identical to a serial run's. options.mass_rates must be the
+/// model's (InputError otherwise); the other options are the run's.
+QuaternionRunSummary RunQuaternion(const QuaternionModel& model,
+                                   const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);
 
 /// The 1974 Euler angles (ψ, θ, φ) [rad] of eq. 1–4.

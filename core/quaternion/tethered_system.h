@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -282,15 +281,9 @@ class TetheredSystem {
   /// [m] confluence point from the decelerator c.g., decelerator axes.
   const Eigen::Vector3d& p_PoPc_P() const { return p_PoPc_P_; }
 
-  /// Tether geometry, rate and tension from the two bodies' kinematics.
-  template <typename T>
-  TetherState<T> CalcTether(const RigidBodyKinematics<T>& fb,
-                            const RigidBodyKinematics<T>& dc) const {
-    // Time-independent laws only (a state-dependent law is given t = NaN here).
-    return CalcTether(std::numeric_limits<double>::quiet_NaN(), fb, dc);
-  }
-
-  /// Tether geometry, rate and tension at time t [s] (state-dependent laws need t).
+  /// Tether geometry, rate and tension at time t [s] from the two bodies' kinematics (t is
+  /// always given: a law that depends on it, as the case's tether through the inflation,
+  /// reads it).
   template <typename T>
   TetherState<T> CalcTether(double t, const RigidBodyKinematics<T>& fb,
                             const RigidBodyKinematics<T>& dc) const {
@@ -359,22 +352,22 @@ class TetheredSystem {
     NormalizeQuaternionAt(x, TetheredStateIndex::kDecelerator);
   }
 
-  /// Tether diagnostics at a double state.
-  TetherState<double> CalcTether(const State& x) const {
-    return CalcTether(UnpackRigidBody<double>(x, TetheredStateIndex::kForebody),
+  /// Tether diagnostics at time t [s] and a double state.
+  TetherState<double> CalcTether(double t, const State& x) const {
+    return CalcTether(t, UnpackRigidBody<double>(x, TetheredStateIndex::kForebody),
                       UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator));
   }
 
-  /// Event function for slack↔taut: L² − L0² [m²] (changes sign when the tether goes taut or
-  /// slack by length; the damper clamp is a second, rarer kink not located here).
-  double CalcTetherStretchFunction(const State& x) const {
+  /// Event function for slack↔taut at time t [s]: L² − L0² [m²] (changes sign when the tether
+  /// goes taut or slack by length; the damper clamp is a second, rarer kink not located here).
+  double CalcTetherStretchFunction(double t, const State& x) const {
     const double rest = law_.unstretched_length();
-    return CalcTether(x).length_squared - rest * rest;
+    return CalcTether(t, x).length_squared - rest * rest;
   }
 
-  /// Mechanical energy: kinetic + gravity potential + tether strain energy [J]
+  /// Mechanical energy at time t [s]: kinetic + gravity potential + tether strain energy [J]
   /// (plain-mass decelerator; apparent-mass kinetic energy not included).
-  double CalcTotalEnergy(const State& x) const {
+  double CalcTotalEnergy(double t, const State& x) const {
     using Idx = TetheredStateIndex;
     const auto fb = UnpackRigidBody<double>(x, Idx::kForebody);
     const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
@@ -386,7 +379,7 @@ class TetheredSystem {
                m * parameters_.g_I.dot(fb.p_IBcm_I);
     e += 0.5 * d.mass * dc.v_IBcm_I.squaredNorm() +
          0.5 * dc.w_IB_B.dot(I_P.cwiseProduct(dc.w_IB_B)) - d.mass * parameters_.g_I.dot(dc.p_IBcm_I);
-    const TetherState<double> tether = CalcTether(fb, dc);
+    const TetherState<double> tether = CalcTether(t, fb, dc);
     if (tether.length_squared > 0.0) {
       e += law_.CalcStrainEnergy(std::sqrt(tether.length_squared));
     }

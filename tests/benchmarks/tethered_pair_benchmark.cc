@@ -68,7 +68,9 @@ TetheredStated RunDp5(double rtol, bool events, long* evaluations) {
   DormandPrince54<System, TetheredStated> dp(system, options);
   if (events) {
     StateEvent<TetheredStated> e;
-    e.g = [&system](double, const TetheredStated& y) { return system.CalcTetherStretchFunction(y); };
+    e.g = [&system](double t, const TetheredStated& y) {
+      return system.CalcTetherStretchFunction(t, y);
+    };
     dp.AddEvent(e);
   }
   TetheredStated x = bench::TetheredPairInitialState();

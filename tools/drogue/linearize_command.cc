@@ -68,21 +68,19 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
     }
     core::QuaternionOptions qo;
     qo.t_end = options.at;
+    const core::QuaternionModel model = core::MakeQuaternionModel(c, qo);
     core::OutputRow last{};
     const core::QuaternionRunSummary s =
-        core::RunQuaternion(c, qo, [&](const core::OutputRow& r) { last = r; });
+        core::RunQuaternion(model, qo, [&](const core::OutputRow& r) { last = r; });
     if (s.reason != core::QuaternionEndReason::kTime) {
       std::ostringstream m;
       m << "the run stopped at T = " << s.t_end << " s before --at " << options.at << " s"
         << (s.error.empty() ? std::string(" (altitude HHH reached)") : ": " + s.error);
       throw core::RunError(m.str());
     }
-    core::QuaternionModel model = core::BuildModel(c, qo);
-    core::InflationState inflation = s.final_inflation_state;
-    core::ClampLog clamp;
-    model.inflation_state = &inflation;
-    model.clamp = &clamp;
-    const Eigen::MatrixXd A = core::CalcTangentJacobian(model, s.t_end, s.final_state);
+    core::QuaternionRunState at_end;  // the run's latch at t_end; its own clamping log
+    at_end.inflation = s.final_inflation_state;
+    const Eigen::MatrixXd A = core::CalcTangentJacobian(model, at_end, s.t_end, s.final_state);
 
     std::cout << "case: " << c.title << '\n'
               << "model: quaternion, RK4 (h = " << s.dt << " s) to t = " << s.t_end

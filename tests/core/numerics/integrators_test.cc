@@ -144,9 +144,11 @@ TEST(Integrators, SlackTautEventsAreLocatedOnTheTetherKink) {
   DormandPrince54<TetheredSystem<>, TetheredStated> dp(system, options);
   StateEvent<TetheredStated> event;
   double max_residual = 0.0;
-  event.g = [&](double, const TetheredStated& y) { return system.CalcTetherStretchFunction(y); };
-  event.on_event = [&](double, TetheredStated* y) {
-    max_residual = std::max(max_residual, std::abs(system.CalcTetherStretchFunction(*y)));
+  event.g = [&](double t, const TetheredStated& y) {
+    return system.CalcTetherStretchFunction(t, y);
+  };
+  event.on_event = [&](double t, TetheredStated* y) {
+    max_residual = std::max(max_residual, std::abs(system.CalcTetherStretchFunction(t, *y)));
   };
   dp.AddEvent(event);
   const auto stats = dp.Integrate(0.0, &x, 10.0, {}, [](double, const TetheredStated&) {});

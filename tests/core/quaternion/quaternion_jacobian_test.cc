@@ -15,6 +15,7 @@
 
 #include "core/io/read_case.h"
 #include "core/models/units.h"
+#include "core/quaternion/quaternion_simulation.h"
 
 namespace drogue::core {
 namespace {
@@ -39,23 +40,21 @@ constexpr double kCancellationFloor = 1e-13;
 
 struct Point {
   QuaternionModel model;
-  InflationState inflation;
-  ClampLog clamp;
+  QuaternionRunState run;  ///< the run's inflation latch at t; a fresh clamping log
   double t = 0;
   Eigen::VectorXd x;
 };
 
-/// The sample run by RunQuaternion (RK4) to t_end, and the model with the run's latch.
+/// The sample run by RunQuaternion (RK4) to t_end, its model, and a run state with the run's
+/// latch.
 void RunTo(double t_end, Point* p) {
   const Case c = io::ReadCases(kSampleDeck).at(0);
   QuaternionOptions o;
   o.t_end = t_end;
   const QuaternionRunSummary s = RunQuaternion(c, o, [](const OutputRow&) {});
   ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
-  p->model = BuildModel(c, o);
-  p->inflation = s.final_inflation_state;
-  p->model.inflation_state = &p->inflation;
-  p->model.clamp = &p->clamp;
+  p->model = MakeQuaternionModel(c, o);
+  p->run.inflation = s.final_inflation_state;
   p->t = s.t_end;
   p->x = s.final_state;
 }
@@ -63,15 +62,17 @@ void RunTo(double t_end, Point* p) {
 /// Moves the decelerator along the tether so that the confluence point is at half the
 /// tether's rest length from the attachment: a slack tether.
 /// The tether at (t, x) (the case's law needs t: CSIGP and MPL follow the inflation).
-TetherState<double> CalcTether(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
-  const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
+TetherState<double> CalcTether(const QuaternionModel& m, QuaternionRunState& run, double t,
+                               const Eigen::VectorXd& x) {
+  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
   return system.CalcTether(t, UnpackRigidBody<double>(x, TetheredStateIndex::kForebody),
                            UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator));
 }
 
-Eigen::VectorXd MakeSlack(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
-  const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
-  const TetherState<double> tether = CalcTether(m, t, x);
+Eigen::VectorXd MakeSlack(const QuaternionModel& m, QuaternionRunState& run, double t,
+                          const Eigen::VectorXd& x) {
+  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
+  const TetherState<double> tether = CalcTether(m, run, t, x);
   const double l = std::sqrt(tether.length_squared);
   const double l0 = system.tension_law().unstretched_length();
   Eigen::VectorXd y = x;
@@ -79,8 +80,9 @@ Eigen::VectorXd MakeSlack(const QuaternionModel& m, double t, const Eigen::Vecto
   return y;
 }
 
-double TetherLength(const QuaternionModel& m, double t, const Eigen::VectorXd& x) {
-  return std::sqrt(CalcTether(m, t, x).length_squared);
+double TetherLength(const QuaternionModel& m, QuaternionRunState& run, double t,
+                    const Eigen::VectorXd& x) {
+  return std::sqrt(CalcTether(m, run, t, x).length_squared);
 }
 
 /// Central-difference Jacobian of f at z.
@@ -120,26 +122,27 @@ void ExpectJacobiansAgree(const Eigen::MatrixXd& jet, const Eigen::MatrixXd& fd,
   EXPECT_GT((jet - fd).cwiseAbs().maxCoeff(), 0.0) << what;
 }
 
-void CheckRawAndTangent(const Point& p, const std::string& what) {
+void CheckRawAndTangent(Point& p, const std::string& what) {
   const QuaternionModel& m = p.model;
+  QuaternionRunState& run = p.run;
   // The double derivative is the integrator's: the same function RunQuaternion calls.
-  const PairSystem system = MakeCasePairSystem(m, CaseParametersOf(m));
+  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
   TetheredStated xdot;
   system(p.t, TetheredStated(p.x), xdot);
-  EXPECT_EQ((CalcCaseDerivative(m, p.t, p.x) - Eigen::VectorXd(xdot)).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((CalcCaseDerivative(m, run, p.t, p.x) - Eigen::VectorXd(xdot)).cwiseAbs().maxCoeff(), 0.0);
 
   // Raw space.
-  const auto f = [&](const Eigen::VectorXd& x) { return CalcCaseDerivative(m, p.t, x); };
+  const auto f = [&](const Eigen::VectorXd& x) { return CalcCaseDerivative(m, run, p.t, x); };
   Eigen::VectorXd f0;
   const Eigen::MatrixXd fd = CentralDifference(f, p.x, &f0);
-  const Eigen::MatrixXd jet = CalcRawStateJacobian(m, p.t, p.x);
+  const Eigen::MatrixXd jet = CalcRawStateJacobian(m, run, p.t, p.x);
   ExpectJacobiansAgree(jet, fd, f0, p.x, what + " raw");
 
   // Tangent space: differences of the tangent rate along the retraction, then the moving
   // reference's −[ω̄]× on each attitude block (written out here independently).
   const auto g = [&](const Eigen::VectorXd& d) {
     const Eigen::VectorXd y = RetractState<double>(p.x, d);
-    return Eigen::VectorXd(TangentRate<double>(y, CalcCaseDerivative(m, p.t, y)));
+    return Eigen::VectorXd(TangentRate<double>(y, CalcCaseDerivative(m, run, p.t, y)));
   };
   Eigen::VectorXd g0;
   Eigen::MatrixXd fd_t = CentralDifference(g, Eigen::VectorXd::Zero(TangentSize(m)), &g0);
@@ -153,7 +156,7 @@ void CheckRawAndTangent(const Point& p, const std::string& what) {
     fd_t(d + 2, d) += w.y();
     fd_t(d + 2, d + 1) -= w.x();
   }
-  const Eigen::MatrixXd jet_t = CalcTangentJacobian(m, p.t, p.x);
+  const Eigen::MatrixXd jet_t = CalcTangentJacobian(m, run, p.t, p.x);
   ASSERT_EQ(jet_t.rows(), 24);
   ExpectJacobiansAgree(jet_t, fd_t, g0, Eigen::VectorXd::Ones(24), what + " tangent");
   // Kinematic rows of the tangent Jacobian: δθ̇ = δω − ω̄ × δθ exactly.
@@ -168,12 +171,12 @@ void CheckRawAndTangent(const Point& p, const std::string& what) {
     CaseParameters<double> pq;
     pq.tether_stiffness_scale = q(0);
     pq.tether_damping_ratio = q(1);
-    return CalcCaseDerivative<double>(m, p.t, p.x, pq);
+    return CalcCaseDerivative<double>(m, run, p.t, p.x, pq);
   };
   const Eigen::Vector2d q0(p0.tether_stiffness_scale, p0.tether_damping_ratio);
   Eigen::VectorXd fq0;
   const Eigen::MatrixXd fd_p = CentralDifference(fp, q0, &fq0);
-  const Eigen::MatrixXd jet_p = CalcParameterJacobian(m, p.t, p.x, p0);
+  const Eigen::MatrixXd jet_p = CalcParameterJacobian(m, run, p.t, p.x, p0);
   const double tol = kJacobianRelTol * std::max(1.0, jet_p.cwiseAbs().maxCoeff());
   for (Eigen::Index i = 0; i < jet_p.rows(); ++i) {
     for (Eigen::Index j = 0; j < jet_p.cols(); ++j) {
@@ -185,14 +188,14 @@ void CheckRawAndTangent(const Point& p, const std::string& what) {
 TEST(QuaternionJacobian, TautInflatedStateMatchesCentralDifferences) {
   Point p;
   RunTo(1.0, &p);
-  ASSERT_GT(TetherLength(p.model, p.t, p.x), p.model.tether_q->tether_rest_length);
+  ASSERT_GT(TetherLength(p.model, p.run, p.t, p.x), p.model.tether_q->tether_rest_length);
   CheckRawAndTangent(p, "taut t=1");
   // Taut: the tether couples the bodies, and ∂ẋ/∂(stiffness scale) is the tension's share.
-  const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.t, p.x);
+  const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.run, p.t, p.x);
   // Nothing but the tether reads the decelerator's position.
   const double coupling = A.block<3, 3>(TetheredStateIndex::kVpx, TetheredStateIndex::kPpx).norm();
   EXPECT_GT(coupling, 1e2);
-  const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.t, p.x, CaseParametersOf(p.model));
+  const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.run, p.t, p.x, CaseParametersOf(p.model));
   EXPECT_GT(B.col(0).norm(), 1.0);
   EXPECT_GT(B.col(1).norm(), 0.0);
 }
@@ -201,7 +204,7 @@ TEST(QuaternionJacobian, InflatingStateMatchesCentralDifferences) {
   Point p;
   RunTo(0.25, &p);  // the sample's stage 1 grows until TINF = 0.538 s
   const InflationOutput<double> in =
-      EvaluateInflation<double>(p.model.inflation, p.inflation, p.t, 0.0);
+      EvaluateInflation<double>(p.model.inflation, p.run.inflation, p.t, 0.0);
   ASSERT_LT(p.t, in.inflated_time);
   ASSERT_GT(in.area_rate, 0.0);
   CheckRawAndTangent(p, "inflating t=0.25");
@@ -210,15 +213,15 @@ TEST(QuaternionJacobian, InflatingStateMatchesCentralDifferences) {
 TEST(QuaternionJacobian, SlackTetherMatchesCentralDifferencesAndDecouples) {
   Point p;
   RunTo(1.0, &p);
-  p.x = MakeSlack(p.model, p.t, p.x);
-  ASSERT_LT(TetherLength(p.model, p.t, p.x), p.model.tether_q->tether_rest_length);
+  p.x = MakeSlack(p.model, p.run, p.t, p.x);
+  ASSERT_LT(TetherLength(p.model, p.run, p.t, p.x), p.model.tether_q->tether_rest_length);
   CheckRawAndTangent(p, "slack");
   // Slack: the decelerator's position acts on nothing (only the tether reads it), and the
   // tether parameters act on nothing.
-  const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.t, p.x);
+  const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.run, p.t, p.x);
   const double coupling = A.block<3, 3>(TetheredStateIndex::kVpx, TetheredStateIndex::kPpx).norm();
   EXPECT_EQ(coupling, 0.0);
-  const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.t, p.x, CaseParametersOf(p.model));
+  const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.run, p.t, p.x, CaseParametersOf(p.model));
   EXPECT_EQ(B.norm(), 0.0);
 }
 
@@ -256,7 +259,7 @@ TEST(QuaternionJacobian, SampleTetherModeMatchesTwoMassEstimate) {
   const double m_p = p.model.mass_model.real_mass + at[col::MPAL];
   const double estimate =
       std::sqrt(k * (1.0 / m_p + 1.0 / p.model.forebody_mass)) / (2.0 * units::kPi);
-  const Eigen::MatrixXd A = CalcTangentJacobian(p.model, p.t, p.x);
+  const Eigen::MatrixXd A = CalcTangentJacobian(p.model, p.run, p.t, p.x);
   const TetherLineJacobian line = CalcTetherLineJacobian(p.model, p.x);
   const std::vector<Mode> modes = CalcModes(A, &line);
   const Mode* tether = nullptr;

@@ -24,7 +24,7 @@ using bench::TetheredPairTether;
 
 TEST(TetheredSystem, BenchmarkInitialTetherLength) {
   const TetheredSystem<> system(TetheredPairParameters(), TetheredPairTether());
-  const TetherState<double> tether = system.CalcTether(TetheredPairInitialState());
+  const TetherState<double> tether = system.CalcTether(0.0, TetheredPairInitialState());
   // The case states L = 2.557 m at t = 0 (4 printed digits): (0.5, 0.2, 2.5) m from Bt to Pc.
   constexpr double kPrintedDigitsTolerance = 0.0005;
   EXPECT_NEAR(tether.length, 2.557, kPrintedDigitsTolerance);
@@ -42,8 +42,8 @@ IntegrationStats RunPair(const System& system, TetheredStated* x, double t_end, 
   options.atol = rtol;
   DormandPrince54<System, TetheredStated> dp(system, options);
   StateEvent<TetheredStated> slack_taut;
-  slack_taut.g = [&system](double, const TetheredStated& y) {
-    return system.CalcTetherStretchFunction(y);
+  slack_taut.g = [&system](double t, const TetheredStated& y) {
+    return system.CalcTetherStretchFunction(t, y);
   };
   dp.AddEvent(slack_taut);
   std::vector<double> out;
@@ -56,16 +56,16 @@ TEST(TetheredSystem, UndampedPairInVacuumConservesEnergyWithStrainEnergy) {
   law.damping = 0.0;
   const TetheredSystem<> system(TetheredPairParameters(), law);
   TetheredStated x = TetheredPairInitialState();
-  const double e0 = system.CalcTotalEnergy(x);
+  const double e0 = system.CalcTotalEnergy(0.0, x);
   // Scale: the initial kinetic energy (~9e8 J); the potential's zero is arbitrary, so a
   // relative drift against it would flatter the result.
   const double ke0 = 0.5 * 65000.0 * x.segment<3>(Idx::kVx).squaredNorm() +
                      0.5 * 400.0 * x.segment<3>(Idx::kVpx).squaredNorm();
   double max_drift = 0.0, max_strain = 0.0;
   int slack_samples = 0;
-  const auto stats = RunPair(system, &x, 10.0, 1e-10, [&](double, const TetheredStated& y) {
-    max_drift = std::max(max_drift, std::abs(system.CalcTotalEnergy(y) - e0) / ke0);
-    const TetherState<double> tether = system.CalcTether(y);
+  const auto stats = RunPair(system, &x, 10.0, 1e-10, [&](double t, const TetheredStated& y) {
+    max_drift = std::max(max_drift, std::abs(system.CalcTotalEnergy(t, y) - e0) / ke0);
+    const TetherState<double> tether = system.CalcTether(t, y);
     if (tether.slack) ++slack_samples;
     max_strain = std::max(max_strain, law.CalcStrainEnergy(std::sqrt(tether.length_squared)));
   });
@@ -208,7 +208,7 @@ TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesTaut) {
   const TetheredSystem<> system(AsymmetricPairParameters(), TetheredPairTether());
   TetheredStated x = TetheredPairInitialState();
   x.segment<3>(Idx::kWpx) << 0.2, -0.1, 0.3;
-  ASSERT_FALSE(system.CalcTether(x).slack);
+  ASSERT_FALSE(system.CalcTether(0.0, x).slack);
   const Jacobian jet = JetJacobian(system, x);
   ExpectJacobiansAgree(jet, CentralDifferenceJacobian(system, x), "taut");
   // The tether couples the bodies: decelerator acceleration depends on forebody position.
@@ -220,7 +220,7 @@ TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesSlack) {
   const TetheredSystem<> system(AsymmetricPairParameters(), TetheredPairTether());
   TetheredStated x = TetheredPairInitialState();
   x(Idx::kPpx + 2) -= 1.5;  // decelerator 1.5 m lower: L ≈ 1.2 m < L0 = 2 m
-  ASSERT_TRUE(system.CalcTether(x).slack);
+  ASSERT_TRUE(system.CalcTether(0.0, x).slack);
   const Jacobian jet = JetJacobian(system, x);
   ExpectJacobiansAgree(jet, CentralDifferenceJacobian(system, x), "slack");
   // Slack: no coupling at all between the bodies.
@@ -247,7 +247,7 @@ TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesGeneralState) {
   const Eigen::Vector3d p_Bt = fb.PointPosition(system.p_BcmBt_B());
   const Eigen::Vector3d p_PcPo_I = -(dc.R_IB * system.p_PoPc_P());
   x.segment<3>(Idx::kPpx) = p_Bt + Eigen::Vector3d(1.0, -2.0, 2.0) + p_PcPo_I;
-  ASSERT_FALSE(system.CalcTether(x).slack);
+  ASSERT_FALSE(system.CalcTether(0.0, x).slack);
   ExpectJacobiansAgree(JetJacobian(system, x), CentralDifferenceJacobian(system, x), "general");
 }
 

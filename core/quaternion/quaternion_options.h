@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Options of the quaternion formulation that are not in a Case: how the apparent mass's
+/// time rates enter (a model option: MakeQuaternionModel reads it) and how a run integrates
+/// (integrator, step, tolerances, end time: RunQuaternion reads them).
+
+#include <optional>
+
+namespace drogue::core {
+
+/// Which integrator advances the quaternion state.
+enum class QuaternionIntegrator {
+  kRk4,              ///< classical RK4 at a fixed step (DT1 unless overridden)
+  kDormandPrince54,  ///< adaptive DP5(4), landing exactly on every output time
+};
+
+/// How the time rates of the decelerator's apparent mass and inertia enter.
+enum class ApparentMassRates {
+  /// As the 1974 program: the apparent masses and inertias are frozen in the equations of
+  /// motion (no Ṁv, J̇ω terms) and the mass flux enters as the axial load QMAXPB = DMD·XPBDR
+  /// (zero while the canopy shrinks). The default: the two formulations then share physics.
+  kLegacyMassFlux,
+  /// Kirchhoff with time-varying apparent mass: Ṁ v_B and J̇ ω in the decelerator equations,
+  /// QMAXPB not applied (Ṁ v_B carries it). Ṁ_axial = DMD and Ṁ_lateral = ½·AY·MPAS·SPD/SP
+  /// (at constant density, as DMD); İXPB, İYPB by a central difference in time of the
+  /// inflation-driven mass properties (half-width kInertiaRateTimeStep).
+  kKirchhoff,
+};
+
+/// Options of a quaternion run that are not in the Case.
+struct QuaternionOptions {
+  QuaternionIntegrator integrator = QuaternionIntegrator::kRk4;
+  /// [s] RK4 step; empty: the case's DT1. Output rows stay every DT1·DTP, so DT1·DTP must be
+  /// an integer multiple of dt.
+  std::optional<double> dt;
+  double rtol = 1e-8;  ///< DP5(4) relative tolerance
+  double atol = 1e-8;  ///< DP5(4) absolute tolerance (state in SI: m, m/s, rad/s, -)
+  /// [s] end time; empty: the case's TTT.
+  std::optional<double> t_end;
+  /// A model option: MakeQuaternionModel builds it in; RunQuaternion of a built model
+  /// requires the model's value here (it changes the physics, not the run).
+  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
+};
+
+}  // namespace drogue::core

@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// What one quaternion run changes (Pinocchio's Data beside its Model): the immutable
+/// QuaternionModel (core/quaternion/quaternion_model.h) is built once from a Case and may be
+/// shared by any number of runs and threads; each run owns one QuaternionRunState and passes
+/// it explicitly — by const& where it is read (the derivative reads the inflation latch), by
+/// & where it is written (the run loop latches XPBDI, the derivative records table-edge
+/// clamping, the output rows keep KS while the tether is slack).
+
+#include "core/models/aero_table.h"
+#include "core/models/parachute_inflation.h"
+
+namespace drogue::core {
+
+/// The per-run mutable state of the quaternion formulation.
+struct QuaternionRunState {
+  /// The drag-area history's latch (XPBDI of each reefing stage), set by the run loop
+  /// between steps (LatchInflationState) and read by every derivative evaluation.
+  InflationState inflation;
+  /// Table lookups that fell outside a table and were clamped, written by the derivative.
+  ClampLog clamp;
+  /// [N/m] KS as the output rows report it: the last taut value, kept while slack.
+  double reported_stiffness = 0;
+};
+
+}  // namespace drogue::core
