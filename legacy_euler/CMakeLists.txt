@@ -1,6 +1,7 @@
 # drogue_legacy_euler: the 1974 program's Euler-angle equations, PIVERT, RK4 and freeze.
 add_library(drogue_legacy_euler
   equations_of_motion.cc
+  legacy_model.cc
   simulation.cc
   subr.cc
 )

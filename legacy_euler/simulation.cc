@@ -40,66 +40,20 @@ double DistanceFromVertical(const LegacyState& y, const Trig74& trig) {
 
 }  // namespace
 
-LegacyState InitialLegacyState(const core::Case& c, const Subr& subr, const Trig74& trig) {
-  const core::InitialState& ic = c.initial;
-  LegacyState y;
-  y.q[q::kPsi] = ic.psi;
-  y.q[q::kTheta] = ic.theta;
-  y.q[q::kPhi] = ic.phi;
-  y.q[q::kX] = ic.p_IBo_I[0];
-  y.q[q::kY] = ic.p_IBo_I[1];
-  y.q[q::kZ] = ic.p_IBo_I[2];
-  // XD = V·CGAM·CCHI, YD = V·CGAM·SCHI, ZD = V·SGAM.
-  y.qd[q::kX] = ic.v * std::cos(ic.gam) * std::cos(ic.chi);
-  y.qd[q::kY] = ic.v * std::cos(ic.gam) * std::sin(ic.chi);
-  y.qd[q::kZ] = ic.v * std::sin(ic.gam);
-  const EulerSines s{trig.sin(ic.psi), trig.cos(ic.psi), trig.sin(ic.theta),
-                     trig.cos(ic.theta), trig.sin(ic.phi), trig.cos(ic.phi)};
-  if (std::abs(s.cthe) < 1e-12) {
-    throw core::InputError("item bb: THEE = ±90 deg is the Euler singularity; the 1974 "
-                           "formulation cannot start there");
-  }
-  const Vector3 rates = EulerRatesFromBodyRates(
-      s, Vector3(ic.w_IB_B[0], ic.w_IB_B[1], ic.w_IB_B[2]));
-  y.qd[q::kPsi] = rates.x();
-  y.qd[q::kTheta] = rates.y();
-  y.qd[q::kPhi] = rates.z();
-  if (c.decelerator) {
-    const core::TetherData& tether = c.decelerator->tether;
-    y.q[q::kPsiP] = ic.psi_p;
-    y.q[q::kThetaP] = ic.theta_p;
-    y.qd[q::kPsiP] = ic.psi_p_dot;
-    y.qd[q::kThetaP] = ic.theta_p_dot;
-    const EulerSinesP sp{trig.sin(ic.psi_p), trig.cos(ic.psi_p), trig.sin(ic.theta_p),
-                         trig.cos(ic.theta_p)};
-    const Matrix3 cc = CalcC(s);
-    const Matrix3 ccp = CalcCp(sp);
-    const auto& a = c.forebody.p_BoBt_B;
-    const Vector3 p_IBt_I = Vector3(ic.p_IBo_I[0], ic.p_IBo_I[1], ic.p_IBo_I[2]) +
-                            cc.transpose() * Vector3(a[0], a[1], a[2]);
-    // XP = X + A·CC(1,1) + B·CC(2,1) + C·CC(3,1) − (LTO + DLTO + AP)·CCP(1,1), …
-    const Vector3 p_IPo_I =
-        p_IBt_I - (tether.lto + tether.dlto + subr.ap()) * ccp.row(0).transpose();
-    y.q[q::kXp] = p_IPo_I.x();
-    y.q[q::kYp] = p_IPo_I.y();
-    y.q[q::kZp] = p_IPo_I.z();
-    y.qd[q::kXp] = ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p);
-    y.qd[q::kYp] = ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p);
-    y.qd[q::kZp] = ic.vp * std::sin(ic.gam_p);
-  }
-  return y;
+RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink) {
+  return RunLegacy(MakeLegacyModel(c, options), sink);
 }
 
-RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink) {
+RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
   RunSummary summary;
-  Subr subr(c, options);
-  const Trig74 trig{options.single_precision_trig};
-  const core::RunControl& control = c.control;
-  const double dt1 = subr.dt1();
+  LegacyRunState run;  // everything this run changes; the model stays untouched
+  const Trig74& trig = m.trig;
+  const core::RunControl& control = m.control;
+  const double dt1 = m.dt1;
   summary.dt1 = dt1;
 
   double t = control.t0;
-  LegacyState y = InitialLegacyState(c, subr, trig);
+  LegacyState y = m.initial;
   double dt = dt1;
   if (DistanceFromVertical(y, trig) < control.eta1) dt = dt1 / 5.0;
 
@@ -123,15 +77,15 @@ RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const Ro
       }
       Derivative k1;
       auto eval = [&](double te, const LegacyState& ye) {
-        const double tniny_before = subr.tniny();
-        const LegacyAccelerations a = subr.Evaluate(te, ye, dt);
+        const double tniny_before = run.tniny;
+        const LegacyAccelerations a = EvaluateSubr(m, te, ye, dt, run);
         Derivative k;
         for (std::size_t i = 0; i < q::kCount; ++i) {
           k[i] = ye.qd[i];
           k[q::kCount + i] = a[i];
         }
         // Freeze-window bookkeeping at SUBR resolution.
-        if (subr.frozen()) {
+        if (run.frozen) {
           if (!in_window) {
             in_window = true;
             window = FreezeWindow{};
@@ -142,22 +96,23 @@ RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const Ro
         } else if (in_window) {
           in_window = false;
           window.t_exit = te;
-          window.tniny = subr.tniny() - tniny_at_enter;
+          window.tniny = run.tniny - tniny_at_enter;
           summary.windows.push_back(window);
         }
         return k;
       };
       // Label 101: CALL SUBR and write the row; its evaluation serves RK4's first stage.
       k1 = eval(t, y);
-      if (subr.tens() > summary.peak_tens) {
-        summary.peak_tens = subr.tens();
+      const double tens = run.record[core::col::TENS];
+      if (tens > summary.peak_tens) {
+        summary.peak_tens = tens;
         summary.peak_tens_time = t;
       }
-      if (subr.frozen()) ++summary.frozen_steps;
+      if (run.frozen) ++summary.frozen_steps;
       if (output) {
         dtpc = 0;
         first = false;
-        subr.FillRow(t, y, row);
+        FillRow(run, t, y, row);
         sink(row);
         ++summary.rows;
         if (constrained) {
@@ -199,7 +154,7 @@ RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const Ro
   }
   if (in_window) {
     window.t_exit = t;
-    window.tniny = subr.tniny() - tniny_at_enter;
+    window.tniny = run.tniny - tniny_at_enter;
     summary.windows.push_back(window);
   }
   if (prev_w < 0 && !true_windows.empty() && std::isnan(true_windows.back().second)) {
@@ -217,8 +172,8 @@ RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const Ro
     }
   }
   summary.t_end = t;
-  summary.tniny = subr.tniny();
-  summary.clamping = subr.ClampingReport();
+  summary.tniny = run.tniny;
+  summary.clamping = ClampingReport(run);
   return summary;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/models/case.h"
 #include "core/output/output_schema.h"
+#include "legacy_euler/legacy_model.h"
 #include "legacy_euler/subr.h"
 
 namespace drogue::legacy_euler {
@@ -52,11 +53,13 @@ struct RunSummary {
 /// Receives each output row as soon as it is computed (SI, radians).
 using RowSink = std::function<void(const core::OutputRow&)>;
 
-/// Initial legacy state from the case (listing lines ~2230–2780).
-LegacyState InitialLegacyState(const core::Case& c, const Subr& subr, const Trig74& trig);
-
-/// Runs one case with the 1974 formulation. Never throws core::RunError: a failure part-way
-/// ends the run with reason kError after the rows already written.
+/// Runs one case with the 1974 formulation: MakeLegacyModel, then the run below. Throws
+/// core::InputError for a case it cannot build; never throws core::RunError: a failure
+/// part-way ends the run with reason kError after the rows already written.
 RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink);
+
+/// Runs a built model. The model is only read (each run owns its LegacyRunState), so several
+/// threads may run one shared model at once, each bit-identical to a serial run.
+RunSummary RunLegacy(const LegacyModel& model, const RowSink& sink);
 
 }  // namespace drogue::legacy_euler

@@ -16,79 +16,11 @@
 namespace drogue::legacy_euler {
 using core::col::FROZEN;
 
-/// Everything SUBR computed at its last call, as the output block prints it (SI).
-struct Subr::Impl {
-  const core::Case& c;
-  LegacyOptions options;
-  Trig74 trig;
-  double dt1 = 0;
-  ForebodyMass fmass;
-  std::optional<core::ForebodyAeroTables> f_tables;
-  core::ForebodyAeroParams f_params;
-  // Decelerator models (present when the case has a decelerator).
-  bool has_p = false;
-  core::InflationParams infl_params;
-  core::InflationState infl_state;
-  core::InflationOutput<double> infl_prev;
-  core::DeceleratorMassModel mass_model;
-  std::optional<core::DeceleratorAeroTables> p_tables;
-  core::DeceleratorAeroParams p_params;
-  std::optional<core::QuasilinearTetherParams> tether_q;
-  std::optional<core::LinearTetherParams> tether_lin;
-  core::ClampLog clamp;
-
-  // Carried between calls, as the listing's COMMON does.
-  ForebodyAccelerations held{};  // EE(1..6): kept while frozen
-  double ks = 0;                 // KS: kept while the tether is slack
-  double tniny = 0;              // TNINY
-  bool frozen = false;
-
-  // The record of the last call.
-  core::OutputRow rec{};
-
-  Impl(const core::Case& cs, const LegacyOptions& o) : c(cs), options(o) {
-    trig.single_precision = o.single_precision_trig;
-    const core::ForebodyData& fb = c.forebody;
-    fmass.m = fb.weight / core::kListingG0;  // M = WT/GO
-    fmass.inertia_O << fb.ixb, -fb.ixyb, -fb.ixzb, -fb.ixyb, fb.iyb, -fb.iyzb, -fb.ixzb,
-        -fb.iyzb, fb.izb;
-    fmass.p_BoBcm_B = Vector3(fb.p_BoBcm_B[0], fb.p_BoBcm_B[1], fb.p_BoBcm_B[2]);
-    fmass.general = fb.general;
-    if (!(fmass.m > 0)) {
-      throw core::InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
-    }
-    if (c.forebody_aero) {
-      f_tables = core::MakeForebodyAeroTables(*c.forebody_aero);
-      f_params = core::MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
-    }
-    dt1 = core::CaseStep(c);
-    if (c.decelerator) {
-      has_p = true;
-      infl_params = core::MakeInflationParams(c);
-      mass_model = core::MakeDeceleratorMassModel(core::MakeDeceleratorMassParams(c));
-      if (c.decelerator->aero) {
-        p_tables = core::MakeDeceleratorAeroTables(*c.decelerator->aero);
-        p_params.reference_length = c.decelerator->body.dp;
-        p_params.cg_to_confluence = mass_model.confluence_distance;
-      }
-      if (c.decelerator->tether.constant) {
-        tether_lin = core::MakeLinearTetherParams(c);
-      } else {
-        tether_q = core::MakeQuasilinearTetherParams(c);
-      }
-    }
-    if (o.dt1_override) dt1 = *o.dt1_override;
-    if (!(dt1 > 0)) {
-      throw core::InputError("item mm: DT1 = " + std::to_string(dt1) + " must be positive");
-    }
-  }
-
-  LegacyAccelerations Evaluate(double t, const LegacyState& y, double& dt);
-};
-
-LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double& dt) {
+LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacyState& y,
+                                 double& dt, LegacyRunState& run) {
   namespace col = core::col;
-  core::OutputRow& r = rec;
+  const Trig74& trig = m.trig;
+  core::OutputRow& r = run.record;
   const EulerSines s{trig.sin(y.q[q::kPsi]), trig.cos(y.q[q::kPsi]),
                      trig.sin(y.q[q::kTheta]), trig.cos(y.q[q::kTheta]),
                      trig.sin(y.q[q::kPhi]), trig.cos(y.q[q::kPhi])};
@@ -113,8 +45,8 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
   const Vector3 w_B = CalcE(s) * rates;  // OMXB, OMYB, OMZB
 
   // The freeze window and TNINY (listing: IF((1-ABS(STHE)).LT.EPSI) TNINY = TNINY + DT).
-  frozen = (1.0 - std::abs(s.sthe)) < c.control.epsi;
-  if (frozen) tniny += dt;
+  run.frozen = (1.0 - std::abs(s.sthe)) < m.control.epsi;
+  if (run.frozen) run.tniny += dt;
 
   // Forebody aerodynamics at O.
   Vector3 f_aero_B = Vector3::Zero(), t_aero_B = Vector3::Zero();
@@ -122,9 +54,9 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
                  col::CLNR, col::ALPE, col::PHIIE, col::PHIAE}) {
     r[i] = 0.0;
   }
-  if (f_tables) {
-    const auto fl = core::CalcForebodyAeroLoads<double>(f_params, *f_tables, v_B, w_B,
-                                                        r[col::DYPR], r[col::AM], &clamp);
+  if (m.f_tables) {
+    const auto fl = core::CalcForebodyAeroLoads<double>(m.f_params, *m.f_tables, v_B, w_B,
+                                                        r[col::DYPR], r[col::AM], &run.clamp);
     f_aero_B = fl.f_Bo_B;
     t_aero_B = fl.t_Bo_B;
     core::WriteForebodyAeroColumns(fl, r);
@@ -133,7 +65,7 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
   r[col::TYB] = t_aero_B.y();
   r[col::TZB] = t_aero_B.z();
   // FX = FXB·C11 + FYB·C21 + FZB·C31 …, FZ … − M·G (eq. 133–135).
-  const Vector3 f_I = cc.transpose() * f_aero_B + Vector3(0.0, 0.0, -fmass.m * g);
+  const Vector3 f_I = cc.transpose() * f_aero_B + Vector3(0.0, 0.0, -m.fmass.m * g);
   r[col::FX] = f_I.x();
   r[col::FY] = f_I.y();
   r[col::FZ] = f_I.z();
@@ -144,30 +76,30 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
 
   Vector3 f_tether_I = Vector3::Zero();
   LegacyAccelerations acc{};
-  if (has_p) {
+  if (m.has_decelerator) {
     // Decelerator kinematics and the drag-area history.
     const Vector3 vp_P = ccp * vp_I;  // XPBD, YPBD, ZPBD
     r[col::AMP] = vp / atm.speed_of_sound;
     r[col::DYPRP] = 0.5 * atm.density * vp * vp;
-    core::LatchInflationState(infl_params, t, dt, vp_P.x(), &infl_state);
-    if (core::InflationStepControl(infl_params, t, dt, infl_prev).halve) dt /= 2.0;
+    core::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
+    if (core::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
     const core::InflationOutput<double> infl =
-        core::EvaluateInflation<double>(infl_params, infl_state, t, vp_P.x());
-    infl_prev = infl;
+        core::EvaluateInflation<double>(m.inflation, run.inflation, t, vp_P.x());
+    run.inflation_prev = infl;
     core::WriteInflationColumns(infl, r);
 
     // Added mass and apparent inertias.
     const core::DeceleratorMassProperties<double> mp = core::CalcDeceleratorMassProperties(
-        mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
+        m.mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
     core::WriteDeceleratorMassColumns(mp, r);
 
     // Decelerator aerodynamics at its c.g.
     Vector3 f_aero_P = Vector3(-mp.qmaxpb, 0.0, 0.0), t_aero_P = Vector3::Zero();
     for (auto i : {col::CDAP, col::CNP, col::CMP, col::ALPPE}) r[i] = 0.0;
-    if (p_tables) {
+    if (m.p_tables) {
       const auto pl = core::CalcDeceleratorAeroLoads<double>(
-          p_params, *p_tables, vp_P, y.qd[q::kThetaP], r[col::DYPRP], r[col::AMP], infl.area,
-          mp.qmaxpb, &clamp);
+          m.p_params, *m.p_tables, vp_P, y.qd[q::kThetaP], r[col::DYPRP], r[col::AMP],
+          infl.area, mp.qmaxpb, &run.clamp);
       f_aero_P = pl.f_Po_P;
       t_aero_P = pl.t_Po_P;
       r[col::CMP] = pl.cmp;
@@ -177,7 +109,8 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
     }
     r[col::TYPB] = t_aero_P.y();
     r[col::TZPB] = t_aero_P.z();
-    const Vector3 fp_I = ccp.transpose() * f_aero_P + Vector3(0.0, 0.0, -mass_model.real_mass * g);
+    const Vector3 fp_I =
+        ccp.transpose() * f_aero_P + Vector3(0.0, 0.0, -m.mass_model.real_mass * g);
     r[col::FXP] = fp_I.x();
     r[col::FYP] = fp_I.y();
     r[col::FZP] = fp_I.z();
@@ -185,9 +118,8 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
     r[col::QTHEP] = -t_aero_P.y();              // eq. (152)
 
     // Tether geometry (eq. 20–33): Ā, B̄, C̄ from the forebody point to the confluence point.
-    const double ap = mass_model.confluence_distance;
-    const auto& a = c.forebody.p_BoBt_B;
-    const Vector3 r_t(a[0], a[1], a[2]);
+    const double ap = m.mass_model.confluence_distance;
+    const Vector3& r_t = m.p_BoBt_B;
     const Vector3 p1 = Vector3(y.q[q::kX], y.q[q::kY], y.q[q::kZ]) + cc.transpose() * r_t;
     const Vector3 v1 = v_I + cc.transpose() * w_B.cross(r_t);
     const Vector3 w_P(-y.qd[q::kPsiP] * sp.sthep, -y.qd[q::kThetaP],
@@ -201,34 +133,34 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
     const double ltd = abar.dot(v2 - v1) / lt;
     r[col::LT] = lt;
     core::TetherLoad<double> load;
-    if (tether_q) {
-      load = core::CalcQuasilinearTetherLoad(*tether_q, mp.csigp, lt, ltd, mp.mpl);
+    if (m.tether_q) {
+      load = core::CalcQuasilinearTetherLoad(*m.tether_q, mp.csigp, lt, ltd, mp.mpl);
     } else {
-      load = core::CalcLinearTetherLoad(*tether_lin, lt, ltd);
+      load = core::CalcLinearTetherLoad(*m.tether_lin, lt, ltd);
     }
-    ks = core::ReportedStiffness(load, ks);  // KS holds while slack, as the listing
-    if (options.tension_only_tether && load.total <= 0.0) {
+    run.ks = core::ReportedStiffness(load, run.ks);  // KS holds while slack, as the listing
+    if (m.options.tension_only_tether && load.total <= 0.0) {
       load.tension = 0.0;  // reported as the quaternion pair does: slack
       load.total = 0.0;
     }
     r[col::TENS] = load.tension;
     r[col::TPD] = load.total;
-    r[col::KS] = ks;
+    r[col::KS] = run.ks;
     f_tether_I = load.total * abar / lt;  // on the forebody, toward the confluence point
     const Vector3 tpd_B = cc * f_tether_I;
     r[col::TPDXB] = tpd_B.x();
     r[col::TPDRB] = std::hypot(tpd_B.y(), tpd_B.z());
     // PULAN: the angle between tether and forebody centerline (180 when slack, as listed).
-    r[col::PULAN] = lt < c.decelerator->tether.lto ? core::units::kPi : std::atan2(r[col::TPDRB], r[col::TPDXB]);
+    r[col::PULAN] = lt < m.tether_rest_length ? core::units::kPi : std::atan2(r[col::TPDRB], r[col::TPDXB]);
 
     // The decelerator equations (FF(1..5)).
     DeceleratorMass dm;
-    dm.mp = mass_model.real_mass;
+    dm.mp = m.mass_model.real_mass;
     dm.mpl = mp.mpl;
     dm.mps = mp.mps;
     dm.ixpb = mp.ixpb;
     dm.iypb = mp.iypb;
-    dm.added_mass = c.decelerator->body.added_mass;
+    dm.added_mass = m.added_mass;
     DeceleratorLoads dl;
     dl.f_I = fp_I;
     dl.q_psi_p = r[col::QPSIP];
@@ -256,13 +188,13 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
   fl.f_I = f_I;
   fl.tau_aero_B = t_aero_B;
   fl.f_tether_I = f_tether_I;
-  const auto& a = c.forebody.p_BoBt_B;
-  fl.p_BoBt_B = Vector3(a[0], a[1], a[2]);
+  fl.p_BoBt_B = m.p_BoBt_B;
   fl.g = g;
-  if (!frozen) {
-    held = SolveForebody(s, cc, rates, fmass, fl);
-  } else if (!fmass.general) {
-    held.a_IBo_I = (f_I + f_tether_I) / fmass.m;
+  ForebodyAccelerations& held = run.held;
+  if (!run.frozen) {
+    held = SolveForebody(s, cc, rates, m.fmass, fl);
+  } else if (!m.fmass.general) {
+    held.a_IBo_I = (f_I + f_tether_I) / m.fmass.m;
   }
   acc[q::kPsi] = held.euler_dd.x();
   acc[q::kTheta] = held.euler_dd.y();
@@ -273,21 +205,13 @@ LegacyAccelerations Subr::Impl::Evaluate(double t, const LegacyState& y, double&
   r[col::OMXBE] = w_B.x();
   r[col::OMYBE] = w_B.y();
   r[col::OMZBE] = w_B.z();
-  r[FROZEN] = frozen ? 1.0 : 0.0;
+  r[FROZEN] = run.frozen ? 1.0 : 0.0;
   return acc;
 }
 
-Subr::Subr(const core::Case& c, const LegacyOptions& options)
-    : impl_(std::make_unique<Impl>(c, options)) {}
-Subr::~Subr() = default;
-
-LegacyAccelerations Subr::Evaluate(double t, const LegacyState& state, double& dt) {
-  return impl_->Evaluate(t, state, dt);
-}
-
-void Subr::FillRow(double t, const LegacyState& y, core::OutputRow& row) const {
+void FillRow(const LegacyRunState& run, double t, const LegacyState& y, core::OutputRow& row) {
   namespace col = core::col;
-  row = impl_->rec;
+  row = run.record;
   row[col::T] = t;
   row[col::X] = y.q[q::kX];
   row[col::Y] = y.q[q::kY];
@@ -311,14 +235,14 @@ void Subr::FillRow(double t, const LegacyState& y, core::OutputRow& row) const {
   row[col::THEPE] = y.q[q::kThetaP];
   row[col::PSIPDE] = y.qd[q::kPsiP];
   row[col::THEPDE] = y.qd[q::kThetaP];
-  const ForebodyAccelerations& h = impl_->held;
+  const ForebodyAccelerations& h = run.held;
   row[col::PSIDDE] = h.euler_dd.x();
   row[col::THEDDE] = h.euler_dd.y();
   row[col::PHIDDE] = h.euler_dd.z();
   row[col::XDD] = h.a_IBo_I.x();
   row[col::YDD] = h.a_IBo_I.y();
   row[col::ZDD] = h.a_IBo_I.z();
-  row[col::TNINY] = impl_->tniny;
+  row[col::TNINY] = run.tniny;
   // CHIE = ATAN2(YD, XD); GAM = ATAN2(ZD, √(XD² + YD²)), π − GAM when XD < 0 (listing).
   auto path = [](double xd, double yd, double zd, double& gam, double& chi) {
     chi = std::atan2(yd, xd);
@@ -333,16 +257,10 @@ void Subr::FillRow(double t, const LegacyState& y, core::OutputRow& row) const {
   }
 }
 
-bool Subr::frozen() const { return impl_->frozen; }
-double Subr::tniny() const { return impl_->tniny; }
-double Subr::dt1() const { return impl_->dt1; }
-double Subr::ap() const { return impl_->has_p ? impl_->mass_model.confluence_distance : 0.0; }
-double Subr::tens() const { return impl_->rec[core::col::TENS]; }
-
-std::vector<std::string> Subr::ClampingReport() const {
+std::vector<std::string> ClampingReport(const LegacyRunState& run) {
   std::vector<std::string> lines;
-  if (impl_->clamp.empty()) return lines;
-  std::istringstream in(impl_->clamp.Summary());
+  if (run.clamp.empty()) return lines;
+  std::istringstream in(run.clamp.Summary());
   for (std::string line; std::getline(in, line);) {
     if (!line.empty()) lines.push_back(line);
   }

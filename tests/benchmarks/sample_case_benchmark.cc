@@ -31,16 +31,12 @@ const core::Case& SampleCase() {
 constexpr double kDt = 0.01;      // [s] the sample's DT1
 constexpr double kDuration = 5.0; // [s] TTT
 
-/// The quaternion model with its run-owned latch and clamp log.
+/// The quaternion model and one run's state (latch, clamp log).
 struct QuaternionFixture {
   core::QuaternionModel model;
-  core::InflationState inflation;
-  core::ClampLog clamp;
-  QuaternionFixture() : model(core::BuildModel(SampleCase(), core::QuaternionOptions{})) {
-    model.inflation_state = &inflation;
-    model.clamp = &clamp;
-  }
-  core::TetheredStated Initial() const { return core::MakeInitialState(SampleCase(), model); }
+  core::QuaternionRunState run;
+  QuaternionFixture() : model(core::MakeQuaternionModel(SampleCase(), core::QuaternionOptions{})) {}
+  core::TetheredStated Initial() const { return model.initial_state; }
   double AxialVelocity(const core::TetheredStated& x) const {
     const auto dc = core::UnpackRigidBody<double>(x, core::TetheredStateIndex::kDecelerator);
     return (dc.R_IB.transpose() * dc.v_IBcm_I).x();
@@ -49,12 +45,12 @@ struct QuaternionFixture {
 
 void BM_QuaternionRhs(benchmark::State& state) {
   QuaternionFixture f;
-  const core::PairSystem system = core::MakeCasePairSystem(f.model, core::CaseParametersOf(f.model));
+  const core::PairSystem system = core::MakeCasePairSystem(f.model, f.run, core::CaseParametersOf(f.model));
   core::TetheredStated x = f.Initial(), xdot;
   // A state in the inflated, taut part of the run (t = 1 s).
   double t = 0;
   for (; t < 1.0 - 1e-9; t += kDt) {
-    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.inflation);
+    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
     core::Rk4Step(system, t, kDt, &x);
   }
   for (auto _ : state) {
@@ -68,18 +64,18 @@ BENCHMARK(BM_QuaternionRhs);
 
 void BM_QuaternionRk4Step(benchmark::State& state) {
   QuaternionFixture f;
-  const core::PairSystem system = core::MakeCasePairSystem(f.model, core::CaseParametersOf(f.model));
+  const core::PairSystem system = core::MakeCasePairSystem(f.model, f.run, core::CaseParametersOf(f.model));
   core::TetheredStated x = f.Initial();
   long k = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(k) * kDt;
-    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.inflation);
+    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
     core::Rk4Step(system, t, kDt, &x);
     benchmark::DoNotOptimize(x);
     if (static_cast<double>(++k) * kDt >= kDuration) {
       state.PauseTiming();
       x = f.Initial();
-      f.inflation = core::InflationState{};
+      f.run.inflation = core::InflationState{};
       k = 0;
       state.ResumeTiming();
     }
@@ -102,18 +98,25 @@ BENCHMARK(BM_QuaternionWholeRun)->Unit(benchmark::kMillisecond);
 
 // --- legacy ---------------------------------------------------------------------------
 
-/// The legacy state as one vector of (q, q̇) for a plain RK4 step around Subr::Evaluate (the
+/// The legacy state as one vector of (q, q̇) for a plain RK4 step around EvaluateSubr (the
 /// listing's own step adds its DT control and freeze bookkeeping, outside the hot path).
 using LegacyVector = std::array<double, 2 * legacy_euler::q::kCount>;
 
-LegacyVector LegacyRate(legacy_euler::Subr& subr, double t, const LegacyVector& y, double& dt) {
+/// The sample's legacy model and one run's state.
+struct LegacyFixture {
+  legacy_euler::LegacyModel model =
+      legacy_euler::MakeLegacyModel(SampleCase(), legacy_euler::LegacyOptions{});
+  legacy_euler::LegacyRunState run;
+};
+
+LegacyVector LegacyRate(LegacyFixture& f, double t, const LegacyVector& y, double& dt) {
   constexpr std::size_t n = legacy_euler::q::kCount;
   legacy_euler::LegacyState s;
   for (std::size_t i = 0; i < n; ++i) {
     s.q[i] = y[i];
     s.qd[i] = y[n + i];
   }
-  const legacy_euler::LegacyAccelerations a = subr.Evaluate(t, s, dt);
+  const legacy_euler::LegacyAccelerations a = legacy_euler::EvaluateSubr(f.model, t, s, dt, f.run);
   LegacyVector k;
   for (std::size_t i = 0; i < n; ++i) {
     k[i] = y[n + i];
@@ -122,9 +125,8 @@ LegacyVector LegacyRate(legacy_euler::Subr& subr, double t, const LegacyVector& 
   return k;
 }
 
-LegacyVector LegacyInitial(const legacy_euler::Subr& subr) {
-  const legacy_euler::LegacyState s = legacy_euler::InitialLegacyState(
-      SampleCase(), subr, legacy_euler::Trig74{true});
+LegacyVector LegacyInitial(const LegacyFixture& f) {
+  const legacy_euler::LegacyState& s = f.model.initial;
   LegacyVector y;
   for (std::size_t i = 0; i < legacy_euler::q::kCount; ++i) {
     y[i] = s.q[i];
@@ -133,31 +135,31 @@ LegacyVector LegacyInitial(const legacy_euler::Subr& subr) {
   return y;
 }
 
-void LegacyRk4Step(legacy_euler::Subr& subr, double t, double h, LegacyVector* y) {
+void LegacyRk4Step(LegacyFixture& f, double t, double h, LegacyVector* y) {
   double dt = h;
   const auto axpy = [](const LegacyVector& a, double s, const LegacyVector& b) {
     LegacyVector r;
     for (std::size_t i = 0; i < r.size(); ++i) r[i] = a[i] + s * b[i];
     return r;
   };
-  const LegacyVector k1 = LegacyRate(subr, t, *y, dt);
-  const LegacyVector k2 = LegacyRate(subr, t + 0.5 * h, axpy(*y, 0.5 * h, k1), dt);
-  const LegacyVector k3 = LegacyRate(subr, t + 0.5 * h, axpy(*y, 0.5 * h, k2), dt);
-  const LegacyVector k4 = LegacyRate(subr, t + h, axpy(*y, h, k3), dt);
+  const LegacyVector k1 = LegacyRate(f, t, *y, dt);
+  const LegacyVector k2 = LegacyRate(f, t + 0.5 * h, axpy(*y, 0.5 * h, k1), dt);
+  const LegacyVector k3 = LegacyRate(f, t + 0.5 * h, axpy(*y, 0.5 * h, k2), dt);
+  const LegacyVector k4 = LegacyRate(f, t + h, axpy(*y, h, k3), dt);
   for (std::size_t i = 0; i < y->size(); ++i) {
     (*y)[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
 }
 
 void BM_LegacyRhs(benchmark::State& state) {
-  legacy_euler::Subr subr(SampleCase(), legacy_euler::LegacyOptions{});
-  LegacyVector y = LegacyInitial(subr);
+  LegacyFixture f;
+  LegacyVector y = LegacyInitial(f);
   double t = 0;
-  for (; t < 1.0 - 1e-9; t += kDt) LegacyRk4Step(subr, t, kDt, &y);
+  for (; t < 1.0 - 1e-9; t += kDt) LegacyRk4Step(f, t, kDt, &y);
   for (auto _ : state) {
     double dt = kDt;
     benchmark::DoNotOptimize(y);
-    LegacyVector k = LegacyRate(subr, t, y, dt);
+    LegacyVector k = LegacyRate(f, t, y, dt);
     benchmark::DoNotOptimize(k);
   }
   state.SetItemsProcessed(state.iterations());
@@ -165,16 +167,16 @@ void BM_LegacyRhs(benchmark::State& state) {
 BENCHMARK(BM_LegacyRhs);
 
 void BM_LegacyRk4Step(benchmark::State& state) {
-  auto subr = std::make_unique<legacy_euler::Subr>(SampleCase(), legacy_euler::LegacyOptions{});
-  LegacyVector y = LegacyInitial(*subr);
+  LegacyFixture f;
+  LegacyVector y = LegacyInitial(f);
   long k = 0;
   for (auto _ : state) {
-    LegacyRk4Step(*subr, static_cast<double>(k) * kDt, kDt, &y);
+    LegacyRk4Step(f, static_cast<double>(k) * kDt, kDt, &y);
     benchmark::DoNotOptimize(y);
     if (static_cast<double>(++k) * kDt >= kDuration) {
       state.PauseTiming();
-      subr = std::make_unique<legacy_euler::Subr>(SampleCase(), legacy_euler::LegacyOptions{});
-      y = LegacyInitial(*subr);
+      f.run = legacy_euler::LegacyRunState{};  // a fresh run of the same model
+      y = LegacyInitial(f);
       k = 0;
       state.ResumeTiming();
     }
