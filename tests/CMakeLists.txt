@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 include(GoogleTest)
 
 # drogue_add_test(NAME SOURCE [LIBS...]): one GoogleTest binary per test file.
@@ -28,6 +29,7 @@ drogue_add_test(through_vertical_cases_test legacy_euler/through_vertical_cases_
 drogue_add_test(freeze_window_test legacy_euler/freeze_window_test.cc)
 drogue_add_test(quaternion_simulation_test core/quaternion/quaternion_simulation_test.cc)
 drogue_add_test(sample_run_test acceptance/sample_run_test.cc)
+drogue_add_test(shared_model_threads_test acceptance/shared_model_threads_test.cc Threads::Threads)
 drogue_add_test(deck_test core/io/deck_test.cc)
 drogue_add_test(toml_case_test core/io/toml_case_test.cc)
 drogue_add_test(convert_command_test tools/convert_command_test.cc drogue::tools)
