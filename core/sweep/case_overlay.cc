@@ -34,6 +34,15 @@ void Scale(Container& values, double factor) {
   for (double& v : values) v *= factor;
 }
 
+/// The table a lookup found; a target resolved against the base can meet a case without it
+/// only by misuse, but the check also tells the compiler the pointer is not null (GCC's
+/// -Wnull-dereference traced the unchecked `->values` into vector::begin()).
+template <typename Table>
+Table& Found(Table* table, const std::string& key) {
+  if (table == nullptr) throw InputError(key + ": the case has no such table");
+  return *table;
+}
+
 }  // namespace
 
 CaseOverlayTarget CaseOverlayTarget::Resolve(const std::string& key, const Case& base) {
@@ -95,8 +104,10 @@ void CaseOverlayTarget::Apply(Case& c, double value) const {
     throw InputError(key_ + " = " + io::FormatNumber(value) + ": must not be negative");
   }
   switch (kind_) {
-    case Kind::kForebodyTable: Scale(ForebodyTable(c, table_)->values, value); break;
-    case Kind::kDeceleratorTable: Scale(DeceleratorTable(c, table_)->values, value); break;
+    case Kind::kForebodyTable: Scale(Found(ForebodyTable(c, table_), key_).values, value); break;
+    case Kind::kDeceleratorTable:
+      Scale(Found(DeceleratorTable(c, table_), key_).values, value);
+      break;
     case Kind::kTetherLoad: {
       TetherData& tether = c.decelerator->tether;
       if (tether.constant) {
