@@ -23,6 +23,7 @@ drogue_add_test(comparison_windows_test core/compare/comparison_windows_test.cc 
 drogue_add_test(freeze_study_test core/compare/freeze_study_test.cc drogue::tools)
 drogue_add_test(cross_formulation_test acceptance/cross_formulation_test.cc)
 drogue_add_test(divergence_test core/compare/divergence_test.cc)
+drogue_add_test(attribution_test core/compare/attribution_test.cc)
 drogue_add_test(compare_command_test tools/compare_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 drogue_add_test(validation_cases_test acceptance/validation_cases_test.cc)
 drogue_add_test(through_vertical_cases_test legacy_euler/through_vertical_cases_test.cc)

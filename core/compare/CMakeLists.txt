@@ -2,6 +2,7 @@
 # freeze windows, exact references, reports, the freeze study.
 add_library(drogue_compare
   compare_report.cc
+  attribution.cc
   comparison.cc
   divergence.cc
   exact_reference.cc

@@ -96,6 +96,33 @@ void WriteExactText(std::ostream& out, UnitSystem u, const Divergence& d, const 
   }
 }
 
+/// The section "Attribution of the divergences" of the text report.
+void WriteAttributionText(std::ostream& out, UnitSystem u, const Attribution& a) {
+  bool any = false;
+  for (const std::optional<QuantityAttribution>& q : a.quantities) any = any || q.has_value();
+  if (!any) return;
+  out << "\nAttribution of the divergences (legacy rerun at DT1/2 = " << Num(a.legacy_dt1 / 2)
+      << " s; step error when its max shrinks by >= " << Num(kStepErrorShrink)
+      << ", a window's when it first exceeds inside one):\n";
+  for (std::size_t i = 0; i < kQuantityCount; ++i) {
+    if (!a.quantities[i]) continue;
+    const QuantityAttribution& q = *a.quantities[i];
+    out << "  " << std::left << std::setw(17) << Quantities()[i].key << std::right << " max "
+        << Num(Display(i, q.max, u)) << " " << Unit(i, u);
+    if (q.half_step_max) {
+      out << ", at DT1/2 " << Num(Display(i, *q.half_step_max, u)) << " (x "
+          << Num(*q.shrink, 3) << " smaller, observed order " << Num(std::log2(*q.shrink), 2)
+          << ")";
+    }
+    if (q.window) {
+      out << (q.follows_window ? ", first above threshold after window "
+                               : ", first above threshold in window ")
+          << *q.window + 1;
+    }
+    out << ": " << CauseName(q.cause) << "\n";
+  }
+}
+
 }  // namespace
 
 std::string Verdict(const QuantityStats& s) {
@@ -104,7 +131,7 @@ std::string Verdict(const QuantityStats& s) {
 }
 
 void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d,
-                     const ExactErrors* exact) {
+                     const ExactErrors* exact, const Attribution* attribution) {
   const UnitSystem u = c.units;
   const double force = units::FromSi(1.0, Dimension::kForce, u);
   const std::string force_unit(units::UnitSymbol(Dimension::kForce, u));
@@ -195,6 +222,7 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
         << " s belong to no window of the run summary\n";
   }
   if (exact != nullptr) WriteExactText(out, u, d, *exact);
+  if (attribution != nullptr) WriteAttributionText(out, u, *attribution);
   out << "\nlegacy TNINY " << Num(c.legacy_tniny) << " s (true time frozen "
       << Num(c.legacy_true_frozen) << " s); peak TENS legacy " << Num(c.legacy_peak_tens * force, 6)
       << " " << force_unit << " at T = " << Time(c.legacy_peak_tens_time) << ", reference "
@@ -209,6 +237,11 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
       out << " (max " << Num(Display(i, s.max, u)) << " " << Unit(i, u) << " at T = "
           << Time(s.t_max) << ", first above threshold at T = " << Time(*s.t_exceed) << ")";
       diverging += (diverging.empty() ? "" : ", ") + std::string(Quantities()[i].key);
+      if (attribution != nullptr && attribution->quantities[i]) {
+        const std::string cause(CauseName(attribution->quantities[i]->cause));
+        out << ": " << cause;
+        diverging += ": " + cause;
+      }
     }
     out << "\n";
   }
@@ -221,7 +254,7 @@ void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergenc
 }
 
 void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d,
-                     const ExactErrors* exact) {
+                     const ExactErrors* exact, const Attribution* attribution) {
   using nlohmann::json;
   const UnitSystem u = c.units;
   json j;
@@ -344,6 +377,25 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
     je["errors"] = stats;
     je["windows"] = ew;
     j["exact"] = je;
+  }
+  if (attribution != nullptr) {
+    json ja = json::object();
+    for (std::size_t i = 0; i < kQuantityCount; ++i) {
+      if (!attribution->quantities[i]) continue;
+      const QuantityAttribution& q = *attribution->quantities[i];
+      ja[std::string(Quantities()[i].key)] = {
+          {"cause", CauseKey(q.cause)},
+          {"unit", Unit(i, u)},
+          {"max", Display(i, q.max, u)},
+          {"half_step_max", q.half_step_max ? json(Display(i, *q.half_step_max, u)) : json(nullptr)},
+          {"shrink", q.shrink && std::isfinite(*q.shrink) ? json(*q.shrink) : json(nullptr)},
+          {"window", q.window ? json(*q.window + 1) : json(nullptr)},
+          {"follows_window", q.follows_window}};
+    }
+    j["attribution"] = {{"legacy_dt1_s", attribution->legacy_dt1},
+                        {"half_step_dt1_s", attribution->legacy_dt1 / 2},
+                        {"step_error_shrink", kStepErrorShrink},
+                        {"quantities", ja}};
   }
   j["verdict"] = d.agrees() ? "agree" : "diverge";
   out << j.dump(2) << "\n";

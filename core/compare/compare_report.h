@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/compare/attribution.h"
 #include "core/compare/divergence.h"
 #include "core/compare/exact_reference.h"
 #include "core/models/units.h"
@@ -38,15 +39,20 @@ struct CompareContext {
 
 /// The text report: header, reference accuracy, one line per quantity (max, RMS, time of
 /// max, first time above threshold, verdict), the freeze windows, with `exact` the section
-/// "Against the exact solution" (both formulations' errors, overall and per window), an
-/// overall verdict.
+/// "Against the exact solution" (both formulations' errors, overall and per window), with
+/// `attribution` what each divergence is (its cause on the verdict lines and the overall
+/// verdict, "DIVERGE (tension: legacy step error)"), an overall verdict.
 void WriteTextReport(std::ostream& out, const CompareContext& c, const Divergence& d,
-                     const ExactErrors* exact = nullptr);
+                     const ExactErrors* exact = nullptr,
+                     const Attribution* attribution = nullptr);
 
 /// The same content as JSON (nlohmann-json, 2-space indent).
-/// With `exact`, an "exact" object holding the same as the text section.
+/// With `exact`, an "exact" object holding the same as the text section; with
+/// `attribution`, an "attribution" object (per diverging quantity: cause, max, half-step max,
+/// shrink, window).
 void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergence& d,
-                     const ExactErrors* exact = nullptr);
+                     const ExactErrors* exact = nullptr,
+                     const Attribution* attribution = nullptr);
 
 /// CSV of the differences at the compared rows: T, FROZEN, then one column per quantity in
 /// the case's units, headed `<key>[<unit>]`; "nan" where a quantity does not apply. With

@@ -42,12 +42,23 @@ core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double 
   });
 }
 
+/// The legacy run's freeze windows as the divergence takes them.
+std::vector<core::compare::FreezeWindowInput> WindowInputs(const legacy_euler::RunSummary& s) {
+  std::vector<core::compare::FreezeWindowInput> windows;
+  for (const legacy_euler::FreezeWindow& w : s.windows) {
+    windows.push_back(
+        {w.t_enter, w.t_exit, w.true_enter, w.true_exit, w.tniny, w.frozen_evaluations});
+  }
+  return windows;
+}
+
 }  // namespace
 
 bool Comparison::failed() const {
   return legacy.reason == legacy_euler::EndReason::kError ||
          reference.reason == core::QuaternionEndReason::kError ||
-         loose.reason == core::QuaternionEndReason::kError;
+         loose.reason == core::QuaternionEndReason::kError ||
+         (half_step_legacy && half_step_legacy->reason == legacy_euler::EndReason::kError);
 }
 
 void CheckConvertible(const core::Case& c) {
@@ -75,13 +86,24 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
   out.reference = RunReference(c, dt1, out.t_end, settings.rtol, settings.atol,
                                &out.reference_rows, reference_csv);
   const double time_tolerance = kTimeMatchFraction * dt1 / kReferenceGridDivisor;
-  std::vector<core::compare::FreezeWindowInput> windows;
-  for (const legacy_euler::FreezeWindow& w : out.legacy.windows) {
-    windows.push_back(
-        {w.t_enter, w.t_exit, w.true_enter, w.true_exit, w.tniny, w.frozen_evaluations});
+  out.divergence =
+      core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, WindowInputs(out.legacy),
+                                    settings.thresholds, time_tolerance);
+  if (settings.attribute) {
+    std::optional<core::compare::Divergence> half;
+    if (core::compare::NeedsHalfStepRun(out.divergence)) {
+      legacy_euler::LegacyOptions lo = settings.legacy;
+      lo.dt1_override = dt1 / 2;
+      std::vector<core::OutputRow> half_rows;
+      out.half_step_legacy = legacy_euler::RunLegacy(
+          c, lo, [&](const core::OutputRow& r) { half_rows.push_back(r); });
+      half = core::compare::CalcDivergence(half_rows, out.reference_rows,
+                                           WindowInputs(*out.half_step_legacy),
+                                           settings.thresholds, time_tolerance);
+    }
+    out.attribution =
+        core::compare::AttributeDivergence(out.divergence, dt1, half ? &*half : nullptr);
   }
-  out.divergence = core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, windows,
-                                                 settings.thresholds, time_tolerance);
   if (settings.exact != nullptr) {
     const core::ForebodyData& fb = c.forebody;
     // Torque-free about O: the validation cases put the c.g. at O (no offsets).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/models/case.h"
+#include "core/compare/attribution.h"
 #include "core/compare/divergence.h"
 #include "core/compare/exact_reference.h"
 #include "core/io/trajectory_csv.h"
@@ -30,6 +31,9 @@ struct ComparisonSettings {
   const core::compare::ExactReference* exact = nullptr;
   core::compare::ExactInterpolation exact_interpolation =
       core::compare::ExactInterpolation::kTorqueFree;
+  /// Attribute the divergences (core/compare/attribution.h): reruns the legacy at DT1/2
+  /// when a quantity diverges outside every freeze window.
+  bool attribute = true;
 };
 
 /// What a comparison produced.
@@ -40,6 +44,10 @@ struct Comparison {
   std::vector<core::OutputRow> legacy_rows, reference_rows;
   core::compare::Divergence divergence;
   std::optional<core::compare::ExactErrors> exact;  ///< with ComparisonSettings::exact
+  /// With ComparisonSettings::attribute: what each divergence is.
+  std::optional<core::compare::Attribution> attribution;
+  /// The legacy rerun at DT1/2 when the attribution needed it (its summary; rows not kept).
+  std::optional<legacy_euler::RunSummary> half_step_legacy;
   double t_end = 0;  ///< [s] compared up to here (the earlier of TTT and the legacy's end)
   bool failed() const;  ///< a run stopped with a RunError part-way
 };

@@ -49,6 +49,7 @@ std::vector<FreezeStudyRow> RunFreezeStudy(const core::Case& c, const FreezeStud
         sc.control.epsi = epsi;
         ComparisonSettings s = settings;
         if (dt1 > 0) s.legacy.dt1_override = dt1;
+        s.attribute = false;  // the study reports window errors, not causes
         const Comparison cmp = RunComparison(sc, s);
         FreezeStudyRow base;
         base.initial_pitch_rate = rate;

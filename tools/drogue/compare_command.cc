@@ -184,12 +184,13 @@ int RunCompareCommand(const CompareOptions& options) {
 
     std::ostringstream text;
     const core::compare::ExactErrors* exact_errors = cmp.exact ? &*cmp.exact : nullptr;
-    core::compare::WriteTextReport(text, ctx, d, exact_errors);
+    const core::compare::Attribution* attribution = cmp.attribution ? &*cmp.attribution : nullptr;
+    core::compare::WriteTextReport(text, ctx, d, exact_errors, attribution);
     {
       std::ofstream f(dir / "report.txt");
       f << text.str();
       std::ofstream j(dir / "report.json");
-      core::compare::WriteJsonReport(j, ctx, d, exact_errors);
+      core::compare::WriteJsonReport(j, ctx, d, exact_errors, attribution);
       std::ofstream csv(dir / "differences.csv");
       core::compare::WriteDifferencesCsv(csv, c.units, d, exact_errors);
       if (!f || !j || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write the reports");

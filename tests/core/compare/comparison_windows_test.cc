@@ -24,6 +24,7 @@ TEST(ComparisonWindowsTest, EveryFrozenSpanOfEveryCaseIsAReportedWindow) {
   ASSERT_GE(cases.size(), 6u);
   ComparisonSettings settings;
   settings.error_factor = 0;  // windows only
+  settings.attribute = false;
   for (const fs::path& path : cases) {
     SCOPED_TRACE(path.filename().string());
     const Comparison cmp = RunComparison(core::io::ReadCase(path.string()), settings);
