@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(drogue_sweep
   case_overlay.cc
+  divergence_metrics.cc
   inverse_normal.cc
   run_metrics.cc
   sampling.cc
@@ -14,6 +15,7 @@ add_library(drogue_sweep
 add_library(drogue::sweep ALIAS drogue_sweep)
 set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)
 target_link_libraries(drogue_sweep PUBLIC drogue::quaternion drogue::legacy_euler drogue::io
+                                          drogue::compare
                                           Threads::Threads)
 target_link_libraries(drogue_sweep PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # summary.json
 target_compile_options(drogue_sweep PRIVATE ${DROGUE_WARNINGS})

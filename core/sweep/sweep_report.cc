@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <utility>
 #include <iomanip>
 
 #include <nlohmann/json.hpp>
@@ -11,28 +13,46 @@
 namespace drogue::core::sweep {
 namespace {
 
-/// The models run, with their result accessor.
-struct ModelColumns {
+/// A group of metrics of the samples: their prefix, their descriptions and where a sample
+/// keeps their values (null when it does not have them).
+struct MetricGroup {
   std::string name;
-  const std::optional<MetricValues> SampleResult::*values;
+  std::vector<std::pair<std::size_t, MetricInfo>> metrics;  ///< index in the values, info
+  std::function<const double*(const SampleResult&)> values;
 };
 
-std::vector<ModelColumns> ModelsOf(SweepModel m) {
-  std::vector<ModelColumns> out;
-  if (RunsQuaternion(m)) out.push_back({"quaternion", &SampleResult::quaternion});
-  if (RunsLegacy(m)) out.push_back({"legacy", &SampleResult::legacy});
+template <std::size_t N>
+std::vector<std::pair<std::size_t, MetricInfo>> All(const std::array<MetricInfo, N>& infos,
+                                                    bool freeze) {
+  std::vector<std::pair<std::size_t, MetricInfo>> out;
+  for (std::size_t k = 0; k < N; ++k) {
+    // The freeze metrics are the legacy formulation's.
+    if (!freeze && N == kNumMetrics && (k == kFreezeWindows || k == kTniny)) continue;
+    out.emplace_back(k, infos[k]);
+  }
   return out;
 }
 
-/// A metric is reported for a model only where it means something: the freeze metrics are
-/// the legacy formulation's.
-bool Reported(const std::string& model, std::size_t metric) {
-  return model == "legacy" || (metric != kFreezeWindows && metric != kTniny);
+std::vector<MetricGroup> GroupsOf(SweepModel m) {
+  std::vector<MetricGroup> out;
+  if (RunsQuaternion(m)) {
+    out.push_back({"quaternion", All(Metrics(), false), [](const SampleResult& r) {
+                     return r.quaternion ? r.quaternion->data() : nullptr;
+                   }});
+  }
+  if (RunsLegacy(m)) {
+    out.push_back({"legacy", All(Metrics(), true), [](const SampleResult& r) {
+                     return r.legacy ? r.legacy->data() : nullptr;
+                   }});
+  }
+  if (m == SweepModel::kBoth) {
+    out.push_back({"compare", All(DivergenceMetrics(), true), [](const SampleResult& r) {
+                     return r.divergence ? r.divergence->data() : nullptr;
+                   }});
+  }
+  return out;
 }
 
-double ToCaseUnits(double si, std::size_t metric, units::UnitSystem system) {
-  return units::FromSi(si, Metrics()[metric].dimension, system);
-}
 
 std::string Number(double v) { return std::isfinite(v) ? io::FormatNumber(v) : std::string(); }
 
@@ -54,6 +74,24 @@ std::size_t Failures(const SweepOutcome& o) {
   return n;
 }
 
+/// With kBoth: how many samples diverge, and how many have a divergence of each cause.
+struct CauseCounts {
+  std::size_t compared = 0, diverging = 0, step = 0, freeze = 0, formulation = 0;
+};
+CauseCounts CountCauses(const SweepOutcome& o) {
+  CauseCounts n;
+  for (const SampleResult& r : *o.results) {
+    if (!r.divergence) continue;
+    const DivergenceValues& v = *r.divergence;
+    ++n.compared;
+    n.diverging += v[kDiverging] > 0;
+    n.step += v[kDivergingStep] > 0;
+    n.freeze += v[kDivergingFreeze] > 0;
+    n.formulation += v[kDivergingFormulation] > 0;
+  }
+  return n;
+}
+
 }  // namespace
 
 std::string ModelName(SweepModel model) {
@@ -65,50 +103,43 @@ std::string ModelName(SweepModel model) {
   return "";
 }
 
-std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) {
+std::vector<MetricColumn> MetricColumns(const SweepOutcome& o) {
   const units::UnitSystem system = o.prepared->base.units;
-  std::vector<MetricStatistics> out;
-  for (const ModelColumns& m : ModelsOf(o.model)) {
-    for (std::size_t k = 0; k < kNumMetrics; ++k) {
-      if (!Reported(m.name, k)) continue;
-      std::vector<double> values;
-      values.reserve(o.results->size());
+  const double kNaN = std::nan("");
+  std::vector<MetricColumn> out;
+  for (const MetricGroup& g : GroupsOf(o.model)) {
+    for (const auto& [k, info] : g.metrics) {
+      MetricColumn col{g.name + "." + std::string(info.name),
+                       std::string(units::UnitSymbol(info.dimension, system)), {}};
+      col.values.reserve(o.results->size());
       for (const SampleResult& r : *o.results) {
-        const std::optional<MetricValues>& v = r.*m.values;
-        if (v) values.push_back(ToCaseUnits((*v)[k], k, system));
+        const double* v = g.values(r);
+        col.values.push_back(v ? units::FromSi(v[k], info.dimension, system) : kNaN);
       }
-      out.push_back({m.name + "." + std::string(Metrics()[k].name),
-                     std::string(units::UnitSymbol(Metrics()[k].dimension, system)),
-                     Summarize(values)});
+      out.push_back(std::move(col));
     }
   }
   return out;
 }
 
+std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) {
+  std::vector<MetricStatistics> out;
+  for (const MetricColumn& c : MetricColumns(o)) out.push_back({c.name, c.unit, Summarize(c.values)});
+  return out;
+}
+
 void WriteSamplesCsv(std::ostream& out, const SweepOutcome& o) {
-  const units::UnitSystem system = o.prepared->base.units;
-  const std::vector<ModelColumns> models = ModelsOf(o.model);
+  const std::vector<MetricColumn> columns = MetricColumns(o);
   out << "index,status";
   for (const io::SweepParameter& p : o.spec->parameters) out << ',' << CsvField(p.key);
-  for (const ModelColumns& m : models) {
-    for (std::size_t k = 0; k < kNumMetrics; ++k) {
-      if (Reported(m.name, k)) out << ',' << m.name << '.' << Metrics()[k].name;
-    }
-  }
+  for (const MetricColumn& c : columns) out << ',' << c.name;
   out << ",error\n";
   const auto n = static_cast<std::int64_t>(o.results->size());
   for (std::int64_t i = 0; i < n; ++i) {
     const SampleResult& r = (*o.results)[static_cast<std::size_t>(i)];
     out << i << ',' << (r.ok ? "ok" : "failed");
     for (std::size_t p = 0; p < o.spec->parameters.size(); ++p) out << ',' << Number(InputValue(o, i, p));
-    for (const ModelColumns& m : models) {
-      const std::optional<MetricValues>& v = r.*m.values;
-      for (std::size_t k = 0; k < kNumMetrics; ++k) {
-        if (!Reported(m.name, k)) continue;
-        out << ',';
-        if (v) out << Number(ToCaseUnits((*v)[k], k, system));
-      }
-    }
+    for (const MetricColumn& c : columns) out << ',' << Number(c.values[static_cast<std::size_t>(i)]);
     out << ',' << CsvField(r.error) << '\n';
   }
 }
@@ -142,6 +173,12 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
     metrics[m.name] = e;
   }
   j["metrics"] = metrics;
+  if (o.model == SweepModel::kBoth) {
+    const CauseCounts n = CountCauses(o);
+    j["divergence_causes"] = {{"compared", n.compared},       {"diverging", n.diverging},
+                              {"legacy_step", n.step},         {"freeze_window", n.freeze},
+                              {"formulation", n.formulation}};
+  }
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < o.results->size(); ++i) {
     const SampleResult& r = (*o.results)[i];
@@ -165,22 +202,29 @@ void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
   for (const io::SweepParameter& p : o.spec->parameters) out << ' ' << p.key;
   out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics)\n\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-30s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
+  std::snprintf(line, sizeof line, "%-34s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
                 "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
                 "P99.865", "max");
   out << line;
   for (const MetricStatistics& m : SummarizeMetrics(o)) {
     const MetricSummary& s = m.summary;
     if (s.count == 0) {
-      std::snprintf(line, sizeof line, "%-30s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
+      std::snprintf(line, sizeof line, "%-34s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
     } else {
       std::snprintf(line, sizeof line,
-                    "%-30s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
+                    "%-34s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
                     m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
                     s.percentiles[0], s.percentiles[1], s.percentiles[2], s.percentiles[3],
                     s.percentiles[4], s.max);
     }
     out << line;
+  }
+  if (o.model == SweepModel::kBoth) {
+    const CauseCounts n = CountCauses(o);
+    out << "\ndivergence (legacy vs the quaternion reference, drogue compare's thresholds): "
+        << n.diverging << " of " << n.compared << " compared samples diverge; with a divergence "
+        << "of the legacy's step error " << n.step << ", of a freeze window " << n.freeze
+        << ", of the formulation " << n.formulation << "\n";
   }
   if (failed > 0) {
     constexpr std::size_t kListed = 20;  // the rest are in samples.csv and summary.json

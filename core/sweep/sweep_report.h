@@ -29,6 +29,18 @@ struct SweepOutcome {
 /// "quaternion", "legacy" or "both".
 std::string ModelName(SweepModel model);
 
+/// One metric of one model over every sample, in case units (NaN where a sample does not
+/// have it: it failed, or the metric is undefined for it).
+struct MetricColumn {
+  std::string name;  ///< "quaternion.peak_TENS", "compare.div_tension"
+  std::string unit;  ///< "lbf"
+  std::vector<double> values;  ///< one per sample
+};
+
+/// Every metric of every model run, in samples.csv's order: "quaternion.", "legacy." (with
+/// the freeze metrics), and with kBoth "compare." (divergence_metrics.h).
+std::vector<MetricColumn> MetricColumns(const SweepOutcome& outcome);
+
 /// One summarized metric of one model.
 struct MetricStatistics {
   std::string name;   ///< "quaternion.peak_TENS"

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/compare/comparison.h"
 #include "core/models/error.h"
 #include "legacy_euler/simulation.h"
 
@@ -54,7 +55,28 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
       Fail(result, std::string("quaternion: ") + e.what());
     }
   }
-  if (RunsLegacy(options.model)) {
+  if (options.model == SweepModel::kBoth) {
+    try {
+      compare::ComparisonSettings settings;
+      settings.legacy = options.legacy;
+      settings.error_factor = 0;  // no reference-error reruns: the default tolerance is kept
+      const compare::Comparison cmp = compare::RunComparison(c, settings);
+      MetricsAccumulator acc;
+      for (const OutputRow& row : cmp.legacy_rows) acc.Observe(row);
+      acc.SetFreeze(static_cast<double>(cmp.legacy.windows.size()));
+      if (cmp.legacy.reason == legacy_euler::EndReason::kError) {
+        Fail(result, "legacy: " + cmp.legacy.error);
+      } else if (cmp.failed()) {
+        result.legacy = acc.values();
+        Fail(result, "compare: the reference or the half-step legacy run failed");
+      } else {
+        result.legacy = acc.values();
+        result.divergence = DivergenceMetricsOf(cmp);
+      }
+    } catch (const std::exception& e) {
+      Fail(result, std::string("legacy: ") + e.what());
+    }
+  } else if (RunsLegacy(options.model)) {
     try {
       MetricsAccumulator acc;
       const legacy_euler::RunSummary s = legacy_euler::RunLegacy(

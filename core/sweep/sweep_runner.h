@@ -16,13 +16,17 @@
 #include "core/models/case.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/case_overlay.h"
+#include "core/sweep/divergence_metrics.h"
 #include "core/sweep/run_metrics.h"
 #include "core/sweep/sampling.h"
 #include "legacy_euler/subr.h"
 
 namespace drogue::core::sweep {
 
-/// Which formulations a sweep runs.
+/// Which formulations a sweep runs. kBoth runs the quaternion model as kQuaternion does and
+/// the legacy through `drogue compare`'s comparison (its reference, and the legacy at DT1/2
+/// when a divergence needs attributing): the legacy metrics are those of that comparison's
+/// legacy run, the same run kLegacy makes.
 enum class SweepModel { kQuaternion, kLegacy, kBoth };
 
 /// Options of a sweep run.
@@ -44,6 +48,8 @@ struct SampleResult {
   std::string error;
   std::optional<MetricValues> quaternion;  ///< when the quaternion model ran to its end
   std::optional<MetricValues> legacy;      ///< likewise the legacy model
+  /// With kBoth: the legacy run against the quaternion reference (divergence_metrics.h).
+  std::optional<DivergenceValues> divergence;
 };
 
 /// Whether the model runs `model`.

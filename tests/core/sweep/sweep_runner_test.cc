@@ -51,7 +51,8 @@ PreparedSweep Prepare(const std::string& text) {
 }
 
 /// Bitwise equality of two metric arrays (NaN equal to NaN of the same bits).
-bool SameBits(const MetricValues& a, const MetricValues& b) {
+template <std::size_t N>
+bool SameBits(const std::array<double, N>& a, const std::array<double, N>& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
@@ -74,6 +75,8 @@ TEST(SweepRunner, BitIdenticalForAnyThreadCount) {
       ASSERT_TRUE(a.quaternion && b.quaternion && a.legacy && b.legacy) << i << " " << a.error;
       EXPECT_TRUE(SameBits(*a.quaternion, *b.quaternion)) << "sample " << i;
       EXPECT_TRUE(SameBits(*a.legacy, *b.legacy)) << "sample " << i;
+      ASSERT_TRUE(a.divergence && b.divergence) << i;
+      EXPECT_TRUE(SameBits(*a.divergence, *b.divergence)) << "sample " << i;
     }
   }
   // The dispersion reaches the runs: the samples' peak tensions are not all one value.
@@ -142,6 +145,53 @@ TEST(SweepRunner, RunErrorIsRecorded) {
   EXPECT_EQ(r.error.find("quaternion: "), 0u) << r.error;
   EXPECT_FALSE(r.quaternion);
   EXPECT_TRUE(r.legacy);
+}
+
+TEST(SweepRunner, BothComparesAndKeepsTheLegacyMetrics) {
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions both, legacy;
+  both.model = SweepModel::kBoth;
+  legacy.model = SweepModel::kLegacy;
+  const SampleResult rb = RunSample(p.base, p.targets, p.design, 3, both);
+  const SampleResult rl = RunSample(p.base, p.targets, p.design, 3, legacy);
+  ASSERT_TRUE(rb.ok && rl.ok) << rb.error << rl.error;
+  ASSERT_TRUE(rb.divergence.has_value());
+  // The comparison's legacy run is the legacy run: the same metrics to the bit.
+  EXPECT_TRUE(SameBits(*rb.legacy, *rl.legacy));
+  // Its divergence is the comparison's, measured by drogue compare's machinery.
+  const Case c = SampleCase(p.base, p.targets, p.design, 3);
+  compare::ComparisonSettings settings;
+  settings.error_factor = 0;
+  const compare::Comparison cmp = compare::RunComparison(c, settings);
+  const auto k = static_cast<std::size_t>(compare::Quantity::kTension);
+  EXPECT_EQ((*rb.divergence)[k], cmp.divergence.stats[k].max);
+  EXPECT_GT((*rb.divergence)[k], 0.0);
+}
+
+TEST(SweepRunner, BothCountsFreezeCausedDivergences) {
+  // The non-planar free tumble diverges in its freeze window (core/compare/attribution_test);
+  // dispersed in its roll rate it still does, in every sample.
+  const PreparedSweep p = PrepareSweep(io::ParseSweepSpec(R"(
+[sweep]
+base = "free_tumble_nonplanar.toml"
+samples = 3
+seed = 1
+[[sweep.parameters]]
+key = "initial.OMXBE"
+distribution = "uniform"
+min = 9
+max = 11
+)", std::string(DROGUE_DATA_DIR) + "/cases"));
+  SweepRunOptions options;
+  options.model = SweepModel::kBoth;
+  options.threads = 2;
+  for (const SampleResult& r : RunSweep(p.base, p.targets, p.design, options)) {
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.divergence.has_value());
+    EXPECT_GT((*r.divergence)[kDivergingFreeze], 0.0);
+    EXPECT_EQ((*r.divergence)[kDivergingStep], 0.0);
+    EXPECT_GT((*r.divergence)[kWindowAttitudeAtExit], 0.0);
+  }
 }
 
 TEST(SweepRunner, BaseWithoutTheKeyIsAnError) {
