@@ -68,7 +68,8 @@ TEST(SweepCommand, WritesTheOutputs) {
   const std::string csv = ReadText(out / "samples.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 31);  // header + 30 samples
   EXPECT_EQ(csv.find("index,status,inflation.PCT01,quaternion.peak_TENS"), 0u);
-  EXPECT_NE(csv.find("legacy.freeze_windows,legacy.TNINY,error\n"), std::string::npos);
+  EXPECT_NE(csv.find("legacy.freeze_windows,legacy.TNINY,compare.div_attitude,"), std::string::npos);
+  EXPECT_NE(csv.find(",compare.diverging_formulation,error\n"), std::string::npos);
 
   const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
   EXPECT_EQ(j.at("samples").get<int>(), 30);
@@ -79,6 +80,8 @@ TEST(SweepCommand, WritesTheOutputs) {
   const double p50 = tens.at("P50").get<double>();
   const double p99865 = tens.at("P99.865").get<double>();
   EXPECT_LE(p50, p99865);
+  EXPECT_EQ(j.at("divergence_causes").at("compared").get<int>(), 30);
+  EXPECT_NE(stdout_text.find("compared samples diverge"), std::string::npos);
   EXPECT_EQ(ReadText(out / "summary.txt"), stdout_text);
 }
 
