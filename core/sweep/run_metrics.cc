@@ -57,7 +57,9 @@ void MetricsAccumulator::Observe(const OutputRow& r) {
     v[kPeakPsi] = r[c::PSIE];
     v[kPeakPhi] = r[c::PHIE];
   }
-  if (!stretched_ && r[c::TENS] > 0) {
+  // Line stretch: the first slack → taut transition (a run that starts taut, as the report's
+  // sample does, has its stretch after its first slack period).
+  if (!stretched_ && r[c::TENS] > 0 && was_slack_) {
     stretched_ = true;
     v[kStretchTime] = r[c::T];
     v[kStretchTheta] = r[c::THEE];
@@ -73,6 +75,7 @@ void MetricsAccumulator::Observe(const OutputRow& r) {
   v[kMaxOmx] = std::max(v[kMaxOmx], std::abs(r[c::OMXBE]));
   v[kMaxOmy] = std::max(v[kMaxOmy], std::abs(r[c::OMYBE]));
   v[kMaxOmz] = std::max(v[kMaxOmz], std::abs(r[c::OMZBE]));
+  if (!(r[c::TENS] > 0)) was_slack_ = true;
   v[kMinZ] = std::min(v[kMinZ], r[c::Z]);
   v[kEndTime] = r[c::T];
   last_tniny_ = r[c::TNINY];

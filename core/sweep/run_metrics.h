@@ -11,8 +11,10 @@
 /// - peak_TPDXB, peak_TPDRB: the largest |TPDXB| and TPDRB, the tether load on the forebody
 ///   along and across its centreline (the attachment fitting's loads);
 /// - max_OMXBE … max_OMZBE: the largest |ω| per forebody body axis;
-/// - t_stretch, THEE/PSIE/PHIE_stretch: line stretch is the first row with TENS > 0 (the
-///   tether taut), its time and the forebody's 1974 attitude there; NaN when it never is;
+/// - t_stretch, THEE/PSIE/PHIE_stretch: line stretch is the first slack → taut transition,
+///   the first row with TENS > 0 after a row with TENS = 0 (a run that starts taut, as the
+///   report's sample does, counts the first stretch after its first slack period), its time
+///   and the forebody's 1974 attitude there; NaN when the tether never goes slack and taut;
 /// - THEE/PSIE/PHIE_peak: the attitude at the row of peak_TENS;
 /// - min_Z: the lowest altitude of O; t_end: the last row's time;
 /// - freeze_windows, TNINY (legacy model only, NaN for the quaternion model): the passages
@@ -63,6 +65,7 @@ class MetricsAccumulator {
   MetricValues values_;
   bool any_row_ = false;
   bool stretched_ = false;
+  bool was_slack_ = false;  ///< a row so far had TENS = 0
   double last_tniny_ = 0;
 };
 
