@@ -4,7 +4,10 @@ find_package(Threads REQUIRED)
 add_library(drogue_sweep
   case_overlay.cc
   divergence_metrics.cc
+  envelopes.cc
   inverse_normal.cc
+  kept_trajectories.cc
+  rank_correlation.cc
   run_metrics.cc
   sampling.cc
   statistics.cc

@@ -22,9 +22,9 @@ const std::array<MetricInfo, kNumMetrics>& Metrics() {
       {"max_OMXBE", D::kAngularRate}, {"max_OMYBE", D::kAngularRate},
       {"max_OMZBE", D::kAngularRate},
       {"t_stretch", D::kTime},       {"THEE_stretch", D::kAngle},
-      {"PSIE_stretch", D::kAngle},   {"PHIE_stretch", D::kAngle},
-      {"THEE_peak", D::kAngle},      {"PSIE_peak", D::kAngle},
-      {"PHIE_peak", D::kAngle},      {"min_Z", D::kLength},
+      {"PSIE_stretch", D::kAngle, true}, {"PHIE_stretch", D::kAngle, true},
+      {"THEE_peak", D::kAngle},      {"PSIE_peak", D::kAngle, true},
+      {"PHIE_peak", D::kAngle, true},      {"min_Z", D::kLength},
       {"t_end", D::kTime},           {"freeze_windows", D::kNone},
       {"TNINY", D::kTime},
   }};

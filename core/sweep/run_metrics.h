@@ -42,6 +42,10 @@ enum Metric : std::size_t {
 struct MetricInfo {
   std::string_view name;
   units::Dimension dimension;
+  /// An angle defined modulo 2π whose samples can straddle ±180° (ψ, φ: a planar case's
+  /// 180° is printed as +180 or −180 by rounding). The outputs unwrap it about the samples'
+  /// circular mean (sweep_report.h).
+  bool circular = false;
 };
 
 /// All metrics, indexed by Metric.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <functional>
 #include <utility>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/case_fields.h"
+#include "core/sweep/rank_correlation.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -92,6 +94,40 @@ CauseCounts CountCauses(const SweepOutcome& o) {
   return n;
 }
 
+/// The rank-correlation table of summary.txt: ρ of each metric with each input (columns in
+/// spec order, numbered), and the inputs ranked by |ρ|.
+void WriteRankCorrelationText(std::ostream& out, const SweepOutcome& o) {
+  const std::vector<io::SweepParameter>& params = o.spec->parameters;
+  out << "\nSpearman rank correlation of each metric with each input (ties at their average "
+         "rank):\n";
+  for (std::size_t p = 0; p < params.size(); ++p) out << "  [" << p + 1 << "] " << params[p].key << "\n";
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "%-34s", "metric");
+  out << cell;
+  for (std::size_t p = 0; p < params.size(); ++p) {
+    std::snprintf(cell, sizeof cell, " %7s", ("[" + std::to_string(p + 1) + "]").c_str());
+    out << cell;
+  }
+  out << "  inputs by |rho|\n";
+  for (const MetricCorrelations& m : RankCorrelations(o)) {
+    std::snprintf(cell, sizeof cell, "%-34s", m.metric.c_str());
+    out << cell;
+    for (double r : m.rho) {
+      if (std::isnan(r)) {
+        std::snprintf(cell, sizeof cell, " %7s", "-");
+      } else {
+        std::snprintf(cell, sizeof cell, " %+7.3f", r);
+      }
+      out << cell;
+    }
+    out << " ";
+    for (std::size_t p : m.ranking) {
+      if (!std::isnan(m.rho[p])) out << " [" << p + 1 << "]";
+    }
+    out << "\n";
+  }
+}
+
 }  // namespace
 
 std::string ModelName(SweepModel model) {
@@ -101,6 +137,21 @@ std::string ModelName(SweepModel model) {
     case SweepModel::kBoth: return "both";
   }
   return "";
+}
+
+void UnwrapAngles(std::vector<double>* degrees) {
+  constexpr double kFullTurn = 360.0;
+  double s = 0, c = 0;
+  for (double v : *degrees) {
+    if (!std::isfinite(v)) continue;
+    s += std::sin(v * units::kPi / 180.0);
+    c += std::cos(v * units::kPi / 180.0);
+  }
+  if (s == 0 && c == 0) return;  // no value, or no mean direction: left as they are
+  const double mean = std::atan2(s, c) * 180.0 / units::kPi;
+  for (double& v : *degrees) {
+    if (std::isfinite(v)) v = mean + std::remainder(v - mean, kFullTurn);
+  }
 }
 
 std::vector<MetricColumn> MetricColumns(const SweepOutcome& o) {
@@ -116,6 +167,7 @@ std::vector<MetricColumn> MetricColumns(const SweepOutcome& o) {
         const double* v = g.values(r);
         col.values.push_back(v ? units::FromSi(v[k], info.dimension, system) : kNaN);
       }
+      if (info.circular) UnwrapAngles(&col.values);
       out.push_back(std::move(col));
     }
   }
@@ -125,6 +177,28 @@ std::vector<MetricColumn> MetricColumns(const SweepOutcome& o) {
 std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) {
   std::vector<MetricStatistics> out;
   for (const MetricColumn& c : MetricColumns(o)) out.push_back({c.name, c.unit, Summarize(c.values)});
+  return out;
+}
+
+std::vector<MetricCorrelations> RankCorrelations(const SweepOutcome& o) {
+  const std::size_t np = o.spec->parameters.size();
+  const auto n = static_cast<std::int64_t>(o.results->size());
+  std::vector<std::vector<double>> inputs(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    for (std::int64_t i = 0; i < n; ++i) inputs[p].push_back(InputValue(o, i, p));
+  }
+  std::vector<MetricCorrelations> out;
+  for (const MetricColumn& c : MetricColumns(o)) {
+    MetricCorrelations m{c.name, {}, {}};
+    for (std::size_t p = 0; p < np; ++p) {
+      m.rho.push_back(SpearmanRho(inputs[p], c.values));
+      m.ranking.push_back(p);
+    }
+    const auto strength = [&](std::size_t p) { return std::isnan(m.rho[p]) ? -1.0 : std::abs(m.rho[p]); };
+    std::stable_sort(m.ranking.begin(), m.ranking.end(),
+                     [&](std::size_t a, std::size_t b) { return strength(a) > strength(b); });
+    out.push_back(std::move(m));
+  }
   return out;
 }
 
@@ -173,6 +247,17 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
     metrics[m.name] = e;
   }
   j["metrics"] = metrics;
+  nlohmann::ordered_json rank = nlohmann::ordered_json::object();
+  for (const MetricCorrelations& m : RankCorrelations(o)) {
+    nlohmann::ordered_json e = nlohmann::ordered_json::object();
+    for (std::size_t p : m.ranking) {
+      e[o.spec->parameters[p].key] =
+          std::isnan(m.rho[p]) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.rho[p]);
+    }
+    rank[m.metric] = e;
+  }
+  j["rank_correlation"] = "Spearman (ties at their average rank), inputs by decreasing |rho|";
+  j["rank_correlations"] = rank;
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     j["divergence_causes"] = {{"compared", n.compared},       {"diverging", n.diverging},
@@ -219,6 +304,7 @@ void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
     }
     out << line;
   }
+  WriteRankCorrelationText(out, o);
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     out << "\ndivergence (legacy vs the quaternion reference, drogue compare's thresholds): "

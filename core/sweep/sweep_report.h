@@ -38,7 +38,10 @@ struct MetricColumn {
 };
 
 /// Every metric of every model run, in samples.csv's order: "quaternion.", "legacy." (with
-/// the freeze metrics), and with kBoth "compare." (divergence_metrics.h).
+/// the freeze metrics), and with kBoth "compare." (divergence_metrics.h). A circular metric
+/// (ψ, φ) is unwrapped: each value v becomes μ + remainder(v − μ, 360°), μ the circular mean
+/// of the samples (atan2 of the mean sine and cosine), so that samples on both sides of ±180°
+/// are one cluster; its statistics are then those of a spread under 180°.
 std::vector<MetricColumn> MetricColumns(const SweepOutcome& outcome);
 
 /// One summarized metric of one model.
@@ -50,6 +53,17 @@ struct MetricStatistics {
 
 /// Every metric of every model run, in samples.csv's order.
 std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& outcome);
+
+/// The Spearman rank correlation (rank_correlation.h) of every metric with every input.
+struct MetricCorrelations {
+  std::string metric;             ///< "quaternion.peak_TENS"
+  std::vector<double> rho;        ///< one per spec parameter, in spec order (NaN: none)
+  std::vector<std::size_t> ranking;  ///< parameter indices by decreasing |ρ| (NaN last)
+};
+std::vector<MetricCorrelations> RankCorrelations(const SweepOutcome& outcome);
+
+/// Unwraps angles [deg] about their circular mean as MetricColumns does (NaN kept).
+void UnwrapAngles(std::vector<double>* degrees);
 
 /// Writes samples.csv.
 void WriteSamplesCsv(std::ostream& out, const SweepOutcome& outcome);

@@ -41,11 +41,15 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
     Fail(result, std::string("rejected: ") + e.what());
     return result;
   }
+  const bool envelopes = !options.envelope_columns.empty();
+  if (envelopes) result.envelope = EnvelopeTrace(options.envelope_grid, options.envelope_columns);
   if (RunsQuaternion(options.model)) {
     try {
       MetricsAccumulator acc;
-      const QuaternionRunSummary s =
-          RunQuaternion(c, options.quaternion, [&acc](const OutputRow& row) { acc.Observe(row); });
+      const QuaternionRunSummary s = RunQuaternion(c, options.quaternion, [&](const OutputRow& row) {
+        acc.Observe(row);
+        if (envelopes) result.envelope.Observe(row);
+      });
       if (s.reason == QuaternionEndReason::kError) {
         Fail(result, "quaternion: " + s.error);
       } else {
@@ -79,8 +83,12 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
   } else if (RunsLegacy(options.model)) {
     try {
       MetricsAccumulator acc;
-      const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
-          c, options.legacy, [&acc](const OutputRow& row) { acc.Observe(row); });
+      const bool trace = envelopes && !RunsQuaternion(options.model);
+      const legacy_euler::RunSummary s =
+          legacy_euler::RunLegacy(c, options.legacy, [&](const OutputRow& row) {
+            acc.Observe(row);
+            if (trace) result.envelope.Observe(row);
+          });
       acc.SetFreeze(static_cast<double>(s.windows.size()));
       if (s.reason == legacy_euler::EndReason::kError) {
         Fail(result, "legacy: " + s.error);

@@ -17,6 +17,7 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/case_overlay.h"
 #include "core/sweep/divergence_metrics.h"
+#include "core/sweep/envelopes.h"
 #include "core/sweep/run_metrics.h"
 #include "core/sweep/sampling.h"
 #include "legacy_euler/subr.h"
@@ -35,6 +36,10 @@ struct SweepRunOptions {
   int threads = 1;                        ///< worker threads (≥ 1)
   QuaternionOptions quaternion;           ///< as `drogue run --model quaternion`
   legacy_euler::LegacyOptions legacy;     ///< as `drogue run --model legacy`
+  /// Output columns each sample keeps on `envelope_grid` (envelopes.h), from its quaternion
+  /// run (its legacy run with kLegacy); empty: none kept.
+  std::vector<std::size_t> envelope_columns;
+  EnvelopeGrid envelope_grid;
   /// Called after each sample with (done, total), serialized (never two at once); may be
   /// empty. Runs on a worker thread.
   std::function<void(std::int64_t, std::int64_t)> progress;
@@ -50,6 +55,7 @@ struct SampleResult {
   std::optional<MetricValues> legacy;      ///< likewise the legacy model
   /// With kBoth: the legacy run against the quaternion reference (divergence_metrics.h).
   std::optional<DivergenceValues> divergence;
+  EnvelopeTrace envelope;  ///< with SweepRunOptions::envelope_columns (else empty)
 };
 
 /// Whether the model runs `model`.

@@ -48,6 +48,7 @@ int Sweep(std::vector<std::string> args) {
   CLI::App app;
   SweepOptions options;
   RegisterSweepCommand(app, options);
+  args.push_back("--no-plots");  // the plots are tested by the script's own run
   args.insert(args.begin(), "sweep");
   std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
   app.parse(args);

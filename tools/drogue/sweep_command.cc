@@ -11,10 +11,13 @@
 
 #include "core/io/sweep_spec.h"
 #include "core/models/error.h"
+#include "core/sweep/envelopes.h"
+#include "core/sweep/kept_trajectories.h"
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
 #include "tools/drogue/output_directory.h"
+#include "tools/drogue/plotting.h"
 
 namespace drogue::tools {
 namespace {
@@ -81,6 +84,17 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
                   "Progress bar on stderr: auto (when stderr is a terminal), always, never")
       ->capture_default_str();
   sub->add_flag("-q,--quiet", options.quiet, "Do not print summary.txt");
+  sub->add_option("--keep", options.keep,
+                  "Write the full trajectories of the K samples with the highest peak TENS "
+                  "(DIR/trajectories/sample_<i>_<model>.csv)");
+  sub->add_option("--keep-index", options.keep_index, "Also keep these samples (I,J,...)")
+      ->delimiter(',');
+  sub->add_flag("--no-envelopes", options.no_envelopes,
+                "Metrics only: no envelopes.csv (the samples keep no time series)");
+  sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_option("--python", options.python,
+                  "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
+                  "python3, /usr/bin/python3)");
   return sub;
 }
 
@@ -101,6 +115,11 @@ int RunSweepCommand(const SweepOptions& options) {
     run.threads = options.threads;
     ProgressBar bar(progress);
     run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
+    if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
+    if (!options.no_envelopes) {
+      run.envelope_columns = core::sweep::DefaultEnvelopeColumns();
+      run.envelope_grid = core::sweep::GridOf(prepared.base);
+    }
     const std::vector<core::sweep::SampleResult> results =
         core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
 
@@ -120,6 +139,24 @@ int RunSweepCommand(const SweepOptions& options) {
       txt << text.str();
       if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
     }
+    if (!options.no_envelopes) {
+      std::vector<const core::sweep::EnvelopeTrace*> traces;
+      for (const core::sweep::SampleResult& r : results) traces.push_back(&r.envelope);
+      std::ofstream env(dir / "envelopes.csv");
+      core::sweep::WriteEnvelopesCsv(
+          env, core::sweep::CalcEnvelopes(run.envelope_grid, run.envelope_columns, traces),
+          prepared.base.units);
+      if (!env) throw core::InputError("-o " + options.output_dir + ": cannot write envelopes.csv");
+    }
+    const std::vector<std::int64_t> kept =
+        core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
+    if (!kept.empty()) {
+      const fs::path tdir = dir / "trajectories";
+      CreateOutputDirectory(tdir.string());
+      const std::vector<std::string> paths =
+          core::sweep::WriteKeptTrajectories(prepared, run, kept, tdir.string());
+      if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
+    }
     if (!options.quiet) std::cout << text.str();
     std::size_t failed = 0;
     for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
@@ -127,6 +164,21 @@ int RunSweepCommand(const SweepOptions& options) {
       std::cerr << "drogue sweep: " << failed << " of " << results.size()
                 << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
       return 3;
+    }
+    if (options.no_plots) return 0;
+    const std::string python = FindPython(options.python);
+    if (python.empty()) {
+      std::cerr << "drogue sweep: no plotting backend: "
+                << (options.python.empty() ? std::string("python3") : options.python)
+                << " with matplotlib was not found (install python3-matplotlib, or pass "
+                   "--python PY or set DROGUE_PYTHON; --no-plots skips the plots). The outputs "
+                   "are written.\n";
+      return 4;
+    }
+    std::string cmd;
+    if (!RunPlotScript(python, "plot_sweep.py", dir.string(), &cmd)) {
+      std::cerr << "drogue sweep: the plot script failed (" << cmd << "); the outputs are written.\n";
+      return 4;
     }
     return 0;
   } catch (const core::InputError& e) {

@@ -1,11 +1,13 @@
 #pragma once
 /// @file
 /// `drogue sweep SPEC.toml -o DIR [--threads N] [--model quaternion|legacy|both] [--progress
-/// auto|always|never]`
+/// auto|always|never] [--keep K] [--keep-index I,J] [--no-envelopes] [--no-plots]`
 ///
 /// Runs every sample of a dispersion spec (core/io/sweep_spec.h) in-process on N threads
 /// (core/sweep/sweep_runner.h) and writes into DIR samples.csv, summary.json and summary.txt
-/// (core/sweep/sweep_report.h); summary.txt is also printed unless --quiet. A progress bar
+/// (core/sweep/sweep_report.h), envelopes.csv (core/sweep/envelopes.h), the trajectories of
+/// the kept samples in DIR/trajectories/ (core/sweep/kept_trajectories.h) and the plots of
+/// scripts/plot_sweep.py; summary.txt is also printed unless --quiet. A progress bar
 /// (done/total, rate, ETA) goes to stderr when stderr is a terminal (--progress auto), never
 /// into a pipe or a file.
 ///
@@ -13,9 +15,12 @@
 /// read, a key the base case does not have, a bad option, an output directory that cannot
 /// be created or written); 3 the sweep completed but one or more samples failed (a drawn
 /// value the case rejects, or a run that failed part-way) — they are listed in the outputs,
-/// which are written all the same.
+/// which are written all the same; 4 the outputs are written but the plots could not be drawn
+/// (no matplotlib: --no-plots skips them).
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +34,11 @@ struct SweepOptions {
   std::string model = "quaternion";   ///< quaternion | legacy | both
   std::string progress = "auto";      ///< auto (stderr is a terminal) | always | never
   bool quiet = false;                 ///< do not print summary.txt
+  bool no_envelopes = false;          ///< metrics only: no envelopes.csv (and no band plot)
+  bool no_plots = false;
+  std::string python;                 ///< interpreter with matplotlib (plotting.h)
+  std::int64_t keep = 0;              ///< trajectories of the K highest peak TENS
+  std::vector<std::int64_t> keep_index;  ///< and of these samples
 };
 
 /// Registers the subcommand; `options` must outlive the app.

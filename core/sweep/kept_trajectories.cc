@@ -1,0 +1,75 @@
+#include "core/sweep/kept_trajectories.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/io/trajectory_csv.h"
+#include "core/models/error.h"
+#include "legacy_euler/simulation.h"
+
+namespace drogue::core::sweep {
+
+std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& results,
+                                            SweepModel model, std::int64_t k,
+                                            const std::vector<std::int64_t>& indices) {
+  const auto n = static_cast<std::int64_t>(results.size());
+  std::vector<std::pair<double, std::int64_t>> peaks;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const SampleResult& r = results[static_cast<std::size_t>(i)];
+    const std::optional<MetricValues>& v = RunsQuaternion(model) ? r.quaternion : r.legacy;
+    if (v && std::isfinite((*v)[kPeakTens])) peaks.emplace_back((*v)[kPeakTens], i);
+  }
+  std::stable_sort(peaks.begin(), peaks.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::int64_t> out;
+  for (std::size_t j = 0; j < peaks.size() && static_cast<std::int64_t>(j) < k; ++j) {
+    out.push_back(peaks[j].second);
+  }
+  for (std::int64_t i : indices) {
+    if (i < 0 || i >= n) {
+      throw InputError("--keep-index " + std::to_string(i) + ": the sweep has samples 0.." +
+                       std::to_string(n - 1));
+    }
+    if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<std::string> WriteKeptTrajectories(const PreparedSweep& p,
+                                               const SweepRunOptions& options,
+                                               const std::vector<std::int64_t>& samples,
+                                               const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> paths;
+  for (std::int64_t i : samples) {
+    Case c;
+    try {
+      c = SampleCase(p.base, p.targets, p.design, i);
+    } catch (const InputError&) {
+      continue;
+    }
+    const std::string stem = (fs::path(dir) / ("sample_" + std::to_string(i) + "_")).string();
+    // A run that fails part-way keeps its rows up to the failure, as `drogue run` does; a
+    // case a model cannot build leaves its header only (the error is in the outputs).
+    if (RunsQuaternion(options.model)) {
+      paths.push_back(stem + "quaternion.csv");
+      io::TrajectoryCsvWriter csv(paths.back(), c.units);
+      try {
+        RunQuaternion(c, options.quaternion, [&](const OutputRow& r) { csv.Write(r); });
+      } catch (const InputError&) {
+      }
+    }
+    if (RunsLegacy(options.model)) {
+      paths.push_back(stem + "legacy.csv");
+      io::TrajectoryCsvWriter csv(paths.back(), c.units);
+      try {
+        legacy_euler::RunLegacy(c, options.legacy, [&](const OutputRow& r) { csv.Write(r); });
+      } catch (const InputError&) {
+      }
+    }
+  }
+  return paths;
+}
+
+}  // namespace drogue::core::sweep
