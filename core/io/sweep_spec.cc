@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 constexpr std::string_view kForebodyTables[] = {"CCA",   "CCN",   "CCLM",  "CCY",  "CCLL",
                                                 "CCLN",  "CCLLP", "CCLMQ", "CCLNR"};
 constexpr std::string_view kDeceleratorTables[] = {"CCAP", "CCNP", "CCMP"};
-constexpr std::string_view kLaws[] = {"tether.load", "lines.load"};
+constexpr std::string_view kLaws[] = {"tether.load", "lines.load", "tether.spring"};
 
 /// Upper bound on a spec's sample count: beyond, the result table (one row per sample in
 /// memory) is no longer a small thing and the spec is more likely a typo.
@@ -210,7 +210,7 @@ std::string CheckParameterKey(std::string_view key) {
       }
     }
     return "is not a known scale key (scale.forebody.CCA … CCLNR, scale.decelerator.CCAP, "
-           "CCNP, CCMP, scale.tether.load, scale.lines.load)";
+           "CCNP, CCMP, scale.tether.load, scale.lines.load, scale.tether.spring)";
   }
   const std::size_t dot = key.rfind('.');
   const ScalarField* field =
@@ -290,6 +290,18 @@ SweepSpec ParseSweepSpec(std::string_view text, const std::string& base_dir,
     const auto* b = lhs->as_boolean();
     if (b == nullptr) r.Fail("sweep.latin_hypercube", "must be true or false");
     spec.latin_hypercube = b->get();
+  }
+
+  if (const toml::node* sens = s.Get("sensitivities")) {
+    const toml::array* a = sens->as_array();
+    if (a == nullptr) r.Fail("sweep.sensitivities", "must be an array of keys ([\"tether.CCRIT\"])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const auto* key = (*a)[i].as_string();
+      if (key == nullptr) {
+        r.Fail("sweep.sensitivities[" + std::to_string(i + 1) + "]", "must be a key (a string)");
+      }
+      spec.sensitivities.push_back(key->get());
+    }
   }
 
   if (const toml::node* set = s.Get("set")) {

@@ -11,6 +11,7 @@
 /// samples = 1000               # monte-carlo only
 /// seed = 20240611              # monte-carlo only (non-negative integer)
 /// latin_hypercube = false      # monte-carlo only, optional
+/// sensitivities = ["tether.CCRIT"]  # optional: --sensitivities differentiates these
 ///
 /// [sweep.set]                  # optional fixed overrides of the base, case units
 /// "control.TTT" = 1.0
@@ -41,7 +42,9 @@
 /// multiply every entry of a table or law by a dimensionless factor: "scale.forebody.CCA"
 /// (CCN, CCLM, CCY, CCLL, CCLN, CCLLP, CCLMQ, CCLNR), "scale.decelerator.CCAP" (CCNP,
 /// CCMP), "scale.tether.load" (the tether's load array PT, or KS and CS of a constant
-/// tether), "scale.lines.load" (the suspension lines' PS).
+/// tether), "scale.lines.load" (the suspension lines' PS), "scale.tether.spring" (the spring
+/// part of the whole tether: PT and PS alike, or KS alone of a constant tether — what the
+/// quaternion model's tether_stiffness_scale is, so the one sensitivities differentiate).
 ///
 /// Every key is checked; errors are InputError naming the spec file, the key and the value
 /// ("sweep.parameters[2].sigma = -1: must be positive"). Parameters are numbered from 1.
@@ -94,6 +97,9 @@ struct SweepSpec {
   bool latin_hypercube = false;
   std::vector<SweepSetting> settings;
   std::vector<SweepParameter> parameters;
+  /// Parameters whose exact derivatives `drogue sweep --sensitivities` takes at the base
+  /// (core/sweep/sensitivity.h lists the keys it can differentiate); empty: all of them.
+  std::vector<std::string> sensitivities;
 };
 
 /// Reads a spec file; throws InputError naming the key and value.

@@ -10,6 +10,7 @@ add_library(drogue_sweep
   rank_correlation.cc
   run_metrics.cc
   sampling.cc
+  sensitivity.cc
   statistics.cc
   sweep_setup.cc
   sweep_report.cc

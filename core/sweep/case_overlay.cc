@@ -64,12 +64,14 @@ CaseOverlayTarget CaseOverlayTarget::Resolve(const std::string& key, const Case&
     return t;
   }
   const std::string rest = key.substr(scale.size());
-  if (rest == "tether.load" || rest == "lines.load") {
+  if (rest == "tether.load" || rest == "lines.load" || rest == "tether.spring") {
     if (!base.decelerator) throw InputError(key + ": the base case has no tether");
     if (rest == "lines.load" && base.decelerator->tether.constant) {
       throw InputError(key + ": the base case's tether is a constant spring (KS, CS): no PS");
     }
-    t.kind_ = rest == "tether.load" ? Kind::kTetherLoad : Kind::kLinesLoad;
+    t.kind_ = rest == "tether.load"   ? Kind::kTetherLoad
+              : rest == "lines.load"  ? Kind::kLinesLoad
+                                      : Kind::kTetherSpring;
     return t;
   }
   const std::string fore = "forebody.";
@@ -119,6 +121,16 @@ void CaseOverlayTarget::Apply(Case& c, double value) const {
       break;
     }
     case Kind::kLinesLoad: Scale(c.decelerator->tether.ps, value); break;
+    case Kind::kTetherSpring: {  // the composite spring's load: both laws alike, no damping
+      TetherData& tether = c.decelerator->tether;
+      if (tether.constant) {
+        tether.constant->stiffness *= value;
+      } else {
+        Scale(tether.pt, value);
+        Scale(tether.ps, value);
+      }
+      break;
+    }
     case Kind::kScalar: break;
   }
 }

@@ -31,7 +31,7 @@ class CaseOverlayTarget {
 
  private:
   enum class Kind {
-    kScalar, kForebodyTable, kDeceleratorTable, kTetherLoad, kLinesLoad
+    kScalar, kForebodyTable, kDeceleratorTable, kTetherLoad, kLinesLoad, kTetherSpring
   };
   std::string key_;
   Kind kind_ = Kind::kScalar;

@@ -128,6 +128,60 @@ void WriteRankCorrelationText(std::ostream& out, const SweepOutcome& o) {
   }
 }
 
+/// The run_metrics.h metric a sensitivity is of.
+std::size_t MetricOf(SensitivityMetric m) {
+  switch (m) {
+    case SensitivityMetric::kPeakTens: return kPeakTens;
+    case SensitivityMetric::kMinZ: return kMinZ;
+    case SensitivityMetric::kMaxOmy: return kMaxOmy;
+  }
+  return kPeakTens;
+}
+
+/// ρ of quaternion.<metric> with the spec parameter `key`, NaN when it is not dispersed.
+double RhoOf(const std::vector<MetricCorrelations>& rho, const SweepOutcome& o,
+             const std::string& metric, const std::string& key) {
+  for (const MetricCorrelations& m : rho) {
+    if (m.metric != "quaternion." + metric) continue;
+    for (std::size_t p = 0; p < o.spec->parameters.size(); ++p) {
+      if (o.spec->parameters[p].key == key) return m.rho[p];
+    }
+  }
+  return std::nan("");
+}
+
+void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
+  const Sensitivities& s = *o.sensitivities;
+  const units::UnitSystem system = o.prepared->base.units;
+  const std::vector<MetricCorrelations> rho = RankCorrelations(o);
+  out << "\nExact sensitivities at the base case (quaternion, RK4 at DT1, forward-mode "
+         "ceres::Jet through the integration; central differences beside; rho: the sweep's "
+         "rank correlation where the parameter is dispersed):\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %12s %-7s %8s  %-26s %14s %14s %7s\n", "metric",
+                "value", "unit", "at T", "parameter (value)", "d/dp exact", "central diff",
+                "rho");
+  out << line;
+  for (int k = 0; k < kSensitivityMetricCount; ++k) {
+    const auto sm = static_cast<SensitivityMetric>(k);
+    const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
+    const MetricInfo& info = Metrics()[MetricOf(sm)];
+    const std::string unit(units::UnitSymbol(info.dimension, system));
+    for (std::size_t i = 0; i < s.keys.size(); ++i) {
+      const double r = RhoOf(rho, o, SensitivityMetricName(sm), s.keys[i]);
+      char rs[16] = "-";
+      if (!std::isnan(r)) std::snprintf(rs, sizeof rs, "%+.3f", r);
+      const std::string param = s.keys[i] + " (" + io::FormatNumber(s.base_values[i]) + ")";
+      std::snprintf(line, sizeof line, "%-10s %12.6g %-7s %8.3f  %-26s %14.7g %14.7g %7s\n",
+                    i == 0 ? SensitivityMetricName(sm) : "",
+                    units::FromSi(m.value, info.dimension, system), unit.c_str(), m.time,
+                    param.c_str(), units::FromSi(m.exact[i], info.dimension, system),
+                    units::FromSi(m.central[i], info.dimension, system), rs);
+      out << line;
+    }
+  }
+}
+
 }  // namespace
 
 std::string ModelName(SweepModel model) {
@@ -258,6 +312,28 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
   }
   j["rank_correlation"] = "Spearman (ties at their average rank), inputs by decreasing |rho|";
   j["rank_correlations"] = rank;
+  if (o.sensitivities != nullptr) {
+    const Sensitivities& sv = *o.sensitivities;
+    const units::UnitSystem system = o.prepared->base.units;
+    nlohmann::ordered_json js = nlohmann::ordered_json::object();
+    for (int k = 0; k < kSensitivityMetricCount; ++k) {
+      const auto sm = static_cast<SensitivityMetric>(k);
+      const MetricSensitivity& m = sv.metrics[static_cast<std::size_t>(k)];
+      const MetricInfo& info = Metrics()[MetricOf(sm)];
+      nlohmann::ordered_json e;
+      e["unit"] = std::string(units::UnitSymbol(info.dimension, system));
+      e["value"] = units::FromSi(m.value, info.dimension, system);
+      e["t_s"] = m.time;
+      for (std::size_t i = 0; i < sv.keys.size(); ++i) {
+        e["d_d"][sv.keys[i]] = {{"exact", units::FromSi(m.exact[i], info.dimension, system)},
+                                {"central_difference", units::FromSi(m.central[i], info.dimension, system)},
+                                {"base_value", sv.base_values[i]},
+                                {"half_step", sv.steps[i]}};
+      }
+      js[SensitivityMetricName(sm)] = e;
+    }
+    j["sensitivities"] = js;
+  }
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     j["divergence_causes"] = {{"compared", n.compared},       {"diverging", n.diverging},
@@ -305,6 +381,7 @@ void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
     out << line;
   }
   WriteRankCorrelationText(out, o);
+  if (o.sensitivities != nullptr) WriteSensitivityText(out, o);
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     out << "\ndivergence (legacy vs the quaternion reference, drogue compare's thresholds): "

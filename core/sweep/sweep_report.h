@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/io/sweep_spec.h"
+#include "core/sweep/sensitivity.h"
 #include "core/sweep/statistics.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
@@ -24,6 +25,8 @@ struct SweepOutcome {
   const PreparedSweep* prepared = nullptr;
   SweepModel model = SweepModel::kQuaternion;
   const std::vector<SampleResult>* results = nullptr;
+  /// With `--sensitivities`: the exact derivatives at the base case (sensitivity.h).
+  const Sensitivities* sensitivities = nullptr;
 };
 
 /// "quaternion", "legacy" or "both".

@@ -86,6 +86,27 @@ TEST(SweepCommand, WritesTheOutputs) {
   EXPECT_EQ(ReadText(out / "summary.txt"), stdout_text);
 }
 
+TEST(SweepCommand, SensitivitiesEnvelopesAndKeptTrajectories) {
+  const std::string spec = WriteSpec("sens.toml",
+                                     "[[sweep.parameters]]\nkey = \"tether.CCRIT\"\n"
+                                     "distribution = \"uniform\"\nmin = 0.04\nmax = 0.08\n");
+  const fs::path out = Temp("sens_out");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(Sweep({spec, "-o", out.string(), "--sensitivities", "--keep", "1", "--keep-index",
+                   "4,7"}),
+            0);
+  const std::string text = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(text.find("Exact sensitivities at the base case"), std::string::npos) << text;
+  EXPECT_NE(text.find("Spearman rank correlation"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
+  const nlohmann::json& d = j.at("sensitivities").at("peak_TENS").at("d_d").at("tether.CCRIT");
+  EXPECT_NE(d.at("exact").get<double>(), 0.0);
+  EXPECT_TRUE(j.at("rank_correlations").at("quaternion.peak_TENS").contains("tether.CCRIT"));
+  EXPECT_EQ(ReadText(out / "envelopes.csv").find("T,n,TENS_min,"), 0u);
+  EXPECT_TRUE(fs::exists(out / "trajectories" / "sample_4_quaternion.csv"));
+  EXPECT_TRUE(fs::exists(out / "trajectories" / "sample_7_quaternion.csv"));
+}
+
 TEST(SweepCommand, ProgressBarOnRequest) {
   const std::string spec = WriteSpec("progress.toml");
   ::testing::internal::CaptureStderr();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "core/io/sweep_spec.h"
@@ -92,6 +93,10 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--no-envelopes", options.no_envelopes,
                 "Metrics only: no envelopes.csv (the samples keep no time series)");
   sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_flag("--sensitivities", options.sensitivities,
+                "Exact derivatives (ceres::Jet through the RK4 run, central differences "
+                "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
+                "sensitivities keys (default: scale.tether.spring, tether.CCRIT)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "python3, /usr/bin/python3)");
@@ -123,7 +128,14 @@ int RunSweepCommand(const SweepOptions& options) {
     const std::vector<core::sweep::SampleResult> results =
         core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
 
+    std::optional<core::sweep::Sensitivities> sensitivities;
+    if (options.sensitivities) {
+      sensitivities = core::sweep::CalcSensitivities(
+          prepared.base,
+          spec.sensitivities.empty() ? core::sweep::SensitivityKeys() : spec.sensitivities);
+    }
     core::sweep::SweepOutcome outcome;
+    outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
     outcome.spec = &spec;
     outcome.prepared = &prepared;
     outcome.model = model;

@@ -39,6 +39,7 @@ struct SweepOptions {
   std::string python;                 ///< interpreter with matplotlib (plotting.h)
   std::int64_t keep = 0;              ///< trajectories of the K highest peak TENS
   std::vector<std::int64_t> keep_index;  ///< and of these samples
+  bool sensitivities = false;  ///< exact derivatives at the base (the spec's keys, or all)
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -1,0 +1,203 @@
+#include "core/sweep/sensitivity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ceres/jet.h>
+
+#include "core/models/error.h"
+#include "core/quaternion/quaternion_model.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "core/sweep/run_metrics.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+/// The most parameters one Jet carries (every CaseParameters field).
+constexpr int kMaxJetParameters = kCaseParameterCount;
+
+/// Central-difference half-step, relative to the parameter's value (or absolute below
+/// kMinStepScale). The run's metrics carry ~1e-12 relative noise (rounding, amplified over
+/// 500 steps), which a difference divides by h: at 1e-5 of CCRIT = 0.06 that noise was 5e-4
+/// of d(peak_TENS)/dCCRIT; at 1e-2 the O(h²) truncation showed (2e-4); at 1e-3 the two
+/// methods agree to 5e-6 on the sample (measured at 1e-2, 1e-3, 1e-4).
+constexpr double kRelativeStep = 1e-3;
+constexpr double kMinStepScale = 1e-2;
+
+/// Which CaseParameters field a key is.
+enum class Field { kStiffnessScale, kDampingRatio };
+Field FieldOf(const std::string& key) {
+  if (key == "scale.tether.spring") return Field::kStiffnessScale;
+  if (key == "tether.CCRIT") return Field::kDampingRatio;
+  throw InputError("sensitivities: " + key + ": not differentiable (the keys are " +
+                   "scale.tether.spring and tether.CCRIT: the parameters the quaternion model "
+                   "takes as a ceres::Jet)");
+}
+
+template <typename T>
+void NormalizeQuaternion(TetheredState<T>* x, int offset) {
+  using std::sqrt;
+  auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
+  const T n2 = q.squaredNorm();
+  if (ScalarValue(n2) > 0.0) q /= sqrt(n2);  // as NormalizeQuaternionAt, for any scalar
+}
+
+/// The metrics of one integration, with their derivatives (Jet) or values only (double).
+template <typename J>
+struct Tracked {
+  J value;
+  double time = 0;
+  bool set = false;
+};
+
+template <int N>
+std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Field>& fields) {
+  using J = ceres::Jet<double, N>;
+  QuaternionOptions options;
+  QuaternionModel m = BuildModel(c, options);
+  if (!m.has_decelerator) throw InputError("sensitivities: the case has no decelerator");
+  InflationState inflation_state;
+  ClampLog clamp;
+  m.inflation_state = &inflation_state;
+  m.clamp = &clamp;
+  const CaseParameters<double> p0 = CaseParametersOf(m);
+  CaseParameters<J> p;
+  p.tether_stiffness_scale = J(p0.tether_stiffness_scale);
+  p.tether_damping_ratio = J(p0.tether_damping_ratio);
+  for (int i = 0; i < static_cast<int>(fields.size()); ++i) {
+    J& slot = fields[static_cast<std::size_t>(i)] == Field::kStiffnessScale
+                  ? p.tether_stiffness_scale
+                  : p.tether_damping_ratio;
+    slot.v[i] = 1.0;
+  }
+  const CasePairSystem<J> system = MakeCasePairSystem(m, p);
+  using X = TetheredState<J>;
+  using Idx = TetheredStateIndex;
+  X x = MakeInitialState(c, m).template cast<J>();
+
+  const double dt1 = RunStep(c);
+  const double dtp = std::max(1.0, std::round(c.control.dtp));
+  const double interval = dt1 * dtp;
+  const long per_row = std::lround(dtp);  // RK4 at DT1: DTP steps per row
+  const double h = interval / static_cast<double>(per_row);
+  const double t0 = c.control.t0;
+  constexpr double kGridSlack = 1e-9;  // as RunQuaternion's row count
+  const long n_rows = static_cast<long>(std::floor((c.control.ttt - t0) / interval + kGridSlack));
+
+  Tracked<J> peak, min_z, max_w;
+  const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();
+  const auto observe = [&](double t) -> bool {
+    const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, Idx::kForebody);
+    const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, Idx::kDecelerator);
+    const TetherState<J> tether = system.CalcTether(t, fb, dc);
+    J tens(0.0);
+    if (!tether.slack) {
+      tens = system.tension_law()
+                 .CalcLoad(t, fb, dc, tether.length, tether.length_rate)
+                 .tension;
+    }
+    // As the row's TENS: the spring part of a taut tether (FillRow), 0 when slack.
+    if (!peak.set || tens.a > peak.value.a) peak = {tens, t, true};
+    const J z = fb.PointPosition(p_BcmBo_B).z();
+    if (!min_z.set || z.a < min_z.value.a) min_z = {z, t, true};
+    const J w = fb.w_IB_B.y() < 0.0 ? -fb.w_IB_B.y() : fb.w_IB_B.y();
+    if (!max_w.set || w.a > max_w.value.a) max_w = {w, t, true};
+    return z.a < c.control.hhh;  // the run stops at the listing's altitude, as RunQuaternion
+  };
+  const auto f = [&](double t, const X& xs) {
+    X xdot;
+    system.CalcDerivative(t, xs, &xdot);
+    return xdot;
+  };
+  double t = t0;
+  bool stop = observe(t);
+  for (long k = 1; k <= n_rows && !stop; ++k) {
+    for (long i = 0; i < per_row; ++i) {
+      const double ts = t0 + static_cast<double>((k - 1) * per_row + i) * h;
+      {  // XPBDI at step starts, from the state's value (held constant in the derivative)
+        const RigidBodyKinematics<double> dc =
+            UnpackRigidBody<double>(TetheredState<double>(x.unaryExpr([](const J& v) { return v.a; })),
+                                    Idx::kDecelerator);
+        LatchInflationState(m.inflation, ts, h, (dc.R_IB.transpose() * dc.v_IBcm_I).x(),
+                            &inflation_state);
+      }
+      // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.
+      const X k1 = f(ts, x);
+      const X k2 = f(ts + 0.5 * h, X(x + (0.5 * h) * k1));
+      const X k3 = f(ts + 0.5 * h, X(x + (0.5 * h) * k2));
+      const X k4 = f(ts + h, X(x + h * k3));
+      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      NormalizeQuaternion(&x, Idx::kForebody);
+      NormalizeQuaternion(&x, Idx::kDecelerator);
+    }
+    t = t0 + static_cast<double>(k) * interval;
+    stop = observe(t);
+  }
+  std::vector<MetricSensitivity> out;
+  for (const Tracked<J>* tr : {&peak, &min_z, &max_w}) {
+    MetricSensitivity s;
+    s.value = tr->value.a;
+    s.time = tr->time;
+    for (std::size_t i = 0; i < fields.size(); ++i) s.exact.push_back(tr->value.v[static_cast<int>(i)]);
+    out.push_back(s);
+  }
+  return out;
+}
+
+/// The metrics of a plain run (the sweep's own path: RunQuaternion and its rows).
+std::array<double, kSensitivityMetricCount> RunMetrics(const Case& c) {
+  MetricsAccumulator acc;
+  RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
+  const MetricValues& v = acc.values();
+  return {v[kPeakTens], v[kMinZ], v[kMaxOmy]};
+}
+
+}  // namespace
+
+const std::vector<std::string>& SensitivityKeys() {
+  static const std::vector<std::string> keys = {"scale.tether.spring", "tether.CCRIT"};
+  return keys;
+}
+
+const char* SensitivityMetricName(SensitivityMetric m) {
+  switch (m) {
+    case SensitivityMetric::kPeakTens: return "peak_TENS";
+    case SensitivityMetric::kMinZ: return "min_Z";
+    case SensitivityMetric::kMaxOmy: return "max_OMYBE";
+  }
+  return "";
+}
+
+Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys) {
+  Sensitivities s;
+  s.keys = keys;
+  std::vector<Field> fields;
+  for (const std::string& k : keys) {
+    fields.push_back(FieldOf(k));
+    if (std::count(keys.begin(), keys.end(), k) > 1) throw InputError("sensitivities: " + k + " twice");
+  }
+  if (fields.empty()) return s;
+  static_assert(kMaxJetParameters == 2, "one Jet size per parameter count below");
+  s.metrics = fields.size() == 1 ? Differentiate<1>(c, fields) : Differentiate<2>(c, fields);
+  // Central differences through the sweep's own overlay and run: an independent path (the
+  // key's scaling of the case, RunQuaternion's integration and rows).
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const CaseOverlayTarget target = CaseOverlayTarget::Resolve(keys[i], c);
+    const double v0 = target.BaseValue(c);
+    const double step = kRelativeStep * std::max(std::abs(v0), kMinStepScale);
+    s.base_values.push_back(v0);
+    s.steps.push_back(step);
+    Case plus = c, minus = c;
+    target.Apply(plus, v0 + step);
+    target.Apply(minus, v0 - step);
+    const auto fp = RunMetrics(plus), fm = RunMetrics(minus);
+    for (int k = 0; k < kSensitivityMetricCount; ++k) {
+      s.metrics[static_cast<std::size_t>(k)].central.push_back(
+          (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * step));
+    }
+  }
+  return s;
+}
+
+}  // namespace drogue::core::sweep
