@@ -8,6 +8,7 @@
 
 #include "core/models/error.h"
 #include "core/quaternion/quaternion_model.h"
+#include "core/quaternion/quaternion_run_state.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/run_metrics.h"
 
@@ -54,13 +55,9 @@ struct Tracked {
 template <int N>
 std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Field>& fields) {
   using J = ceres::Jet<double, N>;
-  QuaternionOptions options;
-  QuaternionModel m = BuildModel(c, options);
+  const QuaternionModel m = MakeQuaternionModel(c, QuaternionOptions{});
   if (!m.has_decelerator) throw InputError("sensitivities: the case has no decelerator");
-  InflationState inflation_state;
-  ClampLog clamp;
-  m.inflation_state = &inflation_state;
-  m.clamp = &clamp;
+  QuaternionRunState run;
   const CaseParameters<double> p0 = CaseParametersOf(m);
   CaseParameters<J> p;
   p.tether_stiffness_scale = J(p0.tether_stiffness_scale);
@@ -71,19 +68,17 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
                   : p.tether_damping_ratio;
     slot.v[i] = 1.0;
   }
-  const CasePairSystem<J> system = MakeCasePairSystem(m, p);
+  const CasePairSystem<J> system = MakeCasePairSystem(m, run, p);
   using X = TetheredState<J>;
   using Idx = TetheredStateIndex;
-  X x = MakeInitialState(c, m).template cast<J>();
+  X x = m.initial_state.template cast<J>();
 
-  const double dt1 = RunStep(c);
-  const double dtp = std::max(1.0, std::round(c.control.dtp));
-  const double interval = dt1 * dtp;
-  const long per_row = std::lround(dtp);  // RK4 at DT1: DTP steps per row
-  const double h = interval / static_cast<double>(per_row);
-  const double t0 = c.control.t0;
+  const long per_row = std::lround(m.output_steps);  // RK4 at DT1: DTP steps per row
+  const double h = m.step;
+  const double interval = h * static_cast<double>(per_row);
+  const double t0 = m.t0;
   constexpr double kGridSlack = 1e-9;  // as RunQuaternion's row count
-  const long n_rows = static_cast<long>(std::floor((c.control.ttt - t0) / interval + kGridSlack));
+  const long n_rows = static_cast<long>(std::floor((m.t_final - t0) / interval + kGridSlack));
 
   Tracked<J> peak, min_z, max_w;
   const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();
@@ -103,7 +98,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
     if (!min_z.set || z.a < min_z.value.a) min_z = {z, t, true};
     const J w = fb.w_IB_B.y() < 0.0 ? -fb.w_IB_B.y() : fb.w_IB_B.y();
     if (!max_w.set || w.a > max_w.value.a) max_w = {w, t, true};
-    return z.a < c.control.hhh;  // the run stops at the listing's altitude, as RunQuaternion
+    return z.a < m.min_altitude;  // the run stops at the listing's altitude, as RunQuaternion
   };
   const auto f = [&](double t, const X& xs) {
     X xdot;
@@ -120,7 +115,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
             UnpackRigidBody<double>(TetheredState<double>(x.unaryExpr([](const J& v) { return v.a; })),
                                     Idx::kDecelerator);
         LatchInflationState(m.inflation, ts, h, (dc.R_IB.transpose() * dc.v_IBcm_I).x(),
-                            &inflation_state);
+                            &run.inflation);
       }
       // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.
       const X k1 = f(ts, x);
