@@ -112,8 +112,10 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
       if (output) {
         dtpc = 0;
         first = false;
-        FillRow(run, t, y, row);
-        sink(row);
+        if (sink) {  // no consumer, no row (peak TENS comes from every step start above)
+          FillRow(run, t, y, row);
+          sink(row);
+        }
         ++summary.rows;
         if (constrained) {
           summary.reason = y.q[q::kZ] < control.hhh ? EndReason::kAltitude : EndReason::kTime;

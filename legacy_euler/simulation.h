@@ -39,7 +39,7 @@ struct RunSummary {
   std::string error;       ///< the RunError message when reason == kError
   double t_end = 0;        ///< [s]
   int steps = 0;           ///< integration steps taken
-  std::size_t rows = 0;    ///< output rows written
+  std::size_t rows = 0;    ///< output rows (handed to the sink, if any)
   double peak_tens = 0;    ///< [N] peak tether tension over all step starts
   double peak_tens_time = 0;  ///< [s]
   double tniny = 0;        ///< [s] the listing's TNINY at the end
@@ -50,12 +50,14 @@ struct RunSummary {
   double dt1 = 0;          ///< [s] the step used (DT1)
 };
 
-/// Receives each output row as soon as it is computed (SI, radians).
+/// Receives each output row as soon as it is computed (SI, radians). An empty sink means
+/// "no rows": none is assembled (the summary is the same either way).
 using RowSink = std::function<void(const core::OutputRow&)>;
 
 /// Runs one case with the 1974 formulation: MakeLegacyModel, then the run below. Throws
 /// core::InputError for a case it cannot build; never throws core::RunError: a failure
-/// part-way ends the run with reason kError after the rows already written.
+/// part-way (also a RunError the sink throws, e.g. a failed write) ends the run with reason
+/// kError after the rows already written.
 RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink);
 
 /// Runs a built model. The model is only read (each run owns its LegacyRunState), so several

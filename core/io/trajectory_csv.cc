@@ -1,7 +1,10 @@
 #include "core/io/trajectory_csv.h"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <iomanip>
+#include <cstring>
+#include <fstream>
 
 #include "core/models/error.h"
 
@@ -16,31 +19,95 @@ OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
   return out;
 }
 
+char* FormatCsvLine(const OutputRow& r, char* out) {
+  char* const end = out + kMaxCsvLineChars;
+  for (std::size_t i = 0; i < kNumColumns; ++i) {
+    if (i) *out++ = ',';
+    // std::to_chars(general, p) is printf's "%.pg" in the C locale (the standard says so),
+    // which is what an ostream at precision p in the default float field prints.
+    if (!std::isnan(r[i])) {  // a quantity a model does not have stays empty
+      out = std::to_chars(out, end, r[i], std::chars_format::general, kCsvSignificantDigits).ptr;
+    }
+  }
+  *out++ = '\n';
+  return out;
+}
+
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, units::UnitSystem system)
-    : out_(path), system_(system) {
-  if (!out_) throw InputError("cannot write the output CSV '" + path + "'");
+    : path_(path), system_(system), file_(std::fopen(path.c_str(), "w")),
+      buffer_(kCsvBlockBytes) {
+  if (file_ == nullptr) {
+    throw InputError("cannot write the output CSV '" + path + "': " + std::strerror(errno));
+  }
+  // Unbuffered: the writer's own blocks go straight to write(2), so its errors show there.
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   const auto& columns = OutputColumns();
   std::ofstream units_file(path + ".units");
   if (!units_file) throw InputError("cannot write the units file '" + path + ".units'");
   units_file << "column,unit\n";
+  std::string header;
   for (std::size_t i = 0; i < kNumColumns; ++i) {
-    out_ << (i ? "," : "") << columns[i].name;
+    header += (i ? "," : "");
+    header += columns[i].name;
     units_file << columns[i].name << ',' << units::UnitSymbol(columns[i].dimension, system)
                << '\n';
   }
-  out_ << '\n';
-  out_ << std::setprecision(10);
-  out_.flush();
+  header += '\n';
+  units_file.flush();
+  if (!units_file) throw InputError("cannot write the units file '" + path + ".units'");
+  if (header.size() > buffer_.size()) buffer_.resize(header.size());
+  std::memcpy(buffer_.data(), header.data(), header.size());
+  used_ = header.size();
+}
+
+TrajectoryCsvWriter::~TrajectoryCsvWriter() {
+  try {
+    Close();
+  } catch (const RunError&) {
+    // Reported only to a caller of Close; a destructor must not throw.
+  }
 }
 
 void TrajectoryCsvWriter::Write(const OutputRow& row) {
-  const OutputRow r = ToCaseUnits(row, system_);
-  for (std::size_t i = 0; i < kNumColumns; ++i) {
-    if (i) out_ << ',';
-    if (!std::isnan(r[i])) out_ << r[i];  // a quantity a model does not have stays empty
+  if (!error_.empty()) throw RunError(error_);
+  if (file_ == nullptr) {
+    throw RunError("the output CSV '" + path_ + "' is closed: no row can be added");
   }
-  out_ << '\n';
-  out_.flush();
+  if (used_ + kMaxCsvLineChars > buffer_.size()) WriteBlock();
+  char* const end = FormatCsvLine(ToCaseUnits(row, system_), buffer_.data() + used_);
+  used_ = static_cast<std::size_t>(end - buffer_.data());
+}
+
+void TrajectoryCsvWriter::WriteBlock() {
+  if (!error_.empty()) throw RunError(error_);
+  if (used_ == 0) return;
+  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_ || std::fflush(file_) != 0) {
+    error_ = "cannot write the output CSV '" + path_ + "': " + std::strerror(errno);
+    throw RunError(error_);
+  }
+  used_ = 0;
+}
+
+void TrajectoryCsvWriter::Flush() { WriteBlock(); }
+
+void TrajectoryCsvWriter::Close() {
+  if (file_ == nullptr) {
+    if (!error_.empty()) throw RunError(error_);
+    return;
+  }
+  try {
+    WriteBlock();
+  } catch (const RunError&) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw;
+  }
+  const int closed = std::fclose(file_);
+  file_ = nullptr;
+  if (closed != 0) {
+    error_ = "cannot write the output CSV '" + path_ + "': " + std::strerror(errno);
+    throw RunError(error_);
+  }
 }
 
 }  // namespace drogue::core::io

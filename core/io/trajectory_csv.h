@@ -1,30 +1,66 @@
 #pragma once
 /// @file
 /// Writes output rows as the CSV of DESIGN.md: one header row of the 1974 names (+ FROZEN,
-/// Q0..QP3), one row per output time, in the case's units (angles in degrees). Each row is
-/// flushed as it is written, so a run that fails part-way keeps every row before the failure.
+/// Q0..QP3), one row per output time, in the case's units (angles in degrees). Each value is
+/// printed as printf's "%.10g" (10 significant digits, trailing zeros dropped, exponent form
+/// below 1e-4 or from 1e10); a quantity the formulation does not have (NaN) is an empty field.
+/// Rows are formatted with std::to_chars into a buffer and written in blocks of
+/// kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a caller that
+/// closes the writer after a failed run keeps every row before the failure.
 /// A units file beside the CSV (`<csv>.units`) names each column's unit.
 
-#include <fstream>
+#include <cstddef>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "core/output/output_schema.h"
 #include "core/models/units.h"
 
 namespace drogue::core::io {
 
-/// Streams output rows to a CSV file.
+/// Significant digits of every CSV value (the ostream precision the writer always used).
+inline constexpr int kCsvSignificantDigits = 10;
+/// Longest field "%.10g" prints: sign, 10 digits, point, "e-308" (17); with the comma.
+inline constexpr std::size_t kMaxCsvFieldChars = 18;
+/// Longest CSV line FormatCsvLine writes (every field at its longest, and the newline).
+inline constexpr std::size_t kMaxCsvLineChars = kNumColumns * kMaxCsvFieldChars + 1;
+/// Size of the blocks the writer hands to the file: large enough that the write calls cost
+/// nothing against the formatting, small enough to lose little if the process is killed.
+inline constexpr std::size_t kCsvBlockBytes = 64 * 1024;
+
+/// Formats one row that is already in case units as a CSV line ("%.10g" values, NaN empty,
+/// '\n' at the end) at `out`, which must hold kMaxCsvLineChars; returns the end.
+char* FormatCsvLine(const OutputRow& row_case_units, char* out);
+
+/// Writes output rows to a CSV file in blocks.
 class TrajectoryCsvWriter {
  public:
-  /// Opens `path` and writes the header (and `path`.units); throws InputError naming the path
-  /// when it cannot be written.
+  /// Opens `path`, writes `path`.units and buffers the header; throws InputError naming the
+  /// path when either file cannot be opened or the units file cannot be written.
   TrajectoryCsvWriter(const std::string& path, units::UnitSystem system);
-  /// Appends one row (SI in, case units out) and flushes.
+  /// Writes what is buffered; a failure here is lost (call Close to see it).
+  ~TrajectoryCsvWriter();
+  TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
+  TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
+
+  /// Appends one row (SI in, case units out); writes a block when the buffer is full.
+  /// Throws RunError naming the path when a block cannot be written; the writer then stays
+  /// failed and every later call throws the same error.
   void Write(const OutputRow& row);
+  /// Writes every buffered row to the file (RunError naming the path on failure).
+  void Flush();
+  /// Flush, then close the file (RunError naming the path on failure). Idempotent.
+  void Close();
 
  private:
-  std::ofstream out_;
+  void WriteBlock();
+  std::string path_;
   units::UnitSystem system_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  std::string error_;  ///< the first write failure (sticky)
 };
 
 /// One row converted to case units (angles in degrees).

@@ -25,9 +25,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -99,6 +101,7 @@ struct IntegrationStats {
   };
   std::vector<EventRecord> events;
   bool terminated_by_event{false};
+  bool stopped_by_observer{false};  ///< an observer returning bool asked to stop at a row
   double t_final{0.0};
 };
 
@@ -116,6 +119,9 @@ struct StateEvent {
 /// is propagated), FSAL, and the standard step-size controller
 /// h_new = h · clamp(0.9 err^(−1/5), 0.2, 5).
 /// The error norm is the RMS of err_i / (atol_i + rtol · max(|x_i|, |x_new,i|)).
+/// A derivative that throws std::runtime_error (e.g. RunError) inside a trial step rejects
+/// that step (h ÷ 5, as a non-finite error estimate); the exception is rethrown when the
+/// step would fall below min_step, and a throw at an accepted state propagates at once.
 template <class System, class State>
 class DormandPrince54 {
  public:
@@ -141,11 +147,29 @@ class DormandPrince54 {
 
   /// Integrates from (t0, *x) to t_end or a terminal event. observer(t, x) is called at each
   /// of output_times (ascending; those in [t0, t_end] and not past a terminal event) with the
-  /// dense-output state, projected. On exit *x is the state at stats.t_final.
+  /// dense-output state, projected: the steps do not stop at output times, so outputs cost
+  /// no restarts. An observer that returns bool stops the integration by returning true
+  /// (stats.stopped_by_observer; *x is then that output's state and t_final its time).
+  /// On exit *x is the state at stats.t_final.
   template <class Observer>
   IntegrationStats Integrate(double t0, State* x, double t_end,
                              const std::vector<double>& output_times, Observer&& observer) {
-    IntegrationStats stats;
+    IntegrationStats& stats = stats_;
+    stats = IntegrationStats{};
+    // Calls the observer; true when it asks to stop (only an observer returning bool can).
+    const auto observe = [&](double to, const State& yo) -> bool {
+      if constexpr (std::is_same_v<std::invoke_result_t<Observer&, double, const State&>,
+                                   bool>) {
+        if (!observer(to, yo)) return false;
+        *x = yo;
+        stats.stopped_by_observer = true;
+        stats.t_final = to;
+        return true;
+      } else {
+        observer(to, yo);
+        return false;
+      }
+    };
     std::size_t next_output = 0;
     while (next_output < output_times.size() && output_times[next_output] < t0) ++next_output;
     std::size_t next_stop = 0;
@@ -153,6 +177,7 @@ class DormandPrince54 {
 
     double t = t0;
     State y = *x;
+    std::exception_ptr trial_failure;  // the last trial step the derivative refused
     system_(t, y, k_[0]);
     ++stats.rhs_evaluations;
     double h = options_.initial_step > 0.0 ? options_.initial_step
@@ -162,7 +187,7 @@ class DormandPrince54 {
 
     // Emit outputs at exactly t0.
     while (next_output < output_times.size() && output_times[next_output] <= t) {
-      observer(output_times[next_output], y);
+      if (observe(output_times[next_output], y)) return stats;
       ++next_output;
     }
 
@@ -181,9 +206,22 @@ class DormandPrince54 {
         h = t_target - t;
         lands_on_target = true;
       }
-      if (h < options_.min_step) throw std::runtime_error("DormandPrince54: step underflow");
+      if (h < options_.min_step) {
+        // A trial the derivative refused all the way down: its failure is the run's.
+        if (trial_failure) std::rethrow_exception(trial_failure);
+        throw std::runtime_error("DormandPrince54: step underflow");
+      }
 
-      const double err = Step(t, y, h, &stats);
+      double err = std::numeric_limits<double>::infinity();
+      try {
+        err = Step(t, y, h, &stats);
+        trial_failure = nullptr;
+      } catch (const std::runtime_error&) {
+        // A derivative may refuse a trial state far off the solution (a tether table overrun
+        // at a stage past a slack→taut event): reject the step like a non-finite error
+        // estimate (CVODE's "recoverable" right-hand-side failure).
+        trial_failure = std::current_exception();
+      }
       if (!(err <= 1.0)) {
         ++stats.rejected_steps;
         const double factor = std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2;
@@ -215,7 +253,7 @@ class DormandPrince54 {
         const double to = output_times[next_output];
         State yo = (to == t_new && fired < 0) ? y_new_ : DenseOutput(to);
         system_.Project(&yo);
-        observer(to, yo);
+        if (observe(to, yo)) return stats;
         ++next_output;
       }
 
@@ -261,6 +299,9 @@ class DormandPrince54 {
     stats.t_final = t;
     return stats;
   }
+
+  /// The counts of the last (or current) Integrate call, also after it threw.
+  const IntegrationStats& stats() const { return stats_; }
 
   /// The dense output of the last accepted step at t in [t_old, t_old + h] (4th order).
   State DenseOutput(double t) const {
@@ -384,6 +425,7 @@ class DormandPrince54 {
   State k_[7];
   State y_old_, y_new_;
   double t_old_{0.0}, h_{1.0};
+  IntegrationStats stats_;
 
  public:
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW

@@ -11,7 +11,9 @@ namespace drogue::core {
 /// Which integrator advances the quaternion state.
 enum class QuaternionIntegrator {
   kRk4,              ///< classical RK4 at a fixed step (DT1 unless overridden)
-  kDormandPrince54,  ///< adaptive DP5(4), landing exactly on every output time
+  /// Adaptive DP5(4): output rows from its dense output (no restart at rows); steps end
+  /// exactly on the inflation breakpoints, the slack/taut events and the last row.
+  kDormandPrince54,
 };
 
 /// How the time rates of the decelerator's apparent mass and inertia enter.

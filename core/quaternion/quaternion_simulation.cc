@@ -86,6 +86,52 @@ Eigen::Vector3d EdotTimesRates(const EulerAngles1974& a, const Eigen::Vector3d& 
                          psid * sthe * thed * cphi + psid * cthe * sphi * phid + thed * cphi * phid);
 }
 
+/// Altitude Z of O, the row's Z.
+template <class System>
+double AltitudeOfO(const QuaternionModel& m, const typename System::State& x) {
+  const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
+  return fb.PointPosition(Eigen::Vector3d(-m.p_BoBcm_B)).z();
+}
+
+/// The tether of an output row: its geometry, length LT, the tension law's load at LT and
+/// its rate, and TENS (the law's tension, 0 while slack).
+struct RowTether {
+  TetherState<double> tether;
+  double length = 0;
+  TetherLoad<double> load;
+  double tens = 0;
+};
+
+template <class System>
+RowTether CalcRowTether(const System& system, double t, const RigidBodyKinematics<double>& fb,
+                        const RigidBodyKinematics<double>& dc) {
+  RowTether out;
+  out.tether = system.CalcTether(t, fb, dc);
+  out.length = std::sqrt(out.tether.length_squared);
+  const double lt = out.length;
+  const Eigen::Vector3d v_BtPc_I =
+      dc.PointVelocity(system.p_PoPc_P()) - fb.PointVelocity(system.p_BcmBt_B());
+  const double ltd = lt > 0 ? out.tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
+  out.load = system.tension_law().CalcLoad(t, fb, dc, lt, ltd);
+  out.tens = out.tether.slack ? 0.0 : out.load.tension;
+  return out;
+}
+
+/// What the run summary and the altitude stop need of an output row (Z, TENS), without
+/// assembling it: for a run whose rows nobody consumes. The same arithmetic as FillRow's.
+template <class System>
+void RowSummaryValues(const QuaternionModel& m, const System& system, double t,
+                      const typename System::State& x, double* z, double* tens) {
+  *z = AltitudeOfO<System>(m, x);
+  *tens = std::numeric_limits<double>::quiet_NaN();  // no tether: TENS is empty
+  if constexpr (System::kSize == TetheredStateIndex::kSize) {
+    const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
+    const RigidBodyKinematics<double> dc =
+        UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
+    *tens = CalcRowTether(system, t, fb, dc).tens;
+  }
+}
+
 /// Fills every column the quaternion state defines; the rest are NaN (documented "empty").
 /// Reads the run's inflation latch; keeps KS while slack in *ks_reported.
 template <class System>
@@ -244,19 +290,13 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     r[c::QTHEP] = -t_aero_P.y();               // eq. (152)
 
     // Tether: the same geometry and law as the derivative.
-    const TetherState<double> tether = system.CalcTether(t, fb, dc);
-    const double lt = std::sqrt(tether.length_squared);
+    const RowTether rt = CalcRowTether(system, t, fb, dc);
+    const TetherState<double>& tether = rt.tether;
+    const double lt = rt.length;
     r[c::LT] = lt;
-    const Eigen::Vector3d p_PoPc_P = system.p_PoPc_P();
-    const Eigen::Vector3d p_BcmBt_B = system.p_BcmBt_B();
-    const Eigen::Vector3d v_BtPc_I =
-        dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
-    const double ltd = lt > 0 ? tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
-    const TetherLoad<double> load =
-        system.tension_law().CalcLoad(t, fb, dc, lt, ltd);
-    *ks_reported = ReportedStiffness(load, *ks_reported);
+    *ks_reported = ReportedStiffness(rt.load, *ks_reported);
     r[c::KS] = *ks_reported;
-    r[c::TENS] = tether.slack ? 0.0 : load.tension;
+    r[c::TENS] = rt.tens;
     r[c::TPD] = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
     const Eigen::Vector3d f_tether_I =
         lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
@@ -276,12 +316,6 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
 // ---------------------------------------------------------------------------------------
 // Integration.
 // ---------------------------------------------------------------------------------------
-
-template <class System>
-double AltitudeOfO(const QuaternionModel& m, const typename System::State& x) {
-  const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
-  return fb.PointPosition(Eigen::Vector3d(-m.p_BoBcm_B)).z();
-}
 
 template <class System>
 double AxialVelocity(const typename System::State& x) {
@@ -337,15 +371,24 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   const long n_rows = static_cast<long>(std::floor((t_end - t0) / interval + kGridSlack));
   State x = m.initial_state;
   OutputRow row{};
+  // An output row: assembled only for a sink; the summary's peak TENS and the altitude
+  // stop need only Z and TENS.
   const auto emit = [&](double t, const State& xs) -> bool {
-    FillRow(m, system, run.inflation, t, xs, &run.reported_stiffness, &row);
-    sink(row);
+    double z = 0, tens = 0;
+    if (sink) {
+      FillRow(m, system, run.inflation, t, xs, &run.reported_stiffness, &row);
+      sink(row);
+      z = row[col::Z];
+      tens = row[col::TENS];
+    } else {
+      RowSummaryValues(m, system, t, xs, &z, &tens);
+    }
     ++summary.rows;
-    if (row[col::TENS] > summary.peak_tens) {
-      summary.peak_tens = row[col::TENS];
+    if (tens > summary.peak_tens) {
+      summary.peak_tens = tens;
       summary.peak_tens_time = t;
     }
-    return row[col::Z] < m.min_altitude;  // the listing's constraint, checked at rows
+    return z < m.min_altitude;  // the listing's constraint, checked at rows
   };
   const auto latch = [&](double t, double window, const State& xs) {
     if (m.has_decelerator) {
@@ -391,50 +434,89 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
       dpo.rtol = o.rtol;
       dpo.atol = o.atol;
       double h_guess = std::min(dt1, interval);
-      const auto noop = [](double, const State&) {};
       latch(t, kLatchAtBoundaryWindow, x);
       bool stop = emit(t, x);
-      for (long k = 1; k <= n_rows && !stop; ++k) {
-        const double t_row = t0 + static_cast<double>(k) * interval;
-        // Segments end on every inflation breakpoint inside this output interval.
-        while (t < t_row) {
-          double t_seg = t_row;
-          for (double b : InflationBreakpoints(m, run.inflation)) {
-            if (b > t && b < t_seg) t_seg = b;
-          }
-          DormandPrinceOptions seg = dpo;
-          seg.initial_step = std::min(h_guess, t_seg - t);
-          DormandPrince54<System, State> stepper(system, seg);
-          if constexpr (System::kSize == TetheredStateIndex::kSize) {
-            StateEvent<State> stretch;
-            stretch.g = [&](double, const State& xs) {
-              using Idx = TetheredStateIndex;
-              const auto fb = UnpackRigidBody<double>(xs, Idx::kForebody);
-              const auto dc = UnpackRigidBody<double>(xs, Idx::kDecelerator);
-              const Eigen::Vector3d p =
-                  dc.PointPosition(system.p_PoPc_P()) - fb.PointPosition(system.p_BcmBt_B());
-              const double l0 = system.tension_law().unstretched_length();
-              return p.squaredNorm() - l0 * l0;
-            };
-            stepper.AddEvent(stretch);
-          }
-          const IntegrationStats st = stepper.Integrate(t, &x, t_seg, {}, noop);
+      const auto row_time = [&](long k) { return t0 + static_cast<double>(k) * interval; };
+      const double t_last = row_time(n_rows);
+      long next_row = 1;
+      std::vector<double> row_times;
+      // The steps run freely between the restarts the physics needs: the inflation
+      // breakpoints (reefing boundaries TOTRk, where XPBDI is latched, and the kinks TINF,
+      // TOI, TOIR of each latched stage), the slack/taut events (located inside a segment)
+      // and the last row. Rows in between are the dense output of the step that spans them.
+      while (!stop && next_row <= n_rows) {
+        double t_seg = t_last;
+        for (double b : InflationBreakpoints(m, run.inflation)) {
+          if (b > t && b < t_seg) t_seg = b;
+        }
+        // A row exactly at the segment's end is written after the latch there (below), as a
+        // row at TOTRk always was.
+        row_times.clear();
+        while (next_row <= n_rows && row_time(next_row) < t_seg) {
+          row_times.push_back(row_time(next_row++));
+        }
+        DormandPrinceOptions seg = dpo;
+        seg.initial_step = std::min(h_guess, t_seg - t);
+        DormandPrince54<System, State> stepper(system, seg);
+        if constexpr (System::kSize == TetheredStateIndex::kSize) {
+          StateEvent<State> stretch;
+          stretch.g = [&](double, const State& xs) {
+            using Idx = TetheredStateIndex;
+            const auto fb = UnpackRigidBody<double>(xs, Idx::kForebody);
+            const auto dc = UnpackRigidBody<double>(xs, Idx::kDecelerator);
+            const Eigen::Vector3d p =
+                dc.PointPosition(system.p_PoPc_P()) - fb.PointPosition(system.p_BcmBt_B());
+            const double l0 = system.tension_law().unstretched_length();
+            return p.squaredNorm() - l0 * l0;
+          };
+          stepper.AddEvent(stretch);
+        }
+        const double t_start = t;
+        const auto count = [&](const IntegrationStats& st) {
           summary.steps += st.accepted_steps;
           summary.rejected_steps += st.rejected_steps;
           summary.rhs_evaluations += st.rhs_evaluations;
-          if (st.accepted_steps > 0) {
-            h_guess = (t_seg - t) / static_cast<double>(st.accepted_steps);
-          }
-          t = t_seg;
-          latch(t, kLatchAtBoundaryWindow, x);  // XPBDI exactly at TOTRk
+        };
+        IntegrationStats st;
+        try {
+          st = stepper.Integrate(
+              t_start, &x, t_seg, row_times, [&](double t_row, const State& xs) -> bool {
+                // The latest state known, should a later step fail (Integrate reads *x only on
+                // entry and writes it on exit).
+                t = t_row;
+                x = xs;
+                if (!xs.allFinite()) {
+                  std::ostringstream msg;
+                  msg << "state became non-finite at T = " << t_row << " s";
+                  throw RunError(msg.str());
+                }
+                return emit(t_row, xs);
+              });
+        } catch (const RunError&) {
+          count(stepper.stats());  // the work done up to the failure
+          throw;
         }
+        count(st);
+        if (st.stopped_by_observer) {  // a row below HHH; x is that row's state
+          t = st.t_final;
+          summary.reason = QuaternionEndReason::kAltitude;
+          break;
+        }
+        if (st.accepted_steps > 0) {
+          h_guess = (t_seg - t_start) / static_cast<double>(st.accepted_steps);
+        }
+        t = t_seg;
+        latch(t, kLatchAtBoundaryWindow, x);  // XPBDI exactly at TOTRk
         if (!x.allFinite()) {
           std::ostringstream msg;
           msg << "state became non-finite at T = " << t << " s";
           throw RunError(msg.str());
         }
-        stop = emit(t, x);
-        if (stop) summary.reason = QuaternionEndReason::kAltitude;
+        if (next_row <= n_rows && row_time(next_row) == t_seg) {
+          ++next_row;
+          stop = emit(t, x);
+          if (stop) summary.reason = QuaternionEndReason::kAltitude;
+        }
       }
     }
   } catch (const RunError& e) {

@@ -54,7 +54,7 @@ struct QuaternionRunSummary {
   long steps = 0;             ///< accepted steps
   long rejected_steps = 0;    ///< DP5(4) only
   long rhs_evaluations = 0;
-  std::size_t rows = 0;
+  std::size_t rows = 0;        ///< output times reached (rows handed to the sink, if any)
   double peak_tens = 0;       ///< [N] peak TENS over the output rows
   double peak_tens_time = 0;  ///< [s]
   std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
@@ -64,12 +64,14 @@ struct QuaternionRunSummary {
   InflationState final_inflation_state;
 };
 
-/// Receives each output row as soon as it is computed (SI, radians).
+/// Receives each output row as soon as it is computed (SI, radians). An empty sink means
+/// "no rows": the run then does not assemble them (the summary's rows, peak TENS and the
+/// altitude stop are the same either way).
 using QuaternionRowSink = std::function<void(const OutputRow&)>;
 
 /// Runs one case with the quaternion formulation: MakeQuaternionModel, then the run below.
-/// Throws InputError for a case it cannot build; a RunError part-way ends the run with
-/// reason kError after the rows written.
+/// Throws InputError for a case it cannot build; a RunError part-way (also one the sink
+/// throws, e.g. a failed write) ends the run with reason kError after the rows written.
 QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);
 

@@ -152,6 +152,9 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;
     const core::compare::Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
+    // Every row so far, also of a run that failed part-way; a write error is a RunError.
+    legacy_csv.Close();
+    ref_csv.Close();
     const legacy_euler::RunSummary& ls = cmp.legacy;
     const core::QuaternionRunSummary& qs = cmp.reference;
     const core::compare::Divergence& d = cmp.divergence;

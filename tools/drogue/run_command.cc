@@ -50,9 +50,23 @@ int RunRunCommand(const RunOptions& options) {
       if (!report_file) throw core::InputError("cannot write the report '" + options.report_path + "'");
       report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
     }
-    const auto write_row = [&](const core::OutputRow& row) {
-      if (csv) csv->Write(row);
-      if (report) report->Write(row);
+    // No output file: an empty sink, so the runs do not assemble rows at all.
+    core::QuaternionRowSink write_row;
+    if (csv || report) {
+      write_row = [&](const core::OutputRow& row) {
+        if (csv) csv->Write(row);
+        if (report) report->Write(row);
+      };
+    }
+    // The rows so far reach their files also when the run failed part-way; a write error
+    // (disk full …) is a RunError naming the file.
+    const auto close_outputs = [&](const std::string& closing_line) {
+      if (csv) csv->Close();
+      if (report) {
+        report->Close(closing_line);
+        report_file.flush();
+        if (!report_file) throw core::RunError("cannot write the report '" + options.report_path + "'");
+      }
     };
     if (options.model == "quaternion") {
       core::QuaternionOptions qo;
@@ -65,7 +79,7 @@ int RunRunCommand(const RunOptions& options) {
                                                         : core::ApparentMassRates::kLegacyMassFlux;
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
-      if (report) report->Close(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
+      close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
       PrintQuaternionRunSummary(std::cout, c, s);
       return failed ? 3 : 0;
     }
@@ -74,8 +88,8 @@ int RunRunCommand(const RunOptions& options) {
     lo.dt1_override = options.dt1;
     const legacy_euler::RunSummary s =
         legacy_euler::RunLegacy(c, lo, write_row);
-    if (report) report->Close(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
-                                                                          : "RUN ENDED BY CONSTRAINTS.");
+    close_outputs(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
+                                                              : "RUN ENDED BY CONSTRAINTS.");
     PrintRunSummary(std::cout, c, s);
     return s.reason == legacy_euler::EndReason::kError ? 3 : 0;
   } catch (const core::InputError& e) {

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -79,6 +81,72 @@ TEST(Integrators, DormandPrinceDenseOutputLandsOnRequestedTimes) {
   constexpr double kDenseOutputTolerance = 1e-8;
   EXPECT_LT(max_error, kDenseOutputTolerance);
   EXPECT_DOUBLE_EQ(stats.t_final, 10.0);
+}
+
+TEST(Integrators, DormandPrinceObserverReturningTrueStopsAtThatOutput) {
+  const Oscillator system;
+  DormandPrinceOptions options;
+  options.rtol = 1e-10;
+  options.atol = 1e-10;
+  DormandPrince54<Oscillator, Vec2> dp(system, options);
+  const std::vector<double> out = {0.25, 0.5, 0.75, 1.0};
+  std::vector<double> seen;
+  Vec2 observed = Vec2::Zero();
+  Vec2 x(1.0, 0.0);
+  const auto stats = dp.Integrate(0.0, &x, 10.0, out, [&](double t, const Vec2& y) -> bool {
+    seen.push_back(t);
+    observed = y;
+    return t >= 0.5;  // e.g. a row below the altitude floor
+  });
+  EXPECT_TRUE(stats.stopped_by_observer);
+  EXPECT_EQ(stats.t_final, 0.5);  // exactly the output time
+  EXPECT_EQ(seen, (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(x, observed);  // *x is the stopping output's state
+}
+
+/// The oscillator whose derivative refuses states with |x| > 1.05 (the exact |cos t| ≤ 1):
+/// a domain a large trial step leaves, as a tether table overrun at a stage past a taut event.
+struct DomainOscillator {
+  mutable int refusals = 0;
+  double refuse_after = std::numeric_limits<double>::infinity();  ///< [s] refuse every t past
+  void operator()(double t, const Vec2& x, Vec2& xdot) const {
+    if (std::abs(x(0)) > 1.05 || t > refuse_after) {
+      ++refusals;
+      throw std::runtime_error("outside the domain");
+    }
+    xdot << x(1), -x(0);
+  }
+  void Project(Vec2*) const {}
+};
+
+TEST(Integrators, DormandPrinceRejectsATrialTheDerivativeRefuses) {
+  const DomainOscillator system;
+  DormandPrinceOptions options;
+  options.rtol = 1e-10;
+  options.atol = 1e-10;
+  options.initial_step = 3.0;  // a first trial far beyond the domain
+  DormandPrince54<DomainOscillator, Vec2> dp(system, options);
+  Vec2 x(1.0, 0.0);
+  const auto stats = dp.Integrate(0.0, &x, 10.0, {}, [](double, const Vec2&) {});
+  EXPECT_GT(system.refusals, 0);
+  EXPECT_GT(stats.rejected_steps, 0);
+  constexpr double kTolerance = 1e-8;  // rtol 1e-10 over 10 s, as the dense-output test
+  EXPECT_NEAR(x(0), std::cos(10.0), kTolerance);
+}
+
+TEST(Integrators, DormandPrinceRethrowsARefusalThatPersists) {
+  DomainOscillator system;
+  system.refuse_after = 0.5;  // a failure of the solution itself, not of a trial
+  DormandPrinceOptions options;
+  DormandPrince54<DomainOscillator, Vec2> dp(system, options);
+  Vec2 x(1.0, 0.0);
+  try {
+    dp.Integrate(0.0, &x, 1.0, {}, [](double, const Vec2&) {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "outside the domain");  // the derivative's own error, not underflow
+  }
+  EXPECT_GT(dp.stats().accepted_steps, 0);  // the counts survive the throw
 }
 
 TEST(Integrators, DormandPrinceStopTimesAreHitExactly) {

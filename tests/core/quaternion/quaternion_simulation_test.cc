@@ -61,6 +61,37 @@ TEST(QuaternionSimulation, SampleRunsWithRk4AndDormandPrince) {
   EXPECT_GT(b[col::TENS], 0.0);
 }
 
+TEST(QuaternionSimulation, DormandPrinceRowsCostNoRestarts) {
+  // Rows every 1 ms against one row at the end: the rows come from the dense output, so the
+  // derivative evaluations stay nearly the same (the restarts the physics needs — reefing
+  // boundaries, inflation kinks, slack/taut events, the last row — are common to both).
+  Case c = io::ReadCases(kSampleDeck).at(0);
+  c.control.automatic_step = false;
+  c.control.dt1 = 0.001;
+  QuaternionOptions o;
+  o.integrator = QuaternionIntegrator::kDormandPrince54;
+  o.rtol = o.atol = 1e-6;
+  c.control.dtp = 1;
+  QuaternionRunSummary every_ms;
+  const std::vector<OutputRow> rows = RunRows(c, o, &every_ms);
+  c.control.dtp = std::round(c.control.ttt / c.control.dt1);
+  QuaternionRunSummary at_end;
+  const std::vector<OutputRow> end_rows = RunRows(c, o, &at_end);
+  ASSERT_EQ(end_rows.size(), 2u);
+  ASSERT_EQ(rows.size(), every_ms.rows);
+  EXPECT_EQ(every_ms.rows, 5001u);
+  // The acceptance of issue 7: ≤ 1.2× (restarting at every row cost ~10×).
+  constexpr double kMaxEvaluationRatio = 1.2;
+  EXPECT_LE(static_cast<double>(every_ms.rhs_evaluations),
+            kMaxEvaluationRatio * static_cast<double>(at_end.rhs_evaluations))
+      << every_ms.rhs_evaluations << " vs " << at_end.rhs_evaluations;
+  // Both end on the same integrated last row: the same state to the tolerance's scale
+  // (relative 1e-6 on ~100 m/s velocities, amplified by the stiff tether over 5 s).
+  constexpr double kVelocityAgreement = 1e-2;  // [m/s]
+  EXPECT_NEAR(rows.back()[col::ZPD], end_rows.back()[col::ZPD], kVelocityAgreement);
+  EXPECT_NEAR(rows.back()[col::ZD], end_rows.back()[col::ZD], kVelocityAgreement);
+}
+
 TEST(QuaternionSimulation, KirchhoffApparentMassRunsFromTheFirstStageBoundary) {
   // The sample's stage 1 starts at TOTR0 = T0: the İXPB difference at T0 must not reach into
   // the stage whose XPBDI is latched only at the next step start (it did, and the run stopped).

@@ -1,0 +1,135 @@
+// Tests the output path of tools/drogue/run_command.h: a run that fails part-way keeps every
+// row before the failure in its CSV (legacy: the torque-free top ends with INCONSISTENT
+// EQUATIONS; quaternion: a sink that throws), a write error exits 3 naming the file, and a
+// run without output files (rows not assembled) prints the same summary as one with them.
+#include "tools/drogue/run_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/io/read_case.h"
+#include "core/io/trajectory_csv.h"
+#include "core/models/error.h"
+#include "core/quaternion/quaternion_simulation.h"
+#include "legacy_euler/simulation.h"
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTopCase =
+    std::string(DROGUE_DATA_DIR) + "/validation/torque_free_top_intermediate_axis.toml";
+const std::string kSampleDeck = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck";
+
+std::string Temp(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_run_command_test";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::vector<std::string> ReadLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line + '\n');
+  return lines;
+}
+
+std::string CsvLine(const core::OutputRow& si, core::units::UnitSystem system) {
+  char buf[core::io::kMaxCsvLineChars];
+  return std::string(buf, core::io::FormatCsvLine(core::io::ToCaseUnits(si, system), buf));
+}
+
+int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
+  CLI::App app;
+  RunOptions options;
+  RegisterRunCommand(app, options);
+  args.insert(args.begin(), "run");
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  app.parse(args);
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int rc = RunRunCommand(options);
+  const std::string o = ::testing::internal::GetCapturedStdout();
+  const std::string e = ::testing::internal::GetCapturedStderr();
+  if (out != nullptr) *out = o;
+  if (err != nullptr) *err = e;
+  return rc;
+}
+
+TEST(RunCommand, FailedLegacyRunKeepsEveryRowBeforeTheFailure) {
+  const core::Case c = core::io::ReadCases(kTopCase).at(0);
+  std::vector<core::OutputRow> rows;
+  const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
+      c, legacy_euler::LegacyOptions{}, [&](const core::OutputRow& r) { rows.push_back(r); });
+  ASSERT_EQ(s.reason, legacy_euler::EndReason::kError);
+  ASSERT_NE(s.error.find("INCONSISTENT EQUATIONS"), std::string::npos) << s.error;
+  ASSERT_GT(rows.size(), 1u);
+
+  const std::string path = Temp("top_legacy.csv");
+  EXPECT_EQ(RunCli({kTopCase, "--model", "legacy", "-o", path}), 3);
+  const std::vector<std::string> lines = ReadLines(path);
+  ASSERT_EQ(lines.size(), rows.size() + 1);  // the header and every row before the failure
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(lines[i + 1], CsvLine(rows[i], c.units)) << "row " << i;
+  }
+}
+
+TEST(RunCommand, RowsBeforeAThrowingSinkAreKept) {
+  const core::Case c = core::io::ReadCases(kSampleDeck).at(0);
+  const std::string path = Temp("sample_throwing_sink.csv");
+  constexpr std::size_t kRowsBeforeFailure = 7;
+  std::vector<core::OutputRow> rows;
+  core::QuaternionRunSummary s;
+  {
+    core::io::TrajectoryCsvWriter csv(path, c.units);
+    s = core::RunQuaternion(c, core::QuaternionOptions{}, [&](const core::OutputRow& r) {
+      if (rows.size() == kRowsBeforeFailure) throw core::RunError("sink refuses the row");
+      csv.Write(r);
+      rows.push_back(r);
+    });
+    csv.Close();
+  }
+  EXPECT_EQ(s.reason, core::QuaternionEndReason::kError);
+  EXPECT_EQ(s.error, "sink refuses the row");
+  const std::vector<std::string> lines = ReadLines(path);
+  ASSERT_EQ(lines.size(), kRowsBeforeFailure + 1);
+  EXPECT_EQ(lines.back(), CsvLine(rows.back(), c.units));
+}
+
+TEST(RunCommand, WriteErrorExitsThreeNamingTheFile) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  std::string err;
+  EXPECT_EQ(RunCli({kSampleDeck, "--model", "quaternion", "-o", "/dev/full"}, nullptr, &err), 3);
+  EXPECT_NE(err.find("'/dev/full'"), std::string::npos) << err;
+}
+
+TEST(RunCommand, SummaryIsTheSameWithoutOutputFiles) {
+  // Without -o the runs get an empty sink and assemble no rows; what the summary reports
+  // (rows, peak TENS and its time, end, evaluations) must not depend on it.
+  const std::vector<std::vector<std::string>> modes = {
+      {"--model", "legacy"},
+      {"--model", "quaternion"},
+      {"--model", "quaternion", "--integrator", "dopri5"},
+  };
+  for (const auto& mode : modes) {
+    std::vector<std::string> with = {kSampleDeck, "-o", Temp("summary.csv")};
+    std::vector<std::string> without = {kSampleDeck};
+    with.insert(with.end(), mode.begin(), mode.end());
+    without.insert(without.end(), mode.begin(), mode.end());
+    std::string out_with, out_without;
+    ASSERT_EQ(RunCli(with, &out_with), 0);
+    ASSERT_EQ(RunCli(without, &out_without), 0);
+    EXPECT_EQ(out_with, out_without) << mode.back();
+    EXPECT_NE(out_with.find("peak TENS"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace drogue::tools
