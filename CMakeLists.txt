@@ -13,6 +13,17 @@ endif()
 
 option(DROGUE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DROGUE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DROGUE_FUZZ "Also build the libFuzzer harnesses (clang; see scripts/fuzz.sh)" OFF)
+option(DROGUE_TOML_HEADER_ONLY "Compile toml++ into drogue_io (sanitizer and fuzz builds)" OFF)
+if(DROGUE_FUZZ)
+  # Coverage for libFuzzer in every library the harnesses reach.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+set(DROGUE_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")
+if(DROGUE_SANITIZE)
+  add_compile_options(-fsanitize=${DROGUE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DROGUE_SANITIZE})
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)          # only ceres::Jet (header) is used

@@ -50,6 +50,10 @@ drogue_add_test(added_mass_test core/models/added_mass_test.cc)
 drogue_add_test(automatic_step_test core/models/automatic_step_test.cc)
 drogue_add_test(tether_spring_test core/models/tether_spring_test.cc)
 drogue_add_test(quaternion_jacobian_test core/quaternion/quaternion_jacobian_test.cc)
+drogue_add_test(cli_hardening_test tools/cli_hardening_test.cc drogue::tools)
+# It runs the program: the binary's path, and the program built first.
+target_compile_definitions(cli_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
+add_dependencies(cli_hardening_test drogue)
 
 # Install + find_package(drogue) from a consumer project (ctest -L package).
 add_subdirectory(package)
@@ -62,3 +66,4 @@ drogue_add_test(sampling_test core/sweep/sampling_test.cc drogue::sweep)
 drogue_add_test(sweep_runner_test core/sweep/sweep_runner_test.cc drogue::sweep)
 drogue_add_test(statistics_test core/sweep/statistics_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
+add_subdirectory(fuzz)

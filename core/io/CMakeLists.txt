@@ -3,14 +3,25 @@
 add_library(drogue_io
   case_fields.cc
   deck.cc
+  input_file.cc
+  output_paths.cc
   read_case.cc
   sweep_spec.cc
   text_report.cc
   toml_case.cc
+  toml_screen.cc
   trajectory_csv.cc
 )
 add_library(drogue::io ALIAS drogue_io)
 set_target_properties(drogue_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(drogue_io PUBLIC drogue::models drogue::output)
-target_link_libraries(drogue_io PRIVATE tomlplusplus::tomlplusplus)
+if(DROGUE_TOML_HEADER_ONLY)
+  # toml++'s parser compiled into our code (with its assertions unless NDEBUG), so that the
+  # sanitizers and libFuzzer see it: scripts/fuzz.sh and scripts/sanitize.sh.
+  get_target_property(_toml_inc tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(drogue_io SYSTEM PRIVATE ${_toml_inc})
+  target_compile_definitions(drogue_io PRIVATE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(drogue_io PRIVATE tomlplusplus::tomlplusplus)
+endif()
 target_compile_options(drogue_io PRIVATE ${DROGUE_WARNINGS})

@@ -173,6 +173,27 @@ bool IsOptionName(std::string_view name) {
   return std::find(kOptionNames.begin(), kOptionNames.end(), name) != kOptionNames.end();
 }
 
+std::string CheckTitle(std::string_view title) {
+  if (title.size() > kMaxTitleChars) {
+    return "is longer than " + std::to_string(kMaxTitleChars) + " characters (a deck's title card)";
+  }
+  for (std::size_t i = 0; i < title.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(title[i]);
+    if (byte < 0x20 || byte > 0x7e) {
+      return "has a character outside printable ASCII at position " + std::to_string(i + 1) +
+             " (a title is one line of a deck card)";
+    }
+  }
+  if (!title.empty() && title.back() == ' ') return "ends in a blank (a deck card drops them)";
+  return {};
+}
+
+std::string CheckMagnitude(double value) {
+  if (std::abs(value) <= kMaxCaseMagnitude) return {};
+  return "is beyond ±" + FormatNumber(kMaxCaseMagnitude) +
+         ", the largest magnitude a case number may have";
+}
+
 std::string CheckMessage(double value, Check check) {
   switch (check) {
     case Check::kAny: return {};

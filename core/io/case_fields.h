@@ -61,8 +61,23 @@ const ScalarField* FindScalarField(std::string_view name);
 /// The option flags (0/1 in a deck, booleans in TOML) under their 1974 names.
 bool IsOptionName(std::string_view name);
 
+/// Empty if |value| <= kMaxCaseMagnitude, else the reason. Both readers check every number.
+std::string CheckMagnitude(double value);
+
 /// Empty if `value` passes `check`, else the reason ("must be positive").
 std::string CheckMessage(double value, Check check);
+
+/// The longest title [characters]: the 80 columns of a deck's title card (item nn).
+inline constexpr std::size_t kMaxTitleChars = 80;
+
+/// Empty when `title` can be written in both formats and read back unchanged (printable
+/// ASCII, at most kMaxTitleChars, no trailing blank: a deck card drops them), else the reason.
+std::string CheckTitle(std::string_view title);
+
+/// The largest magnitude a case number may have, in boundary units: beyond every physical
+/// value of this program's cases (weights ~1e5 lbf, stiffnesses ~1e6 N/m, inertias ~1e7
+/// kg·m²), and small enough that products of two never overflow.
+inline constexpr double kMaxCaseMagnitude = 1e10;
 
 /// A number as messages show it: shortest form that reads back the same, e.g. "-5", "0.06".
 std::string FormatNumber(double value);

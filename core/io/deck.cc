@@ -11,6 +11,7 @@
 
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
+#include "core/io/input_file.h"
 
 namespace drogue::core::io {
 namespace {
@@ -106,6 +107,10 @@ class Deck {
       throw InputError(Where(card, item, field) + " (" + std::string(name) + "): '" +
                        std::string(Trim(text)) + "' " + why);
     }
+    if (const std::string large = CheckMagnitude(value); !large.empty()) {
+      throw InputError(Where(card, item, field) + " (" + std::string(name) + "): '" +
+                       std::string(Trim(text)) + "' " + large);
+    }
     return value;
   }
 
@@ -124,6 +129,16 @@ class Deck {
   std::string Prefix() const { return source_.empty() ? std::string{} : source_ + ": "; }
 
   void CheckCard(const Card& card) const {
+    for (std::size_t i = 0; i < card.text.size(); ++i) {
+      const auto byte = static_cast<unsigned char>(card.text[i]);
+      if (byte != '\t' && (byte < 0x20 || byte > 0x7e)) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(byte));
+        throw InputError(Prefix() + "card " + std::to_string(card.number) + ", column " +
+                         std::to_string(i + 1) + ": byte " + hex +
+                         "; a card holds printable ASCII only");
+      }
+    }
     if (card.text.find('\t') != std::string::npos) {
       throw InputError(Prefix() + "card " + std::to_string(card.number) +
                        ": tab character; a card is 80 columns of text, fields padded with blanks");
@@ -603,7 +618,9 @@ void CheckDeckable(const Case& c, std::size_t index) {
   if (c.decelerator->tether.constant) {
     throw InputError(which + " has a constant-stiffness tether (KS, CS); a deck gives load–strain arrays");
   }
-  if (c.title.size() > kCardColumns) throw InputError(which + ": title longer than 80 columns");
+  if (const std::string why = CheckTitle(c.title); !why.empty()) {
+    throw InputError(which + ": the title " + why);
+  }
 }
 
 std::vector<double> Values(Case& c, std::initializer_list<std::string_view> names) {
@@ -791,11 +808,7 @@ std::vector<Case> ParseDeck(std::string_view text, const std::string& source) {
 }
 
 std::vector<Case> ReadDeckFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the deck");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseDeck(text.str(), path);
+  return ParseDeck(ReadInputFile(path, "a deck"), path);
 }
 
 std::string WriteDeck(const std::vector<Case>& cases) {

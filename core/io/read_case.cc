@@ -2,9 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <system_error>
+#include <utility>
 
 #include "core/models/error.h"
 #include "core/io/deck.h"
+#include "core/io/output_paths.h"
 #include "core/io/toml_case.h"
 
 namespace drogue::core::io {
@@ -23,20 +26,20 @@ Format FormatOf(const std::string& path) {
 
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string() + ": cannot write");
+  if (!out) throw OutputError(path.string() + ": cannot open for writing");
   out << text;
-  if (!out) throw InputError(path.string() + ": write failed");
+  CheckWritten(out, path.string());
 }
 
 }  // namespace
 
-std::vector<Case> ReadCases(const std::string& path) {
+std::vector<Case> ReadCases(const std::string& path, const TomlReadOptions& options) {
   if (FormatOf(path) == Format::kDeck) return ReadDeckFile(path);
-  return {ReadTomlFile(path)};
+  return {ReadTomlFile(path, options)};
 }
 
-Case ReadCase(const std::string& path) {
-  std::vector<Case> cases = ReadCases(path);
+Case ReadCase(const std::string& path, const TomlReadOptions& options) {
+  std::vector<Case> cases = ReadCases(path, options);
   if (cases.size() != 1) {
     throw InputError(path + ": holds " + std::to_string(cases.size()) +
                      " stacked cases where one was expected");
@@ -45,27 +48,34 @@ Case ReadCase(const std::string& path) {
 }
 
 std::vector<std::string> WriteCases(const std::vector<Case>& cases, const std::string& path,
-                                    bool tables_csv) {
+                                    bool tables_csv, const std::vector<std::string>& inputs) {
   if (cases.empty()) throw InputError(path + ": no cases to write");
+  std::vector<std::pair<fs::path, std::string>> files;  // (path, text), all made before writing
   if (FormatOf(path) == Format::kDeck) {
-    WriteText(path, WriteDeck(cases));
-    return {path};
-  }
-  std::vector<std::string> written;
-  const fs::path target(path);
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    fs::path file = target;
-    if (i > 0) file.replace_filename(target.stem().string() + "-" + std::to_string(i + 1) + ".toml");
-    TomlWriteOptions options;
-    if (tables_csv) options.table_dir = file.stem().string() + "_tables";
-    const TomlOutput out = WriteTomlCase(cases[i], options);
-    for (const CsvFile& csv : out.csv_files) {
-      const fs::path csv_path = file.parent_path() / csv.relative_path;
-      fs::create_directories(csv_path.parent_path());
-      WriteText(csv_path, csv.text);
-      written.push_back(csv_path.string());
+    files.emplace_back(path, WriteDeck(cases));
+  } else {
+    const fs::path target(path);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      fs::path file = target;
+      if (i > 0) file.replace_filename(target.stem().string() + "-" + std::to_string(i + 1) + ".toml");
+      TomlWriteOptions options;
+      if (tables_csv) options.table_dir = file.stem().string() + "_tables";
+      TomlOutput out = WriteTomlCase(cases[i], options);
+      for (CsvFile& csv : out.csv_files) {
+        files.emplace_back(file.parent_path() / csv.relative_path, std::move(csv.text));
+      }
+      files.emplace_back(file, std::move(out.toml));
     }
-    WriteText(file, out.toml);
+  }
+  for (const auto& [file, text] : files) CheckOutputPath(file.string(), "-o", inputs);
+  std::vector<std::string> written;
+  for (const auto& [file, text] : files) {
+    if (file.has_parent_path()) {
+      std::error_code ec;
+      fs::create_directories(file.parent_path(), ec);
+      if (ec) throw OutputError(file.parent_path().string() + ": cannot create (" + ec.message() + ")");
+    }
+    WriteText(file, text);
     written.push_back(file.string());
   }
   return written;

@@ -14,6 +14,8 @@
 
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
+#include "core/io/input_file.h"
+#include "core/io/toml_screen.h"
 
 namespace drogue::core::io {
 namespace {
@@ -27,18 +29,32 @@ constexpr std::size_t kInflationNodes = 16;     // TTIP(16), SSP(16)
 constexpr double kLsclCoefficient = 0.10176;    // listing LSCLO = SQRT(LS*LS − .10176*DP*DP)
 constexpr int kWrittenDigits = 15;              // hides the ~1e-16 noise of SI round trips
 
+/// A TOML basic string: quotes, backslashes and control characters escaped, so that any
+/// title reads back as written (other characters are UTF-8, which TOML allows as is).
 std::string Quote(std::string_view s) {
   std::string out = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04X", static_cast<unsigned>(byte));
+      out += escaped;
+    } else {
+      out += ch;
+    }
   }
   return out + "\"";
 }
 
+/// Input text as a message quotes it: a short printable excerpt in double quotes.
+std::string QuotedExcerpt(std::string_view s) { return "\"" + Excerpt(s) + "\""; }
+
 /// A TOML node as messages show it.
 std::string Show(const toml::node& node) {
-  if (const auto* s = node.as_string()) return Quote(s->get());
+  if (const auto* s = node.as_string()) return QuotedExcerpt((s->get()));
   if (const auto* i = node.as_integer()) return std::to_string(i->get());
   if (const auto* f = node.as_floating_point()) return FormatNumber(f->get());
   if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
@@ -50,8 +66,10 @@ std::string Show(const toml::node& node) {
 /// Builds and throws the messages; knows the file name and the CSV base directory.
 class Context {
  public:
-  Context(std::string source, std::string base_dir)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+  Context(std::string source, std::string base_dir, bool allow_any_table_path)
+      : source_(std::move(source)),
+        base_dir_(std::move(base_dir)),
+        allow_any_table_path_(allow_any_table_path) {}
   [[noreturn]] void Fail(const std::string& key, const std::string& what,
                          const toml::node* node = nullptr) const {
     // "key[2] has …", "key: file …" attach to the key; anything else follows a blank.
@@ -63,10 +81,12 @@ class Context {
     throw InputError(message);
   }
   const std::string& base_dir() const { return base_dir_; }
+  bool allow_any_table_path() const { return allow_any_table_path_; }
 
  private:
   std::string source_;
   std::string base_dir_;
+  bool allow_any_table_path_;
 };
 
 /// One TOML table: typed getters that mark keys used, and a final check for unknown keys.
@@ -101,6 +121,7 @@ class Table {
     else if (const auto* f = node.as_floating_point()) v = f->get();
     else Fail(key, "= " + Show(node) + " is not a number", &node);
     if (!std::isfinite(v)) Fail(key, "= " + Show(node) + " is not a finite number", &node);
+    if (const std::string why = CheckMagnitude(v); !why.empty()) Fail(key, "= " + Show(node) + " " + why, &node);
     return v;
   }
   double Number(std::string_view key) { return ToNumber(key, Require(key)); }
@@ -203,9 +224,17 @@ std::vector<double> Axis(Table& t, std::string_view key) {
 /// Rows of numbers from a CSV file (blank and '#' lines skipped).
 std::vector<std::vector<double>> ReadCsv(const Table& t, std::string_view key, const toml::node& node,
                                          const std::string& relative, std::vector<int>* line_numbers) {
-  const fs::path path = fs::path(t.context().base_dir()) / relative;
-  std::ifstream in(path);
-  if (!in) t.Fail(key, "= " + Quote(relative) + ": cannot open " + path.string(), &node);
+  std::string path;
+  const std::string refused =
+      ResolveTablePath(t.context().base_dir(), relative, t.context().allow_any_table_path(), &path);
+  if (!refused.empty()) t.Fail(key, "= " + QuotedExcerpt((relative)) + ": refused: " + refused, &node);
+  std::string text_of_file;
+  try {
+    text_of_file = ReadInputFile(path, "the table file");
+  } catch (const InputError& e) {
+    t.Fail(key, "= " + QuotedExcerpt((relative)) + ": " + e.what(), &node);
+  }
+  std::istringstream in(text_of_file);
   std::vector<std::vector<double>> rows;
   int line_number = 0;
   for (std::string line; std::getline(in, line);) {
@@ -224,8 +253,8 @@ std::vector<std::vector<double>> ReadCsv(const Table& t, std::string_view key, c
       double v = 0;
       const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
       if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) {
-        t.Fail(key, ": " + relative + " line " + std::to_string(line_number) + ", column " +
-                        std::to_string(column) + ": '" + text + "' is not a finite number", &node);
+        t.Fail(key, ": " + Excerpt(relative) + " line " + std::to_string(line_number) + ", column " +
+                        std::to_string(column) + ": '" + Excerpt(text) + "' is not a finite number", &node);
       }
       row.push_back(v);
     }
@@ -253,11 +282,11 @@ std::vector<double> Grid(Table& t, std::string_view key, bool blocked, std::size
     std::vector<int> lines;
     const std::vector<std::vector<double>> rows = ReadCsv(t, key, node, s->get(), &lines);
     if (rows.size() != n_rows) {
-      t.Fail(key, ": " + s->get() + " has " + std::to_string(rows.size()) + " rows of values, expected " +
+      t.Fail(key, ": " + Excerpt(s->get()) + " has " + std::to_string(rows.size()) + " rows of values, expected " +
                       std::to_string(n_rows) + " (" + shape + ")", &node);
     }
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      check_row(rows[r], ": " + s->get() + " line " + std::to_string(lines[r]));
+      check_row(rows[r], ": " + Excerpt(s->get()) + " line " + std::to_string(lines[r]));
     }
     return out;
   }
@@ -496,10 +525,13 @@ Case ParseTable(const toml::table& root, const Context& context) {
   Case c;
   Table top(&root, "", context);
   c.title = top.String("title");
+  if (const std::string why = CheckTitle(c.title); !why.empty()) {
+    top.Fail("title", "= " + QuotedExcerpt((c.title)) + " " + why, top.Get("title"));
+  }
   const std::string units = top.String("units");
   if (units == "english") c.units = UnitSystem::kEnglish;
   else if (units == "metric") c.units = UnitSystem::kMetric;
-  else top.Fail("units", "= " + Quote(units) + " must be \"english\" or \"metric\"", top.Get("units"));
+  else top.Fail("units", "= " + QuotedExcerpt((units)) + " must be \"english\" or \"metric\"", top.Get("units"));
   c.print_tables = top.Bool("OPPRIN", false);
   c.plot = top.Bool("OPPLOT", false);
 
@@ -744,8 +776,10 @@ class Writer {
 
 }  // namespace
 
-Case ParseTomlCase(std::string_view text, const std::string& base_dir, const std::string& source) {
-  const Context context(source, base_dir);
+Case ParseTomlCase(std::string_view text, const std::string& base_dir, const std::string& source,
+                   const TomlReadOptions& options) {
+  const Context context(source, base_dir, options.allow_any_table_path);
+  ScreenTomlText(text, source);
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -757,12 +791,9 @@ Case ParseTomlCase(std::string_view text, const std::string& base_dir, const std
   return ParseTable(root, context);
 }
 
-Case ReadTomlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the TOML case");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseTomlCase(text.str(), fs::path(path).parent_path().string(), path);
+Case ReadTomlFile(const std::string& path, const TomlReadOptions& options) {
+  const std::string text = ReadInputFile(path, "a TOML case");
+  return ParseTomlCase(text, fs::path(path).parent_path().string(), path, options);
 }
 
 TomlOutput WriteTomlCase(const Case& c, const TomlWriteOptions& options) {

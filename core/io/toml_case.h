@@ -32,7 +32,8 @@
 /// Tables: axes are arrays of their used entries (strictly increasing). A forebody table
 /// (CCA …) is inline as [Mach k][roll i][α j], the deck's read order, or a string: a CSV
 /// file, path relative to the TOML file, one row per (Mach k, roll i) pair, Mach-major, of
-/// the α values; lines starting with '#' are comments. A decelerator table (CCAP …) is
+/// the α values; lines starting with '#' are comments. The path stays inside the TOML file's
+/// folder and names a regular file (TomlReadOptions lifts this). A decelerator table (CCAP …) is
 /// [α j][Mach i], inline or CSV (one row per α). Load–strain arrays have 8 entries; TTIP and
 /// SSP 2 to 16 (zero-padded to 16).
 ///
@@ -48,13 +49,20 @@
 
 namespace drogue::core::io {
 
-/// Reads a TOML case file.
-Case ReadTomlFile(const std::string& path);
+/// How a TOML case may name its CSV table files (core/io/input_file.h).
+struct TomlReadOptions {
+  /// Also accept absolute paths, paths out of the case's folder and non-regular files
+  /// (--allow-any-table-path). The size cap stays.
+  bool allow_any_table_path = false;
+};
+
+/// Reads a TOML case file (at most kMaxInputFileBytes).
+Case ReadTomlFile(const std::string& path, const TomlReadOptions& options = {});
 
 /// Parses TOML text. CSV table paths are resolved against `base_dir`; `source` (a file name)
-/// prefixes error messages.
+/// prefixes error messages. The text is screened first (core/io/toml_screen.h).
 Case ParseTomlCase(std::string_view text, const std::string& base_dir,
-                   const std::string& source = "");
+                   const std::string& source = "", const TomlReadOptions& options = {});
 
 /// How WriteTomlCase lays tables out.
 struct TomlWriteOptions {

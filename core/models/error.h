@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The two kinds of failure drogue reports. Messages name the card, item, field or table
+/// The kinds of failure drogue reports. Messages name the card, item, field or table
 /// and the offending value, so that a user can find and fix the input.
 
 #include <stdexcept>
@@ -15,6 +15,12 @@ struct InputError : std::runtime_error {
 /// A failure during a run: NaN in the state, a singular system, a lookup the model cannot
 /// serve. Rows written before the failure are kept.
 struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// An output that could not be written (a full disk, a directory that cannot be created, an
+/// output that would overwrite an input). Messages name the path.
+struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 

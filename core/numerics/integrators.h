@@ -29,10 +29,13 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "core/models/error.h"  // header-only: the run failure type
 
 namespace drogue::core {
 
@@ -193,7 +196,7 @@ class DormandPrince54 {
 
     while (t < t_end) {
       if (stats.accepted_steps + stats.rejected_steps > options_.max_steps) {
-        throw std::runtime_error("DormandPrince54: max_steps exceeded");
+        throw core::RunError("DormandPrince54: max_steps exceeded");
       }
       double t_target = t_end;
       if (next_stop < stop_times_.size() && stop_times_[next_stop] < t_target) {
@@ -209,7 +212,9 @@ class DormandPrince54 {
       if (h < options_.min_step) {
         // A trial the derivative refused all the way down: its failure is the run's.
         if (trial_failure) std::rethrow_exception(trial_failure);
-        throw std::runtime_error("DormandPrince54: step underflow");
+        // A run failure like any other (RunError): rows written so far are kept.
+        throw core::RunError("DormandPrince54: step underflow at T = " + std::to_string(t) +
+                             " s (h = " + std::to_string(h) + " s; the tolerances may be too tight)");
       }
 
       double err = std::numeric_limits<double>::infinity();

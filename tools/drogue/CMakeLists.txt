@@ -3,8 +3,10 @@ add_library(drogue_tools STATIC
   case_loading.cc
   compare_command.cc
   convert_command.cc
+  exit_codes.cc
   linearize_command.cc
   output_directory.cc
+  option_checks.cc
   plotting.cc
   run_command.cc
   run_summary.cc

@@ -5,13 +5,21 @@
 
 namespace drogue::tools {
 
-core::Case LoadCase(const std::string& path, int index) {
-  const std::vector<core::Case> cases = core::io::ReadCases(path);
+core::Case LoadCase(const std::string& path, int index, bool allow_any_table_path) {
+  core::io::TomlReadOptions options;
+  options.allow_any_table_path = allow_any_table_path;
+  const std::vector<core::Case> cases = core::io::ReadCases(path, options);
   if (index < 1 || static_cast<std::size_t>(index) > cases.size()) {
     throw core::InputError(path + ": case " + std::to_string(index) + " requested, the file has " +
                            std::to_string(cases.size()));
   }
   return cases[static_cast<std::size_t>(index - 1)];
+}
+
+void AddTablePathFlag(CLI::App* sub, bool* flag) {
+  sub->add_flag("--allow-any-table-path", *flag,
+                "TOML case: accept table files named by absolute paths, outside the case's "
+                "folder, or not regular files (the size limit stays)");
 }
 
 }  // namespace drogue::tools

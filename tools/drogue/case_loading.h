@@ -4,12 +4,18 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "core/models/case.h"
 
 namespace drogue::tools {
 
 /// The `index`-th (1-based) case of a deck (*.deck) or TOML case (*.toml); throws
 /// core::InputError naming the file and what is wrong.
-core::Case LoadCase(const std::string& path, int index = 1);
+/// `allow_any_table_path` lets a TOML case name table files anywhere (core/io/input_file.h).
+core::Case LoadCase(const std::string& path, int index = 1, bool allow_any_table_path = false);
+
+/// Registers --allow-any-table-path on `sub`, setting `*flag`.
+void AddTablePathFlag(CLI::App* sub, bool* flag);
 
 }  // namespace drogue::tools

@@ -6,16 +6,20 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
 #include "core/models/error.h"
+#include "core/io/output_paths.h"
 #include "core/io/trajectory_csv.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
 #include "tools/drogue/output_directory.h"
 #include "core/compare/comparison.h"
+#include "tools/drogue/exit_codes.h"
+#include "tools/drogue/option_checks.h"
 #include "tools/drogue/plotting.h"
 
 
@@ -48,18 +52,23 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
   CLI::App* sub = app.add_subcommand(
       "compare", "Run legacy and quaternion on one case; divergence and freeze-window report");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("-o,--output", options.output_dir,
                   "Output directory (created): legacy.csv, quaternion.csv, differences.csv, "
                   "report.txt, report.json, compare_*.png")
       ->capture_default_str();
   sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
-  sub->add_option("--t-end", options.t_end, "Compare up to T [s] instead of the case's TTT");
+  sub->add_option("--t-end", options.t_end, "Compare up to T [s] instead of the case's TTT")
+      ->check(FiniteNumber());
   sub->add_option("--rtol", options.rtol, "Reference DP5(4) relative tolerance")
+      ->check(PositiveFinite())
       ->capture_default_str();
   sub->add_option("--atol", options.atol, "Reference DP5(4) absolute tolerance (SI state)")
+      ->check(PositiveFinite())
       ->capture_default_str();
   sub->add_option("--error-factor", options.error_factor,
                   "The reference's error estimate reruns it this much looser")
+      ->check(NonNegativeFinite())
       ->capture_default_str();
   sub->add_option("--threshold", options.thresholds,
                   "KEY=VALUE agreement threshold (repeatable): attitude, decelerator_axis [deg], "
@@ -74,7 +83,8 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                 "Legacy trigonometry in double instead of the 1974 single precision");
   sub->add_option("--dt1", options.dt1,
                   "Legacy step DT1 [s] instead of the case's (to tell its step error from the "
-                  "formulation's)");
+                  "formulation's)")
+      ->check(PositiveFinite());
   sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
   sub->add_option("--epsi", options.epsi,
                   "Legacy freeze window EPSI (1 - |sin THEE| < EPSI) instead of the case's");
@@ -94,7 +104,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 
 int RunCompareCommand(const CompareOptions& options) {
   try {
-    core::Case c = LoadCase(options.case_path, options.case_index);
+    core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     core::compare::CheckConvertible(c);
     if (options.t_end) {
       if (!(*options.t_end > c.control.t0)) {
@@ -134,6 +144,12 @@ int RunCompareCommand(const CompareOptions& options) {
     }
     const fs::path dir(options.output_dir);
     CreateOutputDirectory(options.output_dir);
+    std::vector<std::string> inputs{options.case_path};
+    if (!options.exact_path.empty()) inputs.push_back(options.exact_path);
+    for (const char* name : {"legacy.csv", "legacy.csv.units", "quaternion.csv", "quaternion.csv.units",
+                             "report.txt", "report.json", "differences.csv"}) {
+      core::io::CheckOutputPath((dir / name).string(), "-o", inputs);
+    }
 
     core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
     core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
@@ -195,7 +211,9 @@ int RunCompareCommand(const CompareOptions& options) {
       core::compare::WriteJsonReport(j, ctx, d, exact_errors);
       std::ofstream csv(dir / "differences.csv");
       core::compare::WriteDifferencesCsv(csv, c.units, d, exact_errors);
-      if (!f || !j || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write the reports");
+      core::io::CheckWritten(f, (dir / "report.txt").string());
+      core::io::CheckWritten(j, (dir / "report.json").string());
+      core::io::CheckWritten(csv, (dir / "differences.csv").string());
     }
     if (!options.quiet) std::cout << text.str();
     std::cout << "wrote " << (dir / "report.txt").string() << ", report.json, differences.csv, "
@@ -226,12 +244,8 @@ int RunCompareCommand(const CompareOptions& options) {
       return 4;
     }
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue compare: " << e.what() << '\n';
-    return 2;
-  } catch (const core::RunError& e) {
-    std::cerr << "drogue compare: " << e.what() << '\n';
-    return 3;
+  } catch (...) {
+    return ReportFailure("drogue compare");
   }
 }
 

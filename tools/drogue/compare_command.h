@@ -40,6 +40,7 @@ namespace drogue::tools {
 /// Options of `drogue compare`.
 struct CompareOptions {
   std::string case_path;
+  bool allow_any_table_path = false;  ///< --allow-any-table-path
   std::string output_dir = "compare_out";
   int case_index = 1;              ///< which case of a stacked deck (1-based)
   std::optional<double> t_end;     ///< [s] compare up to here instead of TTT

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "core/models/error.h"
+#include "tools/drogue/case_loading.h"
+#include "tools/drogue/exit_codes.h"
 #include "core/io/read_case.h"
 
 namespace drogue::tools {
@@ -13,6 +15,7 @@ CLI::App* RegisterConvertCommand(CLI::App& app, ConvertOptions& options) {
       "convert", "Convert a case between a 1974 card deck (*.deck) and a TOML case (*.toml)");
   sub->add_option("input", options.input_path, "Case to read (*.deck or *.toml)")->required();
   sub->add_option("-o,--output", options.output_path, "Case to write (*.deck or *.toml)")->required();
+  AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_flag("--tables-csv", options.tables_csv,
                 "TOML output: write the forebody aerodynamic tables as CSV files in <stem>_tables/");
   return sub;
@@ -20,17 +23,16 @@ CLI::App* RegisterConvertCommand(CLI::App& app, ConvertOptions& options) {
 
 int RunConvertCommand(const ConvertOptions& options) {
   try {
-    const std::vector<core::Case> cases = core::io::ReadCases(options.input_path);
+    core::io::TomlReadOptions read_options;
+    read_options.allow_any_table_path = options.allow_any_table_path;
+    const std::vector<core::Case> cases = core::io::ReadCases(options.input_path, read_options);
     const std::vector<std::string> written =
-        core::io::WriteCases(cases, options.output_path, options.tables_csv);
+        core::io::WriteCases(cases, options.output_path, options.tables_csv,
+                             {options.input_path});
     for (const std::string& path : written) std::cout << "wrote " << path << '\n';
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue convert: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {  // file system errors
-    std::cerr << "drogue convert: " << e.what() << '\n';
-    return 2;
+  } catch (...) {
+    return ReportFailure("drogue convert");
   }
 }
 

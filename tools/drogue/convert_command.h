@@ -14,6 +14,7 @@ namespace drogue::tools {
 struct ConvertOptions {
   std::string input_path;   ///< *.deck or *.toml
   std::string output_path;  ///< *.deck or *.toml
+  bool allow_any_table_path = false;  ///< --allow-any-table-path
   bool tables_csv = false;  ///< TOML output: forebody tables as CSV files beside it
 };
 

@@ -11,6 +11,8 @@
 #include "core/models/automatic_step.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
+#include "tools/drogue/exit_codes.h"
+#include "tools/drogue/option_checks.h"
 #include "core/quaternion/quaternion_jacobian.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
@@ -47,8 +49,10 @@ CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
   CLI::App* sub = app.add_subcommand(
       "linearize", "Tangent-space Jacobian and modes of the full-physics quaternion model at T");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("--at", options.at, "Time T [s] in [T0, TTT] (the last output row <= T)")
-      ->required();
+      ->required()
+      ->check(FiniteNumber());
   sub->add_option("--model", options.model, "Formulation (only quaternion has a Jacobian)")
       ->check(CLI::IsMember({"quaternion"}));
   sub->add_option("-o,--output", options.csv_path, "Write the Jacobian as CSV (SI, tangent space)");
@@ -58,7 +62,7 @@ CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
 
 int RunLinearizeCommand(const LinearizeOptions& options) {
   try {
-    const core::Case c = LoadCase(options.case_path, options.case_index);
+    const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     const double t0 = c.control.t0, ttt = c.control.ttt;
     if (!(options.at >= t0 && options.at <= ttt)) {
       std::ostringstream m;
@@ -136,12 +140,8 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
       std::cout << "Jacobian written to " << options.csv_path << '\n';
     }
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue linearize: " << e.what() << '\n';
-    return 2;
-  } catch (const core::RunError& e) {
-    std::cerr << "drogue linearize: " << e.what() << '\n';
-    return 3;
+  } catch (...) {
+    return ReportFailure("drogue linearize");
   }
 }
 

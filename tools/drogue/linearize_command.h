@@ -17,6 +17,7 @@ namespace drogue::tools {
 /// Options of `drogue linearize`.
 struct LinearizeOptions {
   std::string case_path;
+  bool allow_any_table_path = false;  ///< --allow-any-table-path
   double at = 0;                     ///< [s] linearization time, in [T0, TTT]
   std::string model = "quaternion";  ///< only the quaternion formulation has a Jacobian
   std::string csv_path;              ///< Jacobian CSV; empty: printed

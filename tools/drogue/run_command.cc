@@ -3,14 +3,19 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "core/models/error.h"
+#include "core/io/output_paths.h"
 #include "core/io/text_report.h"
 #include "core/io/trajectory_csv.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/models/units.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
+#include "tools/drogue/exit_codes.h"
+#include "tools/drogue/option_checks.h"
 #include "tools/drogue/run_summary.h"
 
 namespace drogue::tools {
@@ -18,18 +23,22 @@ namespace drogue::tools {
 CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("--model", options.model, "Formulation")
       ->check(CLI::IsMember({"legacy", "quaternion"}));
   sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
   sub->add_option("--report", options.report_path, "1974 block report (text)");
-  sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)");
+  sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)")
+      ->check(PositiveFinite());
   sub->add_flag("--double-trig", options.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
   sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
   sub->add_option("--integrator", options.integrator, "Quaternion integrator")
       ->check(CLI::IsMember({"rk4", "dopri5"}));
-  sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance");
-  sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)");
+  sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance")
+      ->check(PositiveFinite());
+  sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)")
+      ->check(PositiveFinite());
   sub->add_option("--apparent-mass-rates", options.mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
       ->check(CLI::IsMember({"legacy", "kirchhoff"}));
@@ -38,7 +47,18 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
 
 int RunRunCommand(const RunOptions& options) {
   try {
-    const core::Case c = LoadCase(options.case_path, options.case_index);
+    const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
+    const std::vector<std::string> inputs{options.case_path};
+    if (!options.csv_path.empty()) {
+      core::io::CheckOutputPath(options.csv_path, "-o", inputs);
+      core::io::CheckOutputPath(options.csv_path + ".units", "-o (its units file)", inputs);
+    }
+    if (!options.report_path.empty()) {
+      core::io::CheckOutputPath(options.report_path, "--report", inputs);
+      if (options.report_path == options.csv_path) {
+        throw core::InputError("--report " + options.report_path + ": is also the -o output");
+      }
+    }
     std::unique_ptr<core::io::TrajectoryCsvWriter> csv;
     if (!options.csv_path.empty()) {
       csv = std::make_unique<core::io::TrajectoryCsvWriter>(options.csv_path, c.units);
@@ -47,25 +67,29 @@ int RunRunCommand(const RunOptions& options) {
     std::unique_ptr<core::io::TextReportWriter> report;
     if (!options.report_path.empty()) {
       report_file.open(options.report_path);
-      if (!report_file) throw core::InputError("cannot write the report '" + options.report_path + "'");
+      if (!report_file) {
+        throw core::OutputError(options.report_path + ": cannot open the report for writing");
+      }
       report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
     }
-    // No output file: an empty sink, so the runs do not assemble rows at all.
+    // No output file: an empty sink, so the runs do not assemble rows at all. A failed
+    // report write stops the run at once (OutputError, exit 5, naming the path).
     core::QuaternionRowSink write_row;
     if (csv || report) {
       write_row = [&](const core::OutputRow& row) {
         if (csv) csv->Write(row);
-        if (report) report->Write(row);
+        if (report) {
+          report->Write(row);
+          if (!report_file) throw core::OutputError(options.report_path + ": write failed");
+        }
       };
     }
-    // The rows so far reach their files also when the run failed part-way; a write error
-    // (disk full …) is a RunError naming the file.
+    // The rows so far reach their files also when the run failed part-way.
     const auto close_outputs = [&](const std::string& closing_line) {
       if (csv) csv->Close();
       if (report) {
         report->Close(closing_line);
-        report_file.flush();
-        if (!report_file) throw core::RunError("cannot write the report '" + options.report_path + "'");
+        core::io::CheckWritten(report_file, options.report_path);
       }
     };
     if (options.model == "quaternion") {
@@ -92,12 +116,8 @@ int RunRunCommand(const RunOptions& options) {
                                                               : "RUN ENDED BY CONSTRAINTS.");
     PrintRunSummary(std::cout, c, s);
     return s.reason == legacy_euler::EndReason::kError ? 3 : 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue run: " << e.what() << '\n';
-    return 2;
-  } catch (const core::RunError& e) {
-    std::cerr << "drogue run: " << e.what() << '\n';
-    return 3;
+  } catch (...) {
+    return ReportFailure("drogue run");
   }
 }
 

@@ -13,6 +13,7 @@ namespace drogue::tools {
 /// Options of `drogue run`.
 struct RunOptions {
   std::string case_path;
+  bool allow_any_table_path = false;  ///< --allow-any-table-path
   std::string model = "legacy";
   std::string csv_path;
   std::string report_path;

@@ -7,10 +7,13 @@
 #include <system_error>
 
 #include "core/models/error.h"
+#include "core/io/output_paths.h"
 #include "core/models/units.h"
 #include "tools/drogue/case_loading.h"
 #include "tools/drogue/output_directory.h"
 #include "core/compare/freeze_study.h"
+#include "tools/drogue/exit_codes.h"
+#include "tools/drogue/option_checks.h"
 #include "tools/drogue/plotting.h"
 
 namespace drogue::tools {
@@ -23,17 +26,26 @@ CLI::App* RegisterStudyCommand(CLI::App& app, StudyFreezeOptions& options) {
   CLI::App* sub = study->add_subcommand(
       "freeze", "Freeze-window error of the 1974 program over passage rate, EPSI and step");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
+  AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("-o,--output", options.output_dir, "Output directory (created)")
       ->capture_default_str();
   sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
   sub->add_option("--rates", options.rates_deg_s, "Initial pitch rates [deg/s], comma-separated")
-      ->delimiter(',');
-  sub->add_option("--epsi", options.epsi, "EPSI values, comma-separated")->delimiter(',');
-  sub->add_option("--dt1", options.dt1, "Legacy steps DT1 [s], comma-separated")->delimiter(',');
-  sub->add_option("--t-end", options.t_end, "Run up to T [s] instead of the case's TTT");
+      ->delimiter(',')
+      ->check(FiniteNumber());
+  sub->add_option("--epsi", options.epsi, "EPSI values, comma-separated")
+      ->delimiter(',')
+      ->check(FiniteNumber());
+  sub->add_option("--dt1", options.dt1, "Legacy steps DT1 [s], comma-separated")
+      ->delimiter(',')
+      ->check(PositiveFinite());
+  sub->add_option("--t-end", options.t_end, "Run up to T [s] instead of the case's TTT")
+      ->check(FiniteNumber());
   sub->add_option("--rtol", options.rtol, "Reference DP5(4) relative tolerance")
+      ->check(PositiveFinite())
       ->capture_default_str();
   sub->add_option("--atol", options.atol, "Reference DP5(4) absolute tolerance")
+      ->check(PositiveFinite())
       ->capture_default_str();
   sub->add_flag("--double-trig", options.double_trig, "Legacy trigonometry in double precision");
   sub->add_flag("--no-plots", options.no_plots, "Do not draw the plot");
@@ -43,7 +55,7 @@ CLI::App* RegisterStudyCommand(CLI::App& app, StudyFreezeOptions& options) {
 
 int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
   try {
-    core::Case c = LoadCase(options.case_path, options.case_index);
+    core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     core::compare::CheckConvertible(c);
     for (double e : options.epsi) {
       if (!(e >= 0 && e < 1)) {
@@ -62,6 +74,9 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     }
     const fs::path dir(options.output_dir);
     CreateOutputDirectory(options.output_dir);
+    for (const char* name : {"freeze_study.txt", "freeze_study.csv"}) {
+      core::io::CheckOutputPath((dir / name).string(), "-o", {options.case_path});
+    }
     core::compare::FreezeStudySweep sweep;
     for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::units::kRadianPerDegree);
     sweep.epsi = options.epsi;
@@ -82,9 +97,11 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     txt << text.str();
     std::ofstream csv(dir / "freeze_study.csv");
     core::compare::WriteFreezeStudyCsv(csv, rows, c.units);
+    core::io::CheckWritten(txt, (dir / "freeze_study.txt").string());
+    core::io::CheckWritten(csv, (dir / "freeze_study.csv").string());
     txt.close();
     csv.close();  // complete on disk before the plot script reads it
-    if (!txt || !csv) throw core::InputError("-o " + options.output_dir + ": cannot write");
+    if (!txt || !csv) throw core::OutputError("-o " + options.output_dir + ": cannot write");
     std::cout << text.str() << "wrote " << (dir / "freeze_study.csv").string()
               << ", freeze_study.txt\n";
     if (options.no_plots) return 0;
@@ -100,12 +117,8 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
       return 4;
     }
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue study freeze: " << e.what() << '\n';
-    return 2;
-  } catch (const core::RunError& e) {
-    std::cerr << "drogue study freeze: " << e.what() << '\n';
-    return 3;
+  } catch (...) {
+    return ReportFailure("drogue study freeze");
   }
 }
 

@@ -19,6 +19,7 @@ namespace drogue::tools {
 /// Options of `drogue study freeze`.
 struct StudyFreezeOptions {
   std::string case_path;
+  bool allow_any_table_path = false;  ///< --allow-any-table-path
   std::string output_dir = "study_freeze_out";
   int case_index = 1;
   std::vector<double> rates_deg_s;  ///< initial pitch rates [deg/s]; empty: the case's

@@ -1,3 +1,4 @@
+#include "tools/drogue/exit_codes.h"
 #include "tools/drogue/sweep_command.h"
 
 #include <unistd.h>
@@ -129,9 +130,8 @@ int RunSweepCommand(const SweepOptions& options) {
       return 3;
     }
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue sweep: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return ReportFailure("drogue sweep");
   }
 }
 

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -240,8 +241,11 @@ double Interp(const Table3& t, double alpha, double mach) {
     while (i + 2 < x.size() && v > x[i + 1]) ++i;
     return std::pair<std::size_t, double>{i, (v - x[i]) / (x[i + 1] - x[i])};
   };
-  const auto [j, fa] = seg(t.alpha, alpha);
-  const auto [k, fm] = seg(t.mach, mach);
+  // Plain variables, not structured bindings: a lambda may capture those only from C++20.
+  std::size_t j = 0, k = 0;
+  double fa = 0, fm = 0;
+  std::tie(j, fa) = seg(t.alpha, alpha);
+  std::tie(k, fm) = seg(t.mach, mach);
   auto at_mach = [&](std::size_t kk) { return t.at(0, j, kk) * (1 - fa) + t.at(0, j + 1, kk) * fa; };
   return at_mach(k) * (1 - fm) + at_mach(k + 1) * fm;
 }
@@ -352,6 +356,29 @@ TEST(BrokenDeck, ShortStackedCase) {
   std::vector<std::string> second = Lines(SecondCase());
   second.resize(3);
   ExpectError(ReadText(kSamplePath) + Join(second), {"deck ends at card 195 while reading item bb"});
+}
+TEST(BrokenDeck, ControlByteInTheTitle) {
+  // Was accepted, and `drogue convert` wrote it into TOML unescaped (unreadable).
+  std::string text = ReadText(kSamplePath);
+  text.replace(text.find("54-FT."), 1, "\x01");
+  ExpectError(text, {"column 1: byte 0x01; a card holds printable ASCII only"});
+}
+TEST(BrokenDeck, NonAsciiByteInAField) {
+  std::string text = ReadText(kSamplePath);
+  text.replace(text.find("   163300."), 1, "\xff");
+  ExpectError(text, {"byte 0xFF"});
+}
+TEST(BrokenDeck, HugeNumber) {
+  std::string text = ReadText(kSamplePath);
+  text.replace(text.find("   163300."), 10, "    1.E300");
+  ExpectError(text, {"(WT): '1.E300' is beyond ±10000000000"});
+}
+TEST(DeckWriter, RefusesATitleItCannotHold) {
+  Case c = ReadDeckFile(kSamplePath).at(0);
+  c.title = "TRAILING BLANK ";
+  EXPECT_THROW(WriteDeck({c}), InputError);
+  c.title = "NON-ASCII \xd0\x98";
+  EXPECT_THROW(WriteDeck({c}), InputError);
 }
 TEST(BrokenDeck, EmptyDeck) { ExpectError("", {"deck ends at card 0 while reading item a"}); }
 TEST(BrokenDeck, AlphaSlotsNot8Or16) {

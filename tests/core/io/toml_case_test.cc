@@ -260,34 +260,160 @@ TEST(BrokenToml, TetherWithoutDecelerator) {
 TEST(BrokenToml, InlineTableOfWrongShape) {
   ExpectError(Sample("  [0.55, 0.55],", "  [0.55],"), {"decelerator.aero.CCAP[1] has 1 values, expected 2"});
 }
+/// A copy of the sample case's folder in a fresh temporary directory (the case names its
+/// tables relative to its folder, which must hold them).
+std::string SampleFolderCopy(const std::string& name) {
+  const fs::path dir = fs::path(TempPath(name));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(kSampleDir + "/sample_54ft_drogue_tables", dir / "sample_54ft_drogue_tables");
+  return dir.string();
+}
+
+void ExpectErrorIn(const std::string& toml, const std::string& base_dir,
+                   std::initializer_list<const char*> parts, const TomlReadOptions& options = {}) {
+  try {
+    ParseTomlCase(toml, base_dir, "broken.toml", options);
+    ADD_FAILURE() << "no error; expected one mentioning " << *parts.begin();
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const char* part : parts) {
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
+  }
+}
+
+const std::string kCcaName = "\"sample_54ft_drogue_tables/CCA.csv\"";
+const std::string kSampleTitle = "title = \"54-FT. DROGUE DEPLOYMENT\"";
+
 TEST(BrokenToml, CsvWithTooFewRows) {
-  const std::string csv = TempPath("short.csv");
+  const std::string dir = SampleFolderCopy("short");
   std::string text = ReadText(kSampleDir + "/sample_54ft_drogue_tables/CCA.csv");
   text = text.substr(0, text.rfind("# AAM"));  // drop the last row
-  WriteText(csv, text);
-  ExpectError(Sample("\"sample_54ft_drogue_tables/CCA.csv\"", "\"" + csv + "\""),
-              {"forebody.aero.CCA", "has 11 rows of values, expected 12 (6 AAM × 2 PPHIE"});
+  WriteText(dir + "/short.csv", text);
+  ExpectErrorIn(Sample(kCcaName, "\"short.csv\""), dir,
+                {"forebody.aero.CCA", "has 11 rows of values, expected 12 (6 AAM × 2 PPHIE"});
 }
 TEST(BrokenToml, CsvRowOfWrongLength) {
-  const std::string csv = TempPath("narrow.csv");
+  const std::string dir = SampleFolderCopy("narrow");
   std::string text = ReadText(kSampleDir + "/sample_54ft_drogue_tables/CCN.csv");
   text.replace(text.find(",3.2,"), 5, ",");
-  WriteText(csv, text);
-  ExpectError(Sample("\"sample_54ft_drogue_tables/CCN.csv\"", "\"" + csv + "\""),
-              {"forebody.aero.CCN", "line 3 has 10 values, expected 11"});
+  WriteText(dir + "/narrow.csv", text);
+  ExpectErrorIn(Sample("\"sample_54ft_drogue_tables/CCN.csv\"", "\"narrow.csv\""), dir,
+                {"forebody.aero.CCN", "line 3 has 10 values, expected 11"});
 }
 TEST(BrokenToml, CsvBadCell) {
-  const std::string csv = TempPath("bad_cell.csv");
+  const std::string dir = SampleFolderCopy("bad_cell");
   std::string text = ReadText(kSampleDir + "/sample_54ft_drogue_tables/CCLM.csv");
   text.replace(text.find(",5.1,"), 5, ",x5.1,");
-  WriteText(csv, text);
-  ExpectError(Sample("\"sample_54ft_drogue_tables/CCLM.csv\"", "\"" + csv + "\""),
-              {"forebody.aero.CCLM", "line 3, column 2: 'x5.1' is not a finite number"});
+  WriteText(dir + "/bad_cell.csv", text);
+  ExpectErrorIn(Sample("\"sample_54ft_drogue_tables/CCLM.csv\"", "\"bad_cell.csv\""), dir,
+                {"forebody.aero.CCLM", "line 3, column 2: 'x5.1' is not a finite number"});
 }
 TEST(BrokenToml, CsvMissingFile) {
   ExpectError(Sample("\"sample_54ft_drogue_tables/CCY.csv\"", "\"nowhere/CCY.csv\""),
-              {"forebody.aero.CCY = \"nowhere/CCY.csv\": cannot open"});
+              {"forebody.aero.CCY = \"nowhere/CCY.csv\": refused: no such file"});
 }
+TEST(BrokenToml, HugeStiffnessIsRefusedAtReadTime) {
+  // Was accepted, and the run failed with an atmosphere-range message.
+  std::string text = ReadText(kSampleToml);
+  text = text.substr(0, text.find("[decelerator.aero]")) +
+         "[tether]\nLTO = 6.5\nDLTO = 0.01\nKS = 1e15\nCS = 500.0\n\n" + text.substr(text.find("[inflation]"));
+  ExpectError(text, {"tether.KS = 1e+15 is beyond ±10000000000"});
+}
+TEST(BrokenToml, HugeAltitudeIsRefusedAtReadTime) {
+  // Was accepted, and the run failed (exit 3, not 2) in the atmosphere.
+  ExpectError(Sample("Z = 19000.0", "Z = 1e308"), {"initial.Z = 1e+308 is beyond ±10000000000"});
+}
+
+// ---- table files stay inside the case's folder (issue 9, item 5) ----------------------
+
+TEST(TablePaths, AbsolutePathIsRefused) {
+  ExpectError(Sample(kCcaName, "\"/etc/passwd\""),
+              {"forebody.aero.CCA = \"/etc/passwd\": refused: an absolute path"});
+}
+TEST(TablePaths, PathLeavingTheFolderIsRefused) {
+  const std::string dir = SampleFolderCopy("leaving");
+  fs::create_directories(dir + "/sub/case");
+  // One level up (a sibling folder's tables) is inside; two levels up is out.
+  // (CCA is accepted: the reader goes on to CCN, which is not in sub/.)
+  ExpectErrorIn(Sample(kCcaName, "\"../sample_54ft_drogue_tables/CCA.csv\""), dir + "/sub",
+                {"forebody.aero.CCN", "no such file"});
+  ExpectErrorIn(Sample(kCcaName, "\"../../sample_54ft_drogue_tables/CCA.csv\""), dir + "/sub/case",
+                {"forebody.aero.CCA", "leaves the case's folder"});
+}
+TEST(TablePaths, SymbolicLinkOutOfTheFolderIsRefused) {
+  const std::string dir = SampleFolderCopy("link_out");
+  fs::create_symlink(fs::absolute(kSampleDir + "/sample_54ft_drogue_tables/CCA.csv"), dir + "/CCA.csv");
+  ExpectErrorIn(Sample(kCcaName, "\"CCA.csv\""), dir, {"forebody.aero.CCA", "leaves the case's folder"});
+}
+TEST(TablePaths, DirectoryIsRefused) {
+  ExpectError(Sample(kCcaName, "\"sample_54ft_drogue_tables\""),
+              {"forebody.aero.CCA", "not a regular file"});
+}
+TEST(TablePaths, DeviceIsBoundedWhenAllowed) {
+  // --allow-any-table-path: /dev/zero is read up to the size cap and refused there (it grew
+  // memory without bound).
+  TomlReadOptions any;
+  any.allow_any_table_path = true;
+  ExpectErrorIn(Sample(kCcaName, "\"/dev/zero\""), kSampleDir,
+                {"forebody.aero.CCA", "larger than 16 MiB"}, any);
+}
+TEST(TablePaths, AllowedAbsolutePathReads) {
+  TomlReadOptions any;
+  any.allow_any_table_path = true;
+  const std::string cca = fs::absolute(kSampleDir + "/sample_54ft_drogue_tables/CCA.csv").string();
+  const Case c = ParseTomlCase(Sample(kCcaName, "\"" + cca + "\""), kSampleDir, "abs.toml", any);
+  ExpectSameCase(c, ReadTomlFile(kSampleToml));
+}
+TEST(TablePaths, ErrorQuotesOnlyAShortPrintableExcerpt) {
+  const std::string dir = SampleFolderCopy("excerpt");
+  WriteText(dir + "/secret.csv", "root:x:0:0:root:/root:/bin/bash" + std::string(200, 'y') + "\x01\n");
+  try {
+    ParseTomlCase(Sample(kCcaName, "\"secret.csv\""), dir, "t.toml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find(std::string(50, 'y')), std::string::npos) << message;
+    EXPECT_EQ(message.find('\x01'), std::string::npos) << message;
+    EXPECT_NE(message.find("…"), std::string::npos) << message;
+  }
+}
+
+// ---- text the TOML library never sees (issue 9, item 7) --------------------------------
+
+TEST(TomlScreen, NulAfterBracketIsRefusedWithLineAndColumn) {
+  ExpectError(std::string("title = \"x\"\n[\0", 14), {"line 2, column 2: control byte 0x00"});
+}
+TEST(TomlScreen, BareCyrillicIsRefused) {
+  ExpectError("title = \"x\"\nunits = И\n", {"line 2, column 9: a non-ASCII character outside"});
+}
+TEST(TomlScreen, InvalidUtf8IsRefused) {
+  ExpectError("title = \"\xff\"\n", {"line 1, column 10: byte 0xFF is not valid UTF-8"});
+}
+TEST(TomlScreen, NonAsciiInStringsAndCommentsPasses) {
+  // These reach the title check, past the screen.
+  ExpectError(Sample(kSampleTitle, "title = \"И\"  # И '''\n# \"И"),
+              {"title = \"\\xD0\\x98\" has a character outside printable ASCII"});
+  ExpectError(Sample(kSampleTitle, "title = '''a\"\"И'''"),
+              {"title = \"a\"\"\\xD0\\x98\" has a character"});
+}
+
+// ---- titles convert both ways (issue 9, item 6) ----------------------------------------
+
+TEST(Titles, ControlCharacterIsRefusedAtReadTime) {
+  ExpectError(Sample(kSampleTitle, "title = \"A\\u0001B\""),
+              {"title = \"A\\x01B\" has a character outside printable ASCII at position 2"});
+}
+TEST(Titles, QuotesAndBackslashesRoundTrip) {
+  Case c = ReadTomlFile(kSampleToml);
+  c.title = "A \"QUOTED\" \\ TITLE # 'X' \"\"\"";
+  const Case back = ParseTomlCase(WriteTomlCase(c).toml, kSampleDir, "back.toml");
+  ExpectSameCase(back, c);
+  const Case via_deck = ParseDeck(WriteDeck({c})).at(0);
+  EXPECT_EQ(via_deck.title, c.title);
+}
+
 TEST(BrokenToml, SimplifiedEquationsWithOffsets) {
   ExpectError(Sample("OPOS = true", "OPOS = false"), {"forebody.OPOS = false but XBAR = -2"});
 }

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/models/error.h"
+
 #include "core/quaternion/tethered_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/quaternion/quat_test_util.h"
@@ -54,6 +56,17 @@ TEST(Integrators, Rk4FollowsGivenSchedule) {
   // Largest step 0.6: RK4 local error ~h⁵/120 ≈ 6e-4·…; 1e-3 bounds the 1 s error.
   constexpr double kScheduleAccuracy = 1e-3;
   EXPECT_NEAR(x(0), std::cos(1.0), kScheduleAccuracy);
+}
+
+TEST(Integrators, DormandPrinceStepUnderflowIsARunError) {
+  // A NaN tolerance rejects every step until the step underflows: that is a run failure
+  // (core::RunError, rows kept), not a bare std::runtime_error that aborts the program.
+  const Oscillator system;
+  DormandPrinceOptions options;
+  options.rtol = std::nan("");
+  DormandPrince54<Oscillator, Vec2> dp(system, options);
+  Vec2 x(1.0, 0.0);
+  EXPECT_THROW(dp.Integrate(0.0, &x, 1.0, {}, [](double, const Vec2&) {}), core::RunError);
 }
 
 TEST(Integrators, DormandPrinceDenseOutputLandsOnRequestedTimes) {

@@ -1,0 +1,151 @@
+#include "core/io/toml_screen.h"
+
+#include <cstddef>
+#include <cstdio>
+
+#include "core/models/error.h"
+
+namespace drogue::core::io {
+namespace {
+
+/// Length of the valid UTF-8 sequence at text[i] (2–4), or 0 when it is not one (overlong
+/// forms, surrogates and code points above U+10FFFF are invalid).
+std::size_t Utf8Length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xbf;  // the allowed range of the second byte
+  if (b0 >= 0xc2 && b0 <= 0xdf) {
+    n = 2;
+  } else if (b0 >= 0xe0 && b0 <= 0xef) {
+    n = 3;
+    if (b0 == 0xe0) lo = 0xa0;  // overlong
+    if (b0 == 0xed) hi = 0x9f;  // surrogates
+  } else if (b0 >= 0xf0 && b0 <= 0xf4) {
+    n = 4;
+    if (b0 == 0xf0) lo = 0x90;  // overlong
+    if (b0 == 0xf4) hi = 0x8f;  // above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xbf) return 0;
+  }
+  return n;
+}
+
+enum class Where { kBare, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral };
+
+bool StartsWith(std::string_view text, std::size_t i, std::string_view s) {
+  return text.substr(i, s.size()) == s;
+}
+
+/// Whether the backslash at text[i] escapes a printable ASCII character (skipped with it);
+/// anything else is left to the screen and to toml++.
+bool EscapesAscii(std::string_view text, std::size_t i) {
+  if (i + 1 >= text.size()) return false;
+  const auto next = static_cast<unsigned char>(text[i + 1]);
+  return next >= 0x20 && next < 0x7f;
+}
+
+}  // namespace
+
+void ScreenTomlText(std::string_view text, const std::string& source) {
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  const auto fail = [&](std::size_t i, const std::string& what) {
+    throw InputError((source.empty() ? "" : source + ": ") + "line " + std::to_string(line) +
+                     ", column " + std::to_string(i - line_start + 1) + ": " + what);
+  };
+  const auto hex = [&](std::size_t i) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[i])));
+    return std::string(buf);
+  };
+  Where where = Where::kBare;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const char ch = text[i];
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n') {
+      // A newline ends a comment; in a one-line string it is an error toml++ reports.
+      if (where == Where::kComment || where == Where::kBasic || where == Where::kLiteral) {
+        where = Where::kBare;
+      }
+      ++i;
+      ++line;
+      line_start = i;
+      continue;
+    }
+    if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
+      fail(i, "control byte " + hex(i) + " (TOML text may hold only tab, LF and CR)");
+    }
+    if (byte >= 0x80) {
+      const std::size_t n = Utf8Length(text, i);
+      if (n == 0) fail(i, "byte " + hex(i) + " is not valid UTF-8");
+      if (where == Where::kBare) {
+        fail(i, "a non-ASCII character outside a string or comment (keys and values are ASCII "
+                "unless quoted)");
+      }
+      i += n;
+      continue;
+    }
+    switch (where) {
+      case Where::kBare:
+        if (ch == '#') {
+          where = Where::kComment;
+        } else if (StartsWith(text, i, "\"\"\"")) {
+          where = Where::kMultiBasic;
+          i += 3;
+          continue;
+        } else if (StartsWith(text, i, "'''")) {
+          where = Where::kMultiLiteral;
+          i += 3;
+          continue;
+        } else if (ch == '"') {
+          where = Where::kBasic;
+        } else if (ch == '\'') {
+          where = Where::kLiteral;
+        }
+        break;
+      case Where::kComment:
+        break;
+      case Where::kBasic:
+        if (ch == '\\') {
+          if (EscapesAscii(text, i)) ++i;  // skip the escaped character
+        } else if (ch == '"') {
+          where = Where::kBare;
+        }
+        break;
+      case Where::kLiteral:
+        if (ch == '\'') where = Where::kBare;
+        break;
+      case Where::kMultiBasic:
+      case Where::kMultiLiteral: {
+        const char quote = where == Where::kMultiBasic ? '"' : '\'';
+        if (where == Where::kMultiBasic && ch == '\\') {
+          if (EscapesAscii(text, i)) ++i;
+          break;
+        }
+        if (ch == quote) {
+          // Three to five quotes close the string (up to two belong to it).
+          std::size_t run = 0;
+          while (i + run < text.size() && text[i + run] == quote && run < 5) ++run;
+          if (run >= 3) {
+            where = Where::kBare;
+            i += run;
+            continue;
+          }
+          i += run;
+          continue;
+        }
+        break;
+      }
+    }
+    ++i;
+  }
+}
+
+}  // namespace drogue::core::io

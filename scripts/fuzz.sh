@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Long libFuzzer runs of the case readers under ASan/UBSan (clang), toml++ compiled in with
+# its assertions on.
+# Usage: scripts/fuzz.sh [deck|toml|all] [LIBFUZZER OPTIONS…]
+#   e.g. scripts/fuzz.sh all -runs=1000000      scripts/fuzz.sh toml -max_total_time=600
+# Corpora grow in build-fuzz/corpus/<harness>/ (seeded from data/ and tests/fuzz/corpus/);
+# a finding is written as build-fuzz/crash-* and the script exits non-zero.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh >/dev/null
+bash scripts/install-fuzz-deps.sh >/dev/null
+which="${1:-all}"
+shift || true
+options=("$@")
+[ ${#options[@]} -eq 0 ] && options=(-max_total_time=60)
+shared_dir="$(cd .. && pwd)/shared"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DDROGUE_FUZZ=ON -DDROGUE_TOML_HEADER_ONLY=ON \
+  -DDROGUE_SANITIZE=address,undefined -DDROGUE_BUILD_BENCHMARKS=OFF \
+  -DDROGUE_SHARED_DIR="${shared_dir}" "${launcher[@]}" >/dev/null
+harnesses=()
+case "$which" in
+  deck) harnesses=(deck_fuzzer) ;;
+  toml) harnesses=(toml_case_fuzzer) ;;
+  all) harnesses=(deck_fuzzer toml_case_fuzzer) ;;
+  *) echo "usage: $0 [deck|toml|all] [libFuzzer options]" >&2; exit 2 ;;
+esac
+cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]}"
+for h in "${harnesses[@]}"; do
+  ext=.deck; seeds=tests/fuzz/corpus/deck
+  [ "$h" = toml_case_fuzzer ] && ext=.toml && seeds=tests/fuzz/corpus/toml
+  corpus="build-fuzz/corpus/$h"
+  mkdir -p "$corpus"
+  find data -name "*$ext" -exec cp -n {} "$corpus/" \;
+  cp -n "$seeds"/* "$corpus/" 2>/dev/null || true
+  echo "== $h ${options[*]}"
+  (cd build-fuzz && "./tests/fuzz/$h" "${options[@]}" "corpus/$h")
+done

@@ -1,0 +1,203 @@
+// Tests the drogue program end to end on bad use (issue 9): outputs that cannot be written
+// or would overwrite the case, non-finite options, parse errors, a directory as the case.
+// Each test runs the built program (DROGUE_EXE) and checks its exit code and message.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tools/drogue/exit_codes.h"
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSampleDeck = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck";
+const std::string kSampleToml = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml";
+const std::string kFreeTumble =
+    std::string(DROGUE_DATA_DIR) + "/cases/free_tumble_through_vertical.toml";
+
+struct Result {
+  int code = -1;       ///< exit code, or 128 + signal
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs `drogue ARGS` through the shell (`prefix` runs first, e.g. a ulimit).
+Result Drogue(const std::string& args, const std::string& prefix = "") {
+  const std::string command = prefix + " '" + std::string(DROGUE_EXE) + "' " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(("sh -c \"" + command + "\"").c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_cli_hardening_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool Mentions(const Result& r, const std::string& part) {
+  return r.output.find(part) != std::string::npos;
+}
+
+// ---- outputs (issue 9, item 1) ---------------------------------------------------------
+
+TEST(CliOutputs, DeviceAsCsvOutputIsRefusedNamingIt) {
+  // Was: exit 0, nothing written, /dev/full.units created (as root).
+  fs::remove("/dev/full.units");
+  const Result r = Drogue("run '" + kSampleDeck + "' -o /dev/full");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "/dev/full")) << r.output;
+  EXPECT_FALSE(fs::exists("/dev/full.units"));
+}
+
+TEST(CliOutputs, DeviceAsReportIsRefusedNamingIt) {
+  const Result r = Drogue("run '" + kSampleDeck + "' --report /dev/full");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "--report /dev/full")) << r.output;
+}
+
+TEST(CliOutputs, ReportWriteFailureExitsNonZeroNamingThePath) {
+  // A file-size limit of 4 KiB makes the report's writes fail part-way (EFBIG, SIGXFSZ
+  // ignored) on an ordinary file: the run stops, the path is named, the exit code says so.
+  const fs::path report = TempDir("efbig") / "report.txt";
+  const Result r = Drogue("run '" + kSampleDeck + "' --report '" + report.string() + "'",
+                          "trap '' XFSZ; ulimit -f 4;");
+  EXPECT_EQ(r.code, kExitOutput) << r.output;
+  EXPECT_TRUE(Mentions(r, report.string() + ": write failed")) << r.output;
+  EXPECT_GT(fs::file_size(report), 0u);  // what was written before the failure is kept
+}
+
+TEST(CliOutputs, CsvWriteFailureExitsNonZeroNamingThePath) {
+  // The checked trajectory CSV writer (branch `output`) under the same file-size limit.
+  const fs::path csv = TempDir("efbig_csv") / "out.csv";
+  const Result r = Drogue("run '" + kSampleDeck + "' -o '" + csv.string() + "'",
+                          "trap '' XFSZ; ulimit -f 16;");
+  EXPECT_NE(r.code, kExitOk) << r.output;
+  EXPECT_TRUE(Mentions(r, csv.string())) << r.output;
+}
+
+TEST(CliOutputs, RunNeverOverwritesItsCase) {
+  const fs::path dir = TempDir("overwrite");
+  const fs::path deck = dir / "case.deck";
+  fs::copy_file(kSampleDeck, deck);
+  const std::string before = ReadText(deck);
+  for (const char* option : {"-o", "--report"}) {
+    const Result r = Drogue("run '" + deck.string() + "' " + option + " '" + deck.string() + "'");
+    EXPECT_EQ(r.code, kExitInput) << option << ": " << r.output;
+    EXPECT_TRUE(Mentions(r, "is the input")) << r.output;
+  }
+  // Through a hard link too: the same file by another name.
+  fs::create_hard_link(deck, dir / "link.csv");
+  const Result r = Drogue("run '" + deck.string() + "' -o '" + (dir / "link.csv").string() + "'");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_EQ(ReadText(deck), before);
+}
+
+TEST(CliOutputs, ConvertNeverOverwritesItsInput) {
+  const fs::path dir = TempDir("convert");
+  const fs::path deck = dir / "case.deck";
+  fs::copy_file(kSampleDeck, deck);
+  const std::string before = ReadText(deck);
+  const Result r = Drogue("convert '" + deck.string() + "' -o '" + deck.string() + "'");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "is the input")) << r.output;
+  EXPECT_EQ(ReadText(deck), before);
+}
+
+TEST(CliOutputs, CompareAndStudyNeverOverwriteTheirCase) {
+  const fs::path dir = TempDir("compare");
+  const fs::path toml = dir / "case.toml";
+  fs::copy_file(kFreeTumble, toml);
+  const std::string before = ReadText(toml);
+  fs::create_symlink(toml, dir / "report.txt");
+  const Result c = Drogue("compare '" + toml.string() + "' -o '" + dir.string() + "' --no-plots -q");
+  EXPECT_EQ(c.code, kExitInput) << c.output;
+  EXPECT_TRUE(Mentions(c, "is the input")) << c.output;
+  fs::remove(dir / "report.txt");
+  fs::create_symlink(toml, dir / "freeze_study.csv");
+  const Result s = Drogue("study freeze '" + toml.string() + "' -o '" + dir.string() + "' --no-plots");
+  EXPECT_EQ(s.code, kExitInput) << s.output;
+  EXPECT_TRUE(Mentions(s, "is the input")) << s.output;
+  EXPECT_EQ(ReadText(toml), before);
+}
+
+// ---- options and exceptions (issue 9, item 3) ------------------------------------------
+
+TEST(CliOptions, NonFiniteTolerancesAreRefused) {
+  // Was: SIGABRT (exit 134) from an uncaught DP5(4) step underflow.
+  for (const char* option : {"--rtol nan", "--atol nan", "--rtol -1", "--atol inf"}) {
+    const Result r = Drogue("run '" + kSampleDeck + "' --model quaternion --integrator dopri5 " + option);
+    EXPECT_EQ(r.code, kExitInput) << option << ": " << r.output;
+    EXPECT_TRUE(Mentions(r, "positive finite number")) << r.output;
+  }
+}
+
+TEST(CliOptions, InfiniteStepIsRefused) {
+  // Was: "altitude -inf" from the atmosphere.
+  const Result r = Drogue("run '" + kSampleDeck + "' --dt1 inf");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "--dt1")) << r.output;
+}
+
+TEST(CliOptions, StudyRatesMustBeFinite) {
+  // Was: the study ran and printed a "nan" row.
+  const Result r = Drogue("study freeze '" + kFreeTumble + "' --rates 10,nan --no-plots -o '" +
+                          TempDir("study").string() + "'");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "--rates")) << r.output;
+}
+
+TEST(CliOptions, ParseErrorsExitWithTheDocumentedCode) {
+  // Were CLI11's own codes 104–109.
+  for (const std::string& args : {std::string("run"), std::string("run x.deck --no-such-option"),
+                                  std::string("run x.deck --case zero"), std::string("bogus")}) {
+    const Result r = Drogue(args);
+    EXPECT_EQ(r.code, kExitInput) << args << ": " << r.output;
+  }
+  EXPECT_EQ(Drogue("--help").code, kExitOk);
+}
+
+// ---- messages (issue 9, item 9) --------------------------------------------------------
+
+TEST(CliMessages, DirectoryAsTheCase) {
+  // Was: "deck ends at card 0".
+  const fs::path dir = TempDir("dir_case") / "case.deck";
+  fs::create_directories(dir);
+  const Result r = Drogue("run '" + dir.string() + "'");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "is a directory")) << r.output;
+}
+
+TEST(CliMessages, HugeAltitudeIsBadInput) {
+  // Was: exit 3 (a run failure in the atmosphere) for a value that is bad input.
+  const fs::path dir = TempDir("huge_z");
+  std::string text = ReadText(kFreeTumble);
+  text.replace(text.find("Z = 19000.0"), 11, "Z = 1e308");
+  std::ofstream(dir / "z.toml") << text;
+  const Result r = Drogue("run '" + (dir / "z.toml").string() + "'");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "initial.Z")) << r.output;
+}
+
+}  // namespace
+}  // namespace drogue::tools

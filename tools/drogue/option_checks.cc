@@ -1,0 +1,42 @@
+#include "tools/drogue/option_checks.h"
+
+#include <cmath>
+#include <string>
+
+namespace drogue::tools {
+namespace {
+
+/// A validator that reads the option's text as a double and applies `ok`.
+template <class Predicate>
+CLI::Validator NumberCheck(const std::string& description, Predicate ok) {
+  return CLI::Validator(
+      [description, ok](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value)) return "'" + text + "' is not a number";
+        if (!ok(value)) return "'" + text + "' is not " + description;
+        return {};
+      },
+      description);
+}
+
+}  // namespace
+
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator v =
+      NumberCheck("a finite number", [](double x) { return std::isfinite(x); });
+  return v;
+}
+
+const CLI::Validator& PositiveFinite() {
+  static const CLI::Validator v =
+      NumberCheck("a positive finite number", [](double x) { return std::isfinite(x) && x > 0; });
+  return v;
+}
+
+const CLI::Validator& NonNegativeFinite() {
+  static const CLI::Validator v = NumberCheck(
+      "a non-negative finite number", [](double x) { return std::isfinite(x) && x >= 0; });
+  return v;
+}
+
+}  // namespace drogue::tools
