@@ -50,6 +50,20 @@ bool EscapesAscii(std::string_view text, std::size_t i) {
   return next >= 0x20 && next < 0x7f;
 }
 
+/// Whether text[i] is the first character of its line but blanks.
+bool AtLineStart(std::string_view text, std::size_t line_start, std::size_t i) {
+  for (std::size_t k = line_start; k < i; ++k) {
+    if (text[k] != ' ' && text[k] != '\t') return false;
+  }
+  return true;
+}
+
+/// A bare-key character or a quote: what may follow the "[" of a table header.
+bool StartsKey(char ch) {
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+         ch == '_' || ch == '-' || ch == '"' || ch == '\'';
+}
+
 }  // namespace
 
 void ScreenTomlText(std::string_view text, const std::string& source) {
@@ -94,6 +108,18 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     }
     switch (where) {
       case Where::kBare:
+        if (ch == '[' && AtLineStart(text, line_start, i)) {
+          // toml++ 3.3.0 asserts in parse_key() when a table header's first character is
+          // neither a bare-key character nor a quote ("[+", "[\0"); a line starting with
+          // "[" must go on with one (an array row such as "[+1, 2]" is refused with it).
+          std::size_t k = i + 1;
+          if (k < text.size() && text[k] == '[') ++k;
+          while (k < text.size() && (text[k] == ' ' || text[k] == '\t')) ++k;
+          if (k >= text.size() || !StartsKey(text[k])) {
+            fail(k, "a line starting with '[' must go on with a key (letters, digits, '_', '-') "
+                    "or a quoted key");
+          }
+        }
         if (ch == '#') {
           where = Where::kComment;
         } else if (StartsWith(text, i, "\"\"\"")) {

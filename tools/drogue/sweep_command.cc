@@ -1,4 +1,3 @@
-#include "tools/drogue/exit_codes.h"
 #include "tools/drogue/sweep_command.h"
 
 #include <unistd.h>
@@ -15,6 +14,7 @@
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
+#include "tools/drogue/exit_codes.h"
 #include "tools/drogue/output_directory.h"
 
 namespace drogue::tools {

@@ -385,6 +385,11 @@ TEST(TablePaths, ErrorQuotesOnlyAShortPrintableExcerpt) {
 TEST(TomlScreen, NulAfterBracketIsRefusedWithLineAndColumn) {
   ExpectError(std::string("title = \"x\"\n[\0", 14), {"line 2, column 2: control byte 0x00"});
 }
+TEST(TomlScreen, HeaderWithoutAKeyIsRefused) {
+  // Found by libFuzzer (input "[+"): another toml++ 3.3.0 assertion in parse_key().
+  ExpectError("[+", {"line 1, column 2: a line starting with '[' must go on with a key"});
+  ExpectError("[[ \x01", {"line 1, column 4"});
+}
 TEST(TomlScreen, BareCyrillicIsRefused) {
   ExpectError("title = \"x\"\nunits = И\n", {"line 2, column 9: a non-ASCII character outside"});
 }
