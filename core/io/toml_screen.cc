@@ -79,6 +79,7 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     return std::string(buf);
   };
   Where where = Where::kBare;
+  std::size_t array_depth = 0;  // open '[' of array values (not of table headers)
   std::size_t i = 0;
   while (i < text.size()) {
     const char ch = text[i];
@@ -108,7 +109,10 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     }
     switch (where) {
       case Where::kBare:
-        if (ch == '[' && AtLineStart(text, line_start, i)) {
+        if (ch == ']' && array_depth > 0) --array_depth;
+        if (ch == '[' && (array_depth > 0 || !AtLineStart(text, line_start, i))) {
+          ++array_depth;  // an array value (its rows may start a line: "  [0.5, 1],")
+        } else if (ch == '[') {
           // toml++ 3.3.0 asserts in parse_key() when a table header's first character is
           // neither a bare-key character nor a quote ("[+", "[\0"); a line starting with
           // "[" must go on with one (an array row such as "[+1, 2]" is refused with it).
