@@ -103,11 +103,13 @@ TEST(RunCommand, RowsBeforeAThrowingSinkAreKept) {
   EXPECT_EQ(lines.back(), CsvLine(rows.back(), c.units));
 }
 
-TEST(RunCommand, WriteErrorExitsThreeNamingTheFile) {
+TEST(RunCommand, DeviceOutputIsRefusedNamingIt) {
+  // A device is refused before the run (core/io/output_paths.h; no /dev/full.units side
+  // file); a write error on a regular file is tested in tests/tools/cli_hardening_test.cc.
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   std::string err;
-  EXPECT_EQ(RunCli({kSampleDeck, "--model", "quaternion", "-o", "/dev/full"}, nullptr, &err), 3);
-  EXPECT_NE(err.find("'/dev/full'"), std::string::npos) << err;
+  EXPECT_EQ(RunCli({kSampleDeck, "--model", "quaternion", "-o", "/dev/full"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("-o /dev/full"), std::string::npos) << err;
 }
 
 TEST(RunCommand, SummaryIsTheSameWithoutOutputFiles) {
