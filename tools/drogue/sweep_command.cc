@@ -17,6 +17,7 @@
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
+#include "tools/drogue/exit_codes.h"
 #include "tools/drogue/output_directory.h"
 #include "tools/drogue/plotting.h"
 
@@ -193,9 +194,8 @@ int RunSweepCommand(const SweepOptions& options) {
       return 4;
     }
     return 0;
-  } catch (const core::InputError& e) {
-    std::cerr << "drogue sweep: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return ReportFailure("drogue sweep");
   }
 }
 
