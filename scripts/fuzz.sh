@@ -7,7 +7,6 @@
 # a finding is written as build-fuzz/crash-* and the script exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh >/dev/null
 bash scripts/install-fuzz-deps.sh >/dev/null
 which="${1:-all}"
 shift || true

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs drogue's build and test dependencies from Debian packages, only those missing.
 # Idempotent; needs root (or sudo). A fresh machine gets one `apt-get update` first.
+# Usage: scripts/install-deps.sh [EXTRA_PACKAGE ...]  (extras: e.g. scripts/install-fuzz-deps.sh)
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,7 @@ packages=(
   libtomlplusplus-dev    # TOML case files
   nlohmann-json3-dev     # JSON reports of `drogue compare`
   python3 python3-matplotlib  # plots of `drogue compare` / `drogue study`
+  "$@"
 )
 
 missing=()

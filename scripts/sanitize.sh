@@ -4,7 +4,6 @@
 # Usage: scripts/sanitize.sh        (build in build-sanitize/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh >/dev/null
 bash scripts/install-fuzz-deps.sh >/dev/null
 shared_dir="$(cd .. && pwd)/shared"
 launcher=()
