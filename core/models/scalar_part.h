@@ -3,9 +3,6 @@
 /// The one helper through which value-dependent branches (table segment, clamping, a zero
 /// velocity guard, an atmosphere layer) read a scalar: the identity for double, the value
 /// part `.a` for ceres::Jet (recursively, so nested Jets work).
-///
-/// Note: core/quaternion/rigid_body_dynamics.h carries an equivalent `ScalarValue`; the two should be
-/// merged into this header once both are committed.
 
 namespace drogue::core {
 

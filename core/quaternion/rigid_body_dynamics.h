@@ -38,14 +38,6 @@ struct RigidBodyStateIndex {
 template <typename T>
 using RigidBodyState = Eigen::Matrix<T, RigidBodyStateIndex::kSize, 1>;
 
-/// Reads the value part of a scalar: the one place where a value-dependent branch looks at
-/// a T (slack tether, clamp). For double it is the identity; for ceres::Jet it is `.a`.
-inline double ScalarValue(double x) { return x; }
-template <typename J>
-auto ScalarValue(const J& x) -> decltype(ScalarValue(x.a)) {
-  return ScalarValue(x.a);
-}
-
 /// The 1974 inertia tensor about the c.g. from moments and products (report convention:
 /// products enter with a minus sign). [kg m²]
 inline Eigen::Matrix3d InertiaTensorFrom1974(double ixx, double iyy, double izz, double ixy,

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include "core/models/scalar_part.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core {
@@ -74,7 +75,7 @@ struct LinearTetherLaw {
   /// Strain energy ½ k (L − L0)² for L > L0, else 0 (damping stores none). [J]
   template <typename T>
   T CalcStrainEnergy(const T& length) const {
-    if (ScalarValue(length) <= rest_length) return T(0.0);
+    if (ScalarPart(length) <= rest_length) return T(0.0);
     const T e = length - rest_length;
     return 0.5 * stiffness * e * e;
   }
@@ -307,7 +308,7 @@ class TetheredSystem {
     const double rest = law_.unstretched_length();
     // Slack test on L² (no square root of a length that can be zero); L0 > 0, so sqrt is
     // only taken for L > L0 > 0.
-    s.slack = ScalarValue(s.length_squared) <= rest * rest;
+    s.slack = ScalarPart(s.length_squared) <= rest * rest;
     if (s.slack) return s;
     s.length = sqrt(s.length_squared);
     const Vector3<T> v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
@@ -322,7 +323,7 @@ class TetheredSystem {
       static_cast<void>(env);
       tension = law_.CalcTension(s.length, s.length_rate);
     }
-    if (ScalarValue(tension) <= 0.0) {  // tension only: a damper cannot push
+    if (ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
       s.slack = true;
       return s;
     }
