@@ -13,10 +13,6 @@ Matrix3 Skew(const Vector3& v) {
 
 }  // namespace
 
-Vector3 GeneralizedTorques(const EulerSines& s, const Vector3& tau_B) {
-  return CalcE(s).transpose() * tau_B;
-}
-
 ForebodySystem AssembleForebody(const EulerSines& s, const Matrix3& c, const Vector3& euler_rates,
                                 const ForebodyMass& mass, const ForebodyLoads& loads) {
   const Matrix3 e = CalcE(s);

@@ -58,9 +58,6 @@ ForebodyAccelerations SolveForebody(const EulerSines& s, const Matrix3& c,
                                     const Vector3& euler_rates, const ForebodyMass& mass,
                                     const ForebodyLoads& loads);
 
-/// Generalized torques Eᵀτ of a body-axis torque about O: (Qψ, Qθ, Qφ) of eq. (139)–(141).
-Vector3 GeneralizedTorques(const EulerSines& s, const Vector3& tau_B);
-
 /// Decelerator mass properties (apparent masses and inertias of the current evaluation).
 struct DeceleratorMass {
   double mp = 0;    ///< [kg] real mass (MP)

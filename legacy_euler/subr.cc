@@ -9,7 +9,7 @@
 #include "core/models/atmosphere.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
-#include "core/output/output_columns.h"
+#include "core/output/load_columns.h"
 #include "core/models/parachute_inflation.h"
 #include "core/models/tether_spring.h"
 
@@ -19,13 +19,9 @@ using core::col::FROZEN;
 LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacyState& y,
                                  double& dt, LegacyRunState& run) {
   namespace col = core::col;
-  const Trig74& trig = m.trig;
   core::OutputRow& r = run.record;
-  const EulerSines s{trig.sin(y.q[q::kPsi]), trig.cos(y.q[q::kPsi]),
-                     trig.sin(y.q[q::kTheta]), trig.cos(y.q[q::kTheta]),
-                     trig.sin(y.q[q::kPhi]), trig.cos(y.q[q::kPhi])};
-  const EulerSinesP sp{trig.sin(y.q[q::kPsiP]), trig.cos(y.q[q::kPsiP]),
-                       trig.sin(y.q[q::kThetaP]), trig.cos(y.q[q::kThetaP])};
+  const EulerSines s = SinesOf1974(y.q[q::kPsi], y.q[q::kTheta], y.q[q::kPhi], m.trig);
+  const EulerSinesP sp = SinesOfP1974(y.q[q::kPsiP], y.q[q::kThetaP], m.trig);
   const Matrix3 cc = CalcC(s);
   const Matrix3 ccp = CalcCp(sp);
   const double z = y.q[q::kZ];
@@ -35,12 +31,6 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   const core::AtmosphereSample<double> atm = core::CalcAtmosphere1962(z);
   const Vector3 v_I(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]);
   const Vector3 vp_I(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]);
-  const double v = v_I.norm();
-  const double vp = vp_I.norm();
-  r[col::V] = v;
-  r[col::AM] = v / atm.speed_of_sound;
-  r[col::DYPR] = 0.5 * atm.density * v * v;
-  const Vector3 v_B = cc * v_I;  // XBD, YBD, ZBD
   const Vector3 rates(y.qd[q::kPsi], y.qd[q::kTheta], y.qd[q::kPhi]);
   const Vector3 w_B = CalcE(s) * rates;  // OMXB, OMYB, OMZB
 
@@ -48,82 +38,61 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   run.frozen = (1.0 - std::abs(s.sthe)) < m.control.epsi;
   if (run.frozen) run.tniny += dt;
 
-  // Forebody aerodynamics at O.
-  Vector3 f_aero_B = Vector3::Zero(), t_aero_B = Vector3::Zero();
-  for (auto i : {col::CA, col::CN, col::CY, col::CLM, col::CLL, col::CLN, col::CLLP, col::CLMQ,
-                 col::CLNR, col::ALPE, col::PHIIE, col::PHIAE}) {
-    r[i] = 0.0;
-  }
-  if (m.f_tables) {
-    const auto fl = core::CalcForebodyAeroLoads<double>(m.f_params, *m.f_tables, v_B, w_B,
-                                                        r[col::DYPR], r[col::AM], &run.clamp);
-    f_aero_B = fl.f_Bo_B;
-    t_aero_B = fl.t_Bo_B;
-    core::WriteForebodyAeroColumns(fl, r);
-  }
-  r[col::TXB] = t_aero_B.x();
-  r[col::TYB] = t_aero_B.y();
-  r[col::TZB] = t_aero_B.z();
-  // FX = FXB·C11 + FYB·C21 + FZB·C31 …, FZ … − M·G (eq. 133–135).
-  const Vector3 f_I = cc.transpose() * f_aero_B + Vector3(0.0, 0.0, -m.fmass.m * g);
-  r[col::FX] = f_I.x();
-  r[col::FY] = f_I.y();
-  r[col::FZ] = f_I.z();
-  const Vector3 q_euler = GeneralizedTorques(s, t_aero_B);
-  r[col::QPSI] = q_euler.x();
-  r[col::QTHE] = q_euler.y();
-  r[col::QPHI] = q_euler.z();
+  // Forebody aerodynamics at O and the forebody's load columns (XBD, YBD, ZBD = [C] v_I).
+  core::ForebodyLoadInput fin;
+  fin.params = &m.f_params;
+  fin.tables = m.f_tables ? &*m.f_tables : nullptr;
+  fin.atm = atm;
+  fin.g = g;
+  fin.mass = m.fmass.m;
+  fin.v_IBo_I = v_I;
+  fin.w_IB_B = w_B;
+  fin.R_BI = cc;
+  fin.sines = s;
+  fin.clamp = &run.clamp;
+  const core::ForebodyLoadBreakdown floads = core::WriteForebodyLoadColumns(fin, r);
+  const Vector3& f_I = floads.f_I;
+  const Vector3& t_aero_B = floads.t_aero_B;
 
   Vector3 f_tether_I = Vector3::Zero();
   LegacyAccelerations acc{};
   if (m.has_decelerator) {
     // Decelerator kinematics and the drag-area history.
     const Vector3 vp_P = ccp * vp_I;  // XPBD, YPBD, ZPBD
-    r[col::AMP] = vp / atm.speed_of_sound;
-    r[col::DYPRP] = 0.5 * atm.density * vp * vp;
     core::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
     if (core::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
     const core::InflationOutput<double> infl =
         core::EvaluateInflation<double>(m.inflation, run.inflation, t, vp_P.x());
     run.inflation_prev = infl;
-    core::WriteInflationColumns(infl, r);
 
     // Added mass and apparent inertias.
     const core::DeceleratorMassProperties<double> mp = core::CalcDeceleratorMassProperties(
         m.mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
-    core::WriteDeceleratorMassColumns(mp, r);
 
-    // Decelerator aerodynamics at its c.g.
-    Vector3 f_aero_P = Vector3(-mp.qmaxpb, 0.0, 0.0), t_aero_P = Vector3::Zero();
-    for (auto i : {col::CDAP, col::CNP, col::CMP, col::ALPPE}) r[i] = 0.0;
-    if (m.p_tables) {
-      const auto pl = core::CalcDeceleratorAeroLoads<double>(
-          m.p_params, *m.p_tables, vp_P, y.qd[q::kThetaP], r[col::DYPRP], r[col::AMP],
-          infl.area, mp.qmaxpb, &run.clamp);
-      f_aero_P = pl.f_Po_P;
-      t_aero_P = pl.t_Po_P;
-      r[col::CMP] = pl.cmp;
-      r[col::CNP] = pl.cnp;
-      r[col::ALPPE] = pl.alpha;
-      r[col::CDAP] = pl.cap * infl.area;  // CDAP = CAP·SP
-    }
-    r[col::TYPB] = t_aero_P.y();
-    r[col::TZPB] = t_aero_P.z();
-    const Vector3 fp_I =
-        ccp.transpose() * f_aero_P + Vector3(0.0, 0.0, -m.mass_model.real_mass * g);
-    r[col::FXP] = fp_I.x();
-    r[col::FYP] = fp_I.y();
-    r[col::FZP] = fp_I.z();
-    r[col::QPSIP] = -t_aero_P.z() * ccp(2, 2);  // eq. (151)
-    r[col::QTHEP] = -t_aero_P.y();              // eq. (152)
+    // Decelerator aerodynamics at its c.g. and its load columns.
+    core::DeceleratorLoadInput pin;
+    pin.params = &m.p_params;
+    pin.tables = m.p_tables ? &*m.p_tables : nullptr;
+    pin.atm = atm;
+    pin.g = g;
+    pin.mass = m.mass_model.real_mass;
+    pin.speed = vp_I.norm();
+    pin.v_P = vp_P;
+    pin.theta_p_dot = y.qd[q::kThetaP];
+    pin.R_PI = ccp;
+    pin.inflation = infl;
+    pin.mass_properties = mp;
+    pin.flux_load = mp.qmaxpb;
+    pin.clamp = &run.clamp;
+    const core::DeceleratorLoadBreakdown ploads = core::WriteDeceleratorLoadColumns(pin, r);
+    const Vector3& fp_I = ploads.f_I;
 
     // Tether geometry (eq. 20–33): Ā, B̄, C̄ from the forebody point to the confluence point.
     const double ap = m.mass_model.confluence_distance;
     const Vector3& r_t = m.p_BoBt_B;
     const Vector3 p1 = Vector3(y.q[q::kX], y.q[q::kY], y.q[q::kZ]) + cc.transpose() * r_t;
     const Vector3 v1 = v_I + cc.transpose() * w_B.cross(r_t);
-    const Vector3 w_P(-y.qd[q::kPsiP] * sp.sthep, -y.qd[q::kThetaP],
-                      -y.qd[q::kPsiP] * sp.cthep);
+    const Vector3 w_P = DeceleratorBodyRates(sp, y.qd[q::kPsiP], y.qd[q::kThetaP]);
     const Vector3 r_c(ap, 0.0, 0.0);
     const Vector3 p2 = Vector3(y.q[q::kXp], y.q[q::kYp], y.q[q::kZp]) + ccp.transpose() * r_c;
     const Vector3 v2 = vp_I + ccp.transpose() * w_P.cross(r_c);
@@ -131,7 +100,6 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     const double lt = abar.norm();
     if (!(lt > 0)) throw core::RunError("tether length LT = 0 at T = " + std::to_string(t));
     const double ltd = abar.dot(v2 - v1) / lt;
-    r[col::LT] = lt;
     core::TetherLoad<double> load;
     if (m.tether_q) {
       load = core::CalcQuasilinearTetherLoad(*m.tether_q, mp.csigp, lt, ltd, mp.mpl);
@@ -143,15 +111,16 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
       load.tension = 0.0;  // reported as the quaternion pair does: slack
       load.total = 0.0;
     }
-    r[col::TENS] = load.tension;
-    r[col::TPD] = load.total;
-    r[col::KS] = run.ks;
     f_tether_I = load.total * abar / lt;  // on the forebody, toward the confluence point
-    const Vector3 tpd_B = cc * f_tether_I;
-    r[col::TPDXB] = tpd_B.x();
-    r[col::TPDRB] = std::hypot(tpd_B.y(), tpd_B.z());
-    // PULAN: the angle between tether and forebody centerline (180 when slack, as listed).
-    r[col::PULAN] = lt < m.tether_rest_length ? core::units::kPi : std::atan2(r[col::TPDRB], r[col::TPDXB]);
+    core::TetherColumnsInput tin;
+    tin.length = lt;
+    tin.unstretched_length = m.tether_rest_length;
+    tin.tension = load.tension;
+    tin.total = load.total;
+    tin.stiffness = run.ks;
+    tin.f_tether_I = f_tether_I;
+    tin.R_BI = cc;
+    core::WriteTetherColumns(tin, r);
 
     // The decelerator equations (FF(1..5)).
     DeceleratorMass dm;
@@ -163,8 +132,8 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     dm.added_mass = m.added_mass;
     DeceleratorLoads dl;
     dl.f_I = fp_I;
-    dl.q_psi_p = r[col::QPSIP];
-    dl.q_theta_p = r[col::QTHEP];
+    dl.q_psi_p = ploads.q_psi_p;
+    dl.q_theta_p = ploads.q_theta_p;
     dl.f_tether_I = -f_tether_I;
     dl.ap = ap;
     const DeceleratorAccelerations pa = SolveDecelerator(
@@ -243,15 +212,12 @@ void FillRow(const LegacyRunState& run, double t, const LegacyState& y, core::Ou
   row[col::YDD] = h.a_IBo_I.y();
   row[col::ZDD] = h.a_IBo_I.z();
   row[col::TNINY] = run.tniny;
-  // CHIE = ATAN2(YD, XD); GAM = ATAN2(ZD, √(XD² + YD²)), π − GAM when XD < 0 (listing).
-  auto path = [](double xd, double yd, double zd, double& gam, double& chi) {
-    chi = std::atan2(yd, xd);
-    gam = std::atan2(zd, std::hypot(xd, yd));
-    if (xd < 0) gam = 3.14159265 - gam;
-  };
-  path(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ], row[col::GAME], row[col::CHIE]);
+  // The listing's π (3.14159265) in GAM.
+  core::CalcPathAngles(Vector3(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]), core::kListingPathAnglePi,
+                       &row[col::GAME], &row[col::CHIE]);
   double chip = 0;
-  path(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp], row[col::GAMPE], chip);
+  core::CalcPathAngles(Vector3(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]),
+                       core::kListingPathAnglePi, &row[col::GAMPE], &chip);
   for (auto i : {col::Q0, col::Q1, col::Q2, col::Q3, col::QP0, col::QP1, col::QP2, col::QP3}) {
     row[i] = std::nan("");
   }

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/models/error.h"
-#include "core/quaternion/quaternion_simulation.h"
+#include "core/models/euler_kinematics_1974.h"
 
 namespace drogue::core::compare {
 namespace {
@@ -22,9 +22,7 @@ Eigen::Vector3d Columns(const OutputRow& r, std::size_t i0, std::size_t i1, std:
 
 /// X_pb in inertial axes from the 1974 decelerator angles: the first row of [Cp] (eq. 6).
 Eigen::Vector3d DeceleratorAxisFromEuler(const OutputRow& r) {
-  const double psi = r[col::PSIPE], theta = r[col::THEPE];
-  return Eigen::Vector3d(std::cos(psi) * std::cos(theta), -std::sin(psi) * std::cos(theta),
-                         std::sin(theta));
+  return CalcCp(SinesOfP1974(r[col::PSIPE], r[col::THEPE])).row(0).transpose();
 }
 
 /// X_pb in inertial axes from QP0..QP3 (decelerator body → inertial, scalar first).

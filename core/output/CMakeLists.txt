@@ -1,6 +1,7 @@
 # drogue_output: the output row of DESIGN.md (98 1974 variables, FROZEN, quaternions) and the
 # rules that fill it from the shared models' results, for both formulations.
 add_library(drogue_output
+  load_columns.cc
   output_schema.cc
 )
 add_library(drogue::output ALIAS drogue_output)

@@ -9,7 +9,7 @@
 
 #include "core/models/case_models.h"
 #include "core/models/error.h"
-#include "core/quaternion/quaternion_simulation.h"  // RotationBIFrom1974
+#include "core/models/euler_kinematics_1974.h"
 
 namespace drogue::core {
 namespace {
@@ -120,10 +120,8 @@ Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
   const Eigen::Vector3d v_IBcm_I = v_IBo_I + R_IB * w_B.cross(m.p_BoBcm_B);
   WriteBody(p_IBcm_I, v_IBcm_I, R_IB, w_B, 0, &x);
   if (m.has_decelerator) {
-    const double spp = std::sin(ic.psi_p), cpp = std::cos(ic.psi_p);
-    const double stp = std::sin(ic.theta_p), ctp = std::cos(ic.theta_p);
-    Eigen::Matrix3d Cp;  // [Cp] of eq. (6): R_PI
-    Cp << cpp * ctp, -spp * ctp, stp, spp, cpp, 0.0, -cpp * stp, spp * stp, ctp;
+    const EulerSinesP1974<double> sp = SinesOfP1974(ic.psi_p, ic.theta_p);
+    const Eigen::Matrix3d Cp = CalcCp(sp);  // [Cp] of eq. (6): R_PI
     const Eigen::Vector3d p_IBt_I = p_IBo_I + R_IB * m.p_BoBt_B;
     const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
                          m.mass_model.confluence_distance;
@@ -131,8 +129,8 @@ Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
     const Eigen::Vector3d v_IPo_I(ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p),
                                   ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p),
                                   ic.vp * std::sin(ic.gam_p));
-    // ω_P = (−ψ̇p sθp, −θ̇p, −ψ̇p cθp) (eq. 15–17; no roll of its own at the start).
-    const Eigen::Vector3d w_P(-ic.psi_p_dot * stp, -ic.theta_p_dot, -ic.psi_p_dot * ctp);
+    // No roll of its own at the start (eq. 15–17).
+    const Eigen::Vector3d w_P = DeceleratorBodyRates(sp, ic.psi_p_dot, ic.theta_p_dot);
     WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, &x);
   }
   return x;

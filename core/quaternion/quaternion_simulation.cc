@@ -16,7 +16,8 @@
 #include "core/models/case_models.h"
 #include "core/models/error.h"
 #include "core/numerics/integrators.h"
-#include "core/output/output_columns.h"
+#include "core/models/euler_kinematics_1974.h"
+#include "core/output/load_columns.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/rigid_body_dynamics.h"
@@ -24,40 +25,6 @@
 #include "core/quaternion/tethered_system.h"
 
 namespace drogue::core {
-
-Eigen::Matrix3d RotationBIFrom1974(const EulerAngles1974& a) {
-  const double spsi = std::sin(a.psi), cpsi = std::cos(a.psi);
-  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
-  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
-  Eigen::Matrix3d c;
-  c << cpsi * cthe, -spsi * cthe, sthe,
-      -cpsi * sthe * sphi + spsi * cphi, spsi * sthe * sphi + cpsi * cphi, cthe * sphi,
-      -cpsi * sthe * cphi - spsi * sphi, spsi * sthe * cphi - cpsi * sphi, cthe * cphi;
-  return c;
-}
-
-EulerAngles1974 ExtractEulerAngles1974(const Eigen::Matrix3d& c) {
-  EulerAngles1974 a;
-  a.theta = std::asin(std::clamp(c(0, 2), -1.0, 1.0));
-  if (std::hypot(c(0, 0), c(0, 1)) < kGimbalLockCosine) {
-    a.phi = 0.0;
-    a.psi = std::atan2(c(1, 0), c(1, 1));
-  } else {
-    a.psi = std::atan2(-c(0, 1), c(0, 0));
-    a.phi = std::atan2(c(1, 2), c(2, 2));
-  }
-  return a;
-}
-
-Eigen::Vector3d EulerRatesFromBodyRates1974(const EulerAngles1974& a,
-                                            const Eigen::Vector3d& w) {
-  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
-  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
-  const double thed = -w.y() * cphi + w.z() * sphi;
-  if (std::abs(cthe) < kGimbalLockCosine) return Eigen::Vector3d(-w.x() * sthe, thed, 0.0);
-  const double psid = -(w.y() * sphi + w.z() * cphi) / cthe;
-  return Eigen::Vector3d(psid, thed, w.x() + psid * sthe);
-}
 
 namespace {
 
@@ -68,23 +35,6 @@ constexpr double kLatchAtBoundaryWindow = 1e-9;
 // ---------------------------------------------------------------------------------------
 // Output rows.
 // ---------------------------------------------------------------------------------------
-
-/// CHIE = ATAN2(YD, XD); GAM = ATAN2(ZD, √(XD² + YD²)), π − GAM when XD < 0 (the listing).
-void PathAngles(const Eigen::Vector3d& v, double* gam, double* chi) {
-  *chi = std::atan2(v.y(), v.x());
-  *gam = std::atan2(v.z(), std::hypot(v.x(), v.y()));
-  if (v.x() < 0) *gam = units::kPi - *gam;
-}
-
-/// Ė u of the 1974 kinematics (the part of ω̇_B not from the Euler accelerations).
-Eigen::Vector3d EdotTimesRates(const EulerAngles1974& a, const Eigen::Vector3d& u) {
-  const double sthe = std::sin(a.theta), cthe = std::cos(a.theta);
-  const double sphi = std::sin(a.phi), cphi = std::cos(a.phi);
-  const double psid = u.x(), thed = u.y(), phid = u.z();
-  return Eigen::Vector3d(-psid * cthe * thed,
-                         psid * sthe * thed * sphi - psid * cthe * cphi * phid + thed * sphi * phid,
-                         psid * sthe * thed * cphi + psid * cthe * sphi * phid + thed * cphi * phid);
-}
 
 /// Altitude Z of O, the row's Z.
 template <class System>
@@ -164,20 +114,18 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
   r[c::XDD] = a_O.x();
   r[c::YDD] = a_O.y();
   r[c::ZDD] = a_O.z();
-  const double v = air.v_IBo_I.norm();
-  r[c::V] = v;
-  r[c::AM] = v / air.atm.speed_of_sound;
-  r[c::DYPR] = 0.5 * air.atm.density * v * v;
-  PathAngles(air.v_IBo_I, &r[c::GAME], &r[c::CHIE]);
+  CalcPathAngles(air.v_IBo_I, units::kPi, &r[c::GAME], &r[c::CHIE]);
   r[c::OMXBE] = w.x();
   r[c::OMYBE] = w.y();
   r[c::OMZBE] = w.z();
 
   // Euler angles, rates and accelerations of the 1974 sequence from the quaternion state.
   const EulerAngles1974 e = ExtractEulerAngles1974(R_BI);
-  const Eigen::Vector3d rates = EulerRatesFromBodyRates1974(e, w);
+  const EulerSines1974<double> sines = SinesOf1974(e);
+  const Eigen::Vector3d rates = EulerRatesFromBodyRates1974(sines, w);
   // ω̇ = E ü + Ė u  ⇒  ü = E⁻¹ (ω̇ − Ė u), E⁻¹ applied as the rates map.
-  const Eigen::Vector3d accels = EulerRatesFromBodyRates1974(e, wdot - EdotTimesRates(e, rates));
+  const Eigen::Vector3d accels =
+      EulerRatesFromBodyRates1974(sines, Eigen::Vector3d(wdot - CalcEdotTimesRates(sines, rates)));
   r[c::PSIE] = e.psi;
   r[c::THEE] = e.theta;
   r[c::PHIE] = e.phi;
@@ -188,38 +136,19 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
   r[c::THEDDE] = accels.y();
   r[c::PHIDDE] = accels.z();
 
-  // Forebody aerodynamics (the same call as the derivative; recomputed for its outputs).
-  Eigen::Vector3d f_aero_B = Eigen::Vector3d::Zero(), t_aero_B = Eigen::Vector3d::Zero();
-  for (auto i : {c::CA, c::CN, c::CY, c::CLM, c::CLL, c::CLN, c::CLLP, c::CLMQ, c::CLNR,
-                 c::ALPE, c::PHIIE, c::PHIAE}) {
-    r[i] = 0.0;
-  }
-  if (m.f_tables) {
-    const auto fl = CalcForebodyAeroLoads<double>(m.f_params, *m.f_tables, R_BI * air.v_IBo_I,
-                                                  w, r[c::DYPR], r[c::AM], nullptr);
-    f_aero_B = fl.f_Bo_B;
-    t_aero_B = fl.t_Bo_B;
-    WriteForebodyAeroColumns(fl, r);
-  }
-  r[c::TXB] = t_aero_B.x();
-  r[c::TYB] = t_aero_B.y();
-  r[c::TZB] = t_aero_B.z();
-  const Eigen::Vector3d f_I =
-      fb.R_IB * f_aero_B + Eigen::Vector3d(0.0, 0.0, -m.forebody_mass * air.g);
-  r[c::FX] = f_I.x();
-  r[c::FY] = f_I.y();
-  r[c::FZ] = f_I.z();
-  // Generalized torques of the Euler formulation, Eᵀ τ (eq. 139–141), for comparison.
-  {
-    const double sthe = std::sin(e.theta), cthe = std::cos(e.theta);
-    const double sphi = std::sin(e.phi), cphi = std::cos(e.phi);
-    Eigen::Matrix3d E;
-    E << -sthe, 0.0, 1.0, -cthe * sphi, -cphi, 0.0, -cthe * cphi, sphi, 0.0;
-    const Eigen::Vector3d q = E.transpose() * t_aero_B;
-    r[c::QPSI] = q.x();
-    r[c::QTHE] = q.y();
-    r[c::QPHI] = q.z();
-  }
+  // Forebody loads (the same call as the derivative; recomputed for its outputs), with the
+  // generalized torques of the Euler formulation, Eᵀ τ, for comparison.
+  ForebodyLoadInput fin;
+  fin.params = &m.f_params;
+  fin.tables = m.f_tables ? &*m.f_tables : nullptr;
+  fin.atm = air.atm;
+  fin.g = air.g;
+  fin.mass = m.forebody_mass;
+  fin.v_IBo_I = air.v_IBo_I;
+  fin.w_IB_B = w;
+  fin.R_BI = R_BI;
+  fin.sines = sines;
+  WriteForebodyLoadColumns(fin, r);
   r[c::TNINY] = 0.0;
   r[c::FROZEN] = 0.0;
   r[c::Q0] = fb.q_IB.w();
@@ -244,68 +173,51 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     r[c::YPDD] = a_P.y();
     r[c::ZPDD] = a_P.z();
     double chip = 0;
-    PathAngles(dc.v_IBcm_I, &r[c::GAMPE], &chip);
-    const double vp = dc.v_IBcm_I.norm();
-    r[c::AMP] = vp / env.air.atm.speed_of_sound;
-    r[c::DYPRP] = 0.5 * env.air.atm.density * vp * vp;
-    WriteInflationColumns(env.inflation, r);
-    WriteDeceleratorMassColumns(env.mass, r);
+    CalcPathAngles(dc.v_IBcm_I, units::kPi, &r[c::GAMPE], &chip);
 
-    // Decelerator attitude from its X axis: x_P = R_IP e_x = (cψp cθp, −sψp cθp, sθp).
+    // Decelerator attitude from its X axis x_P = R_IP e_x (the first row of [Cp]).
     const Eigen::Vector3d x_P = dc.R_IB.col(0);
     const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
-    r[c::THEPE] = std::asin(std::clamp(x_P.z(), -1.0, 1.0));
-    r[c::PSIPE] = std::atan2(-x_P.y(), x_P.x());
-    const double horizontal2 = x_P.x() * x_P.x() + x_P.y() * x_P.y();
-    if (horizontal2 > kGimbalLockCosine * kGimbalLockCosine) {
-      r[c::THEPDE] = x_P_dot.z() / std::sqrt(horizontal2);
-      r[c::PSIPDE] = (x_P.y() * x_P_dot.x() - x_P.x() * x_P_dot.y()) / horizontal2;
-    }
+    const DeceleratorAngles1974 ep = ExtractDeceleratorAngles1974(x_P);
+    const Eigen::Vector2d rates_p = DeceleratorRatesFromAxis1974(x_P, x_P_dot);
+    r[c::PSIPE] = ep.psi_p;
+    r[c::THEPE] = ep.theta_p;
+    r[c::PSIPDE] = rates_p.x();
+    r[c::THEPDE] = rates_p.y();
 
-    for (auto i : {c::CDAP, c::CNP, c::CMP, c::ALPPE}) r[i] = 0.0;
-    Eigen::Vector3d f_aero_P(-(m.mass_rates == ApparentMassRates::kLegacyMassFlux
-                                   ? env.mass.qmaxpb
-                                   : 0.0),
-                             0.0, 0.0);
-    Eigen::Vector3d t_aero_P = Eigen::Vector3d::Zero();
-    if (m.p_tables) {
-      const auto pl = CalcDeceleratorAeroLoads<double>(
-          m.p_params, *m.p_tables, env.v_P, -dc.w_IB_B.y(), r[c::DYPRP], r[c::AMP],
-          env.inflation.area, -f_aero_P.x(), nullptr);
-      f_aero_P = pl.f_Po_P;
-      t_aero_P = pl.t_Po_P;
-      r[c::CMP] = pl.cmp;
-      r[c::CNP] = pl.cnp;
-      r[c::ALPPE] = pl.alpha;
-      r[c::CDAP] = pl.cap * env.inflation.area;
-    }
-    r[c::TYPB] = t_aero_P.y();
-    r[c::TZPB] = t_aero_P.z();
-    const Eigen::Vector3d fp_I =
-        dc.R_IB * f_aero_P + Eigen::Vector3d(0.0, 0.0, -m.mass_model.real_mass * env.air.g);
-    r[c::FXP] = fp_I.x();
-    r[c::FYP] = fp_I.y();
-    r[c::FZP] = fp_I.z();
-    r[c::QPSIP] = -t_aero_P.z() * R_PI(2, 2);  // eq. (151), as the legacy reports it
-    r[c::QTHEP] = -t_aero_P.y();               // eq. (152)
+    // Decelerator loads, as the legacy reports them (QPSIP, QTHEP of eq. 151–152); θ̇p of the
+    // damping term is −ω_y (in the 1974 kinematics ω_P,y = −θ̇p exactly).
+    DeceleratorLoadInput pin;
+    pin.params = &m.p_params;
+    pin.tables = m.p_tables ? &*m.p_tables : nullptr;
+    pin.atm = env.air.atm;
+    pin.g = env.air.g;
+    pin.mass = m.mass_model.real_mass;
+    pin.speed = dc.v_IBcm_I.norm();
+    pin.v_P = env.v_P;
+    pin.theta_p_dot = -dc.w_IB_B.y();
+    pin.R_PI = R_PI;
+    pin.inflation = env.inflation;
+    pin.mass_properties = env.mass;
+    pin.flux_load =
+        m.mass_rates == ApparentMassRates::kLegacyMassFlux ? env.mass.qmaxpb : 0.0;
+    WriteDeceleratorLoadColumns(pin, r);
 
     // Tether: the same geometry and law as the derivative.
     const RowTether rt = CalcRowTether(system, t, fb, dc);
     const TetherState<double>& tether = rt.tether;
     const double lt = rt.length;
-    r[c::LT] = lt;
     *ks_reported = ReportedStiffness(rt.load, *ks_reported);
-    r[c::KS] = *ks_reported;
-    r[c::TENS] = rt.tens;
-    r[c::TPD] = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
-    const Eigen::Vector3d f_tether_I =
+    TetherColumnsInput tin;
+    tin.length = lt;
+    tin.unstretched_length = system.tension_law().unstretched_length();
+    tin.tension = rt.tens;
+    tin.total = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
+    tin.stiffness = *ks_reported;
+    tin.f_tether_I =
         lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d tpd_B = R_BI * f_tether_I;
-    r[c::TPDXB] = tpd_B.x();
-    r[c::TPDRB] = std::hypot(tpd_B.y(), tpd_B.z());
-    r[c::PULAN] = lt < system.tension_law().unstretched_length()
-                      ? units::kPi
-                      : std::atan2(r[c::TPDRB], r[c::TPDXB]);
+    tin.R_BI = R_BI;
+    WriteTetherColumns(tin, r);
     r[c::QP0] = dc.q_IB.w();
     r[c::QP1] = dc.q_IB.x();
     r[c::QP2] = dc.q_IB.y();

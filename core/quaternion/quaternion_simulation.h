@@ -83,28 +83,4 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& model,
                                    const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);
 
-/// The 1974 Euler angles (ψ, θ, φ) [rad] of eq. 1–4.
-struct EulerAngles1974 {
-  double psi = 0, theta = 0, phi = 0;
-};
-
-/// [C] of eq. (4) (R_BI: inertial components to body components) from the 1974 angles.
-Eigen::Matrix3d RotationBIFrom1974(const EulerAngles1974& angles);
-
-/// Cosine of θ below which the extraction treats the attitude as θ = ±90° (gimbal lock):
-/// there ψ and φ are not unique; the convention is φ = 0 and ψ from C21, C22. Chosen at
-/// 1e-10 (an angle of 1e-10 rad from vertical): above it atan2 of C11, C12 (or C23, C33),
-/// which are cos θ times a unit vector, keeps ~6 significant digits.
-inline constexpr double kGimbalLockCosine = 1e-10;
-
-/// The 1974 angles from R_BI = [C]: θ = asin(C13), ψ = atan2(−C12, C11),
-/// φ = atan2(C23, C33); at gimbal lock (cos θ < kGimbalLockCosine) φ = 0 and
-/// ψ = atan2(C21, C22) (θ = +90°: C21 = sin(ψ−φ); θ = −90°: sin(ψ+φ)).
-EulerAngles1974 ExtractEulerAngles1974(const Eigen::Matrix3d& R_BI);
-
-/// Euler rates (ψ̇, θ̇, φ̇) [rad/s] from body rates w_IB_B (inverse of eq. 12–14); at gimbal
-/// lock the extraction's convention φ ≡ 0 gives φ̇ = 0, ψ̇ = −ω_x sin θ.
-Eigen::Vector3d EulerRatesFromBodyRates1974(const EulerAngles1974& angles,
-                                            const Eigen::Vector3d& w_IB_B);
-
 }  // namespace drogue::core

@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "core/models/case.h"
+#include "core/models/euler_kinematics_1974.h"
 #include "core/io/read_case.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/quaternion_simulation.h"

@@ -22,6 +22,7 @@
 
 #include "core/models/atmosphere.h"
 #include "core/io/read_case.h"
+#include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tests/core/quaternion/quat_test_util.h"

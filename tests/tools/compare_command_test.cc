@@ -8,6 +8,7 @@
 #include "tests/tools/compare_test_util.h"
 
 #include "core/compare/divergence.h"
+#include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/models/units.h"
 

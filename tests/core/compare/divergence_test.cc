@@ -13,6 +13,7 @@
 
 #include "core/compare/compare_report.h"
 #include "core/models/error.h"
+#include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 
 namespace drogue::core::compare {

@@ -2,6 +2,7 @@
 /// 1974 Euler extraction, RK4's order on a smooth (torque-free, single-body) case, and energy
 /// conservation of a single body with no aerodynamics.
 
+#include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 
 #include <cmath>
@@ -108,22 +109,6 @@ TEST(QuaternionSimulation, KirchhoffApparentMassRunsFromTheFirstStageBoundary) {
   constexpr double kPhysicsDifference = 3e-3;
   EXPECT_GT(std::abs(kirchhoff.peak_tens - legacy_flux.peak_tens),
             kPhysicsDifference * legacy_flux.peak_tens);
-}
-
-TEST(QuaternionSimulation, EulerExtractionRoundTripsAndLocksAtVertical) {
-  constexpr double kRoundTrip = 1e-13;  // a few ulps of O(1) angles through sin/cos/atan2
-  for (double theta : {-1.2, -0.3, 0.0, 0.7, 1.5}) {
-    const EulerAngles1974 in{0.4, theta, -2.1};
-    const EulerAngles1974 out = ExtractEulerAngles1974(RotationBIFrom1974(in));
-    EXPECT_NEAR(out.psi, in.psi, kRoundTrip);
-    EXPECT_NEAR(out.theta, in.theta, 1e-12);  // asin near ±1 loses digits (θ = 1.5)
-    EXPECT_NEAR(out.phi, in.phi, kRoundTrip);
-  }
-  // θ = +90°: only ψ − φ is defined; the convention reports φ = 0, ψ = ψ − φ.
-  const EulerAngles1974 lock = ExtractEulerAngles1974(RotationBIFrom1974({0.9, M_PI / 2, 0.3}));
-  EXPECT_NEAR(lock.theta, M_PI / 2, 1e-7);  // asin(1 − ε): √ε resolution
-  EXPECT_EQ(lock.phi, 0.0);
-  EXPECT_NEAR(lock.psi, 0.6, kRoundTrip);
 }
 
 /// A single-body case (no decelerator, no aero) tumbling with products of inertia.
