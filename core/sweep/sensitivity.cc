@@ -7,6 +7,7 @@
 #include <ceres/jet.h>
 
 #include "core/models/error.h"
+#include "core/models/scalar_part.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_run_state.h"
 #include "core/quaternion/quaternion_simulation.h"
@@ -41,7 +42,7 @@ void NormalizeQuaternion(TetheredState<T>* x, int offset) {
   using std::sqrt;
   auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
   const T n2 = q.squaredNorm();
-  if (ScalarValue(n2) > 0.0) q /= sqrt(n2);  // as NormalizeQuaternionAt, for any scalar
+  if (ScalarPart(n2) > 0.0) q /= sqrt(n2);  // as NormalizeQuaternionAt, for any scalar
 }
 
 /// The metrics of one integration, with their derivatives (Jet) or values only (double).
