@@ -158,6 +158,13 @@ struct CaseTetherLaw {
         CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc);
     return CalcLoadWith(length, length_rate, &e);
   }
+  /// As CalcLoad, with the evaluation's environment `e` (the same load, not recomputed).
+  template <typename T>
+  TetherLoad<T> CalcLoad(double, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+                         const T& length, const T& length_rate,
+                         const DeceleratorEnvironment<T>& e) const {
+    return CalcLoadWith(length, length_rate, &e);
+  }
   template <typename T>
   T CalcTension(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
                 const T& length, const T& length_rate) const {

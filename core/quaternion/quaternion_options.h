@@ -29,6 +29,17 @@ enum class ApparentMassRates {
   kKirchhoff,
 };
 
+/// Which columns of an output row a run fills for its sink.
+enum class RowColumns {
+  kAll,  ///< every column the quaternion state defines
+  /// The state, the 1974 attitude and every load (aerodynamic, weight, tether), as kAll bit
+  /// for bit; NaN for what needs the derivative or more trigonometry: the accelerations
+  /// (XDD…, XPDD…), the Euler rates and accelerations (PSIDE…, PSIDDE…), the path angles
+  /// (GAME, CHIE, GAMPE) and the decelerator's angles and rates (PSIPE…). For consumers that
+  /// read loads and attitude only (a sweep's metrics): no extra derivative per row.
+  kStateAndLoads,
+};
+
 /// Options of a quaternion run that are not in the Case.
 struct QuaternionOptions {
   QuaternionIntegrator integrator = QuaternionIntegrator::kRk4;
@@ -42,6 +53,7 @@ struct QuaternionOptions {
   /// A model option: MakeQuaternionModel builds it in; RunQuaternion of a built model
   /// requires the model's value here (it changes the physics, not the run).
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
+  RowColumns row_columns = RowColumns::kAll;  ///< what the sink's rows hold
 };
 
 }  // namespace drogue::core

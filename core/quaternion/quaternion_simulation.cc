@@ -52,17 +52,20 @@ struct RowTether {
   double tens = 0;
 };
 
-template <class System>
+/// With `env` the row's decelerator environment (FillRow has it): the tether and its law
+/// read it instead of recomputing it (the same values); without, they compute it.
+template <class System, class... Env>
 RowTether CalcRowTether(const System& system, double t, const RigidBodyKinematics<double>& fb,
-                        const RigidBodyKinematics<double>& dc) {
+                        const RigidBodyKinematics<double>& dc, const Env&... env) {
+  static_assert(sizeof...(Env) <= 1, "at most one environment");
   RowTether out;
-  out.tether = system.CalcTether(t, fb, dc);
+  out.tether = system.CalcTether(t, fb, dc, env...);
   out.length = std::sqrt(out.tether.length_squared);
   const double lt = out.length;
   const Eigen::Vector3d v_BtPc_I =
       dc.PointVelocity(system.p_PoPc_P()) - fb.PointVelocity(system.p_BcmBt_B());
   const double ltd = lt > 0 ? out.tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
-  out.load = system.tension_law().CalcLoad(t, fb, dc, lt, ltd);
+  out.load = system.tension_law().CalcLoad(t, fb, dc, lt, ltd, env...);
   out.tens = out.tether.slack ? 0.0 : out.load.tension;
   return out;
 }
@@ -82,27 +85,25 @@ void RowSummaryValues(const QuaternionModel& m, const System& system, double t,
   }
 }
 
-/// Fills every column the quaternion state defines; the rest are NaN (documented "empty").
-/// Reads the run's inflation latch; keeps KS while slack in *ks_reported.
+/// Fills the columns of `columns` that the quaternion state defines; the rest are NaN
+/// (documented "empty"). Reads the run's inflation latch; keeps KS while slack in
+/// *ks_reported.
 template <class System>
 void FillRow(const QuaternionModel& m, const System& system, const InflationState& inflation,
-             double t, const typename System::State& x, double* ks_reported,
-             OutputRow* row_out) {
+             RowColumns columns, double t, const typename System::State& x,
+             double* ks_reported, OutputRow* row_out) {
   using RIdx = RigidBodyStateIndex;
   OutputRow& r = *row_out;
   r.fill(std::numeric_limits<double>::quiet_NaN());
+  const bool all = columns == RowColumns::kAll;
   typename System::State xdot;
-  system(t, x, xdot);
+  if (all) system(t, x, xdot);  // the accelerations' columns only
   const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
   const Eigen::Matrix3d R_BI = fb.R_IB.transpose();
   const ForebodyAir<double> air = CalcForebodyAir(m, fb);
   const Eigen::Vector3d p_BcmBo_B = -m.p_BoBcm_B;
   const Eigen::Vector3d w = fb.w_IB_B;
-  const Eigen::Vector3d wdot = xdot.template segment<3>(RIdx::kWx);
-  const Eigen::Vector3d a_cm = xdot.template segment<3>(RIdx::kVx);
   const Eigen::Vector3d p_O = fb.PointPosition(p_BcmBo_B);
-  const Eigen::Vector3d a_O =
-      a_cm + fb.R_IB * (wdot.cross(p_BcmBo_B) + w.cross(w.cross(p_BcmBo_B)));
   namespace c = col;
   r[c::T] = t;
   r[c::X] = p_O.x();
@@ -111,10 +112,6 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
   r[c::XD] = air.v_IBo_I.x();
   r[c::YD] = air.v_IBo_I.y();
   r[c::ZD] = air.v_IBo_I.z();
-  r[c::XDD] = a_O.x();
-  r[c::YDD] = a_O.y();
-  r[c::ZDD] = a_O.z();
-  CalcPathAngles(air.v_IBo_I, units::kPi, &r[c::GAME], &r[c::CHIE]);
   r[c::OMXBE] = w.x();
   r[c::OMYBE] = w.y();
   r[c::OMZBE] = w.z();
@@ -122,19 +119,29 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
   // Euler angles, rates and accelerations of the 1974 sequence from the quaternion state.
   const EulerAngles1974 e = ExtractEulerAngles1974(R_BI);
   const EulerSines1974<double> sines = SinesOf1974(e);
-  const Eigen::Vector3d rates = EulerRatesFromBodyRates1974(sines, w);
-  // ω̇ = E ü + Ė u  ⇒  ü = E⁻¹ (ω̇ − Ė u), E⁻¹ applied as the rates map.
-  const Eigen::Vector3d accels =
-      EulerRatesFromBodyRates1974(sines, Eigen::Vector3d(wdot - CalcEdotTimesRates(sines, rates)));
   r[c::PSIE] = e.psi;
   r[c::THEE] = e.theta;
   r[c::PHIE] = e.phi;
-  r[c::PSIDE] = rates.x();
-  r[c::THEDE] = rates.y();
-  r[c::PHIDE] = rates.z();
-  r[c::PSIDDE] = accels.x();
-  r[c::THEDDE] = accels.y();
-  r[c::PHIDDE] = accels.z();
+  if (all) {
+    const Eigen::Vector3d wdot = xdot.template segment<3>(RIdx::kWx);
+    const Eigen::Vector3d a_cm = xdot.template segment<3>(RIdx::kVx);
+    const Eigen::Vector3d a_O =
+        a_cm + fb.R_IB * (wdot.cross(p_BcmBo_B) + w.cross(w.cross(p_BcmBo_B)));
+    r[c::XDD] = a_O.x();
+    r[c::YDD] = a_O.y();
+    r[c::ZDD] = a_O.z();
+    CalcPathAngles(air.v_IBo_I, units::kPi, &r[c::GAME], &r[c::CHIE]);
+    const Eigen::Vector3d rates = EulerRatesFromBodyRates1974(sines, w);
+    // ω̇ = E ü + Ė u  ⇒  ü = E⁻¹ (ω̇ − Ė u), E⁻¹ applied as the rates map.
+    const Eigen::Vector3d accels = EulerRatesFromBodyRates1974(
+        sines, Eigen::Vector3d(wdot - CalcEdotTimesRates(sines, rates)));
+    r[c::PSIDE] = rates.x();
+    r[c::THEDE] = rates.y();
+    r[c::PHIDE] = rates.z();
+    r[c::PSIDDE] = accels.x();
+    r[c::THEDDE] = accels.y();
+    r[c::PHIDDE] = accels.z();
+  }
 
   // Forebody loads (the same call as the derivative; recomputed for its outputs), with the
   // generalized torques of the Euler formulation, Eᵀ τ, for comparison.
@@ -168,22 +175,24 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     r[c::XPD] = dc.v_IBcm_I.x();
     r[c::YPD] = dc.v_IBcm_I.y();
     r[c::ZPD] = dc.v_IBcm_I.z();
-    const Eigen::Vector3d a_P = xdot.template segment<3>(Idx::kVpx);
-    r[c::XPDD] = a_P.x();
-    r[c::YPDD] = a_P.y();
-    r[c::ZPDD] = a_P.z();
-    double chip = 0;
-    CalcPathAngles(dc.v_IBcm_I, units::kPi, &r[c::GAMPE], &chip);
+    if (all) {
+      const Eigen::Vector3d a_P = xdot.template segment<3>(Idx::kVpx);
+      r[c::XPDD] = a_P.x();
+      r[c::YPDD] = a_P.y();
+      r[c::ZPDD] = a_P.z();
+      double chip = 0;
+      CalcPathAngles(dc.v_IBcm_I, units::kPi, &r[c::GAMPE], &chip);
 
-    // Decelerator attitude from its X axis x_P = R_IP e_x (the first row of [Cp]).
-    const Eigen::Vector3d x_P = dc.R_IB.col(0);
-    const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
-    const DeceleratorAngles1974 ep = ExtractDeceleratorAngles1974(x_P);
-    const Eigen::Vector2d rates_p = DeceleratorRatesFromAxis1974(x_P, x_P_dot);
-    r[c::PSIPE] = ep.psi_p;
-    r[c::THEPE] = ep.theta_p;
-    r[c::PSIPDE] = rates_p.x();
-    r[c::THEPDE] = rates_p.y();
+      // Decelerator attitude from its X axis x_P = R_IP e_x (the first row of [Cp]).
+      const Eigen::Vector3d x_P = dc.R_IB.col(0);
+      const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
+      const DeceleratorAngles1974 ep = ExtractDeceleratorAngles1974(x_P);
+      const Eigen::Vector2d rates_p = DeceleratorRatesFromAxis1974(x_P, x_P_dot);
+      r[c::PSIPE] = ep.psi_p;
+      r[c::THEPE] = ep.theta_p;
+      r[c::PSIPDE] = rates_p.x();
+      r[c::THEPDE] = rates_p.y();
+    }
 
     // Decelerator loads, as the legacy reports them (QPSIP, QTHEP of eq. 151–152); θ̇p of the
     // damping term is −ω_y (in the 1974 kinematics ω_P,y = −θ̇p exactly).
@@ -204,7 +213,7 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     WriteDeceleratorLoadColumns(pin, r);
 
     // Tether: the same geometry and law as the derivative.
-    const RowTether rt = CalcRowTether(system, t, fb, dc);
+    const RowTether rt = CalcRowTether(system, t, fb, dc, env);
     const TetherState<double>& tether = rt.tether;
     const double lt = rt.length;
     *ks_reported = ReportedStiffness(rt.load, *ks_reported);
@@ -288,7 +297,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   const auto emit = [&](double t, const State& xs) -> bool {
     double z = 0, tens = 0;
     if (sink) {
-      FillRow(m, system, run.inflation, t, xs, &run.reported_stiffness, &row);
+      FillRow(m, system, run.inflation, o.row_columns, t, xs, &run.reported_stiffness, &row);
       sink(row);
       z = row[col::Z];
       tens = row[col::TENS];
@@ -448,6 +457,20 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
 }
 
 }  // namespace
+
+bool FillsColumn(RowColumns columns, std::size_t column) {
+  if (columns == RowColumns::kAll) return true;
+  namespace c = col;
+  // What FillRow leaves out of kStateAndLoads rows.
+  static constexpr std::size_t kDerivativeColumns[] = {
+      c::XDD,    c::YDD,    c::ZDD,    c::GAME,   c::CHIE,   c::PSIDE,  c::THEDE,
+      c::PHIDE,  c::PSIDDE, c::THEDDE, c::PHIDDE, c::XPDD,   c::YPDD,   c::ZPDD,
+      c::GAMPE,  c::PSIPE,  c::THEPE,  c::PSIPDE, c::THEPDE};
+  for (const std::size_t k : kDerivativeColumns) {
+    if (k == column) return false;
+  }
+  return true;
+}
 
 QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOptions& options,
                                    const QuaternionRowSink& sink) {

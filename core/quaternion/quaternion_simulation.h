@@ -69,6 +69,10 @@ struct QuaternionRunSummary {
 /// altitude stop are the same either way).
 using QuaternionRowSink = std::function<void(const OutputRow&)>;
 
+/// Whether rows of `columns` fill output column `column` (col:: index) where the quaternion
+/// state defines it (RowColumns::kStateAndLoads leaves the derivative's columns NaN).
+bool FillsColumn(RowColumns columns, std::size_t column);
+
 /// Runs one case with the quaternion formulation: MakeQuaternionModel, then the run below.
 /// Throws InputError for a case it cannot build; a RunError part-way (also one the sink
 /// throws, e.g. a failed write) ends the run with reason kError after the rows written.

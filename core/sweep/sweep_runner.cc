@@ -18,6 +18,17 @@ void Fail(SampleResult& r, const std::string& what) {
   r.error += (r.error.empty() ? "" : "; ") + what;
 }
 
+/// The quaternion options of a sample: rows without the derivative's columns (no extra
+/// derivative per row) unless an envelope reads one; the metrics read loads and attitude only.
+QuaternionOptions RowOptions(const SweepRunOptions& options) {
+  QuaternionOptions o = options.quaternion;
+  o.row_columns = RowColumns::kStateAndLoads;
+  for (const std::size_t column : options.envelope_columns) {
+    if (!FillsColumn(o.row_columns, column)) o.row_columns = RowColumns::kAll;
+  }
+  return o;
+}
+
 }  // namespace
 
 Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
@@ -46,7 +57,7 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
   if (RunsQuaternion(options.model)) {
     try {
       MetricsAccumulator acc;
-      const QuaternionRunSummary s = RunQuaternion(c, options.quaternion, [&](const OutputRow& row) {
+      const QuaternionRunSummary s = RunQuaternion(c, RowOptions(options), [&](const OutputRow& row) {
         acc.Observe(row);
         if (envelopes) result.envelope.Observe(row);
       });

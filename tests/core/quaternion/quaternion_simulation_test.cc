@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,42 @@ TEST(QuaternionSimulation, SampleRunsWithRk4AndDormandPrince) {
   EXPECT_NEAR(a[col::THEE], b[col::THEE], 1e-5);
   EXPECT_NEAR(a[col::TENS], b[col::TENS], 1e-3 * std::abs(b[col::TENS]));
   EXPECT_GT(b[col::TENS], 0.0);
+}
+
+// Rows without the derivative's columns (what a sweep's metrics read) are the full rows bit
+// for bit in every column they fill, and NaN in exactly those FillsColumn excludes; both
+// integrators, through the sample's snatch and inflation.
+TEST(QuaternionSimulation, StateAndLoadsRowsAreTheFullRowsWithoutTheDerivativeColumns) {
+  const Case c = io::ReadCases(kSampleDeck).at(0);
+  for (const QuaternionIntegrator integrator :
+       {QuaternionIntegrator::kRk4, QuaternionIntegrator::kDormandPrince54}) {
+    QuaternionOptions o;
+    o.t_end = 1.0;
+    o.integrator = integrator;
+    const std::vector<OutputRow> full = RunRows(c, o);
+    o.row_columns = RowColumns::kStateAndLoads;
+    const std::vector<OutputRow> lean = RunRows(c, o);
+    ASSERT_EQ(full.size(), lean.size());
+    int skipped = 0;
+    for (std::size_t k = 0; k < kNumColumns; ++k) {
+      if (!FillsColumn(RowColumns::kStateAndLoads, k)) ++skipped;
+      EXPECT_TRUE(FillsColumn(RowColumns::kAll, k));
+    }
+    EXPECT_EQ(skipped, 19);  // accelerations (6), Euler rates/accelerations (6), path
+                             // angles (3), decelerator angles and rates (4)
+    for (std::size_t i = 0; i < full.size(); ++i) {
+      for (std::size_t k = 0; k < kNumColumns; ++k) {
+        if (FillsColumn(RowColumns::kStateAndLoads, k)) {
+          // Bit for bit (NaN columns of the quaternion rows compare equal as bits too).
+          EXPECT_EQ(std::memcmp(&full[i][k], &lean[i][k], sizeof(double)), 0)
+              << "row " << i << " column " << k;
+        } else {
+          EXPECT_TRUE(std::isnan(lean[i][k])) << "row " << i << " column " << k;
+          EXPECT_FALSE(std::isnan(full[i][k])) << "row " << i << " column " << k;
+        }
+      }
+    }
+  }
 }
 
 TEST(QuaternionSimulation, DormandPrinceRowsCostNoRestarts) {

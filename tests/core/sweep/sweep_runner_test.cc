@@ -100,6 +100,30 @@ TEST(SweepRunner, MetricsOfASampleMatchItsOwnRun) {
   EXPECT_TRUE(std::isnan((*r.quaternion)[kFreezeWindows]));
 }
 
+// A sample's rows leave out the derivative's columns (RowColumns::kStateAndLoads): every
+// metric is bit for bit the one from full rows, and an envelope of a left-out column (XDD)
+// gets full rows.
+TEST(SweepRunner, MetricsAndEnvelopesAreThoseOfFullRows) {
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions options;
+  options.envelope_grid = GridOf(p.base);
+  options.envelope_columns = {col::TENS, col::XDD};
+  const SampleResult r = RunSample(p.base, p.targets, p.design, 3, options);
+  ASSERT_TRUE(r.ok) << r.error;
+  const Case c = SampleCase(p.base, p.targets, p.design, 3);
+  MetricsAccumulator full;
+  RunQuaternion(c, options.quaternion, [&](const OutputRow& row) { full.Observe(row); });
+  EXPECT_TRUE(SameBits(*r.quaternion, full.values()));
+  ASSERT_FALSE(r.envelope.values().empty());
+  for (std::size_t i = 1; i < r.envelope.values().size(); i += 2) {
+    EXPECT_TRUE(std::isfinite(r.envelope.values()[i])) << "XDD at grid point " << i / 2;
+  }
+  // Without envelopes the lean rows give the same metrics.
+  options.envelope_columns.clear();
+  const SampleResult lean = RunSample(p.base, p.targets, p.design, 3, options);
+  EXPECT_TRUE(SameBits(*lean.quaternion, full.values()));
+}
+
 TEST(SweepRunner, RejectedSampleIsRecordedAndTheRestComplete) {
   // CCRIT must not be negative: a normal about 0.01 with σ = 0.02 draws negatives often.
   std::string text = kSpec;
