@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -122,6 +123,23 @@ TEST(SweepRunner, MetricsAndEnvelopesAreThoseOfFullRows) {
   options.envelope_columns.clear();
   const SampleResult lean = RunSample(p.base, p.targets, p.design, 3, options);
   EXPECT_TRUE(SameBits(*lean.quaternion, full.values()));
+}
+
+// The examples in data/sweeps/ stay runnable: each spec reads and prepares, and its first
+// sample runs (quaternion, metrics only).
+TEST(SweepRunner, EveryExampleSpecPreparesAndItsFirstSampleRuns) {
+  int specs = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(DROGUE_DATA_DIR) + "/sweeps")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++specs;
+    const PreparedSweep p = PrepareSweep(io::ReadSweepSpec(entry.path().string()));
+    const SampleResult r = RunSample(p.base, p.targets, p.design, 0, SweepRunOptions{});
+    EXPECT_TRUE(r.ok) << entry.path() << ": " << r.error;
+    ASSERT_TRUE(r.quaternion) << entry.path();
+    EXPECT_GT((*r.quaternion)[kPeakTens], 0.0) << entry.path();
+  }
+  EXPECT_GE(specs, 2);
 }
 
 TEST(SweepRunner, RejectedSampleIsRecordedAndTheRestComplete) {
