@@ -34,6 +34,8 @@ struct ComparisonSettings {
   /// Attribute the divergences (core/compare/attribution.h): reruns the legacy at DT1/2
   /// when a quantity diverges outside every freeze window.
   bool attribute = true;
+  /// The reference rows' Euler angles (the divergence compares attitudes, not angles).
+  core::EulerBranch euler_branch = core::EulerBranch::kContinuous;
 };
 
 /// What a comparison produced.

@@ -205,6 +205,44 @@ inline EulerAngles1974 ExtractEulerAngles1974(const Eigen::Matrix3d& R_BI) {
   return a;
 }
 
+/// `angle` shifted by whole turns to lie within π of `near`; untouched (bit for bit, the
+/// sign of a zero included) when no turn is needed.
+inline double NearestTurn(double angle, double near) {
+  constexpr double kTurn = 2.0 * 3.14159265358979323846;
+  const double turns = std::round((angle - near) / kTurn);
+  return turns == 0.0 ? angle : angle - kTurn * turns;
+}
+
+/// The 1974 angles of R_BI on the branch nearest `near` (the previous output row's, or the
+/// case's initial angles): of the two solutions (ψ, θ, φ) and (ψ + π, π − θ, φ + π), each
+/// angle shifted by whole turns to within π of near's, the one with the smaller sum of
+/// squared differences. So θ passes ±90° continuously, as the legacy's integrated θ does,
+/// and ψ, φ are unwrapped. At gimbal lock only ψ ∓ φ is defined: φ stays at near's φ.
+inline EulerAngles1974 ExtractEulerAnglesNear1974(const Eigen::Matrix3d& R_BI,
+                                                  const EulerAngles1974& near) {
+  constexpr double kPi = 3.14159265358979323846;
+  EulerAngles1974 a = ExtractEulerAngles1974(R_BI);
+  if (std::hypot(R_BI(0, 0), R_BI(0, 1)) < kGimbalLockCosine) {
+    // θ = +90°: ψ − φ is the extracted ψ; θ = −90°: ψ + φ is.
+    a.phi = near.phi;
+    a.psi += a.theta > 0 ? near.phi : -near.phi;
+    a.psi = NearestTurn(a.psi, near.psi);
+    a.theta = NearestTurn(a.theta, near.theta);
+    return a;
+  }
+  const auto place = [&](double psi, double theta, double phi, double* cost) {
+    EulerAngles1974 b{NearestTurn(psi, near.psi), NearestTurn(theta, near.theta),
+                      NearestTurn(phi, near.phi)};
+    const double dpsi = b.psi - near.psi, dthe = b.theta - near.theta, dphi = b.phi - near.phi;
+    *cost = dpsi * dpsi + dthe * dthe + dphi * dphi;
+    return b;
+  };
+  double cost_a = 0, cost_b = 0;
+  const EulerAngles1974 first = place(a.psi, a.theta, a.phi, &cost_a);
+  const EulerAngles1974 second = place(a.psi + kPi, kPi - a.theta, a.phi + kPi, &cost_b);
+  return cost_b < cost_a ? second : first;
+}
+
 /// Euler rates (ψ̇, θ̇, φ̇) [rad/s] from body rates w_IB_B, with the sines `s` of the angles
 /// ExtractEulerAngles1974 gave; at gimbal lock its convention φ ≡ 0 gives φ̇ = 0,
 /// ψ̇ = −ω_x sin θ (θ̇ is regular there).
@@ -235,6 +273,27 @@ inline DeceleratorAngles1974 ExtractDeceleratorAngles1974(const Eigen::Vector3d&
   a.theta_p = std::asin(std::clamp(x_P_I.z(), -1.0, 1.0));
   a.psi_p = std::atan2(-x_P_I.y(), x_P_I.x());
   return a;
+}
+
+/// (ψp, θp) on the branch nearest `near`, as ExtractEulerAnglesNear1974: of (ψp, θp) and
+/// (ψp + π, π − θp), each shifted by whole turns to within π of near's, the nearer; at the
+/// vertical (ψp undefined) ψp stays at near's.
+inline DeceleratorAngles1974 ExtractDeceleratorAnglesNear1974(const Eigen::Vector3d& x_P_I,
+                                                              const DeceleratorAngles1974& near) {
+  constexpr double kPi = 3.14159265358979323846;
+  const DeceleratorAngles1974 a = ExtractDeceleratorAngles1974(x_P_I);
+  if (std::hypot(x_P_I.x(), x_P_I.y()) < kGimbalLockCosine) {
+    return {near.psi_p, NearestTurn(a.theta_p, near.theta_p)};
+  }
+  const DeceleratorAngles1974 first{NearestTurn(a.psi_p, near.psi_p),
+                                    NearestTurn(a.theta_p, near.theta_p)};
+  const DeceleratorAngles1974 second{NearestTurn(a.psi_p + kPi, near.psi_p),
+                                     NearestTurn(kPi - a.theta_p, near.theta_p)};
+  const auto cost = [&](const DeceleratorAngles1974& b) {
+    const double dpsi = b.psi_p - near.psi_p, dthe = b.theta_p - near.theta_p;
+    return dpsi * dpsi + dthe * dthe;
+  };
+  return cost(second) < cost(first) ? second : first;
 }
 
 /// (ψ̇p, θ̇p) [rad/s] from the axis and its rate x_P_dot_I = R_IP (w_IP_P × e_x); NaN at

@@ -77,6 +77,8 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   m.step = RunStep(c);
   m.output_steps = std::max(1.0, std::round(c.control.dtp));
   m.initial_state = MakeInitialState(c, m);
+  m.initial_euler = {c.initial.psi, c.initial.theta, c.initial.phi};
+  m.initial_decelerator_angles = {c.initial.psi_p, c.initial.theta_p};
   return m;
 }
 

@@ -75,6 +75,10 @@ struct QuaternionModel {
   double step = 0;          ///< [s] RK4 step (1974: DT1; automatic when OPDT = 1), > 0
   double output_steps = 1;  ///< [-] steps per output row, DTP rounded, ≥ 1
   Eigen::VectorXd initial_state;  ///< 26 or 13 elements at T0 (MakeInitialState)
+  /// [rad] the case's initial 1974 angles (PSIE, THEE, PHIE; PSIPE, THEPE): the branch the
+  /// first output row's angles are nearest (EulerBranch::kContinuous).
+  EulerAngles1974 initial_euler;
+  DeceleratorAngles1974 initial_decelerator_angles;
 };
 
 /// Altitude, air and gravity at O, and O's velocity.

@@ -40,6 +40,18 @@ enum class RowColumns {
   kStateAndLoads,
 };
 
+/// Which of the two solutions the output rows' 1974 Euler angles take (the quaternion state
+/// has no angles: they are extracted from it at each row).
+enum class EulerBranch {
+  /// Nearest the previous row's (the first row: the case's initial angles), unwrapped:
+  /// θ and θp pass ±90° continuously as the legacy's integrated angles do, and ψ, φ, ψp do
+  /// not jump by 180° or 360° there. The default: both formulations' rows then overlay.
+  kContinuous,
+  /// θ, θp in [−90°, 90°], ψ, φ, ψp in (−180°, 180°] (atan2): a function of the attitude
+  /// alone, with a jump of 180° in ψ and φ where θ passes ±90°.
+  kPrincipal,
+};
+
 /// Options of a quaternion run that are not in the Case.
 struct QuaternionOptions {
   QuaternionIntegrator integrator = QuaternionIntegrator::kRk4;
@@ -54,6 +66,7 @@ struct QuaternionOptions {
   /// requires the model's value here (it changes the physics, not the run).
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
   RowColumns row_columns = RowColumns::kAll;  ///< what the sink's rows hold
+  EulerBranch euler_branch = EulerBranch::kContinuous;  ///< the rows' Euler angles
 };
 
 }  // namespace drogue::core

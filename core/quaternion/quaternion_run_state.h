@@ -5,9 +5,10 @@
 /// shared by any number of runs and threads; each run owns one QuaternionRunState and passes
 /// it explicitly — by const& where it is read (the derivative reads the inflation latch), by
 /// & where it is written (the run loop latches XPBDI, the derivative records table-edge
-/// clamping, the output rows keep KS while the tether is slack).
+/// clamping, the output rows keep KS while the tether is slack and their last Euler angles).
 
 #include "core/models/aero_table.h"
+#include "core/models/euler_kinematics_1974.h"
 #include "core/models/parachute_inflation.h"
 
 namespace drogue::core {
@@ -21,6 +22,10 @@ struct QuaternionRunState {
   ClampLog clamp;
   /// [N/m] KS as the output rows report it: the last taut value, kept while slack.
   double reported_stiffness = 0;
+  /// The last output row's Euler angles of each body (EulerBranch::kContinuous takes the
+  /// next row's nearest them); the case's initial angles before the first row.
+  EulerAngles1974 row_euler;
+  DeceleratorAngles1974 row_decelerator_angles;
 };
 
 }  // namespace drogue::core

@@ -85,17 +85,19 @@ void RowSummaryValues(const QuaternionModel& m, const System& system, double t,
   }
 }
 
-/// Fills the columns of `columns` that the quaternion state defines; the rest are NaN
-/// (documented "empty"). Reads the run's inflation latch; keeps KS while slack in
-/// *ks_reported.
+/// Fills the columns of o.row_columns that the quaternion state defines; the rest are NaN
+/// (documented "empty"). Reads the run's inflation latch; keeps in `run` KS while slack and
+/// the row's Euler angles (the next row's branch, o.euler_branch).
 template <class System>
-void FillRow(const QuaternionModel& m, const System& system, const InflationState& inflation,
-             RowColumns columns, double t, const typename System::State& x,
-             double* ks_reported, OutputRow* row_out) {
+void FillRow(const QuaternionModel& m, const System& system, const QuaternionOptions& o,
+             double t, const typename System::State& x, QuaternionRunState* run,
+             OutputRow* row_out) {
   using RIdx = RigidBodyStateIndex;
   OutputRow& r = *row_out;
   r.fill(std::numeric_limits<double>::quiet_NaN());
-  const bool all = columns == RowColumns::kAll;
+  const InflationState& inflation = run->inflation;
+  const bool all = o.row_columns == RowColumns::kAll;
+  const bool continuous = o.euler_branch == EulerBranch::kContinuous;
   typename System::State xdot;
   if (all) system(t, x, xdot);  // the accelerations' columns only
   const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
@@ -117,7 +119,9 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
   r[c::OMZBE] = w.z();
 
   // Euler angles, rates and accelerations of the 1974 sequence from the quaternion state.
-  const EulerAngles1974 e = ExtractEulerAngles1974(R_BI);
+  const EulerAngles1974 e =
+      continuous ? ExtractEulerAnglesNear1974(R_BI, run->row_euler) : ExtractEulerAngles1974(R_BI);
+  run->row_euler = e;
   const EulerSines1974<double> sines = SinesOf1974(e);
   r[c::PSIE] = e.psi;
   r[c::THEE] = e.theta;
@@ -186,7 +190,10 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
       // Decelerator attitude from its X axis x_P = R_IP e_x (the first row of [Cp]).
       const Eigen::Vector3d x_P = dc.R_IB.col(0);
       const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
-      const DeceleratorAngles1974 ep = ExtractDeceleratorAngles1974(x_P);
+      const DeceleratorAngles1974 ep =
+          continuous ? ExtractDeceleratorAnglesNear1974(x_P, run->row_decelerator_angles)
+                     : ExtractDeceleratorAngles1974(x_P);
+      run->row_decelerator_angles = ep;
       const Eigen::Vector2d rates_p = DeceleratorRatesFromAxis1974(x_P, x_P_dot);
       r[c::PSIPE] = ep.psi_p;
       r[c::THEPE] = ep.theta_p;
@@ -216,13 +223,13 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     const RowTether rt = CalcRowTether(system, t, fb, dc, env);
     const TetherState<double>& tether = rt.tether;
     const double lt = rt.length;
-    *ks_reported = ReportedStiffness(rt.load, *ks_reported);
+    run->reported_stiffness = ReportedStiffness(rt.load, run->reported_stiffness);
     TetherColumnsInput tin;
     tin.length = lt;
     tin.unstretched_length = system.tension_law().unstretched_length();
     tin.tension = rt.tens;
     tin.total = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
-    tin.stiffness = *ks_reported;
+    tin.stiffness = run->reported_stiffness;
     tin.f_tether_I =
         lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
     tin.R_BI = R_BI;
@@ -297,7 +304,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   const auto emit = [&](double t, const State& xs) -> bool {
     double z = 0, tens = 0;
     if (sink) {
-      FillRow(m, system, run.inflation, o.row_columns, t, xs, &run.reported_stiffness, &row);
+      FillRow(m, system, o, t, xs, &run, &row);
       sink(row);
       z = row[col::Z];
       tens = row[col::TENS];
@@ -479,6 +486,8 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
                      "option: build the model with them)");
   }
   QuaternionRunState run;  // everything this run changes; the model stays untouched
+  run.row_euler = m.initial_euler;  // the first row's branch: the case's angles
+  run.row_decelerator_angles = m.initial_decelerator_angles;
   if (m.has_decelerator) {
     const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
     return Run(m, options, system, run, sink);

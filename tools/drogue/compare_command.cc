@@ -86,6 +86,10 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "formulation's)")
       ->check(PositiveFinite());
   sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
+  sub->add_option("--euler", options.euler,
+                  "Reference rows' Euler angles: continuous (nearest the previous row's) or "
+                  "principal (theta in [-90, 90] deg)")
+      ->check(CLI::IsMember({"continuous", "principal"}));
   sub->add_option("--epsi", options.epsi,
                   "Legacy freeze window EPSI (1 - |sin THEE| < EPSI) instead of the case's");
   sub->add_option("--exact", options.exact_path,
@@ -167,6 +171,8 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.thresholds = thresholds;
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;
+    settings.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
+                                                         : core::EulerBranch::kContinuous;
     const core::compare::Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     // Every row so far, also of a run that failed part-way; a write error is a RunError.
     legacy_csv.Close();

@@ -59,6 +59,7 @@ struct CompareOptions {
   std::string exact_path;          ///< exact single-body history (empty: none)
   std::string exact_frame = "nesc";           ///< its axes: nesc (mapped by T) or 1974
   std::string exact_interp = "torque-free";   ///< between its samples: torque-free or slerp
+  std::string euler = "continuous";  ///< the reference rows' Euler angles: continuous | principal
 };
 
 /// Registers the subcommand; `options` must outlive the app.

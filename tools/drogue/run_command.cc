@@ -42,6 +42,10 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--apparent-mass-rates", options.mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
       ->check(CLI::IsMember({"legacy", "kirchhoff"}));
+  sub->add_option("--euler", options.euler,
+                  "Quaternion rows' Euler angles: continuous (nearest the previous row's, as the "
+                  "legacy's pass +-90 deg) or principal (theta in [-90, 90] deg)")
+      ->check(CLI::IsMember({"continuous", "principal"}));
   return sub;
 }
 
@@ -101,6 +105,8 @@ int RunRunCommand(const RunOptions& options) {
       qo.atol = options.atol;
       qo.mass_rates = options.mass_rates == "kirchhoff" ? core::ApparentMassRates::kKirchhoff
                                                         : core::ApparentMassRates::kLegacyMassFlux;
+      qo.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
+                                                     : core::EulerBranch::kContinuous;
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");

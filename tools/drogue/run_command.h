@@ -24,6 +24,7 @@ struct RunOptions {
   double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
   std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
+  std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
 };
 
 /// Registers the subcommand; `options` must outlive the app.

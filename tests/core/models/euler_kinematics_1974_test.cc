@@ -160,6 +160,58 @@ TEST(EulerKinematics1974, ExtractionRoundTripsAndLocksAtVertical) {
   }
 }
 
+// A pitch-over through θ = 90° and on to 180° and beyond (the sample's booster passes
+// vertical twice): the principal extraction turns θ back at 90° and jumps ψ, φ by 180°; the
+// branch nearest the previous row follows the generating angles, unwrapped past ±180°, in
+// any yaw and roll, and always describes the same attitude.
+TEST(EulerKinematics1974, NearestBranchFollowsThePitchOverAndUnwraps) {
+  constexpr double kRoundTrip = 1e-12;  // as above; θ near ±90° is held to kNearVertical
+  constexpr double kNearVertical = 5e-8;  // asin(C13) near ±1 (see above)
+  for (const EulerAngles1974 start : {EulerAngles1974{0.0, 0.0, 0.0},
+                                      EulerAngles1974{0.4, -0.2, 1.1},
+                                      EulerAngles1974{3.0, 0.1, -3.0}}) {
+    EulerAngles1974 near = start;
+    bool principal_jumped = false;
+    for (int k = 1; k <= 400; ++k) {
+      // θ from start to start + 4 rad (through +90° and past 180°), ψ, φ drifting past ±π.
+      const EulerAngles1974 in{start.psi + 0.004 * k, start.theta + 0.01 * k,
+                               start.phi - 0.006 * k};
+      const Eigen::Matrix3d c = RotationBIFrom1974(in);
+      const EulerAngles1974 out = ExtractEulerAnglesNear1974(c, near);
+      const double tol = std::abs(std::cos(in.theta)) < 1e-3 ? 1e-4 : kRoundTrip * 10;
+      EXPECT_NEAR(out.theta, in.theta, std::max(tol, kNearVertical)) << k;
+      EXPECT_NEAR(out.psi, in.psi, tol) << k;
+      EXPECT_NEAR(out.phi, in.phi, tol) << k;
+      EXPECT_LT((RotationBIFrom1974(out) - c).norm(), kNearVertical) << k;
+      const EulerAngles1974 p = ExtractEulerAngles1974(c);
+      if (std::abs(p.theta - in.theta) > 1.0) principal_jumped = true;
+      near = out;
+    }
+    EXPECT_TRUE(principal_jumped);  // the case the nearest branch is for
+  }
+  // At gimbal lock φ stays at the previous row's and ψ carries ψ ∓ φ.
+  for (double sign : {1.0, -1.0}) {
+    const EulerAngles1974 in{0.9, sign * M_PI / 2, 0.3};
+    const Eigen::Matrix3d c = RotationBIFrom1974(in);
+    const EulerAngles1974 out = ExtractEulerAnglesNear1974(c, {0.85, sign * 1.5, 0.3});
+    EXPECT_EQ(out.phi, 0.3);
+    EXPECT_NEAR(out.psi, 0.9, kRoundTrip);
+    EXPECT_LT((RotationBIFrom1974(out) - c).norm(), kIdentity);
+  }
+  // The decelerator's two angles: θp from 275° (the sample's start) on through 180°.
+  DeceleratorAngles1974 near{0.0, 275.0 * M_PI / 180};
+  for (int k = 0; k <= 300; ++k) {
+    const DeceleratorAngles1974 in{0.2 - 0.002 * k, near.theta_p - 0.0};
+    const double theta_p = 275.0 * M_PI / 180 - 0.01 * k;
+    const Eigen::Vector3d x_P = CalcCp(SinesOfP1974(in.psi_p, theta_p)).row(0).transpose();
+    const DeceleratorAngles1974 out = ExtractDeceleratorAnglesNear1974(x_P, near);
+    const double tol = std::abs(std::cos(theta_p)) < 1e-3 ? 1e-4 : kRoundTrip * 10;
+    EXPECT_NEAR(out.theta_p, theta_p, std::max(tol, kNearVertical)) << k;
+    EXPECT_NEAR(out.psi_p, in.psi_p, tol) << k;
+    near = out;
+  }
+}
+
 TEST(EulerKinematics1974, RatesAtGimbalLockFollowTheConvention) {
   // At θ = 90° with φ ≡ 0, E (ψ̇, θ̇, 0) = (−ψ̇, −θ̇, 0): body rates (ω_x, ω_y, 0) come back.
   const Eigen::Vector3d w(0.7, -0.4, 0.0);
