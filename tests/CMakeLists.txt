@@ -34,6 +34,7 @@ drogue_add_test(shared_model_threads_test acceptance/shared_model_threads_test.c
 drogue_add_test(deck_test core/io/deck_test.cc)
 drogue_add_test(toml_case_test core/io/toml_case_test.cc)
 drogue_add_test(trajectory_csv_test core/io/trajectory_csv_test.cc)
+drogue_add_test(decimal_format_test core/io/decimal_format_test.cc)
 drogue_add_test(convert_command_test tools/convert_command_test.cc drogue::tools)
 drogue_add_test(run_command_test tools/run_command_test.cc drogue::tools)
 drogue_add_test(aero_loads_test core/models/aero_loads_test.cc)

@@ -1,7 +1,6 @@
 #include "core/io/trajectory_csv.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -20,14 +19,10 @@ OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
 }
 
 char* FormatCsvLine(const OutputRow& r, char* out) {
-  char* const end = out + kMaxCsvLineChars;
   for (std::size_t i = 0; i < kNumColumns; ++i) {
     if (i) *out++ = ',';
-    // std::to_chars(general, p) is printf's "%.pg" in the C locale (the standard says so),
-    // which is what an ostream at precision p in the default float field prints.
-    if (!std::isnan(r[i])) {  // a quantity a model does not have stays empty
-      out = std::to_chars(out, end, r[i], std::chars_format::general, kCsvSignificantDigits).ptr;
-    }
+    // "%.10g" is what an ostream at precision 10 in the default float field prints.
+    if (!std::isnan(r[i])) out = FormatG10(r[i], out);  // a quantity a model lacks: empty
   }
   *out++ = '\n';
   return out;

@@ -4,8 +4,8 @@
 /// Q0..QP3), one row per output time, in the case's units (angles in degrees). Each value is
 /// printed as printf's "%.10g" (10 significant digits, trailing zeros dropped, exponent form
 /// below 1e-4 or from 1e10); a quantity the formulation does not have (NaN) is an empty field.
-/// Rows are formatted with std::to_chars into a buffer and written in blocks of
-/// kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a caller that
+/// Rows are formatted by FormatG10 (core/io/decimal_format.h) into a buffer and written in
+/// blocks of kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a caller that
 /// closes the writer after a failed run keeps every row before the failure.
 /// A units file beside the CSV (`<csv>.units`) names each column's unit.
 
@@ -14,15 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "core/io/decimal_format.h"
 #include "core/output/output_schema.h"
 #include "core/models/units.h"
 
 namespace drogue::core::io {
 
-/// Significant digits of every CSV value (the ostream precision the writer always used).
-inline constexpr int kCsvSignificantDigits = 10;
-/// Longest field "%.10g" prints: sign, 10 digits, point, "e-308" (17); with the comma.
-inline constexpr std::size_t kMaxCsvFieldChars = 18;
+/// Longest field: the longest "%.10g" value and the comma.
+inline constexpr std::size_t kMaxCsvFieldChars = kMaxG10Chars + 1;
 /// Longest CSV line FormatCsvLine writes (every field at its longest, and the newline).
 inline constexpr std::size_t kMaxCsvLineChars = kNumColumns * kMaxCsvFieldChars + 1;
 /// Size of the blocks the writer hands to the file: large enough that the write calls cost

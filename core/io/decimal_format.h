@@ -1,0 +1,23 @@
+#pragma once
+/// @file
+/// printf's "%.10g" for one double, byte for byte, several times faster than
+/// std::to_chars(general, 10): the shortest round-trip digits (std::to_chars scientific
+/// without a precision) rounded to 10 significant digits here, with the fixed-precision path
+/// kept only for the one case where that rounding can differ (decimal_format.cc says why).
+
+#include <cstddef>
+
+namespace drogue::core::io {
+
+/// Significant digits FormatG10 prints (the "10" of "%.10g").
+inline constexpr int kG10SignificantDigits = 10;
+/// Longest text FormatG10 writes: sign, 10 digits, point, "e-308".
+inline constexpr std::size_t kMaxG10Chars = 17;
+
+/// Writes `value` at `out` exactly as snprintf("%.10g") does in the C locale (10 significant
+/// digits, trailing zeros and a bare point dropped, exponent form "d.ddde±XX" when the
+/// exponent after rounding is < −4 or ≥ 10, "-0", "inf", "-inf", "nan", "-nan"); `out` must
+/// hold kMaxG10Chars. Returns the end of what was written (no terminating NUL).
+char* FormatG10(double value, char* out);
+
+}  // namespace drogue::core::io
