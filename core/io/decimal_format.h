@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// printf's "%.10g" for one double, byte for byte, several times faster than
-/// std::to_chars(general, 10): the shortest round-trip digits (std::to_chars scientific
-/// without a precision) rounded to 10 significant digits here, with the fixed-precision path
-/// kept only for the one case where that rounding can differ (decimal_format.cc says why).
+/// std::to_chars(general, 10): the value scaled by a tabled power of ten to about a 10-digit
+/// integer (one multiplication or division) and rounded here unless its fraction is too close
+/// to ½ to call; those, subnormals and values below 1e-299 take std::to_chars(general, 10)
+/// (decimal_format.cc says why that is exact).
 
 #include <cstddef>
 

@@ -1,8 +1,12 @@
 /// Benchmark: the output path (docs/performance.md, "Output").
 ///
-/// - CSV rows: the writer of core/io/trajectory_csv.h (std::to_chars into a buffer, 64 KiB
-///   blocks) against the ostream writer it replaced (BASELINE ONLY, copied below: operator<<
-///   at precision 10 and a flush per row), both writing the sample run's rows to a file.
+/// - CSV rows, all writing the sample run's rows to a file, side by side: the writer of
+///   core/io/trajectory_csv.h (core/io/decimal_format's FormatG10 into a buffer, 64 KiB
+///   blocks); the two writers it replaced (BASELINE ONLY, copied below): the ostream writer
+///   (operator<< at precision 10, a flush per row) and the first buffered one (each field by
+///   std::to_chars(general, 10), the same blocks).
+/// - One value of the sample's rows: FormatG10 against std::to_chars(general, 10), and the
+///   shortest std::to_chars(scientific) FormatG10 starts from (what the rounding adds).
 /// - DP5(4) on the sample with rows every 1 ms against one row at the end (counter
 ///   rhs_evaluations: the rows come from the dense output, so they cost no restarts).
 /// - The sample's quaternion RK4 run with rows assembled and discarded against an empty
@@ -10,6 +14,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -66,7 +71,47 @@ class BaselineOstreamCsvWriter {
   std::ofstream out_;
   core::units::UnitSystem system_;
 };
-// ---- end of the baseline.
+
+// ---- BASELINE ONLY: core/io/trajectory_csv.cc before core/io/decimal_format: each field by
+// std::to_chars(general, 10) into a buffer, written in kCsvBlockBytes blocks to an unbuffered
+// FILE (error handling left out: it costs nothing per row).
+class BaselineToCharsCsvWriter {
+ public:
+  BaselineToCharsCsvWriter(const std::string& path, core::units::UnitSystem system)
+      : file_(std::fopen(path.c_str(), "w")), system_(system), buffer_(core::io::kCsvBlockBytes) {
+    std::setvbuf(file_, nullptr, _IONBF, 0);
+  }
+  ~BaselineToCharsCsvWriter() {
+    WriteBlock();
+    std::fclose(file_);
+  }
+  BaselineToCharsCsvWriter(const BaselineToCharsCsvWriter&) = delete;
+  BaselineToCharsCsvWriter& operator=(const BaselineToCharsCsvWriter&) = delete;
+  void Write(const core::OutputRow& row) {
+    if (used_ + core::io::kMaxCsvLineChars > buffer_.size()) WriteBlock();
+    const core::OutputRow r = core::io::ToCaseUnits(row, system_);
+    char* out = buffer_.data() + used_;
+    char* const end = out + core::io::kMaxCsvLineChars;
+    for (std::size_t i = 0; i < core::kNumColumns; ++i) {
+      if (i) *out++ = ',';
+      if (!std::isnan(r[i])) out = std::to_chars(out, end, r[i], std::chars_format::general, 10).ptr;
+    }
+    *out++ = '\n';
+    used_ = static_cast<std::size_t>(out - buffer_.data());
+  }
+
+ private:
+  void WriteBlock() {
+    std::fwrite(buffer_.data(), 1, used_, file_);
+    std::fflush(file_);
+    used_ = 0;
+  }
+  std::FILE* file_;
+  core::units::UnitSystem system_;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+};
+// ---- end of the baselines.
 
 template <class Writer>
 void WriteRows(benchmark::State& state, const char* file) {
@@ -90,10 +135,62 @@ void BM_CsvRowBaselineOstream(benchmark::State& state) {
 }
 BENCHMARK(BM_CsvRowBaselineOstream);
 
-void BM_CsvRowToChars(benchmark::State& state) {
-  WriteRows<core::io::TrajectoryCsvWriter>(state, "to_chars.csv");
+void BM_CsvRowBaselineToChars(benchmark::State& state) {
+  WriteRows<BaselineToCharsCsvWriter>(state, "to_chars.csv");
 }
-BENCHMARK(BM_CsvRowToChars);
+BENCHMARK(BM_CsvRowBaselineToChars);
+
+void BM_CsvRowWriter(benchmark::State& state) {
+  WriteRows<core::io::TrajectoryCsvWriter>(state, "writer.csv");
+}
+BENCHMARK(BM_CsvRowWriter);
+
+/// Every non-NaN value of the sample's rows in case units, in row order (what a CSV formats).
+const std::vector<double>& SampleValues() {
+  static const std::vector<double> values = [] {
+    std::vector<double> out;
+    for (const core::OutputRow& row : SampleRows()) {
+      for (const double v : core::io::ToCaseUnits(row, SampleCase().units)) {
+        if (!std::isnan(v)) out.push_back(v);
+      }
+    }
+    return out;
+  }();
+  return values;
+}
+
+/// Formats the sample's values one per iteration with `format(value, out)`.
+template <class Format>
+void FormatValues(benchmark::State& state, Format format) {
+  const auto& values = SampleValues();
+  char buf[32];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(format(values[i], buf));
+    benchmark::ClobberMemory();
+    if (++i == values.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ValueFormatG10(benchmark::State& state) {
+  FormatValues(state, [](double v, char* out) { return core::io::FormatG10(v, out); });
+}
+BENCHMARK(BM_ValueFormatG10);
+
+void BM_ValueToCharsGeneral10(benchmark::State& state) {
+  FormatValues(state, [](double v, char* out) {
+    return std::to_chars(out, out + 32, v, std::chars_format::general, 10).ptr;
+  });
+}
+BENCHMARK(BM_ValueToCharsGeneral10);
+
+void BM_ValueToCharsShortestScientific(benchmark::State& state) {
+  FormatValues(state, [](double v, char* out) {
+    return std::to_chars(out, out + 32, v, std::chars_format::scientific).ptr;
+  });
+}
+BENCHMARK(BM_ValueToCharsShortestScientific);
 
 /// DP5(4) on the sample (rtol = atol = arg·1e-9), DT1 = 1 ms, rows every DTP steps.
 void RunDp5(benchmark::State& state, double dtp) {

@@ -100,22 +100,30 @@ TEST(DecimalFormat, RandomBitPatternsMatchPrintf) {
   EXPECT_EQ(CountMismatches(values), 0);
 }
 
-TEST(DecimalFormat, RandomElevenDigitDecimalsMatchPrintf) {
-  // Doubles nearest to random 11-digit decimals, half of them ending in 5: shortest forms that
-  // must be rounded (random bit patterns give 16–17 digits), and the ties of the fallback.
-  constexpr int kCount = 200'000;
+TEST(DecimalFormat, RandomNearTiesMatchPrintf) {
+  // Doubles nearest to random 11-digit decimals, half of them ending in 5 (exact ties for
+  // integers, ties in the digits only otherwise), and to decimals a few units of the 17th
+  // digit beside them: the roundings a scaled value can get wrong.
+  constexpr int kCount = 300'000;
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<std::int64_t> mantissa(10'000'000'000, 99'999'999'999);
   std::uniform_int_distribution<int> exponent(-300, 300);
+  std::uniform_int_distribution<std::int64_t> offset_units(1, 99);
   std::vector<double> values;
   values.reserve(kCount);
   char text[40];
   for (int i = 0; i < kCount; ++i) {
     std::int64_t m = mantissa(rng);
     if (i % 2 == 0) m = m / 10 * 10 + 5;
-    // Exact integers (exponent 0) give exact ties; the rest are ties only in the digits.
     const int e = i % 4 < 2 ? 0 : exponent(rng);
-    std::snprintf(text, sizeof text, "%llde%d", static_cast<long long>(m), e);
+    // The 11 digits as they are, or with 6 more: 1…99 units of the 17th digit above or below
+    // (10^-6 to 10^-4 of the last digit kept, straddling kTieMargin).
+    const std::int64_t offset = (i % 3 == 0 ? 0 : offset_units(rng)) * (i % 3 == 2 ? -1 : 1);
+    const int extra_digits = i % 3 == 0 ? 0 : 6;
+    std::int64_t scaled = m;
+    for (int d = 0; d < extra_digits; ++d) scaled *= 10;
+    std::snprintf(text, sizeof text, "%llde%d", static_cast<long long>(scaled + offset),
+                  e - extra_digits);
     values.push_back(std::strtod(text, nullptr));
   }
   EXPECT_EQ(CountMismatches(values), 0);
