@@ -22,8 +22,10 @@ namespace drogue::core::io {
 
 /// Longest field: the longest "%.10g" value and the comma.
 inline constexpr std::size_t kMaxCsvFieldChars = kMaxG10Chars + 1;
-/// Longest CSV line FormatCsvLine writes (every field at its longest, and the newline).
-inline constexpr std::size_t kMaxCsvLineChars = kNumColumns * kMaxCsvFieldChars + 1;
+/// Room FormatCsvLine needs: every field at its longest, the newline, and the scratch
+/// FormatG10 may leave past the last field.
+inline constexpr std::size_t kMaxCsvLineChars =
+    kNumColumns * kMaxCsvFieldChars + 1 + (kG10RoomChars - kMaxG10Chars);
 /// Size of the blocks the writer hands to the file: large enough that the write calls cost
 /// nothing against the formatting, small enough to lose little if the process is killed.
 inline constexpr std::size_t kCsvBlockBytes = 64 * 1024;

@@ -26,12 +26,16 @@ std::string Printf(double v) {
   return std::string(buf, static_cast<std::size_t>(n));
 }
 
-/// FormatG10's text, written into room to spare so that a field longer than the promised
-/// kMaxG10Chars shows as a failure rather than an overrun.
+/// FormatG10's text, checked against the promised kMaxG10Chars, with a guard past
+/// kG10RoomChars that must stay untouched.
 std::string Formatted(double v) {
-  char buf[2 * kMaxG10Chars];
+  constexpr std::size_t kGuardChars = 8;
+  char buf[kG10RoomChars + kGuardChars];
+  std::memset(buf, '#', sizeof buf);
   const char* const end = FormatG10(v, buf);
   EXPECT_LE(static_cast<std::size_t>(end - buf), kMaxG10Chars) << Printf(v);
+  EXPECT_EQ(std::string(buf + kG10RoomChars, kGuardChars), std::string(kGuardChars, '#'))
+      << Printf(v);
   return std::string(static_cast<const char*>(buf), end);
 }
 
