@@ -107,14 +107,22 @@ constexpr char kTwoDigits[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/// Writes `n` < 100000 as exactly five digits (leading zeros kept).
-void WriteFiveDigits(std::uint32_t n, char* out) {
-  const std::uint32_t high = n / 10'000;
-  const std::uint32_t low = n % 10'000;
-  out[0] = static_cast<char>('0' + high);
-  std::memcpy(out + 1, kTwoDigits + 2 * (low / 100), 2);
-  std::memcpy(out + 3, kTwoDigits + 2 * (low % 100), 2);
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "the digit words below put the first digit in the lowest byte");
+
+/// The 8 decimal digits of `n` < 10^8 as byte values 0…9 in one word, the most significant in
+/// the lowest byte (first in memory): 4-digit halves in 32-bit lanes, then 2-digit quarters
+/// in 16-bit lanes, then digits in bytes, each split by a multiply-shift quotient (x·5243 >>
+/// 19 = ⌊x/100⌋ for x < 10^4, x·103 >> 10 = ⌊x/10⌋ for x < 100) that no lane overflows.
+std::uint64_t EightDigitValues(std::uint32_t n) {
+  std::uint64_t v = (n / 10'000) | (static_cast<std::uint64_t>(n % 10'000) << 32);
+  std::uint64_t q = ((v * 5243) >> 19) & 0x0000'007F'0000'007FULL;
+  v = q | ((v - 100 * q) << 16);
+  q = ((v * 103) >> 10) & 0x000F'000F'000F'000FULL;
+  return q | ((v - 10 * q) << 8);
 }
+
+void Store64(std::uint64_t word, char* out) { std::memcpy(out, &word, sizeof word); }
 
 /// Writes the decimal exponent of the "e" form: sign and at least two digits, as printf does.
 char* WriteExponent(int exponent, char* out) {
@@ -187,33 +195,45 @@ char* FormatG10(double value, char* out) {
     rounded = kTenDigitsBegin;
     ++exponent;
   }
-  // Ten digits and ten zeros: the fixed-size copies below read up to 19 of them.
-  char digits[2 * kG10SignificantDigits];
-  std::memset(digits + kG10SignificantDigits, '0', kG10SignificantDigits);
-  WriteFiveDigits(static_cast<std::uint32_t>(rounded / 100'000), digits);
-  WriteFiveDigits(static_cast<std::uint32_t>(rounded % 100'000), digits + 5);
-  int num_digits = kG10SignificantDigits;
-  while (num_digits > 1 && digits[num_digits - 1] == '0') --num_digits;
+  // The ten digits: the first two as text (`first_two`), the other eight as one word of
+  // text (`rest`, its first digit in the lowest byte). Everything is written by stores from
+  // registers (no digit is read back from memory); what lies past the returned end is
+  // scratch, at most 19 chars on, inside kG10RoomChars.
+  const auto first_two = static_cast<std::uint32_t>(rounded / 100'000'000);  // 10…99
+  const std::uint64_t rest_values =
+      EightDigitValues(static_cast<std::uint32_t>(rounded % 100'000'000));
+  const std::uint64_t rest = rest_values + 0x3030'3030'3030'3030ULL;  // + '0' in each byte
+  // Trailing zero digits are the high zero bytes of rest_values.
+  const int num_digits =
+      rest_values != 0 ? kG10SignificantDigits - __builtin_clzll(rest_values) / 8
+                       : (first_two % 10 == 0 ? 1 : 2);
+  const char* const two = kTwoDigits + 2 * first_two;
 
-  // Fixed-size copies of ten digits (what lies past num_digits lands beyond the end that is
-  // returned, at most 21 chars on, inside kG10RoomChars): no loop, no variable length.
   if (value < 0) *out++ = '-';
   if (exponent < -4 || exponent >= kG10SignificantDigits) {  // d.ddde±XX
-    out[0] = digits[0];
+    out[0] = two[0];
     out[1] = '.';
-    std::memcpy(out + 2, digits + 1, kG10SignificantDigits - 1);
+    out[2] = two[1];
+    Store64(rest, out + 3);
     return WriteExponent(exponent, out + (num_digits > 1 ? num_digits + 1 : 1));
   }
   if (exponent < 0) {  // 0.000ddd
     std::memcpy(out, "0.000", 5);
-    std::memcpy(out + 1 - exponent, digits, kG10SignificantDigits);
+    std::memcpy(out + 1 - exponent, two, 2);
+    Store64(rest, out + 3 - exponent);
     return out + 1 - exponent + num_digits;
   }
   const int integer_digits = exponent + 1;  // ddd[.ddd]
-  std::memcpy(out, digits, kG10SignificantDigits);
+  std::memcpy(out, two, 2);
+  Store64(rest, out + 2);
   if (num_digits <= integer_digits) return out + integer_digits;
   out[integer_digits] = '.';
-  std::memcpy(out + integer_digits + 1, digits + integer_digits, kG10SignificantDigits);
+  if (integer_digits == 1) {  // d.ddd: the second digit moves too
+    out[2] = two[1];
+    Store64(rest, out + 3);
+  } else {  // the digits from integer_digits on, one place further
+    Store64(rest >> (8 * (integer_digits - 2)), out + integer_digits + 1);
+  }
   return out + num_digits + 1;
 }
 
