@@ -9,13 +9,29 @@
 
 namespace drogue::core::io {
 
-OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
-  OutputRow out = row;
+namespace {
+
+/// Per column, units::ToSiFactor of its dimension: the SI size of one case unit.
+OutputRow SiPerCaseUnit(units::UnitSystem system) {
+  OutputRow factors;
   const auto& columns = OutputColumns();
   for (std::size_t i = 0; i < kNumColumns; ++i) {
-    out[i] = units::FromSi(row[i], columns[i].dimension, system);
+    factors[i] = units::ToSiFactor(columns[i].dimension, system);
   }
+  return factors;
+}
+
+/// units::FromSi of every column (value / ToSiFactor), the factors looked up beforehand.
+OutputRow DivideBy(const OutputRow& row, const OutputRow& si_per_case_unit) {
+  OutputRow out;
+  for (std::size_t i = 0; i < kNumColumns; ++i) out[i] = row[i] / si_per_case_unit[i];
   return out;
+}
+
+}  // namespace
+
+OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
+  return DivideBy(row, SiPerCaseUnit(system));
 }
 
 char* FormatCsvLine(const OutputRow& r, char* out) {
@@ -29,7 +45,8 @@ char* FormatCsvLine(const OutputRow& r, char* out) {
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, units::UnitSystem system)
-    : path_(path), system_(system), file_(std::fopen(path.c_str(), "w")),
+    : path_(path), si_per_case_unit_(SiPerCaseUnit(system)),
+      file_(std::fopen(path.c_str(), "w")),
       buffer_(kCsvBlockBytes) {
   if (file_ == nullptr) {
     throw InputError("cannot write the output CSV '" + path + "': " + std::strerror(errno));
@@ -69,7 +86,7 @@ void TrajectoryCsvWriter::Write(const OutputRow& row) {
     throw RunError("the output CSV '" + path_ + "' is closed: no row can be added");
   }
   if (used_ + kMaxCsvLineChars > buffer_.size()) WriteBlock();
-  char* const end = FormatCsvLine(ToCaseUnits(row, system_), buffer_.data() + used_);
+  char* const end = FormatCsvLine(DivideBy(row, si_per_case_unit_), buffer_.data() + used_);
   used_ = static_cast<std::size_t>(end - buffer_.data());
 }
 

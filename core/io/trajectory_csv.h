@@ -57,7 +57,7 @@ class TrajectoryCsvWriter {
  private:
   void WriteBlock();
   std::string path_;
-  units::UnitSystem system_;
+  OutputRow si_per_case_unit_;  ///< ToSiFactor per column, looked up once (not per row)
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
