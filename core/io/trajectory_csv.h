@@ -5,8 +5,8 @@
 /// printed as printf's "%.10g" (10 significant digits, trailing zeros dropped, exponent form
 /// below 1e-4 or from 1e10); a quantity the formulation does not have (NaN) is an empty field.
 /// Rows are formatted by FormatG10 (core/io/decimal_format.h) into a buffer and written in
-/// blocks of kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a caller that
-/// closes the writer after a failed run keeps every row before the failure.
+/// blocks of kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a
+/// caller that closes the writer after a failed run keeps every row before the failure.
 /// A units file beside the CSV (`<csv>.units`) names each column's unit.
 
 #include <cstddef>

@@ -94,7 +94,8 @@ class BaselineToCharsCsvWriter {
     char* const end = out + core::io::kMaxCsvLineChars;
     for (std::size_t i = 0; i < core::kNumColumns; ++i) {
       if (i) *out++ = ',';
-      if (!std::isnan(r[i])) out = std::to_chars(out, end, r[i], std::chars_format::general, 10).ptr;
+      if (std::isnan(r[i])) continue;
+      out = std::to_chars(out, end, r[i], std::chars_format::general, 10).ptr;
     }
     *out++ = '\n';
     used_ = static_cast<std::size_t>(out - buffer_.data());
