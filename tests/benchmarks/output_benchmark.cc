@@ -5,8 +5,9 @@
 ///   blocks); the two writers it replaced (BASELINE ONLY, copied below): the ostream writer
 ///   (operator<< at precision 10, a flush per row) and the first buffered one (each field by
 ///   std::to_chars(general, 10), the same blocks).
-/// - One value of the sample's rows: FormatG10 against std::to_chars(general, 10), and the
-///   shortest std::to_chars(scientific) FormatG10 starts from (what the rounding adds).
+/// - One value of the sample's rows: FormatG10 against std::to_chars(general, 10) and the
+///   shortest std::to_chars(scientific) (the start of the idea docs/performance.md measured
+///   and set aside: rounding the shortest digits).
 /// - DP5(4) on the sample with rows every 1 ms against one row at the end (counter
 ///   rhs_evaluations: the rows come from the dense output, so they cost no restarts).
 /// - The sample's quaternion RK4 run with rows assembled and discarded against an empty

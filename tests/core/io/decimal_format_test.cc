@@ -1,7 +1,8 @@
 // Tests core/io/decimal_format.h: FormatG10 against the C library's snprintf("%.10g") (the
 // definition it must equal byte for byte) on random doubles over the whole exponent range,
-// on random 11-digit decimals (the shortest forms that need rounding, ties among them), and
-// on the edge cases of the layout and of the rounding.
+// on decimals at and just beside the 10-digit rounding midpoints (exact ties, ties only in
+// the digits, and fractions within and beyond the fast path's tie margin), and on the edge
+// cases of the layout and of the rounding.
 #include "core/io/decimal_format.h"
 
 #include <cmath>
@@ -74,10 +75,10 @@ TEST(DecimalFormat, EdgeCasesMatchPrintf) {
       1e-5, 1e-4, 9.99999999e-5, 0.00009999999999, 0.000099999999995, 0.00009999999999949,
       9999999999.0, 9999999999.4, 9999999999.5, 9.9999999995e9, 9.99999999949e9, 1e10,
       12345678901.0, 123456789012.0,
-      // 11-digit shortest forms ending in 5: exact ties (integers) and inexact ones
+      // midpoints: exact ties (integers) and ties only in the digits
       12345678905.0, 12345678915.0, 98765432105.0, 0.12345678905, 1.0000000005, 2.0000000005,
       1.2345678905e-100, 1.2345678905e100, 9.9999999995, 0.99999999995,
-      // 12+ digits whose 11th is 5: always above the midpoint
+      // just above a midpoint
       1.00000000051, 1.000000000500001, 9.999999999500001,
       // carries through every digit
       9.9999999996, 99999.999996, 0.099999999996, 9.99999999996e-5, 9.99999999996e9,
