@@ -1,7 +1,6 @@
 #include "core/io/trajectory_csv.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -10,31 +9,44 @@
 
 namespace drogue::core::io {
 
-OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
-  OutputRow out = row;
+namespace {
+
+/// Per column, units::ToSiFactor of its dimension: the SI size of one case unit.
+OutputRow SiPerCaseUnit(units::UnitSystem system) {
+  OutputRow factors;
   const auto& columns = OutputColumns();
   for (std::size_t i = 0; i < kNumColumns; ++i) {
-    out[i] = units::FromSi(row[i], columns[i].dimension, system);
+    factors[i] = units::ToSiFactor(columns[i].dimension, system);
   }
+  return factors;
+}
+
+/// units::FromSi of every column (value / ToSiFactor), the factors looked up beforehand.
+OutputRow DivideBy(const OutputRow& row, const OutputRow& si_per_case_unit) {
+  OutputRow out;
+  for (std::size_t i = 0; i < kNumColumns; ++i) out[i] = row[i] / si_per_case_unit[i];
   return out;
 }
 
+}  // namespace
+
+OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system) {
+  return DivideBy(row, SiPerCaseUnit(system));
+}
+
 char* FormatCsvLine(const OutputRow& r, char* out) {
-  char* const end = out + kMaxCsvLineChars;
   for (std::size_t i = 0; i < kNumColumns; ++i) {
     if (i) *out++ = ',';
-    // std::to_chars(general, p) is printf's "%.pg" in the C locale (the standard says so),
-    // which is what an ostream at precision p in the default float field prints.
-    if (!std::isnan(r[i])) {  // a quantity a model does not have stays empty
-      out = std::to_chars(out, end, r[i], std::chars_format::general, kCsvSignificantDigits).ptr;
-    }
+    // "%.10g" is what an ostream at precision 10 in the default float field prints.
+    if (!std::isnan(r[i])) out = FormatG10(r[i], out);  // a quantity a model lacks: empty
   }
   *out++ = '\n';
   return out;
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, units::UnitSystem system)
-    : path_(path), system_(system), file_(std::fopen(path.c_str(), "w")),
+    : path_(path), si_per_case_unit_(SiPerCaseUnit(system)),
+      file_(std::fopen(path.c_str(), "w")),
       buffer_(kCsvBlockBytes) {
   if (file_ == nullptr) {
     throw InputError("cannot write the output CSV '" + path + "': " + std::strerror(errno));
@@ -74,7 +86,7 @@ void TrajectoryCsvWriter::Write(const OutputRow& row) {
     throw RunError("the output CSV '" + path_ + "' is closed: no row can be added");
   }
   if (used_ + kMaxCsvLineChars > buffer_.size()) WriteBlock();
-  char* const end = FormatCsvLine(ToCaseUnits(row, system_), buffer_.data() + used_);
+  char* const end = FormatCsvLine(DivideBy(row, si_per_case_unit_), buffer_.data() + used_);
   used_ = static_cast<std::size_t>(end - buffer_.data());
 }
 

@@ -4,9 +4,9 @@
 /// Q0..QP3), one row per output time, in the case's units (angles in degrees). Each value is
 /// printed as printf's "%.10g" (10 significant digits, trailing zeros dropped, exponent form
 /// below 1e-4 or from 1e10); a quantity the formulation does not have (NaN) is an empty field.
-/// Rows are formatted with std::to_chars into a buffer and written in blocks of
-/// kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a caller that
-/// closes the writer after a failed run keeps every row before the failure.
+/// Rows are formatted by FormatG10 (core/io/decimal_format.h) into a buffer and written in
+/// blocks of kCsvBlockBytes; Flush/Close (and the destructor) write what is buffered, so a
+/// caller that closes the writer after a failed run keeps every row before the failure.
 /// A units file beside the CSV (`<csv>.units`) names each column's unit.
 
 #include <cstddef>
@@ -14,17 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "core/io/decimal_format.h"
 #include "core/output/output_schema.h"
 #include "core/models/units.h"
 
 namespace drogue::core::io {
 
-/// Significant digits of every CSV value (the ostream precision the writer always used).
-inline constexpr int kCsvSignificantDigits = 10;
-/// Longest field "%.10g" prints: sign, 10 digits, point, "e-308" (17); with the comma.
-inline constexpr std::size_t kMaxCsvFieldChars = 18;
-/// Longest CSV line FormatCsvLine writes (every field at its longest, and the newline).
-inline constexpr std::size_t kMaxCsvLineChars = kNumColumns * kMaxCsvFieldChars + 1;
+/// Longest field: the longest "%.10g" value and the comma.
+inline constexpr std::size_t kMaxCsvFieldChars = kMaxG10Chars + 1;
+/// Room FormatCsvLine needs: every field at its longest, the newline, and the scratch
+/// FormatG10 may leave past the last field.
+inline constexpr std::size_t kMaxCsvLineChars =
+    kNumColumns * kMaxCsvFieldChars + 1 + (kG10RoomChars - kMaxG10Chars);
 /// Size of the blocks the writer hands to the file: large enough that the write calls cost
 /// nothing against the formatting, small enough to lose little if the process is killed.
 inline constexpr std::size_t kCsvBlockBytes = 64 * 1024;
@@ -56,7 +57,7 @@ class TrajectoryCsvWriter {
  private:
   void WriteBlock();
   std::string path_;
-  units::UnitSystem system_;
+  OutputRow si_per_case_unit_;  ///< ToSiFactor per column, looked up once (not per row)
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
