@@ -70,6 +70,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
         m.mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
 
     // Decelerator aerodynamics at its c.g. and its load columns.
+    const Vector3 w_P = DeceleratorBodyRates(sp, y.qd[q::kPsiP], y.qd[q::kThetaP]);
     core::DeceleratorLoadInput pin;
     pin.params = &m.p_params;
     pin.tables = m.p_tables ? &*m.p_tables : nullptr;
@@ -78,7 +79,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     pin.mass = m.mass_model.real_mass;
     pin.speed = vp_I.norm();
     pin.v_P = vp_P;
-    pin.theta_p_dot = y.qd[q::kThetaP];
+    pin.w_IP_P = w_P;  // the listing's law reads θ̇p = −ω_P,y (exact in its kinematics)
     pin.R_PI = ccp;
     pin.inflation = infl;
     pin.mass_properties = mp;
@@ -92,7 +93,6 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     const Vector3& r_t = m.p_BoBt_B;
     const Vector3 p1 = Vector3(y.q[q::kX], y.q[q::kY], y.q[q::kZ]) + cc.transpose() * r_t;
     const Vector3 v1 = v_I + cc.transpose() * w_B.cross(r_t);
-    const Vector3 w_P = DeceleratorBodyRates(sp, y.qd[q::kPsiP], y.qd[q::kThetaP]);
     const Vector3 r_c(ap, 0.0, 0.0);
     const Vector3 p2 = Vector3(y.q[q::kXp], y.q[q::kYp], y.q[q::kZp]) + ccp.transpose() * r_c;
     const Vector3 v2 = vp_I + ccp.transpose() * w_P.cross(r_c);

@@ -22,9 +22,11 @@ constexpr double kTimeMatchFraction = 1e-6;
 /// legacy's own start check, legacy_euler/simulation.cc).
 constexpr double kVerticalStartCosine = 1e-12;
 
-/// The reference: DP5(4) at `rtol`, `atol`, rows every DT1/(5·`refine`) up to `t_end`.
+/// The reference: DP5(4) at `rtol`, `atol` with the decelerator damping law `damping`, rows
+/// every DT1/(5·`refine`) up to `t_end`.
 core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
                                         double rtol, double atol,
+                                        core::DeceleratorDamping damping,
                                         std::vector<core::OutputRow>* rows,
                                         core::io::TrajectoryCsvWriter* csv, int refine = 1) {
   core::Case rc = c;
@@ -36,6 +38,7 @@ core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double 
   qo.rtol = rtol;
   qo.atol = atol;
   qo.t_end = t_end;
+  qo.decelerator_damping = damping;
   return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
     rows->push_back(r);
     if (csv != nullptr) csv->Write(r);
@@ -84,7 +87,7 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
   const double dt1 = out.legacy.dt1;
   out.t_end = std::min(c.control.ttt, out.legacy.t_end);
   out.reference = RunReference(c, dt1, out.t_end, settings.rtol, settings.atol,
-                               &out.reference_rows, reference_csv);
+                               settings.reference_damping, &out.reference_rows, reference_csv);
   const double time_tolerance = kTimeMatchFraction * dt1 / kReferenceGridDivisor;
   out.divergence =
       core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, WindowInputs(out.legacy),
@@ -116,14 +119,16 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
   if (settings.error_factor > 0) {
     std::vector<core::OutputRow> loose_rows;
     out.loose = RunReference(c, dt1, out.t_end, settings.rtol * settings.error_factor,
-                             settings.atol * settings.error_factor, &loose_rows, nullptr);
+                             settings.atol * settings.error_factor, settings.reference_damping,
+                             &loose_rows, nullptr);
     core::compare::ReferenceError re;
     re.loose_difference =
         core::compare::MaxDifferences(loose_rows, out.reference_rows, time_tolerance);
     re.tolerance_ratio = 1.0 / settings.error_factor;
     std::vector<core::OutputRow> fine_rows;
     const core::QuaternionRunSummary fine = RunReference(
-        c, dt1, out.t_end, settings.rtol, settings.atol, &fine_rows, nullptr, /*refine=*/2);
+        c, dt1, out.t_end, settings.rtol, settings.atol, settings.reference_damping, &fine_rows,
+        nullptr, /*refine=*/2);
     if (fine.reason == core::QuaternionEndReason::kError) out.loose = fine;  // report it
     re.grid_difference =
         core::compare::MaxDifferences(fine_rows, out.reference_rows, time_tolerance);

@@ -34,6 +34,9 @@ struct ComparisonSettings {
   /// Attribute the divergences (core/compare/attribution.h): reruns the legacy at DT1/2
   /// when a quantity diverges outside every freeze window.
   bool attribute = true;
+  /// The reference's decelerator damping law. The listing's by default: a comparison measures
+  /// the formulations, so both share the physics (the 1974 program has only that law).
+  core::DeceleratorDamping reference_damping = core::DeceleratorDamping::kListing;
 };
 
 /// What a comparison produced.

@@ -60,9 +60,9 @@ DeceleratorLoadBreakdown WriteDeceleratorLoadColumns(const DeceleratorLoadInput&
   for (auto i : {col::CDAP, col::CNP, col::CMP, col::ALPPE}) r[i] = 0.0;
   if (in.tables != nullptr) {
     const double area = in.inflation.area;
-    const DeceleratorAeroLoads<double> pl = CalcDeceleratorAeroLoads<double>(
-        *in.params, *in.tables, in.v_P, in.theta_p_dot, r[col::DYPRP], r[col::AMP], area,
-        in.flux_load, in.clamp);
+    const DeceleratorAeroLoads<double> pl = CalcDampedDeceleratorAeroLoads<double>(
+        in.damping, *in.params, *in.tables, in.v_P, in.w_IP_P, r[col::DYPRP], r[col::AMP],
+        area, in.flux_load, in.clamp);
     out.f_aero_P = pl.f_Po_P;
     out.t_aero_P = pl.t_Po_P;
     r[col::CMP] = pl.cmp;

@@ -17,6 +17,7 @@
 #include "core/models/aero_loads.h"
 #include "core/models/aero_table.h"
 #include "core/models/atmosphere.h"
+#include "core/models/decelerator_damping.h"
 #include "core/models/euler_kinematics_1974.h"
 #include "core/models/parachute_inflation.h"
 #include "core/output/output_schema.h"
@@ -74,7 +75,9 @@ struct DeceleratorLoadInput {
   double mass = 0;               ///< [kg] real mass (1974: MP)
   double speed = 0;              ///< [m/s] |v_IPo_I| (for AMP, DYPRP)
   Eigen::Vector3d v_P;           ///< [m/s] air-relative velocity of Po, P axes (XPBD …)
-  double theta_p_dot = 0;        ///< [rad/s] θ̇p of the damping term (1974 kinematics)
+  Eigen::Vector3d w_IP_P = Eigen::Vector3d::Zero();  ///< [rad/s] decelerator body rates
+  /// The damping law (the legacy port: always the listing's, θ̇p = −ω_P,y).
+  DeceleratorDamping damping = DeceleratorDamping::kListing;
   Eigen::Matrix3d R_PI;          ///< [Cp]: inertial → decelerator components
   InflationOutput<double> inflation;
   DeceleratorMassProperties<double> mass_properties;

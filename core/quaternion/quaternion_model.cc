@@ -45,6 +45,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
     m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
   }
   m.mass_rates = o.mass_rates;
+  m.decelerator_damping = o.decelerator_damping;
   if (c.decelerator) {
     m.has_decelerator = true;
     m.inflation = MakeInflationParams(c);

@@ -67,6 +67,7 @@ struct QuaternionModel {
   std::optional<LinearTetherParams> tether_lin;
   double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
+  DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
 
   // The case's schedule and initial state (items mm, bb…), read by RunQuaternion.
   double t0 = 0;            ///< [s] start time (1974: T0)
@@ -323,11 +324,9 @@ struct CaseLoads {
       const T vp2 = e.v_P.squaredNorm();
       const T vp = ScalarPart(vp2) > 0 ? T(sqrt(vp2)) : T(0.0);
       const T qp = 0.5 * e.air.atm.density * vp2;
-      // θ̇p of the 1974 damping term: in its kinematics ω_P,y = −θ̇p.
-      const T pitch_rate = -dc->w_IB_B.y();
-      const DeceleratorAeroLoads<T> aero = CalcDeceleratorAeroLoads<T>(
-          m.p_params, *m.p_tables, e.v_P, pitch_rate, qp, T(vp / e.air.atm.speed_of_sound),
-          e.inflation.area, flux_load, clamp);
+      const DeceleratorAeroLoads<T> aero = CalcDampedDeceleratorAeroLoads<T>(
+          m.decelerator_damping, m.p_params, *m.p_tables, e.v_P, dc->w_IB_B, qp,
+          T(vp / e.air.atm.speed_of_sound), e.inflation.area, flux_load, clamp);
       dc_load->f_B = aero.f_Po_P;
       dc_load->tau_B = aero.t_Po_P;
     }
@@ -350,7 +349,8 @@ using AloneSystem = SingleBodySystem<CaseLoads>;
 
 /// The model of a Case (masses as the listing, inertia moved to the c.g., tables, inflation,
 /// apparent mass, tether law, IXPB, IYPB at T0 as the rigid decelerator's inertia, the
-/// schedule and the initial state); of the options only mass_rates is read. Throws
+/// schedule and the initial state); of the options only mass_rates and decelerator_damping
+/// are read. Throws
 /// InputError.
 QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o);
 

@@ -1,10 +1,13 @@
 #pragma once
 /// @file
 /// Options of the quaternion formulation that are not in a Case: how the apparent mass's
-/// time rates enter (a model option: MakeQuaternionModel reads it) and how a run integrates
+/// time rates enter and which decelerator damping law applies (model options:
+/// MakeQuaternionModel reads them) and how a run integrates
 /// (integrator, step, tolerances, end time: RunQuaternion reads them).
 
 #include <optional>
+
+#include "core/models/decelerator_damping.h"
 
 namespace drogue::core {
 
@@ -54,6 +57,8 @@ struct QuaternionOptions {
   /// requires the model's value here (it changes the physics, not the run).
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
   RowColumns row_columns = RowColumns::kAll;  ///< what the sink's rows hold
+  /// A model option, as mass_rates.
+  DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
 };
 
 }  // namespace drogue::core

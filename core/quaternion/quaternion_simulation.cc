@@ -194,8 +194,8 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
       r[c::THEPDE] = rates_p.y();
     }
 
-    // Decelerator loads, as the legacy reports them (QPSIP, QTHEP of eq. 151–152); θ̇p of the
-    // damping term is −ω_y (in the 1974 kinematics ω_P,y = −θ̇p exactly).
+    // Decelerator loads, as the legacy reports them (QPSIP, QTHEP of eq. 151–152), with the
+    // model's damping law (the derivative's).
     DeceleratorLoadInput pin;
     pin.params = &m.p_params;
     pin.tables = m.p_tables ? &*m.p_tables : nullptr;
@@ -204,7 +204,8 @@ void FillRow(const QuaternionModel& m, const System& system, const InflationStat
     pin.mass = m.mass_model.real_mass;
     pin.speed = dc.v_IBcm_I.norm();
     pin.v_P = env.v_P;
-    pin.theta_p_dot = -dc.w_IB_B.y();
+    pin.w_IP_P = dc.w_IB_B;
+    pin.damping = m.decelerator_damping;
     pin.R_PI = R_PI;
     pin.inflation = env.inflation;
     pin.mass_properties = env.mass;
@@ -477,6 +478,10 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
   if (options.mass_rates != m.mass_rates) {
     throw InputError("RunQuaternion: the options' mass_rates differ from the model's (a model "
                      "option: build the model with them)");
+  }
+  if (options.decelerator_damping != m.decelerator_damping) {
+    throw InputError("RunQuaternion: the options' decelerator_damping differs from the "
+                     "model's (a model option: build the model with it)");
   }
   QuaternionRunState run;  // everything this run changes; the model stays untouched
   if (m.has_decelerator) {

@@ -11,8 +11,9 @@
 ///   boundaries TOTRk (DP5(4), which also restarts at each stage's TINF, TOI, TOIR kinks);
 /// - the decelerator's apparent masses MPAL, MPS and inertias IXPB, IYPB (see
 ///   ApparentMassRates for how their time rates enter);
-/// - decelerator aerodynamics at its c.g., with the pitch-rate input θ̇p of the 1974 damping
-///   term taken as −ω_y of the decelerator body (in the 1974 kinematics ω_P,y = −θ̇p exactly);
+/// - decelerator aerodynamics at its c.g., with the model's damping law
+///   (core/models/decelerator_damping.h): roll-invariant by default, or the listing's with
+///   θ̇p = −ω_y of the decelerator body (in the 1974 kinematics ω_P,y = −θ̇p exactly);
 /// - the quasilinear (or constant) tether between Bt and the confluence point Pc, with CSIGP
 ///   and MPL of the current evaluation. The quaternion pair is tension only (a damper that
 ///   would push is clamped to slack); the 1974 listing lets TPD go negative.
@@ -81,8 +82,9 @@ QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& optio
 
 /// Runs a built model. The model is only read (each run owns its QuaternionRunState), so
 /// several threads may run one shared model at once, with the same or different options;
-/// each run's rows are bit-identical to a serial run's. options.mass_rates must be the
-/// model's (InputError otherwise); the other options are the run's.
+/// each run's rows are bit-identical to a serial run's. options.mass_rates and
+/// options.decelerator_damping must be the model's (InputError otherwise); the other options
+/// are the run's.
 QuaternionRunSummary RunQuaternion(const QuaternionModel& model,
                                    const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);

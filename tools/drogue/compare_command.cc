@@ -95,6 +95,9 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "Axes of the --exact file: nesc (NESC/JSBSim, mapped by T = diag(1,-1,-1)) or "
                   "1974")
       ->capture_default_str();
+  sub->add_option("--decelerator-damping", options.decelerator_damping,
+                  "Reference decelerator damping: listing (default, as legacy) or roll-invariant")
+      ->check(CLI::IsMember({"listing", "roll-invariant"}));
   sub->add_option("--exact-interp", options.exact_interp,
                   "Between the --exact samples: torque-free (propagate with the case's inertia) "
                   "or slerp (slerp / linear rates)")
@@ -167,6 +170,7 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.thresholds = thresholds;
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;
+    settings.reference_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
     const core::compare::Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     // Every row so far, also of a run that failed part-way; a write error is a RunError.
     legacy_csv.Close();

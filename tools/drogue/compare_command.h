@@ -2,7 +2,7 @@
 /// @file
 /// `drogue compare CASE [-o DIR] [--t-end T] [--rtol R --atol A] [--threshold KEY=VALUE]…`
 /// `[--no-plots] [--python PY] [--epsi E] [--exact REF.csv [--exact-frame nesc|1974]`
-/// `[--exact-interp torque-free|slerp]]`
+/// `[--exact-interp torque-free|slerp]] [--decelerator-damping listing|roll-invariant]`
 ///
 /// Runs the case with the 1974 formulation (legacy) and the quaternion one (the reference:
 /// DP5(4) at a tight tolerance, its initial state converted from the legacy Euler angles and
@@ -19,6 +19,11 @@
 /// reference format, core/compare/exact_reference.h) is evaluated at every compared row and
 /// both formulations' errors against it are reported: the section "Against the exact
 /// solution" of report.txt, "exact" in report.json, exact_* columns in differences.csv.
+///
+/// The reference uses the listing's decelerator damping law unless --decelerator-damping
+/// roll-invariant: a comparison measures the formulations (integration, kinematics,
+/// freezing), so both sides share the physics; the roll-invariant law is a physics change
+/// (docs/quaternion-formulation.md) that would otherwise be counted as divergence.
 ///
 /// The reference rows are every DT1/5 (the legacy step near vertical), so every legacy row
 /// has a reference row at its time unless the inflation model halved a legacy step.
@@ -59,6 +64,9 @@ struct CompareOptions {
   std::string exact_path;          ///< exact single-body history (empty: none)
   std::string exact_frame = "nesc";           ///< its axes: nesc (mapped by T) or 1974
   std::string exact_interp = "torque-free";   ///< between its samples: torque-free or slerp
+  /// The reference's decelerator damping: listing (default, like for like with legacy_euler)
+  /// or roll-invariant (the quaternion formulation's own default).
+  std::string decelerator_damping = "listing";
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -42,6 +42,9 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--apparent-mass-rates", options.mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
       ->check(CLI::IsMember({"legacy", "kirchhoff"}));
+  sub->add_option("--decelerator-damping", options.decelerator_damping,
+                  "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
+      ->check(CLI::IsMember({"roll-invariant", "listing"}));
   return sub;
 }
 
@@ -101,6 +104,7 @@ int RunRunCommand(const RunOptions& options) {
       qo.atol = options.atol;
       qo.mass_rates = options.mass_rates == "kirchhoff" ? core::ApparentMassRates::kKirchhoff
                                                         : core::ApparentMassRates::kLegacyMassFlux;
+      qo.decelerator_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");

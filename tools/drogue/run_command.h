@@ -24,6 +24,8 @@ struct RunOptions {
   double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
   std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
+  /// quaternion decelerator damping law: roll-invariant | listing
+  std::string decelerator_damping = "roll-invariant";
 };
 
 /// Registers the subcommand; `options` must outlive the app.
