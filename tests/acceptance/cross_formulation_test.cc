@@ -99,6 +99,9 @@ LegacyRun RunLegacy(double h, bool tension_only, bool single_trig = false) {
 Rows RunQuaternion(const core::QuaternionOptions& base) {
   core::QuaternionOptions o = base;
   o.t_end = kEnd;
+  // Like for like: the 1974 program has only the listing's decelerator damping law (the
+  // roll-invariant default is a named physics difference, docs/quaternion-formulation.md).
+  o.decelerator_damping = core::DeceleratorDamping::kListing;
   Rows rows;
   const core::QuaternionRunSummary s =
       core::RunQuaternion(SampleCase(), o, [&](const OutputRow& r) { rows.push_back(r); });
