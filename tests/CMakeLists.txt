@@ -22,6 +22,7 @@ drogue_add_test(linearize_command_test tools/linearize_command_test.cc drogue::t
 drogue_add_test(comparison_windows_test core/compare/comparison_windows_test.cc drogue::tools)
 drogue_add_test(freeze_study_test core/compare/freeze_study_test.cc drogue::tools)
 drogue_add_test(cross_formulation_test acceptance/cross_formulation_test.cc)
+drogue_add_test(angular_momentum_runs_test acceptance/angular_momentum_runs_test.cc)
 drogue_add_test(divergence_test core/compare/divergence_test.cc)
 drogue_add_test(attribution_test core/compare/attribution_test.cc)
 drogue_add_test(compare_command_test tools/compare_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
