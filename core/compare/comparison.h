@@ -36,6 +36,9 @@ struct ComparisonSettings {
   bool attribute = true;
   /// The reference rows' Euler angles (the divergence compares attitudes, not angles).
   core::EulerBranch euler_branch = core::EulerBranch::kContinuous;
+  /// The reference's decelerator damping law. The listing's by default: a comparison measures
+  /// the formulations, so both share the physics (the 1974 program has only that law).
+  core::DeceleratorDamping reference_damping = core::DeceleratorDamping::kListing;
 };
 
 /// What a comparison produced.

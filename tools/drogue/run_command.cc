@@ -46,6 +46,9 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
                   "Quaternion rows' Euler angles: continuous (nearest the previous row's, as the "
                   "legacy's pass +-90 deg) or principal (theta in [-90, 90] deg)")
       ->check(CLI::IsMember({"continuous", "principal"}));
+  sub->add_option("--decelerator-damping", options.decelerator_damping,
+                  "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
+      ->check(CLI::IsMember({"roll-invariant", "listing"}));
   return sub;
 }
 
@@ -107,6 +110,7 @@ int RunRunCommand(const RunOptions& options) {
                                                         : core::ApparentMassRates::kLegacyMassFlux;
       qo.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
                                                      : core::EulerBranch::kContinuous;
+      qo.decelerator_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");

@@ -25,6 +25,8 @@ struct RunOptions {
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
   std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
   std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
+  /// quaternion decelerator damping law: roll-invariant | listing
+  std::string decelerator_damping = "roll-invariant";
 };
 
 /// Registers the subcommand; `options` must outlive the app.
