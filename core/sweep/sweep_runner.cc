@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "core/compare/comparison.h"
@@ -115,14 +116,26 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
 
 std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
                                    const SampleDesign& design, const SweepRunOptions& options) {
-  const std::int64_t total = design.samples;
+  return RunSweepRange(base, targets, design, 0, design.samples, options);
+}
+
+std::vector<SampleResult> RunSweepRange(const Case& base,
+                                        const std::vector<CaseOverlayTarget>& targets,
+                                        const SampleDesign& design, std::int64_t first,
+                                        std::int64_t last, const SweepRunOptions& options) {
+  if (!(0 <= first && first <= last && last <= design.samples)) {
+    throw InputError("samples [" + std::to_string(first) + ", " + std::to_string(last) +
+                     ") requested: the sweep has " + std::to_string(design.samples) +
+                     " samples (indices 0 to " + std::to_string(design.samples - 1) + ")");
+  }
+  const std::int64_t total = last - first;
   std::vector<SampleResult> results(static_cast<std::size_t>(total));
   std::atomic<std::int64_t> next{0};
   std::int64_t done = 0;  // guarded by progress_mutex
   std::mutex progress_mutex;
   auto worker = [&]() {
     for (std::int64_t i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
-      results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, i, options);
+      results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, first + i, options);
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
       if (options.progress) options.progress(done, total);

@@ -76,4 +76,13 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
 std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
                                    const SampleDesign& design, const SweepRunOptions& options);
 
+/// Runs samples first … last − 1 only (0 ≤ first ≤ last ≤ design.samples; InputError
+/// otherwise); result k is sample first + k's, bit-identical to RunSweep's result first + k
+/// (a sample depends only on the seed and its index). A chunk of a distributed sweep;
+/// options.progress counts the chunk's samples.
+std::vector<SampleResult> RunSweepRange(const Case& base,
+                                        const std::vector<CaseOverlayTarget>& targets,
+                                        const SampleDesign& design, std::int64_t first,
+                                        std::int64_t last, const SweepRunOptions& options);
+
 }  // namespace drogue::core::sweep

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/read_case.h"
+#include "core/models/error.h"
 #include "core/io/sweep_spec.h"
 #include "core/sweep/sweep_setup.h"
 
@@ -82,6 +83,28 @@ TEST(SweepRunner, BitIdenticalForAnyThreadCount) {
   }
   // The dispersion reaches the runs: the samples' peak tensions are not all one value.
   EXPECT_NE((*runs[0][0].quaternion)[kPeakTens], (*runs[0][1].quaternion)[kPeakTens]);
+}
+
+TEST(SweepRunner, RangeIsTheSameSamplesAsTheWholeSweep) {
+  const PreparedSweep p = Prepare(kSpec);
+  SweepRunOptions options;
+  options.model = SweepModel::kBoth;
+  const std::vector<SampleResult> all = RunSweep(p.base, p.targets, p.design, options);
+  // Two chunks, the second on 2 threads: each result is the whole sweep's at its index.
+  const std::vector<SampleResult> head = RunSweepRange(p.base, p.targets, p.design, 0, 7, options);
+  options.threads = 2;
+  const std::vector<SampleResult> tail = RunSweepRange(p.base, p.targets, p.design, 7, 24, options);
+  ASSERT_EQ(head.size(), 7u);
+  ASSERT_EQ(tail.size(), 17u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const SampleResult& r = i < 7 ? head[i] : tail[i - 7];
+    ASSERT_TRUE(r.quaternion && r.legacy && all[i].quaternion) << i << " " << r.error;
+    EXPECT_TRUE(SameBits(*r.quaternion, *all[i].quaternion)) << "sample " << i;
+    EXPECT_TRUE(SameBits(*r.legacy, *all[i].legacy)) << "sample " << i;
+  }
+  EXPECT_TRUE(RunSweepRange(p.base, p.targets, p.design, 24, 24, options).empty());
+  EXPECT_THROW(RunSweepRange(p.base, p.targets, p.design, 20, 25, options), InputError);
+  EXPECT_THROW(RunSweepRange(p.base, p.targets, p.design, 5, 4, options), InputError);
 }
 
 TEST(SweepRunner, MetricsOfASampleMatchItsOwnRun) {
