@@ -133,3 +133,57 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
 }
 
 }  // namespace drogue::core::compare
+
+namespace drogue::core::compare {
+namespace {
+
+const char* LegacyEnd(const legacy_euler::RunSummary& s) {
+  switch (s.reason) {
+    case legacy_euler::EndReason::kTime: return "time";
+    case legacy_euler::EndReason::kAltitude: return "altitude Z < HHH";
+    case legacy_euler::EndReason::kError: return "FAILED";
+  }
+  return "";
+}
+
+const char* QuaternionEnd(const core::QuaternionRunSummary& s) {
+  switch (s.reason) {
+    case core::QuaternionEndReason::kTime: return "time";
+    case core::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
+    case core::QuaternionEndReason::kError: return "FAILED";
+  }
+  return "";
+}
+
+}  // namespace
+
+CompareContext MakeCompareContext(const core::Case& c, const std::string& case_path,
+                                  const ComparisonSettings& settings, const Comparison& cmp) {
+  const legacy_euler::RunSummary& ls = cmp.legacy;
+  const core::QuaternionRunSummary& qs = cmp.reference;
+  CompareContext ctx;
+  ctx.title = c.title;
+  ctx.case_path = case_path;
+  ctx.units = c.units;
+  ctx.t_end = cmp.t_end;
+  ctx.legacy_dt1 = ls.dt1;
+  ctx.legacy_t_end = ls.t_end;
+  ctx.legacy_end = LegacyEnd(ls) + (ls.error.empty() ? std::string() : ": " + ls.error);
+  ctx.legacy_tniny = ls.tniny;
+  ctx.legacy_true_frozen = ls.true_frozen_time;
+  ctx.legacy_peak_tens = ls.peak_tens;
+  ctx.legacy_peak_tens_time = ls.peak_tens_time;
+  ctx.reference_integrator = qs.integrator;
+  ctx.reference_rtol = settings.rtol;
+  ctx.reference_atol = settings.atol;
+  ctx.loose_rtol = settings.rtol * settings.error_factor;
+  ctx.loose_atol = settings.atol * settings.error_factor;
+  ctx.reference_output_interval = qs.output_interval;
+  ctx.reference_steps = qs.steps;
+  ctx.reference_end = QuaternionEnd(qs) + (qs.error.empty() ? std::string() : ": " + qs.error);
+  ctx.reference_peak_tens = qs.peak_tens;
+  ctx.reference_peak_tens_time = qs.peak_tens_time;
+  return ctx;
+}
+
+}  // namespace drogue::core::compare

@@ -10,6 +10,7 @@
 
 #include "core/models/case.h"
 #include "core/compare/attribution.h"
+#include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
 #include "core/compare/exact_reference.h"
 #include "core/io/trajectory_csv.h"
@@ -61,5 +62,10 @@ void CheckConvertible(const core::Case& c);
 Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
                          core::io::TrajectoryCsvWriter* legacy_csv = nullptr,
                          core::io::TrajectoryCsvWriter* reference_csv = nullptr);
+
+/// What the reports say about the runs of `cmp` (made from `c`, read from `case_path`, with
+/// `settings`) besides the divergence: how each run ended, steps, tolerances, peak tensions.
+CompareContext MakeCompareContext(const core::Case& c, const std::string& case_path,
+                                  const ComparisonSettings& settings, const Comparison& cmp);
 
 }  // namespace drogue::core::compare

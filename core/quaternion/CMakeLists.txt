@@ -1,5 +1,6 @@
 # drogue_quaternion: the Newton-Euler formulation of both bodies with unit quaternions.
 add_library(drogue_quaternion
+  linearization.cc
   quaternion_jacobian.cc
   quaternion_model.cc
   quaternion_simulation.cc

@@ -24,29 +24,8 @@
 
 
 namespace drogue::tools {
-namespace {
 
 namespace fs = std::filesystem;
-
-const char* LegacyEnd(const legacy_euler::RunSummary& s) {
-  switch (s.reason) {
-    case legacy_euler::EndReason::kTime: return "time";
-    case legacy_euler::EndReason::kAltitude: return "altitude Z < HHH";
-    case legacy_euler::EndReason::kError: return "FAILED";
-  }
-  return "";
-}
-
-const char* QuaternionEnd(const core::QuaternionRunSummary& s) {
-  switch (s.reason) {
-    case core::QuaternionEndReason::kTime: return "time";
-    case core::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
-    case core::QuaternionEndReason::kError: return "FAILED";
-  }
-  return "";
-}
-
-}  // namespace
 
 CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
   CLI::App* sub = app.add_subcommand(
@@ -171,35 +150,9 @@ int RunCompareCommand(const CompareOptions& options) {
     // Every row so far, also of a run that failed part-way; a write error is a RunError.
     legacy_csv.Close();
     ref_csv.Close();
-    const legacy_euler::RunSummary& ls = cmp.legacy;
-    const core::QuaternionRunSummary& qs = cmp.reference;
     const core::compare::Divergence& d = cmp.divergence;
-    const double t_end = cmp.t_end;
-    const double loose_rtol = options.rtol * options.error_factor;
-    const double loose_atol = options.atol * options.error_factor;
-
-    core::compare::CompareContext ctx;
-    ctx.title = c.title;
-    ctx.case_path = options.case_path;
-    ctx.units = c.units;
-    ctx.t_end = t_end;
-    ctx.legacy_dt1 = ls.dt1;
-    ctx.legacy_t_end = ls.t_end;
-    ctx.legacy_end = LegacyEnd(ls) + (ls.error.empty() ? std::string() : ": " + ls.error);
-    ctx.legacy_tniny = ls.tniny;
-    ctx.legacy_true_frozen = ls.true_frozen_time;
-    ctx.legacy_peak_tens = ls.peak_tens;
-    ctx.legacy_peak_tens_time = ls.peak_tens_time;
-    ctx.reference_integrator = qs.integrator;
-    ctx.reference_rtol = options.rtol;
-    ctx.reference_atol = options.atol;
-    ctx.loose_rtol = loose_rtol;
-    ctx.loose_atol = loose_atol;
-    ctx.reference_output_interval = qs.output_interval;
-    ctx.reference_steps = qs.steps;
-    ctx.reference_end = QuaternionEnd(qs) + (qs.error.empty() ? std::string() : ": " + qs.error);
-    ctx.reference_peak_tens = qs.peak_tens;
-    ctx.reference_peak_tens_time = qs.peak_tens_time;
+    const core::compare::CompareContext ctx =
+        core::compare::MakeCompareContext(c, options.case_path, settings, cmp);
 
     std::ostringstream text;
     const core::compare::ExactErrors* exact_errors = cmp.exact ? &*cmp.exact : nullptr;

@@ -13,6 +13,7 @@
 #include "core/models/error.h"
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/option_checks.h"
+#include "core/quaternion/linearization.h"
 #include "core/quaternion/quaternion_jacobian.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
@@ -63,37 +64,17 @@ CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
 int RunLinearizeCommand(const LinearizeOptions& options) {
   try {
     const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
-    const double t0 = c.control.t0, ttt = c.control.ttt;
-    if (!(options.at >= t0 && options.at <= ttt)) {
-      std::ostringstream m;
-      m << "--at " << options.at << ": T must lie in [T0, TTT] = [" << t0 << ", " << ttt
-        << "] s of the case";
-      throw core::InputError(m.str());
-    }
-    core::QuaternionOptions qo;
-    qo.t_end = options.at;
-    const core::QuaternionModel model = core::MakeQuaternionModel(c, qo);
-    core::OutputRow last{};
-    const core::QuaternionRunSummary s =
-        core::RunQuaternion(model, qo, [&](const core::OutputRow& r) { last = r; });
-    if (s.reason != core::QuaternionEndReason::kTime) {
-      std::ostringstream m;
-      m << "the run stopped at T = " << s.t_end << " s before --at " << options.at << " s"
-        << (s.error.empty() ? std::string(" (altitude HHH reached)") : ": " + s.error);
-      throw core::RunError(m.str());
-    }
-    core::QuaternionRunState at_end;  // the run's latch at t_end; its own clamping log
-    at_end.inflation = s.final_inflation_state;
-    const Eigen::MatrixXd A = core::CalcTangentJacobian(model, at_end, s.t_end, s.final_state);
-
+    const core::Linearization lin = core::LinearizeAt(c, options.at);
+    const core::QuaternionModel& model = lin.model;
+    const core::QuaternionRunSummary& s = lin.run;
+    const core::OutputRow& last = lin.last_row;
+    const Eigen::MatrixXd& A = lin.jacobian;
     std::cout << "case: " << c.title << '\n'
               << "model: quaternion, RK4 (h = " << s.dt << " s) to t = " << s.t_end
               << " s (the last output row at or before --at " << options.at << " s)\n"
               << "Jacobian: tangent space " << A.rows() << " x " << A.cols()
               << " (per body dp_I [m], dv_I [m/s], dth_B [rad], dw_B [rad/s]; SI)\n";
-    std::optional<core::TetherLineJacobian> line;
     if (model.has_decelerator) {
-      line = core::CalcTetherLineJacobian(model, s.final_state);
       namespace col = core::col;
       std::cout << "tether (SI, from the output row): LT = " << last[col::LT]
                 << " m, TENS = " << last[col::TENS] << " N, KS = TENS/DLT = " << last[col::KS]
@@ -112,7 +93,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
       std::cout << "legacy estimate: FREQP not defined (needs a decelerator and GLOAD, FSULT, "
                    "AERATO > 0)\n";
     }
-    const std::vector<core::Mode> modes = core::CalcModes(A, line ? &*line : nullptr);
+    const std::vector<core::Mode>& modes = lin.modes;
     std::cout << "\noscillatory modes (eigenvalue pairs, by frequency):\n"
               << "  freq [Hz]   natural [Hz]   damping ratio   Re(lambda) [1/s]   tether stretch\n";
     char buf[160];
