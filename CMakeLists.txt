@@ -25,6 +25,26 @@ if(DROGUE_SANITIZE)
   add_link_options(-fsanitize=${DROGUE_SANITIZE})
 endif()
 
+# The Python module (python/): on by default when pybind11 and a Python 3 interpreter with
+# its headers are found; the drogue libraries are then compiled position-independent so the
+# extension can link them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's interpreter, where python3-numpy, -pandas, -distributed and -pytest install
+  # (a pyenv or venv python3 earlier on PATH would have none of them).
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(DROGUE_PYTHON_DEFAULT ON)
+else()
+  set(DROGUE_PYTHON_DEFAULT OFF)
+endif()
+option(DROGUE_BUILD_PYTHON "Build the Python module drogue (pybind11)" ${DROGUE_PYTHON_DEFAULT})
+if(DROGUE_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)          # only ceres::Jet (header) is used
 find_package(CLI11 REQUIRED)
@@ -56,6 +76,9 @@ add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
 add_subdirectory(core/compare)  # both formulations side by side
 add_subdirectory(core/sweep)    # dispersion analysis over both formulations
 add_subdirectory(tools)         # the drogue command line
+if(DROGUE_BUILD_PYTHON)
+  add_subdirectory(python)      # import drogue (build/python on PYTHONPATH)
+endif()
 
 include(cmake/DrogueInstall.cmake)  # headers, libraries, drogue:: targets, package config
 

@@ -57,6 +57,17 @@ drogue_add_test(cli_hardening_test tools/cli_hardening_test.cc drogue::tools)
 target_compile_definitions(cli_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
 add_dependencies(cli_hardening_test drogue)
 
+# The Python module's pytest suite (python/tests), against build/python. pytest's exit
+# status 5 ("no tests collected") is non-zero, so CTest counts it as a failure.
+if(DROGUE_BUILD_PYTHON)
+  add_test(NAME python_pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   "${PROJECT_SOURCE_DIR}/python/tests")
+  set_tests_properties(python_pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DROGUE_CLI=$<TARGET_FILE:drogue>"
+    LABELS python TIMEOUT 300)
+endif()
+
 # Install + find_package(drogue) from a consumer project (ctest -L package).
 add_subdirectory(package)
 

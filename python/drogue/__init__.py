@@ -1,0 +1,32 @@
+"""drogue: the tumbling-booster / drogue-parachute simulator from Python.
+
+Thin wrappers over the C++ engine (the compiled ``drogue._drogue``): every number comes from
+the same code the ``drogue`` command line runs, and errors carry the command line's message.
+
+    import drogue
+    case = drogue.load_case("data/sample/sample_54ft_drogue.toml")
+    fast = case.override({"control.TTT": 0.6})
+    df = drogue.run(fast, model="quaternion")         # pandas, 1974 names, case units
+    report, diffs = drogue.compare(fast)
+    jac, modes = drogue.linearize(case, at=0.5)
+    samples, summary = drogue.sweep("data/sweeps/x.toml", threads=2)
+    samples, summary = drogue.dask_sweep("data/sweeps/x.toml", "tcp://host:8786")
+"""
+
+from drogue._drogue import Case, InputError, RunError, SweepChunk, load_case
+from drogue.runs import compare, linearize, output_units, run
+from drogue.sweeps import sweep, sweep_chunks, sweep_frames
+
+
+def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion",
+               output_dir=None):
+    """A sweep on a Dask cluster, bit-identical to drogue.sweep: see drogue.distributed.
+    (Imported on first use: `import drogue` does not load Dask.)"""
+    from drogue.distributed import dask_sweep as run_on_dask
+    return run_on_dask(spec_path, client_or_address, chunk_size, model, output_dir)
+
+
+__all__ = [
+    "Case", "InputError", "RunError", "SweepChunk", "load_case", "run", "compare",
+    "linearize", "output_units", "sweep", "sweep_chunks", "sweep_frames", "dask_sweep",
+]

@@ -1,0 +1,84 @@
+"""Runs of one case: run (either formulation or both), compare, linearize."""
+
+import io
+import json
+
+from drogue import _drogue
+
+# numpy and pandas are imported where used: `import drogue` works without them.
+
+
+def output_units(case):
+    """{column: unit} of the output columns in the case's units (angles in degrees)."""
+    return dict(_drogue.output_columns(case.units))
+
+
+def _frame(result, case, as_numpy, check):
+    import pandas as pd
+
+    summary = result["summary"]
+    if check and summary["end"] == "error":
+        raise _drogue.RunError(summary["model"] + ": " + summary["error"])
+    columns = _drogue.output_columns(case.units)
+    rows = result["rows"]
+    if as_numpy:
+        return {name: rows[:, i].copy() for i, (name, _) in enumerate(columns)}
+    df = pd.DataFrame(rows, columns=[name for name, _ in columns])
+    df.attrs["units"] = {name: unit for name, unit in columns}
+    df.attrs["summary"] = summary
+    return df
+
+
+def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=None,
+        double_trig=False, apparent_mass_rates="legacy", as_numpy=False, check=True):
+    """Runs `case` (a drogue.Case) like `drogue run`.
+
+    model: "quaternion", "legacy" or "both" (a dict {"legacy": …, "quaternion": …}).
+    integrator, rtol, atol, apparent_mass_rates: the quaternion model's options; dt1 the step
+    override of either model; double_trig the legacy trigonometry in double precision.
+    Returns a pandas DataFrame of the output rows, 1974 column names, case units
+    (df.attrs["units"]: {column: unit}; df.attrs["summary"]: how the run ended), or with
+    as_numpy a dict {column: numpy array}. A run that fails part-way raises drogue.RunError
+    (check=False returns the rows written before the failure instead).
+    """
+    if model == "both":
+        return {m: run(case, m, integrator, rtol, atol, dt1, double_trig, apparent_mass_rates,
+                       as_numpy, check) for m in ("legacy", "quaternion")}
+    result = _drogue.run(case, model, integrator, rtol, atol, dt1, double_trig,
+                         apparent_mass_rates)
+    return _frame(result, case, as_numpy, check)
+
+
+def compare(case, rtol=1e-10, atol=1e-10, error_factor=100.0, double_trig=False, dt1=None,
+            thresholds=None, case_path=""):
+    """Both formulations on `case`, like `drogue compare` (end time and EPSI: override
+    "control.TTT", "control.EPSI" on the case).
+
+    thresholds: {quantity: value} in the report's units ("attitude": 0.2 …).
+    Returns (report, differences): report.json as a dict, differences.csv as a DataFrame
+    (T, FROZEN and one column per quantity, headed "<key>[<unit>]").
+    """
+    import pandas as pd
+
+    specs = [f"{k}={v}" for k, v in (thresholds or {}).items()]
+    report_json, differences_csv, _failed = _drogue.compare(
+        case, case_path, rtol, atol, error_factor, double_trig, dt1, specs)
+    report = json.loads(report_json)
+    differences = pd.read_csv(io.StringIO(differences_csv), float_precision="round_trip")
+    return report, differences
+
+
+def linearize(case, at):
+    """The tangent-space Jacobian (numpy, SI) of the quaternion model at the last output row
+    at or before `at` [s], like `drogue linearize`, and its modes (a DataFrame: real, imag,
+    frequency, natural_frequency, damping_ratio, oscillatory, tether_stretch_share).
+    df.attrs["t"] is the linearization time."""
+    import numpy as np
+    import pandas as pd
+
+    result = _drogue.linearize(case, at)
+    modes = pd.DataFrame(result["modes"], columns=[
+        "real", "imag", "frequency", "natural_frequency", "damping_ratio", "oscillatory",
+        "tether_stretch_share"])
+    modes.attrs["t"] = result["t"]
+    return np.asarray(result["jacobian"]), modes

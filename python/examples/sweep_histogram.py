@@ -1,0 +1,60 @@
+"""Runs a dispersion sweep from Python and plots the histogram of its peak tether tension,
+with the P50 / P99.865 of summary.json marked, and the peak-tension time against it.
+
+    PYTHONPATH=build/python python3 python/examples/sweep_histogram.py \\
+        [SPEC] [-o out/python_sweep.png] [--threads 2] [--scheduler tcp://host:8786]
+
+SPEC defaults to the Python tests' 240-sample sweep (the sample problem to 0.6 s)."""
+
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import drogue  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_SPEC = os.path.join(HERE, "..", "tests", "data", "fast_sweep.toml")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("spec", nargs="?", default=DEFAULT_SPEC)
+    p.add_argument("-o", "--output", default="out/python_sweep.png")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--scheduler", help="run on this Dask scheduler instead of in-process")
+    a = p.parse_args()
+
+    if a.scheduler:
+        samples, summary = drogue.dask_sweep(a.spec, a.scheduler)
+    else:
+        samples, summary = drogue.sweep(a.spec, threads=a.threads)
+    metric = "quaternion.peak_TENS"
+    stats = summary["metrics"][metric]
+    ok = samples[samples["status"] == "ok"]
+
+    fig, (hist, scatter) = plt.subplots(1, 2, figsize=(11, 4.2))
+    hist.hist(ok[metric], bins=30, color="#4c72b0", edgecolor="white")
+    for key, style in (("P50", "--"), ("P99.865", ":")):
+        if key in stats:
+            hist.axvline(stats[key], color="k", linestyle=style, label=f"{key} = {stats[key]:.4g}")
+    hist.set_xlabel(f"peak tether tension [{stats['unit']}]")
+    hist.set_ylabel("samples")
+    hist.set_title(f"{summary['title'].strip()}: {summary['samples']} samples")
+    hist.legend()
+    scatter.plot(ok["quaternion.t_peak_TENS"], ok[metric], ".", alpha=0.6)
+    scatter.set_xlabel("time of the peak [s]")
+    scatter.set_ylabel(f"peak tether tension [{stats['unit']}]")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.output)), exist_ok=True)
+    fig.savefig(a.output, dpi=110)
+    print(f"{metric}: mean {stats['mean']:.6g}, P99.865 {stats.get('P99.865', float('nan')):.6g} "
+          f"{stats['unit']} over {stats['count']} samples; plot {a.output}")
+
+
+if __name__ == "__main__":
+    main()

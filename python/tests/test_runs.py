@@ -1,0 +1,67 @@
+"""drogue.run, compare, linearize against the engine's own outputs."""
+import numpy as np
+import pytest
+
+import drogue
+
+
+def test_run_quaternion_dataframe_has_1974_columns_and_units(fast_case):
+    df = drogue.run(fast_case, model="quaternion")
+    assert list(df.columns[:4]) == ["T", "X", "XD", "XDD"]
+    assert "TENS" in df and "THEE" in df and "Q0" in df
+    assert df.attrs["units"]["TENS"] == "lbf"
+    assert df.attrs["units"]["THEE"] == "deg"
+    assert df["T"].iloc[-1] == pytest.approx(0.6, abs=0.02)
+    assert df["TENS"].max() > 0  # line stretch and the snatch are inside 0.6 s
+    assert df.attrs["summary"]["end"] == "time"
+
+
+def test_run_legacy_numpy_and_both(fast_case):
+    arrays = drogue.run(fast_case, model="legacy", as_numpy=True)
+    assert isinstance(arrays["TENS"], np.ndarray)
+    both = drogue.run(fast_case, model="both")
+    assert set(both) == {"legacy", "quaternion"}
+    np.testing.assert_array_equal(both["legacy"]["TENS"].to_numpy(), arrays["TENS"])
+
+
+def test_run_dopri5_differs_from_rk4_but_little(fast_case):
+    rk4 = drogue.run(fast_case, model="quaternion")
+    dp = drogue.run(fast_case, model="quaternion", integrator="dopri5", rtol=1e-9, atol=1e-9)
+    assert dp.attrs["summary"]["integrator"] == "DP5(4)"
+    assert len(dp) == len(rk4)
+    peak_rk4, peak_dp = rk4["TENS"].max(), dp["TENS"].max()
+    assert peak_rk4 != peak_dp
+    assert peak_dp == pytest.approx(peak_rk4, rel=0.05)
+
+
+def test_run_bad_option_raises_input_error(fast_case):
+    with pytest.raises(drogue.InputError, match="integrator 'euler'"):
+        drogue.run(fast_case, integrator="euler")
+    with pytest.raises(drogue.InputError, match="model 'lagrange'"):
+        drogue.run(fast_case, model="lagrange")
+
+
+def test_compare_report_and_differences(fast_case):
+    report, diffs = drogue.compare(fast_case, rtol=1e-8, atol=1e-8)
+    assert isinstance(report, dict) and report
+    assert "T[s]" in diffs.columns and len(diffs) > 10
+    assert any(c.startswith("attitude[") for c in diffs.columns)
+    assert diffs["T[s]"].iloc[-1] == pytest.approx(0.6, abs=0.02)
+
+
+def test_compare_bad_threshold_names_it(fast_case):
+    with pytest.raises(drogue.InputError, match="wobble"):
+        drogue.compare(fast_case, thresholds={"wobble": 1.0})
+
+
+def test_linearize_jacobian_and_modes(fast_case):
+    jac, modes = drogue.linearize(fast_case, at=0.5)
+    assert jac.shape == (24, 24)
+    assert np.all(np.isfinite(jac))
+    assert modes["oscillatory"].any()
+    assert modes.attrs["t"] <= 0.5
+
+
+def test_linearize_outside_the_case_is_an_input_error(fast_case):
+    with pytest.raises(drogue.InputError, match=r"--at 9"):
+        drogue.linearize(fast_case, at=9.0)
