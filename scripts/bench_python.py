@@ -54,7 +54,7 @@ def main():
     if not a.skip_dask:
         import distributed
         clusters = {n: distributed.LocalCluster(n_workers=n, threads_per_worker=1,
-                                                processes=True, dashboard_address=None)
+                                                processes=True, dashboard_address=":0")
                     for n in (1, 2)}
         clients = {n: distributed.Client(c) for n, c in clusters.items()}
         for c in clients.values():  # warm: workers import drogue once
