@@ -34,17 +34,21 @@ def main():
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--cli", default=os.path.join(REPO, "build", "tools", "drogue", "drogue"))
     p.add_argument("--skip-dask", action="store_true")
+    p.add_argument("--no-envelopes", action="store_true", help="metrics only, in both")
     a = p.parse_args()
     print(f"spec {a.spec}: {drogue._drogue.sweep_sample_count(a.spec)} samples; "
           f"load average before {os.getloadavg()}")
     out = tempfile.mkdtemp(prefix="drogue_bench_")
 
+    env = not a.no_envelopes
+    cli_cmd = [a.cli, "sweep", a.spec, "-o", os.path.join(out, "cli"), "--threads",
+               str(a.threads), "-q", "--progress", "never", "--no-plots"]
+    if not env:
+        cli_cmd.append("--no-envelopes")
     cli, py = [], []
     for r in range(a.reps):
-        cli.append(timed(lambda: subprocess.run(
-            [a.cli, "sweep", a.spec, "-o", os.path.join(out, "cli"), "--threads", str(a.threads),
-             "-q", "--progress", "never"], check=True)))
-        py.append(timed(lambda: drogue.sweep(a.spec, threads=a.threads,
+        cli.append(timed(lambda: subprocess.run(cli_cmd, check=True)))
+        py.append(timed(lambda: drogue.sweep(a.spec, threads=a.threads, envelopes=env,
                                              output_dir=os.path.join(out, "py"))))
         print(f"  rep {r}: CLI {cli[-1]:.3f} s, Python {py[-1]:.3f} s")
     mc, mp = statistics.median(cli), statistics.median(py)
@@ -58,11 +62,12 @@ def main():
                     for n in (1, 2)}
         clients = {n: distributed.Client(c) for n, c in clusters.items()}
         for c in clients.values():  # warm: workers import drogue once
-            drogue.dask_sweep(a.spec, c, chunk_size=60)
+            drogue.dask_sweep(a.spec, c, chunk_size=60, envelopes=env)
         times = {1: [], 2: []}
         for r in range(a.reps):
             for n in (1, 2):
-                times[n].append(timed(lambda: drogue.dask_sweep(a.spec, clients[n])))
+                times[n].append(timed(lambda: drogue.dask_sweep(a.spec, clients[n],
+                                                                    envelopes=env)))
             print(f"  rep {r}: 1 worker {times[1][-1]:.3f} s, 2 workers {times[2][-1]:.3f} s")
         m1, m2 = statistics.median(times[1]), statistics.median(times[2])
         print(f"Dask LocalCluster: medians 1 worker {m1:.3f} s, 2 workers {m2:.3f} s, "

@@ -12,6 +12,7 @@ add_library(drogue_sweep
   sampling.cc
   sensitivity.cc
   statistics.cc
+  sweep_outputs.cc
   sweep_setup.cc
   sweep_report.cc
   sweep_runner.cc

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "core/io/case_fields.h"
+#include "core/models/error.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/sweep/statistics.h"
 
@@ -44,6 +47,17 @@ EnvelopeGrid GridOf(const Case& base) {
 
 EnvelopeTrace::EnvelopeTrace(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns)
     : grid_(grid), columns_(columns), values_(grid.points * columns.size(), kNaN) {}
+
+EnvelopeTrace::EnvelopeTrace(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns,
+                             std::vector<double> values)
+    : grid_(grid), columns_(columns), values_(std::move(values)) {
+  if (!values_.empty() && values_.size() != grid.points * columns.size()) {
+    throw InputError("envelope trace of " + std::to_string(values_.size()) + " values: expected " +
+                     std::to_string(grid.points * columns.size()) + " (" +
+                     std::to_string(grid.points) + " points x " + std::to_string(columns.size()) +
+                     " columns)");
+  }
+}
 
 void EnvelopeTrace::Observe(const OutputRow& row) {
   const std::size_t k = grid_.IndexOf(row[col::T]);

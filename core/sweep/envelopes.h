@@ -38,6 +38,10 @@ class EnvelopeTrace {
  public:
   EnvelopeTrace() = default;
   EnvelopeTrace(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns);
+  /// A trace with the values another process recorded (a distributed sweep's chunk): empty,
+  /// or grid.points · columns.size() values (InputError otherwise).
+  EnvelopeTrace(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns,
+                std::vector<double> values);
   /// Takes one output row (SI, radians).
   void Observe(const OutputRow& row);
   const std::vector<double>& values() const { return values_; }

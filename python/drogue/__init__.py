@@ -9,24 +9,26 @@ the same code the ``drogue`` command line runs, and errors carry the command lin
     df = drogue.run(fast, model="quaternion")         # pandas, 1974 names, case units
     report, diffs = drogue.compare(fast)
     jac, modes = drogue.linearize(case, at=0.5)
-    samples, summary = drogue.sweep("data/sweeps/x.toml", threads=2)
-    samples, summary = drogue.dask_sweep("data/sweeps/x.toml", "tcp://host:8786")
+    samples, summary, envelopes = drogue.sweep("data/sweeps/x.toml", threads=2)
+    samples, summary, envelopes = drogue.dask_sweep("data/sweeps/x.toml", "tcp://host:8786")
 """
 
 from drogue._drogue import Case, InputError, RunError, SweepChunk, load_case
 from drogue.runs import compare, linearize, output_units, run
-from drogue.sweeps import sweep, sweep_chunks, sweep_frames
+from drogue.sweeps import SweepResult, sweep, sweep_chunks, sweep_frames
 
 
 def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion",
-               output_dir=None):
+               output_dir=None, envelopes=True, sensitivities=False, keep=0, keep_index=()):
     """A sweep on a Dask cluster, bit-identical to drogue.sweep: see drogue.distributed.
     (Imported on first use: `import drogue` does not load Dask.)"""
     from drogue.distributed import dask_sweep as run_on_dask
-    return run_on_dask(spec_path, client_or_address, chunk_size, model, output_dir)
+    return run_on_dask(spec_path, client_or_address, chunk_size, model, output_dir, envelopes,
+                       sensitivities, keep, keep_index)
 
 
 __all__ = [
-    "Case", "InputError", "RunError", "SweepChunk", "load_case", "run", "compare",
-    "linearize", "output_units", "sweep", "sweep_chunks", "sweep_frames", "dask_sweep",
+    "Case", "InputError", "RunError", "SweepChunk", "SweepResult", "load_case", "run",
+    "compare", "linearize", "output_units", "sweep", "sweep_chunks", "sweep_frames",
+    "dask_sweep",
 ]

@@ -1,7 +1,7 @@
 """python3 -m drogue.dask_sweep SPEC --scheduler tcp://host:8786 -o DIR
 
 The command-line entry of a Dask sweep: the outputs of `drogue sweep` (samples.csv,
-summary.json, summary.txt) from a sweep run on the cluster's workers. Exit status as
+summary.json, summary.txt, envelopes.csv, trajectories/) from a sweep run on the cluster's workers. Exit status as
 `drogue sweep`: 0, 2 for an input error, 3 when samples failed."""
 
 import argparse
@@ -21,10 +21,18 @@ def main(argv=None):
     p.add_argument("--model", default="quaternion", help="quaternion, legacy or both")
     p.add_argument("--chunk-size", type=int, default=None, help="samples per Dask task")
     p.add_argument("-q", "--quiet", action="store_true", help="do not print summary.txt")
+    p.add_argument("--no-envelopes", action="store_true", help="metrics only: no envelopes.csv")
+    p.add_argument("--sensitivities", action="store_true",
+                   help="exact derivatives at the base case (as drogue sweep)")
+    p.add_argument("--keep", type=int, default=0,
+                   help="trajectories of the K samples with the highest peak TENS")
+    p.add_argument("--keep-index", default="", help="also keep these samples (I,J,...)")
     a = p.parse_args(argv)
     try:
-        samples, summary = dask_sweep(a.spec, a.scheduler, a.chunk_size, a.model, a.output)
-    except _drogue.InputError as e:
+        keep_index = [int(i) for i in a.keep_index.split(",") if i.strip()]
+        samples, summary, _ = dask_sweep(a.spec, a.scheduler, a.chunk_size, a.model, a.output,
+                                         not a.no_envelopes, a.sensitivities, a.keep, keep_index)
+    except (_drogue.InputError, ValueError) as e:
         print(f"drogue dask_sweep: {e}", file=sys.stderr)
         return 2
     if not a.quiet:

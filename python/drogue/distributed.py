@@ -13,9 +13,9 @@ from drogue import _drogue
 from drogue.sweeps import sweep_frames
 
 
-def run_chunk(spec_path, model, first, last):
+def run_chunk(spec_path, model, first, last, envelopes=True):
     """One task: samples first … last − 1 on one thread of the worker."""
-    return _drogue.run_sweep_chunk(spec_path, model, 1, first, last)
+    return _drogue.run_sweep_chunk(spec_path, model, 1, first, last, envelopes)
 
 
 def chunk_bounds(total, chunk_size):
@@ -24,11 +24,13 @@ def chunk_bounds(total, chunk_size):
 
 
 def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion",
-               output_dir=None):
+               output_dir=None, envelopes=True, sensitivities=False, keep=0, keep_index=()):
     """Runs the spec on a Dask cluster: client_or_address is a distributed.Client or a
     scheduler address ("tcp://host:8786"). chunk_size: samples per task (default: about four
-    tasks per worker thread, so that slow chunks even out). Returns (samples, summary) as
-    drogue.sweep does; output_dir writes samples.csv, summary.json, summary.txt."""
+    tasks per worker thread, so that slow chunks even out). Returns the SweepResult
+    (samples, summary, envelopes) drogue.sweep does; output_dir, envelopes, sensitivities,
+    keep and keep_index as there (the sensitivities and kept trajectories are computed on
+    the client after the gather)."""
     from distributed import Client
 
     spec_path = os.path.abspath(spec_path)
@@ -42,10 +44,11 @@ def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion"
         if chunk_size < 1:
             raise _drogue.InputError(f"chunk_size {chunk_size}: must be at least 1")
         bounds = chunk_bounds(total, chunk_size)
-        futures = client.map(run_chunk, [spec_path] * len(bounds), [model] * len(bounds),
-                             [a for a, _ in bounds], [b for _, b in bounds], pure=False)
+        n = len(bounds)
+        futures = client.map(run_chunk, [spec_path] * n, [model] * n, [a for a, _ in bounds],
+                             [b for _, b in bounds], [envelopes] * n, pure=False)
         chunks = client.gather(futures)
     finally:
         if own:
             client.close()
-    return sweep_frames(spec_path, model, chunks, output_dir)
+    return sweep_frames(spec_path, model, chunks, output_dir, sensitivities, keep, keep_index)

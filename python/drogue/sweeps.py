@@ -1,5 +1,6 @@
 """Sweeps through the C++ sweep engine, in-process; chunks and their outputs."""
 
+import collections
 import io
 import json
 import os
@@ -19,47 +20,72 @@ def _range(indices, total):
     return int(first), int(last)
 
 
-def sweep_chunks(spec_path, model="quaternion", first=0, last=None, threads=1):
+class SweepResult(collections.namedtuple("SweepResult", "samples summary envelopes")):
+    """What a sweep gives: samples (DataFrame of samples.csv: index, status, the inputs,
+    "<model>.<metric>" in case units, error; attrs["summary_text"] is summary.txt), summary
+    (summary.json as a dict) and envelopes (DataFrame of envelopes.csv: T, n and per
+    enveloped column <NAME>_min, _P50, _P99, _max in case units; None with envelopes=False).
+    Unpacks as (samples, summary, envelopes)."""
+
+
+def sweep_chunks(spec_path, model="quaternion", first=0, last=None, threads=1, envelopes=True):
     """Runs samples first … last − 1 of the spec (the GIL released): a SweepChunk, which
-    pickles bit-exactly. The unit of work of a distributed sweep."""
+    pickles bit-exactly (metrics and envelope traces). The unit of work of a distributed
+    sweep."""
     return _drogue.run_sweep_chunk(os.path.abspath(spec_path), model, threads, first,
-                                   -1 if last is None else last)
+                                   -1 if last is None else last, envelopes)
 
 
-def sweep_frames(spec_path, model, chunks, output_dir=None):
-    """(samples DataFrame, summary dict) of contiguous chunks, from the same report code as
-    `drogue sweep`: samples.csv's columns (index, status, inputs, "<model>.<metric>" in case
-    units, error) and summary.json's content. samples.attrs["summary_text"] is summary.txt.
-    With output_dir, writes samples.csv, summary.json and summary.txt there as the CLI does."""
+def _read_csv(text):
     import pandas as pd
 
-    csv_text, json_text, txt = _drogue.sweep_outputs(os.path.abspath(spec_path), model,
-                                                     list(chunks))
-    samples = pd.read_csv(io.StringIO(csv_text), float_precision="round_trip",
-                          keep_default_na=False, na_values=[""])
+    return pd.read_csv(io.StringIO(text), float_precision="round_trip", keep_default_na=False,
+                       na_values=[""])
+
+
+def sweep_frames(spec_path, model, chunks, output_dir=None, sensitivities=False, keep=0,
+                 keep_index=()):
+    """The SweepResult of contiguous chunks, from the same report code as `drogue sweep`.
+    With output_dir, writes samples.csv, summary.json, summary.txt and envelopes.csv there,
+    byte-identical to the CLI's; sensitivities, keep and keep_index as `drogue sweep
+    --sensitivities --keep K --keep-index I,J` (kept trajectories: the whole sweep only,
+    into output_dir/trajectories; summary["kept"] lists their paths)."""
+    chunks = list(chunks)
+    trajectories = os.path.join(output_dir, "trajectories") if output_dir is not None else ""
+    if trajectories and (keep or keep_index):
+        os.makedirs(trajectories, exist_ok=True)
+    texts = _drogue.sweep_outputs(os.path.abspath(spec_path), model, chunks, sensitivities,
+                                  keep, list(keep_index), trajectories)
+    samples = _read_csv(texts["samples.csv"])
     first = min((c.first for c in chunks), default=0)
     if first:
         samples["index"] += first
     samples["error"] = samples["error"].fillna("").astype(str)
-    summary = json.loads(json_text)
-    samples.attrs["summary_text"] = txt
+    summary = json.loads(texts["summary.json"])
+    if texts["kept"]:
+        summary["kept"] = list(texts["kept"])
+    samples.attrs["summary_text"] = texts["summary.txt"]
+    envelopes = None if texts["envelopes.csv"] is None else _read_csv(texts["envelopes.csv"])
     if output_dir is not None:
         os.makedirs(output_dir, exist_ok=True)
-        files = {"samples.csv": csv_text, "summary.json": json_text, "summary.txt": txt}
+        files = {name: texts[name] for name in
+                 ("samples.csv", "summary.json", "summary.txt", "envelopes.csv")
+                 if texts[name] is not None}
         if first:  # a part of the sweep: its own indices
             files["samples.csv"] = samples.to_csv(index=False)
         for name, text in files.items():
             with open(os.path.join(output_dir, name), "w", encoding="utf-8") as f:
                 f.write(text)
-    return samples, summary
+    return SweepResult(samples, summary, envelopes)
 
 
-def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=None):
+def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=None,
+          envelopes=True, sensitivities=False, keep=0, keep_index=()):
     """Runs a dispersion spec like `drogue sweep SPEC --threads N --model M` (the C++ thread
     pool, the GIL released). indices: None (all samples) or a contiguous part, range(a, b)
-    or (a, b); sample i is the same whichever part it is run in. Returns (samples, summary):
-    see sweep_frames."""
+    or (a, b); sample i is the same whichever part it is run in. envelopes=False is
+    --no-envelopes. Returns a SweepResult (samples, summary, envelopes): see sweep_frames."""
     total = _drogue.sweep_sample_count(os.path.abspath(spec_path))
     first, last = _range(indices, total)
-    chunk = sweep_chunks(spec_path, model, first, last, threads)
-    return sweep_frames(spec_path, model, [chunk], output_dir)
+    chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)
+    return sweep_frames(spec_path, model, [chunk], output_dir, sensitivities, keep, keep_index)

@@ -1,5 +1,6 @@
-"""Runs a dispersion sweep from Python and plots the histogram of its peak tether tension,
-with the P50 / P99.865 of summary.json marked, and the peak-tension time against it.
+"""Runs a dispersion sweep from Python and plots the envelope of the tether tension over
+time (min … max band, P50 and P99 of the samples at each output time), the histogram of the
+peak tension with the P50 / P99.865 of summary.json marked, and the peak against its time.
 
     PYTHONPATH=build/python python3 python/examples/sweep_histogram.py \\
         [SPEC] [-o out/python_sweep.png] [--threads 2] [--scheduler tcp://host:8786]
@@ -30,14 +31,23 @@ def main():
     a = p.parse_args()
 
     if a.scheduler:
-        samples, summary = drogue.dask_sweep(a.spec, a.scheduler)
+        samples, summary, envelopes = drogue.dask_sweep(a.spec, a.scheduler)
     else:
-        samples, summary = drogue.sweep(a.spec, threads=a.threads)
+        samples, summary, envelopes = drogue.sweep(a.spec, threads=a.threads)
     metric = "quaternion.peak_TENS"
     stats = summary["metrics"][metric]
     ok = samples[samples["status"] == "ok"]
 
-    fig, (hist, scatter) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (band, hist, scatter) = plt.subplots(1, 3, figsize=(15, 4.2))
+    t = envelopes["T"]
+    band.fill_between(t, envelopes["TENS_min"], envelopes["TENS_max"], color="#c6d4ea",
+                      label="min … max")
+    band.plot(t, envelopes["TENS_P50"], color="#4c72b0", label="P50")
+    band.plot(t, envelopes["TENS_P99"], color="#c44e52", linestyle="--", label="P99")
+    band.set_xlabel("time [s]")
+    band.set_ylabel(f"tether tension [{stats['unit']}]")
+    band.set_title("envelope over the samples")
+    band.legend()
     hist.hist(ok[metric], bins=30, color="#4c72b0", edgecolor="white")
     for key, style in (("P50", "--"), ("P99.865", ":")):
         if key in stats:

@@ -51,7 +51,10 @@ void RegisterCase(py::module_& m) {
       .def("__repr__", [](const core::Case& c) { return "<drogue.Case '" + c.title + "'>"; });
 
   m.def("load_case", &tools::LoadCase, py::arg("path"), py::arg("case") = 1,
-        "The case-th (1-based) case of a deck (*.deck) or TOML case (*.toml).");
+        py::arg("allow_any_table_path") = false,
+        "The case-th (1-based) case of a deck (*.deck) or TOML case (*.toml); a TOML case's "
+        "table files must stay in its folder unless allow_any_table_path (the CLI's "
+        "--allow-any-table-path).");
 }
 
 }  // namespace drogue::python

@@ -137,7 +137,8 @@ py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol
     const core::compare::CompareContext ctx =
         core::compare::MakeCompareContext(c, case_path, settings, cmp);
     const core::compare::ExactErrors* exact = cmp.exact ? &*cmp.exact : nullptr;
-    core::compare::WriteJsonReport(json, ctx, cmp.divergence, exact);
+    const core::compare::Attribution* attribution = cmp.attribution ? &*cmp.attribution : nullptr;
+    core::compare::WriteJsonReport(json, ctx, cmp.divergence, exact, attribution);
     core::compare::WriteDifferencesCsv(csv, c.units, cmp.divergence, exact);
     failed = cmp.failed();
   }

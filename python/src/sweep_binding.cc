@@ -1,11 +1,13 @@
 // Sweeps: the C++ sweep engine on a range of sample indices (a chunk: what one Dask task
-// runs), chunks that pickle bit-exactly (metrics as raw doubles), and the outputs of
-// `drogue sweep` (samples.csv, summary.json, summary.txt) from gathered chunks. The GIL is
-// released while samples run.
+// runs), chunks that pickle bit-exactly (metrics and envelope traces as raw doubles), and
+// the outputs of `drogue sweep` (samples.csv, summary.json, summary.txt, envelopes.csv, the
+// kept trajectories) from gathered chunks, made by the CLI's own code
+// (core/sweep/sweep_outputs.h). The GIL is released while samples run.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,8 @@
 
 #include "core/io/sweep_spec.h"
 #include "core/models/error.h"
+#include "core/sweep/kept_trajectories.h"
+#include "core/sweep/sweep_outputs.h"
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
@@ -23,6 +27,7 @@ namespace py = pybind11;
 namespace drogue::python {
 namespace {
 
+using core::sweep::DivergenceValues;
 using core::sweep::MetricValues;
 using core::sweep::SampleResult;
 using core::sweep::SweepModel;
@@ -34,77 +39,124 @@ SweepModel ModelByName(const std::string& name) {
   throw core::InputError("model '" + name + "': expected quaternion, legacy or both");
 }
 
-/// Samples first … first + results.size() − 1 of a sweep.
+/// Samples first … first + results.size() − 1 of a sweep, and the envelope grid and columns
+/// their traces are on (none: no envelopes).
 struct SweepChunk {
   std::int64_t first = 0;
   std::vector<SampleResult> results;
+  core::sweep::EnvelopeGrid grid;
+  std::vector<std::size_t> columns;
 };
 
-/// The metrics of one model over a chunk as raw bytes (NaN for absent) and the presence flags.
-py::bytes PackMetrics(const SweepChunk& c, std::optional<MetricValues> SampleResult::*values,
-                      std::vector<bool>* present) {
-  std::string bytes(c.results.size() * sizeof(MetricValues), '\0');
+/// The values of one optional array over a chunk as raw bytes and the presence flags.
+template <typename Values>
+py::bytes PackOptional(const SweepChunk& c, std::optional<Values> SampleResult::*values,
+                       std::vector<bool>* present) {
+  std::string bytes(c.results.size() * sizeof(Values), '\0');
   for (std::size_t i = 0; i < c.results.size(); ++i) {
-    const std::optional<MetricValues>& v = c.results[i].*values;
+    const std::optional<Values>& v = c.results[i].*values;
     present->push_back(v.has_value());
-    if (v) std::memcpy(&bytes[i * sizeof(MetricValues)], v->data(), sizeof(MetricValues));
+    if (v) std::memcpy(&bytes[i * sizeof(Values)], v->data(), sizeof(Values));
   }
   return py::bytes(bytes);
 }
 
-void UnpackMetrics(const std::string& bytes, const std::vector<bool>& present,
-                   std::optional<MetricValues> SampleResult::*values, SweepChunk* c) {
-  if (bytes.size() != c->results.size() * sizeof(MetricValues) || present.size() != c->results.size()) {
-    throw std::runtime_error("SweepChunk: corrupt pickled state");
+[[noreturn]] void Corrupt() { throw std::runtime_error("SweepChunk: corrupt pickled state"); }
+
+template <typename Values>
+void UnpackOptional(const std::string& bytes, const std::vector<bool>& present,
+                    std::optional<Values> SampleResult::*values, SweepChunk* c) {
+  if (bytes.size() != c->results.size() * sizeof(Values) || present.size() != c->results.size()) {
+    Corrupt();
   }
   for (std::size_t i = 0; i < c->results.size(); ++i) {
     if (!present[i]) continue;
-    MetricValues v;
-    std::memcpy(v.data(), &bytes[i * sizeof(MetricValues)], sizeof(MetricValues));
+    Values v;
+    std::memcpy(v.data(), &bytes[i * sizeof(Values)], sizeof(Values));
     c->results[i].*values = v;
   }
 }
 
+/// (first, ok, errors, has_q, q, has_l, l, has_d, d, (t0, interval, points), columns,
+/// trace lengths, traces): every double as its bytes.
 py::tuple ChunkState(const SweepChunk& c) {
-  std::vector<bool> ok, has_q, has_l;
+  std::vector<bool> ok, has_q, has_l, has_d;
   std::vector<std::string> errors;
+  std::vector<std::size_t> lengths;
+  std::string traces;
   for (const SampleResult& r : c.results) {
     ok.push_back(r.ok);
     errors.push_back(r.error);
+    const std::vector<double>& v = r.envelope.values();
+    lengths.push_back(v.size());
+    traces.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
   }
-  py::bytes q = PackMetrics(c, &SampleResult::quaternion, &has_q);
-  py::bytes l = PackMetrics(c, &SampleResult::legacy, &has_l);
-  return py::make_tuple(c.first, ok, errors, has_q, q, has_l, l);
+  py::bytes q = PackOptional(c, &SampleResult::quaternion, &has_q);
+  py::bytes l = PackOptional(c, &SampleResult::legacy, &has_l);
+  py::bytes d = PackOptional(c, &SampleResult::divergence, &has_d);
+  std::string grid(2 * sizeof(double), '\0');
+  std::memcpy(&grid[0], &c.grid.t0, sizeof(double));
+  std::memcpy(&grid[sizeof(double)], &c.grid.interval, sizeof(double));
+  return py::make_tuple(c.first, ok, errors, has_q, q, has_l, l, has_d, d,
+                        py::make_tuple(py::bytes(grid), c.grid.points), c.columns, lengths,
+                        py::bytes(traces));
 }
 
 SweepChunk ChunkFromState(const py::tuple& t) {
-  if (t.size() != 7) throw std::runtime_error("SweepChunk: corrupt pickled state");
+  if (t.size() != 13) Corrupt();
   SweepChunk c;
   c.first = t[0].cast<std::int64_t>();
   const auto ok = t[1].cast<std::vector<bool>>();
   const auto errors = t[2].cast<std::vector<std::string>>();
+  if (errors.size() != ok.size()) Corrupt();
   c.results.resize(ok.size());
   for (std::size_t i = 0; i < ok.size(); ++i) {
     c.results[i].ok = ok[i];
-    c.results[i].error = errors.at(i);
+    c.results[i].error = errors[i];
   }
-  UnpackMetrics(t[4].cast<std::string>(), t[3].cast<std::vector<bool>>(), &SampleResult::quaternion, &c);
-  UnpackMetrics(t[6].cast<std::string>(), t[5].cast<std::vector<bool>>(), &SampleResult::legacy, &c);
+  UnpackOptional(t[4].cast<std::string>(), t[3].cast<std::vector<bool>>(), &SampleResult::quaternion, &c);
+  UnpackOptional(t[6].cast<std::string>(), t[5].cast<std::vector<bool>>(), &SampleResult::legacy, &c);
+  UnpackOptional(t[8].cast<std::string>(), t[7].cast<std::vector<bool>>(), &SampleResult::divergence, &c);
+  const auto grid = t[9].cast<py::tuple>();
+  const auto grid_bytes = grid[0].cast<std::string>();
+  if (grid_bytes.size() != 2 * sizeof(double)) Corrupt();
+  std::memcpy(&c.grid.t0, &grid_bytes[0], sizeof(double));
+  std::memcpy(&c.grid.interval, &grid_bytes[sizeof(double)], sizeof(double));
+  c.grid.points = grid[1].cast<std::size_t>();
+  c.columns = t[10].cast<std::vector<std::size_t>>();
+  const auto lengths = t[11].cast<std::vector<std::size_t>>();
+  const auto traces = t[12].cast<std::string>();
+  if (lengths.size() != c.results.size()) Corrupt();
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    if ((at + lengths[i]) * sizeof(double) > traces.size()) Corrupt();
+    std::vector<double> v(lengths[i]);
+    std::memcpy(v.data(), traces.data() + at * sizeof(double), lengths[i] * sizeof(double));
+    at += lengths[i];
+    c.results[i].envelope = core::sweep::EnvelopeTrace(c.grid, c.columns, std::move(v));
+  }
+  if (at * sizeof(double) != traces.size()) Corrupt();
   return c;
+}
+
+core::sweep::SweepRunOptions RunOptions(const core::sweep::PreparedSweep& p,
+                                        const std::string& model, int threads, bool envelopes) {
+  return core::sweep::SweepRunOptionsFor(p, ModelByName(model), threads, envelopes);
 }
 
 /// Runs samples [first, last) of the spec (last < 0: to the end) on `threads` threads.
 SweepChunk RunChunk(const std::string& spec_path, const std::string& model, int threads,
-                    std::int64_t first, std::int64_t last) {
+                    std::int64_t first, std::int64_t last, bool envelopes) {
   if (threads < 1) throw core::InputError("threads " + std::to_string(threads) + ": must be at least 1");
-  core::sweep::SweepRunOptions options;
-  options.model = ModelByName(model);
-  options.threads = threads;
+  ModelByName(model);  // a bad name before the spec is read, as the CLI checks --model first
   py::gil_scoped_release release;
   const core::io::SweepSpec spec = core::io::ReadSweepSpec(spec_path);
   const core::sweep::PreparedSweep p = core::sweep::PrepareSweep(spec);
+  const core::sweep::SweepRunOptions options = RunOptions(p, model, threads, envelopes);
   SweepChunk c;
   c.first = first;
+  c.grid = options.envelope_grid;
+  c.columns = options.envelope_columns;
   c.results = core::sweep::RunSweepRange(p.base, p.targets, p.design, first,
                                          last < 0 ? p.design.samples : last, options);
   return c;
@@ -116,47 +168,76 @@ std::int64_t SampleCount(const std::string& spec_path) {
   return core::sweep::PrepareSweep(spec).design.samples;
 }
 
-/// (samples.csv, summary.json, summary.txt) of contiguous chunks, as `drogue sweep` writes
-/// them. Chunks covering part of the sweep give the outputs of that part (samples.csv's
-/// index column then counts from 0; the caller renumbers).
-py::tuple Outputs(const std::string& spec_path, const std::string& model,
-                  std::vector<const SweepChunk*> chunks) {
+/// The outputs of contiguous chunks, as `drogue sweep` writes them: {"samples.csv",
+/// "summary.json", "summary.txt", "envelopes.csv" (None without envelopes), "kept" (paths)}.
+/// Chunks covering part of the sweep give the outputs of that part (samples.csv's index
+/// column then counts from 0; the caller renumbers). With `sensitivities` the derivatives
+/// at the base (`--sensitivities`); with keep > 0 or keep_index (the whole sweep only) the
+/// kept trajectories are rerun into `trajectories_dir` (`--keep`, `--keep-index`).
+py::dict Outputs(const std::string& spec_path, const std::string& model,
+                 std::vector<const SweepChunk*> chunks, bool sensitivities, std::int64_t keep,
+                 const std::vector<std::int64_t>& keep_index, const std::string& trajectories_dir) {
   const SweepModel m = ModelByName(model);
+  if (keep < 0) throw core::InputError("keep " + std::to_string(keep) + ": must not be negative");
   std::sort(chunks.begin(), chunks.end(),
             [](const SweepChunk* a, const SweepChunk* b) { return a->first < b->first; });
-  std::ostringstream csv, json, txt;
+  core::sweep::SweepTexts texts;
+  std::vector<std::string> kept_paths;
   {
     py::gil_scoped_release release;
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(spec_path);
     core::sweep::PreparedSweep p = core::sweep::PrepareSweep(spec);
     std::vector<SampleResult> results;
     const std::int64_t first = chunks.empty() ? 0 : chunks.front()->first;
+    const bool envelopes = !chunks.empty() && !chunks.front()->columns.empty();
     for (const SweepChunk* c : chunks) {
       if (c->first != first + static_cast<std::int64_t>(results.size())) {
         throw core::InputError("sweep chunks are not contiguous: a chunk starts at sample " +
                                std::to_string(c->first) + ", expected " +
                                std::to_string(first + static_cast<std::int64_t>(results.size())));
       }
+      if (c->columns.empty() == envelopes) {
+        throw core::InputError("sweep chunks mix runs with and without envelopes");
+      }
       results.insert(results.end(), c->results.begin(), c->results.end());
     }
+    const core::sweep::SweepRunOptions run = RunOptions(p, model, 1, envelopes);
     const auto n = static_cast<std::int64_t>(results.size());
     if (first + n > p.design.samples) throw core::InputError("sweep chunks beyond the spec's samples");
-    if (first != 0 || n != p.design.samples) {  // a part: its rows of the design only
+    const bool whole = first == 0 && n == p.design.samples;
+    if ((keep > 0 || !keep_index.empty()) && !whole) {
+      throw core::InputError("keep, keep_index: only for the whole sweep (samples 0 to " +
+                             std::to_string(p.design.samples - 1) + ")");
+    }
+    if (!whole) {  // a part: its rows of the design only
       const auto width = static_cast<std::ptrdiff_t>(p.design.parameters);
       p.design.values = std::vector<double>(p.design.values.begin() + first * width,
                                             p.design.values.begin() + (first + n) * width);
       p.design.samples = n;
     }
+    std::optional<core::sweep::Sensitivities> s;
+    if (sensitivities) s = core::sweep::SpecSensitivities(spec, p);
     core::sweep::SweepOutcome o;
     o.spec = &spec;
     o.prepared = &p;
     o.model = m;
     o.results = &results;
-    core::sweep::WriteSamplesCsv(csv, o);
-    core::sweep::WriteSummaryJson(json, o);
-    core::sweep::WriteSummaryText(txt, o);
+    o.sensitivities = s ? &*s : nullptr;
+    texts = core::sweep::RenderSweepOutputs(o, run);
+    const std::vector<std::int64_t> kept = core::sweep::SelectKeptSamples(results, m, keep, keep_index);
+    if (!kept.empty()) {
+      if (trajectories_dir.empty()) throw core::InputError("keep, keep_index: need output_dir");
+      kept_paths = core::sweep::WriteKeptTrajectories(p, run, kept, trajectories_dir);
+    }
   }
-  return py::make_tuple(csv.str(), json.str(), txt.str());
+  py::dict out;
+  out["samples.csv"] = texts.samples_csv;
+  out["summary.json"] = texts.summary_json;
+  out["summary.txt"] = texts.summary_txt;
+  out["envelopes.csv"] = texts.envelopes_csv.empty() ? py::object(py::none())
+                                                     : py::object(py::str(texts.envelopes_csv));
+  out["kept"] = kept_paths;
+  return out;
 }
 
 }  // namespace
@@ -168,12 +249,14 @@ void RegisterSweep(py::module_& m) {
       .def("failed", [](const SweepChunk& c) {
         return std::count_if(c.results.begin(), c.results.end(), [](const SampleResult& r) { return !r.ok; });
       })
-      .def("state", &ChunkState, "(first, ok, errors, has_q, q bytes, has_l, l bytes)")
+      .def("state", &ChunkState, "The pickled state (every double as its bytes)")
       .def(py::pickle(&ChunkState, &ChunkFromState));
   m.def("run_sweep_chunk", &RunChunk, py::arg("spec_path"), py::arg("model"), py::arg("threads"),
-        py::arg("first"), py::arg("last"));
+        py::arg("first"), py::arg("last"), py::arg("envelopes"));
   m.def("sweep_sample_count", &SampleCount, py::arg("spec_path"));
-  m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"));
+  m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"),
+        py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
+        py::arg("trajectories_dir"));
 }
 
 }  // namespace drogue::python

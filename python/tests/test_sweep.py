@@ -1,4 +1,5 @@
-"""drogue.sweep (the C++ engine in-process), index ranges, chunk pickling, the CLI's files."""
+"""drogue.sweep (the C++ engine in-process), index ranges, chunk pickling, the CLI's files,
+envelopes, sensitivities and kept trajectories."""
 import os
 import pickle
 import subprocess
@@ -10,13 +11,18 @@ import drogue
 from conftest import FAST_SWEEP, REPO
 
 
+# psi, phi unwrapped about two different means: a few units of the last place of angles up
+# to 360 deg, far below the 10-digit precision any report reads.
+CIRCULAR_UNWRAP_RTOL = 1e-13
+
+
 @pytest.fixture(scope="module")
 def whole():
     return drogue.sweep(FAST_SWEEP, threads=2)
 
 
 def test_sweep_samples_and_summary(whole):
-    samples, summary = whole
+    samples, summary, _ = whole
     assert len(samples) == 240
     assert list(samples["index"]) == list(range(240))
     assert (samples["status"] == "ok").all()
@@ -26,13 +32,32 @@ def test_sweep_samples_and_summary(whole):
     assert summary["metrics"]["quaternion.peak_TENS"]["max"] == samples["quaternion.peak_TENS"].max()
 
 
+def test_envelopes(whole):
+    samples, _, envelopes = whole
+    assert list(envelopes.columns[:6]) == ["T", "n", "TENS_min", "TENS_P50", "TENS_P99", "TENS_max"]
+    assert envelopes["T"].iloc[0] == 0 and envelopes["T"].iloc[-1] == pytest.approx(0.6)
+    assert (envelopes["n"] == len(samples)).all()
+    assert (envelopes["TENS_min"] <= envelopes["TENS_max"]).all()
+    # Over the run, the largest tension any sample reached is the largest peak_TENS.
+    assert envelopes["TENS_max"].max() == samples["quaternion.peak_TENS"].max()
+    assert drogue.sweep(FAST_SWEEP, indices=(0, 3), envelopes=False).envelopes is None
+
+
 def test_a_range_is_the_same_samples(whole):
-    samples, _ = whole
-    part, part_summary = drogue.sweep(FAST_SWEEP, indices=range(100, 130))
+    samples, _, _ = whole
+    part, part_summary, _ = drogue.sweep(FAST_SWEEP, indices=range(100, 130))
     assert list(part["index"]) == list(range(100, 130))
     assert part_summary["samples"] == 30
     expected = samples.iloc[100:130].reset_index(drop=True)
-    pd.testing.assert_frame_equal(part, expected, check_exact=True)
+    # The runs are the same; the outputs unwrap psi and phi about the reported samples'
+    # circular mean (core/sweep/sweep_report.h), which differs between the part and the
+    # whole, so those agree to the rounding of mu + (v - mu), not bit for bit.
+    circular = [c for c in samples if c.split(".")[-1].startswith(("PSIE_", "PHIE_"))]
+    assert circular
+    pd.testing.assert_frame_equal(part.drop(columns=circular), expected.drop(columns=circular),
+                                  check_exact=True)
+    pd.testing.assert_frame_equal(part[circular], expected[circular], check_exact=False,
+                                  rtol=CIRCULAR_UNWRAP_RTOL)
 
 
 def test_chunks_pickle_bit_exactly():
@@ -40,6 +65,10 @@ def test_chunks_pickle_bit_exactly():
     back = pickle.loads(pickle.dumps(chunk))
     assert back.first == 3 and len(back) == 3
     assert back.state() == chunk.state()
+    # The divergence metrics and the envelope traces travel too.
+    assert "compare.div_tension" in drogue.sweep_frames(FAST_SWEEP, "both", [back]).samples
+    assert drogue.sweep_frames(FAST_SWEEP, "both", [back]).envelopes.equals(
+        drogue.sweep_frames(FAST_SWEEP, "both", [chunk]).envelopes)
 
 
 def test_same_files_as_the_cli(whole, tmp_path):
@@ -47,9 +76,30 @@ def test_same_files_as_the_cli(whole, tmp_path):
     cli = os.path.join(REPO, "build", "tools", "drogue", "drogue")
     cli = os.environ.get("DROGUE_CLI", cli)
     subprocess.run([cli, "sweep", FAST_SWEEP, "-o", str(tmp_path / "cli"), "--threads", "2",
-                    "-q", "--progress", "never"], check=True)
-    for name in ("samples.csv", "summary.json", "summary.txt"):
+                    "-q", "--progress", "never", "--no-plots"], check=True)
+    for name in ("samples.csv", "summary.json", "summary.txt", "envelopes.csv"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+
+
+def test_sensitivities_and_kept_trajectories(tmp_path):
+    args = [FAST_SWEEP, "-o", str(tmp_path / "cli"), "-q", "--progress", "never", "--no-plots",
+            "--sensitivities", "--keep", "2", "--keep-index", "5"]
+    cli = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+    subprocess.run([cli, "sweep"] + args, check=True)
+    _, summary, _ = drogue.sweep(FAST_SWEEP, threads=2, output_dir=str(tmp_path / "py"),
+                                 sensitivities=True, keep=2, keep_index=[5])
+    kept = sorted(os.path.basename(p) for p in summary["kept"])
+    assert "sample_5_quaternion.csv" in kept and len(kept) >= 2  # 5 may be among the top 2
+    files = sorted(os.listdir(tmp_path / "py" / "trajectories"))
+    assert files == sorted(os.listdir(tmp_path / "cli" / "trajectories"))
+    assert set(kept) <= set(files)
+    assert "sensitivities" in (tmp_path / "py" / "summary.json").read_text()
+    for name in ["summary.json", "summary.txt"] + [os.path.join("trajectories", f) for f in files]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    with pytest.raises(drogue.InputError, match="keep -1"):
+        drogue.sweep(FAST_SWEEP, indices=(0, 2), keep=-1)
+    with pytest.raises(drogue.InputError, match="only for the whole sweep"):
+        drogue.sweep(FAST_SWEEP, indices=(0, 2), keep=1, output_dir=str(tmp_path / "part"))
 
 
 def test_bad_spec_and_bad_range():

@@ -14,6 +14,7 @@
 #include "core/models/error.h"
 #include "core/sweep/envelopes.h"
 #include "core/sweep/kept_trajectories.h"
+#include "core/sweep/sweep_outputs.h"
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
@@ -116,49 +117,35 @@ int RunSweepCommand(const SweepOptions& options) {
     const fs::path dir(options.output_dir);
     CreateOutputDirectory(options.output_dir);
 
-    core::sweep::SweepRunOptions run;
-    run.model = model;
-    run.threads = options.threads;
+    if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
+    core::sweep::SweepRunOptions run =
+        core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
     ProgressBar bar(progress);
     run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
-    if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
-    if (!options.no_envelopes) {
-      run.envelope_columns = core::sweep::DefaultEnvelopeColumns();
-      run.envelope_grid = core::sweep::GridOf(prepared.base);
-    }
     const std::vector<core::sweep::SampleResult> results =
         core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
 
     std::optional<core::sweep::Sensitivities> sensitivities;
-    if (options.sensitivities) {
-      sensitivities = core::sweep::CalcSensitivities(
-          prepared.base,
-          spec.sensitivities.empty() ? core::sweep::SensitivityKeys() : spec.sensitivities);
-    }
+    if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
     core::sweep::SweepOutcome outcome;
     outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
     outcome.spec = &spec;
     outcome.prepared = &prepared;
     outcome.model = model;
     outcome.results = &results;
-    std::ostringstream text;
-    core::sweep::WriteSummaryText(text, outcome);
+    const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
     {
       std::ofstream csv(dir / "samples.csv");
-      core::sweep::WriteSamplesCsv(csv, outcome);
+      csv << texts.samples_csv;
       std::ofstream json(dir / "summary.json");
-      core::sweep::WriteSummaryJson(json, outcome);
+      json << texts.summary_json;
       std::ofstream txt(dir / "summary.txt");
-      txt << text.str();
+      txt << texts.summary_txt;
       if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
     }
     if (!options.no_envelopes) {
-      std::vector<const core::sweep::EnvelopeTrace*> traces;
-      for (const core::sweep::SampleResult& r : results) traces.push_back(&r.envelope);
       std::ofstream env(dir / "envelopes.csv");
-      core::sweep::WriteEnvelopesCsv(
-          env, core::sweep::CalcEnvelopes(run.envelope_grid, run.envelope_columns, traces),
-          prepared.base.units);
+      env << texts.envelopes_csv;
       if (!env) throw core::InputError("-o " + options.output_dir + ": cannot write envelopes.csv");
     }
     const std::vector<std::int64_t> kept =
@@ -170,7 +157,7 @@ int RunSweepCommand(const SweepOptions& options) {
           core::sweep::WriteKeptTrajectories(prepared, run, kept, tdir.string());
       if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
     }
-    if (!options.quiet) std::cout << text.str();
+    if (!options.quiet) std::cout << texts.summary_txt;
     std::size_t failed = 0;
     for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
     if (failed > 0) {
