@@ -10,6 +10,7 @@ Prints every repetition, the medians, their ratios and the load average before a
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import tempfile
@@ -27,6 +28,18 @@ def timed(f):
     return time.perf_counter() - t
 
 
+def cpu_of(f, child):
+    """CPU seconds (user + system) of f: of its child process, or of this process."""
+    if child:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        f()
+        s = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return s.ru_utime + s.ru_stime - r.ru_utime - r.ru_stime
+    t = time.process_time()
+    f()
+    return time.process_time() - t
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--spec", default=DEFAULT_SPEC)
@@ -34,6 +47,7 @@ def main():
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--cli", default=os.path.join(REPO, "build", "tools", "drogue", "drogue"))
     p.add_argument("--skip-dask", action="store_true")
+    p.add_argument("--skip-cli", action="store_true", help="only the Dask comparison")
     p.add_argument("--no-envelopes", action="store_true", help="metrics only, in both")
     a = p.parse_args()
     print(f"spec {a.spec}: {drogue._drogue.sweep_sample_count(a.spec)} samples; "
@@ -45,15 +59,27 @@ def main():
                str(a.threads), "-q", "--progress", "never", "--no-plots"]
     if not env:
         cli_cmd.append("--no-envelopes")
-    cli, py = [], []
-    for r in range(a.reps):
-        cli.append(timed(lambda: subprocess.run(cli_cmd, check=True)))
-        py.append(timed(lambda: drogue.sweep(a.spec, threads=a.threads, envelopes=env,
-                                             output_dir=os.path.join(out, "py"))))
-        print(f"  rep {r}: CLI {cli[-1]:.3f} s, Python {py[-1]:.3f} s")
-    mc, mp = statistics.median(cli), statistics.median(py)
-    print(f"CLI vs Python (threads={a.threads}): medians {mc:.3f} s / {mp:.3f} s, "
-          f"Python/CLI = {mp / mc:.3f}")
+
+    def run_cli():
+        subprocess.run(cli_cmd, check=True)
+
+    def run_py():
+        drogue.sweep(a.spec, threads=a.threads, envelopes=env, output_dir=os.path.join(out, "py"))
+
+    cli, py, cli_cpu, py_cpu = [], [], [], []
+    for r in range(0 if a.skip_cli else a.reps):
+        cli.append(timed(run_cli))
+        py.append(timed(run_py))
+        cli_cpu.append(cpu_of(run_cli, True))
+        py_cpu.append(cpu_of(run_py, False))
+        print(f"  rep {r}: wall CLI {cli[-1]:.3f} s, Python {py[-1]:.3f} s; "
+              f"CPU CLI {cli_cpu[-1]:.3f} s, Python {py_cpu[-1]:.3f} s")
+    if cli:
+        mc, mp = statistics.median(cli), statistics.median(py)
+        print(f"CLI vs Python (threads={a.threads}): wall medians {mc:.3f} s / {mp:.3f} s, "
+              f"Python/CLI = {mp / mc:.3f}; CPU medians {statistics.median(cli_cpu):.3f} s / "
+              f"{statistics.median(py_cpu):.3f} s, Python/CLI = "
+              f"{statistics.median(py_cpu) / statistics.median(cli_cpu):.3f}")
 
     if not a.skip_dask:
         import distributed
