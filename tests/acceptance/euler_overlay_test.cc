@@ -43,6 +43,10 @@ std::vector<OutputRow> LegacyRows(const core::Case& c) {
 std::vector<OutputRow> QuaternionRows(const core::Case& c, core::EulerBranch branch) {
   core::QuaternionOptions o;
   o.euler_branch = branch;
+  // The listing's decelerator damping, like for like with legacy_euler (the roll-invariant
+  // default differs from it by up to 0.6° in θ on the sample: a physics difference, not the
+  // branch this test is about).
+  o.decelerator_damping = core::DeceleratorDamping::kListing;
   std::vector<OutputRow> rows;
   core::RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
   return rows;
