@@ -13,7 +13,7 @@ DIR/report.json, and writes into DIR:
   compare_differences.png  every difference series against its threshold (log scale)
 
 The legacy run's freeze windows are shaded (and marked by a line: they are often only
-milliseconds long) in every plot. Exit status 0 on success, 1 on bad use, 2 when matplotlib
+milliseconds long) in every plot. Exit status 0 on success, 1 on bad use, 10 when matplotlib
 is missing.
 """
 
@@ -28,9 +28,10 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-except ImportError:  # the CLI checks first; this covers direct use
-    sys.stderr.write("plot_compare.py: matplotlib is not installed (python3-matplotlib)\n")
-    sys.exit(2)
+except ImportError:  # the CLI then tries its next interpreter (exit status 10)
+    if not os.environ.get("DROGUE_PLOT_CANDIDATE"):  # set when drogue has another to try
+        sys.stderr.write("plot_compare.py: matplotlib is not installed (python3-matplotlib)\n")
+    sys.exit(10)
 
 
 def read_csv(path):
@@ -109,52 +110,81 @@ def main(argv):
     def save(fig, name):
         fig.suptitle(f"{title}: legacy (1974 Euler) vs quaternion reference"
                      + ("" if not windows else "  (freeze windows shaded)"), fontsize=10)
-        fig.tight_layout(rect=(0, 0, 1, 0.97))
+        # Fixed margins in inches: tight_layout measured every tick label and took half of
+        # the script's time (2.0 of 4.2 s on the sample).
+        h = fig.get_figheight()
+        fig.subplots_adjust(left=0.1, right=0.98, bottom=0.55 / h, top=1 - 0.6 / h,
+                            hspace=0.32)
         path = os.path.join(d, name)
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(name)
 
-    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    for ax, name in zip(axs, ("THEE", "PSIE", "PHIE")):
-        both(ax, leg, ref, name, u.get(name, "deg"), windows)
-    diff(axs[3], dif, "attitude", quantities, windows)
-    axs[3].set_xlabel("T [s]")
-    save(fig, "compare_attitude.png")
+    def attitude():
+        fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+        for ax, name in zip(axs, ("THEE", "PSIE", "PHIE")):
+            both(ax, leg, ref, name, u.get(name, "deg"), windows)
+        diff(axs[3], dif, "attitude", quantities, windows)
+        axs[3].set_xlabel("T [s]")
+        save(fig, "compare_attitude.png")
 
-    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    for ax, name in zip(axs, ("OMXBE", "OMYBE", "OMZBE")):
-        both(ax, leg, ref, name, u.get(name, "deg/s"), windows)
-    diff(axs[3], dif, "body_rates", quantities, windows)
-    axs[3].set_xlabel("T [s]")
-    save(fig, "compare_rates.png")
+    def rates():
+        fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+        for ax, name in zip(axs, ("OMXBE", "OMYBE", "OMZBE")):
+            both(ax, leg, ref, name, u.get(name, "deg/s"), windows)
+        diff(axs[3], dif, "body_rates", quantities, windows)
+        axs[3].set_xlabel("T [s]")
+        save(fig, "compare_rates.png")
 
-    fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    both(axs[0], leg, ref, "Z", u.get("Z", ""), windows)
-    both(axs[1], leg, ref, "V", u.get("V", ""), windows)
-    diff(axs[2], dif, "position", quantities, windows)
-    diff(axs[3], dif, "velocity", quantities, windows)
-    axs[3].set_xlabel("T [s]")
-    save(fig, "compare_trajectory.png")
+    def trajectory():
+        fig, axs = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+        both(axs[0], leg, ref, "Z", u.get("Z", ""), windows)
+        both(axs[1], leg, ref, "V", u.get("V", ""), windows)
+        diff(axs[2], dif, "position", quantities, windows)
+        diff(axs[3], dif, "velocity", quantities, windows)
+        axs[3].set_xlabel("T [s]")
+        save(fig, "compare_trajectory.png")
 
-    load = "tension" if quantities["tension"]["applicable"] else "force"
-    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    if load == "tension":
-        both(axs[0], leg, ref, "TENS", u.get("TENS", ""), windows)
-    else:
-        both(axs[0], leg, ref, "FZ", u.get("FZ", ""), windows)
-    diff(axs[1], dif, load, quantities, windows)
-    axs[1].set_xlabel("T [s]")
-    save(fig, "compare_loads.png")
+    def loads():
+        load = "tension" if quantities["tension"]["applicable"] else "force"
+        fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        if load == "tension":
+            both(axs[0], leg, ref, "TENS", u.get("TENS", ""), windows)
+        else:
+            both(axs[0], leg, ref, "FZ", u.get("FZ", ""), windows)
+        diff(axs[1], dif, load, quantities, windows)
+        axs[1].set_xlabel("T [s]")
+        save(fig, "compare_loads.png")
 
-    keys = [q["key"] for q in rep["quantities"] if q["applicable"]]
-    fig, axs = plt.subplots(len(keys), 1, figsize=(9, 2.0 * len(keys) + 1), sharex=True,
-                            squeeze=False)
-    for ax, key in zip(axs[:, 0], keys):
-        diff(ax, dif, key, quantities, windows)
-    axs[-1, 0].set_xlabel("T [s]")
-    save(fig, "compare_differences.png")
+    def differences():
+        keys = [q["key"] for q in rep["quantities"] if q["applicable"]]
+        fig, axs = plt.subplots(len(keys), 1, figsize=(9, 2.0 * len(keys) + 1), sharex=True,
+                                squeeze=False)
+        for ax, key in zip(axs[:, 0], keys):
+            diff(ax, dif, key, quantities, windows)
+        axs[-1, 0].set_xlabel("T [s]")
+        save(fig, "compare_differences.png")
 
+    # The figures are independent and drawing them is most of the time: where fork exists,
+    # a child draws three while this process draws the other two (about 22 and 10 axes).
+    here, there = [differences, loads], [attitude, rates, trajectory]
+    pid = os.fork() if hasattr(os, "fork") else -1
+    if pid == 0:
+        try:
+            for figure in there:
+                figure()
+        except BaseException:
+            os._exit(1)
+        os._exit(0)
+    for figure in here + (there if pid < 0 else []):
+        figure()
+    if pid > 0:
+        _, status = os.waitpid(pid, 0)
+        if status != 0:
+            sys.stderr.write("plot_compare.py: drawing the attitude, rates or trajectory "
+                             "figure failed\n")
+            return 1
+        written.extend(["compare_attitude.png", "compare_rates.png", "compare_trajectory.png"])
     print("plots: wrote " + ", ".join(os.path.join(d, n) for n in written))
     return 0
 

@@ -25,9 +25,10 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-except ImportError:  # the CLI checks first; this covers direct use
-    sys.stderr.write("plot_sweep.py: matplotlib is not installed (python3-matplotlib)\n")
-    sys.exit(2)
+except ImportError:  # the CLI then tries its next interpreter (exit status 10)
+    if not os.environ.get("DROGUE_PLOT_CANDIDATE"):  # set when drogue has another to try
+        sys.stderr.write("plot_sweep.py: matplotlib is not installed (python3-matplotlib)\n")
+    sys.exit(10)
 
 
 def read_csv(path):

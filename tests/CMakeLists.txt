@@ -58,6 +58,7 @@ drogue_add_test(added_mass_test core/models/added_mass_test.cc)
 drogue_add_test(automatic_step_test core/models/automatic_step_test.cc)
 drogue_add_test(tether_spring_test core/models/tether_spring_test.cc)
 drogue_add_test(quaternion_jacobian_test core/quaternion/quaternion_jacobian_test.cc)
+drogue_add_test(plotting_test tools/plotting_test.cc drogue::tools)
 drogue_add_test(cli_hardening_test tools/cli_hardening_test.cc drogue::tools)
 # It runs the program: the binary's path, and the program built first.
 target_compile_definitions(cli_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")

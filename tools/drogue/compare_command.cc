@@ -192,8 +192,9 @@ int RunCompareCommand(const CompareOptions& options) {
       std::cout << "plots: skipped (--no-plots)\n";
       return 0;
     }
-    const std::string python = FindPython(options.python);
-    if (python.empty()) {
+    std::string cmd;
+    const PlotOutcome plots = DrawPlots(options.python, "plot_compare.py", dir.string(), &cmd);
+    if (plots == PlotOutcome::kNoBackend) {
       std::cerr << "drogue compare: no plotting backend: "
                 << (options.python.empty() ? std::string("python3") : options.python)
                 << " with matplotlib was not found (install python3-matplotlib, or pass "
@@ -201,8 +202,7 @@ int RunCompareCommand(const CompareOptions& options) {
                    "JSON reports are written.\n";
       return 4;
     }
-    std::string cmd;
-    if (!RunPlotScript(python, "plot_compare.py", dir.string(), &cmd)) {
+    if (plots == PlotOutcome::kFailed) {
       std::cerr << "drogue compare: the plot script failed (" << cmd
                 << "); the text and JSON reports are written.\n";
       return 4;

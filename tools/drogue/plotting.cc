@@ -1,7 +1,10 @@
 #include "tools/drogue/plotting.h"
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <iostream>
+#include <vector>
 
 #ifndef DROGUE_SCRIPTS_DIR
 #define DROGUE_SCRIPTS_DIR "scripts"
@@ -22,33 +25,44 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-bool PythonHasMatplotlib(const std::string& python) {
-  const std::string cmd = Quote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+/// The exit status of a std::system call, or -1 when it did not exit normally.
+int ExitStatus(int raw) {
+  if (raw == -1 || !WIFEXITED(raw)) return -1;
+  return WEXITSTATUS(raw);
 }
 
 }  // namespace
 
-std::string FindPython(const std::string& requested) {
-  if (!requested.empty()) return PythonHasMatplotlib(requested) ? requested : "";
-  if (const char* env = std::getenv("DROGUE_PYTHON"); env != nullptr && *env != '\0') {
-    return PythonHasMatplotlib(env) ? env : "";
-  }
-  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
-    if (PythonHasMatplotlib(candidate)) return candidate;
-  }
-  return "";
-}
-
-bool RunPlotScript(const std::string& python, const std::string& script,
-                   const std::string& dir, std::string* command) {
+PlotOutcome DrawPlots(const std::string& requested, const std::string& script,
+                      const std::string& dir, std::string* command) {
   const char* script_env = std::getenv("DROGUE_PLOT_SCRIPT");
   const std::string path = script_env != nullptr && *script_env != '\0'
                                ? std::string(script_env)
                                : std::string(DROGUE_SCRIPTS_DIR) + "/" + script;
-  *command = Quote(python) + " " + Quote(path) + " " + Quote(dir);
-  std::cout.flush();  // the script's own output follows ours
-  return std::system(command->c_str()) == 0;
+  std::vector<std::string> candidates;
+  const char* env = std::getenv("DROGUE_PYTHON");
+  if (!requested.empty()) {
+    candidates = {requested};
+  } else if (env != nullptr && *env != '\0') {
+    candidates = {env};
+  } else {
+    candidates = {"python3", "/usr/bin/python3"};
+  }
+  constexpr int kCommandNotFound = 127;  // sh: the interpreter does not exist
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    *command = Quote(candidates[i]) + " " + Quote(path) + " " + Quote(dir);
+    std::cout.flush();  // the script's own output follows ours
+    // A candidate with a next one after it is told so: a missing matplotlib is then no
+    // message of its own (the scripts read DROGUE_PLOT_CANDIDATE).
+    const std::string run =
+        (i + 1 < candidates.size() ? "DROGUE_PLOT_CANDIDATE=1 " : "") + *command;
+    const int status = ExitStatus(std::system(run.c_str()));
+    if (status == 0) return PlotOutcome::kDrawn;
+    if (status != kCommandNotFound && status != kPlotNoMatplotlibStatus) {
+      return PlotOutcome::kFailed;
+    }
+  }
+  return PlotOutcome::kNoBackend;
 }
 
 }  // namespace drogue::tools

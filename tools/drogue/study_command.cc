@@ -105,14 +105,15 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     std::cout << text.str() << "wrote " << (dir / "freeze_study.csv").string()
               << ", freeze_study.txt\n";
     if (options.no_plots) return 0;
-    const std::string python = FindPython(options.python);
-    if (python.empty()) {
+    std::string cmd;
+    const PlotOutcome plots =
+        DrawPlots(options.python, "plot_freeze_study.py", dir.string(), &cmd);
+    if (plots == PlotOutcome::kNoBackend) {
       std::cerr << "drogue study freeze: no plotting backend (python3 with matplotlib) found; "
                    "the CSV and text are written (--no-plots skips the plot).\n";
       return 4;
     }
-    std::string cmd;
-    if (!RunPlotScript(python, "plot_freeze_study.py", dir.string(), &cmd)) {
+    if (plots == PlotOutcome::kFailed) {
       std::cerr << "drogue study freeze: the plot script failed (" << cmd << ")\n";
       return 4;
     }

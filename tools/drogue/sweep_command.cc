@@ -166,8 +166,9 @@ int RunSweepCommand(const SweepOptions& options) {
       return 3;
     }
     if (options.no_plots) return 0;
-    const std::string python = FindPython(options.python);
-    if (python.empty()) {
+    std::string cmd;
+    const PlotOutcome plots = DrawPlots(options.python, "plot_sweep.py", dir.string(), &cmd);
+    if (plots == PlotOutcome::kNoBackend) {
       std::cerr << "drogue sweep: no plotting backend: "
                 << (options.python.empty() ? std::string("python3") : options.python)
                 << " with matplotlib was not found (install python3-matplotlib, or pass "
@@ -175,8 +176,7 @@ int RunSweepCommand(const SweepOptions& options) {
                    "are written.\n";
       return 4;
     }
-    std::string cmd;
-    if (!RunPlotScript(python, "plot_sweep.py", dir.string(), &cmd)) {
+    if (plots == PlotOutcome::kFailed) {
       std::cerr << "drogue sweep: the plot script failed (" << cmd << "); the outputs are written.\n";
       return 4;
     }
