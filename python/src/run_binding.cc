@@ -13,6 +13,7 @@
 #include "core/compare/compare_report.h"
 #include "core/compare/comparison.h"
 #include "core/io/trajectory_csv.h"
+#include "core/models/decelerator_damping.h"
 #include "core/models/error.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/linearization.h"
@@ -42,8 +43,16 @@ const char* EndName(bool error, bool altitude) {
 
 core::QuaternionOptions QuaternionOptionsOf(const std::string& integrator, double rtol,
                                             double atol, std::optional<double> dt,
-                                            const std::string& mass_rates) {
+                                            const std::string& mass_rates,
+                                            const std::string& decelerator_damping,
+                                            const std::string& euler) {
   core::QuaternionOptions qo;
+  qo.decelerator_damping = core::DeceleratorDampingFromName(decelerator_damping);
+  if (euler == "principal") {
+    qo.euler_branch = core::EulerBranch::kPrincipal;
+  } else if (euler != "continuous") {
+    throw core::InputError("euler '" + euler + "': expected continuous or principal");
+  }
   if (integrator == "dopri5") {
     qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
   } else if (integrator != "rk4") {
@@ -63,14 +72,16 @@ core::QuaternionOptions QuaternionOptionsOf(const std::string& integrator, doubl
 /// One formulation's run: {"rows": array, "summary": dict}.
 py::dict Run(const core::Case& c, const std::string& model, const std::string& integrator,
              double rtol, double atol, std::optional<double> dt1, bool double_trig,
-             const std::string& mass_rates) {
+             const std::string& mass_rates, const std::string& decelerator_damping,
+             const std::string& euler) {
   std::vector<core::OutputRow> rows;
   const auto sink = [&rows, &c](const core::OutputRow& r) {
     rows.push_back(core::io::ToCaseUnits(r, c.units));
   };
   py::dict summary;
   if (model == "quaternion") {
-    const core::QuaternionOptions qo = QuaternionOptionsOf(integrator, rtol, atol, dt1, mass_rates);
+    const core::QuaternionOptions qo = QuaternionOptionsOf(integrator, rtol, atol, dt1, mass_rates,
+                                                             decelerator_damping, euler);
     core::QuaternionRunSummary s;
     {
       py::gil_scoped_release release;
@@ -187,7 +198,8 @@ void RegisterRuns(py::module_& m) {
       },
       py::arg("units"), "[(name, unit)] of the output columns in a case's units.");
   m.def("run", &Run, py::arg("case"), py::arg("model"), py::arg("integrator"), py::arg("rtol"),
-        py::arg("atol"), py::arg("dt1"), py::arg("double_trig"), py::arg("apparent_mass_rates"));
+        py::arg("atol"), py::arg("dt1"), py::arg("double_trig"), py::arg("apparent_mass_rates"),
+        py::arg("decelerator_damping"), py::arg("euler"));
   m.def("compare", &Compare, py::arg("case"), py::arg("case_path"), py::arg("rtol"),
         py::arg("atol"), py::arg("error_factor"), py::arg("double_trig"), py::arg("dt1"),
         py::arg("thresholds"));

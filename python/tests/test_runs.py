@@ -65,3 +65,22 @@ def test_linearize_jacobian_and_modes(fast_case):
 def test_linearize_outside_the_case_is_an_input_error(fast_case):
     with pytest.raises(drogue.InputError, match=r"--at 9"):
         drogue.linearize(fast_case, at=9.0)
+
+
+def test_run_euler_branch_and_decelerator_damping_options(fast_case):
+    # The sample's drogue starts at THEPE = 275 deg: the continuous branch keeps the case's
+    # angle, the principal one reads the same axis as -85 deg.
+    continuous = drogue.run(fast_case, model="quaternion")
+    principal = drogue.run(fast_case, model="quaternion", euler="principal")
+    assert continuous["THEPE"].iloc[0] == pytest.approx(275.0, abs=1e-9)
+    assert principal["THEPE"].iloc[0] == pytest.approx(-85.0, abs=1e-9)
+    # The listing's damping law differs from the roll-invariant default once the drogue
+    # pitches against the tether (TENS first differs at 0.48 s on the sample).
+    listing = drogue.run(fast_case, model="quaternion", decelerator_damping="listing")
+    assert not np.array_equal(listing["TENS"].to_numpy(), continuous["TENS"].to_numpy())
+    np.testing.assert_array_equal(listing["TENS"].to_numpy()[:40],
+                                  continuous["TENS"].to_numpy()[:40])
+    with pytest.raises(drogue.InputError, match="euler 'nearest'"):
+        drogue.run(fast_case, euler="nearest")
+    with pytest.raises(drogue.InputError, match="decelerator damping 'viscous'"):
+        drogue.run(fast_case, decelerator_damping="viscous")
