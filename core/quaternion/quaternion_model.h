@@ -119,7 +119,7 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
                                                      const RigidBodyKinematics<T>& dc) {
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
-  e.v_P = dc.R_IB.transpose() * dc.v_IBcm_I;
+  e.v_P = AsDecelerator(dc).v_IPo_P();
   e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,

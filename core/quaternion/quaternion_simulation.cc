@@ -170,26 +170,27 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
   if constexpr (System::kSize == TetheredStateIndex::kSize) {
     using Idx = TetheredStateIndex;
     const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
+    const DeceleratorKinematics<double> P = AsDecelerator(dc);
     const DeceleratorEnvironment<double> env =
         CalcDeceleratorEnvironment(m, inflation, t, fb, dc);
-    const Eigen::Matrix3d R_PI = dc.R_IB.transpose();
-    r[c::XP] = dc.p_IBcm_I.x();
-    r[c::YP] = dc.p_IBcm_I.y();
-    r[c::ZP] = dc.p_IBcm_I.z();
-    r[c::XPD] = dc.v_IBcm_I.x();
-    r[c::YPD] = dc.v_IBcm_I.y();
-    r[c::ZPD] = dc.v_IBcm_I.z();
+    const Eigen::Matrix3d R_PI = P.R_IP.transpose();
+    r[c::XP] = P.p_IPo_I.x();
+    r[c::YP] = P.p_IPo_I.y();
+    r[c::ZP] = P.p_IPo_I.z();
+    r[c::XPD] = P.v_IPo_I.x();
+    r[c::YPD] = P.v_IPo_I.y();
+    r[c::ZPD] = P.v_IPo_I.z();
     if (all) {
       const Eigen::Vector3d a_P = xdot.template segment<3>(Idx::kVpx);
       r[c::XPDD] = a_P.x();
       r[c::YPDD] = a_P.y();
       r[c::ZPDD] = a_P.z();
       double chip = 0;
-      CalcPathAngles(dc.v_IBcm_I, units::kPi, &r[c::GAMPE], &chip);
+      CalcPathAngles(P.v_IPo_I, units::kPi, &r[c::GAMPE], &chip);
 
       // Decelerator attitude from its X axis x_P = R_IP e_x (the first row of [Cp]).
-      const Eigen::Vector3d x_P = dc.R_IB.col(0);
-      const Eigen::Vector3d x_P_dot = dc.R_IB * dc.w_IB_B.cross(Eigen::Vector3d::UnitX());
+      const Eigen::Vector3d x_P = P.R_IP.col(0);
+      const Eigen::Vector3d x_P_dot = P.R_IP * P.w_IP_P.cross(Eigen::Vector3d::UnitX());
       const DeceleratorAngles1974 ep =
           continuous ? ExtractDeceleratorAnglesNear1974(x_P, run->row_decelerator_angles)
                      : ExtractDeceleratorAngles1974(x_P);
@@ -209,9 +210,9 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
     pin.atm = env.air.atm;
     pin.g = env.air.g;
     pin.mass = m.mass_model.real_mass;
-    pin.speed = dc.v_IBcm_I.norm();
+    pin.speed = P.v_IPo_I.norm();
     pin.v_P = env.v_P;
-    pin.w_IP_P = dc.w_IB_B;
+    pin.w_IP_P = P.w_IP_P;
     pin.damping = m.decelerator_damping;
     pin.R_PI = R_PI;
     pin.inflation = env.inflation;
@@ -235,10 +236,10 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
         lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
     tin.R_BI = R_BI;
     WriteTetherColumns(tin, r);
-    r[c::QP0] = dc.q_IB.w();
-    r[c::QP1] = dc.q_IB.x();
-    r[c::QP2] = dc.q_IB.y();
-    r[c::QP3] = dc.q_IB.z();
+    r[c::QP0] = P.q_IP.w();
+    r[c::QP1] = P.q_IP.x();
+    r[c::QP2] = P.q_IP.y();
+    r[c::QP3] = P.q_IP.z();
   }
 }
 
@@ -251,7 +252,7 @@ double AxialVelocity(const typename System::State& x) {
   if constexpr (System::kSize == TetheredStateIndex::kSize) {
     const RigidBodyKinematics<double> dc =
         UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
-    return (dc.R_IB.transpose() * dc.v_IBcm_I).x();
+    return AsDecelerator(dc).v_IPo_P().x();
   } else {
     static_cast<void>(x);
     return 0.0;

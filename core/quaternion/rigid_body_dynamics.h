@@ -78,7 +78,8 @@ class RigidBodyModel {
 
 /// A load on a body: a force applied at a body-fixed point Q plus a free couple, both in body
 /// axes. Q is measured from the body's reference point (O for the forebody, the c.g. Po for
-/// the decelerator).
+/// the decelerator). As in RigidBodyKinematics, B names whichever body the load acts on and Bo
+/// its reference point: for the decelerator p_BoQ_B reads p_PoQ_P.
 template <typename T>
 struct BodyLoad {
   Vector3<T> f_B{Vector3<T>::Zero()};        ///< [N] force at Q, body axes
@@ -166,6 +167,28 @@ struct RigidBodyKinematics {
     return v_IBcm_I + R_IB * w_IB_B.cross(p_BcmQ_B);
   }
 };
+
+/// The decelerator's kinematics under its own names (STYLE.md: frame P, c.g. Po).
+/// RigidBodyKinematics calls the body it describes B, whichever body that is; this is a view
+/// of one unpacked at TetheredStateIndex::kDecelerator (references: nothing is copied, and
+/// the kinematics viewed must outlive it).
+template <typename T>
+struct DeceleratorKinematics {
+  const Vector3<T>& p_IPo_I;          ///< [m] the c.g. Po
+  const Vector3<T>& v_IPo_I;          ///< [m/s]
+  const Eigen::Quaternion<T>& q_IP;   ///< as stored
+  const Matrix3<T>& R_IP;             ///< rotation of q_IP/|q_IP|
+  const Vector3<T>& w_IP_P;           ///< [rad/s]
+  /// [m/s] Po's velocity in decelerator axes, R_PI v_IPo_I (its x: the 1974 XPBD).
+  Vector3<T> v_IPo_P() const { return R_IP.transpose() * v_IPo_I; }
+};
+
+template <typename T>
+DeceleratorKinematics<T> AsDecelerator(const RigidBodyKinematics<T>& k) {
+  return {k.p_IBcm_I, k.v_IBcm_I, k.q_IB, k.R_IB, k.w_IB_B};
+}
+template <typename T>
+DeceleratorKinematics<T> AsDecelerator(const RigidBodyKinematics<T>&&) = delete;  // dangling
 
 /// Unpacks the 13 state elements starting at `x[offset]`.
 template <typename T, typename Derived>

@@ -378,8 +378,9 @@ class TetheredSystem {
     double e = 0.5 * m * fb.v_IBcm_I.squaredNorm() +
                0.5 * fb.w_IB_B.dot(forebody_.I_Bcm_B() * fb.w_IB_B) -
                m * parameters_.g_I.dot(fb.p_IBcm_I);
-    e += 0.5 * d.mass * dc.v_IBcm_I.squaredNorm() +
-         0.5 * dc.w_IB_B.dot(I_P.cwiseProduct(dc.w_IB_B)) - d.mass * parameters_.g_I.dot(dc.p_IBcm_I);
+    const DeceleratorKinematics<double> P = AsDecelerator(dc);
+    e += 0.5 * d.mass * P.v_IPo_I.squaredNorm() +
+         0.5 * P.w_IP_P.dot(I_P.cwiseProduct(P.w_IP_P)) - d.mass * parameters_.g_I.dot(P.p_IPo_I);
     const TetherState<double> tether = CalcTether(t, fb, dc);
     if (tether.length_squared > 0.0) {
       e += law_.CalcStrainEnergy(std::sqrt(tether.length_squared));
@@ -401,9 +402,10 @@ class TetheredSystem {
     const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
     const auto& d = parameters_.decelerator;
     const Eigen::Vector3d I_P(d.axial_inertia, d.transverse_inertia, d.transverse_inertia);
+    const DeceleratorKinematics<double> P = AsDecelerator(dc);
     return parameters_.forebody.mass * fb.p_IBcm_I.cross(fb.v_IBcm_I) +
            fb.R_IB * (forebody_.I_Bcm_B() * fb.w_IB_B) +
-           d.mass * dc.p_IBcm_I.cross(dc.v_IBcm_I) + dc.R_IB * I_P.cwiseProduct(dc.w_IB_B);
+           d.mass * P.p_IPo_I.cross(P.v_IPo_I) + P.R_IP * I_P.cwiseProduct(P.w_IP_P);
   }
 
  private:
@@ -430,7 +432,7 @@ class TetheredSystem {
 
     // Decelerator: gravity at Po, tether at Pc, external load.
     ForceTorqueAboutCm<T> dc_total;
-    const Matrix3<T> R_PI = dc.R_IB.transpose();
+    const Matrix3<T> R_PI = AsDecelerator(dc).R_IP.transpose();
     dc_total.f_B = R_PI * (parameters_.decelerator.mass * parameters_.g_I).template cast<T>();
     dc_total.Add(dc_load, Eigen::Vector3d::Zero());
 
@@ -464,11 +466,12 @@ class TetheredSystem {
     static_cast<void>(env);
     const auto& d = parameters_.decelerator;
     TetheredState<T>& out = *xdot;
-    out.template segment<3>(o + RIdx::kPx) = dc.v_IBcm_I;
-    out.template segment<4>(o + RIdx::kQ0) = CalcQuaternionRate(dc.q_IB, dc.w_IB_B);
-    const Vector3<T>& w = dc.w_IB_B;
+    const DeceleratorKinematics<T> P = AsDecelerator(dc);
+    out.template segment<3>(o + RIdx::kPx) = P.v_IPo_I;
+    out.template segment<4>(o + RIdx::kQ0) = CalcQuaternionRate(P.q_IP, P.w_IP_P);
+    const Vector3<T>& w = P.w_IP_P;
     if constexpr (AddedMass::kIsZero) {
-      out.template segment<3>(o + RIdx::kVx) = (dc.R_IB * total.f_B) / d.mass;
+      out.template segment<3>(o + RIdx::kVx) = (P.R_IP * total.f_B) / d.mass;
       const Eigen::Vector3d J(d.axial_inertia, d.transverse_inertia, d.transverse_inertia);
       const Vector3<T> h = J.cwiseProduct(w).template cast<T>();
       const Vector3<T> rhs = total.tau_Bcm_B - w.cross(h);
@@ -482,7 +485,7 @@ class TetheredSystem {
       } else {
         a = added_mass_.template Calc<T>(t);
       }
-      const Vector3<T> v_B = dc.R_IB.transpose() * dc.v_IBcm_I;
+      const Vector3<T> v_B = P.v_IPo_P();  // v_IPo_P: the Kirchhoff equations' v_B
       const Vector3<T> M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
                          d.mass + a.transverse_mass);
       const Vector3<T> M_dot(a.axial_mass_rate, a.transverse_mass_rate, a.transverse_mass_rate);
@@ -498,7 +501,7 @@ class TetheredSystem {
       const Vector3<T> wdot =
           (total.tau_Bcm_B - w.cross(H_B) - v_B.cross(P_B) - J_dot.cwiseProduct(w))
               .cwiseQuotient(J);
-      out.template segment<3>(o + RIdx::kVx) = dc.R_IB * (vdot_B + w.cross(v_B));
+      out.template segment<3>(o + RIdx::kVx) = P.R_IP * (vdot_B + w.cross(v_B));
       out.template segment<3>(o + RIdx::kWx) = wdot;
     }
   }

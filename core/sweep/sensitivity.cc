@@ -115,7 +115,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
         const RigidBodyKinematics<double> dc =
             UnpackRigidBody<double>(TetheredState<double>(x.unaryExpr([](const J& v) { return v.a; })),
                                     Idx::kDecelerator);
-        LatchInflationState(m.inflation, ts, h, (dc.R_IB.transpose() * dc.v_IBcm_I).x(),
+        LatchInflationState(m.inflation, ts, h, AsDecelerator(dc).v_IPo_P().x(),
                             &run.inflation);
       }
       // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.
