@@ -15,6 +15,7 @@
 #include "core/models/case.h"
 #include "core/models/parachute_inflation.h"
 #include "core/models/tether_spring.h"
+#include "core/models/work_limits.h"
 #include "legacy_euler/equations_of_motion.h"
 #include "legacy_euler/euler_kinematics.h"
 #include "legacy_euler/state.h"
@@ -31,6 +32,9 @@ struct LegacyOptions {
   /// the quaternion pair does; the listing lets TPD go negative. For cross-formulation
   /// studies (docs/cross-formulation.md), where it isolates that one physics difference.
   bool tension_only_tether = false;
+  /// Steps and rows a run may take; a case needing more is refused before the run, and a
+  /// run that takes more steps (DT1/5 cuts, halvings) ends with a RunError.
+  core::WorkLimits limits;
 };
 
 /// Everything a 1974 run reads and never changes (MakeLegacyModel).

@@ -1,9 +1,11 @@
 #include "legacy_euler/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "core/models/error.h"
+#include "core/models/work_limits.h"
 #include "legacy_euler/euler_kinematics.h"
 
 namespace drogue::legacy_euler {
@@ -52,6 +54,28 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
   const double dt1 = m.dt1;
   summary.dt1 = dt1;
 
+  // The work the case asks for, checked before the run (in double: DT1 = 1e-300 gives
+  // 5e300 steps, refused): the listing's steps at DT1 from T0 to TTT, and its rows.
+  const double span = std::max(control.ttt - control.t0, 0.0);
+  const double steps_needed = span / dt1;
+  const std::string grid = "TTT = " + core::FormatCount(control.ttt) +
+                           " s, T0 = " + core::FormatCount(control.t0) +
+                           " s, DT1 = " + core::FormatCount(dt1) + " s";
+  const core::WorkLimits& limits = m.options.limits;
+  core::CheckWorkCount(steps_needed, limits.max_steps, "legacy steps", grid, "--max-steps");
+  core::CheckWorkCount(steps_needed / std::max(control.dtp, 1.0), limits.max_rows,
+                       "legacy output rows", grid + ", DTP = " + core::FormatCount(control.dtp),
+                       "--max-rows");
+  // Bound of the steps actually taken (DT1/5 near θ = ±90°, the inflation's halvings), and
+  // of a step that no longer advances T (T + DT == T).
+  const double max_steps = std::min(limits.max_steps, core::kMaxWorkLimit);
+  // Departure from the listing (docs/legacy-reconstruction.md, "Termination"): it acts on
+  // TTT and HHH at output rows only, so with an output interval longer than the whole run
+  // (DTP1 = 1e300) it would never stop. Then the constraint ends the run at the step where
+  // it first holds, with a row there. Otherwise the listing's rule stands: the run ends at
+  // the next row, less than one interval (≤ TTT − T0) later.
+  const bool end_at_any_step = control.dtp * dt1 > control.ttt - control.t0;
+
   double t = control.t0;
   LegacyState y = m.initial;
   double dt = dt1;
@@ -75,6 +99,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
         ++dtpc;
         if (dtpc >= control.dtp) output = true;
       }
+      if (constrained && end_at_any_step) output = true;
       Derivative k1;
       auto eval = [&](double te, const LegacyState& ye) {
         const double tniny_before = run.tniny;
@@ -135,6 +160,12 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
       t += h;
       ++summary.steps;
       CheckFinite(y, t);
+      if (static_cast<double>(summary.steps) > max_steps) {
+        std::ostringstream msg;
+        msg << "the legacy run took " << summary.steps << " steps by T = " << t
+            << " s (TTT = " << control.ttt << " s), the limit: raise it with --max-steps";
+        throw core::RunError(msg.str());
+      }
       // The true window, from the sign of 1 − |sin θ| − EPSI between step ends.
       const double w = DistanceFromVertical(y, trig) - control.epsi;
       if ((prev_w >= 0) != (w >= 0)) {

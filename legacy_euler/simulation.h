@@ -3,7 +3,8 @@
 /// The 1974 main program: initialisation from the case, the RK4 loop with the listing's DT
 /// control (DT1, DT1/5 within ETA1 of θ = ±90°, halving during inflation), output every DTP
 /// integrations, termination at TTT or below HHH (checked at output rows, as the listing
-/// does), and the freeze-window bookkeeping.
+/// does; at every step when the output interval DT1·DTP exceeds the run TTT − T0, a
+/// departure: docs/legacy-reconstruction.md), and the freeze-window bookkeeping.
 
 #include <functional>
 #include <string>
@@ -38,13 +39,13 @@ struct RunSummary {
   EndReason reason = EndReason::kTime;
   std::string error;       ///< the RunError message when reason == kError
   double t_end = 0;        ///< [s]
-  int steps = 0;           ///< integration steps taken
+  long steps = 0;          ///< integration steps taken
   std::size_t rows = 0;    ///< output rows (handed to the sink, if any)
   double peak_tens = 0;    ///< [N] peak tether tension over all step starts
   double peak_tens_time = 0;  ///< [s]
   double tniny = 0;        ///< [s] the listing's TNINY at the end
   double true_frozen_time = 0;  ///< [s] the time actually spent in the window(s)
-  int frozen_steps = 0;    ///< steps whose first evaluation held the accelerations
+  long frozen_steps = 0;   ///< steps whose first evaluation held the accelerations
   std::vector<FreezeWindow> windows;
   std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
   double dt1 = 0;          ///< [s] the step used (DT1)

@@ -27,6 +27,7 @@ constexpr double kVerticalStartCosine = 1e-12;
 core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
                                         double rtol, double atol,
                                         core::DeceleratorDamping damping, core::EulerBranch euler,
+                                        const core::WorkLimits& limits,
                                         std::vector<core::OutputRow>* rows,
                                         core::io::TrajectoryCsvWriter* csv, int refine = 1) {
   core::Case rc = c;
@@ -40,6 +41,7 @@ core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double 
   qo.t_end = t_end;
   qo.euler_branch = euler;
   qo.decelerator_damping = damping;
+  qo.limits = limits;
   return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
     rows->push_back(r);
     if (csv != nullptr) csv->Write(r);
@@ -89,7 +91,7 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
   out.t_end = std::min(c.control.ttt, out.legacy.t_end);
   out.reference = RunReference(c, dt1, out.t_end, settings.rtol, settings.atol,
                                settings.reference_damping, settings.euler_branch,
-                               &out.reference_rows, reference_csv);
+                               settings.legacy.limits, &out.reference_rows, reference_csv);
   const double time_tolerance = kTimeMatchFraction * dt1 / kReferenceGridDivisor;
   out.divergence =
       core::compare::CalcDivergence(out.legacy_rows, out.reference_rows, WindowInputs(out.legacy),
@@ -122,7 +124,7 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
     std::vector<core::OutputRow> loose_rows;
     out.loose = RunReference(c, dt1, out.t_end, settings.rtol * settings.error_factor,
                              settings.atol * settings.error_factor, settings.reference_damping,
-                             settings.euler_branch,
+                             settings.euler_branch, settings.legacy.limits,
                              &loose_rows, nullptr);
     core::compare::ReferenceError re;
     re.loose_difference =
@@ -131,7 +133,7 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
     std::vector<core::OutputRow> fine_rows;
     const core::QuaternionRunSummary fine = RunReference(
         c, dt1, out.t_end, settings.rtol, settings.atol, settings.reference_damping,
-        settings.euler_branch, &fine_rows,
+        settings.euler_branch, settings.legacy.limits, &fine_rows,
         nullptr, /*refine=*/2);
     if (fine.reason == core::QuaternionEndReason::kError) out.loose = fine;  // report it
     re.grid_difference =

@@ -25,7 +25,8 @@ struct ComparisonSettings {
   double rtol = 1e-10;          ///< reference DP5(4) relative tolerance
   double atol = 1e-10;          ///< reference DP5(4) absolute tolerance (SI state)
   double error_factor = 100.0;  ///< the error-estimate rerun is this much looser; 0: none
-  legacy_euler::LegacyOptions legacy;  ///< trigonometry precision, DT1 override …
+  /// Trigonometry precision, DT1 override …; its work limits bound the reference runs too.
+  legacy_euler::LegacyOptions legacy;
   core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
   /// An exact single-body history to measure both formulations against (not owned; null:
   /// none), and how it is evaluated between its samples.

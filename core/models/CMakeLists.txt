@@ -9,6 +9,7 @@ add_library(drogue_models
   parachute_inflation.cc
   tether_spring.cc
   units.cc
+  work_limits.cc
 )
 add_library(drogue::models ALIAS drogue_models)
 set_target_properties(drogue_models PROPERTIES EXPORT_NAME models)

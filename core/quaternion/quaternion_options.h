@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/models/decelerator_damping.h"
+#include "core/models/work_limits.h"
 
 namespace drogue::core {
 
@@ -72,6 +73,8 @@ struct QuaternionOptions {
   EulerBranch euler_branch = EulerBranch::kContinuous;  ///< the rows' Euler angles
   /// A model option, as mass_rates.
   DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
+  /// Steps and rows a run may take; a case needing more is refused before the run.
+  WorkLimits limits;
 };
 
 }  // namespace drogue::core

@@ -15,6 +15,7 @@
 #include "core/models/automatic_step.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
+#include "core/models/work_limits.h"
 #include "core/numerics/integrators.h"
 #include "core/models/euler_kinematics_1974.h"
 #include "core/output/load_columns.h"
@@ -295,10 +296,15 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   summary.output_interval = interval;
   const double t0 = m.t0;
   const double t_end = o.t_end.value_or(m.t_final);
-  // Output index k covers t0 + k·interval ≤ t_end; the relative slack absorbs TTT written as
-  // a decimal multiple of the interval (e.g. 0.5 = 50 × 0.01 with rounding).
-  constexpr double kGridSlack = 1e-9;
-  const long n_rows = static_cast<long>(std::floor((t_end - t0) / interval + kGridSlack));
+  // Output index k covers t0 + k·interval ≤ t_end (OutputIntervalCount's slack absorbs TTT
+  // written as a decimal multiple of the interval). Counted in double and checked against
+  // the limits before any conversion: TTT = 1e300 or DT1 = 1e-300 is refused, not UB.
+  const double rows_needed = OutputIntervalCount(t0, t_end, interval);
+  const std::string grid = (o.t_end ? "--t-end = " : "TTT = ") + FormatCount(t_end) +
+                           " s, T0 = " + FormatCount(t0) + " s, DT1 = " + FormatCount(dt1) +
+                           " s, DTP = " + FormatCount(dtp);
+  CheckWorkCount(rows_needed, o.limits.max_rows, "output rows", grid, "--max-rows");
+  const long n_rows = static_cast<long>(rows_needed);
   State x = m.initial_state;
   OutputRow row{};
   // An output row: assembled only for a sink; the summary's peak TENS and the altitude
@@ -332,6 +338,13 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
       const double h = o.dt.value_or(dt1);
       if (!(h > 0)) throw InputError("--dt: the RK4 step must be positive");
       const double ratio = interval / h;
+      // Every row interval is `ratio` steps (checked in double, before lround).
+      const std::string steps = grid + ", RK4 step " + FormatCount(h) + " s";
+      CheckWorkCount(rows_needed * ratio, o.limits.max_steps, "RK4 steps", steps, "--max-steps");
+      if (!(ratio <= kMaxWorkLimit)) {
+        throw InputError("DT1·DTP is " + FormatCount(ratio) + " RK4 steps (" + steps +
+                         "), more than " + FormatCount(kMaxWorkLimit) + ": lower DTP1");
+      }
       const long per_row = std::lround(ratio);
       // The output interval must be a whole number of steps (to rounding of decimal inputs).
       constexpr double kWholeStepsTolerance = 1e-6;
@@ -363,6 +376,11 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
       DormandPrinceOptions dpo;
       dpo.rtol = o.rtol;
       dpo.atol = o.atol;
+      // The whole run's bound; each segment gets what is left of it.
+      const double max_steps = std::min(o.limits.max_steps, kMaxWorkLimit);
+      const auto steps_so_far = [&] {
+        return static_cast<double>(summary.steps + summary.rejected_steps);
+      };
       double h_guess = std::min(dt1, interval);
       latch(t, kLatchAtBoundaryWindow, x);
       bool stop = emit(t, x);
@@ -386,6 +404,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
           row_times.push_back(row_time(next_row++));
         }
         DormandPrinceOptions seg = dpo;
+        seg.max_steps = static_cast<long>(max_steps - steps_so_far());
         seg.initial_step = std::min(h_guess, t_seg - t);
         DormandPrince54<System, State> stepper(system, seg);
         if constexpr (System::kSize == TetheredStateIndex::kSize) {
@@ -424,6 +443,11 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
               });
         } catch (const RunError&) {
           count(stepper.stats());  // the work done up to the failure
+          if (steps_so_far() > max_steps) {
+            throw RunError("the DP5(4) run took more than " + FormatCount(max_steps) +
+                           " steps by T = " + FormatCount(t) +
+                           " s (the limit): raise it with --max-steps");
+          }
           throw;
         }
         count(st);

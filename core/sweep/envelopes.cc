@@ -8,6 +8,7 @@
 
 #include "core/io/case_fields.h"
 #include "core/models/error.h"
+#include "core/models/work_limits.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/sweep/statistics.h"
 
@@ -19,9 +20,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// A row is on grid point k when within this fraction of the spacing of it: far above the
 /// rounding of t accumulated over a run (~1e-13 s), far below the spacing.
 constexpr double kOnGridFraction = 1e-6;
-
-/// Same slack as the runs' own row count (RunQuaternion: TTT a decimal multiple of DT1·DTP).
-constexpr double kGridSlack = 1e-9;
 
 }  // namespace
 
@@ -40,8 +38,14 @@ EnvelopeGrid GridOf(const Case& base) {
   EnvelopeGrid g;
   g.t0 = base.control.t0;
   g.interval = RunStep(base) * std::max(1.0, std::round(base.control.dtp));  // OPDT's DT1 too
-  const double n = std::floor((base.control.ttt - g.t0) / g.interval + kGridSlack);
-  g.points = g.interval > 0 && n >= 0 ? static_cast<std::size_t>(n) + 1 : 0;
+  // The runs' own row count (OutputIntervalCount), checked before it sizes every sample's trace.
+  const double n = OutputIntervalCount(g.t0, base.control.ttt, g.interval);
+  CheckWorkCount(n + 1, kDefaultMaxRows, "envelope grid points",
+                 "TTT = " + FormatCount(base.control.ttt) + " s, T0 = " + FormatCount(g.t0) +
+                     " s, DT1·DTP = " + FormatCount(g.interval) + " s",
+                 "--no-envelopes");
+  const bool before_t0 = (base.control.ttt - g.t0) / g.interval + kGridSlack < 0;  // no point
+  g.points = before_t0 ? 0 : static_cast<std::size_t>(n) + 1;
   return g;
 }
 

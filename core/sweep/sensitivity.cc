@@ -7,6 +7,7 @@
 #include <ceres/jet.h>
 
 #include "core/models/error.h"
+#include "core/models/work_limits.h"
 #include "core/models/scalar_part.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_run_state.h"
@@ -78,8 +79,13 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   const double h = m.step;
   const double interval = h * static_cast<double>(per_row);
   const double t0 = m.t0;
-  constexpr double kGridSlack = 1e-9;  // as RunQuaternion's row count
-  const long n_rows = static_cast<long>(std::floor((m.t_final - t0) / interval + kGridSlack));
+  // As RunQuaternion's row count and its limit (the default: the sweep's runs are checked).
+  const double rows_needed = OutputIntervalCount(t0, m.t_final, interval);
+  CheckWorkCount(rows_needed * static_cast<double>(per_row), kDefaultMaxSteps,
+                 "sensitivity RK4 steps", "TTT = " + FormatCount(m.t_final) + " s, DT1 = " +
+                                              FormatCount(h) + " s",
+                 "a shorter TTT");
+  const long n_rows = static_cast<long>(rows_needed);
 
   Tracked<J> peak, min_z, max_w;
   const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();

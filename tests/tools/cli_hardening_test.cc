@@ -199,5 +199,69 @@ TEST(CliMessages, HugeAltitudeIsBadInput) {
   EXPECT_TRUE(Mentions(r, "initial.Z")) << r.output;
 }
 
+// ---- work limits (issue 9, defects 2 and 4; item 2) ------------------------------------
+
+/// The free-tumble case with its `key = …` line of [control] set to `value`, in `dir`.
+fs::path FreeTumbleWith(const std::string& key, const std::string& value) {
+  const fs::path dir = TempDir("limits_" + key);
+  std::string text = ReadText(kFreeTumble);
+  const std::size_t at = text.find("\n" + key + " = ");
+  text.replace(at + 1, text.find('\n', at + 1) - at - 1, key + " = " + value);
+  const fs::path path = dir / "case.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CliWorkLimits, TinyDt1IsRefusedBeforeTheRun) {
+  // Was: the legacy never ended; the quaternion run wrote one row and exited 0 (UB).
+  const fs::path c = FreeTumbleWith("DT1", "1e-300");
+  for (const std::string model : {"legacy", "quaternion"}) {
+    const fs::path out = c.parent_path() / (model + ".csv");
+    const Result r = Drogue("run '" + c.string() + "' --model " + model + " -o '" +
+                            out.string() + "'", "ulimit -t 20;");
+    EXPECT_EQ(r.code, kExitInput) << model << ": " << r.output;
+    EXPECT_TRUE(Mentions(r, "DT1 = 1e-300")) << r.output;
+    EXPECT_TRUE(Mentions(r, model == "legacy" ? "--max-steps" : "--max-rows")) << r.output;
+  }
+}
+
+TEST(CliWorkLimits, HugeTttIsRefusedBeforeTheRun) {
+  // TTT = 1e300 is beyond the case magnitude (refused by the reader); 1e10 is a number a
+  // case may hold but 10^12 rows of DT1 = 0.01 s. Was: both runs went on until Z < HHH.
+  const fs::path c = FreeTumbleWith("TTT", "1e10");
+  for (const std::string model : {"legacy", "quaternion --integrator rk4",
+                                  "quaternion --integrator dopri5"}) {
+    const Result r = Drogue("run '" + c.string() + "' --model " + model, "ulimit -t 20;");
+    EXPECT_EQ(r.code, kExitInput) << model << ": " << r.output;
+    EXPECT_TRUE(Mentions(r, "TTT = 1e+10")) << r.output;
+  }
+  EXPECT_EQ(Drogue("run '" + FreeTumbleWith("TTT", "1e300").string() + "'").code, kExitInput);
+}
+
+TEST(CliWorkLimits, HugeDtp1HonoursTtt) {
+  // Was: the legacy ignored TTT = 2 s and ran to T = 32.8 s, where it failed (exit 3).
+  const fs::path c = FreeTumbleWith("DTP1", "1e10");
+  const Result r = Drogue("run '" + c.string() + "'", "ulimit -t 20;");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(Mentions(r, "end: time T > TTT at T = 2.0")) << r.output;
+}
+
+TEST(CliWorkLimits, MaxStepsLowersAndRaisesTheLimit) {
+  const std::string c = "'" + kFreeTumble + "'";  // 200 steps of DT1 = 0.01 s to TTT = 2 s
+  const Result low = Drogue("run " + c + " --max-steps 100");
+  EXPECT_EQ(low.code, kExitInput) << low.output;
+  EXPECT_TRUE(Mentions(low, "raise it with --max-steps")) << low.output;
+  EXPECT_EQ(Drogue("run " + c + " --max-steps 1000").code, 0);
+  EXPECT_EQ(Drogue("run " + c + " --model quaternion --max-rows 100").code, kExitInput);
+  EXPECT_EQ(Drogue("run " + c + " --max-steps nan").code, kExitInput);
+  EXPECT_EQ(Drogue("run " + c + " --max-steps 0").code, kExitInput);
+  EXPECT_EQ(Drogue("run " + c + " --max-rows 1e300").code, kExitInput);
+  const fs::path dir = TempDir("compare_limit");
+  const Result cmp =
+      Drogue("compare " + c + " --no-plots -q -o '" + dir.string() + "' --max-steps 100");
+  EXPECT_EQ(cmp.code, kExitInput) << cmp.output;
+  EXPECT_TRUE(Mentions(cmp, "--max-steps")) << cmp.output;
+}
+
 }  // namespace
 }  // namespace drogue::tools

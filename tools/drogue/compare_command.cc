@@ -85,6 +85,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "Between the --exact samples: torque-free (propagate with the case's inertia) "
                   "or slerp (slerp / linear rates)")
       ->capture_default_str();
+  AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
 
@@ -144,6 +145,7 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.atol = options.atol;
     settings.error_factor = options.error_factor;
     settings.legacy.single_precision_trig = !options.double_trig;
+    settings.legacy.limits = options.limits;
     if (options.dt1) {
       if (!(*options.dt1 > 0)) {
         throw core::InputError("--dt1 " + std::to_string(*options.dt1) + " must be positive");

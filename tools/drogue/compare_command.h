@@ -40,6 +40,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/models/work_limits.h"
+
 namespace drogue::tools {
 
 /// Options of `drogue compare`.
@@ -68,6 +70,7 @@ struct CompareOptions {
   /// The reference's decelerator damping: listing (default, like for like with legacy_euler)
   /// or roll-invariant (the quaternion formulation's own default).
   std::string decelerator_damping = "listing";
+  core::WorkLimits limits;  ///< --max-steps, --max-rows (each run: legacy and reference)
 };
 
 /// Registers the subcommand; `options` must outlive the app.

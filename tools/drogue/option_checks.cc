@@ -39,4 +39,18 @@ const CLI::Validator& NonNegativeFinite() {
   return v;
 }
 
+void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits) {
+  const CLI::Validator in_range = NumberCheck(
+      "a number in [1, " + core::FormatCount(core::kMaxWorkLimit) + "]",
+      [](double x) { return x >= 1 && x <= core::kMaxWorkLimit; });
+  sub->add_option("--max-steps", limits->max_steps,
+                  "Most integration steps a run may take (a case needing more is refused)")
+      ->check(in_range)
+      ->capture_default_str();
+  sub->add_option("--max-rows", limits->max_rows,
+                  "Most output rows a run may write (a case needing more is refused)")
+      ->check(in_range)
+      ->capture_default_str();
+}
+
 }  // namespace drogue::tools

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/models/work_limits.h"
+
 namespace drogue::tools {
 
 /// A finite number (rejects nan, inf).
@@ -15,5 +17,9 @@ const CLI::Validator& PositiveFinite();
 
 /// A finite number >= 0.
 const CLI::Validator& NonNegativeFinite();
+
+/// Adds `--max-steps` and `--max-rows` (core/models/work_limits.h), each in
+/// [1, kMaxWorkLimit], writing into *limits.
+void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits);
 
 }  // namespace drogue::tools

@@ -49,6 +49,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--decelerator-damping", options.decelerator_damping,
                   "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
       ->check(CLI::IsMember({"roll-invariant", "listing"}));
+  AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
 
@@ -111,6 +112,7 @@ int RunRunCommand(const RunOptions& options) {
       qo.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
                                                      : core::EulerBranch::kContinuous;
       qo.decelerator_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
+      qo.limits = options.limits;
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
@@ -120,6 +122,7 @@ int RunRunCommand(const RunOptions& options) {
     legacy_euler::LegacyOptions lo;
     lo.single_precision_trig = !options.double_trig;
     lo.dt1_override = options.dt1;
+    lo.limits = options.limits;
     const legacy_euler::RunSummary s =
         legacy_euler::RunLegacy(c, lo, write_row);
     close_outputs(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error

@@ -1,12 +1,15 @@
 #pragma once
 /// @file
 /// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`
-/// `[--integrator rk4|dopri5] [--rtol R --atol A]` (quaternion; --dt1 sets its RK4 step).
+/// `[--integrator rk4|dopri5] [--rtol R --atol A]` (quaternion; --dt1 sets its RK4 step)
+/// `[--max-steps N] [--max-rows N]` (the work limits, core/models/work_limits.h).
 
 #include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "core/models/work_limits.h"
 
 namespace drogue::tools {
 
@@ -23,6 +26,7 @@ struct RunOptions {
   std::string integrator = "rk4";  ///< quaternion: rk4 | dopri5
   double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
+  core::WorkLimits limits;     ///< --max-steps, --max-rows
   std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
   std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
   /// quaternion decelerator damping law: roll-invariant | listing

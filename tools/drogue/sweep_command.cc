@@ -20,6 +20,7 @@
 #include "core/sweep/sweep_setup.h"
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/output_directory.h"
+#include "tools/drogue/option_checks.h"
 #include "tools/drogue/plotting.h"
 
 namespace drogue::tools {
@@ -102,6 +103,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "python3, /usr/bin/python3)");
+  AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
 
@@ -120,6 +122,8 @@ int RunSweepCommand(const SweepOptions& options) {
     if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
     core::sweep::SweepRunOptions run =
         core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
+    run.quaternion.limits = options.limits;
+    run.legacy.limits = options.limits;
     ProgressBar bar(progress);
     run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
     const std::vector<core::sweep::SampleResult> results =

@@ -24,6 +24,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/models/work_limits.h"
+
 namespace drogue::tools {
 
 /// Options of `drogue sweep`.
@@ -40,6 +42,7 @@ struct SweepOptions {
   std::int64_t keep = 0;              ///< trajectories of the K highest peak TENS
   std::vector<std::int64_t> keep_index;  ///< and of these samples
   bool sensitivities = false;  ///< exact derivatives at the base (the spec's keys, or all)
+  core::WorkLimits limits;     ///< --max-steps, --max-rows of each sample's run
 };
 
 /// Registers the subcommand; `options` must outlive the app.
