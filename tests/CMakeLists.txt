@@ -24,6 +24,7 @@ drogue_add_test(freeze_study_test core/compare/freeze_study_test.cc drogue::tool
 drogue_add_test(cross_formulation_test acceptance/cross_formulation_test.cc)
 drogue_add_test(euler_overlay_test acceptance/euler_overlay_test.cc)
 drogue_add_test(angular_momentum_runs_test acceptance/angular_momentum_runs_test.cc)
+drogue_add_test(options_1974_runs_test acceptance/options_1974_runs_test.cc)
 drogue_add_test(divergence_test core/compare/divergence_test.cc)
 drogue_add_test(attribution_test core/compare/attribution_test.cc)
 drogue_add_test(compare_command_test tools/compare_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
