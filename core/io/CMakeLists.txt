@@ -7,6 +7,7 @@ add_library(drogue_io
   input_file.cc
   output_paths.cc
   read_case.cc
+  run_table.cc
   sweep_spec.cc
   text_report.cc
   toml_case.cc
