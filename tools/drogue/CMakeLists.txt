@@ -12,11 +12,18 @@ add_library(drogue_tools STATIC
   run_summary.cc
   study_command.cc
   sweep_command.cc
+  view_command.cc
+  view_data.cc
+  view_page.cc
 )
 add_library(drogue::tools ALIAS drogue_tools)
-target_link_libraries(drogue_tools PUBLIC drogue::compare drogue::sweep CLI11::CLI11)
+target_link_libraries(drogue_tools PUBLIC drogue::compare drogue::sweep CLI11::CLI11
+                      nlohmann_json::nlohmann_json)  # view_data.h: the viewer's JSON
 target_compile_options(drogue_tools PRIVATE ${DROGUE_WARNINGS})
-target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                           # template.html, viewer.js and node_modules/three (npm ci), read by
+                           # drogue view at run time as the plot scripts are
+                           DROGUE_VIEWER_DIR="${PROJECT_SOURCE_DIR}/tools/viewer")
 
 add_executable(drogue main.cc)
 target_link_libraries(drogue PRIVATE drogue::tools)

@@ -7,6 +7,7 @@
 #include "tools/drogue/run_command.h"
 #include "tools/drogue/study_command.h"
 #include "tools/drogue/sweep_command.h"
+#include "tools/drogue/view_command.h"
 
 int main(int argc, char** argv) {
   try {
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     CLI::App* study_freeze = drogue::tools::RegisterStudyCommand(app, study_options);
     drogue::tools::SweepOptions sweep_options;
     CLI::App* sweep = drogue::tools::RegisterSweepCommand(app, sweep_options);
+    drogue::tools::ViewOptions view_options;
+    CLI::App* view = drogue::tools::RegisterViewCommand(app, view_options);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
     if (compare->parsed()) return drogue::tools::RunCompareCommand(compare_options);
     if (study_freeze->parsed()) return drogue::tools::RunStudyFreezeCommand(study_options);
     if (sweep->parsed()) return drogue::tools::RunSweepCommand(sweep_options);
+    if (view->parsed()) return drogue::tools::RunViewCommand(view_options);
     return drogue::tools::kExitOk;
   } catch (...) {
     return drogue::tools::ReportFailure("drogue");

@@ -1,0 +1,201 @@
+// Tests `drogue view` (tools/drogue/view_command.h, view_data.h, view_page.h): the attitudes
+// from the 1974 Euler angles and from quaternions are the same rotation, the tether ends, the
+// freeze windows of the FROZEN column, the page assembly (markers filled, "</" escaped), and
+// the exit codes of bad input (2) and of a viewer that is not installed (4).
+#include "tools/drogue/view_command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "core/io/run_table.h"
+#include "core/models/error.h"
+#include "core/models/units.h"
+#include "tools/drogue/view_data.h"
+#include "tools/drogue/view_page.h"
+
+namespace drogue::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Quaternions and rotated vectors are computed in double from 10-digit inputs; 1e-12 is far
+// above their rounding and far below any wrong axis or sign (an error of order 1).
+constexpr double kRotationTolerance = 1e-12;
+
+fs::path TempDir() {
+  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_view_command_test";
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct Row {
+  double t, x, y, z, xp, yp, zp, tens, sp, thee, psie, phie, psipe, thepe, frozen;
+};
+
+/// A run CSV of `rows` (legacy columns; with Q0..QP3 when `quaternions` are given per row).
+std::string WriteRun(const std::string& name, const std::vector<Row>& rows,
+                     const std::vector<std::array<double, 8>>& quaternions = {},
+                     const std::string& length_unit = "ft") {
+  const std::string path = (TempDir() / name).string();
+  std::ofstream csv(path);
+  csv.precision(17);
+  csv << "T,X,Y,Z,XP,YP,ZP,TENS,SP,THEE,PSIE,PHIE,PSIPE,THEPE,FROZEN";
+  if (!quaternions.empty()) csv << ",Q0,Q1,Q2,Q3,QP0,QP1,QP2,QP3";
+  csv << "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    csv << r.t << ',' << r.x << ',' << r.y << ',' << r.z << ',' << r.xp << ',' << r.yp << ','
+        << r.zp << ',' << r.tens << ',' << r.sp << ',' << r.thee << ',' << r.psie << ','
+        << r.phie << ',' << r.psipe << ',' << r.thepe << ',' << r.frozen;
+    if (!quaternions.empty()) {
+      for (double q : quaternions[i]) csv << ',' << q;
+    }
+    csv << "\n";
+  }
+  std::ofstream units(path + ".units");
+  units << "column,unit\nT,s\n";
+  for (const char* n : {"X", "Y", "Z", "XP", "YP", "ZP"}) units << n << ',' << length_unit << "\n";
+  units << "TENS,lbf\nSP,ft2\nTHEE,deg\nPSIE,deg\nPHIE,deg\nPSIPE,deg\nTHEPE,deg\nFROZEN,\n";
+  for (const char* n : {"Q0", "Q1", "Q2", "Q3", "QP0", "QP1", "QP2", "QP3"}) units << n << ",\n";
+  return path;
+}
+
+Eigen::Quaterniond QuaternionAt(const nlohmann::json& flat, std::size_t i) {
+  return Eigen::Quaterniond(flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]);
+}
+
+Eigen::Vector3d VectorAt(const nlohmann::json& flat, std::size_t i) {
+  return Eigen::Vector3d(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+}
+
+TEST(ViewData, EulerAttitudeIsThe1974Sequence) {
+  // ψ = 30° is nose right (toward −Y), θ = 90° nose up (+Z): DESIGN.md's frames.
+  const std::vector<Row> rows = {
+      {0.0, 0, 0, 100, 0, 0, 50, 10, 4, 0.0, 30.0, 0.0, 0.0, 0.0, 0},
+      {0.1, 1, 2, 100, 1, 2, 50, 0, 4, 90.0, 0.0, 0.0, 0.0, 90.0, 0},
+  };
+  const core::io::RunTable run = core::io::ReadRunTable(WriteRun("euler.csv", rows));
+  ViewGeometry g;
+  g.p_BoBt_B = {5.0, 0.0, 0.0};
+  g.confluence_distance = 3.0;
+  const nlohmann::json j = ViewRunJson(run, g, "legacy");
+  const double k = core::units::kRadianPerDegree;
+  const Eigen::Vector3d nose0 = QuaternionAt(j["booster"]["q"], 0) * Eigen::Vector3d::UnitX();
+  EXPECT_LT((nose0 - Eigen::Vector3d(std::cos(30 * k), -std::sin(30 * k), 0)).norm(),
+            kRotationTolerance) << nose0.transpose();
+  const Eigen::Vector3d nose1 = QuaternionAt(j["booster"]["q"], 1) * Eigen::Vector3d::UnitX();
+  EXPECT_LT((nose1 - Eigen::Vector3d::UnitZ()).norm(), kRotationTolerance) << nose1.transpose();
+  // Tether ends: O + R_IB (A, B, C) and the decelerator's c.g. + R_IP (AP, 0, 0), θp = 90°.
+  EXPECT_LT((VectorAt(j["attach"], 1) - Eigen::Vector3d(1, 2, 105)).norm(), kRotationTolerance);
+  EXPECT_LT((VectorAt(j["confluence"], 1) - Eigen::Vector3d(1, 2, 53)).norm(),
+            kRotationTolerance);
+  EXPECT_EQ(j["attitudeFrom"], "PSIE, THEE, PHIE (1974 sequence)");
+}
+
+TEST(ViewData, QuaternionColumnsWinOverEulerAngles) {
+  // Q = 90° about +Z (body x → inertial +Y); the Euler columns say otherwise (ψ = 0) and
+  // must be ignored when Q0..Q3 are there.
+  const double h = std::sqrt(0.5);
+  const std::vector<Row> rows = {{0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}};
+  const core::io::RunTable run =
+      core::io::ReadRunTable(WriteRun("quat.csv", rows, {{h, 0, 0, h, 1, 0, 0, 0}}));
+  const nlohmann::json j = ViewRunJson(run, ViewGeometry{}, "quaternion");
+  const Eigen::Vector3d nose = QuaternionAt(j["booster"]["q"], 0) * Eigen::Vector3d::UnitX();
+  EXPECT_LT((nose - Eigen::Vector3d::UnitY()).norm(), kRotationTolerance) << nose.transpose();
+  EXPECT_EQ(j["attitudeFrom"], "Q0..Q3");
+}
+
+TEST(ViewData, FreezeWindowsAreRunsOfFrozenRows) {
+  std::vector<Row> rows;
+  const double frozen[] = {0, 1, 1, 0, 1, 0, 1};
+  for (int i = 0; i < 7; ++i) {
+    rows.push_back({0.1 * i, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, frozen[i]});
+  }
+  const core::io::RunTable run = core::io::ReadRunTable(WriteRun("frozen.csv", rows));
+  const auto windows = FreezeWindows(run);
+  ASSERT_EQ(windows.size(), 3u);
+  EXPECT_EQ(windows[0], std::make_pair(run.Column("T")[1], run.Column("T")[2]));
+  EXPECT_EQ(windows[1], std::make_pair(run.Column("T")[4], run.Column("T")[4]));
+  EXPECT_EQ(windows[2], std::make_pair(run.Column("T")[6], run.Column("T")[6]));
+}
+
+/// A viewer directory with a stand-in three.js, so the page is tested without npm.
+fs::path FakeViewerDir(bool with_three) {
+  const fs::path dir = TempDir() / (with_three ? "viewer" : "viewer_no_three");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "node_modules/three/build");
+  std::ofstream(dir / "template.html")
+      << "<data>@@DROGUE_DATA@@</data><three>@@DROGUE_THREE_JS@@</three>"
+         "<js>@@DROGUE_VIEWER_JS@@</js>";
+  std::ofstream(dir / "viewer.js") << "function startViewer() {}";
+  if (with_three) {
+    std::ofstream(dir / "node_modules/three/build/three.module.min.js")
+        << "export const s = '</script>';";
+  }
+  return dir;
+}
+
+struct ViewerDirGuard {
+  explicit ViewerDirGuard(const fs::path& dir) { setenv("DROGUE_VIEWER_DIR", dir.c_str(), 1); }
+  ~ViewerDirGuard() { unsetenv("DROGUE_VIEWER_DIR"); }
+};
+
+int View(std::vector<std::string> args) {
+  ViewOptions options;
+  options.output = args.back();
+  args.pop_back();
+  options.runs = args;
+  return RunViewCommand(options);
+}
+
+TEST(ViewCommand, WritesOnePageWithBothRunsInlined) {
+  const ViewerDirGuard guard(FakeViewerDir(true));
+  const std::vector<Row> rows = {{0.0, 0, 0, 0, 1, 0, 0, 5, 1, 0, 0, 0, 0, 0, 1},
+                                 {0.1, 0, 0, 0, 1, 0, 0, 5, 1, 0, 0, 0, 0, 0, 0}};
+  const std::string a = WriteRun("a.csv", rows);
+  const std::string b = WriteRun("b.csv", rows);
+  const std::string out = (TempDir() / "view.html").string();
+  ASSERT_EQ(View({a, b, out}), 0);
+  std::ifstream in(out);
+  std::stringstream page;
+  page << in.rdbuf();
+  const std::string html = page.str();
+  EXPECT_EQ(html.find("@@DROGUE_"), std::string::npos) << "a marker left unfilled";
+  EXPECT_NE(html.find("function startViewer"), std::string::npos);
+  EXPECT_NE(html.find("'<\\/script>'"), std::string::npos) << "</ must not close the element";
+  const std::size_t from = html.find("<data>") + 6;
+  const nlohmann::json data = nlohmann::json::parse(html.substr(from, html.find("</data>") - from));
+  ASSERT_EQ(data["runs"].size(), 2u);
+  EXPECT_EQ(data["runs"][0]["label"], "a");
+  EXPECT_EQ(data["runs"][1]["label"], "b");
+  EXPECT_EQ(data["runs"][0]["freezeWindows"], nlohmann::json::parse("[[0.0, 0.0]]"));
+}
+
+TEST(ViewCommand, ExitCodesOfBadInputAndMissingViewer) {
+  const std::vector<Row> rows = {{0.0, 0, 0, 0, 1, 0, 0, 5, 1, 0, 0, 0, 0, 0, 0}};
+  const std::string ft = WriteRun("ft.csv", rows);
+  const std::string m = WriteRun("m.csv", rows, {}, "m");
+  const std::string out = (TempDir() / "bad.html").string();
+  {
+    const ViewerDirGuard guard(FakeViewerDir(true));
+    EXPECT_EQ(View({(TempDir() / "absent.csv").string(), out}), 2);
+    EXPECT_EQ(View({ft, m, out}), 2) << "runs in different length units";
+    EXPECT_THROW(ViewDataForRuns({ft, m}, "", 1, false), core::InputError);
+  }
+  {
+    const ViewerDirGuard guard(FakeViewerDir(false));
+    EXPECT_EQ(View({ft, out}), 4) << "three.js not installed";
+    EXPECT_THROW(BuildViewHtml(nlohmann::json::object()), ViewerMissingError);
+  }
+}
+
+}  // namespace
+}  // namespace drogue::tools
