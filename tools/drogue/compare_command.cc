@@ -21,6 +21,8 @@
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/option_checks.h"
 #include "tools/drogue/plotting.h"
+#include "tools/drogue/view_command.h"
+#include "tools/drogue/view_page.h"
 
 
 namespace drogue::tools {
@@ -54,7 +56,8 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "body_rates [deg/s], position [ft|m], velocity [ft/s|m/s], tension, force, "
                   "moment [% of the reference peak]. Defaults 0.1 deg, 0.1 deg/s, 0.1 ft, "
                   "0.1 ft/s, 1 %");
-  sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots nor view.html");
+  sub->add_flag("--no-view", options.no_view, "Do not write view.html (the 3-D replay)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "python3, /usr/bin/python3)");
@@ -192,6 +195,24 @@ int RunCompareCommand(const CompareOptions& options) {
       std::cout << "plots: skipped (--no-plots)\n";
       return 0;
     }
+    bool view_written = true;
+    if (options.no_view) {
+      std::cout << "view: skipped (--no-view)\n";
+    } else {
+      const std::string view_path = (dir / "view.html").string();
+      core::io::CheckOutputPath(view_path, "-o", inputs);
+      try {
+        WriteViewHtml(ViewDataForRuns({(dir / "legacy.csv").string(),
+                                       (dir / "quaternion.csv").string()},
+                                      options.case_path, options.case_index,
+                                      options.allow_any_table_path),
+                      view_path);
+        std::cout << "wrote " << view_path << "\n";
+      } catch (const ViewerMissingError& e) {
+        std::cerr << "drogue compare: " << e.what() << "; the reports and plots are written.\n";
+        view_written = false;
+      }
+    }
     std::string cmd;
     const PlotOutcome plots = DrawPlots(options.python, "plot_compare.py", dir.string(), &cmd);
     if (plots == PlotOutcome::kNoBackend) {
@@ -207,7 +228,7 @@ int RunCompareCommand(const CompareOptions& options) {
                 << "); the text and JSON reports are written.\n";
       return 4;
     }
-    return 0;
+    return view_written ? 0 : 4;
   } catch (...) {
     return ReportFailure("drogue compare");
   }

@@ -13,7 +13,9 @@
 /// - report.txt (also printed), report.json — divergence statistics, freeze windows,
 ///   the reference's own estimated error (a rerun at `error_factor`× looser tolerances) and
 ///   the verdicts;
-/// - compare_*.png — plots by scripts/plot_compare.py (matplotlib, Agg).
+/// - compare_*.png — plots by scripts/plot_compare.py (matplotlib, Agg);
+/// - view.html — the 3-D replay (`drogue view legacy.csv quaternion.csv --case CASE`: legacy
+///   drawn solid, the quaternion reference as the ghost), unless --no-view or --no-plots.
 ///
 /// With --exact, an exact attitude and body-rate history of a single body (the torque-free
 /// reference format, core/compare/exact_reference.h) is evaluated at every compared row and
@@ -32,7 +34,8 @@
 /// that cannot be read or converted, an output directory that cannot be created, a bad
 /// threshold); 3 a run failed part-way (reports of the rows so far are still written);
 /// 4 plots were requested but no plotting backend (python3 with matplotlib) was found or the
-/// script failed — the text and JSON reports are written all the same.
+/// script failed, or the viewer's sources (three.js: `npm ci` in tools/viewer/) are not
+/// installed — the text and JSON reports are written all the same.
 
 #include <optional>
 #include <string>
@@ -53,7 +56,8 @@ struct CompareOptions {
   double atol = 1e-10;             ///< reference DP5(4) absolute tolerance (SI state)
   double error_factor = 100.0;     ///< the error-estimate run is this much looser
   std::vector<std::string> thresholds;  ///< KEY=VALUE overrides (report units)
-  bool no_plots = false;
+  bool no_plots = false;           ///< neither the PNG plots nor view.html
+  bool no_view = false;            ///< no view.html (tools/drogue/view_command.h)
   /// Interpreter for the plot script; empty: $DROGUE_PYTHON, then the first of python3,
   /// /usr/bin/python3 that imports matplotlib.
   std::string python;
