@@ -27,15 +27,32 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all dependencies present"
-  exit 0
-fi
+# The browser viewer: node and npm (npm ci below), chromium (its headless test). By command,
+# not by package: a machine's own Node.js build may ship npm inside its nodejs package.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+[ -x /usr/bin/chromium ] || missing+=(chromium)
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-# The package lists may be absent on a fresh machine; refresh them once.
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all Debian packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  # The package lists may be absent on a fresh machine; refresh them once.
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The viewer's npm packages (three, inlined into view.html; puppeteer-core for its test),
+# exactly as tools/viewer/package-lock.json pins them; again only when that lock changed.
+viewer="$(cd "$(dirname "$0")/.." && pwd)/tools/viewer"
+stamp="$viewer/node_modules/.drogue-installed-lock"
+if [ -f "$stamp" ] && cmp -s "$stamp" "$viewer/package-lock.json"; then
+  echo "install-deps: viewer node modules present"
+else
+  echo "install-deps: npm ci in tools/viewer"
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$viewer/package-lock.json" "$stamp"
+fi

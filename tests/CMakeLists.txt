@@ -94,3 +94,17 @@ add_subdirectory(fuzz)
 drogue_add_test(run_table_test core/io/run_table_test.cc)
 drogue_add_test(view_command_test tools/view_command_test.cc drogue::tools)
 
+# The viewer in headless Chromium (tools/viewer/test/view_page_test.mjs): skipped (77), never
+# failed, where node, Chromium or the viewer's node modules are absent.
+find_program(DROGUE_NODE node)
+if(DROGUE_NODE)
+  add_test(NAME viewer_browser_test
+           COMMAND ${DROGUE_NODE} ${PROJECT_SOURCE_DIR}/tools/viewer/test/view_page_test.mjs
+                   $<TARGET_FILE:drogue> ${DROGUE_DATA_DIR}/sample/sample_54ft_drogue.deck
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_test)
+else()
+  add_test(NAME viewer_browser_test
+           COMMAND sh -c "echo 'SKIP: node not found (scripts/install-deps.sh installs it)'; exit 77")
+endif()
+set_tests_properties(viewer_browser_test PROPERTIES LABELS browser SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
