@@ -92,7 +92,7 @@ drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 add_subdirectory(fuzz)
 drogue_add_test(run_table_test core/io/run_table_test.cc)
-drogue_add_test(view_command_test tools/view_command_test.cc drogue::tools)
+drogue_add_test(view_command_test tools/view_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 
 # The viewer in headless Chromium (tools/viewer/test/view_page_test.mjs): skipped (77), never
 # failed, where node, Chromium or the viewer's node modules are absent.

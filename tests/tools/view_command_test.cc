@@ -18,6 +18,7 @@
 #include "core/io/run_table.h"
 #include "core/models/error.h"
 #include "core/models/units.h"
+#include "tests/tools/compare_test_util.h"
 #include "tools/drogue/view_data.h"
 #include "tools/drogue/view_page.h"
 
@@ -195,6 +196,32 @@ TEST(ViewCommand, ExitCodesOfBadInputAndMissingViewer) {
     EXPECT_EQ(View({ft, out}), 4) << "three.js not installed";
     EXPECT_THROW(BuildViewHtml(nlohmann::json::object()), ViewerMissingError);
   }
+}
+
+TEST(CompareView, WritesViewHtmlOfBothRunsUnlessNoView) {
+  const ViewerDirGuard guard(FakeViewerDir(true));
+  // The plots are not what this tests: an interpreter that is not there skips them fast
+  // (exit 4, after view.html), rather than matplotlib's import.
+  const std::string no_python = (TempDir() / "no_python").string();
+  const std::string deck = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck";
+  const fs::path dir = test::TempDir("drogue_view_command_test", "compare");
+  EXPECT_EQ(test::Compare({deck, "-o", dir.string(), "-q", "--t-end", "0.1", "--python",
+                           no_python}),
+            4);
+  const std::string html = test::ReadText(dir / "view.html");
+  const std::size_t tag = html.find("<data>");
+  ASSERT_NE(tag, std::string::npos) << "no view.html of the stand-in template";
+  const std::size_t from = tag + 6;
+  const nlohmann::json data = nlohmann::json::parse(html.substr(from, html.find("</data>") - from));
+  ASSERT_EQ(data["runs"].size(), 2u);
+  EXPECT_EQ(data["runs"][0]["label"], "legacy");
+  EXPECT_EQ(data["runs"][1]["label"], "quaternion");
+  EXPECT_EQ(data["runs"][0]["geometry"]["fromCase"], true);
+
+  const fs::path none = test::TempDir("drogue_view_command_test", "compare_no_view");
+  test::Compare({deck, "-o", none.string(), "-q", "--t-end", "0.1", "--no-view", "--python",
+                 no_python});
+  EXPECT_FALSE(fs::exists(none / "view.html"));
 }
 
 }  // namespace
