@@ -26,13 +26,17 @@ bool HasAll(const RunTable& run, std::initializer_list<const char*> names) {
   return std::all_of(names.begin(), names.end(), [&](const char* n) { return run.Has(n); });
 }
 
+/// The quaternion of columns `names` (scalar first) at row `i`, normalized.
+Eigen::Quaterniond QuaternionOfRow(const RunTable& run, std::size_t i,
+                                   const std::array<const char*, 4>& names) {
+  return Eigen::Quaterniond(run.Column(names[0])[i], run.Column(names[1])[i],
+                            run.Column(names[2])[i], run.Column(names[3])[i])
+      .normalized();
+}
+
 /// R_IB per row: from Q0..Q3 when present (and not empty), else from PSIE, THEE, PHIE.
 Eigen::Quaterniond BoosterAttitude(const RunTable& run, std::size_t i, bool quaternion) {
-  if (quaternion) {
-    return Eigen::Quaterniond(run.Column("Q0")[i], run.Column("Q1")[i], run.Column("Q2")[i],
-                              run.Column("Q3")[i])
-        .normalized();
-  }
+  if (quaternion) return QuaternionOfRow(run, i, {"Q0", "Q1", "Q2", "Q3"});
   const double k = core::units::kRadianPerDegree;
   const core::EulerAngles1974 a{run.Column("PSIE")[i] * k, run.Column("THEE")[i] * k,
                                 run.Column("PHIE")[i] * k};
@@ -41,11 +45,7 @@ Eigen::Quaterniond BoosterAttitude(const RunTable& run, std::size_t i, bool quat
 
 /// R_IP per row: from QP0..QP3, else from PSIPE, THEPE ([Cp] of eq. 6, no roll).
 Eigen::Quaterniond DrogueAttitude(const RunTable& run, std::size_t i, bool quaternion) {
-  if (quaternion) {
-    return Eigen::Quaterniond(run.Column("QP0")[i], run.Column("QP1")[i], run.Column("QP2")[i],
-                              run.Column("QP3")[i])
-        .normalized();
-  }
+  if (quaternion) return QuaternionOfRow(run, i, {"QP0", "QP1", "QP2", "QP3"});
   const double k = core::units::kRadianPerDegree;
   const Eigen::Matrix3d R_PI = core::CalcCp(
       core::SinesOfP1974(run.Column("PSIPE")[i] * k, run.Column("THEPE")[i] * k));
