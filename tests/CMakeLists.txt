@@ -95,3 +95,20 @@ drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drog
 drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 add_subdirectory(fuzz)
+drogue_add_test(run_table_test core/io/run_table_test.cc)
+drogue_add_test(view_command_test tools/view_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
+
+# The viewer in headless Chromium (tools/viewer/test/view_page_test.mjs): skipped (77), never
+# failed, where node, Chromium or the viewer's node modules are absent.
+find_program(DROGUE_NODE node)
+if(DROGUE_NODE)
+  add_test(NAME viewer_browser_test
+           COMMAND ${DROGUE_NODE} ${PROJECT_SOURCE_DIR}/tools/viewer/test/view_page_test.mjs
+                   $<TARGET_FILE:drogue> ${DROGUE_DATA_DIR}/sample/sample_54ft_drogue.deck
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_test)
+else()
+  add_test(NAME viewer_browser_test
+           COMMAND sh -c "echo 'SKIP: node not found (scripts/install-deps.sh installs it)'; exit 77")
+endif()
+set_tests_properties(viewer_browser_test PROPERTIES LABELS browser SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
