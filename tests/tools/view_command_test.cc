@@ -31,8 +31,11 @@ namespace fs = std::filesystem;
 // above their rounding and far below any wrong axis or sign (an error of order 1).
 constexpr double kRotationTolerance = 1e-12;
 
+/// One folder per test: CTest runs the tests of this file in parallel, and FakeViewerDir
+/// clears its folder.
 fs::path TempDir() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_view_command_test";
+  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_view_command_test" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return dir;
 }
