@@ -34,19 +34,43 @@ except ImportError:  # the CLI then tries its next interpreter (exit status 10)
     sys.exit(10)
 
 
+class Columns:
+    """Columns of a CSV by header name, each converted to a float list when first read (empty
+    cells and 'nan' -> NaN): the plots read ~20 of the 107 columns, and converting them all
+    was a tenth of the script's time."""
+
+    def __init__(self, header, rows):
+        self._index = {h: i for i, h in enumerate(header)}
+        self._header = header
+        self._rows = rows
+        self._converted = {}
+
+    def __iter__(self):
+        return iter(self._header)
+
+    def __contains__(self, name):
+        return name in self._index
+
+    def __getitem__(self, name):
+        if name not in self._converted:
+            i = self._index[name]
+            col = []
+            for row in self._rows:
+                cell = row[i] if i < len(row) else ""
+                try:
+                    col.append(float(cell) if cell not in ("", "nan") else math.nan)
+                except ValueError:
+                    col.append(math.nan)
+            self._converted[name] = col
+        return self._converted[name]
+
+
 def read_csv(path):
-    """Columns of a CSV by header name, as float lists (empty cells and 'nan' -> NaN)."""
+    """The CSV's Columns."""
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
-        cols = {h: [] for h in header}
-        for row in reader:
-            for h, cell in zip(header, row + [""] * (len(header) - len(row))):
-                try:
-                    cols[h].append(float(cell) if cell not in ("", "nan") else math.nan)
-                except ValueError:
-                    cols[h].append(math.nan)
-    return cols
+        return Columns(header, list(reader))
 
 
 def units(path):

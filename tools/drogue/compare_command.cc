@@ -60,7 +60,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
   sub->add_flag("--no-view", options.no_view, "Do not write view.html (the 3-D replay)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
-                  "python3, /usr/bin/python3)");
+                  "/usr/bin/python3, python3)");
   sub->add_flag("--double-trig", options.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
   sub->add_option("--dt1", options.dt1,

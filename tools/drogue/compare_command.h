@@ -60,8 +60,8 @@ struct CompareOptions {
   std::vector<std::string> thresholds;  ///< KEY=VALUE overrides (report units)
   bool no_plots = false;           ///< neither the PNG plots nor view.html
   bool no_view = false;            ///< no view.html (tools/drogue/view_command.h)
-  /// Interpreter for the plot script; empty: $DROGUE_PYTHON, then the first of python3,
-  /// /usr/bin/python3 that imports matplotlib.
+  /// Interpreter for the plot script; empty: $DROGUE_PYTHON, then the first of
+  /// /usr/bin/python3, python3 that has matplotlib (tools/drogue/plotting.h).
   std::string python;
   bool double_trig = false;        ///< legacy trigonometry in double precision
   std::optional<double> dt1;       ///< [s] legacy step override (is a divergence step error?)

@@ -46,7 +46,7 @@ PlotOutcome DrawPlots(const std::string& requested, const std::string& script,
   } else if (env != nullptr && *env != '\0') {
     candidates = {env};
   } else {
-    candidates = {"python3", "/usr/bin/python3"};
+    candidates = {"/usr/bin/python3", "python3"};
   }
   constexpr int kCommandNotFound = 127;  // sh: the interpreter does not exist
   for (std::size_t i = 0; i < candidates.size(); ++i) {

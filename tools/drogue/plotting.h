@@ -18,7 +18,8 @@ enum class PlotOutcome {
 };
 
 /// Runs scripts/`script` (or $DROGUE_PLOT_SCRIPT) on `dir` with `requested` if given, else
-/// $DROGUE_PYTHON, else the first of python3, /usr/bin/python3 that can: a candidate that
+/// $DROGUE_PYTHON, else the first of /usr/bin/python3 (Debian's, which scripts/install-deps.sh
+/// equips with matplotlib), python3 that can: a candidate that
 /// is not found (status 127) or has no matplotlib (kPlotNoMatplotlibStatus) passes to the
 /// next. No separate probe: it cost one more interpreter start-up (~0.5 s) per command.
 /// `command` receives the last command line run, for messages.

@@ -102,7 +102,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
                 "sensitivities keys (default: scale.tether.spring, tether.CCRIT)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
-                  "python3, /usr/bin/python3)");
+                  "/usr/bin/python3, python3)");
   AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
