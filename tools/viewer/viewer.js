@@ -10,7 +10,7 @@
 // attitudes by slerp; at a row's time the row itself is shown.
 //
 // For tests the page exposes window.drogueView = { time, setTime(t), bodies, ghostBodies,
-// freezeWindows, tMin, tMax, ready }.
+// freezeWindows, attitudeDivergence(i), tMin, tMax, ready }.
 
 function startViewer(THREE, data) {
   const runs = data.runs;
@@ -55,6 +55,21 @@ function startViewer(THREE, data) {
                                           num(flat[4 * j + 3]), num(flat[4 * j]));
     const qa = q(i);
     return f === 0 ? qa : qa.slerp(q(i + 1), f);
+  }
+
+  // Attitude divergence of the main run's booster from the ghost's at each main row [deg]:
+  // the angle of the relative rotation, 2 atan2(|v|, |w|) of q_main⁻¹ q_ghost (as drogue
+  // compare measures it; atan2 keeps small angles that acos would lose).
+  if (ghost) {
+    const ghostEnd = ghost.t[ghost.t.length - 1];
+    const kTimeSlack = 1e-9;  // [s] row times printed to 10 digits
+    main.attitudeDivergence = main.t.map((t, i) => {
+      if (t > ghostEnd + kTimeSlack || t < ghost.t[0] - kTimeSlack) return NaN;  // no ghost
+      const qm = quatAt(main.booster.q, [i, 0]);
+      const qg = quatAt(ghost.booster.q, bracket(ghost, t));
+      const r = qm.clone().invert().multiply(qg);
+      return 2 * Math.atan2(Math.hypot(r.x, r.y, r.z), Math.abs(r.w)) * 180 / Math.PI;
+    });
   }
 
   // --- scene -------------------------------------------------------------------------------
@@ -205,6 +220,13 @@ function startViewer(THREE, data) {
       title: `TENS [${main.tensionUnit}]` },
     { canvas: document.getElementById('plot-thee'), key: 'thee', title: 'THEE [deg]' },
   ];
+  const divergenceCanvas = document.getElementById('plot-div');
+  if (ghost) {
+    plots.push({ canvas: divergenceCanvas, key: 'attitudeDivergence',
+                 title: 'attitude divergence [deg]' });
+  } else {
+    divergenceCanvas.style.display = 'none';
+  }
   const plotPad = { l: 46, r: 6, t: 14, b: 14 };
   function drawPlotBase(p) {
     const dpr = window.devicePixelRatio || 1;
@@ -219,7 +241,8 @@ function startViewer(THREE, data) {
     g.scale(dpr, dpr);
     const cw = w / dpr, ch = h / dpr;
     let lo = Infinity, hi = -Infinity;
-    for (const run of runs) for (const v of run[p.key]) {
+    const drawn = runs.filter((run) => run[p.key]);  // the divergence: the main run only
+    for (const run of drawn) for (const v of run[p.key]) {
       if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
     }
     if (!(hi > lo)) { lo -= 1; hi += 1; }
@@ -232,7 +255,7 @@ function startViewer(THREE, data) {
     }
     g.strokeStyle = '#445';
     g.strokeRect(plotPad.l, plotPad.t, cw - plotPad.l - plotPad.r, ch - plotPad.t - plotPad.b);
-    runs.forEach((run, k) => {
+    drawn.forEach((run, k) => {
       g.strokeStyle = k === 0 ? '#e8e8e8' : 'rgba(136,170,255,0.8)';
       g.setLineDash(k === 0 ? [] : [4, 3]);
       g.beginPath();
@@ -246,7 +269,9 @@ function startViewer(THREE, data) {
     g.setLineDash([]);
     g.fillStyle = '#aab';
     g.font = '11px sans-serif';
-    g.fillText(p.title + (ghost ? `  — ${main.label}, - - ${ghost.label}` : ''), plotPad.l + 4, 11);
+    const legend = drawn.length > 1 ? `  — ${main.label}, - - ${ghost.label}`
+                                    : (ghost ? `  ${main.label} vs ${ghost.label}` : '');
+    g.fillText(p.title + legend, plotPad.l + 4, 11);
     g.fillText(hi.toPrecision(4), 2, plotPad.t + 8);
     g.fillText(lo.toPrecision(4), 2, ch - plotPad.b);
     g.fillText(`${tMin.toFixed(2)} s`, plotPad.l, ch - 2);
@@ -352,6 +377,8 @@ function startViewer(THREE, data) {
     bodies: { booster: { x: 0, y: 0, z: 0 }, drogue: { x: 0, y: 0, z: 0 } },
     ghostBodies: ghost ? { booster: { x: 0, y: 0, z: 0 }, drogue: { x: 0, y: 0, z: 0 } } : null,
     freezeWindows: main.freezeWindows.map((w) => [w[0], w[1]]),
+    /// The plotted attitude divergence [deg] at the main run's row i (null without a ghost).
+    attitudeDivergence: (i) => (ghost ? main.attitudeDivergence[i] : null),  // NaN: no ghost there
     tMin, tMax,
     ready: false,
   };

@@ -177,6 +177,30 @@ try {
   await checkRows(legacy, 'bodies', 'legacy.csv');
   await checkRows(quaternion, 'ghostBodies', 'quaternion.csv');
 
+  // The divergence plot: at every legacy row that falls on a reference row, the page's
+  // attitude divergence equals compare's differences.csv (both the angle of the relative
+  // rotation; 1e-6 deg covers the CSVs' 10 significant digits: ~1e-8 deg here).
+  const kDivergenceTolerance = 1e-6;
+  const differences = readCsv(path.join(workDir, 'differences.csv'));
+  const count = (ts) => ts.reduce((m, t) => m.set(t, (m.get(t) || 0) + 1), new Map());
+  const tDiff = differences.col('T[s]');
+  const nDiff = count(tDiff);
+  const nLegacy = count(tLegacy);
+  const dAttitude = new Map(tDiff.map((t, k) => [t, differences.col('attitude[deg]')[k]]));
+  const tRef = new Set(quaternion.col('T'));
+  let compared = 0;
+  for (let i = 0; i < tLegacy.length; ++i) {
+    const t = tLegacy[i];  // rows at a repeated T, or off the reference grid, are skipped
+    if (!tRef.has(t) || nDiff.get(t) !== 1 || nLegacy.get(t) !== 1) continue;
+    const want = dAttitude.get(t);
+    const got = await page.evaluate((k) => window.drogueView.attitudeDivergence(k), i);
+    check(Math.abs(got - want) <= kDivergenceTolerance + 1e-6 * Math.abs(want),
+          `attitude divergence at legacy row ${i + 2} (T = ${t}): page ${got}, ` +
+          `differences.csv ${want}`);
+    ++compared;
+  }
+  check(compared > 400, `only ${compared} legacy rows on the reference grid`);
+
   lap('rows');
   const want = expectedFreezeWindows(tLegacy, legacy.col('FROZEN'));
   const got = await page.evaluate(() => window.drogueView.freezeWindows);
