@@ -3,19 +3,12 @@
 EPSI (one line per initial pitch rate) and against the passage rate (one line per EPSI).
 Usage: plot_freeze_study.py DIR   (reads DIR/freeze_study.csv, writes DIR/freeze_study.png)"""
 import csv
-import os
 import sys
 from collections import defaultdict
 
-try:
-    import matplotlib
+from plot_backend import pyplot  # noqa: E402 (a sibling module)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: E402
-except ImportError:  # the CLI then tries its next interpreter (exit status 10)
-    if not os.environ.get("DROGUE_PLOT_CANDIDATE"):  # set when drogue has another to try
-        sys.stderr.write("plot_freeze_study.py: matplotlib is not installed (python3-matplotlib)\n")
-    sys.exit(10)
+plt = pyplot("plot_freeze_study.py")
 
 
 def main(directory):

@@ -20,15 +20,9 @@ import math
 import os
 import sys
 
-try:
-    import matplotlib
+from plot_backend import pyplot  # noqa: E402 (a sibling module)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:  # the CLI then tries its next interpreter (exit status 10)
-    if not os.environ.get("DROGUE_PLOT_CANDIDATE"):  # set when drogue has another to try
-        sys.stderr.write("plot_sweep.py: matplotlib is not installed (python3-matplotlib)\n")
-    sys.exit(10)
+plt = pyplot("plot_sweep.py")
 
 
 def read_csv(path):
