@@ -9,6 +9,7 @@ add_library(drogue_io
   read_case.cc
   run_table.cc
   sweep_spec.cc
+  input_echo.cc
   text_report.cc
   toml_case.cc
   toml_screen.cc

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "core/io/read_case.h"
 #include "core/io/trajectory_csv.h"
@@ -131,6 +132,72 @@ TEST(RunCommand, SummaryIsTheSameWithoutOutputFiles) {
     EXPECT_EQ(out_with, out_without) << mode.back();
     EXPECT_NE(out_with.find("peak TENS"), std::string::npos);
   }
+}
+
+// A stacked deck: the sample's items a–x once, then two cases (items y–nn), the second
+// 0.05 s long under its own title (deck.h: "stacking of design cases").
+std::string StackedSampleDeck() {
+  const std::vector<std::string> lines = ReadLines(kSampleDeck);
+  constexpr std::size_t kCaseCards = 13;  // items y … nn of the sample (OPSP = 1, OPDT = 1)
+  std::string deck;
+  for (const std::string& l : lines) deck += l;
+  std::vector<std::string> second(lines.end() - kCaseCards, lines.end());
+  // Item ll: GLOAD FSULT AERATO TO DTP1 TTT HHH; TTT (columns 51–60) = 0.05 s.
+  std::string& ll = second[kCaseCards - 2];
+  ll.replace(50, 10, "       .05");
+  second.back() = "SHORT SECOND CASE\n";
+  for (const std::string& l : second) deck += l;
+  const std::string path = Temp("stacked_sample_" + std::to_string(::getpid()) + ".deck");
+  std::ofstream(path) << deck;
+  return path;
+}
+
+TEST(RunCommand, StackedDeckRunsEveryCaseWithItsOwnOutputs) {
+  const std::string deck = StackedSampleDeck();
+  ASSERT_EQ(core::io::ReadCases(deck).size(), 2u);
+  const std::string all = Temp("stacked_all.csv");
+  const std::string report = Temp("stacked_all.txt");
+  std::string out;
+  ASSERT_EQ(RunCli({deck, "-o", all, "--report", report}, &out), 0) << out;
+  EXPECT_NE(out.find("case 1 of 2: 54-FT. DROGUE DEPLOYMENT"), std::string::npos) << out;
+  EXPECT_NE(out.find("case 2 of 2: SHORT SECOND CASE"), std::string::npos) << out;
+  for (const std::string n : {"1", "2"}) {
+    const std::string one = Temp("stacked_case" + n + ".csv");
+    ASSERT_EQ(RunCli({deck, "--case", n, "-o", one}), 0);
+    EXPECT_EQ(ReadLines(StackedCasePath(all, std::stoul(n))), ReadLines(one)) << "case " << n;
+  }
+  // The header and T = 0 … 0.05 (and the row past TTT where the 1974 test T > TTT ends it).
+  EXPECT_GE(ReadLines(Temp("stacked_all-2.csv")).size(), 7u);
+  EXPECT_LE(ReadLines(Temp("stacked_all-2.csv")).size(), 8u);
+  EXPECT_GT(ReadLines(all).size(), 400u);                     // the 5-s sample
+  // Each case's report starts with its own input listing and title.
+  const std::vector<std::string> second = ReadLines(Temp("stacked_all-2.txt"));
+  ASSERT_GT(second.size(), 4u);
+  EXPECT_NE(second[2].find("SHORT SECOND CASE"), std::string::npos) << second[2];
+  std::string text;
+  for (const std::string& l : second) text += l;
+  EXPECT_NE(text.find("     .0500"), std::string::npos) << "the second case's TTT";
+  EXPECT_NE(text.find("EPT(8)"), std::string::npos);
+}
+
+TEST(RunCommand, AFailingStackedCaseDoesNotStopTheNext) {
+  // --max-rows 100 refuses the 5-s first case (501 rows) before it runs; the second runs.
+  const std::string deck = StackedSampleDeck();
+  const std::string csv = Temp("stacked_limit.csv");
+  fs::remove(Temp("stacked_limit-2.csv"));
+  std::string err;
+  EXPECT_EQ(RunCli({deck, "--max-rows", "100", "-o", csv}, nullptr, &err), 2);
+  EXPECT_NE(err.find("rows"), std::string::npos) << err;
+  const std::string alone = Temp("stacked_limit_case2.csv");
+  ASSERT_EQ(RunCli({deck, "--case", "2", "-o", alone}), 0);
+  EXPECT_EQ(ReadLines(Temp("stacked_limit-2.csv")), ReadLines(alone));
+}
+
+TEST(RunCommand, StackedCasePathNumbersLikeConvert) {
+  EXPECT_EQ(StackedCasePath("out/run.csv", 1), "out/run.csv");
+  EXPECT_EQ(StackedCasePath("out/run.csv", 3), "out/run-3.csv");
+  EXPECT_EQ(StackedCasePath("report", 2), "report-2");
+  EXPECT_EQ(StackedCasePath("", 2), "");
 }
 
 }  // namespace

@@ -5,10 +5,17 @@
 
 namespace drogue::tools {
 
-core::Case LoadCase(const std::string& path, int index, bool allow_any_table_path) {
+std::vector<core::Case> LoadCases(const std::string& path, bool allow_any_table_path) {
   core::io::TomlReadOptions options;
   options.allow_any_table_path = allow_any_table_path;
-  const std::vector<core::Case> cases = core::io::ReadCases(path, options);
+  return core::io::ReadCases(path, options);
+}
+
+core::Case LoadCase(const std::string& path, int index, bool allow_any_table_path) {
+  return PickCase(LoadCases(path, allow_any_table_path), path, index);
+}
+
+core::Case PickCase(const std::vector<core::Case>& cases, const std::string& path, int index) {
   if (index < 1 || static_cast<std::size_t>(index) > cases.size()) {
     throw core::InputError(path + ": case " + std::to_string(index) + " requested, the file has " +
                            std::to_string(cases.size()));

@@ -3,6 +3,7 @@
 /// Reading the CASE argument of the subcommands.
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,13 @@ namespace drogue::tools {
 /// core::InputError naming the file and what is wrong.
 /// `allow_any_table_path` lets a TOML case name table files anywhere (core/io/input_file.h).
 core::Case LoadCase(const std::string& path, int index = 1, bool allow_any_table_path = false);
+
+/// Every case of the file (a deck may stack several); throws core::InputError as LoadCase.
+std::vector<core::Case> LoadCases(const std::string& path, bool allow_any_table_path = false);
+
+/// The `index`-th (1-based) of `cases`, read from `path`; throws core::InputError naming the
+/// file and the number of cases when there is no such case.
+core::Case PickCase(const std::vector<core::Case>& cases, const std::string& path, int index);
 
 /// Registers --allow-any-table-path on `sub`, setting `*flag`.
 void AddTablePathFlag(CLI::App* sub, bool* flag);

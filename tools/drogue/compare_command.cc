@@ -94,7 +94,12 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 
 int RunCompareCommand(const CompareOptions& options) {
   try {
-    core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
+    const std::vector<core::Case> cases = LoadCases(options.case_path, options.allow_any_table_path);
+    core::Case c = PickCase(cases, options.case_path, options.case_index);
+    if (cases.size() > 1) {  // compare takes one case: say which, so no case is missed unseen
+      std::cout << "note: " << options.case_path << " stacks " << cases.size()
+                << " cases; comparing case " << options.case_index << " (--case N picks another)\n";
+    }
     core::compare::CheckConvertible(c);
     if (options.t_end) {
       if (!(*options.t_end > c.control.t0)) {

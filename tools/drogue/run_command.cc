@@ -1,5 +1,7 @@
 #include "tools/drogue/run_command.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,6 +10,7 @@
 
 #include "core/models/error.h"
 #include "core/io/output_paths.h"
+#include "core/io/input_echo.h"
 #include "core/io/text_report.h"
 #include "core/io/trajectory_csv.h"
 #include "core/quaternion/quaternion_simulation.h"
@@ -32,7 +35,8 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
       ->check(PositiveFinite());
   sub->add_flag("--double-trig", options.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
-  sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
+  sub->add_option("--case", options.case_index,
+                  "Which case of a stacked deck (1-based); default: every case in turn");
   sub->add_option("--integrator", options.integrator, "Quaternion integrator")
       ->check(CLI::IsMember({"rk4", "dopri5"}));
   sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance")
@@ -53,32 +57,36 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   return sub;
 }
 
-int RunRunCommand(const RunOptions& options) {
+namespace {
+
+// One case's run, its outputs at `csv_path` and `report_path` (empty: none); the exit code.
+int RunOneCase(const RunOptions& options, const core::Case& c, const std::string& csv_path,
+               const std::string& report_path) {
   try {
-    const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     const std::vector<std::string> inputs{options.case_path};
-    if (!options.csv_path.empty()) {
-      core::io::CheckOutputPath(options.csv_path, "-o", inputs);
-      core::io::CheckOutputPath(options.csv_path + ".units", "-o (its units file)", inputs);
+    if (!csv_path.empty()) {
+      core::io::CheckOutputPath(csv_path, "-o", inputs);
+      core::io::CheckOutputPath(csv_path + ".units", "-o (its units file)", inputs);
     }
-    if (!options.report_path.empty()) {
-      core::io::CheckOutputPath(options.report_path, "--report", inputs);
-      if (options.report_path == options.csv_path) {
-        throw core::InputError("--report " + options.report_path + ": is also the -o output");
+    if (!report_path.empty()) {
+      core::io::CheckOutputPath(report_path, "--report", inputs);
+      if (report_path == csv_path) {
+        throw core::InputError("--report " + report_path + ": is also the -o output");
       }
     }
     std::unique_ptr<core::io::TrajectoryCsvWriter> csv;
-    if (!options.csv_path.empty()) {
-      csv = std::make_unique<core::io::TrajectoryCsvWriter>(options.csv_path, c.units);
+    if (!csv_path.empty()) {
+      csv = std::make_unique<core::io::TrajectoryCsvWriter>(csv_path, c.units);
     }
     std::ofstream report_file;
     std::unique_ptr<core::io::TextReportWriter> report;
-    if (!options.report_path.empty()) {
-      report_file.open(options.report_path);
+    if (!report_path.empty()) {
+      report_file.open(report_path);
       if (!report_file) {
-        throw core::OutputError(options.report_path + ": cannot open the report for writing");
+        throw core::OutputError(report_path + ": cannot open the report for writing");
       }
       report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
+      core::io::WriteInputEcho(report_file, c);  // the 1974 input listing, then the blocks
     }
     // No output file: an empty sink, so the runs do not assemble rows at all. A failed
     // report write stops the run at once (OutputError, exit 5, naming the path).
@@ -88,7 +96,7 @@ int RunRunCommand(const RunOptions& options) {
         if (csv) csv->Write(row);
         if (report) {
           report->Write(row);
-          if (!report_file) throw core::OutputError(options.report_path + ": write failed");
+          if (!report_file) throw core::OutputError(report_path + ": write failed");
         }
       };
     }
@@ -97,7 +105,7 @@ int RunRunCommand(const RunOptions& options) {
       if (csv) csv->Close();
       if (report) {
         report->Close(closing_line);
-        core::io::CheckWritten(report_file, options.report_path);
+        core::io::CheckWritten(report_file, report_path);
       }
     };
     if (options.model == "quaternion") {
@@ -132,6 +140,44 @@ int RunRunCommand(const RunOptions& options) {
   } catch (...) {
     return ReportFailure("drogue run");
   }
+}
+
+}  // namespace
+
+std::string StackedCasePath(const std::string& path, std::size_t index) {
+  if (path.empty() || index == 1) return path;
+  const std::filesystem::path p(path);
+  std::filesystem::path numbered = p;
+  numbered.replace_filename(p.stem().string() + "-" + std::to_string(index) +
+                            p.extension().string());
+  return numbered.string();
+}
+
+int RunRunCommand(const RunOptions& options) {
+  std::vector<core::Case> cases;
+  try {
+    if (options.case_index) {
+      cases.push_back(
+          LoadCase(options.case_path, *options.case_index, options.allow_any_table_path));
+    } else {
+      cases = LoadCases(options.case_path, options.allow_any_table_path);
+    }
+  } catch (...) {
+    return ReportFailure("drogue run");
+  }
+  // A stacked deck runs every case in turn, as the 1974 program did: one output set each
+  // (OUT.csv, OUT-2.csv …). A failing case does not stop the next; the worst status wins.
+  int status = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::size_t n = i + 1;
+    if (cases.size() > 1) {
+      std::cout << "case " << n << " of " << cases.size() << ": " << cases[i].title << '\n';
+    }
+    const int rc = RunOneCase(options, cases[i], StackedCasePath(options.csv_path, n),
+                              StackedCasePath(options.report_path, n));
+    status = std::max(status, rc);
+  }
+  return status;
 }
 
 }  // namespace drogue::tools

@@ -3,7 +3,11 @@
 /// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`
 /// `[--integrator rk4|dopri5] [--rtol R --atol A]` (quaternion; --dt1 sets its RK4 step)
 /// `[--max-steps N] [--max-rows N]` (the work limits, core/models/work_limits.h).
+/// A stacked deck without `--case N` runs every case in turn, as the 1974 program did, with
+/// one output set per case (OUT.csv, OUT-2.csv …; the report likewise); `--report` starts
+/// each case's report with the 1974 input listing (core/io/input_echo.h).
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -22,7 +26,7 @@ struct RunOptions {
   std::string report_path;
   std::optional<double> dt1;   ///< [s] DT1 override for step studies (legacy)
   bool double_trig = false;    ///< evaluate the legacy trigonometry in double precision
-  int case_index = 1;          ///< which case of a stacked deck (1-based)
+  std::optional<int> case_index;  ///< --case: one case of a stacked deck (1-based); else all
   std::string integrator = "rk4";  ///< quaternion: rk4 | dopri5
   double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
@@ -36,7 +40,12 @@ struct RunOptions {
 /// Registers the subcommand; `options` must outlive the app.
 CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options);
 
-/// Runs it; returns the process exit code (errors are printed naming the field).
+/// The output path of the `index`-th (1-based) case of a stacked run: `path` for the first,
+/// STEM-N.EXT for the others (as `drogue convert` names a deck's stacked cases); "" stays "".
+std::string StackedCasePath(const std::string& path, std::size_t index);
+
+/// Runs it; returns the process exit code (errors are printed naming the field); for a
+/// stacked deck the largest of the cases' codes.
 int RunRunCommand(const RunOptions& options);
 
 }  // namespace drogue::tools
