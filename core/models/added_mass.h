@@ -89,6 +89,9 @@ struct DeceleratorMassProperties {
   T mps{};     ///< [kg] apparent lateral mass MP + MPAS (MPS)
   T ixpb{};    ///< [kg m²] apparent moment of inertia about X_pb through the c.g. (IXPB)
   T iypb{};    ///< [kg m²] apparent moment of inertia about Y_pb (= Z_pb) (IYPB)
+  /// [m] decelerator c.g. Po to the canopy c.m. along X_pb, where the lateral added mass
+  /// MPAS rides (its MPAS·d² is in IYPB)
+  T canopy_arm{};
 };
 
 /// Evaluates the mass properties for drag area sp [m²] and its rate spd [m²/s], air density
@@ -172,6 +175,7 @@ DeceleratorMassProperties<T> CalcDeceleratorMassProperties(const DeceleratorMass
   out.iypb = icyo + ilyo + wtlm * lines_arm * lines_arm +
              (out.mpas + wtcm) * canopy_arm * canopy_arm;
   out.ixpb = icxo + ilxo;
+  out.canopy_arm = canopy_arm;
   return out;
 }
 

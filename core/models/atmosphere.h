@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "core/models/scalar_part.h"
+#include "core/models/time_dual.h"
 #include "core/models/units.h"
 
 namespace drogue::core {
@@ -148,6 +149,14 @@ AtmosphereSample<T> CalcAtmosphere1962(const T& altitude) {
   a62::CheckAltitude(ScalarPart(altitude));
   const T h = a62::kGeopotentialRadius * altitude / (a62::kGeopotentialRadius + altitude);
   return a62::EvaluateLayer(a62::FindLayer(ScalarPart(h)), h);
+}
+
+/// dρ/dt [kg/m³/s] of the 1962 atmosphere at geometric altitude `altitude` [m] climbing at
+/// `altitude_rate` [m/s]: dρ/dZ·Ż, exact (the chain rule through TimeDual; the layer is
+/// chosen as CalcAtmosphere1962 chooses it).
+template <typename T>
+T CalcDensityRate1962(const T& altitude, const T& altitude_rate) {
+  return CalcAtmosphere1962(TimeDual<T>(altitude, altitude_rate)).density.d;
 }
 
 /// G0 of the listing, 32.17 ft/s² (metric deck: 9.805416 m/s²) [m/s²].

@@ -3,6 +3,7 @@ add_library(drogue_quaternion
   linearization.cc
   quaternion_jacobian.cc
   quaternion_model.cc
+  quaternion_options.cc
   quaternion_simulation.cc
 )
 add_library(drogue::quaternion ALIAS drogue_quaternion)

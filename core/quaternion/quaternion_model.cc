@@ -46,6 +46,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   }
   m.mass_rates = o.mass_rates;
   m.decelerator_damping = o.decelerator_damping;
+  m.added_mass_terms = o.added_mass_terms;
   if (c.decelerator) {
     m.has_decelerator = true;
     m.inflation = MakeInflationParams(c);

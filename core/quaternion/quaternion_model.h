@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "core/models/added_mass.h"
+#include "core/models/added_mass_rates.h"
 #include "core/models/aero_loads.h"
 #include "core/models/aero_table.h"
 #include "core/models/atmosphere.h"
@@ -68,6 +69,7 @@ struct QuaternionModel {
   double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
   DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
+  AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
 
   // The case's schedule and initial state (items mm, bb…), read by RunQuaternion.
   double t0 = 0;            ///< [s] start time (1974: T0)
@@ -108,7 +110,10 @@ struct DeceleratorEnvironment {
   ForebodyAir<T> air;
   Vector3<T> v_P;  ///< [m/s] air-relative velocity of Po, decelerator axes (XPBD, YPBD, ZPBD)
   InflationOutput<T> inflation;
+  /// DMD and QMAXPB include MPAL·ρ̇/ρ when AddedMassTerms::density_rate is on.
   DeceleratorMassProperties<T> mass;
+  /// [kg/m³/s] dρ/dt of the density at O (AddedMassTerms::density_rate; else 0)
+  T density_rate{};
 };
 
 /// The environment at time t [s], with the run's inflation latch `inflation`.
@@ -125,6 +130,13 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
                                          e.inflation.area_rate, e.air.atm.density,
                                          e.inflation.inflow_velocity);
+  e.density_rate = T(0.0);
+  if (m.added_mass_terms.density_rate) {
+    // ρ̇ = dρ/dZ·Ż at O, where the density is taken; DMD = dMPAL/dt then has MPAL·ρ̇/ρ too.
+    e.density_rate = CalcDensityRate1962(e.air.altitude, T(e.air.v_IBo_I.z()));
+    e.mass.dmd += e.mass.mpal * e.density_rate / e.air.atm.density;
+    e.mass.qmaxpb = e.mass.dmd * e.inflation.inflow_velocity;
+  }
   return e;
 }
 
@@ -199,8 +211,9 @@ struct CaseTetherLaw {
 };
 
 /// Apparent masses and inertias from CalcDeceleratorMassProperties: MPAL, MPAS, and the part
-/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia). Reads
-/// the run's inflation latch.
+/// of IXPB, IYPB beyond their value at T0 (which is the rigid decelerator's inertia); the
+/// coupling MPAS·d and the rates as the model's AddedMassTerms and ApparentMassRates say.
+/// Reads the run's inflation latch.
 struct CaseApparentMass {
   static constexpr bool kIsZero = false;
   const QuaternionModel* model = nullptr;
@@ -221,6 +234,11 @@ struct CaseApparentMass {
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;
     a.transverse_inertia = e.mass.iypb - m.iypb0;
+    const AddedMassTerms& terms = m.added_mass_terms;
+    if (terms.coupling) {
+      a.coupled = true;
+      a.lateral_moment = e.mass.mpas * e.mass.canopy_arm;
+    }
     if (m.mass_rates == ApparentMassRates::kKirchhoff) {
       a.axial_mass_rate = e.mass.dmd;
       const double sp = ScalarPart(e.inflation.area);
@@ -228,6 +246,19 @@ struct CaseApparentMass {
           sp > 0 ? T(0.5 * m.mass_model.ay * e.mass.mpas * e.inflation.area_rate /
                      e.inflation.area)
                  : T(0.0);
+      if (terms.density_rate) {
+        a.transverse_mass_rate += e.mass.mpas * e.density_rate / e.air.atm.density;
+      }
+      if (terms.exact_inertia_rates) {
+        // ∂/∂SP·SPD (+ ∂/∂ρ·ρ̇): the chain rule, exact (core/models/added_mass_rates.h).
+        const DeceleratorMassRates<T> r =
+            CalcDeceleratorMassRates(m.mass_model, e.inflation.area, e.inflation.area_rate,
+                                     e.air.atm.density, e.density_rate);
+        a.axial_inertia_rate = r.ixpb;
+        a.transverse_inertia_rate = r.iypb;
+        a.lateral_moment_rate = r.lateral_moment;
+        return a;
+      }
       // İXPB, İYPB: central difference in time of the area-driven properties (same air).
       const double h = kInertiaRateTimeStep;
       auto at = [&](double ts) {
@@ -247,6 +278,18 @@ struct CaseApparentMass {
       const DeceleratorMassProperties<T> plus = at(t_hi), minus = at(t_lo);
       a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (t_hi - t_lo);
       a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (t_hi - t_lo);
+      if (terms.coupling) {
+        a.lateral_moment_rate = (plus.mpas * plus.canopy_arm - minus.mpas * minus.canopy_arm) /
+                                (t_hi - t_lo);
+      }
+      if (terms.density_rate) {
+        // The density's part, which the time difference (same air) does not see.
+        const DeceleratorMassRates<T> r = CalcDeceleratorMassRates(
+            m.mass_model, e.inflation.area, T(0.0), e.air.atm.density, e.density_rate);
+        a.axial_inertia_rate += r.ixpb;
+        a.transverse_inertia_rate += r.iypb;
+        a.lateral_moment_rate += r.lateral_moment;
+      }
     }
     return a;
   }
@@ -353,9 +396,8 @@ using AloneSystem = SingleBodySystem<CaseLoads>;
 
 /// The model of a Case (masses as the listing, inertia moved to the c.g., tables, inflation,
 /// apparent mass, tether law, IXPB, IYPB at T0 as the rigid decelerator's inertia, the
-/// schedule and the initial state); of the options only mass_rates and decelerator_damping
-/// are read. Throws
-/// InputError.
+/// schedule and the initial state); of the options only mass_rates, decelerator_damping and
+/// added_mass_terms are read. Throws InputError.
 QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o);
 
 /// The RK4 step DT1 [s] of the case (automatic when OPDT = 1); throws InputError unless > 0.

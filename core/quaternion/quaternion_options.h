@@ -1,11 +1,13 @@
 #pragma once
 /// @file
 /// Options of the quaternion formulation that are not in a Case: how the apparent mass's
-/// time rates enter and which decelerator damping law applies (model options:
+/// time rates enter, which of its terms take their complete form and which decelerator
+/// damping law applies (model options:
 /// MakeQuaternionModel reads them) and how a run integrates
 /// (integrator, step, tolerances, end time: RunQuaternion reads them).
 
 #include <optional>
+#include <string>
 
 #include "core/models/decelerator_damping.h"
 #include "core/models/work_limits.h"
@@ -32,6 +34,40 @@ enum class ApparentMassRates {
   /// inflation-driven mass properties (half-width kInertiaRateTimeStep).
   kKirchhoff,
 };
+
+/// Which forms of the decelerator's added-mass terms apply where the 1974 program
+/// approximates them (docs/quaternion-formulation.md, "Apparent-mass rates"): each flag
+/// false is the listing's form (the default; the two formulations then share physics), true
+/// the physically complete one, so that each approximation can be measured alone.
+struct AddedMassTerms {
+  /// The v–ω coupling block of the lateral added mass MPAS riding at the canopy c.m., a
+  /// distance d = canopy_arm from Po along X_pb: P_B += MPAS·d·(ω × e_x), H_B += MPAS·d·
+  /// (e_x × v_B), i.e. the 6×6 mass matrix of T = ½·MPAS·[(v_y + d·ω_z)² + (v_z − d·ω_y)²]
+  /// (the listing keeps only its MPAS·d² in IYPB). With kKirchhoff, d(MPAS·d)/dt enters too.
+  bool coupling = false;
+  /// The density's rate in the added masses' rates: DMD = dMPAL/dt gains MPAL·ρ̇/ρ (so does
+  /// QMAXPB), and with kKirchhoff the lateral mass, inertia and coupling rates their ∂/∂ρ·ρ̇
+  /// (ρ̇ = dρ/dZ·Ż at O, where the density is taken). The listing: constant density.
+  bool density_rate = false;
+  /// kKirchhoff only: İXPB, İYPB (and d(MPAS·d)/dt) by the exact chain rule ∂I/∂SP·SPD
+  /// (core/models/added_mass_rates.h) instead of the central time difference with v_P held
+  /// (kInertiaRateTimeStep).
+  bool exact_inertia_rates = false;
+
+  bool operator==(const AddedMassTerms& o) const {
+    return coupling == o.coupling && density_rate == o.density_rate &&
+           exact_inertia_rates == o.exact_inertia_rates;
+  }
+  bool operator!=(const AddedMassTerms& o) const { return !(*this == o); }
+};
+
+/// The terms' name on the command line and in reports: "listing" (none), "complete" (all),
+/// else the comma-separated set of "coupling", "density-rate", "inertia-rates".
+std::string AddedMassTermsName(const AddedMassTerms& terms);
+
+/// The terms named `name` (AddedMassTermsName's forms, any order); throws InputError naming
+/// the choices.
+AddedMassTerms AddedMassTermsFromName(const std::string& name);
 
 /// Which columns of an output row a run fills for its sink.
 enum class RowColumns {
@@ -73,6 +109,8 @@ struct QuaternionOptions {
   EulerBranch euler_branch = EulerBranch::kContinuous;  ///< the rows' Euler angles
   /// A model option, as mass_rates.
   DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
+  /// A model option, as mass_rates: the listing's forms unless switched.
+  AddedMassTerms added_mass_terms;
   /// Steps and rows a run may take; a case needing more is refused before the run.
   WorkLimits limits;
 };

@@ -515,6 +515,10 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
     throw InputError("RunQuaternion: the options' decelerator_damping differs from the "
                      "model's (a model option: build the model with it)");
   }
+  if (options.added_mass_terms != m.added_mass_terms) {
+    throw InputError("RunQuaternion: the options' added_mass_terms differ from the model's (a "
+                     "model option: build the model with them)");
+  }
   QuaternionRunState run;  // everything this run changes; the model stays untouched
   run.row_euler = m.initial_euler;  // the first row's branch: the case's angles
   run.row_decelerator_angles = m.initial_decelerator_angles;

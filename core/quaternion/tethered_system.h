@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include "core/models/scalar_part.h"
+#include "core/quaternion/coupled_added_mass.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core {
@@ -117,6 +118,12 @@ struct ApparentMass {
   T transverse_mass_rate{0.0};  ///< [kg/s]
   T axial_inertia_rate{0.0};    ///< [kg m²/s]
   T transverse_inertia_rate{0.0};  ///< [kg m²/s]
+  /// [kg m] MPAS·d, the lateral added mass times its distance d ahead of Po along X_pb: the
+  /// v–ω coupling block of the mass matrix, P_B += c·(ω × e_x), H_B += c·(e_x × v_B). Read
+  /// only when `coupled` (otherwise the matrix is diagonal, as the listing's).
+  T lateral_moment{0.0};
+  T lateral_moment_rate{0.0};  ///< [kg m/s] its time rate
+  bool coupled = false;  ///< whether the coupling block is present
 };
 
 /// Plain mass: no apparent mass (the Kirchhoff terms vanish and are skipped at compile time).
@@ -454,6 +461,8 @@ class TetheredSystem {
   //   J ω̇   = τ_B − ω × (J ω) − v_B × (M v_B) − J̇ ω,
   // and the inertial c.g. acceleration is R_IP (v̇_B + ω × v_B). Gravity acts on the physical
   // mass only. With no apparent mass these are the Newton–Euler equations (skipped terms).
+  // With the coupling block (ApparentMass::coupled) P_B and H_B gain their c terms and the
+  // 6×6 system is solved (CalcCoupledDeceleratorAccelerations).
   template <typename T, class Env>
   void WriteDeceleratorDerivative(double t, const RigidBodyKinematics<T>& fb,
                                   const RigidBodyKinematics<T>& dc,
@@ -494,6 +503,14 @@ class TetheredSystem {
                          d.transverse_inertia + a.transverse_inertia);
       const Vector3<T> J_dot(a.axial_inertia_rate, a.transverse_inertia_rate,
                              a.transverse_inertia_rate);
+      if (a.coupled) {
+        const DeceleratorAccelerations<T> acc =
+            CalcCoupledDeceleratorAccelerations(M, M_dot, J, J_dot, a.lateral_moment,
+                                                a.lateral_moment_rate, v_B, w, total);
+        out.template segment<3>(o + RIdx::kVx) = P.R_IP * (acc.vdot_B + w.cross(v_B));
+        out.template segment<3>(o + RIdx::kWx) = acc.wdot;
+        return;
+      }
       const Vector3<T> P_B = M.cwiseProduct(v_B);  // fluid + body momentum
       const Vector3<T> H_B = J.cwiseProduct(w);
       const Vector3<T> vdot_B =

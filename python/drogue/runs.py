@@ -31,13 +31,15 @@ def _frame(result, case, as_numpy, check):
 
 def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=None,
         double_trig=False, apparent_mass_rates="legacy", as_numpy=False, check=True,
-        decelerator_damping="roll-invariant", euler="continuous"):
+        decelerator_damping="roll-invariant", euler="continuous", added_mass_terms="listing"):
     """Runs `case` (a drogue.Case) like `drogue run`.
 
     model: "quaternion", "legacy" or "both" (a dict {"legacy": …, "quaternion": …}).
     integrator, rtol, atol, apparent_mass_rates, decelerator_damping ("roll-invariant" or the
     1974 "listing"), euler (the rows' Euler angles: "continuous", nearest the previous row's,
-    or "principal"): the quaternion model's options; dt1 the step
+    or "principal"), added_mass_terms ("listing", "complete" or a comma-separated set of
+    "coupling", "density-rate", "inertia-rates", as `drogue run --added-mass-terms`): the
+    quaternion model's options; dt1 the step
     override of either model; double_trig the legacy trigonometry in double precision.
     Returns a pandas DataFrame of the output rows, 1974 column names, case units
     (df.attrs["units"]: {column: unit}; df.attrs["summary"]: how the run ended), or with
@@ -46,10 +48,10 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     """
     if model == "both":
         return {m: run(case, m, integrator, rtol, atol, dt1, double_trig, apparent_mass_rates,
-                       as_numpy, check, decelerator_damping, euler)
+                       as_numpy, check, decelerator_damping, euler, added_mass_terms)
                 for m in ("legacy", "quaternion")}
     result = _drogue.run(case, model, integrator, rtol, atol, dt1, double_trig,
-                         apparent_mass_rates, decelerator_damping, euler)
+                         apparent_mass_rates, decelerator_damping, euler, added_mass_terms)
     return _frame(result, case, as_numpy, check)
 
 

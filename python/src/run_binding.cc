@@ -45,9 +45,11 @@ core::QuaternionOptions QuaternionOptionsOf(const std::string& integrator, doubl
                                             double atol, std::optional<double> dt,
                                             const std::string& mass_rates,
                                             const std::string& decelerator_damping,
-                                            const std::string& euler) {
+                                            const std::string& euler,
+                                            const std::string& added_mass_terms) {
   core::QuaternionOptions qo;
   qo.decelerator_damping = core::DeceleratorDampingFromName(decelerator_damping);
+  qo.added_mass_terms = core::AddedMassTermsFromName(added_mass_terms);
   if (euler == "principal") {
     qo.euler_branch = core::EulerBranch::kPrincipal;
   } else if (euler != "continuous") {
@@ -73,7 +75,7 @@ core::QuaternionOptions QuaternionOptionsOf(const std::string& integrator, doubl
 py::dict Run(const core::Case& c, const std::string& model, const std::string& integrator,
              double rtol, double atol, std::optional<double> dt1, bool double_trig,
              const std::string& mass_rates, const std::string& decelerator_damping,
-             const std::string& euler) {
+             const std::string& euler, const std::string& added_mass_terms) {
   std::vector<core::OutputRow> rows;
   const auto sink = [&rows, &c](const core::OutputRow& r) {
     rows.push_back(core::io::ToCaseUnits(r, c.units));
@@ -81,7 +83,8 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
   py::dict summary;
   if (model == "quaternion") {
     const core::QuaternionOptions qo = QuaternionOptionsOf(integrator, rtol, atol, dt1, mass_rates,
-                                                             decelerator_damping, euler);
+                                                             decelerator_damping, euler,
+                                                             added_mass_terms);
     core::QuaternionRunSummary s;
     {
       py::gil_scoped_release release;
@@ -199,7 +202,7 @@ void RegisterRuns(py::module_& m) {
       py::arg("units"), "[(name, unit)] of the output columns in a case's units.");
   m.def("run", &Run, py::arg("case"), py::arg("model"), py::arg("integrator"), py::arg("rtol"),
         py::arg("atol"), py::arg("dt1"), py::arg("double_trig"), py::arg("apparent_mass_rates"),
-        py::arg("decelerator_damping"), py::arg("euler"));
+        py::arg("decelerator_damping"), py::arg("euler"), py::arg("added_mass_terms"));
   m.def("compare", &Compare, py::arg("case"), py::arg("case_path"), py::arg("rtol"),
         py::arg("atol"), py::arg("error_factor"), py::arg("double_trig"), py::arg("dt1"),
         py::arg("thresholds"));

@@ -84,3 +84,16 @@ def test_run_euler_branch_and_decelerator_damping_options(fast_case):
         drogue.run(fast_case, euler="nearest")
     with pytest.raises(drogue.InputError, match="decelerator damping 'viscous'"):
         drogue.run(fast_case, decelerator_damping="viscous")
+
+
+def test_run_added_mass_terms_option(fast_case):
+    # The listing's forms are the default; the complete ones change the quaternion run (the
+    # coupling block acts as soon as the drogue pitches with lateral added mass).
+    listing = drogue.run(fast_case, model="quaternion")
+    same = drogue.run(fast_case, model="quaternion", added_mass_terms="listing")
+    complete = drogue.run(fast_case, model="quaternion", added_mass_terms="complete",
+                          apparent_mass_rates="kirchhoff")
+    np.testing.assert_array_equal(same["TENS"].to_numpy(), listing["TENS"].to_numpy())
+    assert not np.array_equal(complete["TENS"].to_numpy(), listing["TENS"].to_numpy())
+    with pytest.raises(drogue.InputError, match="'viscous' is none of"):
+        drogue.run(fast_case, added_mass_terms="coupling,viscous")

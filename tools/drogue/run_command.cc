@@ -53,6 +53,19 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--decelerator-damping", options.decelerator_damping,
                   "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
       ->check(CLI::IsMember({"roll-invariant", "listing"}));
+  sub->add_option("--added-mass-terms", options.added_mass_terms,
+                  "Quaternion decelerator added-mass terms: listing (1974, default), complete, "
+                  "or a comma-separated set of coupling (v-w block of the lateral added mass "
+                  "at the canopy c.m.), density-rate (DMD with MPAL rhodot/rho), "
+                  "inertia-rates (exact IXPB, IYPB rates; kirchhoff only)")
+      ->check([](const std::string& name) {
+        try {
+          core::AddedMassTermsFromName(name);
+          return std::string();
+        } catch (const core::InputError& e) {
+          return std::string(e.what());
+        }
+      });
   AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
@@ -120,6 +133,7 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
       qo.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
                                                      : core::EulerBranch::kContinuous;
       qo.decelerator_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
+      qo.added_mass_terms = core::AddedMassTermsFromName(options.added_mass_terms);
       qo.limits = options.limits;
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;

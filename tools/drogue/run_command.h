@@ -35,6 +35,9 @@ struct RunOptions {
   std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
   /// quaternion decelerator damping law: roll-invariant | listing
   std::string decelerator_damping = "roll-invariant";
+  /// quaternion added-mass terms: listing | complete | a set of coupling, density-rate,
+  /// inertia-rates (core::AddedMassTermsFromName)
+  std::string added_mass_terms = "listing";
 };
 
 /// Registers the subcommand; `options` must outlive the app.

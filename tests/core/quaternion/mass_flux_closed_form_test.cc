@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -83,9 +84,10 @@ struct MomentumHistory {
   double t_end = 0;          ///< [s]
 };
 
-MomentumHistory Run(ApparentMassRates rates) {
+MomentumHistory Run(ApparentMassRates rates, const AddedMassTerms& terms = {}) {
   QuaternionOptions o;
   o.mass_rates = rates;
+  o.added_mass_terms = terms;
   const Case k = FallingDecelerator();
   const QuaternionModel m = MakeQuaternionModel(k, o);
   std::vector<OutputRow> rows;
@@ -117,6 +119,10 @@ double DensityDriftBound() {
   return 2.0 * 2.0 * std::abs(std::log(rho1 / rho0));
 }
 
+/// The closed form's relative error with DMD the whole dMPAL/dt (AddedMassTerms::
+/// density_rate): the RK4 error (~1e-12 at 1 ms on this 0.1 s-smooth run) with margin.
+constexpr double kDensityRateRelative = 1e-9;
+
 void ExpectClosedForm(ApparentMassRates rates) {
   const MomentumHistory h = Run(rates);
   const Case k = FallingDecelerator();
@@ -145,6 +151,71 @@ TEST(MassFluxClosedForm, ListingMassFluxKeepsAxialMomentumPlusImpulse) {
 
 TEST(MassFluxClosedForm, KirchhoffKeepsAxialMomentumPlusImpulse) {
   ExpectClosedForm(ApparentMassRates::kKirchhoff);
+}
+
+/// With the density's rate in DMD the momentum closes to the integration error: DMD is then
+/// dMPAL/dt of the density the run uses (at O). The listing's DMD misses it by ~1e-5, which
+/// this tolerance sees.
+void ExpectClosedFormWithDensityRate(ApparentMassRates rates) {
+  AddedMassTerms terms;
+  terms.density_rate = true;
+  const Case k = FallingDecelerator();
+  const double mp = MakeQuaternionModel(k, {}).mass_model.real_mass;
+  const double g = CalcGravity(kAltitude);
+  const MomentumHistory h = Run(rates, terms);
+  const double expected = h.p0 + mp * g * h.t_end;
+  EXPECT_NEAR(h.p_end, expected, kDensityRateRelative * expected);
+  const MomentumHistory listing = Run(rates);
+  const double expected_listing = listing.p0 + mp * g * listing.t_end;
+  EXPECT_GT(std::abs(listing.p_end - expected_listing), 10.0 * kDensityRateRelative * expected)
+      << "the listing's DMD (constant density) must miss the tight closed form";
+}
+
+TEST(MassFluxClosedForm, ListingMassFluxWithDensityRateClosesToIntegrationError) {
+  ExpectClosedFormWithDensityRate(ApparentMassRates::kLegacyMassFlux);
+}
+
+TEST(MassFluxClosedForm, KirchhoffWithDensityRateClosesToIntegrationError) {
+  ExpectClosedFormWithDensityRate(ApparentMassRates::kKirchhoff);
+}
+
+/// Along a run whose forebody dives at 300 m/s (ρ̇/ρ ~ 3 %/s at O), the row's DMD with the
+/// density rate equals the central difference of the rows' MPAL, to that difference's error
+/// (Richardson: |FD_2h − FD_h|·2/3, plus rounding 4·ε·MPAL/h); the listing's DMD misses it.
+double WorstDmdMismatch(const AddedMassTerms& terms, double* worst_bound) {
+  Case k = FallingDecelerator();
+  k.control.dtp = 1;  // a row per 1 ms step
+  k.initial.v = 300.0;
+  k.initial.gam = -0.5 * units::kPi;  // diving: the density at O rises
+  QuaternionOptions o;
+  o.added_mass_terms = terms;
+  const QuaternionModel m = MakeQuaternionModel(k, o);
+  std::vector<OutputRow> rows;
+  RunQuaternion(m, o, [&](const OutputRow& r) { rows.push_back(r); });
+  double worst = 0;
+  *worst_bound = 0;
+  const double h = kStep;
+  for (std::size_t i = 100; i + 100 < rows.size(); i += 50) {  // inside the table segment
+    const double fd_h = (rows[i + 1][c::MPAL] - rows[i - 1][c::MPAL]) / (2 * h);
+    const double fd_2h = (rows[i + 2][c::MPAL] - rows[i - 2][c::MPAL]) / (4 * h);
+    const double bound = std::abs(fd_2h - fd_h) * 2.0 / 3.0 +
+                         4.0 * std::numeric_limits<double>::epsilon() * rows[i][c::MPAL] / h;
+    const double mismatch = std::abs(rows[i][c::DMD] - fd_h);
+    if (mismatch / bound > worst) {
+      worst = mismatch / bound;
+      *worst_bound = bound / std::abs(fd_h);
+    }
+  }
+  return worst;
+}
+
+TEST(MassFluxClosedForm, DensityRateDmdIsTheRateOfMpalAlongARun) {
+  AddedMassTerms terms;
+  terms.density_rate = true;
+  double bound = 0;
+  EXPECT_LT(WorstDmdMismatch(terms, &bound), 1.0) << "relative bound " << bound;
+  EXPECT_GT(WorstDmdMismatch(AddedMassTerms{}, &bound), 10.0)
+      << "the listing's DMD must miss dMPAL/dt by more than the difference's error";
 }
 
 }  // namespace

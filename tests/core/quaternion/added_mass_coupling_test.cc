@@ -1,0 +1,211 @@
+// The v–ω coupling block of the decelerator's lateral added mass (AddedMassTerms::coupling;
+// core/quaternion/coupled_added_mass.h) against the invariants of Kirchhoff's equations. A
+// lone decelerator (tether never taut, no gravity, no loads) in an ideal fluid at rest, with
+// MPAS riding at a distance d ahead of Po (c = MPAS·d), keeps
+//   the inertial impulse P_I = R_IP·P_B,
+//   its angular impulse about a fixed inertial point, L_I = p_IPo_I × P_I + R_IP·H_B,
+//   and, with a constant mass matrix, the energy ½·νᵀMν = ½(v·P_B + ω·H_B),
+// where P_B, H_B include the c terms. With the mass matrix growing in time (the Kirchhoff
+// rates Ṁ, J̇, ċ) P_I and L_I are still constant. A wrong sign or factor of a c term in the
+// equations breaks all three by O(c·ω·v/P); the momenta computed with −c (what a sign error
+// in the impulse would give) are shown to drift well beyond the tolerance.
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include "core/numerics/integrators.h"
+#include "core/quaternion/tethered_system.h"
+#include "tests/benchmarks/tethered_pair_case.h"
+
+namespace drogue::core {
+namespace {
+
+using Idx = TetheredStateIndex;
+
+/// Apparent mass with the coupling block, each entry value0 + rate·t (t ≥ 0).
+struct CoupledApparentMass {
+  static constexpr bool kIsZero = false;
+  double axial_mass = 0, transverse_mass = 0;        ///< [kg] at t = 0
+  double axial_inertia = 0, transverse_inertia = 0;  ///< [kg m²] at t = 0
+  double lateral_moment = 0;                         ///< [kg m] c = MPAS·d at t = 0
+  double transverse_mass_rate = 0;                   ///< [kg/s]
+  double transverse_inertia_rate = 0;                ///< [kg m²/s]
+  double lateral_moment_rate = 0;                    ///< [kg m/s]
+
+  template <typename T>
+  ApparentMass<T> Calc(double t) const {
+    ApparentMass<T> a;
+    a.axial_mass = T(axial_mass);
+    a.transverse_mass = T(transverse_mass + transverse_mass_rate * t);
+    a.axial_inertia = T(axial_inertia);
+    a.transverse_inertia = T(transverse_inertia + transverse_inertia_rate * t);
+    a.transverse_mass_rate = T(transverse_mass_rate);
+    a.transverse_inertia_rate = T(transverse_inertia_rate);
+    a.lateral_moment = T(lateral_moment + lateral_moment_rate * t);
+    a.lateral_moment_rate = T(lateral_moment_rate);
+    a.coupled = true;
+    return a;
+  }
+};
+
+using CoupledSystem = TetheredSystem<LinearTetherLaw, NoExternalLoads, CoupledApparentMass>;
+
+/// [s] duration: several turns at |ω| ~ 2 rad/s.
+constexpr double kDuration = 3.0;
+/// [s] RK4 step: the motion is smooth on the 0.3 s scale (1/|ω|, M/Ṁ), so the global error
+/// ∝ h⁴ is ~1e-11 relative.
+constexpr double kStep = 1e-3;
+/// Relative drift allowed of P_I, L_I and the energy: the RK4 error above with margin.
+constexpr double kConservationRelative = 1e-9;
+/// The drift the momenta computed with −c must exceed: far beyond the tolerance, so that the
+/// invariants do see the coupling (c·ω ~ 0.3 of M·v here).
+constexpr double kWrongSignDriftAtLeast = 1e-3;
+
+/// The sample-sized decelerator's mass and inertias (400 kg; IYPB 51 000 kg m²) with a lateral
+/// added mass of 300 kg at d = 6 m (MPAS·d² = 10 800 kg m² is part of the transverse inertia).
+CoupledApparentMass SampleLikeAddedMass() {
+  CoupledApparentMass a;
+  a.axial_mass = 500.0;
+  a.transverse_mass = 300.0;
+  a.axial_inertia = 0.0;
+  a.transverse_inertia = 300.0 * 36.0;
+  a.lateral_moment = 300.0 * 6.0;
+  return a;
+}
+
+CoupledSystem LoneDecelerator(const CoupledApparentMass& added) {
+  TetheredSystemParameters p = bench::TetheredPairParameters();
+  p.g_I = Eigen::Vector3d::Zero();
+  LinearTetherLaw law = bench::TetheredPairTether();
+  law.rest_length = 1e6;  // never taut
+  return CoupledSystem(p, law, NoExternalLoads{}, added);
+}
+
+/// The pair's initial state with the decelerator at attitude q_IP, velocity v_P (its axes) and
+/// rates w_IP_P; the forebody is far away and irrelevant.
+TetheredStated StateWith(const Eigen::Quaterniond& q_IP, const Eigen::Vector3d& v_P,
+                         const Eigen::Vector3d& w_IP_P) {
+  TetheredStated x = bench::TetheredPairInitialState();
+  x.segment<3>(Idx::kVpx) = q_IP.toRotationMatrix() * v_P;
+  x(Idx::kQp0) = q_IP.w();
+  x.segment<3>(Idx::kQp0 + 1) = q_IP.vec();
+  x.segment<3>(Idx::kWpx) = w_IP_P;
+  return x;
+}
+
+/// P_I, L_I (about the inertial origin) and ½νᵀMν of the decelerator at time t, with the
+/// coupling taken as sign·c (sign = −1: a wrong-sign impulse).
+struct Invariants {
+  Eigen::Vector3d P_I, L_I;
+  double energy = 0;
+};
+
+Invariants CalcInvariants(const CoupledSystem& system, const CoupledApparentMass& added,
+                          const TetheredStated& x, double t, double sign = 1.0) {
+  const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
+  const DeceleratorKinematics<double> P = AsDecelerator(dc);
+  const auto& d = system.parameters().decelerator;
+  const ApparentMass<double> a = added.Calc<double>(t);
+  const Eigen::Vector3d M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
+                          d.mass + a.transverse_mass);
+  const Eigen::Vector3d J(d.axial_inertia + a.axial_inertia,
+                          d.transverse_inertia + a.transverse_inertia,
+                          d.transverse_inertia + a.transverse_inertia);
+  const Eigen::Vector3d v_B = P.v_IPo_P();
+  const DeceleratorImpulse<double> h =
+      CalcDeceleratorImpulse<double>(M, J, sign * a.lateral_moment, v_B, P.w_IP_P);
+  Invariants out;
+  out.P_I = P.R_IP * h.P_B;
+  out.L_I = P.p_IPo_I.cross(out.P_I) + P.R_IP * h.H_B;
+  out.energy = 0.5 * (v_B.dot(h.P_B) + P.w_IP_P.dot(h.H_B));
+  return out;
+}
+
+double Relative(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a - b).norm() / b.norm();
+}
+
+TEST(AddedMassCoupling, ConstantMassKeepsImpulseAngularImpulseAndEnergy) {
+  const CoupledApparentMass added = SampleLikeAddedMass();
+  const CoupledSystem system = LoneDecelerator(added);
+  // A "random" (fixed) state: all six components of ν nonzero, v and ω not aligned.
+  const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.8).normalized()));
+  const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(60.0, -25.0, 40.0),
+                                      Eigen::Vector3d(0.7, -1.6, 2.1));
+  TetheredStated x = x0;
+  IntegrateRk4(system, 0.0, kDuration, kStep, &x);
+  const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
+  const Invariants i1 = CalcInvariants(system, added, x, kDuration);
+  EXPECT_LT(Relative(i1.P_I, i0.P_I), kConservationRelative);
+  EXPECT_LT(Relative(i1.L_I, i0.L_I), kConservationRelative);
+  EXPECT_LT(std::abs(i1.energy - i0.energy) / i0.energy, kConservationRelative);
+  // Not trivial: the velocity turned by O(1), and the momenta with −c are not conserved.
+  EXPECT_GT((x.segment<3>(Idx::kVpx) - x0.segment<3>(Idx::kVpx)).norm(),
+            0.1 * x0.segment<3>(Idx::kVpx).norm());
+  const Invariants w0 = CalcInvariants(system, added, x0, 0.0, -1.0);
+  const Invariants w1 = CalcInvariants(system, added, x, kDuration, -1.0);
+  EXPECT_GT(Relative(w1.P_I, w0.P_I), kWrongSignDriftAtLeast);
+  EXPECT_GT(Relative(w1.L_I, w0.L_I), kWrongSignDriftAtLeast);
+}
+
+TEST(AddedMassCoupling, GrowingMassKeepsImpulseAndAngularImpulse) {
+  CoupledApparentMass added = SampleLikeAddedMass();
+  // The lateral mass grows at 400 kg/s at d = 6 m: MPAS·d at 2400 kg m/s, MPAS·d² at
+  // 14 400 kg m²/s (positive definite throughout: M_s·J_t − c² ≥ m·MPAS·d²).
+  added.transverse_mass_rate = 400.0;
+  added.lateral_moment_rate = 400.0 * 6.0;
+  added.transverse_inertia_rate = 400.0 * 36.0;
+  const CoupledSystem system = LoneDecelerator(added);
+  const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(1, 0.5, 0.2).normalized()));
+  const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(-30.0, 45.0, 20.0),
+                                      Eigen::Vector3d(-0.9, 1.3, 1.8));
+  TetheredStated x = x0;
+  IntegrateRk4(system, 0.0, kDuration, kStep, &x);
+  const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
+  const Invariants i1 = CalcInvariants(system, added, x, kDuration);
+  EXPECT_LT(Relative(i1.P_I, i0.P_I), kConservationRelative);
+  EXPECT_LT(Relative(i1.L_I, i0.L_I), kConservationRelative);
+  // Not trivial: the apparent mass grew by O(1), so the velocity changed by O(1).
+  EXPECT_GT((x.segment<3>(Idx::kVpx) - x0.segment<3>(Idx::kVpx)).norm(),
+            0.3 * x0.segment<3>(Idx::kVpx).norm());
+  const Invariants w0 = CalcInvariants(system, added, x0, 0.0, -1.0);
+  const Invariants w1 = CalcInvariants(system, added, x, kDuration, -1.0);
+  EXPECT_GT(Relative(w1.L_I, w0.L_I), kWrongSignDriftAtLeast);
+}
+
+/// The coupled equations with c = 0 are the diagonal ones (the listing's form): the same
+/// derivative to rounding, for double and a ceres::Jet.
+TEST(AddedMassCoupling, ZeroCouplingIsTheDiagonalForm) {
+  CoupledApparentMass coupled = SampleLikeAddedMass();
+  coupled.lateral_moment = 0.0;
+  ConstantApparentMass diagonal;
+  diagonal.axial_mass = coupled.axial_mass;
+  diagonal.transverse_mass = coupled.transverse_mass;
+  diagonal.transverse_inertia = coupled.transverse_inertia;
+  const CoupledSystem a = LoneDecelerator(coupled);
+  const TetheredSystemParameters p = a.parameters();
+  LinearTetherLaw law = bench::TetheredPairTether();
+  law.rest_length = 1e6;
+  const TetheredSystem<LinearTetherLaw, NoExternalLoads, ConstantApparentMass> b(
+      p, law, NoExternalLoads{}, diagonal);
+  const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()));
+  const TetheredStated x = StateWith(q_IP, Eigen::Vector3d(50, 10, -20), Eigen::Vector3d(1, -2, 0.5));
+  TetheredStated da, db;
+  a.CalcDerivative(0.0, x, &da);
+  b.CalcDerivative(0.0, x, &db);
+  // Identities in rounding: (J·r − 0)/(M·J − 0) vs r/M, a few ulps of the largest entry.
+  constexpr double kRoundingRelative = 1e-14;
+  EXPECT_LT((da - db).norm(), kRoundingRelative * db.norm());
+  using J6 = ceres::Jet<double, 6>;
+  TetheredState<J6> xj = x.cast<J6>();
+  for (int k = 0; k < 6; ++k) xj(k < 3 ? Idx::kVpx + k : Idx::kWpx + k - 3).v[k] = 1.0;
+  TetheredState<J6> dj;
+  a.CalcDerivative(0.0, xj, &dj);
+  for (int i = 0; i < Idx::kSize; ++i) EXPECT_NEAR(dj(i).a, da(i), kRoundingRelative * da.norm());
+}
+
+}  // namespace
+}  // namespace drogue::core
