@@ -120,8 +120,15 @@ double DensityDriftBound() {
 }
 
 /// The closed form's relative error with DMD the whole dMPAL/dt (AddedMassTerms::
-/// density_rate): the RK4 error (~1e-12 at 1 ms on this 0.1 s-smooth run) with margin.
-constexpr double kDensityRateRelative = 1e-9;
+/// density_rate): what remains is gravity, taken (as the density) at O and so varying over
+/// the forebody's altitude band: |MP·T·Δg|/P with Δg = g(Z0) − g(Z0 + g·T²/8), ×2 margin,
+/// plus the RK4 error (~1e-12 at 1 ms on this 0.1 s-smooth run).
+double GravityDriftBound(double mp, double p) {
+  const double g = CalcGravity(kAltitude);
+  const double band = g * kDuration * kDuration / 8.0;
+  const double dg = std::abs(g - CalcGravity(kAltitude + band));
+  return 2.0 * mp * kDuration * dg / p + 1e-11;
+}
 
 void ExpectClosedForm(ApparentMassRates rates) {
   const MomentumHistory h = Run(rates);
@@ -154,8 +161,8 @@ TEST(MassFluxClosedForm, KirchhoffKeepsAxialMomentumPlusImpulse) {
 }
 
 /// With the density's rate in DMD the momentum closes to the integration error: DMD is then
-/// dMPAL/dt of the density the run uses (at O). The listing's DMD misses it by ~1e-5, which
-/// this tolerance sees.
+/// dMPAL/dt of the density the run uses (at O), to the gravity drift at O. The listing's DMD
+/// misses it by ~1e-5, which this tolerance sees.
 void ExpectClosedFormWithDensityRate(ApparentMassRates rates) {
   AddedMassTerms terms;
   terms.density_rate = true;
@@ -164,18 +171,21 @@ void ExpectClosedFormWithDensityRate(ApparentMassRates rates) {
   const double g = CalcGravity(kAltitude);
   const MomentumHistory h = Run(rates, terms);
   const double expected = h.p0 + mp * g * h.t_end;
-  EXPECT_NEAR(h.p_end, expected, kDensityRateRelative * expected);
+  const double tolerance = GravityDriftBound(mp, expected);
+  std::printf("with the density rate: %.2e relative (bound %.1e)\n",
+              std::abs(h.p_end - expected) / expected, tolerance);
+  EXPECT_NEAR(h.p_end, expected, tolerance * expected);
   const MomentumHistory listing = Run(rates);
   const double expected_listing = listing.p0 + mp * g * listing.t_end;
-  EXPECT_GT(std::abs(listing.p_end - expected_listing), 10.0 * kDensityRateRelative * expected)
+  EXPECT_GT(std::abs(listing.p_end - expected_listing), 10.0 * tolerance * expected)
       << "the listing's DMD (constant density) must miss the tight closed form";
 }
 
-TEST(MassFluxClosedForm, ListingMassFluxWithDensityRateClosesToIntegrationError) {
+TEST(MassFluxClosedForm, ListingMassFluxWithDensityRateClosesTheDensityGap) {
   ExpectClosedFormWithDensityRate(ApparentMassRates::kLegacyMassFlux);
 }
 
-TEST(MassFluxClosedForm, KirchhoffWithDensityRateClosesToIntegrationError) {
+TEST(MassFluxClosedForm, KirchhoffWithDensityRateClosesTheDensityGap) {
   ExpectClosedFormWithDensityRate(ApparentMassRates::kKirchhoff);
 }
 
