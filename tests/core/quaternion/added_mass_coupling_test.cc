@@ -18,7 +18,7 @@
 
 #include "core/numerics/integrators.h"
 #include "core/quaternion/tethered_system.h"
-#include "tests/benchmarks/tethered_pair_case.h"
+#include "tests/core/quaternion/lone_decelerator.h"
 
 namespace drogue::core {
 namespace {
@@ -58,11 +58,6 @@ constexpr double kDuration = 3.0;
 /// [s] RK4 step: the motion is smooth on the 0.3 s scale (1/|ω|, M/Ṁ), so the global error
 /// ∝ h⁴ is ~1e-11 relative.
 constexpr double kStep = 1e-3;
-/// Relative drift allowed of P_I, L_I and the energy: the RK4 error above with margin.
-constexpr double kConservationRelative = 1e-9;
-/// The drift the momenta computed with −c must exceed: far beyond the tolerance, so that the
-/// invariants do see the coupling (c·ω ~ 0.3 of M·v here).
-constexpr double kWrongSignDriftAtLeast = 1e-3;
 
 /// The sample-sized decelerator's mass and inertias (400 kg; IYPB 51 000 kg m²) with a lateral
 /// added mass of 300 kg at d = 6 m (MPAS·d² = 10 800 kg m² is part of the transverse inertia).
@@ -76,25 +71,14 @@ CoupledApparentMass SampleLikeAddedMass() {
   return a;
 }
 
-CoupledSystem LoneDecelerator(const CoupledApparentMass& added) {
-  TetheredSystemParameters p = bench::TetheredPairParameters();
-  p.g_I = Eigen::Vector3d::Zero();
-  LinearTetherLaw law = bench::TetheredPairTether();
-  law.rest_length = 1e6;  // never taut
-  return CoupledSystem(p, law, NoExternalLoads{}, added);
-}
+/// Relative drift allowed of P_I, L_I and the energy: the RK4 error (kStep) with margin.
+constexpr double kConservationRelative = 1e-9;
+/// The drift the momenta computed with −c must exceed: far beyond the tolerance, so that the
+/// invariants do see the coupling (c·ω ~ 0.3 of M·v here).
+constexpr double kWrongSignDriftAtLeast = 1e-3;
 
-/// The pair's initial state with the decelerator at attitude q_IP, velocity v_P (its axes) and
-/// rates w_IP_P; the forebody is far away and irrelevant.
-TetheredStated StateWith(const Eigen::Quaterniond& q_IP, const Eigen::Vector3d& v_P,
-                         const Eigen::Vector3d& w_IP_P) {
-  TetheredStated x = bench::TetheredPairInitialState();
-  x.segment<3>(Idx::kVpx) = q_IP.toRotationMatrix() * v_P;
-  x(Idx::kQp0) = q_IP.w();
-  x.segment<3>(Idx::kQp0 + 1) = q_IP.vec();
-  x.segment<3>(Idx::kWpx) = w_IP_P;
-  return x;
-}
+using test::LoneDecelerator;
+constexpr auto StateWith = test::LoneDeceleratorState;
 
 /// P_I, L_I (about the inertial origin) and ½νᵀMν of the decelerator at time t, with the
 /// coupling taken as sign·c (sign = −1: a wrong-sign impulse).
@@ -128,6 +112,18 @@ double Relative(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).norm() / b.norm();
 }
 
+/// Integrates from x0 over kDuration and checks P_I and L_I; returns the final state.
+TetheredStated ExpectImpulsesKept(const CoupledSystem& system, const CoupledApparentMass& added,
+                                  const TetheredStated& x0) {
+  TetheredStated x = x0;
+  IntegrateRk4(system, 0.0, kDuration, kStep, &x);
+  const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
+  const Invariants i1 = CalcInvariants(system, added, x, kDuration);
+  EXPECT_LT(Relative(i1.P_I, i0.P_I), kConservationRelative);
+  EXPECT_LT(Relative(i1.L_I, i0.L_I), kConservationRelative);
+  return x;
+}
+
 TEST(AddedMassCoupling, ConstantMassKeepsImpulseAngularImpulseAndEnergy) {
   const CoupledApparentMass added = SampleLikeAddedMass();
   const CoupledSystem system = LoneDecelerator(added);
@@ -135,12 +131,9 @@ TEST(AddedMassCoupling, ConstantMassKeepsImpulseAngularImpulseAndEnergy) {
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.8).normalized()));
   const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(60.0, -25.0, 40.0),
                                       Eigen::Vector3d(0.7, -1.6, 2.1));
-  TetheredStated x = x0;
-  IntegrateRk4(system, 0.0, kDuration, kStep, &x);
+  const TetheredStated x = ExpectImpulsesKept(system, added, x0);
   const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
   const Invariants i1 = CalcInvariants(system, added, x, kDuration);
-  EXPECT_LT(Relative(i1.P_I, i0.P_I), kConservationRelative);
-  EXPECT_LT(Relative(i1.L_I, i0.L_I), kConservationRelative);
   EXPECT_LT(std::abs(i1.energy - i0.energy) / i0.energy, kConservationRelative);
   // Not trivial: the velocity turned by O(1), and the momenta with −c are not conserved.
   EXPECT_GT((x.segment<3>(Idx::kVpx) - x0.segment<3>(Idx::kVpx)).norm(),
@@ -162,12 +155,7 @@ TEST(AddedMassCoupling, GrowingMassKeepsImpulseAndAngularImpulse) {
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(1, 0.5, 0.2).normalized()));
   const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(-30.0, 45.0, 20.0),
                                       Eigen::Vector3d(-0.9, 1.3, 1.8));
-  TetheredStated x = x0;
-  IntegrateRk4(system, 0.0, kDuration, kStep, &x);
-  const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
-  const Invariants i1 = CalcInvariants(system, added, x, kDuration);
-  EXPECT_LT(Relative(i1.P_I, i0.P_I), kConservationRelative);
-  EXPECT_LT(Relative(i1.L_I, i0.L_I), kConservationRelative);
+  const TetheredStated x = ExpectImpulsesKept(system, added, x0);
   // Not trivial: the apparent mass grew by O(1), so the velocity changed by O(1).
   EXPECT_GT((x.segment<3>(Idx::kVpx) - x0.segment<3>(Idx::kVpx)).norm(),
             0.3 * x0.segment<3>(Idx::kVpx).norm());
@@ -186,11 +174,7 @@ TEST(AddedMassCoupling, ZeroCouplingIsTheDiagonalForm) {
   diagonal.transverse_mass = coupled.transverse_mass;
   diagonal.transverse_inertia = coupled.transverse_inertia;
   const CoupledSystem a = LoneDecelerator(coupled);
-  const TetheredSystemParameters p = a.parameters();
-  LinearTetherLaw law = bench::TetheredPairTether();
-  law.rest_length = 1e6;
-  const TetheredSystem<LinearTetherLaw, NoExternalLoads, ConstantApparentMass> b(
-      p, law, NoExternalLoads{}, diagonal);
+  const auto b = LoneDecelerator(diagonal);
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()));
   const TetheredStated x = StateWith(q_IP, Eigen::Vector3d(50, 10, -20), Eigen::Vector3d(1, -2, 0.5));
   TetheredStated da, db;

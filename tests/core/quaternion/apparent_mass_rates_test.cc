@@ -12,7 +12,7 @@
 
 #include "core/numerics/integrators.h"
 #include "core/quaternion/tethered_system.h"
-#include "tests/benchmarks/tethered_pair_case.h"
+#include "tests/core/quaternion/lone_decelerator.h"
 
 namespace drogue::core {
 namespace {
@@ -49,24 +49,11 @@ constexpr double kStep = 1e-3;
 /// Relative tolerance of the closed forms: the RK4 error above with margin.
 constexpr double kClosedFormRelative = 1e-9;
 
-GrowingSystem LoneDecelerator(const LinearlyGrowingApparentMass& added) {
-  TetheredSystemParameters p = bench::TetheredPairParameters();
-  p.g_I = Eigen::Vector3d::Zero();
-  LinearTetherLaw law = bench::TetheredPairTether();
-  law.rest_length = 1e6;  // never taut
-  return GrowingSystem(p, law, NoExternalLoads{}, added);
-}
+using test::LoneDecelerator;
 
-/// The pair's initial state with the decelerator at attitude q_IP, velocity v_P (its axes) and
-/// rates w_IP_P; the forebody is far away and irrelevant.
 TetheredStated StateWith(const Eigen::Quaterniond& q_IP, const Eigen::Vector3d& v_P,
                          const Eigen::Vector3d& w_IP_P) {
-  TetheredStated x = bench::TetheredPairInitialState();
-  x.segment<3>(Idx::kVpx) = q_IP.toRotationMatrix() * v_P;
-  x(Idx::kQp0) = q_IP.w();
-  x.segment<3>(Idx::kQp0 + 1) = q_IP.vec();
-  x.segment<3>(Idx::kWpx) = w_IP_P;
-  return x;
+  return test::LoneDeceleratorState(q_IP, v_P, w_IP_P);
 }
 
 /// v along body axis `axis` (0 axial, 1 transverse) under that axis's growing mass.
