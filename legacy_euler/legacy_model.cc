@@ -9,7 +9,20 @@
 namespace drogue::legacy_euler {
 
 LegacyModel MakeLegacyModel(const core::Case& c, const LegacyOptions& o) {
+  if (c.bodies.forebody) {
+    throw core::InputError(
+        "forebody.mass: the forebody is given directly; the legacy (1974) formulation reads it "
+        "from WT, IXB … XBAR … A, B, C (items z, aa, cc): run this case with --model quaternion");
+  }
+  if (c.bodies.decelerator) {
+    throw core::InputError(
+        "decelerator.mass: the decelerator is given directly; the legacy (1974) formulation "
+        "has a 5-degree-of-freedom decelerator (no roll, attachment on its axis, inertia from "
+        "canopy data LS, DP, WTC, WTL): run this case with --model quaternion");
+  }
+  core::ValidateGravity(c.gravity, "environment: ");
   LegacyModel m;
+  m.gravity = c.gravity;
   m.options = o;
   m.trig.single_precision = o.single_precision_trig;
   m.control = c.control;

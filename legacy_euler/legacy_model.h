@@ -58,10 +58,16 @@ struct LegacyModel {
   double tether_rest_length = 0;  ///< [m] (1974: LTO) below it PULAN is listed as 180°
   bool added_mass = false;        ///< OPAM = 1: the decelerator's added-mass equations
   LegacyState initial;            ///< the state at T0 (InitialLegacyState)
+  core::GravityData gravity;      ///< the case's gravity law (the 1974 inverse-square default)
 };
 
 /// Builds the model of a case: masses as the listing (M = WT/GO), tables, inflation, added
-/// mass, tether law, DT1 and the initial state. Throws core::InputError.
+/// mass, tether law, gravity, DT1 and the initial state. Throws core::InputError, also for a
+/// case with a body given directly (Case::bodies): the 1974 equations hold only the
+/// parametrized bodies (the decelerator with 5 degrees of freedom, no roll, its inertia from
+/// canopy data; the forebody from WT, IXB … about O), so such a case is refused, naming the
+/// key, rather than mapped (a direct forebody could be, but one formulation of a pair could
+/// then not be compared with the other on the same case).
 LegacyModel MakeLegacyModel(const core::Case& c, const LegacyOptions& options);
 
 /// Confluence distance AP [m] of the model (0 without decelerator).

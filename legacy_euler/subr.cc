@@ -9,6 +9,7 @@
 #include "core/models/atmosphere.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
+#include "core/models/gravity.h"
 #include "core/output/load_columns.h"
 #include "core/models/parachute_inflation.h"
 #include "core/models/tether_spring.h"
@@ -27,7 +28,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   const double z = y.q[q::kZ];
 
   // Gravity and the 1962 atmosphere at the forebody's altitude (DENS(Z), used for both).
-  const double g = core::CalcGravity(z);
+  const double g = core::CalcGravity(m.gravity, z);
   const core::AtmosphereSample<double> atm = core::CalcAtmosphere1962(z);
   const Vector3 v_I(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]);
   const Vector3 vp_I(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]);

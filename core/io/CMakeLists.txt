@@ -11,8 +11,11 @@ add_library(drogue_io
   sweep_spec.cc
   input_echo.cc
   text_report.cc
+  toml_bodies.cc
   toml_case.cc
+  toml_gravity.cc
   toml_screen.cc
+  toml_table.cc
   trajectory_csv.cc
 )
 add_library(drogue::io ALIAS drogue_io)

@@ -612,6 +612,19 @@ bool SameTables(const Case& a, const Case& b) {
 
 void CheckDeckable(const Case& c, std::size_t index) {
   const std::string which = "deck writer: case " + std::to_string(index + 1) + " (" + c.title + ")";
+  if (c.bodies.forebody) {
+    throw InputError(which + " gives the forebody directly (forebody.mass, inertia, cg, attachment); "
+                             "a deck describes it by WT, IXB … XBAR … A, B, C (items z, aa, cc)");
+  }
+  if (c.bodies.decelerator) {
+    throw InputError(which + " gives the decelerator directly (decelerator.mass, inertia, attachment, "
+                             "drag_area); a deck describes it by its canopy and lines (items ee–kk)");
+  }
+  if (c.gravity.law != GravityData::Law::kInverseSquare) {
+    throw InputError(which + " has environment.gravity = \"" +
+                     (c.gravity.law == GravityData::Law::kConstant ? "constant" : "table") +
+                     "\"; a deck always has the 1974 inverse-square gravity");
+  }
   if (!c.decelerator) throw InputError(which + " has no decelerator; a deck always describes one");
   if (!c.forebody_aero) throw InputError(which + " has no forebody aerodynamic tables; a deck always has them");
   if (!c.decelerator->aero) throw InputError(which + " has no decelerator aerodynamic tables; a deck always has them");

@@ -15,7 +15,10 @@
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
 #include "core/io/input_file.h"
+#include "core/io/toml_bodies.h"
+#include "core/io/toml_gravity.h"
 #include "core/io/toml_screen.h"
+#include "core/io/toml_table.h"
 
 namespace drogue::core::io {
 namespace {
@@ -27,164 +30,8 @@ using units::UnitSystem;
 constexpr std::size_t kLoadStrainEntries = 8;   // PS, PT, EPL, EPT
 constexpr std::size_t kInflationNodes = 16;     // TTIP(16), SSP(16)
 constexpr double kLsclCoefficient = 0.10176;    // listing LSCLO = SQRT(LS*LS − .10176*DP*DP)
-constexpr int kWrittenDigits = 15;              // hides the ~1e-16 noise of SI round trips
 
-/// A TOML basic string: quotes, backslashes and control characters escaped, so that any
-/// title reads back as written (other characters are UTF-8, which TOML allows as is).
-std::string Quote(std::string_view s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    const auto byte = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04X", static_cast<unsigned>(byte));
-      out += escaped;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
 
-/// Input text as a message quotes it: a short printable excerpt in double quotes.
-std::string QuotedExcerpt(std::string_view s) { return "\"" + Excerpt(s) + "\""; }
-
-/// A TOML node as messages show it.
-std::string Show(const toml::node& node) {
-  if (const auto* s = node.as_string()) return QuotedExcerpt((s->get()));
-  if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) return FormatNumber(f->get());
-  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
-  if (node.is_array()) return "an array";
-  if (node.is_table()) return "a table";
-  return "a date/time";
-}
-
-/// Builds and throws the messages; knows the file name and the CSV base directory.
-class Context {
- public:
-  Context(std::string source, std::string base_dir, bool allow_any_table_path)
-      : source_(std::move(source)),
-        base_dir_(std::move(base_dir)),
-        allow_any_table_path_(allow_any_table_path) {}
-  [[noreturn]] void Fail(const std::string& key, const std::string& what,
-                         const toml::node* node = nullptr) const {
-    // "key[2] has …", "key: file …" attach to the key; anything else follows a blank.
-    const bool attached = !what.empty() && (what.front() == '[' || what.front() == ':');
-    std::string message = (source_.empty() ? "" : source_ + ": ") + key + (attached || what.empty() ? "" : " ") + what;
-    if (node != nullptr && node->source().begin.line > 0) {
-      message += " (line " + std::to_string(node->source().begin.line) + ")";
-    }
-    throw InputError(message);
-  }
-  const std::string& base_dir() const { return base_dir_; }
-  bool allow_any_table_path() const { return allow_any_table_path_; }
-
- private:
-  std::string source_;
-  std::string base_dir_;
-  bool allow_any_table_path_;
-};
-
-/// One TOML table: typed getters that mark keys used, and a final check for unknown keys.
-class Table {
- public:
-  Table(const toml::table* table, std::string path, const Context& context)
-      : table_(table), path_(std::move(path)), context_(context) {}
-
-  bool present() const { return table_ != nullptr; }
-  const std::string& path() const { return path_; }
-  std::string Key(std::string_view key) const {
-    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-  }
-  bool Has(std::string_view key) const { return table_ != nullptr && table_->contains(key); }
-
-  const toml::node* Get(std::string_view key) {
-    used_.insert(std::string(key));
-    return table_ == nullptr ? nullptr : table_->get(key);
-  }
-  const toml::node& Require(std::string_view key) {
-    const toml::node* node = Get(key);
-    if (node == nullptr) context_.Fail(Key(key), "is missing" + Where());
-    return *node;
-  }
-  [[noreturn]] void Fail(std::string_view key, const std::string& what, const toml::node* node) const {
-    context_.Fail(Key(key), what, node);
-  }
-
-  double ToNumber(std::string_view key, const toml::node& node) const {
-    double v = 0;
-    if (const auto* i = node.as_integer()) v = static_cast<double>(i->get());
-    else if (const auto* f = node.as_floating_point()) v = f->get();
-    else Fail(key, "= " + Show(node) + " is not a number", &node);
-    if (!std::isfinite(v)) Fail(key, "= " + Show(node) + " is not a finite number", &node);
-    if (const std::string why = CheckMagnitude(v); !why.empty()) Fail(key, "= " + Show(node) + " " + why, &node);
-    return v;
-  }
-  double Number(std::string_view key) { return ToNumber(key, Require(key)); }
-
-  bool Bool(std::string_view key, std::optional<bool> fallback) {
-    const toml::node* node = fallback ? Get(key) : &Require(key);
-    if (node == nullptr) return *fallback;
-    if (const auto* b = node->as_boolean()) return b->get();
-    // 0/1 as in a deck
-    if (node->is_integer() || node->is_floating_point()) {
-      const double v = ToNumber(key, *node);
-      if (v == 0.0 || v == 1.0) return v == 1.0;
-    }
-    Fail(key, "= " + Show(*node) + " must be true or false (or 0 or 1)", node);
-  }
-
-  std::string String(std::string_view key) {
-    const toml::node& node = Require(key);
-    if (const auto* s = node.as_string()) return s->get();
-    Fail(key, "= " + Show(node) + " must be a string", &node);
-  }
-
-  std::vector<double> Numbers(std::string_view key, const toml::node& node) const {
-    const toml::array* array = node.as_array();
-    if (array == nullptr) Fail(key, "= " + Show(node) + " must be an array of numbers", &node);
-    std::vector<double> out;
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      out.push_back(ToNumber(std::string(key) + "[" + std::to_string(i + 1) + "]", (*array)[i]));
-    }
-    return out;
-  }
-  std::vector<double> Numbers(std::string_view key) { return Numbers(key, Require(key)); }
-
-  /// A key that an option switches off must not be given.
-  void Forbid(std::string_view key, const std::string& reason) {
-    if (const toml::node* node = Get(key)) Fail(key, "is not used " + reason, node);
-  }
-
-  Table Sub(std::string_view key) {
-    const toml::node* node = Get(key);
-    if (node == nullptr) return Table(nullptr, Key(key), context_);
-    if (!node->is_table()) Fail(key, "must be a table, not " + Show(*node), node);
-    return Table(node->as_table(), Key(key), context_);
-  }
-
-  /// Unknown keys are errors (typos).
-  void Finish() const {
-    if (table_ == nullptr) return;
-    for (auto&& [key, node] : *table_) {
-      if (used_.count(std::string(key.str())) == 0) {
-        Fail(key.str(), "is not a known key" + Where(), &node);
-      }
-    }
-  }
-  const Context& context() const { return context_; }
-
- private:
-  std::string Where() const { return path_.empty() ? "" : " in [" + path_ + "]"; }
-  const toml::table* table_;
-  std::string path_;
-  const Context& context_;
-  std::set<std::string> used_;
-};
 
 /// Reads a scalar quantity of the field table into `c` (boundary units), with its check.
 enum class Need { kRequired, kOptional, kForbidden };
@@ -221,48 +68,6 @@ std::vector<double> Axis(Table& t, std::string_view key) {
   return v;
 }
 
-/// Rows of numbers from a CSV file (blank and '#' lines skipped).
-std::vector<std::vector<double>> ReadCsv(const Table& t, std::string_view key, const toml::node& node,
-                                         const std::string& relative, std::vector<int>* line_numbers) {
-  std::string path;
-  const std::string refused =
-      ResolveTablePath(t.context().base_dir(), relative, t.context().allow_any_table_path(), &path);
-  if (!refused.empty()) t.Fail(key, "= " + QuotedExcerpt((relative)) + ": refused: " + refused, &node);
-  std::string text_of_file;
-  try {
-    text_of_file = ReadInputFile(path, "the table file");
-  } catch (const InputError& e) {
-    t.Fail(key, "= " + QuotedExcerpt((relative)) + ": " + e.what(), &node);
-  }
-  std::istringstream in(text_of_file);
-  std::vector<std::vector<double>> rows;
-  int line_number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::vector<double> row;
-    std::stringstream cells(line);
-    std::size_t column = 0;
-    for (std::string cell; std::getline(cells, cell, ',');) {
-      ++column;
-      const std::size_t b = cell.find_first_not_of(" \t");
-      const std::size_t e = cell.find_last_not_of(" \t");
-      const std::string text = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
-      double v = 0;
-      const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) {
-        t.Fail(key, ": " + Excerpt(relative) + " line " + std::to_string(line_number) + ", column " +
-                        std::to_string(column) + ": '" + Excerpt(text) + "' is not a finite number", &node);
-      }
-      row.push_back(v);
-    }
-    rows.push_back(std::move(row));
-    line_numbers->push_back(line_number);
-  }
-  return rows;
-}
 
 /// A table of `n_rows` rows of `n_cols` values, inline (array of arrays, or for a 3-D table
 /// array of blocks of rows) or from CSV; returned row-major.
@@ -414,7 +219,13 @@ void ReadLoadStrain(Table& t, std::string_view load_key, std::array<double, 8>& 
 void ReadTether(Table& t, Case& c) {
   TetherData& tether = c.decelerator->tether;
   ReadScalar(t, "LTO", c, Need::kRequired);
-  ReadScalar(t, "DLTO", c, Need::kRequired);
+  const bool direct = c.bodies.decelerator.has_value();
+  const std::string direct_reason = "with a decelerator given directly (its initial state places it)";
+  ReadScalar(t, "DLTO", c, direct ? Need::kForbidden : Need::kRequired, direct_reason);
+  if (direct && !(t.Has("KS") && t.Has("CS"))) {
+    t.Fail(t.Has("KS") ? "CS" : "KS", "is missing: a decelerator given directly needs the constant tether (KS, CS)",
+           nullptr);
+  }
   if (t.Has("KS") || t.Has("CS")) {
     const std::string reason = "with a constant tether (KS, CS)";
     TetherData::Constant k;
@@ -469,6 +280,16 @@ void ReadInflation(Table& t, Case& c) {
 
 void ReadDecelerator(Table& d, Table& tether, Table& inflation, Case& c) {
   Case::Decelerator& dec = c.decelerator.emplace();
+  if (GivesBodyDirectly(d)) {
+    ReadDirectDecelerator(d, c);
+    d.Finish();
+    if (!tether.present()) tether.context().Fail("tether", "is missing (a case with a [decelerator] needs a [tether])");
+    ReadTether(tether, c);
+    if (inflation.present()) {
+      inflation.context().Fail("inflation", "is given but the decelerator is given directly (constant drag_area or none)");
+    }
+    return;
+  }
   dec.body.added_mass = d.Bool("OPAM", std::nullopt);
   ReadSectionScalars(d, Section::kDecelerator, c, {});
   RequireWhole(d, "NS", dec.body.ns);
@@ -537,26 +358,40 @@ Case ParseTable(const toml::table& root, const Context& context) {
 
   Table forebody = top.Sub("forebody");
   if (!forebody.present()) context.Fail("forebody", "is missing (every case has a forebody)");
-  ReadSectionScalars(forebody, Section::kForebody, c, {});
-  const auto& fb = c.forebody;
-  const std::pair<const char*, double> offsets[] = {
-      {"XBAR", fb.p_BoBcm_B[0]}, {"YBAR", fb.p_BoBcm_B[1]}, {"ZBAR", fb.p_BoBcm_B[2]},
-      {"IXYB", fb.ixyb},         {"IXZB", fb.ixzb},         {"IYZB", fb.iyzb}};
-  const bool any_offset = std::any_of(std::begin(offsets), std::end(offsets),
-                                      [](const auto& o) { return o.second != 0.0; });
-  c.forebody.general = forebody.Bool("OPOS", any_offset);
-  if (!c.forebody.general) {
-    for (const auto& [name, value] : offsets) {
-      if (value != 0.0) {
-        forebody.Fail("OPOS", "= false but " + std::string(name) + " = " + FormatNumber(value) +
-                                  "; the simplified equations need zero c.g. offsets and products of inertia",
-                      forebody.Get("OPOS"));
+  Table environment = top.Sub("environment");
+  ReadGravity(environment, c);
+  environment.Finish();
+  if (GivesBodyDirectly(forebody)) {
+    ReadDirectForebody(forebody, top.Has("decelerator"), c);
+    // S and D: the aerodynamic reference, needed only by [forebody.aero].
+    const Need reference = forebody.Has("aero") ? Need::kRequired : Need::kOptional;
+    ReadScalar(forebody, "S", c, reference);
+    ReadScalar(forebody, "D", c, reference);
+    Table aero = forebody.Sub("aero");
+    if (aero.present()) ReadForebodyAero(aero, c);
+    forebody.Finish();
+  } else {
+    ReadSectionScalars(forebody, Section::kForebody, c, {});
+    const auto& fb = c.forebody;
+    const std::pair<const char*, double> offsets[] = {
+        {"XBAR", fb.p_BoBcm_B[0]}, {"YBAR", fb.p_BoBcm_B[1]}, {"ZBAR", fb.p_BoBcm_B[2]},
+        {"IXYB", fb.ixyb},         {"IXZB", fb.ixzb},         {"IYZB", fb.iyzb}};
+    const bool any_offset = std::any_of(std::begin(offsets), std::end(offsets),
+                                        [](const auto& o) { return o.second != 0.0; });
+    c.forebody.general = forebody.Bool("OPOS", any_offset);
+    if (!c.forebody.general) {
+      for (const auto& [name, value] : offsets) {
+        if (value != 0.0) {
+          forebody.Fail("OPOS", "= false but " + std::string(name) + " = " + FormatNumber(value) +
+                                    "; the simplified equations need zero c.g. offsets and products of inertia",
+                        forebody.Get("OPOS"));
+        }
       }
     }
+    Table aero = forebody.Sub("aero");
+    if (aero.present()) ReadForebodyAero(aero, c);
+    forebody.Finish();
   }
-  Table aero = forebody.Sub("aero");
-  if (aero.present()) ReadForebodyAero(aero, c);
-  forebody.Finish();
 
   Table decelerator = top.Sub("decelerator");
   Table tether = top.Sub("tether");
@@ -573,13 +408,26 @@ Case ParseTable(const toml::table& root, const Context& context) {
   if (!control.present()) context.Fail("control", "is missing");
   ReadControl(control, c);
 
+  if (c.control.automatic_step && (c.bodies.forebody || c.bodies.decelerator)) {
+    control.Fail("OPDT", "= true needs the 1974 items of both bodies (WT, LS, WTC, WTL); a body is given directly",
+                 control.Get("OPDT"));
+  }
+
+  // Each body given directly has its own initial table; [initial] holds the others'.
+  const bool forebody_in_initial = !c.bodies.forebody;
+  const bool decelerator_in_initial = c.decelerator && !c.bodies.decelerator;
   Table initial = top.Sub("initial");
-  if (!initial.present()) context.Fail("initial", "is missing");
-  ReadSectionScalars(initial, Section::kInitial, c, {});
+  if (!initial.present() && (forebody_in_initial || decelerator_in_initial)) context.Fail("initial", "is missing");
+  for (const ScalarField& f : ScalarFields()) {
+    if (f.section != Section::kInitial) continue;
+    ReadScalar(initial, f.name, c, forebody_in_initial ? Need::kRequired : Need::kForbidden,
+               "with the forebody given directly (see [forebody.initial])");
+  }
   for (const ScalarField& f : ScalarFields()) {
     if (f.section != Section::kInitialDecel) continue;
-    ReadScalar(initial, f.name, c, c.decelerator ? Need::kRequired : Need::kForbidden,
-               "without a [decelerator]");
+    ReadScalar(initial, f.name, c, decelerator_in_initial ? Need::kRequired : Need::kForbidden,
+               c.decelerator ? "with the decelerator given directly (see [decelerator.initial])"
+                             : "without a [decelerator]");
   }
   initial.Finish();
   top.Finish();
@@ -589,20 +437,6 @@ Case ParseTable(const toml::table& root, const Context& context) {
 
 // ---- writing ---------------------------------------------------------------------------
 
-std::string Num(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", kWrittenDigits, v);
-  std::string s = buffer;
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
-std::string NumList(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v[i]);
-  return s + "]";
-}
-
 class Writer {
  public:
   explicit Writer(Case c, const TomlWriteOptions& options) : c_(std::move(c)), options_(options) {}
@@ -611,7 +445,7 @@ class Writer {
   void Header(std::string_view name) { out_ << '\n' << '[' << name << "]\n"; }
   void Scalar(std::string_view name) {
     const ScalarField& f = *FindScalarField(name);
-    out_ << name << " = " << Num(*f.ref(c_));
+    out_ << name << " = " << TomlNumber(*f.ref(c_));
     const std::string_view unit = units::UnitSymbol(f.dimension, c_.units);
     if (!unit.empty()) out_ << "  # [" << unit << "]";
     out_ << '\n';
@@ -623,7 +457,7 @@ class Writer {
   }
   void Bool(std::string_view name, bool v) { out_ << name << " = " << (v ? "true" : "false") << '\n'; }
   void Array(std::string_view name, const std::vector<double>& v, std::string_view unit = "") {
-    out_ << name << " = " << NumList(v);
+    out_ << name << " = " << TomlNumbers(v);
     if (!unit.empty()) out_ << "  # [" << unit << "]";
     out_ << '\n';
   }
@@ -636,23 +470,23 @@ class Writer {
           << alpha_name << " j (" << t.alpha.size() << " values)\n";
       for (std::size_t k = 0; k < t.mach.size(); ++k) {
         for (std::size_t i = 0; i < t.roll.size(); ++i) {
-          csv << "# " << mach_name << " = " << Num(t.mach[k]) << ", " << roll_name << " = " << Num(t.roll[i]) << "\n";
-          for (std::size_t j = 0; j < t.alpha.size(); ++j) csv << (j ? "," : "") << Num(t.at(i, j, k));
+          csv << "# " << mach_name << " = " << TomlNumber(t.mach[k]) << ", " << roll_name << " = " << TomlNumber(t.roll[i]) << "\n";
+          for (std::size_t j = 0; j < t.alpha.size(); ++j) csv << (j ? "," : "") << TomlNumber(t.at(i, j, k));
           csv << '\n';
         }
       }
       const std::string path = options_.table_dir + "/" + options_.table_prefix + std::string(name) + ".csv";
       csv_.push_back({path, csv.str()});
-      out_ << name << " = " << Quote(path) << '\n';
+      out_ << name << " = " << TomlQuote(path) << '\n';
       return;
     }
     out_ << name << " = [  # [" << mach_name << "][" << roll_name << "][" << alpha_name << "]\n";
     for (std::size_t k = 0; k < t.mach.size(); ++k) {
-      out_ << "  [  # " << mach_name << " = " << Num(t.mach[k]) << '\n';
+      out_ << "  [  # " << mach_name << " = " << TomlNumber(t.mach[k]) << '\n';
       for (std::size_t i = 0; i < t.roll.size(); ++i) {
         std::vector<double> row;
         for (std::size_t j = 0; j < t.alpha.size(); ++j) row.push_back(t.at(i, j, k));
-        out_ << "    " << NumList(row) << ",\n";
+        out_ << "    " << TomlNumbers(row) << ",\n";
       }
       out_ << "  ],\n";
     }
@@ -664,7 +498,7 @@ class Writer {
     for (std::size_t j = 0; j < t.alpha.size(); ++j) {
       std::vector<double> row;
       for (std::size_t i = 0; i < t.mach.size(); ++i) row.push_back(t.at(i, j));
-      out_ << "  " << NumList(row) << ",\n";
+      out_ << "  " << TomlNumbers(row) << ",\n";
     }
     out_ << "]\n";
   }
@@ -672,14 +506,29 @@ class Writer {
   TomlOutput Write() {
     Case& c = c_;
     Line("# drogue case (NASA-CR-120261 input items a-nn under their 1974 names)");
-    Line("title = " + Quote(c.title));
+    Line("title = " + TomlQuote(c.title));
     Line(std::string("units = ") + (c.units == UnitSystem::kMetric ? "\"metric\"" : "\"english\""));
     Bool("OPPRIN", c.print_tables);
     Bool("OPPLOT", c.plot);
+    std::string gravity_csv;
+    const std::string gravity = WriteGravityLines(c, &gravity_csv);
+    if (!gravity.empty()) {
+      Header("environment");
+      out_ << gravity;
+      if (!gravity_csv.empty()) csv_.push_back({c.gravity.table_file, gravity_csv});
+    }
 
     Header("forebody");
-    Scalars(Section::kForebody);
-    Bool("OPOS", c.forebody.general);
+    if (c.bodies.forebody) {
+      out_ << WriteDirectBodyLines(*c.bodies.forebody, true, c.units);
+      if (c.forebody_aero) {
+        Scalar("S");
+        Scalar("D");
+      }
+    } else {
+      Scalars(Section::kForebody);
+      Bool("OPOS", c.forebody.general);
+    }
     if (c.forebody_aero) {
       const ForebodyAeroData& a = *c.forebody_aero;
       Header("forebody.aero");
@@ -712,7 +561,26 @@ class Writer {
         Table3Value("CCLNR", a.clnr_table, "PPHIDE", "AALPDE", "AAMD");
       }
     }
-    if (c.decelerator) {
+    if (c.bodies.forebody) {
+      Header("forebody.initial");
+      out_ << WriteBodyInitialLines(c.bodies.forebody->initial, c.units);
+    }
+    if (c.bodies.decelerator) {
+      const TetherData::Constant& k = c.decelerator->tether.constant.value();
+      Header("decelerator");
+      out_ << WriteDirectBodyLines(*c.bodies.decelerator, false, c.units);
+      if (c.bodies.decelerator_drag_area) {
+        out_ << "drag_area = "
+             << TomlNumber(*c.bodies.decelerator_drag_area / units::ToSiFactor(Dimension::kArea, c.units))
+             << "  # [" << units::UnitSymbol(Dimension::kArea, c.units) << "]\n";
+      }
+      Header("decelerator.initial");
+      out_ << WriteBodyInitialLines(c.bodies.decelerator->initial, c.units);
+      Header("tether");
+      Scalar("LTO");
+      Scalar("NT");
+      ConstantTether(k);
+    } else if (c.decelerator) {
       const Case::Decelerator& d = *c.decelerator;
       Header("decelerator");
       Bool("OPAM", d.body.added_mass);
@@ -730,10 +598,7 @@ class Writer {
       Scalar("DLTO");
       Scalar("NT");
       if (d.tether.constant) {
-        out_ << "KS = " << Num(d.tether.constant->stiffness) << "  # ["
-             << units::UnitSymbol(Dimension::kStiffness, c.units) << "]\n";
-        out_ << "CS = " << Num(d.tether.constant->damping) << "  # ["
-             << units::UnitSymbol(Dimension::kDamping, c.units) << "]\n";
+        ConstantTether(*d.tether.constant);
       } else {
         Scalar("CCRIT");
         const std::string_view force = units::UnitSymbol(Dimension::kForce, c.units);
@@ -761,10 +626,20 @@ class Writer {
     } else {
       Scalars(Section::kControl, {"GLOAD", "FSULT", "AERATO"});
     }
-    Header("initial");
-    Scalars(Section::kInitial);
-    if (c.decelerator) Scalars(Section::kInitialDecel);
+    const bool forebody_initial = !c.bodies.forebody;
+    const bool decelerator_initial = c.decelerator && !c.bodies.decelerator;
+    if (forebody_initial || decelerator_initial) Header("initial");
+    if (forebody_initial) Scalars(Section::kInitial);
+    if (decelerator_initial) Scalars(Section::kInitialDecel);
     return {out_.str(), csv_};
+  }
+
+  /// KS and CS of the constant tether (boundary units: ConvertCase converted them).
+  void ConstantTether(const TetherData::Constant& k) {
+    out_ << "KS = " << TomlNumber(k.stiffness) << "  # ["
+         << units::UnitSymbol(Dimension::kStiffness, c_.units) << "]\n";
+    out_ << "CS = " << TomlNumber(k.damping) << "  # ["
+         << units::UnitSymbol(Dimension::kDamping, c_.units) << "]\n";
   }
 
  private:

@@ -6,6 +6,7 @@ add_library(drogue_models
   atmosphere.cc
   automatic_step.cc
   case_models.cc
+  gravity.cc
   parachute_inflation.cc
   tether_spring.cc
   units.cc

@@ -3,7 +3,7 @@
 /// The Case: one validated simulation case, in SI units and radians, as both formulations
 /// read it. It holds exactly what a 1974 card deck (items a–nn of NASA-CR-120261 Ch. III §2)
 /// can say, plus what only a TOML case can say (no decelerator, no aerodynamic tables, a
-/// constant-stiffness tether). Readers (core/io/) build it; nothing mutates it during a run.
+/// constant-stiffness tether, bodies given directly, a gravity choice). Readers (core/io/) build it; nothing mutates it during a run.
 ///
 /// Field comments give the SI unit and the 1974 name. Angles are radians here; decks and TOML
 /// files carry degrees, converted at the boundary (core/models/units.h).
@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/models/case_bodies.h"
+#include "core/models/gravity.h"
 #include "core/models/units.h"
 
 namespace drogue::core {
@@ -158,6 +160,11 @@ struct Case {
   std::optional<Decelerator> decelerator;
   RunControl control;
   InitialState initial;
+  /// TOML only: bodies given directly (core/models/case_bodies.h); the 1974 items of a
+  /// directly given body are unused.
+  DirectBodies bodies;
+  /// TOML only ([environment] gravity): the listing's inverse-square law by default.
+  GravityData gravity;
 };
 
 /// Standard gravity at the surface as the listing sets it (GO = 32.17 ft/s²).

@@ -18,11 +18,32 @@ Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
   return Eigen::Vector3d(a[0], a[1], a[2]);
 }
 
+Eigen::Matrix3d ToMatrix(const std::array<std::array<double, 3>, 3>& a) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+  }
+  return m;
+}
+
+/// A forebody given directly: its mass properties as given (the reader checked them).
+void SetDirectForebody(const DirectBodyData& b, QuaternionModel* m) {
+  m->forebody_mass = b.mass;
+  m->p_BoBcm_B = ToVector(b.p_BoBcm_B);
+  m->p_BoBt_B = ToVector(b.p_BoBt_B);
+  m->I_Bcm_B = ToMatrix(b.I_Bcm_B);
+}
+
 }  // namespace
 
 QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   QuaternionModel m;
+  ValidateGravity(c.gravity, "environment: ");
+  m.gravity = c.gravity;
   const ForebodyData& fb = c.forebody;
+  if (c.bodies.forebody) {
+    SetDirectForebody(*c.bodies.forebody, &m);
+  } else {
   m.forebody_mass = fb.weight / kListingG0;
   if (!(m.forebody_mass > 0)) {
     throw InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
@@ -40,6 +61,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
     throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) is "
                      "not positive definite");
   }
+  }
   if (c.forebody_aero) {
     m.f_tables = MakeForebodyAeroTables(*c.forebody_aero);
     m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
@@ -47,7 +69,20 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   m.mass_rates = o.mass_rates;
   m.decelerator_damping = o.decelerator_damping;
   m.added_mass_terms = o.added_mass_terms;
-  if (c.decelerator) {
+  if (c.decelerator && c.bodies.decelerator) {
+    m.has_decelerator = true;
+    const DirectBodyData& b = *c.bodies.decelerator;
+    DirectDeceleratorModel& d = m.direct_decelerator.emplace();
+    d.mass = b.mass;
+    d.I_Po_P = ToMatrix(b.I_Bcm_B);
+    d.p_PoPc_P = ToVector(b.p_BoBt_B);
+    d.drag_area = c.bodies.decelerator_drag_area.value_or(0.0);
+    m.mass_model.real_mass = b.mass;  // the rows' decelerator weight
+    if (!c.decelerator->tether.constant) {
+      throw InputError("tether: a decelerator given directly needs the constant tether (KS, CS)");
+    }
+    m.tether_lin = MakeLinearTetherParams(c);
+  } else if (c.decelerator) {
     m.has_decelerator = true;
     m.inflation = MakeInflationParams(c);
     m.mass_model = MakeDeceleratorMassModel(MakeDeceleratorMassParams(c));
@@ -81,6 +116,18 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   m.initial_state = MakeInitialState(c, m);
   m.initial_euler = {c.initial.psi, c.initial.theta, c.initial.phi};
   m.initial_decelerator_angles = {c.initial.psi_p, c.initial.theta_p};
+  // A body given directly: the first row's branch is its initial attitude's (or its
+  // given Euler angles).
+  if (c.bodies.forebody) {
+    const BodyInitialData& in = c.bodies.forebody->initial;
+    const auto fb0 = UnpackRigidBody<double>(m.initial_state, TetheredStateIndex::kForebody);
+    m.initial_euler = in.euler ? EulerAngles1974{(*in.euler)[0], (*in.euler)[1], (*in.euler)[2]}
+                               : ExtractEulerAngles1974(fb0.R_IB.transpose());
+  }
+  if (c.bodies.decelerator) {
+    const auto dc0 = UnpackRigidBody<double>(m.initial_state, TetheredStateIndex::kDecelerator);
+    m.initial_decelerator_angles = ExtractDeceleratorAngles1974(Eigen::Vector3d(dc0.R_IB.col(0)));
+  }
   return m;
 }
 
@@ -107,11 +154,49 @@ void WriteBody(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::
   x->segment<3>(offset + Idx::kWx) = w_B;
 }
 
+/// A body given directly: its own initial state, the quaternion as given (normalized).
+void WriteDirectBody(const BodyInitialData& in, int offset, Eigen::VectorXd* x) {
+  using Idx = RigidBodyStateIndex;
+  x->segment<3>(offset + Idx::kPx) = ToVector(in.p_IBcm_I);
+  x->segment<3>(offset + Idx::kVx) = ToVector(in.v_IBcm_I);
+  for (int i = 0; i < 4; ++i) (*x)(offset + Idx::kQ0 + i) = in.q_IB[static_cast<std::size_t>(i)];
+  x->segment<3>(offset + Idx::kWx) = ToVector(in.w_IB_B);
+}
+
+/// The 1974 decelerator's initial state from the tether attachment Bt (eq. 15–17 and the
+/// listing's XP = X + A·CC(1,1) … − (LTO + DLTO + AP)·CCP(1,1)).
+void PlaceDecelerator1974(const Case& c, const QuaternionModel& m, const Eigen::Vector3d& p_IBt_I,
+                          Eigen::VectorXd* x_out) {
+  const core::InitialState& ic = c.initial;
+  const EulerSinesP1974<double> sp = SinesOfP1974(ic.psi_p, ic.theta_p);
+  const Eigen::Matrix3d Cp = CalcCp(sp);  // [Cp] of eq. (6): R_PI
+  const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
+                       m.mass_model.confluence_distance;
+  const Eigen::Vector3d p_IPo_I = p_IBt_I - reach * Cp.row(0).transpose();
+  const Eigen::Vector3d v_IPo_I(ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p),
+                                ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p),
+                                ic.vp * std::sin(ic.gam_p));
+  // No roll of its own at the start (eq. 15–17).
+  const Eigen::Vector3d w_P = DeceleratorBodyRates(sp, ic.psi_p_dot, ic.theta_p_dot);
+  WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, x_out);
+}
+
 }  // namespace
 
 Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
   const core::InitialState& ic = c.initial;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m.has_decelerator ? 26 : 13);
+  if (c.bodies.forebody) WriteDirectBody(c.bodies.forebody->initial, 0, &x);
+  if (c.bodies.decelerator) {
+    WriteDirectBody(c.bodies.decelerator->initial, TetheredStateIndex::kDecelerator, &x);
+  }
+  if (c.bodies.forebody && (c.bodies.decelerator || !m.has_decelerator)) return x;
+  if (c.bodies.forebody) {
+    // A 1974 decelerator behind a direct forebody: placed from the attachment as below.
+    const auto fb = UnpackRigidBody<double>(x, TetheredStateIndex::kForebody);
+    PlaceDecelerator1974(c, m, fb.PointPosition(Eigen::Vector3d(m.p_BoBt_B - m.p_BoBcm_B)), &x);
+    return x;
+  }
   const Eigen::Matrix3d C = RotationBIFrom1974({ic.psi, ic.theta, ic.phi});
   const Eigen::Matrix3d R_IB = C.transpose();
   const Eigen::Vector3d w_B = ToVector(ic.w_IB_B);
@@ -123,23 +208,11 @@ Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
   const Eigen::Vector3d p_IBcm_I = p_IBo_I + R_IB * m.p_BoBcm_B;
   const Eigen::Vector3d v_IBcm_I = v_IBo_I + R_IB * w_B.cross(m.p_BoBcm_B);
   WriteBody(p_IBcm_I, v_IBcm_I, R_IB, w_B, 0, &x);
-  if (m.has_decelerator) {
-    const EulerSinesP1974<double> sp = SinesOfP1974(ic.psi_p, ic.theta_p);
-    const Eigen::Matrix3d Cp = CalcCp(sp);  // [Cp] of eq. (6): R_PI
-    const Eigen::Vector3d p_IBt_I = p_IBo_I + R_IB * m.p_BoBt_B;
-    const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
-                         m.mass_model.confluence_distance;
-    const Eigen::Vector3d p_IPo_I = p_IBt_I - reach * Cp.row(0).transpose();
-    const Eigen::Vector3d v_IPo_I(ic.vp * std::cos(ic.gam_p) * std::cos(ic.chi_p),
-                                  ic.vp * std::cos(ic.gam_p) * std::sin(ic.chi_p),
-                                  ic.vp * std::sin(ic.gam_p));
-    // No roll of its own at the start (eq. 15–17).
-    const Eigen::Vector3d w_P = DeceleratorBodyRates(sp, ic.psi_p_dot, ic.theta_p_dot);
-    WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, &x);
+  if (m.has_decelerator && !c.bodies.decelerator) {
+    PlaceDecelerator1974(c, m, p_IBo_I + R_IB * m.p_BoBt_B, &x);
   }
   return x;
 }
-
 
 TetheredSystemParameters MakePairParameters(const QuaternionModel& m) {
   TetheredSystemParameters p;
@@ -151,6 +224,11 @@ TetheredSystemParameters MakePairParameters(const QuaternionModel& m) {
   p.decelerator.axial_inertia = m.ixpb0;
   p.decelerator.transverse_inertia = m.iypb0;
   p.decelerator.confluence_distance = m.mass_model.confluence_distance;
+  if (m.direct_decelerator) {
+    p.decelerator.mass = m.direct_decelerator->mass;
+    p.decelerator.general = GeneralDeceleratorParameters{m.direct_decelerator->I_Po_P,
+                                                         m.direct_decelerator->p_PoPc_P};
+  }
   p.g_I = Eigen::Vector3d::Zero();  // gravity g(Z) comes through CaseLoads
   return p;
 }

@@ -30,6 +30,7 @@
 #include "core/models/aero_table.h"
 #include "core/models/atmosphere.h"
 #include "core/models/case.h"
+#include "core/models/gravity.h"
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/quaternion_options.h"
 #include "core/quaternion/quaternion_run_state.h"
@@ -48,6 +49,15 @@ constexpr double kInertiaRateTimeStep = 1e-6;
 // ---------------------------------------------------------------------------------------
 // The immutable model of a Case (Pinocchio's model): built once, shared by runs and threads.
 // ---------------------------------------------------------------------------------------
+
+/// A decelerator given directly (core/models/case_bodies.h): a general rigid body, no
+/// apparent mass, no inflation; the air and gravity at its own c.g.
+struct DirectDeceleratorModel {
+  double mass = 0;                     ///< [kg]
+  Eigen::Matrix3d I_Po_P;              ///< [kg m²] about its c.g., its axes
+  Eigen::Vector3d p_PoPc_P;            ///< [m] tether attachment from its c.g.
+  double drag_area = 0;                ///< [m²] constant CdS (0: no aerodynamic load)
+};
 
 /// Everything a quaternion run reads and never changes, built from a Case and the model
 /// options (MakeQuaternionModel).
@@ -70,6 +80,10 @@ struct QuaternionModel {
   ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
   DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
   AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
+  /// Engaged for a decelerator given directly: then inflation, mass_model (but its
+  /// real_mass), p_tables and tether_q are unused.
+  std::optional<DirectDeceleratorModel> direct_decelerator;
+  GravityData gravity;  ///< the case's gravity law (both bodies)
 
   // The case's schedule and initial state (items mm, bb…), read by RunQuaternion.
   double t0 = 0;            ///< [s] start time (1974: T0)
@@ -100,7 +114,7 @@ ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinemati
   out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
   out.altitude = fb.PointPosition(p_BcmBo_B).z();
   out.atm = CalcAtmosphere1962(out.altitude);
-  out.g = CalcGravity(out.altitude);
+  out.g = CalcGravity(m.gravity, out.altitude);
   return out;
 }
 
@@ -114,6 +128,10 @@ struct DeceleratorEnvironment {
   DeceleratorMassProperties<T> mass;
   /// [kg/m³/s] dρ/dt of the density at O (AddedMassTerms::density_rate; else 0)
   T density_rate{};
+  /// A direct decelerator only: the density and gravity at its own c.g. (the 1974 one reads
+  /// the forebody's, as the listing's single DENS(Z) call).
+  T own_density{};  ///< [kg/m³]
+  T own_g{};        ///< [m/s²]
 };
 
 /// The environment at time t [s], with the run's inflation latch `inflation`.
@@ -125,6 +143,12 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
   e.v_P = AsDecelerator(dc).v_IPo_P();
+  if (m.direct_decelerator) {
+    const T z_P = dc.p_IBcm_I.z();
+    e.own_g = CalcGravity(m.gravity, z_P);
+    if (m.direct_decelerator->drag_area > 0) e.own_density = CalcAtmosphere1962(z_P).density;
+    return e;
+  }
   e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
@@ -230,6 +254,7 @@ struct CaseApparentMass {
                        const DeceleratorEnvironment<T>& e) const {
     const QuaternionModel& m = *model;
     ApparentMass<T> a;
+    if (m.direct_decelerator) return a;  // none (and not called: a general decelerator)
     a.axial_mass = e.mass.mpal;
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;
@@ -333,6 +358,23 @@ struct CaseLoads {
   }
 
  private:
+  // A direct decelerator: its weight and the drag −½ρ·CdS·|v|·v at its c.g. (v: the
+  // air-relative velocity of Po, decelerator axes), ρ and g at its own altitude.
+  template <typename T>
+  void CalcDirectDeceleratorLoad(const DeceleratorEnvironment<T>& e,
+                                 const RigidBodyKinematics<T>& dc, BodyLoad<T>* load) const {
+    using std::sqrt;
+    const DirectDeceleratorModel& d = *model->direct_decelerator;
+    load->p_BoQ_B.setZero();
+    load->tau_B.setZero();
+    load->f_B = dc.R_IB.transpose() * Vector3<T>(T(0.0), T(0.0), -d.mass * e.own_g);
+    if (d.drag_area > 0) {
+      const T v2 = e.v_P.squaredNorm();
+      const T speed = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
+      load->f_B -= (0.5 * d.drag_area) * e.own_density * speed * e.v_P;
+    }
+  }
+
   // The loads given the air at O and, with a decelerator, its environment.
   template <typename T>
   void CalcLoadsWith(const ForebodyAir<T>& air, const RigidBodyKinematics<T>& fb,
@@ -362,6 +404,10 @@ struct CaseLoads {
 
     if (dc == nullptr) return;
     const DeceleratorEnvironment<T>& e = *env;
+    if (m.direct_decelerator) {
+      CalcDirectDeceleratorLoad(e, *dc, dc_load);
+      return;
+    }
     const bool legacy_flux = m.mass_rates == ApparentMassRates::kLegacyMassFlux;
     const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
     dc_load->p_BoQ_B.setZero();

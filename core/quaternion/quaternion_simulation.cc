@@ -204,23 +204,26 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
     }
 
     // Decelerator loads, as the legacy reports them (QPSIP, QTHEP of eq. 151–152), with the
-    // model's damping law (the derivative's).
-    DeceleratorLoadInput pin;
-    pin.params = &m.p_params;
-    pin.tables = m.p_tables ? &*m.p_tables : nullptr;
-    pin.atm = env.air.atm;
-    pin.g = env.air.g;
-    pin.mass = m.mass_model.real_mass;
-    pin.speed = P.v_IPo_I.norm();
-    pin.v_P = env.v_P;
-    pin.w_IP_P = P.w_IP_P;
-    pin.damping = m.decelerator_damping;
-    pin.R_PI = R_PI;
-    pin.inflation = env.inflation;
-    pin.mass_properties = env.mass;
-    pin.flux_load =
-        m.mass_rates == ApparentMassRates::kLegacyMassFlux ? env.mass.qmaxpb : 0.0;
-    WriteDeceleratorLoadColumns(pin, r);
+    // model's damping law (the derivative's); a direct decelerator has none of these
+    // columns (its drag is no 1974 coefficient): they stay empty.
+    if (!m.direct_decelerator) {
+      DeceleratorLoadInput pin;
+      pin.params = &m.p_params;
+      pin.tables = m.p_tables ? &*m.p_tables : nullptr;
+      pin.atm = env.air.atm;
+      pin.g = env.air.g;
+      pin.mass = m.mass_model.real_mass;
+      pin.speed = P.v_IPo_I.norm();
+      pin.v_P = env.v_P;
+      pin.w_IP_P = P.w_IP_P;
+      pin.damping = m.decelerator_damping;
+      pin.R_PI = R_PI;
+      pin.inflation = env.inflation;
+      pin.mass_properties = env.mass;
+      pin.flux_load =
+          m.mass_rates == ApparentMassRates::kLegacyMassFlux ? env.mass.qmaxpb : 0.0;
+      WriteDeceleratorLoadColumns(pin, r);
+    }
 
     // Tether: the same geometry and law as the derivative.
     const RowTether rt = CalcRowTether(system, t, fb, dc, env);
@@ -263,7 +266,7 @@ double AxialVelocity(const typename System::State& x) {
 /// Times after t where the drag-area history has a kink or jump (given the latched state).
 std::vector<double> InflationBreakpoints(const QuaternionModel& m, const InflationState& s) {
   std::vector<double> out;
-  if (!m.has_decelerator) return out;
+  if (!m.has_decelerator || m.direct_decelerator) return out;  // no drag-area history
   const InflationParams& p = m.inflation;
   if (p.mode == InflationMode::kTable) return p.table_time;
   for (int k = 0; k < kReefingBoundaryCount; ++k) out.push_back(p.start_time + p.stage_offset[k]);
@@ -327,7 +330,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
     return z < m.min_altitude;  // the listing's constraint, checked at rows
   };
   const auto latch = [&](double t, double window, const State& xs) {
-    if (m.has_decelerator) {
+    if (m.has_decelerator && !m.direct_decelerator) {
       LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), &run.inflation);
     }
   };

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -237,12 +238,23 @@ struct HasEnvironmentApparentMass<
         std::declval<const RigidBodyKinematics<T>&>(), std::declval<const Env&>()))>>
     : std::true_type {};
 
+/// A decelerator given directly (core/models/case_bodies.h): a full inertia tensor and the
+/// tether's attachment anywhere in its axes. It has no apparent mass.
+struct GeneralDeceleratorParameters {
+  Eigen::Matrix3d I_Po_P{Eigen::Matrix3d::Identity()};  ///< [kg m²] about its c.g. Po
+  Eigen::Vector3d p_PoPc_P{Eigen::Vector3d::Zero()};    ///< [m] tether attachment from Po
+};
+
 /// Axisymmetric decelerator: body axes at its c.g. Po, X_pb toward the confluence point Pc.
 struct DeceleratorParameters {
   double mass{1.0};                ///< [kg] (1974: XMP)
   double axial_inertia{1.0};       ///< [kg m²] about X_pb (1974: IXPB)
   double transverse_inertia{1.0};  ///< [kg m²] about Y_pb = Z_pb (1974: IYPB)
   double confluence_distance{0.0}; ///< [m] Po to Pc along X_pb (1974: AP)
+  /// Engaged: the decelerator is this general rigid body instead (axial_inertia,
+  /// transverse_inertia and confluence_distance unused; the AddedMass model is not called),
+  /// moving by the general Euler equations.
+  std::optional<GeneralDeceleratorParameters> general;
 };
 
 /// Everything constant about the pair.
@@ -279,7 +291,10 @@ class TetheredSystem {
       : parameters_(parameters), forebody_(parameters.forebody), law_(law), loads_(loads),
         added_mass_(added_mass),
         p_BcmBt_B_(parameters.p_BoBt_B - parameters.forebody.p_BoBcm_B),
-        p_PoPc_P_(parameters.decelerator.confluence_distance, 0.0, 0.0) {}
+        p_PoPc_P_(parameters.decelerator.general
+                      ? parameters.decelerator.general->p_PoPc_P
+                      : Eigen::Vector3d(parameters.decelerator.confluence_distance, 0.0, 0.0)),
+        general_decelerator_(GeneralDeceleratorModel(parameters.decelerator)) {}
 
   const TetheredSystemParameters& parameters() const { return parameters_; }
   const RigidBodyModel& forebody() const { return forebody_; }
@@ -380,14 +395,14 @@ class TetheredSystem {
     const auto fb = UnpackRigidBody<double>(x, Idx::kForebody);
     const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
     const auto& d = parameters_.decelerator;
-    const Eigen::Vector3d I_P(d.axial_inertia, d.transverse_inertia, d.transverse_inertia);
+    const Eigen::Matrix3d I_P = DeceleratorInertia();
     const double m = parameters_.forebody.mass;
     double e = 0.5 * m * fb.v_IBcm_I.squaredNorm() +
                0.5 * fb.w_IB_B.dot(forebody_.I_Bcm_B() * fb.w_IB_B) -
                m * parameters_.g_I.dot(fb.p_IBcm_I);
     const DeceleratorKinematics<double> P = AsDecelerator(dc);
     e += 0.5 * d.mass * P.v_IPo_I.squaredNorm() +
-         0.5 * P.w_IP_P.dot(I_P.cwiseProduct(P.w_IP_P)) - d.mass * parameters_.g_I.dot(P.p_IPo_I);
+         0.5 * P.w_IP_P.dot(I_P * P.w_IP_P) - d.mass * parameters_.g_I.dot(P.p_IPo_I);
     const TetherState<double> tether = CalcTether(t, fb, dc);
     if (tether.length_squared > 0.0) {
       e += law_.CalcStrainEnergy(std::sqrt(tether.length_squared));
@@ -408,11 +423,11 @@ class TetheredSystem {
     const auto fb = UnpackRigidBody<double>(x, Idx::kForebody);
     const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
     const auto& d = parameters_.decelerator;
-    const Eigen::Vector3d I_P(d.axial_inertia, d.transverse_inertia, d.transverse_inertia);
+    const Eigen::Matrix3d I_P = DeceleratorInertia();
     const DeceleratorKinematics<double> P = AsDecelerator(dc);
     return parameters_.forebody.mass * fb.p_IBcm_I.cross(fb.v_IBcm_I) +
            fb.R_IB * (forebody_.I_Bcm_B() * fb.w_IB_B) +
-           d.mass * P.p_IPo_I.cross(P.v_IPo_I) + P.R_IP * I_P.cwiseProduct(P.w_IP_P);
+           d.mass * P.p_IPo_I.cross(P.v_IPo_I) + P.R_IP * (I_P * P.w_IP_P);
   }
 
  private:
@@ -447,7 +462,8 @@ class TetheredSystem {
       // Force on Pc points from Pc toward Bt: −T u, u = p_BtPc/L; on Bt, +T u.
       const Vector3<T> f_Bt_I = (tether.tension / tether.length) * tether.p_BtPc_I;
       fb_total.AddForceAt(Vector3<T>(R_BI * f_Bt_I), p_BcmBt_B_.template cast<T>());
-      // Pc lies on X_pb, so this force has no moment about X_pb (the frictionless swivel).
+      // For the 1974 decelerator Pc lies on X_pb, so this force has no moment about X_pb
+      // (the frictionless swivel); a general one's attachment may lie anywhere.
       dc_total.AddForceAt(Vector3<T>(-(R_PI * f_Bt_I)), p_PoPc_P_.template cast<T>());
     }
 
@@ -471,6 +487,10 @@ class TetheredSystem {
     using Idx = TetheredStateIndex;
     using RIdx = RigidBodyStateIndex;
     constexpr int o = Idx::kDecelerator;
+    if (parameters_.decelerator.general) {  // a general rigid body: Newton–Euler, full tensor
+      WriteRigidBodyDerivative(general_decelerator_, dc, total, xdot, o);
+      return;
+    }
     static_cast<void>(fb);  // read only by state-dependent apparent-mass models
     static_cast<void>(env);
     const auto& d = parameters_.decelerator;
@@ -523,6 +543,22 @@ class TetheredSystem {
     }
   }
 
+  // The decelerator as a rigid body about Po (identity inertia unless it is general).
+  static RigidBodyModel GeneralDeceleratorModel(const DeceleratorParameters& d) {
+    RigidBodyParameters body;
+    body.mass = d.mass;
+    if (d.general) body.I_Bcm_B = d.general->I_Po_P;
+    return RigidBodyModel(body);
+  }
+
+  // [kg m²] the plain decelerator's inertia about Po, decelerator axes.
+  Eigen::Matrix3d DeceleratorInertia() const {
+    const auto& d = parameters_.decelerator;
+    if (d.general) return d.general->I_Po_P;
+    return Eigen::Vector3d(d.axial_inertia, d.transverse_inertia, d.transverse_inertia)
+        .asDiagonal();
+  }
+
   TetheredSystemParameters parameters_;
   RigidBodyModel forebody_;
   TensionLaw law_;
@@ -530,6 +566,7 @@ class TetheredSystem {
   AddedMass added_mass_;
   Eigen::Vector3d p_BcmBt_B_;
   Eigen::Vector3d p_PoPc_P_;
+  RigidBodyModel general_decelerator_;
 };
 
 /// The forebody alone (free tumble before deployment; the NESC single-body check cases).

@@ -27,7 +27,8 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
   AddTablePathFlag(sub, &options.allow_any_table_path);
-  sub->add_option("--model", options.model, "Formulation")
+  sub->add_option("--model", options.model,
+                  "Formulation (default: legacy; quaternion for a case with a body given directly)")
       ->check(CLI::IsMember({"legacy", "quaternion"}));
   sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
   sub->add_option("--report", options.report_path, "1974 block report (text)");
@@ -121,7 +122,9 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         core::io::CheckWritten(report_file, report_path);
       }
     };
-    if (options.model == "quaternion") {
+    const bool direct = c.bodies.forebody || c.bodies.decelerator;
+    const std::string model = options.model.empty() ? (direct ? "quaternion" : "legacy") : options.model;
+    if (model == "quaternion") {
       core::QuaternionOptions qo;
       qo.integrator = options.integrator == "dopri5" ? core::QuaternionIntegrator::kDormandPrince54
                                                      : core::QuaternionIntegrator::kRk4;

@@ -21,7 +21,9 @@ namespace drogue::tools {
 struct RunOptions {
   std::string case_path;
   bool allow_any_table_path = false;  ///< --allow-any-table-path
-  std::string model = "legacy";
+  /// Empty: legacy, or quaternion for a case with a body given directly (which the legacy
+  /// formulation cannot run).
+  std::string model;
   std::string csv_path;
   std::string report_path;
   std::optional<double> dt1;   ///< [s] DT1 override for step studies (legacy)
