@@ -29,6 +29,10 @@
 /// damper CS [lbf·s/ft | N·s/m] (the effective spring between the confluence points, like the
 /// 1974 output KS) instead of the load–strain arrays.
 ///
+/// A TOML case may also give either body directly (mass, inertia tensor, c.g., attachment and
+/// its own initial state: core/io/toml_bodies.h) and choose the gravity law in [environment]
+/// (core/io/toml_gravity.h).
+///
 /// Tables: axes are arrays of their used entries (strictly increasing). A forebody table
 /// (CCA …) is inline as [Mach k][roll i][α j], the deck's read order, or a string: a CSV
 /// file, path relative to the TOML file, one row per (Mach k, roll i) pair, Mach-major, of
