@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/io/tethered_pair_text.h"
+
 #include "core/io/deck.h"
 #include "core/io/read_case.h"
 #include "core/io/toml_case.h"
@@ -20,22 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPairPath = std::string(DROGUE_DATA_DIR) + "/benchmarks/tethered_pair.toml";
-
-std::string PairText() {
-  std::ifstream in(kPairPath);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// The pair's text with `from` replaced by `to` (which must occur).
-std::string With(const std::string& from, const std::string& to, std::string text = PairText()) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using test::kPairPath;
+using test::PairText;
+using test::With;
 
 /// The InputError message of parsing `text` ("" when it parses).
 std::string Error(const std::string& text, const std::string& dir = ".") {

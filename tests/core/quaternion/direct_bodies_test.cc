@@ -13,6 +13,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "tests/core/io/tethered_pair_text.h"
+
 #include "core/io/read_case.h"
 #include "core/io/toml_case.h"
 #include "core/models/atmosphere.h"
@@ -28,20 +30,9 @@ namespace drogue::core {
 namespace {
 
 using Idx = TetheredStateIndex;
-const std::string kPairPath = std::string(DROGUE_DATA_DIR) + "/benchmarks/tethered_pair.toml";
-
-std::string PairText() {
-  std::ifstream in(kPairPath);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-std::string With(const std::string& from, const std::string& to, std::string text = PairText()) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using test::kPairPath;
+using test::PairText;
+using test::With;
 Case Parse(const std::string& text) { return io::ParseTomlCase(text, "."); }
 
 QuaternionRunSummary RunCase(const Case& c, QuaternionIntegrator integrator = QuaternionIntegrator::kRk4) {

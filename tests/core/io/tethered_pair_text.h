@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// The text of data/benchmarks/tethered_pair.toml and edits of it, for the tests of cases
+/// with bodies given directly (tests/core/io/toml_bodies_test.cc,
+/// tests/core/quaternion/direct_bodies_test.cc).
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace drogue::core::test {
+
+inline const std::string kPairPath = std::string(DROGUE_DATA_DIR) + "/benchmarks/tethered_pair.toml";
+
+/// The benchmark case's TOML text.
+inline std::string PairText() {
+  std::ifstream in(kPairPath);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// `text` (the pair's by default) with `from` replaced by `to`; `from` must occur.
+inline std::string With(const std::string& from, const std::string& to, std::string text = PairText()) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+}  // namespace drogue::core::test
