@@ -23,6 +23,7 @@ LegacyModel MakeLegacyModel(const core::Case& c, const LegacyOptions& o) {
     throw core::InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
   }
   m.p_BoBt_B = Vector3(fb.p_BoBt_B[0], fb.p_BoBt_B[1], fb.p_BoBt_B[2]);
+  m.environment = core::MakeEnvironment(c);
   if (c.forebody_aero) {
     m.f_tables = core::MakeForebodyAeroTables(*c.forebody_aero);
     m.f_params = core::MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);

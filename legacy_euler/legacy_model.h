@@ -13,6 +13,7 @@
 #include "core/models/aero_loads.h"
 #include "core/models/aero_table.h"
 #include "core/models/case.h"
+#include "core/models/environment.h"
 #include "core/models/parachute_inflation.h"
 #include "core/models/tether_spring.h"
 #include "core/models/work_limits.h"
@@ -47,6 +48,9 @@ struct LegacyModel {
   Vector3 p_BoBt_B = Vector3::Zero();  ///< [m] tether attachment from O (1974: A, B, C)
   std::optional<core::ForebodyAeroTables> f_tables;
   core::ForebodyAeroParams f_params;
+  /// The atmosphere and the wind (an extension beyond the 1974 program, which had the 1962
+  /// atmosphere and still air: docs/legacy-reconstruction.md, "Environment").
+  core::Environment environment;
   // Decelerator models (present when the case has a decelerator).
   bool has_decelerator = false;
   core::InflationParams inflation;

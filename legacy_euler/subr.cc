@@ -26,11 +26,16 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   const Matrix3 ccp = CalcCp(sp);
   const double z = y.q[q::kZ];
 
-  // Gravity and the 1962 atmosphere at the forebody's altitude (DENS(Z), used for both).
+  // Gravity and the atmosphere at the forebody's altitude (DENS(Z), used for both).
   const double g = core::CalcGravity(z);
-  const core::AtmosphereSample<double> atm = core::CalcAtmosphere1962(z);
+  const core::AtmosphereSample<double> atm = m.environment.Atmosphere(z);
   const Vector3 v_I(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]);
   const Vector3 vp_I(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]);
+  // The aerodynamic loads read the velocities relative to the air (v − w(Z) at O and at Po;
+  // v itself without a wind). Their generalized forces below are the same projections of
+  // the same loads, so the wind enters the Lagrange equations consistently.
+  const Vector3 v_air_I = m.environment.AirRelative(v_I, z);
+  const Vector3 vp_air_I = m.environment.AirRelative(vp_I, y.q[q::kZp]);
   const Vector3 rates(y.qd[q::kPsi], y.qd[q::kTheta], y.qd[q::kPhi]);
   const Vector3 w_B = CalcE(s) * rates;  // OMXB, OMYB, OMZB
 
@@ -45,7 +50,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   fin.atm = atm;
   fin.g = g;
   fin.mass = m.fmass.m;
-  fin.v_IBo_I = v_I;
+  fin.v_IBo_I = v_air_I;
   fin.w_IB_B = w_B;
   fin.R_BI = cc;
   fin.sines = s;
@@ -58,7 +63,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   LegacyAccelerations acc{};
   if (m.has_decelerator) {
     // Decelerator kinematics and the drag-area history.
-    const Vector3 vp_P = ccp * vp_I;  // XPBD, YPBD, ZPBD
+    const Vector3 vp_P = ccp * vp_air_I;  // XPBD, YPBD, ZPBD (air-relative)
     core::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
     if (core::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
     const core::InflationOutput<double> infl =
@@ -77,7 +82,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     pin.atm = atm;
     pin.g = g;
     pin.mass = m.mass_model.real_mass;
-    pin.speed = vp_I.norm();
+    pin.speed = vp_air_I.norm();
     pin.v_P = vp_P;
     pin.w_IP_P = w_P;  // the listing's law reads θ̇p = −ω_P,y (exact in its kinematics)
     pin.R_PI = ccp;

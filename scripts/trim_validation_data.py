@@ -29,6 +29,8 @@ NESC_ATTITUDE = [
     "bodyAngularRateWrtEi_deg_s_Yaw",
     "eulerAngle_deg_Yaw", "eulerAngle_deg_Pitch", "eulerAngle_deg_Roll",
 ]
+NESC_WIND = ["time", "altitudeMsl_ft",
+             "feVelocity_ft_s_X", "feVelocity_ft_s_Y", "feVelocity_ft_s_Z"]
 TORQUE_FREE = ["time_s", "p_rad_s", "q_rad_s", "r_rad_s",
                "quat0_body_to_inertial", "quat1", "quat2", "quat3"]
 NESC_GRID = 0.1  # [s] the output interval of SIM 01-04, 06
@@ -45,6 +47,14 @@ SETS = [
     ("nesc_atmos04_sphere_drag_round_nonrotating_earth",
      [f"Atmos_04_sim_0{i}.csv" for i in (4, 5, 6)],
      NESC_DROP + ["eulerAngle_deg_Yaw", "eulerAngle_deg_Pitch", "eulerAngle_deg_Roll"], True),
+    # Cases 6-8 (rotating WGS-84 Earth): the tests compare what the wind changes, case 7 or 8
+    # minus case 6 of the same simulation, in the Earth-relative velocity and the altitude.
+    ("nesc_atmos06_sphere_drag_ellipsoidal_earth",
+     [f"Atmos_06_sim_0{i}.csv" for i in (1, 2, 3, 4, 5, 6)], NESC_WIND, True),
+    ("nesc_atmos07_sphere_drag_steady_wind",
+     [f"Atmos_07_sim_0{i}.csv" for i in (1, 2, 3, 4, 5, 6)], NESC_WIND, True),
+    ("nesc_atmos08_sphere_drag_wind_shear",
+     [f"Atmos_08_sim_0{i}.csv" for i in (1, 2, 3, 4, 5, 6)], NESC_WIND, True),
     ("torque_free_rigid_body",
      ["brick_torque_free_reference_nesc_case2_inertia.csv",
       "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"], TORQUE_FREE, False),

@@ -12,6 +12,8 @@ add_library(drogue_io
   input_echo.cc
   text_report.cc
   toml_case.cc
+  toml_environment.cc
+  toml_table.cc
   toml_screen.cc
   trajectory_csv.cc
 )

@@ -129,6 +129,26 @@ void ConvertTable3(Table3& t, double angle_factor) {
   ConvertValues(t.alpha, angle_factor);
 }
 
+
+/// The atmosphere table's and the wind's values by the factors of length, velocity, pressure
+/// and density (temperature is in K in either unit system; the shear's gradient is
+/// velocity per length).
+void ConvertEnvironment(Case& c, double length, double velocity, double pressure, double density) {
+  AtmosphereData& a = c.atmosphere;
+  for (double& v : a.altitude) v *= length;
+  for (double& v : a.pressure) v *= pressure;
+  for (double& v : a.density) v *= density;
+  for (double& v : a.speed_of_sound) v *= velocity;
+  WindData& w = c.wind;
+  for (double& v : w.velocity) v *= velocity;
+  w.altitude *= length;
+  for (double& v : w.gradient) v *= velocity / length;
+  for (double& v : w.table_altitude) v *= length;
+  for (auto& row : w.table_velocity) {
+    for (double& v : row) v *= velocity;
+  }
+}
+
 }  // namespace
 
 bool SectionPresent(const Case& c, Section section) {
@@ -255,6 +275,8 @@ void ConvertCase(Case& c, units::UnitSystem system, Direction direction) {
     for (double& v : d.inflation.ttip) v *= time;
     for (double& v : d.inflation.ssp) v *= area;
   }
+  ConvertEnvironment(c, factor(Dimension::kLength), factor(Dimension::kVelocity),
+                     factor(Dimension::kPressure), factor(Dimension::kDensity));
 }
 
 std::size_t FirstNotIncreasing(const std::vector<double>& values) {

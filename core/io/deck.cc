@@ -1,3 +1,4 @@
+#include "core/io/toml_environment.h"
 #include "core/io/deck.h"
 
 #include <algorithm>
@@ -620,6 +621,9 @@ void CheckDeckable(const Case& c, std::size_t index) {
   }
   if (const std::string why = CheckTitle(c.title); !why.empty()) {
     throw InputError(which + ": the title " + why);
+  }
+  if (const std::string key = EnvironmentKeyNotInDeck(c); !key.empty()) {
+    throw InputError(which + " has " + key + "; a 1974 deck has the 1962 atmosphere and no wind");
   }
 }
 

@@ -15,7 +15,9 @@
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
 #include "core/io/input_file.h"
+#include "core/io/toml_environment.h"
 #include "core/io/toml_screen.h"
+#include "core/io/toml_table.h"
 
 namespace drogue::core::io {
 namespace {
@@ -49,142 +51,12 @@ std::string Quote(std::string_view s) {
   return out + "\"";
 }
 
-/// Input text as a message quotes it: a short printable excerpt in double quotes.
-std::string QuotedExcerpt(std::string_view s) { return "\"" + Excerpt(s) + "\""; }
+using toml_reading::Context;
+using toml_reading::QuotedExcerpt;
+using toml_reading::ReadCsv;
+using toml_reading::Show;
+using toml_reading::Table;
 
-/// A TOML node as messages show it.
-std::string Show(const toml::node& node) {
-  if (const auto* s = node.as_string()) return QuotedExcerpt((s->get()));
-  if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) return FormatNumber(f->get());
-  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
-  if (node.is_array()) return "an array";
-  if (node.is_table()) return "a table";
-  return "a date/time";
-}
-
-/// Builds and throws the messages; knows the file name and the CSV base directory.
-class Context {
- public:
-  Context(std::string source, std::string base_dir, bool allow_any_table_path)
-      : source_(std::move(source)),
-        base_dir_(std::move(base_dir)),
-        allow_any_table_path_(allow_any_table_path) {}
-  [[noreturn]] void Fail(const std::string& key, const std::string& what,
-                         const toml::node* node = nullptr) const {
-    // "key[2] has …", "key: file …" attach to the key; anything else follows a blank.
-    const bool attached = !what.empty() && (what.front() == '[' || what.front() == ':');
-    std::string message = (source_.empty() ? "" : source_ + ": ") + key + (attached || what.empty() ? "" : " ") + what;
-    if (node != nullptr && node->source().begin.line > 0) {
-      message += " (line " + std::to_string(node->source().begin.line) + ")";
-    }
-    throw InputError(message);
-  }
-  const std::string& base_dir() const { return base_dir_; }
-  bool allow_any_table_path() const { return allow_any_table_path_; }
-
- private:
-  std::string source_;
-  std::string base_dir_;
-  bool allow_any_table_path_;
-};
-
-/// One TOML table: typed getters that mark keys used, and a final check for unknown keys.
-class Table {
- public:
-  Table(const toml::table* table, std::string path, const Context& context)
-      : table_(table), path_(std::move(path)), context_(context) {}
-
-  bool present() const { return table_ != nullptr; }
-  const std::string& path() const { return path_; }
-  std::string Key(std::string_view key) const {
-    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-  }
-  bool Has(std::string_view key) const { return table_ != nullptr && table_->contains(key); }
-
-  const toml::node* Get(std::string_view key) {
-    used_.insert(std::string(key));
-    return table_ == nullptr ? nullptr : table_->get(key);
-  }
-  const toml::node& Require(std::string_view key) {
-    const toml::node* node = Get(key);
-    if (node == nullptr) context_.Fail(Key(key), "is missing" + Where());
-    return *node;
-  }
-  [[noreturn]] void Fail(std::string_view key, const std::string& what, const toml::node* node) const {
-    context_.Fail(Key(key), what, node);
-  }
-
-  double ToNumber(std::string_view key, const toml::node& node) const {
-    double v = 0;
-    if (const auto* i = node.as_integer()) v = static_cast<double>(i->get());
-    else if (const auto* f = node.as_floating_point()) v = f->get();
-    else Fail(key, "= " + Show(node) + " is not a number", &node);
-    if (!std::isfinite(v)) Fail(key, "= " + Show(node) + " is not a finite number", &node);
-    if (const std::string why = CheckMagnitude(v); !why.empty()) Fail(key, "= " + Show(node) + " " + why, &node);
-    return v;
-  }
-  double Number(std::string_view key) { return ToNumber(key, Require(key)); }
-
-  bool Bool(std::string_view key, std::optional<bool> fallback) {
-    const toml::node* node = fallback ? Get(key) : &Require(key);
-    if (node == nullptr) return *fallback;
-    if (const auto* b = node->as_boolean()) return b->get();
-    // 0/1 as in a deck
-    if (node->is_integer() || node->is_floating_point()) {
-      const double v = ToNumber(key, *node);
-      if (v == 0.0 || v == 1.0) return v == 1.0;
-    }
-    Fail(key, "= " + Show(*node) + " must be true or false (or 0 or 1)", node);
-  }
-
-  std::string String(std::string_view key) {
-    const toml::node& node = Require(key);
-    if (const auto* s = node.as_string()) return s->get();
-    Fail(key, "= " + Show(node) + " must be a string", &node);
-  }
-
-  std::vector<double> Numbers(std::string_view key, const toml::node& node) const {
-    const toml::array* array = node.as_array();
-    if (array == nullptr) Fail(key, "= " + Show(node) + " must be an array of numbers", &node);
-    std::vector<double> out;
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      out.push_back(ToNumber(std::string(key) + "[" + std::to_string(i + 1) + "]", (*array)[i]));
-    }
-    return out;
-  }
-  std::vector<double> Numbers(std::string_view key) { return Numbers(key, Require(key)); }
-
-  /// A key that an option switches off must not be given.
-  void Forbid(std::string_view key, const std::string& reason) {
-    if (const toml::node* node = Get(key)) Fail(key, "is not used " + reason, node);
-  }
-
-  Table Sub(std::string_view key) {
-    const toml::node* node = Get(key);
-    if (node == nullptr) return Table(nullptr, Key(key), context_);
-    if (!node->is_table()) Fail(key, "must be a table, not " + Show(*node), node);
-    return Table(node->as_table(), Key(key), context_);
-  }
-
-  /// Unknown keys are errors (typos).
-  void Finish() const {
-    if (table_ == nullptr) return;
-    for (auto&& [key, node] : *table_) {
-      if (used_.count(std::string(key.str())) == 0) {
-        Fail(key.str(), "is not a known key" + Where(), &node);
-      }
-    }
-  }
-  const Context& context() const { return context_; }
-
- private:
-  std::string Where() const { return path_.empty() ? "" : " in [" + path_ + "]"; }
-  const toml::table* table_;
-  std::string path_;
-  const Context& context_;
-  std::set<std::string> used_;
-};
 
 /// Reads a scalar quantity of the field table into `c` (boundary units), with its check.
 enum class Need { kRequired, kOptional, kForbidden };
@@ -219,49 +91,6 @@ std::vector<double> Axis(Table& t, std::string_view key) {
                     " after " + FormatNumber(v[bad - 1]) + ")", &node);
   }
   return v;
-}
-
-/// Rows of numbers from a CSV file (blank and '#' lines skipped).
-std::vector<std::vector<double>> ReadCsv(const Table& t, std::string_view key, const toml::node& node,
-                                         const std::string& relative, std::vector<int>* line_numbers) {
-  std::string path;
-  const std::string refused =
-      ResolveTablePath(t.context().base_dir(), relative, t.context().allow_any_table_path(), &path);
-  if (!refused.empty()) t.Fail(key, "= " + QuotedExcerpt((relative)) + ": refused: " + refused, &node);
-  std::string text_of_file;
-  try {
-    text_of_file = ReadInputFile(path, "the table file");
-  } catch (const InputError& e) {
-    t.Fail(key, "= " + QuotedExcerpt((relative)) + ": " + e.what(), &node);
-  }
-  std::istringstream in(text_of_file);
-  std::vector<std::vector<double>> rows;
-  int line_number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::vector<double> row;
-    std::stringstream cells(line);
-    std::size_t column = 0;
-    for (std::string cell; std::getline(cells, cell, ',');) {
-      ++column;
-      const std::size_t b = cell.find_first_not_of(" \t");
-      const std::size_t e = cell.find_last_not_of(" \t");
-      const std::string text = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
-      double v = 0;
-      const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) {
-        t.Fail(key, ": " + Excerpt(relative) + " line " + std::to_string(line_number) + ", column " +
-                        std::to_string(column) + ": '" + Excerpt(text) + "' is not a finite number", &node);
-      }
-      row.push_back(v);
-    }
-    rows.push_back(std::move(row));
-    line_numbers->push_back(line_number);
-  }
-  return rows;
 }
 
 /// A table of `n_rows` rows of `n_cols` values, inline (array of arrays, or for a 3-D table
@@ -582,6 +411,10 @@ Case ParseTable(const toml::table& root, const Context& context) {
                "without a [decelerator]");
   }
   initial.Finish();
+
+  Table environment = top.Sub("environment");
+  ReadEnvironment(environment, c);
+  environment.Finish();
   top.Finish();
   ConvertCase(c, c.units, Direction::kToSi);
   return c;
@@ -764,6 +597,7 @@ class Writer {
     Header("initial");
     Scalars(Section::kInitial);
     if (c.decelerator) Scalars(Section::kInitialDecel);
+    out_ << WriteEnvironment(c, Num);
     return {out_.str(), csv_};
   }
 

@@ -4,8 +4,10 @@ add_library(drogue_models
   aero_loads.cc
   aero_table.cc
   atmosphere.cc
+  atmosphere_1976.cc
   automatic_step.cc
   case_models.cc
+  environment.cc
   parachute_inflation.cc
   tether_spring.cc
   units.cc

@@ -139,6 +139,42 @@ struct InitialState {
   double gam_p = 0, chi_p = 0;      ///< [rad] (GAMPE, CHIPE)
 };
 
+/// Which atmosphere a case flies in (TOML [environment] atmosphere).
+enum class AtmosphereModel {
+  k1962,   ///< the 1962 U.S. Standard Atmosphere as the 1974 listing (DENS); the default
+  k1976,   ///< the 1976 U.S. Standard Atmosphere, −5 km to 86 km geometric
+  kTable,  ///< a tabulated profile (atmosphere_table), linear between its rows
+};
+
+/// The atmosphere of a case. A deck always has the 1962 one.
+struct AtmosphereData {
+  AtmosphereModel model = AtmosphereModel::k1962;
+  std::string table_name;  ///< the table file as the case names it (messages, round trips)
+  /// kTable: one entry per row, altitude strictly increasing. SI inside ([m], [K], [Pa],
+  /// [kg/m³], [m/s]); the case file gives them in its units (temperature always in K).
+  std::vector<double> altitude, temperature, pressure, density, speed_of_sound;
+};
+
+/// Which wind a case has (TOML [environment.wind] model).
+enum class WindModel {
+  kNone,    ///< still air; the default (and every deck)
+  kSteady,  ///< one velocity at every altitude
+  kShear,   ///< linear in altitude: velocity + gradient·(Z − altitude)
+  kTable,   ///< tabulated against altitude, linear between its rows
+};
+
+/// The wind of a case: the air's velocity w(Z) in the inertial axes ("wind toward"), a
+/// function of geometric altitude Z only.
+struct WindData {
+  WindModel model = WindModel::kNone;
+  std::array<double, 3> velocity{};  ///< [m/s] steady: w; shear: w at `altitude`
+  double altitude = 0;               ///< [m] shear: the altitude where w = velocity
+  std::array<double, 3> gradient{};  ///< [1/s] shear: dw/dZ
+  std::string table_name;            ///< table: the file as the case names it
+  std::vector<double> table_altitude;                 ///< [m] table rows, strictly increasing
+  std::vector<std::array<double, 3>> table_velocity;  ///< [m/s] w at each row
+};
+
 /// One simulation case.
 struct Case {
   std::string title;  ///< the 80-column COM card
@@ -158,6 +194,8 @@ struct Case {
   std::optional<Decelerator> decelerator;
   RunControl control;
   InitialState initial;
+  AtmosphereData atmosphere;  ///< TOML only (a deck: the 1962 atmosphere)
+  WindData wind;              ///< TOML only (a deck: still air)
 };
 
 /// Standard gravity at the surface as the listing sets it (GO = 32.17 ft/s²).

@@ -40,6 +40,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
     throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) is "
                      "not positive definite");
   }
+  m.environment = MakeEnvironment(c);
   if (c.forebody_aero) {
     m.f_tables = MakeForebodyAeroTables(*c.forebody_aero);
     m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
@@ -68,7 +69,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
     const InflationOutput<double> in =
         EvaluateInflation<double>(m.inflation, unlatched, c.control.t0, 0.0);
     const DeceleratorMassProperties<double> mp = CalcDeceleratorMassProperties(
-        m.mass_model, in.area, in.area_rate, CalcAtmosphere1962(c.initial.p_IBo_I[2]).density,
+        m.mass_model, in.area, in.area_rate, m.environment.Atmosphere(c.initial.p_IBo_I[2]).density,
         0.0);
     m.ixpb0 = mp.ixpb;
     m.iypb0 = mp.iypb;

@@ -30,6 +30,7 @@
 #include "core/models/aero_table.h"
 #include "core/models/atmosphere.h"
 #include "core/models/case.h"
+#include "core/models/environment.h"
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/quaternion_options.h"
 #include "core/quaternion/quaternion_run_state.h"
@@ -58,6 +59,7 @@ struct QuaternionModel {
   Eigen::Matrix3d I_Bcm_B;           ///< [kg m²] about the c.g.
   std::optional<ForebodyAeroTables> f_tables;
   ForebodyAeroParams f_params;
+  Environment environment;           ///< the atmosphere and the wind
 
   bool has_decelerator = false;
   InflationParams inflation;
@@ -88,6 +90,8 @@ struct QuaternionModel {
 template <typename T>
 struct ForebodyAir {
   Vector3<T> v_IBo_I;  ///< [m/s]
+  /// [m/s] O's velocity relative to the air, v_IBo_I − w(Z) (= v_IBo_I without a wind).
+  Vector3<T> v_air_Bo_I;
   T altitude;          ///< [m] Z of O
   AtmosphereSample<T> atm;
   T g;                 ///< [m/s²]
@@ -99,7 +103,8 @@ ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinemati
   const Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
   out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
   out.altitude = fb.PointPosition(p_BcmBo_B).z();
-  out.atm = CalcAtmosphere1962(out.altitude);
+  out.v_air_Bo_I = m.environment.AirRelative(out.v_IBo_I, out.altitude);
+  out.atm = m.environment.Atmosphere(out.altitude);
   out.g = CalcGravity(out.altitude);
   return out;
 }
@@ -124,7 +129,12 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
                                                      const RigidBodyKinematics<T>& dc) {
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
-  e.v_P = AsDecelerator(dc).v_IPo_P();
+  const DeceleratorKinematics<T> P = AsDecelerator(dc);
+  // Air-relative with a wind at Po's altitude; without one, exactly the 1974 XPBD, YPBD, ZPBD.
+  e.v_P = m.environment.has_wind()
+              ? Vector3<T>(P.R_IP.transpose() *
+                           m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z()))
+              : P.v_IPo_P();
   e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
@@ -346,8 +356,8 @@ struct CaseLoads {
     fb_load->f_B.setZero();
     fb_load->tau_B.setZero();
     if (m.f_tables) {
-      const Vector3<T> v_B = R_BI * air.v_IBo_I;
-      const T v2 = air.v_IBo_I.squaredNorm();
+      const Vector3<T> v_B = R_BI * air.v_air_Bo_I;
+      const T v2 = air.v_air_Bo_I.squaredNorm();
       const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
       const T q = 0.5 * air.atm.density * v2;
       const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(

@@ -156,7 +156,7 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
   fin.atm = air.atm;
   fin.g = air.g;
   fin.mass = m.forebody_mass;
-  fin.v_IBo_I = air.v_IBo_I;
+  fin.v_IBo_I = air.v_air_Bo_I;
   fin.w_IB_B = w;
   fin.R_BI = R_BI;
   fin.sines = sines;
@@ -211,7 +211,8 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
     pin.atm = env.air.atm;
     pin.g = env.air.g;
     pin.mass = m.mass_model.real_mass;
-    pin.speed = P.v_IPo_I.norm();
+    // Air-relative speed; without a wind |v_IPo_I| as before (the same digits).
+    pin.speed = m.environment.has_wind() ? env.v_P.norm() : P.v_IPo_I.norm();
     pin.v_P = env.v_P;
     pin.w_IP_P = P.w_IP_P;
     pin.damping = m.decelerator_damping;

@@ -25,6 +25,7 @@
 #include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
+#include "tests/acceptance/nesc_environment.h"
 #include "tests/core/quaternion/quat_test_util.h"
 
 namespace drogue {
@@ -38,12 +39,10 @@ namespace col = core::col;
 
 constexpr double kFt = 0.3048;  // [m/ft], exact
 constexpr double kDeg = M_PI / 180.0;
-// NESC environment constants (validation/nesc_common/README.md, spreadsheet rows 5–13).
-constexpr double kNescGm = 1.407644311e16;            // [ft³/s²]
-constexpr double kWgs84A = 20925646.99508;            // [ft]
-constexpr double kNescJ2 = 1.08262982e-3;
-constexpr double kEarthRate = 7.2921130238677e-5;     // [rad/s]
-constexpr double kRoundEarthRadius = 20902255.199;    // [ft] cases 4, 5
+using test::kEarthRate;
+using test::kNescGm;
+using test::kRoundEarthRadius;
+using test::NescEquatorGravity;
 
 /// Relative and absolute DP5(4) tolerance of every quaternion run: tight enough that the
 /// integration error (≲ 1e-9 relative over the runs) is far below every difference compared.
@@ -357,12 +356,6 @@ VerticalDrop RunVerticalDrop(const std::function<double(double)>& gravity, doubl
 }
 
 double OurGravity(double z) { return core::CalcGravity(z); }
-/// NESC cases 1–3: J2 gravitation at the equator less the centrifugal term (rotating WGS-84).
-double NescEquatorGravity(double z) {
-  const double r = kWgs84A + z / kFt;
-  const double ratio = kWgs84A / r;
-  return (kNescGm / (r * r) * (1.0 + 1.5 * kNescJ2 * ratio * ratio) - kEarthRate * kEarthRate * r) * kFt;
-}
 /// NESC case 4: inverse-square gravity of the round non-rotating earth.
 double NescRoundGravity(double z) {
   const double r = kRoundEarthRadius + z / kFt;

@@ -95,6 +95,22 @@ inline void ExpectSameCase(const Case& a_in, const Case& b_in, double rel = 0.0)
     ExpectSameVector(Vec(p.inflation.ssp), Vec(q.inflation.ssp), "SSP", rel);
   }
   EXPECT_EQ(a.control.automatic_step, b.control.automatic_step);
+  // The environment (TOML [environment]).
+  EXPECT_EQ(a.atmosphere.model, b.atmosphere.model);
+  ExpectSameVector(a.atmosphere.altitude, b.atmosphere.altitude, "atmosphere altitude", rel);
+  ExpectSameVector(a.atmosphere.temperature, b.atmosphere.temperature, "temperature", rel);
+  ExpectSameVector(a.atmosphere.pressure, b.atmosphere.pressure, "pressure", rel);
+  ExpectSameVector(a.atmosphere.density, b.atmosphere.density, "density", rel);
+  ExpectSameVector(a.atmosphere.speed_of_sound, b.atmosphere.speed_of_sound, "speed of sound", rel);
+  EXPECT_EQ(a.wind.model, b.wind.model);
+  ExpectSameVector(Vec(a.wind.velocity), Vec(b.wind.velocity), "wind velocity", rel);
+  EXPECT_TRUE(Near(a.wind.altitude, b.wind.altitude, rel)) << "wind altitude";
+  ExpectSameVector(Vec(a.wind.gradient), Vec(b.wind.gradient), "wind gradient", rel);
+  ExpectSameVector(a.wind.table_altitude, b.wind.table_altitude, "wind table altitude", rel);
+  ASSERT_EQ(a.wind.table_velocity.size(), b.wind.table_velocity.size());
+  for (std::size_t i = 0; i < a.wind.table_velocity.size(); ++i) {
+    ExpectSameVector(Vec(a.wind.table_velocity[i]), Vec(b.wind.table_velocity[i]), "wind table", rel);
+  }
 }
 
 }  // namespace drogue::core::io::testing

@@ -1,8 +1,10 @@
 #include "core/models/atmosphere.h"
+#include "core/models/atmosphere_1976.h"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -233,6 +235,79 @@ TEST(Atmosphere1962Test, JetDerivativeMatchesCentralDifference) {
     // base's rounding by |B| ≤ 35: allow 64 ε.
     const double rho = CalcAtmosphere1962(z).density;
     EXPECT_NEAR(s.density.a, rho, 64 * 2.2e-16 * rho);
+  }
+}
+
+// ---- the 1976 standard (core/models/atmosphere_1976.h) ----------------------------------
+
+// The PDAS tables print 4–5 significant digits: one unit in the last printed digit is the
+// tolerance (the 1976 model is the tables' own, so no model term is added), −2 … 86 km and
+// −1 … 65 kft; above 51 km this is what tells 1976 from 1962 (they differ by up to 1.5 %).
+TEST(Atmosphere1976Test, MatchesPdasTablesTo86km) {
+  int checked = 0;
+  for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_SI_geometric_-2_to_86km_step2km.csv")) {
+    const double z = std::stod(row[0]) * 1000.0;
+    const AtmosphereSample<double> s = CalcAtmosphere1976(z);
+    EXPECT_NEAR(s.temperature, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << z;
+    EXPECT_NEAR(s.pressure, std::stod(row[5]), 2 * HalfLastDigit(row[5])) << z;
+    EXPECT_NEAR(s.density, std::stod(row[6]), 2 * HalfLastDigit(row[6])) << z;
+    EXPECT_NEAR(s.speed_of_sound, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << z;
+    ++checked;
+  }
+  for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_US_geometric_-1_to_65kft_step1kft.csv")) {
+    const double z = std::stod(row[0]) * 1000.0 * kFt;
+    const AtmosphereSample<double> s = CalcAtmosphere1976(z);
+    EXPECT_NEAR(s.temperature * 1.8, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << row[0];
+    EXPECT_NEAR(s.pressure / kPsf, std::stod(row[5]), 2 * HalfLastDigit(row[5])) << row[0];
+    const double slug_ft3 = units::kKilogramPerSlug / (kFt * kFt * kFt);
+    EXPECT_NEAR(s.density / slug_ft3, std::stod(row[6]), 2 * HalfLastDigit(row[6])) << row[0];
+    EXPECT_NEAR(s.speed_of_sound / kFt, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << row[0];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 45 + 67);  // every row of both tables
+}
+
+// The base pressures the layers imply, against the standard's Table I values (printed to
+// 6–7 digits: 22632.06 Pa at 11 km … 3.956420 Pa at 71 km geopotential); half a unit in the
+// last printed digit, relative 3e-7 at most.
+TEST(Atmosphere1976Test, BasePressuresAreTheStandards) {
+  constexpr std::array<double, atmosphere_1976::kLayerCount> kPrinted = {
+      101325.0, 22632.06, 5474.889, 868.0187, 110.9063, 66.93887, 3.956420};
+  constexpr double kPrintedRel = 3e-7;
+  for (std::size_t i = 0; i < kPrinted.size(); ++i) {
+    EXPECT_NEAR(atmosphere_1976::Layers()[i].base_pressure / kPrinted[i], 1.0, kPrintedRel) << i;
+  }
+  // And the profile is continuous at every base (the layers are built from their tops).
+  for (std::size_t i = 1; i < kPrinted.size(); ++i) {
+    const double h = atmosphere_1976::kBaseAltitude[i];
+    const double z = atmosphere_1976::kEarthRadius * h / (atmosphere_1976::kEarthRadius - h);
+    const double below = CalcAtmosphere1976(z * (1 - 1e-12)).pressure;
+    EXPECT_NEAR(below / atmosphere_1976::Layers()[i].base_pressure, 1.0, 1e-9) << i;
+  }
+}
+
+TEST(Atmosphere1976Test, OutOfRangeAndNanNameTheValue) {
+  try {
+    CalcAtmosphere1976(86001.0);
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("86001 m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1976"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(CalcAtmosphere1976(-5001.0), RunError);
+  EXPECT_THROW(CalcAtmosphere1976(std::nan("")), RunError);
+  EXPECT_NO_THROW(CalcAtmosphere1976(atmosphere_1976::kMaxAltitude));
+}
+
+TEST(Atmosphere1976Test, JetDerivativeMatchesCentralDifference) {
+  using Jet = ceres::Jet<double, 1>;
+  for (double z : {500.0, 15000.0, 40000.0, 80000.0}) {
+    const AtmosphereSample<Jet> s = CalcAtmosphere1976(Jet(z, 0));
+    const double step = 1.0;  // [m], as for 1962
+    const double drho = (CalcAtmosphere1976(z + step).density -
+                         CalcAtmosphere1976(z - step).density) / (2 * step);
+    constexpr double kCentralDiffRel = 1e-6;  // as for 1962
+    EXPECT_NEAR(s.density.v[0] / drho, 1.0, kCentralDiffRel) << z;
   }
 }
 
