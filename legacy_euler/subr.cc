@@ -141,8 +141,16 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     dl.q_theta_p = ploads.q_theta_p;
     dl.f_tether_I = -f_tether_I;
     dl.ap = ap;
+    // In a wind the added mass's kinetic energy is ½ (v − w)ᵀ M_a (v − w): the equations
+    // take the air-relative velocity (v itself in still air), and the air's acceleration
+    // along the path adds M_a dw/dt (zero in a steady wind).
+    if (m.environment.has_wind() && m.added_mass) {
+      const Vector3 diag(mp.mpl - dm.mp, mp.mps - dm.mp, mp.mps - dm.mp);
+      dl.f_I += ccp.transpose() * diag.asDiagonal() * ccp *
+                m.environment.WindRate(y.q[q::kZp], y.qd[q::kZp]);
+    }
     const DeceleratorAccelerations pa = SolveDecelerator(
-        sp, Eigen::Vector2d(y.qd[q::kPsiP], y.qd[q::kThetaP]), vp_I, dm, dl);
+        sp, Eigen::Vector2d(y.qd[q::kPsiP], y.qd[q::kThetaP]), vp_air_I, dm, dl);
     r[col::PSPDDE] = pa.psi_p_dd;
     r[col::THPDDE] = pa.theta_p_dd;
     r[col::XPDD] = pa.a_IPo_I.x();

@@ -109,6 +109,28 @@ struct Environment {
     return w;
   }
 
+  /// The rate of change of the wind along a path, dw/dt = (dw/dZ)·Ż [m/s²], at altitude
+  /// `altitude` [m] climbing at `climb_rate` [m/s]: zero for a steady wind (and none), the
+  /// gradient for a shear, the segment's slope for a table.
+  template <typename T>
+  Eigen::Matrix<T, 3, 1> WindRate(const T& altitude, const T& climb_rate) const {
+    Eigen::Matrix<T, 3, 1> rate;
+    rate.setConstant(T(0.0));
+    if (wind.model == WindModel::kShear) {
+      for (int k = 0; k < 3; ++k) rate[k] = wind.gradient[static_cast<std::size_t>(k)] * climb_rate;
+    } else if (wind.model == WindModel::kTable) {
+      namespace ei = environment_internal;
+      const std::vector<double>& z = wind.table_altitude;
+      const std::size_t i = ei::FindSegment(z, ScalarPart(altitude), "wind table " + wind.table_name);
+      for (int k = 0; k < 3; ++k) {
+        const auto j = static_cast<std::size_t>(k);
+        rate[k] = (wind.table_velocity[i + 1][j] - wind.table_velocity[i][j]) / (z[i + 1] - z[i]) *
+                  climb_rate;
+      }
+    }
+    return rate;
+  }
+
   /// The air-relative velocity v − w(Z) [m/s] of a point at altitude `altitude` [m] moving
   /// with `v_I` [m/s]; v_I itself (not recomputed) without a wind.
   template <typename T>

@@ -109,6 +109,15 @@ ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinemati
   return out;
 }
 
+/// The velocity of the decelerator's Po relative to the air, decelerator axes (the 1974
+/// XPBD, YPBD, ZPBD): with a wind at Po's altitude; without one exactly R_PI v_IPo_I.
+template <typename T>
+Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinematics<T>& dc) {
+  const DeceleratorKinematics<T> P = AsDecelerator(dc);
+  if (!m.environment.has_wind()) return P.v_IPo_P();
+  return P.R_IP.transpose() * m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z());
+}
+
 /// Everything the decelerator models need at one instant.
 template <typename T>
 struct DeceleratorEnvironment {
@@ -129,12 +138,7 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
                                                      const RigidBodyKinematics<T>& dc) {
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
-  const DeceleratorKinematics<T> P = AsDecelerator(dc);
-  // Air-relative with a wind at Po's altitude; without one, exactly the 1974 XPBD, YPBD, ZPBD.
-  e.v_P = m.environment.has_wind()
-              ? Vector3<T>(P.R_IP.transpose() *
-                           m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z()))
-              : P.v_IPo_P();
+  e.v_P = DeceleratorAirVelocity(m, dc);
   e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
@@ -236,10 +240,16 @@ struct CaseApparentMass {
   }
   /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
   template <typename T>
-  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>& dc,
                        const DeceleratorEnvironment<T>& e) const {
     const QuaternionModel& m = *model;
     ApparentMass<T> a;
+    if (m.environment.has_wind()) {
+      const DeceleratorKinematics<T> P = AsDecelerator(dc);
+      a.moving_air = true;
+      a.v_air_P = e.v_P;
+      a.wind_rate_P = P.R_IP.transpose() * m.environment.WindRate(P.p_IPo_I.z(), P.v_IPo_I.z());
+    }
     a.axial_mass = e.mass.mpal;
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;

@@ -249,13 +249,15 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
 // Integration.
 // ---------------------------------------------------------------------------------------
 
+/// The decelerator's axial velocity relative to the air (XPBD), which latches the inflation.
 template <class System>
-double AxialVelocity(const typename System::State& x) {
+double AxialVelocity(const QuaternionModel& m, const typename System::State& x) {
   if constexpr (System::kSize == TetheredStateIndex::kSize) {
     const RigidBodyKinematics<double> dc =
         UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
-    return AsDecelerator(dc).v_IPo_P().x();
+    return DeceleratorAirVelocity(m, dc).x();
   } else {
+    static_cast<void>(m);
     static_cast<void>(x);
     return 0.0;
   }
@@ -329,7 +331,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   };
   const auto latch = [&](double t, double window, const State& xs) {
     if (m.has_decelerator) {
-      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), &run.inflation);
+      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(m, xs), &run.inflation);
     }
   };
   double t = t0;

@@ -114,6 +114,12 @@ struct ApparentMass {
   T transverse_mass{0.0};       ///< [kg] (1974: MPAS)
   T axial_inertia{0.0};         ///< [kg m²] added to IXPB
   T transverse_inertia{0.0};    ///< [kg m²] added to IYPB
+  /// In a wind (moving_air): the fluid's momentum moves with the air, so Kirchhoff's
+  /// equations take the velocity of Po relative to it, v_air_P (P axes), and the air's own
+  /// acceleration along the path, wind_rate_P = R_PI dw/dt [m/s²] (zero in a steady wind).
+  bool moving_air = false;
+  Vector3<T> v_air_P = Vector3<T>::Zero();
+  Vector3<T> wind_rate_P = Vector3<T>::Zero();
   T axial_mass_rate{0.0};       ///< [kg/s]
   T transverse_mass_rate{0.0};  ///< [kg/s]
   T axial_inertia_rate{0.0};    ///< [kg m²/s]
@@ -494,7 +500,8 @@ class TetheredSystem {
       } else {
         a = added_mass_.template Calc<T>(t);
       }
-      const Vector3<T> v_B = P.v_IPo_P();  // v_IPo_P: the Kirchhoff equations' v_B
+      // v_B: the Kirchhoff equations' velocity, relative to the fluid (v_IPo_P in still air).
+      const Vector3<T> v_B = a.moving_air ? a.v_air_P : P.v_IPo_P();
       const Vector3<T> M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
                          d.mass + a.transverse_mass);
       const Vector3<T> M_dot(a.axial_mass_rate, a.transverse_mass_rate, a.transverse_mass_rate);
@@ -513,13 +520,23 @@ class TetheredSystem {
       }
       const Vector3<T> P_B = M.cwiseProduct(v_B);  // fluid + body momentum
       const Vector3<T> H_B = J.cwiseProduct(w);
-      const Vector3<T> vdot_B =
-          (total.f_B - w.cross(P_B) - M_dot.cwiseProduct(v_B)).cwiseQuotient(M);
       const Vector3<T> wdot =
           (total.tau_Bcm_B - w.cross(H_B) - v_B.cross(P_B) - J_dot.cwiseProduct(w))
               .cwiseQuotient(J);
-      out.template segment<3>(o + RIdx::kVx) = P.R_IP * (vdot_B + w.cross(v_B));
       out.template segment<3>(o + RIdx::kWx) = wdot;
+      if (!a.moving_air) {
+        const Vector3<T> vdot_B =
+            (total.f_B - w.cross(P_B) - M_dot.cwiseProduct(v_B)).cwiseQuotient(M);
+        out.template segment<3>(o + RIdx::kVx) = P.R_IP * (vdot_B + w.cross(v_B));
+      } else {
+        // Momentum m v + M_a (v − w): with u = v − w in P axes, M u̇ = f − ω × (M u) − Ṁ u
+        // − m ẇ_P, and the body's acceleration is R_IP (u̇ + ω × u) + ẇ.
+        const Vector3<T> udot_B =
+            (total.f_B - w.cross(P_B) - M_dot.cwiseProduct(v_B) - d.mass * a.wind_rate_P)
+                .cwiseQuotient(M);
+        out.template segment<3>(o + RIdx::kVx) =
+            P.R_IP * (udot_B + w.cross(v_B) + a.wind_rate_P);
+      }
     }
   }
 

@@ -121,7 +121,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
         const RigidBodyKinematics<double> dc =
             UnpackRigidBody<double>(TetheredState<double>(x.unaryExpr([](const J& v) { return v.a; })),
                                     Idx::kDecelerator);
-        LatchInflationState(m.inflation, ts, h, AsDecelerator(dc).v_IPo_P().x(),
+        LatchInflationState(m.inflation, ts, h, DeceleratorAirVelocity(m, dc).x(),
                             &run.inflation);
       }
       // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.

@@ -72,7 +72,8 @@ struct PointMass {
   void operator()(double, const State& x, State& xdot) const {
     const Eigen::Vector3d v = x.tail<3>();
     const double z = x(2);
-    const Eigen::Vector3d v_air = environment->AirRelative(v, z);
+    // Spelled out (not Environment::AirRelative): the pipeline's own subtraction is under test.
+    const Eigen::Vector3d v_air = v - environment->Wind(z);
     const double rho = environment->Atmosphere(z).density;
     Eigen::Vector3d a = -0.5 * rho * cds_over_m * v_air.norm() * v_air;
     a.z() -= core::CalcGravity(z);
@@ -294,6 +295,8 @@ void CheckWindCase(const WindCase& wc) {
                   wc.number, quaternion ? "quaternion" : "legacy", kNames[k], effect[last][k],
                   correction, raw.outside[k], fixed.outside[k], margin, fixed.spread[k], pipeline);
       EXPECT_LT(fixed.outside[k], margin) << kNames[k];
+      // And the run itself, uncorrected, is off by no more than the Earth-model effect.
+      EXPECT_LT(raw.outside[k], correction + margin) << kNames[k];
     }
   }
 }
