@@ -38,11 +38,11 @@
 namespace drogue {
 namespace {
 
+namespace col = core::col;
 using core::OutputRow;
 using core::test::CsvTable;
 using core::test::NescSimRow;
 using core::test::ReferencePath;
-namespace col = core::col;
 
 constexpr double kFt = core::units::kMetrePerFoot;
 constexpr double kSphereCd = 0.1;  ///< [-] the sphere's drag coefficient (nesc_common/README.md)

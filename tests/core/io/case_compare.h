@@ -3,12 +3,15 @@
 // table, then options, tables and arrays), naming the first differing quantity.
 
 #include <cmath>
+#include <functional>
+#include <initializer_list>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/models/case.h"
 #include "core/io/case_fields.h"
+#include "core/models/error.h"
 
 namespace drogue::core::io::testing {
 
@@ -110,6 +113,19 @@ inline void ExpectSameCase(const Case& a_in, const Case& b_in, double rel = 0.0)
   ASSERT_EQ(a.wind.table_velocity.size(), b.wind.table_velocity.size());
   for (std::size_t i = 0; i < a.wind.table_velocity.size(); ++i) {
     ExpectSameVector(Vec(a.wind.table_velocity[i]), Vec(b.wind.table_velocity[i]), "wind table", rel);
+  }
+}
+
+/// Expects `f` to throw InputError with every one of `parts` in its message.
+inline void ExpectInputError(const std::function<void()>& f, std::initializer_list<const char*> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one mentioning " << *parts.begin();
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const char* part : parts) {
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
   }
 }
 

@@ -58,15 +58,7 @@ std::string Sample(const std::string& from, const std::string& to) {
 }
 
 void ExpectError(const std::string& toml, std::initializer_list<const char*> parts) {
-  try {
-    ParseTomlCase(toml, kSampleDir, "broken.toml");
-    ADD_FAILURE() << "no error; expected one mentioning " << *parts.begin();
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    for (const char* part : parts) {
-      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-    }
-  }
+  testing::ExpectInputError([&] { ParseTomlCase(toml, kSampleDir, "broken.toml"); }, parts);
 }
 
 TEST(SampleToml, IsTheSameCaseAsTheSampleDeck) {

@@ -53,15 +53,7 @@ Case Parse(const std::string& environment) {
 }
 
 void ExpectError(const std::string& environment, std::initializer_list<const char*> parts) {
-  try {
-    Parse(environment);
-    ADD_FAILURE() << "no error; expected one mentioning " << *parts.begin();
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    for (const char* part : parts) {
-      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-    }
-  }
+  testing::ExpectInputError([&] { Parse(environment); }, parts);
 }
 
 TEST(TomlEnvironment, AbsentIsThe1962AtmosphereAndStillAir) {

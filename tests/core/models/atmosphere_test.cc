@@ -131,33 +131,40 @@ TEST(Atmosphere1962Test, ListingSecantFormAbove88kmStaysWithinItsAnalyticBound) 
 // standard's 79.779 Pa at 50 km; 250.4 K for 250.3497 K at 40 km the other way), so the
 // tolerance is one full unit in the last printed digit (2 × HalfLastDigit), plus the 1962
 // table's own base-pressure rounding (4e-5 relative) for p and ρ.
-TEST(Atmosphere1962Test, Matches1976PdasTablesBelow51km) {
-  constexpr double kTablePressureRel = 4e-5;
+/// Checks `atmosphere` against both PDAS 1976 tables up to `max_altitude` [m]: one unit in
+/// the last printed digit, plus `pressure_rel` of p and ρ; returns the rows checked.
+int CheckAgainstPdas(AtmosphereSample<double> (*atmosphere)(const double&), double max_altitude,
+                     double pressure_rel) {
   int checked = 0;
   for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_SI_geometric_-2_to_86km_step2km.csv")) {
     const double z = std::stod(row[0]) * 1000.0;
-    if (z > 51000.0) continue;
-    const AtmosphereSample<double> s = CalcAtmosphere1962(z);
+    if (z > max_altitude) continue;
+    const AtmosphereSample<double> s = atmosphere(z);
     EXPECT_NEAR(s.temperature, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << z;
     const double p = std::stod(row[5]), rho = std::stod(row[6]);
-    EXPECT_NEAR(s.pressure, p, 2 * HalfLastDigit(row[5]) + kTablePressureRel * p) << z;
-    EXPECT_NEAR(s.density, rho, 2 * HalfLastDigit(row[6]) + kTablePressureRel * rho) << z;
+    EXPECT_NEAR(s.pressure, p, 2 * HalfLastDigit(row[5]) + pressure_rel * p) << z;
+    EXPECT_NEAR(s.density, rho, 2 * HalfLastDigit(row[6]) + pressure_rel * rho) << z;
     EXPECT_NEAR(s.speed_of_sound, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << z;
     ++checked;
   }
   for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_US_geometric_-1_to_65kft_step1kft.csv")) {
     const double z = std::stod(row[0]) * 1000.0 * kFt;
-    const AtmosphereSample<double> s = CalcAtmosphere1962(z);
+    const AtmosphereSample<double> s = atmosphere(z);
     EXPECT_NEAR(s.temperature * 1.8, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << row[0];
     const double p = std::stod(row[5]), rho = std::stod(row[6]);
-    EXPECT_NEAR(s.pressure / kPsf, p, 2 * HalfLastDigit(row[5]) + kTablePressureRel * p) << row[0];
+    EXPECT_NEAR(s.pressure / kPsf, p, 2 * HalfLastDigit(row[5]) + pressure_rel * p) << row[0];
     const double slug_ft3 = units::kKilogramPerSlug / (kFt * kFt * kFt);
-    EXPECT_NEAR(s.density / slug_ft3, rho, 2 * HalfLastDigit(row[6]) + kTablePressureRel * rho)
+    EXPECT_NEAR(s.density / slug_ft3, rho, 2 * HalfLastDigit(row[6]) + pressure_rel * rho)
         << row[0];
     EXPECT_NEAR(s.speed_of_sound / kFt, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << row[0];
     ++checked;
   }
-  EXPECT_GT(checked, 80);
+  return checked;
+}
+
+TEST(Atmosphere1962Test, Matches1976PdasTablesBelow51km) {
+  constexpr double kTablePressureRel = 4e-5;
+  EXPECT_GT(CheckAgainstPdas(CalcAtmosphere1962<double>, 51000.0, kTablePressureRel), 80);
 }
 
 // The reconstructed DATA tables must join up: T and p at the top of each layer equal TB
@@ -244,27 +251,8 @@ TEST(Atmosphere1962Test, JetDerivativeMatchesCentralDifference) {
 // tolerance (the 1976 model is the tables' own, so no model term is added), −2 … 86 km and
 // −1 … 65 kft; above 51 km this is what tells 1976 from 1962 (they differ by up to 1.5 %).
 TEST(Atmosphere1976Test, MatchesPdasTablesTo86km) {
-  int checked = 0;
-  for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_SI_geometric_-2_to_86km_step2km.csv")) {
-    const double z = std::stod(row[0]) * 1000.0;
-    const AtmosphereSample<double> s = CalcAtmosphere1976(z);
-    EXPECT_NEAR(s.temperature, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << z;
-    EXPECT_NEAR(s.pressure, std::stod(row[5]), 2 * HalfLastDigit(row[5])) << z;
-    EXPECT_NEAR(s.density, std::stod(row[6]), 2 * HalfLastDigit(row[6])) << z;
-    EXPECT_NEAR(s.speed_of_sound, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << z;
-    ++checked;
-  }
-  for (const auto& row : ReadCsv(kAtmosDir + "pdas_us1976_US_geometric_-1_to_65kft_step1kft.csv")) {
-    const double z = std::stod(row[0]) * 1000.0 * kFt;
-    const AtmosphereSample<double> s = CalcAtmosphere1976(z);
-    EXPECT_NEAR(s.temperature * 1.8, std::stod(row[4]), 2 * HalfLastDigit(row[4])) << row[0];
-    EXPECT_NEAR(s.pressure / kPsf, std::stod(row[5]), 2 * HalfLastDigit(row[5])) << row[0];
-    const double slug_ft3 = units::kKilogramPerSlug / (kFt * kFt * kFt);
-    EXPECT_NEAR(s.density / slug_ft3, std::stod(row[6]), 2 * HalfLastDigit(row[6])) << row[0];
-    EXPECT_NEAR(s.speed_of_sound / kFt, std::stod(row[7]), 2 * HalfLastDigit(row[7])) << row[0];
-    ++checked;
-  }
-  EXPECT_EQ(checked, 45 + 67);  // every row of both tables
+  // The tables are the 1976 model's own: no model term (kTablePressureRel = 0).
+  EXPECT_EQ(CheckAgainstPdas(CalcAtmosphere1976<double>, 86000.0, 0.0), 45 + 67);  // every row
 }
 
 // The base pressures the layers imply, against the standard's Table I values (printed to
