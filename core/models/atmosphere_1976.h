@@ -3,7 +3,9 @@
 /// The 1976 U.S. Standard Atmosphere (NOAA/NASA/USAF, NOAA-S/T 76-1562) from −5 km to 86 km
 /// geometric altitude: its seven layers of linear temperature in geopotential altitude H,
 /// hydrostatic pressure, the ideal-gas density and the speed of sound of a perfect gas.
-/// (Above 86 km the standard's temperature is given in geometric altitude with a changing
+/// The temperature is the molecular-scale temperature T_M, from which the standard computes
+/// p, ρ and a; its kinetic temperature is lower above 80 km by up to 0.08 K (M/M0 = 0.999579
+/// at 86 km). (Above 86 km the standard's temperature is given in geometric altitude with a changing
 /// molecular weight; no drogue case flies there.)
 ///
 /// Constants as the standard: r0 = 6,356,766 m, g0' = 9.80665 m/s², R* = 8314.32 J/(kmol·K),

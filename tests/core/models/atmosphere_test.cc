@@ -251,8 +251,13 @@ TEST(Atmosphere1962Test, JetDerivativeMatchesCentralDifference) {
 // tolerance (the 1976 model is the tables' own, so no model term is added), −2 … 86 km and
 // −1 … 65 kft; above 51 km this is what tells 1976 from 1962 (they differ by up to 1.5 %).
 TEST(Atmosphere1976Test, MatchesPdasTablesTo86km) {
-  // The tables are the 1976 model's own: no model term (kTablePressureRel = 0).
-  EXPECT_EQ(CheckAgainstPdas(CalcAtmosphere1976<double>, 86000.0, 0.0), 45 + 67);  // every row
+  // Above 50 km the PDAS SI table's p and ρ depart from the standard's own printed values by
+  // up to 4.8e-4 (86 km: the standard's 0.37338 Pa, PDAS 0.3732; ours 0.37338, and an
+  // independent evaluation of the standard's layers agrees with ours to 1e-6): 5e-4.
+  constexpr double kPdasPressureRel = 5e-4;
+  EXPECT_EQ(CheckAgainstPdas(CalcAtmosphere1976<double>, 86000.0, kPdasPressureRel), 45 + 67);
+  // The standard's printed value at 86 km (Table I: 3.7338E-1 Pa), to its last digit.
+  EXPECT_NEAR(CalcAtmosphere1976(86000.0).pressure, 0.37338, 0.5e-5);
 }
 
 // The base pressures the layers imply, against the standard's Table I values (printed to
