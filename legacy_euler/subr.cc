@@ -27,11 +27,16 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   const Matrix3 ccp = CalcCp(sp);
   const double z = y.q[q::kZ];
 
-  // Gravity and the 1962 atmosphere at the forebody's altitude (DENS(Z), used for both).
+  // Gravity and the atmosphere at the forebody's altitude (DENS(Z), used for both).
   const double g = core::CalcGravity(m.gravity, z);
-  const core::AtmosphereSample<double> atm = core::CalcAtmosphere1962(z);
+  const core::AtmosphereSample<double> atm = m.environment.Atmosphere(z);
   const Vector3 v_I(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]);
   const Vector3 vp_I(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]);
+  // The aerodynamic loads read the velocities relative to the air (v − w(Z) at O and at Po;
+  // v itself without a wind). Their generalized forces below are the same projections of
+  // the same loads, so the wind enters the Lagrange equations consistently.
+  const Vector3 v_air_I = m.environment.AirRelative(v_I, z);
+  const Vector3 vp_air_I = m.environment.AirRelative(vp_I, y.q[q::kZp]);
   const Vector3 rates(y.qd[q::kPsi], y.qd[q::kTheta], y.qd[q::kPhi]);
   const Vector3 w_B = CalcE(s) * rates;  // OMXB, OMYB, OMZB
 
@@ -46,7 +51,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   fin.atm = atm;
   fin.g = g;
   fin.mass = m.fmass.m;
-  fin.v_IBo_I = v_I;
+  fin.v_IBo_I = v_air_I;
   fin.w_IB_B = w_B;
   fin.R_BI = cc;
   fin.sines = s;
@@ -59,7 +64,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   LegacyAccelerations acc{};
   if (m.has_decelerator) {
     // Decelerator kinematics and the drag-area history.
-    const Vector3 vp_P = ccp * vp_I;  // XPBD, YPBD, ZPBD
+    const Vector3 vp_P = ccp * vp_air_I;  // XPBD, YPBD, ZPBD (air-relative)
     core::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
     if (core::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
     const core::InflationOutput<double> infl =
@@ -78,7 +83,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     pin.atm = atm;
     pin.g = g;
     pin.mass = m.mass_model.real_mass;
-    pin.speed = vp_I.norm();
+    pin.speed = vp_air_I.norm();
     pin.v_P = vp_P;
     pin.w_IP_P = w_P;  // the listing's law reads θ̇p = −ω_P,y (exact in its kinematics)
     pin.R_PI = ccp;
@@ -137,8 +142,16 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     dl.q_theta_p = ploads.q_theta_p;
     dl.f_tether_I = -f_tether_I;
     dl.ap = ap;
+    // In a wind the added mass's kinetic energy is ½ (v − w)ᵀ M_a (v − w): the equations
+    // take the air-relative velocity (v itself in still air), and the air's acceleration
+    // along the path adds M_a dw/dt (zero in a steady wind).
+    if (m.environment.has_wind() && m.added_mass) {
+      const Vector3 diag(mp.mpl - dm.mp, mp.mps - dm.mp, mp.mps - dm.mp);
+      dl.f_I += ccp.transpose() * diag.asDiagonal() * ccp *
+                m.environment.WindRate(y.q[q::kZp], y.qd[q::kZp]);
+    }
     const DeceleratorAccelerations pa = SolveDecelerator(
-        sp, Eigen::Vector2d(y.qd[q::kPsiP], y.qd[q::kThetaP]), vp_I, dm, dl);
+        sp, Eigen::Vector2d(y.qd[q::kPsiP], y.qd[q::kThetaP]), vp_air_I, dm, dl);
     r[col::PSPDDE] = pa.psi_p_dd;
     r[col::THPDDE] = pa.theta_p_dd;
     r[col::XPDD] = pa.a_IPo_I.x();

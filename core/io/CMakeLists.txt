@@ -14,8 +14,9 @@ add_library(drogue_io
   toml_bodies.cc
   toml_case.cc
   toml_gravity.cc
-  toml_screen.cc
+  toml_environment.cc
   toml_table.cc
+  toml_screen.cc
   trajectory_csv.cc
 )
 add_library(drogue::io ALIAS drogue_io)

@@ -17,6 +17,7 @@
 #include "core/io/input_file.h"
 #include "core/io/toml_bodies.h"
 #include "core/io/toml_gravity.h"
+#include "core/io/toml_environment.h"
 #include "core/io/toml_screen.h"
 #include "core/io/toml_table.h"
 
@@ -360,6 +361,7 @@ Case ParseTable(const toml::table& root, const Context& context) {
   if (!forebody.present()) context.Fail("forebody", "is missing (every case has a forebody)");
   Table environment = top.Sub("environment");
   ReadGravity(environment, c);
+  ReadEnvironment(environment, c);
   environment.Finish();
   if (GivesBodyDirectly(forebody)) {
     ReadDirectForebody(forebody, top.Has("decelerator"), c);
@@ -430,6 +432,7 @@ Case ParseTable(const toml::table& root, const Context& context) {
                              : "without a [decelerator]");
   }
   initial.Finish();
+
   top.Finish();
   ConvertCase(c, c.units, Direction::kToSi);
   return c;
@@ -512,9 +515,10 @@ class Writer {
     Bool("OPPLOT", c.plot);
     std::string gravity_csv;
     const std::string gravity = WriteGravityLines(c, &gravity_csv);
-    if (!gravity.empty()) {
+    const std::string environment = WriteEnvironmentLines(c, Num);
+    if (!gravity.empty() || !environment.empty()) {
       Header("environment");
-      out_ << gravity;
+      out_ << gravity << environment;
       if (!gravity_csv.empty()) csv_.push_back({c.gravity.table_file, gravity_csv});
     }
 

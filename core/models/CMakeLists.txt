@@ -4,9 +4,11 @@ add_library(drogue_models
   aero_loads.cc
   aero_table.cc
   atmosphere.cc
+  atmosphere_1976.cc
   automatic_step.cc
   case_models.cc
   gravity.cc
+  environment.cc
   parachute_inflation.cc
   tether_spring.cc
   units.cc

@@ -62,6 +62,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
                      "not positive definite");
   }
   }
+  m.environment = MakeEnvironment(c);
   if (c.forebody_aero) {
     m.f_tables = MakeForebodyAeroTables(*c.forebody_aero);
     m.f_params = MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
@@ -69,6 +70,11 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   m.mass_rates = o.mass_rates;
   m.decelerator_damping = o.decelerator_damping;
   m.added_mass_terms = o.added_mass_terms;
+  if (m.added_mass_terms.density_rate && c.atmosphere.model != AtmosphereModel::k1962) {
+    // ρ̇ is taken through the 1962 model's layers (CalcDensityRate1962) only.
+    throw InputError("--added-mass-terms density-rate: needs the 1962 atmosphere (the case "
+                     "sets environment.atmosphere to another model)");
+  }
   if (c.decelerator && c.bodies.decelerator) {
     m.has_decelerator = true;
     const DirectBodyData& b = *c.bodies.decelerator;
@@ -103,7 +109,7 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
     const InflationOutput<double> in =
         EvaluateInflation<double>(m.inflation, unlatched, c.control.t0, 0.0);
     const DeceleratorMassProperties<double> mp = CalcDeceleratorMassProperties(
-        m.mass_model, in.area, in.area_rate, CalcAtmosphere1962(c.initial.p_IBo_I[2]).density,
+        m.mass_model, in.area, in.area_rate, m.environment.Atmosphere(c.initial.p_IBo_I[2]).density,
         0.0);
     m.ixpb0 = mp.ixpb;
     m.iypb0 = mp.iypb;

@@ -31,6 +31,7 @@
 #include "core/models/atmosphere.h"
 #include "core/models/case.h"
 #include "core/models/gravity.h"
+#include "core/models/environment.h"
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/quaternion_options.h"
 #include "core/quaternion/quaternion_run_state.h"
@@ -68,6 +69,7 @@ struct QuaternionModel {
   Eigen::Matrix3d I_Bcm_B;           ///< [kg m²] about the c.g.
   std::optional<ForebodyAeroTables> f_tables;
   ForebodyAeroParams f_params;
+  Environment environment;           ///< the atmosphere and the wind
 
   bool has_decelerator = false;
   InflationParams inflation;
@@ -102,6 +104,8 @@ struct QuaternionModel {
 template <typename T>
 struct ForebodyAir {
   Vector3<T> v_IBo_I;  ///< [m/s]
+  /// [m/s] O's velocity relative to the air, v_IBo_I − w(Z) (= v_IBo_I without a wind).
+  Vector3<T> v_air_Bo_I;
   T altitude;          ///< [m] Z of O
   AtmosphereSample<T> atm;
   T g;                 ///< [m/s²]
@@ -113,9 +117,19 @@ ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinemati
   const Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
   out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
   out.altitude = fb.PointPosition(p_BcmBo_B).z();
-  out.atm = CalcAtmosphere1962(out.altitude);
+  out.v_air_Bo_I = m.environment.AirRelative(out.v_IBo_I, out.altitude);
+  out.atm = m.environment.Atmosphere(out.altitude);
   out.g = CalcGravity(m.gravity, out.altitude);
   return out;
+}
+
+/// The velocity of the decelerator's Po relative to the air, decelerator axes (the 1974
+/// XPBD, YPBD, ZPBD): with a wind at Po's altitude; without one exactly R_PI v_IPo_I.
+template <typename T>
+Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinematics<T>& dc) {
+  const DeceleratorKinematics<T> P = AsDecelerator(dc);
+  if (!m.environment.has_wind()) return P.v_IPo_P();
+  return P.R_IP.transpose() * m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z());
 }
 
 /// Everything the decelerator models need at one instant.
@@ -142,11 +156,11 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
                                                      const RigidBodyKinematics<T>& dc) {
   DeceleratorEnvironment<T> e;
   e.air = CalcForebodyAir(m, fb);
-  e.v_P = AsDecelerator(dc).v_IPo_P();
+  e.v_P = DeceleratorAirVelocity(m, dc);
   if (m.direct_decelerator) {
     const T z_P = dc.p_IBcm_I.z();
     e.own_g = CalcGravity(m.gravity, z_P);
-    if (m.direct_decelerator->drag_area > 0) e.own_density = CalcAtmosphere1962(z_P).density;
+    if (m.direct_decelerator->drag_area > 0) e.own_density = m.environment.Atmosphere(z_P).density;
     return e;
   }
   e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
@@ -250,11 +264,17 @@ struct CaseApparentMass {
   }
   /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
   template <typename T>
-  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>& dc,
                        const DeceleratorEnvironment<T>& e) const {
     const QuaternionModel& m = *model;
     ApparentMass<T> a;
     if (m.direct_decelerator) return a;  // none (and not called: a general decelerator)
+    if (m.environment.has_wind()) {
+      const DeceleratorKinematics<T> P = AsDecelerator(dc);
+      a.moving_air = true;
+      a.v_air_P = e.v_P;
+      a.wind_rate_P = P.R_IP.transpose() * m.environment.WindRate(P.p_IPo_I.z(), P.v_IPo_I.z());
+    }
     a.axial_mass = e.mass.mpal;
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;
@@ -388,8 +408,8 @@ struct CaseLoads {
     fb_load->f_B.setZero();
     fb_load->tau_B.setZero();
     if (m.f_tables) {
-      const Vector3<T> v_B = R_BI * air.v_IBo_I;
-      const T v2 = air.v_IBo_I.squaredNorm();
+      const Vector3<T> v_B = R_BI * air.v_air_Bo_I;
+      const T v2 = air.v_air_Bo_I.squaredNorm();
       const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
       const T q = 0.5 * air.atm.density * v2;
       const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(

@@ -156,7 +156,7 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
   fin.atm = air.atm;
   fin.g = air.g;
   fin.mass = m.forebody_mass;
-  fin.v_IBo_I = air.v_IBo_I;
+  fin.v_IBo_I = air.v_air_Bo_I;
   fin.w_IB_B = w;
   fin.R_BI = R_BI;
   fin.sines = sines;
@@ -213,7 +213,8 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
       pin.atm = env.air.atm;
       pin.g = env.air.g;
       pin.mass = m.mass_model.real_mass;
-      pin.speed = P.v_IPo_I.norm();
+      // Air-relative speed; without a wind |v_IPo_I| as before (the same digits).
+      pin.speed = m.environment.has_wind() ? env.v_P.norm() : P.v_IPo_I.norm();
       pin.v_P = env.v_P;
       pin.w_IP_P = P.w_IP_P;
       pin.damping = m.decelerator_damping;
@@ -251,13 +252,15 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
 // Integration.
 // ---------------------------------------------------------------------------------------
 
+/// The decelerator's axial velocity relative to the air (XPBD), which latches the inflation.
 template <class System>
-double AxialVelocity(const typename System::State& x) {
+double AxialVelocity(const QuaternionModel& m, const typename System::State& x) {
   if constexpr (System::kSize == TetheredStateIndex::kSize) {
     const RigidBodyKinematics<double> dc =
         UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
-    return AsDecelerator(dc).v_IPo_P().x();
+    return DeceleratorAirVelocity(m, dc).x();
   } else {
+    static_cast<void>(m);
     static_cast<void>(x);
     return 0.0;
   }
@@ -331,7 +334,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   };
   const auto latch = [&](double t, double window, const State& xs) {
     if (m.has_decelerator && !m.direct_decelerator) {
-      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(xs), &run.inflation);
+      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(m, xs), &run.inflation);
     }
   };
   double t = t0;
