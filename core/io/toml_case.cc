@@ -515,7 +515,7 @@ class Writer {
     Bool("OPPLOT", c.plot);
     std::string gravity_csv;
     const std::string gravity = WriteGravityLines(c, &gravity_csv);
-    const std::string environment = WriteEnvironmentLines(c, Num);
+    const std::string environment = WriteEnvironmentLines(c, TomlNumber);
     if (!gravity.empty() || !environment.empty()) {
       Header("environment");
       out_ << gravity << environment;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/io/case_fields.h"
+#include "core/io/input_file.h"
 #include "core/io/toml_table.h"
 
 namespace drogue::core::io {
