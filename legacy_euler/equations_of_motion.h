@@ -35,10 +35,12 @@ struct ForebodyLoads {
   double g = 0;        ///< [m/s²] gravity at the current altitude (G)
 };
 
-/// Forebody accelerations: the listing's EE(1..6).
+/// Forebody accelerations: the listing's EE(1..6). Zero until set: an Eigen vector's default
+/// constructor leaves it uninitialised, and `ForebodyAccelerations{}` (LegacyRunState::held
+/// before the first freeze) would copy indeterminate values (GCC's -Wmaybe-uninitialized).
 struct ForebodyAccelerations {
-  Vector3 euler_dd;  ///< [rad/s²] (ψ̈, θ̈, φ̈)
-  Vector3 a_IBo_I;   ///< [m/s²] (Ẍ, Ÿ, Z̈) of O
+  Vector3 euler_dd = Vector3::Zero();  ///< [rad/s²] (ψ̈, θ̈, φ̈)
+  Vector3 a_IBo_I = Vector3::Zero();   ///< [m/s²] (Ẍ, Ÿ, Z̈) of O
 };
 
 /// The forebody's linear system DD·(ψ̈, θ̈, φ̈, Ẍ, Ÿ, Z̈) = EE as SUBR assembles it before

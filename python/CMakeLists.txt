@@ -3,12 +3,19 @@
 # imports it without installing.
 set(DROGUE_PYTHON_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 
+# Link-time optimisation by CMake's own flags (-flto=auto with GCC, so the LTRANS jobs run in
+# parallel) instead of pybind11's plain -flto, whose link warned "using serial compilation of
+# 7 LTRANS jobs": pybind11 adds its flags only while CMAKE_INTERPROCEDURAL_OPTIMIZATION is
+# undefined. Release only, as pybind11 did (no LTO in Debug and RelWithDebInfo).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_drogue MODULE
   src/module.cc
   src/case_binding.cc
   src/run_binding.cc
   src/sweep_binding.cc
 )
+set_target_properties(_drogue PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON
+                                         INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ON)
 target_include_directories(_drogue PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(_drogue PRIVATE drogue::tools drogue::sweep drogue::compare
                       $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
