@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/models/case_models.h"
 #include "core/models/error.h"
+#include "core/models/work_limits.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core::compare {
@@ -76,10 +78,23 @@ void CheckConvertible(const core::Case& c) {
   }
 }
 
+void CheckReferenceRows(const core::Case& c, const ComparisonSettings& settings) {
+  const double dt1 = settings.legacy.dt1_override.value_or(core::CaseStep(c));
+  const int refine = settings.error_factor > 0 ? 2 : 1;  // RunComparison's finest reference
+  const double spacing = dt1 / (kReferenceGridDivisor * refine);
+  const std::string grid = "TTT = " + core::FormatCount(c.control.ttt) + " s, T0 = " +
+                           core::FormatCount(c.control.t0) + " s, reference grid DT1/" +
+                           std::to_string(static_cast<int>(kReferenceGridDivisor) * refine) +
+                           " = " + core::FormatCount(spacing) + " s";
+  core::CheckWorkCount(core::OutputIntervalCount(c.control.t0, c.control.ttt, spacing),
+                       settings.legacy.limits.max_rows, "reference rows", grid, "--max-rows");
+}
+
 Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
                          core::io::TrajectoryCsvWriter* legacy_csv,
                          core::io::TrajectoryCsvWriter* reference_csv) {
   CheckConvertible(c);
+  CheckReferenceRows(c, settings);
   Comparison out;
   // Legacy run, every row kept (its FROZEN column is what the windows are checked against).
   out.legacy = legacy_euler::RunLegacy(c, settings.legacy, [&](const core::OutputRow& r) {

@@ -63,8 +63,15 @@ struct Comparison {
 /// start at θ = ±90°, where the 1974 Euler rates of the initial body rates are undefined.
 void CheckConvertible(const core::Case& c);
 
+/// Throws core::InputError when the reference's finest row grid (DT1/5, DT1/10 with the
+/// error estimate) from T0 to TTT needs more rows than `settings.legacy.limits.max_rows`
+/// allows: the check the reference runs make, done before anything runs (the legacy run
+/// comes first and may take minutes). TTT bounds it, as every work limit
+/// (docs/reliability.md): a legacy run that HHH ends early is not foreseen.
+void CheckReferenceRows(const core::Case& c, const ComparisonSettings& settings);
+
 /// Runs both formulations on `c` and compares them. Rows also go to the CSV writers when
-/// given. Calls CheckConvertible first.
+/// given. Calls CheckConvertible and CheckReferenceRows first.
 Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
                          core::io::TrajectoryCsvWriter* legacy_csv = nullptr,
                          core::io::TrajectoryCsvWriter* reference_csv = nullptr);

@@ -263,5 +263,40 @@ TEST(CliWorkLimits, MaxStepsLowersAndRaisesTheLimit) {
   EXPECT_TRUE(Mentions(cmp, "--max-steps")) << cmp.output;
 }
 
+TEST(CliWorkLimits, RefusedRunLeavesNoOutputFile) {
+  // Was: `run CASE -o out.csv` created an empty out.csv (and its .units file, and an empty
+  // report) before the run refused the case. Nothing ran, so nothing is written, and a
+  // file already at the path is left as it was.
+  const fs::path c = FreeTumbleWith("TTT", "1e10");
+  for (const std::string model : {"legacy", "quaternion"}) {
+    const fs::path dir = c.parent_path() / model;
+    fs::create_directories(dir);
+    const fs::path csv = dir / "out.csv";
+    const fs::path report = dir / "report.txt";
+    std::ofstream(report) << "an earlier report\n";
+    const Result r = Drogue("run '" + c.string() + "' --model " + model + " -o '" +
+                            csv.string() + "' --report '" + report.string() + "'");
+    EXPECT_EQ(r.code, kExitInput) << model << ": " << r.output;
+    EXPECT_FALSE(fs::exists(csv)) << model;
+    EXPECT_FALSE(fs::exists(csv.string() + ".units")) << model;
+    EXPECT_EQ(ReadText(report), "an earlier report\n") << model;
+  }
+}
+
+TEST(CliWorkLimits, CompareChecksTheReferenceRowsBeforeRunning) {
+  // The free tumble to TTT = 2 s: 200 legacy rows; its reference grids DT1/5 and DT1/10
+  // (the error estimate) 1 000 and 2 000 rows. Was: with --max-rows 1500 the legacy and
+  // the first reference ran and wrote legacy.csv before the finer grid was refused.
+  const fs::path dir = TempDir("compare_reference_rows");
+  const Result r = Drogue("compare '" + kFreeTumble + "' --no-plots -q -o '" + dir.string() +
+                          "' --max-rows 1500");
+  EXPECT_EQ(r.code, kExitInput) << r.output;
+  EXPECT_TRUE(Mentions(r, "reference rows")) << r.output;
+  EXPECT_TRUE(Mentions(r, "--max-rows")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "legacy.csv"));
+  EXPECT_EQ(Drogue("compare '" + kFreeTumble + "' --no-plots -q -o '" + dir.string() +
+                   "' --max-rows 2001").code, kExitOk);
+}
+
 }  // namespace
 }  // namespace drogue::tools

@@ -137,17 +137,6 @@ int RunCompareCommand(const CompareOptions& options) {
     for (const std::string& spec : options.thresholds) {
       core::compare::SetThreshold(spec, c.units, &thresholds);
     }
-    const fs::path dir(options.output_dir);
-    CreateOutputDirectory(options.output_dir);
-    std::vector<std::string> inputs{options.case_path};
-    if (!options.exact_path.empty()) inputs.push_back(options.exact_path);
-    for (const char* name : {"legacy.csv", "legacy.csv.units", "quaternion.csv", "quaternion.csv.units",
-                             "report.txt", "report.json", "differences.csv"}) {
-      core::io::CheckOutputPath((dir / name).string(), "-o", inputs);
-    }
-
-    core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
-    core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
     core::compare::ComparisonSettings settings;
     settings.rtol = options.rtol;
     settings.atol = options.atol;
@@ -166,6 +155,19 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
                                                          : core::EulerBranch::kContinuous;
     settings.reference_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
+    // Before any output exists and before the legacy run (RunComparison checks it again).
+    core::compare::CheckReferenceRows(c, settings);
+    const fs::path dir(options.output_dir);
+    CreateOutputDirectory(options.output_dir);
+    std::vector<std::string> inputs{options.case_path};
+    if (!options.exact_path.empty()) inputs.push_back(options.exact_path);
+    for (const char* name : {"legacy.csv", "legacy.csv.units", "quaternion.csv", "quaternion.csv.units",
+                             "report.txt", "report.json", "differences.csv"}) {
+      core::io::CheckOutputPath((dir / name).string(), "-o", inputs);
+    }
+
+    core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
+    core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
     const core::compare::Comparison cmp = RunComparison(c, settings, &legacy_csv, &ref_csv);
     // Every row so far, also of a run that failed part-way; a write error is a RunError.
     legacy_csv.Close();

@@ -87,25 +87,34 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         throw core::InputError("--report " + report_path + ": is also the -o output");
       }
     }
+    // The outputs are created at the first row, so a case refused before its run starts
+    // (work limits, validation) leaves no file, and an existing one is left as it was.
     std::unique_ptr<core::io::TrajectoryCsvWriter> csv;
-    if (!csv_path.empty()) {
-      csv = std::make_unique<core::io::TrajectoryCsvWriter>(csv_path, c.units);
-    }
     std::ofstream report_file;
     std::unique_ptr<core::io::TextReportWriter> report;
-    if (!report_path.empty()) {
-      report_file.open(report_path);
-      if (!report_file) {
-        throw core::OutputError(report_path + ": cannot open the report for writing");
+    const auto open_outputs = [&]() {
+      if (!csv_path.empty()) {
+        csv = std::make_unique<core::io::TrajectoryCsvWriter>(csv_path, c.units);
       }
-      report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
-      core::io::WriteInputEcho(report_file, c);  // the 1974 input listing, then the blocks
-    }
+      if (!report_path.empty()) {
+        report_file.open(report_path);
+        if (!report_file) {
+          throw core::OutputError(report_path + ": cannot open the report for writing");
+        }
+        report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
+        core::io::WriteInputEcho(report_file, c);  // the 1974 input listing, then the blocks
+      }
+    };
     // No output file: an empty sink, so the runs do not assemble rows at all. A failed
     // report write stops the run at once (OutputError, exit 5, naming the path).
+    bool opened = false;
     core::QuaternionRowSink write_row;
-    if (csv || report) {
+    if (!csv_path.empty() || !report_path.empty()) {
       write_row = [&](const core::OutputRow& row) {
+        if (!opened) {
+          opened = true;
+          open_outputs();
+        }
         if (csv) csv->Write(row);
         if (report) {
           report->Write(row);
