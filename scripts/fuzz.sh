@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Long libFuzzer runs of the case readers under ASan/UBSan (clang), toml++ compiled in with
-# its assertions on.
-# Usage: scripts/fuzz.sh [deck|toml|all] [LIBFUZZER OPTIONS…]
+# Long libFuzzer runs of the case and sweep-spec readers under ASan/UBSan (clang), toml++
+# compiled in with its assertions on.
+# Usage: scripts/fuzz.sh [deck|toml|sweep|all] [LIBFUZZER OPTIONS…]
 #   e.g. scripts/fuzz.sh all -runs=1000000      scripts/fuzz.sh toml -max_total_time=600
-# Corpora grow in build-fuzz/corpus/<harness>/ (seeded from data/ and tests/fuzz/corpus/);
+# Corpora grow in build-fuzz/corpus/<harness>/ (seeded from data/, python/tests/data/ and
+# tests/fuzz/corpus/);
 # a finding is written as build-fuzz/crash-* and the script exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,16 +24,21 @@ harnesses=()
 case "$which" in
   deck) harnesses=(deck_fuzzer) ;;
   toml) harnesses=(toml_case_fuzzer) ;;
-  all) harnesses=(deck_fuzzer toml_case_fuzzer) ;;
-  *) echo "usage: $0 [deck|toml|all] [libFuzzer options]" >&2; exit 2 ;;
+  sweep) harnesses=(sweep_spec_fuzzer) ;;
+  all) harnesses=(deck_fuzzer toml_case_fuzzer sweep_spec_fuzzer) ;;
+  *) echo "usage: $0 [deck|toml|sweep|all] [libFuzzer options]" >&2; exit 2 ;;
 esac
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]}"
 for h in "${harnesses[@]}"; do
-  ext=.deck; seeds=tests/fuzz/corpus/deck
-  [ "$h" = toml_case_fuzzer ] && ext=.toml && seeds=tests/fuzz/corpus/toml
+  case "$h" in
+    deck_fuzzer) seed_dirs=(data); ext=.deck; seeds=tests/fuzz/corpus/deck ;;
+    toml_case_fuzzer) seed_dirs=(data); ext=.toml; seeds=tests/fuzz/corpus/toml ;;
+    sweep_spec_fuzzer) seed_dirs=(data/sweeps python/tests/data); ext=.toml
+                       seeds=tests/fuzz/corpus/sweep ;;
+  esac
   corpus="build-fuzz/corpus/$h"
   mkdir -p "$corpus"
-  find data -name "*$ext" -exec cp -n {} "$corpus/" \;
+  find "${seed_dirs[@]}" -name "*$ext" -exec cp -n {} "$corpus/" \;
   cp -n "$seeds"/* "$corpus/" 2>/dev/null || true
   echo "== $h ${options[*]}"
   (cd build-fuzz && "./tests/fuzz/$h" "${options[@]}" "corpus/$h")

@@ -12,6 +12,7 @@ add_library(drogue_io
   input_echo.cc
   text_report.cc
   toml_case.cc
+  toml_parse.cc
   toml_screen.cc
   trajectory_csv.cc
 )

@@ -2,14 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
-
-#include <toml++/toml.h>
 
 #include "core/io/case_fields.h"
+#include "core/io/input_file.h"
+#include "core/io/toml_parse.h"
 #include "core/models/error.h"
 
 namespace drogue::core::io {
@@ -230,14 +228,7 @@ std::string CheckParameterKey(std::string_view key) {
 SweepSpec ParseSweepSpec(std::string_view text, const std::string& base_dir,
                          const std::string& source) {
   const Reporter r(source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError((source.empty() ? "" : source + ": ") + "TOML syntax error: " +
-                     std::string(e.description()) + " (line " +
-                     std::to_string(e.source().begin.line) + ")");
-  }
+  const toml::table root = ParseScreenedToml(text, source);
   for (const auto& [k, v] : root) {
     if (k.str() != "sweep") r.Fail(std::string(k.str()), "is not a known key (a spec holds one [sweep] table)");
   }
@@ -359,11 +350,8 @@ SweepSpec ParseSweepSpec(std::string_view text, const std::string& base_dir,
 }
 
 SweepSpec ReadSweepSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the sweep spec");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSweepSpec(text.str(), fs::path(path).parent_path().string(), path);
+  return ParseSweepSpec(ReadInputFile(path, "a sweep spec"), fs::path(path).parent_path().string(),
+                        path);
 }
 
 }  // namespace drogue::core::io

@@ -15,7 +15,7 @@
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
 #include "core/io/input_file.h"
-#include "core/io/toml_screen.h"
+#include "core/io/toml_parse.h"
 
 namespace drogue::core::io {
 namespace {
@@ -779,15 +779,7 @@ class Writer {
 Case ParseTomlCase(std::string_view text, const std::string& base_dir, const std::string& source,
                    const TomlReadOptions& options) {
   const Context context(source, base_dir, options.allow_any_table_path);
-  ScreenTomlText(text, source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError((source.empty() ? "" : source + ": ") + "TOML syntax error at line " +
-                     std::to_string(e.source().begin.line) + ", column " +
-                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
+  const toml::table root = ParseScreenedToml(text, source);
   return ParseTable(root, context);
 }
 

@@ -1,6 +1,9 @@
 #include "core/sweep/case_overlay.h"
 
+#include <array>
+
 #include "core/models/error.h"
+#include "core/models/units.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -29,9 +32,27 @@ Table2* DeceleratorTable(Case& c, const std::string& name) {
   return nullptr;
 }
 
+/// Scales `values` (SI; `to_si` converts the case's units to SI) by `factor`, refusing a
+/// result that a case file could not hold: a scaled entry beyond kMaxCaseMagnitude in the
+/// case's units (the readers' cap on every number), so a sweep runs no case that no case
+/// file could hold.
 template <typename Container>
-void Scale(Container& values, double factor) {
+void Scale(Container& values, double factor, double to_si, const std::string& key) {
+  for (double& v : values) {
+    const double scaled = v * factor;
+    if (const std::string why = io::CheckMagnitude(scaled / to_si); !why.empty()) {
+      throw InputError(key + " = " + io::FormatNumber(factor) + ": makes an entry " +
+                       io::FormatNumber(scaled / to_si) + ", which " + why);
+    }
+  }
   for (double& v : values) v *= factor;
+}
+
+/// Scale of one SI value, checked as Scale checks each entry.
+void ScaleOne(double& value, double factor, double to_si, const std::string& key) {
+  std::array<double, 1> one{value};
+  Scale(one, factor, to_si, key);
+  value = one[0];
 }
 
 /// The table a lookup found; a target resolved against the base can meet a case without it
@@ -95,9 +116,9 @@ CaseOverlayTarget CaseOverlayTarget::Resolve(const std::string& key, const Case&
 
 void CaseOverlayTarget::Apply(Case& c, double value) const {
   if (kind_ == Kind::kScalar) {
-    if (std::string why = io::CheckMessage(value, field_->check); !why.empty()) {
-      throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + why);
-    }
+    std::string why = io::CheckMagnitude(value);  // as the readers check every number
+    if (why.empty()) why = io::CheckMessage(value, field_->check);
+    if (!why.empty()) throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + why);
     *field_->ref(c) = value * to_si_;
     return;
   }
@@ -105,29 +126,33 @@ void CaseOverlayTarget::Apply(Case& c, double value) const {
   if (!(value >= 0)) {
     throw InputError(key_ + " = " + io::FormatNumber(value) + ": must not be negative");
   }
+  const auto to_si = [&](units::Dimension d) { return units::ToSiFactor(d, c.units); };
+  const double force = to_si(units::Dimension::kForce);
   switch (kind_) {
-    case Kind::kForebodyTable: Scale(Found(ForebodyTable(c, table_), key_).values, value); break;
+    case Kind::kForebodyTable:
+      Scale(Found(ForebodyTable(c, table_), key_).values, value, 1.0, key_);
+      break;
     case Kind::kDeceleratorTable:
-      Scale(Found(DeceleratorTable(c, table_), key_).values, value);
+      Scale(Found(DeceleratorTable(c, table_), key_).values, value, 1.0, key_);
       break;
     case Kind::kTetherLoad: {
       TetherData& tether = c.decelerator->tether;
       if (tether.constant) {
-        tether.constant->stiffness *= value;
-        tether.constant->damping *= value;
+        ScaleOne(tether.constant->stiffness, value, to_si(units::Dimension::kStiffness), key_);
+        ScaleOne(tether.constant->damping, value, to_si(units::Dimension::kDamping), key_);
       } else {
-        Scale(tether.pt, value);
+        Scale(tether.pt, value, force, key_);
       }
       break;
     }
-    case Kind::kLinesLoad: Scale(c.decelerator->tether.ps, value); break;
+    case Kind::kLinesLoad: Scale(c.decelerator->tether.ps, value, force, key_); break;
     case Kind::kTetherSpring: {  // the composite spring's load: both laws alike, no damping
       TetherData& tether = c.decelerator->tether;
       if (tether.constant) {
-        tether.constant->stiffness *= value;
+        ScaleOne(tether.constant->stiffness, value, to_si(units::Dimension::kStiffness), key_);
       } else {
-        Scale(tether.pt, value);
-        Scale(tether.ps, value);
+        Scale(tether.pt, value, force, key_);
+        Scale(tether.ps, value, force, key_);
       }
       break;
     }

@@ -23,7 +23,9 @@ class CaseOverlayTarget {
   const std::string& key() const { return key_; }
 
   /// Sets the value (case units; a factor for scale keys) in `c`, a copy of the base.
-  /// Throws InputError "KEY = VALUE: must be positive" when the field's check rejects it.
+  /// Throws InputError "KEY = VALUE: must be positive" when the field's check rejects it,
+  /// and when the value, or an entry it scales, is beyond io::kMaxCaseMagnitude in the
+  /// case's units: a sample is always a case that a case file could hold.
   void Apply(Case& c, double value) const;
 
   /// The base case's own value in case units (1 for a scale factor).

@@ -40,7 +40,9 @@ const std::vector<std::string>& Tokens() {
       std::string(1, '\0'), "\xd0\x98", "\xff", "\r", "\t", "\n", "\"", "'", "'''", "\"\"\"",
       "\\", "\\u0001", "[", "]", "[[", "=", "#", ",", ".", "-", "E", "D", "1e308", "-1e308",
       "nan", "inf", "1e-300", "0", "1", "99999999.", "true", "{", "}", "../", "CCA.csv",
-      "          ", "[forebody]", "[decelerator]", "[tether]", "KS = 1e9", "title = \"\""};
+      "          ", "[forebody]", "[decelerator]", "[tether]", "KS = 1e9", "title = \"\"",
+      "[sweep.set]", "[[sweep.parameters]]", "\"scale.tether.load\"", "\"forebody.WT\"",
+      "values = [", "1e10", "-1e10", "1e9", "1e-9", "median = ", "mu = 700"};
   return kTokens;
 }
 

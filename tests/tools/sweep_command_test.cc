@@ -161,7 +161,7 @@ TEST(SweepCommand, BadInputExits2NamingTheKey) {
       // options
       {{WriteSpec("opt.toml"), "--model", "euler"}, "--model euler: expected quaternion, legacy or both"},
       {{WriteSpec("opt.toml"), "--threads", "0"}, "--threads 0: must be at least 1"},
-      {{Temp("missing_spec.toml").string()}, "cannot open the sweep spec"},
+      {{Temp("missing_spec.toml").string()}, "cannot open a sweep spec"},
   };
   for (const Bad& b : cases) {
     std::vector<std::string> args = b.args;

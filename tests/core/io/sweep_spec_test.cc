@@ -147,5 +147,39 @@ values = [1]
       << ErrorOf(text);
 }
 
+TEST(SweepSpec, TextIsScreenedBeforeToml) {
+  // Was: the spec went to toml++ unscreened, so its known defects (an assertion on "[\0"
+  // and "[+", undefined behaviour on a bare "И") were reachable through `drogue sweep`;
+  // now the screen of the TOML case reader refuses them first, naming line and column.
+  const std::string nul_header = std::string("[sweep]\n[") + '\0';
+  EXPECT_NE(ErrorOf(nul_header).find("spec.toml: line 2, column 2: "), std::string::npos);
+  EXPECT_NE(ErrorOf("[+").find("line 1, column 2: a line starting with '['"), std::string::npos)
+      << ErrorOf("[+");
+  EXPECT_NE(ErrorOf("[sweep]\nbase = И\n").find("line 2, column 8: a non-ASCII character"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Edit("samples = 40", "samples = 4 0")).find("TOML syntax error at line 4"),
+            std::string::npos);
+}
+
+TEST(SweepSpec, FileIsReadAsTheCaseReadersReadTheirs) {
+  // Was: any path was read whole with an ifstream (a directory gave "sweep is missing", a
+  // device such as /dev/zero grew memory without bound); now the case readers' size cap
+  // and checks apply (core/io/input_file.h).
+  std::string message;
+  try {
+    ReadSweepSpec(DROGUE_DATA_DIR);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("is a directory, not a sweep spec"), std::string::npos) << message;
+  message.clear();
+  try {
+    ReadSweepSpec("/dev/zero");
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("/dev/zero"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace drogue::core::io
