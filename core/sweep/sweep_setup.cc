@@ -1,6 +1,7 @@
 #include "core/sweep/sweep_setup.h"
 
 #include "core/io/read_case.h"
+#include "core/io/toml_case.h"
 #include "core/models/error.h"
 
 namespace drogue::core::sweep {
@@ -20,6 +21,17 @@ PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base) {
       CaseOverlayTarget::Resolve(s.key, prepared.base).Apply(prepared.base, s.value);
     } catch (const InputError& e) {
       throw InputError(Prefix(spec) + "sweep.set: " + e.what());
+    }
+  }
+  if (!spec.settings.empty()) {
+    // Each value passed its own checks; together they may still break a relation the case
+    // readers check (TTT > TO, …): the base must stay a case a file could hold. Once per
+    // sweep (~1 ms), so not per sample: a sample's values get the per-value checks only.
+    try {
+      io::ParseTomlCase(io::WriteTomlCase(prepared.base).toml, "", "");
+    } catch (const InputError& e) {
+      throw InputError(Prefix(spec) + "sweep.set: the base case with these values is not a valid case: " +
+                       e.what());
     }
   }
   for (std::size_t p = 0; p < spec.parameters.size(); ++p) {

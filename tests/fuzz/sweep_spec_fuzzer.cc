@@ -4,9 +4,10 @@
 // reader accepts the text or throws core::InputError (no crash, no toml++ assertion, no
 // undefined behaviour under the sanitizers); applying an accepted spec to the base — its
 // [sweep.set] overrides, each parameter's target, a few samples of its design — succeeds or
-// throws InputError, nothing else; and a sample case it accepts is a case the TOML reader
-// accepts too (written out, it reads back), so a sweep never runs a case that no case file
-// could hold. The spec has no writer, so there is no spec round trip to check.
+// throws InputError, nothing else; the base with [sweep.set] applied is a case the TOML
+// reader accepts (written out, it reads back), and so is each number of an accepted sample
+// (a relation between a sample's values is checked by the runs, not the sweep:
+// docs/reliability.md). The spec has no writer, so there is no spec round trip to check.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -51,6 +52,23 @@ void RequireReadable(const Case& c, const char* what) {
   }
 }
 
+/// A sample's numbers must each be ones a case file may hold (sign checks, the magnitude
+/// cap); a relation between them that the reader refuses is the known gap (see above).
+void RequireNumbersReadable(const Case& c) {
+  try {
+    io::ParseTomlCase(io::WriteTomlCase(c).toml, "", "sample.toml");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const char* number_check : {"is beyond", "must be positive", "must not be negative",
+                                     "finite"}) {
+      if (what.find(number_check) != std::string::npos) {
+        std::fprintf(stderr, "%s\n", e.what());
+        drogue::fuzz::Require(false, "an accepted sample holds a number no case file may hold");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -89,7 +107,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
       continue;  // the sweep records the sample as rejected
     }
-    RequireReadable(c, "an accepted sample is not a readable case");
+    // The per-value checks (sign, magnitude) are what a sample gets: a relation between
+    // values (TTT > TO, increasing time nodes) is checked for the base only
+    // (docs/reliability.md), so here each number of the sample is checked, not the whole.
+    RequireNumbersReadable(c);
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include "core/io/read_case.h"
 #include "core/io/toml_case.h"
 #include "core/models/error.h"
+#include "core/sweep/sweep_setup.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -66,6 +67,28 @@ TEST(CaseOverlay, AcceptedValuesMakeReadableCases) {
   EXPECT_EQ(c.decelerator->tether.pt[1], 2.0 * Sample().decelerator->tether.pt[1]);
   CaseOverlayTarget::Resolve("forebody.WT", c).Apply(c, 1e9);
   EXPECT_TRUE(Readable(c));
+}
+
+TEST(CaseOverlay, SetThatBreaksARelationOfTheCaseIsRefused) {
+  // Found by the sweep-spec fuzzer: [sweep.set] "control.TTT" = 0 passed its own checks and
+  // made a base with TTT = TO, which neither case reader accepts.
+  io::SweepSpec spec;
+  spec.source = "spec.toml";
+  spec.settings = {{"control.TTT", 0.0}};
+  spec.parameters.push_back({"forebody.WT", {}, {}});
+  spec.parameters[0].distribution.min = 1;
+  spec.parameters[0].distribution.max = 2;
+  spec.samples = 1;
+  std::string message;
+  try {
+    PrepareSweep(spec, Sample());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("spec.toml: sweep.set: the base case with these values is not a valid case"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("TTT = 0 must be greater than TO"), std::string::npos) << message;
 }
 
 }  // namespace
