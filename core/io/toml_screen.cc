@@ -80,6 +80,7 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
   };
   Where where = Where::kBare;
   std::size_t array_depth = 0;  // open '[' of array values (not of table headers)
+  std::size_t brace_depth = 0;  // open '{' of inline tables
   std::size_t i = 0;
   while (i < text.size()) {
     const char ch = text[i];
@@ -123,6 +124,14 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
             fail(k, "a line starting with '[' must go on with a key (letters, digits, '_', '-') "
                     "or a quoted key");
           }
+        }
+        if (ch == '{') ++brace_depth;
+        if (ch == '}') {
+          // toml++ 3.3.0 asserts in parse_value() on a '}' where an array expects a value
+          // ("[1, }2]", a fuzzer finding); outside strings and comments a '}' only closes
+          // an inline table, so one that closes none is refused, and nothing valid is.
+          if (brace_depth == 0) fail(i, "a '}' that closes no inline table");
+          --brace_depth;
         }
         if (ch == '#') {
           where = Where::kComment;

@@ -5,7 +5,9 @@
 /// U+00A1–U+0499 such as "И" (upstream issues #190, #295). Text that passes this screen
 /// cannot reach either: it has no NUL or other control byte but tab, LF and CR, is valid
 /// UTF-8, and has non-ASCII characters only inside strings and comments, where TOML allows
-/// them (a bare key is ASCII in TOML 1.0, so nothing valid is refused).
+/// them (a bare key is ASCII in TOML 1.0, so nothing valid is refused). Two more toml++
+/// assertions found by the fuzzers are kept out the same way: a table header's "[" not
+/// followed by a key ("[+"), and a "}" that closes no inline table ("a = [1, }2]").
 
 #include <string>
 #include <string_view>

@@ -390,6 +390,12 @@ TEST(TomlScreen, HeaderWithoutAKeyIsRefused) {
   ExpectError("[+", {"line 1, column 2: a line starting with '[' must go on with a key"});
   ExpectError("[[ \x01", {"line 1, column 4"});
 }
+TEST(TomlScreen, BraceThatClosesNoInlineTableIsRefused) {
+  // Found by the sweep-spec fuzzer: toml++ 3.3.0 asserts in parse_value() on "[1.0, }2.0]".
+  ExpectError("title = \"x\"\nw = [1.0, 0.0,}2.0]\n", {"line 2, column 15: a '}' that closes no inline table"});
+  ExpectError("}", {"line 1, column 1"});
+}
+
 TEST(TomlScreen, BareCyrillicIsRefused) {
   ExpectError("title = \"x\"\nunits = И\n", {"line 2, column 9: a non-ASCII character outside"});
 }
