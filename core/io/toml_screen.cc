@@ -64,6 +64,13 @@ bool StartsKey(char ch) {
          ch == '_' || ch == '-' || ch == '"' || ch == '\'';
 }
 
+/// Whether a quote after `before` can open a string: after a blank, '=', '[', ',', '{' or
+/// '.' (a value, an array element, an inline-table key, a quoted part of a dotted key).
+bool OpensString(char before) {
+  return before == ' ' || before == '\t' || before == '=' || before == '[' || before == ',' ||
+         before == '{' || before == '.';
+}
+
 }  // namespace
 
 void ScreenTomlText(std::string_view text, const std::string& source) {
@@ -132,6 +139,13 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
           // an inline table, so one that closes none is refused, and nothing valid is.
           if (brace_depth == 0) fail(i, "a '}' that closes no inline table");
           --brace_depth;
+        }
+        if ((ch == '"' || ch == '\'') && i > line_start && !OpensString(text[i - 1])) {
+          // A quote glued to a bare value ("19\"…") does not open a string for toml++: it
+          // scans on as one bare token, and a non-ASCII character there reaches its
+          // TOML_UNREACHABLE (a sweep-spec fuzzer finding). TOML allows it nowhere.
+          fail(i, "a quote right after a bare value (a string starts after '=', '[', ',', "
+                  "'{', '.' or a blank)");
         }
         if (ch == '#') {
           where = Where::kComment;

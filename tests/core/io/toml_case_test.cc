@@ -396,6 +396,13 @@ TEST(TomlScreen, BraceThatClosesNoInlineTableIsRefused) {
   ExpectError("}", {"line 1, column 1"});
 }
 
+TEST(TomlScreen, QuoteGluedToABareValueIsRefused) {
+  // Found by the sweep-spec fuzzer: in `seed = 19"…И…` toml++ reads one bare token past the
+  // quote and reaches TOML_UNREACHABLE at the "И"; the screen took it for a string.
+  ExpectError("title = \"x\"\nseed = 19\"a\xd0\x98\"\n", {"line 2, column 10: a quote right after a bare value"});
+  ExpectError("title = \"x\"\nk = 'a''b'\n", {"line 2, column 8"});
+}
+
 TEST(TomlScreen, BareCyrillicIsRefused) {
   ExpectError("title = \"x\"\nunits = И\n", {"line 2, column 9: a non-ASCII character outside"});
 }
