@@ -16,6 +16,7 @@ add_library(drogue_io
   toml_gravity.cc
   toml_environment.cc
   toml_table.cc
+  toml_parse.cc
   toml_screen.cc
   trajectory_csv.cc
 )
