@@ -15,4 +15,7 @@ cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Deb
 cmake --build build-sanitize -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
+# The Python module (loaded by an unsanitized interpreter: __ubsan_vptr_type_cache undefined)
+# and the package consumer (links the sanitized libraries without -fsanitize) cannot run
+# in this build; they run in the normal suite.
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -LE "python|package"
