@@ -34,4 +34,13 @@ void CheckWritten(std::ostream& out, const std::string& path) {
   if (!out) throw OutputError(path + ": write failed (disk full or I/O error)");
 }
 
+std::string NumberedOutputPath(const std::string& path, std::size_t index) {
+  if (path.empty() || index == 1) return path;
+  const fs::path p(path);
+  fs::path numbered = p;
+  numbered.replace_filename(p.stem().string() + "-" + std::to_string(index) +
+                            p.extension().string());
+  return numbered.string();
+}
+
 }  // namespace drogue::core::io

@@ -4,6 +4,7 @@
 /// output is a regular file (or does not exist yet), it is never one of the inputs being
 /// read, and a stream that failed is reported naming its path.
 
+#include <cstddef>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -17,6 +18,11 @@ namespace drogue::core::io {
 /// are then created next to a regular file only.
 void CheckOutputPath(const std::string& path, std::string_view option,
                      const std::vector<std::string>& inputs);
+
+/// The output path of the `index`-th (1-based) of several cases written from one input (a
+/// stacked deck): `path` for the first, STEM-N.EXT for the others; "" stays "". Both
+/// `drogue convert` and `drogue run` name a stack's outputs so.
+std::string NumberedOutputPath(const std::string& path, std::size_t index);
 
 /// Flushes `out` and throws OutputError naming `path` when any write to it failed.
 void CheckWritten(std::ostream& out, const std::string& path);

@@ -56,8 +56,7 @@ std::vector<std::string> WriteCases(const std::vector<Case>& cases, const std::s
   } else {
     const fs::path target(path);
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      fs::path file = target;
-      if (i > 0) file.replace_filename(target.stem().string() + "-" + std::to_string(i + 1) + ".toml");
+      const fs::path file = NumberedOutputPath(target.string(), i + 1);
       TomlWriteOptions options;
       if (tables_csv) options.table_dir = file.stem().string() + "_tables";
       TomlOutput out = WriteTomlCase(cases[i], options);

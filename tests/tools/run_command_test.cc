@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "core/io/output_paths.h"
 #include "core/io/read_case.h"
 #include "core/io/trajectory_csv.h"
 #include "core/models/error.h"
@@ -164,7 +165,7 @@ TEST(RunCommand, StackedDeckRunsEveryCaseWithItsOwnOutputs) {
   for (const std::string n : {"1", "2"}) {
     const std::string one = Temp("stacked_case" + n + ".csv");
     ASSERT_EQ(RunCli({deck, "--case", n, "-o", one}), 0);
-    EXPECT_EQ(ReadLines(StackedCasePath(all, std::stoul(n))), ReadLines(one)) << "case " << n;
+    EXPECT_EQ(ReadLines(core::io::NumberedOutputPath(all, std::stoul(n))), ReadLines(one)) << "case " << n;
   }
   // The header and T = 0 … 0.05 (and the row past TTT where the 1974 test T > TTT ends it).
   EXPECT_GE(ReadLines(Temp("stacked_all-2.csv")).size(), 7u);
@@ -193,11 +194,11 @@ TEST(RunCommand, AFailingStackedCaseDoesNotStopTheNext) {
   EXPECT_EQ(ReadLines(Temp("stacked_limit-2.csv")), ReadLines(alone));
 }
 
-TEST(RunCommand, StackedCasePathNumbersLikeConvert) {
-  EXPECT_EQ(StackedCasePath("out/run.csv", 1), "out/run.csv");
-  EXPECT_EQ(StackedCasePath("out/run.csv", 3), "out/run-3.csv");
-  EXPECT_EQ(StackedCasePath("report", 2), "report-2");
-  EXPECT_EQ(StackedCasePath("", 2), "");
+TEST(RunCommand, NumberedOutputPathNumbersLikeConvert) {
+  EXPECT_EQ(core::io::NumberedOutputPath("out/run.csv", 1), "out/run.csv");
+  EXPECT_EQ(core::io::NumberedOutputPath("out/run.csv", 3), "out/run-3.csv");
+  EXPECT_EQ(core::io::NumberedOutputPath("report", 2), "report-2");
+  EXPECT_EQ(core::io::NumberedOutputPath("", 2), "");
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "tools/drogue/run_command.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -170,15 +169,6 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
 
 }  // namespace
 
-std::string StackedCasePath(const std::string& path, std::size_t index) {
-  if (path.empty() || index == 1) return path;
-  const std::filesystem::path p(path);
-  std::filesystem::path numbered = p;
-  numbered.replace_filename(p.stem().string() + "-" + std::to_string(index) +
-                            p.extension().string());
-  return numbered.string();
-}
-
 int RunRunCommand(const RunOptions& options) {
   std::vector<core::Case> cases;
   try {
@@ -199,8 +189,8 @@ int RunRunCommand(const RunOptions& options) {
     if (cases.size() > 1) {
       std::cout << "case " << n << " of " << cases.size() << ": " << cases[i].title << '\n';
     }
-    const int rc = RunOneCase(options, cases[i], StackedCasePath(options.csv_path, n),
-                              StackedCasePath(options.report_path, n));
+    const int rc = RunOneCase(options, cases[i], core::io::NumberedOutputPath(options.csv_path, n),
+                              core::io::NumberedOutputPath(options.report_path, n));
     status = std::max(status, rc);
   }
   return status;

@@ -7,7 +7,6 @@
 /// one output set per case (OUT.csv, OUT-2.csv …; the report likewise); `--report` starts
 /// each case's report with the 1974 input listing (core/io/input_echo.h).
 
-#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -44,10 +43,6 @@ struct RunOptions {
 
 /// Registers the subcommand; `options` must outlive the app.
 CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options);
-
-/// The output path of the `index`-th (1-based) case of a stacked run: `path` for the first,
-/// STEM-N.EXT for the others (as `drogue convert` names a deck's stacked cases); "" stays "".
-std::string StackedCasePath(const std::string& path, std::size_t index);
 
 /// Runs it; returns the process exit code (errors are printed naming the field); for a
 /// stacked deck the largest of the cases' codes.
