@@ -1,0 +1,133 @@
+#pragma once
+/// @file
+/// The description of a tree of bodies joined by tension-only links (issue 14): rigid bodies
+/// and point masses (a riser's lumped masses, a confluence), each with its aerodynamics, and
+/// links between attachment points. This is the immutable model of one phase of a recovery
+/// sequence; core/multibody/multibody_system.h gives its equations of motion (the quaternion
+/// Newton–Euler formulation, generalized from core/quaternion/tethered_system.h), and
+/// core/sequence/sequence_case.h the events that change it during a run.
+///
+/// Units SI, frames as DESIGN.md: I inertial (Z up), each rigid body's axes at its c.g.
+/// Names are free text chosen by the case (unique among nodes, and among links).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/models/aero_loads.h"
+#include "core/models/environment.h"
+#include "core/models/gravity.h"
+
+namespace drogue::core::multibody {
+
+/// A drag area that moves linearly from `from_m2` to `to_m2` over `fill_s` seconds from
+/// `start_s` (a reefing stage's opening; fill_s = 0: a step at start_s, which the integrator
+/// must end a step on). Constant when from_m2 == to_m2.
+struct DragAreaRamp {
+  double from_m2 = 0.0;  ///< [m²] CdS before start_s
+  double to_m2 = 0.0;    ///< [m²] CdS from start_s + fill_s on
+  double start_s = 0.0;  ///< [s]
+  double fill_s = 0.0;   ///< [s] ≥ 0
+  /// CdS [m²] at time t [s].
+  double At(double t) const {
+    if (t <= start_s) return from_m2;
+    if (fill_s <= 0.0 || t >= start_s + fill_s) return to_m2;
+    return from_m2 + (to_m2 - from_m2) * (t - start_s) / fill_s;
+  }
+};
+
+/// The 1974 forebody aerodynamics (coefficient tables over Mach and α), as a booster node's
+/// model: the case's tables, shared read-only by every phase and thread.
+struct ForebodyTablesAero {
+  ForebodyAeroParams params;
+  std::shared_ptr<const ForebodyAeroTables> tables;
+  Eigen::Vector3d p_BcmBo_B{Eigen::Vector3d::Zero()};  ///< [m] the tables' reference point O
+};
+
+/// Aerodynamics of one node. Velocities are air-relative (Environment::Wind at the node).
+struct NodeAero {
+  enum class Kind {
+    kNone,
+    /// Drag ½ρ|u|² CdS along −u (u: air-relative velocity of the c.g.), at the c.g.: a canopy
+    /// or a pilot chute given by its drag area.
+    kDragArea,
+    /// Cross-flow drag of a riser element: ½ρ Cd d ℓ |u_n| u_n opposing the velocity
+    /// component u_n normal to the local riser direction (the chord between the two
+    /// neighbouring link ends, `tangent_links`); axial friction neglected.
+    kRiserCrossflow,
+    /// The 1974 forebody tables (ForebodyTablesAero), force and moment at O.
+    kForebodyTables,
+  };
+  Kind kind = Kind::kNone;
+  DragAreaRamp drag_area;              ///< kDragArea
+  double crossflow_area_m2 = 0.0;      ///< kRiserCrossflow: Cd·d·ℓ [m²]
+  int tangent_links[2] = {-1, -1};     ///< kRiserCrossflow: the links on either side
+  ForebodyTablesAero forebody;         ///< kForebodyTables
+};
+
+/// One node: a rigid body (13 states: p, v, q, ω as RigidBodyStateIndex) or a point mass
+/// (6 states: p, v).
+struct Node {
+  enum class Kind { kRigidBody, kPointMass };
+  std::string name;
+  Kind kind = Kind::kRigidBody;
+  double mass_kg = 1.0;                                   ///< > 0
+  Eigen::Matrix3d I_Bcm_B{Eigen::Matrix3d::Identity()};  ///< [kg m²] rigid bodies: about c.g.
+  NodeAero aero;
+};
+
+/// A point of a node where a link is attached: from its c.g., in its axes (zero for a point
+/// mass).
+struct LinkEnd {
+  int node = -1;                                      ///< index into Model::nodes
+  Eigen::Vector3d p_BcmQ_B{Eigen::Vector3d::Zero()};  ///< [m]
+};
+
+/// The tension of a link, the quasilinear form of core/models/tether_spring.h per unit
+/// length: T = F(ε) + c·L̇ with ε = (L − L0)/L0 and F piecewise linear through
+/// (strain[i], load_N[i]) from (0, 0), continued past the last point with the last slope;
+/// tension only: T = 0 when L ≤ L0 or when F + c·L̇ ≤ 0 (a damper cannot push).
+struct LinkLaw {
+  std::vector<double> strain{0.0, 1.0};  ///< [-] strictly increasing, from 0
+  std::vector<double> load_N{0.0, 0.0};  ///< [N] strictly increasing, from 0
+  double rest_length_m = 1.0;            ///< [m] L0 > 0
+  double damping_Ns_per_m = 0.0;         ///< [N s/m] c ≥ 0
+};
+
+/// A tension-only link between two attachment points.
+struct Link {
+  std::string name;
+  LinkEnd a, b;
+  LinkLaw law;
+};
+
+/// A riser with its own mass, before expansion: `bead_count` lumped masses between `a` and
+/// `b`, joined by bead_count + 1 equal segments. Each segment has rest length L0/(n+1), the
+/// same load–strain table (strain is intensive) and damping (n+1)·c, so the chain in series
+/// has the riser's stiffness and damping; each bead carries μ·L0/(n+1) (and its share of the
+/// cross-flow drag). bead_count = 0 gives the massless link.
+struct Riser {
+  std::string name;
+  LinkEnd a, b;
+  LinkLaw law;                     ///< of the whole riser
+  double mass_per_length_kg_per_m = 0.0;  ///< μ
+  int bead_count = 0;              ///< n ≥ 0
+  double drag_coefficient = 0.0;   ///< Cd of the cross-flow (0: no riser drag)
+  double diameter_m = 0.0;         ///< d
+};
+
+/// The initial state of a node, inertial (rigid bodies: at the c.g.; point masses: p, v).
+struct NodeInitialState {
+  Eigen::Vector3d p_IBcm_I{Eigen::Vector3d::Zero()}; 
+/// One phase's model: immutable once built, shared by integrators and threads.
+struct Model {
+  std::vector<Node> nodes;
+  std::vector<Link> links;
+  Environment environment;  ///< atmosphere and wind
+  GravityData gravity;      ///< along −Z of I
+};
+
+}  // namespace drogue::core::multibody

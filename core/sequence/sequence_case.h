@@ -1,0 +1,101 @@
+#pragma once
+/// @file
+/// A recovery sequence (issue 14): an initial tree of bodies and links, and events that add,
+/// release or change them during one run — line stretch of a pilot extracting the drogue,
+/// disreef stages, drogue release, deployment of a main cluster on a confluence. Each event
+/// has a trigger (time, altitude, dynamic pressure, a link reaching its rest length, or
+/// another event plus a delay), located exactly by the adaptive integrator (DP5(4) event
+/// location on the dense output); the run is a chain of phases, each an immutable
+/// multibody::Model, and the event times go to the run summary and the CSV.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/multibody/multibody_model.h"
+
+namespace drogue::core::multibody {
+
+ ///< [m]
+  Eigen::Vector3d v_IBcm_I{Eigen::Vector3d::Zero()};  ///< [m/s]
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};  ///< rigid bodies
+  Eigen::Vector3d w_IB_B{Eigen::Vector3d::Zero()};    ///< [rad/s] rigid bodies
+};
+
+/// When an event fires. Located as the first root after the previous phase began (or at the
+/// time itself for kTime / kAfterEvent, which are scheduled stop times).
+struct Trigger {
+  enum class Kind {
+    kTime,             ///< t = time_s
+    kAltitude,         ///< node's c.g. altitude falls through value (Z, m)
+    kDynamicPressure,  ///< node's ½ρ|u|² crosses value [Pa] (direction +1 rising, −1 falling)
+    kLinkStretch,      ///< link's length reaches its rest length (line stretch), rising
+    kAfterEvent,       ///< delay_s after the event named `event` fired
+  };
+  Kind kind = Kind::kTime;
+  double value = 0.0;     ///< [s] kTime; [m] kAltitude; [Pa] kDynamicPressure
+  int direction = -1;     ///< kDynamicPressure: +1 rising through value, −1 falling
+  std::string node;       ///< kAltitude, kDynamicPressure
+  std::string link;       ///< kLinkStretch
+  std::string event;      ///< kAfterEvent
+  double delay_s = 0.0;   ///< kAfterEvent, ≥ 0
+};
+
+/// What an event does, applied in order at the event time.
+struct Action {
+  enum class Kind {
+    kAddNode,        ///< `node` appears, placed at the attachment `at` of an existing node
+                     ///< plus `offset_I` [m], moving with that point, attitude `q_IB` (or
+                     ///< the host's when `attitude_from_host`), host's ω
+    kAddLink,        ///< `link` (ends by node name, resolved when added)
+    kAddRiser,       ///< `riser` expanded into beads placed along the chord between its ends
+    kRemoveLink,     ///< the link (or every segment of the riser) named `name` is released
+    kRemoveNode,     ///< the node `name` and every link to it leave the run
+    kSetDragArea,    ///< node `name`'s CdS ramps from its present value to `drag_area_m2`
+                     ///< over `fill_s` (disreef; a fill_s = 0 step)
+  };
+  Kind kind = Kind::kSetDragArea;
+  std::string name;
+  Node node;
+  std::string at_node;                 ///< kAddNode: the host
+  Eigen::Vector3d at_point_B{Eigen::Vector3d::Zero()};  ///< [m] host point from its c.g.
+  Eigen::Vector3d offset_I{Eigen::Vector3d::Zero()};    ///< [m]
+  bool attitude_from_host = true;
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
+  /// kAddLink / kAddRiser: ends given by node names (resolved to indices when applied).
+  std::string end_a_node, end_b_node;
+  Link link;    ///< kAddLink (link.a.node / link.b.node ignored: the names above)
+  Riser riser;  ///< kAddRiser (likewise)
+  double drag_area_m2 = 0.0;  ///< kSetDragArea
+  double fill_s = 0.0;        ///< kSetDragArea, ≥ 0
+};
+
+/// A named event: trigger and actions. Each event fires at most once.
+struct Event {
+  std::string name;
+  Trigger trigger;
+  std::vector<Action> actions;
+};
+
+/// A whole sequence case.
+struct SequenceCase {
+  std::string title;
+  Model initial;                             ///< the first phase (risers already expanded)
+  std::vector<NodeInitialState> initial_state;  ///< one per initial node
+  std::vector<Event> events;
+  double t0_s = 0.0;
+  double t_end_s = 0.0;          ///< > t0
+  double output_interval_s = 0.01;  ///< rows every this [s], plus a row at each event
+  double floor_altitude_m = -1e30;  ///< the run ends when the first node's c.g. falls to it
+};
+
+/// One fired event, as the run summary and the CSV report it.
+struct EventRecord {
+  std::string name;
+  double time_s = 0.0;  ///< located time
+  std::string trigger;  ///< e.g. "altitude of booster fell to 3000 m"
+};
+
+}  // namespace drogue::core::multibody
