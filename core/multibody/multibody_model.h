@@ -121,7 +121,12 @@ struct Riser {
 
 /// The initial state of a node, inertial (rigid bodies: at the c.g.; point masses: p, v).
 struct NodeInitialState {
-  Eigen::Vector3d p_IBcm_I{Eigen::Vector3d::Zero()}; 
+  Eigen::Vector3d p_IBcm_I{Eigen::Vector3d::Zero()};  ///< [m]
+  Eigen::Vector3d v_IBcm_I{Eigen::Vector3d::Zero()};  ///< [m/s]
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};  ///< rigid bodies
+  Eigen::Vector3d w_IB_B{Eigen::Vector3d::Zero()};    ///< [rad/s] rigid bodies
+};
+
 /// One phase's model: immutable once built, shared by integrators and threads.
 struct Model {
   std::vector<Node> nodes;

@@ -18,12 +18,6 @@
 
 namespace drogue::core::multibody {
 
- ///< [m]
-  Eigen::Vector3d v_IBcm_I{Eigen::Vector3d::Zero()};  ///< [m/s]
-  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};  ///< rigid bodies
-  Eigen::Vector3d w_IB_B{Eigen::Vector3d::Zero()};    ///< [rad/s] rigid bodies
-};
-
 /// When an event fires. Located as the first root after the previous phase began (or at the
 /// time itself for kTime / kAfterEvent, which are scheduled stop times).
 struct Trigger {
