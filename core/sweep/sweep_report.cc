@@ -70,9 +70,9 @@ double InputValue(const SweepOutcome& o, std::int64_t i, std::size_t p) {
   return std::isnan(v) ? o.prepared->targets[p].BaseValue(o.prepared->base) : v;
 }
 
-std::size_t Failures(const SweepOutcome& o) {
+std::size_t Failures(const SweepTable& t) {
   std::size_t n = 0;
-  for (const SampleResult& r : *o.results) n += r.ok ? 0 : 1;
+  for (const bool ok : t.ok) n += ok ? 0 : 1;
   return n;
 }
 
@@ -96,7 +96,7 @@ CauseCounts CountCauses(const SweepOutcome& o) {
 
 /// The rank-correlation table of summary.txt: ρ of each metric with each input (columns in
 /// spec order, numbered), and the inputs ranked by |ρ|.
-void WriteRankCorrelationText(std::ostream& out, const SweepOutcome& o) {
+void WriteRankCorrelationText(std::ostream& out, const SweepTable& o) {
   const std::vector<io::SweepParameter>& params = o.spec->parameters;
   out << "\nSpearman rank correlation of each metric with each input (ties at their average "
          "rank):\n";
@@ -228,24 +228,21 @@ std::vector<MetricColumn> MetricColumns(const SweepOutcome& o) {
   return out;
 }
 
-std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) {
+std::vector<MetricStatistics> SummarizeMetrics(const SweepTable& t) {
   std::vector<MetricStatistics> out;
-  for (const MetricColumn& c : MetricColumns(o)) out.push_back({c.name, c.unit, Summarize(c.values)});
+  for (const MetricColumn& c : t.columns) out.push_back({c.name, c.unit, Summarize(c.values)});
   return out;
 }
 
-std::vector<MetricCorrelations> RankCorrelations(const SweepOutcome& o) {
-  const std::size_t np = o.spec->parameters.size();
-  const auto n = static_cast<std::int64_t>(o.results->size());
-  std::vector<std::vector<double>> inputs(np);
-  for (std::size_t p = 0; p < np; ++p) {
-    for (std::int64_t i = 0; i < n; ++i) inputs[p].push_back(InputValue(o, i, p));
-  }
+std::vector<MetricStatistics> SummarizeMetrics(const SweepOutcome& o) { return SummarizeMetrics(TableOf(o)); }
+
+std::vector<MetricCorrelations> RankCorrelations(const SweepTable& t) {
+  const std::size_t np = t.spec->parameters.size();
   std::vector<MetricCorrelations> out;
-  for (const MetricColumn& c : MetricColumns(o)) {
+  for (const MetricColumn& c : t.columns) {
     MetricCorrelations m{c.name, {}, {}};
     for (std::size_t p = 0; p < np; ++p) {
-      m.rho.push_back(SpearmanRho(inputs[p], c.values));
+      m.rho.push_back(SpearmanRho(t.inputs[p], c.values));
       m.ranking.push_back(p);
     }
     const auto strength = [&](std::size_t p) { return std::isnan(m.rho[p]) ? -1.0 : std::abs(m.rho[p]); };
@@ -256,36 +253,59 @@ std::vector<MetricCorrelations> RankCorrelations(const SweepOutcome& o) {
   return out;
 }
 
-void WriteSamplesCsv(std::ostream& out, const SweepOutcome& o) {
-  const std::vector<MetricColumn> columns = MetricColumns(o);
-  out << "index,status";
-  for (const io::SweepParameter& p : o.spec->parameters) out << ',' << CsvField(p.key);
-  for (const MetricColumn& c : columns) out << ',' << c.name;
-  out << ",error\n";
+std::vector<MetricCorrelations> RankCorrelations(const SweepOutcome& o) { return RankCorrelations(TableOf(o)); }
+
+SweepTable TableOf(const SweepOutcome& o) {
+  SweepTable t;
+  t.spec = o.spec;
+  const std::size_t np = o.spec->parameters.size();
   const auto n = static_cast<std::int64_t>(o.results->size());
+  t.inputs.resize(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    for (std::int64_t i = 0; i < n; ++i) t.inputs[p].push_back(InputValue(o, i, p));
+  }
+  t.columns = MetricColumns(o);
+  for (const SampleResult& r : *o.results) {
+    t.ok.push_back(r.ok);
+    t.errors.push_back(r.error);
+  }
+  return t;
+}
+
+void WriteSamplesCsv(std::ostream& out, const SweepTable& t) {
+  out << "index,status";
+  for (const io::SweepParameter& p : t.spec->parameters) out << ',' << CsvField(p.key);
+  for (const MetricColumn& c : t.columns) out << ',' << c.name;
+  out << ",error\n";
+  const auto n = static_cast<std::int64_t>(t.ok.size());
   for (std::int64_t i = 0; i < n; ++i) {
-    const SampleResult& r = (*o.results)[static_cast<std::size_t>(i)];
-    out << i << ',' << (r.ok ? "ok" : "failed");
-    for (std::size_t p = 0; p < o.spec->parameters.size(); ++p) out << ',' << Number(InputValue(o, i, p));
-    for (const MetricColumn& c : columns) out << ',' << Number(c.values[static_cast<std::size_t>(i)]);
-    out << ',' << CsvField(r.error) << '\n';
+    const auto k = static_cast<std::size_t>(i);
+    out << i << ',' << (t.ok[k] ? "ok" : "failed");
+    for (std::size_t p = 0; p < t.spec->parameters.size(); ++p) out << ',' << Number(t.inputs[p][k]);
+    for (const MetricColumn& c : t.columns) out << ',' << Number(c.values[k]);
+    out << ',' << CsvField(t.errors[k]) << '\n';
   }
 }
 
-void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
+void WriteSamplesCsv(std::ostream& out, const SweepOutcome& o) { WriteSamplesCsv(out, TableOf(o)); }
+
+namespace {
+
+/// summary.json up to the rank correlations: the header, every metric's statistics, ρ.
+nlohmann::ordered_json SummaryJsonHead(const SweepTable& t, const SweepHeader& h) {
   nlohmann::ordered_json j;
-  j["spec"] = o.spec->source;
-  j["base_case"] = o.spec->base_case_path;
-  j["title"] = o.prepared->base.title;
-  j["units"] = o.prepared->base.units == units::UnitSystem::kMetric ? "metric" : "english";
-  j["model"] = ModelName(o.model);
-  j["samples"] = o.results->size();
-  j["seed"] = o.spec->seed;
-  j["latin_hypercube"] = o.spec->latin_hypercube;
+  j["spec"] = t.spec->source;
+  j["base_case"] = t.spec->base_case_path;
+  j["title"] = h.title;
+  j["units"] = h.units;
+  j["model"] = h.model;
+  j["samples"] = t.ok.size();
+  j["seed"] = t.spec->seed;
+  j["latin_hypercube"] = t.spec->latin_hypercube;
   j["percentile_definition"] =
       "Hyndman-Fan type 7: linear interpolation between order statistics, h = (n-1)p";
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
-  for (const MetricStatistics& m : SummarizeMetrics(o)) {
+  for (const MetricStatistics& m : SummarizeMetrics(t)) {
     nlohmann::ordered_json e;
     e["unit"] = m.unit;
     e["count"] = m.summary.count;
@@ -302,16 +322,100 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
   }
   j["metrics"] = metrics;
   nlohmann::ordered_json rank = nlohmann::ordered_json::object();
-  for (const MetricCorrelations& m : RankCorrelations(o)) {
+  for (const MetricCorrelations& m : RankCorrelations(t)) {
     nlohmann::ordered_json e = nlohmann::ordered_json::object();
     for (std::size_t p : m.ranking) {
-      e[o.spec->parameters[p].key] =
+      e[t.spec->parameters[p].key] =
           std::isnan(m.rho[p]) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.rho[p]);
     }
     rank[m.metric] = e;
   }
   j["rank_correlation"] = "Spearman (ties at their average rank), inputs by decreasing |rho|";
   j["rank_correlations"] = rank;
+  return j;
+}
+
+/// summary.json's failures, and the document written.
+void WriteSummaryJsonTail(std::ostream& out, nlohmann::ordered_json& j, const SweepTable& t) {
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < t.ok.size(); ++i) {
+    if (!t.ok[i]) failures.push_back({{"index", i}, {"error", t.errors[i]}});
+  }
+  j["failed"] = failures.size();
+  j["failures"] = failures;
+  out << std::setw(2) << j << '\n';
+}
+
+/// summary.txt up to the rank correlations: the header, the metrics' table, ρ.
+void WriteSummaryTextHead(std::ostream& out, const SweepTable& t, const SweepHeader& h) {
+  const std::size_t failed = Failures(t);
+  out << "drogue sweep: " << t.spec->source << "\n"
+      << "base case:    " << t.spec->base_case_path << " (" << h.title << ")\n"
+      << "model:        " << h.model << "\n"
+      << "samples:      " << t.ok.size() << " (" << failed << " failed)";
+  if (t.spec->method == io::SweepMethod::kMonteCarlo) {
+    out << ", seed " << t.spec->seed << (t.spec->latin_hypercube ? ", Latin hypercube" : "");
+  }
+  out << "\nparameters:  ";
+  for (const io::SweepParameter& p : t.spec->parameters) out << ' ' << p.key;
+  out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics)\n\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-34s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
+                "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
+                "P99.865", "max");
+  out << line;
+  for (const MetricStatistics& m : SummarizeMetrics(t)) {
+    const MetricSummary& s = m.summary;
+    if (s.count == 0) {
+      std::snprintf(line, sizeof line, "%-34s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
+    } else {
+      std::snprintf(line, sizeof line,
+                    "%-34s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
+                    m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
+                    s.percentiles[0], s.percentiles[1], s.percentiles[2], s.percentiles[3],
+                    s.percentiles[4], s.max);
+    }
+    out << line;
+  }
+  WriteRankCorrelationText(out, t);
+}
+
+/// summary.txt's list of failures (the first kListed).
+void WriteFailuresText(std::ostream& out, const SweepTable& t) {
+  const std::size_t failed = Failures(t);
+  if (failed == 0) return;
+  constexpr std::size_t kListed = 20;  // the rest are in samples.csv and summary.json
+  out << "\nfailures (" << failed << "):\n";
+  std::size_t listed = 0;
+  for (std::size_t i = 0; i < t.ok.size() && listed < kListed; ++i) {
+    if (t.ok[i]) continue;
+    out << "  sample " << i << ": " << t.errors[i] << "\n";
+    ++listed;
+  }
+  if (failed > kListed) out << "  … " << failed - kListed << " more in samples.csv\n";
+}
+
+SweepHeader HeaderOf(const SweepOutcome& o) {
+  return {o.prepared->base.title,
+          o.prepared->base.units == units::UnitSystem::kMetric ? "metric" : "english",
+          ModelName(o.model)};
+}
+
+}  // namespace
+
+void WriteSummaryJson(std::ostream& out, const SweepTable& t, const SweepHeader& h) {
+  nlohmann::ordered_json j = SummaryJsonHead(t, h);
+  WriteSummaryJsonTail(out, j, t);
+}
+
+void WriteSummaryText(std::ostream& out, const SweepTable& t, const SweepHeader& h) {
+  WriteSummaryTextHead(out, t, h);
+  WriteFailuresText(out, t);
+}
+
+void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
+  const SweepTable t = TableOf(o);
+  nlohmann::ordered_json j = SummaryJsonHead(t, HeaderOf(o));
   if (o.sensitivities != nullptr) {
     const Sensitivities& sv = *o.sensitivities;
     const units::UnitSystem system = o.prepared->base.units;
@@ -340,47 +444,12 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
                               {"legacy_step", n.step},         {"freeze_window", n.freeze},
                               {"formulation", n.formulation}};
   }
-  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < o.results->size(); ++i) {
-    const SampleResult& r = (*o.results)[i];
-    if (!r.ok) failures.push_back({{"index", i}, {"error", r.error}});
-  }
-  j["failed"] = failures.size();
-  j["failures"] = failures;
-  out << std::setw(2) << j << '\n';
+  WriteSummaryJsonTail(out, j, t);
 }
 
 void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
-  const std::size_t failed = Failures(o);
-  out << "drogue sweep: " << o.spec->source << "\n"
-      << "base case:    " << o.spec->base_case_path << " (" << o.prepared->base.title << ")\n"
-      << "model:        " << ModelName(o.model) << "\n"
-      << "samples:      " << o.results->size() << " (" << failed << " failed)";
-  if (o.spec->method == io::SweepMethod::kMonteCarlo) {
-    out << ", seed " << o.spec->seed << (o.spec->latin_hypercube ? ", Latin hypercube" : "");
-  }
-  out << "\nparameters:  ";
-  for (const io::SweepParameter& p : o.spec->parameters) out << ' ' << p.key;
-  out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics)\n\n";
-  char line[512];
-  std::snprintf(line, sizeof line, "%-34s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
-                "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
-                "P99.865", "max");
-  out << line;
-  for (const MetricStatistics& m : SummarizeMetrics(o)) {
-    const MetricSummary& s = m.summary;
-    if (s.count == 0) {
-      std::snprintf(line, sizeof line, "%-34s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
-    } else {
-      std::snprintf(line, sizeof line,
-                    "%-34s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
-                    m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
-                    s.percentiles[0], s.percentiles[1], s.percentiles[2], s.percentiles[3],
-                    s.percentiles[4], s.max);
-    }
-    out << line;
-  }
-  WriteRankCorrelationText(out, o);
+  const SweepTable t = TableOf(o);
+  WriteSummaryTextHead(out, t, HeaderOf(o));
   if (o.sensitivities != nullptr) WriteSensitivityText(out, o);
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
@@ -389,18 +458,7 @@ void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
         << "of the legacy's step error " << n.step << ", of a freeze window " << n.freeze
         << ", of the formulation " << n.formulation << "\n";
   }
-  if (failed > 0) {
-    constexpr std::size_t kListed = 20;  // the rest are in samples.csv and summary.json
-    out << "\nfailures (" << failed << "):\n";
-    std::size_t listed = 0;
-    for (std::size_t i = 0; i < o.results->size() && listed < kListed; ++i) {
-      const SampleResult& r = (*o.results)[i];
-      if (r.ok) continue;
-      out << "  sample " << i << ": " << r.error << "\n";
-      ++listed;
-    }
-    if (failed > kListed) out << "  … " << failed - kListed << " more in samples.csv\n";
-  }
+  WriteFailuresText(out, t);
 }
 
 }  // namespace drogue::core::sweep
