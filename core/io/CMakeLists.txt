@@ -18,6 +18,7 @@ add_library(drogue_io
   toml_table.cc
   toml_parse.cc
   toml_screen.cc
+  toml_sequence.cc
   trajectory_csv.cc
 )
 add_library(drogue::io ALIAS drogue_io)

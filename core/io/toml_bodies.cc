@@ -21,10 +21,12 @@ constexpr const char* kDirectKeys[] = {"mass", "inertia", "cg", "attachment"};
 /// sits on it exactly, up to rounding of its printed moments.
 constexpr double kTriangleTolerance = 1e-9;
 
-double Factor(Dimension d, const Case& c) { return units::ToSiFactor(d, c.units); }
+double Factor(Dimension d, units::UnitSystem s) { return units::ToSiFactor(d, s); }
 
-std::array<double, 3> Vector(Table& t, std::string_view key, bool required, Dimension d,
-                             const Case& c) {
+}  // namespace
+
+std::array<double, 3> ReadVector3(Table& t, std::string_view key, bool required, Dimension d,
+                                  units::UnitSystem c) {
   std::array<double, 3> out{};
   const toml::node* node = required ? &t.Require(key) : t.Get(key);
   if (node == nullptr) return out;
@@ -36,6 +38,8 @@ std::array<double, 3> Vector(Table& t, std::string_view key, bool required, Dime
   return out;
 }
 
+namespace {
+
 std::string ShowMatrix(const std::array<std::array<double, 3>, 3>& m) {
   std::string s = "[";
   for (int i = 0; i < 3; ++i) {
@@ -46,7 +50,9 @@ std::string ShowMatrix(const std::array<std::array<double, 3>, 3>& m) {
   return s + "]";
 }
 
-std::array<std::array<double, 3>, 3> Inertia(Table& t, const Case& c) {
+}  // namespace
+
+std::array<std::array<double, 3>, 3> ReadBodyInertia(Table& t, units::UnitSystem c) {
   const toml::node& node = t.Require("inertia");
   const toml::array* rows = node.as_array();
   if (rows == nullptr || rows->size() != 3) {
@@ -97,25 +103,21 @@ std::array<std::array<double, 3>, 3> Inertia(Table& t, const Case& c) {
   return given;
 }
 
-BodyInitialData ReadInitial(Table& body, const Case& c) {
-  Table t = body.Sub("initial");
-  if (!t.present()) t.context().Fail(t.path(), "is missing (a body given directly has its own initial state)");
-  BodyInitialData out;
-  out.p_IBcm_I = Vector(t, "position", true, Dimension::kLength, c);
-  out.v_IBcm_I = Vector(t, "velocity", true, Dimension::kVelocity, c);
-  out.w_IB_B = Vector(t, "rates", true, Dimension::kAngularRate, c);
+bool ReadAttitude(Table& t, units::UnitSystem c, bool required, BodyInitialData* out) {
   const bool has_q = t.Has("quaternion"), has_euler = t.Has("euler");
-  if (has_q == has_euler) {
-    t.context().Fail(t.Key("quaternion"), has_q ? "and " + t.Key("euler") + " are both given; give one attitude"
-                                                : "or " + t.Key("euler") + " is missing (the initial attitude)",
-                     has_q ? t.Get("euler") : nullptr);
+  if (has_q && has_euler) {
+    t.context().Fail(t.Key("quaternion"), "and " + t.Key("euler") + " are both given; give one attitude", t.Get("euler"));
+  }
+  if (!has_q && !has_euler) {
+    if (required) t.context().Fail(t.Key("quaternion"), "or " + t.Key("euler") + " is missing (the initial attitude)");
+    return false;
   }
   if (has_euler) {
-    const std::array<double, 3> e = Vector(t, "euler", true, Dimension::kAngle, c);
-    out.euler = e;
+    const std::array<double, 3> e = ReadVector3(t, "euler", true, Dimension::kAngle, c);
+    out->euler = e;
     // R_IB = [C]ᵀ of the 1974 sequence (eq. 2), as the 1974 forebody's initial attitude.
     const Eigen::Quaterniond q(Eigen::Matrix3d(RotationBIFrom1974({e[0], e[1], e[2]}).transpose()));
-    out.q_IB = {q.w(), q.x(), q.y(), q.z()};
+    out->q_IB = {q.w(), q.x(), q.y(), q.z()};
   } else {
     const toml::node& node = t.Require("quaternion");
     const std::vector<double> q = t.Numbers("quaternion", node);
@@ -127,11 +129,29 @@ BodyInitialData ReadInitial(Table& body, const Case& c) {
                                "; a unit quaternion is needed (to " + FormatNumber(kQuaternionUnitTolerance) + ")",
              &node);
     }
-    for (int i = 0; i < 4; ++i) out.q_IB[i] = q[i] / norm;
+    for (int i = 0; i < 4; ++i) out->q_IB[i] = q[i] / norm;
   }
+  return true;
+}
+
+BodyInitialData ReadBodyInitial(Table& body, units::UnitSystem c, bool attitude) {
+  Table t = body.Sub("initial");
+  if (!t.present()) t.context().Fail(t.path(), "is missing (a body given directly has its own initial state)");
+  BodyInitialData out;
+  out.p_IBcm_I = ReadVector3(t, "position", true, Dimension::kLength, c);
+  out.v_IBcm_I = ReadVector3(t, "velocity", true, Dimension::kVelocity, c);
+  if (!attitude) {
+    for (const char* key : {"rates", "quaternion", "euler"}) t.Forbid(key, "for a point mass (it has no attitude)");
+    t.Finish();
+    return out;
+  }
+  out.w_IB_B = ReadVector3(t, "rates", true, Dimension::kAngularRate, c);
+  ReadAttitude(t, c, true, &out);
   t.Finish();
   return out;
 }
+
+namespace {
 
 /// A 1974 key of the same body beside a direct one: the error names both.
 void RefuseMixing(Table& body, std::initializer_list<std::string_view> legacy_keys) {
@@ -147,12 +167,16 @@ void RefuseMixing(Table& body, std::initializer_list<std::string_view> legacy_ke
   }
 }
 
-double Mass(Table& t, const Case& c) {
+}  // namespace
+
+double ReadBodyMass(Table& t, units::UnitSystem c) {
   const toml::node& node = t.Require("mass");
   const double m = t.ToNumber("mass", node);
   if (!(m > 0)) t.Fail("mass", "= " + FormatNumber(m) + " must be positive", &node);
   return m * Factor(Dimension::kMass, c);
 }
+
+namespace {
 
 std::string Line(std::string_view key, const std::string& value, Dimension d, units::UnitSystem s) {
   std::string out = std::string(key) + " = " + value;
@@ -176,28 +200,28 @@ void ReadDirectForebody(Table& forebody, bool tethered, Case& c) {
   RefuseMixing(forebody, {"WT", "IXB", "IYB", "IZB", "IXYB", "IXZB", "IYZB", "XBAR", "YBAR", "ZBAR",
                           "A", "B", "C", "OPOS"});
   DirectBodyData& b = c.bodies.forebody.emplace();
-  b.mass = Mass(forebody, c);
-  b.I_Bcm_B = Inertia(forebody, c);
-  b.p_BoBcm_B = Vector(forebody, "cg", false, Dimension::kLength, c);
+  b.mass = ReadBodyMass(forebody, c.units);
+  b.I_Bcm_B = ReadBodyInertia(forebody, c.units);
+  b.p_BoBcm_B = ReadVector3(forebody, "cg", false, Dimension::kLength, c.units);
   if (!tethered) forebody.Forbid("attachment", "without a [decelerator]");
-  b.p_BoBt_B = Vector(forebody, "attachment", tethered, Dimension::kLength, c);
-  b.initial = ReadInitial(forebody, c);
+  b.p_BoBt_B = ReadVector3(forebody, "attachment", tethered, Dimension::kLength, c.units);
+  b.initial = ReadBodyInitial(forebody, c.units);
 }
 
 void ReadDirectDecelerator(Table& decelerator, Case& c) {
   RefuseMixing(decelerator, {"LS", "NS", "DP", "WTC", "WTL", "OPAM", "AMAX1", "AMAX2", "DSX1", "DSX2",
                              "AMAY1", "AMAY2", "DSY1", "DSY2", "aero"});
   DirectBodyData& b = c.bodies.decelerator.emplace();
-  b.mass = Mass(decelerator, c);
-  b.I_Bcm_B = Inertia(decelerator, c);
+  b.mass = ReadBodyMass(decelerator, c.units);
+  b.I_Bcm_B = ReadBodyInertia(decelerator, c.units);
   decelerator.Forbid("cg", "for the decelerator (its reference point is its c.g.)");
-  b.p_BoBt_B = Vector(decelerator, "attachment", true, Dimension::kLength, c);
+  b.p_BoBt_B = ReadVector3(decelerator, "attachment", true, Dimension::kLength, c.units);
   if (const toml::node* node = decelerator.Get("drag_area")) {
     const double s = decelerator.ToNumber("drag_area", *node);
     if (!(s >= 0)) decelerator.Fail("drag_area", "= " + FormatNumber(s) + " must not be negative", node);
-    c.bodies.decelerator_drag_area = s * Factor(Dimension::kArea, c);
+    c.bodies.decelerator_drag_area = s * Factor(Dimension::kArea, c.units);
   }
-  b.initial = ReadInitial(decelerator, c);
+  b.initial = ReadBodyInitial(decelerator, c.units);
 }
 
 std::string WriteDirectBodyLines(const DirectBodyData& body, bool forebody, units::UnitSystem s) {

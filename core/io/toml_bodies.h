@@ -34,7 +34,9 @@
 /// exists); the quaternion unit to kQuaternionUnitTolerance (then normalized); a 1974 key of
 /// the same body beside a direct one.
 
+#include <array>
 #include <string>
+#include <string_view>
 
 #include "core/io/toml_table.h"
 #include "core/models/case.h"
@@ -47,6 +49,23 @@ namespace drogue::core::io {
 inline constexpr double kQuaternionUnitTolerance = 1e-6;
 /// [-] |I_ij − I_ji| allowed relative to the largest |I_kl|: printed digits only.
 inline constexpr double kInertiaSymmetryTolerance = 1e-12;
+
+/// The pieces of a body given directly, also read by the sequence case's [[bodies]]
+/// (core/io/toml_sequence.h); each in SI, from values in `system`, with the checks above.
+/// `mass` (> 0).
+double ReadBodyMass(Table& body, units::UnitSystem system);
+/// `inertia` about the c.g., body axes (symmetric, positive definite, triangle inequality).
+std::array<std::array<double, 3>, 3> ReadBodyInertia(Table& body, units::UnitSystem system);
+/// A 3-vector key of dimension `d` (absent and not `required`: zero).
+std::array<double, 3> ReadVector3(Table& t, std::string_view key, bool required,
+                                  units::Dimension d, units::UnitSystem system);
+/// The attitude keys of `t`: one of quaternion (unit to kQuaternionUnitTolerance, then
+/// normalized) | euler (the 1974 sequence, kept in out->euler) into out->q_IB. Neither:
+/// an InputError when `required`, else false (out untouched).
+bool ReadAttitude(Table& t, units::UnitSystem system, bool required, BodyInitialData* out);
+/// The table `initial` of `body`: position and velocity, and with `attitude` (a rigid body)
+/// the rates and one of quaternion | euler; without (a point mass) those are refused.
+BodyInitialData ReadBodyInitial(Table& body, units::UnitSystem system, bool attitude = true);
 
 /// Whether [forebody] / [decelerator] gives its body directly (mass, inertia, cg or
 /// attachment present).

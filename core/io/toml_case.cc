@@ -16,6 +16,7 @@
 #include "core/io/case_fields.h"
 #include "core/io/input_file.h"
 #include "core/io/toml_bodies.h"
+#include "core/io/toml_case_parts.h"
 #include "core/io/toml_gravity.h"
 #include "core/io/toml_environment.h"
 #include "core/io/toml_screen.h"
@@ -656,10 +657,21 @@ class Writer {
 
 }  // namespace
 
+void ReadForebodyAeroWithReference(Table& aero, Case& c) {
+  ReadScalar(aero, "S", c, Need::kRequired);
+  ReadScalar(aero, "D", c, Need::kRequired);
+  ReadForebodyAero(aero, c);
+}
+
 Case ParseTomlCase(std::string_view text, const std::string& base_dir, const std::string& source,
                    const TomlReadOptions& options) {
   const Context context(source, base_dir, options.allow_any_table_path);
   const toml::table root = ParseScreenedToml(text, source);
+  if (IsSequenceCaseRoot(root)) {
+    throw InputError((source.empty() ? "" : source + ": ") +
+                     "is a sequence case ([sequence], [[bodies]], [[events]] …), not a forebody-"
+                     "decelerator pair: only `drogue run` runs it, in the multibody formulation");
+  }
   return ParseTable(root, context);
 }
 

@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// What the 1974-pair TOML reader (core/io/toml_case.cc) and the sequence reader
+/// (core/io/toml_sequence.cc) take from each other. Private to drogue_io (toml++).
+
+#include <toml++/toml.h>
+
+#include "core/io/toml_table.h"
+#include "core/models/case.h"
+
+namespace drogue::core::io {
+
+/// Whether `root` is a sequence case: it has a top-level [sequence], [[bodies]], [[links]],
+/// [[risers]] or [[events]] (core/io/toml_sequence.h). The pair reader refuses such a file.
+bool IsSequenceCaseRoot(const toml::table& root);
+
+/// The keys of a [forebody.aero] table (OPSYM OPDA PPHIE … CCA …, as the pair reader reads
+/// them) and the reference area and length S and D beside them, into c.forebody_aero and
+/// c.forebody.ref_area / ref_length in c.units (ConvertCase converts them); finishes `aero`.
+void ReadForebodyAeroWithReference(Table& aero, Case& c);
+
+}  // namespace drogue::core::io

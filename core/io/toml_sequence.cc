@@ -1,0 +1,598 @@
+#include "core/io/toml_sequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <toml++/toml.h>
+
+#include "core/io/case_fields.h"
+#include "core/io/input_file.h"
+#include "core/io/toml_bodies.h"
+#include "core/io/toml_environment.h"
+#include "core/io/toml_case_parts.h"
+#include "core/io/toml_gravity.h"
+#include "core/io/toml_parse.h"
+#include "core/io/toml_table.h"
+#include "core/models/environment.h"
+
+namespace drogue::core::io {
+namespace {
+
+namespace fs = std::filesystem;
+namespace mb = multibody;
+using units::Dimension;
+using units::UnitSystem;
+
+/// The top-level tables that make a file a sequence case.
+constexpr const char* kSequenceTables[] = {"sequence", "bodies", "links", "risers", "events"};
+
+/// The longest name of a body, link or event: it heads CSV columns ("NAME.px").
+constexpr std::size_t kMaxNameChars = 40;
+
+/// The largest bead count of one riser: far beyond the 20 of issue 14's benchmark, and small
+/// enough that a typo (1e9) is refused before it allocates.
+constexpr double kMaxBeads = 1000;
+
+std::string Number(double v) { return FormatNumber(v); }
+
+class Reader {
+ public:
+  Reader(const toml::table& root, const Context& context) : top_(&root, "", context), context_(context) {}
+
+  SequenceCaseFile Read() {
+    SequenceCaseFile out;
+    mb::SequenceCase& s = out.sequence;
+    s.title = top_.String("title");
+    if (const std::string why = CheckTitle(s.title); !why.empty()) {
+      top_.Fail("title", "= " + QuotedExcerpt(s.title) + " " + why, top_.Get("title"));
+    }
+    const std::string units = top_.String("units");
+    if (units == "english") units_ = UnitSystem::kEnglish;
+    else if (units == "metric") units_ = UnitSystem::kMetric;
+    else top_.Fail("units", "= " + QuotedExcerpt(units) + " must be \"english\" or \"metric\"", top_.Get("units"));
+    out.units = units_;
+
+    ReadEnvironmentTable(s.initial);
+    ReadSequenceTable(s);
+
+    std::vector<Table> bodies = ArrayOfTables(top_, "bodies");
+    if (bodies.empty()) context_.Fail("bodies", "is missing (a sequence case starts with at least one [[bodies]])");
+    for (Table& b : bodies) {
+      mb::NodeInitialState initial;
+      s.initial.nodes.push_back(ReadNode(b, &initial));
+      s.initial_state.push_back(initial);
+    }
+    for (Table& l : ArrayOfTables(top_, "links")) {
+      std::string end_a, end_b;
+      mb::Link link = ReadLink(l, &end_a, &end_b);
+      link.a.node = InitialNode(l, "a", end_a, s.initial);
+      link.b.node = InitialNode(l, "b", end_b, s.initial);
+      s.initial.links.push_back(std::move(link));
+    }
+    std::vector<mb::Riser> risers;
+    for (Table& r : ArrayOfTables(top_, "risers")) {
+      std::string end_a, end_b;
+      mb::Riser riser = ReadRiser(r, &end_a, &end_b);
+      riser.a.node = InitialNode(r, "a", end_a, s.initial);
+      riser.b.node = InitialNode(r, "b", end_b, s.initial);
+      risers.push_back(std::move(riser));
+    }
+    std::vector<Table> events = ArrayOfTables(top_, "events");
+    for (Table& e : events) s.events.push_back(ReadEvent(e));
+    CheckReferences(s, events);
+    top_.Finish();
+    // The initial risers become beads and segments in the first phase's model.
+    for (const mb::Riser& riser : risers) ExpandInitialRiser(riser, &s);
+    return out;
+  }
+
+ private:
+  // PENDING helper MB's ExpandRiser (core/multibody/riser.h).
+  static void ExpandInitialRiser(const mb::Riser& riser, mb::SequenceCase*) {
+    throw InputError("risers." + riser.name + ": initial risers wait for ExpandRiser");
+  }
+
+  // ---- small readers -------------------------------------------------------------------
+
+  double Factor(Dimension d) const { return units::ToSiFactor(d, units_); }
+
+  /// Every element of the array of tables `key` ([[key]] or an inline array of tables).
+  std::vector<Table> ArrayOfTables(Table& parent, std::string_view key) {
+    std::vector<Table> out;
+    const toml::node* node = parent.Get(key);
+    if (node == nullptr) return out;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) parent.Fail(key, "= " + Show(*node) + " must be an array of tables ([[" + std::string(key) + "]])", node);
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::table* t = (*array)[i].as_table();
+      const std::string path = parent.Key(key) + "[" + std::to_string(i + 1) + "]";
+      if (t == nullptr) context_.Fail(path, "= " + Show((*array)[i]) + " must be a table", &(*array)[i]);
+      out.emplace_back(t, path, context_);
+    }
+    return out;
+  }
+
+  /// A required sub-table (inline or not).
+  Table RequireSub(Table& t, std::string_view key, const std::string& what) {
+    Table sub = t.Sub(key);
+    if (!sub.present()) context_.Fail(t.Key(key), "is missing (" + what + ")");
+    return sub;
+  }
+
+  /// A number of dimension `d` in SI; `minimum` with `strict` (> minimum) or not (≥).
+  double Quantity(Table& t, std::string_view key, Dimension d, double minimum, bool strict) {
+    const toml::node& node = t.Require(key);
+    return CheckedQuantity(t, key, node, d, minimum, strict);
+  }
+  std::optional<double> OptionalQuantity(Table& t, std::string_view key, Dimension d, double minimum,
+                                         bool strict) {
+    const toml::node* node = t.Get(key);
+    if (node == nullptr) return std::nullopt;
+    return CheckedQuantity(t, key, *node, d, minimum, strict);
+  }
+  double CheckedQuantity(Table& t, std::string_view key, const toml::node& node, Dimension d, double minimum,
+                         bool strict) {
+    const double v = t.ToNumber(key, node);
+    if (strict ? !(v > minimum) : !(v >= minimum)) {
+      t.Fail(key, "= " + Number(v) + (strict ? " must be greater than " : " must not be less than ") + Number(minimum),
+             &node);
+    }
+    return v * Factor(d);
+  }
+
+  /// A name of a body, link or event: 1–40 characters of letters, digits, '_' and '-' (it
+  /// heads CSV columns and the summary's lines).
+  std::string Name(Table& t, std::string_view key) {
+    const std::string name = t.String(key);
+    const bool ok = !name.empty() && name.size() <= kMaxNameChars &&
+                    std::all_of(name.begin(), name.end(), [](char ch) {
+                      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+                    });
+    if (!ok) {
+      t.Fail(key, "= " + QuotedExcerpt(name) + " must be 1 to " + std::to_string(kMaxNameChars) +
+                      " letters, digits, '_' or '-'", t.Get(key));
+    }
+    return name;
+  }
+
+  /// One of `choices` (for messages: "rigid" | "point").
+  std::string Choice(Table& t, std::string_view key, std::initializer_list<const char*> choices) {
+    const std::string v = t.String(key);
+    std::string list;
+    for (const char* c : choices) {
+      if (v == c) return v;
+      list += std::string(list.empty() ? "" : " | ") + "\"" + c + "\"";
+    }
+    t.Fail(key, "= " + QuotedExcerpt(v) + " must be " + list, t.Get(key));
+  }
+
+  Eigen::Vector3d Vector(Table& t, std::string_view key, bool required, Dimension d) {
+    const std::array<double, 3> v = ReadVector3(t, key, required, d, units_);
+    return {v[0], v[1], v[2]};
+  }
+
+  // ---- tables --------------------------------------------------------------------------
+
+  void ReadEnvironmentTable(mb::Model& model) {
+    Case scratch;  // the environment readers fill a Case (its other fields stay unused)
+    scratch.units = units_;
+    Table environment = top_.Sub("environment");
+    ReadGravity(environment, scratch);
+    ReadEnvironment(environment, scratch);
+    environment.Finish();
+    ConvertCase(scratch, units_, Direction::kToSi);
+    model.environment = MakeEnvironment(scratch);
+    model.gravity = scratch.gravity;
+  }
+
+  void ReadSequenceTable(mb::SequenceCase& s) {
+    Table t = RequireSub(top_, "sequence", "t_end, output_interval");
+    s.t0_s = OptionalQuantity(t, "t_start", Dimension::kTime, -kMaxCaseMagnitude, false).value_or(0.0);
+    s.t_end_s = Quantity(t, "t_end", Dimension::kTime, s.t0_s, true);
+    s.output_interval_s = Quantity(t, "output_interval", Dimension::kTime, 0.0, true);
+    if (auto floor = OptionalQuantity(t, "floor_altitude", Dimension::kLength, -kMaxCaseMagnitude, false)) {
+      s.floor_altitude_m = *floor;
+    }
+    t.Finish();
+  }
+
+  /// A body: [[bodies]] (with `initial`) or an add_body action's `body` (without).
+  mb::Node ReadNode(Table& b, mb::NodeInitialState* initial) {
+    mb::Node n;
+    n.name = Name(b, "name");
+    const bool rigid = Choice(b, "kind", {"rigid", "point"}) == "rigid";
+    n.kind = rigid ? mb::Node::Kind::kRigidBody : mb::Node::Kind::kPointMass;
+    n.mass_kg = ReadBodyMass(b, units_);
+    if (rigid) {
+      const auto I = ReadBodyInertia(b, units_);
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) n.I_Bcm_B(i, j) = I[i][j];
+      }
+    } else {
+      b.Forbid("inertia", "for a point mass");
+    }
+    ReadAero(b, rigid, &n);
+    if (initial != nullptr) {
+      const BodyInitialData in = ReadBodyInitial(b, units_, rigid);
+      initial->p_IBcm_I = {in.p_IBcm_I[0], in.p_IBcm_I[1], in.p_IBcm_I[2]};
+      initial->v_IBcm_I = {in.v_IBcm_I[0], in.v_IBcm_I[1], in.v_IBcm_I[2]};
+      initial->q_IB = Eigen::Quaterniond(in.q_IB[0], in.q_IB[1], in.q_IB[2], in.q_IB[3]);
+      initial->w_IB_B = {in.w_IB_B[0], in.w_IB_B[1], in.w_IB_B[2]};
+    } else {
+      b.Forbid("initial", "for a body an event adds (it starts at its host's point, moving with it)");
+    }
+    b.Finish();
+    if (!kind_.emplace(n.name, n.kind).second) b.Fail("name", "= " + QuotedExcerpt(n.name) + " is already the name of a body", b.Get("name"));
+    return n;
+  }
+
+  /// drag_area [reefed_drag_area] | [forebody_aero] | neither (no aerodynamic load).
+  void ReadAero(Table& b, bool rigid, mb::Node* n) {
+    if (b.Has("drag_area") && b.Has("forebody_aero")) {
+      b.Fail("drag_area", "and " + b.Key("forebody_aero") + " are both given; a body has one aerodynamic model",
+             b.Get("drag_area"));
+    }
+    if (auto full = OptionalQuantity(b, "drag_area", Dimension::kArea, 0.0, false)) {
+      double start = *full;
+      if (const toml::node* node = b.Get("reefed_drag_area")) {
+        start = CheckedQuantity(b, "reefed_drag_area", *node, Dimension::kArea, 0.0, false);
+        if (start > *full) {
+          b.Fail("reefed_drag_area", "= " + Show(*node) + " exceeds drag_area = " + Number(*full / Factor(Dimension::kArea)),
+                 node);
+        }
+      }
+      n->aero.kind = mb::NodeAero::Kind::kDragArea;
+      n->aero.drag_area = {start, start, 0.0, 0.0};
+      full_drag_area_[n->name] = *full;
+      return;
+    }
+    b.Forbid("reefed_drag_area", "without drag_area");
+    Table aero = b.Sub("forebody_aero");
+    if (!aero.present()) return;
+    if (!rigid) b.Fail("forebody_aero", "is given for a point mass (the tables need an attitude)", b.Get("forebody_aero"));
+    Case scratch;  // the [forebody.aero] reader fills a Case; S, D and the tables are taken
+    scratch.units = units_;
+    const Eigen::Vector3d p_BcmBo_B = Vector(aero, "reference_point", false, Dimension::kLength);
+    ReadForebodyAeroWithReference(aero, scratch);
+    ConvertCase(scratch, units_, Direction::kToSi);
+    n->aero.kind = mb::NodeAero::Kind::kForebodyTables;
+    n->aero.forebody.params = MakeForebodyAeroParams(*scratch.forebody_aero, scratch.forebody.ref_area,
+                                                     scratch.forebody.ref_length);
+    n->aero.forebody.tables = std::make_shared<const ForebodyAeroTables>(MakeForebodyAeroTables(*scratch.forebody_aero));
+    n->aero.forebody.p_BcmBo_B = p_BcmBo_B;
+  }
+
+  /// An end { body = NAME, point = [x, y, z] } (point from the body's c.g., its axes).
+  mb::LinkEnd ReadEnd(Table& t, std::string_view key, std::string* body) {
+    Table e = RequireSub(t, key, "the end: { body = \"NAME\", point = [x, y, z] }");
+    *body = e.String("body");
+    mb::LinkEnd end;
+    end.p_BcmQ_B = Vector(e, "point", false, Dimension::kLength);
+    e.Finish();
+    ends_.push_back({e.path(), *body, end.p_BcmQ_B});
+    return end;
+  }
+
+  /// stiffness | strain + load, with rest_length and damping.
+  mb::LinkLaw ReadLaw(Table& t) {
+    mb::LinkLaw law;
+    law.rest_length_m = Quantity(t, "rest_length", Dimension::kLength, 0.0, true);
+    law.damping_Ns_per_m = OptionalQuantity(t, "damping", Dimension::kDamping, 0.0, false).value_or(0.0);
+    const bool linear = t.Has("stiffness"), table = t.Has("strain") || t.Has("load");
+    if (linear == table) {
+      context_.Fail(t.Key("stiffness"), linear ? "and " + t.Key("strain") + "/load are both given; give one law"
+                                               : "or " + t.Key("strain") + " and load is missing (the link's law)",
+                    linear ? t.Get("strain") : nullptr);
+    }
+    if (linear) {
+      // k [N/m] between the ends: F(ε) = k·L0·ε.
+      const double k = Quantity(t, "stiffness", Dimension::kStiffness, 0.0, true);
+      law.strain = {0.0, 1.0};
+      law.load_N = {0.0, k * law.rest_length_m};
+      return law;
+    }
+    for (std::string_view key : {"strain", "load"}) {
+      const toml::node& node = t.Require(key);
+      std::vector<double> v = t.Numbers(key, node);
+      if (v.size() < 2) t.Fail(key, "has " + std::to_string(v.size()) + " entries; the law needs at least 2, from 0", &node);
+      if (v.front() != 0.0) t.Fail(key, "[1] = " + Number(v.front()) + " must be 0 (the law starts at the rest length, unloaded)", &node);
+      const std::size_t bad = FirstNotIncreasing(v);
+      if (bad < v.size()) {
+        t.Fail(key, "not increasing at entry " + std::to_string(bad + 1) + " (" + Number(v[bad]) + " after " +
+                        Number(v[bad - 1]) + ")", &node);
+      }
+      const double f = key == "load" ? Factor(Dimension::kForce) : 1.0;
+      for (double& x : v) x *= f;
+      (key == "load" ? law.load_N : law.strain) = std::move(v);
+    }
+    if (law.strain.size() != law.load_N.size()) {
+      t.Fail("load", "has " + std::to_string(law.load_N.size()) + " entries but strain has " +
+                         std::to_string(law.strain.size()), t.Get("load"));
+    }
+    return law;
+  }
+
+  mb::Link ReadLink(Table& l, std::string* end_a, std::string* end_b) {
+    mb::Link link;
+    link.name = LinkName(l);
+    link.a = ReadEnd(l, "a", end_a);
+    link.b = ReadEnd(l, "b", end_b);
+    link.law = ReadLaw(l);
+    l.Finish();
+    return link;
+  }
+
+  mb::Riser ReadRiser(Table& r, std::string* end_a, std::string* end_b) {
+    mb::Riser riser;
+    riser.name = LinkName(r);
+    riser.a = ReadEnd(r, "a", end_a);
+    riser.b = ReadEnd(r, "b", end_b);
+    riser.law = ReadLaw(r);
+    riser.mass_per_length_kg_per_m =
+        Quantity(r, "mass_per_length", Dimension::kNone, 0.0, false) * Factor(Dimension::kMass) / Factor(Dimension::kLength);
+    const toml::node& beads = r.Require("beads");
+    const double n = r.ToNumber("beads", beads);
+    if (!(n >= 0 && n <= kMaxBeads && n == std::floor(n))) {
+      r.Fail("beads", "= " + Show(beads) + " must be a whole number from 0 to " + Number(kMaxBeads), &beads);
+    }
+    riser.bead_count = static_cast<int>(n);
+    if (riser.bead_count > 0 && !(riser.mass_per_length_kg_per_m > 0)) {
+      r.Fail("mass_per_length", "= 0 but beads = " + Show(beads) + ": beads need a riser with mass", r.Get("mass_per_length"));
+    }
+    const bool drag = r.Has("drag_coefficient") || r.Has("diameter");
+    if (drag) {
+      riser.drag_coefficient = Quantity(r, "drag_coefficient", Dimension::kNone, 0.0, false);
+      riser.diameter_m = Quantity(r, "diameter", Dimension::kLength, 0.0, false);
+      if (riser.bead_count == 0 && riser.drag_coefficient * riser.diameter_m > 0) {
+        r.Fail("drag_coefficient", "is given but beads = 0: the riser's drag acts on its beads", r.Get("drag_coefficient"));
+      }
+    }
+    r.Finish();
+    return riser;
+  }
+
+  std::string LinkName(Table& t) {
+    const std::string name = Name(t, "name");
+    if (!link_names_.insert(name).second) {
+      t.Fail("name", "= " + QuotedExcerpt(name) + " is already the name of a link or riser", t.Get("name"));
+    }
+    return name;
+  }
+
+  /// The index of initial node `name` (an end of an initial link or riser).
+  int InitialNode(Table& t, std::string_view end, const std::string& name, const mb::Model& model) {
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+      if (model.nodes[i].name == name) return static_cast<int>(i);
+    }
+    context_.Fail(t.Key(end) + ".body", "= " + QuotedExcerpt(name) + " is not one of the [[bodies]]" +
+                                            (kind_.count(name) ? " (an event adds it: add the link in an event)" : ""));
+  }
+
+  // ---- events --------------------------------------------------------------------------
+
+  mb::Event ReadEvent(Table& e) {
+    mb::Event event;
+    event.name = Name(e, "name");
+    if (!event_names_.insert(event.name).second) {
+      e.Fail("name", "= " + QuotedExcerpt(event.name) + " is already the name of an event", e.Get("name"));
+    }
+    Table trigger = RequireSub(e, "trigger", "one of time, altitude, dynamic_pressure, line_stretch, after");
+    event.trigger = ReadTrigger(trigger);
+    std::vector<Table> actions = ArrayOfTables(e, "actions");
+    if (actions.empty()) context_.Fail(e.Key("actions"), "is missing (an event does something: [[events.actions]])");
+    for (Table& a : actions) event.actions.push_back(ReadAction(a));
+    e.Finish();
+    return event;
+  }
+
+  mb::Trigger ReadTrigger(Table& t) {
+    mb::Trigger tr;
+    constexpr const char* kKinds[] = {"time", "altitude", "dynamic_pressure", "line_stretch", "after"};
+    std::vector<std::string> given;
+    for (const char* k : kKinds) {
+      if (t.Has(k)) given.push_back(k);
+    }
+    if (given.size() != 1) {
+      context_.Fail(t.path(), given.empty() ? "has none of time, altitude, dynamic_pressure, line_stretch, after"
+                                            : "has both " + given[0] + " and " + given[1] + "; give one trigger");
+    }
+    const std::string& kind = given.front();
+    if (kind == "time") {
+      tr.kind = mb::Trigger::Kind::kTime;
+      tr.value = Quantity(t, "time", Dimension::kTime, -kMaxCaseMagnitude, false);
+    } else if (kind == "altitude") {
+      tr.kind = mb::Trigger::Kind::kAltitude;
+      tr.value = Quantity(t, "altitude", Dimension::kLength, -kMaxCaseMagnitude, false);
+      tr.node = t.String("body");
+      body_refs_.push_back({t.Key("body"), tr.node});
+    } else if (kind == "dynamic_pressure") {
+      tr.kind = mb::Trigger::Kind::kDynamicPressure;
+      tr.value = Quantity(t, "dynamic_pressure", Dimension::kPressure, 0.0, true);
+      tr.node = t.String("body");
+      body_refs_.push_back({t.Key("body"), tr.node});
+      tr.direction = Choice(t, "direction", {"rising", "falling"}) == "rising" ? +1 : -1;
+    } else if (kind == "line_stretch") {
+      tr.kind = mb::Trigger::Kind::kLinkStretch;
+      tr.link = t.String("line_stretch");
+      link_refs_.push_back({t.Key("line_stretch"), tr.link});
+    } else {
+      tr.kind = mb::Trigger::Kind::kAfterEvent;
+      tr.event = t.String("after");
+      tr.delay_s = OptionalQuantity(t, "delay", Dimension::kTime, 0.0, false).value_or(0.0);
+    }
+    t.Finish();
+    return tr;
+  }
+
+  mb::Action ReadAction(Table& a) {
+    mb::Action act;
+    const std::string type =
+        Choice(a, "type", {"add_body", "add_link", "add_riser", "release_link", "remove_body", "set_drag_area"});
+    if (type == "add_body") {
+      act.kind = mb::Action::Kind::kAddNode;
+      Table body = RequireSub(a, "body", "the body an event adds, as a [[bodies]] entry without initial");
+      act.node = ReadNode(body, nullptr);
+      act.name = act.node.name;
+      std::string host;
+      act.at_point_B = ReadEnd(a, "at", &host).p_BcmQ_B;
+      act.at_node = host;
+      act.offset_I = Vector(a, "offset", false, Dimension::kLength);
+      if (act.node.kind == mb::Node::Kind::kPointMass) {
+        for (const char* key : {"quaternion", "euler"}) a.Forbid(key, "for a point mass (it has no attitude)");
+      }
+      BodyInitialData attitude;
+      act.attitude_from_host = !ReadAttitude(a, units_, false, &attitude);
+      act.q_IB = Eigen::Quaterniond(attitude.q_IB[0], attitude.q_IB[1], attitude.q_IB[2], attitude.q_IB[3]);
+    } else if (type == "add_link" || type == "add_riser") {
+      const bool riser = type == "add_riser";
+      act.kind = riser ? mb::Action::Kind::kAddRiser : mb::Action::Kind::kAddLink;
+      Table t = RequireSub(a, riser ? "riser" : "link", riser ? "a [[risers]] entry" : "a [[links]] entry");
+      if (riser) {
+        act.riser = ReadRiser(t, &act.end_a_node, &act.end_b_node);
+        act.name = act.riser.name;
+      } else {
+        act.link = ReadLink(t, &act.end_a_node, &act.end_b_node);
+        act.name = act.link.name;
+      }
+    } else if (type == "release_link") {
+      act.kind = mb::Action::Kind::kRemoveLink;
+      act.name = a.String("link");
+      link_refs_.push_back({a.Key("link"), act.name});
+    } else if (type == "remove_body") {
+      act.kind = mb::Action::Kind::kRemoveNode;
+      act.name = a.String("body");
+      body_refs_.push_back({a.Key("body"), act.name});
+    } else {
+      act.kind = mb::Action::Kind::kSetDragArea;
+      act.name = a.String("body");
+      act.fill_s = OptionalQuantity(a, "fill_time", Dimension::kTime, 0.0, false).value_or(0.0);
+      const toml::node* given = a.Get("drag_area");
+      if (given != nullptr) {
+        act.drag_area_m2 = CheckedQuantity(a, "drag_area", *given, Dimension::kArea, 0.0, false);
+      }
+      drag_refs_.push_back({a.Key("body"), act.name, given == nullptr});
+    }
+    a.Finish();
+    return act;
+  }
+
+  /// Every name a trigger or action gives exists; set_drag_area without a value takes the
+  /// body's full drag_area; `after` chains have no cycle.
+  void CheckReferences(mb::SequenceCase& s, std::vector<Table>& events) {
+    for (const auto& [key, name] : body_refs_) {
+      if (kind_.count(name) == 0) context_.Fail(key, "= " + QuotedExcerpt(name) + " is not the name of any body");
+    }
+    for (const auto& [key, name] : link_refs_) {
+      if (link_names_.count(name) == 0) context_.Fail(key, "= " + QuotedExcerpt(name) + " is not the name of any link or riser");
+    }
+    for (const End& end : ends_) {
+      const auto kind = kind_.find(end.body);
+      if (kind == kind_.end()) context_.Fail(end.path + ".body", "= " + QuotedExcerpt(end.body) + " is not the name of any body");
+      if (kind->second == mb::Node::Kind::kPointMass && !end.point.isZero(0.0)) {
+        context_.Fail(end.path + ".point", "must be [0, 0, 0] (or absent): " + end.body + " is a point mass");
+      }
+    }
+    // drag_refs_ hold pointers into actions since moved into s.events: resolve by position.
+    std::size_t k = 0;
+    for (mb::Event& e : s.events) {
+      for (mb::Action& a : e.actions) {
+        if (a.kind != mb::Action::Kind::kSetDragArea) continue;
+        const DragRef& ref = drag_refs_[k++];
+        const auto full = full_drag_area_.find(a.name);
+        if (full == full_drag_area_.end()) {
+          context_.Fail(ref.key, "= " + QuotedExcerpt(a.name) + " is not the name of a body with a drag_area");
+        }
+        if (ref.to_full) a.drag_area_m2 = full->second;
+      }
+    }
+    for (std::size_t i = 0; i < s.events.size(); ++i) {
+      const mb::Trigger& tr = s.events[i].trigger;
+      if (tr.kind != mb::Trigger::Kind::kAfterEvent) continue;
+      const std::string key = events[i].Key("trigger.after");
+      if (event_names_.count(tr.event) == 0) context_.Fail(key, "= " + QuotedExcerpt(tr.event) + " is not the name of any event");
+      // Follow the chain: it must end at an event with another trigger.
+      std::string at = tr.event;
+      for (std::size_t steps = 0;; ++steps) {
+        if (at == s.events[i].name || steps > s.events.size()) {
+          context_.Fail(key, "= " + QuotedExcerpt(tr.event) + " makes a cycle of 'after' triggers (no event of it can fire)");
+        }
+        const auto next = std::find_if(s.events.begin(), s.events.end(), [&](const mb::Event& e) { return e.name == at; });
+        if (next->trigger.kind != mb::Trigger::Kind::kAfterEvent) break;
+        at = next->trigger.event;
+      }
+    }
+  }
+
+  struct End {
+    std::string path, body;
+    Eigen::Vector3d point;
+  };
+  struct DragRef {
+    std::string key, body;
+    bool to_full;
+  };
+
+  Table top_;
+  const Context& context_;
+  UnitSystem units_ = UnitSystem::kMetric;
+  std::map<std::string, mb::Node::Kind> kind_;     ///< every body, initial or added
+  std::map<std::string, double> full_drag_area_;   ///< [m²] drag_area of each body with one
+  std::set<std::string> link_names_, event_names_;
+  std::vector<std::pair<std::string, std::string>> body_refs_, link_refs_;  ///< (key, name)
+  std::vector<End> ends_;
+  std::vector<DragRef> drag_refs_;
+};
+
+}  // namespace
+
+bool IsSequenceCaseRoot(const toml::table& root) {
+  return std::any_of(std::begin(kSequenceTables), std::end(kSequenceTables),
+                     [&](const char* key) { return root.contains(key); });
+}
+
+bool IsSequenceCaseFile(const std::string& path) {
+  if (fs::path(path).extension() != ".toml") return false;
+  return IsSequenceCaseRoot(ParseScreenedToml(ReadInputFile(path, "a TOML case"), path));
+}
+
+SequenceCaseFile ParseSequenceCase(std::string_view text, const std::string& base_dir, const std::string& source,
+                                   const TomlReadOptions& options) {
+  const Context context(source, base_dir, options.allow_any_table_path);
+  const toml::table root = ParseScreenedToml(text, source);
+  if (!IsSequenceCaseRoot(root)) {
+    context.Fail("sequence", "is missing: not a sequence case (no [sequence], [[bodies]], [[links]], [[risers]] or [[events]])");
+  }
+  return Reader(root, context).Read();
+}
+
+SequenceCaseFile ReadSequenceFile(const std::string& path, const TomlReadOptions& options) {
+  const std::string text = ReadInputFile(path, "a TOML case");
+  return ParseSequenceCase(text, fs::path(path).parent_path().string(), path, options);
+}
+
+std::string DescribeTrigger(const multibody::Trigger& t, units::UnitSystem u) {
+  const auto show = [&](double si, Dimension d) {
+    const std::string_view symbol = units::UnitSymbol(d, u);
+    return FormatNumber(units::FromSi(si, d, u)) + (symbol.empty() ? "" : " " + std::string(symbol));
+  };
+  switch (t.kind) {
+    case mb::Trigger::Kind::kTime:
+      return "time " + show(t.value, Dimension::kTime);
+    case mb::Trigger::Kind::kAltitude:
+      return "altitude of " + t.node + " falls through " + show(t.value, Dimension::kLength);
+    case mb::Trigger::Kind::kDynamicPressure:
+      return "dynamic pressure of " + t.node + (t.direction > 0 ? " rises" : " falls") + " through " +
+             show(t.value, Dimension::kPressure);
+    case mb::Trigger::Kind::kLinkStretch:
+      return "line stretch of " + t.link;
+    case mb::Trigger::Kind::kAfterEvent:
+      return show(t.delay_s, Dimension::kTime) + " after " + t.event;
+  }
+  return "";
+}
+
+}  // namespace drogue::core::io
