@@ -42,6 +42,7 @@ drogue_add_test(shared_model_threads_test acceptance/shared_model_threads_test.c
 drogue_add_test(deck_test core/io/deck_test.cc)
 drogue_add_test(toml_case_test core/io/toml_case_test.cc)
 drogue_add_test(toml_bodies_test core/io/toml_bodies_test.cc)
+drogue_add_test(toml_sequence_test core/io/toml_sequence_test.cc)
 drogue_add_test(toml_environment_test core/io/toml_environment_test.cc)
 drogue_add_test(trajectory_csv_test core/io/trajectory_csv_test.cc)
 drogue_add_test(decimal_format_test core/io/decimal_format_test.cc)
