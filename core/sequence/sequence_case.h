@@ -78,6 +78,11 @@ struct SequenceCase {
   std::string title;
   Model initial;                             ///< the first phase (risers already expanded)
   std::vector<NodeInitialState> initial_state;  ///< one per initial node
+  /// Risers of the first phase not yet expanded (ends: node indices of `initial`): the run
+  /// expands them (ExpandRiser, beads on the chord) after `initial`'s nodes and links, and
+  /// knows them as risers, so that kRemoveLink of the riser's name releases all of it. A
+  /// riser expanded by the reader into `initial` is a set of plain links and nodes.
+  std::vector<Riser> initial_risers;
   std::vector<Event> events;
   double t0_s = 0.0;
   double t_end_s = 0.0;          ///< > t0

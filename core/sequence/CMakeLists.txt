@@ -1,0 +1,13 @@
+# drogue_sequence: a recovery sequence in one run (issue 14): events that change a
+# multibody::Model, their triggers located by DP5(4), and the chain of phases.
+add_library(drogue_sequence
+  apply_actions.cc
+  phase_state.cc
+  sequence_runner.cc
+  sequence_validation.cc
+  triggers.cc
+)
+add_library(drogue::sequence ALIAS drogue_sequence)
+set_target_properties(drogue_sequence PROPERTIES EXPORT_NAME sequence)
+target_link_libraries(drogue_sequence PUBLIC drogue::multibody drogue::numerics)
+target_compile_options(drogue_sequence PRIVATE ${DROGUE_WARNINGS})

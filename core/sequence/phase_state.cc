@@ -1,0 +1,26 @@
+#include "core/sequence/phase_state.h"
+
+namespace drogue::core::multibody {
+
+int FindNode(const Model& model, const std::string& name) {
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (model.nodes[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int FindLink(const Model& model, const std::string& name) {
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    if (model.links[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int FindRiser(const PhaseState& phase, const std::string& name) {
+  for (std::size_t i = 0; i < phase.risers.size(); ++i) {
+    if (phase.risers[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace drogue::core::multibody

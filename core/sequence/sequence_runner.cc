@@ -1,0 +1,270 @@
+#include "core/sequence/sequence_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "core/models/error.h"
+#include "core/numerics/integrators.h"
+#include "core/sequence/apply_actions.h"
+#include "core/sequence/phase_state.h"
+#include "core/sequence/triggers.h"
+
+namespace drogue::core::multibody {
+
+namespace {
+
+using State = Eigen::VectorXd;
+using Stepper = DormandPrince54<MultibodySystem, State>;
+
+constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
+
+// Carries an exception of the row callback past the integrator (which treats a
+// std::runtime_error inside a trial step as a refused step): not a std::exception.
+struct RowCallbackFailure {};
+
+class Runner {
+ public:
+  Runner(const SequenceCase& c, const SequenceOptions& o, const SequenceRowCallback& on_row)
+      : c_(c), o_(o), on_row_(on_row), fired_(c.events.size(), false),
+        scheduled_(c.events.size(), kNotScheduled) {
+    interval_count_ = OutputIntervalCount(c.t0_s, c.t_end_s, c.output_interval_s);
+    t_final_ = std::max(c.t_end_s, RowTime(static_cast<long>(interval_count_)));
+    for (std::size_t i = 0; i < c.events.size(); ++i) {
+      if (c.events[i].trigger.kind == Trigger::Kind::kTime) {
+        scheduled_[i] = c.events[i].trigger.value;
+      }
+    }
+  }
+
+  SequenceResult Run() {
+    try {
+      RunPhases();
+    } catch (const RowCallbackFailure&) {
+      std::rethrow_exception(row_failure_);
+    } catch (const std::runtime_error& e) {  // InputError at a firing, RunError, …
+      result_.end = SequenceEnd::kError;
+      result_.error = e.what();
+    }
+    result_.t_final_s = t_;
+    return result_;
+  }
+
+ private:
+  double RowTime(long k) const {
+    return c_.t0_s + static_cast<double>(k) * c_.output_interval_s;
+  }
+
+  void Emit(SequenceRow::Kind kind, double t, const State& x, const std::string& event) {
+    if (!x.allFinite()) {
+      std::ostringstream msg;
+      msg.precision(12);
+      msg << "state became non-finite at T = " << t << " s";
+      throw RunError(msg.str());
+    }
+    SequenceRow row;
+    row.kind = kind;
+    row.t_s = t;
+    row.system = system_.get();
+    row.x = &x;
+    row.event = event;
+    const int n_links = static_cast<int>(system_->model().links.size());
+    row.links.reserve(static_cast<std::size_t>(n_links));
+    for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, x, i));
+    try {
+      on_row_(row);
+    } catch (...) {
+      row_failure_ = std::current_exception();
+      throw RowCallbackFailure{};
+    }
+    ++result_.rows;
+    last_row_t_ = t;
+  }
+
+  void StartPhase(PhaseState phase) {
+    phase_ = std::move(phase);
+    system_ = std::make_unique<MultibodySystem>(phase_.model);
+    x_ = system_->PackState(phase_.nodes);
+  }
+
+  // The unfired event scheduled earliest at or before t (ties: listed first), or −1.
+  int DueEvent(double t) const {
+    int due = -1;
+    for (std::size_t i = 0; i < scheduled_.size(); ++i) {
+      if (fired_[i] || !(scheduled_[i] <= t)) continue;
+      if (due < 0 || scheduled_[i] < scheduled_[static_cast<std::size_t>(due)]) {
+        due = static_cast<int>(i);
+      }
+    }
+    return due;
+  }
+
+  // The earliest unfired scheduled time after t (+inf: none).
+  double NextScheduled(double t) const {
+    double next = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < scheduled_.size(); ++i) {
+      if (!fired_[i] && scheduled_[i] > t) next = std::min(next, scheduled_[i]);
+    }
+    return next;
+  }
+
+  void Fire(int index, double t) {
+    const Event& event = c_.events[static_cast<std::size_t>(index)];
+    Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
+    phase_.nodes = system_->UnpackState(x_);
+    StartPhase(ApplyEvent(phase_, event, t));
+    fired_[static_cast<std::size_t>(index)] = true;
+    ++result_.phases;
+    result_.events.push_back({event.name, t, DescribeTrigger(event.trigger)});
+    for (std::size_t j = 0; j < c_.events.size(); ++j) {
+      const Trigger& tr = c_.events[j].trigger;
+      if (!fired_[j] && tr.kind == Trigger::Kind::kAfterEvent && tr.event == event.name) {
+        scheduled_[j] = t + tr.delay_s;
+      }
+    }
+    Emit(SequenceRow::Kind::kEvent, t, x_, event.name);
+  }
+
+  // The times in (t, t_seg) where a drag area ramp of this phase has a kink.
+  std::vector<double> RampKinks(double t, double t_seg) const {
+    std::vector<double> kinks;
+    for (const Node& n : phase_.model.nodes) {
+      if (n.aero.kind != NodeAero::Kind::kDragArea) continue;
+      const DragAreaRamp& r = n.aero.drag_area;
+      for (double k : {r.start_s, r.start_s + r.fill_s}) {
+        if (k > t && k < t_seg) kinks.push_back(k);
+      }
+    }
+    return kinks;
+  }
+
+  void RunPhases() {
+    t_ = c_.t0_s;
+    StartPhase(InitialPhase(c_));
+    result_.phases = 1;
+    Emit(SequenceRow::Kind::kGrid, t_, x_, "");
+    long next_row = 1;
+    const long last_row = static_cast<long>(interval_count_);
+    const double max_steps = std::min(o_.limits.max_steps, kMaxWorkLimit);
+    for (;;) {
+      for (int due = DueEvent(t_); due >= 0; due = DueEvent(t_)) Fire(due, t_);
+      if (t_ >= t_final_) break;
+      const double t_next_event = NextScheduled(t_);
+      const double t_seg = std::min(t_final_, t_next_event);
+      // A grid time at an event time is written as the event's two rows.
+      std::vector<double> row_times;
+      while (next_row <= last_row && (RowTime(next_row) < t_seg ||
+                                      (RowTime(next_row) == t_seg && t_seg < t_next_event))) {
+        row_times.push_back(RowTime(next_row++));
+      }
+      DormandPrinceOptions dpo;
+      dpo.rtol = o_.rtol;
+      dpo.atol = o_.atol;
+      if (o_.max_step_s > 0.0) dpo.max_step = o_.max_step_s;
+      dpo.event_time_tolerance = o_.event_time_tolerance_s;
+      const double used = static_cast<double>(result_.accepted_steps + result_.rejected_steps);
+      dpo.max_steps = static_cast<long>(std::max(0.0, max_steps - used));
+      Stepper stepper(*system_, dpo);
+      std::vector<int> event_of;  // the sequence event of each integrator event; −1: floor
+      for (std::size_t i = 0; i < c_.events.size(); ++i) {
+        TriggerFunction f;
+        if (fired_[i] || !MakeTriggerFunction(c_.events[i].trigger, *system_, phase_, &f)) {
+          continue;
+        }
+        StateEvent<State> e;
+        e.g = f.g;
+        e.direction = f.direction;
+        e.terminal = true;  // the event changes the model: the phase ends there
+        stepper.AddEvent(std::move(e));
+        event_of.push_back(static_cast<int>(i));
+      }
+      {
+        StateEvent<State> floor;
+        const int iz = system_->layout().offset(0) + 2;  // the first node's altitude
+        const double z_floor = c_.floor_altitude_m;
+        floor.g = [iz, z_floor](double, const State& x) { return x[iz] - z_floor; };
+        floor.direction = -1;
+        floor.terminal = true;
+        stepper.AddEvent(std::move(floor));
+        event_of.push_back(-1);
+      }
+      stepper.SetStopTimes(RampKinks(t_, t_seg), {});
+      IntegrationStats st;
+      try {
+        st = stepper.Integrate(t_, &x_, t_seg, row_times, [&](double t_row, const State& xs) {
+          t_ = t_row;
+          Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
+        });
+      } catch (const RunError&) {
+        Count(stepper.stats());
+        if (static_cast<double>(result_.accepted_steps + result_.rejected_steps) > max_steps) {
+          throw RunError("the sequence run took more than " + FormatCount(max_steps) +
+                         " steps by T = " + FormatCount(t_) +
+                         " s (the limit): raise it with --max-steps");
+        }
+        throw;
+      }
+      Count(st);
+      t_ = st.t_final;
+      if (!x_.allFinite()) {
+        std::ostringstream msg;
+        msg.precision(12);
+        msg << "state became non-finite at T = " << t_ << " s";
+        throw RunError(msg.str());
+      }
+      if (st.terminated_by_event) {
+        const int which = event_of[static_cast<std::size_t>(st.events.back().index)];
+        if (which < 0) {
+          Emit(SequenceRow::Kind::kEnd, t_, x_, "");
+          result_.end = SequenceEnd::kFloor;
+          return;
+        }
+        Fire(which, t_);
+      }
+    }
+    if (last_row_t_ != t_) Emit(SequenceRow::Kind::kEnd, t_, x_, "");
+    result_.end = SequenceEnd::kEndTime;
+  }
+
+  void Count(const IntegrationStats& st) {
+    result_.accepted_steps += st.accepted_steps;
+    result_.rejected_steps += st.rejected_steps;
+    result_.rhs_evaluations += st.rhs_evaluations;
+  }
+
+  const SequenceCase& c_;
+  const SequenceOptions& o_;
+  const SequenceRowCallback& on_row_;
+  std::vector<bool> fired_;
+  std::vector<double> scheduled_;  // [s] kTime / kAfterEvent firing times; NaN: not yet
+  double interval_count_ = 0.0;
+  double t_final_ = 0.0;
+  double t_ = 0.0;
+  double last_row_t_ = std::numeric_limits<double>::quiet_NaN();
+  PhaseState phase_;
+  std::unique_ptr<MultibodySystem> system_;
+  State x_;
+  SequenceResult result_;
+  std::exception_ptr row_failure_;
+};
+
+}  // namespace
+
+SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,
+                           const SequenceRowCallback& on_row) {
+  ValidateSequence(sequence);
+  const double rows = OutputIntervalCount(sequence.t0_s, sequence.t_end_s,
+                                          sequence.output_interval_s) + 1.0;
+  std::ostringstream inputs;
+  inputs << "t_end = " << FormatCount(sequence.t_end_s) << " s, t0 = "
+         << FormatCount(sequence.t0_s) << " s, output interval = "
+         << FormatCount(sequence.output_interval_s) << " s";
+  CheckWorkCount(rows, options.limits.max_rows, "output rows", inputs.str(), "--max-rows");
+  Runner runner(sequence, options, on_row);
+  return runner.Run();
+}
+
+}  // namespace drogue::core::multibody

@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// One run of a recovery sequence (issue 14): the chain of phases, each an immutable
+/// multibody::Model integrated by DP5(4) (core/numerics/integrators.h) until the next event,
+/// which is located exactly (scheduled times are step ends; state triggers are roots of the
+/// dense output), applied (core/sequence/apply_actions.h), logged, and written as rows.
+///
+/// Rows, in time order:
+///   - kGrid: every output_interval_s on the absolute grid t0 + k·interval (k = 0, 1, …),
+///     up to t_end (the grid's last point within kGridSlack of t_end counts);
+///   - at each event, two rows at the located time: kBeforeEvent, the state with the old
+///     phase's model (the loads just before the event: the tension of a link at its release),
+///     then kEvent, the same state with the new phase's model (the loads just after). Both
+///     carry the event's name. A grid time that coincides with an event time is written only
+///     as these two rows;
+///   - kEnd: the last row, at t_end when it is not a grid time, or where the floor altitude
+///     was reached (located like an event).
+/// A run error (a non-finite state, the step limit, a failing derivative, an action that no
+/// longer fits at its firing time) ends the run: the rows written so far stay written and the
+/// result says what happened (SequenceResult::error).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/models/work_limits.h"
+#include "core/multibody/multibody_system.h"
+#include "core/sequence/sequence_case.h"
+#include "core/sequence/sequence_validation.h"
+
+namespace drogue::core::multibody {
+
+/// Settings of a sequence run.
+struct SequenceOptions {
+  double rtol = 1e-8;   ///< DP5(4) relative tolerance
+  double atol = 1e-10;  ///< DP5(4) absolute tolerance, every state
+  double max_step_s = 0.0;  ///< [s] largest step; 0: unbounded
+  /// [s] width of the bracket a state trigger's root is located in (DormandPrinceOptions).
+  double event_time_tolerance_s = 1e-12;
+  WorkLimits limits;  ///< max_steps: accepted + rejected steps of the whole run
+};
+
+/// One output row; references are valid during the callback only.
+struct SequenceRow {
+  enum class Kind { kGrid, kBeforeEvent, kEvent, kEnd };
+  Kind kind = Kind::kGrid;
+  double t_s = 0.0;
+  const MultibodySystem* system = nullptr;  ///< the phase's system (model, layout, loads)
+  const Eigen::VectorXd* x = nullptr;       ///< its state (system->layout())
+  std::vector<LinkState> links;             ///< one per system->model().links
+  std::string event;                        ///< kBeforeEvent / kEvent: the event's name
+};
+
+/// How the run ended.
+enum class SequenceEnd { kEndTime, kFloor, kError };
+
+/// What a run did.
+struct SequenceResult {
+  std::vector<EventRecord> events;  ///< fired events in time order
+  SequenceEnd end = SequenceEnd::kEndTime;
+  std::string error;      ///< kError: the message (InputError or RunError text)
+  double t_final_s = 0.0;
+  long rows = 0;
+  int phases = 0;         ///< phases begun: 1 + the events fired
+  long accepted_steps = 0;
+  long rejected_steps = 0;
+  long rhs_evaluations = 0;
+};
+
+/// Row callback of RunSequence.
+using SequenceRowCallback = std::function<void(const SequenceRow&)>;
+
+/// Runs `sequence` (ValidateSequence first, core/sequence/sequence_validation.h: InputError before any row) and calls `on_row`
+/// for every row. A failure during the run is returned, not thrown (result.end = kError), so
+/// that the events and rows so far are reported; an exception from `on_row` propagates.
+SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,
+                           const SequenceRowCallback& on_row);
+
+}  // namespace drogue::core::multibody

@@ -1,0 +1,105 @@
+#include "core/sequence/triggers.h"
+
+#include <sstream>
+
+#include "core/quaternion/rigid_body_dynamics.h"
+
+namespace drogue::core::multibody {
+
+bool IsStateTrigger(const Trigger& trigger) {
+  return trigger.kind == Trigger::Kind::kAltitude ||
+         trigger.kind == Trigger::Kind::kDynamicPressure ||
+         trigger.kind == Trigger::Kind::kLinkStretch;
+}
+
+Eigen::Vector3d EndPosition(const MultibodySystem& system, const Eigen::VectorXd& x,
+                            const LinkEnd& end) {
+  const Node& node = system.model().nodes[static_cast<std::size_t>(end.node)];
+  const int o = system.layout().offset(end.node);
+  const Eigen::Vector3d p_IBcm_I = x.segment<3>(o + RigidBodyStateIndex::kPx);
+  if (node.kind == Node::Kind::kPointMass) return p_IBcm_I;
+  using Idx = RigidBodyStateIndex;
+  const Eigen::Quaterniond q_IB(x[o + Idx::kQ0], x[o + Idx::kQ0 + 1], x[o + Idx::kQ0 + 2],
+                                x[o + Idx::kQ0 + 3]);
+  return p_IBcm_I + q_IB.normalized() * end.p_BcmQ_B;
+}
+
+bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
+                         const PhaseState& phase, TriggerFunction* out) {
+  const Model& model = system.model();
+  const double value = trigger.value;
+  switch (trigger.kind) {
+    case Trigger::Kind::kAltitude: {
+      const int node = FindNode(model, trigger.node);
+      if (node < 0) return false;
+      const int iz = system.layout().offset(node) + RigidBodyStateIndex::kPx + 2;
+      out->g = [iz, value](double, const Eigen::VectorXd& x) { return x[iz] - value; };
+      out->direction = -1;
+      return true;
+    }
+    case Trigger::Kind::kDynamicPressure: {
+      const int node = FindNode(model, trigger.node);
+      if (node < 0) return false;
+      const MultibodySystem* s = &system;
+      out->g = [s, node, value](double t, const Eigen::VectorXd& x) {
+        return s->CalcDynamicPressure(t, x, node) - value;
+      };
+      out->direction = trigger.direction >= 0 ? +1 : -1;
+      return true;
+    }
+    case Trigger::Kind::kLinkStretch: {
+      const MultibodySystem* s = &system;
+      const int link = FindLink(model, trigger.link);
+      if (link >= 0) {
+        const double l0 = model.links[static_cast<std::size_t>(link)].law.rest_length_m;
+        out->g = [s, link, l0](double t, const Eigen::VectorXd& x) {
+          return s->CalcLink(t, x, link).length_m - l0;
+        };
+        out->direction = +1;
+        return true;
+      }
+      const int riser = FindRiser(phase, trigger.link);
+      if (riser < 0) return false;
+      const RiserParts& r = phase.risers[static_cast<std::size_t>(riser)];
+      const int first = FindLink(model, r.links.front());
+      const int last = FindLink(model, r.links.back());
+      if (first < 0 || last < 0) return false;
+      const LinkEnd a = model.links[static_cast<std::size_t>(first)].a;
+      const LinkEnd b = model.links[static_cast<std::size_t>(last)].b;
+      const double l0 = r.rest_length_m;
+      out->g = [s, a, b, l0](double, const Eigen::VectorXd& x) {
+        return (EndPosition(*s, x, b) - EndPosition(*s, x, a)).norm() - l0;
+      };
+      out->direction = +1;
+      return true;
+    }
+    case Trigger::Kind::kTime:
+    case Trigger::Kind::kAfterEvent:
+      return false;
+  }
+  return false;
+}
+
+std::string DescribeTrigger(const Trigger& trigger) {
+  std::ostringstream s;
+  s.precision(12);
+  switch (trigger.kind) {
+    case Trigger::Kind::kTime: s << "time reached " << trigger.value << " s"; break;
+    case Trigger::Kind::kAltitude:
+      s << "altitude of " << trigger.node << " fell to " << trigger.value << " m";
+      break;
+    case Trigger::Kind::kDynamicPressure:
+      s << "dynamic pressure of " << trigger.node << (trigger.direction >= 0 ? " rose" : " fell")
+        << " to " << trigger.value << " Pa";
+      break;
+    case Trigger::Kind::kLinkStretch:
+      s << "link " << trigger.link << " reached its rest length";
+      break;
+    case Trigger::Kind::kAfterEvent:
+      s << trigger.delay_s << " s after event " << trigger.event;
+      break;
+  }
+  return s.str();
+}
+
+}  // namespace drogue::core::multibody

@@ -1,0 +1,93 @@
+#pragma once
+/// @file
+/// Small models for the sequence tests: point masses and rigid bodies under constant
+/// gravity in air of constant density (a table atmosphere), so that every trigger time has a
+/// closed form. Nodes without aerodynamics move as in vacuum.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/models/error.h"
+#include "core/sequence/sequence_case.h"
+
+namespace drogue::core::multibody::testing {
+
+inline constexpr double kG = 9.81;          ///< [m/s²] constant gravity of the test models
+inline constexpr double kRho = 1.2;         ///< [kg/m³] constant air density
+
+/// Constant gravity kG, still air of density kRho from −10 km to 100 km.
+inline Model EmptyModel() {
+  Model m;
+  m.gravity.law = GravityData::Law::kConstant;
+  m.gravity.g = kG;
+  AtmosphereData& a = m.environment.atmosphere;
+  a.model = AtmosphereModel::kTable;
+  a.table_name = "constant test air";
+  a.altitude = {-1e4, 1e5};
+  a.temperature = {288.15, 288.15};
+  a.pressure = {101325.0, 101325.0};
+  a.density = {kRho, kRho};
+  a.speed_of_sound = {340.0, 340.0};
+  return m;
+}
+
+inline Node PointMass(const std::string& name, double mass_kg) {
+  Node n;
+  n.name = name;
+  n.kind = Node::Kind::kPointMass;
+  n.mass_kg = mass_kg;
+  return n;
+}
+
+inline Node RigidBody(const std::string& name, double mass_kg) {
+  Node n;
+  n.name = name;
+  n.kind = Node::Kind::kRigidBody;
+  n.mass_kg = mass_kg;
+  n.I_Bcm_B = Eigen::Vector3d(2.0, 3.0, 4.0).asDiagonal();
+  return n;
+}
+
+/// A linear spring of rest length l0 and stiffness k between nodes a and b (their c.g.).
+inline Link Spring(const std::string& name, int a, int b, double l0, double k) {
+  Link l;
+  l.name = name;
+  l.a.node = a;
+  l.b.node = b;
+  l.law.form = LinkLaw::Form::kLinear;
+  l.law.stiffness_N_per_m = k;
+  l.law.rest_length_m = l0;
+  return l;
+}
+
+inline NodeInitialState At(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  NodeInitialState s;
+  s.p_IBcm_I = p;
+  s.v_IBcm_I = v;
+  return s;
+}
+
+inline Event TimeEvent(const std::string& name, double t_s) {
+  Event e;
+  e.name = name;
+  e.trigger.kind = Trigger::Kind::kTime;
+  e.trigger.value = t_s;
+  return e;
+}
+
+/// Runs f, expecting an InputError whose message holds every one of `parts`.
+template <class F>
+void ExpectInputError(F&& f, std::initializer_list<const char*> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    for (const char* p : parts) {
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    }
+  }
+}
+
+}  // namespace drogue::core::multibody::testing
