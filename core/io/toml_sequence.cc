@@ -73,29 +73,22 @@ class Reader {
       link.b.node = InitialNode(l, "b", end_b, s.initial);
       s.initial.links.push_back(std::move(link));
     }
-    std::vector<mb::Riser> risers;
     for (Table& r : ArrayOfTables(top_, "risers")) {
       std::string end_a, end_b;
       mb::Riser riser = ReadRiser(r, &end_a, &end_b);
       riser.a.node = InitialNode(r, "a", end_a, s.initial);
       riser.b.node = InitialNode(r, "b", end_b, s.initial);
-      risers.push_back(std::move(riser));
+      // The run expands them (ExpandRiser) and knows them as risers (release as a whole).
+      s.initial_risers.push_back(std::move(riser));
     }
     std::vector<Table> events = ArrayOfTables(top_, "events");
     for (Table& e : events) s.events.push_back(ReadEvent(e));
     CheckReferences(s, events);
     top_.Finish();
-    // The initial risers become beads and segments in the first phase's model.
-    for (const mb::Riser& riser : risers) ExpandInitialRiser(riser, &s);
     return out;
   }
 
  private:
-  // PENDING helper MB's ExpandRiser (core/multibody/riser.h).
-  static void ExpandInitialRiser(const mb::Riser& riser, mb::SequenceCase*) {
-    throw InputError("risers." + riser.name + ": initial risers wait for ExpandRiser");
-  }
-
   // ---- small readers -------------------------------------------------------------------
 
   double Factor(Dimension d) const { return units::ToSiFactor(d, units_); }
@@ -572,27 +565,6 @@ SequenceCaseFile ParseSequenceCase(std::string_view text, const std::string& bas
 SequenceCaseFile ReadSequenceFile(const std::string& path, const TomlReadOptions& options) {
   const std::string text = ReadInputFile(path, "a TOML case");
   return ParseSequenceCase(text, fs::path(path).parent_path().string(), path, options);
-}
-
-std::string DescribeTrigger(const multibody::Trigger& t, units::UnitSystem u) {
-  const auto show = [&](double si, Dimension d) {
-    const std::string_view symbol = units::UnitSymbol(d, u);
-    return FormatNumber(units::FromSi(si, d, u)) + (symbol.empty() ? "" : " " + std::string(symbol));
-  };
-  switch (t.kind) {
-    case mb::Trigger::Kind::kTime:
-      return "time " + show(t.value, Dimension::kTime);
-    case mb::Trigger::Kind::kAltitude:
-      return "altitude of " + t.node + " falls through " + show(t.value, Dimension::kLength);
-    case mb::Trigger::Kind::kDynamicPressure:
-      return "dynamic pressure of " + t.node + (t.direction > 0 ? " rises" : " falls") + " through " +
-             show(t.value, Dimension::kPressure);
-    case mb::Trigger::Kind::kLinkStretch:
-      return "line stretch of " + t.link;
-    case mb::Trigger::Kind::kAfterEvent:
-      return show(t.delay_s, Dimension::kTime) + " after " + t.event;
-  }
-  return "";
 }
 
 }  // namespace drogue::core::io

@@ -42,8 +42,4 @@ SequenceCaseFile ParseSequenceCase(std::string_view text, const std::string& bas
                                    const std::string& source = "",
                                    const TomlReadOptions& options = {});
 
-/// How the run summary names a trigger, in `units` ("altitude of booster falls through
-/// 3000 ft"; "line stretch of pilot_bridle"; "1.5 s after drogue_stretch").
-std::string DescribeTrigger(const multibody::Trigger& trigger, units::UnitSystem units);
-
 }  // namespace drogue::core::io

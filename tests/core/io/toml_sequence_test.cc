@@ -256,6 +256,35 @@ TEST(TomlSequence, EulerAttitudeOfAnAddedRigidBodyAndItsInitialState) {
   EXPECT_NEAR((add.q_IB * Eigen::Vector3d::UnitX()).z(), 1.0, kRotationRounding);
 }
 
+TEST(TomlSequence, InitialRisersAreLeftToTheRunToExpand) {
+  const std::string riser = R"(
+[[risers]]
+name = "tether"
+a = { body = "booster", point = [-5.0, 0.0, 0.0] }
+b = { body = "pilot" }
+rest_length = 12.0
+strain = [0.0, 0.5]
+load = [0.0, 600.0]
+damping = 3.0
+mass_per_length = 0.25
+beads = 4
+)";
+  const mb::SequenceCase s = Read(With("[[events]]\nname = \"stretch\"", riser + "[[events]]\nname = \"stretch\"")).sequence;
+  ASSERT_EQ(s.initial_risers.size(), 1u);
+  const mb::Riser& r = s.initial_risers[0];
+  EXPECT_EQ(r.name, "tether");
+  EXPECT_EQ(r.a.node, 0);
+  EXPECT_EQ(r.b.node, 1);
+  EXPECT_EQ(r.a.p_BcmQ_B.x(), -5.0);
+  EXPECT_EQ(r.law.rest_length_m, 12.0);
+  EXPECT_EQ(r.law.load_N.back(), 600.0);
+  EXPECT_EQ(r.law.damping_Ns_per_m, 3.0);
+  EXPECT_EQ(r.mass_per_length_kg_per_m, 0.25);
+  EXPECT_EQ(r.bead_count, 4);
+  EXPECT_EQ(r.drag_coefficient, 0.0);
+  EXPECT_EQ(s.initial.links.size(), 1u);  // the bridle only: the riser is not a plain link
+}
+
 TEST(TomlSequence, ThePairReaderRefusesASequenceCase) {
   try {
     ParseTomlCase(kCase, ".", "case.toml");
