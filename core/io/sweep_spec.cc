@@ -1,5 +1,6 @@
 #include "core/io/sweep_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -188,7 +189,33 @@ std::string_view DistributionName(Distribution::Kind kind) {
   return "";
 }
 
+const std::vector<std::string_view>& SequenceKeyFields(std::string_view table) {
+  static const std::vector<std::string_view> kBodies = {"mass", "drag_area"};
+  static const std::vector<std::string_view> kLinks = {"stiffness", "damping", "rest_length"};
+  static const std::vector<std::string_view> kRisers = {"mass_per_length", "stiffness", "damping",
+                                                        "rest_length"};
+  static const std::vector<std::string_view> kEvents = {"value", "delay", "drag_area", "fill_time"};
+  static const std::vector<std::string_view> kNone;
+  if (table == "bodies") return kBodies;
+  if (table == "links") return kLinks;
+  if (table == "risers") return kRisers;
+  if (table == "events") return kEvents;
+  return kNone;
+}
+
+std::optional<SequenceKey> ParseSequenceKey(std::string_view key) {
+  const std::size_t first = key.find('.');
+  const std::size_t last = key.rfind('.');
+  if (first == std::string_view::npos || last <= first + 1) return std::nullopt;
+  SequenceKey k{std::string(key.substr(0, first)), std::string(key.substr(first + 1, last - first - 1)),
+                std::string(key.substr(last + 1))};
+  const std::vector<std::string_view>& fields = SequenceKeyFields(k.table);
+  if (std::find(fields.begin(), fields.end(), k.field) == fields.end()) return std::nullopt;
+  return k;
+}
+
 std::string CheckParameterKey(std::string_view key) {
+  if (ParseSequenceKey(key)) return {};
   constexpr std::string_view kScale = "scale.";
   if (key.substr(0, kScale.size()) == kScale) {
     const std::string_view rest = key.substr(kScale.size());

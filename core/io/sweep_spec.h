@@ -46,10 +46,19 @@
 /// part of the whole tether: PT and PS alike, or KS alone of a constant tether — what the
 /// quaternion model's tether_stiffness_scale is, so the one sensitivities differentiate).
 ///
+/// A base that is a sequence case (core/io/toml_sequence.h) takes keys of the form
+/// "<table>.<NAME>.<field>" instead, NAME a body, link, riser or event of the case, values in
+/// the case's units (core/sweep/sequence_overlay.h gives each field's meaning):
+/// "bodies.NAME.mass", "bodies.NAME.drag_area", "links.NAME.stiffness", "links.NAME.damping",
+/// "links.NAME.rest_length", "risers.NAME.mass_per_length" (and the riser's stiffness,
+/// damping, rest_length), "events.NAME.value" (the trigger's time, altitude or dynamic
+/// pressure), "events.NAME.delay", "events.NAME.drag_area", "events.NAME.fill_time".
+///
 /// Every key is checked; errors are InputError naming the spec file, the key and the value
 /// ("sweep.parameters[2].sigma = -1: must be positive"). Parameters are numbered from 1.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -110,7 +119,22 @@ SweepSpec ParseSweepSpec(std::string_view text, const std::string& base_dir,
                          const std::string& source = "");
 
 /// Whether `key` has the form of a dispersible key (a known scalar field under its section,
-/// or a known scale key); the reason it does not otherwise ("" when it does).
+/// a known scale key, or a sequence-case key); the reason it does not otherwise ("" when it
+/// does).
 std::string CheckParameterKey(std::string_view key);
+
+/// A sequence-case key split: "links.riser_1.stiffness" → {"links", "riser_1", "stiffness"}.
+struct SequenceKey {
+  std::string table;  ///< bodies | links | risers | events
+  std::string name;   ///< the item's name in the case
+  std::string field;  ///< one of SequenceKeyFields(table)
+};
+
+/// The fields a sequence-case table's items take as sweep keys (empty for another table).
+const std::vector<std::string_view>& SequenceKeyFields(std::string_view table);
+
+/// `key` split when it has the form of a sequence-case key (a known table and field, a
+/// non-empty name without '.'); nullopt otherwise.
+std::optional<SequenceKey> ParseSequenceKey(std::string_view key);
 
 }  // namespace drogue::core::io

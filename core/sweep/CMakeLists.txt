@@ -9,8 +9,12 @@ add_library(drogue_sweep
   kept_trajectories.cc
   rank_correlation.cc
   run_metrics.cc
+  sample_pool.cc
   sampling.cc
   sensitivity.cc
+  sequence_metrics.cc
+  sequence_overlay.cc
+  sequence_sweep.cc
   statistics.cc
   sweep_outputs.cc
   sweep_setup.cc
@@ -20,6 +24,7 @@ add_library(drogue_sweep
 add_library(drogue::sweep ALIAS drogue_sweep)
 set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)
 target_link_libraries(drogue_sweep PUBLIC drogue::quaternion drogue::legacy_euler drogue::io
+                                          drogue::sequence
                                           drogue::compare
                                           Threads::Threads)
 target_link_libraries(drogue_sweep PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # summary.json

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "core/io/sweep_spec.h"
 #include "core/models/error.h"
 #include "core/models/units.h"
 
@@ -67,6 +68,10 @@ Table& Found(Table* table, const std::string& key) {
 }  // namespace
 
 CaseOverlayTarget CaseOverlayTarget::Resolve(const std::string& key, const Case& base) {
+  if (io::ParseSequenceKey(key)) {
+    throw InputError(key + ": a key of a sequence case; the base is a 1974 pair case (keys "
+                           "\"<table>.<1974 name>\" as in its TOML file, e.g. \"forebody.WT\")");
+  }
   CaseOverlayTarget t;
   t.key_ = key;
   Case probe = base;  // the accessors take a mutable Case; only addresses are looked at

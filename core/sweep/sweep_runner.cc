@@ -1,14 +1,12 @@
 #include "core/sweep/sweep_runner.h"
 
-#include <atomic>
 #include <cmath>
 #include <exception>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "core/compare/comparison.h"
 #include "core/models/error.h"
+#include "core/sweep/sample_pool.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::core::sweep {
@@ -130,26 +128,12 @@ std::vector<SampleResult> RunSweepRange(const Case& base,
   }
   const std::int64_t total = last - first;
   std::vector<SampleResult> results(static_cast<std::size_t>(total));
-  std::atomic<std::int64_t> next{0};
-  std::int64_t done = 0;  // guarded by progress_mutex
-  std::mutex progress_mutex;
-  auto worker = [&]() {
-    for (std::int64_t i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
-      results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, first + i, options);
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (options.progress) options.progress(done, total);
-    }
-  };
-  const int n = std::max(1, options.threads);
-  if (n == 1) {
-    worker();
-    return results;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(n));
-  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  RunOnPool(
+      total, options.threads,
+      [&](std::int64_t i) {
+        results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, first + i, options);
+      },
+      options.progress);
   return results;
 }
 

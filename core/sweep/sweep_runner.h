@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Runs every sample of a sweep in-process on a pool of std::threads. Each sample's Case is
+/// Runs every sample of a sweep in-process on a pool of std::threads (sample_pool.h). Each sample's Case is
 /// a copy of the immutable base with its inputs applied (case_overlay.h); it is run through
 /// the formulations' own entry points, RunQuaternion and RunLegacy, which build their model
 /// and run state from the Case and share no mutable state, so any number run at once. A

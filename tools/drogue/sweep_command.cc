@@ -13,7 +13,9 @@
 #include "core/io/sweep_spec.h"
 #include "core/models/error.h"
 #include "core/sweep/envelopes.h"
+#include "core/io/toml_sequence.h"
 #include "core/sweep/kept_trajectories.h"
+#include "core/sweep/sequence_sweep.h"
 #include "core/sweep/sweep_outputs.h"
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
@@ -107,6 +109,83 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   return sub;
 }
 
+namespace {
+
+/// samples.csv, summary.json, summary.txt (and envelopes.csv when `envelopes`) into `dir`.
+void WriteSweepTexts(const SweepOptions& options, const fs::path& dir,
+                     const core::sweep::SweepTexts& texts, bool envelopes) {
+  {
+    std::ofstream csv(dir / "samples.csv");
+    csv << texts.samples_csv;
+    std::ofstream json(dir / "summary.json");
+    json << texts.summary_json;
+    std::ofstream txt(dir / "summary.txt");
+    txt << texts.summary_txt;
+    if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
+  }
+  if (envelopes) {
+    std::ofstream env(dir / "envelopes.csv");
+    env << texts.envelopes_csv;
+    if (!env) throw core::InputError("-o " + options.output_dir + ": cannot write envelopes.csv");
+  }
+}
+
+/// The end of either kind of sweep: summary.txt printed, the failures' exit code, the plots.
+int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::string& summary_txt,
+                std::size_t failed, std::size_t total) {
+  if (!options.quiet) std::cout << summary_txt;
+  if (failed > 0) {
+    std::cerr << "drogue sweep: " << failed << " of " << total
+              << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
+    return 3;
+  }
+  if (options.no_plots) return 0;
+  std::string cmd;
+  const PlotOutcome plots = DrawPlots(options.python, "plot_sweep.py", dir.string(), &cmd);
+  if (plots == PlotOutcome::kNoBackend) {
+    std::cerr << "drogue sweep: no plotting backend: "
+              << (options.python.empty() ? std::string("python3") : options.python)
+              << " with matplotlib was not found (install python3-matplotlib, or pass "
+                 "--python PY or set DROGUE_PYTHON; --no-plots skips the plots). The outputs "
+                 "are written.\n";
+    return 4;
+  }
+  if (plots == PlotOutcome::kFailed) {
+    std::cerr << "drogue sweep: the plot script failed (" << cmd << "); the outputs are written.\n";
+    return 4;
+  }
+  return 0;
+}
+
+/// A sweep whose base is a recovery-sequence case (core/sweep/sequence_sweep.h): the
+/// multibody formulation only, metrics without envelopes, kept trajectories or sensitivities.
+int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
+                            bool progress) {
+  const auto refuse = [&](const std::string& option, const std::string& why) {
+    throw core::InputError(option + ": " + why + " (the base " + spec.base_case_path +
+                           " is a sequence case)");
+  };
+  if (options.model != "quaternion") refuse("--model " + options.model, "a sequence case runs the multibody (quaternion) formulation only");
+  if (options.keep != 0 || !options.keep_index.empty()) refuse("--keep", "kept trajectories are for a 1974 pair case");
+  if (options.sensitivities) refuse("--sensitivities", "the exact derivatives are for a 1974 pair case");
+  const core::sweep::PreparedSequenceSweep prepared = core::sweep::PrepareSequenceSweep(spec);
+  const fs::path dir(options.output_dir);
+  CreateOutputDirectory(options.output_dir);
+  core::sweep::SequenceSweepOptions run;
+  run.threads = options.threads;
+  run.run.limits = options.limits;
+  ProgressBar bar(progress);
+  run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
+  const std::vector<core::sweep::SequenceSampleResult> results = core::sweep::RunSequenceSweep(prepared, run);
+  const core::sweep::SweepTexts texts = core::sweep::RenderSequenceSweepOutputs(spec, prepared, results);
+  WriteSweepTexts(options, dir, texts, false);
+  std::size_t failed = 0;
+  for (const core::sweep::SequenceSampleResult& r : results) failed += r.ok ? 0 : 1;
+  return FinishSweep(options, dir, texts.summary_txt, failed, results.size());
+}
+
+}  // namespace
+
 int RunSweepCommand(const SweepOptions& options) {
   try {
     const core::sweep::SweepModel model = ParseModel(options.model);
@@ -115,6 +194,13 @@ int RunSweepCommand(const SweepOptions& options) {
     }
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
+    bool sequence = false;
+    try {
+      sequence = core::io::IsSequenceCaseFile(spec.base_case_path);
+    } catch (const core::InputError&) {
+      // An unreadable base is reported by the pair-case reader, as before sequence cases.
+    }
+    if (sequence) return RunSequenceSweepCommand(options, spec, progress);
     const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
     const fs::path dir(options.output_dir);
     CreateOutputDirectory(options.output_dir);
@@ -138,20 +224,7 @@ int RunSweepCommand(const SweepOptions& options) {
     outcome.model = model;
     outcome.results = &results;
     const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
-    {
-      std::ofstream csv(dir / "samples.csv");
-      csv << texts.samples_csv;
-      std::ofstream json(dir / "summary.json");
-      json << texts.summary_json;
-      std::ofstream txt(dir / "summary.txt");
-      txt << texts.summary_txt;
-      if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
-    }
-    if (!options.no_envelopes) {
-      std::ofstream env(dir / "envelopes.csv");
-      env << texts.envelopes_csv;
-      if (!env) throw core::InputError("-o " + options.output_dir + ": cannot write envelopes.csv");
-    }
+    WriteSweepTexts(options, dir, texts, !options.no_envelopes);
     const std::vector<std::int64_t> kept =
         core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
     if (!kept.empty()) {
@@ -161,30 +234,9 @@ int RunSweepCommand(const SweepOptions& options) {
           core::sweep::WriteKeptTrajectories(prepared, run, kept, tdir.string());
       if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
     }
-    if (!options.quiet) std::cout << texts.summary_txt;
     std::size_t failed = 0;
     for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
-    if (failed > 0) {
-      std::cerr << "drogue sweep: " << failed << " of " << results.size()
-                << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
-      return 3;
-    }
-    if (options.no_plots) return 0;
-    std::string cmd;
-    const PlotOutcome plots = DrawPlots(options.python, "plot_sweep.py", dir.string(), &cmd);
-    if (plots == PlotOutcome::kNoBackend) {
-      std::cerr << "drogue sweep: no plotting backend: "
-                << (options.python.empty() ? std::string("python3") : options.python)
-                << " with matplotlib was not found (install python3-matplotlib, or pass "
-                   "--python PY or set DROGUE_PYTHON; --no-plots skips the plots). The outputs "
-                   "are written.\n";
-      return 4;
-    }
-    if (plots == PlotOutcome::kFailed) {
-      std::cerr << "drogue sweep: the plot script failed (" << cmd << "); the outputs are written.\n";
-      return 4;
-    }
-    return 0;
+    return FinishSweep(options, dir, texts.summary_txt, failed, results.size());
   } catch (...) {
     return ReportFailure("drogue sweep");
   }

@@ -11,6 +11,11 @@
 /// (done/total, rate, ETA) goes to stderr when stderr is a terminal (--progress auto), never
 /// into a pipe or a file.
 ///
+/// A spec whose base is a recovery-sequence case (core/io/toml_sequence.h) runs the
+/// multibody formulation (core/sweep/sequence_sweep.h): the same files without envelopes.csv
+/// and trajectories; --model legacy|both, --keep, --keep-index and --sensitivities are
+/// refused (exit 2).
+///
 /// Exit codes: 0 every sample ran to its end; 2 bad use (a spec or base case that cannot be
 /// read, a key the base case does not have, a bad option, an output directory that cannot
 /// be created or written); 3 the sweep completed but one or more samples failed (a drawn

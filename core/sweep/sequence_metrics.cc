@@ -1,0 +1,94 @@
+#include "core/sweep/sequence_metrics.h"
+
+#include <limits>
+
+#include "core/multibody/state_layout.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+namespace mb = multibody;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The state index of a node's c.g. altitude (Z of p_IBcm_I): the first three states of
+/// either kind of node are its position (state_layout.h).
+constexpr int kAltitudeState = 2;
+
+}  // namespace
+
+SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
+  using D = units::Dimension;
+  std::vector<std::string> links;
+  for (const mb::Link& l : base.initial.links) links.push_back(l.name);
+  for (const mb::Riser& r : base.initial_risers) links.push_back(r.name);
+  for (const mb::Event& e : base.events) {
+    for (const mb::Action& a : e.actions) {
+      if (a.kind == mb::Action::Kind::kAddLink) links.push_back(a.link.name);
+      if (a.kind == mb::Action::Kind::kAddRiser) links.push_back(a.riser.name);
+    }
+  }
+  for (const std::string& name : links) {
+    // A riser expanded by the reader (segments "R/seg<j>") is one metric, R's.
+    const std::string owner = name.substr(0, name.find('/'));
+    if (links_.count(owner) != 0) continue;
+    links_[owner] = static_cast<int>(metrics_.size());
+    metrics_.push_back({"peak_tension." + owner, D::kForce});
+    metrics_.push_back({"t_peak_tension." + owner, D::kTime});
+  }
+  for (const mb::Event& e : base.events) {
+    events_[e.name] = static_cast<int>(metrics_.size());
+    metrics_.push_back({"t_event." + e.name, D::kTime});
+  }
+  end_time_ = static_cast<int>(metrics_.size());
+  metrics_.push_back({"t_end", D::kTime});
+  end_altitude_ = static_cast<int>(metrics_.size());
+  metrics_.push_back({"Z_end", D::kLength});
+  if (!base.initial.nodes.empty()) altitude_node_ = base.initial.nodes.front().name;
+}
+
+int SequenceMetricSet::LinkMetric(const std::string& link_name) const {
+  const auto it = links_.find(link_name.substr(0, link_name.find('/')));
+  return it == links_.end() ? -1 : it->second;
+}
+
+int SequenceMetricSet::EventMetric(const std::string& event) const {
+  const auto it = events_.find(event);
+  return it == events_.end() ? -1 : it->second;
+}
+
+SequenceMetricsAccumulator::SequenceMetricsAccumulator(const SequenceMetricSet& set)
+    : set_(&set), values_(set.metrics().size(), kNaN) {}
+
+void SequenceMetricsAccumulator::Observe(const mb::SequenceRow& row) {
+  const mb::Model& model = row.system->model();
+  for (std::size_t i = 0; i < row.links.size() && i < model.links.size(); ++i) {
+    const int m = set_->LinkMetric(model.links[i].name);
+    if (m < 0) continue;
+    const double tension = row.links[i].tension_N;
+    double& peak = values_[static_cast<std::size_t>(m)];
+    // Strictly greater: the first row of a plateau is the peak's time.
+    if (std::isnan(peak) || tension > peak) {
+      peak = tension;
+      values_[static_cast<std::size_t>(m) + 1] = row.t_s;
+    }
+  }
+  double altitude = kNaN;
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    if (model.nodes[n].name != set_->altitude_node()) continue;
+    const mb::StateLayout& layout = row.system->layout();
+    altitude = (*row.x)[layout.offset(static_cast<int>(n)) + kAltitudeState];
+    break;
+  }
+  values_[static_cast<std::size_t>(set_->end_altitude_metric())] = altitude;
+  values_[static_cast<std::size_t>(set_->end_time_metric())] = row.t_s;
+}
+
+void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
+  for (const mb::EventRecord& e : result.events) {
+    const int m = set_->EventMetric(e.name);
+    if (m >= 0) values_[static_cast<std::size_t>(m)] = e.time_s;
+  }
+  values_[static_cast<std::size_t>(set_->end_time_metric())] = result.t_final_s;
+}
+
+}  // namespace drogue::core::sweep

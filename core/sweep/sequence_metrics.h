@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// Per-sample metrics of a recovery-sequence run (issue 14), accumulated from the rows of
+/// RunSequence as they stream (no row is kept). The metrics are named from the base case,
+/// so every sample has the same list whatever fired in it. Values are SI.
+///
+/// Definitions (rows: RunSequence's — the output grid, the two rows at each event, the end):
+/// - peak_tension.LINK, t_peak_tension.LINK: for every link of the case (the initial ones
+///   and those events add, in the case's order) and every riser (the largest over its
+///   segments "RISER/seg<j>", or the massless link of a riser without beads), the largest
+///   tension of any row and the first row's time with it; NaN when the link never existed in
+///   a row (an event that adds it did not fire). The rows sample the run every
+///   output_interval_s (and at events): a peak between rows is seen at its neighbours;
+/// - t_event.EVENT: every event's located time (SequenceResult::events), NaN when it did not
+///   fire;
+/// - t_end: the run's last time; Z_end: the altitude of the first initial body's c.g. at
+///   the last row (NaN when an event removed it).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/models/units.h"
+#include "core/sequence/sequence_case.h"
+#include "core/sequence/sequence_runner.h"
+
+namespace drogue::core::sweep {
+
+/// A sequence metric's name and dimension.
+struct SequenceMetricInfo {
+  std::string name;  ///< "peak_tension.riser", "t_event.drogue_release", "t_end"
+  units::Dimension dimension;
+};
+
+/// The metrics of a sequence sweep, named from its base case.
+class SequenceMetricSet {
+ public:
+  SequenceMetricSet() = default;
+  explicit SequenceMetricSet(const multibody::SequenceCase& base);
+  /// In report order: per link peak and time, per event time, t_end, Z_end.
+  const std::vector<SequenceMetricInfo>& metrics() const { return metrics_; }
+  /// The link metric a row's link (by its name in the phase's model) belongs to: the index
+  /// of its peak_tension metric, or −1 for a link the base does not name.
+  int LinkMetric(const std::string& link_name) const;
+  /// The index of t_event.EVENT, or −1.
+  int EventMetric(const std::string& event) const;
+  int end_time_metric() const { return end_time_; }
+  int end_altitude_metric() const { return end_altitude_; }
+  /// The body whose altitude Z_end is ("" for a case without initial bodies).
+  const std::string& altitude_node() const { return altitude_node_; }
+
+ private:
+  std::vector<SequenceMetricInfo> metrics_;
+  std::map<std::string, int> links_;   ///< link or riser name → peak_tension index
+  std::map<std::string, int> events_;  ///< event name → t_event index
+  int end_time_ = -1, end_altitude_ = -1;
+  std::string altitude_node_;
+};
+
+/// One sequence run's metric values (SI); NaN where undefined.
+using SequenceMetricValues = std::vector<double>;
+
+/// Accumulates a run's metrics over its rows, then its result.
+class SequenceMetricsAccumulator {
+ public:
+  explicit SequenceMetricsAccumulator(const SequenceMetricSet& set);
+  /// Takes one row, in time order.
+  void Observe(const multibody::SequenceRow& row);
+  /// Takes the run's result (event times, end time).
+  void Finish(const multibody::SequenceResult& result);
+  const SequenceMetricValues& values() const { return values_; }
+
+ private:
+  const SequenceMetricSet* set_;
+  SequenceMetricValues values_;
+};
+
+}  // namespace drogue::core::sweep

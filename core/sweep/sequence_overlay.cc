@@ -1,0 +1,278 @@
+#include "core/sweep/sequence_overlay.h"
+
+#include <cmath>
+#include <optional>
+
+#include "core/io/case_fields.h"
+#include "core/io/sweep_spec.h"
+#include "core/models/error.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+namespace mb = multibody;
+using units::Dimension;
+
+std::string Quoted(const std::string& name) { return "\"" + name + "\""; }
+
+/// The spring's first-segment slope k [N/m] of `law`: load₁ / (strain₁ · L0).
+double Stiffness(const mb::LinkLaw& law) {
+  if (law.strain.size() < 2 || !(law.strain[1] > 0) || !(law.rest_length_m > 0)) return 0;
+  return law.load_N[1] / (law.strain[1] * law.rest_length_m);
+}
+
+/// Where an item an event adds sits: (event, action), or nullopt.
+struct ActionAt {
+  std::size_t event = 0, action = 0;
+};
+template <typename Match>
+std::optional<ActionAt> FindAction(const mb::SequenceCase& c, Match match) {
+  for (std::size_t e = 0; e < c.events.size(); ++e) {
+    for (std::size_t a = 0; a < c.events[e].actions.size(); ++a) {
+      if (match(c.events[e].actions[a])) return ActionAt{e, a};
+    }
+  }
+  return std::nullopt;
+}
+
+template <typename Items>
+std::optional<std::size_t> FindByName(const Items& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
+                                                     const mb::SequenceCase& base,
+                                                     units::UnitSystem units) {
+  const std::optional<io::SequenceKey> k = io::ParseSequenceKey(key);
+  if (!k) {
+    throw InputError(key + ": not a key of a sequence case (\"bodies.NAME.mass\", "
+                           "\"links.NAME.stiffness\", \"events.NAME.value\" …: the base is a "
+                           "sequence case)");
+  }
+  SequenceOverlayTarget t;
+  t.key_ = key;
+  t.force_to_si_ = units::ToSiFactor(Dimension::kForce, units);
+  const auto factor = [&](Dimension d) { return units::ToSiFactor(d, units); };
+  const auto fail = [&](const std::string& why) -> void { throw InputError(key + ": " + why); };
+
+  if (k->table == "bodies") {
+    const mb::Node* node = nullptr;
+    if (const auto i = FindByName(base.initial.nodes, k->name)) {
+      t.item_ = Item::kInitialNode;
+      t.index_ = *i;
+      node = &base.initial.nodes[*i];
+    } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
+                 return a.kind == mb::Action::Kind::kAddNode && a.node.name == k->name;
+               })) {
+      t.item_ = Item::kAddedNode;
+      t.event_ = at->event;
+      t.index_ = at->action;
+      node = &base.events[at->event].actions[at->action].node;
+    } else {
+      fail("the base case has no body " + Quoted(k->name));
+    }
+    if (k->field == "mass") {
+      t.field_ = Field::kMass;
+      t.to_si_ = factor(Dimension::kMass);
+      t.positive_ = true;
+    } else {
+      if (node->aero.kind != mb::NodeAero::Kind::kDragArea) {
+        fail("body " + Quoted(k->name) + " has no drag_area");
+      }
+      t.field_ = Field::kDragArea;
+      t.to_si_ = factor(Dimension::kArea);
+    }
+    return t;
+  }
+
+  if (k->table == "links" || k->table == "risers") {
+    const bool riser = k->table == "risers";
+    if (riser) {
+      if (const auto i = FindByName(base.initial_risers, k->name)) {
+        t.item_ = Item::kInitialRiser;
+        t.index_ = *i;
+      } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
+                   return a.kind == mb::Action::Kind::kAddRiser && a.riser.name == k->name;
+                 })) {
+        t.item_ = Item::kAddedRiser;
+        t.event_ = at->event;
+        t.index_ = at->action;
+      } else {
+        fail("the base case has no riser " + Quoted(k->name));
+      }
+    } else if (const auto i = FindByName(base.initial.links, k->name)) {
+      t.item_ = Item::kInitialLink;
+      t.index_ = *i;
+    } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
+                 return a.kind == mb::Action::Kind::kAddLink && a.link.name == k->name;
+               })) {
+      t.item_ = Item::kAddedLink;
+      t.event_ = at->event;
+      t.index_ = at->action;
+    } else {
+      const bool is_riser = FindByName(base.initial_risers, k->name).has_value() ||
+                            FindAction(base, [&](const mb::Action& a) {
+                              return a.kind == mb::Action::Kind::kAddRiser && a.riser.name == k->name;
+                            }).has_value();
+      fail("the base case has no link " + Quoted(k->name) +
+           (is_riser ? " (it is a riser: \"risers." + k->name + "." + k->field + "\")" : ""));
+    }
+    if (k->field == "stiffness") {
+      t.field_ = Field::kStiffness;
+      t.to_si_ = factor(Dimension::kStiffness);
+      t.positive_ = true;
+    } else if (k->field == "damping") {
+      t.field_ = Field::kDamping;
+      t.to_si_ = factor(Dimension::kDamping);
+    } else if (k->field == "rest_length") {
+      t.field_ = Field::kRestLength;
+      t.to_si_ = factor(Dimension::kLength);
+      t.positive_ = true;
+    } else {
+      t.field_ = Field::kMassPerLength;
+      t.to_si_ = factor(Dimension::kMass) / factor(Dimension::kLength);
+    }
+    return t;
+  }
+
+  // events
+  const auto e = FindByName(base.events, k->name);
+  if (!e) fail("the base case has no event " + Quoted(k->name));
+  t.item_ = Item::kEvent;
+  t.event_ = *e;
+  const mb::Event& event = base.events[*e];
+  using TK = mb::Trigger::Kind;
+  const TK kind = event.trigger.kind;
+  if (k->field == "value") {
+    t.field_ = Field::kTriggerValue;
+    if (kind == TK::kTime) {
+      t.to_si_ = factor(Dimension::kTime);
+      t.signed_ = true;
+    } else if (kind == TK::kAltitude) {
+      t.to_si_ = factor(Dimension::kLength);
+      t.signed_ = true;
+    } else if (kind == TK::kDynamicPressure) {
+      t.to_si_ = factor(Dimension::kPressure);
+      t.positive_ = true;
+    } else {
+      fail("event " + Quoted(k->name) + "'s trigger (" +
+           (kind == TK::kLinkStretch ? "line_stretch" : "after") +
+           ") has no value" + (kind == TK::kAfterEvent ? " (its delay: \"events." + k->name + ".delay\")" : ""));
+    }
+    return t;
+  }
+  if (k->field == "delay") {
+    if (kind != TK::kAfterEvent) fail("event " + Quoted(k->name) + "'s trigger is not `after` an event: no delay");
+    t.field_ = Field::kDelay;
+    t.to_si_ = factor(Dimension::kTime);
+    return t;
+  }
+  // drag_area, fill_time: of the event's one set_drag_area action.
+  std::size_t found = 0;
+  for (std::size_t a = 0; a < event.actions.size(); ++a) {
+    if (event.actions[a].kind != mb::Action::Kind::kSetDragArea) continue;
+    if (found++ == 0) t.index_ = a;
+  }
+  if (found != 1) {
+    fail("event " + Quoted(k->name) + " has " + std::to_string(found) +
+         " set_drag_area actions: the key needs exactly one");
+  }
+  t.field_ = k->field == "drag_area" ? Field::kSetDragArea : Field::kFillTime;
+  t.to_si_ = factor(k->field == "drag_area" ? Dimension::kArea : Dimension::kTime);
+  return t;
+}
+
+template <typename C>
+auto& SequenceOverlayTarget::NodeIn(C& c) const {
+  return item_ == Item::kInitialNode ? c.initial.nodes[index_] : ActionIn(c).node;
+}
+
+template <typename C>
+auto& SequenceOverlayTarget::RiserIn(C& c) const {
+  return item_ == Item::kInitialRiser ? c.initial_risers[index_] : ActionIn(c).riser;
+}
+
+template <typename C>
+auto& SequenceOverlayTarget::LawIn(C& c) const {
+  if (item_ == Item::kInitialLink) return c.initial.links[index_].law;
+  if (item_ == Item::kAddedLink) return ActionIn(c).link.law;
+  return RiserIn(c).law;
+}
+
+void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
+  std::string why = io::CheckMagnitude(value);  // as the case reader checks every number
+  if (why.empty() && !signed_) {
+    why = io::CheckMessage(value, positive_ ? io::Check::kPositive : io::Check::kNonNegative);
+  }
+  if (!why.empty()) throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + why);
+  const double si = value * to_si_;
+  switch (field_) {
+    case Field::kMass: NodeIn(c).mass_kg = si; return;
+    case Field::kDragArea: NodeIn(c).aero.drag_area = {si, si, 0.0, 0.0}; return;
+    case Field::kTriggerValue: EventIn(c).trigger.value = si; return;
+    case Field::kDelay: EventIn(c).trigger.delay_s = si; return;
+    case Field::kSetDragArea: ActionIn(c).drag_area_m2 = si; return;
+    case Field::kFillTime: ActionIn(c).fill_s = si; return;
+    case Field::kMassPerLength: RiserIn(c).mass_per_length_kg_per_m = si; return;
+    case Field::kDamping: LawIn(c).damping_Ns_per_m = si; return;
+    case Field::kRestLength: LawIn(c).rest_length_m = si; return;
+    case Field::kStiffness: break;
+  }
+  mb::LinkLaw& law = LawIn(c);
+  const double k = Stiffness(law);
+  if (!(k > 0)) throw InputError(key_ + ": the link's law has no positive first-segment slope to scale");
+  const double scale = si / k;
+  for (const double load : law.load_N) {
+    // A scaled load past the cap in case units is a law no case file could hold.
+    if (const std::string big = io::CheckMagnitude(load * scale / force_to_si_); !big.empty()) {
+      throw InputError(key_ + " = " + io::FormatNumber(value) + ": makes a load " +
+                       io::FormatNumber(load * scale / force_to_si_) + ", which " + big);
+    }
+  }
+  for (double& load : law.load_N) load *= scale;
+}
+
+double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
+  double si = 0;
+  switch (field_) {
+    case Field::kMass: si = NodeIn(base).mass_kg; break;
+    case Field::kDragArea: si = NodeIn(base).aero.drag_area.from_m2; break;
+    case Field::kTriggerValue: si = EventIn(base).trigger.value; break;
+    case Field::kDelay: si = EventIn(base).trigger.delay_s; break;
+    case Field::kSetDragArea: si = ActionIn(base).drag_area_m2; break;
+    case Field::kFillTime: si = ActionIn(base).fill_s; break;
+    case Field::kMassPerLength: si = RiserIn(base).mass_per_length_kg_per_m; break;
+    case Field::kDamping: si = LawIn(base).damping_Ns_per_m; break;
+    case Field::kRestLength: si = LawIn(base).rest_length_m; break;
+    case Field::kStiffness: si = Stiffness(LawIn(base)); break;
+  }
+  return si / to_si_;
+}
+
+std::vector<SequenceOverlayTarget> ResolveSequenceTargets(const std::vector<std::string>& keys,
+                                                          const mb::SequenceCase& base,
+                                                          units::UnitSystem units) {
+  std::vector<SequenceOverlayTarget> targets;
+  targets.reserve(keys.size());
+  for (const std::string& key : keys) targets.push_back(SequenceOverlayTarget::Resolve(key, base, units));
+  return targets;
+}
+
+mb::SequenceCase ApplySequenceTargets(const mb::SequenceCase& base,
+                                      const std::vector<SequenceOverlayTarget>& targets,
+                                      const std::vector<double>& values) {
+  mb::SequenceCase c = base;
+  for (const bool first : {true, false}) {
+    for (std::size_t p = 0; p < targets.size(); ++p) {
+      if (targets[p].first_pass() == first && !std::isnan(values[p])) targets[p].Apply(c, values[p]);
+    }
+  }
+  return c;
+}
+
+}  // namespace drogue::core::sweep

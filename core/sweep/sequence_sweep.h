@@ -1,0 +1,85 @@
+#pragma once
+/// @file
+/// `drogue sweep` on a recovery-sequence case (issue 14): each sample's SequenceCase is a
+/// copy of the immutable base with its inputs applied (sequence_overlay.h), run by
+/// multibody::RunSequence (which builds its own phase models and state: nothing mutable is
+/// shared, so any number run at once) on the sweep's pool (sample_pool.h), its rows reduced
+/// to the metrics of sequence_metrics.h. A failing sample (a drawn value the case refuses, a
+/// case the validation refuses, a run that fails part-way) is recorded, never stops the
+/// sweep. The outputs are those of a pair-case sweep (sweep_report.h's SweepTable), with
+/// the metrics named "sequence.<metric>" in the case file's units.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/sweep_spec.h"
+#include "core/io/toml_sequence.h"
+#include "core/sequence/sequence_runner.h"
+#include "core/sweep/sampling.h"
+#include "core/sweep/sequence_metrics.h"
+#include "core/sweep/sequence_overlay.h"
+#include "core/sweep/sweep_outputs.h"
+#include "core/sweep/sweep_report.h"
+
+namespace drogue::core::sweep {
+
+/// The immutable inputs of a sequence sweep.
+struct PreparedSequenceSweep {
+  io::SequenceCaseFile base;                   ///< SI, the spec's [sweep.set] applied
+  std::vector<SequenceOverlayTarget> targets;  ///< one per spec parameter, same order
+  SampleDesign design;
+  SequenceMetricSet metrics;                   ///< named from `base`
+};
+
+/// Reads the base (a sequence case file), applies [sweep.set] (the result validated once:
+/// ValidateSequence), resolves the parameters and designs the samples. Throws InputError
+/// naming the spec entry ("sweep.parameters[2].key: links.x.stiffness: the base case has
+/// no link \"x\"").
+PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec);
+/// As above, with the base given (tests, or a base read elsewhere).
+PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
+                                           const io::SequenceCaseFile& base);
+
+/// Options of a sequence sweep.
+struct SequenceSweepOptions {
+  multibody::SequenceOptions run;  ///< every sample's (tolerances, work limits)
+  int threads = 1;                 ///< worker threads (≥ 1)
+  /// Called after each sample with (done, total), serialized; may be empty.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// One sample's outcome.
+struct SequenceSampleResult {
+  bool ok = true;
+  /// Why it failed: "rejected: KEY = VALUE: …" (a drawn value the case refuses) or
+  /// "sequence: …" (the validation of the sample's case, or a run that failed part-way).
+  std::string error;
+  std::optional<SequenceMetricValues> metrics;  ///< when the run reached its end
+};
+
+/// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused).
+multibody::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index);
+
+/// Runs one sample (never throws: failures are recorded in the result).
+SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
+                                       const SequenceSweepOptions& options);
+
+/// Runs every sample on options.threads threads; result i is sample i's, the same for any
+/// thread count.
+std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& prepared,
+                                                   const SequenceSweepOptions& options);
+
+/// The table the outputs write: inputs in case units (the base's value where a sample
+/// leaves one there), a "sequence.<metric>" column per metric in case units.
+SweepTable SequenceTableOf(const io::SweepSpec& spec, const PreparedSequenceSweep& prepared,
+                           const std::vector<SequenceSampleResult>& results);
+
+/// samples.csv, summary.json and summary.txt of a sequence sweep (no envelopes).
+SweepTexts RenderSequenceSweepOutputs(const io::SweepSpec& spec,
+                                      const PreparedSequenceSweep& prepared,
+                                      const std::vector<SequenceSampleResult>& results);
+
+}  // namespace drogue::core::sweep
