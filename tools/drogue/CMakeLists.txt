@@ -10,6 +10,7 @@ add_library(drogue_tools STATIC
   plotting.cc
   run_command.cc
   run_summary.cc
+  sequence_run.cc
   study_command.cc
   sweep_command.cc
   view_command.cc

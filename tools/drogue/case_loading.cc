@@ -2,6 +2,7 @@
 
 #include "core/models/error.h"
 #include "core/io/read_case.h"
+#include "core/io/toml_sequence.h"
 
 namespace drogue::tools {
 
@@ -21,6 +22,13 @@ core::Case PickCase(const std::vector<core::Case>& cases, const std::string& pat
                            std::to_string(cases.size()));
   }
   return cases[static_cast<std::size_t>(index - 1)];
+}
+
+void RefuseSequenceCase(const std::string& path, const std::string& why) {
+  if (core::io::IsSequenceCaseFile(path)) {
+    throw core::InputError(path + ": is a sequence case (bodies, links and events; " +
+                           "docs/multibody-case.md): " + why + "; `drogue run` runs it");
+  }
 }
 
 void AddTablePathFlag(CLI::App* sub, bool* flag) {

@@ -23,6 +23,11 @@ std::vector<core::Case> LoadCases(const std::string& path, bool allow_any_table_
 /// file and the number of cases when there is no such case.
 core::Case PickCase(const std::vector<core::Case>& cases, const std::string& path, int index);
 
+/// Throws core::InputError "PATH: is a sequence case …: WHY" when `path` is a sequence case
+/// (core/io/toml_sequence.h), which only `drogue run` runs; `why` says what the command
+/// needs that such a case has not.
+void RefuseSequenceCase(const std::string& path, const std::string& why);
+
 /// Registers --allow-any-table-path on `sub`, setting `*flag`.
 void AddTablePathFlag(CLI::App* sub, bool* flag);
 

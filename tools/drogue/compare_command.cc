@@ -94,6 +94,9 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 
 int RunCompareCommand(const CompareOptions& options) {
   try {
+    RefuseSequenceCase(options.case_path,
+                       "drogue compare runs both formulations, and the legacy one is the 1974 "
+                       "forebody-decelerator pair only");
     const std::vector<core::Case> cases = LoadCases(options.case_path, options.allow_any_table_path);
     core::Case c = PickCase(cases, options.case_path, options.case_index);
     if (cases.size() > 1) {  // compare takes one case: say which, so no case is missed unseen

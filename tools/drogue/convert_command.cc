@@ -23,6 +23,9 @@ CLI::App* RegisterConvertCommand(CLI::App& app, ConvertOptions& options) {
 
 int RunConvertCommand(const ConvertOptions& options) {
   try {
+    RefuseSequenceCase(options.input_path,
+                       "drogue convert translates the 1974 forebody-decelerator pair between a card "
+                       "deck and TOML, and a sequence case has no card-deck form");
     core::io::TomlReadOptions read_options;
     read_options.allow_any_table_path = options.allow_any_table_path;
     const std::vector<core::Case> cases = core::io::ReadCases(options.input_path, read_options);

@@ -19,6 +19,8 @@
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/option_checks.h"
 #include "tools/drogue/run_summary.h"
+#include "tools/drogue/sequence_run.h"
+#include "core/io/toml_sequence.h"
 
 namespace drogue::tools {
 
@@ -172,6 +174,8 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
 int RunRunCommand(const RunOptions& options) {
   std::vector<core::Case> cases;
   try {
+    // A sequence case (bodies, links, events) runs in the multibody formulation.
+    if (core::io::IsSequenceCaseFile(options.case_path)) return RunSequenceCase(options);
     if (options.case_index) {
       cases.push_back(
           LoadCase(options.case_path, *options.case_index, options.allow_any_table_path));
