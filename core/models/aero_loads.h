@@ -141,6 +141,26 @@ ForebodyAeroLoads<T> CalcForebodyAeroLoads(const ForebodyAeroParams& params,
   return out;
 }
 
+/// CalcForebodyAeroLoads in the air: from O's air-relative velocity `v_air_Bo_I` [m/s]
+/// (inertial axes), the rotation `R_BI`, the body rates, the air density [kg/m³] and speed of
+/// sound [m/s], with q = ½ρ|v|² and Mach |v|/a formed once for every caller (the quaternion
+/// case loads and the multibody forebody-tables node).
+template <typename T>
+ForebodyAeroLoads<T> CalcForebodyAeroLoadsInAir(const ForebodyAeroParams& params,
+                                                const ForebodyAeroTables& tables,
+                                                const Eigen::Matrix<T, 3, 3>& R_BI,
+                                                const Vector3<T>& v_air_Bo_I,
+                                                const Vector3<T>& w_IB_B, const T& density,
+                                                const T& speed_of_sound,
+                                                ClampLog* log = nullptr) {
+  using std::sqrt;
+  const Vector3<T> v_B = R_BI * v_air_Bo_I;
+  const T v2 = v_air_Bo_I.squaredNorm();
+  const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
+  const T q = 0.5 * density * v2;
+  return CalcForebodyAeroLoads<T>(params, tables, v_B, w_IB_B, q, T(v / speed_of_sound), log);
+}
+
 /// Decelerator aerodynamic parameters (immutable during a run).
 struct DeceleratorAeroParams {
   double reference_length = 0;   ///< [m] nominal diameter (1974: DP)

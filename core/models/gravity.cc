@@ -1,5 +1,6 @@
 #include "core/models/gravity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -49,5 +50,28 @@ void ThrowOutsideTable(double altitude, const GravityData& d) {
   throw RunError(s.str());
 }
 }  // namespace gravity_internal
+
+double CalcGravityPotential(const GravityData& d, double altitude) {
+  switch (d.law) {
+    case GravityData::Law::kInverseSquare:
+      return kListingGravity * kListingEarthRadius * altitude / (kListingEarthRadius + altitude);
+    case GravityData::Law::kConstant:
+      return d.g * altitude;
+    case GravityData::Law::kTable:
+      break;
+  }
+  const std::vector<double>& h = d.altitude;
+  if (!(altitude >= h.front() && altitude <= h.back())) {
+    gravity_internal::ThrowOutsideTable(altitude, d);
+  }
+  double phi = 0.0;  // trapezoids: g is linear on each segment
+  for (std::size_t i = 1; i < h.size(); ++i) {
+    const double top = std::min(altitude, h[i]);
+    if (top <= h[i - 1]) break;
+    const double g_top = CalcGravity(d, top);
+    phi += 0.5 * (d.g_table[i - 1] + g_top) * (top - h[i - 1]);
+  }
+  return phi;
+}
 
 }  // namespace drogue::core

@@ -58,4 +58,10 @@ T CalcGravity(const GravityData& d, const T& altitude) {
   return d.g_table[i - 1] + slope * (altitude - h[i - 1]);
 }
 
+/// [J/kg] The gravity potential per unit mass at altitude `altitude` [m], Φ(Z) = ∫ g dZ
+/// from Z = 0 (kConstant: g·Z; kInverseSquare: G0·RE·Z/(RE + Z)) or from the table's first
+/// node (kTable: exact for the linear segments; RunError outside the nodes), so that
+/// m·Φ(Z) + ½mv² is conserved under gravity alone (the energy checks of core/multibody).
+double CalcGravityPotential(const GravityData& d, double altitude);
+
 }  // namespace drogue::core

@@ -77,6 +77,12 @@ struct Node {
   double mass_kg = 1.0;                                   ///< > 0
   Eigen::Matrix3d I_Bcm_B{Eigen::Matrix3d::Identity()};  ///< [kg m²] rigid bodies: about c.g.
   NodeAero aero;
+  /// Rigid bodies with a diagonal I_Bcm_B only: Euler's equations by division by the
+  /// principal moments, ω̇ = (τ − ω × Jω) ./ J, as core/quaternion/TetheredSystem moves its
+  /// plain (1974 axisymmetric) decelerator, instead of the product with the precomputed
+  /// inverse used for general bodies (and TetheredSystem's forebody). The two differ in the
+  /// last bit; set it on a pair's decelerator to reproduce TetheredSystem bit for bit.
+  bool principal_axes_division = false;
 };
 
 /// A point of a node where a link is attached: from its c.g., in its axes (zero for a point
@@ -90,9 +96,17 @@ struct LinkEnd {
 /// length: T = F(ε) + c·L̇ with ε = (L − L0)/L0 and F piecewise linear through
 /// (strain[i], load_N[i]) from (0, 0), continued past the last point with the last slope;
 /// tension only: T = 0 when L ≤ L0 or when F + c·L̇ ≤ 0 (a damper cannot push).
+/// Form::kLinear is the constant spring T = k·(L − L0) + c·L̇ instead (the table unused),
+/// evaluated in exactly the operations of core/quaternion's LinearTetherLaw, so that a pair
+/// reproduces TetheredSystem bit for bit (a 2-point table gives the same spring but rounds
+/// differently: F1·((L − L0)/L0)/ε1 is not k·(L − L0) in floating point).
+/// core/multibody/link_law.h evaluates both forms.
 struct LinkLaw {
-  std::vector<double> strain{0.0, 1.0};  ///< [-] strictly increasing, from 0
-  std::vector<double> load_N{0.0, 0.0};  ///< [N] strictly increasing, from 0
+  enum class Form { kTable, kLinear };
+  Form form = Form::kTable;
+  std::vector<double> strain{0.0, 1.0};  ///< [-] kTable: strictly increasing, from 0
+  std::vector<double> load_N{0.0, 0.0};  ///< [N] kTable: strictly increasing, from 0
+  double stiffness_N_per_m = 0.0;        ///< [N/m] kLinear: k ≥ 0 (EA/L0)
   double rest_length_m = 1.0;            ///< [m] L0 > 0
   double damping_Ns_per_m = 0.0;         ///< [N s/m] c ≥ 0
 };
@@ -106,9 +120,10 @@ struct Link {
 
 /// A riser with its own mass, before expansion: `bead_count` lumped masses between `a` and
 /// `b`, joined by bead_count + 1 equal segments. Each segment has rest length L0/(n+1), the
-/// same load–strain table (strain is intensive) and damping (n+1)·c, so the chain in series
-/// has the riser's stiffness and damping; each bead carries μ·L0/(n+1) (and its share of the
-/// cross-flow drag). bead_count = 0 gives the massless link.
+/// same load–strain table (strain is intensive; a kLinear law's k becomes (n+1)·k) and
+/// damping (n+1)·c, so the chain in series has the riser's stiffness and damping; each bead
+/// carries μ·L0/(n+1) (and its share of the cross-flow drag). bead_count = 0 gives the
+/// massless link. core/multibody/riser.h expands it (ExpandRiser) and names the parts.
 struct Riser {
   std::string name;
   LinkEnd a, b;

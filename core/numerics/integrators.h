@@ -14,7 +14,10 @@
 /// System concept (double path; the derivative itself is templated in the system):
 ///   void operator()(double t, const State& x, State& xdot) const;
 ///   void Project(State* x) const;   // called after every accepted step
-/// State is a fixed-size Eigen column vector.
+/// State is an Eigen column vector of doubles: fixed size (the pair's 26) or Eigen::VectorXd
+/// (a multibody model's size is known at run time). With a dynamic State every work vector
+/// takes the size of the initial state; the arithmetic is the same element by element, so a
+/// fixed-size state gives the results it gave before dynamic states were supported.
 ///
 /// Quaternion norm: projection (renormalization of each quaternion) after every accepted step.
 /// It is chosen over a Lie-group update because it keeps the integrators generic (any RK
@@ -39,11 +42,28 @@
 
 namespace drogue::core {
 
+namespace integrators_internal {
+
+/// A work vector of the size of `like`: uninitialized for a fixed-size State (as before), of
+/// like.size() elements for a dynamic one (Eigen::VectorXd).
+template <class State>
+State WorkVector(const State& like) {
+  if constexpr (State::RowsAtCompileTime == Eigen::Dynamic) {
+    return State(like.size());
+  } else {
+    static_cast<void>(like);
+    return State();
+  }
+}
+
+}  // namespace integrators_internal
+
 /// One classical RK4 step of size h from (t, x); x is projected afterwards. Returns the
 /// number of right-hand-side evaluations (4).
 template <class System, class State>
 int Rk4Step(const System& system, double t, double h, State* x) {
-  State k1, k2, k3, k4;
+  using integrators_internal::WorkVector;
+  State k1 = WorkVector(*x), k2 = WorkVector(*x), k3 = WorkVector(*x), k4 = WorkVector(*x);
   system(t, *x, k1);
   system(t + 0.5 * h, State(*x + (0.5 * h) * k1), k2);
   system(t + 0.5 * h, State(*x + (0.5 * h) * k2), k3);
@@ -130,10 +150,13 @@ class DormandPrince54 {
  public:
   DormandPrince54(const System& system, const DormandPrinceOptions& options)
       : system_(system), options_(options) {
-    atol_ = State::Constant(options.atol);
+    if constexpr (State::RowsAtCompileTime != Eigen::Dynamic) {
+      atol_ = State::Constant(options.atol);
+    }  // dynamic: sized to the state at Integrate, unless SetAbsoluteTolerance gave one
   }
 
-  /// Per-component absolute tolerances (e.g. metres for positions, radians/s for rates).
+  /// Per-component absolute tolerances (e.g. metres for positions, radians/s for rates);
+  /// a dynamic State's must have the state's size.
   void SetAbsoluteTolerance(const State& atol) { atol_ = atol; }
   /// Adds a state event; returns its index.
   int AddEvent(StateEvent<State> event) {
@@ -180,6 +203,11 @@ class DormandPrince54 {
 
     double t = t0;
     State y = *x;
+    if constexpr (State::RowsAtCompileTime == Eigen::Dynamic) {
+      element_count_ = static_cast<double>(y.size());
+      if (atol_.size() != y.size()) atol_ = State::Constant(y.size(), options_.atol);
+      for (State& k : k_) k.resize(y.size());
+    }
     std::exception_ptr trial_failure;  // the last trial step the derivative refused
     system_(t, y, k_[0]);
     ++stats.rhs_evaluations;
@@ -312,7 +340,7 @@ class DormandPrince54 {
   State DenseOutput(double t) const {
     const double s = (t - t_old_) / h_;
     const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
-    State dy = State::Zero();
+    State dy = State::Zero(y_old_.size());
     for (int i = 0; i < 7; ++i) {
       const double b = kP[i][0] * s + kP[i][1] * s2 + kP[i][2] * s3 + kP[i][3] * s4;
       if (b != 0.0) dy += b * k_[static_cast<std::size_t>(i)];
@@ -355,14 +383,14 @@ class DormandPrince54 {
 
   double InitialStep(double t, const State& y, double t_end, IntegrationStats* stats) {
     const State scale = atol_ + options_.rtol * y.cwiseAbs();
-    const double d0 = std::sqrt(y.cwiseQuotient(scale).squaredNorm() / kN);
-    const double d1 = std::sqrt(k_[0].cwiseQuotient(scale).squaredNorm() / kN);
+    const double d0 = std::sqrt(y.cwiseQuotient(scale).squaredNorm() / element_count_);
+    const double d1 = std::sqrt(k_[0].cwiseQuotient(scale).squaredNorm() / element_count_);
     double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     h0 = std::min(h0, t_end - t);
-    State f1;
+    State f1 = integrators_internal::WorkVector(y);
     system_(t + h0, State(y + h0 * k_[0]), f1);
     ++stats->rhs_evaluations;
-    const double d2 = std::sqrt((f1 - k_[0]).cwiseQuotient(scale).squaredNorm() / kN) / h0;
+    const double d2 = std::sqrt((f1 - k_[0]).cwiseQuotient(scale).squaredNorm() / element_count_) / h0;
     const double dm = std::max(d1, d2);
     const double h1 = dm <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dm, 0.2);
     return std::min(100.0 * h0, h1);
@@ -387,10 +415,11 @@ class DormandPrince54 {
     const State err = h * (kE1 * k_[0] + kE3 * k_[2] + kE4 * k_[3] + kE5 * k_[4] +
                            kE6 * k_[5] + kE7 * k_[6]);
     const State scale = atol_ + options_.rtol * y.cwiseAbs().cwiseMax(y_new_.cwiseAbs());
-    return std::sqrt(err.cwiseQuotient(scale).squaredNorm() / kN);
+    return std::sqrt(err.cwiseQuotient(scale).squaredNorm() / element_count_);
   }
 
-  static constexpr double kN = static_cast<double>(State::RowsAtCompileTime);
+  // The error norm's element count: the fixed size, or the state's at Integrate.
+  double element_count_ = static_cast<double>(State::RowsAtCompileTime);
   // Dormand & Prince (1980) tableau.
   static constexpr double kC[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
   static constexpr double kA21 = 1.0 / 5;

@@ -408,12 +408,10 @@ struct CaseLoads {
     fb_load->f_B.setZero();
     fb_load->tau_B.setZero();
     if (m.f_tables) {
-      const Vector3<T> v_B = R_BI * air.v_air_Bo_I;
-      const T v2 = air.v_air_Bo_I.squaredNorm();
-      const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
-      const T q = 0.5 * air.atm.density * v2;
-      const ForebodyAeroLoads<T> aero = CalcForebodyAeroLoads<T>(
-          m.f_params, *m.f_tables, v_B, fb.w_IB_B, q, T(v / air.atm.speed_of_sound), clamp);
+      const ForebodyAeroLoads<T> aero =
+          CalcForebodyAeroLoadsInAir<T>(m.f_params, *m.f_tables, R_BI, air.v_air_Bo_I,
+                                        fb.w_IB_B, air.atm.density, air.atm.speed_of_sound,
+                                        clamp);
       fb_load->f_B = aero.f_Bo_B;
       fb_load->tau_B = aero.t_Bo_B;
     }

@@ -147,6 +147,18 @@ Vector3<T> CalcAngularAcceleration(const RigidBodyModel& model, const Vector3<T>
   return model.I_Bcm_B_inverse() * rhs;
 }
 
+/// Euler's equation in principal axes by division, ω̇ = (τ − ω × (J ∘ ω)) ./ J, with the
+/// principal moments J [kg m²]: the form of the 1974 pair's plain decelerator
+/// (TetheredSystem) and of a multibody node with principal_axes_division, which must agree
+/// bit for bit (CalcAngularAcceleration's product with the inverse rounds differently).
+template <typename T>
+Vector3<T> CalcPrincipalAngularAcceleration(const Eigen::Vector3d& J, const Vector3<T>& w_IB_B,
+                                            const Vector3<T>& tau_Bcm_B) {
+  const Vector3<T> h = J.cwiseProduct(w_IB_B).template cast<T>();
+  const Vector3<T> rhs = tau_Bcm_B - w_IB_B.cross(h);
+  return rhs.cwiseQuotient(J.template cast<T>());
+}
+
 /// Kinematic quantities of one body unpacked from its 13-state (computed once per call).
 template <typename T>
 struct RigidBodyKinematics {

@@ -508,9 +508,8 @@ class TetheredSystem {
     if constexpr (AddedMass::kIsZero) {
       out.template segment<3>(o + RIdx::kVx) = (P.R_IP * total.f_B) / d.mass;
       const Eigen::Vector3d J(d.axial_inertia, d.transverse_inertia, d.transverse_inertia);
-      const Vector3<T> h = J.cwiseProduct(w).template cast<T>();
-      const Vector3<T> rhs = total.tau_Bcm_B - w.cross(h);
-      out.template segment<3>(o + RIdx::kWx) = rhs.cwiseQuotient(J.template cast<T>());
+      out.template segment<3>(o + RIdx::kWx) =
+          CalcPrincipalAngularAcceleration(J, w, total.tau_Bcm_B);
     } else {
       ApparentMass<T> a;
       if constexpr (HasEnvironmentApparentMass<AddedMass, T, Env>::value) {

@@ -1,0 +1,11 @@
+# drogue_multibody: a tree of rigid bodies and point masses joined by tension-only links
+# (issue 14): the model types, its validation, riser expansion and the equations of motion.
+add_library(drogue_multibody
+  model_validation.cc
+  multibody_system.cc
+  riser.cc
+)
+add_library(drogue::multibody ALIAS drogue_multibody)
+set_target_properties(drogue_multibody PROPERTIES EXPORT_NAME multibody)
+target_link_libraries(drogue_multibody PUBLIC drogue::models drogue::quaternion drogue::numerics)
+target_compile_options(drogue_multibody PRIVATE ${DROGUE_WARNINGS})
