@@ -185,5 +185,36 @@ TEST(SweepCommand, RejectedOverrideExits2) {
   EXPECT_NE(err.find("sweep.set: forebody.WT = -5: must be positive"), std::string::npos) << err;
 }
 
+TEST(SweepCommand, SequenceCaseBase) {
+  // data/sweeps' sequence spec (24 samples of a 12-s sequence, about a second on 2 threads).
+  const std::string spec = std::string(DROGUE_DATA_DIR) + "/sweeps/sequence_release_dispersion.toml";
+  const fs::path out = Temp("sequence_out");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(Sweep({spec, "-o", out.string(), "--threads", "2", "-q"}), 0);
+  ::testing::internal::GetCapturedStdout();
+  const std::string csv = ReadText(out / "samples.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);  // header + 24 samples
+  EXPECT_EQ(csv.find("index,status,events.drogue_release.value,"), 0u);
+  EXPECT_NE(csv.find(",sequence.peak_tension.main_riser,"), std::string::npos) << "a riser is one metric";
+  EXPECT_FALSE(fs::exists(out / "envelopes.csv"));
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
+  EXPECT_EQ(j.at("model").get<std::string>(), "sequence");
+  EXPECT_EQ(j.at("failed").get<int>(), 0);
+  EXPECT_EQ(j.at("metrics").at("sequence.t_event.drogue_release").at("count").get<int>(), 24);
+  EXPECT_EQ(j.at("metrics").at("sequence.peak_tension.drogue_riser").at("unit").get<std::string>(), "N");
+  // The release time drives its own event time exactly: ρ = 1.
+  EXPECT_EQ(j.at("rank_correlations").at("sequence.t_event.drogue_release").at("events.drogue_release.value").get<double>(), 1.0);
+
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--model", "legacy"}, {"--keep", "2"}, {"--sensitivities"}}) {
+    std::vector<std::string> args = {spec, "-o", Temp("sequence_refused").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(Sweep(args), 2) << extra[0];
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("is a sequence case"), std::string::npos) << err;
+  }
+}
+
 }  // namespace
 }  // namespace drogue::tools

@@ -1,0 +1,231 @@
+// Tests core/sweep/sequence_sweep.h and sequence_metrics.h: a time-triggered release's event
+// time equals the swept trigger value and an event that never fires gives no time; the peak
+// tension metric is the largest row tension of its link; results (and every output byte)
+// are the same on 1 and 2 threads; a rejected value and a run that fails are recorded and
+// the other samples complete.
+#include "core/sweep/sequence_sweep.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "core/io/sweep_spec.h"
+#include "core/io/toml_sequence.h"
+
+namespace drogue::core::sweep {
+namespace {
+
+namespace mb = multibody;
+
+// A vehicle and a canopy on a line, falling through the 1962 atmosphere for 2 s: the line is released at a
+// time the sweep disperses; an event below the ground (never reached) would add a second
+// link. A few milliseconds per run.
+const char* kCase = R"(
+title = "SEQUENCE SWEEP TEST"
+units = "metric"
+[environment]
+gravity = "constant"
+g = 9.80665
+[sequence]
+t_end = 2.0
+output_interval = 0.05
+[[bodies]]
+name = "vehicle"
+kind = "point"
+mass = 100.0
+[bodies.initial]
+position = [0.0, 0.0, 1000.0]
+velocity = [50.0, 0.0, -20.0]
+[[bodies]]
+name = "canopy"
+kind = "point"
+mass = 2.0
+drag_area = 5.0
+[bodies.initial]
+position = [-9.0, 0.0, 1000.0]
+velocity = [50.0, 0.0, -20.0]
+[[links]]
+name = "line"
+a = { body = "vehicle" }
+b = { body = "canopy" }
+rest_length = 10.0
+stiffness = 2000.0
+damping = 20.0
+[[events]]
+name = "release"
+trigger = { time = 1.0 }
+[[events.actions]]
+type = "release_link"
+link = "line"
+[[events]]
+name = "late"
+trigger = { altitude = -100.0, body = "vehicle" }
+[[events.actions]]
+type = "add_link"
+link = { name = "spare", a = { body = "vehicle" }, b = { body = "canopy" }, rest_length = 10.0, stiffness = 2000.0 }
+)";
+
+const io::SequenceCaseFile& Base() {
+  static const io::SequenceCaseFile file = io::ParseSequenceCase(kCase, "", "sweep_test.toml");
+  return file;
+}
+
+io::SweepSpec Spec(const std::string& body) {
+  return io::ParseSweepSpec("[sweep]\nbase = \"unused.toml\"\n" + body, "", "spec.toml");
+}
+
+std::size_t MetricIndex(const PreparedSequenceSweep& p, const std::string& name) {
+  const std::vector<SequenceMetricInfo>& m = p.metrics.metrics();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m[i].name == name) return i;
+  }
+  ADD_FAILURE() << "no metric " << name;
+  return 0;
+}
+
+TEST(SequenceSweep, MetricNamesFollowTheBase) {
+  const PreparedSequenceSweep p = PrepareSequenceSweep(
+      Spec("method = \"full-factorial\"\n[[sweep.parameters]]\nkey = \"events.release.value\"\nvalues = [1.0]\n"),
+      Base());
+  std::vector<std::string> names;
+  for (const SequenceMetricInfo& m : p.metrics.metrics()) names.push_back(m.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"peak_tension.line", "t_peak_tension.line", "peak_tension.spare",
+                                             "t_peak_tension.spare", "t_event.release", "t_event.late",
+                                             "t_end", "Z_end"}));
+  EXPECT_EQ(p.metrics.LinkMetric("heavy/seg3"), -1);
+  EXPECT_EQ(p.metrics.altitude_node(), "vehicle");
+}
+
+TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheRowsLargest) {
+  const std::vector<double> times = {0.5, 0.8, 1.1, 1.35};
+  const PreparedSequenceSweep p = PrepareSequenceSweep(
+      Spec("method = \"full-factorial\"\n[[sweep.parameters]]\nkey = \"events.release.value\"\n"
+           "values = [0.5, 0.8, 1.1, 1.35]\n"),
+      Base());
+  const std::vector<SequenceSampleResult> results = RunSequenceSweep(p, {});
+  ASSERT_EQ(results.size(), times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    ASSERT_TRUE(results[i].ok) << results[i].error;
+    const SequenceMetricValues& v = *results[i].metrics;
+    // A time trigger is a scheduled stop: located at the value itself, exactly.
+    EXPECT_EQ(v[MetricIndex(p, "t_event.release")], times[i]);
+    EXPECT_TRUE(std::isnan(v[MetricIndex(p, "t_event.late")]));
+    EXPECT_TRUE(std::isnan(v[MetricIndex(p, "peak_tension.spare")])) << "never added";
+    EXPECT_EQ(v[MetricIndex(p, "t_end")], 2.0);
+    // The peak and its time are those of the rows, recomputed here from a run of the same
+    // sample's case: first row of the largest tension of link "line".
+    double peak = -1, at = -1, z = 0;
+    mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
+      const mb::Model& m = row.system->model();
+      for (std::size_t k = 0; k < m.links.size(); ++k) {
+        if (m.links[k].name == "line" && row.links[k].tension_N > peak) {
+          peak = row.links[k].tension_N;
+          at = row.t_s;
+        }
+      }
+      z = (*row.x)[row.system->layout().offset(0) + 2];
+    });
+    EXPECT_GT(peak, 0.0);
+    EXPECT_EQ(v[MetricIndex(p, "peak_tension.line")], peak);
+    EXPECT_EQ(v[MetricIndex(p, "t_peak_tension.line")], at);
+    EXPECT_LE(at, times[i]) << "no tension after the release";
+    EXPECT_EQ(v[MetricIndex(p, "Z_end")], z);
+  }
+}
+
+// 12 Monte Carlo samples over the release time, the line's stiffness and the canopy's
+// drag area, one sample forced to fail (below).
+const char* kMonteCarlo = R"(
+samples = 12
+seed = 7
+[[sweep.parameters]]
+key = "events.release.value"
+distribution = "uniform"
+min = 0.5
+max = 1.5
+[[sweep.parameters]]
+key = "links.line.stiffness"
+distribution = "lognormal"
+median = 2000.0
+sigma = 0.2
+[[sweep.parameters]]
+key = "bodies.canopy.drag_area"
+distribution = "normal"
+mean = 5.0
+sigma = 0.5
+)";
+
+TEST(SequenceSweep, SameBytesOnOneAndTwoThreads) {
+  const io::SweepSpec spec = Spec(kMonteCarlo);
+  const PreparedSequenceSweep p = PrepareSequenceSweep(spec, Base());
+  SequenceSweepOptions one, two;
+  two.threads = 2;
+  const std::vector<SequenceSampleResult> a = RunSequenceSweep(p, one);
+  const std::vector<SequenceSampleResult> b = RunSequenceSweep(p, two);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(a[i].ok && b[i].ok) << a[i].error << b[i].error;
+    ASSERT_EQ(a[i].metrics->size(), b[i].metrics->size());
+    EXPECT_EQ(std::memcmp(a[i].metrics->data(), b[i].metrics->data(), sizeof(double) * a[i].metrics->size()), 0)
+        << "sample " << i;
+  }
+  const SweepTexts ta = RenderSequenceSweepOutputs(spec, p, a);
+  const SweepTexts tb = RenderSequenceSweepOutputs(spec, p, b);
+  EXPECT_EQ(ta.samples_csv, tb.samples_csv);
+  EXPECT_EQ(ta.summary_json, tb.summary_json);
+  EXPECT_EQ(ta.summary_txt, tb.summary_txt);
+  EXPECT_EQ(ta.samples_csv.find("index,status,events.release.value,links.line.stiffness,"
+                                "bodies.canopy.drag_area,sequence.peak_tension.line,"),
+            0u);
+  EXPECT_NE(ta.summary_txt.find("model:        sequence"), std::string::npos);
+}
+
+TEST(SequenceSweep, FailingSamplesAreRecordedAndTheRestRun) {
+  // One at a time: sample 0 the base, then the canopy's mass at 1 and −1 (refused by the
+  // overlay), then the line at 1e9 N/m (a run the step limit stops part-way).
+  const io::SweepSpec spec = Spec(
+      "method = \"one-at-a-time\"\n"
+      "[[sweep.parameters]]\nkey = \"bodies.canopy.mass\"\nvalues = [1.0, -1.0]\n"
+      "[[sweep.parameters]]\nkey = \"links.line.stiffness\"\nvalues = [1e9]\n");
+  const PreparedSequenceSweep p = PrepareSequenceSweep(spec, Base());
+  SequenceSweepOptions options;
+  options.threads = 2;
+  // A limit the base runs well within (a few hundred steps) and the 1e9 N/m line
+  // (ω = √(k/m) ≈ 2·10⁴ rad/s on the 2 kg canopy) does not.
+  options.run.limits.max_steps = 20000;
+  const std::vector<SequenceSampleResult> r = RunSequenceSweep(p, options);
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_TRUE(r[0].ok) << r[0].error;
+  EXPECT_TRUE(r[1].ok) << r[1].error;
+  EXPECT_FALSE(r[2].ok);
+  EXPECT_EQ(r[2].error, "rejected: bodies.canopy.mass = -1: must be positive");
+  EXPECT_FALSE(r[2].metrics);
+  EXPECT_FALSE(r[3].ok);
+  EXPECT_EQ(r[3].error.rfind("sequence: ", 0), 0u) << r[3].error;
+  const SweepTexts t = RenderSequenceSweepOutputs(spec, p, r);
+  EXPECT_NE(t.summary_txt.find("samples:      4 (2 failed)"), std::string::npos) << t.summary_txt;
+  EXPECT_NE(t.summary_txt.find("  sample 2: rejected: bodies.canopy.mass = -1"), std::string::npos);
+  EXPECT_NE(t.samples_csv.find("\n2,failed,-1,"), std::string::npos);
+}
+
+TEST(SequenceSweep, SetAndParameterErrorsNameTheSpecEntry) {
+  const auto error = [](const std::string& body) {
+    try {
+      PrepareSequenceSweep(Spec(body), Base());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("samples = 2\nseed = 1\n[[sweep.parameters]]\nkey = \"links.main.stiffness\"\n"
+                  "distribution = \"uniform\"\nmin = 1\nmax = 2\n"),
+            "spec.toml: sweep.parameters[1].key: links.main.stiffness: the base case has no link \"main\"");
+  EXPECT_EQ(error("samples = 2\nseed = 1\n[sweep.set]\n\"forebody.WT\" = 3\n[[sweep.parameters]]\n"
+                  "key = \"events.release.value\"\ndistribution = \"uniform\"\nmin = 1\nmax = 2\n")
+                .rfind("spec.toml: sweep.set: forebody.WT: not a key of a sequence case", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace drogue::core::sweep
