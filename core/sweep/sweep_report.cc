@@ -70,6 +70,15 @@ double InputValue(const SweepOutcome& o, std::int64_t i, std::size_t p) {
   return std::isnan(v) ? o.prepared->targets[p].BaseValue(o.prepared->base) : v;
 }
 
+/// The width of summary.txt's metric column: 34, or the longest name (a sequence case's
+/// "sequence.t_peak_tension.<link>").
+int NameWidth(const SweepTable& t) {
+  constexpr std::size_t kMinWidth = 34;
+  std::size_t w = kMinWidth;
+  for (const MetricColumn& c : t.columns) w = std::max(w, c.name.size());
+  return static_cast<int>(w);
+}
+
 std::size_t Failures(const SweepTable& t) {
   std::size_t n = 0;
   for (const bool ok : t.ok) n += ok ? 0 : 1;
@@ -101,8 +110,9 @@ void WriteRankCorrelationText(std::ostream& out, const SweepTable& o) {
   out << "\nSpearman rank correlation of each metric with each input (ties at their average "
          "rank):\n";
   for (std::size_t p = 0; p < params.size(); ++p) out << "  [" << p + 1 << "] " << params[p].key << "\n";
-  char cell[64];
-  std::snprintf(cell, sizeof cell, "%-34s", "metric");
+  const int width = NameWidth(o);
+  char cell[256];
+  std::snprintf(cell, sizeof cell, "%-*s", width, "metric");
   out << cell;
   for (std::size_t p = 0; p < params.size(); ++p) {
     std::snprintf(cell, sizeof cell, " %7s", ("[" + std::to_string(p + 1) + "]").c_str());
@@ -110,7 +120,7 @@ void WriteRankCorrelationText(std::ostream& out, const SweepTable& o) {
   }
   out << "  inputs by |rho|\n";
   for (const MetricCorrelations& m : RankCorrelations(o)) {
-    std::snprintf(cell, sizeof cell, "%-34s", m.metric.c_str());
+    std::snprintf(cell, sizeof cell, "%-*s", width, m.metric.c_str());
     out << cell;
     for (double r : m.rho) {
       if (std::isnan(r)) {
@@ -359,19 +369,20 @@ void WriteSummaryTextHead(std::ostream& out, const SweepTable& t, const SweepHea
   out << "\nparameters:  ";
   for (const io::SweepParameter& p : t.spec->parameters) out << ' ' << p.key;
   out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics)\n\n";
+  const int width = NameWidth(t);
   char line[512];
-  std::snprintf(line, sizeof line, "%-34s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
-                "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
+  std::snprintf(line, sizeof line, "%-*s %-8s %6s %12s %12s %12s %12s %12s %12s %12s %12s %12s\n",
+                width, "metric", "unit", "n", "mean", "sigma", "min", "P1", "P50", "P95", "P99",
                 "P99.865", "max");
   out << line;
   for (const MetricStatistics& m : SummarizeMetrics(t)) {
     const MetricSummary& s = m.summary;
     if (s.count == 0) {
-      std::snprintf(line, sizeof line, "%-34s %-8s %6zu\n", m.name.c_str(), m.unit.c_str(), s.count);
+      std::snprintf(line, sizeof line, "%-*s %-8s %6zu\n", width, m.name.c_str(), m.unit.c_str(), s.count);
     } else {
       std::snprintf(line, sizeof line,
-                    "%-34s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
-                    m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
+                    "%-*s %-8s %6zu %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n",
+                    width, m.name.c_str(), m.unit.c_str(), s.count, s.mean, s.sigma, s.min,
                     s.percentiles[0], s.percentiles[1], s.percentiles[2], s.percentiles[3],
                     s.percentiles[4], s.max);
     }
