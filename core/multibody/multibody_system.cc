@@ -34,23 +34,36 @@ void MultibodySystem::Project(Eigen::VectorXd* x) const {
   }
 }
 
-LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
-  static_cast<void>(t);  // no law reads t yet; kept for laws that will (as TetheredSystem's)
+multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(const Eigen::VectorXd& x,
+                                                                    int link) const {
   if (link < 0 || link >= static_cast<int>(model_.links.size())) {
-    throw InputError("CalcLink: link index " + std::to_string(link) + " out of range [0, " +
+    throw InputError("link index " + std::to_string(link) + " out of range [0, " +
                      std::to_string(model_.links.size()) + ")");
   }
   const Link& l = model_.links[static_cast<std::size_t>(link)];
   std::vector<NodeKinematics<double>> nodes(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
   nodes[static_cast<std::size_t>(l.b.node)] = UnpackNode<double>(model_, layout_, l.b.node, x);
-  const multibody_internal::LinkGeometry<double> g = CalcLinkGeometry(l, nodes);
+  return CalcLinkGeometry(l, nodes);
+}
+
+LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
+  static_cast<void>(t);  // no law reads t yet; kept for laws that will (as TetheredSystem's)
+  const multibody_internal::LinkGeometry<double> g = CalcLinkAt(x, link);
   LinkState s;
   s.length_m = std::sqrt(g.length_squared);
   s.length_rate_m_s = g.length_rate;
   s.tension_N = g.tension;
   s.slack = g.slack;
   return s;
+}
+
+double MultibodySystem::CalcLinkStretchFunction(double t, const Eigen::VectorXd& x,
+                                                int link) const {
+  static_cast<void>(t);
+  const double l2 = CalcLinkAt(x, link).length_squared;  // checks the index
+  const double rest = model_.links[static_cast<std::size_t>(link)].law.rest_length_m;
+  return l2 - rest * rest;
 }
 
 double MultibodySystem::CalcDynamicPressure(double t, const Eigen::VectorXd& x,

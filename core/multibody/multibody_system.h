@@ -102,6 +102,10 @@ class MultibodySystem {
 
   /// Link `link`'s length, rate and tension at (t, x).
   LinkState CalcLink(double t, const Eigen::VectorXd& x, int link) const;
+  /// [m²] L² − L0² of link `link` at (t, x): the event function of line stretch (rises
+  /// through 0 when the link's length reaches its rest length; as TetheredSystem's
+  /// CalcTetherStretchFunction, with L² as computed for the slack test).
+  double CalcLinkStretchFunction(double t, const Eigen::VectorXd& x, int link) const;
   /// [Pa] ½ρ|u|² of node `node` (u air-relative, at its c.g.).
   double CalcDynamicPressure(double t, const Eigen::VectorXd& x, int node) const;
 
@@ -131,6 +135,8 @@ class MultibodySystem {
       const Link& link, const std::vector<NodeKinematics<T>>& nodes) const;
   // The unit chord between the far ends of a cross-flow node's two tangent links (false when
   // they coincide).
+  // Link `link`'s geometry at x (its two nodes unpacked; t is unused by every law yet).
+  multibody_internal::LinkGeometry<double> CalcLinkAt(const Eigen::VectorXd& x, int link) const;
   template <typename T>
   bool CalcChord(int node, const std::vector<NodeKinematics<T>>& nodes, Vector3<T>* e_I) const;
 
