@@ -128,19 +128,6 @@ class Runner {
     Emit(SequenceRow::Kind::kEvent, t, x_, event.name);
   }
 
-  // The times in (t, t_seg) where a drag area ramp of this phase has a kink.
-  std::vector<double> RampKinks(double t, double t_seg) const {
-    std::vector<double> kinks;
-    for (const Node& n : phase_.model.nodes) {
-      if (n.aero.kind != NodeAero::Kind::kDragArea) continue;
-      const DragAreaRamp& r = n.aero.drag_area;
-      for (double k : {r.start_s, r.start_s + r.fill_s}) {
-        if (k > t && k < t_seg) kinks.push_back(k);
-      }
-    }
-    return kinks;
-  }
-
   void RunPhases() {
     t_ = c_.t0_s;
     StartPhase(InitialPhase(c_));
@@ -149,16 +136,25 @@ class Runner {
     long next_row = 1;
     const long last_row = static_cast<long>(interval_count_);
     const double max_steps = std::min(o_.limits.max_steps, kMaxWorkLimit);
+    const double slack = kGridSlack * c_.output_interval_s;
     for (;;) {
       for (int due = DueEvent(t_); due >= 0; due = DueEvent(t_)) Fire(due, t_);
       if (t_ >= t_final_) break;
       const double t_next_event = NextScheduled(t_);
       const double t_seg = std::min(t_final_, t_next_event);
-      // A grid time at an event time is written as the event's two rows.
+      // A grid time at a scheduled event's time (within the grid slack: 3 × 0.1 is not 0.3)
+      // is written as the event's two rows.
       std::vector<double> row_times;
-      while (next_row <= last_row && (RowTime(next_row) < t_seg ||
-                                      (RowTime(next_row) == t_seg && t_seg < t_next_event))) {
-        row_times.push_back(RowTime(next_row++));
+      while (next_row <= last_row) {
+        const double t_row = RowTime(next_row);
+        if (t_seg == t_next_event && std::abs(t_row - t_seg) <= slack) {
+          ++next_row;
+        } else if (t_row < t_seg || (t_row == t_seg && t_seg < t_next_event)) {
+          row_times.push_back(t_row);
+          ++next_row;
+        } else {
+          break;
+        }
       }
       DormandPrinceOptions dpo;
       dpo.rtol = o_.rtol;
@@ -191,7 +187,7 @@ class Runner {
         stepper.AddEvent(std::move(floor));
         event_of.push_back(-1);
       }
-      stepper.SetStopTimes(RampKinks(t_, t_seg), {});
+      stepper.SetStopTimes(DragAreaKinks(phase_.model, t_, t_seg), {});
       IntegrationStats st;
       try {
         st = stepper.Integrate(t_, &x_, t_seg, row_times, [&](double t_row, const State& xs) {

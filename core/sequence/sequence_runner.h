@@ -11,8 +11,8 @@
 ///   - at each event, two rows at the located time: kBeforeEvent, the state with the old
 ///     phase's model (the loads just before the event: the tension of a link at its release),
 ///     then kEvent, the same state with the new phase's model (the loads just after). Both
-///     carry the event's name. A grid time that coincides with an event time is written only
-///     as these two rows;
+///     carry the event's name. A grid time that is a scheduled event's time (kTime, kAfterEvent;
+///     within kGridSlack·interval, as 3 × 0.1 is 0.3) is written only as these two rows;
 ///   - kEnd: the last row, at t_end when it is not a grid time, or where the floor altitude
 ///     was reached (located like an event).
 /// A run error (a non-finite state, the step limit, a failing derivative, an action that no

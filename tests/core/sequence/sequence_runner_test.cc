@@ -1,0 +1,270 @@
+// The chain of phases: rows on the absolute grid and at each event, a released link leaving
+// the bodies independent, a disreef ramp, a run error keeping its rows, the name list.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/sequence/sequence_runner.h"
+#include "core/sequence/triggers.h"
+#include "tests/core/sequence/sequence_test_models.h"
+
+namespace drogue::core::multibody {
+namespace {
+
+using testing::At;
+using testing::kG;
+
+/// [m] A ballistic position after release against the closed form: DP5(4) is exact on the
+/// quadratic to rounding of ~1e3 m positions (1e-13 m) accumulated over ~10² steps; 1e-9 m
+/// fails at once if the link still pulls (the spring's 10⁴ N/m moves the bodies by metres).
+constexpr double kBallisticTolerance = 1e-9;
+
+/// [s] Grid times t0 + k·0.1 differ from the decimal k/10 by rounding (≤ 1 ulp of 1).
+constexpr double kTimeRounding = 1e-15;
+
+struct Row {
+  SequenceRow::Kind kind;
+  double t;
+  std::string event;
+  std::vector<std::string> nodes, links;
+  std::vector<NodeInitialState> states;
+  std::vector<LinkState> link_states;
+  std::vector<DragAreaRamp> ramps;
+};
+
+std::vector<Row> Collect(const SequenceCase& c, SequenceResult* result,
+                         const SequenceOptions& options = SequenceOptions{}) {
+  std::vector<Row> rows;
+  *result = RunSequence(c, options, [&](const SequenceRow& r) {
+    Row row{r.kind, r.t_s, r.event, {}, {}, r.system->UnpackState(*r.x), r.links, {}};
+    for (const Node& n : r.system->model().nodes) {
+      row.nodes.push_back(n.name);
+      row.ramps.push_back(n.aero.drag_area);
+    }
+    for (const Link& l : r.system->model().links) row.links.push_back(l.name);
+    rows.push_back(std::move(row));
+  });
+  return rows;
+}
+
+// Two point masses 1 m apart on a spring of rest length 0.5 m (stretched: it pulls).
+SequenceCase PairOnSpring() {
+  SequenceCase c;
+  c.initial = testing::EmptyModel();
+  c.initial.nodes = {testing::PointMass("a", 2.0), testing::PointMass("b", 3.0)};
+  c.initial.links = {testing::Spring("spring", 0, 1, 0.5, 1e4)};
+  c.initial_state = {At({0.0, 0.0, 1000.0}, {10.0, 0.0, 0.0}),
+                     At({1.0, 0.0, 1000.0}, {10.0, 2.0, 0.0})};
+  c.t_end_s = 1.0;
+  c.output_interval_s = 0.1;
+  return c;
+}
+
+TEST(SequenceRunner, RowsOnTheGridAndTwoAtEachEvent) {
+  SequenceCase c = PairOnSpring();
+  c.t_end_s = 0.55;  // not a grid time: a last kEnd row there
+  c.events = {testing::TimeEvent("at_grid", 0.3), testing::TimeEvent("between", 0.42)};
+  SequenceResult result;
+  const std::vector<Row> rows = Collect(c, &result);
+  ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
+  std::vector<double> t;
+  std::vector<SequenceRow::Kind> kind;
+  for (const Row& r : rows) {
+    t.push_back(r.t);
+    kind.push_back(r.kind);
+  }
+  using K = SequenceRow::Kind;
+  // The grid time 3 × 0.1 (0.30000000000000004) is the event's time 0.3 within the grid
+  // slack: it is written as the event's two rows only.
+  const std::vector<double> t_expected = {0.0, 0.1, 0.2, 0.3, 0.3, 0.4, 0.42, 0.42, 0.5, 0.55};
+  const std::vector<K> k_expected = {K::kGrid,   K::kGrid,        K::kGrid,  K::kBeforeEvent,
+                                     K::kEvent,  K::kGrid,        K::kBeforeEvent, K::kEvent,
+                                     K::kGrid,   K::kEnd};
+  ASSERT_EQ(t.size(), t_expected.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(t[i], t_expected[i], kTimeRounding) << i;
+    EXPECT_EQ(kind[i], k_expected[i]) << i;
+  }
+  EXPECT_EQ(rows[3].event, "at_grid");
+  EXPECT_EQ(rows[4].event, "at_grid");
+  EXPECT_EQ(rows[5].event, "");
+  // Grid rows are the absolute grid t0 + k·interval, not times counted from an event.
+  EXPECT_EQ(rows[5].t, 4 * 0.1);
+  EXPECT_EQ(result.rows, static_cast<long>(rows.size()));
+  EXPECT_EQ(result.phases, 3);
+}
+
+TEST(SequenceRunner, ReleasedBodiesMoveIndependently) {
+  SequenceCase c = PairOnSpring();
+  Event release = testing::TimeEvent("release", 0.25);
+  Action cut;
+  cut.kind = Action::Kind::kRemoveLink;
+  cut.name = "spring";
+  release.actions = {cut};
+  c.events = {release};
+  SequenceResult result;
+  const std::vector<Row> rows = Collect(c, &result);
+  ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
+  const Row* before = nullptr;
+  const Row* after = nullptr;
+  for (const Row& r : rows) {
+    if (r.kind == SequenceRow::Kind::kBeforeEvent) before = &r;
+    if (r.kind == SequenceRow::Kind::kEvent) after = &r;
+  }
+  ASSERT_TRUE(before && after);
+  ASSERT_EQ(before->links.size(), 1u);
+  EXPECT_GT(before->link_states[0].tension_N, 0.0);  // the load at release
+  EXPECT_TRUE(after->links.empty());
+  // The state is carried across: the same p, v at the event.
+  for (std::size_t n = 0; n < 2; ++n) {
+    EXPECT_EQ(before->states[n].p_IBcm_I, after->states[n].p_IBcm_I);
+    EXPECT_EQ(before->states[n].v_IBcm_I, after->states[n].v_IBcm_I);
+  }
+  const Row& last = rows.back();
+  ASSERT_EQ(last.t, 1.0);
+  const double dt = last.t - after->t;
+  for (std::size_t n = 0; n < 2; ++n) {
+    const Eigen::Vector3d p = after->states[n].p_IBcm_I + after->states[n].v_IBcm_I * dt -
+                              Eigen::Vector3d(0.0, 0.0, 0.5 * kG * dt * dt);
+    EXPECT_NEAR((last.states[n].p_IBcm_I - p).norm(), 0.0, kBallisticTolerance) << n;
+  }
+}
+
+TEST(SequenceRunner, DisreefRampsFromThePresentDragArea) {
+  SequenceCase c = PairOnSpring();
+  c.initial.links.clear();
+  c.initial.nodes[1].aero.kind = NodeAero::Kind::kDragArea;
+  c.initial.nodes[1].aero.drag_area = DragAreaRamp{1.0, 1.0, 0.0, 0.0};
+  Action open;
+  open.kind = Action::Kind::kSetDragArea;
+  open.name = "b";
+  open.drag_area_m2 = 3.0;
+  open.fill_s = 0.4;
+  Event first = testing::TimeEvent("disreef1", 0.5);
+  first.actions = {open};
+  Action full = open;
+  full.drag_area_m2 = 5.0;
+  full.fill_s = 0.0;
+  Event second = testing::TimeEvent("disreef2", 0.7);  // during the first ramp
+  second.actions = {full};
+  c.events = {first, second};
+  SequenceResult result;
+  const std::vector<Row> rows = Collect(c, &result);
+  ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
+  std::vector<DragAreaRamp> after;
+  for (const Row& r : rows) {
+    if (r.kind == SequenceRow::Kind::kEvent) after.push_back(r.ramps[1]);
+  }
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_EQ(after[0].from_m2, 1.0);
+  EXPECT_EQ(after[0].to_m2, 3.0);
+  EXPECT_EQ(after[0].start_s, 0.5);
+  EXPECT_EQ(after[0].fill_s, 0.4);
+  EXPECT_EQ(after[0].At(0.6), 1.5);  // linear: 1 + 2·(0.1/0.4)
+  // From the value reached at 0.7 s: 1 + 2·(0.2/0.4) = 2 m².
+  EXPECT_NEAR(after[1].from_m2, 2.0, 1e-15);
+  EXPECT_EQ(after[1].to_m2, 5.0);
+  EXPECT_EQ(after[1].At(0.7 + 1e-9), 5.0);  // a step
+  // The kinks of a ramp are step ends of the phase that has it.
+  Model m = c.initial;
+  m.nodes[1].aero.drag_area = after[0];
+  EXPECT_EQ(DragAreaKinks(m, 0.5, 2.0), std::vector<double>{0.9});
+  EXPECT_EQ(DragAreaKinks(m, 0.0, 2.0), (std::vector<double>{0.5, 0.9}));
+  EXPECT_TRUE(DragAreaKinks(m, 0.9, 2.0).empty());
+}
+
+TEST(SequenceRunner, DisreefKinkIsAStepEnd) {
+  // A falling canopy whose drag area ramps: with the kink a step end, the result does not
+  // depend on whether a step would have straddled it; compare a run with an output row at
+  // the kink (no effect on the steps) against one whose grid puts none there, at a loose
+  // tolerance: the rows agree to the integration tolerance only when the kink is honoured.
+  SequenceCase c;
+  c.initial = testing::EmptyModel();
+  Node canopy = testing::PointMass("canopy", 5.0);
+  canopy.aero.kind = NodeAero::Kind::kDragArea;
+  canopy.aero.drag_area = DragAreaRamp{0.5, 0.5, 0.0, 0.0};
+  c.initial.nodes = {canopy};
+  c.initial_state = {At({0.0, 0.0, 3000.0}, {0.0, 0.0, -60.0})};
+  Action open;
+  open.kind = Action::Kind::kSetDragArea;
+  open.name = "canopy";
+  open.drag_area_m2 = 10.0;
+  open.fill_s = 0.3;
+  Event e = testing::TimeEvent("open", 0.2);
+  e.actions = {open};
+  c.events = {e};
+  c.t_end_s = 1.0;
+  c.output_interval_s = 0.5;
+  SequenceOptions loose;
+  loose.rtol = 1e-5;
+  loose.atol = 1e-5;
+  SequenceOptions tight;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-12;
+  SequenceResult r_loose, r_tight;
+  const std::vector<Row> a = Collect(c, &r_loose, loose);
+  const std::vector<Row> b = Collect(c, &r_tight, tight);
+  ASSERT_EQ(a.back().t, 1.0);
+  ASSERT_EQ(b.back().t, 1.0);
+  /// [m/s] Loose run's error at rtol 1e-5 when every step is smooth (~1e-5 of 60 m/s); a
+  /// step across the kink at 0.5 s makes an O(h·ΔCdS) error, ~10⁻² m/s at h ~ 0.1 s.
+  constexpr double kLooseVelocityTolerance = 1e-3;
+  EXPECT_NEAR(a.back().states[0].v_IBcm_I.z(), b.back().states[0].v_IBcm_I.z(),
+              kLooseVelocityTolerance);
+}
+
+TEST(SequenceRunner, RunErrorKeepsTheRowsAndEvents) {
+  SequenceCase c = PairOnSpring();
+  c.events = {testing::TimeEvent("early", 0.05)};
+  SequenceOptions o;
+  o.limits.max_steps = 30;
+  long rows = 0;
+  const SequenceResult r = RunSequence(c, o, [&](const SequenceRow&) { ++rows; });
+  EXPECT_EQ(r.end, SequenceEnd::kError);
+  EXPECT_NE(r.error.find("steps"), std::string::npos) << r.error;
+  EXPECT_GT(rows, 3);
+  EXPECT_EQ(r.rows, rows);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].name, "early");
+}
+
+TEST(SequenceRunner, NamesOfTheWholeRun) {
+  SequenceCase c = PairOnSpring();
+  Action add;
+  add.kind = Action::Kind::kAddNode;
+  add.node = testing::PointMass("main", 4.0);
+  add.at_node = "b";
+  Action riser;
+  riser.kind = Action::Kind::kAddRiser;
+  riser.riser.name = "riser";
+  riser.riser.law.form = LinkLaw::Form::kLinear;
+  riser.riser.law.stiffness_N_per_m = 100.0;
+  riser.riser.law.rest_length_m = 3.0;
+  riser.riser.mass_per_length_kg_per_m = 0.1;
+  riser.riser.bead_count = 2;
+  riser.end_a_node = "b";
+  riser.end_b_node = "main";
+  Event deploy = testing::TimeEvent("deploy", 0.5);
+  deploy.actions = {add, riser};
+  Action cut;
+  cut.kind = Action::Kind::kRemoveNode;
+  cut.name = "a";
+  Event drop = testing::TimeEvent("drop", 0.6);
+  drop.actions = {cut};
+  c.events = {deploy, drop};
+  const SequenceNames names = ListSequenceNames(c);
+  EXPECT_EQ(names.nodes,
+            (std::vector<std::string>{"a", "b", "main", "riser/bead1", "riser/bead2"}));
+  EXPECT_EQ(names.links, (std::vector<std::string>{"spring", "riser/seg1", "riser/seg2",
+                                                   "riser/seg3"}));
+  SequenceResult result;
+  const std::vector<Row> rows = Collect(c, &result);
+  ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
+  EXPECT_EQ(rows.back().nodes,
+            (std::vector<std::string>{"b", "main", "riser/bead1", "riser/bead2"}));
+  EXPECT_EQ(rows.back().links.size(), 3u);  // the spring left with a
+}
+
+}  // namespace
+}  // namespace drogue::core::multibody
