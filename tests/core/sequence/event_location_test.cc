@@ -22,15 +22,15 @@ using testing::kRho;
 /// and still fails at once for a wrong sign, factor or direction.
 constexpr double kEventTimeTolerance = 1e-9;
 
-struct Run {
+struct RunLog {
   SequenceResult result;
   std::vector<SequenceRow::Kind> kinds;
   std::vector<double> times;
   std::vector<std::string> events;
 };
 
-Run RunCase(const SequenceCase& c) {
-  Run run;
+RunLog RunCase(const SequenceCase& c) {
+  RunLog run;
   run.result = RunSequence(c, SequenceOptions{}, [&](const SequenceRow& row) {
     run.kinds.push_back(row.kind);
     run.times.push_back(row.t_s);
@@ -68,7 +68,7 @@ TEST(EventLocation, AltitudeFallingInVacuum) {
   e.trigger.node = "body";
   e.trigger.value = 120.0;
   c.events.push_back(e);
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   // z(t) = z0 + v0 t − g t²/2 = 120 m, the later root.
   const double t_exact = (30.0 + std::sqrt(30.0 * 30.0 - 2.0 * kG * 20.0)) / kG;
@@ -87,7 +87,7 @@ TEST(EventLocation, AltitudeOfARigidBody) {
   e.trigger.node = "body";
   e.trigger.value = 500.0;
   c.events.push_back(e);
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   EXPECT_NEAR(EventTime(run.result, "low"), std::sqrt(2.0 * 500.0 / kG), kEventTimeTolerance);
 }
@@ -108,7 +108,7 @@ TEST(EventLocation, DynamicPressureTimeAndAfterEvent) {
   after.trigger.event = "q600";
   after.trigger.delay_s = 0.25;
   c.events = {after, testing::TimeEvent("clock", 0.37), q};  // listed out of firing order
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   const double t_q = std::sqrt(2.0 * 600.0 / kRho) / kG;
   EXPECT_NEAR(EventTime(run.result, "q600"), t_q, kEventTimeTolerance);
@@ -130,7 +130,7 @@ TEST(EventLocation, DynamicPressureFalling) {
   q.trigger.value = 600.0;
   q.trigger.direction = -1;
   c.events = {q};
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   const double t_exact = (60.0 - std::sqrt(2.0 * 600.0 / kRho)) / kG;
   EXPECT_NEAR(EventTime(run.result, "slow"), t_exact, kEventTimeTolerance);
@@ -165,7 +165,7 @@ SequenceCase PilotOnSlackLine(int bead_count) {
 }
 
 TEST(EventLocation, LineStretchOfAMasslessLink) {
-  const Run run = RunCase(PilotOnSlackLine(0));
+  const RunLog run = RunCase(PilotOnSlackLine(0));
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   EXPECT_NEAR(EventTime(run.result, "line_stretch"), (4.0 - 0.5) / 7.0, kEventTimeTolerance);
   EXPECT_EQ(run.result.events[0].trigger, "link line reached its rest length");
@@ -174,7 +174,7 @@ TEST(EventLocation, LineStretchOfAMasslessLink) {
 TEST(EventLocation, LineStretchOfARiserIsItsChord) {
   // The beads start on the chord with the interpolated velocity: every segment stays slack
   // and the chord grows as the massless line's does.
-  const Run run = RunCase(PilotOnSlackLine(3));
+  const RunLog run = RunCase(PilotOnSlackLine(3));
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   EXPECT_NEAR(EventTime(run.result, "line_stretch"), (4.0 - 0.5) / 7.0, kEventTimeTolerance);
 }
@@ -182,7 +182,7 @@ TEST(EventLocation, LineStretchOfARiserIsItsChord) {
 TEST(EventLocation, FloorEndsTheRunWithARow) {
   SequenceCase c = Ballistic(100.0, 0.0, 10.0);
   c.floor_altitude_m = 20.0;
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   EXPECT_EQ(run.result.end, SequenceEnd::kFloor);
   const double t_exact = std::sqrt(2.0 * 80.0 / kG);
   EXPECT_NEAR(run.result.t_final_s, t_exact, kEventTimeTolerance);
@@ -203,7 +203,7 @@ TEST(EventLocation, EachEventFiresOnceInTimeOrder) {
   b.name = "second";
   b.trigger.value = 400.0;
   c.events = {b, a};
-  const Run run = RunCase(c);
+  const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.events.size(), 2u);
   EXPECT_EQ(run.result.events[0].name, "first");
   EXPECT_NEAR(run.result.events[0].time_s, std::sqrt(2.0 * 500.0 / kG), kEventTimeTolerance);

@@ -17,7 +17,7 @@ using testing::kG;
 
 /// [m] A ballistic position after release against the closed form: DP5(4) is exact on the
 /// quadratic to rounding of ~1e3 m positions (1e-13 m) accumulated over ~10² steps; 1e-9 m
-/// fails at once if the link still pulls (the spring's 10⁴ N/m moves the bodies by metres).
+/// fails at once if the link still pulls (its ~5 N moves the bodies by decimetres).
 constexpr double kBallisticTolerance = 1e-9;
 
 /// [s] Grid times t0 + k·0.1 differ from the decimal k/10 by rounding (≤ 1 ulp of 1).
@@ -48,12 +48,13 @@ std::vector<Row> Collect(const SequenceCase& c, SequenceResult* result,
   return rows;
 }
 
-// Two point masses 1 m apart on a spring of rest length 0.5 m (stretched: it pulls).
+// Two point masses 1 m apart on a soft spring of rest length 0.5 m (stretched: it pulls,
+// and stays taut for the first ~0.5 s: ω = √(k/μ) ≈ 2.9 rad/s).
 SequenceCase PairOnSpring() {
   SequenceCase c;
   c.initial = testing::EmptyModel();
   c.initial.nodes = {testing::PointMass("a", 2.0), testing::PointMass("b", 3.0)};
-  c.initial.links = {testing::Spring("spring", 0, 1, 0.5, 1e4)};
+  c.initial.links = {testing::Spring("spring", 0, 1, 0.5, 10.0)};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {10.0, 0.0, 0.0}),
                      At({1.0, 0.0, 1000.0}, {10.0, 2.0, 0.0})};
   c.t_end_s = 1.0;
@@ -215,18 +216,40 @@ TEST(SequenceRunner, DisreefKinkIsAStepEnd) {
 }
 
 TEST(SequenceRunner, RunErrorKeepsTheRowsAndEvents) {
-  SequenceCase c = PairOnSpring();
+  // A canopy falls out of its atmosphere table (900–1100 m) at ~1 s: the derivative throws
+  // RunError there, after an event and ten rows.
+  SequenceCase c;
+  c.initial = testing::EmptyModel();
+  c.initial.environment.atmosphere.altitude = {900.0, 1100.0};
+  Node canopy = testing::PointMass("canopy", 5.0);
+  canopy.aero.kind = NodeAero::Kind::kDragArea;
+  canopy.aero.drag_area = DragAreaRamp{0.01, 0.01, 0.0, 0.0};
+  c.initial.nodes = {canopy};
+  c.initial_state = {At({0.0, 0.0, 1000.0}, {0.0, 0.0, -100.0})};
+  c.t_end_s = 3.0;
+  c.output_interval_s = 0.1;
   c.events = {testing::TimeEvent("early", 0.05)};
-  SequenceOptions o;
-  o.limits.max_steps = 30;
   long rows = 0;
-  const SequenceResult r = RunSequence(c, o, [&](const SequenceRow&) { ++rows; });
+  const SequenceResult r = RunSequence(c, SequenceOptions{}, [&](const SequenceRow&) { ++rows; });
   EXPECT_EQ(r.end, SequenceEnd::kError);
-  EXPECT_NE(r.error.find("steps"), std::string::npos) << r.error;
-  EXPECT_GT(rows, 3);
+  EXPECT_NE(r.error.find("atmosphere_table constant test air"), std::string::npos) << r.error;
+  EXPECT_GE(rows, 10);
   EXPECT_EQ(r.rows, rows);
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].name, "early");
+  EXPECT_LT(r.t_final_s, 1.01);
+}
+
+TEST(SequenceRunner, StepLimitIsARunError) {
+  SequenceCase c = PairOnSpring();
+  SequenceOptions o;
+  o.limits.max_steps = 5;
+  long rows = 0;
+  const SequenceResult r = RunSequence(c, o, [&](const SequenceRow&) { ++rows; });
+  EXPECT_EQ(r.end, SequenceEnd::kError);
+  EXPECT_NE(r.error.find("more than 5 steps"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("--max-steps"), std::string::npos) << r.error;
+  EXPECT_GE(rows, 1);
 }
 
 TEST(SequenceRunner, NamesOfTheWholeRun) {
