@@ -1,7 +1,7 @@
 # Installation: public headers (under their repository paths, so "core/models/units.h" is
 # included the same way inside and outside the tree), the libraries, the drogue executable
 # and an exported drogue:: target set with its package config, so that a consumer's
-# find_package(drogue) gives drogue::models, ::output, ::numerics, ::quaternion, ::multibody,
+# find_package(drogue) gives drogue::models, ::output, ::numerics, ::quaternion, ::multibody, ::sequence,
 # ::io, ::legacy_euler, ::compare and ::sweep.
 include(CMakePackageConfigHelpers)
 
@@ -16,7 +16,7 @@ install(DIRECTORY core legacy_euler
 
 install(TARGETS
     drogue_ceres_headers drogue_models drogue_output drogue_numerics drogue_quaternion
-    drogue_multibody drogue_io drogue_legacy_euler drogue_compare drogue_sweep
+    drogue_multibody drogue_sequence drogue_io drogue_legacy_euler drogue_compare drogue_sweep
   EXPORT drogueTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

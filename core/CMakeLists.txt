@@ -7,5 +7,6 @@ add_subdirectory(output)
 add_subdirectory(numerics)
 add_subdirectory(quaternion)
 add_subdirectory(multibody)
+add_subdirectory(sequence)   # the recovery sequence: events over multibody models
 add_subdirectory(io)
 # compare runs both formulations, so it follows legacy_euler (added by the top level).

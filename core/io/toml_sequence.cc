@@ -282,10 +282,9 @@ class Reader {
                     linear ? t.Get("strain") : nullptr);
     }
     if (linear) {
-      // k [N/m] between the ends: F(ε) = k·L0·ε.
-      const double k = Quantity(t, "stiffness", Dimension::kStiffness, 0.0, true);
-      law.strain = {0.0, 1.0};
-      law.load_N = {0.0, k * law.rest_length_m};
+      // k [N/m] between the ends: T = k·(L − L0) + c·L̇.
+      law.form = mb::LinkLaw::Form::kLinear;
+      law.stiffness_N_per_m = Quantity(t, "stiffness", Dimension::kStiffness, 0.0, true);
       return law;
     }
     for (std::string_view key : {"strain", "load"}) {

@@ -118,7 +118,7 @@ int RunCli(CLI::App* (*reg)(CLI::App&, Options&), int (*run)(const Options&), co
   return rc;
 }
 
-int Run(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
+int RunSeq(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
   return RunCli(RegisterRunCommand, RunRunCommand, "run", std::move(args), out, err);
 }
 
@@ -156,7 +156,7 @@ TEST(SequenceRun, FreeFallEventsAtTheirAnalyticTimes) {
   const std::string csv_path = Temp("free_fall_events.csv");
   const std::string report_path = Temp("free_fall_events.txt");
   std::string out, err;
-  ASSERT_EQ(Run({WriteCase(), "-o", csv_path, "--report", report_path}, &out, &err), 0) << err;
+  ASSERT_EQ(RunSeq({WriteCase(), "-o", csv_path, "--report", report_path}, &out, &err), 0) << err;
 
   const Csv csv = ReadCsv(csv_path);
   std::vector<std::string> expected{"t", "event"};
@@ -205,9 +205,18 @@ TEST(SequenceRun, FreeFallEventsAtTheirAnalyticTimes) {
     EXPECT_EQ(seen[name], 1) << name;
     EXPECT_EQ(seen["before:" + name], 1) << name;
   }
-  // Grid rows every 0.5 s to t_end (13, less t = 1 s, which is the "add" event's pair), and
-  // the two rows of each event.
-  EXPECT_EQ(csv.rows.size(), 12u + 2u * event_times.size());
+  // Grid rows every 0.5 s to t_end, but t = 1 s, which is the "add" event's pair; then the
+  // two rows of each event.
+  std::vector<double> grid;
+  for (const auto& row : csv.rows) {
+    if (row[event].empty()) grid.push_back(std::stod(row[t]));
+  }
+  std::vector<double> expected_grid;
+  for (int k = 0; k <= 12; ++k) {
+    if (k != 2) expected_grid.push_back(0.5 * k);
+  }
+  EXPECT_EQ(grid, expected_grid);
+  EXPECT_EQ(csv.rows.size(), expected_grid.size() + 2u * event_times.size());
 
   // The summary lists every event at its time with its trigger.
   for (const auto& [name, time] : event_times) {
@@ -235,10 +244,10 @@ TEST(SequenceRun, FreeFallEventsAtTheirAnalyticTimes) {
 TEST(SequenceRun, ThePairCommandsRefuseASequenceCaseNamingWhy) {
   const std::string path = WriteCase();
   std::string err;
-  EXPECT_EQ(Run({path, "--model", "legacy"}, nullptr, &err), 2);
+  EXPECT_EQ(RunSeq({path, "--model", "legacy"}, nullptr, &err), 2);
   EXPECT_NE(err.find("--model legacy cannot run a sequence case: the legacy formulation is the 1974 "
                      "forebody-decelerator pair"), std::string::npos) << err;
-  EXPECT_EQ(Run({path, "--dt1", "0.01"}, nullptr, &err), 2);
+  EXPECT_EQ(RunSeq({path, "--dt1", "0.01"}, nullptr, &err), 2);
   EXPECT_NE(err.find("--dt1 does not apply"), std::string::npos) << err;
 
   EXPECT_EQ(RunCli(RegisterCompareCommand, RunCompareCommand, "compare", {path, "-o", Temp("cmp")}, nullptr, &err), 2);
@@ -258,7 +267,7 @@ TEST(SequenceRun, ABadSequenceCaseExitsTwoBeforeAnyOutput) {
   const std::string csv = Temp("bad.csv");
   fs::remove(csv);
   std::string err;
-  EXPECT_EQ(Run({path, "-o", csv}, nullptr, &err), 2);
+  EXPECT_EQ(RunSeq({path, "-o", csv}, nullptr, &err), 2);
   EXPECT_NE(err.find("events[1].actions[1].body.mass = 0 must be positive"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(csv));
 }

@@ -165,9 +165,9 @@ TEST(TomlSequence, ReadsEveryItemInSi) {
   EXPECT_EQ(bridle.a.p_BcmQ_B.x(), 5.0);
   EXPECT_EQ(bridle.law.rest_length_m, 20.0);
   EXPECT_EQ(bridle.law.damping_Ns_per_m, 50.0);
-  // The spring k between the ends: load k·L0 at strain 1.
-  ASSERT_EQ(bridle.law.load_N.size(), 2u);
-  EXPECT_EQ(bridle.law.load_N[1] / bridle.law.strain[1], 4000.0 * 20.0);
+  EXPECT_EQ(bridle.law.form, mb::LinkLaw::Form::kLinear);
+  EXPECT_EQ(bridle.law.stiffness_N_per_m, 4000.0);
+  EXPECT_EQ(s.events[0].actions[1].link.law.form, mb::LinkLaw::Form::kTable);
 
   ASSERT_EQ(s.events.size(), 5u);
   const mb::Event& stretch = s.events[0];
@@ -232,6 +232,7 @@ TEST(TomlSequence, EnglishUnitsConvertByTheCaseFactors) {
   EXPECT_EQ(s.initial_state[0].p_IBcm_I.z(), 3000.0 * f(Dimension::kLength));
   EXPECT_EQ(s.initial.gravity.g, 32.174 * f(Dimension::kAcceleration));
   EXPECT_EQ(s.initial.links[0].law.damping_Ns_per_m, 50.0 * f(Dimension::kDamping));
+  EXPECT_EQ(s.initial.links[0].law.stiffness_N_per_m, 4000.0 * f(Dimension::kStiffness));
   EXPECT_EQ(s.floor_altitude_m, 5.0 * f(Dimension::kLength));
   EXPECT_EQ(s.events[2].trigger.value, 1000.0 * f(Dimension::kLength));
   EXPECT_EQ(s.events[3].trigger.value, 500.0 * f(Dimension::kPressure));
