@@ -15,8 +15,10 @@ using units::Dimension;
 
 std::string Quoted(const std::string& name) { return "\"" + name + "\""; }
 
-/// The spring's first-segment slope k [N/m] of `law`: load₁ / (strain₁ · L0).
+/// The spring's stiffness k [N/m] of `law`: a linear law's own, a table's first-segment slope
+/// load₁ / (strain₁ · L0).
 double Stiffness(const mb::LinkLaw& law) {
+  if (law.form == mb::LinkLaw::Form::kLinear) return law.stiffness_N_per_m;
   if (law.strain.size() < 2 || !(law.strain[1] > 0) || !(law.rest_length_m > 0)) return 0;
   return law.load_N[1] / (law.strain[1] * law.rest_length_m);
 }
@@ -224,6 +226,10 @@ void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
     case Field::kStiffness: break;
   }
   mb::LinkLaw& law = LawIn(c);
+  if (law.form == mb::LinkLaw::Form::kLinear) {
+    law.stiffness_N_per_m = si;
+    return;
+  }
   const double k = Stiffness(law);
   if (!(k > 0)) throw InputError(key_ + ": the link's law has no positive first-segment slope to scale");
   const double scale = si / k;

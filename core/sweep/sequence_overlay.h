@@ -10,12 +10,13 @@
 /// - bodies.NAME.mass [mass] > 0: the node's mass;
 /// - bodies.NAME.drag_area [area] ≥ 0: the drag area the body starts with (constant until an
 ///   event's set_drag_area changes it; events.NAME.drag_area disperses those);
-/// - links.NAME.stiffness [force/length] > 0: the spring's first-segment slope
-///   k = load₁ / (strain₁ · L0); the whole load–strain table scales with it, so a table
-///   keeps its shape (a linear law, the case file's `stiffness`, is that k);
-/// - links.NAME.rest_length [length] > 0: L0, keeping the load–strain law (the line's
-///   material), so k changes as 1/L0; applied before a stiffness of the same sample, so the
-///   stiffness drawn is k at the sample's own rest length whatever the spec order;
+/// - links.NAME.stiffness [force/length] > 0: k, a linear law's own (the case file's
+///   `stiffness`), or a load–strain table's first-segment slope k = load₁ / (strain₁ · L0),
+///   the whole table scaled with it so that it keeps its shape;
+/// - links.NAME.rest_length [length] > 0: L0. A linear law keeps its k (T = k·(L − L0), as
+///   the case file says); a table keeps its load–strain law (the line's material), so its k
+///   changes as 1/L0. Rest lengths are applied before the stiffnesses of the same sample, so
+///   a table's drawn stiffness is k at the sample's own rest length whatever the spec order;
 /// - links.NAME.damping [force·time/length] ≥ 0: c;
 /// - risers.NAME.mass_per_length [mass/length] ≥ 0 (beads > 0 need > 0), and the riser's
 ///   stiffness, rest_length, damping as for a link: of the whole riser before the run

@@ -197,19 +197,27 @@ TEST(SequenceOverlay, StiffnessScalesTheWholeTable) {
 TEST(SequenceOverlay, RestLengthAppliesBeforeStiffnessWhateverTheOrder) {
   const mb::SequenceCase& c = Base().sequence;
   const std::vector<SequenceOverlayTarget> stiffness_first =
-      ResolveSequenceTargets({"links.riser.stiffness", "links.riser.rest_length"}, c, Base().units);
+      ResolveSequenceTargets({"links.bridle.stiffness", "links.bridle.rest_length"}, c, Base().units);
   const std::vector<SequenceOverlayTarget> length_first =
-      ResolveSequenceTargets({"links.riser.rest_length", "links.riser.stiffness"}, c, Base().units);
-  const mb::LinkLaw a = ActionOf(ApplySequenceTargets(c, stiffness_first, {400.0, 40.0}), "deploy", 1).link.law;
-  const mb::LinkLaw b = ActionOf(ApplySequenceTargets(c, length_first, {40.0, 400.0}), "deploy", 1).link.law;
+      ResolveSequenceTargets({"links.bridle.rest_length", "links.bridle.stiffness"}, c, Base().units);
+  const mb::LinkLaw a = ApplySequenceTargets(c, stiffness_first, {400.0, 40.0}).initial.links[0].law;
+  const mb::LinkLaw b = ApplySequenceTargets(c, length_first, {40.0, 400.0}).initial.links[0].law;
   EXPECT_EQ(a.load_N, b.load_N);
   EXPECT_EQ(a.rest_length_m, b.rest_length_m);
   // k = load₁ / (strain₁ L0) is the stiffness drawn at the sample's own rest length.
   const double k = a.load_N[1] / (a.strain[1] * a.rest_length_m);
   EXPECT_NEAR(k, 400 * kLbf / kFt, 400 * kLbf / kFt * kRelRoundTrip);
   // NaN leaves the base's value.
-  const mb::LinkLaw kept = ActionOf(ApplySequenceTargets(c, length_first, {std::nan(""), 400.0}), "deploy", 1).link.law;
-  EXPECT_EQ(kept.rest_length_m, ActionOf(c, "deploy", 1).link.law.rest_length_m);
+  const mb::LinkLaw kept = ApplySequenceTargets(c, length_first, {std::nan(""), 400.0}).initial.links[0].law;
+  EXPECT_EQ(kept.rest_length_m, c.initial.links[0].law.rest_length_m);
+}
+
+TEST(SequenceOverlay, LinearLawKeepsItsStiffnessOverRestLength) {
+  const mb::LinkLaw law = ActionOf(Applied("links.riser.rest_length", 40.0), "deploy", 1).link.law;
+  ASSERT_EQ(law.form, mb::LinkLaw::Form::kLinear);
+  EXPECT_EQ(law.stiffness_N_per_m, ActionOf(Base().sequence, "deploy", 1).link.law.stiffness_N_per_m);
+  EXPECT_NEAR(ActionOf(Applied("links.riser.stiffness", 400.0), "deploy", 1).link.law.stiffness_N_per_m,
+              400 * kLbf / kFt, 400 * kLbf / kFt * kRelRoundTrip);
 }
 
 TEST(SequenceOverlay, RefusesWhatTheBaseLacks) {
@@ -243,6 +251,9 @@ TEST(SequenceOverlay, RefusesValuesFailingTheirCheck) {
   EXPECT_EQ(error("links.riser.damping", -1.0), "links.riser.damping = -1: must not be negative");
   EXPECT_EQ(error("events.qbar.value", -5.0), "events.qbar.value = -5: must be positive");
   EXPECT_NE(error("links.riser.stiffness", 1e11).find("is beyond"), std::string::npos);
+  // A table scaled past the cap: its last load 500 lbf × 1e10 / 100 = 5e10 lbf.
+  EXPECT_NE(error("links.bridle.stiffness", 1e10).find("makes a load"), std::string::npos)
+      << error("links.bridle.stiffness", 1e10);
   EXPECT_EQ(error("events.deploy.value", -50.0), "");  // an altitude may be below the datum
 }
 
