@@ -12,6 +12,8 @@
 #include "core/io/read_case.h"
 #include "core/models/error.h"
 #include "core/io/sweep_spec.h"
+#include "core/io/toml_sequence.h"
+#include "core/sweep/sequence_sweep.h"
 #include "core/sweep/sweep_setup.h"
 
 namespace drogue::core::sweep {
@@ -156,7 +158,13 @@ TEST(SweepRunner, EveryExampleSpecPreparesAndItsFirstSampleRuns) {
        std::filesystem::directory_iterator(std::string(DROGUE_DATA_DIR) + "/sweeps")) {
     if (entry.path().extension() != ".toml") continue;
     ++specs;
-    const PreparedSweep p = PrepareSweep(io::ReadSweepSpec(entry.path().string()));
+    const io::SweepSpec spec = io::ReadSweepSpec(entry.path().string());
+    if (io::IsSequenceCaseFile(spec.base_case_path)) {  // a sequence sweep: its own runner
+      const SequenceSampleResult r = RunSequenceSample(PrepareSequenceSweep(spec), 0, {});
+      EXPECT_TRUE(r.ok) << entry.path() << ": " << r.error;
+      continue;
+    }
+    const PreparedSweep p = PrepareSweep(spec);
     const SampleResult r = RunSample(p.base, p.targets, p.design, 0, SweepRunOptions{});
     EXPECT_TRUE(r.ok) << entry.path() << ": " << r.error;
     ASSERT_TRUE(r.quaternion) << entry.path();
