@@ -19,3 +19,18 @@ add_executable(tethered_pair_convergence tethered_pair_convergence.cc)
 target_link_libraries(tethered_pair_convergence PRIVATE drogue::quaternion drogue::io)
 target_compile_definitions(tethered_pair_convergence PRIVATE DROGUE_DATA_DIR="${DROGUE_DATA_DIR}")
 target_compile_options(tethered_pair_convergence PRIVATE ${DROGUE_WARNINGS})
+# The riser benchmark: DP5(4) always; SUNDIALS CVODE/ARKODE beside it when SUNDIALS is found
+# (Debian libsundials-dev, scripts/install-deps.sh). Only this benchmark uses SUNDIALS.
+find_package(SUNDIALS 6 CONFIG QUIET)
+add_executable(riser_benchmark riser_benchmark.cc)
+target_link_libraries(riser_benchmark PRIVATE benchmark::benchmark drogue::multibody)
+target_compile_options(riser_benchmark PRIVATE ${DROGUE_WARNINGS})
+if(SUNDIALS_FOUND)
+  target_link_libraries(riser_benchmark PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+    SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+    SUNDIALS::sunlinsoldense_shared)
+  target_compile_definitions(riser_benchmark PRIVATE DROGUE_HAVE_SUNDIALS)
+  message(STATUS "riser_benchmark: with SUNDIALS ${SUNDIALS_VERSION} (CVODE, ARKODE)")
+else()
+  message(STATUS "riser_benchmark: SUNDIALS not found, DP5(4) only")
+endif()
