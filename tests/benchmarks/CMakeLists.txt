@@ -19,6 +19,9 @@ add_executable(tethered_pair_convergence tethered_pair_convergence.cc)
 target_link_libraries(tethered_pair_convergence PRIVATE drogue::quaternion drogue::io)
 target_compile_definitions(tethered_pair_convergence PRIVATE DROGUE_DATA_DIR="${DROGUE_DATA_DIR}")
 target_compile_options(tethered_pair_convergence PRIVATE ${DROGUE_WARNINGS})
+add_executable(riser_wave_convergence riser_wave_convergence.cc)
+target_link_libraries(riser_wave_convergence PRIVATE drogue::multibody)
+target_compile_options(riser_wave_convergence PRIVATE ${DROGUE_WARNINGS})
 # The riser benchmark: DP5(4) always; SUNDIALS CVODE/ARKODE beside it when SUNDIALS is found
 # (Debian libsundials-dev, scripts/install-deps.sh). Only this benchmark uses SUNDIALS.
 find_package(SUNDIALS 6 CONFIG QUIET)
