@@ -48,6 +48,7 @@ struct RunResult {
   long rhs_evaluations = 0;
   long steps = 0;
   long rejected = 0;
+  long jacobians = 0;  ///< implicit methods: difference-quotient Jacobians formed
 };
 
 RunResult RunDp5(const Prepared& p, double tol) {
@@ -95,6 +96,7 @@ void SetCounters(benchmark::State& state, const Prepared& p, const RunResult& r)
   state.counters["steps"] = static_cast<double>(r.steps);
   state.counters["rejected"] = static_cast<double>(r.rejected);
   state.counters["final_error_m"] = FinalError(p, r.x);
+  if (r.jacobians > 0) state.counters["jacobians"] = static_cast<double>(r.jacobians);
 }
 
 /// DP5(4) at rtol = atol = kTolerance, the same for the massless and the beaded riser.
@@ -167,12 +169,26 @@ RunResult FromSundials(const SundialsStats& s, State x) {
   r.rhs_evaluations = s.rhs_evaluations;
   r.steps = s.steps;
   r.rejected = s.error_test_failures;
+  r.jacobians = s.jacobian_evaluations;
   return r;
 }
 
 RunResult RunCvode(const Prepared& p, double tol) {
   State x = p.c.x0;
   const SundialsStats s = IntegrateCvodeBdf(*p.system, kDuration, tol, tol, &x);
+  return FromSundials(s, std::move(x));
+}
+
+const BandOrdering& Band(const Prepared& p) {
+  static std::map<const Prepared*, BandOrdering> cache;
+  const auto found = cache.find(&p);
+  if (found != cache.end()) return found->second;
+  return cache[&p] = MakeBandOrdering(*p.system);
+}
+
+RunResult RunCvodeBand(const Prepared& p, double tol) {
+  State x = p.c.x0;
+  const SundialsStats s = IntegrateCvodeBdf(*p.system, kDuration, tol, tol, &x, &Band(p));
   return FromSundials(s, std::move(x));
 }
 
@@ -191,6 +207,15 @@ RunResult RunArkImex(const Prepared& p, double tol) {
 
 void BM_CvodeBdfForAccuracy(benchmark::State& state) { MeasureForAccuracy(state, RunCvode); }
 BENCHMARK(BM_CvodeBdfForAccuracy)
+    ->ArgsProduct({{0, 20}, {1, 2}, {3, 5}})
+    ->Unit(benchmark::kMillisecond);
+
+/// As BM_CvodeBdfForAccuracy with the band solver on the chain-ordered state.
+void BM_CvodeBdfBandForAccuracy(benchmark::State& state) {
+  MeasureForAccuracy(state, RunCvodeBand);
+  state.counters["half_bandwidth"] = Band(Case(state)).half_bandwidth;
+}
+BENCHMARK(BM_CvodeBdfBandForAccuracy)
     ->ArgsProduct({{0, 20}, {1, 2}, {3, 5}})
     ->Unit(benchmark::kMillisecond);
 

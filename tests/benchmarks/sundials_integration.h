@@ -2,22 +2,29 @@
 /// @file
 /// SUNDIALS 6 integrators around a multibody::MultibodySystem, for the riser speed benchmark
 /// only (issue 14, item 4): CVODE BDF with a dense linear solver and its difference-quotient
-/// Jacobian, and ARKODE ARKStep IMEX with the links implicit (f_I = f − f_E, f_E the model of
+/// Jacobian (or, BandOrdering, a band solver on the state reordered so that every link joins
+/// nearby states: its band difference quotients cost 2·half-bandwidth + 1 evaluations
+/// instead of one per state), and ARKODE ARKStep IMEX with the links implicit (f_I = f − f_E, f_E the model of
 /// ExplicitPartModel: gravity, aerodynamics and the rigid
 /// bodies' kinematics and gyroscopic terms, which cancel in the difference) and a dense
 /// linear solver with its difference-quotient Jacobian of f_I. Neither renormalizes the
 /// quaternions (DP5(4) does after each step); their drift over the benchmark's second is
 /// part of the accuracy measured.
 
+#include <algorithm>
+#include <queue>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <arkode/arkode_arkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "core/multibody/multibody_system.h"
@@ -34,6 +41,63 @@ struct SundialsStats {
   long nonlinear_iterations = 0;
 };
 
+/// A reordering of the state that makes a chain's Jacobian banded: the nodes in
+/// breadth-first order along the links from node 0 (for a pair on a beaded riser: the
+/// booster, the beads from end a, the chute), each node's states kept together.
+struct BandOrdering {
+  std::vector<int> permutation;  ///< state i of the solver is state permutation[i] of x
+  int half_bandwidth = 0;        ///< over every link's two nodes and within each node
+};
+
+/// The ordering of `system`'s model (nodes not reached from node 0 follow in index order).
+inline BandOrdering MakeBandOrdering(const multibody::MultibodySystem& system) {
+  const multibody::Model& model = system.model();
+  const multibody::StateLayout& layout = system.layout();
+  const int nodes = static_cast<int>(model.nodes.size());
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(nodes));
+  for (const multibody::Link& l : model.links) {
+    neighbours[static_cast<std::size_t>(l.a.node)].push_back(l.b.node);
+    neighbours[static_cast<std::size_t>(l.b.node)].push_back(l.a.node);
+  }
+  std::vector<int> order;
+  std::vector<bool> seen(static_cast<std::size_t>(nodes), false);
+  for (int start = 0; start < nodes; ++start) {
+    if (seen[static_cast<std::size_t>(start)]) continue;
+    std::queue<int> q;
+    q.push(start);
+    seen[static_cast<std::size_t>(start)] = true;
+    while (!q.empty()) {
+      const int n = q.front();
+      q.pop();
+      order.push_back(n);
+      for (int m : neighbours[static_cast<std::size_t>(n)]) {
+        if (!seen[static_cast<std::size_t>(m)]) {
+          seen[static_cast<std::size_t>(m)] = true;
+          q.push(m);
+        }
+      }
+    }
+  }
+  const auto size_of = [&](int n) {
+    return (n + 1 < nodes ? layout.offset(n + 1) : layout.size()) - layout.offset(n);
+  };
+  BandOrdering b;
+  std::vector<int> first(static_cast<std::size_t>(nodes));  // node → its first solver index
+  for (int n : order) {
+    first[static_cast<std::size_t>(n)] = static_cast<int>(b.permutation.size());
+    for (int k = 0; k < size_of(n); ++k) b.permutation.push_back(layout.offset(n) + k);
+    b.half_bandwidth = std::max(b.half_bandwidth, size_of(n) - 1);
+  }
+  for (const multibody::Link& l : model.links) {
+    const int lo = std::min(first[static_cast<std::size_t>(l.a.node)],
+                            first[static_cast<std::size_t>(l.b.node)]);
+    const int hi = std::max(first[static_cast<std::size_t>(l.a.node)] + size_of(l.a.node),
+                            first[static_cast<std::size_t>(l.b.node)] + size_of(l.b.node));
+    b.half_bandwidth = std::max(b.half_bandwidth, hi - 1 - lo);
+  }
+  return b;
+}
+
 namespace sundials_internal {
 
 inline void Check(int flag, const char* what) {
@@ -41,14 +105,26 @@ inline void Check(int flag, const char* what) {
 }
 
 /// Evaluates system at (t, y) into ydot through Eigen copies (the system takes VectorXd).
+/// With a permutation p (non-empty): solver state i is x(p[i]).
 struct Rhs {
   const multibody::MultibodySystem* system;
+  const std::vector<int>* permutation = nullptr;
   mutable Eigen::VectorXd x, xdot;
   void operator()(double t, N_Vector y, N_Vector ydot) const {
     const auto n = static_cast<Eigen::Index>(NV_LENGTH_S(y));
-    x = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(y), n);
+    const double* yd = NV_DATA_S(y);
+    double* yo = NV_DATA_S(ydot);
+    if (permutation == nullptr) {
+      x = Eigen::Map<const Eigen::VectorXd>(yd, n);
+      system->CalcDerivative(t, x, &xdot);
+      Eigen::Map<Eigen::VectorXd>(yo, n) = xdot;
+      return;
+    }
+    const std::vector<int>& p = *permutation;
+    x.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) x(p[static_cast<std::size_t>(i)]) = yd[i];
     system->CalcDerivative(t, x, &xdot);
-    Eigen::Map<Eigen::VectorXd>(NV_DATA_S(ydot), n) = xdot;
+    for (Eigen::Index i = 0; i < n; ++i) yo[i] = xdot(p[static_cast<std::size_t>(i)]);
   }
 };
 
@@ -92,13 +168,22 @@ struct Workspace {
   SUNLinearSolver solver = nullptr;
   void* memory = nullptr;
   bool arkode = false;
-  explicit Workspace(const Eigen::VectorXd& x0) {
+  /// Dense without `band`; else banded, y0 permuted.
+  Workspace(const Eigen::VectorXd& x0, const BandOrdering* band) {
     Check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
     const auto n = static_cast<sunindextype>(x0.size());
     y = N_VNew_Serial(n, context);
-    Eigen::Map<Eigen::VectorXd>(NV_DATA_S(y), x0.size()) = x0;
-    A = SUNDenseMatrix(n, n, context);
-    solver = SUNLinSol_Dense(y, A, context);
+    double* yd = NV_DATA_S(y);
+    if (band == nullptr) {
+      Eigen::Map<Eigen::VectorXd>(yd, x0.size()) = x0;
+      A = SUNDenseMatrix(n, n, context);
+      solver = SUNLinSol_Dense(y, A, context);
+      return;
+    }
+    for (sunindextype i = 0; i < n; ++i) yd[i] = x0(band->permutation[static_cast<std::size_t>(i)]);
+    const auto w = static_cast<sunindextype>(band->half_bandwidth);
+    A = SUNBandMatrix(n, w, w, context);
+    solver = SUNLinSol_Band(y, A, context);
   }
   ~Workspace() {
     if (memory != nullptr) {
@@ -113,8 +198,14 @@ struct Workspace {
     N_VDestroy(y);
     SUNContext_Free(&context);
   }
-  Eigen::VectorXd State() const {
-    return Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(y), static_cast<Eigen::Index>(NV_LENGTH_S(y)));
+  /// The solver's state in the system's order.
+  Eigen::VectorXd State(const BandOrdering* band) const {
+    const auto n = static_cast<Eigen::Index>(NV_LENGTH_S(y));
+    const Eigen::Map<const Eigen::VectorXd> yv(NV_DATA_S(y), n);
+    if (band == nullptr) return yv;
+    Eigen::VectorXd x(n);
+    for (Eigen::Index i = 0; i < n; ++i) x(band->permutation[static_cast<std::size_t>(i)]) = yv(i);
+    return x;
   }
 };
 
@@ -133,13 +224,16 @@ inline multibody::Model ExplicitPartModel(multibody::Model model) {
   return model;
 }
 
-/// CVODE BDF (orders 1–5, Newton, dense LU, difference-quotient Jacobian) from (0, *x) to
-/// t_end at scalar tolerances rtol, atol; *x is the final state.
+/// CVODE BDF (orders 1–5, Newton, difference-quotient Jacobian; dense LU, or band LU on the
+/// state reordered by `band` when given) from (0, *x) to t_end at scalar tolerances rtol,
+/// atol; *x is the final state.
 inline SundialsStats IntegrateCvodeBdf(const multibody::MultibodySystem& system, double t_end,
-                                       double rtol, double atol, Eigen::VectorXd* x) {
+                                       double rtol, double atol, Eigen::VectorXd* x,
+                                       const BandOrdering* band = nullptr) {
   namespace si = sundials_internal;
-  si::UserData data{si::Rhs{&system, {}, {}}, si::Rhs{nullptr, {}, {}}, {}, 0};
-  si::Workspace w(*x);
+  const std::vector<int>* p = band == nullptr ? nullptr : &band->permutation;
+  si::UserData data{si::Rhs{&system, p, {}, {}}, si::Rhs{nullptr, nullptr, {}, {}}, {}, 0};
+  si::Workspace w(*x, band);
   w.memory = CVodeCreate(CV_BDF, w.context);
   if (w.memory == nullptr) throw std::runtime_error("CVodeCreate failed");
   si::Check(CVodeInit(w.memory, si::FullRhs, 0.0, w.y), "CVodeInit");
@@ -150,7 +244,7 @@ inline SundialsStats IntegrateCvodeBdf(const multibody::MultibodySystem& system,
   si::Check(CVodeSetStopTime(w.memory, t_end), "CVodeSetStopTime");
   double t = 0.0;
   si::Check(CVode(w.memory, t_end, w.y, &t, CV_NORMAL), "CVode");
-  *x = w.State();
+  *x = w.State(band);
   SundialsStats s;
   long v = 0;
   CVodeGetNumSteps(w.memory, &v);
@@ -175,8 +269,9 @@ inline SundialsStats IntegrateArkImex(const multibody::MultibodySystem& system,
                                       double t_end, double rtol, double atol,
                                       Eigen::VectorXd* x) {
   namespace si = sundials_internal;
-  si::UserData data{si::Rhs{&system, {}, {}}, si::Rhs{&explicit_part, {}, {}}, {}, 0};
-  si::Workspace w(*x);
+  si::UserData data{si::Rhs{&system, nullptr, {}, {}}, si::Rhs{&explicit_part, nullptr, {}, {}},
+                    {}, 0};
+  si::Workspace w(*x, nullptr);
   w.arkode = true;
   w.memory = ARKStepCreate(si::ExplicitRhs, si::ImplicitRhs, 0.0, w.y, w.context);
   if (w.memory == nullptr) throw std::runtime_error("ARKStepCreate failed");
@@ -187,7 +282,7 @@ inline SundialsStats IntegrateArkImex(const multibody::MultibodySystem& system,
   si::Check(ARKStepSetStopTime(w.memory, t_end), "ARKStepSetStopTime");
   double t = 0.0;
   si::Check(ARKStepEvolve(w.memory, t_end, w.y, &t, ARK_NORMAL), "ARKStepEvolve");
-  *x = w.State();
+  *x = w.State(nullptr);
   SundialsStats s;
   long v = 0;
   ARKStepGetNumSteps(w.memory, &v);
