@@ -211,6 +211,58 @@ struct Workspace {
 
 constexpr long kMaxSteps = 10'000'000;
 
+/// The functions of one SUNDIALS integrator (CVODE or ARKStep) that a run sets and reads:
+/// their signatures agree, so one set-up and one read-out serve both.
+struct SolverApi {
+  using Counter = int (*)(void*, long*);
+  int (*tolerances)(void*, double, double);
+  int (*user_data)(void*, void*);
+  int (*linear_solver)(void*, SUNLinearSolver, SUNMatrix);
+  int (*max_steps)(void*, long);
+  int (*stop_time)(void*, double);
+  Counter steps, jacobians, jacobian_rhs, test_failures, nonlinear_iterations;
+};
+
+inline const SolverApi kCvode{CVodeSStolerances,      CVodeSetUserData,      CVodeSetLinearSolver,
+                              CVodeSetMaxNumSteps,    CVodeSetStopTime,      CVodeGetNumSteps,
+                              CVodeGetNumJacEvals,    CVodeGetNumLinRhsEvals,
+                              CVodeGetNumErrTestFails, CVodeGetNumNonlinSolvIters};
+inline const SolverApi kArkStep{ARKStepSStolerances,      ARKStepSetUserData,
+                                ARKStepSetLinearSolver,   ARKStepSetMaxNumSteps,
+                                ARKStepSetStopTime,       ARKStepGetNumSteps,
+                                ARKStepGetNumJacEvals,    ARKStepGetNumLinRhsEvals,
+                                ARKStepGetNumErrTestFails, ARKStepGetNumNonlinSolvIters};
+
+/// Tolerances, user data, the linear solver, the step limit and the stop time.
+inline void Configure(const SolverApi& api, Workspace* w, UserData* data, double rtol,
+                      double atol, double t_end) {
+  Check(api.tolerances(w->memory, rtol, atol), "setting the tolerances");
+  Check(api.user_data(w->memory, data), "setting the user data");
+  Check(api.linear_solver(w->memory, w->solver, w->A), "setting the linear solver");
+  Check(api.max_steps(w->memory, kMaxSteps), "setting the step limit");
+  Check(api.stop_time(w->memory, t_end), "setting the stop time");
+}
+
+inline long Read(void* memory, SolverApi::Counter get) {
+  long v = 0;
+  Check(get(memory, &v), "reading a counter");
+  return v;
+}
+
+/// The stats of a finished run; `f_per_rhs_call`: f evaluations per call of the function
+/// the difference-quotient Jacobian evaluates (ARKODE's f_I = f − f_E: 2).
+inline SundialsStats ReadStats(const SolverApi& api, void* memory, long f_calls,
+                               long f_per_rhs_call) {
+  SundialsStats s;
+  s.rhs_evaluations = f_calls;
+  s.steps = Read(memory, api.steps);
+  s.jacobian_evaluations = Read(memory, api.jacobians);
+  s.jacobian_rhs_evaluations = f_per_rhs_call * Read(memory, api.jacobian_rhs);
+  s.error_test_failures = Read(memory, api.test_failures);
+  s.nonlinear_iterations = Read(memory, api.nonlinear_iterations);
+  return s;
+}
+
 }  // namespace sundials_internal
 
 /// The explicit part of the IMEX split: `model` with every link's spring and damper zeroed
@@ -237,28 +289,11 @@ inline SundialsStats IntegrateCvodeBdf(const multibody::MultibodySystem& system,
   w.memory = CVodeCreate(CV_BDF, w.context);
   if (w.memory == nullptr) throw std::runtime_error("CVodeCreate failed");
   si::Check(CVodeInit(w.memory, si::FullRhs, 0.0, w.y), "CVodeInit");
-  si::Check(CVodeSStolerances(w.memory, rtol, atol), "CVodeSStolerances");
-  si::Check(CVodeSetUserData(w.memory, &data), "CVodeSetUserData");
-  si::Check(CVodeSetLinearSolver(w.memory, w.solver, w.A), "CVodeSetLinearSolver");
-  si::Check(CVodeSetMaxNumSteps(w.memory, si::kMaxSteps), "CVodeSetMaxNumSteps");
-  si::Check(CVodeSetStopTime(w.memory, t_end), "CVodeSetStopTime");
+  si::Configure(si::kCvode, &w, &data, rtol, atol, t_end);
   double t = 0.0;
   si::Check(CVode(w.memory, t_end, w.y, &t, CV_NORMAL), "CVode");
   *x = w.State(band);
-  SundialsStats s;
-  long v = 0;
-  CVodeGetNumSteps(w.memory, &v);
-  s.steps = v;
-  CVodeGetNumJacEvals(w.memory, &v);
-  s.jacobian_evaluations = v;
-  CVodeGetNumLinRhsEvals(w.memory, &v);
-  s.jacobian_rhs_evaluations = v;
-  CVodeGetNumErrTestFails(w.memory, &v);
-  s.error_test_failures = v;
-  CVodeGetNumNonlinSolvIters(w.memory, &v);
-  s.nonlinear_iterations = v;
-  s.rhs_evaluations = data.calls;
-  return s;
+  return si::ReadStats(si::kCvode, w.memory, data.calls, 1);
 }
 
 /// ARKODE ARKStep IMEX (the default ARK4(3)6L[2]SA pair: ERK for f_E, ESDIRK for the links'
@@ -275,28 +310,11 @@ inline SundialsStats IntegrateArkImex(const multibody::MultibodySystem& system,
   w.arkode = true;
   w.memory = ARKStepCreate(si::ExplicitRhs, si::ImplicitRhs, 0.0, w.y, w.context);
   if (w.memory == nullptr) throw std::runtime_error("ARKStepCreate failed");
-  si::Check(ARKStepSStolerances(w.memory, rtol, atol), "ARKStepSStolerances");
-  si::Check(ARKStepSetUserData(w.memory, &data), "ARKStepSetUserData");
-  si::Check(ARKStepSetLinearSolver(w.memory, w.solver, w.A), "ARKStepSetLinearSolver");
-  si::Check(ARKStepSetMaxNumSteps(w.memory, si::kMaxSteps), "ARKStepSetMaxNumSteps");
-  si::Check(ARKStepSetStopTime(w.memory, t_end), "ARKStepSetStopTime");
+  si::Configure(si::kArkStep, &w, &data, rtol, atol, t_end);
   double t = 0.0;
   si::Check(ARKStepEvolve(w.memory, t_end, w.y, &t, ARK_NORMAL), "ARKStepEvolve");
   *x = w.State(nullptr);
-  SundialsStats s;
-  long v = 0;
-  ARKStepGetNumSteps(w.memory, &v);
-  s.steps = v;
-  ARKStepGetNumJacEvals(w.memory, &v);
-  s.jacobian_evaluations = v;
-  ARKStepGetNumLinRhsEvals(w.memory, &v);
-  s.jacobian_rhs_evaluations = 2 * v;
-  ARKStepGetNumErrTestFails(w.memory, &v);
-  s.error_test_failures = v;
-  ARKStepGetNumNonlinSolvIters(w.memory, &v);
-  s.nonlinear_iterations = v;
-  s.rhs_evaluations = data.calls;
-  return s;
+  return si::ReadStats(si::kArkStep, w.memory, data.calls, 2);
 }
 
 }  // namespace drogue::core::bench
