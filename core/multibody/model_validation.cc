@@ -150,7 +150,10 @@ void ValidateLinkLaw(const LinkLaw& law, const std::string& where) {
 }
 
 void ValidateModel(const Model& model) {
-  ValidateGravity(model.gravity, "gravity");
+  // g = 0 (no gravity: free flight, the conservation checks) is a model, not an input typo.
+  const bool no_gravity =
+      model.gravity.law == GravityData::Law::kConstant && model.gravity.g == 0.0;
+  if (!no_gravity) ValidateGravity(model.gravity, "gravity");
   std::set<std::string> names;
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
     const std::string& name = model.nodes[i].name;

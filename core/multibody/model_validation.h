@@ -7,7 +7,8 @@
 
 namespace drogue::core::multibody {
 
-/// Throws InputError unless: names are unique among nodes and among links (and not empty);
+/// Throws InputError unless: the gravity law is valid (ValidateGravity; a constant g = 0 is
+/// accepted: no gravity); names are unique among nodes and among links (and not empty);
 /// masses > 0; a rigid body's inertia is symmetric positive definite (diagonal when
 /// principal_axes_division); a point mass has no forebody tables; drag areas and cross-flow
 /// areas ≥ 0, fill times ≥ 0, cross-flow tangent links in range; link ends in range and not
