@@ -189,5 +189,57 @@ TEST(MultibodySystem, JetDerivativeMatchesTheDoubleOne) {
   }
 }
 
+/// Drag of a point-mass canopy and cross-flow drag of a bead, against their hand formulas:
+/// ½ρ|u|² CdS along −u (u air-relative), and ½ρ (Cd d ℓ)|u_n|² against the normal velocity.
+TEST(NodeAero, DragAreaAndCrossflowByHand) {
+  Model m;
+  Node canopy;
+  canopy.name = "canopy";
+  canopy.kind = Node::Kind::kPointMass;
+  canopy.mass_kg = 10.0;
+  canopy.aero.kind = NodeAero::Kind::kDragArea;
+  canopy.aero.drag_area = DragAreaRamp{2.0, 6.0, 1.0, 2.0};  // 4 m² at t = 2 s
+  Node end = canopy;
+  end.name = "end";
+  end.aero = NodeAero{};
+  Node bead = end;
+  bead.name = "bead";
+  bead.mass_kg = 0.5;
+  m.nodes = {canopy, end, bead};
+  Link l0{"l0", LinkEnd{1, Eigen::Vector3d::Zero()}, LinkEnd{2, Eigen::Vector3d::Zero()}, Table()};
+  Link l1{"l1", LinkEnd{2, Eigen::Vector3d::Zero()}, LinkEnd{0, Eigen::Vector3d::Zero()}, Table()};
+  l0.law.rest_length_m = l1.law.rest_length_m = 100.0;  // slack: aero alone
+  m.links = {l0, l1};
+  m.nodes[2].aero.kind = NodeAero::Kind::kRiserCrossflow;
+  m.nodes[2].aero.crossflow_area_m2 = 0.03;
+  m.nodes[2].aero.tangent_links[0] = 0;
+  m.nodes[2].aero.tangent_links[1] = 1;
+  m.gravity.law = GravityData::Law::kConstant;
+  m.gravity.g = 9.81;
+  m.environment.wind.model = WindModel::kSteady;
+  m.environment.wind.velocity = {3.0, 0.0, 0.0};
+  const MultibodySystem system(m);
+  std::vector<NodeInitialState> s(3);
+  s[0].p_IBcm_I = Eigen::Vector3d(0.0, 0.0, 1000.0);
+  s[0].v_IBcm_I = Eigen::Vector3d(3.0, 4.0, -12.0);  // air-relative (0, 4, −12)
+  s[1].p_IBcm_I = Eigen::Vector3d(0.0, 0.0, 990.0);
+  s[2].p_IBcm_I = Eigen::Vector3d(0.0, 0.0, 995.0);  // on the vertical chord
+  s[2].v_IBcm_I = Eigen::Vector3d(3.0, -2.0, 7.0);   // air-relative (0, −2, 7): normal (0, −2, 0)
+  const Eigen::VectorXd x = system.PackState(s);
+  Eigen::VectorXd xdot;
+  system(2.0, x, xdot);
+  const double rho0 = m.environment.Atmosphere(1000.0).density;
+  const Eigen::Vector3d u0(0.0, 4.0, -12.0);
+  const Eigen::Vector3d a0 = -0.5 * rho0 * 4.0 * u0.norm() * u0 / 10.0 - Eigen::Vector3d(0, 0, 9.81);
+  const double rho2 = m.environment.Atmosphere(995.0).density;
+  const Eigen::Vector3d un(0.0, -2.0, 0.0);
+  const Eigen::Vector3d a2 = -0.5 * rho2 * 0.03 * un.norm() * un / 0.5 - Eigen::Vector3d(0, 0, 9.81);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(xdot(3 + k), a0(k), kRoundingRelTol * 100.0) << k;
+    EXPECT_NEAR(xdot(system.layout().offset(2) + 3 + k), a2(k), kRoundingRelTol * 100.0) << k;
+  }
+  EXPECT_NEAR(system.CalcDynamicPressure(2.0, x, 0), 0.5 * rho0 * u0.squaredNorm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace drogue::core::multibody
