@@ -530,6 +530,54 @@ double ParseBack(const std::string& s) {
   return v;
 }
 
+/// Every spelling a field may hold of the number printf's "%e" text `scientific` gives
+/// (sign, digits d.ddd, exponent), the shortest of them: with or without a '.', anywhere in
+/// the digits, an exponent after E or as a bare sign ("1234567-20" = 1.234567E-14), or none.
+/// Ties go to the first found: a '.' and an E before the bare forms.
+std::string ShortestSpelling(std::string_view scientific) {
+  const std::size_t e = scientific.find('e');
+  const bool negative = scientific.front() == '-';
+  std::string digits;
+  for (char ch : scientific.substr(0, e)) {
+    if (IsDigit(ch)) digits += ch;
+  }
+  // value = ±digits × 10^scale, digits without trailing zeros (they only lengthen a spelling)
+  long scale = std::atol(scientific.data() + e + 1) - static_cast<long>(digits.size()) + 1;
+  while (digits.size() > 1 && digits.back() == '0') {
+    digits.pop_back();
+    ++scale;
+  }
+  const std::string sign = negative ? "-" : "";
+  const long n = static_cast<long>(digits.size());
+  std::string best;
+  const auto consider = [&best](std::string text) {
+    if (best.empty() || text.size() < best.size()) best = std::move(text);
+  };
+  if (scale >= 0) {  // a whole number: its digits, then zeros, no '.'
+    consider(sign + digits + std::string(static_cast<std::size_t>(scale), '0'));
+  } else if (n + scale > 0) {
+    const std::size_t point = static_cast<std::size_t>(n + scale);
+    consider(sign + digits.substr(0, point) + "." + digits.substr(point));
+  } else {
+    consider(sign + "." + std::string(static_cast<std::size_t>(-(n + scale)), '0') + digits);
+  }
+  // digits[0, k) before a '.' (or all of them with no '.'), then the exponent x
+  for (long k = 0; k <= n; ++k) {
+    for (bool point : {true, false}) {
+      if (!point && k < n) continue;
+      const long x = scale + (n - k);
+      if (x == 0) continue;  // the fixed spellings above
+      const std::string mantissa =
+          sign + digits.substr(0, static_cast<std::size_t>(k)) + (point ? "." : "") +
+          digits.substr(static_cast<std::size_t>(k));
+      const std::string magnitude = std::to_string(x < 0 ? -x : x);
+      consider(mantissa + "E" + (x < 0 ? "-" : "") + magnitude);
+      consider(mantissa + (x < 0 ? "-" : "+") + magnitude);
+    }
+  }
+  return best;
+}
+
 std::string FieldText(double v) {
   std::string s = FormatFortranReal(v);
   return std::string(kFieldWidth - std::min(kFieldWidth, s.size()), ' ') + s;
@@ -793,17 +841,18 @@ std::string FormatFortranReal(double value) {
   const double target = ParseBack(buffer);
   std::string best;
   for (int precision = 1; precision <= kWrittenDigits; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*e", precision - 1, target);
-    const int exponent = std::atoi(std::strchr(buffer, 'e') + 1);
+    char scientific[64];
+    std::snprintf(scientific, sizeof scientific, "%.*e", precision - 1, target);
+    const int exponent = std::atoi(std::strchr(scientific, 'e') + 1);
     // Fixed notation when it fits, else exponent notation.
     const int decimals = std::max(0, precision - 1 - exponent);
     std::snprintf(buffer, sizeof buffer, "%.*f", decimals, target);
     std::string text = Compact(buffer);
-    if (text.size() > kFieldWidth) {
-      std::snprintf(buffer, sizeof buffer, "%.*e", precision - 1, target);
-      text = Compact(buffer);
-    }
-    if (text.size() > kFieldWidth) break;  // more digits will not fit either
+    if (text.size() > kFieldWidth) text = Compact(scientific);
+    // Both are a column too wide for some numbers the reader takes from a field
+    // ("1111111111", "-123456789", "1234567-20"): then the shortest spelling of the digits.
+    if (text.size() > kFieldWidth) text = ShortestSpelling(scientific);
+    if (text.size() > kFieldWidth) continue;  // these digits do not fit; fewer did
     best = text;
     if (ParseBack(text) == target) break;
   }

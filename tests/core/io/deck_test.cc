@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <random>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/toml_case.h"
 #include "core/models/error.h"
 #include "core/models/units.h"
 
@@ -120,6 +122,83 @@ TEST(FortranReal, WritesShortestTextThatFits) {
     // with a negative two-digit exponent ("-1.235E-12"), keeps 4 significant digits.
     constexpr double kTenColumnRel = 5e-4;
     EXPECT_NEAR(back, v, std::abs(v) * kTenColumnRel) << s;
+  }
+}
+
+TEST(FortranReal, WritesTheNumbersThatFillTheFieldExactly) {
+  // The usual spellings need an 11th column here ("1111111111.", "-1.23456789E8",
+  // "1.234567E-14"); the writer used to fall back to fewer digits ("1.11111E9").
+  EXPECT_EQ(FormatFortranReal(1111111111.0), "1111111111");
+  EXPECT_EQ(FormatFortranReal(-123456789.0), "-123456789");
+  EXPECT_EQ(FormatFortranReal(1234567800.0), "1234567800");
+  EXPECT_EQ(FormatFortranReal(1.234567e-14), "1234567-20");
+  EXPECT_EQ(FormatFortranReal(-1.23456e-14), "-123456-19");
+}
+
+/// Every text a 10-column field can hold, by shape: an optional sign, digits, an optional
+/// '.', digits, an optional exponent (E, e, D, d or a bare sign; its own sign; digits).
+/// Each shape is filled with all 9s, all 1s and seeded random digits.
+std::vector<std::string> FieldTexts() {
+  std::vector<std::string> texts;
+  std::mt19937 random(20261215);
+  std::uniform_int_distribution<int> digit(0, 9);
+  const auto digits = [&](int n, int fill) {
+    std::string d;
+    for (int i = 0; i < n; ++i) d += static_cast<char>('0' + (fill >= 0 ? fill : digit(random)));
+    return d;
+  };
+  const std::vector<std::string> signs = {"", "+", "-"};
+  const std::vector<std::string> markers = {"", "E", "e", "D", "d", "E+", "E-", "+", "-"};
+  for (const std::string& sign : signs) {
+    for (int before = 0; before <= 10; ++before) {
+      for (int point = 0; point <= 1; ++point) {
+        for (int after = 0; after <= (point ? 10 : 0); ++after) {
+          if (before + after == 0) continue;
+          for (const std::string& marker : markers) {
+            for (int exp_digits = marker.empty() ? 0 : 1; exp_digits <= (marker.empty() ? 0 : 3);
+                 ++exp_digits) {
+              const std::size_t size = sign.size() + static_cast<std::size_t>(before + point + after) +
+                                       marker.size() + static_cast<std::size_t>(exp_digits);
+              if (size > 10) continue;
+              for (int fill : {9, 1, -1, -1, -1}) {
+                texts.push_back(sign + digits(before, fill) + (point ? "." : "") +
+                                digits(after, fill) + marker + digits(exp_digits, fill));
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  return texts;
+}
+
+TEST(FortranReal, EveryNumberAFieldHoldsIsWrittenBackExactly) {
+  std::size_t accepted = 0;
+  for (const std::string& text : FieldTexts()) {
+    double v = 0;
+    std::string why;
+    if (!ParseFortranReal(text, &v, &why)) continue;  // e.g. "9E999": not finite
+    ++accepted;
+    const std::string written = FormatFortranReal(v);
+    EXPECT_LE(written.size(), 10u) << text << " → " << written;
+    double back = 0;
+    ASSERT_TRUE(ParseFortranReal(written, &back, &why)) << text << " → " << written;
+    EXPECT_TRUE(back == v && std::signbit(back) == std::signbit(v))
+        << text << " → " << written << " → " << back;
+  }
+  EXPECT_GT(accepted, 5000u);  // the shapes above (~9 200 accepted), not a handful
+}
+
+TEST(DeckWriter, FieldsThatFillTenColumnsReadBackTheSame) {
+  // The deck fuzzer's finding (tests/fuzz/corpus/deck/ten_digit_whole_number.deck): a table
+  // value 1111111111 came back as 1.11111E9.
+  const std::vector<std::string> fields = {"1111111111", "-123456789", "1234567-20"};
+  for (const std::string& field : fields) {
+    const std::vector<Case> cases = ParseDeck(WithField(52, 3, field), "wide_field.deck");
+    const std::vector<Case> back = ParseDeck(WriteDeck(cases), "written.deck");
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_EQ(WriteTomlCase(back[0]).toml, WriteTomlCase(cases[0]).toml) << field;
   }
 }
 
