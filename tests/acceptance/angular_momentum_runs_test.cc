@@ -70,8 +70,10 @@ constexpr double kTumbleDuration = 10.0;
 constexpr double kTumbleStep = 1e-3;
 /// Relative drift allowed: the RK4 error above with a factor ~30 margin.
 constexpr double kTumbleDrift = 1e-7;
-/// A wrong gyroscopic sign must turn H_I by more than this (it turns it by O(1)).
-constexpr double kTumbleBroken = 1e-2;
+/// [-] How far the body's x axis must move (a chord of the unit sphere) in a third of the run
+/// for the tumble to be a test: it moves by O(1); a wrong gyroscopic sign turns H_I by O(1)
+/// too, far past kTumbleDrift.
+constexpr double kTumbleAxisMotion = 0.05;
 
 Case TorqueFreeGeneralBody() {
   Case k;
@@ -153,7 +155,7 @@ void ExpectTorqueFree(const std::vector<OutputRow>& rows, const char* formulatio
   // Not trivial: the body axes turned by O(1) relative to H.
   const Eigen::Vector3d x0 = RotationIB(rows.front()).col(0);
   const Eigen::Vector3d x1 = RotationIB(rows[rows.size() / 3]).col(0);
-  EXPECT_GT((x1 - x0).norm(), 0.05) << formulation;
+  EXPECT_GT((x1 - x0).norm(), kTumbleAxisMotion) << formulation;
 }
 
 TEST(AngularMomentumRuns, TorqueFreeGeneralBodyLegacy) {
