@@ -40,6 +40,7 @@ drogue_add_test(decelerator_damping_test core/quaternion/decelerator_damping_tes
 drogue_add_test(sample_run_test acceptance/sample_run_test.cc)
 drogue_add_test(shared_model_threads_test acceptance/shared_model_threads_test.cc Threads::Threads)
 drogue_add_test(deck_test core/io/deck_test.cc)
+drogue_add_test(case_relations_test core/io/case_relations_test.cc)
 drogue_add_test(toml_case_test core/io/toml_case_test.cc)
 drogue_add_test(toml_bodies_test core/io/toml_bodies_test.cc)
 drogue_add_test(toml_environment_test core/io/toml_environment_test.cc)

@@ -2,6 +2,7 @@
 # no public header needs it.
 add_library(drogue_io
   case_fields.cc
+  case_relations.cc
   decimal_format.cc
   deck.cc
   input_file.cc

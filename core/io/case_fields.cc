@@ -70,8 +70,8 @@ std::vector<ScalarField> MakeFields() {
       {"LS", S::kDecelerator, D::kLength, K::kPositive, true, [](Case& c) { return &Dec(c).body.ls; }},
       {"LTO", S::kTether, D::kLength, K::kPositive, true, [](Case& c) { return &Dec(c).tether.lto; }},
       {"DLTO", S::kTether, D::kLength, K::kAny, true, [](Case& c) { return &Dec(c).tether.dlto; }},
-      {"NS", S::kDecelerator, D::kNone, K::kPositive, true, [](Case& c) { return &Dec(c).body.ns; }},
-      {"NT", S::kTether, D::kNone, K::kPositive, true, [](Case& c) { return &Dec(c).tether.nt; }},
+      {"NS", S::kDecelerator, D::kNone, K::kPositiveWhole, true, [](Case& c) { return &Dec(c).body.ns; }},
+      {"NT", S::kTether, D::kNone, K::kPositiveWhole, true, [](Case& c) { return &Dec(c).tether.nt; }},
       {"DP", S::kDecelerator, D::kLength, K::kPositive, true, [](Case& c) { return &Dec(c).body.dp; }},
       {"CCRIT", S::kTether, D::kNone, K::kNonNegative, true, [](Case& c) { return &Dec(c).tether.ccrit; }},
       // item ff (needed with OPAM = 1)
@@ -219,6 +219,9 @@ std::string CheckMessage(double value, Check check) {
     case Check::kAny: return {};
     case Check::kPositive: return value > 0 ? std::string{} : "must be positive";
     case Check::kNonNegative: return value >= 0 ? std::string{} : "must not be negative";
+    case Check::kPositiveWhole:
+      if (!(value > 0)) return "must be positive";
+      return value == std::floor(value) ? std::string{} : "must be a whole number";
   }
   return {};
 }

@@ -40,7 +40,12 @@ std::string_view SectionName(Section section);
 bool SectionPresent(const Case& c, Section section);
 
 /// The sign check a value must pass, in boundary units (the factors are positive).
-enum class Check { kAny, kPositive, kNonNegative };
+enum class Check {
+  kAny,
+  kPositive,
+  kNonNegative,
+  kPositiveWhole,  ///< a count (NS, NT): positive and a whole number
+};
 
 /// One scalar quantity of a Case.
 struct ScalarField {

@@ -12,6 +12,7 @@
 
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
+#include "core/io/case_relations.h"
 #include "core/io/input_file.h"
 
 namespace drogue::core::io {
@@ -23,8 +24,8 @@ constexpr std::size_t kCardColumns = 80;
 constexpr std::size_t kMaxAxisEntries = 8;  // PPHIE, AAM, AALPDE, AALPPE, AAMP … (8 slots)
 constexpr std::size_t kDampingAlphaSlots = 8;  // AJALPD is fixed at 8 (nomenclature)
 constexpr std::size_t kInflationNodes = 16;    // TTIP(16), SSP(16)
-/// The listing's LSCLO = SQRT(LS*LS − .10176*DP*DP) (line 2180) needs LS² > 0.10176 DP².
-constexpr double kLsclCoefficient = 0.10176;
+/// A deck's options are 0 and 1.
+constexpr OptionSpelling kDeckOptions{"1", "0"};
 /// Significant digits a written number keeps: enough for any 10-column field, and few enough
 /// that the ~1e-16 relative noise of an SI round trip (× factor ÷ factor) disappears.
 constexpr int kWrittenDigits = 15;
@@ -36,6 +37,9 @@ std::string_view Trim(std::string_view s) {
 }
 
 bool IsDigit(char ch) { return ch >= '0' && ch <= '9'; }
+
+/// A broken relation as a deck message says it: "TTT = 0 must be greater than TO = 0".
+std::string Said(const BrokenRelation& broken) { return broken.field + " " + broken.what; }
 
 std::string Index1(std::string_view name, std::size_t i) {
   return std::string(name) + "(" + std::to_string(i + 1) + ")";
@@ -406,13 +410,6 @@ void ReadTables(Deck& deck, Case& base) {
   std::copy(ept.begin(), ept.end(), dec.tether.ept.begin());
 }
 
-void RequireWhole(const Deck& deck, const CardValues& v, std::string_view item, std::string_view name) {
-  const double x = v.Get(name);
-  if (x != std::floor(x)) {
-    deck.Fail(*v.card, item, v.FieldOf(name), std::string(name) + " = " + FormatNumber(x) + " must be a whole number");
-  }
-}
-
 /// Items y–nn of one case into `c` (boundary units).
 void ReadCaseItems(Deck& deck, Case& c) {
   Case::Decelerator& dec = *c.decelerator;
@@ -423,18 +420,8 @@ void ReadCaseItems(Deck& deck, Case& c) {
   c.print_tables = aa.Option("OPPRIN");
   c.plot = aa.Option("OPPLOT");
   c.forebody.general = aa.Option("OPOS");
-  if (!c.forebody.general) {
-    const std::pair<std::string_view, double> offsets[] = {
-        {"XBAR", c.forebody.p_BoBcm_B[0]}, {"YBAR", c.forebody.p_BoBcm_B[1]},
-        {"ZBAR", c.forebody.p_BoBcm_B[2]}, {"IXYB", c.forebody.ixyb},
-        {"IXZB", c.forebody.ixzb},         {"IYZB", c.forebody.iyzb}};
-    for (const auto& [name, value] : offsets) {
-      if (value != 0.0) {
-        deck.Fail(*aa.card, "aa", aa.FieldOf("OPOS"),
-                  "OPOS = 0 but " + std::string(name) + " = " + FormatNumber(value) +
-                      "; the simplified equations (OPOS = 0) need zero c.g. offsets and products of inertia");
-      }
-    }
+  if (const auto broken = CheckSimplifiedForebody(c.forebody, kDeckOptions)) {
+    deck.Fail(*aa.card, "aa", aa.FieldOf(broken->field), Said(*broken));
   }
   ReadScalars(deck, "bb", {"PSIE", "THEE", "PHIE", "OMXBE", "OMYBE", "OMZBE"}, c);
   const CardValues cc = ReadScalars(deck, "cc", {"A", "B", "C", "OPAM", "OMETRC"}, c);
@@ -442,24 +429,13 @@ void ReadCaseItems(Deck& deck, Case& c) {
   c.units = cc.Option("OMETRC") ? units::UnitSystem::kMetric : units::UnitSystem::kEnglish;
   ReadScalars(deck, "dd", {"PSIPE", "THEPE", "PSIPDE", "THEPDE", "VP", "GAMPE", "CHIPE"}, c);
   const CardValues ee = ReadScalars(deck, "ee", {"LS", "LTO", "DLTO", "NS", "NT", "DP", "CCRIT"}, c);
-  RequireWhole(deck, ee, "ee", "NS");
-  RequireWhole(deck, ee, "ee", "NT");
-  if (dec.body.ls * dec.body.ls <= kLsclCoefficient * dec.body.dp * dec.body.dp) {
-    deck.Fail(*ee.card, "ee", "LS = " + FormatNumber(dec.body.ls) + " is too short for DP = " +
-                                  FormatNumber(dec.body.dp) + " (the listing's LSCLO = sqrt(LS² − 0.10176 DP²))");
+  if (const auto broken = CheckLineLength(dec.body)) {
+    deck.Fail(*ee.card, "ee", ee.FieldOf(broken->field), Said(*broken));
   }
   const CardValues ff = ReadScalars(
       deck, "ff", {"AMAX1", "AMAX2", "DSX1", "DSX2", "AMAY1", "AMAY2", "DSY1", "DSY2"}, c);
-  if (dec.body.added_mass) {
-    for (std::size_t f = 0; f < ff.names.size(); ++f) {
-      if (!(ff.values[f] > 0)) {
-        deck.Fail(*ff.card, "ff", f, std::string(ff.names[f]) + " = " + FormatNumber(ff.values[f]) +
-                                         " must be positive with OPAM = 1 (log–log added-mass fit)");
-      }
-    }
-    if (dec.body.dsx1 == dec.body.dsx2 || dec.body.dsy1 == dec.body.dsy2) {
-      deck.Fail(*ff.card, "ff", "DSX1/DSX2 and DSY1/DSY2 must differ with OPAM = 1 (log–log added-mass fit)");
-    }
+  if (const auto broken = CheckAddedMassFit(dec.body, kDeckOptions)) {
+    deck.Fail(*ff.card, "ff", ff.FieldOf(broken->field), Said(*broken));
   }
   const CardValues gg = ReadScalars(deck, "gg", {"WTC", "WTL", "OPSP", "OPDT"}, c);
   dec.inflation.automatic = gg.Option("OPSP");
@@ -490,9 +466,8 @@ void ReadCaseItems(Deck& deck, Case& c) {
           ? ReadScalars(deck, "ll", {"GLOAD", "FSULT", "AERATO", "TO", "DTP1", "TTT", "HHH"}, c)
           : ReadScalars(deck, "mm", {"DT1", "TO", "DTP1", "TTT", "HHH"}, c);
   const std::string_view step_item = c.control.automatic_step ? "ll" : "mm";
-  if (!(c.control.ttt > c.control.t0)) {
-    deck.Fail(*step.card, step_item, step.FieldOf("TTT"),
-              "TTT = " + FormatNumber(c.control.ttt) + " must be greater than TO = " + FormatNumber(c.control.t0));
+  if (const auto broken = CheckRunInterval(c.control)) {
+    deck.Fail(*step.card, step_item, step.FieldOf(broken->field), Said(*broken));
   }
   const Card& com = deck.Next("nn");
   std::string_view title = com.text;

@@ -14,6 +14,7 @@
 
 #include "core/models/error.h"
 #include "core/io/case_fields.h"
+#include "core/io/case_relations.h"
 #include "core/io/input_file.h"
 #include "core/io/toml_bodies.h"
 #include "core/io/toml_gravity.h"
@@ -31,9 +32,13 @@ using units::UnitSystem;
 
 constexpr std::size_t kLoadStrainEntries = 8;   // PS, PT, EPL, EPT
 constexpr std::size_t kInflationNodes = 16;     // TTIP(16), SSP(16)
-constexpr double kLsclCoefficient = 0.10176;    // listing LSCLO = SQRT(LS*LS − .10176*DP*DP)
+/// TOML's options are booleans.
+constexpr OptionSpelling kTomlOptions{"true", "false"};
 
-
+/// Fails at the key of `t` that a broken relation points at.
+[[noreturn]] void FailAt(Table& t, const BrokenRelation& broken) {
+  t.Fail(broken.field, broken.what, t.Get(broken.field));
+}
 
 /// Reads a scalar quantity of the field table into `c` (boundary units), with its check.
 enum class Need { kRequired, kOptional, kForbidden };
@@ -192,10 +197,6 @@ void ReadForebodyAero(Table& a, Case& c) {
   a.Finish();
 }
 
-void RequireWhole(Table& t, std::string_view key, double v) {
-  if (v != std::floor(v)) t.Fail(key, "= " + FormatNumber(v) + " must be a whole number", t.Get(key));
-}
-
 void ReadLoadStrain(Table& t, std::string_view load_key, std::array<double, 8>& load,
                     std::string_view strain_key, std::array<double, 8>& strain) {
   for (auto [key, target, is_strain] : {std::tuple{load_key, &load, false}, std::tuple{strain_key, &strain, true}}) {
@@ -246,7 +247,6 @@ void ReadTether(Table& t, Case& c) {
     ReadLoadStrain(t, "PS", tether.ps, "EPL", tether.epl);
     ReadLoadStrain(t, "PT", tether.pt, "EPT", tether.ept);
   }
-  RequireWhole(t, "NT", tether.nt);
   t.Finish();
 }
 
@@ -294,24 +294,13 @@ void ReadDecelerator(Table& d, Table& tether, Table& inflation, Case& c) {
   }
   dec.body.added_mass = d.Bool("OPAM", std::nullopt);
   ReadSectionScalars(d, Section::kDecelerator, c, {});
-  RequireWhole(d, "NS", dec.body.ns);
-  if (dec.body.ls * dec.body.ls <= kLsclCoefficient * dec.body.dp * dec.body.dp) {
-    d.Fail("LS", "= " + FormatNumber(dec.body.ls) + " is too short for DP = " + FormatNumber(dec.body.dp) +
-                     " (the listing's LSCLO = sqrt(LS² − 0.10176 DP²))", d.Get("LS"));
-  }
+  if (const auto broken = CheckLineLength(dec.body)) FailAt(d, *broken);
   if (dec.body.added_mass) {
     for (const char* key : {"AMAX1", "AMAX2", "DSX1", "DSX2", "AMAY1", "AMAY2", "DSY1", "DSY2"}) {
-      const toml::node* node = d.Get(key);
-      if (node == nullptr) d.Fail(key, "is missing (needed with OPAM = true)", nullptr);
-      if (!(*FindScalarField(key)->ref(c) > 0)) {
-        d.Fail(key, "= " + FormatNumber(*FindScalarField(key)->ref(c)) +
-                        " must be positive with OPAM = true (log–log added-mass fit)", node);
-      }
-    }
-    if (dec.body.dsx1 == dec.body.dsx2 || dec.body.dsy1 == dec.body.dsy2) {
-      d.Fail("DSX1", "and DSX2 (DSY1 and DSY2) must differ with OPAM = true", d.Get("DSX1"));
+      if (d.Get(key) == nullptr) d.Fail(key, "is missing (needed with OPAM = true)", nullptr);
     }
   }
+  if (const auto broken = CheckAddedMassFit(dec.body, kTomlOptions)) FailAt(d, *broken);
   Table aero = d.Sub("aero");
   if (aero.present()) {
     const std::vector<double> alpha = Axis(aero, "AALPPE");
@@ -338,9 +327,7 @@ void ReadControl(Table& t, Case& c) {
   }
   ReadScalar(t, "DT1", c, c.control.automatic_step ? Need::kForbidden : Need::kRequired, reason);
   ReadSectionScalars(t, Section::kControl, c, {"GLOAD", "FSULT", "AERATO", "DT1"});
-  if (!(c.control.ttt > c.control.t0)) {
-    t.Fail("TTT", "= " + FormatNumber(c.control.ttt) + " must be greater than TO = " + FormatNumber(c.control.t0), t.Get("TTT"));
-  }
+  if (const auto broken = CheckRunInterval(c.control)) FailAt(t, *broken);
   t.Finish();
 }
 
@@ -382,14 +369,8 @@ Case ParseTable(const toml::table& root, const Context& context) {
     const bool any_offset = std::any_of(std::begin(offsets), std::end(offsets),
                                         [](const auto& o) { return o.second != 0.0; });
     c.forebody.general = forebody.Bool("OPOS", any_offset);
-    if (!c.forebody.general) {
-      for (const auto& [name, value] : offsets) {
-        if (value != 0.0) {
-          forebody.Fail("OPOS", "= false but " + std::string(name) + " = " + FormatNumber(value) +
-                                    "; the simplified equations need zero c.g. offsets and products of inertia",
-                        forebody.Get("OPOS"));
-        }
-      }
+    if (const auto broken = CheckSimplifiedForebody(c.forebody, kTomlOptions)) {
+      FailAt(forebody, *broken);
     }
     Table aero = forebody.Sub("aero");
     if (aero.present()) ReadForebodyAero(aero, c);

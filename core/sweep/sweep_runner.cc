@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "core/compare/comparison.h"
+#include "core/io/case_fields.h"
+#include "core/io/case_relations.h"
 #include "core/models/error.h"
 #include "legacy_euler/simulation.h"
 
@@ -38,6 +40,14 @@ Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
   for (std::size_t p = 0; p < targets.size(); ++p) {
     const double v = design.value(index, p);
     if (!std::isnan(v)) targets[p].Apply(c, v);
+  }
+  // Each value passed its own checks; together they may break a relation that the case
+  // readers check (TTT > TO, LS against DP, …), e.g. a TTT drawn below the base's TO. The
+  // sample is then refused as a case file holding it would be, in the case's units.
+  Case boundary = c;
+  io::ConvertCase(boundary, boundary.units, io::Direction::kFromSi);
+  if (const auto broken = io::FirstBrokenRelation(boundary, {"true", "false"})) {
+    throw InputError(broken->field + " " + broken->what);
   }
   return c;
 }

@@ -63,7 +63,9 @@ inline bool RunsQuaternion(SweepModel m) { return m != SweepModel::kLegacy; }
 inline bool RunsLegacy(SweepModel m) { return m != SweepModel::kQuaternion; }
 
 /// The Case of sample `index`: `base` with every target set to its input (NaN: left at the
-/// base). Throws InputError "KEY = VALUE: …" when a value is rejected.
+/// base). Throws InputError "KEY = VALUE: …" when a value is rejected, and the readers'
+/// message ("TTT = 1 must be greater than TO = 2") when the values together break a relation
+/// between fields (core/io/case_relations.h).
 Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
                 const SampleDesign& design, std::int64_t index);
 

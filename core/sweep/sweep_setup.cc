@@ -26,7 +26,8 @@ PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base) {
   if (!spec.settings.empty()) {
     // Each value passed its own checks; together they may still break a relation the case
     // readers check (TTT > TO, …): the base must stay a case a file could hold. Once per
-    // sweep (~1 ms), so not per sample: a sample's values get the per-value checks only.
+    // sweep (~1 ms), by reading it back: every check of both readers. A sample gets the
+    // per-value checks and the relations of core/io/case_relations.h (SampleCase).
     try {
       io::ParseTomlCase(io::WriteTomlCase(prepared.base).toml, "", "");
     } catch (const InputError& e) {

@@ -5,9 +5,9 @@
 // undefined behaviour under the sanitizers); applying an accepted spec to the base — its
 // [sweep.set] overrides, each parameter's target, a few samples of its design — succeeds or
 // throws InputError, nothing else; the base with [sweep.set] applied is a case the TOML
-// reader accepts (written out, it reads back), and so is each number of an accepted sample
-// (a relation between a sample's values is checked by the runs, not the sweep:
-// docs/reliability.md). The spec has no writer, so there is no spec round trip to check.
+// reader accepts (written out, it reads back), and so is each accepted sample (its numbers
+// one by one and the relations between them, core/io/case_relations.h). The spec has no
+// writer, so there is no spec round trip to check.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -52,23 +52,6 @@ void RequireReadable(const Case& c, const char* what) {
   }
 }
 
-/// A sample's numbers must each be ones a case file may hold (sign checks, the magnitude
-/// cap); a relation between them that the reader refuses is the known gap (see above).
-void RequireNumbersReadable(const Case& c) {
-  try {
-    io::ParseTomlCase(io::WriteTomlCase(c).toml, "", "sample.toml");
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const char* number_check : {"is beyond", "must be positive", "must not be negative",
-                                     "finite"}) {
-      if (what.find(number_check) != std::string::npos) {
-        std::fprintf(stderr, "%s\n", e.what());
-        drogue::fuzz::Require(false, "an accepted sample holds a number no case file may hold");
-      }
-    }
-  }
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -107,10 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
       continue;  // the sweep records the sample as rejected
     }
-    // The per-value checks (sign, magnitude) are what a sample gets: a relation between
-    // values (TTT > TO, increasing time nodes) is checked for the base only
-    // (docs/reliability.md), so here each number of the sample is checked, not the whole.
-    RequireNumbersReadable(c);
+    RequireReadable(c, "an accepted sample is not a case the reader accepts");
   }
   return 0;
 }

@@ -60,6 +60,14 @@ TEST(CaseOverlay, ScaleThatMakesAnEntryBeyondTheCaseMagnitudeIsRefused) {
   EXPECT_NE(ApplyError("scale.forebody.CCA", 1e300).find("is beyond"), std::string::npos);
 }
 
+TEST(CaseOverlay, FractionalLineCountIsRefused) {
+  // NS and NT are counts: both readers refuse 56.5 lines; a sweep drawing NS from a
+  // continuous distribution ran such a case.
+  EXPECT_EQ(ApplyError("decelerator.NS", 56.5), "decelerator.NS = 56.5: must be a whole number");
+  EXPECT_EQ(ApplyError("tether.NT", 2.5), "tether.NT = 2.5: must be a whole number");
+  EXPECT_EQ(ApplyError("decelerator.NS", 56.0), "");
+}
+
 TEST(CaseOverlay, AcceptedValuesMakeReadableCases) {
   Case c = Sample();
   const CaseOverlayTarget load = CaseOverlayTarget::Resolve("scale.tether.load", c);

@@ -275,5 +275,46 @@ TEST(SweepRunner, BaseWithoutTheKeyIsAnError) {
   }
 }
 
+TEST(SweepRunner, SampleThatBreaksARelationIsRejectedAndTheRestComplete) {
+  // TTT drawn around the base's TO = 0: each value passes its own checks (TTT may be any
+  // number), but a TTT at or below TO is a case neither reader accepts. Before, such a
+  // sample ran as it was (one row, reported as a success).
+  std::string text = kSpec;
+  const std::string set = "[sweep.set]\n\"control.TTT\" = 0.4\n";
+  ASSERT_NE(text.find(set), std::string::npos);
+  text.replace(text.find(set), set.size(), "");
+  text += R"(
+[[sweep.parameters]]
+key = "control.TTT"
+distribution = "uniform"
+min = -0.3
+max = 0.3
+)";
+  const PreparedSweep p = Prepare(text);
+  ASSERT_EQ(p.base.control.t0, 0.0);
+  SweepRunOptions options;
+  options.model = SweepModel::kLegacy;
+  options.threads = 2;
+  const std::vector<SampleResult> results = RunSweep(p.base, p.targets, p.design, options);
+  int rejected = 0, ok = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const double ttt = p.design.value(static_cast<std::int64_t>(i), 3);
+    if (ttt <= 0) {
+      ++rejected;
+      EXPECT_FALSE(results[i].ok);
+      EXPECT_EQ(results[i].error.find("rejected: TTT = "), 0u) << results[i].error;
+      EXPECT_NE(results[i].error.find("must be greater than TO = 0"), std::string::npos)
+          << results[i].error;
+      EXPECT_FALSE(results[i].legacy);
+    } else {
+      ++ok;
+      EXPECT_TRUE(results[i].ok) << results[i].error;
+      EXPECT_TRUE(results[i].legacy);
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(ok, 0);
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
