@@ -2,6 +2,7 @@
 # multibody::Model, their triggers located by DP5(4), and the chain of phases.
 add_library(drogue_sequence
   apply_actions.cc
+  drag_area_steps.cc
   phase_state.cc
   sequence_runner.cc
   sequence_validation.cc

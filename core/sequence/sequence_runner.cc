@@ -10,6 +10,7 @@
 #include "core/models/error.h"
 #include "core/numerics/integrators.h"
 #include "core/sequence/apply_actions.h"
+#include "core/sequence/drag_area_steps.h"
 #include "core/sequence/phase_state.h"
 #include "core/sequence/triggers.h"
 
@@ -84,8 +85,10 @@ class Runner {
     last_row_t_ = t;
   }
 
+  // The phase from t_ on (a drag area step at t_ already at its new value).
   void StartPhase(PhaseState phase) {
     phase_ = std::move(phase);
+    SettleDragAreaJumps(t_, &phase_.model);
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
   }
@@ -128,6 +131,14 @@ class Runner {
     Emit(SequenceRow::Kind::kEvent, t, x_, event.name);
   }
 
+  // At a drag area jump (a segment end): the same phase from here with the new value.
+  void SettleJumps() {
+    PhaseState settled = phase_;
+    if (!SettleDragAreaJumps(t_, &settled.model)) return;
+    settled.nodes = system_->UnpackState(x_);
+    StartPhase(std::move(settled));
+  }
+
   void RunPhases() {
     t_ = c_.t0_s;
     StartPhase(InitialPhase(c_));
@@ -141,7 +152,8 @@ class Runner {
       for (int due = DueEvent(t_); due >= 0; due = DueEvent(t_)) Fire(due, t_);
       if (t_ >= t_final_) break;
       const double t_next_event = NextScheduled(t_);
-      const double t_seg = std::min(t_final_, t_next_event);
+      const double t_seg =
+          std::min({t_final_, t_next_event, NextDragAreaJump(phase_.model, t_)});
       // A grid time at a scheduled event's time (within the grid slack: 3 × 0.1 is not 0.3)
       // is written as the event's two rows.
       std::vector<double> row_times;
@@ -219,6 +231,8 @@ class Runner {
           return;
         }
         Fire(which, t_);
+      } else {
+        SettleJumps();
       }
     }
     if (last_row_t_ != t_) Emit(SequenceRow::Kind::kEnd, t_, x_, "");

@@ -1,6 +1,5 @@
 #include "core/sequence/triggers.h"
 
-#include <algorithm>
 #include <sstream>
 
 #include "core/quaternion/rigid_body_dynamics.h"
@@ -79,20 +78,6 @@ bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
       return false;
   }
   return false;
-}
-
-std::vector<double> DragAreaKinks(const Model& model, double after_s, double before_s) {
-  std::vector<double> kinks;
-  for (const Node& n : model.nodes) {
-    if (n.aero.kind != NodeAero::Kind::kDragArea) continue;
-    const DragAreaRamp& r = n.aero.drag_area;
-    for (double k : {r.start_s, r.start_s + r.fill_s}) {
-      if (k > after_s && k < before_s) kinks.push_back(k);
-    }
-  }
-  std::sort(kinks.begin(), kinks.end());
-  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
-  return kinks;
 }
 
 std::string DescribeTrigger(const Trigger& trigger) {

@@ -7,7 +7,6 @@
 
 #include <functional>
 #include <string>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,10 +33,6 @@ struct TriggerFunction {
 /// `system` must outlive the function.
 bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
                          const PhaseState& phase, TriggerFunction* out);
-
-/// The times in (after_s, before_s) where a drag area ramp of `model` has a kink (its start
-/// and its end), ascending: step ends of the phase (the derivative is not smooth there).
-std::vector<double> DragAreaKinks(const Model& model, double after_s, double before_s);
 
 /// The trigger in words for the event log, e.g. "altitude of booster fell to 3000 m".
 std::string DescribeTrigger(const Trigger& trigger);

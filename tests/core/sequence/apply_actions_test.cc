@@ -10,7 +10,7 @@
 namespace drogue::core::multibody {
 namespace {
 
-using testing::At;
+using seqtest::At;
 
 /// [m], [m/s], [rad/s] Placement of an added node against the hand-computed formulas: one
 /// rotation and a cross product of O(1–10) values, a few ulps.
@@ -19,9 +19,9 @@ constexpr double kPlacementTolerance = 1e-12;
 // A tumbling rigid host "booster" and a point mass "pilot" on a line.
 PhaseState HostPhase() {
   PhaseState p;
-  p.model = testing::EmptyModel();
-  p.model.nodes = {testing::RigidBody("booster", 500.0), testing::PointMass("pilot", 2.0)};
-  p.model.links = {testing::Spring("pilot_line", 0, 1, 5.0, 1e3)};
+  p.model = seqtest::EmptyModel();
+  p.model.nodes = {seqtest::RigidBody("booster", 500.0), seqtest::PointMass("pilot", 2.0)};
+  p.model.links = {seqtest::Spring("pilot_line", 0, 1, 5.0, 1e3)};
   p.model.links[0].a.p_BcmQ_B = {-2.0, 0.0, 0.0};
   NodeInitialState host = At({10.0, 20.0, 3000.0}, {50.0, -3.0, -80.0});
   host.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()));
@@ -41,7 +41,7 @@ TEST(ApplyActions, AddedNodeMovesWithTheHostPoint) {
   const PhaseState before = HostPhase();
   Action add;
   add.kind = Action::Kind::kAddNode;
-  add.node = testing::PointMass("drogue", 8.0);
+  add.node = seqtest::PointMass("drogue", 8.0);
   add.at_node = "booster";
   add.at_point_B = {-3.0, 0.5, 0.2};
   add.offset_I = {0.0, 0.0, -0.1};
@@ -76,7 +76,7 @@ TEST(ApplyActions, AddedRigidBodyTakesTheHostsAngularVelocity) {
   const PhaseState before = HostPhase();
   Action add;
   add.kind = Action::Kind::kAddNode;
-  add.node = testing::RigidBody("canopy", 30.0);
+  add.node = seqtest::RigidBody("canopy", 30.0);
   add.at_node = "booster";
   add.attitude_from_host = false;
   add.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(-1.2, Eigen::Vector3d::UnitY()));
@@ -100,7 +100,7 @@ TEST(ApplyActions, AddLinkResolvesEndsByName) {
   before.model.links.clear();
   Action add;
   add.kind = Action::Kind::kAddLink;
-  add.link = testing::Spring("bridle", -1, -1, 2.0, 10.0);
+  add.link = seqtest::Spring("bridle", -1, -1, 2.0, 10.0);
   add.link.a.p_BcmQ_B = {1.0, 0.0, 0.0};
   add.end_a_node = "booster";
   add.end_b_node = "pilot";
@@ -116,7 +116,7 @@ PhaseState WithRiser() {
   PhaseState p = HostPhase();
   Action add;
   add.kind = Action::Kind::kAddNode;
-  add.node = testing::PointMass("canopy", 20.0);
+  add.node = seqtest::PointMass("canopy", 20.0);
   add.at_node = "booster";
   add.offset_I = {-9.0, 0.0, 0.0};
   Action riser;
@@ -190,7 +190,7 @@ TEST(ApplyActions, ErrorsNameTheEventTheActionAndTheName) {
   const PhaseState p = HostPhase();
   Action add;
   add.kind = Action::Kind::kAddLink;
-  add.link = testing::Spring("bridle", -1, -1, 2.0, 10.0);
+  add.link = seqtest::Spring("bridle", -1, -1, 2.0, 10.0);
   add.end_a_node = "booster";
   add.end_b_node = "drouge";
   Event e;
@@ -199,24 +199,24 @@ TEST(ApplyActions, ErrorsNameTheEventTheActionAndTheName) {
   ok.kind = Action::Kind::kRemoveLink;
   ok.name = "pilot_line";
   e.actions = {ok, add};
-  testing::ExpectInputError([&] { ApplyEvent(p, e, 0.0); },
+  seqtest::ExpectInputError([&] { ApplyEvent(p, e, 0.0); },
                             {"event 'attach'", "action 2 (add_link)", "'drouge'", "end b"});
   Action area;
   area.kind = Action::Kind::kSetDragArea;
   area.name = "pilot";
   area.drag_area_m2 = 1.0;
-  testing::ExpectInputError([&] { ApplyEvent(p, OneAction("open", area), 0.0); },
+  seqtest::ExpectInputError([&] { ApplyEvent(p, OneAction("open", area), 0.0); },
                             {"event 'open'", "action 1 (set_drag_area)", "no drag area"});
   Action twice;
   twice.kind = Action::Kind::kAddNode;
-  twice.node = testing::PointMass("pilot", 1.0);
+  twice.node = seqtest::PointMass("pilot", 1.0);
   twice.at_node = "booster";
-  testing::ExpectInputError([&] { ApplyEvent(p, OneAction("again", twice), 0.0); },
+  seqtest::ExpectInputError([&] { ApplyEvent(p, OneAction("again", twice), 0.0); },
                             {"event 'again'", "'pilot' exists already"});
   Action gone;
   gone.kind = Action::Kind::kRemoveNode;
   gone.name = "main";
-  testing::ExpectInputError([&] { ApplyEvent(p, OneAction("cut", gone), 0.0); },
+  seqtest::ExpectInputError([&] { ApplyEvent(p, OneAction("cut", gone), 0.0); },
                             {"action 1 (remove_node)", "unknown node 'main'"});
 }
 

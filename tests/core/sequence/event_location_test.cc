@@ -13,9 +13,9 @@
 namespace drogue::core::multibody {
 namespace {
 
-using testing::At;
-using testing::kG;
-using testing::kRho;
+using seqtest::At;
+using seqtest::kG;
+using seqtest::kRho;
 
 /// [s] The located time against the analytic one: the bracket (1e-12 s) plus the rounding
 /// of a root of a quadratic evaluated near 10³ m (~1e-13 m / 10 m/s); 1e-9 s leaves room
@@ -42,8 +42,8 @@ RunLog RunCase(const SequenceCase& c) {
 // One point mass "body" at (0, 0, z0) with vertical velocity vz0.
 SequenceCase Ballistic(double z0, double vz0, double t_end) {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes.push_back(testing::PointMass("body", 10.0));
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes.push_back(seqtest::PointMass("body", 10.0));
   c.initial_state.push_back(At({0.0, 0.0, z0}, {5.0, 0.0, vz0}));
   c.t_end_s = t_end;
   c.output_interval_s = 0.1;
@@ -79,7 +79,7 @@ TEST(EventLocation, AltitudeFallingInVacuum) {
 
 TEST(EventLocation, AltitudeOfARigidBody) {
   SequenceCase c = Ballistic(1000.0, 0.0, 20.0);
-  c.initial.nodes[0] = testing::RigidBody("body", 50.0);
+  c.initial.nodes[0] = seqtest::RigidBody("body", 50.0);
   c.initial_state[0].w_IB_B = {0.3, -0.2, 1.0};  // a tumble does not move the c.g.
   Event e;
   e.name = "low";
@@ -107,7 +107,7 @@ TEST(EventLocation, DynamicPressureTimeAndAfterEvent) {
   after.trigger.kind = Trigger::Kind::kAfterEvent;
   after.trigger.event = "q600";
   after.trigger.delay_s = 0.25;
-  c.events = {after, testing::TimeEvent("clock", 0.37), q};  // listed out of firing order
+  c.events = {after, seqtest::TimeEvent("clock", 0.37), q};  // listed out of firing order
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   const double t_q = std::sqrt(2.0 * 600.0 / kRho) / kG;
@@ -140,8 +140,8 @@ TEST(EventLocation, DynamicPressureFalling) {
 // d0 + u·t and a slack link of rest length L stretches at (L − d0)/u.
 SequenceCase PilotOnSlackLine(int bead_count) {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes = {testing::PointMass("host", 100.0), testing::PointMass("pilot", 1.0)};
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes = {seqtest::PointMass("host", 100.0), seqtest::PointMass("pilot", 1.0)};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {0.0, 0.0, -20.0}),
                      At({0.5, 0.0, 1000.0}, {7.0, 0.0, -20.0})};
   Riser line;

@@ -6,14 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "core/sequence/sequence_runner.h"
-#include "core/sequence/triggers.h"
+#include "core/sequence/drag_area_steps.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
 namespace drogue::core::multibody {
 namespace {
 
-using testing::At;
-using testing::kG;
+using seqtest::At;
+using seqtest::kG;
 
 /// [m] A ballistic position after release against the closed form: DP5(4) is exact on the
 /// quadratic to rounding of ~1e3 m positions (1e-13 m) accumulated over ~10² steps; 1e-9 m
@@ -52,9 +52,9 @@ std::vector<Row> Collect(const SequenceCase& c, SequenceResult* result,
 // and stays taut for the first ~0.5 s: ω = √(k/μ) ≈ 2.9 rad/s).
 SequenceCase PairOnSpring() {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes = {testing::PointMass("a", 2.0), testing::PointMass("b", 3.0)};
-  c.initial.links = {testing::Spring("spring", 0, 1, 0.5, 10.0)};
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes = {seqtest::PointMass("a", 2.0), seqtest::PointMass("b", 3.0)};
+  c.initial.links = {seqtest::Spring("spring", 0, 1, 0.5, 10.0)};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {10.0, 0.0, 0.0}),
                      At({1.0, 0.0, 1000.0}, {10.0, 2.0, 0.0})};
   c.t_end_s = 1.0;
@@ -65,7 +65,7 @@ SequenceCase PairOnSpring() {
 TEST(SequenceRunner, RowsOnTheGridAndTwoAtEachEvent) {
   SequenceCase c = PairOnSpring();
   c.t_end_s = 0.55;  // not a grid time: a last kEnd row there
-  c.events = {testing::TimeEvent("at_grid", 0.3), testing::TimeEvent("between", 0.42)};
+  c.events = {seqtest::TimeEvent("at_grid", 0.3), seqtest::TimeEvent("between", 0.42)};
   SequenceResult result;
   const std::vector<Row> rows = Collect(c, &result);
   ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
@@ -98,7 +98,7 @@ TEST(SequenceRunner, RowsOnTheGridAndTwoAtEachEvent) {
 
 TEST(SequenceRunner, ReleasedBodiesMoveIndependently) {
   SequenceCase c = PairOnSpring();
-  Event release = testing::TimeEvent("release", 0.25);
+  Event release = seqtest::TimeEvent("release", 0.25);
   Action cut;
   cut.kind = Action::Kind::kRemoveLink;
   cut.name = "spring";
@@ -137,19 +137,19 @@ TEST(SequenceRunner, DisreefRampsFromThePresentDragArea) {
   c.initial.links.clear();
   c.initial.nodes[1].aero.kind = NodeAero::Kind::kDragArea;
   c.initial.nodes[1].aero.drag_area = DragAreaRamp{1.0, 1.0, 0.0, 0.0};
-  Action open;
-  open.kind = Action::Kind::kSetDragArea;
-  open.name = "b";
-  open.drag_area_m2 = 3.0;
-  open.fill_s = 0.4;
-  Event first = testing::TimeEvent("disreef1", 0.5);
-  first.actions = {open};
-  Action full = open;
-  full.drag_area_m2 = 5.0;
-  full.fill_s = 0.0;
-  Event second = testing::TimeEvent("disreef2", 0.7);  // during the first ramp
-  second.actions = {full};
-  c.events = {first, second};
+  const auto disreef = [](const std::string& name, double t, double to, double fill) {
+    Action open;
+    open.kind = Action::Kind::kSetDragArea;
+    open.name = "b";
+    open.drag_area_m2 = to;
+    open.fill_s = fill;
+    Event e = seqtest::TimeEvent(name, t);
+    e.actions = {open};
+    return e;
+  };
+  // The second starts during the first's fill, the third is a step.
+  c.events = {disreef("first", 0.5, 3.0, 0.4), disreef("second", 0.7, 5.0, 0.2),
+              disreef("third", 0.95, 7.0, 0.0)};
   SequenceResult result;
   const std::vector<Row> rows = Collect(c, &result);
   ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
@@ -157,78 +157,89 @@ TEST(SequenceRunner, DisreefRampsFromThePresentDragArea) {
   for (const Row& r : rows) {
     if (r.kind == SequenceRow::Kind::kEvent) after.push_back(r.ramps[1]);
   }
-  ASSERT_EQ(after.size(), 2u);
+  ASSERT_EQ(after.size(), 3u);
   EXPECT_EQ(after[0].from_m2, 1.0);
   EXPECT_EQ(after[0].to_m2, 3.0);
   EXPECT_EQ(after[0].start_s, 0.5);
   EXPECT_EQ(after[0].fill_s, 0.4);
   EXPECT_EQ(after[0].At(0.6), 1.5);  // linear: 1 + 2·(0.1/0.4)
   // From the value reached at 0.7 s: 1 + 2·(0.2/0.4) = 2 m².
-  EXPECT_NEAR(after[1].from_m2, 2.0, 1e-15);
+  EXPECT_NEAR(after[1].from_m2, 2.0, kTimeRounding);
   EXPECT_EQ(after[1].to_m2, 5.0);
-  EXPECT_EQ(after[1].At(0.7 + 1e-9), 5.0);  // a step
-  // The kinks of a ramp are step ends of the phase that has it.
-  Model m = c.initial;
-  m.nodes[1].aero.drag_area = after[0];
-  EXPECT_EQ(DragAreaKinks(m, 0.5, 2.0), std::vector<double>{0.9});
-  EXPECT_EQ(DragAreaKinks(m, 0.0, 2.0), (std::vector<double>{0.5, 0.9}));
-  EXPECT_TRUE(DragAreaKinks(m, 0.9, 2.0).empty());
+  EXPECT_EQ(after[1].start_s, 0.7);
+  EXPECT_EQ(after[1].fill_s, 0.2);
+  // A step is the new value from the event time on (the phase that starts there sees it).
+  EXPECT_EQ(after[2].At(0.95), 7.0);
 }
 
-TEST(SequenceRunner, DisreefKinkIsAStepEnd) {
-  // A falling canopy whose drag area ramps: with the kink a step end, the result does not
-  // depend on whether a step would have straddled it; compare a run with an output row at
-  // the kink (no effect on the steps) against one whose grid puts none there, at a loose
-  // tolerance: the rows agree to the integration tolerance only when the kink is honoured.
+TEST(DragAreaSteps, KinksJumpsAndSettling) {
+  Model m = seqtest::EmptyModel();
+  m.nodes = {seqtest::PointMass("a", 1.0), seqtest::PointMass("b", 1.0),
+             seqtest::PointMass("c", 1.0)};
+  for (Node& n : m.nodes) n.aero.kind = NodeAero::Kind::kDragArea;
+  m.nodes[0].aero.drag_area = DragAreaRamp{1.0, 3.0, 0.5, 0.4};  // ramp: kinks 0.5, 0.9
+  m.nodes[1].aero.drag_area = DragAreaRamp{1.0, 2.0, 0.7, 0.0};  // step at 0.7
+  m.nodes[2].aero.drag_area = DragAreaRamp{2.0, 2.0, 0.3, 0.0};  // constant
+  EXPECT_EQ(DragAreaKinks(m, 0.0, 2.0), (std::vector<double>{0.5, 0.9}));
+  EXPECT_EQ(DragAreaKinks(m, 0.5, 2.0), std::vector<double>{0.9});  // open interval
+  EXPECT_TRUE(DragAreaKinks(m, 0.9, 2.0).empty());
+  EXPECT_EQ(NextDragAreaJump(m, 0.0), 0.7);
+  EXPECT_TRUE(std::isinf(NextDragAreaJump(m, 0.7)));
+  EXPECT_FALSE(SettleDragAreaJumps(0.69, &m));
+  EXPECT_EQ(m.nodes[1].aero.drag_area.At(0.7), 1.0);  // At(start) is the value before
+  EXPECT_TRUE(SettleDragAreaJumps(0.7, &m));
+  EXPECT_EQ(m.nodes[1].aero.drag_area.At(0.7), 2.0);
+  EXPECT_EQ(m.nodes[0].aero.drag_area.from_m2, 1.0);  // a ramp is left alone
+}
+
+TEST(SequenceRunner, DragAreaKinksAreStepEnds) {
+  // A reefing schedule in the first phase's model: the drag area jumps from 0.5 to 1 m² at
+  // 0.4 s (fill 0) and ramps to 2 m² from 0.6 to 0.9 s. With the kinks as step ends no step
+  // straddles a jump: the controller does not have to find it by rejecting steps.
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  Node canopy = testing::PointMass("canopy", 5.0);
+  c.initial = seqtest::EmptyModel();
+  Node canopy = seqtest::PointMass("canopy", 5.0);
   canopy.aero.kind = NodeAero::Kind::kDragArea;
-  canopy.aero.drag_area = DragAreaRamp{0.5, 0.5, 0.0, 0.0};
+  canopy.aero.drag_area = DragAreaRamp{0.5, 1.0, 0.4, 0.0};
   c.initial.nodes = {canopy};
   c.initial_state = {At({0.0, 0.0, 3000.0}, {0.0, 0.0, -60.0})};
   Action open;
   open.kind = Action::Kind::kSetDragArea;
   open.name = "canopy";
-  open.drag_area_m2 = 10.0;
+  open.drag_area_m2 = 2.0;
   open.fill_s = 0.3;
-  Event e = testing::TimeEvent("open", 0.2);
+  Event e = seqtest::TimeEvent("open", 0.6);
   e.actions = {open};
   c.events = {e};
-  c.t_end_s = 1.0;
+  c.t_end_s = 1.5;
   c.output_interval_s = 0.5;
-  SequenceOptions loose;
-  loose.rtol = 1e-5;
-  loose.atol = 1e-5;
-  SequenceOptions tight;
-  tight.rtol = 1e-12;
-  tight.atol = 1e-12;
-  SequenceResult r_loose, r_tight;
-  const std::vector<Row> a = Collect(c, &r_loose, loose);
-  const std::vector<Row> b = Collect(c, &r_tight, tight);
-  ASSERT_EQ(a.back().t, 1.0);
-  ASSERT_EQ(b.back().t, 1.0);
-  /// [m/s] Loose run's error at rtol 1e-5 when every step is smooth (~1e-5 of 60 m/s); a
-  /// step across the kink at 0.5 s makes an O(h·ΔCdS) error, ~10⁻² m/s at h ~ 0.1 s.
-  constexpr double kLooseVelocityTolerance = 1e-3;
-  EXPECT_NEAR(a.back().states[0].v_IBcm_I.z(), b.back().states[0].v_IBcm_I.z(),
-              kLooseVelocityTolerance);
+  SequenceResult smooth, kinked;
+  Collect(c, &kinked);
+  c.initial.nodes[0].aero.drag_area = DragAreaRamp{0.5, 0.5, 0.0, 0.0};
+  c.events.clear();
+  Collect(c, &smooth);
+  ASSERT_EQ(kinked.end, SequenceEnd::kEndTime) << kinked.error;
+  /// [-] Rejected steps the kinks may add: one per restart, when the step the controller
+  /// carries over is too long for the new drag (a straddled jump costs ~10).
+  constexpr long kRejectionsPerRestart = 1;
+  EXPECT_LE(kinked.rejected_steps, smooth.rejected_steps + 3 * kRejectionsPerRestart)
+      << kinked.rejected_steps << " vs " << smooth.rejected_steps;
 }
 
 TEST(SequenceRunner, RunErrorKeepsTheRowsAndEvents) {
   // A canopy falls out of its atmosphere table (900–1100 m) at ~1 s: the derivative throws
   // RunError there, after an event and ten rows.
   SequenceCase c;
-  c.initial = testing::EmptyModel();
+  c.initial = seqtest::EmptyModel();
   c.initial.environment.atmosphere.altitude = {900.0, 1100.0};
-  Node canopy = testing::PointMass("canopy", 5.0);
+  Node canopy = seqtest::PointMass("canopy", 5.0);
   canopy.aero.kind = NodeAero::Kind::kDragArea;
   canopy.aero.drag_area = DragAreaRamp{0.01, 0.01, 0.0, 0.0};
   c.initial.nodes = {canopy};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {0.0, 0.0, -100.0})};
   c.t_end_s = 3.0;
   c.output_interval_s = 0.1;
-  c.events = {testing::TimeEvent("early", 0.05)};
+  c.events = {seqtest::TimeEvent("early", 0.05)};
   long rows = 0;
   const SequenceResult r = RunSequence(c, SequenceOptions{}, [&](const SequenceRow&) { ++rows; });
   EXPECT_EQ(r.end, SequenceEnd::kError);
@@ -256,7 +267,7 @@ TEST(SequenceRunner, NamesOfTheWholeRun) {
   SequenceCase c = PairOnSpring();
   Action add;
   add.kind = Action::Kind::kAddNode;
-  add.node = testing::PointMass("main", 4.0);
+  add.node = seqtest::PointMass("main", 4.0);
   add.at_node = "b";
   Action riser;
   riser.kind = Action::Kind::kAddRiser;
@@ -268,12 +279,12 @@ TEST(SequenceRunner, NamesOfTheWholeRun) {
   riser.riser.bead_count = 2;
   riser.end_a_node = "b";
   riser.end_b_node = "main";
-  Event deploy = testing::TimeEvent("deploy", 0.5);
+  Event deploy = seqtest::TimeEvent("deploy", 0.5);
   deploy.actions = {add, riser};
   Action cut;
   cut.kind = Action::Kind::kRemoveNode;
   cut.name = "a";
-  Event drop = testing::TimeEvent("drop", 0.6);
+  Event drop = seqtest::TimeEvent("drop", 0.6);
   drop.actions = {cut};
   c.events = {deploy, drop};
   const SequenceNames names = ListSequenceNames(c);

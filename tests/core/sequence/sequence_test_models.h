@@ -11,7 +11,7 @@
 #include "core/models/error.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core::multibody::testing {
+namespace drogue::core::multibody::seqtest {
 
 inline constexpr double kG = 9.81;          ///< [m/s²] constant gravity of the test models
 inline constexpr double kRho = 1.2;         ///< [kg/m³] constant air density
@@ -90,4 +90,4 @@ void ExpectInputError(F&& f, std::initializer_list<const char*> parts) {
   }
 }
 
-}  // namespace drogue::core::multibody::testing
+}  // namespace drogue::core::multibody::seqtest

@@ -13,14 +13,14 @@
 namespace drogue::core::multibody {
 namespace {
 
-using testing::At;
-using testing::ExpectInputError;
+using seqtest::At;
+using seqtest::ExpectInputError;
 
 SequenceCase Good() {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes = {testing::PointMass("booster", 100.0), testing::PointMass("pilot", 1.0)};
-  c.initial.links = {testing::Spring("pilot_line", 0, 1, 5.0, 1e3)};
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes = {seqtest::PointMass("booster", 100.0), seqtest::PointMass("pilot", 1.0)};
+  c.initial.links = {seqtest::Spring("pilot_line", 0, 1, 5.0, 1e3)};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {}), At({1.0, 0.0, 1000.0}, {})};
   c.t_end_s = 1.0;
   Event stretch;
@@ -29,11 +29,11 @@ SequenceCase Good() {
   stretch.trigger.link = "pilot_line";
   Action add;
   add.kind = Action::Kind::kAddNode;
-  add.node = testing::PointMass("drogue", 5.0);
+  add.node = seqtest::PointMass("drogue", 5.0);
   add.at_node = "booster";
   Action link;
   link.kind = Action::Kind::kAddLink;
-  link.link = testing::Spring("drogue_line", -1, -1, 5.0, 1e3);
+  link.link = seqtest::Spring("drogue_line", -1, -1, 5.0, 1e3);
   link.end_a_node = "booster";
   link.end_b_node = "drogue";
   stretch.actions = {add, link};
@@ -70,14 +70,14 @@ TEST(SequenceValidation, UnknownNamesInTriggersAndActions) {
 TEST(SequenceValidation, ANameUsedBeforeTheEventThatAddsIt) {
   // Listed in the order they can fire: the release of drogue_line before the event adding it.
   SequenceCase c = Good();
-  Event early = testing::TimeEvent("early_release", 0.1);
+  Event early = seqtest::TimeEvent("early_release", 0.1);
   early.actions = c.events[1].actions;
   c.events.insert(c.events.begin(), early);
   ExpectInputError([&] { ValidateSequence(c); },
                    {"event 'early_release'", "unknown link 'drogue_line'"});
   // And a name used after the event that removed it.
   c = Good();
-  Event late = testing::TimeEvent("late", 0.9);
+  Event late = seqtest::TimeEvent("late", 0.9);
   late.actions = c.events[1].actions;
   c.events.push_back(late);
   ExpectInputError([&] { ValidateSequence(c); }, {"event 'late'", "unknown link 'drogue_line'"});
