@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/multibody/node_kinematics.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
@@ -14,14 +15,8 @@ bool IsStateTrigger(const Trigger& trigger) {
 
 Eigen::Vector3d EndPosition(const MultibodySystem& system, const Eigen::VectorXd& x,
                             const LinkEnd& end) {
-  const Node& node = system.model().nodes[static_cast<std::size_t>(end.node)];
-  const int o = system.layout().offset(end.node);
-  const Eigen::Vector3d p_IBcm_I = x.segment<3>(o + RigidBodyStateIndex::kPx);
-  if (node.kind == Node::Kind::kPointMass) return p_IBcm_I;
-  using Idx = RigidBodyStateIndex;
-  const Eigen::Quaterniond q_IB(x[o + Idx::kQ0], x[o + Idx::kQ0 + 1], x[o + Idx::kQ0 + 2],
-                                x[o + Idx::kQ0 + 3]);
-  return p_IBcm_I + q_IB.normalized() * end.p_BcmQ_B;
+  return UnpackNode<double>(system.model(), system.layout(), end.node, x)
+      .PointPosition(end.p_BcmQ_B);
 }
 
 bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
@@ -51,9 +46,9 @@ bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
       const MultibodySystem* s = &system;
       const int link = FindLink(model, trigger.link);
       if (link >= 0) {
-        const double l0 = model.links[static_cast<std::size_t>(link)].law.rest_length_m;
-        out->g = [s, link, l0](double t, const Eigen::VectorXd& x) {
-          return s->CalcLink(t, x, link).length_m - l0;
+        // L² − L0², the link's own slack test (no square root).
+        out->g = [s, link](double t, const Eigen::VectorXd& x) {
+          return s->CalcLinkStretchFunction(t, x, link);
         };
         out->direction = +1;
         return true;
