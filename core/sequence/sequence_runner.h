@@ -14,7 +14,7 @@
 ///     carry the event's name. A grid time that is a scheduled event's time (kTime, kAfterEvent;
 ///     within kGridSlack·interval, as 3 × 0.1 is 0.3) is written only as these two rows;
 ///   - kEnd: the last row, at t_end when it is not a grid time, or where the floor altitude
-///     was reached (located like an event).
+///     was reached by the phase's first node (located like an event).
 /// A run error (a non-finite state, the step limit, a failing derivative, an action that no
 /// longer fits at its firing time) ends the run: the rows written so far stay written and the
 /// result says what happened (SequenceResult::error).

@@ -30,7 +30,9 @@ struct TriggerFunction {
 /// node or link it watches is not part of this phase (the event cannot fire in it, and is
 /// armed again in the phases that have it). For kLinkStretch on a riser, the length is the
 /// chord between the riser's two end points and the rest length the whole riser's.
-/// `system` must outlive the function.
+/// `system` must outlive the function. A trigger fires on a crossing inside a phase: one
+/// already past when its phase begins (a link added taut, a node added below the altitude)
+/// does not fire.
 bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
                          const PhaseState& phase, TriggerFunction* out);
 

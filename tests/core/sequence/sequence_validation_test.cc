@@ -21,7 +21,8 @@ SequenceCase Good() {
   c.initial = seqtest::EmptyModel();
   c.initial.nodes = {seqtest::PointMass("booster", 100.0), seqtest::PointMass("pilot", 1.0)};
   c.initial.links = {seqtest::Spring("pilot_line", 0, 1, 5.0, 1e3)};
-  c.initial_state = {At({0.0, 0.0, 1000.0}, {}), At({1.0, 0.0, 1000.0}, {})};
+  c.initial_state = {At({0.0, 0.0, 1000.0}, Eigen::Vector3d::Zero()),
+                     At({1.0, 0.0, 1000.0}, Eigen::Vector3d::Zero())};
   c.t_end_s = 1.0;
   Event stretch;
   stretch.name = "line_stretch";
