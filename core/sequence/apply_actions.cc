@@ -149,15 +149,22 @@ LinkEnd ResolveEnd(const Event& event, std::size_t index, const Action& action,
   return end;
 }
 
+// Names a link or riser being added and resolves its two ends by node name.
+template <class Part>
+void NameAndEnds(const Event& event, std::size_t index, const Action& action,
+                 const PhaseState& phase, const char* what, Part* part) {
+  part->name = AddedName(part->name, action);
+  if (part->name.empty()) Fail(event, index, action, std::string("the added ") + what + " has no name");
+  if (NameTaken(phase, part->name)) {
+    Fail(event, index, action, "link '" + part->name + "' exists already");
+  }
+  part->a = ResolveEnd(event, index, action, phase, action.end_a_node, part->a, "a");
+  part->b = ResolveEnd(event, index, action, phase, action.end_b_node, part->b, "b");
+}
+
 void AddLink(const Event& event, std::size_t index, const Action& action, PhaseState* phase) {
   Link link = action.link;
-  link.name = AddedName(link.name, action);
-  if (link.name.empty()) Fail(event, index, action, "the added link has no name");
-  if (NameTaken(*phase, link.name)) {
-    Fail(event, index, action, "link '" + link.name + "' exists already");
-  }
-  link.a = ResolveEnd(event, index, action, *phase, action.end_a_node, link.a, "a");
-  link.b = ResolveEnd(event, index, action, *phase, action.end_b_node, link.b, "b");
+  NameAndEnds(event, index, action, *phase, "link", &link);
   phase->model.links.push_back(std::move(link));
 }
 
@@ -167,8 +174,12 @@ RiserParts AppendRiser(const Riser& riser, PhaseState* phase) {
   PlaceRiserBeads(phase->model, riser, expanded, &phase->nodes);
   RiserParts parts;
   parts.name = riser.name;
-  for (int l : expanded.links) parts.links.push_back(phase->model.links[static_cast<std::size_t>(l)].name);
-  for (int n : expanded.beads) parts.beads.push_back(phase->model.nodes[static_cast<std::size_t>(n)].name);
+  for (int l : expanded.links) {
+    parts.links.push_back(phase->model.links[static_cast<std::size_t>(l)].name);
+  }
+  for (int n : expanded.beads) {
+    parts.beads.push_back(phase->model.nodes[static_cast<std::size_t>(n)].name);
+  }
   parts.end_a_node = phase->model.nodes[static_cast<std::size_t>(riser.a.node)].name;
   parts.end_b_node = phase->model.nodes[static_cast<std::size_t>(riser.b.node)].name;
   parts.rest_length_m = riser.law.rest_length_m;
@@ -177,13 +188,7 @@ RiserParts AppendRiser(const Riser& riser, PhaseState* phase) {
 
 void AddRiser(const Event& event, std::size_t index, const Action& action, PhaseState* phase) {
   Riser riser = action.riser;
-  riser.name = AddedName(riser.name, action);
-  if (riser.name.empty()) Fail(event, index, action, "the added riser has no name");
-  if (NameTaken(*phase, riser.name)) {
-    Fail(event, index, action, "link '" + riser.name + "' exists already");
-  }
-  riser.a = ResolveEnd(event, index, action, *phase, action.end_a_node, riser.a, "a");
-  riser.b = ResolveEnd(event, index, action, *phase, action.end_b_node, riser.b, "b");
+  NameAndEnds(event, index, action, *phase, "riser", &riser);
   for (int i = 1; i <= riser.bead_count; ++i) {
     const std::string bead = RiserBeadName(riser.name, i);
     if (FindNode(phase->model, bead) >= 0) {

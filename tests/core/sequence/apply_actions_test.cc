@@ -119,16 +119,7 @@ PhaseState WithRiser() {
   add.node = seqtest::PointMass("canopy", 20.0);
   add.at_node = "booster";
   add.offset_I = {-9.0, 0.0, 0.0};
-  Action riser;
-  riser.kind = Action::Kind::kAddRiser;
-  riser.riser.name = "riser";
-  riser.riser.law.form = LinkLaw::Form::kLinear;
-  riser.riser.law.stiffness_N_per_m = 100.0;
-  riser.riser.law.rest_length_m = 10.0;
-  riser.riser.mass_per_length_kg_per_m = 0.2;
-  riser.riser.bead_count = 2;
-  riser.end_a_node = "booster";
-  riser.end_b_node = "canopy";
+  const Action riser = seqtest::AddRiser("riser", "booster", "canopy", 10.0);
   Event e;
   e.name = "deploy";
   e.actions = {add, riser};

@@ -62,12 +62,7 @@ TEST(EventLocation, AltitudeFallingInVacuum) {
   // Thrown up from z = 100 m at 30 m/s: it rises through 300 m and falls through it later;
   // the altitude trigger is the falling crossing only.
   SequenceCase c = Ballistic(100.0, 30.0, 10.0);
-  Event e;
-  e.name = "low";
-  e.trigger.kind = Trigger::Kind::kAltitude;
-  e.trigger.node = "body";
-  e.trigger.value = 120.0;
-  c.events.push_back(e);
+  c.events = {seqtest::AltitudeEvent("low", "body", 120.0)};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   // z(t) = z0 + v0 t − g t²/2 = 120 m, the later root.
@@ -81,12 +76,7 @@ TEST(EventLocation, AltitudeOfARigidBody) {
   SequenceCase c = Ballistic(1000.0, 0.0, 20.0);
   c.initial.nodes[0] = seqtest::RigidBody("body", 50.0);
   c.initial_state[0].w_IB_B = {0.3, -0.2, 1.0};  // a tumble does not move the c.g.
-  Event e;
-  e.name = "low";
-  e.trigger.kind = Trigger::Kind::kAltitude;
-  e.trigger.node = "body";
-  e.trigger.value = 500.0;
-  c.events.push_back(e);
+  c.events = {seqtest::AltitudeEvent("low", "body", 500.0)};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   EXPECT_NEAR(EventTime(run.result, "low"), std::sqrt(2.0 * 500.0 / kG), kEventTimeTolerance);
@@ -194,14 +184,8 @@ TEST(EventLocation, EachEventFiresOnceInTimeOrder) {
   // Two altitude events on one fall: each fires once, at its own crossing, in time order
   // though listed in the other.
   SequenceCase c = Ballistic(1000.0, 0.0, 20.0);
-  Event a;
-  a.name = "first";
-  a.trigger.kind = Trigger::Kind::kAltitude;
-  a.trigger.node = "body";
-  a.trigger.value = 500.0;
-  Event b = a;
-  b.name = "second";
-  b.trigger.value = 400.0;
+  const Event a = seqtest::AltitudeEvent("first", "body", 500.0);
+  const Event b = seqtest::AltitudeEvent("second", "body", 400.0);
   c.events = {b, a};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.events.size(), 2u);

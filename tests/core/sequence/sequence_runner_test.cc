@@ -265,20 +265,8 @@ TEST(SequenceRunner, StepLimitIsARunError) {
 
 TEST(SequenceRunner, NamesOfTheWholeRun) {
   SequenceCase c = PairOnSpring();
-  Action add;
-  add.kind = Action::Kind::kAddNode;
-  add.node = seqtest::PointMass("main", 4.0);
-  add.at_node = "b";
-  Action riser;
-  riser.kind = Action::Kind::kAddRiser;
-  riser.riser.name = "riser";
-  riser.riser.law.form = LinkLaw::Form::kLinear;
-  riser.riser.law.stiffness_N_per_m = 100.0;
-  riser.riser.law.rest_length_m = 3.0;
-  riser.riser.mass_per_length_kg_per_m = 0.1;
-  riser.riser.bead_count = 2;
-  riser.end_a_node = "b";
-  riser.end_b_node = "main";
+  const Action add = seqtest::AddPointMass("main", 4.0, "b");
+  const Action riser = seqtest::AddRiser("riser", "b", "main", 3.0);
   Event deploy = seqtest::TimeEvent("deploy", 0.5);
   deploy.actions = {add, riser};
   Action cut;

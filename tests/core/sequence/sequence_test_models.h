@@ -68,6 +68,41 @@ inline NodeInitialState At(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
   return s;
 }
 
+/// kAddNode: a point mass `name` at the c.g. of node `host`.
+inline Action AddPointMass(const std::string& name, double mass_kg, const std::string& host) {
+  Action a;
+  a.kind = Action::Kind::kAddNode;
+  a.node = PointMass(name, mass_kg);
+  a.at_node = host;
+  return a;
+}
+
+/// kAddRiser: riser `name` from node a to node b, rest length l0, 100 N/m, 2 beads.
+inline Action AddRiser(const std::string& name, const std::string& a, const std::string& b,
+                       double l0) {
+  Action r;
+  r.kind = Action::Kind::kAddRiser;
+  r.riser.name = name;
+  r.riser.law.form = LinkLaw::Form::kLinear;
+  r.riser.law.stiffness_N_per_m = 100.0;
+  r.riser.law.rest_length_m = l0;
+  r.riser.mass_per_length_kg_per_m = 0.1;
+  r.riser.bead_count = 2;
+  r.end_a_node = a;
+  r.end_b_node = b;
+  return r;
+}
+
+/// An event whose trigger is the altitude of `node` falling to z [m].
+inline Event AltitudeEvent(const std::string& name, const std::string& node, double z) {
+  Event e;
+  e.name = name;
+  e.trigger.kind = Trigger::Kind::kAltitude;
+  e.trigger.node = node;
+  e.trigger.value = z;
+  return e;
+}
+
 inline Event TimeEvent(const std::string& name, double t_s) {
   Event e;
   e.name = name;

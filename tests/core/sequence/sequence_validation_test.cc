@@ -28,10 +28,7 @@ SequenceCase Good() {
   stretch.name = "line_stretch";
   stretch.trigger.kind = Trigger::Kind::kLinkStretch;
   stretch.trigger.link = "pilot_line";
-  Action add;
-  add.kind = Action::Kind::kAddNode;
-  add.node = seqtest::PointMass("drogue", 5.0);
-  add.at_node = "booster";
+  const Action add = seqtest::AddPointMass("drogue", 5.0, "booster");
   Action link;
   link.kind = Action::Kind::kAddLink;
   link.link = seqtest::Spring("drogue_line", -1, -1, 5.0, 1e3);
