@@ -1,6 +1,7 @@
 # core/: one target per folder, each depending only on the folders below it:
 #   models (shared physics) <- output (the row schema) <- numerics (integrators)
-#   <- quaternion (the Newton-Euler formulation) <- multibody (trees of bodies and links) ;
+#   <- quaternion (the Newton-Euler formulation) <- multibody (trees of bodies and links)
+#   <- sequence (recovery sequences: events changing a multibody model during a run) ;
 #   io (file formats) ; compare (both formulations).
 add_subdirectory(models)
 add_subdirectory(output)

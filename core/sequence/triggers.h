@@ -7,7 +7,6 @@
 
 #include <functional>
 #include <string>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -31,13 +30,11 @@ struct TriggerFunction {
 /// node or link it watches is not part of this phase (the event cannot fire in it, and is
 /// armed again in the phases that have it). For kLinkStretch on a riser, the length is the
 /// chord between the riser's two end points and the rest length the whole riser's.
-/// `system` must outlive the function.
+/// `system` must outlive the function. A trigger fires on a crossing inside a phase: one
+/// already past when its phase begins (a link added taut, a node added below the altitude)
+/// does not fire.
 bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
                          const PhaseState& phase, TriggerFunction* out);
-
-/// The times in (after_s, before_s) where a drag area ramp of `model` has a kink (its start
-/// and its end), ascending: step ends of the phase (the derivative is not smooth there).
-std::vector<double> DragAreaKinks(const Model& model, double after_s, double before_s);
 
 /// The trigger in words for the event log, e.g. "altitude of booster fell to 3000 m".
 std::string DescribeTrigger(const Trigger& trigger);

@@ -13,9 +13,9 @@
 namespace drogue::core::multibody {
 namespace {
 
-using testing::At;
-using testing::kG;
-using testing::kRho;
+using seqtest::At;
+using seqtest::kG;
+using seqtest::kRho;
 
 /// [s] The located time against the analytic one: the bracket (1e-12 s) plus the rounding
 /// of a root of a quadratic evaluated near 10³ m (~1e-13 m / 10 m/s); 1e-9 s leaves room
@@ -42,8 +42,8 @@ RunLog RunCase(const SequenceCase& c) {
 // One point mass "body" at (0, 0, z0) with vertical velocity vz0.
 SequenceCase Ballistic(double z0, double vz0, double t_end) {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes.push_back(testing::PointMass("body", 10.0));
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes.push_back(seqtest::PointMass("body", 10.0));
   c.initial_state.push_back(At({0.0, 0.0, z0}, {5.0, 0.0, vz0}));
   c.t_end_s = t_end;
   c.output_interval_s = 0.1;
@@ -62,12 +62,7 @@ TEST(EventLocation, AltitudeFallingInVacuum) {
   // Thrown up from z = 100 m at 30 m/s: it rises through 300 m and falls through it later;
   // the altitude trigger is the falling crossing only.
   SequenceCase c = Ballistic(100.0, 30.0, 10.0);
-  Event e;
-  e.name = "low";
-  e.trigger.kind = Trigger::Kind::kAltitude;
-  e.trigger.node = "body";
-  e.trigger.value = 120.0;
-  c.events.push_back(e);
+  c.events = {seqtest::AltitudeEvent("low", "body", 120.0)};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   // z(t) = z0 + v0 t − g t²/2 = 120 m, the later root.
@@ -79,14 +74,9 @@ TEST(EventLocation, AltitudeFallingInVacuum) {
 
 TEST(EventLocation, AltitudeOfARigidBody) {
   SequenceCase c = Ballistic(1000.0, 0.0, 20.0);
-  c.initial.nodes[0] = testing::RigidBody("body", 50.0);
+  c.initial.nodes[0] = seqtest::RigidBody("body", 50.0);
   c.initial_state[0].w_IB_B = {0.3, -0.2, 1.0};  // a tumble does not move the c.g.
-  Event e;
-  e.name = "low";
-  e.trigger.kind = Trigger::Kind::kAltitude;
-  e.trigger.node = "body";
-  e.trigger.value = 500.0;
-  c.events.push_back(e);
+  c.events = {seqtest::AltitudeEvent("low", "body", 500.0)};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   EXPECT_NEAR(EventTime(run.result, "low"), std::sqrt(2.0 * 500.0 / kG), kEventTimeTolerance);
@@ -107,7 +97,7 @@ TEST(EventLocation, DynamicPressureTimeAndAfterEvent) {
   after.trigger.kind = Trigger::Kind::kAfterEvent;
   after.trigger.event = "q600";
   after.trigger.delay_s = 0.25;
-  c.events = {after, testing::TimeEvent("clock", 0.37), q};  // listed out of firing order
+  c.events = {after, seqtest::TimeEvent("clock", 0.37), q};  // listed out of firing order
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
   const double t_q = std::sqrt(2.0 * 600.0 / kRho) / kG;
@@ -140,8 +130,8 @@ TEST(EventLocation, DynamicPressureFalling) {
 // d0 + u·t and a slack link of rest length L stretches at (L − d0)/u.
 SequenceCase PilotOnSlackLine(int bead_count) {
   SequenceCase c;
-  c.initial = testing::EmptyModel();
-  c.initial.nodes = {testing::PointMass("host", 100.0), testing::PointMass("pilot", 1.0)};
+  c.initial = seqtest::EmptyModel();
+  c.initial.nodes = {seqtest::PointMass("host", 100.0), seqtest::PointMass("pilot", 1.0)};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {0.0, 0.0, -20.0}),
                      At({0.5, 0.0, 1000.0}, {7.0, 0.0, -20.0})};
   Riser line;
@@ -194,14 +184,8 @@ TEST(EventLocation, EachEventFiresOnceInTimeOrder) {
   // Two altitude events on one fall: each fires once, at its own crossing, in time order
   // though listed in the other.
   SequenceCase c = Ballistic(1000.0, 0.0, 20.0);
-  Event a;
-  a.name = "first";
-  a.trigger.kind = Trigger::Kind::kAltitude;
-  a.trigger.node = "body";
-  a.trigger.value = 500.0;
-  Event b = a;
-  b.name = "second";
-  b.trigger.value = 400.0;
+  const Event a = seqtest::AltitudeEvent("first", "body", 500.0);
+  const Event b = seqtest::AltitudeEvent("second", "body", 400.0);
   c.events = {b, a};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.events.size(), 2u);
