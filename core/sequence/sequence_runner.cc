@@ -154,6 +154,10 @@ class Runner {
       const double t_next_event = NextScheduled(t_);
       const double t_seg =
           std::min({t_final_, t_next_event, NextDragAreaJump(phase_.model, t_)});
+      // The grid rows this segment may write are next_row, next_row + 1, …; a state event
+      // can end it before some of them, which the next segment then writes.
+      const long first_row = next_row;
+      long written_rows = 0;
       // A grid time at a scheduled event's time (within the grid slack: 3 × 0.1 is not 0.3)
       // is written as the event's two rows.
       std::vector<double> row_times;
@@ -204,6 +208,7 @@ class Runner {
       try {
         st = stepper.Integrate(t_, &x_, t_seg, row_times, [&](double t_row, const State& xs) {
           t_ = t_row;
+          ++written_rows;
           Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
         });
       } catch (const RunError&) {
@@ -217,6 +222,9 @@ class Runner {
       }
       Count(st);
       t_ = st.t_final;
+      if (written_rows < static_cast<long>(row_times.size()) || st.t_final < t_seg) {
+        next_row = first_row + written_rows;  // ended early: hand the rest to the next segment
+      }
       if (!x_.allFinite()) {
         std::ostringstream msg;
         msg.precision(12);

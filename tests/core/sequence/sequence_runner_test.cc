@@ -96,6 +96,26 @@ TEST(SequenceRunner, RowsOnTheGridAndTwoAtEachEvent) {
   EXPECT_EQ(result.phases, 3);
 }
 
+// A state event ends its segment before the grid rows after it: those rows are still written
+// (the next segment writes them), on the same absolute grid.
+TEST(SequenceRunner, GridRowsAfterAStateEventAreWritten) {
+  SequenceCase c = PairOnSpring();
+  // Node a falls from rest at Z = 1000 m: it passes 999.5 m at √(2·0.5/g) ≈ 0.319 s.
+  c.events = {seqtest::AltitudeEvent("passed", "a", 999.5)};
+  SequenceResult result;
+  const std::vector<Row> rows = Collect(c, &result);
+  ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
+  ASSERT_EQ(result.events.size(), 1u);
+  std::vector<double> grid;
+  for (const Row& r : rows) {
+    if (r.kind == SequenceRow::Kind::kGrid) grid.push_back(r.t);
+  }
+  ASSERT_EQ(grid.size(), 11u);  // 0, 0.1, …, 1.0: none lost after the event at ≈ 0.32 s
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    EXPECT_NEAR(grid[k], 0.1 * static_cast<double>(k), kTimeRounding) << k;
+  }
+}
+
 TEST(SequenceRunner, ReleasedBodiesMoveIndependently) {
   SequenceCase c = PairOnSpring();
   Event release = seqtest::TimeEvent("release", 0.25);
