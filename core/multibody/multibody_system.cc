@@ -174,7 +174,7 @@ PowerBreakdown MultibodySystem::CalcPowers(double t, const Eigen::VectorXd& x) c
       const auto& kb = e.nodes[static_cast<std::size_t>(link.b.node)];
       const Eigen::Vector3d v_ab =
           kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B);
-      rate = g.p_ab_I.dot(v_ab) / length;
+      rate = g.p_BtPc_I.dot(v_ab) / length;
     }
     p.dissipation_W += (g.tension - spring) * rate;
   }

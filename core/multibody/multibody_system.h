@@ -32,6 +32,7 @@
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/state_layout.h"
 #include "core/quaternion/rigid_body_dynamics.h"
+#include "core/quaternion/tethered_system.h"
 
 namespace drogue::core::multibody {
 
@@ -59,16 +60,10 @@ struct PowerBreakdown {
 
 namespace multibody_internal {
 
-/// One link's geometry and tension at one evaluation (as TetheredSystem's TetherState).
+/// One link's geometry and tension at one evaluation: TetheredSystem's TetherState, with
+/// p_BtPc_I read as from end a's point to end b's (CalcTensionOnlyLink fills both).
 template <typename T>
-struct LinkGeometry {
-  Vector3<T> p_ab_I;   ///< [m] end a's point to end b's, inertial
-  T length_squared;    ///< [m²]
-  T length{0.0};       ///< [m] only when L > L0
-  T length_rate{0.0};  ///< [m/s] only when L > L0
-  T tension{0.0};      ///< [N] ≥ 0
-  bool slack = true;   ///< L ≤ L0, or the law's T ≤ 0 (tension only)
-};
+using LinkGeometry = TetherState<T>;
 
 /// Everything one evaluation computes before the derivative is written.
 template <typename T>
@@ -150,27 +145,17 @@ class MultibodySystem {
 template <typename T>
 multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
     const Link& link, const std::vector<NodeKinematics<T>>& nodes) const {
-  using std::sqrt;
-  // TetheredSystem::CalcTether's operations, in its order (the pair stays bit-identical).
-  multibody_internal::LinkGeometry<T> s;
   const NodeKinematics<T>& ka = nodes[static_cast<std::size_t>(link.a.node)];
   const NodeKinematics<T>& kb = nodes[static_cast<std::size_t>(link.b.node)];
-  s.p_ab_I = kb.PointPosition(link.b.p_BcmQ_B) - ka.PointPosition(link.a.p_BcmQ_B);
-  s.length_squared = s.p_ab_I.squaredNorm();
-  const double rest = link.law.rest_length_m;
-  // Slack test on L² (no square root of a length that can be zero); L0 > 0.
-  s.slack = ScalarPart(s.length_squared) <= rest * rest;
-  if (s.slack) return s;
-  s.length = sqrt(s.length_squared);
-  const Vector3<T> v_ab_I = kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B);
-  s.length_rate = s.p_ab_I.dot(v_ab_I) / s.length;
-  const T tension = CalcLinkTension(link.law, s.length, s.length_rate);
-  if (ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
-    s.slack = true;
-    return s;
-  }
-  s.tension = tension;
-  return s;
+  return CalcTensionOnlyLink<T>(
+      kb.PointPosition(link.b.p_BcmQ_B) - ka.PointPosition(link.a.p_BcmQ_B),
+      link.law.rest_length_m,
+      [&] {
+        return Vector3<T>(kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B));
+      },
+      [&](const T& length, const T& length_rate) {
+        return CalcLinkTension(link.law, length, length_rate);
+      });
 }
 
 template <typename T>
@@ -226,7 +211,7 @@ multibody_internal::Evaluation<T> MultibodySystem::Evaluate(double t,
     if (s.slack) continue;
     const Link& link = model_.links[l];
     // On a's point toward b: +T u, u = p_ab/L; on b's point, −T u.
-    const Vector3<T> f_a_I = (s.tension / s.length) * s.p_ab_I;
+    const Vector3<T> f_a_I = (s.tension / s.length) * s.p_BtPc_I;
     const auto a = static_cast<std::size_t>(link.a.node);
     const auto b = static_cast<std::size_t>(link.b.node);
     if (e.nodes[a].rigid) {

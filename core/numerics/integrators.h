@@ -390,7 +390,8 @@ class DormandPrince54 {
     State f1 = integrators_internal::WorkVector(y);
     system_(t + h0, State(y + h0 * k_[0]), f1);
     ++stats->rhs_evaluations;
-    const double d2 = std::sqrt((f1 - k_[0]).cwiseQuotient(scale).squaredNorm() / element_count_) / h0;
+    const double d2 =
+        std::sqrt((f1 - k_[0]).cwiseQuotient(scale).squaredNorm() / element_count_) / h0;
     const double dm = std::max(d1, d2);
     const double h1 = dm <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dm, 0.2);
     return std::min(100.0 * h0, h1);

@@ -282,6 +282,36 @@ struct TetherState {
   bool slack;            ///< L ≤ L0 or the law gave T ≤ 0
 };
 
+/// The tension-only evaluation of a link between two points, shared by TetheredSystem and
+/// core/multibody (whose pair is bit-identical to TetheredSystem's through it): from the
+/// vector `p_BtPc_I` [m] between the link's two points and its rest length `rest` [m], the
+/// slack test on L² (no square root of a length that can be zero; rest > 0), then L, L̇ from
+/// the points' relative velocity `v_BtPc_I()` (called only while L > L0) and the tension
+/// `tension_of(L, L̇)` (likewise), which is clamped: T ≤ 0 leaves the link slack.
+template <typename T, class RelativeVelocity, class Tension>
+TetherState<T> CalcTensionOnlyLink(const Vector3<T>& p_BtPc_I, double rest,
+                                   RelativeVelocity&& v_BtPc_I, Tension&& tension_of) {
+  using std::sqrt;
+  TetherState<T> s;
+  s.p_BtPc_I = p_BtPc_I;
+  s.length_squared = s.p_BtPc_I.squaredNorm();
+  s.length = T(0.0);
+  s.length_rate = T(0.0);
+  s.tension = T(0.0);
+  s.slack = ScalarPart(s.length_squared) <= rest * rest;
+  if (s.slack) return s;
+  s.length = sqrt(s.length_squared);
+  const Vector3<T> v = v_BtPc_I();
+  s.length_rate = s.p_BtPc_I.dot(v) / s.length;
+  const T tension = tension_of(s.length, s.length_rate);
+  if (ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
+    s.slack = true;
+    return s;
+  }
+  s.tension = tension;
+  return s;
+}
+
 /// Forebody + decelerator on a tether. `TensionLaw`, `Loads`, `AddedMass` are the pluggable
 /// models described above; the class holds only immutable parameters (the derivative is a
 /// pure function of t and x), so one instance may be shared by integrators and threads.
@@ -324,39 +354,22 @@ class TetheredSystem {
   template <typename T, class Env>
   TetherState<T> CalcTether(double t, const RigidBodyKinematics<T>& fb,
                             const RigidBodyKinematics<T>& dc, const Env& env) const {
-    using std::sqrt;
-    TetherState<T> s;
     const Vector3<T> p_BcmBt_B = p_BcmBt_B_.template cast<T>();
     const Vector3<T> p_PoPc_P = p_PoPc_P_.template cast<T>();
-    s.p_BtPc_I = dc.PointPosition(p_PoPc_P) - fb.PointPosition(p_BcmBt_B);
-    s.length_squared = s.p_BtPc_I.squaredNorm();
-    s.length = T(0.0);
-    s.length_rate = T(0.0);
-    s.tension = T(0.0);
-    const double rest = law_.unstretched_length();
-    // Slack test on L² (no square root of a length that can be zero); L0 > 0, so sqrt is
-    // only taken for L > L0 > 0.
-    s.slack = ScalarPart(s.length_squared) <= rest * rest;
-    if (s.slack) return s;
-    s.length = sqrt(s.length_squared);
-    const Vector3<T> v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
-    s.length_rate = s.p_BtPc_I.dot(v_BtPc_I) / s.length;
-    T tension;
-    if constexpr (HasEnvironmentTension<TensionLaw, T, Env>::value) {
-      tension = law_.CalcTension(t, fb, dc, s.length, s.length_rate, env);
-    } else if constexpr (HasStateDependentTension<TensionLaw, T>::value) {
-      static_cast<void>(env);
-      tension = law_.CalcTension(t, fb, dc, s.length, s.length_rate);
-    } else {
-      static_cast<void>(env);
-      tension = law_.CalcTension(s.length, s.length_rate);
-    }
-    if (ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
-      s.slack = true;
-      return s;
-    }
-    s.tension = tension;
-    return s;
+    return CalcTensionOnlyLink<T>(
+        dc.PointPosition(p_PoPc_P) - fb.PointPosition(p_BcmBt_B), law_.unstretched_length(),
+        [&] { return Vector3<T>(dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B)); },
+        [&](const T& length, const T& length_rate) -> T {
+          if constexpr (HasEnvironmentTension<TensionLaw, T, Env>::value) {
+            return law_.CalcTension(t, fb, dc, length, length_rate, env);
+          } else if constexpr (HasStateDependentTension<TensionLaw, T>::value) {
+            static_cast<void>(env);
+            return law_.CalcTension(t, fb, dc, length, length_rate);
+          } else {
+            static_cast<void>(env);
+            return law_.CalcTension(length, length_rate);
+          }
+        });
   }
 
   /// ẋ = f(t, x) for any scalar T.

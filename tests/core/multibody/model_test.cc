@@ -230,10 +230,11 @@ TEST(NodeAero, DragAreaAndCrossflowByHand) {
   system(2.0, x, xdot);
   const double rho0 = m.environment.Atmosphere(1000.0).density;
   const Eigen::Vector3d u0(0.0, 4.0, -12.0);
-  const Eigen::Vector3d a0 = -0.5 * rho0 * 4.0 * u0.norm() * u0 / 10.0 - Eigen::Vector3d(0, 0, 9.81);
+  const Eigen::Vector3d g(0.0, 0.0, 9.81);
+  const Eigen::Vector3d a0 = -0.5 * rho0 * 4.0 * u0.norm() * u0 / 10.0 - g;
   const double rho2 = m.environment.Atmosphere(995.0).density;
   const Eigen::Vector3d un(0.0, -2.0, 0.0);
-  const Eigen::Vector3d a2 = -0.5 * rho2 * 0.03 * un.norm() * un / 0.5 - Eigen::Vector3d(0, 0, 9.81);
+  const Eigen::Vector3d a2 = -0.5 * rho2 * 0.03 * un.norm() * un / 0.5 - g;
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(xdot(3 + k), a0(k), kRoundingRelTol * 100.0) << k;
     EXPECT_NEAR(xdot(system.layout().offset(2) + 3 + k), a2(k), kRoundingRelTol * 100.0) << k;

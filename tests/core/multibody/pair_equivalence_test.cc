@@ -108,13 +108,16 @@ TEST(PairEquivalence, DormandPrinceRowsEventsAndStopsBitwise) {
   std::vector<Eigen::VectorXd> rows;
   TetheredStated x_pair = bench::TetheredPairInitialState();
   Eigen::VectorXd x = AsDynamic(x_pair);
-  const IntegrationStats s_pair = dp_pair.Integrate(
-      0.0, &x_pair, kDuration, outputs, [&](double, const TetheredStated& y) { rows_pair.push_back(y); });
+  const IntegrationStats s_pair =
+      dp_pair.Integrate(0.0, &x_pair, kDuration, outputs,
+                        [&](double, const TetheredStated& y) { rows_pair.push_back(y); });
   const IntegrationStats s = dp.Integrate(
       0.0, &x, kDuration, outputs, [&](double, const Eigen::VectorXd& y) { rows.push_back(y); });
   ASSERT_EQ(rows_pair.size(), outputs.size());
   ASSERT_EQ(rows.size(), outputs.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) ExpectBitwiseEqual(rows_pair[i], rows[i], outputs[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ExpectBitwiseEqual(rows_pair[i], rows[i], outputs[i]);
+  }
   ExpectBitwiseEqual(x_pair, x, kDuration);
   EXPECT_EQ(s_pair.accepted_steps, s.accepted_steps);
   EXPECT_EQ(s_pair.rejected_steps, s.rejected_steps);

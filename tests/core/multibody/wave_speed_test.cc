@@ -26,11 +26,11 @@ const double kWaveSpeed = std::sqrt(kEA / kMu);          // [m/s] c = 2000 m/s
 const double kArrival = kLength / kWaveSpeed;            // [s] L/c = 10 ms
 const double kStepTension = kEA * kPullSpeed / kWaveSpeed;  // [N] EA·v0/c = 200 N
 
-/// n = 40: the chain's front spreads over a few segments (the discrete chain is dispersive:
-/// its head arrives ahead of L/c and rings); measured error 1.6 % of L/c at n = 40.
+/// n = 40: a chain of lumped masses is dispersive: its front spreads over a few segments and
+/// the half-height crossing lags L/c (measured 1.6 % at n = 40, 4.5 % at n = 5).
 constexpr double kArrivalRelTolAt40 = 0.03;
 /// Plateau means (over windows between the front and its reflection) against the analytic
-/// step: the ringing behind the front averages out to ~1 % (measured) at n = 40.
+/// step: the ringing behind the front averages out to within 0.7 % (measured) at n = 40.
 constexpr double kAmplitudeRelTol = 0.05;
 
 struct WaveRun {

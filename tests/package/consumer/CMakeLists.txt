@@ -10,7 +10,8 @@ find_package(drogue 0.1 REQUIRED)
 message(STATUS "drogue ${drogue_VERSION} from ${drogue_DIR}")
 
 add_executable(drogue_consumer main.cc)
-target_link_libraries(drogue_consumer PRIVATE drogue::io drogue::legacy_euler drogue::quaternion)
+target_link_libraries(drogue_consumer PRIVATE drogue::io drogue::legacy_euler drogue::quaternion
+                      drogue::multibody)
 
 # Every installed header compiles on its own include path: one translation unit including
 # them all (catches a public header that includes one that is not installed).

@@ -1,7 +1,8 @@
 /// A program outside the drogue tree, built against an installed drogue through
 /// find_package(drogue): reads the report's sample deck through core/io/read_case.h, runs it
 /// with both formulations and checks the tether tension at T = 0.47 s against the value the
-/// 1974 report printed there (data/sample/printed_output_t0.42-0.47.csv).
+/// 1974 report printed there (data/sample/printed_output_t0.42-0.47.csv); and evaluates a
+/// two-mass drogue::multibody system.
 ///
 /// Usage: drogue_consumer SAMPLE.deck PRINTED.csv   (exit 0: every check passed)
 
@@ -15,6 +16,7 @@
 
 #include "core/io/read_case.h"
 #include "core/models/units.h"
+#include "core/multibody/multibody_system.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
@@ -77,6 +79,39 @@ bool Check(const char* name, bool ended_at_time, std::size_t rows, double peak_t
   return ok;
 }
 
+/// drogue::multibody links: two point masses on a stretched linear link pull together with
+/// the tension k·(L − L0) over each mass (no gravity).
+bool CheckMultibody() {
+  namespace mb = drogue::core::multibody;
+  mb::Model m;
+  mb::Node n;
+  n.kind = mb::Node::Kind::kPointMass;
+  n.mass_kg = 2.0;
+  n.name = "a";
+  m.nodes.push_back(n);
+  n.name = "b";
+  m.nodes.push_back(n);
+  mb::Link l;
+  l.name = "link";
+  l.a.node = 0;
+  l.b.node = 1;
+  l.law.form = mb::LinkLaw::Form::kLinear;
+  l.law.stiffness_N_per_m = 100.0;
+  l.law.rest_length_m = 1.0;
+  m.links.push_back(l);
+  m.gravity.law = drogue::core::GravityData::Law::kConstant;
+  m.gravity.g = 0.0;
+  const mb::MultibodySystem system(m);
+  std::vector<mb::NodeInitialState> s(2);
+  s[1].p_IBcm_I = Eigen::Vector3d(1.5, 0.0, 0.0);
+  Eigen::VectorXd xdot;
+  system(0.0, system.PackState(s), xdot);
+  const bool ok = xdot(3) == 25.0 && xdot(9) == -25.0;  // 100·0.5/2 toward each other
+  std::printf("multibody  a_x = %.1f, %.1f m/s2 (expected 25, -25): %s\n", xdot(3), xdot(9),
+              ok ? "ok" : "FAILED");
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,7 +140,8 @@ int main(int argc, char** argv) {
         Check("quaternion", q.reason == drogue::core::QuaternionEndReason::kTime,
               quaternion_rows.size(), q.peak_tens, q.peak_tens_time,
               TensAtCheckTimeLbf(quaternion_rows), printed);
-    return legacy_ok && quaternion_ok ? 0 : 1;
+    const bool multibody_ok = CheckMultibody();
+    return legacy_ok && quaternion_ok && multibody_ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "drogue_consumer: %s\n", e.what());
     return 1;
