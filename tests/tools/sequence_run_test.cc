@@ -198,8 +198,12 @@ TEST(SequenceRun, FreeFallEventsAtTheirAnalyticTimes) {
     EXPECT_EQ(!row[ballast_z].empty(), ballast) << "t = " << time << " event " << e;
     EXPECT_EQ(!row[tension].empty(), tether) << "t = " << time << " event " << e;
     // Both fall alike from rest: the tether stays slack.
-    if (tether) EXPECT_EQ(std::stod(row[tension]), 0.0);
-    if (ballast) EXPECT_NEAR(std::stod(row[ballast_z]), std::stod(row[z]), kPositionTolerance);
+    if (tether) {
+      EXPECT_EQ(std::stod(row[tension]), 0.0);
+    }
+    if (ballast) {
+      EXPECT_NEAR(std::stod(row[ballast_z]), std::stod(row[z]), kPositionTolerance);
+    }
   }
   for (const auto& [name, time] : event_times) {
     EXPECT_EQ(seen[name], 1) << name;
