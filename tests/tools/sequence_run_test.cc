@@ -253,6 +253,11 @@ TEST(SequenceRun, ThePairCommandsRefuseASequenceCaseNamingWhy) {
                      "forebody-decelerator pair"), std::string::npos) << err;
   EXPECT_EQ(RunSeq({path, "--dt1", "0.01"}, nullptr, &err), 2);
   EXPECT_NE(err.find("--dt1 does not apply"), std::string::npos) << err;
+  // The pair's integrator choice is refused, not silently replaced by DP5(4).
+  EXPECT_EQ(RunSeq({path, "--integrator", "rk4"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--integrator does not apply"), std::string::npos) << err;
+  EXPECT_EQ(RunSeq({path, "--euler", "principal"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--euler does not apply"), std::string::npos) << err;
 
   EXPECT_EQ(RunCli(RegisterCompareCommand, RunCompareCommand, "compare", {path, "-o", Temp("cmp")}, nullptr, &err), 2);
   EXPECT_NE(err.find("is a sequence case"), std::string::npos) << err;

@@ -69,6 +69,11 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
         }
       });
   AddWorkLimitOptions(sub, &options.limits);
+  for (const char* name : {"--integrator", "--apparent-mass-rates", "--euler",
+                           "--decelerator-damping", "--added-mass-terms"}) {
+    sub->get_option(name)->each(
+        [&options, name](const std::string&) { options.pair_options_given.push_back(name); });
+  }
   return sub;
 }
 

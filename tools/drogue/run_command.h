@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -39,6 +40,9 @@ struct RunOptions {
   /// quaternion added-mass terms: listing | complete | a set of coupling, density-rate,
   /// inertia-rates (core::AddedMassTermsFromName)
   std::string added_mass_terms = "listing";
+  /// The quaternion-pair options given on the command line (--integrator, --euler …), by name:
+  /// a sequence case refuses them rather than ignore them.
+  std::vector<std::string> pair_options_given;
 };
 
 /// Registers the subcommand; `options` must outlive the app.

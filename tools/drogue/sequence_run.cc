@@ -30,6 +30,10 @@ void RefusePairOptions(const RunOptions& o) {
   if (o.dt1) throw core::InputError(o.case_path + ": --dt1 does not apply" + why);
   if (o.case_index) throw core::InputError(o.case_path + ": --case does not apply (one case per file)" + why);
   if (o.double_trig) throw core::InputError(o.case_path + ": --double-trig does not apply" + why);
+  for (const std::string& name : o.pair_options_given) {
+    throw core::InputError(o.case_path + ": " + name + " does not apply (an option of the "
+                           "forebody-decelerator pair)" + why);
+  }
 }
 
 const char* EndName(mb::SequenceEnd end) {
