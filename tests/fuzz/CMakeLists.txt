@@ -7,6 +7,7 @@
 set(_fuzz_table_dir "${DROGUE_DATA_DIR}/sample")
 set(_deck_seeds ${DROGUE_DATA_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/deck)
 set(_toml_seeds ${DROGUE_DATA_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/toml)
+set(_sequence_seeds ${DROGUE_DATA_DIR}/sequences ${CMAKE_CURRENT_SOURCE_DIR}/corpus/toml)
 set(_sweep_seeds ${DROGUE_DATA_DIR}/sweeps ${PROJECT_SOURCE_DIR}/python/tests/data
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus/sweep)
 set(DROGUE_FUZZ_REPLAY_MUTATIONS 3000 CACHE STRING "Mutated inputs per harness in the replay tests")
@@ -36,4 +37,5 @@ endfunction()
 
 drogue_add_fuzzer(deck_fuzzer .deck LIBS drogue::io SEEDS ${_deck_seeds})
 drogue_add_fuzzer(toml_case_fuzzer .toml LIBS drogue::io SEEDS ${_toml_seeds})
+drogue_add_fuzzer(sequence_case_fuzzer .toml LIBS drogue::io drogue::sequence SEEDS ${_sequence_seeds})
 drogue_add_fuzzer(sweep_spec_fuzzer .toml LIBS drogue::sweep SEEDS ${_sweep_seeds})
