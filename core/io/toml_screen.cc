@@ -108,9 +108,14 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     if (byte >= 0x80) {
       const std::size_t n = Utf8Length(text, i);
       if (n == 0) fail(i, "byte " + hex(i) + " is not valid UTF-8");
-      if (where == Where::kBare) {
-        fail(i, "a non-ASCII character outside a string or comment (keys and values are ASCII "
-                "unless quoted)");
+      // Only in comments: toml++ 3.3.0 reaches TOML_UNREACHABLE on a non-ASCII character in
+      // a token it scans as bare, and the fuzzers keep finding texts the screen reads as a
+      // string where toml++ scans on bare ("-0.\"49Ǿ…", "[\"\"\"\"…"). A comment is
+      // safe whichever way a quote before it is read: toml++ then is in a comment or a
+      // string. Every value a case holds is ASCII (titles, names, paths, numbers).
+      if (where != Where::kComment) {
+        fail(i, "a non-ASCII character outside a comment (case files are ASCII except in "
+                "comments)");
       }
       i += n;
       continue;

@@ -401,12 +401,28 @@ TEST(TomlScreen, BareCyrillicIsRefused) {
 TEST(TomlScreen, InvalidUtf8IsRefused) {
   ExpectError("title = \"\xff\"\n", {"line 1, column 10: byte 0xFF is not valid UTF-8"});
 }
-TEST(TomlScreen, NonAsciiInStringsAndCommentsPasses) {
-  // These reach the title check, past the screen.
-  ExpectError(Sample(kSampleTitle, "title = \"И\"  # И '''\n# \"И"),
-              {"title = \"\\xD0\\x98\" has a character outside printable ASCII"});
+TEST(TomlScreen, NonAsciiInCommentsPasses) {
+  // Past the screen: a comment's "И" (and a quote before it) changes nothing.
+  ExpectSameCase(ParseTomlCase(Sample(kSampleTitle, kSampleTitle + "  # И \"И '''"), kSampleDir,
+                               "comment.toml"),
+                 ReadTomlFile(kSampleToml));
+}
+TEST(TomlScreen, NonAsciiInAStringIsRefused) {
+  ExpectError(Sample(kSampleTitle, "title = \"И\""),
+              {"column 10: a non-ASCII character outside a comment"});
   ExpectError(Sample(kSampleTitle, "title = '''a\"\"И'''"),
-              {"title = \"a\"\"\\xD0\\x98\" has a character"});
+              {"a non-ASCII character outside a comment"});
+}
+TEST(TomlScreen, QuoteAfterABareNumberAndDotIsRefused) {
+  // Found by the TOML-case fuzzer: in `CLNR = -0."49Ǿ…` the screen read a string after the
+  // '.', toml++ one bare token, which reached TOML_UNREACHABLE at the "Ǿ" (U+01FE).
+  ExpectError("title = \"x\"\nCLNR = -0.24989251-0.\"49\xc7\xbe" "25\"\n",
+              {"line 2, column 25: a non-ASCII character outside a comment"});
+}
+TEST(TomlScreen, NonAsciiAfterFourQuotesIsRefused) {
+  // Found by the sweep-spec fuzzer: `[""""sbale…` then U+FEF5 reached TOML_UNREACHABLE.
+  ExpectError("toues = [1.0`jp[\"\"\"\"sbale.dalu\"s:hsw\xef\xbb\xb5" "es\n",
+              {"a non-ASCII character outside a comment"});
 }
 
 // ---- titles convert both ways (issue 9, item 6) ----------------------------------------
