@@ -87,7 +87,7 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
   };
   Where where = Where::kBare;
   std::size_t array_depth = 0;  // open '[' of array values (not of table headers)
-  std::size_t brace_depth = 0;  // open '{' of inline tables
+  std::string open;             // the open '[' (arrays) and '{' (inline tables), innermost last
   std::size_t i = 0;
   while (i < text.size()) {
     const char ch = text[i];
@@ -122,9 +122,13 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     }
     switch (where) {
       case Where::kBare:
-        if (ch == ']' && array_depth > 0) --array_depth;
+        if (ch == ']' && array_depth > 0) {
+          --array_depth;
+          if (!open.empty() && open.back() == '[') open.pop_back();
+        }
         if (ch == '[' && (array_depth > 0 || !AtLineStart(text, line_start, i))) {
           ++array_depth;  // an array value (its rows may start a line: "  [0.5, 1],")
+          open.push_back('[');
         } else if (ch == '[') {
           // toml++ 3.3.0 asserts in parse_key() when a table header's first character is
           // neither a bare-key character nor a quote ("[+", "[\0"); a line starting with
@@ -137,13 +141,15 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
                     "or a quoted key");
           }
         }
-        if (ch == '{') ++brace_depth;
+        if (ch == '{') open.push_back('{');
         if (ch == '}') {
           // toml++ 3.3.0 asserts in parse_value() on a '}' where an array expects a value
           // ("[1, }2]", a fuzzer finding); outside strings and comments a '}' only closes
           // an inline table, so one that closes none is refused, and nothing valid is.
-          if (brace_depth == 0) fail(i, "a '}' that closes no inline table");
-          --brace_depth;
+          // Likewise in an array inside an inline table ("{ a = [1, }", a sequence-case
+          // fuzzer finding): the '}' must close the innermost open bracket.
+          if (open.empty() || open.back() != '{') fail(i, "a '}' that closes no inline table");
+          open.pop_back();
         }
         if ((ch == '"' || ch == '\'') && i > line_start && !OpensString(text[i - 1])) {
           // A quote glued to a bare value ("19\"…") does not open a string for toml++: it

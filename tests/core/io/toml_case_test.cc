@@ -386,6 +386,9 @@ TEST(TomlScreen, BraceThatClosesNoInlineTableIsRefused) {
   // Found by the sweep-spec fuzzer: toml++ 3.3.0 asserts in parse_value() on "[1.0, }2.0]".
   ExpectError("title = \"x\"\nw = [1.0, 0.0,}2.0]\n", {"line 2, column 15: a '}' that closes no inline table"});
   ExpectError("}", {"line 1, column 1"});
+  // Found by the sequence-case fuzzer: the same assertion from an array in an inline table.
+  ExpectError("[[bodies]]\na = { body = \"b\", load = [0.0, 2.0, }",
+              {"line 2, column 37: a '}' that closes no inline table"});
 }
 
 TEST(TomlScreen, QuoteGluedToABareValueIsRefused) {
