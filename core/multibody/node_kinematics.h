@@ -4,6 +4,7 @@
 /// body's RigidBodyKinematics with R_BI formed once, or a point mass's position and velocity.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/multibody/multibody_model.h"
 #include "core/multibody/state_layout.h"
@@ -51,6 +52,22 @@ NodeKinematics<T> UnpackNode(const Model& model, const StateLayout& layout, int 
     k.body.v_IBcm_I = x.template segment<3>(o + PointMassStateIndex::kVx);
   }
   return k;
+}
+
+/// [m], [m/s] Position and velocity of the point Q of `node` (p_BcmQ_B from its c.g., node
+/// axes; a point mass is its own point) in the per-node state `s`, inertial. The quaternion
+/// is normalized first: a state carried across phases is unit only to rounding.
+inline void CalcPointMotion(const Node& node, const NodeInitialState& s,
+                            const Eigen::Vector3d& p_BcmQ_B, Eigen::Vector3d* p_IQ_I,
+                            Eigen::Vector3d* v_IQ_I) {
+  if (node.kind == Node::Kind::kPointMass) {
+    *p_IQ_I = s.p_IBcm_I;
+    *v_IQ_I = s.v_IBcm_I;
+    return;
+  }
+  const Eigen::Matrix3d R_IB = s.q_IB.normalized().toRotationMatrix();
+  *p_IQ_I = s.p_IBcm_I + R_IB * p_BcmQ_B;
+  *v_IQ_I = s.v_IBcm_I + R_IB * s.w_IB_B.cross(p_BcmQ_B);
 }
 
 }  // namespace drogue::core::multibody

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/models/error.h"
+#include "core/multibody/node_kinematics.h"
 #include "core/multibody/model_validation.h"
 
 namespace drogue::core::multibody {
@@ -23,15 +24,8 @@ void CheckEnd(const Model& model, const Riser& riser, const LinkEnd& end,
 void EndPoint(const Model& model, const LinkEnd& end,
               const std::vector<NodeInitialState>& states, Eigen::Vector3d* p_I,
               Eigen::Vector3d* v_I) {
-  const NodeInitialState& s = states[static_cast<std::size_t>(end.node)];
-  if (model.nodes[static_cast<std::size_t>(end.node)].kind == Node::Kind::kPointMass) {
-    *p_I = s.p_IBcm_I;
-    *v_I = s.v_IBcm_I;
-    return;
-  }
-  const Eigen::Matrix3d R_IB = s.q_IB.normalized().toRotationMatrix();
-  *p_I = s.p_IBcm_I + R_IB * end.p_BcmQ_B;
-  *v_I = s.v_IBcm_I + R_IB * s.w_IB_B.cross(end.p_BcmQ_B);
+  const auto i = static_cast<std::size_t>(end.node);
+  CalcPointMotion(model.nodes[i], states[i], end.p_BcmQ_B, p_I, v_I);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/models/error.h"
+#include "core/multibody/node_kinematics.h"
 #include "core/multibody/riser.h"
 
 namespace drogue::core::multibody {
@@ -44,19 +45,6 @@ std::string AddedName(const std::string& own, const Action& action) {
 
 bool NameTaken(const PhaseState& phase, const std::string& name) {
   return FindLink(phase.model, name) >= 0 || FindRiser(phase, name) >= 0;
-}
-
-// A point Q of node `node` (p_BcmQ_B from its c.g.): its position and velocity in I.
-void PointMotion(const Node& node, const NodeInitialState& s, const Eigen::Vector3d& p_BcmQ_B,
-                 Eigen::Vector3d* p_IQ_I, Eigen::Vector3d* v_IQ_I) {
-  if (node.kind == Node::Kind::kPointMass) {
-    *p_IQ_I = s.p_IBcm_I;
-    *v_IQ_I = s.v_IBcm_I;
-    return;
-  }
-  const Eigen::Matrix3d R_IB = s.q_IB.toRotationMatrix();
-  *p_IQ_I = s.p_IBcm_I + R_IB * p_BcmQ_B;
-  *v_IQ_I = s.v_IBcm_I + R_IB * s.w_IB_B.cross(p_BcmQ_B);
 }
 
 // The phase without the named nodes and links, and without every link to a dropped node;
@@ -120,9 +108,7 @@ void AddNode(const Event& event, std::size_t index, const Action& action, PhaseS
   const NodeInitialState& hs = phase->nodes[static_cast<std::size_t>(host)];
   NodeInitialState s;
   Eigen::Vector3d p_IQ_I, v_IQ_I;
-  PointMotion(h, hs, h.kind == Node::Kind::kRigidBody ? action.at_point_B
-                                                       : Eigen::Vector3d::Zero().eval(),
-              &p_IQ_I, &v_IQ_I);
+  CalcPointMotion(h, hs, action.at_point_B, &p_IQ_I, &v_IQ_I);  // a point mass: its own point
   s.p_IBcm_I = p_IQ_I + action.offset_I;
   s.v_IBcm_I = v_IQ_I;
   // The host's angular velocity, the same vector in I, in the new node's axes.
