@@ -71,6 +71,22 @@ bool OpensString(char before) {
          before == '{' || before == '.';
 }
 
+/// A character of a bare token: a key, a number, a boolean, a date or a time.
+bool InBareToken(char ch) {
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+         ch == '_' || ch == '-' || ch == '+' || ch == '.' || ch == ':';
+}
+
+/// Whether the bare token starting with a digit at text[i] is a date or a time: it has a ':'
+/// or a '-' that is no exponent's sign ("1e-5" is a number, "2000-01-01" a date).
+bool IsDateOrTime(std::string_view text, std::size_t i) {
+  for (std::size_t k = i + 1; k < text.size() && InBareToken(text[k]); ++k) {
+    if (text[k] == ':') return true;
+    if (text[k] == '-' && text[k - 1] != 'e' && text[k - 1] != 'E') return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void ScreenTomlText(std::string_view text, const std::string& source) {
@@ -122,6 +138,13 @@ void ScreenTomlText(std::string_view text, const std::string& source) {
     }
     switch (where) {
       case Where::kBare:
+        if (ch >= '0' && ch <= '9' && (i == line_start || !InBareToken(text[i - 1])) &&
+            IsDateOrTime(text, i)) {
+          // toml++ 3.3.0 asserts in parse_value() on a date followed by a blank and one digit
+          // ("2000-01-01 0", a sequence-case fuzzer finding). A case holds no date or time,
+          // so none reaches its date-time parser.
+          fail(i, "a date or time (a case holds numbers, strings, booleans, arrays and tables)");
+        }
         if (ch == ']' && array_depth > 0) {
           --array_depth;
           if (!open.empty() && open.back() == '[') open.pop_back();

@@ -13,6 +13,7 @@
 #include "core/models/error.h"
 #include "core/io/deck.h"
 #include "core/io/read_case.h"
+#include "core/io/toml_screen.h"
 #include "tests/core/io/case_compare.h"
 
 namespace drogue::core::io {
@@ -426,6 +427,19 @@ TEST(TomlScreen, NonAsciiAfterFourQuotesIsRefused) {
   // Found by the sweep-spec fuzzer: `[""""sbale…` then U+FEF5 reached TOML_UNREACHABLE.
   ExpectError("toues = [1.0`jp[\"\"\"\"sbale.dalu\"s:hsw\xef\xbb\xb5" "es\n",
               {"a non-ASCII character outside a comment"});
+}
+
+TEST(TomlScreen, DateOrTimeValueIsRefused) {
+  // Found by the sequence-case fuzzer: in `e=0000-01-ch 0` and a newline, toml++ 3.3.0 takes
+  // "0000-01-ch 0" for a date-time with a blank for its 'T' and asserts in parse_value()
+  // (`!is_value_terminator(*cp)`); the valid date "2000-01-01 0" does the same. A case
+  // holds no date or time, so none reaches toml++'s date-time parser.
+  ExpectError("e=0000-01-ch 0\n\t\n", {"line 1, column 3: a date or time"});
+  ExpectError("title = \"x\"\nt = 2000-01-01 0\n", {"line 2, column 5: a date or time"});
+  ExpectError("title = \"x\"\nt = [1.0, 07:32:00]\n", {"line 2, column 11: a date or time"});
+  // Exponents and signs are no date: these pass the screen.
+  EXPECT_NO_THROW(ScreenTomlText("a = 1.5e-3\nb = -2E-10\nc = [0.0, 1e-5,-0.5]\nd = +1_000.0e+2\n"
+                                 "e = { f = 6.1e-06 }\ng-h.i-2 = 3\n", "t.toml"));
 }
 
 // ---- titles convert both ways (issue 9, item 6) ----------------------------------------
