@@ -173,6 +173,30 @@ TEST(SweepRunner, EveryExampleSpecPreparesAndItsFirstSampleRuns) {
   EXPECT_GE(specs, 2);
 }
 
+/// The legacy sweep's samples whose 4th parameter (the one each test appends to kSpec)
+/// satisfies `rejected` are recorded as rejected, the error starting with `prefix` and
+/// holding `detail`; the others run. Both kinds occur.
+template <class Rejected>
+void ExpectRejectedWhere(const std::vector<SampleResult>& results, const SampleDesign& design,
+                         Rejected rejected, const std::string& prefix, const std::string& detail) {
+  int rejected_count = 0, ok = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (rejected(design.value(static_cast<std::int64_t>(i), 3))) {
+      ++rejected_count;
+      EXPECT_FALSE(results[i].ok);
+      EXPECT_EQ(results[i].error.find(prefix), 0u) << results[i].error;
+      EXPECT_NE(results[i].error.find(detail), std::string::npos) << results[i].error;
+      EXPECT_FALSE(results[i].legacy);
+    } else {
+      ++ok;
+      EXPECT_TRUE(results[i].ok) << results[i].error;
+      EXPECT_TRUE(results[i].legacy);
+    }
+  }
+  EXPECT_GT(rejected_count, 0);
+  EXPECT_GT(ok, 0);
+}
+
 TEST(SweepRunner, RejectedSampleIsRecordedAndTheRestComplete) {
   // CCRIT must not be negative: a normal about 0.01 with σ = 0.02 draws negatives often.
   std::string text = kSpec;
@@ -188,22 +212,8 @@ sigma = 0.02
   options.model = SweepModel::kLegacy;
   options.threads = 2;
   const std::vector<SampleResult> results = RunSweep(p.base, p.targets, p.design, options);
-  int rejected = 0, ok = 0;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const double ccrit = p.design.value(static_cast<std::int64_t>(i), 3);
-    if (ccrit < 0) {
-      ++rejected;
-      EXPECT_FALSE(results[i].ok);
-      EXPECT_EQ(results[i].error.find("rejected: tether.CCRIT = -"), 0u) << results[i].error;
-      EXPECT_FALSE(results[i].legacy);
-    } else {
-      ++ok;
-      EXPECT_TRUE(results[i].ok) << results[i].error;
-      EXPECT_TRUE(results[i].legacy);
-    }
-  }
-  EXPECT_GT(rejected, 0);
-  EXPECT_GT(ok, 0);
+  ExpectRejectedWhere(results, p.design, [](double ccrit) { return ccrit < 0; },
+                      "rejected: tether.CCRIT = -", "");
 }
 
 TEST(SweepRunner, RunErrorIsRecorded) {
@@ -304,24 +314,8 @@ max = 0.3
   options.model = SweepModel::kLegacy;
   options.threads = 2;
   const std::vector<SampleResult> results = RunSweep(p.base, p.targets, p.design, options);
-  int rejected = 0, ok = 0;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const double ttt = p.design.value(static_cast<std::int64_t>(i), 3);
-    if (ttt <= 0) {
-      ++rejected;
-      EXPECT_FALSE(results[i].ok);
-      EXPECT_EQ(results[i].error.find("rejected: TTT = "), 0u) << results[i].error;
-      EXPECT_NE(results[i].error.find("must be greater than TO = 0"), std::string::npos)
-          << results[i].error;
-      EXPECT_FALSE(results[i].legacy);
-    } else {
-      ++ok;
-      EXPECT_TRUE(results[i].ok) << results[i].error;
-      EXPECT_TRUE(results[i].legacy);
-    }
-  }
-  EXPECT_GT(rejected, 0);
-  EXPECT_GT(ok, 0);
+  ExpectRejectedWhere(results, p.design, [](double ttt) { return ttt <= 0; },
+                      "rejected: TTT = ", "must be greater than TO = 0");
 }
 
 }  // namespace
