@@ -45,6 +45,25 @@ std::optional<std::size_t> FindByName(const Items& items, const std::string& nam
   return std::nullopt;
 }
 
+/// Where the body, link or riser named `name` sits: `index` in the base's initial items, or
+/// (added) the action `index` of event `event` of `kind` whose item, `item_of(action)`, has
+/// that name.
+struct Location {
+  bool added = false;
+  std::size_t event = 0, index = 0;
+};
+template <typename Items, typename ItemOf>
+std::optional<Location> Locate(const mb::SequenceCase& c, const Items& initial,
+                               mb::Action::Kind kind, ItemOf item_of, const std::string& name) {
+  if (const auto i = FindByName(initial, name)) return Location{false, 0, *i};
+  if (const auto at = FindAction(c, [&](const mb::Action& a) {
+        return a.kind == kind && item_of(a).name == name;
+      })) {
+    return Location{true, at->event, at->action};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
@@ -62,28 +81,25 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
   const auto factor = [&](Dimension d) { return units::ToSiFactor(d, units); };
   const auto fail = [&](const std::string& why) -> void { throw InputError(key + ": " + why); };
 
+  const auto place = [&](const Location& at, Item initial, Item added) {
+    t.item_ = at.added ? added : initial;
+    t.event_ = at.event;
+    t.index_ = at.index;
+  };
+
   if (k->table == "bodies") {
-    const mb::Node* node = nullptr;
-    if (const auto i = FindByName(base.initial.nodes, k->name)) {
-      t.item_ = Item::kInitialNode;
-      t.index_ = *i;
-      node = &base.initial.nodes[*i];
-    } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
-                 return a.kind == mb::Action::Kind::kAddNode && a.node.name == k->name;
-               })) {
-      t.item_ = Item::kAddedNode;
-      t.event_ = at->event;
-      t.index_ = at->action;
-      node = &base.events[at->event].actions[at->action].node;
-    } else {
-      fail("the base case has no body " + Quoted(k->name));
-    }
+    const auto at = Locate(base, base.initial.nodes, mb::Action::Kind::kAddNode,
+                           [](const mb::Action& a) -> const mb::Node& { return a.node; }, k->name);
+    if (!at) fail("the base case has no body " + Quoted(k->name));
+    place(*at, Item::kInitialNode, Item::kAddedNode);
+    const mb::Node& node = at->added ? base.events[at->event].actions[at->index].node
+                                     : base.initial.nodes[at->index];
     if (k->field == "mass") {
       t.field_ = Field::kMass;
       t.to_si_ = factor(Dimension::kMass);
       t.positive_ = true;
     } else {
-      if (node->aero.kind != mb::NodeAero::Kind::kDragArea) {
+      if (node.aero.kind != mb::NodeAero::Kind::kDragArea) {
         fail("body " + Quoted(k->name) + " has no drag_area");
       }
       t.field_ = Field::kDragArea;
@@ -93,36 +109,22 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
   }
 
   if (k->table == "links" || k->table == "risers") {
-    const bool riser = k->table == "risers";
-    if (riser) {
-      if (const auto i = FindByName(base.initial_risers, k->name)) {
-        t.item_ = Item::kInitialRiser;
-        t.index_ = *i;
-      } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
-                   return a.kind == mb::Action::Kind::kAddRiser && a.riser.name == k->name;
-                 })) {
-        t.item_ = Item::kAddedRiser;
-        t.event_ = at->event;
-        t.index_ = at->action;
-      } else {
-        fail("the base case has no riser " + Quoted(k->name));
-      }
-    } else if (const auto i = FindByName(base.initial.links, k->name)) {
-      t.item_ = Item::kInitialLink;
-      t.index_ = *i;
-    } else if (const auto at = FindAction(base, [&](const mb::Action& a) {
-                 return a.kind == mb::Action::Kind::kAddLink && a.link.name == k->name;
-               })) {
-      t.item_ = Item::kAddedLink;
-      t.event_ = at->event;
-      t.index_ = at->action;
+    const auto find_riser = [&] {
+      return Locate(base, base.initial_risers, mb::Action::Kind::kAddRiser,
+                    [](const mb::Action& a) -> const mb::Riser& { return a.riser; }, k->name);
+    };
+    if (k->table == "risers") {
+      const auto at = find_riser();
+      if (!at) fail("the base case has no riser " + Quoted(k->name));
+      place(*at, Item::kInitialRiser, Item::kAddedRiser);
     } else {
-      const bool is_riser = FindByName(base.initial_risers, k->name).has_value() ||
-                            FindAction(base, [&](const mb::Action& a) {
-                              return a.kind == mb::Action::Kind::kAddRiser && a.riser.name == k->name;
-                            }).has_value();
-      fail("the base case has no link " + Quoted(k->name) +
-           (is_riser ? " (it is a riser: \"risers." + k->name + "." + k->field + "\")" : ""));
+      const auto at = Locate(base, base.initial.links, mb::Action::Kind::kAddLink,
+                             [](const mb::Action& a) -> const mb::Link& { return a.link; }, k->name);
+      if (!at) {
+        fail("the base case has no link " + Quoted(k->name) +
+             (find_riser() ? " (it is a riser: \"risers." + k->name + "." + k->field + "\")" : ""));
+      }
+      place(*at, Item::kInitialLink, Item::kAddedLink);
     }
     if (k->field == "stiffness") {
       t.field_ = Field::kStiffness;
