@@ -13,13 +13,12 @@ which="${1:-all}"
 shift || true
 options=("$@")
 [ ${#options[@]} -eq 0 ] && options=(-max_total_time=60)
-shared_dir="$(cd .. && pwd)/shared"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DDROGUE_FUZZ=ON -DDROGUE_TOML_HEADER_ONLY=ON \
   -DDROGUE_SANITIZE=address,undefined -DDROGUE_BUILD_BENCHMARKS=OFF \
-  -DDROGUE_SHARED_DIR="${shared_dir}" "${launcher[@]}" >/dev/null
+  "${launcher[@]}" >/dev/null
 harnesses=()
 case "$which" in
   deck) harnesses=(deck_fuzzer) ;;

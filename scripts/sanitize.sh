@@ -5,13 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-fuzz-deps.sh >/dev/null
-shared_dir="$(cd .. && pwd)/shared"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DDROGUE_TOML_HEADER_ONLY=ON \
   -DDROGUE_SANITIZE=address,undefined -DDROGUE_BUILD_BENCHMARKS=OFF \
-  -DDROGUE_SHARED_DIR="${shared_dir}" "${launcher[@]}"
+  "${launcher[@]}"
 cmake --build build-sanitize -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Regenerates data/validation/reference/ from the project's shared validation folder.
+"""Regenerates data/validation/reference/ from the originals of the external validation data
+(NASA NESC TM-2015-218675 check cases, US Standard Atmosphere tables, torque-free references;
+data/validation/reference/README.md lists them).
 
-Usage: scripts/trim_validation_data.py [SHARED_VALIDATION_DIR]
-       (default: ../shared/validation beside the repository)
+Usage: scripts/trim_validation_data.py VALIDATION_DIR
 
-The tests read these copies, never the shared folder. Each file listed below is copied with
+The tests read these copies, never the originals. Each file listed below is copied with
 only the columns the tests read (cell text unchanged, so every value keeps its printed
 digits) and, for the NESC files, only the rows on the 0.1 s grid that every participating
 simulation shares (SIM 05 writes every 0.01 s; the tests compare at the 0.1 s rows of the
@@ -97,9 +98,11 @@ def times(text: str):
 
 
 def main() -> None:
-    shared = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else REPO.parent / "shared" / "validation"
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: scripts/trim_validation_data.py VALIDATION_DIR")
+    shared = pathlib.Path(sys.argv[1])
     if not shared.is_dir():
-        raise SystemExit(f"no shared validation folder at {shared}")
+        raise SystemExit(f"no validation folder at {shared}")
     total_in = total_out = 0
     for folder, files, columns, on_grid in SETS:
         (OUT / folder).mkdir(parents=True, exist_ok=True)

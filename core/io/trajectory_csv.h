@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Writes output rows as the CSV of DESIGN.md: one header row of the 1974 names (+ FROZEN,
+/// Writes output rows as drogue's run CSV: one header row of the 1974 names (+ FROZEN,
 /// Q0..QP3), one row per output time, in the case's units (angles in degrees). Each value is
 /// printed as printf's "%.10g" (10 significant digits, trailing zeros dropped, exponent form
 /// below 1e-4 or from 1e10); a quantity the formulation does not have (NaN) is an empty field.

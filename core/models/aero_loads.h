@@ -5,7 +5,7 @@
 /// computes them. Discrepancies between the printed equations and the listing, and how they
 /// were resolved, are in docs/legacy-reconstruction.md.
 ///
-/// Frames (docs: DESIGN.md): B forebody body axes at O (X_b nose, Y_b left, Z_b up); P the
+/// Frames (docs/conventions.md §1): B forebody body axes at O (X_b nose, Y_b left, Z_b up); P the
 /// decelerator axes at its c.g. Po (X_pb toward the confluence point). Velocities are
 /// air-relative (the 1974 program has no wind: inertial velocity).
 

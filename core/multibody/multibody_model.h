@@ -7,7 +7,7 @@
 /// Newton–Euler formulation, generalized from core/quaternion/tethered_system.h), and
 /// core/sequence/sequence_case.h the events that change it during a run.
 ///
-/// Units SI, frames as DESIGN.md: I inertial (Z up), each rigid body's axes at its c.g.
+/// Units SI, frames as docs/conventions.md §1: I inertial (Z up), each rigid body's axes at its c.g.
 /// Names are free text chosen by the case (unique among nodes, and among links).
 
 #include <memory>

@@ -1,4 +1,4 @@
-# drogue_output: the output row of DESIGN.md (98 1974 variables, FROZEN, quaternions) and the
+# drogue_output: the output row (98 1974 variables, FROZEN, quaternions) and the
 # rules that fill it from the shared models' results, for both formulations.
 add_library(drogue_output
   load_columns.cc

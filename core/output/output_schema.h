@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The output schema of DESIGN.md: the 98 variables of the 1974 output block under their
+/// The output schema (docs/conventions.md, README's output section): the 98 variables of the 1974 output block under their
 /// 1974 names, in the report's order (7 print lines × 14), then FROZEN, then the quaternion
 /// columns Q0..Q3 (forebody, body → inertial) and QP0..QP3 (decelerator). Values are held
 /// in SI and radians; each column knows its dimension so writers convert to case units.

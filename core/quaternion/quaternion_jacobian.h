@@ -3,7 +3,7 @@
 /// Exact Jacobians of the full-physics quaternion right-hand side of a Case
 /// (core/quaternion/quaternion_model.h) through ceres::Jet, and the modes of its tangent-space Jacobian.
 ///
-/// Spaces (STYLE §4):
+/// Spaces (docs/conventions.md §5):
 /// - raw: ∂ẋ/∂x, n × n with n = 26 (pair) or 13 (forebody alone), each quaternion as its four
 ///   components Q0..Q3 (core/quaternion/tethered_system.h order);
 /// - tangent: m × m with m = 24 or 12; per body, in this order, δp_I (3), δv_I (3), δθ_B (3),

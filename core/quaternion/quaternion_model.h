@@ -8,13 +8,13 @@
 /// RunQuaternion (core/quaternion/quaternion_simulation.h) integrates this model; here it is exposed so
 /// that ∂ẋ/∂x and ∂ẋ/∂p can be formed at any state (linearization, modes, sensitivities).
 ///
-/// Model and run state (STYLE §3): a `const QuaternionModel&` holds nothing a run changes,
+/// Model and run state (docs/conventions.md §4): a `const QuaternionModel&` holds nothing a run changes,
 /// so one model may be shared by many threads. What a run changes — the inflation latch, the
 /// clamping log, KS kept while slack — is its QuaternionRunState
 /// (core/quaternion/quaternion_run_state.h). The Case* functors below bind a model to one
 /// run's state: the systems built from them belong to that run.
 ///
-/// Jacobian spaces (STYLE §4):
+/// Jacobian spaces (docs/conventions.md §5):
 /// - raw: ∂ẋ/∂x in the flattened state of core/quaternion/tethered_system.h (26 or 13 numbers, each
 ///   quaternion as 4 components Q0..Q3);
 /// - tangent: 24 (or 12) numbers, per body (δp_I, δv_I, δθ_B, δω_B), the attitude perturbed

@@ -3,7 +3,7 @@
 /// Newton–Euler equations of one rigid body about its centre of mass, with a unit-quaternion
 /// attitude, templated on the scalar so that ceres::Jet<double, N> yields exact Jacobians.
 ///
-/// Conventions (docs: /work/shared/DESIGN.md "Frames and sign conventions"):
+/// Conventions (docs/conventions.md §1):
 /// - q_IB maps body components to inertial ones, v_I = R_IB v_B; scalar first (Q0..Q3) only
 ///   where the state is flattened.
 /// - w_IB_B is B's angular velocity in I, expressed in B.
@@ -180,7 +180,7 @@ struct RigidBodyKinematics {
   }
 };
 
-/// The decelerator's kinematics under its own names (STYLE.md: frame P, c.g. Po).
+/// The decelerator's kinematics under its own names (docs/conventions.md §3: frame P, c.g. Po).
 /// RigidBodyKinematics calls the body it describes B, whichever body that is; this is a view
 /// of one unpacked at TetheredStateIndex::kDecelerator (references: nothing is copied, and
 /// the kinematics viewed must outlive it).

@@ -18,7 +18,7 @@
 /// - "tether.CCRIT": the quasilinear law's damping ratio c/c_cr.
 /// Other keys (masses, aerodynamic tables) are not Jet inputs of the model yet.
 ///
-/// Held constant (value-dependent branches, STYLE §4): the slack/taut switch, table
+/// Held constant (value-dependent branches, docs/conventions.md §5): the slack/taut switch, table
 /// segments, and the inflation latch XPBDI (set from the axial velocity at step starts):
 /// exact as long as the derivative does not move those decisions, which the central
 /// differences check.

@@ -1,4 +1,4 @@
-/// One model shared by several threads (STYLE §3, issue 7 item 1): for the sample deck and
+/// One model shared by several threads (docs/conventions.md §4, issue 7 item 1): for the sample deck and
 /// every case of data/cases/, each formulation's model is built once and run by
 /// kThreadsPerModel std::threads at once — the quaternion model with RK4 and DP5(4) options
 /// in alternate threads — and every thread's rows, bit for bit (memcmp of the doubles), and

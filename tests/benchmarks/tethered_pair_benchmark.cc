@@ -1,4 +1,4 @@
-/// Benchmark: the bare tethered pair of /work/shared/benchmarks/tethered_pair.md (gravity and
+/// Benchmark: the bare tethered pair of data/benchmarks/tethered_pair.toml (gravity and
 /// a linear tension-only spring-damper, 10 s). Measures the RHS cost, RK4 time per step at
 /// dt = 1 ms and 0.2 ms, and the DP5(4) evaluations needed to reach 1e-3 m and 1e-6 m in
 /// the decelerator's final position against a converged reference. Figures: docs/performance.md.

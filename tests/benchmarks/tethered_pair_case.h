@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The bare tethered pair of /work/shared/benchmarks/tethered_pair.md (SI, Z up): shared by
+/// The bare tethered pair of the speed benchmark (data/benchmarks/tethered_pair.toml; SI, Z up): shared by
 /// the benchmark and the tethered-system tests.
 
 #include <cmath>

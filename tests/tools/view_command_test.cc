@@ -81,7 +81,7 @@ Eigen::Vector3d VectorAt(const nlohmann::json& flat, std::size_t i) {
 }
 
 TEST(ViewData, EulerAttitudeIsThe1974Sequence) {
-  // ψ = 30° is nose right (toward −Y), θ = 90° nose up (+Z): DESIGN.md's frames.
+  // ψ = 30° is nose right (toward −Y), θ = 90° nose up (+Z): docs/conventions.md §1.
   const std::vector<Row> rows = {
       {0.0, 0, 0, 100, 0, 0, 50, 10, 4, 0.0, 30.0, 0.0, 0.0, 0.0, 0},
       {0.1, 1, 2, 100, 1, 2, 50, 0, 4, 90.0, 0.0, 0.0, 0.0, 90.0, 0},
