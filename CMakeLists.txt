@@ -75,6 +75,7 @@ add_subdirectory(core)          # models, output, numerics, quaternion, io
 add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
 add_subdirectory(core/compare)  # both formulations side by side
 add_subdirectory(core/sweep)    # dispersion analysis over both formulations
+add_subdirectory(core/app)      # what the command line and the Python module share
 add_subdirectory(tools)         # the drogue command line
 if(DROGUE_BUILD_PYTHON)
   add_subdirectory(python)      # import drogue (build/python on PYTHONPATH)

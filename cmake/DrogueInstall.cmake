@@ -2,7 +2,7 @@
 # included the same way inside and outside the tree), the libraries, the drogue executable
 # and an exported drogue:: target set with its package config, so that a consumer's
 # find_package(drogue) gives drogue::models, ::output, ::numerics, ::quaternion, ::multibody,
-# ::sequence, ::io, ::legacy_euler, ::compare and ::sweep.
+# ::sequence, ::io, ::legacy_euler, ::compare, ::sweep and ::app.
 include(CMakePackageConfigHelpers)
 
 set(DROGUE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/drogue" CACHE STRING
@@ -17,6 +17,7 @@ install(DIRECTORY core legacy_euler
 install(TARGETS
     drogue_ceres_headers drogue_models drogue_output drogue_numerics drogue_quaternion
     drogue_multibody drogue_sequence drogue_io drogue_legacy_euler drogue_compare drogue_sweep
+    drogue_app
   EXPORT drogueTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

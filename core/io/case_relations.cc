@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/io/case_fields.h"
+#include "core/models/error.h"
 
 namespace drogue::core::io {
 namespace {
@@ -71,6 +72,14 @@ std::optional<BrokenRelation> FirstBrokenRelation(const Case& c, OptionSpelling 
     if (auto broken = CheckAddedMassFit(c.decelerator->body, spelling)) return broken;
   }
   return CheckRunInterval(c.control);
+}
+
+void CheckRelationsOfSiCase(const Case& si_case) {
+  Case boundary = si_case;
+  ConvertCase(boundary, boundary.units, Direction::kFromSi);
+  if (const auto broken = FirstBrokenRelation(boundary, {"true", "false"})) {
+    throw InputError(broken->field + " " + broken->what);
+  }
 }
 
 }  // namespace drogue::core::io

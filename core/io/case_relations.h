@@ -51,4 +51,10 @@ std::optional<BrokenRelation> CheckAddedMassFit(const DeceleratorData& body,
 /// directly has no such items), in the readers' order; nullopt when it breaks none.
 std::optional<BrokenRelation> FirstBrokenRelation(const Case& c, OptionSpelling spelling);
 
+/// For a case changed after it was read (a sweep's sample, drogue's Case.override): throws
+/// InputError "FIELD WHAT" when `si_case` (SI, as the readers return it) breaks one of the
+/// relations, quoting its numbers in the case's units, as a case file holding it would be
+/// refused.
+void CheckRelationsOfSiCase(const Case& si_case);
+
 }  // namespace drogue::core::io

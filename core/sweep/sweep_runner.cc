@@ -5,7 +5,6 @@
 #include <string>
 
 #include "core/compare/comparison.h"
-#include "core/io/case_fields.h"
 #include "core/io/case_relations.h"
 #include "core/models/error.h"
 #include "core/sweep/sample_pool.h"
@@ -42,11 +41,7 @@ Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
   // Each value passed its own checks; together they may break a relation that the case
   // readers check (TTT > TO, LS against DP, …), e.g. a TTT drawn below the base's TO. The
   // sample is then refused as a case file holding it would be, in the case's units.
-  Case boundary = c;
-  io::ConvertCase(boundary, boundary.units, io::Direction::kFromSi);
-  if (const auto broken = io::FirstBrokenRelation(boundary, {"true", "false"})) {
-    throw InputError(broken->field + " " + broken->what);
-  }
+  io::CheckRelationsOfSiCase(c);
   return c;
 }
 

@@ -18,7 +18,7 @@ add_library(drogue_tools STATIC
   view_page.cc
 )
 add_library(drogue::tools ALIAS drogue_tools)
-target_link_libraries(drogue_tools PUBLIC drogue::compare drogue::sweep CLI11::CLI11
+target_link_libraries(drogue_tools PUBLIC drogue::app drogue::compare drogue::sweep CLI11::CLI11
                       nlohmann_json::nlohmann_json)  # view_data.h: the viewer's JSON
 target_compile_options(drogue_tools PRIVATE ${DROGUE_WARNINGS})
 target_compile_definitions(drogue_tools PRIVATE DROGUE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"

@@ -1,32 +1,18 @@
 #pragma once
 /// @file
-/// Reading the CASE argument of the subcommands.
-
-#include <string>
-#include <vector>
+/// Reading the CASE argument of the subcommands: core/app/case_loading.h (shared with the
+/// Python module), and the command line's --allow-any-table-path flag.
 
 #include <CLI/CLI.hpp>
 
-#include "core/models/case.h"
+#include "core/app/case_loading.h"
 
 namespace drogue::tools {
 
-/// The `index`-th (1-based) case of a deck (*.deck) or TOML case (*.toml); throws
-/// core::InputError naming the file and what is wrong.
-/// `allow_any_table_path` lets a TOML case name table files anywhere (core/io/input_file.h).
-core::Case LoadCase(const std::string& path, int index = 1, bool allow_any_table_path = false);
-
-/// Every case of the file (a deck may stack several); throws core::InputError as LoadCase.
-std::vector<core::Case> LoadCases(const std::string& path, bool allow_any_table_path = false);
-
-/// The `index`-th (1-based) of `cases`, read from `path`; throws core::InputError naming the
-/// file and the number of cases when there is no such case.
-core::Case PickCase(const std::vector<core::Case>& cases, const std::string& path, int index);
-
-/// Throws core::InputError "PATH: is a sequence case …: WHY" when `path` is a sequence case
-/// (core/io/toml_sequence.h), which only `drogue run` runs; `why` says what the command
-/// needs that such a case has not.
-void RefuseSequenceCase(const std::string& path, const std::string& why);
+using core::app::LoadCase;
+using core::app::LoadCases;
+using core::app::PickCase;
+using core::app::RefuseSequenceCase;
 
 /// Registers --allow-any-table-path on `sub`, setting `*flag`.
 void AddTablePathFlag(CLI::App* sub, bool* flag);

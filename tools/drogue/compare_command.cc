@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/app/option_checks.h"
+#include "core/app/run_request.h"
 #include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
 #include "core/models/error.h"
@@ -71,7 +73,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
   sub->add_option("--euler", options.euler,
                   "Reference rows' Euler angles: continuous (nearest the previous row's) or "
                   "principal (theta in [-90, 90] deg)")
-      ->check(CLI::IsMember({"continuous", "principal"}));
+      ->check(CLI::IsMember(core::app::EulerChoices()));
   sub->add_option("--epsi", options.epsi,
                   "Legacy freeze window EPSI (1 - |sin THEE| < EPSI) instead of the case's");
   sub->add_option("--exact", options.exact_path,
@@ -83,7 +85,7 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
       ->capture_default_str();
   sub->add_option("--decelerator-damping", options.decelerator_damping,
                   "Reference decelerator damping: listing (default, as legacy) or roll-invariant")
-      ->check(CLI::IsMember({"listing", "roll-invariant"}));
+      ->check(CLI::IsMember(core::app::DeceleratorDampingChoices()));
   sub->add_option("--exact-interp", options.exact_interp,
                   "Between the --exact samples: torque-free (propagate with the case's inertia) "
                   "or slerp (slerp / linear rates)")
@@ -133,9 +135,8 @@ int RunCompareCommand(const CompareOptions& options) {
     if (!options.exact_path.empty()) {
       exact = core::compare::ReadExactReference(options.exact_path, *frame);
     }
-    if (!(options.rtol > 0) || !(options.atol > 0) || !(options.error_factor > 1)) {
-      throw core::InputError("--rtol and --atol must be positive and --error-factor above 1");
-    }
+    core::app::CheckComparisonTolerances(options.rtol, options.atol, options.error_factor,
+                                         options.dt1, core::app::OptionStyle::kCommandLine);
     core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
     for (const std::string& spec : options.thresholds) {
       core::compare::SetThreshold(spec, c.units, &thresholds);
@@ -146,12 +147,7 @@ int RunCompareCommand(const CompareOptions& options) {
     settings.error_factor = options.error_factor;
     settings.legacy.single_precision_trig = !options.double_trig;
     settings.legacy.limits = options.limits;
-    if (options.dt1) {
-      if (!(*options.dt1 > 0)) {
-        throw core::InputError("--dt1 " + std::to_string(*options.dt1) + " must be positive");
-      }
-      settings.legacy.dt1_override = options.dt1;
-    }
+    settings.legacy.dt1_override = options.dt1;
     settings.thresholds = thresholds;
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;

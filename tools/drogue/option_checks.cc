@@ -1,7 +1,8 @@
 #include "tools/drogue/option_checks.h"
 
-#include <cmath>
 #include <string>
+
+#include "core/app/option_checks.h"
 
 namespace drogue::tools {
 namespace {
@@ -23,26 +24,24 @@ CLI::Validator NumberCheck(const std::string& description, Predicate ok) {
 
 const CLI::Validator& FiniteNumber() {
   static const CLI::Validator v =
-      NumberCheck("a finite number", [](double x) { return std::isfinite(x); });
+      NumberCheck("a finite number", core::app::IsFiniteNumber);
   return v;
 }
 
 const CLI::Validator& PositiveFinite() {
   static const CLI::Validator v =
-      NumberCheck("a positive finite number", [](double x) { return std::isfinite(x) && x > 0; });
+      NumberCheck("a positive finite number", core::app::IsPositiveFinite);
   return v;
 }
 
 const CLI::Validator& NonNegativeFinite() {
-  static const CLI::Validator v = NumberCheck(
-      "a non-negative finite number", [](double x) { return std::isfinite(x) && x >= 0; });
+  static const CLI::Validator v = NumberCheck("a non-negative finite number", core::app::IsNonNegativeFinite);
   return v;
 }
 
 void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits) {
-  const CLI::Validator in_range = NumberCheck(
-      "a number in [1, " + core::FormatCount(core::kMaxWorkLimit) + "]",
-      [](double x) { return x >= 1 && x <= core::kMaxWorkLimit; });
+  const CLI::Validator in_range =
+      NumberCheck(core::app::WorkLimitDescription(), core::app::IsWorkLimit);
   sub->add_option("--max-steps", limits->max_steps,
                   "Most integration steps a run may take (a case needing more is refused)")
       ->check(in_range)

@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "core/app/option_checks.h"
+#include "core/app/run_request.h"
 #include "core/models/error.h"
 #include "core/io/output_paths.h"
 #include "core/io/input_echo.h"
 #include "core/io/text_report.h"
 #include "core/io/trajectory_csv.h"
 #include "core/quaternion/quaternion_simulation.h"
-#include "core/models/units.h"
 #include "legacy_euler/simulation.h"
 #include "tools/drogue/case_loading.h"
 #include "tools/drogue/exit_codes.h"
@@ -24,13 +25,15 @@
 
 namespace drogue::tools {
 
+namespace app = core::app;
+
 CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
   AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("--model", options.model,
                   "Formulation (default: legacy; quaternion for a case with a body given directly)")
-      ->check(CLI::IsMember({"legacy", "quaternion"}));
+      ->check(CLI::IsMember(app::ModelChoices()));
   sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
   sub->add_option("--report", options.report_path, "1974 block report (text)");
   sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)")
@@ -40,21 +43,21 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--case", options.case_index,
                   "Which case of a stacked deck (1-based); default: every case in turn");
   sub->add_option("--integrator", options.integrator, "Quaternion integrator")
-      ->check(CLI::IsMember({"rk4", "dopri5"}));
+      ->check(CLI::IsMember(app::IntegratorChoices()));
   sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance")
       ->check(PositiveFinite());
   sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)")
       ->check(PositiveFinite());
   sub->add_option("--apparent-mass-rates", options.mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
-      ->check(CLI::IsMember({"legacy", "kirchhoff"}));
+      ->check(CLI::IsMember(app::MassRatesChoices()));
   sub->add_option("--euler", options.euler,
                   "Quaternion rows' Euler angles: continuous (nearest the previous row's, as the "
                   "legacy's pass +-90 deg) or principal (theta in [-90, 90] deg)")
-      ->check(CLI::IsMember({"continuous", "principal"}));
+      ->check(CLI::IsMember(app::EulerChoices()));
   sub->add_option("--decelerator-damping", options.decelerator_damping,
                   "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
-      ->check(CLI::IsMember({"roll-invariant", "listing"}));
+      ->check(CLI::IsMember(app::DeceleratorDampingChoices()));
   sub->add_option("--added-mass-terms", options.added_mass_terms,
                   "Quaternion decelerator added-mass terms: listing (1974, default), complete, "
                   "or a comma-separated set of coupling (v-w block of the lateral added mass "
@@ -69,15 +72,31 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
         }
       });
   AddWorkLimitOptions(sub, &options.limits);
-  for (const char* name : {"--integrator", "--apparent-mass-rates", "--euler",
-                           "--decelerator-damping", "--added-mass-terms"}) {
-    sub->get_option(name)->each(
-        [&options, name](const std::string&) { options.pair_options_given.push_back(name); });
+  for (const char* key : {"integrator", "apparent_mass_rates", "euler", "decelerator_damping",
+                          "added_mass_terms"}) {
+    sub->get_option(app::OptionLabel(key, app::OptionStyle::kCommandLine))
+        ->each([&options, key](const std::string&) { options.pair_options_given.push_back(key); });
   }
   return sub;
 }
 
 namespace {
+
+app::PairRunRequest PairRunRequestOf(const RunOptions& o) {
+  app::PairRunRequest r;
+  r.model = o.model;
+  r.integrator = o.integrator;
+  r.rtol = o.rtol;
+  r.atol = o.atol;
+  r.dt1 = o.dt1;
+  r.double_trig = o.double_trig;
+  r.apparent_mass_rates = o.mass_rates;
+  r.euler = o.euler;
+  r.decelerator_damping = o.decelerator_damping;
+  r.added_mass_terms = o.added_mass_terms;
+  r.limits = o.limits;
+  return r;
+}
 
 // One case's run, its outputs at `csv_path` and `report_path` (empty: none); the exit code.
 int RunOneCase(const RunOptions& options, const core::Case& c, const std::string& csv_path,
@@ -137,32 +156,18 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         core::io::CheckWritten(report_file, report_path);
       }
     };
-    const bool direct = c.bodies.forebody || c.bodies.decelerator;
-    const std::string model = options.model.empty() ? (direct ? "quaternion" : "legacy") : options.model;
-    if (model == "quaternion") {
-      core::QuaternionOptions qo;
-      qo.integrator = options.integrator == "dopri5" ? core::QuaternionIntegrator::kDormandPrince54
-                                                     : core::QuaternionIntegrator::kRk4;
-      qo.dt = options.dt1;
-      qo.rtol = options.rtol;
-      qo.atol = options.atol;
-      qo.mass_rates = options.mass_rates == "kirchhoff" ? core::ApparentMassRates::kKirchhoff
-                                                        : core::ApparentMassRates::kLegacyMassFlux;
-      qo.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
-                                                     : core::EulerBranch::kContinuous;
-      qo.decelerator_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
-      qo.added_mass_terms = core::AddedMassTermsFromName(options.added_mass_terms);
-      qo.limits = options.limits;
+    const app::PairRunRequest request = PairRunRequestOf(options);
+    if (app::ModelToRun(request, c) == "quaternion") {
+      const core::QuaternionOptions qo =
+          app::QuaternionOptionsOf(request, app::OptionStyle::kCommandLine);
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
       PrintQuaternionRunSummary(std::cout, c, s);
       return failed ? 3 : 0;
     }
-    legacy_euler::LegacyOptions lo;
-    lo.single_precision_trig = !options.double_trig;
-    lo.dt1_override = options.dt1;
-    lo.limits = options.limits;
+    const legacy_euler::LegacyOptions lo =
+        app::LegacyOptionsOf(request, app::OptionStyle::kCommandLine);
     const legacy_euler::RunSummary s =
         legacy_euler::RunLegacy(c, lo, write_row);
     close_outputs(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error

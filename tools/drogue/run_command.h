@@ -40,8 +40,8 @@ struct RunOptions {
   /// quaternion added-mass terms: listing | complete | a set of coupling, density-rate,
   /// inertia-rates (core::AddedMassTermsFromName)
   std::string added_mass_terms = "listing";
-  /// The quaternion-pair options given on the command line (--integrator, --euler …), by name:
-  /// a sequence case refuses them rather than ignore them.
+  /// The quaternion-pair options given on the command line, by key ("integrator", "euler" …,
+  /// core/app/option_checks.h): a sequence case refuses them rather than ignore them.
   std::vector<std::string> pair_options_given;
 };
 

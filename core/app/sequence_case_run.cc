@@ -1,0 +1,133 @@
+#include "core/app/sequence_case_run.h"
+
+#include <iomanip>
+#include <memory>
+
+#include "core/io/output_paths.h"
+#include "core/io/sequence_csv.h"
+#include "core/models/error.h"
+#include "core/models/units.h"
+#include "core/sequence/sequence_validation.h"
+
+namespace drogue::core::app {
+
+namespace mb = multibody;
+using units::Dimension;
+
+const char* SequenceEndName(mb::SequenceEnd end) {
+  switch (end) {
+    case mb::SequenceEnd::kEndTime: return "t_end";
+    case mb::SequenceEnd::kFloor: return "floor altitude";
+    case mb::SequenceEnd::kError: return "error";
+  }
+  return "";
+}
+
+void RefusePairOptions(const std::string& path, const std::string& model,
+                       const std::vector<std::string>& given, OptionStyle style) {
+  const auto label = [style](std::string_view key) { return OptionLabel(key, style); };
+  const std::string why = ": a sequence case runs in the multibody formulation (DP5(4) with "
+                          "located events; " + label("rtol") + ", " + label("atol") + ", " +
+                          label("max_steps") + ", " + label("max_rows") + " apply)";
+  if (model == "legacy") {
+    throw InputError(path + ": " + label("model") + " legacy cannot run a sequence case: the "
+                     "legacy formulation is the 1974 forebody-decelerator pair" + why);
+  }
+  for (const std::string& key : given) {
+    const std::string detail = key == "case" ? " (one case per file)"
+                               : key == "dt1" || key == "double_trig"
+                                   ? ""
+                                   : " (an option of the forebody-decelerator pair)";
+    throw InputError(path + ": " + label(key) + " does not apply" + detail + why);
+  }
+}
+
+SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRequest& request,
+                                    const std::string& csv_path, const std::string& report_path,
+                                    OptionStyle style) {
+  RequirePositiveFinite(request.rtol, "rtol", style);
+  RequirePositiveFinite(request.atol, "atol", style);
+  RequireWorkLimit(request.limits.max_steps, "max_steps", style);
+  RequireWorkLimit(request.limits.max_rows, "max_rows", style);
+  io::TomlReadOptions read;
+  read.allow_any_table_path = request.allow_any_table_path;
+  SequenceCaseRun run;
+  run.file = io::ReadSequenceFile(path, read);
+  const mb::SequenceCase& sequence = run.file.sequence;
+  mb::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
+
+  const std::vector<std::string> inputs{path};
+  if (!csv_path.empty()) {
+    io::CheckOutputPath(csv_path, "-o", inputs);
+    io::CheckOutputPath(csv_path + ".units", "-o (its units file)", inputs);
+  }
+  if (!report_path.empty()) {
+    io::CheckOutputPath(report_path, "--report", inputs);
+    if (report_path == csv_path) {
+      throw InputError("--report " + report_path + ": is also the -o output");
+    }
+  }
+  std::unique_ptr<io::SequenceCsvWriter> csv;
+  for (const std::string& link : mb::ListSequenceNames(sequence).links) run.peaks.push_back({link});
+  const auto on_row = [&](const mb::SequenceRow& row) {
+    if (!csv_path.empty() && !csv) {
+      csv = std::make_unique<io::SequenceCsvWriter>(csv_path, sequence, run.file.units);
+    }
+    if (csv) csv->Write(row);
+    const mb::Model& model = row.system->model();
+    for (std::size_t l = 0; l < model.links.size() && l < row.links.size(); ++l) {
+      for (LinkPeak& p : run.peaks) {
+        if (p.link != model.links[l].name) continue;
+        if (!p.seen || row.links[l].tension_N > p.tension_N) {
+          p.tension_N = row.links[l].tension_N;
+          p.t_s = row.t_s;
+        }
+        p.seen = true;
+      }
+    }
+  };
+  run.options.rtol = request.rtol;
+  run.options.atol = request.atol;
+  run.options.limits = request.limits;
+  run.result = mb::RunSequence(sequence, run.options, on_row);
+  if (csv) csv->Close();
+  return run;
+}
+
+void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
+  const io::SequenceCaseFile& file = run.file;
+  const mb::SequenceResult& r = run.result;
+  const auto units = file.units;
+  const std::string_view force = units::UnitSymbol(Dimension::kForce, units);
+  out << "case: " << file.sequence.title << '\n'
+      << "model: multibody, DP5(4) (rtol = " << run.options.rtol << ", atol = " << run.options.atol
+      << ")\n"
+      << "end: " << SequenceEndName(r.end) << " at t = " << r.t_final_s << " s after "
+      << r.accepted_steps << " steps (" << r.rejected_steps << " rejected, " << r.rhs_evaluations
+      << " evaluations), " << r.phases << " phases, " << r.rows << " output rows every "
+      << file.sequence.output_interval_s << " s\n";
+  if (!r.error.empty()) out << "error: " << r.error << '\n';
+  out << "events: " << r.events.size() << " of " << file.sequence.events.size() << " fired\n";
+  for (const mb::EventRecord& e : r.events) {
+    out << "  " << std::left << std::setw(20) << e.name << std::right << " t = " << std::fixed
+        << std::setprecision(6) << std::setw(12) << e.time_s << " s  " << std::defaultfloat << e.trigger << '\n';
+  }
+  for (const mb::Event& e : file.sequence.events) {
+    bool fired = false;
+    for (const mb::EventRecord& f : r.events) fired = fired || f.name == e.name;
+    if (!fired) out << "  " << std::left << std::setw(20) << e.name << std::right << " did not fire\n";
+  }
+  out << "peak tension (at output rows):\n";
+  for (const LinkPeak& p : run.peaks) {
+    out << "  " << std::left << std::setw(24) << p.link << std::right;
+    if (!p.seen) {
+      out << " never present\n";
+      continue;
+    }
+    out << std::fixed << std::setprecision(1) << std::setw(14)
+        << units::FromSi(p.tension_N, Dimension::kForce, units) << ' ' << force << " at t = "
+        << std::setprecision(4) << p.t_s << " s\n" << std::defaultfloat;
+  }
+}
+
+}  // namespace drogue::core::app
