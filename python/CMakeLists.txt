@@ -17,7 +17,7 @@ pybind11_add_module(_drogue MODULE
 set_target_properties(_drogue PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON
                                          INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ON)
 target_include_directories(_drogue PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(_drogue PRIVATE drogue::tools drogue::sweep drogue::compare
+target_link_libraries(_drogue PRIVATE drogue::app drogue::sweep drogue::compare
                       $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(_drogue PRIVATE -Wall -Wextra)
 set_target_properties(_drogue PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/drogue")
@@ -32,4 +32,10 @@ foreach(f IN LISTS DROGUE_PY_FILES)
                      DEPENDS "${f}" COMMENT "python/drogue/${name}")
   list(APPEND copied "${out}")
 endforeach()
+
+# What the extension is built for (interpreter, ABI) and the project's version, which
+# drogue/__init__.py checks before importing it (a clear ImportError under another
+# interpreter) and setup.py reads: the one source of the version is project() above.
+configure_file(build_info.py.in "${CMAKE_CURRENT_BINARY_DIR}/drogue/_build_info.py" @ONLY)
+
 add_custom_target(drogue_python ALL DEPENDS ${copied} _drogue)

@@ -9,13 +9,21 @@ the same code the ``drogue`` command line runs, and errors carry the command lin
     df = drogue.run(fast, model="quaternion")         # pandas, 1974 names, case units
     report, diffs = drogue.compare(fast)
     jac, modes = drogue.linearize(case, at=0.5)
+    seq = drogue.run("data/sequences/srb_recovery.toml")  # a sequence case: its CSV's columns
     samples, summary, envelopes = drogue.sweep("data/sweeps/x.toml", threads=2)
     samples, summary, envelopes = drogue.dask_sweep("data/sweeps/x.toml", "tcp://host:8786")
 """
 
-from drogue._drogue import Case, InputError, RunError, SweepChunk, load_case
-from drogue.runs import compare, linearize, output_units, run
-from drogue.sweeps import SweepResult, sweep, sweep_chunks, sweep_frames
+from drogue import _build_info, _interpreter
+
+_interpreter.check_extension()  # before the import, whose failure would not say why
+
+from drogue._drogue import Case, InputError, RunError, SweepChunk  # noqa: E402
+from drogue.runs import compare, linearize, output_units, run  # noqa: E402
+from drogue.sequences import SequenceCase, load_case  # noqa: E402
+from drogue.sweeps import SweepResult, sweep, sweep_chunks, sweep_frames  # noqa: E402
+
+__version__ = _build_info.version  # the CMake project's version (CMakeLists.txt)
 
 
 def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion",
@@ -28,7 +36,7 @@ def dask_sweep(spec_path, client_or_address, chunk_size=None, model="quaternion"
 
 
 __all__ = [
-    "Case", "InputError", "RunError", "SweepChunk", "SweepResult", "load_case", "run",
-    "compare", "linearize", "output_units", "sweep", "sweep_chunks", "sweep_frames",
-    "dask_sweep",
+    "Case", "InputError", "RunError", "SequenceCase", "SweepChunk", "SweepResult", "load_case",
+    "run", "compare", "linearize", "output_units", "sweep", "sweep_chunks", "sweep_frames",
+    "dask_sweep", "__version__",
 ]

@@ -1,15 +1,18 @@
-// Case objects: read from a deck or TOML file, and copies with fields overridden by their
-// sweep keys ("forebody.WT", "scale.decelerator.CCAP" …) in the case's units, through the
-// sweep's own overlay (core/sweep/case_overlay.h): one copy of key resolution and checks.
+// Case objects: read from a deck or TOML file (core/app/case_loading.h, as the command line
+// reads its CASE), and copies with fields overridden by their sweep keys ("forebody.WT",
+// "scale.decelerator.CCAP" …) in the case's units, through the sweep's own overlay
+// (core/sweep/case_overlay.h) and relation check: one copy of key resolution and checks.
 #include <string>
 
 #include <pybind11/stl.h>
 
+#include "core/app/case_loading.h"
+#include "core/io/case_relations.h"
+#include "core/io/toml_sequence.h"
 #include "core/models/case.h"
 #include "core/models/units.h"
 #include "core/sweep/case_overlay.h"
 #include "python/src/bindings.h"
-#include "tools/drogue/case_loading.h"
 
 namespace py = pybind11;
 
@@ -19,11 +22,26 @@ namespace {
 core::Case WithOverrides(const core::Case& base, const py::dict& overrides) {
   core::Case c = base;
   for (const auto& item : overrides) {
-    const std::string key = py::cast<std::string>(item.first);
-    const double value = py::cast<double>(item.second);
+    // A TypeError naming the key, not pybind11's "Unable to cast Python instance".
+    if (!py::isinstance<py::str>(item.first)) {
+      throw py::type_error("overrides: key " + py::repr(item.first).cast<std::string>() +
+                           " is not a str (a key such as 'control.TTT')");
+    }
+    const std::string key = item.first.cast<std::string>();
+    // A number: anything float() takes without parsing text (numpy scalars too), not a bool.
+    const bool number =
+        py::hasattr(item.second, "__float__") && !py::isinstance<py::bool_>(item.second);
+    if (!number) {
+      throw py::type_error("overrides['" + key + "']: " +
+                           py::repr(item.second).cast<std::string>() + " is not a number");
+    }
+    const double value = item.second.cast<double>();
     // Resolved against the base: a key names the base's quantity, not an earlier override's.
     core::sweep::CaseOverlayTarget::Resolve(key, base).Apply(c, value);
   }
+  // Each value passed its own check; together they may break a relation (TTT > TO …) that
+  // a case file holding them would be refused for.
+  core::io::CheckRelationsOfSiCase(c);
   return c;
 }
 
@@ -50,7 +68,9 @@ void RegisterCase(py::module_& m) {
           py::arg("key"), "The case's value of a key, in case units (1 for a scale key).")
       .def("__repr__", [](const core::Case& c) { return "<drogue.Case '" + c.title + "'>"; });
 
-  m.def("load_case", &tools::LoadCase, py::arg("path"), py::arg("case") = 1,
+  m.def("is_sequence_case", &core::io::IsSequenceCaseFile, py::arg("path"),
+        "Whether the file is a sequence case (bodies, links, events: docs/multibody-case.md).");
+  m.def("load_case", &core::app::LoadCase, py::arg("path"), py::arg("case") = 1,
         py::arg("allow_any_table_path") = false,
         "The case-th (1-based) case of a deck (*.deck) or TOML case (*.toml); a TOML case's "
         "table files must stay in its folder unless allow_any_table_path (the CLI's "

@@ -10,10 +10,12 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/app/run_request.h"
+#include "core/app/sequence_case_run.h"
 #include "core/compare/compare_report.h"
 #include "core/compare/comparison.h"
 #include "core/io/trajectory_csv.h"
-#include "core/models/decelerator_damping.h"
+#include "core/models/units.h"
 #include "core/models/error.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/linearization.h"
@@ -25,6 +27,9 @@ namespace py = pybind11;
 
 namespace drogue::python {
 namespace {
+
+/// Messages name the options as drogue.run's keywords.
+constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kPython;
 
 /// Rows (n × kNumColumns) in case units.
 py::array_t<double> RowsArray(const std::vector<core::OutputRow>& rows) {
@@ -41,36 +46,6 @@ const char* EndName(bool error, bool altitude) {
   return error ? "error" : (altitude ? "altitude" : "time");
 }
 
-core::QuaternionOptions QuaternionOptionsOf(const std::string& integrator, double rtol,
-                                            double atol, std::optional<double> dt,
-                                            const std::string& mass_rates,
-                                            const std::string& decelerator_damping,
-                                            const std::string& euler,
-                                            const std::string& added_mass_terms) {
-  core::QuaternionOptions qo;
-  qo.decelerator_damping = core::DeceleratorDampingFromName(decelerator_damping);
-  qo.added_mass_terms = core::AddedMassTermsFromName(added_mass_terms);
-  if (euler == "principal") {
-    qo.euler_branch = core::EulerBranch::kPrincipal;
-  } else if (euler != "continuous") {
-    throw core::InputError("euler '" + euler + "': expected continuous or principal");
-  }
-  if (integrator == "dopri5") {
-    qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
-  } else if (integrator != "rk4") {
-    throw core::InputError("integrator '" + integrator + "': expected rk4 or dopri5");
-  }
-  if (mass_rates == "kirchhoff") {
-    qo.mass_rates = core::ApparentMassRates::kKirchhoff;
-  } else if (mass_rates != "legacy") {
-    throw core::InputError("apparent_mass_rates '" + mass_rates + "': expected legacy or kirchhoff");
-  }
-  qo.rtol = rtol;
-  qo.atol = atol;
-  qo.dt = dt;
-  return qo;
-}
-
 /// One formulation's run: {"rows": array, "summary": dict}.
 py::dict Run(const core::Case& c, const std::string& model, const std::string& integrator,
              double rtol, double atol, std::optional<double> dt1, bool double_trig,
@@ -80,11 +55,22 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
   const auto sink = [&rows, &c](const core::OutputRow& r) {
     rows.push_back(core::io::ToCaseUnits(r, c.units));
   };
+  // The command line's checks and translation of each option (core/app/run_request.h).
+  core::app::PairRunRequest request;
+  request.model = model;
+  request.integrator = integrator;
+  request.rtol = rtol;
+  request.atol = atol;
+  request.dt1 = dt1;
+  request.double_trig = double_trig;
+  request.apparent_mass_rates = mass_rates;
+  request.decelerator_damping = decelerator_damping;
+  request.euler = euler;
+  request.added_mass_terms = added_mass_terms;
+  core::app::CheckPairRunRequest(request, kStyle);
   py::dict summary;
   if (model == "quaternion") {
-    const core::QuaternionOptions qo = QuaternionOptionsOf(integrator, rtol, atol, dt1, mass_rates,
-                                                             decelerator_damping, euler,
-                                                             added_mass_terms);
+    const core::QuaternionOptions qo = core::app::QuaternionOptionsOf(request, kStyle);
     core::QuaternionRunSummary s;
     {
       py::gil_scoped_release release;
@@ -99,9 +85,7 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["rejected_steps"] = s.rejected_steps;
     summary["clamping"] = s.clamping;
   } else if (model == "legacy") {
-    legacy_euler::LegacyOptions lo;
-    lo.single_precision_trig = !double_trig;
-    lo.dt1_override = dt1;
+    const legacy_euler::LegacyOptions lo = core::app::LegacyOptionsOf(request, kStyle);
     legacy_euler::RunSummary s;
     {
       py::gil_scoped_release release;
@@ -116,8 +100,6 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["tniny"] = s.tniny;
     summary["freeze_windows"] = s.windows.size();
     summary["clamping"] = s.clamping;
-  } else {
-    throw core::InputError("model '" + model + "': expected legacy, quaternion or both");
   }
   summary["model"] = model;
   summary["rows"] = rows.size();
@@ -131,9 +113,7 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
 py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol, double atol,
                   double error_factor, bool double_trig, std::optional<double> dt1,
                   const std::vector<std::string>& thresholds) {
-  if (!(rtol > 0) || !(atol > 0) || !(error_factor > 1)) {
-    throw core::InputError("rtol and atol must be positive and error_factor above 1");
-  }
+  core::app::CheckComparisonTolerances(rtol, atol, error_factor, dt1, kStyle);
   core::compare::ComparisonSettings settings;
   settings.rtol = rtol;
   settings.atol = atol;
@@ -157,6 +137,59 @@ py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol
     failed = cmp.failed();
   }
   return py::make_tuple(json.str(), csv.str(), failed);
+}
+
+/// `drogue run` of a sequence case, its CSV written to `csv_path` (which the Python side reads
+/// back, so its columns are the command line's): {"summary": dict, "events": [dict …],
+/// "peaks": [dict …], "text": the command line's summary}.
+py::dict RunSequence(const std::string& path, const std::string& csv_path, double rtol,
+                     double atol, bool allow_any_table_path) {
+  core::app::SequenceRunRequest request;
+  request.rtol = rtol;
+  request.atol = atol;
+  request.allow_any_table_path = allow_any_table_path;
+  std::optional<core::app::SequenceCaseRun> run;
+  {
+    py::gil_scoped_release release;
+    run.emplace(core::app::RunSequenceCaseFile(path, request, csv_path, "", kStyle));
+  }
+  const core::multibody::SequenceResult& r = run->result;
+  py::dict summary;
+  summary["title"] = run->file.sequence.title;
+  summary["units"] = run->file.units == core::units::UnitSystem::kMetric ? "metric" : "english";
+  summary["model"] = "multibody";
+  summary["end"] = core::app::SequenceEndName(r.end);
+  summary["error"] = r.error;
+  summary["t_end"] = r.t_final_s;
+  summary["rows"] = r.rows;
+  summary["phases"] = r.phases;
+  summary["steps"] = r.accepted_steps;
+  summary["rejected_steps"] = r.rejected_steps;
+  py::list events;
+  for (const core::multibody::EventRecord& e : r.events) {
+    py::dict d;
+    d["name"] = e.name;
+    d["t"] = e.time_s;
+    d["trigger"] = e.trigger;
+    events.append(d);
+  }
+  py::list peaks;
+  for (const core::app::LinkPeak& p : run->peaks) {
+    py::dict d;
+    d["link"] = p.link;
+    d["present"] = p.seen;
+    d["tension"] = core::units::FromSi(p.tension_N, core::units::Dimension::kForce, run->file.units);
+    d["t"] = p.t_s;
+    peaks.append(d);
+  }
+  std::ostringstream text;
+  core::app::PrintSequenceRunSummary(text, *run);
+  py::dict out;
+  out["summary"] = summary;
+  out["events"] = events;
+  out["peaks"] = peaks;
+  out["text"] = text.str();
+  return out;
 }
 
 /// `drogue linearize`: {"jacobian", "t", "modes": [dict …]}.
@@ -207,6 +240,14 @@ void RegisterRuns(py::module_& m) {
         py::arg("atol"), py::arg("error_factor"), py::arg("double_trig"), py::arg("dt1"),
         py::arg("thresholds"));
   m.def("linearize", &Linearize, py::arg("case"), py::arg("at"));
+  m.def(
+      "refuse_pair_options",
+      [](const std::string& path, const std::string& model, const std::vector<std::string>& given) {
+        core::app::RefusePairOptions(path, model, given, kStyle);
+      },
+      py::arg("path"), py::arg("model"), py::arg("given"));
+  m.def("run_sequence", &RunSequence, py::arg("path"), py::arg("csv_path"), py::arg("rtol"),
+        py::arg("atol"), py::arg("allow_any_table_path"));
 }
 
 }  // namespace drogue::python

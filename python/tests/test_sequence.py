@@ -1,0 +1,54 @@
+"""A sequence case from Python: drogue.load_case and drogue.run on data/sequences/*.toml
+give what `drogue run CASE -o OUT.csv` gives (the same code, core/app/sequence_case_run.h)."""
+import os
+import subprocess
+
+import pandas as pd
+import pytest
+
+import drogue
+from conftest import REPO
+
+CLI = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+SRB = os.path.join(REPO, "data", "sequences", "srb_recovery.toml")
+
+
+@pytest.fixture(scope="module")
+def srb():
+    return drogue.run(SRB)
+
+
+def test_load_case_of_a_sequence_case(srb):
+    seq = drogue.load_case(SRB)
+    assert isinstance(seq, drogue.SequenceCase) and seq.path == SRB
+    with pytest.raises(drogue.InputError, match="holds one case"):
+        drogue.load_case(SRB, case=2)
+
+
+def test_sequence_rows_are_the_cli_csv_bit_for_bit(srb, tmp_path):
+    out = tmp_path / "srb.csv"
+    cli = subprocess.run([CLI, "run", SRB, "-o", str(out)], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    expected = pd.read_csv(out, float_precision="round_trip", keep_default_na=False,
+                           na_values=[""], dtype={"event": str})
+    expected["event"] = expected["event"].fillna("")
+    pd.testing.assert_frame_equal(srb, expected, check_exact=True)
+    # The summary `drogue run` prints, and the events in it.
+    assert srb.attrs["summary_text"] == cli.stdout
+    assert srb.attrs["summary"]["end"] == "t_end" or srb.attrs["summary"]["end"] == "floor altitude"
+    for e in srb.attrs["events"]:
+        assert e["name"] in cli.stdout and e["name"] in set(srb["event"])
+    assert srb.attrs["units"]["t"] == "s"
+    assert [p["link"] for p in srb.attrs["peaks"]]
+
+
+def test_sequence_refuses_the_pair_options():
+    seq = drogue.load_case(SRB)
+    with pytest.raises(drogue.InputError, match="dt1 does not apply"):
+        drogue.run(seq, dt1=0.01)
+    with pytest.raises(drogue.InputError, match="integrator does not apply"):
+        drogue.run(seq, integrator="dopri5")
+    with pytest.raises(drogue.InputError, match="model legacy cannot run a sequence case"):
+        drogue.run(seq, model="legacy")
+    with pytest.raises(drogue.InputError, match=r"^rtol = -1: must be a positive finite"):
+        drogue.run(seq, rtol=-1.0)
