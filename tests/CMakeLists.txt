@@ -100,6 +100,16 @@ if(DROGUE_BUILD_PYTHON)
   set_tests_properties(python_pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DROGUE_CLI=$<TARGET_FILE:drogue>"
     LABELS python TIMEOUT 300)
+  # pip install . into a fresh venv, the installed package from another folder
+  # (tests/python/pip_install_test.sh); the extension and the program come from this build
+  # directory, so the test compiles nothing when it is up to date. Skipped (77) only where
+  # the interpreter has no venv module.
+  add_test(NAME python_pip_install
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh"
+                   ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}"
+                   "${PROJECT_VERSION}")
+  set_tests_properties(python_pip_install PROPERTIES SKIP_RETURN_CODE 77 LABELS python
+                       TIMEOUT 600)
 endif()
 
 # Install + find_package(drogue) from a consumer project (ctest -L package).
