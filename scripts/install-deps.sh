@@ -18,6 +18,7 @@ packages=(
   pybind11-dev python3-dev    # the Python module `import drogue` (python/)
   python3-numpy python3-pandas python3-distributed  # its arrays, frames, Dask sweeps
   python3-pytest              # its tests
+  python3-venv                # pip install . into a virtual environment (docs/python.md)
   "$@"
 )
 
