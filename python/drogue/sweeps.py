@@ -5,7 +5,7 @@ import io
 import json
 import os
 
-from drogue import _drogue
+from drogue import _args, _drogue
 
 
 def _range(indices, total):
@@ -85,6 +85,12 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     pool, the GIL released). indices: None (all samples) or a contiguous part, range(a, b)
     or (a, b); sample i is the same whichever part it is run in. envelopes=False is
     --no-envelopes. Returns a SweepResult (samples, summary, envelopes): see sweep_frames."""
+    spec_path = _args.path("spec_path", spec_path)
+    threads = _args.integer("threads", threads)
+    model = _args.text("model", model)
+    envelopes = _args.flag("envelopes", envelopes)
+    sensitivities = _args.flag("sensitivities", sensitivities)
+    keep = _args.integer("keep", keep)
     total = _drogue.sweep_sample_count(os.path.abspath(spec_path))
     first, last = _range(indices, total)
     chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)

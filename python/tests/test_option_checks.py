@@ -82,3 +82,11 @@ def test_wrong_case_types_raise_type_error_naming_the_argument(fast_case):
         drogue.load_case(SAMPLE, case="1")
     with pytest.raises(TypeError, match=r"^at: expected a number"):
         drogue.linearize(fast_case, at="0.5")
+
+
+@pytest.mark.parametrize("kwargs,name", [({"threads": "2"}, "threads"), ({"model": None}, "model"),
+                                         ({"keep": 1.5}, "keep"), ({"envelopes": "no"}, "envelopes")])
+def test_sweep_wrong_types_raise_type_error_naming_the_argument(kwargs, name):
+    from conftest import FAST_SWEEP
+    with pytest.raises(TypeError, match=rf"^{name}: expected"):
+        drogue.sweep(FAST_SWEEP, **kwargs)
