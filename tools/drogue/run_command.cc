@@ -25,15 +25,13 @@
 
 namespace drogue::tools {
 
-namespace app = core::app;
-
 CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
   AddTablePathFlag(sub, &options.allow_any_table_path);
   sub->add_option("--model", options.model,
                   "Formulation (default: legacy; quaternion for a case with a body given directly)")
-      ->check(CLI::IsMember(app::ModelChoices()));
+      ->check(CLI::IsMember(core::app::ModelChoices()));
   sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
   sub->add_option("--report", options.report_path, "1974 block report (text)");
   sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)")
@@ -43,21 +41,21 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   sub->add_option("--case", options.case_index,
                   "Which case of a stacked deck (1-based); default: every case in turn");
   sub->add_option("--integrator", options.integrator, "Quaternion integrator")
-      ->check(CLI::IsMember(app::IntegratorChoices()));
+      ->check(CLI::IsMember(core::app::IntegratorChoices()));
   sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance")
       ->check(PositiveFinite());
   sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)")
       ->check(PositiveFinite());
   sub->add_option("--apparent-mass-rates", options.mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
-      ->check(CLI::IsMember(app::MassRatesChoices()));
+      ->check(CLI::IsMember(core::app::MassRatesChoices()));
   sub->add_option("--euler", options.euler,
                   "Quaternion rows' Euler angles: continuous (nearest the previous row's, as the "
                   "legacy's pass +-90 deg) or principal (theta in [-90, 90] deg)")
-      ->check(CLI::IsMember(app::EulerChoices()));
+      ->check(CLI::IsMember(core::app::EulerChoices()));
   sub->add_option("--decelerator-damping", options.decelerator_damping,
                   "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
-      ->check(CLI::IsMember(app::DeceleratorDampingChoices()));
+      ->check(CLI::IsMember(core::app::DeceleratorDampingChoices()));
   sub->add_option("--added-mass-terms", options.added_mass_terms,
                   "Quaternion decelerator added-mass terms: listing (1974, default), complete, "
                   "or a comma-separated set of coupling (v-w block of the lateral added mass "
@@ -74,7 +72,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   AddWorkLimitOptions(sub, &options.limits);
   for (const char* key : {"integrator", "apparent_mass_rates", "euler", "decelerator_damping",
                           "added_mass_terms"}) {
-    sub->get_option(app::OptionLabel(key, app::OptionStyle::kCommandLine))
+    sub->get_option(core::app::OptionLabel(key, core::app::OptionStyle::kCommandLine))
         ->each([&options, key](const std::string&) { options.pair_options_given.push_back(key); });
   }
   return sub;
@@ -82,8 +80,9 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
 
 namespace {
 
-app::PairRunRequest PairRunRequestOf(const RunOptions& o) {
-  app::PairRunRequest r;
+/// The options of the pair's run, as core/app checks and translates them.
+core::app::PairRunRequest PairRunRequestOf(const RunOptions& o) {
+  core::app::PairRunRequest r;
   r.model = o.model;
   r.integrator = o.integrator;
   r.rtol = o.rtol;
@@ -156,10 +155,10 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         core::io::CheckWritten(report_file, report_path);
       }
     };
-    const app::PairRunRequest request = PairRunRequestOf(options);
-    if (app::ModelToRun(request, c) == "quaternion") {
+    const core::app::PairRunRequest request = PairRunRequestOf(options);
+    if (core::app::ModelToRun(request, c) == "quaternion") {
       const core::QuaternionOptions qo =
-          app::QuaternionOptionsOf(request, app::OptionStyle::kCommandLine);
+          core::app::QuaternionOptionsOf(request, core::app::OptionStyle::kCommandLine);
       const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
       const bool failed = s.reason == core::QuaternionEndReason::kError;
       close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
@@ -167,7 +166,7 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
       return failed ? 3 : 0;
     }
     const legacy_euler::LegacyOptions lo =
-        app::LegacyOptionsOf(request, app::OptionStyle::kCommandLine);
+        core::app::LegacyOptionsOf(request, core::app::OptionStyle::kCommandLine);
     const legacy_euler::RunSummary s =
         legacy_euler::RunLegacy(c, lo, write_row);
     close_outputs(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
