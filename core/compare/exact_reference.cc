@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
 #include <Eigen/Cholesky>
 
+#include "core/io/input_file.h"
 #include "core/models/error.h"
 
 namespace drogue::core::compare {
@@ -109,8 +109,16 @@ std::string_view ExactInterpolationName(ExactInterpolation method) {
 }
 
 ExactReference ReadExactReference(const std::string& path, ExactFrame frame) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--exact " + path + ": cannot open the file");
+  // A regular file, opened without blocking (a FIFO is refused, not waited on), within
+  // 256 MiB: the NESC references are < 1 MB.
+  constexpr io::InputFileLimit kReferenceLimit{std::size_t{256} << 20, "an exact reference"};
+  std::string text;
+  try {
+    text = io::ReadInputFile(path, "the exact reference", kReferenceLimit);
+  } catch (const InputError& e) {
+    throw InputError("--exact " + std::string(e.what()));
+  }
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError("--exact " + path + ": empty file (no header)");
   std::map<std::string, std::size_t> header;

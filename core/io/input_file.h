@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// How the readers open files: a case file and the table files it names are bounded in
-/// size, table files stay inside the case's folder and are regular files, and messages show
-/// at most a short printable excerpt of what a file holds (docs/reliability.md).
+/// How the readers open files: a case file, the table files it names, a sweep spec and a
+/// run CSV are regular files bounded in size (opened without blocking, so a FIFO never
+/// hangs a reader), table files stay inside the case's folder, and messages show at most a
+/// short printable excerpt of what a file holds (docs/reliability.md).
 
 #include <cstddef>
 #include <string>
@@ -18,15 +19,30 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
 /// The longest excerpt of input text a message quotes [characters].
 inline constexpr std::size_t kMaxExcerptChars = 40;
 
+/// The size cap of one kind of input file, and what the message calls that kind.
+struct InputFileLimit {
+  std::size_t max_bytes;  ///< [bytes]
+  std::string_view kind;  ///< e.g. "a case or table file"
+};
+
+/// Case files (decks, TOML cases, sequence cases), their table files and sweep specs.
+inline constexpr InputFileLimit kCaseFileLimit{kMaxInputFileBytes, "a case or table file"};
+
 /// The text of `path`, read in binary. Throws InputError naming `path` and `what` ("the
-/// deck") when it cannot be opened, is a directory, or holds more than kMaxInputFileBytes.
-std::string ReadInputFile(const std::string& path, std::string_view what);
+/// deck") when it cannot be opened, is a directory, is not a regular file (a FIFO, a device,
+/// a socket; unless `regular_only` is false, as --allow-any-table-path asks for tables), or
+/// holds more than `limit.max_bytes`. The file is opened with O_NONBLOCK: opening a FIFO
+/// never waits for a writer.
+std::string ReadInputFile(const std::string& path, std::string_view what,
+                          const InputFileLimit& limit = kCaseFileLimit, bool regular_only = true);
 
 /// Where a table file named in a case resolves to: `name` relative to `case_dir`. Unless
 /// `allow_any` (--allow-any-table-path), an absolute name, one that leaves the folder above
 /// `case_dir` (the case's folder and its siblings: data/cases/ names data/sample/'s tables;
-/// by "..", or a symbolic link that points out), and anything but a regular file are refused:
-/// returns the reason, empty when `name` is acceptable; `*resolved` is then the path to read.
+/// by "..", or a symbolic link that points out; for a case in a top-level folder such as
+/// /tmp, whose folder above is the root, the case's own folder), and anything but a regular
+/// file are refused: returns the reason, empty when `name` is acceptable; `*resolved` is then
+/// the path to read. No refused file is opened, so no reason quotes what it holds.
 std::string ResolveTablePath(const std::string& case_dir, const std::string& name, bool allow_any,
                              std::string* resolved);
 

@@ -31,7 +31,9 @@ std::vector<std::vector<double>> ReadCsv(const Table& t, std::string_view key, c
   if (!refused.empty()) t.Fail(key, "= " + QuotedExcerpt((relative)) + ": refused: " + refused, &node);
   std::string text_of_file;
   try {
-    text_of_file = ReadInputFile(path, "the table file");
+    // --allow-any-table-path reads a device too (bounded by the cap).
+    text_of_file = ReadInputFile(path, "the table file", kCaseFileLimit,
+                                 !t.context().allow_any_table_path());
   } catch (const InputError& e) {
     t.Fail(key, "= " + QuotedExcerpt((relative)) + ": " + e.what(), &node);
   }

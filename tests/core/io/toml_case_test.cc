@@ -2,6 +2,8 @@
 // Case; deck ↔ TOML round trips; TOML-only cases; broken TOML cases.
 #include "core/io/toml_case.h"
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -351,6 +353,30 @@ TEST(TablePaths, DeviceIsBoundedWhenAllowed) {
   any.allow_any_table_path = true;
   ExpectErrorIn(Sample(kCcaName, "\"/dev/zero\""), kSampleDir,
                 {"forebody.aero.CCA", "larger than 16 MiB"}, any);
+}
+TEST(TablePaths, CaseInATopLevelFolderReachesNoOtherFolder) {
+  // Issue 24. Was: the tables were confined to the folder above the case's, which for a case
+  // in /tmp is the root: "../etc/passwd" was read and its first line quoted in the error.
+  if (!fs::is_regular_file("/etc/passwd")) GTEST_SKIP() << "no /etc/passwd";
+  ExpectErrorIn(Sample(kCcaName, "\"../etc/passwd\""), "/tmp",
+                {"forebody.aero.CCA", "leaves the case's folder"});
+  try {
+    ParseTomlCase(Sample(kCcaName, "\"../etc/passwd\""), "/tmp", "t.toml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("root"), std::string::npos) << "quotes the file: " << e.what();
+  }
+  // A case in the root folder itself has no folder to confine its tables to.
+  ExpectErrorIn(Sample(kCcaName, "\"etc/passwd\""), "/", {"forebody.aero.CCA", "root folder"});
+}
+TEST(TablePaths, FifoIsRefusedWithoutBlockingWhenAllowed) {
+  // Issue 24: --allow-any-table-path reads a device, but opening a FIFO no longer waits for
+  // a writer (with none, it reads as empty and is refused as a table of no rows).
+  const std::string dir = SampleFolderCopy("fifo");
+  ASSERT_EQ(::mkfifo((dir + "/CCA.csv").c_str(), 0600), 0);
+  TomlReadOptions any;
+  any.allow_any_table_path = true;
+  ExpectErrorIn(Sample(kCcaName, "\"CCA.csv\""), dir, {"forebody.aero.CCA"}, any);
+  ExpectErrorIn(Sample(kCcaName, "\"CCA.csv\""), dir, {"forebody.aero.CCA", "not a regular file"});
 }
 TEST(TablePaths, AllowedAbsolutePathReads) {
   TomlReadOptions any;
