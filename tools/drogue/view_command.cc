@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "core/io/input_file.h"
 #include "core/io/output_paths.h"
 #include "core/io/run_table.h"
 #include "core/models/error.h"
@@ -40,8 +41,9 @@ nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::
   const std::string length_unit = tables.front().Unit("X");
   for (const core::io::RunTable& t : tables) {
     if (t.Unit("X") != length_unit) {
-      throw core::InputError(t.path + ": X is in " + t.Unit("X") + ", " + tables.front().path +
-                             " in " + length_unit + ": runs of one case are in one unit system");
+      throw core::InputError(t.path + ": X is in " + core::io::Excerpt(t.Unit("X")) + ", " +
+                             tables.front().path + " in " + core::io::Excerpt(length_unit) +
+                             ": runs of one case are in one unit system");
     }
   }
   std::optional<ViewGeometry> geometry;
@@ -62,7 +64,14 @@ nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::
 
 int RunViewCommand(const ViewOptions& options) {
   try {
-    core::io::CheckOutputPath(options.output, "-o", options.runs);
+    // The runs, their units files and the case are inputs: -o may be none of them.
+    std::vector<std::string> inputs;
+    for (const std::string& run : options.runs) {
+      inputs.push_back(run);
+      inputs.push_back(run + ".units");
+    }
+    if (!options.case_path.empty()) inputs.push_back(options.case_path);
+    core::io::CheckOutputPaths({{options.output, "-o"}}, inputs);
     const nlohmann::json data = ViewDataForRuns(options.runs, options.case_path,
                                                 options.case_index, options.allow_any_table_path);
     WriteViewHtml(data, options.output);

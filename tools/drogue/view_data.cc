@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/io/input_file.h"
 #include "core/models/added_mass.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
@@ -19,7 +20,7 @@ using core::io::RunTable;
 double MetresPer(const std::string& length_unit) {
   if (length_unit == "ft") return core::units::kMetrePerFoot;
   if (length_unit == "m") return 1.0;
-  throw core::InputError("unit of X is '" + length_unit + "': expected ft or m");
+  throw core::InputError("unit of X is '" + core::io::Excerpt(length_unit) + "': expected ft or m");
 }
 
 bool HasAll(const RunTable& run, std::initializer_list<const char*> names) {

@@ -93,5 +93,24 @@ TEST(RunTable, BadInputIsAnInputErrorNamingWhere) {
             std::string::npos);
 }
 
+TEST(RunTable, FileTextInMessagesIsABoundedExcerpt) {
+  // Issue 24. Was: a field, a column name or a unit reached the message raw and whole
+  // (terminal escapes, NUL, a 10 MB line), and a unit that is not UTF-8 was accepted, to
+  // fail later as a json type_error (exit 1).
+  const std::string field = "\x1b[2J" + std::string(100000, '9') + std::string(1, '\0') + "x";
+  std::string message = ErrorOf(Write("long_field.csv", "T,X\n0," + field + "\n", &kUnits));
+  EXPECT_NE(message.find(":2: column X: '\\x1B[2J9999"), std::string::npos) << message.substr(0, 200);
+  // The path, the place and a 40-character excerpt: 300 bytes is far beyond them.
+  EXPECT_LT(message.size(), 300u) << message.substr(0, 200);
+  const std::string bad_unit = "column,unit\nT,s\nX,f\xfft\n";
+  const std::string path = Write("bad_unit.csv", "T,X\n0,1\n", &bad_unit);
+  message = ErrorOf(path);
+  EXPECT_NE(message.find(path + ".units:3: the unit of column X is 'f\\xFFt'"), std::string::npos)
+      << message;
+  const std::string control_unit = "column,unit\nT,s\x1b[0m\nX,ft\n";
+  EXPECT_NE(ErrorOf(Write("control_unit.csv", "T,X\n0,1\n", &control_unit)).find(".units:2: "),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace drogue::core::io
