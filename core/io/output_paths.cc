@@ -22,11 +22,40 @@ void CheckOutputPath(const std::string& path, std::string_view option,
     throw InputError(where + ": not a regular file; outputs are written to regular files only");
   }
   for (const std::string& input : inputs) {
-    std::error_code eq;
-    if (fs::equivalent(path, input, eq) && !eq) {
+    if (SameFile(path, input)) {
       throw InputError(where + ": is the input " + input + "; it would be overwritten");
     }
   }
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(a, ea), cb = fs::weakly_canonical(b, eb);
+  if (!ea && !eb && ca == cb) return true;
+  std::error_code eq;
+  return fs::equivalent(a, b, eq) && !eq;
+}
+
+void CheckOutputPaths(const std::vector<OutputPath>& outputs, const std::vector<std::string>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    CheckOutputPath(outputs[i].path, outputs[i].option, inputs);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (SameFile(outputs[i].path, outputs[j].path)) {
+        throw InputError(outputs[i].option + " " + outputs[i].path + ": is also the output of " +
+                         outputs[j].option + " " + outputs[j].path + "; one would overwrite the other");
+      }
+    }
+  }
+}
+
+std::vector<OutputPath> RunOutputPaths(const std::string& csv_path, const std::string& report_path) {
+  std::vector<OutputPath> outputs;
+  if (!csv_path.empty()) {
+    outputs.push_back({csv_path, "-o"});
+    outputs.push_back({csv_path + ".units", "-o (its units file)"});
+  }
+  if (!report_path.empty()) outputs.push_back({report_path, "--report"});
+  return outputs;
 }
 
 void CheckWritten(std::ostream& out, const std::string& path) {

@@ -66,7 +66,9 @@ std::vector<std::string> WriteCases(const std::vector<Case>& cases, const std::s
       files.emplace_back(file, std::move(out.toml));
     }
   }
-  for (const auto& [file, text] : files) CheckOutputPath(file.string(), "-o", inputs);
+  std::vector<OutputPath> outputs;
+  for (const auto& [file, text] : files) outputs.push_back({file.string(), "-o"});
+  CheckOutputPaths(outputs, inputs);
   std::vector<std::string> written;
   for (const auto& [file, text] : files) {
     if (file.has_parent_path()) {

@@ -161,13 +161,13 @@ int RunCompareCommand(const CompareOptions& options) {
     // Before any output exists and before the legacy run (RunComparison checks it again).
     core::compare::CheckReferenceRows(c, settings);
     const fs::path dir(options.output_dir);
-    CreateOutputDirectory(options.output_dir);
     std::vector<std::string> inputs{options.case_path};
     if (!options.exact_path.empty()) inputs.push_back(options.exact_path);
-    for (const char* name : {"legacy.csv", "legacy.csv.units", "quaternion.csv", "quaternion.csv.units",
-                             "report.txt", "report.json", "differences.csv"}) {
-      core::io::CheckOutputPath((dir / name).string(), "-o", inputs);
-    }
+    std::vector<std::string> names{"legacy.csv", "legacy.csv.units", "quaternion.csv",
+                                   "quaternion.csv.units", "report.txt", "report.json",
+                                   "differences.csv"};
+    if (!options.no_plots && !options.no_view) names.push_back("view.html");
+    CreateOutputDirectory(options.output_dir, names, inputs);
 
     core::io::TrajectoryCsvWriter legacy_csv((dir / "legacy.csv").string(), c.units);
     core::io::TrajectoryCsvWriter ref_csv((dir / "quaternion.csv").string(), c.units);
@@ -211,8 +211,7 @@ int RunCompareCommand(const CompareOptions& options) {
     if (options.no_view) {
       std::cout << "view: skipped (--no-view)\n";
     } else {
-      const std::string view_path = (dir / "view.html").string();
-      core::io::CheckOutputPath(view_path, "-o", inputs);
+      const std::string view_path = (dir / "view.html").string();  // checked with the others
       try {
         WriteViewHtml(ViewDataForRuns({(dir / "legacy.csv").string(),
                                        (dir / "quaternion.csv").string()},

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/io/output_paths.h"
 #include "core/models/automatic_step.h"
 #include "core/models/case_models.h"
 #include "core/models/error.h"
@@ -64,6 +65,9 @@ CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
 int RunLinearizeCommand(const LinearizeOptions& options) {
   try {
     const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
+    if (!options.csv_path.empty()) {
+      core::io::CheckOutputPaths({{options.csv_path, "-o"}}, {options.case_path});
+    }
     const core::Linearization lin = core::LinearizeAt(c, options.at);
     const core::QuaternionModel& model = lin.model;
     const core::QuaternionRunSummary& s = lin.run;

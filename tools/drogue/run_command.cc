@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/models/error.h"
@@ -83,17 +84,7 @@ namespace {
 int RunOneCase(const RunOptions& options, const core::Case& c, const std::string& csv_path,
                const std::string& report_path) {
   try {
-    const std::vector<std::string> inputs{options.case_path};
-    if (!csv_path.empty()) {
-      core::io::CheckOutputPath(csv_path, "-o", inputs);
-      core::io::CheckOutputPath(csv_path + ".units", "-o (its units file)", inputs);
-    }
-    if (!report_path.empty()) {
-      core::io::CheckOutputPath(report_path, "--report", inputs);
-      if (report_path == csv_path) {
-        throw core::InputError("--report " + report_path + ": is also the -o output");
-      }
-    }
+    core::io::CheckOutputPaths(core::io::RunOutputPaths(csv_path, report_path), {options.case_path});
     // The outputs are created at the first row, so a case refused before its run starts
     // (work limits, validation) leaves no file, and an existing one is left as it was.
     std::unique_ptr<core::io::TrajectoryCsvWriter> csv;
@@ -187,6 +178,16 @@ int RunRunCommand(const RunOptions& options) {
     } else {
       cases = LoadCases(options.case_path, options.allow_any_table_path);
     }
+    // A stack's numbered outputs are one command's: none may be another case's.
+    std::vector<core::io::OutputPath> outputs;
+    for (std::size_t n = 1; n <= cases.size() && cases.size() > 1; ++n) {
+      for (core::io::OutputPath& o : core::io::RunOutputPaths(
+               core::io::NumberedOutputPath(options.csv_path, n),
+               core::io::NumberedOutputPath(options.report_path, n))) {
+        outputs.push_back(std::move(o));
+      }
+    }
+    core::io::CheckOutputPaths(outputs, {options.case_path});
   } catch (...) {
     return ReportFailure("drogue run");
   }

@@ -91,17 +91,8 @@ int RunSequenceCase(const RunOptions& options) {
     const mb::SequenceCase& sequence = file.sequence;
     mb::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
 
-    const std::vector<std::string> inputs{options.case_path};
-    if (!options.csv_path.empty()) {
-      core::io::CheckOutputPath(options.csv_path, "-o", inputs);
-      core::io::CheckOutputPath(options.csv_path + ".units", "-o (its units file)", inputs);
-    }
-    if (!options.report_path.empty()) {
-      core::io::CheckOutputPath(options.report_path, "--report", inputs);
-      if (options.report_path == options.csv_path) {
-        throw core::InputError("--report " + options.report_path + ": is also the -o output");
-      }
-    }
+    core::io::CheckOutputPaths(core::io::RunOutputPaths(options.csv_path, options.report_path),
+                               {options.case_path});
     std::unique_ptr<core::io::SequenceCsvWriter> csv;
     std::vector<LinkPeak> peaks;
     for (const std::string& link : mb::ListSequenceNames(sequence).links) peaks.push_back({link});

@@ -73,10 +73,8 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
       c.control.ttt = *options.t_end;
     }
     const fs::path dir(options.output_dir);
-    CreateOutputDirectory(options.output_dir);
-    for (const char* name : {"freeze_study.txt", "freeze_study.csv"}) {
-      core::io::CheckOutputPath((dir / name).string(), "-o", {options.case_path});
-    }
+    CreateOutputDirectory(options.output_dir, {"freeze_study.txt", "freeze_study.csv"},
+                          {options.case_path});
     core::compare::FreezeStudySweep sweep;
     for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::units::kRadianPerDegree);
     sweep.epsi = options.epsi;

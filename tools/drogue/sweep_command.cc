@@ -111,6 +111,11 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
 
 namespace {
 
+/// The files WriteSweepTexts writes (checked against the spec and the base before the run).
+std::vector<std::string> SweepFileNames() {
+  return {"samples.csv", "summary.json", "summary.txt", "envelopes.csv"};
+}
+
 /// samples.csv, summary.json, summary.txt (and envelopes.csv when `envelopes`) into `dir`.
 void WriteSweepTexts(const SweepOptions& options, const fs::path& dir,
                      const core::sweep::SweepTexts& texts, bool envelopes) {
@@ -170,7 +175,7 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   if (options.sensitivities) refuse("--sensitivities", "the exact derivatives are for a 1974 pair case");
   const core::sweep::PreparedSequenceSweep prepared = core::sweep::PrepareSequenceSweep(spec);
   const fs::path dir(options.output_dir);
-  CreateOutputDirectory(options.output_dir);
+  CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
   core::sweep::SequenceSweepOptions run;
   run.threads = options.threads;
   run.run.limits = options.limits;
@@ -203,7 +208,7 @@ int RunSweepCommand(const SweepOptions& options) {
     if (sequence) return RunSequenceSweepCommand(options, spec, progress);
     const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
     const fs::path dir(options.output_dir);
-    CreateOutputDirectory(options.output_dir);
+    CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
 
     if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
     core::sweep::SweepRunOptions run =
