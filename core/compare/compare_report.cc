@@ -398,7 +398,9 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
                         {"quantities", ja}};
   }
   j["verdict"] = d.agrees() ? "agree" : "diverge";
-  out << j.dump(2) << "\n";
+  // replace: a case or reference path that is not UTF-8 is written with U+FFFD, not a
+  // json type_error (exit 1).
+  out << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
 }
 
 void WriteDifferencesCsv(std::ostream& out, UnitSystem system, const Divergence& d,

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <functional>
 #include <utility>
-#include <iomanip>
 
 #include <nlohmann/json.hpp>
 
@@ -353,7 +352,8 @@ void WriteSummaryJsonTail(std::ostream& out, nlohmann::ordered_json& j, const Sw
   }
   j["failed"] = failures.size();
   j["failures"] = failures;
-  out << std::setw(2) << j << '\n';
+  // replace: a spec or base path that is not UTF-8 is written with U+FFFD, not a type_error.
+  out << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
 /// summary.txt up to the rank correlations: the header, the metrics' table, ρ.

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "core/io/read_case.h"
 #include "core/io/run_table.h"
 #include "core/models/error.h"
 #include "core/models/units.h"
@@ -181,6 +183,39 @@ TEST(ViewCommand, WritesOnePageWithBothRunsInlined) {
   EXPECT_EQ(data["runs"][0]["label"], "a");
   EXPECT_EQ(data["runs"][1]["label"], "b");
   EXPECT_EQ(data["runs"][0]["freezeWindows"], nlohmann::json::parse("[[0.0, 0.0]]"));
+}
+
+TEST(ViewPage, EmbeddedDataCannotEndOrChangeItsScriptElement) {
+  // Issue 24. Was: only "</" was escaped, so a unit or a file name holding "<!--<script>"
+  // put the HTML parser in its double-escaped state and the page's script never ran.
+  const ViewerDirGuard guard(FakeViewerDir(true));
+  const std::string hostile = "</script><!--<script><img src=x onerror=alert(1)>&amp;\xE2\x80\xA8";
+  const nlohmann::json data = {{"title", hostile}, {"runs", nlohmann::json::array()}};
+  const std::string html = BuildViewHtml(data);
+  const std::size_t from = html.find("<data>") + 6;
+  const std::string embedded = html.substr(from, html.find("</data>") - from);
+  EXPECT_EQ(embedded.find_first_of("<>&"), std::string::npos) << embedded;
+  EXPECT_EQ(embedded.find("\xE2\x80\xA8"), std::string::npos) << "U+2028 left raw";
+  EXPECT_EQ(nlohmann::json::parse(embedded)["title"], hostile) << "the escapes are the same text";
+}
+
+TEST(ViewCommand, UnitsInMessagesAreExcerpts) {
+  // Issue 24. Was: a run's length unit was quoted whole (a units file may hold 1 MiB).
+  const std::vector<Row> rows = {{0.0, 0, 0, 0, 1, 0, 0, 5, 1, 0, 0, 0, 0, 0, 0}};
+  const std::string ft = WriteRun("ft.csv", rows);
+  const std::string huge = WriteRun("huge.csv", rows, {}, std::string(100000, 'm'));
+  const core::Case sample = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck");
+  for (const auto& call : std::vector<std::function<void()>>{
+           [&] { ViewDataForRuns({ft, huge}, "", 1, false); },
+           [&] { GeometryFromCase(sample, std::string(100000, 'm')); }}) {
+    try {
+      call();
+      ADD_FAILURE() << "no error";
+    } catch (const core::InputError& e) {
+      // Two paths and two 40-character excerpts: 600 bytes is far beyond them.
+      EXPECT_LT(std::string(e.what()).size(), 600u) << std::string(e.what()).substr(0, 200);
+    }
+  }
 }
 
 TEST(ViewCommand, ExitCodesOfBadInputAndMissingViewer) {

@@ -44,6 +44,36 @@ std::string ScriptSafe(std::string text) {
   return text;
 }
 
+}  // namespace
+
+std::string ScriptSafeJson(const nlohmann::json& data) {
+  // replace: a file name that is not UTF-8 is shown with U+FFFD, not a type_error 316.
+  const std::string text = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    // Outside strings JSON has none of these, so each is a string's character, and the
+    // \u escape is the same character to JSON.parse; the page's parser never sees "<!--",
+    // "</script>" or "<script" in the data element.
+    if (ch == '<') {
+      out += "\\u003c";
+    } else if (ch == '>') {
+      out += "\\u003e";
+    } else if (ch == '&') {
+      out += "\\u0026";
+    } else if (text.compare(i, 3, "\xE2\x80\xA8") == 0 || text.compare(i, 3, "\xE2\x80\xA9") == 0) {
+      out += text[i + 2] == '\xA8' ? "\\u2028" : "\\u2029";  // line terminators to old JS
+      i += 2;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+namespace {
+
 /// Replaces each marker of the template (each exactly once, else the template is broken) by
 /// its value, all at once: a value may hold any text, a marker included.
 std::string Fill(const std::string& page,
@@ -83,7 +113,7 @@ std::string BuildViewHtml(const nlohmann::json& data) {
   const std::string page = ReadViewerFile("template.html");
   const std::string three = ReadViewerFile("node_modules/three/build/three.module.min.js");
   const std::string viewer = ReadViewerFile("viewer.js");
-  return Fill(page, {{"@@DROGUE_DATA@@", ScriptSafe(data.dump())},
+  return Fill(page, {{"@@DROGUE_DATA@@", ScriptSafeJson(data)},
                     {"@@DROGUE_VIEWER_JS@@", ScriptSafe(viewer)},
                     {"@@DROGUE_THREE_JS@@", ScriptSafe(three)}});
 }

@@ -23,6 +23,11 @@ struct ViewerMissingError : std::runtime_error {
 /// $DROGUE_VIEWER_DIR if set, else the compiled-in tools/viewer/ of the source tree.
 std::string ViewerDir();
 
+/// `data` as JSON text that can stand inside the page's <script> element: '<', '>', '&',
+/// U+2028 and U+2029 written as \u escapes, so no string from a file ("</script>", "<!--")
+/// can end or change the element; bytes that are not UTF-8 (a file name) become U+FFFD.
+std::string ScriptSafeJson(const nlohmann::json& data);
+
 /// The page for `data` ({"runs": [main, ghost?], "title": ...}). Throws ViewerMissingError
 /// naming the missing file and how to install it.
 std::string BuildViewHtml(const nlohmann::json& data);

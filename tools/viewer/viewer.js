@@ -307,6 +307,20 @@ function startViewer(THREE, data) {
   }
   const clock = document.getElementById('clock');
   const hud = document.getElementById('hud');
+  const hudElement = (tag, style) => {
+    const e = document.createElement(tag);
+    if (style) e.style.cssText = style;
+    hud.appendChild(e);
+    return e;
+  };
+  const hudTitle = hudElement('b');
+  const hudLine1 = hudElement('span');
+  hudElement('br');
+  const hudLine2 = hudElement('span');
+  const hudFrozen = hudElement('span', 'color:#e0a030');
+  hudFrozen.textContent = ' FROZEN';
+  hudElement('br');
+  const hudLine3 = hudElement('span');
 
   const state = { time: tMin, playing: false, speed: 1, bodies: null, ghostBodies: null };
   function update(t) {
@@ -324,11 +338,14 @@ function startViewer(THREE, data) {
     slider.value = String(Math.round((1000 * (state.time - tMin)) / (tMax - tMin || 1)));
     clock.textContent = `T = ${state.time.toFixed(3)} s`;
     const m = now[0];
-    hud.innerHTML = `<b>${data.title}</b> — ${main.label}` +
-      (ghost ? ` (solid), ${ghost.label} (ghost)` : '') +
-      `<br>TENS = ${m.tens.toFixed(0)} ${main.tensionUnit}, THEE = ${m.thee.toFixed(2)} deg` +
-      (m.frozen === 1 ? ' <span style="color:#e0a030">FROZEN</span>' : '') +
-      `<br>lengths in ${main.lengthUnit}; attitude from ${main.attitudeFrom}` +
+    // Names and units come from files: set as text, never parsed as HTML.
+    hudTitle.textContent = data.title;
+    hudLine1.textContent = ` — ${main.label}` +
+      (ghost ? ` (solid), ${ghost.label} (ghost)` : '');
+    hudLine2.textContent = `TENS = ${m.tens.toFixed(0)} ${main.tensionUnit}, ` +
+      `THEE = ${m.thee.toFixed(2)} deg`;
+    hudFrozen.style.display = m.frozen === 1 ? '' : 'none';
+    hudLine3.textContent = `lengths in ${main.lengthUnit}; attitude from ${main.attitudeFrom}` +
       (main.geometry.fromCase ? '' : '; no case given: default geometry');
     for (const p of plots) drawPlot(p, state.time);
   }

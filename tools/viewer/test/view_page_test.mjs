@@ -4,7 +4,9 @@
 //   - the 3-D canvas is not blank (its pixels are not one colour);
 //   - setTime(T of a row) puts window.drogueView.bodies at that row's X,Y,Z / XP,YP,ZP of
 //     legacy.csv, and ghostBodies at quaternion.csv's;
-//   - window.drogueView.freezeWindows and the timeline's marks match the FROZEN column.
+//   - window.drogueView.freezeWindows and the timeline's marks match the FROZEN column;
+//   - file names and units holding markup run no script and are shown as text
+//     (checkHostileText).
 // Usage: node view_page_test.mjs DROGUE CASE WORKDIR   (DROGUE_VIEW_SCREENSHOT=PNG: also save
 // a screenshot). Exit 0 pass, 1 fail, 77 skipped (no Chromium or no node modules: CTest's
 // SKIP_RETURN_CODE), with the reason on stdout.
@@ -82,6 +84,52 @@ function expectedFreezeWindows(t, frozen) {
     }
   });
   return windows;
+}
+
+// Text from files reaches the page as text (issue 24): file names (the title and the
+// labels) and units holding markup, "<!--<script>" and "</script>" run no script, leave the
+// page working and are shown as they are. Was: an <img onerror> in a unit or a name ran
+// (the HUD's innerHTML), and "<!--<script>" in the embedded JSON blanked the page.
+async function checkHostileText(browser) {
+  const dir = path.join(workDir, 'hostile');
+  fs.mkdirSync(dir, { recursive: true });
+  const mainName = '<img src=x onerror=window.__drogueInjected=1><!--<script>.csv';
+  const ghostName = '<svg onload=window.__drogueInjected=2>.csv';
+  const tensUnit = '<img src=x onerror=window.__drogueInjected=3></script>';
+  const lengthUnit = '<!--<script>&amp;';
+  const units = fs.readFileSync(path.join(workDir, 'legacy.csv.units'), 'utf8')
+    .replace(/^TENS,.*$/m, `TENS,${tensUnit}`)
+    .replace(/^(X|Y|Z|XP|YP|ZP),.*$/mg, `$1,${lengthUnit}`);
+  for (const name of [mainName, ghostName]) {
+    fs.copyFileSync(path.join(workDir, 'legacy.csv'), path.join(dir, name));
+    fs.writeFileSync(path.join(dir, `${name}.units`), units);
+  }
+  const pagePath = path.join(dir, 'view.html');
+  execFileSync(drogue, ['view', path.join(dir, mainName), path.join(dir, ghostName), '-o', pagePath],
+               { stdio: ['ignore', 'ignore', 'inherit'] });
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  await page.goto(pathToFileURL(pagePath).href, { waitUntil: 'load' });
+  let ready = true;
+  try {
+    await page.waitForFunction(() => window.drogueView && window.drogueView.ready, { timeout: 10000 });
+  } catch (e) {
+    ready = false;
+  }
+  check(ready, 'hostile text: the page never became ready (the data broke the page)');
+  const injected = await page.evaluate(() => window.__drogueInjected);
+  check(injected === undefined, `hostile text: a script from a file ran (flag ${injected})`);
+  const hud = await page.evaluate(() => document.getElementById('hud').textContent);
+  for (const text of [mainName, 'onerror=window.__drogueInjected=1><!--<script>', tensUnit, lengthUnit]) {
+    check(hud.includes(text), `hostile text: the HUD does not show ${text} as text: ${hud}`);
+  }
+  const elements = await page.evaluate(() => document.querySelectorAll('#hud img, #hud svg, #hud script').length);
+  check(elements === 0, `hostile text: ${elements} elements made from file text in the HUD`);
+  check(errors.length === 0, `hostile text: console errors: ${errors.join(' | ')}`);
+  await page.close();
 }
 
 fs.rmSync(workDir, { recursive: true, force: true });
@@ -217,6 +265,9 @@ try {
     await page.screenshot({ path: process.env.DROGUE_VIEW_SCREENSHOT });
   }
   check(consoleErrors.length === 0, `console errors: ${consoleErrors.join(' | ')}`);
+  lap('page');
+  await checkHostileText(browser);
+  lap('hostile text');
 } finally {
   await browser.close();
 }
