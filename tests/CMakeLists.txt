@@ -90,6 +90,9 @@ drogue_add_test(cli_hardening_test tools/cli_hardening_test.cc drogue::tools)
 # It runs the program: the binary's path, and the program built first.
 target_compile_definitions(cli_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
 add_dependencies(cli_hardening_test drogue)
+drogue_add_test(file_hardening_test tools/file_hardening_test.cc nlohmann_json::nlohmann_json)
+target_compile_definitions(file_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
+add_dependencies(file_hardening_test drogue)
 
 # The Python module's pytest suite (python/tests), against build/python. pytest's exit
 # status 5 ("no tests collected") is non-zero, so CTest counts it as a failure.

@@ -1,16 +1,13 @@
 // Tests the drogue program end to end on bad use (issue 9): outputs that cannot be written
 // or would overwrite the case, non-finite options, parse errors, a directory as the case.
 // Each test runs the built program (DROGUE_EXE) and checks its exit code and message.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "tests/tools/cli_runner.h"
 #include "tools/drogue/exit_codes.h"
 
 namespace drogue::tools {
@@ -23,41 +20,12 @@ const std::string kSampleToml = std::string(DROGUE_DATA_DIR) + "/sample/sample_5
 const std::string kFreeTumble =
     std::string(DROGUE_DATA_DIR) + "/cases/free_tumble_through_vertical.toml";
 
-struct Result {
-  int code = -1;       ///< exit code, or 128 + signal
-  std::string output;  ///< stdout and stderr
-};
+using Result = test::CliResult;
+using test::Drogue;
+using test::Mentions;
+using test::ReadText;
 
-/// Runs `drogue ARGS` through the shell (`prefix` runs first, e.g. a ulimit).
-Result Drogue(const std::string& args, const std::string& prefix = "") {
-  const std::string command = prefix + " '" + std::string(DROGUE_EXE) + "' " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(("sh -c \"" + command + "\"").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "drogue_cli_hardening_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool Mentions(const Result& r, const std::string& part) {
-  return r.output.find(part) != std::string::npos;
-}
+fs::path TempDir(const std::string& name) { return test::CliTempDir("drogue_cli_hardening_test", name); }
 
 // ---- outputs (issue 9, item 1) ---------------------------------------------------------
 
