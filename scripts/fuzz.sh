@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Long libFuzzer runs of the case and sweep-spec readers under ASan/UBSan (clang), toml++
+# Long libFuzzer runs of the case, sweep-spec and run-CSV readers under ASan/UBSan (clang), toml++
 # compiled in with its assertions on.
-# Usage: scripts/fuzz.sh [deck|toml|sequence|sweep|all] [LIBFUZZER OPTIONS…]
+# Usage: scripts/fuzz.sh [deck|toml|sequence|sweep|run_csv|all] [LIBFUZZER OPTIONS…]
 #   e.g. scripts/fuzz.sh all -runs=1000000      scripts/fuzz.sh toml -max_total_time=600
 # Corpora grow in build-fuzz/corpus/<harness>/ (seeded from data/, python/tests/data/ and
 # tests/fuzz/corpus/);
@@ -26,8 +26,9 @@ case "$which" in
   toml) harnesses=(toml_case_fuzzer) ;;
   sequence) harnesses=(sequence_case_fuzzer) ;;
   sweep) harnesses=(sweep_spec_fuzzer) ;;
-  all) harnesses=(deck_fuzzer toml_case_fuzzer sequence_case_fuzzer sweep_spec_fuzzer) ;;
-  *) echo "usage: $0 [deck|toml|sequence|sweep|all] [libFuzzer options]" >&2; exit 2 ;;
+  run_csv) harnesses=(run_csv_fuzzer) ;;
+  all) harnesses=(deck_fuzzer toml_case_fuzzer sequence_case_fuzzer sweep_spec_fuzzer run_csv_fuzzer) ;;
+  *) echo "usage: $0 [deck|toml|sequence|sweep|run_csv|all] [libFuzzer options]" >&2; exit 2 ;;
 esac
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]}"
 for h in "${harnesses[@]}"; do
@@ -37,6 +38,7 @@ for h in "${harnesses[@]}"; do
     sequence_case_fuzzer) seed_dirs=(data/sequences); ext=.toml; seeds=tests/fuzz/corpus/toml ;;
     sweep_spec_fuzzer) seed_dirs=(data/sweeps python/tests/data); ext=.toml
                        seeds=tests/fuzz/corpus/sweep ;;
+    run_csv_fuzzer) seed_dirs=(tests/fuzz/corpus/run_csv); ext=.run; seeds=tests/fuzz/corpus/run_csv ;;
   esac
   corpus="build-fuzz/corpus/$h"
   mkdir -p "$corpus"

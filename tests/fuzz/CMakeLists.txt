@@ -1,4 +1,4 @@
-# Fuzz harnesses of the case readers (docs/reliability.md). Each harness is built twice:
+# Fuzz harnesses of the case readers and the run-CSV reader of `drogue view` (docs/reliability.md). Each harness is built twice:
 #  - <name>_replay, always: the harness with a deterministic driver (replay_main.cc) that
 #    runs the seed corpus (data/ and corpus/) and a few thousand mutated inputs; a CTest test,
 #    so the normal gcc build checks the harness properties without clang;
@@ -10,6 +10,7 @@ set(_toml_seeds ${DROGUE_DATA_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/toml)
 set(_sequence_seeds ${DROGUE_DATA_DIR}/sequences ${CMAKE_CURRENT_SOURCE_DIR}/corpus/toml)
 set(_sweep_seeds ${DROGUE_DATA_DIR}/sweeps ${PROJECT_SOURCE_DIR}/python/tests/data
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus/sweep)
+set(_run_csv_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_csv)
 set(DROGUE_FUZZ_REPLAY_MUTATIONS 3000 CACHE STRING "Mutated inputs per harness in the replay tests")
 
 # drogue_add_fuzzer(NAME EXT LIBS lib... SEEDS path...)
@@ -39,3 +40,4 @@ drogue_add_fuzzer(deck_fuzzer .deck LIBS drogue::io SEEDS ${_deck_seeds})
 drogue_add_fuzzer(toml_case_fuzzer .toml LIBS drogue::io SEEDS ${_toml_seeds})
 drogue_add_fuzzer(sequence_case_fuzzer .toml LIBS drogue::io drogue::sequence SEEDS ${_sequence_seeds})
 drogue_add_fuzzer(sweep_spec_fuzzer .toml LIBS drogue::sweep SEEDS ${_sweep_seeds})
+drogue_add_fuzzer(run_csv_fuzzer .run LIBS drogue::tools nlohmann_json::nlohmann_json SEEDS ${_run_csv_seeds})
