@@ -56,17 +56,7 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
   const mb::SequenceCase& sequence = run.file.sequence;
   mb::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
 
-  const std::vector<std::string> inputs{path};
-  if (!csv_path.empty()) {
-    io::CheckOutputPath(csv_path, "-o", inputs);
-    io::CheckOutputPath(csv_path + ".units", "-o (its units file)", inputs);
-  }
-  if (!report_path.empty()) {
-    io::CheckOutputPath(report_path, "--report", inputs);
-    if (report_path == csv_path) {
-      throw InputError("--report " + report_path + ": is also the -o output");
-    }
-  }
+  io::CheckOutputPaths(io::RunOutputPaths(csv_path, report_path), {path});
   std::unique_ptr<io::SequenceCsvWriter> csv;
   for (const std::string& link : mb::ListSequenceNames(sequence).links) run.peaks.push_back({link});
   const auto on_row = [&](const mb::SequenceRow& row) {
