@@ -119,6 +119,7 @@ drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drog
 drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::sweep)
 drogue_add_test(sequence_overlay_test core/sweep/sequence_overlay_test.cc drogue::sweep)
 drogue_add_test(sequence_sweep_test core/sweep/sequence_sweep_test.cc drogue::sweep)
+drogue_add_test(sample_pool_test core/sweep/sample_pool_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 add_subdirectory(fuzz)
 drogue_add_test(run_table_test core/io/run_table_test.cc)

@@ -1,5 +1,6 @@
 #include "core/sweep/inverse_normal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -70,5 +71,41 @@ double InverseNormalCdf(double p) {
 }
 
 double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+namespace {
+
+/// Below it LogNormalCdf takes the asymptotic series (see the header).
+constexpr double kLogCdfSeriesBelow = -30.0;
+/// ln √(2π).
+constexpr double kLogSqrtTwoPi = 0.91893853320467274178;
+
+}  // namespace
+
+double LogNormalCdf(double x) {
+  if (x > kLogCdfSeriesBelow) return std::log(NormalCdf(x));
+  // 1 − 1/x² + 3/x⁴ − 15/x⁶ + 105/x⁸ − 945/x¹⁰ + 10395/x¹²: the terms' coefficients are
+  // (2k − 1)!!; at x = −30 the first omitted one, 135135/x¹⁴, is 3e-16.
+  const double w = 1.0 / (x * x);
+  const double series =
+      1 + w * (-1 + w * (3 + w * (-15 + w * (105 + w * (-945 + w * 10395)))));
+  return -0.5 * x * x - std::log(-x) - kLogSqrtTwoPi + std::log(series);
+}
+
+double InverseLogNormalCdf(double log_p) {
+  if (!(log_p < 0)) return log_p == 0 ? std::numeric_limits<double>::infinity()
+                                       : std::numeric_limits<double>::quiet_NaN();
+  const double two_l = -2 * log_p;
+  double z = -std::sqrt(std::max(two_l - std::log(two_l) - 2 * kLogSqrtTwoPi, 1.0));
+  // Newton on f(z) = ln Φ(z) − log_p, f'(z) = φ(z)/Φ(z) = exp(ln φ(z) − ln Φ(z)). From the
+  // guess (relative error below 1e-2 for log_p ≤ ln Φ(−5)) it converges quadratically: a
+  // fixed number of steps keeps the result a pure function of log_p.
+  constexpr int kNewtonSteps = 8;
+  for (int k = 0; k < kNewtonSteps; ++k) {
+    const double lz = LogNormalCdf(z);
+    const double slope = std::exp(-0.5 * z * z - kLogSqrtTwoPi - lz);
+    z -= (lz - log_p) / slope;
+  }
+  return z;
+}
 
 }  // namespace drogue::core::sweep

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/sweep/inverse_normal.h"
+#include "core/sweep/sweep_memory.h"
 #include "core/sweep/random_stream.h"
 
 namespace drogue::core::sweep {
@@ -13,9 +14,19 @@ namespace {
 
 using Kind = io::Distribution::Kind;
 
+/// Where the lower tail's probabilities are inverted in log space: below, Φ(b) < 5e-198 is
+/// on its way to underflow (at −38 it does, and every draw of [40, 41]σ landed on a bound).
+constexpr double kLogSpaceBelow = -30.0;
+
 /// z of N(0, 1) restricted to [a, b] at probability u, by inverse CDF.
 double TruncatedStandardNormal(double a, double b, double u) {
   if (a > 0) return -TruncatedStandardNormal(-b, -a, 1 - u);  // keep to the lower tail
+  if (b < kLogSpaceBelow) {
+    // ln(Φ(a) + u(Φ(b) − Φ(a))) = ln Φ(b) + ln(u + (1 − u)·Φ(a)/Φ(b)), Φ(a)/Φ(b) ≤ 1.
+    const double lb = LogNormalCdf(b);
+    const double ratio = std::exp(LogNormalCdf(a) - lb);
+    return std::clamp(InverseLogNormalCdf(lb + std::log(u + (1 - u) * ratio)), a, b);
+  }
   const double fa = NormalCdf(a);
   const double fb = NormalCdf(b);
   const double z = InverseNormalCdf(fa + u * (fb - fa));
@@ -81,6 +92,7 @@ SampleDesign DesignSamples(const io::SweepSpec& spec) {
   design.parameters = spec.parameters.size();
   const std::size_t np = design.parameters;
   const auto ns = static_cast<std::size_t>(spec.samples);
+  CheckSweepMemory(spec.samples, np * sizeof(double), "run fewer samples");
   design.values.assign(ns * np, std::numeric_limits<double>::quiet_NaN());
   switch (spec.method) {
     case io::SweepMethod::kMonteCarlo: {

@@ -1,12 +1,13 @@
 #include "core/sweep/sequence_sweep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
 
 #include "core/models/error.h"
 #include "core/sequence/sequence_validation.h"
-#include "core/sweep/sample_pool.h"
+#include "core/sweep/sweep_memory.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -55,6 +56,10 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
       throw InputError(Prefix(spec) + "sweep.parameters[" + std::to_string(p + 1) + "].key: " +
                        e.what());
     }
+  }
+  if (!spec.sensitivities.empty()) {
+    throw InputError(Prefix(spec) + "sweep.sensitivities: the exact derivatives are for a 1974 pair "
+                     "case (the base is a sequence case)");
   }
   prepared.design = DesignSamples(spec);
   prepared.metrics = SequenceMetricSet(sequence);
@@ -107,12 +112,20 @@ SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, st
 }
 
 std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& prepared,
-                                                   const SequenceSweepOptions& options) {
-  std::vector<SequenceSampleResult> results(static_cast<std::size_t>(prepared.design.samples));
-  RunOnPool(
-      prepared.design.samples, options.threads,
-      [&](std::int64_t i) { results[static_cast<std::size_t>(i)] = RunSequenceSample(prepared, i, options); },
-      options.progress);
+                                                   const SequenceSweepOptions& options,
+                                                   std::int64_t first) {
+  const std::int64_t total = prepared.design.samples - std::clamp<std::int64_t>(first, 0, prepared.design.samples);
+  CheckSweepMemory(total,
+                   sizeof(SequenceSampleResult) + prepared.metrics.metrics().size() * sizeof(double),
+                   "run fewer samples");
+  std::vector<SequenceSampleResult> results(static_cast<std::size_t>(total));
+  const PoolOutcome ran = RunOnPool(
+      total, options.threads,
+      [&](std::int64_t i) {
+        results[static_cast<std::size_t>(i)] = RunSequenceSample(prepared, first + i, options);
+      },
+      options.progress, options.pool);
+  results.resize(static_cast<std::size_t>(ran.done));
   return results;
 }
 

@@ -18,6 +18,7 @@
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_sequence.h"
 #include "core/sequence/sequence_runner.h"
+#include "core/sweep/sample_pool.h"
 #include "core/sweep/sampling.h"
 #include "core/sweep/sequence_metrics.h"
 #include "core/sweep/sequence_overlay.h"
@@ -49,6 +50,8 @@ struct SequenceSweepOptions {
   int threads = 1;                 ///< worker threads (≥ 1)
   /// Called after each sample with (done, total), serialized; may be empty.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  /// A stop request (an interrupted sweep) and the notice of a short pool (sample_pool.h).
+  PoolControl pool;
 };
 
 /// One sample's outcome.
@@ -67,10 +70,12 @@ multibody::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, st
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
                                        const SequenceSweepOptions& options);
 
-/// Runs every sample on options.threads threads; result i is sample i's, the same for any
-/// thread count.
+/// Runs samples first … design.samples − 1 on options.threads threads; result k is sample
+/// first + k's, the same for any thread count (stopped by options.pool.stop: the first
+/// results only).
 std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& prepared,
-                                                   const SequenceSweepOptions& options);
+                                                   const SequenceSweepOptions& options,
+                                                   std::int64_t first = 0);
 
 /// The table the outputs write: inputs in case units (the base's value where a sample
 /// leaves one there), a "sequence.<metric>" column per metric in case units.

@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "core/compare/comparison.h"
 #include "core/io/case_fields.h"
 #include "core/io/case_relations.h"
 #include "core/models/error.h"
-#include "core/sweep/sample_pool.h"
+#include "core/sweep/sweep_memory.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::core::sweep {
@@ -62,7 +63,12 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
     return result;
   }
   const bool envelopes = !options.envelope_columns.empty();
-  if (envelopes) result.envelope = EnvelopeTrace(options.envelope_grid, options.envelope_columns);
+  try {
+    if (envelopes) result.envelope = EnvelopeTrace(options.envelope_grid, options.envelope_columns);
+  } catch (const std::bad_alloc&) {  // on a worker thread: recorded, never std::terminate
+    Fail(result, "out of memory for the sample's envelope trace");
+    return result;
+  }
   if (RunsQuaternion(options.model)) {
     try {
       MetricsAccumulator acc;
@@ -137,13 +143,20 @@ std::vector<SampleResult> RunSweepRange(const Case& base,
                      " samples (indices 0 to " + std::to_string(design.samples - 1) + ")");
   }
   const std::int64_t total = last - first;
+  const std::size_t trace_values = options.envelope_columns.empty()
+                                       ? 0
+                                       : options.envelope_grid.points * options.envelope_columns.size();
+  CheckSweepMemory(total, sizeof(SampleResult) + trace_values * sizeof(double),
+                   "run fewer samples, without envelopes (--no-envelopes: no per-sample time "
+                   "series), or in parts (drogue.sweep_chunks)");
   std::vector<SampleResult> results(static_cast<std::size_t>(total));
-  RunOnPool(
+  const PoolOutcome ran = RunOnPool(
       total, options.threads,
       [&](std::int64_t i) {
         results[static_cast<std::size_t>(i)] = RunSample(base, targets, design, first + i, options);
       },
-      options.progress);
+      options.progress, options.pool);
+  results.resize(static_cast<std::size_t>(ran.done));
   return results;
 }
 

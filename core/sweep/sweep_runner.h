@@ -19,6 +19,7 @@
 #include "core/sweep/divergence_metrics.h"
 #include "core/sweep/envelopes.h"
 #include "core/sweep/run_metrics.h"
+#include "core/sweep/sample_pool.h"
 #include "core/sweep/sampling.h"
 #include "legacy_euler/subr.h"
 
@@ -43,6 +44,8 @@ struct SweepRunOptions {
   /// Called after each sample with (done, total), serialized (never two at once); may be
   /// empty. Runs on a worker thread.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  /// A stop request (an interrupted sweep) and the notice of a short pool (sample_pool.h).
+  PoolControl pool;
 };
 
 /// One sample's outcome.
@@ -74,14 +77,17 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
                        const SampleDesign& design, std::int64_t index,
                        const SweepRunOptions& options);
 
-/// Runs every sample of `design` on options.threads threads; result i is sample i's.
+/// Runs every sample of `design` on options.threads threads; result i is sample i's. When
+/// options.pool.stop cuts the sweep short, the results are those of samples 0 … k − 1 only
+/// (k < design.samples), each as it would be in the whole sweep.
 std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
                                    const SampleDesign& design, const SweepRunOptions& options);
 
 /// Runs samples first … last − 1 only (0 ≤ first ≤ last ≤ design.samples; InputError
 /// otherwise); result k is sample first + k's, bit-identical to RunSweep's result first + k
 /// (a sample depends only on the seed and its index). A chunk of a distributed sweep;
-/// options.progress counts the chunk's samples.
+/// options.progress counts the chunk's samples. Stopped (options.pool.stop), the chunk's
+/// first k results only.
 std::vector<SampleResult> RunSweepRange(const Case& base,
                                         const std::vector<CaseOverlayTarget>& targets,
                                         const SampleDesign& design, std::int64_t first,

@@ -111,6 +111,60 @@ TEST(Sampling, TruncatedNormalPassesKsAndStaysInBounds) {
   }
 }
 
+/// The exact mean and standard deviation of N(0, 1) truncated to [a, b], 0 < a < b: with
+/// Z = Q(a) − Q(b) (Q the upper tail), mean = (φ(a) − φ(b))/Z and variance
+/// 1 + (aφ(a) − bφ(b))/Z − mean². In long double, whose range (to 1e-4951) holds φ(41) ≈
+/// 1e-365 and Q(41), which a double cannot; glibc's erfcl is good to a few ulp there.
+std::pair<double, double> TruncatedMeanSd(long double a, long double b) {
+  const long double kInvSqrtTwoPi = 0.398942280401432677939946059934L;
+  const long double kInvSqrtTwo = 0.707106781186547524400844362105L;
+  const long double pa = kInvSqrtTwoPi * std::exp(-a * a / 2), pb = kInvSqrtTwoPi * std::exp(-b * b / 2);
+  const long double z = (std::erfc(a * kInvSqrtTwo) - std::erfc(b * kInvSqrtTwo)) / 2;
+  const long double mean = (pa - pb) / z;
+  const long double var = 1 + (a * pa - b * pb) / z - mean * mean;
+  return {static_cast<double>(mean), static_cast<double>(std::sqrt(var))};
+}
+
+TEST(Sampling, TruncatedNormalFarInItsTailHasTheExactMean) {
+  // Issue 24: on [40, 41]σ, Φ underflowed and every draw was the upper bound (mean 41, not
+  // 40.0249). n draws: the sample mean is within kSigmas standard errors sd/√n of the exact
+  // mean (the draws are fixed by the seed, so the test cannot flake; a mean off by a tenth
+  // of sd is 14 standard errors at this n and is caught). Both tails, by reflection.
+  constexpr std::int64_t kN = 20000;
+  constexpr double kSigmas = 5;
+  for (double a : {2.0, 10.0, 40.0}) {
+    for (double sign : {1.0, -1.0}) {
+      Distribution d = Make(Kind::kTruncatedNormal);
+      d.mean = 0;
+      d.sigma = 1;
+      d.min = sign > 0 ? a : -(a + 1);
+      d.max = sign > 0 ? a + 1 : -a;
+      const std::vector<double> x = Draw(d, kN);
+      double sum = 0;
+      for (double v : x) {
+        ASSERT_GE(v, d.min);
+        ASSERT_LE(v, d.max);
+        sum += v;
+      }
+      const auto [mean, sd] = TruncatedMeanSd(a, a + 1);
+      EXPECT_NEAR(sum / kN, sign * mean, kSigmas * sd / std::sqrt(double(kN))) << "[" << d.min << ", " << d.max << "]";
+    }
+  }
+}
+
+TEST(InverseNormal, LogCdfAndItsInverseFarInTheTail) {
+  // ln Φ is continuous where it switches to the series (−30): the two sides agree to the
+  // series' 1e-14 relative error (a few ulp of ln Φ ≈ −454).
+  EXPECT_NEAR(LogNormalCdf(-30.0), std::log(NormalCdf(-30.0)), 1e-12);
+  EXPECT_NEAR(LogNormalCdf(-30.0 - 1e-9), std::log(NormalCdf(-30.0 - 1e-9)), 1e-12);
+  // The inverse inverts it to a few ulp of z (Newton's fixed point) from −5σ to −1000σ, and
+  // matches AS 241 where both apply.
+  for (double z : {-5.0, -8.0, -20.0, -37.0, -40.5, -100.0, -1000.0}) {
+    EXPECT_NEAR(InverseLogNormalCdf(LogNormalCdf(z)), z, 4 * std::numeric_limits<double>::epsilon() * -z) << z;
+  }
+  EXPECT_NEAR(InverseLogNormalCdf(std::log(1e-20)), InverseNormalCdf(1e-20), 1e-13);
+}
+
 TEST(Sampling, LognormalPassesKs) {
   Distribution d = Make(Kind::kLognormal);
   d.mu = std::log(3.0);
