@@ -90,6 +90,9 @@ drogue_add_test(cli_hardening_test tools/cli_hardening_test.cc drogue::tools)
 # It runs the program: the binary's path, and the program built first.
 target_compile_definitions(cli_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
 add_dependencies(cli_hardening_test drogue)
+drogue_add_test(sweep_hardening_test tools/sweep_hardening_test.cc nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
+add_dependencies(sweep_hardening_test drogue)
 
 # The Python module's pytest suite (python/tests), against build/python. pytest's exit
 # status 5 ("no tests collected") is non-zero, so CTest counts it as a failure.
@@ -120,6 +123,7 @@ drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::sweep)
 drogue_add_test(sequence_overlay_test core/sweep/sequence_overlay_test.cc drogue::sweep)
 drogue_add_test(sequence_sweep_test core/sweep/sequence_sweep_test.cc drogue::sweep)
 drogue_add_test(sample_pool_test core/sweep/sample_pool_test.cc drogue::sweep)
+drogue_add_test(sweep_checkpoint_test core/sweep/sweep_checkpoint_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 add_subdirectory(fuzz)
 drogue_add_test(run_table_test core/io/run_table_test.cc)

@@ -16,6 +16,7 @@ add_library(drogue_sweep
   sequence_overlay.cc
   sequence_sweep.cc
   statistics.cc
+  sweep_checkpoint.cc
   sweep_memory.cc
   sweep_outputs.cc
   sweep_setup.cc

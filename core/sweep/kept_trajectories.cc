@@ -3,12 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "core/io/trajectory_csv.h"
 #include "core/models/error.h"
 #include "legacy_euler/simulation.h"
 
 namespace drogue::core::sweep {
+namespace {
+
+using RowSink = std::function<void(const OutputRow&)>;
+
+/// Runs `run` into the CSV at `path`. A run that fails part-way keeps its rows up to the
+/// failure, as `drogue run` does; a case a model cannot build leaves its header only (the
+/// error is in the sweep's outputs). A file that cannot be written (a full disk) is an
+/// OutputError naming it, seen at the close at the latest.
+void WriteTrajectory(const std::string& path, units::UnitSystem system,
+                     const std::function<void(const RowSink&)>& run) {
+  try {
+    io::TrajectoryCsvWriter csv(path, system);
+    try {
+      run([&](const OutputRow& r) { csv.Write(r); });
+    } catch (const InputError&) {
+    }
+    csv.Close();
+  } catch (const RunError& e) {  // the writer's: its file could not be written
+    throw OutputError(e.what());
+  }
+}
+
+}  // namespace
+
+void CheckKeptIndices(const std::vector<std::int64_t>& indices, std::int64_t samples) {
+  for (std::int64_t i : indices) {
+    if (i < 0 || i >= samples) {
+      throw InputError("--keep-index " + std::to_string(i) + ": the sweep has samples 0.." +
+                       std::to_string(samples - 1));
+    }
+  }
+}
 
 std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& results,
                                             SweepModel model, std::int64_t k,
@@ -26,11 +59,8 @@ std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& res
   for (std::size_t j = 0; j < peaks.size() && static_cast<std::int64_t>(j) < k; ++j) {
     out.push_back(peaks[j].second);
   }
+  CheckKeptIndices(indices, n);
   for (std::int64_t i : indices) {
-    if (i < 0 || i >= n) {
-      throw InputError("--keep-index " + std::to_string(i) + ": the sweep has samples 0.." +
-                       std::to_string(n - 1));
-    }
     if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
   }
   return out;
@@ -50,23 +80,17 @@ std::vector<std::string> WriteKeptTrajectories(const PreparedSweep& p,
       continue;
     }
     const std::string stem = (fs::path(dir) / ("sample_" + std::to_string(i) + "_")).string();
-    // A run that fails part-way keeps its rows up to the failure, as `drogue run` does; a
-    // case a model cannot build leaves its header only (the error is in the outputs).
     if (RunsQuaternion(options.model)) {
       paths.push_back(stem + "quaternion.csv");
-      io::TrajectoryCsvWriter csv(paths.back(), c.units);
-      try {
-        RunQuaternion(c, options.quaternion, [&](const OutputRow& r) { csv.Write(r); });
-      } catch (const InputError&) {
-      }
+      WriteTrajectory(paths.back(), c.units, [&](const RowSink& sink) {
+        RunQuaternion(c, options.quaternion, sink);
+      });
     }
     if (RunsLegacy(options.model)) {
       paths.push_back(stem + "legacy.csv");
-      io::TrajectoryCsvWriter csv(paths.back(), c.units);
-      try {
-        legacy_euler::RunLegacy(c, options.legacy, [&](const OutputRow& r) { csv.Write(r); });
-      } catch (const InputError&) {
-      }
+      WriteTrajectory(paths.back(), c.units, [&](const RowSink& sink) {
+        legacy_euler::RunLegacy(c, options.legacy, sink);
+      });
     }
   }
   return paths;

@@ -14,6 +14,10 @@
 
 namespace drogue::core::sweep {
 
+/// Throws InputError "--keep-index I: the sweep has samples 0..N−1" for an index outside a
+/// sweep of `samples` samples (checked before the sweep runs, and by SelectKeptSamples).
+void CheckKeptIndices(const std::vector<std::int64_t>& indices, std::int64_t samples);
+
 /// The K samples with the highest peak TENS (the quaternion run's when it ran, else the
 /// legacy's; ties by index; samples without it skipped), then `indices` not already chosen,
 /// in that order. Throws InputError for an index outside the sweep.
@@ -23,6 +27,7 @@ std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& res
 
 /// Reruns each chosen sample with every model of `options.model` and writes its rows to
 /// `dir`/sample_<index>_<model>.csv (case units, as `drogue run -o`); returns the paths.
+/// Throws OutputError naming a file that could not be written.
 /// A sample whose case is rejected is skipped (its error is in the sweep's outputs).
 std::vector<std::string> WriteKeptTrajectories(const PreparedSweep& prepared,
                                                const SweepRunOptions& options,

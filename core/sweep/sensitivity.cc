@@ -171,14 +171,19 @@ const char* SensitivityMetricName(SensitivityMetric m) {
   return "";
 }
 
+void CheckSensitivityKeys(const std::vector<std::string>& keys) {
+  for (const std::string& k : keys) {
+    FieldOf(k);
+    if (std::count(keys.begin(), keys.end(), k) > 1) throw InputError("sensitivities: " + k + " twice");
+  }
+}
+
 Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys) {
   Sensitivities s;
   s.keys = keys;
+  CheckSensitivityKeys(keys);
   std::vector<Field> fields;
-  for (const std::string& k : keys) {
-    fields.push_back(FieldOf(k));
-    if (std::count(keys.begin(), keys.end(), k) > 1) throw InputError("sensitivities: " + k + " twice");
-  }
+  for (const std::string& k : keys) fields.push_back(FieldOf(k));
   if (fields.empty()) return s;
   static_assert(kMaxJetParameters == 2, "one Jet size per parameter count below");
   s.metrics = fields.size() == 1 ? Differentiate<1>(c, fields) : Differentiate<2>(c, fields);

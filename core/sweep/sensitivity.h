@@ -56,6 +56,10 @@ struct Sensitivities {
   std::vector<MetricSensitivity> metrics;  ///< indexed by SensitivityMetric
 };
 
+/// Throws InputError "sensitivities: KEY: …" unless every key is one of SensitivityKeys(),
+/// once. A sweep checks its spec's keys so before its first sample (sweep_setup.h).
+void CheckSensitivityKeys(const std::vector<std::string>& keys);
+
 /// Differentiates the metrics of `c` with respect to `keys` (each one of SensitivityKeys();
 /// throws InputError otherwise, or for a case without a decelerator). RK4 at the case's
 /// DT1 up to its TTT.

@@ -1,7 +1,10 @@
 #include "core/sweep/sweep_outputs.h"
 
+#include <iomanip>
 #include <sstream>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/sweep/envelopes.h"
 
@@ -42,6 +45,22 @@ SweepTexts RenderSweepOutputs(const SweepOutcome& outcome, const SweepRunOptions
     t.envelopes_csv = env.str();
   }
   return t;
+}
+
+void MarkInterrupted(SweepTexts* texts, const Interruption& what) {
+  texts->summary_txt = "INTERRUPTED by " + what.signal + " after " + std::to_string(what.completed) +
+                       " of " + std::to_string(what.samples) +
+                       " samples: these are the statistics of the samples that ran; the same "
+                       "command with --resume runs the rest\n" + texts->summary_txt;
+  // summary.json was written by nlohmann::ordered_json with indent 2 (sweep_report.cc):
+  // read back and written the same way, only the new member differs.
+  const nlohmann::ordered_json old = nlohmann::ordered_json::parse(texts->summary_json);
+  nlohmann::ordered_json j;
+  j["interrupted"] = {{"signal", what.signal}, {"completed", what.completed}, {"samples", what.samples}};
+  for (auto it = old.begin(); it != old.end(); ++it) j[it.key()] = it.value();
+  std::ostringstream out;
+  out << std::setw(2) << j << '\n';
+  texts->summary_json = out.str();
 }
 
 }  // namespace drogue::core::sweep

@@ -4,6 +4,7 @@
 /// made once for `drogue sweep` and the Python module (in-process or gathered from Dask
 /// chunks), which write these same bytes; and the run options and sensitivities both use.
 
+#include <cstdint>
 #include <string>
 
 #include "core/io/sweep_spec.h"
@@ -31,5 +32,16 @@ struct SweepTexts {
 
 /// The outputs of `outcome`, whose results ran with `run` (its envelope grid and columns).
 SweepTexts RenderSweepOutputs(const SweepOutcome& outcome, const SweepRunOptions& run);
+
+/// Why a sweep's outputs hold only its first samples.
+struct Interruption {
+  std::string signal;          ///< "SIGINT", "SIGTERM"
+  std::int64_t completed = 0;  ///< samples 0 … completed − 1 ran
+  std::int64_t samples = 0;    ///< the spec's
+};
+
+/// Marks the outputs of an interrupted sweep: summary.txt opens with a line saying so and
+/// how to resume, summary.json with "interrupted": {"signal", "completed", "samples"}.
+void MarkInterrupted(SweepTexts* texts, const Interruption& what);
 
 }  // namespace drogue::core::sweep

@@ -3,6 +3,7 @@
 #include "core/io/read_case.h"
 #include "core/io/toml_case.h"
 #include "core/models/error.h"
+#include "core/sweep/sensitivity.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -42,6 +43,11 @@ PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base) {
       throw InputError(Prefix(spec) + "sweep.parameters[" + std::to_string(p + 1) + "].key: " +
                        e.what());
     }
+  }
+  try {  // used after the samples (--sensitivities), checked before them
+    CheckSensitivityKeys(spec.sensitivities);
+  } catch (const InputError& e) {
+    throw InputError(Prefix(spec) + "sweep." + e.what());
   }
   prepared.design = DesignSamples(spec);
   return prepared;

@@ -19,8 +19,9 @@ struct PreparedSweep {
   SampleDesign design;
 };
 
-/// Reads the base case, applies [sweep.set], resolves the parameters and designs the
-/// samples. Throws InputError naming the spec entry ("sweep.parameters[2].key = …: …").
+/// Reads the base case, applies [sweep.set], resolves the parameters, checks the
+/// sensitivities keys and designs the samples: every key of the spec is checked before a
+/// sample runs. Throws InputError naming the spec entry ("sweep.parameters[2].key = …: …").
 PreparedSweep PrepareSweep(const io::SweepSpec& spec);
 
 /// As PrepareSweep, with the base case given (tests, or a base read elsewhere).

@@ -109,3 +109,10 @@ def test_bad_spec_and_bad_range():
         drogue.sweep(FAST_SWEEP, indices=(200, 300))
     with pytest.raises(drogue.InputError, match="model 'all'"):
         drogue.sweep(FAST_SWEEP, model="all", indices=(0, 1))
+
+
+def test_too_many_threads_is_refused_not_an_abort():
+    # Issue 24: 1000 threads' stacks could not all be created; std::thread threw and the
+    # interpreter aborted. The thread count is capped (InputError naming it).
+    with pytest.raises(drogue.InputError, match="threads 1000"):
+        drogue.sweep(FAST_SWEEP, threads=1000, indices=(0, 2))

@@ -4,6 +4,7 @@ add_library(drogue_tools STATIC
   compare_command.cc
   convert_command.cc
   exit_codes.cc
+  interrupt_signals.cc
   linearize_command.cc
   output_directory.cc
   option_checks.cc

@@ -15,6 +15,8 @@ enum ExitCode : int {
   kExitRun = 3,          ///< a run failed part-way (core::RunError); rows before it are kept
   kExitNoPlots = 4,      ///< plots asked for without a plotting backend (text/CSV written)
   kExitOutput = 5,       ///< an output could not be written (core::OutputError)
+  kExitSigint = 130,     ///< a sweep stopped by SIGINT (128 + 2): the samples run are written
+  kExitSigterm = 143,    ///< likewise by SIGTERM (128 + 15)
 };
 
 /// Call inside `catch (...)`: prints "COMMAND: message" on stderr for the exception being

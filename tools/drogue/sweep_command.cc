@@ -6,21 +6,28 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
+#include "core/io/input_file.h"
 #include "core/io/sweep_spec.h"
+#include "core/io/toml_case.h"
+#include "core/io/toml_sequence.h"
 #include "core/models/error.h"
 #include "core/sweep/envelopes.h"
-#include "core/io/toml_sequence.h"
 #include "core/sweep/kept_trajectories.h"
+#include "core/sweep/sample_pool.h"
 #include "core/sweep/sequence_sweep.h"
+#include "core/sweep/sweep_checkpoint.h"
 #include "core/sweep/sweep_outputs.h"
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
 #include "tools/drogue/exit_codes.h"
+#include "tools/drogue/interrupt_signals.h"
 #include "tools/drogue/output_directory.h"
 #include "tools/drogue/option_checks.h"
 #include "tools/drogue/plotting.h"
@@ -98,6 +105,9 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--no-envelopes", options.no_envelopes,
                 "Metrics only: no envelopes.csv (the samples keep no time series)");
   sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_flag("--resume", options.resume,
+                "Continue an interrupted sweep in DIR (same spec, base case and options): run "
+                "only the samples its checkpoint does not hold");
   sub->add_flag("--sensitivities", options.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
                 "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
@@ -111,29 +121,116 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
 
 namespace {
 
-/// samples.csv, summary.json, summary.txt (and envelopes.csv when `envelopes`) into `dir`.
-void WriteSweepTexts(const SweepOptions& options, const fs::path& dir,
-                     const core::sweep::SweepTexts& texts, bool envelopes) {
-  {
-    std::ofstream csv(dir / "samples.csv");
-    csv << texts.samples_csv;
-    std::ofstream json(dir / "summary.json");
-    json << texts.summary_json;
-    std::ofstream txt(dir / "summary.txt");
-    txt << texts.summary_txt;
-    if (!csv || !json || !txt) throw core::InputError("-o " + options.output_dir + ": cannot write the outputs");
+/// Writes `text` to `path`, checked after the close: a full disk shows at the flush, which
+/// the close makes. OutputError naming the path.
+void WriteOutputFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw core::OutputError(path.string() + ": cannot be opened for writing");
+  out << text;
+  out.close();
+  if (!out) throw core::OutputError(path.string() + ": write failed (disk full or I/O error)");
+}
+
+/// samples.csv, summary.json, summary.txt (and envelopes.csv when it has one) into `dir`.
+void WriteSweepTexts(const fs::path& dir, const core::sweep::SweepTexts& texts) {
+  WriteOutputFile(dir / "samples.csv", texts.samples_csv);
+  WriteOutputFile(dir / "summary.json", texts.summary_json);
+  WriteOutputFile(dir / "summary.txt", texts.summary_txt);
+  if (!texts.envelopes_csv.empty()) WriteOutputFile(dir / "envelopes.csv", texts.envelopes_csv);
+}
+
+std::string Number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+/// What a sweep's samples depend on besides their index, named as the user gives it:
+/// --resume refuses a folder whose samples had another.
+core::sweep::CheckpointKey SweepKey(const SweepOptions& options, const std::string& base_text,
+                                    std::int64_t samples, bool envelopes) {
+  return {{"the spec's contents (FNV-1a)",
+           core::sweep::TextHash(core::io::ReadInputFile(options.spec_path, "the sweep spec"))},
+          {"the base case (FNV-1a)", core::sweep::TextHash(base_text)},
+          {"samples", std::to_string(samples)},
+          {"--model", options.model},
+          {"--no-envelopes", envelopes ? "no" : "yes"},
+          {"--max-steps", Number(options.limits.max_steps)},
+          {"--max-rows", Number(options.limits.max_rows)}};
+}
+
+/// The interruption and the pool's notices of one sweep command.
+struct SweepSession {
+  InterruptSignals signals;
+  core::sweep::PoolControl Control(const SweepOptions& options) {
+    core::sweep::PoolControl c;
+    c.stop = [this]() { return signals.requested(); };
+    c.fewer_threads = [&options](int created, int asked) {
+      std::cerr << "drogue sweep: --threads " << asked << ": only " << created
+                << " threads could be created (a process or memory limit); running on " << created
+                << "\n";
+    };
+    return c;
   }
-  if (envelopes) {
-    std::ofstream env(dir / "envelopes.csv");
-    env << texts.envelopes_csv;
-    if (!env) throw core::InputError("-o " + options.output_dir + ": cannot write envelopes.csv");
+};
+
+/// With --resume, the samples the folder's checkpoint holds (restored); then the rest, run
+/// by run_from(first). Stopped by a signal, fewer than `total`.
+template <typename Result, typename Restore, typename RunFrom>
+std::vector<Result> RunOrResume(const SweepOptions& options, const fs::path& dir,
+                                const core::sweep::CheckpointKey& key, std::int64_t total,
+                                const Restore& restore, const RunFrom& run_from) {
+  std::vector<Result> results;
+  if (options.resume) {
+    for (const core::sweep::StoredSample& s :
+         core::sweep::ReadCheckpoint((dir / core::sweep::kCheckpointFileName).string(), key)) {
+      results.push_back(restore(s));
+    }
   }
+  if (static_cast<std::int64_t>(results.size()) < total) {
+    std::vector<Result> rest = run_from(static_cast<std::int64_t>(results.size()));
+    results.insert(results.end(), std::make_move_iterator(rest.begin()),
+                   std::make_move_iterator(rest.end()));
+  }
+  return results;
+}
+
+/// The end of a sweep a signal cut short: the checkpoint (for --resume), the outputs of the
+/// samples that ran marked as interrupted, exit 128 + the signal's number.
+template <typename Result>
+int FinishInterrupted(const fs::path& dir, const core::sweep::CheckpointKey& key,
+                      const std::vector<Result>& results, core::sweep::SweepTexts texts,
+                      int signal, std::int64_t total) {
+  std::vector<core::sweep::StoredSample> stored;
+  stored.reserve(results.size());
+  for (const Result& r : results) stored.push_back(core::sweep::StoreSample(r));
+  core::sweep::WriteCheckpoint((dir / core::sweep::kCheckpointFileName).string(), key, stored);
+  const auto done = static_cast<std::int64_t>(results.size());
+  core::sweep::MarkInterrupted(&texts, {SignalName(signal), done, total});
+  WriteSweepTexts(dir, texts);
+  std::cerr << "drogue sweep: interrupted by " << SignalName(signal) << ": " << done << " of "
+            << total << " samples ran; their outputs are in " << dir.string()
+            << " (the same command with --resume runs the rest)\n";
+  return InterruptedExitCode(signal);
+}
+
+/// The end of a sweep whose every sample ran: no checkpoint left (the folder is that of an
+/// uninterrupted sweep).
+void RemoveCheckpoint(const fs::path& dir) {
+  std::error_code ec;
+  fs::remove(dir / core::sweep::kCheckpointFileName, ec);
+  if (ec) throw core::OutputError((dir / core::sweep::kCheckpointFileName).string() + ": cannot be removed (" + ec.message() + ")");
 }
 
 /// The end of either kind of sweep: summary.txt printed, the failures' exit code, the plots.
 int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::string& summary_txt,
-                std::size_t failed, std::size_t total) {
+                std::size_t failed, std::size_t total, const InterruptSignals& signals) {
   if (!options.quiet) std::cout << summary_txt;
+  if (signals.requested()) {  // after the last sample: the outputs are whole
+    std::cerr << "drogue sweep: interrupted by " << SignalName(signals.signal())
+              << " after every sample ran: the outputs are complete; no plots drawn\n";
+    return InterruptedExitCode(signals.signal());
+  }
   if (failed > 0) {
     std::cerr << "drogue sweep: " << failed << " of " << total
               << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
@@ -171,17 +268,89 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   const core::sweep::PreparedSequenceSweep prepared = core::sweep::PrepareSequenceSweep(spec);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir);
+  const std::int64_t total = prepared.design.samples;
+  const core::sweep::CheckpointKey key = SweepKey(
+      options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, false);
+  SweepSession session;
   core::sweep::SequenceSweepOptions run;
   run.threads = options.threads;
   run.run.limits = options.limits;
+  run.pool = session.Control(options);
   ProgressBar bar(progress);
-  run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
-  const std::vector<core::sweep::SequenceSampleResult> results = core::sweep::RunSequenceSweep(prepared, run);
+  run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
+  const std::size_t metric_count = prepared.metrics.metrics().size();
+  const std::vector<core::sweep::SequenceSampleResult> results =
+      RunOrResume<core::sweep::SequenceSampleResult>(
+          options, dir, key, total,
+          [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSequenceSample(s, metric_count); },
+          [&](std::int64_t first) { return core::sweep::RunSequenceSweep(prepared, run, first); });
   const core::sweep::SweepTexts texts = core::sweep::RenderSequenceSweepOutputs(spec, prepared, results);
-  WriteSweepTexts(options, dir, texts, false);
+  if (static_cast<std::int64_t>(results.size()) < total) {
+    return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
+  }
+  WriteSweepTexts(dir, texts);
+  RemoveCheckpoint(dir);
   std::size_t failed = 0;
   for (const core::sweep::SequenceSampleResult& r : results) failed += r.ok ? 0 : 1;
-  return FinishSweep(options, dir, texts.summary_txt, failed, results.size());
+  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
+}
+
+/// A sweep of a 1974 pair case.
+int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
+                        core::sweep::SweepModel model, bool progress) {
+  const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
+  const std::int64_t total = prepared.design.samples;
+  if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
+  core::sweep::CheckKeptIndices(options.keep_index, total);
+  const fs::path dir(options.output_dir);
+  CreateOutputDirectory(options.output_dir);
+  // Before the samples: its errors (a case without a decelerator) cost no sweep.
+  std::optional<core::sweep::Sensitivities> sensitivities;
+  if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
+
+  core::sweep::SweepRunOptions run =
+      core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
+  run.quaternion.limits = options.limits;
+  run.legacy.limits = options.limits;
+  // The base as read and overridden (every table it refers to included), written out.
+  const core::sweep::CheckpointKey key =
+      SweepKey(options, core::io::WriteTomlCase(prepared.base).toml, total, !options.no_envelopes);
+  SweepSession session;
+  run.pool = session.Control(options);
+  ProgressBar bar(progress);
+  run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
+  const std::vector<core::sweep::SampleResult> results = RunOrResume<core::sweep::SampleResult>(
+      options, dir, key, total,
+      [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSample(s, run); },
+      [&](std::int64_t first) {
+        return core::sweep::RunSweepRange(prepared.base, prepared.targets, prepared.design, first,
+                                          total, run);
+      });
+
+  core::sweep::SweepOutcome outcome;
+  outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
+  outcome.spec = &spec;
+  outcome.prepared = &prepared;
+  outcome.model = model;
+  outcome.results = &results;
+  const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
+  if (static_cast<std::int64_t>(results.size()) < total) {
+    return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
+  }
+  WriteSweepTexts(dir, texts);
+  RemoveCheckpoint(dir);
+  const std::vector<std::int64_t> kept =
+      core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
+  if (!kept.empty()) {
+    const fs::path tdir = dir / "trajectories";
+    CreateOutputDirectory(tdir.string());
+    const std::vector<std::string> paths =
+        core::sweep::WriteKeptTrajectories(prepared, run, kept, tdir.string());
+    if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
+  }
+  std::size_t failed = 0;
+  for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
+  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
 }
 
 }  // namespace
@@ -189,9 +358,7 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
 int RunSweepCommand(const SweepOptions& options) {
   try {
     const core::sweep::SweepModel model = ParseModel(options.model);
-    if (options.threads < 1) {
-      throw core::InputError("--threads " + std::to_string(options.threads) + ": must be at least 1");
-    }
+    core::sweep::CheckThreadCount(options.threads, "--threads");
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     bool sequence = false;
@@ -201,42 +368,7 @@ int RunSweepCommand(const SweepOptions& options) {
       // An unreadable base is reported by the pair-case reader, as before sequence cases.
     }
     if (sequence) return RunSequenceSweepCommand(options, spec, progress);
-    const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
-    const fs::path dir(options.output_dir);
-    CreateOutputDirectory(options.output_dir);
-
-    if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
-    core::sweep::SweepRunOptions run =
-        core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
-    run.quaternion.limits = options.limits;
-    run.legacy.limits = options.limits;
-    ProgressBar bar(progress);
-    run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
-    const std::vector<core::sweep::SampleResult> results =
-        core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
-
-    std::optional<core::sweep::Sensitivities> sensitivities;
-    if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
-    core::sweep::SweepOutcome outcome;
-    outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
-    outcome.spec = &spec;
-    outcome.prepared = &prepared;
-    outcome.model = model;
-    outcome.results = &results;
-    const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
-    WriteSweepTexts(options, dir, texts, !options.no_envelopes);
-    const std::vector<std::int64_t> kept =
-        core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
-    if (!kept.empty()) {
-      const fs::path tdir = dir / "trajectories";
-      CreateOutputDirectory(tdir.string());
-      const std::vector<std::string> paths =
-          core::sweep::WriteKeptTrajectories(prepared, run, kept, tdir.string());
-      if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
-    }
-    std::size_t failed = 0;
-    for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
-    return FinishSweep(options, dir, texts.summary_txt, failed, results.size());
+    return RunPairSweepCommand(options, spec, model, progress);
   } catch (...) {
     return ReportFailure("drogue sweep");
   }

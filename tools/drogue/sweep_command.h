@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `drogue sweep SPEC.toml -o DIR [--threads N] [--model quaternion|legacy|both] [--progress
-/// auto|always|never] [--keep K] [--keep-index I,J] [--no-envelopes] [--no-plots]`
+/// auto|always|never] [--keep K] [--keep-index I,J] [--no-envelopes] [--no-plots] [--resume]`
 ///
 /// Runs every sample of a dispersion spec (core/io/sweep_spec.h) in-process on N threads
 /// (core/sweep/sweep_runner.h) and writes into DIR samples.csv, summary.json and summary.txt
@@ -21,7 +21,12 @@
 /// be created or written); 3 the sweep completed but one or more samples failed (a drawn
 /// value the case rejects, or a run that failed part-way) — they are listed in the outputs,
 /// which are written all the same; 4 the outputs are written but the plots could not be drawn
-/// (no matplotlib: --no-plots skips them).
+/// (no matplotlib: --no-plots skips them); 5 an output could not be written (a full disk),
+/// naming the file; 130 / 143 SIGINT / SIGTERM stopped the sweep: the samples that ran are
+/// written (summary.txt and summary.json say it was interrupted) with a checkpoint,
+/// DIR/sweep_checkpoint.txt, from which `--resume` runs the rest, to outputs byte-identical
+/// to an uninterrupted sweep's (core/sweep/sweep_checkpoint.h). --threads is 1 … 256; a
+/// thread the system cannot create leaves the samples to those it could (said on stderr).
 
 #include <cstdint>
 #include <string>
@@ -46,6 +51,7 @@ struct SweepOptions {
   std::string python;                 ///< interpreter with matplotlib (plotting.h)
   std::int64_t keep = 0;              ///< trajectories of the K highest peak TENS
   std::vector<std::int64_t> keep_index;  ///< and of these samples
+  bool resume = false;         ///< continue the interrupted sweep in output_dir
   bool sensitivities = false;  ///< exact derivatives at the base (the spec's keys, or all)
   core::WorkLimits limits;     ///< --max-steps, --max-rows of each sample's run
 };
