@@ -25,6 +25,31 @@ std::string UnitsName(units::UnitSystem u) {
 /// The name of a sequence sweep's model in the outputs (summary "model:", column prefix).
 constexpr const char* kSequenceModel = "sequence";
 
+/// The set_drag_area actions of `base` that open their body (see PreparedSequenceSweep), as
+/// the overlay's keys: an event with several such actions has no events.NAME.drag_area key
+/// and no sweep can move it.
+std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::UnitSystem units) {
+  std::vector<OpeningDragArea> openings;
+  for (const mb::Event& e : base.events) {
+    for (const mb::Action& a : e.actions) {
+      if (a.kind != mb::Action::Kind::kSetDragArea) continue;
+      try {
+        OpeningDragArea o{SequenceOverlayTarget::Resolve("bodies." + a.name + ".drag_area", base, units),
+                          SequenceOverlayTarget::Resolve("events." + e.name + ".drag_area", base, units)};
+        if (o.start.BaseValue(base) <= o.opened.BaseValue(base)) openings.push_back(std::move(o));
+      } catch (const InputError&) {  // no such key for this body or event
+      }
+    }
+  }
+  return openings;
+}
+
+std::string Show(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace
 
 PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
@@ -63,6 +88,7 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
   }
   prepared.design = DesignSamples(spec);
   prepared.metrics = SequenceMetricSet(sequence);
+  prepared.openings = OpeningsOf(sequence, base.units);
   return prepared;
 }
 
@@ -79,7 +105,16 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec) {
 mb::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index) {
   std::vector<double> values(prepared.targets.size());
   for (std::size_t p = 0; p < values.size(); ++p) values[p] = prepared.design.value(index, p);
-  return ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
+  mb::SequenceCase sample = ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
+  for (const OpeningDragArea& o : prepared.openings) {
+    const double start = o.start.BaseValue(sample), opened = o.opened.BaseValue(sample);
+    if (start > opened) {
+      throw InputError(o.start.key() + " = " + Show(start) + " exceeds " + o.opened.key() + " = " +
+                       Show(opened) + ", the area its disreef opens it to (a case file refuses a "
+                       "reefed_drag_area above the drag_area)");
+    }
+  }
+  return sample;
 }
 
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,

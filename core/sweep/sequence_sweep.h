@@ -27,12 +27,23 @@
 
 namespace drogue::core::sweep {
 
+/// A body's starting drag area and a set_drag_area that opens it in the base (a reefed
+/// canopy and its disreef: the file's reefed_drag_area ≤ drag_area).
+struct OpeningDragArea {
+  SequenceOverlayTarget start;   ///< bodies.NAME.drag_area
+  SequenceOverlayTarget opened;  ///< events.EVENT.drag_area
+};
+
 /// The immutable inputs of a sequence sweep.
 struct PreparedSequenceSweep {
   io::SequenceCaseFile base;                   ///< SI, the spec's [sweep.set] applied
   std::vector<SequenceOverlayTarget> targets;  ///< one per spec parameter, same order
   SampleDesign design;
   SequenceMetricSet metrics;                   ///< named from `base`
+  /// Every set_drag_area of the base that opens its body (its area ≥ the body's start):
+  /// each sample must keep it so (SampleSequence), as the case reader refuses a reefed
+  /// drag area above the full one.
+  std::vector<OpeningDragArea> openings;
 };
 
 /// Reads the base (a sequence case file), applies [sweep.set] (the result validated once:
@@ -63,7 +74,8 @@ struct SequenceSampleResult {
   std::optional<SequenceMetricValues> metrics;  ///< when the run reached its end
 };
 
-/// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused).
+/// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused,
+/// or naming both keys when the sample starts a body above the area its disreef opens it to).
 multibody::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index);
 
 /// Runs one sample (never throws: failures are recorded in the result).

@@ -209,6 +209,38 @@ TEST(SequenceSweep, FailingSamplesAreRecordedAndTheRestRun) {
   EXPECT_NE(t.samples_csv.find("\n2,failed,-1,"), std::string::npos);
 }
 
+TEST(SequenceSweep, AReefedDragAreaAboveTheFullOneIsARejectedSample) {
+  // Issue 24: a case file with reefed_drag_area = 30 > drag_area = 25 is refused; a sweep
+  // setting the reefed drogue's starting area (bodies.drogue.drag_area) to 30, or its
+  // disreef's area below the reefed 8, ran silently. One at a time: sample 0 the base, 1 a
+  // reefed 20 (≤ 25), 2 a reefed 30, 3 a disreef to 5.
+  const io::SequenceCaseFile base =
+      io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/drogue_release_sequence.toml");
+  const io::SweepSpec spec = Spec(
+      "method = \"one-at-a-time\"\n"
+      "[[sweep.parameters]]\nkey = \"bodies.drogue.drag_area\"\nvalues = [20.0, 30.0]\n"
+      "[[sweep.parameters]]\nkey = \"events.disreef.drag_area\"\nvalues = [5.0]\n");
+  const PreparedSequenceSweep p = PrepareSequenceSweep(spec, base);
+  EXPECT_NO_THROW(SampleSequence(p, 0));
+  EXPECT_NO_THROW(SampleSequence(p, 1));
+  const auto error_of = [&](std::int64_t i) {
+    try {
+      SampleSequence(p, i);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of(2).rfind("bodies.drogue.drag_area = 30 exceeds events.disreef.drag_area = 25, ", 0), 0u)
+      << error_of(2);
+  EXPECT_EQ(error_of(3).rfind("bodies.drogue.drag_area = 8 exceeds events.disreef.drag_area = 5, ", 0), 0u)
+      << error_of(3);
+  SequenceSweepOptions options;
+  const SequenceSampleResult r = RunSequenceSample(p, 2, options);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error.rfind("rejected: bodies.drogue.drag_area = 30 exceeds", 0), 0u) << r.error;
+}
+
 TEST(SequenceSweep, SetAndParameterErrorsNameTheSpecEntry) {
   const auto error = [](const std::string& body) {
     try {
