@@ -8,9 +8,9 @@
 ///
 /// Two things can cut a pool short without losing a sample's result: a thread the system
 /// cannot create (std::system_error: a process or address-space limit) leaves the samples to
-/// the threads that were created (the caller's own at least), and a stop request (a signal,
-/// core/sweep/sweep_interrupt.h) makes each worker finish its sample and take no other, so
-/// the samples run are always the first ones, 0 … done − 1.
+/// the threads that were created (the caller's own at least), and a stop request (`drogue
+/// sweep` makes SIGINT and SIGTERM one) makes each worker finish its sample and take no
+/// other, so the samples run are always the first ones, 0 … done − 1.
 
 #include <cstdint>
 #include <functional>

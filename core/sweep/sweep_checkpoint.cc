@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/input_file.h"
 #include "core/models/error.h"
 
 namespace drogue::core::sweep {
@@ -61,22 +62,22 @@ class LineReader {
   std::uint64_t Count() {
     const std::string w = Word();
     if (w.empty() || w.size() > 18 || w.find_first_not_of("0123456789") != std::string::npos) {
-      Fail("'" + w.substr(0, 20) + "' is not a count");
+      Fail("'" + io::Excerpt(w) + "' is not a count");
     }
     return std::stoull(w);
   }
   bool Flag() {
     const std::string w = Word();
-    if (w != "0" && w != "1") Fail("'" + w.substr(0, 20) + "' is not 0 or 1");
+    if (w != "0" && w != "1") Fail("'" + io::Excerpt(w) + "' is not 0 or 1");
     return w == "1";
   }
   double Double() {
     const std::string w = Word();
     std::uint64_t bits = 0;
     unsigned d = 0;
-    if (w.size() != 16) Fail("'" + w.substr(0, 20) + "' is not a value (16 hex digits)");
+    if (w.size() != 16) Fail("'" + io::Excerpt(w) + "' is not a value (16 hex digits)");
     for (const char c : w) {
-      if (!HexDigit(c, &d)) Fail("'" + w + "' is not a value (16 hex digits)");
+      if (!HexDigit(c, &d)) Fail("'" + io::Excerpt(w) + "' is not a value (16 hex digits)");
       bits = bits << 4 | d;
     }
     double v = 0;
@@ -102,7 +103,7 @@ class LineReader {
   }
   void End() {
     std::string w;
-    if (in_ >> w) Fail("unexpected '" + w.substr(0, 20) + "' at the end");
+    if (in_ >> w) Fail("unexpected '" + io::Excerpt(w) + "' at the end");
   }
 
  private:
@@ -191,10 +192,10 @@ std::vector<StoredSample> ReadCheckpoint(const std::string& path, const Checkpoi
     const std::string stored_name = r.Text();
     const std::string stored_value = r.Text();
     r.End();
-    if (stored_name != name) r.Fail("expected the key item " + name + ", found " + stored_name);
+    if (stored_name != name) r.Fail("expected the key item " + name + ", found " + io::Excerpt(stored_name));
     if (stored_value != value) {
       throw InputError("--resume: " + path + ": " + name + " differs: the folder's samples ran with " +
-                       stored_value + ", this sweep has " + value +
+                       io::Excerpt(stored_value) + ", this sweep has " + value +
                        " (resume with the same spec, base case and options, or use another -o)");
     }
   }

@@ -162,10 +162,10 @@ core::sweep::CheckpointKey SweepKey(const SweepOptions& options, const std::stri
 /// The interruption and the pool's notices of one sweep command.
 struct SweepSession {
   InterruptSignals signals;
-  core::sweep::PoolControl Control(const SweepOptions& options) {
+  core::sweep::PoolControl Control() {
     core::sweep::PoolControl c;
     c.stop = [this]() { return signals.requested(); };
-    c.fewer_threads = [&options](int created, int asked) {
+    c.fewer_threads = [](int created, int asked) {
       std::cerr << "drogue sweep: --threads " << asked << ": only " << created
                 << " threads could be created (a process or memory limit); running on " << created
                 << "\n";
@@ -275,7 +275,7 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   core::sweep::SequenceSweepOptions run;
   run.threads = options.threads;
   run.run.limits = options.limits;
-  run.pool = session.Control(options);
+  run.pool = session.Control();
   ProgressBar bar(progress);
   run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
   const std::size_t metric_count = prepared.metrics.metrics().size();
@@ -316,7 +316,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   const core::sweep::CheckpointKey key =
       SweepKey(options, core::io::WriteTomlCase(prepared.base).toml, total, !options.no_envelopes);
   SweepSession session;
-  run.pool = session.Control(options);
+  run.pool = session.Control();
   ProgressBar bar(progress);
   run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
   const std::vector<core::sweep::SampleResult> results = RunOrResume<core::sweep::SampleResult>(

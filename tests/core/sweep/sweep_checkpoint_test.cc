@@ -101,5 +101,27 @@ TEST(SweepCheckpoint, DamagedOrMissingIsAnInputErrorNamingTheLine) {
   EXPECT_NE(ErrorOf(Path("none.txt"), kKey).find("no interrupted sweep to resume"), std::string::npos);
 }
 
+TEST(SweepCheckpoint, ResultsOfBothKindsOfSweepRoundTrip) {
+  SampleResult pair;
+  pair.quaternion = MetricValues{};
+  pair.quaternion->fill(0.25);
+  pair.divergence = DivergenceValues{};
+  pair.divergence->fill(-1.5);
+  const SampleResult back = RestoreSample(StoreSample(pair), SweepRunOptions{});
+  ASSERT_TRUE(back.quaternion && back.divergence);
+  EXPECT_FALSE(back.legacy);
+  EXPECT_EQ(*back.quaternion, *pair.quaternion);
+  EXPECT_EQ(*back.divergence, *pair.divergence);
+
+  SequenceSampleResult sequence;
+  sequence.metrics = std::vector<double>{1.0, 2.0, 3.0};
+  const SequenceSampleResult seq_back = RestoreSequenceSample(StoreSample(sequence), 3);
+  EXPECT_EQ(*seq_back.metrics, *sequence.metrics);
+  // A checkpoint of the other kind of sweep, or of another metric set, is refused.
+  EXPECT_THROW(RestoreSequenceSample(StoreSample(sequence), 4), InputError);
+  EXPECT_THROW(RestoreSample(StoreSample(sequence), SweepRunOptions{}), InputError);
+  EXPECT_THROW(RestoreSequenceSample(StoreSample(pair), 3), InputError);
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
