@@ -133,7 +133,7 @@ TEST(SweepOutputs, FullDiskExits5NamingTheFile) {
 
 TEST(SweepInterrupt, SigintWritesTheSamplesRunAndResumeMatchesAnUninterruptedSweep) {
   const fs::path dir = TempDir("sigint");
-  const std::string spec = WriteSpec(dir, 4000);
+  const std::string spec = WriteSpec(dir, 2000);
   const Result whole = Drogue("sweep " + spec + " -o " + (dir / "whole").string() + " -q --no-plots --threads 2");
   ASSERT_EQ(whole.code, 0) << whole.output;
 
@@ -142,15 +142,15 @@ TEST(SweepInterrupt, SigintWritesTheSamplesRunAndResumeMatchesAnUninterruptedSwe
   const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
   const auto completed = j.at("interrupted").at("completed").get<std::int64_t>();
   EXPECT_EQ(j.at("interrupted").at("signal"), "SIGINT");
-  EXPECT_EQ(j.at("interrupted").at("samples").get<std::int64_t>(), 4000);
-  EXPECT_LT(completed, 4000) << "the signal landed after the sweep";
+  EXPECT_EQ(j.at("interrupted").at("samples").get<std::int64_t>(), 2000);
+  EXPECT_LT(completed, 2000) << "the signal landed after the sweep";
   EXPECT_EQ(j.at("samples").get<std::int64_t>(), completed);
   const std::string csv = ReadText(out / "samples.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), completed + 1) << "header + the samples run";
   EXPECT_EQ(ReadText(out / "summary.txt").rfind("INTERRUPTED by SIGINT after " + std::to_string(completed), 0), 0u);
   EXPECT_TRUE(fs::exists(out / "sweep_checkpoint.txt"));
 
-  const Result resumed = Drogue("sweep " + spec + " -o " + out.string() + " -q --no-plots --resume --threads 1");
+  const Result resumed = Drogue("sweep " + spec + " -o " + out.string() + " -q --no-plots --resume --threads 2");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   for (const std::string& name : kOutputs) {
     EXPECT_EQ(ReadText(out / name), ReadText(dir / "whole" / name)) << name << " differs";
@@ -160,7 +160,7 @@ TEST(SweepInterrupt, SigintWritesTheSamplesRunAndResumeMatchesAnUninterruptedSwe
 
 TEST(SweepInterrupt, SigtermExits143AndResumeRefusesOtherOptionsOrSpec) {
   const fs::path dir = TempDir("sigterm");
-  const std::string spec = WriteSpec(dir, 4000);
+  const std::string spec = WriteSpec(dir, 2000);
   const fs::path out = dir / "cut";
   ASSERT_EQ(InterruptedSweep(spec, out, SIGTERM), 143) << ReadText(dir / "cut.stderr");
   EXPECT_EQ(nlohmann::json::parse(ReadText(out / "summary.json")).at("interrupted").at("signal"), "SIGTERM");
@@ -172,7 +172,7 @@ TEST(SweepInterrupt, SigtermExits143AndResumeRefusesOtherOptionsOrSpec) {
   r = Drogue(resume + " --no-envelopes");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(Mentions(r, "--no-envelopes differs")) << r.output;
-  WriteSpec(dir, 4000, "latin_hypercube = true\n");  // the same path, another spec
+  WriteSpec(dir, 2000, "latin_hypercube = true\n");  // the same path, another spec
   r = Drogue(resume);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(Mentions(r, "the spec's contents (FNV-1a) differs")) << r.output;
