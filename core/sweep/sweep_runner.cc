@@ -8,6 +8,7 @@
 #include "core/compare/comparison.h"
 #include "core/io/case_fields.h"
 #include "core/io/case_relations.h"
+#include "core/models/case_models.h"
 #include "core/models/error.h"
 #include "core/sweep/sweep_memory.h"
 #include "legacy_euler/simulation.h"
@@ -48,6 +49,10 @@ Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
   if (const auto broken = io::FirstBrokenRelation(boundary, {"true", "false"})) {
     throw InputError(broken->field + " " + broken->what);
   }
+  // The stages' relations (a reefed stage never ends smaller than it starts, reefing times
+  // in order, …): the check both models build their inflation with, so a reefed area drawn
+  // above the full one is a rejected sample, not a run that fails.
+  if (c.decelerator) MakeInflationParams(c);
   return c;
 }
 

@@ -68,7 +68,8 @@ inline bool RunsLegacy(SweepModel m) { return m != SweepModel::kQuaternion; }
 /// The Case of sample `index`: `base` with every target set to its input (NaN: left at the
 /// base). Throws InputError "KEY = VALUE: …" when a value is rejected, and the readers'
 /// message ("TTT = 1 must be greater than TO = 2") when the values together break a relation
-/// between fields (core/io/case_relations.h).
+/// between fields (core/io/case_relations.h), or the inflation stages' (ValidateInflationParams:
+/// "inflation: SPR[2] = …: a reefed stage must not end smaller than it starts").
 Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
                 const SampleDesign& design, std::int64_t index);
 

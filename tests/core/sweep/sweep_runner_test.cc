@@ -318,5 +318,26 @@ max = 0.3
                       "rejected: TTT = ", "must be greater than TO = 0");
 }
 
+TEST(SweepRunner, ReefedStageAboveTheFullOneIsARejectedSample) {
+  // Issue 24: SPR1 (the reefed stage's area) drawn above SPR2 = 2290.203 ft² (the full one)
+  // was a sample whose run failed ("legacy: inflation: …"); it is refused before the run
+  // by the check the models build their inflation with, as other rejected samples are.
+  std::string text = kSpec;
+  text += R"(
+[[sweep.parameters]]
+key = "inflation.SPR1"
+distribution = "uniform"
+min = 1800.0
+max = 2600.0
+)";
+  const PreparedSweep p = Prepare(text);
+  SweepRunOptions options;
+  options.model = SweepModel::kLegacy;
+  options.threads = 2;
+  const std::vector<SampleResult> results = RunSweep(p.base, p.targets, p.design, options);
+  ExpectRejectedWhere(results, p.design, [](double spr1) { return spr1 > 2290.203; },
+                      "rejected: inflation: SPR[2] = ", "a reefed stage must not end smaller than it starts");
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
