@@ -93,6 +93,9 @@ add_dependencies(cli_hardening_test drogue)
 drogue_add_test(file_hardening_test tools/file_hardening_test.cc nlohmann_json::nlohmann_json)
 target_compile_definitions(file_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
 add_dependencies(file_hardening_test drogue)
+drogue_add_test(sweep_hardening_test tools/sweep_hardening_test.cc nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
+add_dependencies(sweep_hardening_test drogue)
 
 # The Python module's pytest suite (python/tests), against build/python. pytest's exit
 # status 5 ("no tests collected") is non-zero, so CTest counts it as a failure.
@@ -132,6 +135,8 @@ drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drog
 drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::sweep)
 drogue_add_test(sequence_overlay_test core/sweep/sequence_overlay_test.cc drogue::sweep)
 drogue_add_test(sequence_sweep_test core/sweep/sequence_sweep_test.cc drogue::sweep)
+drogue_add_test(sample_pool_test core/sweep/sample_pool_test.cc drogue::sweep)
+drogue_add_test(sweep_checkpoint_test core/sweep/sweep_checkpoint_test.cc drogue::sweep)
 drogue_add_test(sweep_command_test tools/sweep_command_test.cc drogue::tools nlohmann_json::nlohmann_json)
 add_subdirectory(fuzz)
 drogue_add_test(run_table_test core/io/run_table_test.cc)

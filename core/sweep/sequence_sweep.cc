@@ -1,12 +1,13 @@
 #include "core/sweep/sequence_sweep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
 
 #include "core/models/error.h"
 #include "core/sequence/sequence_validation.h"
-#include "core/sweep/sample_pool.h"
+#include "core/sweep/sweep_memory.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -23,6 +24,31 @@ std::string UnitsName(units::UnitSystem u) {
 
 /// The name of a sequence sweep's model in the outputs (summary "model:", column prefix).
 constexpr const char* kSequenceModel = "sequence";
+
+/// The set_drag_area actions of `base` that open their body (see PreparedSequenceSweep), as
+/// the overlay's keys: an event with several such actions has no events.NAME.drag_area key
+/// and no sweep can move it.
+std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::UnitSystem units) {
+  std::vector<OpeningDragArea> openings;
+  for (const mb::Event& e : base.events) {
+    for (const mb::Action& a : e.actions) {
+      if (a.kind != mb::Action::Kind::kSetDragArea) continue;
+      try {
+        OpeningDragArea o{SequenceOverlayTarget::Resolve("bodies." + a.name + ".drag_area", base, units),
+                          SequenceOverlayTarget::Resolve("events." + e.name + ".drag_area", base, units)};
+        if (o.start.BaseValue(base) <= o.opened.BaseValue(base)) openings.push_back(std::move(o));
+      } catch (const InputError&) {  // no such key for this body or event
+      }
+    }
+  }
+  return openings;
+}
+
+std::string Show(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 }  // namespace
 
@@ -56,8 +82,13 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
                        e.what());
     }
   }
+  if (!spec.sensitivities.empty()) {
+    throw InputError(Prefix(spec) + "sweep.sensitivities: the exact derivatives are for a 1974 pair "
+                     "case (the base is a sequence case)");
+  }
   prepared.design = DesignSamples(spec);
   prepared.metrics = SequenceMetricSet(sequence);
+  prepared.openings = OpeningsOf(sequence, base.units);
   return prepared;
 }
 
@@ -74,7 +105,16 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec) {
 mb::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index) {
   std::vector<double> values(prepared.targets.size());
   for (std::size_t p = 0; p < values.size(); ++p) values[p] = prepared.design.value(index, p);
-  return ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
+  mb::SequenceCase sample = ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
+  for (const OpeningDragArea& o : prepared.openings) {
+    const double start = o.start.BaseValue(sample), opened = o.opened.BaseValue(sample);
+    if (start > opened) {
+      throw InputError(o.start.key() + " = " + Show(start) + " exceeds " + o.opened.key() + " = " +
+                       Show(opened) + ", the area its disreef opens it to (a case file refuses a "
+                       "reefed_drag_area above the drag_area)");
+    }
+  }
+  return sample;
 }
 
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
@@ -107,12 +147,20 @@ SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, st
 }
 
 std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& prepared,
-                                                   const SequenceSweepOptions& options) {
-  std::vector<SequenceSampleResult> results(static_cast<std::size_t>(prepared.design.samples));
-  RunOnPool(
-      prepared.design.samples, options.threads,
-      [&](std::int64_t i) { results[static_cast<std::size_t>(i)] = RunSequenceSample(prepared, i, options); },
-      options.progress);
+                                                   const SequenceSweepOptions& options,
+                                                   std::int64_t first) {
+  const std::int64_t total = prepared.design.samples - std::clamp<std::int64_t>(first, 0, prepared.design.samples);
+  CheckSweepMemory(total,
+                   sizeof(SequenceSampleResult) + prepared.metrics.metrics().size() * sizeof(double),
+                   "run fewer samples");
+  std::vector<SequenceSampleResult> results(static_cast<std::size_t>(total));
+  const PoolOutcome ran = RunOnPool(
+      total, options.threads,
+      [&](std::int64_t i) {
+        results[static_cast<std::size_t>(i)] = RunSequenceSample(prepared, first + i, options);
+      },
+      options.progress, options.pool);
+  results.resize(static_cast<std::size_t>(ran.done));
   return results;
 }
 

@@ -18,6 +18,7 @@
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_sequence.h"
 #include "core/sequence/sequence_runner.h"
+#include "core/sweep/sample_pool.h"
 #include "core/sweep/sampling.h"
 #include "core/sweep/sequence_metrics.h"
 #include "core/sweep/sequence_overlay.h"
@@ -26,12 +27,23 @@
 
 namespace drogue::core::sweep {
 
+/// A body's starting drag area and a set_drag_area that opens it in the base (a reefed
+/// canopy and its disreef: the file's reefed_drag_area ≤ drag_area).
+struct OpeningDragArea {
+  SequenceOverlayTarget start;   ///< bodies.NAME.drag_area
+  SequenceOverlayTarget opened;  ///< events.EVENT.drag_area
+};
+
 /// The immutable inputs of a sequence sweep.
 struct PreparedSequenceSweep {
   io::SequenceCaseFile base;                   ///< SI, the spec's [sweep.set] applied
   std::vector<SequenceOverlayTarget> targets;  ///< one per spec parameter, same order
   SampleDesign design;
   SequenceMetricSet metrics;                   ///< named from `base`
+  /// Every set_drag_area of the base that opens its body (its area ≥ the body's start):
+  /// each sample must keep it so (SampleSequence), as the case reader refuses a reefed
+  /// drag area above the full one.
+  std::vector<OpeningDragArea> openings;
 };
 
 /// Reads the base (a sequence case file), applies [sweep.set] (the result validated once:
@@ -49,6 +61,8 @@ struct SequenceSweepOptions {
   int threads = 1;                 ///< worker threads (≥ 1)
   /// Called after each sample with (done, total), serialized; may be empty.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  /// A stop request (an interrupted sweep) and the notice of a short pool (sample_pool.h).
+  PoolControl pool;
 };
 
 /// One sample's outcome.
@@ -60,17 +74,20 @@ struct SequenceSampleResult {
   std::optional<SequenceMetricValues> metrics;  ///< when the run reached its end
 };
 
-/// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused).
+/// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused,
+/// or naming both keys when the sample starts a body above the area its disreef opens it to).
 multibody::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index);
 
 /// Runs one sample (never throws: failures are recorded in the result).
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
                                        const SequenceSweepOptions& options);
 
-/// Runs every sample on options.threads threads; result i is sample i's, the same for any
-/// thread count.
+/// Runs samples first … design.samples − 1 on options.threads threads; result k is sample
+/// first + k's, the same for any thread count (stopped by options.pool.stop: the first
+/// results only).
 std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& prepared,
-                                                   const SequenceSweepOptions& options);
+                                                   const SequenceSweepOptions& options,
+                                                   std::int64_t first = 0);
 
 /// The table the outputs write: inputs in case units (the base's value where a sample
 /// leaves one there), a "sequence.<metric>" column per metric in case units.
