@@ -501,11 +501,18 @@ class Reader {
         if (ref.to_full) a.drag_area_m2 = full->second;
       }
     }
+    // Every 'after' name first: a chain is followed only through events that exist (one
+    // listed earlier may lead to an unknown name listed later).
+    for (std::size_t i = 0; i < s.events.size(); ++i) {
+      const mb::Trigger& tr = s.events[i].trigger;
+      if (tr.kind == mb::Trigger::Kind::kAfterEvent && event_names_.count(tr.event) == 0) {
+        context_.Fail(events[i].Key("trigger.after"), "= " + QuotedExcerpt(tr.event) + " is not the name of any event");
+      }
+    }
     for (std::size_t i = 0; i < s.events.size(); ++i) {
       const mb::Trigger& tr = s.events[i].trigger;
       if (tr.kind != mb::Trigger::Kind::kAfterEvent) continue;
       const std::string key = events[i].Key("trigger.after");
-      if (event_names_.count(tr.event) == 0) context_.Fail(key, "= " + QuotedExcerpt(tr.event) + " is not the name of any event");
       // Follow the chain: it must end at an event with another trigger.
       std::string at = tr.event;
       for (std::size_t steps = 0;; ++steps) {

@@ -375,6 +375,18 @@ TEST(TomlSequence, EveryMalformedItemIsRefusedNamingTheKeyAndValue) {
   }
 }
 
+// Issue 24: an 'after' chain listed before the event that names an unknown event
+// ("disreef" after "stretch", made to follow "disreef", which follows "nope") was followed
+// through the unknown name, a read past the end of the events (valgrind: invalid read in
+// CheckReferences) behind the normal message; now every 'after' name is checked first.
+TEST(TomlSequence, AnAfterChainEndingAtAnUnknownEventIsRefusedBeforeItIsFollowed) {
+  std::string text = With("trigger = { line_stretch = \"bridle\" }", "trigger = { after = \"disreef\" }");
+  text = With("after = \"stretch\", delay = 2.0", "after = \"nope\", delay = 2.0", text);
+  const std::string message = Error(text);
+  EXPECT_NE(message.find("case.toml: events[2].trigger.after = \"nope\" is not the name of any event"),
+            std::string::npos) << message;
+}
+
 TEST(TomlSequence, NoBodiesAndNoSequenceTable) {
   EXPECT_NE(Error("title = \"X\"\nunits = \"metric\"\n[sequence]\nt_end = 1.0\noutput_interval = 0.1\n")
                 .find("case.toml: bodies is missing"),
