@@ -19,14 +19,22 @@ inline constexpr double kDefaultMaxSteps = 1e8;
 /// one machine; every case in data/ writes ≤ 10⁵.
 inline constexpr double kDefaultMaxRows = 1e7;
 
-/// The largest limit honoured (`--max-steps` and `--max-rows` refuse more): a `long` counts
+/// Default bound on the state-steps (integration steps × state size) of one sequence run, whose
+/// step costs in proportion to its state (bodies, beads): 10⁹ take 3–10 minutes at the
+/// measured 0.16–0.6 µs per state-step (risers of 200 and 1000 beads, docs/reliability.md),
+/// far beyond data/sequences (≤ 3·10⁷), like kDefaultMaxSteps for the pair.
+inline constexpr double kDefaultMaxWork = 1e9;
+
+/// The largest limit honoured (`--max-steps`, `--max-rows` and `--max-work` refuse more): a `long` counts
 /// it exactly, and 10¹⁵ steps would take decades.
 inline constexpr double kMaxWorkLimit = 1e15;
 
-/// How much work one run may do (`--max-steps`, `--max-rows` raise them).
+/// How much work one run may do (`--max-steps`, `--max-rows`, `--max-work` raise them).
 struct WorkLimits {
   double max_steps = kDefaultMaxSteps;  ///< [-] integration steps (accepted and rejected)
   double max_rows = kDefaultMaxRows;    ///< [-] output rows
+  /// [-] steps × state size of a sequence run (its state grows with bodies and beads)
+  double max_work = kDefaultMaxWork;
 };
 
 /// Relative slack of an output grid's last point: TTT written as a decimal multiple of the

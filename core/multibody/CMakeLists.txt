@@ -4,6 +4,7 @@ add_library(drogue_multibody
   model_validation.cc
   multibody_system.cc
   riser.cc
+  stable_step.cc
 )
 add_library(drogue::multibody ALIAS drogue_multibody)
 set_target_properties(drogue_multibody PROPERTIES EXPORT_NAME multibody)

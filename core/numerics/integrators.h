@@ -125,7 +125,7 @@ struct IntegrationStats {
   std::vector<EventRecord> events;
   bool terminated_by_event{false};
   bool stopped_by_observer{false};  ///< an observer returning bool asked to stop at a row
-  double t_final{0.0};
+  double t_final{0.0};  ///< [s] where it ended; while it runs (or after it threw), the last accepted time
 };
 
 /// A state event: a root of g(t, x) (sign change in the given direction).
@@ -202,6 +202,7 @@ class DormandPrince54 {
     while (next_stop < stop_times_.size() && stop_times_[next_stop] <= t0) ++next_stop;
 
     double t = t0;
+    stats.t_final = t0;  // kept at the last accepted step, so that a throw says how far it got
     State y = *x;
     if constexpr (State::RowsAtCompileTime == Eigen::Dynamic) {
       element_count_ = static_cast<double>(y.size());
@@ -295,6 +296,7 @@ class DormandPrince54 {
         y = DenseOutput(t_event);
         system_.Project(&y);
         t = t_event;
+        stats.t_final = t;
         stats.events.push_back({t_event, fired});
         if (events_[static_cast<std::size_t>(fired)].on_event) {
           events_[static_cast<std::size_t>(fired)].on_event(t, &y);
@@ -308,6 +310,7 @@ class DormandPrince54 {
         y = y_new_;
         system_.Project(&y);
         t = t_new;
+        stats.t_final = t;
         if (lands_on_target && next_stop < stop_times_.size() && t == stop_times_[next_stop]) {
           if (on_stop_) on_stop_(t, &y);
           ++next_stop;

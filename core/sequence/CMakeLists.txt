@@ -6,6 +6,7 @@ add_library(drogue_sequence
   phase_state.cc
   sequence_runner.cc
   sequence_validation.cc
+  sequence_work.cc
   triggers.cc
 )
 add_library(drogue::sequence ALIAS drogue_sequence)

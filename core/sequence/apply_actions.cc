@@ -213,6 +213,11 @@ void Remove(const Event& event, std::size_t index, const Action& action, PhaseSt
     }
   }
   *phase = Without(*phase, nodes, links);
+  // A phase without a body has no state to integrate and no first body for the floor.
+  if (phase->model.nodes.empty()) {
+    Fail(event, index, action, "removes '" + action.name + "', the last body (a run keeps at "
+                               "least one: end it with t_end or floor_altitude instead)");
+  }
 }
 
 void SetDragArea(const Event& event, std::size_t index, const Action& action, double t_s,

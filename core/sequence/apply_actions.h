@@ -30,7 +30,7 @@ namespace drogue::core::multibody {
 ///     (fill_s = 0: a step at t_s, which the runner settles so that its phase sees the new
 ///     value from t_s on; core/sequence/drag_area_steps.h).
 /// Throws InputError naming the event, the action (number and kind) and the unknown or
-/// duplicate name, or the value that does not fit.
+/// duplicate name, the value that does not fit, or the body whose removal leaves none.
 PhaseState ApplyEvent(const PhaseState& phase, const Event& event, double t_s);
 
 /// The first phase of `sequence`: its initial model and states, with initial_risers expanded

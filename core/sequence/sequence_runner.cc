@@ -12,6 +12,7 @@
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/drag_area_steps.h"
 #include "core/sequence/phase_state.h"
+#include "core/sequence/sequence_work.h"
 #include "core/sequence/triggers.h"
 
 namespace drogue::core::multibody {
@@ -118,7 +119,11 @@ class Runner {
     const Event& event = c_.events[static_cast<std::size_t>(index)];
     Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
     phase_.nodes = system_->UnpackState(x_);
-    StartPhase(ApplyEvent(phase_, event, t));
+    try {
+      StartPhase(ApplyEvent(phase_, event, t));
+    } catch (const InputError& e) {  // fits the listed order (validated), not this one
+      throw RunError("at T = " + FormatCount(t) + " s: " + e.what());
+    }
     fired_[static_cast<std::size_t>(index)] = true;
     ++result_.phases;
     result_.events.push_back({event.name, t, DescribeTrigger(event.trigger)});
@@ -147,6 +152,7 @@ class Runner {
     long next_row = 1;
     const long last_row = static_cast<long>(interval_count_);
     const double max_steps = std::min(o_.limits.max_steps, kMaxWorkLimit);
+    const double max_work = std::min(o_.limits.max_work, kMaxWorkLimit);
     const double slack = kGridSlack * c_.output_interval_s;
     for (;;) {
       for (int due = DueEvent(t_); due >= 0; due = DueEvent(t_)) Fire(due, t_);
@@ -178,7 +184,9 @@ class Runner {
       if (o_.max_step_s > 0.0) dpo.max_step = o_.max_step_s;
       dpo.event_time_tolerance = o_.event_time_tolerance_s;
       const double used = static_cast<double>(result_.accepted_steps + result_.rejected_steps);
-      dpo.max_steps = static_cast<long>(std::max(0.0, max_steps - used));
+      const double state_size = static_cast<double>(system_->state_size());
+      dpo.max_steps = static_cast<long>(
+          std::max(0.0, std::min(max_steps - used, (max_work - work_) / state_size)));
       Stepper stepper(*system_, dpo);
       std::vector<int> event_of;  // the sequence event of each integrator event; −1: floor
       for (std::size_t i = 0; i < c_.events.size(); ++i) {
@@ -211,16 +219,22 @@ class Runner {
           ++written_rows;
           Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
         });
-      } catch (const RunError&) {
-        Count(stepper.stats());
+      } catch (const std::runtime_error&) {
+        Count(stepper.stats(), state_size);
+        t_ = std::max(t_, stepper.stats().t_final);  // the failure's time, not the last row's
         if (static_cast<double>(result_.accepted_steps + result_.rejected_steps) > max_steps) {
           throw RunError("the sequence run took more than " + FormatCount(max_steps) +
                          " steps by T = " + FormatCount(t_) +
                          " s (the limit): raise it with --max-steps");
         }
+        if (work_ > max_work) {
+          throw RunError("the sequence run took more than " + FormatCount(max_work) +
+                         " state-steps (steps × state size) by T = " + FormatCount(t_) +
+                         " s (the limit): raise it with --max-work");
+        }
         throw;
       }
-      Count(st);
+      Count(st, state_size);
       t_ = st.t_final;
       if (written_rows < static_cast<long>(row_times.size()) || st.t_final < t_seg) {
         next_row = first_row + written_rows;  // ended early: hand the rest to the next segment
@@ -247,10 +261,11 @@ class Runner {
     result_.end = SequenceEnd::kEndTime;
   }
 
-  void Count(const IntegrationStats& st) {
+  void Count(const IntegrationStats& st, double state_size) {
     result_.accepted_steps += st.accepted_steps;
     result_.rejected_steps += st.rejected_steps;
     result_.rhs_evaluations += st.rhs_evaluations;
+    work_ += static_cast<double>(st.accepted_steps + st.rejected_steps) * state_size;
   }
 
   const SequenceCase& c_;
@@ -266,6 +281,7 @@ class Runner {
   std::unique_ptr<MultibodySystem> system_;
   State x_;
   SequenceResult result_;
+  double work_ = 0.0;  // state-steps so far (WorkLimits::max_work)
   std::exception_ptr row_failure_;
 };
 
@@ -281,6 +297,7 @@ SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& 
          << FormatCount(sequence.t0_s) << " s, output interval = "
          << FormatCount(sequence.output_interval_s) << " s";
   CheckWorkCount(rows, options.limits.max_rows, "output rows", inputs.str(), "--max-rows");
+  CheckSequenceWork(sequence, options.limits);
   Runner runner(sequence, options, on_row);
   return runner.Run();
 }

@@ -39,7 +39,9 @@ struct SequenceOptions {
   double max_step_s = 0.0;  ///< [s] largest step; 0: unbounded
   /// [s] width of the bracket a state trigger's root is located in (DormandPrinceOptions).
   double event_time_tolerance_s = 1e-12;
-  WorkLimits limits;  ///< max_steps: accepted + rejected steps of the whole run
+  /// max_steps: accepted + rejected steps of the whole run; max_work: those steps × the state
+  /// size of their phase (both estimated before the run too: core/sequence/sequence_work.h)
+  WorkLimits limits;
 };
 
 /// One output row; references are valid during the callback only.
@@ -61,7 +63,7 @@ struct SequenceResult {
   std::vector<EventRecord> events;  ///< fired events in time order
   SequenceEnd end = SequenceEnd::kEndTime;
   std::string error;      ///< kError: the message (InputError or RunError text)
-  double t_final_s = 0.0;
+  double t_final_s = 0.0;  ///< [s] where the run ended (kError: where the failure was met)
   long rows = 0;
   int phases = 0;         ///< phases begun: 1 + the events fired
   long accepted_steps = 0;
@@ -72,7 +74,8 @@ struct SequenceResult {
 /// Row callback of RunSequence.
 using SequenceRowCallback = std::function<void(const SequenceRow&)>;
 
-/// Runs `sequence` (ValidateSequence first, core/sequence/sequence_validation.h: InputError before any row) and calls `on_row`
+/// Runs `sequence` (ValidateSequence first, core/sequence/sequence_validation.h, then the
+/// rows and the estimated work against options.limits: InputError before any row) and calls `on_row`
 /// for every row. A failure during the run is returned, not thrown (result.end = kError), so
 /// that the events and rows so far are reported; an exception from `on_row` propagates.
 SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,

@@ -36,9 +36,18 @@ void CheckTimes(const SequenceCase& c) {
                      " s (must be finite and > 0)");
   }
   if (std::isnan(c.floor_altitude_m)) throw InputError("sequence: floor altitude is NaN");
+  if (c.initial.nodes.empty()) throw InputError("sequence: no bodies (a run needs at least one)");
   if (c.initial_state.size() != c.initial.nodes.size()) {
     throw InputError("sequence: " + std::to_string(c.initial_state.size()) +
                      " initial states for " + std::to_string(c.initial.nodes.size()) + " nodes");
+  }
+  // The floor is a falling crossing of the first body's altitude: from at or below it, it
+  // would never fire and the run would pass through the floor silently.
+  const double z0 = c.initial_state.front().p_IBcm_I.z();
+  if (!(c.floor_altitude_m < z0)) {
+    throw InputError("sequence: floor_altitude = " + Num(c.floor_altitude_m) +
+                     " m is not below the start altitude " + Num(z0) + " m of the first body '" +
+                     c.initial.nodes.front().name + "' (the run ends when it falls to the floor)");
   }
 }
 
@@ -116,9 +125,10 @@ void CheckTriggerNames(const Event& e, const PhaseState& phase) {
   }
 }
 
-// Applies the events in listed order to the initial phase, calling visit with each phase
-// (the initial one first); InputError names the event whose actions fail.
-void DryRun(const SequenceCase& c, const std::function<void(const PhaseState&)>& visit) {
+}  // namespace
+
+void ForEachSequencePhase(const SequenceCase& c,
+                          const std::function<void(const PhaseState&)>& visit) {
   PhaseState phase = InitialPhase(c);
   try {
     const MultibodySystem check(phase.model);
@@ -138,8 +148,6 @@ void DryRun(const SequenceCase& c, const std::function<void(const PhaseState&)>&
   }
 }
 
-}  // namespace
-
 void ValidateSequence(const SequenceCase& sequence) {
   CheckTimes(sequence);
   std::set<std::string> names;
@@ -149,13 +157,13 @@ void ValidateSequence(const SequenceCase& sequence) {
   }
   for (const Event& e : sequence.events) CheckTrigger(sequence, e);
   CheckNoCycle(sequence);
-  DryRun(sequence, [](const PhaseState&) {});
+  ForEachSequencePhase(sequence, [](const PhaseState&) {});
 }
 
 SequenceNames ListSequenceNames(const SequenceCase& sequence) {
   SequenceNames out;
   std::set<std::string> nodes, links;
-  DryRun(sequence, [&](const PhaseState& phase) {
+  ForEachSequencePhase(sequence, [&](const PhaseState& phase) {
     for (const Node& n : phase.model.nodes) {
       if (nodes.insert(n.name).second) out.nodes.push_back(n.name);
     }

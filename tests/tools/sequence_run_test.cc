@@ -7,6 +7,7 @@
 #include "tools/drogue/run_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -278,6 +279,110 @@ TEST(SequenceRun, ABadSequenceCaseExitsTwoBeforeAnyOutput) {
   std::string err;
   EXPECT_EQ(RunSeq({path, "-o", csv}, nullptr, &err), 2);
   EXPECT_NE(err.find("events[1].actions[1].body.mass = 0 must be positive"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+// Issue 24: a falling vehicle whose events are `events` (TOML), rows every 0.5 s to 3 s.
+std::string OneBodyCase(const std::string& name, const std::string& sequence_extra, const std::string& events) {
+  const std::string path = Temp(name);
+  std::ofstream(path) << "title = \"ONE BODY\"\nunits = \"metric\"\n[environment]\ngravity = \"constant\"\n"
+                         "g = 9.81\n[sequence]\nt_end = 3.0\noutput_interval = 0.5\n" << sequence_extra
+                      << "[[bodies]]\nname = \"vehicle\"\nkind = \"point\"\nmass = 100.0\n"
+                         "[bodies.initial]\nposition = [0.0, 0.0, 1000.0]\nvelocity = [0.0, 0.0, 0.0]\n"
+                      << events;
+  return path;
+}
+
+const std::string kDropVehicle =
+    "[[events]]\nname = \"drop\"\ntrigger = { time = 1.0 }\n[[events.actions]]\ntype = \"remove_body\"\n"
+    "body = \"vehicle\"\n";
+const std::string kAddSpare =
+    "[[events]]\nname = \"add\"\ntrigger = { time = 1.5 }\n[[events.actions]]\ntype = \"add_body\"\n"
+    "body = { name = \"spare\", kind = \"point\", mass = 1.0 }\nat = { body = \"vehicle\" }\n";
+
+TEST(SequenceRun, AnEventThatRemovesTheLastBodyExitsTwoBeforeAnyOutput) {
+  const std::string path = OneBodyCase("last_body.toml", "", kDropVehicle);
+  const std::string csv = Temp("last_body.csv");
+  fs::remove(csv);
+  std::string err;
+  EXPECT_EQ(RunSeq({path, "-o", csv}, nullptr, &err), 2);  // was SIGSEGV, the CSV empty
+  EXPECT_NE(err.find("event 'drop', action 1 (remove_node): removes 'vehicle', the last body"),
+            std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST(SequenceRun, RemovingTheLastBodyInFiringOrderExitsThreeWithWholeRowsKept) {
+  // Listed, "add" puts a spare on the vehicle before "drop" removes it (valid); fired, "drop"
+  // (1 s) comes before "add" (1.5 s) and leaves no body.
+  const std::string path = OneBodyCase("firing_order.toml", "", kAddSpare + kDropVehicle);
+  const std::string csv = Temp("firing_order.csv");
+  fs::remove(csv);
+  std::string out, err;
+  EXPECT_EQ(RunSeq({path, "-o", csv}, &out, &err), 3) << err;
+  EXPECT_NE(out.find("end: error at t = 1 s"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: at T = 1 s: event 'drop', action 1 (remove_node): removes 'vehicle', "
+                     "the last body"), std::string::npos) << out;
+  const Csv c = ReadCsv(csv);
+  // Rows at 0 and 0.5 s and the one just before the event (1 s), each whole.
+  ASSERT_EQ(c.rows.size(), 3u);
+  for (const auto& row : c.rows) EXPECT_EQ(row.size(), c.header.size());
+  EXPECT_EQ(std::stod(c.rows.back()[static_cast<std::size_t>(c.Column("t"))]), 1.0);
+}
+
+TEST(SequenceRun, AFloorAltitudeAboveTheStartExitsTwo) {
+  const std::string path = OneBodyCase("floor_above.toml", "floor_altitude = 1500.0\n", "");
+  std::string err;
+  EXPECT_EQ(RunSeq({path}, nullptr, &err), 2);
+  EXPECT_NE(err.find("floor_altitude = 1500 m is not below the start altitude 1000 m of the first "
+                     "body 'vehicle'"), std::string::npos) << err;
+}
+
+TEST(SequenceRun, ARiserOfAThousandBeadsIsRefusedAtOnceNamingItAndTheOption) {
+  // docs/riser.md's benchmark riser at the largest bead count the reader accepts: steps
+  // ≤ 1.6e-5 s (its chain's highest mode) of 6012 states, 3.7e10 state-steps in 100 s; at the
+  // measured cost a step it ran for days before its step limit.
+  const std::string path = Temp("thousand_beads.toml");
+  std::ofstream(path) << R"(title = "1000 BEADS"
+units = "metric"
+[environment]
+gravity = "constant"
+g = 9.81
+[sequence]
+t_end = 100.0
+output_interval = 0.1
+[[bodies]]
+name = "booster"
+kind = "point"
+mass = 65000.0
+[bodies.initial]
+position = [0.0, 0.0, 3000.0]
+velocity = [165.0, 0.0, 0.0]
+[[bodies]]
+name = "chute"
+kind = "point"
+mass = 400.0
+drag_area = 50.0
+[bodies.initial]
+position = [-30.0, 0.0, 3000.0]
+velocity = [165.0, 0.0, 0.0]
+[[risers]]
+name = "main_riser"
+a = { body = "booster" }
+b = { body = "chute" }
+rest_length = 30.0
+stiffness = 100000.0
+mass_per_length = 0.3
+beads = 1000
+)";
+  const std::string csv = Temp("thousand_beads.csv");
+  fs::remove(csv);
+  std::string err;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(RunSeq({path, "-o", csv}, nullptr, &err), 2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 0.5);  // [s] "well under a second": the model built a few times, no step
+  EXPECT_NE(err.find("riser 'main_riser' with 1000 beads"), std::string::npos) << err;
+  EXPECT_NE(err.find("raise it with --max-work"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(csv));
 }
 

@@ -51,6 +51,11 @@ void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits) {
                   "Most output rows a run may write (a case needing more is refused)")
       ->check(in_range)
       ->capture_default_str();
+  sub->add_option("--max-work", limits->max_work,
+                  "Most state-steps (steps x state size) a sequence run may take (a case "
+                  "estimated to need more is refused)")
+      ->check(in_range)
+      ->capture_default_str();
 }
 
 }  // namespace drogue::tools

@@ -18,7 +18,7 @@ const CLI::Validator& PositiveFinite();
 /// A finite number >= 0.
 const CLI::Validator& NonNegativeFinite();
 
-/// Adds `--max-steps` and `--max-rows` (core/models/work_limits.h), each in
+/// Adds `--max-steps`, `--max-rows` and `--max-work` (core/models/work_limits.h), each in
 /// [1, kMaxWorkLimit], writing into *limits.
 void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits);
 

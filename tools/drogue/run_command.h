@@ -2,7 +2,8 @@
 /// @file
 /// `drogue run CASE [--model legacy|quaternion] [-o OUT.csv] [--report OUT.txt]`
 /// `[--integrator rk4|dopri5] [--rtol R --atol A]` (quaternion; --dt1 sets its RK4 step)
-/// `[--max-steps N] [--max-rows N]` (the work limits, core/models/work_limits.h).
+/// `[--max-steps N] [--max-rows N] [--max-work N]` (the work limits, core/models/work_limits.h;
+/// --max-work: a sequence case's steps × state size).
 /// A stacked deck without `--case N` runs every case in turn, as the 1974 program did, with
 /// one output set per case (OUT.csv, OUT-2.csv …; the report likewise); `--report` starts
 /// each case's report with the 1974 input listing (core/io/input_echo.h).
@@ -32,7 +33,7 @@ struct RunOptions {
   std::string integrator = "rk4";  ///< quaternion: rk4 | dopri5
   double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
   double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
-  core::WorkLimits limits;     ///< --max-steps, --max-rows
+  core::WorkLimits limits;     ///< --max-steps, --max-rows, --max-work
   std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
   std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
   /// quaternion decelerator damping law: roll-invariant | listing

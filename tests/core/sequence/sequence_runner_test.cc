@@ -268,7 +268,12 @@ TEST(SequenceRunner, RunErrorKeepsTheRowsAndEvents) {
   EXPECT_EQ(r.rows, rows);
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].name, "early");
-  EXPECT_LT(r.t_final_s, 1.01);
+  // The failure's time (issue 24; it was the last row's, 1 s): the canopy (drag 12 m/s² up
+  // against g at 100 m/s) falls to the table's 900 m at 1.010330 s (z'' = −g + ½ρCdS·ż²/m
+  // integrated to 1e-12); the last accepted step ends within the root bracket of it.
+  constexpr double kFailureTime = 1.01033032;  // [s]
+  constexpr double kStepBracket = 1e-3;        // [s] a DP5(4) step here is ~1e-2 s; its end lands on the boundary
+  EXPECT_NEAR(r.t_final_s, kFailureTime, kStepBracket);
 }
 
 TEST(SequenceRunner, StepLimitIsARunError) {

@@ -209,6 +209,53 @@ TEST(SequenceSweep, FailingSamplesAreRecordedAndTheRestRun) {
   EXPECT_NE(t.samples_csv.find("\n2,failed,-1,"), std::string::npos);
 }
 
+// Issue 24: a base whose events remove the last body in firing order (not in listed order,
+// which the validation refuses): the samples where "drop" fires before "add" record a run
+// error; the sweep does not crash and the others run.
+TEST(SequenceSweep, SamplesThatRemoveTheLastBodyAreRecordedAsFailed) {
+  const io::SequenceCaseFile base = io::ParseSequenceCase(R"(
+title = "LAST BODY"
+units = "metric"
+[environment]
+gravity = "constant"
+g = 9.80665
+[sequence]
+t_end = 3.0
+output_interval = 0.5
+[[bodies]]
+name = "vehicle"
+kind = "point"
+mass = 100.0
+[bodies.initial]
+position = [0.0, 0.0, 1000.0]
+velocity = [0.0, 0.0, 0.0]
+[[events]]
+name = "add"
+trigger = { time = 1.5 }
+[[events.actions]]
+type = "add_body"
+body = { name = "spare", kind = "point", mass = 1.0 }
+at = { body = "vehicle" }
+[[events]]
+name = "drop"
+trigger = { time = 1.0 }
+[[events.actions]]
+type = "remove_body"
+body = "vehicle"
+)", "", "last_body.toml");
+  const io::SweepSpec spec = Spec(
+      "method = \"full-factorial\"\n[[sweep.parameters]]\nkey = \"events.drop.value\"\nvalues = [0.5, 2.0]\n");
+  const PreparedSequenceSweep p = PrepareSequenceSweep(spec, base);
+  SequenceSweepOptions options;
+  options.threads = 2;
+  const std::vector<SequenceSampleResult> r = RunSequenceSweep(p, options);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_FALSE(r[0].ok);
+  EXPECT_NE(r[0].error.find("sequence: at T = 0.5 s: event 'drop', action 1 (remove_node): removes "
+                            "'vehicle', the last body"), std::string::npos) << r[0].error;
+  EXPECT_TRUE(r[1].ok) << r[1].error;
+}
+
 TEST(SequenceSweep, SetAndParameterErrorsNameTheSpecEntry) {
   const auto error = [](const std::string& body) {
     try {
