@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Long libFuzzer runs of the case and sweep-spec readers under ASan/UBSan (clang), toml++
 # compiled in with its assertions on.
-# Usage: scripts/fuzz.sh [deck|toml|sequence|sweep|all] [LIBFUZZER OPTIONS…]
+# Usage: scripts/fuzz.sh [deck|toml|sequence|sequence-run|sweep|all] [LIBFUZZER OPTIONS…]
 #   e.g. scripts/fuzz.sh all -runs=1000000      scripts/fuzz.sh toml -max_total_time=600
 # Corpora grow in build-fuzz/corpus/<harness>/ (seeded from data/, python/tests/data/ and
 # tests/fuzz/corpus/);
@@ -25,9 +25,10 @@ case "$which" in
   deck) harnesses=(deck_fuzzer) ;;
   toml) harnesses=(toml_case_fuzzer) ;;
   sequence) harnesses=(sequence_case_fuzzer) ;;
+  sequence-run) harnesses=(sequence_run_fuzzer) ;;
   sweep) harnesses=(sweep_spec_fuzzer) ;;
-  all) harnesses=(deck_fuzzer toml_case_fuzzer sequence_case_fuzzer sweep_spec_fuzzer) ;;
-  *) echo "usage: $0 [deck|toml|sequence|sweep|all] [libFuzzer options]" >&2; exit 2 ;;
+  all) harnesses=(deck_fuzzer toml_case_fuzzer sequence_case_fuzzer sequence_run_fuzzer sweep_spec_fuzzer) ;;
+  *) echo "usage: $0 [deck|toml|sequence|sequence-run|sweep|all] [libFuzzer options]" >&2; exit 2 ;;
 esac
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]}"
 for h in "${harnesses[@]}"; do
@@ -35,6 +36,7 @@ for h in "${harnesses[@]}"; do
     deck_fuzzer) seed_dirs=(data); ext=.deck; seeds=tests/fuzz/corpus/deck ;;
     toml_case_fuzzer) seed_dirs=(data); ext=.toml; seeds=tests/fuzz/corpus/toml ;;
     sequence_case_fuzzer) seed_dirs=(data/sequences); ext=.toml; seeds=tests/fuzz/corpus/toml ;;
+    sequence_run_fuzzer) seed_dirs=(data/sequences); ext=.toml; seeds=tests/fuzz/corpus/sequence_run ;;
     sweep_spec_fuzzer) seed_dirs=(data/sweeps python/tests/data); ext=.toml
                        seeds=tests/fuzz/corpus/sweep ;;
   esac

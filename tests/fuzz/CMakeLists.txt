@@ -38,4 +38,6 @@ endfunction()
 drogue_add_fuzzer(deck_fuzzer .deck LIBS drogue::io SEEDS ${_deck_seeds})
 drogue_add_fuzzer(toml_case_fuzzer .toml LIBS drogue::io SEEDS ${_toml_seeds})
 drogue_add_fuzzer(sequence_case_fuzzer .toml LIBS drogue::io drogue::sequence SEEDS ${_sequence_seeds})
+drogue_add_fuzzer(sequence_run_fuzzer .toml LIBS drogue::io drogue::sequence drogue::sweep
+                  SEEDS ${DROGUE_DATA_DIR}/sequences ${CMAKE_CURRENT_SOURCE_DIR}/corpus/sequence_run)
 drogue_add_fuzzer(sweep_spec_fuzzer .toml LIBS drogue::sweep SEEDS ${_sweep_seeds})
