@@ -239,6 +239,8 @@ TEST(SequenceSweep, AReefedDragAreaAboveTheFullOneIsARejectedSample) {
   const SequenceSampleResult r = RunSequenceSample(p, 2, options);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error.rfind("rejected: bodies.drogue.drag_area = 30 exceeds", 0), 0u) << r.error;
+}
+
 // Issue 24: a base whose events remove the last body in firing order (not in listed order,
 // which the validation refuses): the samples where "drop" fires before "add" record a run
 // error; the sweep does not crash and the others run.
