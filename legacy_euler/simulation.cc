@@ -184,6 +184,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
   } catch (const core::RunError& e) {
     summary.reason = EndReason::kError;
     summary.error = e.what();
+    summary.error_tension_exceeded = e.tension_exceeded;
   }
   if (in_window) {
     window.t_exit = t;

@@ -7,6 +7,7 @@
 /// departure: docs/legacy-reconstruction.md), and the freeze-window bookkeeping.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ struct FreezeWindow {
 struct RunSummary {
   EndReason reason = EndReason::kTime;
   std::string error;       ///< the RunError message when reason == kError
+  /// [N] with kError: the tension the failure says was passed (RunError::tension_exceeded)
+  double error_tension_exceeded = std::numeric_limits<double>::quiet_NaN();
   double t_end = 0;        ///< [s]
   long steps = 0;          ///< integration steps taken
   std::size_t rows = 0;    ///< output rows (handed to the sink, if any)

@@ -9,6 +9,7 @@ std::string_view CauseName(DivergenceCause cause) {
     case DivergenceCause::kLegacyStep: return "legacy step error";
     case DivergenceCause::kFreezeWindow: return "freeze window";
     case DivergenceCause::kFormulation: return "formulation";
+    case DivergenceCause::kUnattributed: return "unattributed";
   }
   return "";
 }
@@ -18,6 +19,7 @@ std::string_view CauseKey(DivergenceCause cause) {
     case DivergenceCause::kLegacyStep: return "legacy_step";
     case DivergenceCause::kFreezeWindow: return "freeze_window";
     case DivergenceCause::kFormulation: return "formulation";
+    case DivergenceCause::kUnattributed: return "unattributed";
   }
   return "";
 }
@@ -44,7 +46,8 @@ bool NeedsHalfStepRun(const Divergence& d) {
 }
 
 Attribution AttributeDivergence(const Divergence& d, double legacy_dt1,
-                                const Divergence* half_step) {
+                                const Divergence* half_step,
+                                std::optional<double> half_step_failed_at) {
   Attribution a;
   a.legacy_dt1 = legacy_dt1;
   // The earliest window in which some quantity first diverged.
@@ -62,6 +65,9 @@ Attribution AttributeDivergence(const Divergence& d, double legacy_dt1,
     q.window = WindowContaining(d, *s.t_exceed);
     if (q.window) {
       q.cause = DivergenceCause::kFreezeWindow;
+    } else if (half_step_failed_at) {
+      q.cause = DivergenceCause::kUnattributed;
+      q.half_step_failed_at = half_step_failed_at;
     } else if (half_step != nullptr && half_step->stats[i].applicable) {
       q.half_step_max = half_step->stats[i].max;
       q.shrink = s.max / *q.half_step_max;  // +inf when the half step agrees exactly

@@ -15,7 +15,9 @@
 ///   tension difference shrinks x 4.3 from DT1 = 0.01 to 0.005 s, then x 2.03 and x 2.09;
 ///   the formulations' own difference does not shrink at all);
 /// - the formulation's: what remains (it does not shrink with the legacy's step and neither
-///   starts in a window nor follows one that caused a divergence).
+///   starts in a window nor follows one that caused a divergence);
+/// - unattributed: outside every window when the half-step rerun failed part-way (a truncated
+///   rerun's maximum is over a shorter run: its "shrink" means nothing).
 /// The rerun at half the step is done only when a quantity diverges outside every window.
 
 #include <array>
@@ -28,11 +30,11 @@
 namespace drogue::core::compare {
 
 /// What a quantity's divergence is attributed to.
-enum class DivergenceCause { kLegacyStep, kFreezeWindow, kFormulation };
+enum class DivergenceCause { kLegacyStep, kFreezeWindow, kFormulation, kUnattributed };
 
-/// "legacy step error", "freeze window", "formulation".
+/// "legacy step error", "freeze window", "formulation", "unattributed".
 std::string_view CauseName(DivergenceCause cause);
-/// "legacy_step", "freeze_window", "formulation" (JSON, CSV).
+/// "legacy_step", "freeze_window", "formulation", "unattributed" (JSON, CSV).
 std::string_view CauseKey(DivergenceCause cause);
 
 /// Shrink of the legacy's maximum difference at half its step at or above which the
@@ -52,6 +54,8 @@ struct QuantityAttribution {
   /// The window it started in, or the earlier window whose divergence it follows (0-based).
   std::optional<std::size_t> window;
   bool follows_window = false;  ///< it started after `window`, as that window's consequence
+  /// [s] with kUnattributed: where the half-step rerun failed.
+  std::optional<double> half_step_failed_at;
 };
 
 /// The attribution of every diverging quantity of a comparison.
@@ -71,8 +75,10 @@ bool NeedsHalfStepRun(const Divergence& d);
 
 /// Attributes the divergences of `d` (the legacy at DT1 = legacy_dt1); `half_step` is the
 /// divergence of the legacy rerun at DT1/2 against the same reference (null when not run:
-/// then every divergence outside a window is the formulation's).
+/// then every divergence outside a window is the formulation's). `half_step_failed_at` [s]:
+/// the rerun failed part-way there (half_step null): those divergences are unattributed.
 Attribution AttributeDivergence(const Divergence& d, double legacy_dt1,
-                                const Divergence* half_step);
+                                const Divergence* half_step,
+                                std::optional<double> half_step_failed_at = std::nullopt);
 
 }  // namespace drogue::core::compare

@@ -119,7 +119,11 @@ void WriteAttributionText(std::ostream& out, UnitSystem u, const Attribution& a)
                                : ", first above threshold in window ")
           << *q.window + 1;
     }
-    out << ": " << CauseName(q.cause) << "\n";
+    out << ": " << CauseName(q.cause);
+    if (q.half_step_failed_at) {
+      out << ": the half-step rerun failed at T = " << Num(*q.half_step_failed_at) << " s";
+    }
+    out << "\n";
   }
 }
 
@@ -390,7 +394,9 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
           {"half_step_max", q.half_step_max ? json(Display(i, *q.half_step_max, u)) : json(nullptr)},
           {"shrink", q.shrink && std::isfinite(*q.shrink) ? json(*q.shrink) : json(nullptr)},
           {"window", q.window ? json(*q.window + 1) : json(nullptr)},
-          {"follows_window", q.follows_window}};
+          {"follows_window", q.follows_window},
+          {"half_step_failed_at_s",
+           q.half_step_failed_at ? json(*q.half_step_failed_at) : json(nullptr)}};
     }
     j["attribution"] = {{"legacy_dt1_s", attribution->legacy_dt1},
                         {"half_step_dt1_s", attribution->legacy_dt1 / 2},

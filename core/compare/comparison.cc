@@ -69,6 +69,22 @@ bool Comparison::failed() const {
          (half_step_legacy && half_step_legacy->reason == legacy_euler::EndReason::kError);
 }
 
+std::string FailedRunMessage(const Comparison& c) {
+  const auto at = [](double t) { return " failed at T = " + core::FormatCount(t) + " s: "; };
+  if (c.legacy.reason == legacy_euler::EndReason::kError) return "the legacy run" + at(c.legacy.t_end) + c.legacy.error;
+  if (c.reference.reason == core::QuaternionEndReason::kError) {
+    return "the quaternion reference (DP5(4))" + at(c.reference.t_end) + c.reference.error;
+  }
+  if (c.loose.reason == core::QuaternionEndReason::kError) {
+    return "the reference's error-estimate rerun" + at(c.loose.t_end) + c.loose.error;
+  }
+  if (c.half_step_legacy && c.half_step_legacy->reason == legacy_euler::EndReason::kError) {
+    return "the half-step legacy rerun (DT1/2)" + at(c.half_step_legacy->t_end) +
+           c.half_step_legacy->error;
+  }
+  return "";
+}
+
 void CheckConvertible(const core::Case& c) {
   if (std::abs(std::cos(c.initial.theta)) < kVerticalStartCosine) {
     throw core::InputError(
@@ -113,18 +129,23 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
                                     settings.thresholds, time_tolerance);
   if (settings.attribute) {
     std::optional<core::compare::Divergence> half;
+    std::optional<double> half_failed_at;
     if (core::compare::NeedsHalfStepRun(out.divergence)) {
       legacy_euler::LegacyOptions lo = settings.legacy;
       lo.dt1_override = dt1 / 2;
       std::vector<core::OutputRow> half_rows;
       out.half_step_legacy = legacy_euler::RunLegacy(
           c, lo, [&](const core::OutputRow& r) { half_rows.push_back(r); });
-      half = core::compare::CalcDivergence(half_rows, out.reference_rows,
-                                           WindowInputs(*out.half_step_legacy),
-                                           settings.thresholds, time_tolerance);
+      if (out.half_step_legacy->reason == legacy_euler::EndReason::kError) {
+        half_failed_at = out.half_step_legacy->t_end;  // a truncated rerun attributes nothing
+      } else {
+        half = core::compare::CalcDivergence(half_rows, out.reference_rows,
+                                             WindowInputs(*out.half_step_legacy),
+                                             settings.thresholds, time_tolerance);
+      }
     }
-    out.attribution =
-        core::compare::AttributeDivergence(out.divergence, dt1, half ? &*half : nullptr);
+    out.attribution = core::compare::AttributeDivergence(out.divergence, dt1,
+                                                         half ? &*half : nullptr, half_failed_at);
   }
   if (settings.exact != nullptr) {
     const core::ForebodyData& fb = c.forebody;

@@ -59,6 +59,11 @@ struct Comparison {
   bool failed() const;  ///< a run stopped with a RunError part-way
 };
 
+/// Which run of `c` failed, where and why: "the half-step legacy rerun (DT1/2) failed at
+/// T = 2.1 s: …" (the first failed of legacy, reference, error estimate, half step); "" when
+/// none did.
+std::string FailedRunMessage(const Comparison& c);
+
 /// Throws core::InputError when the case cannot be converted between the formulations: a
 /// start at θ = ±90°, where the 1974 Euler rates of the initial body rates are undefined.
 void CheckConvertible(const core::Case& c);

@@ -79,7 +79,8 @@ void ThrowOverrun(double dlt, double dlx_end, double px_end) {
     << " m (load PX = " << px_end
     << " N, the lines' or tether's last tabulated load); extend PS/EPL and PT/EPT or choose "
        "TableOverrun::kExtrapolate";
-  throw RunError(s.str());
+  // TENS is interpolated in PX over DLX, increasing: past DLX's end it is past PX's.
+  throw RunError(s.str(), px_end);
 }
 
 }  // namespace tether_internal

@@ -482,6 +482,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   } catch (const RunError& e) {
     summary.reason = QuaternionEndReason::kError;
     summary.error = e.what();
+    summary.error_tension_exceeded = e.tension_exceeded;
   }
   summary.t_end = t;
   summary.final_state = x;

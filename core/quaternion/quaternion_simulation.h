@@ -23,6 +23,7 @@
 /// the parallel-axis theorem.
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +49,8 @@ enum class QuaternionEndReason {
 struct QuaternionRunSummary {
   QuaternionEndReason reason = QuaternionEndReason::kTime;
   std::string error;          ///< the RunError message when reason == kError
+  /// [N] with kError: the tension the failure says was passed (RunError::tension_exceeded)
+  double error_tension_exceeded = std::numeric_limits<double>::quiet_NaN();
   std::string integrator;     ///< "RK4" or "DP5(4)"
   double t_end = 0;           ///< [s] time of the last state
   double dt = 0;              ///< [s] RK4 step (0 for DP5(4))

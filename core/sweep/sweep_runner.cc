@@ -72,11 +72,13 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
       });
       if (s.reason == QuaternionEndReason::kError) {
         Fail(result, "quaternion: " + s.error);
+        result.quaternion_failure = RunFailure{s.t_end, s.error_tension_exceeded};
       } else {
         result.quaternion = acc.values();
       }
     } catch (const std::exception& e) {  // InputError: a case the model cannot build
       Fail(result, std::string("quaternion: ") + e.what());
+      result.quaternion_failure = RunFailure{};
     }
   }
   if (options.model == SweepModel::kBoth) {
@@ -90,15 +92,17 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
       acc.SetFreeze(static_cast<double>(cmp.legacy.windows.size()));
       if (cmp.legacy.reason == legacy_euler::EndReason::kError) {
         Fail(result, "legacy: " + cmp.legacy.error);
+        result.legacy_failure = RunFailure{cmp.legacy.t_end, cmp.legacy.error_tension_exceeded};
       } else if (cmp.failed()) {
         result.legacy = acc.values();
-        Fail(result, "compare: the reference or the half-step legacy run failed");
+        Fail(result, "compare: " + compare::FailedRunMessage(cmp));
       } else {
         result.legacy = acc.values();
         result.divergence = DivergenceMetricsOf(cmp);
       }
     } catch (const std::exception& e) {
       Fail(result, std::string("legacy: ") + e.what());
+      result.legacy_failure = RunFailure{};
     }
   } else if (RunsLegacy(options.model)) {
     try {
@@ -112,11 +116,13 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
       acc.SetFreeze(static_cast<double>(s.windows.size()));
       if (s.reason == legacy_euler::EndReason::kError) {
         Fail(result, "legacy: " + s.error);
+        result.legacy_failure = RunFailure{s.t_end, s.error_tension_exceeded};
       } else {
         result.legacy = acc.values();
       }
     } catch (const std::exception& e) {
       Fail(result, std::string("legacy: ") + e.what());
+      result.legacy_failure = RunFailure{};
     }
   }
   return result;

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ struct SweepRunOptions {
   std::function<void(std::int64_t, std::int64_t)> progress;
 };
 
+/// A model run of a sample that failed (not a rejected sample): when, and what it bounds.
+struct RunFailure {
+  double t = std::numeric_limits<double>::quiet_NaN();  ///< [s] where it stopped (NaN: never ran)
+  /// [N] the tension it had passed (RunError::tension_exceeded), NaN: no bound.
+  double tension_exceeded = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// One sample's outcome.
 struct SampleResult {
   bool ok = true;
@@ -53,6 +61,8 @@ struct SampleResult {
   std::string error;
   std::optional<MetricValues> quaternion;  ///< when the quaternion model ran to its end
   std::optional<MetricValues> legacy;      ///< likewise the legacy model
+  /// The quaternion or legacy run that failed (its metrics are then censored, statistics.h).
+  std::optional<RunFailure> quaternion_failure, legacy_failure;
   /// With kBoth: the legacy run against the quaternion reference (divergence_metrics.h).
   std::optional<DivergenceValues> divergence;
   EnvelopeTrace envelope;  ///< with SweepRunOptions::envelope_columns (else empty)
