@@ -2,7 +2,10 @@
 # entry points, per-sample metrics, statistics and the sweep's outputs.
 find_package(Threads REQUIRED)
 add_library(drogue_sweep
+  bootstrap.cc
   case_overlay.cc
+  circular_reference.cc
+  convergence.cc
   divergence_metrics.cc
   envelopes.cc
   inverse_normal.cc
@@ -20,6 +23,7 @@ add_library(drogue_sweep
   sweep_setup.cc
   sweep_report.cc
   sweep_runner.cc
+  tolerance_bounds.cc
 )
 add_library(drogue::sweep ALIAS drogue_sweep)
 set_target_properties(drogue_sweep PROPERTIES EXPORT_NAME sweep)

@@ -24,8 +24,9 @@ constexpr std::uint64_t Mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-/// What a stream is for: the sample draws themselves, or the Latin hypercube permutations.
-enum class StreamDomain : std::uint64_t { kSampleDraw = 1, kLatinPermutation = 2 };
+/// What a stream is for: the sample draws themselves, the Latin hypercube permutations, or
+/// the bootstrap resamples of the statistics (bootstrap.h).
+enum class StreamDomain : std::uint64_t { kSampleDraw = 1, kLatinPermutation = 2, kBootstrap = 3 };
 
 /// The key of one stream: (seed, domain, a, b) folded through Mix64 with distinct odd
 /// multipliers. For sample draws a = sample index, b = parameter index.

@@ -79,8 +79,14 @@ TEST(SweepCommand, WritesTheOutputs) {
   EXPECT_EQ(tens.at("count").get<int>(), 30);
   EXPECT_EQ(j.at("metrics").at("legacy.peak_TENS").at("unit").get<std::string>(), "lbf");
   const double p50 = tens.at("P50").get<double>();
-  const double p99865 = tens.at("P99.865").get<double>();
-  EXPECT_LE(p50, p99865);
+  const double p95 = tens.at("P95").get<double>();
+  EXPECT_LE(p50, p95);
+  // 30 samples cannot support P99.865 (740 needed): null, and the reason in words.
+  EXPECT_TRUE(tens.at("P99.865").is_null());
+  const nlohmann::json& p99865 = tens.at("percentiles").at("P99.865");
+  EXPECT_EQ(p99865.at("standing").get<std::string>(), "unsupported");
+  EXPECT_EQ(p99865.at("samples_needed").get<int>(), 740);
+  EXPECT_NE(stdout_text.find("30 samples cannot support P99.865"), std::string::npos);
   EXPECT_EQ(j.at("divergence_causes").at("compared").get<int>(), 30);
   EXPECT_NE(stdout_text.find("compared samples diverge"), std::string::npos);
   EXPECT_EQ(ReadText(out / "summary.txt"), stdout_text);

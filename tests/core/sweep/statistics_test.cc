@@ -76,5 +76,66 @@ TEST(Summarize, PercentilesOfAnAnalyticMetric) {
   EXPECT_NEAR(s.mean, mean, kStandardErrors * sd / std::sqrt(static_cast<double>(kN)));
 }
 
+
+TEST(Summarize, TwentySamplesDoNotSupportP99OrP99865) {
+  // n = 20: the largest of 20 lies on average at the 20/21 = 95.2 % level, so P99 and
+  // P99.865 are not estimated (740 samples reach 99.865 %: 740/741 ≥ 0.99865 > 739/740);
+  // P95 and P50 are. The Wilks bounds need 45 (90 %) and 59 (95 %) samples for P95.
+  std::vector<double> x;
+  for (int i = 1; i <= 20; ++i) x.push_back(i);
+  const MetricSummary s = Summarize(x);
+  EXPECT_EQ(s.percentile_estimates[2].standing, Standing::kValue);
+  EXPECT_EQ(s.percentile_estimates[3].standing, Standing::kUnsupported);
+  EXPECT_EQ(s.percentile_estimates[3].needed, 99);
+  EXPECT_EQ(s.percentile_estimates[4].standing, Standing::kUnsupported);
+  EXPECT_EQ(s.percentile_estimates[4].needed, 740);
+  EXPECT_TRUE(std::isnan(s.percentile_estimates[4].value));
+  EXPECT_EQ(s.bounds[0][0].standing, Standing::kUnsupported);
+  EXPECT_EQ(s.bounds[0][0].needed, 45);
+  EXPECT_EQ(s.bounds[0][1].needed, 59);
+  EXPECT_EQ(SamplesSupporting(0.99865), 740);
+  EXPECT_EQ(SamplesSupporting(0.01), 99);
+}
+
+TEST(Summarize, WilksBoundIsTheOrderStatisticTheBinomialPicks) {
+  // n = 124 values 1 … 124: the 95 %/95 % upper bound of P95 is the 3rd largest (124 is the
+  // classical size for r = 3), 122; the lower bound of P5 of a low-tail metric the 3rd
+  // smallest, 3.
+  std::vector<double> x;
+  for (int i = 1; i <= 124; ++i) x.push_back(i);
+  const MetricSummary up = Summarize(x);
+  EXPECT_EQ(up.bounds[0][1].order, 3);
+  EXPECT_EQ(up.bounds[0][1].value, 122);
+  const MetricSummary low = Summarize(MetricSample{x, {}, Tail::kLower, 0});
+  EXPECT_EQ(low.bounds[0][1].order, 3);
+  EXPECT_EQ(low.bounds[0][1].value, 3);
+}
+
+TEST(Summarize, FailedSamplesAreCountedAtTheirBound) {
+  // 19 completed runs 1 … 19 and one failure that passed 50 (a table overrun). n = 20 with
+  // it: P50 (h = 9.5) is 10.5 whatever the failure is; P95 (h = 18.05) is
+  // 19 + 0.05·(50 − 19) = 20.55 with the failure at its bound, and more if it was above:
+  // "at least". Mean and σ are the completed runs'.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> values, censored(20, nan);
+  for (int i = 1; i <= 19; ++i) values.push_back(i);
+  values.push_back(nan);
+  censored[19] = 50;
+  const MetricSummary s = Summarize(MetricSample{values, censored, Tail::kUpper, 0});
+  EXPECT_EQ(s.count, 19u);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_NEAR(s.mean, 10, kHandWorked);
+  EXPECT_EQ(s.percentile_estimates[1].standing, Standing::kValue);
+  EXPECT_NEAR(s.percentile_estimates[1].value, 10.5, kHandWorked);
+  EXPECT_EQ(s.percentile_estimates[2].standing, Standing::kAtLeast);
+  // h = 19·0.95 rounds in its last bit; times the gap of 31: ~1e-14, so 1e-12.
+  EXPECT_NEAR(s.percentile_estimates[2].value, 20.55, 1e-12);
+  // A failure with no bound decides P95: no value.
+  censored[19] = std::numeric_limits<double>::infinity();
+  const MetricSummary u = Summarize(MetricSample{values, censored, Tail::kUpper, 0});
+  EXPECT_EQ(u.percentile_estimates[2].standing, Standing::kUnbounded);
+  EXPECT_EQ(u.percentile_estimates[1].standing, Standing::kValue);
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
