@@ -54,6 +54,45 @@ struct Tracked {
   bool set = false;
 };
 
+/// The local maxima of a series observed row by row (a plateau counts once, at its first
+/// row; the first and last rows count when the series falls after or rises into them).
+template <typename J>
+struct LocalMaxima {
+  std::vector<Tracked<J>> found;
+  Tracked<J> last;
+  bool rising = true;
+  void Observe(const J& v, double t) {
+    if (last.set) {
+      if (v.a > last.value.a) {
+        rising = true;
+      } else if (v.a < last.value.a) {
+        if (rising) found.push_back(last);
+        rising = false;
+      }
+      if (!(v.a > last.value.a) && !(v.a < last.value.a)) return;  // a plateau keeps its first row
+    }
+    last = {v, t, true};
+  }
+  std::vector<Tracked<J>> Finish() {
+    if (last.set && rising) found.push_back(last);
+    return found;
+  }
+};
+
+/// The local maxima of `all` within kCompetingFraction of `global`, other than it.
+template <typename J>
+std::vector<CompetingPeak> Competing(const std::vector<Tracked<J>>& all, const Tracked<J>& global,
+                                     std::size_t parameters) {
+  std::vector<CompetingPeak> out;
+  for (const Tracked<J>& m : all) {
+    if (m.time == global.time || m.value.a < (1 - kCompetingFraction) * global.value.a) continue;
+    CompetingPeak c{m.value.a, m.time, {}};
+    for (std::size_t i = 0; i < parameters; ++i) c.exact.push_back(m.value.v[static_cast<int>(i)]);
+    out.push_back(c);
+  }
+  return out;
+}
+
 template <int N>
 std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Field>& fields) {
   using J = ceres::Jet<double, N>;
@@ -88,6 +127,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   const long n_rows = static_cast<long>(rows_needed);
 
   Tracked<J> peak, min_z, max_w;
+  LocalMaxima<J> tens_maxima, w_maxima;
   const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();
   const auto observe = [&](double t) -> bool {
     const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, Idx::kForebody);
@@ -101,10 +141,12 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
     }
     // As the row's TENS: the spring part of a taut tether (FillRow), 0 when slack.
     if (!peak.set || tens.a > peak.value.a) peak = {tens, t, true};
+    tens_maxima.Observe(tens, t);
     const J z = fb.PointPosition(p_BcmBo_B).z();
     if (!min_z.set || z.a < min_z.value.a) min_z = {z, t, true};
     const J w = fb.w_IB_B.y() < 0.0 ? -fb.w_IB_B.y() : fb.w_IB_B.y();
     if (!max_w.set || w.a > max_w.value.a) max_w = {w, t, true};
+    w_maxima.Observe(w, t);
     return z.a < m.min_altitude;  // the run stops at the listing's altitude, as RunQuaternion
   };
   const auto f = [&](double t, const X& xs) {
@@ -144,6 +186,8 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
     for (std::size_t i = 0; i < fields.size(); ++i) s.exact.push_back(tr->value.v[static_cast<int>(i)]);
     out.push_back(s);
   }
+  out[0].competing = Competing(tens_maxima.Finish(), peak, fields.size());
+  out[2].competing = Competing(w_maxima.Finish(), max_w, fields.size());
   return out;
 }
 
@@ -153,6 +197,26 @@ std::array<double, kSensitivityMetricCount> RunMetrics(const Case& c) {
   RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
   const MetricValues& v = acc.values();
   return {v[kPeakTens], v[kMinZ], v[kMaxOmy]};
+}
+
+/// Sets `m`'s disagree, within_reach and near_switch (steps: the central differences'
+/// half-steps, one per parameter).
+void FlagSwitch(const std::vector<double>& steps, MetricSensitivity* m) {
+  for (std::size_t i = 0; i < m->exact.size(); ++i) {
+    const double e = m->exact[i], c = m->central[i];
+    // Below this the difference is the run's rounding (~1e-12 of the value) divided by 2h.
+    const double noise = 1e-9 * std::abs(m->value) / steps[i];
+    const bool disagree = std::abs(e - c) > kDerivativeAgreement * std::max(std::abs(e), std::abs(c)) &&
+                          std::abs(e - c) > noise;
+    int reach = -1;
+    for (std::size_t j = 0; j < m->competing.size() && reach < 0; ++j) {
+      const double gap = std::abs(m->value - m->competing[j].value);
+      if (gap <= std::abs(e - m->competing[j].exact[i]) * steps[i]) reach = static_cast<int>(j);
+    }
+    m->disagree.push_back(disagree);
+    m->within_reach.push_back(reach);
+    m->near_switch = m->near_switch || disagree || reach >= 0;
+  }
 }
 
 }  // namespace
@@ -199,6 +263,7 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
           (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * step));
     }
   }
+  for (MetricSensitivity& m : s.metrics) FlagSwitch(s.steps, &m);
   return s;
 }
 

@@ -40,12 +40,37 @@ inline constexpr int kSensitivityMetricCount = 3;
 /// "peak_TENS", "min_Z", "max_OMYBE" (run_metrics.h's names).
 const char* SensitivityMetricName(SensitivityMetric m);
 
+/// Local maxima within this fraction of a maximum-over-time metric's global one compete
+/// with it: a parameter change can make one of them the global maximum.
+inline constexpr double kCompetingFraction = 0.10;
+/// The exact and central-difference derivatives agree to 5e-6 on the sample away from a
+/// switch (kRelativeStep's comment in sensitivity.cc); beyond 1 % of the larger they do not
+/// describe the same maximum.
+inline constexpr double kDerivativeAgreement = 0.01;
+
+/// A local maximum over the rows other than the global one, within kCompetingFraction of it.
+struct CompetingPeak {
+  double value = 0;  ///< [SI]
+  double time = 0;   ///< [s]
+  std::vector<double> exact;  ///< its own derivative, one per parameter (Jet)
+};
+
 /// One metric's value and derivatives (SI per unit of each parameter in case units).
 struct MetricSensitivity {
   double value = 0;  ///< [SI]
   double time = 0;   ///< [s] its time of occurrence
   std::vector<double> exact;    ///< one per parameter (Jet)
   std::vector<double> central;  ///< one per parameter (central difference)
+  /// For a maximum over time (peak_TENS, max_OMYBE): the competing local maxima, by time.
+  std::vector<CompetingPeak> competing;
+  /// Per parameter: exact and central differ beyond kDerivativeAgreement.
+  std::vector<bool> disagree;
+  /// Per parameter: the competing peak within the central difference's reach (the gap to the
+  /// global one at most |Δd|·h, so the ±h runs may peak elsewhere), or -1.
+  std::vector<int> within_reach;
+  /// The global maximum is near a switch between maxima: some parameter disagrees or has a
+  /// competing peak within reach. Its derivative is then not the sweep's slope.
+  bool near_switch = false;
 };
 
 /// The sensitivities of a case.

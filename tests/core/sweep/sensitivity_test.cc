@@ -11,6 +11,7 @@
 #include "core/io/read_case.h"
 #include "core/models/error.h"
 #include "core/quaternion/quaternion_simulation.h"
+#include "core/sweep/case_overlay.h"
 #include "core/sweep/run_metrics.h"
 
 namespace drogue::core::sweep {
@@ -61,6 +62,28 @@ TEST(SensitivityTest, JetAgreesWithCentralDifferences) {
 
 TEST(SensitivityTest, UnsupportedKeyIsAnError) {
   EXPECT_THROW(CalcSensitivities(Sample(0.1), {"forebody.WT"}), InputError);
+}
+
+
+TEST(SensitivityTest, PeakTensionNearASwitchBetweenMaximaIsFlagged) {
+  // The sample's tension has two competing maxima, at the snatch (~0.58 s) and at the
+  // overinflation (~2.1 s). With the tether's spring scaled 1.38 the global peak sits where
+  // the two trade places: the exact derivative (of one maximum) and the central difference
+  // (whose ±h runs peak at different times) disagree, and the metric is flagged. At the base
+  // spring (1.0) it is not: one maximum dominates, the derivatives agree (the test above).
+  Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
+  const CaseOverlayTarget spring = CaseOverlayTarget::Resolve("scale.tether.spring", c);
+  Case scaled = c;
+  spring.Apply(scaled, 1.38);
+  const Sensitivities near = CalcSensitivities(scaled, {"scale.tether.spring"});
+  const MetricSensitivity& peak = near.metrics[0];
+  EXPECT_TRUE(peak.near_switch);
+  ASSERT_FALSE(peak.competing.empty());
+  // The competing maximum is another time's, within 10 % of the global one.
+  EXPECT_GT(std::abs(peak.competing[0].time - peak.time), 0.5);
+  EXPECT_GE(peak.competing[0].value, (1 - kCompetingFraction) * peak.value);
+  const Sensitivities base = CalcSensitivities(c, {"scale.tether.spring"});
+  EXPECT_FALSE(base.metrics[0].near_switch);
 }
 
 }  // namespace
