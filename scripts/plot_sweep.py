@@ -1,15 +1,23 @@
 #!/usr/bin/env python3
 """Plots of a `drogue sweep` output directory (matplotlib, Agg backend).
 
-Usage: plot_sweep.py DIR
+Usage: plot_sweep.py DIR [--all]
 
 Reads DIR/samples.csv, DIR/summary.json and (when present) DIR/envelopes.csv, and writes
 into DIR:
 
-  sweep_histograms.png    a histogram of every metric (samples that have it)
+  sweep_histograms.png    a histogram of every metric (samples that have it), the failed
+                          samples counted beside it, and for the peak tension its P99.865
+                          (or the highest supported) 90 % tolerance bound marked
   sweep_envelopes.png     min-max, P50 and P99 bands over time of each enveloped column
-  sweep_scatter_<M>.png   metric M against each input, panels ordered by |Spearman rho|
-                          (the rank correlations are drogue's, from summary.json)
+  sweep_scatter.png       each model's peak tension against the inputs that drive it
+                          (the four with the largest |Spearman rho|, drogue's, summary.json)
+  sweep_convergence.png   the peak tension's percentiles and tolerance bounds against the
+                          sample count (summary.json's "convergence")
+  with --all, also sweep_scatter_<M>.png: every metric M against each input
+
+One figure at a time in one process: a default sweep draws four figures, not one per
+metric (the per-metric scatters were most of the plotting time).
 
 Exit status 0 on success, 1 on bad use, 2 when matplotlib is missing.
 """
@@ -45,13 +53,75 @@ def finite(values):
     return [v for v in values if isinstance(v, float) and math.isfinite(v)]
 
 
+def design_bound(stats):
+    """The highest quantile whose 90 % upper tolerance bound has a value: (name, bound)."""
+    bounds = stats.get("upper_tolerance_bounds", {})
+    for name in ("P99.865", "P99", "P95"):
+        b = bounds.get(name, {}).get("90%")
+        if b and b.get("value") is not None:
+            return name, b
+    return None, None
+
+
+def scatter(out, samples, inputs, rho, metrics, units, name, dpi):
+    """Each metric in `metrics` (one row each) against its inputs ranked by |rho|."""
+    ranked = {m: ([k for k in rho.get(m, {}).keys() if k in inputs] or inputs)[:4]
+              for m in metrics}
+    ncols = max(len(r) for r in ranked.values())
+    fig, axes = plt.subplots(len(metrics), ncols, figsize=(3.2 * ncols, 3 * len(metrics)),
+                             squeeze=False)
+    for row, m in zip(axes, metrics):
+        for ax, k in zip(row, ranked[m]):
+            ax.plot(samples[k], samples[m], ".", ms=2, color="tab:blue")
+            r = rho.get(m, {}).get(k)
+            ax.set_title("%s\nrho = %s" % (k, "n/a" if r is None else "%+.3f" % r), fontsize=8)
+            ax.tick_params(labelsize=7)
+        for ax in row[len(ranked[m]):]:
+            ax.axis("off")
+        row[0].set_ylabel("%s [%s]" % (m, units[m]), fontsize=8)
+    layout(fig, top=1 - 0.45 / (3 * len(metrics)))
+    fig.savefig(os.path.join(out, name), dpi=dpi)
+    plt.close(fig)
+
+
+def convergence(out, summary):
+    """sweep_convergence.png from summary.json's convergence table (if any)."""
+    table = summary.get("convergence", {})
+    if not table:
+        return False
+    fig, axes = plt.subplots(1, len(table), figsize=(5 * len(table), 3.4), squeeze=False)
+    for ax, (m, rows) in zip(axes.flat, table.items()):
+        n = [r["n"] for r in rows]
+        for key, style in (("P99", "-"), ("P99.865", "-"), ("P99@90%", "--"),
+                           ("P99.865@90%", "--")):
+            pts = [(k, r[key]) for k, r in zip(n, rows) if r.get(key) is not None]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker=".", label=key)
+        ax.set_xscale("log")
+        ax.set_xlabel("samples n (the first n)")
+        ax.set_ylabel(summary["metrics"][m]["unit"])
+        ax.set_title(m, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    layout(fig, top=0.9, left=0.2 / len(table))
+    fig.savefig(os.path.join(out, "sweep_convergence.png"), dpi=90)
+    plt.close(fig)
+    return True
+
+
+def layout(fig, top=0.9, left=0.07):
+    """Fixed margins: tight_layout measured every label's extent and cost more than all the
+    drawing (3.2 of 8.7 s for the default figures of a 1000-sample sweep, under cProfile)."""
+    fig.subplots_adjust(left=left, right=0.98, bottom=0.08, top=top, wspace=0.35, hspace=0.75)
+
+
 def grid(n):
     ncols = min(n, 4)
     return (n + ncols - 1) // ncols, ncols
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3) or (len(sys.argv) == 3 and sys.argv[2] != "--all"):
         sys.stderr.write(__doc__)
         return 1
     out = sys.argv[1]
@@ -61,20 +131,30 @@ def main():
     metrics = list(summary["metrics"].keys())
     inputs = [h for h in header[2:] if h not in metrics and h != "error"]
     units = {m: summary["metrics"][m]["unit"] for m in metrics}
-    # Metrics with a spread (a constant or empty one has nothing to show).
-    shown = [m for m in metrics if len(set(finite(samples[m]))) > 1]
+    # Metrics with a spread (a constant or empty one has nothing to show; one below its
+    # resolution is rounding noise, summary.json's not_ranked_below_resolution).
+    noise = set(summary.get("not_ranked_below_resolution", []))
+    shown = [m for m in metrics if m not in noise and len(set(finite(samples[m]))) > 1]
 
     rows, cols = grid(len(shown))
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 2.8 * rows), squeeze=False)
     for ax, m in zip(axes.flat, shown):
         ax.hist(finite(samples[m]), bins=30, color="tab:blue", alpha=0.8)
-        ax.set_title(m, fontsize=8)
+        stats = summary["metrics"][m]
+        title = m if not stats.get("failed") else "%s (%d failed)" % (m, stats["failed"])
+        if m.endswith(".peak_TENS"):
+            name, bound = design_bound(stats)
+            if bound is not None:
+                ax.axvline(bound["value"], color="tab:red", lw=1)
+                title += "\n%s%s 90%% bound (r = %d)" % (
+                    ">= " if bound["standing"] == "at_least" else "", name, bound["order"])
+        ax.set_title(title, fontsize=8)
         ax.set_xlabel(units[m], fontsize=8)
         ax.tick_params(labelsize=7)
     for ax in list(axes.flat)[len(shown):]:
         ax.axis("off")
     fig.suptitle("%s: %d samples" % (summary.get("title", ""), summary["samples"]))
-    fig.tight_layout()
+    layout(fig, top=1 - 0.9 / (2.8 * rows))
     fig.savefig(os.path.join(out, "sweep_histograms.png"), dpi=90)
     plt.close(fig)
 
@@ -94,25 +174,26 @@ def main():
         axes.flat[0].legend(fontsize=8, loc="upper right")
         axes.flat[-1].set_xlabel("T [s]")
         fig.suptitle("envelopes over the samples (each point: the samples with a row there)")
-        fig.tight_layout()
+        layout(fig, top=1 - 0.5 / (2.4 * len(names)))
         fig.savefig(os.path.join(out, "sweep_envelopes.png"), dpi=90)
         plt.close(fig)
 
     rho = summary.get("rank_correlations", {})
-    for m in shown:
-        ranked = [k for k in rho.get(m, {}).keys() if k in inputs] or inputs
-        fig, axes = plt.subplots(1, len(ranked), figsize=(3.2 * len(ranked), 3), squeeze=False)
-        for ax, k in zip(axes.flat, ranked):
-            ax.plot(samples[k], samples[m], ".", ms=2, color="tab:blue")
-            r = rho.get(m, {}).get(k)
-            ax.set_title("%s\nrho = %s" % (k, "n/a" if r is None else "%+.3f" % r), fontsize=8)
-            ax.tick_params(labelsize=7)
-        axes.flat[0].set_ylabel("%s [%s]" % (m, units[m]), fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "sweep_scatter_%s.png" % m.replace(".", "_")), dpi=80)
-        plt.close(fig)
-    print("plots: %s/sweep_histograms.png, sweep_envelopes.png, sweep_scatter_*.png (%d)"
-          % (out, len(shown)))
+    tension = [m for m in shown if m.endswith(".peak_TENS")] or shown[:1]
+    drawn = ["sweep_histograms.png"]
+    if os.path.exists(env_path):
+        drawn.append("sweep_envelopes.png")
+    if tension and inputs:
+        scatter(out, samples, inputs, rho, tension, units, "sweep_scatter.png", 80)
+        drawn.append("sweep_scatter.png")
+    if convergence(out, summary):
+        drawn.append("sweep_convergence.png")
+    if "--all" in sys.argv[2:]:
+        for m in shown:
+            scatter(out, samples, inputs, rho, [m], units,
+                    "sweep_scatter_%s.png" % m.replace(".", "_"), 80)
+        drawn.append("sweep_scatter_*.png (%d)" % len(shown))
+    print("plots: %s/%s" % (out, ", ".join(drawn)))
     return 0
 
 
