@@ -117,6 +117,7 @@ drogue_add_test(tolerance_bounds_test core/sweep/tolerance_bounds_test.cc drogue
 drogue_add_test(bootstrap_test core/sweep/bootstrap_test.cc drogue::sweep)
 drogue_add_test(sweep_report_test core/sweep/sweep_report_test.cc drogue::sweep)
 drogue_add_test(censoring_test core/sweep/censoring_test.cc drogue::sweep)
+drogue_add_test(sweep_until_test core/sweep/sweep_until_test.cc drogue::sweep)
 drogue_add_test(envelopes_test core/sweep/envelopes_test.cc drogue::sweep)
 drogue_add_test(rank_correlation_test core/sweep/rank_correlation_test.cc drogue::sweep)
 drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drogue::sweep)

@@ -21,6 +21,7 @@ add_library(drogue_sweep
   statistics.cc
   sweep_outputs.cc
   sweep_setup.cc
+  sweep_until.cc
   sweep_report.cc
   sweep_runner.cc
   tolerance_bounds.cc

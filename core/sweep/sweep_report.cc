@@ -600,6 +600,7 @@ nlohmann::ordered_json SummaryJsonHead(const SweepTable& t, const SweepHeader& h
   j["units"] = h.units;
   j["model"] = h.model;
   j["samples"] = t.ok.size();
+  if (!h.stopped.empty()) j["stopped"] = h.stopped;
   j["seed"] = t.spec->seed;
   j["latin_hypercube"] = t.spec->latin_hypercube;
   j["percentile_definition"] =
@@ -705,6 +706,7 @@ void WriteSummaryTextHead(std::ostream& out, const SweepTable& t, const SweepHea
   if (t.spec->method == io::SweepMethod::kMonteCarlo) {
     out << ", seed " << t.spec->seed << (t.spec->latin_hypercube ? ", Latin hypercube" : "");
   }
+  if (!h.stopped.empty()) out << "\nstopped:      " << h.stopped;
   out << "\nparameters:  ";
   for (const io::SweepParameter& p : t.spec->parameters) out << ' ' << p.key;
   out << "\npercentiles:  Hyndman-Fan type 7 (linear between order statistics) over the "
@@ -774,7 +776,7 @@ void WriteFailuresText(std::ostream& out, const SweepTable& t) {
 SweepHeader HeaderOf(const SweepOutcome& o) {
   return {o.prepared->base.title,
           o.prepared->base.units == units::UnitSystem::kMetric ? "metric" : "english",
-          ModelName(o.model)};
+          ModelName(o.model), o.stopped};
 }
 
 }  // namespace

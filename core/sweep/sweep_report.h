@@ -55,9 +55,15 @@ struct SweepTable {
 
 /// The header of summary.json and summary.txt.
 struct SweepHeader {
+  SweepHeader() = default;
+  SweepHeader(std::string title_, std::string units_, std::string model_,
+              std::string stopped_ = {})
+      : title(std::move(title_)), units(std::move(units_)), model(std::move(model_)),
+        stopped(std::move(stopped_)) {}
   std::string title;  ///< the base case's
   std::string units;  ///< "english" | "metric"
   std::string model;  ///< "quaternion", "legacy", "both", "sequence"
+  std::string stopped;  ///< with --until: why the sweep stopped where it did (sweep_until.h)
 };
 
 /// The Spearman rank correlation (rank_correlation.h) of every metric with every input.
@@ -102,6 +108,8 @@ struct SweepOutcome {
   const std::vector<SampleResult>* results = nullptr;
   /// With `--sensitivities`: the exact derivatives at the base case (sensitivity.h).
   const Sensitivities* sensitivities = nullptr;
+  /// With `--until`: why the sweep stopped after results->size() samples (sweep_until.h).
+  std::string stopped;
 };
 
 /// "quaternion", "legacy" or "both".

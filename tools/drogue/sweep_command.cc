@@ -20,6 +20,7 @@
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
+#include "core/sweep/sweep_until.h"
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/output_directory.h"
 #include "tools/drogue/option_checks.h"
@@ -105,6 +106,12 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");
+  sub->add_option("--until", options.until,
+                  "Run the spec's samples in blocks until the upper tolerance bound of a "
+                  "percentile of the peak tension is within a width of it, e.g. "
+                  "P99.865:0.9:2% (the spec's samples are the budget)");
+  sub->add_option("--until-block", options.until_block, "Samples per block with --until")
+      ->capture_default_str();
   AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
@@ -184,6 +191,13 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size());
 }
 
+/// --until's rule, on the peak tension of the model the sweep runs first.
+core::sweep::StopRule UntilRule(const std::string& text, core::sweep::SweepModel model) {
+  core::sweep::StopRule rule = core::sweep::ParseStopRule(text, "--until");
+  rule.metric = (core::sweep::RunsQuaternion(model) ? "quaternion" : "legacy") + std::string(".peak_TENS");
+  return rule;
+}
+
 }  // namespace
 
 int RunSweepCommand(const SweepOptions& options) {
@@ -212,8 +226,14 @@ int RunSweepCommand(const SweepOptions& options) {
     run.legacy.limits = options.limits;
     ProgressBar bar(progress);
     run.progress = [&bar](std::int64_t done, std::int64_t total) { bar.Update(done, total); };
-    const std::vector<core::sweep::SampleResult> results =
-        core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
+    core::sweep::UntilOutcome until;
+    if (options.until.empty()) {
+      until.results = core::sweep::RunSweep(prepared.base, prepared.targets, prepared.design, run);
+    } else {
+      until = core::sweep::RunSweepUntil(spec, prepared, run, model,
+                                         UntilRule(options.until, model), options.until_block);
+    }
+    const std::vector<core::sweep::SampleResult>& results = until.results;
 
     std::optional<core::sweep::Sensitivities> sensitivities;
     if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
@@ -223,6 +243,7 @@ int RunSweepCommand(const SweepOptions& options) {
     outcome.prepared = &prepared;
     outcome.model = model;
     outcome.results = &results;
+    outcome.stopped = until.stopped;
     const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
     WriteSweepTexts(options, dir, texts, !options.no_envelopes);
     const std::vector<std::int64_t> kept =

@@ -48,6 +48,8 @@ struct SweepOptions {
   std::vector<std::int64_t> keep_index;  ///< and of these samples
   bool sensitivities = false;  ///< exact derivatives at the base (the spec's keys, or all)
   core::WorkLimits limits;     ///< --max-steps, --max-rows of each sample's run
+  std::string until;           ///< --until P:CONF:WIDTH (core/sweep/sweep_until.h); "" none
+  std::int64_t until_block = 500;  ///< --until-block: samples per block
 };
 
 /// Registers the subcommand; `options` must outlive the app.
