@@ -451,7 +451,8 @@ std::string Cell(const Estimate& e, Tail tail) {
 }
 
 /// Why an estimate has no plain value, in words ("" when it has one).
-std::string Reason(const Estimate& e, Tail tail, std::size_t n, const std::string& what) {
+std::string Reason(const Estimate& e, Tail tail, std::size_t n, const std::string& what,
+                   bool high) {
   const std::string ns = std::to_string(n);
   switch (e.standing) {
     case Standing::kValue: return "";
@@ -464,15 +465,17 @@ std::string Reason(const Estimate& e, Tail tail, std::size_t n, const std::strin
         return "no order statistic of n = " + ns + " samples is a " + what +
                " tolerance bound: it needs n >= " + std::to_string(e.needed);
       }
-      return "n = " + ns + " samples cannot support " + what + ": the largest of n lies on " +
-             "average at the n/(n+1) = " + Fixed(100.0 * static_cast<double>(n) / static_cast<double>(n + 1), 2) +
+      return "n = " + ns + " samples cannot support " + what + ": the " +
+             (high ? "largest" : "smallest") + " of n lies on average at the " +
+             (high ? "n/(n+1) = " : "1/(n+1) = ") +
+             Fixed(100.0 * (high ? static_cast<double>(n) : 1.0) / static_cast<double>(n + 1), 2) +
              " % level; it needs n >= " + std::to_string(e.needed);
   }
   return "";
 }
 
 nlohmann::ordered_json EstimateJson(const Estimate& e, Tail tail, std::size_t n,
-                                    const std::string& what) {
+                                    const std::string& what, bool high = true) {
   nlohmann::ordered_json j;
   const bool has = e.standing == Standing::kValue || e.standing == Standing::kAtLeast;
   j["value"] = has ? nlohmann::ordered_json(e.value) : nlohmann::ordered_json(nullptr);
@@ -482,7 +485,7 @@ nlohmann::ordered_json EstimateJson(const Estimate& e, Tail tail, std::size_t n,
     j["confidence_achieved"] = e.confidence;
   }
   if (e.standing == Standing::kUnsupported) j["samples_needed"] = e.needed;
-  if (e.standing != Standing::kValue) j["reason"] = Reason(e, tail, n, what);
+  if (e.standing != Standing::kValue) j["reason"] = Reason(e, tail, n, what, high);
   return j;
 }
 
@@ -510,7 +513,7 @@ nlohmann::ordered_json MetricJson(const MetricStatistics& m) {
   nlohmann::ordered_json detail = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < kPercentiles.size(); ++i) {
     const Estimate& p = s.percentile_estimates[i];
-    nlohmann::ordered_json d = EstimateJson(p, s.tail, n, kPercentileNames[i]);
+    nlohmann::ordered_json d = EstimateJson(p, s.tail, n, kPercentileNames[i], kPercentiles[i] > 0.5);
     // The plain key: the value only where it is one (null with the reason in "percentiles").
     e[kPercentileNames[i]] = p.standing == Standing::kValue ? nlohmann::ordered_json(p.value)
                                                              : nlohmann::ordered_json(nullptr);
@@ -518,7 +521,10 @@ nlohmann::ordered_json MetricJson(const MetricStatistics& m) {
     const auto finite = [](double v) {
       return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
     };
-    d["bootstrap_90"] = {finite(b.lo), finite(b.hi)};
+    // No interval of a percentile n does not support: it would describe the extrapolation.
+    d["bootstrap_90"] = p.standing == Standing::kUnsupported
+                            ? nlohmann::ordered_json(nullptr)
+                            : nlohmann::ordered_json({finite(b.lo), finite(b.hi)});
     detail[kPercentileNames[i]] = d;
   }
   e["percentiles"] = detail;
