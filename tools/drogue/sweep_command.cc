@@ -26,6 +26,7 @@
 #include "core/sweep/sweep_report.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
+#include "core/sweep/sweep_until.h"
 #include "tools/drogue/exit_codes.h"
 #include "tools/drogue/interrupt_signals.h"
 #include "tools/drogue/output_directory.h"
@@ -115,6 +116,12 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");
+  sub->add_option("--until", options.until,
+                  "Run the spec's samples in blocks until the upper tolerance bound of a "
+                  "percentile of the peak tension is within a width of it, e.g. "
+                  "P99.865:0.9:2% (the spec's samples are the budget)");
+  sub->add_option("--until-block", options.until_block, "Samples per block with --until")
+      ->capture_default_str();
   AddWorkLimitOptions(sub, &options.limits);
   return sub;
 }
@@ -325,13 +332,22 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   run.pool = session.Control();
   ProgressBar bar(progress);
   run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
-  const std::vector<core::sweep::SampleResult> results = RunOrResume<core::sweep::SampleResult>(
-      options, dir, key, total,
-      [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSample(s, run); },
-      [&](std::int64_t first) {
-        return core::sweep::RunSweepRange(prepared.base, prepared.targets, prepared.design, first,
-                                          total, run);
-      });
+  core::sweep::UntilOutcome until;
+  if (options.until.empty()) {
+    until.results = RunOrResume<core::sweep::SampleResult>(
+        options, dir, key, total,
+        [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSample(s, run); },
+        [&](std::int64_t first) {
+          return core::sweep::RunSweepRange(prepared.base, prepared.targets, prepared.design,
+                                            first, total, run);
+        });
+  } else {
+    // --until decides the sample count as it goes; a cut-short one resumes without it.
+    if (options.resume) throw core::InputError("--resume: not with --until (resume the interrupted sweep without --until)");
+    until = core::sweep::RunSweepUntil(spec, prepared, run, model, UntilRule(options.until, model),
+                                       options.until_block);
+  }
+  const std::vector<core::sweep::SampleResult>& results = until.results;
 
   core::sweep::SweepOutcome outcome;
   outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
@@ -339,8 +355,9 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   outcome.prepared = &prepared;
   outcome.model = model;
   outcome.results = &results;
+  outcome.stopped = until.stopped;
   const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
-  if (static_cast<std::int64_t>(results.size()) < total) {
+  if (until.interrupted || (options.until.empty() && static_cast<std::int64_t>(results.size()) < total)) {
     return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
   }
   WriteSweepTexts(dir, texts);
@@ -357,6 +374,13 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   std::size_t failed = 0;
   for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
+}
+
+/// --until's rule, on the peak tension of the model the sweep runs first.
+core::sweep::StopRule UntilRule(const std::string& text, core::sweep::SweepModel model) {
+  core::sweep::StopRule rule = core::sweep::ParseStopRule(text, "--until");
+  rule.metric = (core::sweep::RunsQuaternion(model) ? "quaternion" : "legacy") + std::string(".peak_TENS");
+  return rule;
 }
 
 }  // namespace
