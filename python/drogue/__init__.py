@@ -21,7 +21,8 @@ _interpreter.check_extension()  # before the import, whose failure would not say
 from drogue._drogue import Case, InputError, RunError, SweepChunk  # noqa: E402
 from drogue.runs import compare, linearize, output_units, run  # noqa: E402
 from drogue.sequences import SequenceCase, load_case  # noqa: E402
-from drogue.sweeps import SweepResult, sweep, sweep_chunks, sweep_frames  # noqa: E402
+from drogue.sweeps import (SweepResult, design_bound, sweep, sweep_chunks,  # noqa: E402
+                           sweep_frames)
 
 __version__ = _build_info.version  # the CMake project's version (CMakeLists.txt)
 

@@ -95,3 +95,20 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     first, last = _range(indices, total)
     chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)
     return sweep_frames(spec_path, model, [chunk], output_dir, sensitivities, keep, keep_index)
+
+
+def design_bound(stats, confidence="90%"):
+    """The one-sided tolerance bound (Wilks) of the most extreme percentile a metric's samples
+    support at `confidence` ("90%" or "95%"): (value, percentile) from the metric's entry in
+    summary.json, e.g. summary["metrics"]["quaternion.peak_TENS"]. Upper bounds of P99.865,
+    P99, P95 (lower ones of P0.135, P1, P5 for a minimum such as min_Z), the first with a
+    value. Raises ValueError naming the counts needed when n supports none."""
+    key = "lower_tolerance_bounds" if stats.get("tail") == "lower" else "upper_tolerance_bounds"
+    bounds = stats[key]
+    reasons = []
+    for percentile in sorted(bounds, key=lambda p: -abs(float(p[1:]) - 50.0)):
+        bound = bounds[percentile][confidence]
+        if bound["value"] is not None:
+            return bound["value"], percentile
+        reasons.append(bound["reason"])
+    raise ValueError("; ".join(reasons))

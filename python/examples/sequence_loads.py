@@ -98,24 +98,18 @@ print(srb.attrs["summary_text"], end="")
 # ## A dispersion and its tolerance bound
 #
 # 240 Latin-hypercube samples of the sample problem to 0.6 s (python/tests/data/
-# fast_sweep.toml): the histogram of the peak tether tension with the bound marked.
+# fast_sweep.toml): the histogram of the peak tether tension with its one-sided upper
+# tolerance bound (Wilks) marked: the highest percentile the samples support.
 
 
 # %%
-def tolerance_bound(stats):
-    """(value, label) of the upper bound marked on a metric's histogram, from its entry in
-    summary.json. Today the P99.865 percentile of the samples (3 sigma of a normal); the
-    one-sided upper tolerance bound (Wilks) of the sweep summary replaces it here once the
-    summary carries one."""
-    return stats["P99.865"], "P99.865"
-
-
 samples, summary, envelopes = drogue.sweep(
     os.path.join(REPO, "python", "tests", "data", "fast_sweep.toml"), threads=2)
 metric = "quaternion.peak_TENS"
 stats = summary["metrics"][metric]
 ok = samples[samples["status"] == "ok"]
-bound, bound_label = tolerance_bound(stats)
+bound, percentile = drogue.design_bound(stats, "90%")  # 240 samples: P99 (P99.865 needs 1705)
+bound_label = f"{percentile} bound at 90 % confidence"
 fig, ax = plt.subplots(figsize=(7, 4))
 ax.hist(ok[metric], bins=30, color="#4c72b0", edgecolor="white")
 ax.axvline(bound, color="#c44e52", linestyle="--", label=f"{bound_label} = {bound:.5g}")

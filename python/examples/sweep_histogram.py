@@ -1,6 +1,6 @@
 """Runs a dispersion sweep from Python and plots the envelope of the tether tension over
 time (min … max band, P50 and P99 of the samples at each output time), the histogram of the
-peak tension with the P50 / P99.865 of summary.json marked, and the peak against its time.
+peak tension with its P50 and the tolerance bound (drogue.design_bound) marked, and the peak against its time.
 
     PYTHONPATH=build/python python3 python/examples/sweep_histogram.py \\
         [SPEC] [-o out/python_sweep.png] [--threads 2] [--scheduler tcp://host:8786]
@@ -49,9 +49,10 @@ def main():
     band.set_title("envelope over the samples")
     band.legend()
     hist.hist(ok[metric], bins=30, color="#4c72b0", edgecolor="white")
-    for key, style in (("P50", "--"), ("P99.865", ":")):
-        if key in stats:
-            hist.axvline(stats[key], color="k", linestyle=style, label=f"{key} = {stats[key]:.4g}")
+    bound, percentile = drogue.design_bound(stats, "90%")
+    hist.axvline(stats["P50"], color="k", linestyle="--", label=f"P50 = {stats['P50']:.4g}")
+    hist.axvline(bound, color="k", linestyle=":",
+                 label=f"{percentile} bound (90 %) = {bound:.4g}")
     hist.set_xlabel(f"peak tether tension [{stats['unit']}]")
     hist.set_ylabel("samples")
     hist.set_title(f"{summary['title'].strip()}: {summary['samples']} samples")
@@ -62,8 +63,8 @@ def main():
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(a.output)), exist_ok=True)
     fig.savefig(a.output, dpi=110)
-    print(f"{metric}: mean {stats['mean']:.6g}, P99.865 {stats.get('P99.865', float('nan')):.6g} "
-          f"{stats['unit']} over {stats['count']} samples; plot {a.output}")
+    print(f"{metric}: mean {stats['mean']:.6g}, {percentile} <= {bound:.6g} {stats['unit']} "
+          f"with 90 % confidence over {stats['count']} samples; plot {a.output}")
 
 
 if __name__ == "__main__":

@@ -19,4 +19,4 @@ def test_sequence_loads_notebook_runs(tmp_path):
     assert done.returncode == 0, done.stderr
     for name in ("sample_tension.png", "srb_tensions.png", "dispersion_histogram.png"):
         assert (tmp_path / name).stat().st_size > 10_000, name  # a drawn figure, not empty
-    assert "drogue_deploy" in done.stdout and "P99.865" in done.stdout
+    assert "drogue_deploy" in done.stdout and "P99 bound at 90 % confidence" in done.stdout

@@ -116,3 +116,35 @@ def test_too_many_threads_is_refused_not_an_abort():
     # interpreter aborted. The thread count is capped (InputError naming it).
     with pytest.raises(drogue.InputError, match="threads 1000"):
         drogue.sweep(FAST_SWEEP, threads=1000, indices=(0, 2))
+
+
+def _wilks_order(n, p, confidence):
+    """The largest r with P(Bin(n, 1 - p) >= r) >= confidence, summed exactly (math.comb, in
+    rationals), or None: independent of the C++ log-space sum."""
+    from fractions import Fraction
+    import math
+    q = Fraction(1) - Fraction(p)
+    tail = Fraction(0)
+    best = None
+    for r in range(n, 0, -1):  # tail = P(Bin >= r), growing as r falls
+        tail += math.comb(n, r) * q**r * (1 - q)**(n - r)
+        if tail >= Fraction(confidence) and best is None:
+            best = r
+    return best
+
+
+def test_design_bound_is_the_order_statistic_the_binomial_picks(whole):
+    # 240 samples: no order statistic bounds P99.865 (1 - 0.99865^240 = 0.28 < 0.9); P99 at
+    # 90 % is the r-th largest for the exact r; at 95 % P99 needs 299 samples, so P95's bound.
+    samples, summary, _ = whole
+    stats = summary["metrics"]["quaternion.peak_TENS"]
+    values = sorted(samples.loc[samples["status"] == "ok", "quaternion.peak_TENS"], reverse=True)
+    n = len(values)
+    assert n == stats["count"] == 240
+    assert _wilks_order(n, "0.99865", "0.9") is None
+    value, percentile = drogue.design_bound(stats, "90%")
+    r = _wilks_order(n, "0.99", "0.9")
+    assert (percentile, value) == ("P99", values[r - 1])
+    assert _wilks_order(n, "0.99", "0.95") is None
+    value, percentile = drogue.design_bound(stats, "95%")
+    assert (percentile, value) == ("P95", values[_wilks_order(n, "0.95", "0.95") - 1])

@@ -308,6 +308,13 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
 }
 
+/// --until's rule, on the peak tension of the model the sweep runs first.
+core::sweep::StopRule UntilRule(const std::string& text, core::sweep::SweepModel model) {
+  core::sweep::StopRule rule = core::sweep::ParseStopRule(text, "--until");
+  rule.metric = (core::sweep::RunsQuaternion(model) ? "quaternion" : "legacy") + std::string(".peak_TENS");
+  return rule;
+}
+
 /// A sweep of a 1974 pair case.
 int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
                         core::sweep::SweepModel model, bool progress) {
@@ -376,12 +383,6 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
 }
 
-/// --until's rule, on the peak tension of the model the sweep runs first.
-core::sweep::StopRule UntilRule(const std::string& text, core::sweep::SweepModel model) {
-  core::sweep::StopRule rule = core::sweep::ParseStopRule(text, "--until");
-  rule.metric = (core::sweep::RunsQuaternion(model) ? "quaternion" : "legacy") + std::string(".peak_TENS");
-  return rule;
-}
 
 }  // namespace
 
