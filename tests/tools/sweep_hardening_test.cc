@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/tools/cli_runner.h"
+
 extern char** environ;
 
 namespace drogue::tools {
@@ -29,27 +31,9 @@ namespace fs = std::filesystem;
 
 const std::string kSampleToml = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml";
 
-struct Result {
-  int code = -1;       ///< exit code, or 128 + signal
-  std::string output;  ///< stdout and stderr
-};
-
-/// Runs `drogue ARGS` through the shell (`prefix` runs first, e.g. a ulimit).
-Result Drogue(const std::string& args, const std::string& prefix = "") {
-  const std::string command = prefix + " '" + std::string(DROGUE_EXE) + "' " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(("sh -c \"" + command + "\"").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-bool Mentions(const Result& r, const std::string& part) {
-  return r.output.find(part) != std::string::npos;
-}
+using test::Drogue;
+using test::Mentions;
+using Result = test::CliResult;
 
 fs::path TempDir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "drogue_sweep_hardening_test" / name;
