@@ -24,10 +24,13 @@ namespace {
 using namespace drogue::core;
 namespace mb = multibody;
 
+// Small enough that a campaign reaches 10^6 inputs under ASan on one core in well under an
+// hour (at 10^4 steps and 2·10^5 state-steps the rate fell to ~60 inputs/s as the corpus
+// filled with long runs); the limits' own errors are exercised all the same.
 constexpr double kMaxRunSeconds = 2.0;  ///< [s] simulated per run
-constexpr double kMaxSteps = 1e4;
-constexpr double kMaxWork = 2e5;        ///< state-steps: a few ms of derivatives
-constexpr double kMaxRows = 2000;
+constexpr double kMaxSteps = 1e3;
+constexpr double kMaxWork = 2e4;        ///< state-steps: well under a ms of derivatives
+constexpr double kMaxRows = 200;
 
 mb::SequenceOptions BoundedOptions() {
   mb::SequenceOptions o;
