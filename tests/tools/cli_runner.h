@@ -13,6 +13,17 @@
 
 #include <gtest/gtest.h>
 
+// Under ASan a child cannot run below an address-space limit (`ulimit -v`): its shadow
+// memory alone reserves terabytes of address space. Tests that need one drop it or skip.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DROGUE_TEST_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define DROGUE_TEST_UNDER_ASAN 1
+#endif
+
 namespace drogue::tools::test {
 
 struct CliResult {

@@ -27,15 +27,6 @@ using test::ReadText;
 const std::string kSampleDeck = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck";
 const std::string kSampleToml = std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml";
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define DROGUE_TEST_UNDER_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define DROGUE_TEST_UNDER_ASAN 1
-#endif
-
 /// A reader that blocks or reads without bound is stopped: the test then fails on its exit
 /// code (124 from timeout, or 1 for memory) instead of hanging CTest or the machine. 20 s is
 /// far above the < 1 s each refusal takes; 1 GiB of address space far above what they need

@@ -93,9 +93,14 @@ TEST(SweepThreads, TooManyThreadsAreRefusedNamingTheOption) {
   // Under a 4 GB address space 600 threads' stacks do not fit: std::thread threw and the
   // process ended in std::terminate (exit 134). Now --threads is capped at 256.
   const fs::path dir = TempDir("threads");
+#ifdef DROGUE_TEST_UNDER_ASAN
+  const std::string limit;  // the cap refuses 600 before any thread exists, limit or not
+#else
+  const std::string limit = "ulimit -v 4000000;";
+#endif
   const Result r = Drogue("sweep " + WriteSpec(dir, 30) + " -o " + (dir / "out").string() +
                               " --threads 600 -q --no-plots",
-                          "ulimit -v 4000000;");
+                          limit);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(Mentions(r, "--threads 600: must be at most 256")) << r.output;
 }
@@ -192,6 +197,9 @@ TEST(SweepKeys, KeepIndexOutsideTheSweepIsRefusedBeforeTheFirstSample) {
 TEST(SweepMemory, TenMillionSamplesAreRefusedUpFrontNamingTheMemory) {
   // Under a 2 GB address space: the results of 10^7 samples (≥ 600 bytes each) do not fit.
   // They were allocated at once and the sweep ended "out of memory" (exit 1).
+#ifdef DROGUE_TEST_UNDER_ASAN
+  GTEST_SKIP() << "needs an address-space limit, which ASan cannot run under";
+#endif
   const fs::path dir = TempDir("memory");
   const Result r = Drogue("sweep " + WriteSpec(dir, 10000000) + " -o " + (dir / "out").string() +
                               " --no-envelopes -q --no-plots",
