@@ -71,6 +71,7 @@ drogue_add_test(multibody_wave_speed_test core/multibody/wave_speed_test.cc drog
 drogue_add_test(multibody_massless_limit_test core/multibody/massless_limit_test.cc drogue::multibody)
 drogue_add_test(multibody_model_test core/multibody/model_test.cc drogue::multibody)
 drogue_add_test(sequence_apply_actions_test core/sequence/apply_actions_test.cc drogue::sequence)
+drogue_add_test(sequence_deployment_test core/sequence/deployment_test.cc drogue::sequence)
 drogue_add_test(sequence_event_location_test core/sequence/event_location_test.cc drogue::sequence)
 drogue_add_test(sequence_runner_test core/sequence/sequence_runner_test.cc drogue::sequence)
 drogue_add_test(sequence_validation_test core/sequence/sequence_validation_test.cc drogue::sequence)

@@ -1,9 +1,12 @@
 #include "core/io/case_relations.h"
 
+#include <cmath>
 #include <utility>
 
 #include "core/io/case_fields.h"
 #include "core/models/error.h"
+#include "core/models/inertia_check.h"
+#include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core::io {
 namespace {
@@ -36,6 +39,26 @@ std::optional<BrokenRelation> CheckSimplifiedForebody(const ForebodyData& forebo
   return std::nullopt;
 }
 
+std::optional<BrokenRelation> CheckForebodyInertia(const ForebodyData& f) {
+  const Eigen::Matrix3d I = InertiaTensorFrom1974(f.ixb, f.iyb, f.izb, f.ixyb, f.ixzb, f.iyzb);
+  const auto fault = InertiaTensorFault(I, FormatNumber);
+  if (!fault) return std::nullopt;
+  const std::pair<const char*, double> items[] = {{"IXB", f.ixb},   {"IYB", f.iyb},
+                                                  {"IZB", f.izb},   {"IXYB", f.ixyb},
+                                                  {"IXZB", f.ixzb}, {"IYZB", f.iyzb}};
+  // The culprit: the largest moment (triangle) or the largest product (not definite).
+  const bool definite = fault->rfind("has principal moments", 0) == 0;
+  std::size_t pick = definite ? 0 : 3;
+  for (std::size_t i = pick; i < pick + 3; ++i) {
+    if (std::abs(items[i].second) > std::abs(items[pick].second)) pick = i;
+  }
+  std::string what = "= " + FormatNumber(items[pick].second) + ": the forebody's inertia (";
+  for (std::size_t i = 0; i < 6; ++i) {
+    what += std::string(i ? ", " : "") + items[i].first + " = " + FormatNumber(items[i].second);
+  }
+  return BrokenRelation{items[pick].first, what + ") " + *fault};
+}
+
 std::optional<BrokenRelation> CheckLineLength(const DeceleratorData& body) {
   if (body.ls * body.ls > kLsclCoefficient * body.dp * body.dp) return std::nullopt;
   return BrokenRelation{"LS", "= " + FormatNumber(body.ls) + " is too short for DP = " +
@@ -65,6 +88,7 @@ std::optional<BrokenRelation> CheckAddedMassFit(const DeceleratorData& body,
 
 std::optional<BrokenRelation> FirstBrokenRelation(const Case& c, OptionSpelling spelling) {
   if (!c.bodies.forebody) {
+    if (auto broken = CheckForebodyInertia(c.forebody)) return broken;
     if (auto broken = CheckSimplifiedForebody(c.forebody, spelling)) return broken;
   }
   if (c.decelerator && !c.bodies.decelerator) {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The relations between a case's fields that both case readers check (each number alone is
-/// checked by core/io/case_fields.h): TTT after TO, the simplified forebody's zero offsets,
+/// checked by core/io/case_fields.h): TTT after TO, the 1974 forebody inertia items a
+/// physical tensor, the simplified forebody's zero offsets,
 /// LS long enough for DP, the added-mass fit's positive, distinct points. One copy, used by
 /// the deck and TOML readers (each points the message at its own card or key) and by a
 /// sweep's samples (core/sweep), so a sample that breaks one is refused as the readers
@@ -38,6 +39,13 @@ std::optional<BrokenRelation> CheckRunInterval(const RunControl& control);
 /// assume them). Points at OPOS.
 std::optional<BrokenRelation> CheckSimplifiedForebody(const ForebodyData& forebody,
                                                       OptionSpelling spelling);
+
+/// The 1974 items IXB IYB IZB IXYB IXZB IYZB (tensor [[IXB, −IXYB, −IXZB], …]) positive
+/// definite with principal moments obeying the triangle inequality: the check of a tensor
+/// given directly (core/models/inertia_check.h). Points at the largest moment when the
+/// triangle inequality fails, at the largest product when the tensor is not positive definite
+/// (the moments alone are positive: case_fields.h), and quotes all six items.
+std::optional<BrokenRelation> CheckForebodyInertia(const ForebodyData& forebody);
 
 /// LS² > 0.10176 DP², the listing's LSCLO = SQRT(LS*LS − .10176*DP*DP) (line 2180).
 std::optional<BrokenRelation> CheckLineLength(const DeceleratorData& body);

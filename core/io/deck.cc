@@ -414,7 +414,10 @@ void ReadTables(Deck& deck, Case& base) {
 void ReadCaseItems(Deck& deck, Case& c) {
   Case::Decelerator& dec = *c.decelerator;
   ReadScalars(deck, "y", {"X", "Y", "Z", "V", "GAME", "CHIE", "EPSI", "ETA1"}, c);
-  ReadScalars(deck, "z", {"WT", "IXB", "IYB", "IZB", "IXYB", "IXZB", "IYZB"}, c);
+  const CardValues z = ReadScalars(deck, "z", {"WT", "IXB", "IYB", "IZB", "IXYB", "IXZB", "IYZB"}, c);
+  if (const auto broken = CheckForebodyInertia(c.forebody)) {
+    deck.Fail(*z.card, "z", z.FieldOf(broken->field), Said(*broken));
+  }
   const CardValues aa =
       ReadScalars(deck, "aa", {"S", "D", "XBAR", "YBAR", "ZBAR", "OPPRIN", "OPPLOT", "OPOS"}, c);
   c.print_tables = aa.Option("OPPRIN");

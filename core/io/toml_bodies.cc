@@ -5,9 +5,10 @@
 #include <sstream>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "core/models/euler_kinematics_1974.h"
+#include "core/models/inertia_check.h"
 #include "core/models/units.h"
 
 namespace drogue::core::io {
@@ -16,10 +17,6 @@ namespace {
 using units::Dimension;
 
 constexpr const char* kDirectKeys[] = {"mass", "inertia", "cg", "attachment"};
-
-/// [-] relative slack of the triangle inequality of principal moments: a thin rod or plate
-/// sits on it exactly, up to rounding of its printed moments.
-constexpr double kTriangleTolerance = 1e-9;
 
 double Factor(Dimension d, units::UnitSystem s) { return units::ToSiFactor(d, s); }
 
@@ -85,16 +82,8 @@ std::array<std::array<double, 3>, 3> ReadBodyInertia(Table& t, units::UnitSystem
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) I(i, j) = given[i][j];
   }
-  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
-  if (!(moments.minCoeff() > 0)) {
-    t.Fail("inertia", "= " + ShowMatrix(given) + " is not positive definite (smallest principal moment " +
-                          FormatNumber(moments.minCoeff()) + ")", &node);
-  }
-  // Sorted ascending: the only inequality that can fail is I3 ≤ I1 + I2.
-  if (moments(2) > (moments(0) + moments(1)) * (1.0 + kTriangleTolerance)) {
-    t.Fail("inertia", "= " + ShowMatrix(given) + " has principal moments " + FormatNumber(moments(0)) +
-                          ", " + FormatNumber(moments(1)) + ", " + FormatNumber(moments(2)) +
-                          ": the largest exceeds the sum of the others, which no mass distribution gives", &node);
+  if (const auto fault = InertiaTensorFault(I, FormatNumber)) {
+    t.Fail("inertia", "= " + ShowMatrix(given) + " " + *fault, &node);
   }
   const double f = Factor(Dimension::kInertia, c);
   for (auto& row : given) {

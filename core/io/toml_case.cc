@@ -370,6 +370,7 @@ Case ParseTable(const toml::table& root, const Context& context) {
     const bool any_offset = std::any_of(std::begin(offsets), std::end(offsets),
                                         [](const auto& o) { return o.second != 0.0; });
     c.forebody.general = forebody.Bool("OPOS", any_offset);
+    if (const auto broken = CheckForebodyInertia(c.forebody)) FailAt(forebody, *broken);
     if (const auto broken = CheckSimplifiedForebody(c.forebody, kTomlOptions)) {
       FailAt(forebody, *broken);
     }

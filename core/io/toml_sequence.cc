@@ -433,6 +433,8 @@ class Reader {
       act.at_point_B = ReadEnd(a, "at", &host).p_BcmQ_B;
       act.at_node = host;
       act.offset_I = Vector(a, "offset", false, Dimension::kLength);
+      // A pack: its mass leaves the host at the point it appears at (core/sequence/apply_actions.h).
+      act.carried = a.Bool("carried", false);
       if (act.node.kind == mb::Node::Kind::kPointMass) {
         for (const char* key : {"quaternion", "euler"}) a.Forbid(key, "for a point mass (it has no attitude)");
       }
@@ -446,6 +448,10 @@ class Reader {
       if (riser) {
         act.riser = ReadRiser(t, &act.end_a_node, &act.end_b_node);
         act.name = act.riser.name;
+        if (a.Has("carried_by")) {  // the body the riser was stowed in: its beads' mass leaves it
+          act.carried_by = a.String("carried_by");
+          body_refs_.push_back({a.Key("carried_by"), act.carried_by});
+        }
       } else {
         act.link = ReadLink(t, &act.end_a_node, &act.end_b_node);
         act.name = act.link.name;
@@ -454,6 +460,10 @@ class Reader {
       act.kind = mb::Action::Kind::kRemoveLink;
       act.name = a.String("link");
       link_refs_.push_back({a.Key("link"), act.name});
+      if (a.Has("kept_by")) {  // a riser with beads: the end body that keeps it (default end b)
+        act.kept_by = a.String("kept_by");
+        body_refs_.push_back({a.Key("kept_by"), act.kept_by});
+      }
     } else if (type == "remove_body") {
       act.kind = mb::Action::Kind::kRemoveNode;
       act.name = a.String("body");

@@ -8,6 +8,7 @@ add_library(drogue_models
   automatic_step.cc
   case_models.cc
   gravity.cc
+  inertia_check.cc
   environment.cc
   parachute_inflation.cc
   tether_spring.cc

@@ -169,6 +169,11 @@ bool MultibodySystem::CalcChord(int node, const std::vector<NodeKinematics<T>>& 
     const LinkEnd& end = l.a.node == node ? l.b : l.a;
     far[s] = nodes[static_cast<std::size_t>(end.node)].PointPosition(end.p_BcmQ_B);
   }
+  // The free end bead of a riser released at that end has one link (given twice): its own
+  // position to the link's far end.
+  if (aero.tangent_links[0] == aero.tangent_links[1]) {
+    far[0] = nodes[static_cast<std::size_t>(node)].body.p_IBcm_I;
+  }
   const Vector3<T> d = far[1] - far[0];
   const T d2 = d.squaredNorm();
   if (!(ScalarPart(d2) > 0.0)) return false;

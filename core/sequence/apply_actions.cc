@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/models/error.h"
+#include "core/models/inertia_check.h"
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/riser.h"
 
@@ -60,6 +61,9 @@ PhaseState Without(const PhaseState& in, const std::set<std::string>& drop_nodes
     }
   }
   PhaseState out;
+  for (const auto& [name, shift] : in.p_BrefBcm_B) {
+    if (!drop_nodes.count(name)) out.p_BrefBcm_B.emplace(name, shift);
+  }
   out.model.environment = m.environment;
   out.model.gravity = m.gravity;
   std::vector<int> node_map(m.nodes.size(), -1), link_map(m.links.size(), -1);
@@ -95,6 +99,65 @@ PhaseState Without(const PhaseState& in, const std::set<std::string>& drop_nodes
   return out;
 }
 
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// [m] The point at `p_BcmQ_B` (from the host's present c.g., its axes) plus offset_I, in
+// the host's axes from its present c.g. (a point mass: the offset in I).
+Eigen::Vector3d HostPoint(const Node& host, const NodeInitialState& hs,
+                          const Eigen::Vector3d& p_BcmQ_B, const Eigen::Vector3d& offset_I) {
+  if (host.kind == Node::Kind::kPointMass) return offset_I;
+  return p_BcmQ_B + hs.q_IB.normalized().conjugate() * offset_I;
+}
+
+// Takes mass m_kg (with inertia I_Pcm_H about its own c.g., host axes) at r_H (from the host's
+// c.g., host axes; a point-mass host: inertial) out of host `host`: the rest keeps the rigid
+// motion, so each part moves as before and total mass, momentum and angular momentum are
+// unchanged. Its c.g. moves to d = −m·r/(M − m); its inertia about it is
+// I − I_P − m(|r|²E − r rᵀ) − (M − m)(|d|²E − d dᵀ) (parallel axes); its points (link ends,
+// the forebody tables' O) are given anew from it, and the case's points through p_BrefBcm_B.
+void Detach(const std::string& what, int host, const Eigen::Vector3d& r_H, double m_kg,
+            const Eigen::Matrix3d& I_Pcm_H, PhaseState* phase) {
+  Node& h = phase->model.nodes[static_cast<std::size_t>(host)];
+  NodeInitialState& hs = phase->nodes[static_cast<std::size_t>(host)];
+  if (!(m_kg < h.mass_kg)) {
+    throw InputError(what + " of mass " + Num(m_kg) + " kg is not lighter than its host '" +
+                     h.name + "' (" + Num(h.mass_kg) + " kg there)");
+  }
+  const double m_rest = h.mass_kg - m_kg;
+  const Eigen::Vector3d d = -(m_kg / m_rest) * r_H;
+  h.mass_kg = m_rest;
+  if (h.kind == Node::Kind::kPointMass) {
+    hs.p_IBcm_I += d;  // the same velocity: nothing else changes
+    return;
+  }
+  const auto parallel = [](const Eigen::Vector3d& r) {
+    return Eigen::Matrix3d(r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  };
+  const Eigen::Matrix3d I =
+      h.I_Bcm_B - I_Pcm_H - m_kg * parallel(r_H) - m_rest * parallel(d);
+  if (const auto fault = InertiaTensorFault(I, Num)) {
+    std::ostringstream shown;
+    shown << I.format(Eigen::IOFormat(12, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]"));
+    throw InputError(what + " leaves host '" + h.name + "' with inertia " + shown.str() +
+                     " kg m² about its new c.g., which " + *fault);
+  }
+  h.I_Bcm_B = 0.5 * (I + I.transpose());
+  const Eigen::Quaterniond q = hs.q_IB.normalized();
+  hs.p_IBcm_I += q * d;
+  hs.v_IBcm_I += q * hs.w_IB_B.cross(d);
+  for (Link& l : phase->model.links) {
+    if (l.a.node == host) l.a.p_BcmQ_B -= d;
+    if (l.b.node == host) l.b.p_BcmQ_B -= d;
+  }
+  if (h.aero.kind == NodeAero::Kind::kForebodyTables) h.aero.forebody.p_BcmBo_B -= d;
+  phase->p_BrefBcm_B.try_emplace(h.name, Eigen::Vector3d::Zero()).first->second += d;
+}
+
 void AddNode(const Event& event, std::size_t index, const Action& action, PhaseState* phase) {
   Node node = action.node;
   node.name = AddedName(node.name, action);
@@ -106,22 +169,38 @@ void AddNode(const Event& event, std::size_t index, const Action& action, PhaseS
   if (host < 0) Fail(event, index, action, "unknown host node '" + action.at_node + "'");
   const Node& h = phase->model.nodes[static_cast<std::size_t>(host)];
   const NodeInitialState& hs = phase->nodes[static_cast<std::size_t>(host)];
+  const Eigen::Vector3d r_H =
+      HostPoint(h, hs, FromPresentCg(*phase, h.name, action.at_point_B), action.offset_I);
   NodeInitialState s;
-  Eigen::Vector3d p_IQ_I, v_IQ_I;
-  CalcPointMotion(h, hs, action.at_point_B, &p_IQ_I, &v_IQ_I);  // a point mass: its own point
-  s.p_IBcm_I = p_IQ_I + action.offset_I;
-  s.v_IBcm_I = v_IQ_I;
+  // The host point's motion, ω × r included (a point mass is its own point: r is inertial).
+  CalcPointMotion(h, hs, h.kind == Node::Kind::kRigidBody ? r_H : Eigen::Vector3d::Zero(),
+                  &s.p_IBcm_I, &s.v_IBcm_I);
+  if (h.kind == Node::Kind::kPointMass) s.p_IBcm_I += r_H;
   // The host's angular velocity, the same vector in I, in the new node's axes.
   const bool host_rigid = h.kind == Node::Kind::kRigidBody;
   const Eigen::Quaterniond q_host = host_rigid ? hs.q_IB : Eigen::Quaterniond::Identity();
   const Eigen::Vector3d w_IH_I =
       host_rigid ? Eigen::Vector3d(q_host * hs.w_IB_B) : Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I_Pcm_H = Eigen::Matrix3d::Zero();
   if (node.kind == Node::Kind::kRigidBody) {
     s.q_IB = action.attitude_from_host ? q_host : action.q_IB.normalized();
     s.w_IB_B = s.q_IB.conjugate() * w_IH_I;
+    // The pack's inertia in the host's axes: R_HP I R_HPᵀ with R_HP = R_HI·R_IP.
+    const Eigen::Matrix3d R_HP =
+        (q_host.normalized().conjugate() * s.q_IB.normalized()).toRotationMatrix();
+    I_Pcm_H = R_HP * node.I_Bcm_B * R_HP.transpose();
   }
+  const double m_pack = node.mass_kg;
+  const std::string pack = "pack '" + node.name + "' (body.mass)";
   phase->model.nodes.push_back(std::move(node));
   phase->nodes.push_back(s);
+  if (action.carried) {
+    try {
+      Detach(pack, host, r_H, m_pack, I_Pcm_H, phase);
+    } catch (const InputError& e) {
+      Fail(event, index, action, e.what());
+    }
+  }
 }
 
 LinkEnd ResolveEnd(const Event& event, std::size_t index, const Action& action,
@@ -132,6 +211,7 @@ LinkEnd ResolveEnd(const Event& event, std::size_t index, const Action& action,
   if (end.node < 0) {
     Fail(event, index, action, std::string("unknown node '") + node + "' at end " + which);
   }
+  end.p_BcmQ_B = FromPresentCg(phase, node, given.p_BcmQ_B);
   return end;
 }
 
@@ -186,16 +266,70 @@ void AddRiser(const Event& event, std::size_t index, const Action& action, Phase
   } catch (const InputError& e) {
     Fail(event, index, action, e.what());
   }
+  if (action.carried_by.empty()) return;
+  const int host = FindNode(phase->model, action.carried_by);
+  if (host < 0) Fail(event, index, action, "carried_by = unknown body '" + action.carried_by + "'");
+  // Each bead leaves the host where it sits, moving with that point of the host.
+  for (const std::string& bead_name : phase->risers.back().beads) {
+    const auto bead = static_cast<std::size_t>(FindNode(phase->model, bead_name));
+    const Node& h = phase->model.nodes[static_cast<std::size_t>(host)];
+    const NodeInitialState& hs = phase->nodes[static_cast<std::size_t>(host)];
+    NodeInitialState& b = phase->nodes[bead];
+    const Eigen::Vector3d r_I = b.p_IBcm_I - hs.p_IBcm_I;
+    Eigen::Vector3d r_H = r_I;
+    if (h.kind == Node::Kind::kRigidBody) {
+      r_H = hs.q_IB.normalized().conjugate() * r_I;
+      Eigen::Vector3d p;
+      CalcPointMotion(h, hs, r_H, &p, &b.v_IBcm_I);
+    } else {
+      b.v_IBcm_I = hs.v_IBcm_I;
+    }
+    try {
+      Detach("bead '" + bead_name + "' of the riser (mass_per_length)", host, r_H,
+             phase->model.nodes[bead].mass_kg, Eigen::Matrix3d::Zero(), phase);
+    } catch (const InputError& e) {
+      Fail(event, index, action, e.what());
+    }
+  }
+}
+
+// A riser with beads released: cut at the end away from the side that keeps it (action
+// kept_by, else end b); its beads and other segments stay, as mass of that side.
+void CutRiser(const Event& event, std::size_t index, const Action& action, PhaseState* phase) {
+  RiserParts& r = phase->risers[static_cast<std::size_t>(FindRiser(*phase, action.name))];
+  if (r.end_a_node.empty() || r.end_b_node.empty()) {
+    Fail(event, index, action, "riser '" + action.name + "' is released already");
+  }
+  const std::string keeper = action.kept_by.empty() ? r.end_b_node : action.kept_by;
+  if (keeper != r.end_a_node && keeper != r.end_b_node) {
+    Fail(event, index, action, "kept_by = '" + keeper + "' is not an end of riser '" +
+                                   action.name + "' ('" + r.end_a_node + "', '" + r.end_b_node + "')");
+  }
+  const bool cut_at_a = keeper == r.end_b_node;
+  const std::string cut = cut_at_a ? r.links.front() : r.links.back();
+  const std::string free_bead = cut_at_a ? r.beads.front() : r.beads.back();
+  (cut_at_a ? r.end_a_node : r.end_b_node).clear();
+  *phase = Without(*phase, {}, {cut});
+  // The freed end bead's direction is its one remaining segment (core/multibody
+  // MultibodySystem::CalcChord).
+  NodeAero& aero = phase->model.nodes[static_cast<std::size_t>(FindNode(phase->model, free_bead))].aero;
+  if (aero.kind == NodeAero::Kind::kRiserCrossflow) {
+    const int other = aero.tangent_links[0] < 0 ? aero.tangent_links[1] : aero.tangent_links[0];
+    aero.tangent_links[0] = aero.tangent_links[1] = other;
+  }
 }
 
 void Remove(const Event& event, std::size_t index, const Action& action, PhaseState* phase) {
   std::set<std::string> nodes, links;
   if (action.kind == Action::Kind::kRemoveLink) {
     const int riser = FindRiser(*phase, action.name);
+    if (riser >= 0 && !phase->risers[static_cast<std::size_t>(riser)].beads.empty()) {
+      CutRiser(event, index, action, phase);
+      return;
+    }
     if (riser >= 0) {
       const RiserParts& r = phase->risers[static_cast<std::size_t>(riser)];
       links.insert(r.links.begin(), r.links.end());
-      nodes.insert(r.beads.begin(), r.beads.end());
     } else if (FindLink(phase->model, action.name) >= 0) {
       links.insert(action.name);
     } else {

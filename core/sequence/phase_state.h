@@ -5,6 +5,7 @@
 /// when the model around it changes) and which links and beads make up each riser (so that
 /// a riser can be released, or leave with a node, as a whole).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,15 @@ struct PhaseState {
   Model model;
   std::vector<NodeInitialState> nodes;
   std::vector<RiserParts> risers;
+  /// [m] Of each rigid body a pack left: its present c.g. from the c.g. the case gives it
+  /// (the reference the case's points on it are given from), body axes; absent: zero.
+  std::map<std::string, Eigen::Vector3d> p_BrefBcm_B;
 };
+
+/// [m] The point p_BrefQ_B given by the case on node `node` (from its c.g. as the case
+/// gives it), from its present c.g.
+Eigen::Vector3d FromPresentCg(const PhaseState& phase, const std::string& node,
+                              const Eigen::Vector3d& p_BrefQ_B);
 
 /// Index of the node named `name` in `model`, or −1.
 int FindNode(const Model& model, const std::string& name);

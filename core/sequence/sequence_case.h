@@ -41,11 +41,15 @@ struct Trigger {
 struct Action {
   enum class Kind {
     kAddNode,        ///< `node` appears, placed at the attachment `at` of an existing node
-                     ///< plus `offset_I` [m], moving with that point, attitude `q_IB` (or
-                     ///< the host's when `attitude_from_host`), host's ω
+                     ///< plus `offset_I` [m], moving with that point of the host (ω × r
+                     ///< included), attitude `q_IB` (or the host's when
+                     ///< `attitude_from_host`), host's ω; `carried`: a pack whose mass
+                     ///< (and inertia) leave the host there
     kAddLink,        ///< `link` (ends by node name, resolved when added)
     kAddRiser,       ///< `riser` expanded into beads placed along the chord between its ends
-    kRemoveLink,     ///< the link (or every segment of the riser) named `name` is released
+    kRemoveLink,     ///< the link named `name` is released; a riser with beads is cut at
+                     ///< the end away from `kept_by` (default its end b keeps it), its
+                     ///< beads and other segments staying with that side
     kRemoveNode,     ///< the node `name` and every link to it leave the run
     kSetDragArea,    ///< node `name`'s CdS ramps from its present value to `drag_area_m2`
                      ///< over `fill_s` (disreef; a fill_s = 0 step)
@@ -54,7 +58,9 @@ struct Action {
   std::string name;
   Node node;
   std::string at_node;                 ///< kAddNode: the host
-  Eigen::Vector3d at_point_B{Eigen::Vector3d::Zero()};  ///< [m] host point from its c.g.
+  /// [m] host point from its c.g. as the case gives the host (before any pack left it:
+  /// PhaseState::p_BrefBcm_B); so are the host points of link and riser ends.
+  Eigen::Vector3d at_point_B{Eigen::Vector3d::Zero()};
   Eigen::Vector3d offset_I{Eigen::Vector3d::Zero()};    ///< [m]
   bool attitude_from_host = true;
   Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
@@ -62,6 +68,16 @@ struct Action {
   std::string end_a_node, end_b_node;
   Link link;    ///< kAddLink (link.a.node / link.b.node ignored: the names above)
   Riser riser;  ///< kAddRiser (likewise)
+  /// kAddNode: the node is a pack the host carried at the point it appears at: its mass (a
+  /// point mass's, or a rigid body's with its inertia about its c.g.) leaves the host, whose
+  /// mass, c.g. and inertia change by the parallel-axis theorem; total mass, momentum and
+  /// angular momentum are unchanged. False: the node is new mass (the run's mass grows).
+  bool carried = false;
+  /// kAddRiser: the body that carried the riser stowed (empty: none, the beads are new
+  /// mass): each bead's mass leaves it at the bead's point, moving with that point.
+  std::string carried_by;
+  /// kRemoveLink of a riser with beads: the end node that keeps it (empty: end b's).
+  std::string kept_by;
   double drag_area_m2 = 0.0;  ///< kSetDragArea
   double fill_s = 0.0;        ///< kSetDragArea, ≥ 0
 };

@@ -56,6 +56,7 @@ bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
       const int riser = FindRiser(phase, trigger.link);
       if (riser < 0) return false;
       const RiserParts& r = phase.risers[static_cast<std::size_t>(riser)];
+      if (r.end_a_node.empty() || r.end_b_node.empty()) return false;  // released: one end free
       const int first = FindLink(model, r.links.front());
       const int last = FindLink(model, r.links.back());
       if (first < 0 || last < 0) return false;

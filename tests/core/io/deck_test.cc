@@ -485,6 +485,17 @@ TEST(BrokenDeck, NegativeWeight) {
 TEST(BrokenDeck, NegativeInertia) {
   ExpectError(WithField(kCardZ, 3, "-8539000."), {"item z", "IYB = -8539000 must be positive"});
 }
+// Issue 22 item 9: the 1974 items get the checks of a tensor given directly (one copy,
+// core/models/inertia_check.h). IXB = 2e7 > IYB + IZB = 1.7078e7: no mass distribution.
+TEST(BrokenDeck, InertiaBreaksTheTriangleInequality) {
+  ExpectError(WithField(kCardZ, 2, "20000000."),
+              {"card 181", "item z", "IXB = 20000000", "IYB = 8539000", "the largest exceeds the sum"});
+}
+// IXB·IZB − IXZB² = 171149·8539000 − 9e6² < 0: not positive definite, though every moment is.
+TEST(BrokenDeck, InertiaNotPositiveDefinite) {
+  ExpectError(WithField(kCardZ, 6, "9000000."),
+              {"card 181", "item z", "IXZB = 9000000", "is not positive definite"});
+}
 TEST(BrokenDeck, OptionNotZeroOrOne) {
   ExpectError(WithField(kCardAa, 6, "2."), {"card 182", "item aa", "OPPRIN = 2 must be 0 or 1"});
 }

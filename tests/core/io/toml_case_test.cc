@@ -209,6 +209,14 @@ TEST(BrokenToml, BadNumber) {
 }
 TEST(BrokenToml, NaN) { ExpectError(Sample("WT = 163300.0", "WT = nan"), {"forebody.WT = nan is not a finite number"}); }
 TEST(BrokenToml, NegativeWeight) { ExpectError(Sample("WT = 163300.0", "WT = -5"), {"forebody.WT = -5 must be positive"}); }
+// Issue 22 item 9: the same checks as a tensor given directly ([forebody] inertia = …).
+TEST(BrokenToml, InertiaItemsBreakTheTriangleInequality) {
+  ExpectError(Sample("IXB = 171149.0", "IXB = 20000000.0"),
+              {"forebody.IXB = 20000000", "IZB = 8539000", "the largest exceeds the sum of the others"});
+}
+TEST(BrokenToml, InertiaItemsNotPositiveDefinite) {
+  ExpectError(Sample("IXZB = 0.0", "IXZB = 9000000.0"), {"forebody.IXZB = 9000000", "is not positive definite"});
+}
 TEST(BrokenToml, NegativeCanopyWeight) {
   ExpectError(Sample("WTC = 219.0", "WTC = -219.0"), {"decelerator.WTC = -219 must be positive"});
 }

@@ -51,7 +51,9 @@ TEST(ApplyActions, AddedNodeMovesWithTheHostPoint) {
   const NodeInitialState& h = before.nodes[0];
   const Eigen::Matrix3d R_IB = h.q_IB.toRotationMatrix();
   const Eigen::Vector3d p = h.p_IBcm_I + R_IB * add.at_point_B + add.offset_I;
-  const Eigen::Vector3d v = h.v_IBcm_I + R_IB * h.w_IB_B.cross(add.at_point_B);
+  // The host point's velocity with the offset's lever arm (issue 22 item 2: it lacked
+  // ω × offset, 0.27 m/s here).
+  const Eigen::Vector3d v = h.v_IBcm_I + (R_IB * h.w_IB_B).cross(R_IB * add.at_point_B + add.offset_I);
   EXPECT_LT((after.nodes[2].p_IBcm_I - p).norm(), kPlacementTolerance);
   EXPECT_LT((after.nodes[2].v_IBcm_I - v).norm(), kPlacementTolerance);
   // The nodes already there keep their state exactly.
@@ -137,15 +139,20 @@ TEST(ApplyActions, RiserBeadsOnTheChord) {
   EXPECT_LT((p.nodes[4].p_IBcm_I - (a + 2.0 * (b - a) / 3.0)).norm(), kPlacementTolerance);
 }
 
-TEST(ApplyActions, RemovingARiserRemovesItsBeads) {
+// A released riser stays with the side that keeps it (issue 22 item 2; it used to leave the
+// run with its beads): tests/core/sequence/deployment_test.cc.
+TEST(ApplyActions, ReleasingARiserKeepsItsBeads) {
   Action cut;
   cut.kind = Action::Kind::kRemoveLink;
   cut.name = "riser";
   const PhaseState p = ApplyEvent(WithRiser(), OneAction("release", cut), 0.0);
-  EXPECT_EQ(p.model.nodes.size(), 3u);
-  ASSERT_EQ(p.model.links.size(), 1u);
+  EXPECT_EQ(p.model.nodes.size(), 5u);
+  ASSERT_EQ(p.model.links.size(), 3u);
   EXPECT_EQ(p.model.links[0].name, "pilot_line");
-  EXPECT_TRUE(p.risers.empty());
+  EXPECT_EQ(p.model.links[1].name, "riser/seg2");
+  ASSERT_EQ(p.risers.size(), 1u);
+  EXPECT_EQ(p.risers[0].end_a_node, "");
+  EXPECT_EQ(p.risers[0].end_b_node, "canopy");
 }
 
 TEST(ApplyActions, RemovingANodeRemovesItsLinksAndRisers) {
