@@ -38,6 +38,7 @@ drogue_add_test(quaternion_simulation_test core/quaternion/quaternion_simulation
 drogue_add_test(quaternion_work_limits_test core/quaternion/quaternion_work_limits_test.cc)
 drogue_add_test(decelerator_damping_test core/quaternion/decelerator_damping_test.cc)
 drogue_add_test(sample_run_test acceptance/sample_run_test.cc)
+drogue_add_test(srb_recovery_test acceptance/srb_recovery_test.cc)
 drogue_add_test(shared_model_threads_test acceptance/shared_model_threads_test.cc Threads::Threads)
 drogue_add_test(deck_test core/io/deck_test.cc)
 drogue_add_test(case_relations_test core/io/case_relations_test.cc)

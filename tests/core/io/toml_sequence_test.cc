@@ -366,7 +366,23 @@ const Refusal kRefusals[] = {
     {"[[events.actions]]\ntype = \"remove_body\"\nbody = \"drogue\"", "", "events[5].actions is missing"},
     {"[[events.actions]]\ntype = \"add_body\"", "[[events.actions]]\ntype = \"add_body\"\nhost = 1", "events[1].actions[1].host is not a known key"},
     {"mass = 1000.0", "mass = 1e11", "bodies[1].mass = 100000000000 is beyond"},
+    // Issue 22 item 2: the deployment keys.
+    {"offset = [0.0, 0.0, 1.0]", "offset = [0.0, 0.0, 1.0]\ncarried = \"yes\"", "events[1].actions[1].carried = \"yes\" must be true or false"},
+    {"type = \"add_riser\"", "type = \"add_riser\"\ncarried_by = \"boster\"", "events[3].actions[2].carried_by = \"boster\" is not the name of any body"},
+    {"link = \"bridle\"", "link = \"bridle\"\nkept_by = \"nobody\"", "events[1].actions[3].kept_by = \"nobody\" is not the name of any body"},
 };
+
+TEST(TomlSequence, DeploymentKeysAreRead) {
+  const mb::SequenceCase s =
+      Read(With("type = \"add_riser\"", "type = \"add_riser\"\ncarried_by = \"booster\"",
+                With("offset = [0.0, 0.0, 1.0]", "offset = [0.0, 0.0, 1.0]\ncarried = true",
+                     With("link = \"bridle\"", "link = \"bridle\"\nkept_by = \"booster\""))))
+          .sequence;
+  EXPECT_TRUE(s.events[0].actions[0].carried);
+  EXPECT_EQ(s.events[0].actions[2].kept_by, "booster");
+  EXPECT_EQ(s.events[2].actions[1].carried_by, "booster");
+  EXPECT_FALSE(Read(kCase).sequence.events[0].actions[0].carried);  // default: new mass
+}
 
 TEST(TomlSequence, EveryMalformedItemIsRefusedNamingTheKeyAndValue) {
   for (const Refusal& r : kRefusals) {

@@ -1,0 +1,161 @@
+// Issue 22 item 7 (data part): the SRB example, data/sequences/srb_recovery.toml, checked
+// against the closed forms its steady phases obey. Each expected value is computed here from
+// the run's own state (speeds, altitudes) and the case's data (drag areas, masses), with the
+// case's atmosphere and gravity at that altitude; none is copied from a run.
+//  - Steady loads: a canopy descending steadily carries its drag ½ρ|u|²·CdS (and that of
+//    what it tows) less its weight (along the line, ~vertical) in its lines; the main riser carries the three canopies'
+//    drag less the weight of everything between it and them. Quasi-steady only: the
+//    canopies still decelerate as the air thickens (dv/dt ≈ ½v²/H with H ≈ 30,000 ft: under
+//    0.2 % of g at 80 ft/s, ~2 % at 300 ft/s), hence 2 %.
+//  - Splashdown speed: W = ½ρv²ΣCdS, v = √(2W/(ρΣCdS)), W the weight of everything still in
+//    the run and ΣCdS the three mains' full drag area; the booster's own drag (its tables,
+//    S = 116 ft² falling nose up) is left out: under 1 % of ΣCdS = 24,000 ft².
+//  - Every deployment conserves the run's mass (the packs were part of the booster).
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/io/toml_sequence.h"
+#include "core/models/gravity.h"
+#include "core/models/units.h"
+#include "core/multibody/multibody_system.h"
+#include "core/sequence/phase_state.h"
+#include "core/sequence/sequence_runner.h"
+
+namespace drogue::core {
+namespace {
+
+namespace mb = multibody;
+
+constexpr double kSquareFoot = units::kMetrePerFoot * units::kMetrePerFoot;
+constexpr double kDrogueFullCdS = 1259.6 * kSquareFoot;  ///< [m²] 0.55·SPR2 (the case)
+constexpr double kMainFullCdS = 8000.0 * kSquareFoot;    ///< [m²] each (the case)
+constexpr double kPilotCdS = 57.0 * kSquareFoot;         ///< [m²] (the case)
+constexpr double kSteadyTolerance = 0.02;                ///< [-] the issue's 2 %
+
+/// What the test keeps of one row: every node's state and mass, every link's tension.
+struct Snapshot {
+  double t = 0.0;
+  std::map<std::string, mb::NodeInitialState> nodes;
+  std::map<std::string, double> mass_kg;
+  std::map<std::string, double> tension_N;
+  const mb::MultibodySystem* system = nullptr;
+};
+
+Snapshot Take(const mb::SequenceRow& row) {
+  Snapshot s;
+  s.t = row.t_s;
+  s.system = row.system;
+  const mb::Model& m = row.system->model();
+  const std::vector<mb::NodeInitialState> states = row.system->UnpackState(*row.x);
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    s.nodes[m.nodes[i].name] = states[i];
+    s.mass_kg[m.nodes[i].name] = m.nodes[i].mass_kg;
+  }
+  for (std::size_t i = 0; i < m.links.size(); ++i) s.tension_N[m.links[i].name] = row.links[i].tension_N;
+  return s;
+}
+
+double TotalMass(const Snapshot& s) {
+  double m = 0.0;
+  for (const auto& [name, mass] : s.mass_kg) m += mass;
+  return m;
+}
+
+struct SrbRun {
+  mb::SequenceCase c;
+  mb::SequenceResult result;
+  std::map<std::string, Snapshot> before, after;  ///< by event: its two rows
+  Snapshot last_grid, end;
+};
+
+const SrbRun& SrbCase() {
+  static const SrbRun run = [] {
+    SrbRun r;
+    r.c = io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml").sequence;
+    r.result = mb::RunSequence(r.c, {}, [&](const mb::SequenceRow& row) {
+      switch (row.kind) {
+        case mb::SequenceRow::Kind::kBeforeEvent: r.before[row.event] = Take(row); break;
+        case mb::SequenceRow::Kind::kEvent: r.after[row.event] = Take(row); break;
+        case mb::SequenceRow::Kind::kGrid: r.last_grid = Take(row); break;
+        case mb::SequenceRow::Kind::kEnd: r.end = Take(row); break;
+      }
+    });
+    return r;
+  }();
+  return run;
+}
+
+double Density(const Snapshot& s, const std::string& node) {
+  return s.system->model().environment.Atmosphere(s.nodes.at(node).p_IBcm_I.z()).density;
+}
+double Gravity(const Snapshot& s, const std::string& node) {
+  return CalcGravity(s.system->model().gravity, s.nodes.at(node).p_IBcm_I.z());
+}
+// [N] ½ρ|u|²·CdS of `node` (still air: u = v).
+double Drag(const Snapshot& s, const std::string& node, double cds_m2) {
+  return 0.5 * Density(s, node) * s.nodes.at(node).v_IBcm_I.squaredNorm() * cds_m2;
+}
+
+TEST(SrbRecovery, RunsToSplashdownWithEveryEvent) {
+  const SrbRun& r = SrbCase();
+  ASSERT_EQ(r.result.end, mb::SequenceEnd::kFloor) << r.result.error;
+  EXPECT_EQ(r.result.events.size(), r.c.events.size());
+}
+
+TEST(SrbRecovery, EveryDeploymentConservesTheRunsMass) {
+  const SrbRun& r = SrbCase();
+  for (const char* e : {"drogue_deploy", "main_deploy"}) {
+    ASSERT_TRUE(r.before.count(e) && r.after.count(e)) << e;
+    EXPECT_NEAR(TotalMass(r.after.at(e)), TotalMass(r.before.at(e)), 1e-12 * TotalMass(r.before.at(e))) << e;
+  }
+  // Once every pack is out, the booster is the 1974 sample's: WT/G0 = 163,300 lbf / 32.17.
+  const double sample_kg = 163300.0 / 32.17 * units::kKilogramPerSlug;
+  EXPECT_NEAR(r.end.mass_kg.at("booster"), sample_kg, 1e-9 * sample_kg);
+}
+
+TEST(SrbRecovery, DrogueRiserCarriesTheDroguesDragBeforeTheMains) {
+  // Just before the mains (the drogue fully open for ~9 s): the riser's segment at the
+  // drogue carries its drag and that of the pilot it tows on the bag bridle (57 ft²: 4.6 %),
+  // less their weight (28.6 slug: 0.5 %).
+  const Snapshot& s = SrbCase().before.at("main_deploy");
+  double weight = 0.0;
+  for (const char* n : {"drogue", "pilot"}) weight += s.mass_kg.at(n) * Gravity(s, n);
+  const double expected =
+      Drag(s, "drogue", kDrogueFullCdS) + Drag(s, "pilot", kPilotCdS) - weight;
+  EXPECT_NEAR(s.tension_N.at("drogue_riser/seg7"), expected, kSteadyTolerance * expected);
+}
+
+TEST(SrbRecovery, MainLoadsAreTheCanopiesDragAtSplashdown) {
+  const Snapshot& s = SrbCase().end;
+  double drag_sum = 0.0;
+  for (const char* main : {"main1", "main2", "main3"}) {
+    const double drag = Drag(s, main, kMainFullCdS);
+    drag_sum += drag;
+    const double expected = drag - s.mass_kg.at(main) * Gravity(s, main);
+    EXPECT_NEAR(s.tension_N.at(std::string(main) + "_lines"), expected, kSteadyTolerance * expected) << main;
+  }
+  // The riser's segment at the booster: the drag less the canopies', the confluence's and the
+  // riser's beads' weight.
+  double hanging = 0.0;
+  for (const auto& [name, mass] : s.mass_kg) {
+    if (name != "booster") hanging += mass * Gravity(s, name);
+  }
+  const double expected = drag_sum - hanging;
+  EXPECT_NEAR(s.tension_N.at("main_riser/seg1"), expected, kSteadyTolerance * expected);
+}
+
+TEST(SrbRecovery, SplashdownSpeedIsTheTerminalSpeedUnderTheMains) {
+  const Snapshot& s = SrbCase().end;
+  double weight = 0.0;
+  for (const auto& [name, mass] : s.mass_kg) weight += mass * Gravity(s, name);
+  const double rho = Density(s, "booster");
+  const double terminal = std::sqrt(2.0 * weight / (rho * 3.0 * kMainFullCdS));
+  EXPECT_NEAR(s.nodes.at("booster").v_IBcm_I.norm(), terminal, kSteadyTolerance * terminal);
+}
+
+}  // namespace
+}  // namespace drogue::core
