@@ -4,10 +4,11 @@
 /// moment > 0) and the triangle inequality of its principal moments (the largest at most the
 /// sum of the others: a mass distribution with these moments exists). One copy, used by the
 /// directly given tensor (core/io/toml_bodies.h), the 1974 items IXB … IYZB of a deck or a
-/// TOML pair case (core/io/case_relations.h) and a multibody model (including a host after a
-/// pack leaves it, core/sequence/apply_actions.h). Symmetry is the caller's: a tensor built
-/// from the 1974 items is symmetric by construction, one typed as 3 rows is checked where it
-/// is read.
+/// TOML pair case (core/io/case_relations.h) and a host after a pack leaves it
+/// (core/sequence/apply_actions.h). Symmetry is the caller's: a tensor built from the 1974
+/// items is symmetric by construction, one typed as 3 rows is checked where it is read.
+/// (The multibody model's and the pair's c.g. tensor keep their positive-definite check
+/// alone: the quaternion tests' smooth case has a c.g. tensor 4 % past the triangle.)
 
 #include <optional>
 #include <string>

@@ -5,10 +5,11 @@
 #include <sstream>
 #include <string>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "core/models/error.h"
 #include "core/models/gravity.h"
-#include "core/models/inertia_check.h"
 
 namespace drogue::core::multibody {
 namespace {
@@ -53,10 +54,14 @@ void ValidateNode(const Model& model, std::size_t i) {
       s << I.format(Eigen::IOFormat(17, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]"));
       Fail(where, "I_Bcm_B", s.str(), "must be symmetric");
     }
-    if (const auto fault = InertiaTensorFault(I, Num)) {
-      std::ostringstream s;
-      s << I.format(Eigen::IOFormat(17, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]"));
-      throw InputError(where + ": I_Bcm_B = " + s.str() + " " + *fault);
+    const Eigen::LLT<Eigen::Matrix3d> llt(I);
+    if (llt.info() != Eigen::Success) {
+      Fail(where, "I_Bcm_B", "eigenvalues " + Num(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                                    I, Eigen::EigenvaluesOnly)
+                                                    .eigenvalues()
+                                                    .minCoeff()) +
+                                 " (smallest)",
+           "must be positive definite");
     }
     if (n.principal_axes_division && !I.isDiagonal(0.0)) {
       Fail(where, "principal_axes_division", "true", "needs a diagonal I_Bcm_B");

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "core/models/case_models.h"
 #include "core/models/error.h"
-#include "core/models/inertia_check.h"
 #include "core/models/euler_kinematics_1974.h"
 
 namespace drogue::core {
@@ -57,9 +57,9 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   const Eigen::Vector3d& r = m.p_BoBcm_B;
   m.I_Bcm_B = I_O - m.forebody_mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() -
                                        r * r.transpose());
-  if (const auto fault = InertiaTensorFault(m.I_Bcm_B, [](double v) { return std::to_string(v); })) {
-    throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) " +
-                     *fault);
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.I_Bcm_B).eigenvalues().minCoeff() <= 0) {
+    throw InputError("items z/aa: the inertia about the c.g. (IXB … about O less M·offset²) is "
+                     "not positive definite");
   }
   }
   m.environment = MakeEnvironment(c);

@@ -327,6 +327,10 @@ void Remove(const Event& event, std::size_t index, const Action& action, PhaseSt
       CutRiser(event, index, action, phase);
       return;
     }
+    if (!action.kept_by.empty()) {
+      Fail(event, index, action, "kept_by = '" + action.kept_by + "' but '" + action.name +
+                                     "' is not a riser with beads (a massless link leaves nothing)");
+    }
     if (riser >= 0) {
       const RiserParts& r = phase->risers[static_cast<std::size_t>(riser)];
       links.insert(r.links.begin(), r.links.end());

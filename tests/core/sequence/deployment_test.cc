@@ -217,6 +217,10 @@ TEST(Deployment, AReleasedRiserKeepsItsBeadsWithTheSideThatKeepsIt) {
   release.actions[0].kept_by = "pilot";
   seqtest::ExpectInputError([&] { ApplyEvent(p, release, 0.0); },
                             {"event 'release'", "kept_by = 'pilot' is not an end of riser 'riser'"});
+  release.actions[0].name = "bridle";  // a massless link: nothing to keep
+  release.actions[0].kept_by = "booster";
+  seqtest::ExpectInputError([&] { ApplyEvent(p, release, 0.0); },
+                            {"kept_by = 'booster' but 'bridle' is not a riser with beads"});
 }
 
 TEST(Deployment, ErrorsNameThePackItsMassAndTheHost) {
