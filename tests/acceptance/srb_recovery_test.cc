@@ -16,6 +16,7 @@
 #include <map>
 #include <string>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "core/io/toml_sequence.h"
@@ -115,6 +116,23 @@ TEST(SrbRecovery, EveryDeploymentConservesTheRunsMass) {
   // Once every pack is out, the booster is the 1974 sample's: WT/G0 = 163,300 lbf / 32.17.
   const double sample_kg = 163300.0 / 32.17 * units::kKilogramPerSlug;
   EXPECT_NEAR(r.end.mass_kg.at("booster"), sample_kg, 1e-9 * sample_kg);
+}
+
+TEST(SrbRecovery, ThePilotPullsTheDroguePackOutOfTheBooster) {
+  // At the bridle's line stretch the pack leaves the booster at the bridle's end, moving with
+  // that point, and the bridle's end passes to it: the same tension on either side of the
+  // event (not a pack teleported to the pilot, 454 ft/s slower).
+  const SrbRun& r = SrbCase();
+  const Snapshot& before = r.before.at("drogue_deploy");
+  const Snapshot& after = r.after.at("drogue_deploy");
+  const double t = before.tension_N.at("pilot_bridle");
+  EXPECT_GT(t, 0.0);
+  EXPECT_NEAR(after.tension_N.at("drogue_bag_bridle"), t, 1e-9 * t);
+  const Eigen::Vector3d v_pack = after.nodes.at("drogue").v_IBcm_I;
+  const Eigen::Vector3d v_pilot = after.nodes.at("pilot").v_IBcm_I;
+  const Eigen::Vector3d v_booster = before.nodes.at("booster").v_IBcm_I;
+  EXPECT_LT((v_pack - v_booster).norm(), 0.01 * v_booster.norm());  // ω × r: a few ft/s
+  EXPECT_GT((v_pack - v_pilot).norm(), 0.2 * v_booster.norm());
 }
 
 TEST(SrbRecovery, DrogueRiserCarriesTheDroguesDragBeforeTheMains) {
