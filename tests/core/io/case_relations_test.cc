@@ -36,6 +36,25 @@ TEST(CaseRelations, EndTimeMustFollowTheStart) {
   EXPECT_FALSE(FirstBrokenRelation(c, kSpelling));
 }
 
+// Issue 22 item 9: the 1974 inertia items, as a sweep's sample or Case.override changes them,
+// get the checks of a tensor given directly (core/models/inertia_check.h).
+TEST(CaseRelations, InertiaItemsMustBeAPhysicalTensor) {
+  Case c = Sample();
+  c.forebody.izb = 8700000.0;  // 8.7e6 ≤ 171149 + 8539000 = 8.71e6: a mass distribution exists
+  EXPECT_FALSE(FirstBrokenRelation(c, kSpelling));
+  c.forebody.izb = 8800000.0;
+  c.forebody.ixb = 300000.0;
+  c.forebody.iyb = 8400000.0;  // 8.8e6 > 8.7e6
+  const std::string said = Said(FirstBrokenRelation(c, kSpelling));
+  EXPECT_EQ(said.rfind("IZB = 8800000: the forebody's inertia (IXB = 300000, IYB = 8400000, IZB = 8800000", 0), 0u)
+      << said;
+  EXPECT_NE(said.find("the largest exceeds the sum of the others"), std::string::npos) << said;
+  c = Sample();
+  c.forebody.ixyb = 2000000.0;  // 171149·8539000 < 2e6²
+  EXPECT_NE(Said(FirstBrokenRelation(c, kSpelling)).find("IXYB = 2000000: the forebody's inertia"), std::string::npos);
+  EXPECT_NE(Said(FirstBrokenRelation(c, kSpelling)).find("is not positive definite"), std::string::npos);
+}
+
 TEST(CaseRelations, SimplifiedForebodyNeedsZeroOffsets) {
   Case c = Sample();
   c.forebody.general = false;
