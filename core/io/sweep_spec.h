@@ -49,7 +49,10 @@
 /// A base that is a sequence case (core/io/toml_sequence.h) takes keys of the form
 /// "<table>.<NAME>.<field>" instead, NAME a body, link, riser or event of the case, values in
 /// the case's units (core/sweep/sequence_overlay.h gives each field's meaning):
-/// "bodies.NAME.mass", "bodies.NAME.drag_area", "links.NAME.stiffness", "links.NAME.damping",
+/// "bodies.NAME.mass", "bodies.NAME.drag_area", a canopy's "bodies.NAME.diameter",
+/// "initial_drag_area", "fill_constant", "opening_exponent", "overinflation",
+/// "overinflation_time" and its reefed stages' "bodies.NAME.reefingK.drag_area" (and
+/// .fill_constant … .cutter_time), "links.NAME.stiffness", "links.NAME.damping",
 /// "links.NAME.rest_length", "risers.NAME.mass_per_length" (and the riser's stiffness,
 /// damping, rest_length), "events.NAME.value" (the trigger's time, altitude or dynamic
 /// pressure), "events.NAME.delay", "events.NAME.drag_area", "events.NAME.fill_time".

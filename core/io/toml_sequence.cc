@@ -241,9 +241,20 @@ class Reader {
       n->aero.kind = mb::NodeAero::Kind::kDragArea;
       n->aero.drag_area = {start, start, 0.0, 0.0};
       full_drag_area_[n->name] = *full;
+      Table canopy = b.Sub("canopy");
+      if (canopy.present()) {
+        if (const toml::node* reefed = b.Get("reefed_drag_area")) {
+          b.Fail("reefed_drag_area", "and " + b.Key("canopy") + " are both given; a canopy's reefed stages are its canopy.reefing",
+                 reefed);
+        }
+        const double initial = ReadCanopy(canopy, *full, &n->aero.canopy);
+        n->aero.drag_area = {initial, initial, 0.0, 0.0};
+        canopies_.insert(n->name);
+      }
       return;
     }
     b.Forbid("reefed_drag_area", "without drag_area");
+    b.Forbid("canopy", "without drag_area (the full-open CdS)");
     Table aero = b.Sub("forebody_aero");
     if (!aero.present()) return;
     if (!rigid) b.Fail("forebody_aero", "is given for a point mass (the tables need an attitude)", b.Get("forebody_aero"));
@@ -257,6 +268,61 @@ class Reader {
                                                      scratch.forebody.ref_length);
     n->aero.forebody.tables = std::make_shared<const ForebodyAeroTables>(MakeForebodyAeroTables(*scratch.forebody_aero));
     n->aero.forebody.p_BcmBo_B = p_BcmBo_B;
+  }
+
+  /// One stage's opening keys (fill_constant, opening_exponent, overinflation,
+  /// overinflation_time) into `stage`.
+  void ReadOpening(Table& t, mb::CanopyStage* stage) {
+    stage->fill_constant = Quantity(t, "fill_constant", Dimension::kNone, 0.0, false);
+    stage->exponent = OptionalQuantity(t, "opening_exponent", Dimension::kNone, 0.0, true).value_or(1.0);
+    const toml::node* k = t.Get("overinflation");
+    stage->overinflation = k ? CheckedQuantity(t, "overinflation", *k, Dimension::kNone, 1.0, false) : 1.0;
+    const toml::node* fraction = t.Get("overinflation_time");
+    if (stage->overinflation > 1.0) {
+      if (fraction == nullptr) {
+        t.Fail("overinflation", "= " + Show(*k) + " needs " + t.Key("overinflation_time") +
+                                    " (the peak's time, a fraction of the fill time in (0, 1))", k);
+      }
+      const double f = t.ToNumber("overinflation_time", *fraction);
+      if (!(f > 0.0 && f < 1.0)) {
+        t.Fail("overinflation_time", "= " + Show(*fraction) + " must lie between 0 and 1 (a fraction of the fill time: "
+                                     "the peak, then back to the stage's drag_area at the fill time)", fraction);
+      }
+      stage->overinflation_fraction = f;
+    } else if (fraction != nullptr) {
+      t.Fail("overinflation_time", "is not used without overinflation > 1", fraction);
+    }
+  }
+
+  /// [bodies.canopy] of a body whose drag_area is `full_m2`: its stages into `canopy`;
+  /// returns the CdS before line stretch (initial_drag_area).
+  double ReadCanopy(Table& c, double full_m2, mb::CanopyInflation* canopy) {
+    canopy->diameter_m = Quantity(c, "diameter", Dimension::kLength, 0.0, true);
+    const double initial = OptionalQuantity(c, "initial_drag_area", Dimension::kArea, 0.0, false).value_or(0.0);
+    const double area = Factor(Dimension::kArea);
+    if (initial > full_m2) {
+      c.Fail("initial_drag_area", "= " + Number(initial / area) + " exceeds drag_area = " + Number(full_m2 / area),
+             c.Get("initial_drag_area"));
+    }
+    for (Table& r : ArrayOfTables(c, "reefing")) {
+      mb::CanopyStage stage;
+      stage.drag_area_m2 = Quantity(r, "drag_area", Dimension::kArea, 0.0, false);
+      if (stage.drag_area_m2 > full_m2) {
+        r.Fail("drag_area", "= " + Number(stage.drag_area_m2 / area) + " exceeds the canopy's drag_area = " +
+                                Number(full_m2 / area) + " (a reefed stage opens less than the full canopy)",
+               r.Get("drag_area"));
+      }
+      stage.cutter_time_s = Quantity(r, "cutter_time", Dimension::kTime, 0.0, false);
+      ReadOpening(r, &stage);
+      r.Finish();
+      canopy->stages.push_back(stage);
+    }
+    mb::CanopyStage full;  // the full-open stage: the canopy table's own opening keys
+    full.drag_area_m2 = full_m2;
+    ReadOpening(c, &full);
+    canopy->stages.push_back(full);
+    c.Finish();
+    return initial;
   }
 
   /// An end { body = NAME, point = [x, y, z] } (point from the body's c.g., its axes).
@@ -423,7 +489,8 @@ class Reader {
   mb::Action ReadAction(Table& a) {
     mb::Action act;
     const std::string type =
-        Choice(a, "type", {"add_body", "add_link", "add_riser", "release_link", "remove_body", "set_drag_area"});
+        Choice(a, "type", {"add_body", "add_link", "add_riser", "release_link", "remove_body", "set_drag_area",
+                           "start_inflation"});
     if (type == "add_body") {
       act.kind = mb::Action::Kind::kAddNode;
       Table body = RequireSub(a, "body", "the body an event adds, as a [[bodies]] entry without initial");
@@ -458,6 +525,10 @@ class Reader {
       act.kind = mb::Action::Kind::kRemoveNode;
       act.name = a.String("body");
       body_refs_.push_back({a.Key("body"), act.name});
+    } else if (type == "start_inflation") {
+      act.kind = mb::Action::Kind::kStartInflation;
+      act.name = a.String("body");
+      inflation_refs_.push_back({a.Key("body"), act.name});
     } else {
       act.kind = mb::Action::Kind::kSetDragArea;
       act.name = a.String("body");
@@ -488,6 +559,11 @@ class Reader {
         context_.Fail(end.path + ".point", "must be [0, 0, 0] (or absent): " + end.body + " is a point mass");
       }
     }
+    for (const auto& [key, name] : inflation_refs_) {
+      if (canopies_.count(name) == 0) {
+        context_.Fail(key, "= " + QuotedExcerpt(name) + " is not the name of a body with a [canopy] table");
+      }
+    }
     // drag_refs_ hold pointers into actions since moved into s.events: resolve by position.
     std::size_t k = 0;
     for (mb::Event& e : s.events) {
@@ -497,6 +573,10 @@ class Reader {
         const auto full = full_drag_area_.find(a.name);
         if (full == full_drag_area_.end()) {
           context_.Fail(ref.key, "= " + QuotedExcerpt(a.name) + " is not the name of a body with a drag_area");
+        }
+        if (canopies_.count(a.name)) {
+          context_.Fail(ref.key, "= " + QuotedExcerpt(a.name) + " is a canopy with a [canopy] table: its reefing "
+                                 "cutters open it (start_inflation at line stretch), not set_drag_area");
         }
         if (ref.to_full) a.drag_area_m2 = full->second;
       }
@@ -541,7 +621,8 @@ class Reader {
   std::map<std::string, mb::Node::Kind> kind_;     ///< every body, initial or added
   std::map<std::string, double> full_drag_area_;   ///< [m²] drag_area of each body with one
   std::set<std::string> link_names_, event_names_;
-  std::vector<std::pair<std::string, std::string>> body_refs_, link_refs_;  ///< (key, name)
+  std::set<std::string> canopies_;  ///< bodies with a [canopy] table
+  std::vector<std::pair<std::string, std::string>> body_refs_, link_refs_, inflation_refs_;  ///< (key, name)
   std::vector<End> ends_;
   std::vector<DragRef> drag_refs_;
 };

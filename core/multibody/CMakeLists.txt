@@ -1,6 +1,7 @@
 # drogue_multibody: a tree of rigid bodies and point masses joined by tension-only links
 # (issue 14): the model types, its validation, riser expansion and the equations of motion.
 add_library(drogue_multibody
+  canopy_inflation.cc
   model_validation.cc
   multibody_system.cc
   riser.cc

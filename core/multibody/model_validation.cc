@@ -1,6 +1,7 @@
 #include "core/multibody/model_validation.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -30,12 +31,52 @@ std::string NodeWhere(const Model& model, std::size_t i) {
   return "node " + std::to_string(i) + " \"" + model.nodes[i].name + "\"";
 }
 
-void ValidateDragArea(const DragAreaRamp& r, const std::string& where) {
+void ValidateDragArea(const DragAreaOpening& r, const std::string& where) {
   if (!(r.from_m2 >= 0.0)) Fail(where, "aero.drag_area.from_m2", Num(r.from_m2), "must be >= 0");
   if (!(r.to_m2 >= 0.0)) Fail(where, "aero.drag_area.to_m2", Num(r.to_m2), "must be >= 0");
   if (!(r.fill_s >= 0.0)) Fail(where, "aero.drag_area.fill_s", Num(r.fill_s), "must be >= 0");
   if (!std::isfinite(r.start_s)) {
     Fail(where, "aero.drag_area.start_s", Num(r.start_s), "must be finite");
+  }
+  if (!(r.exponent > 0.0) || !std::isfinite(r.exponent)) {
+    Fail(where, "aero.drag_area.exponent", Num(r.exponent), "must be > 0 and finite");
+  }
+  if (!(r.overinflation >= 1.0) || !std::isfinite(r.overinflation)) {
+    Fail(where, "aero.drag_area.overinflation", Num(r.overinflation), "must be >= 1 and finite");
+  }
+  if (r.overinflation > 1.0 && !(r.overinflation_fraction > 0.0 && r.overinflation_fraction < 1.0)) {
+    Fail(where, "aero.drag_area.overinflation_fraction", Num(r.overinflation_fraction),
+         "must be in (0, 1) with overinflation > 1: the peak lies within the fill time");
+  }
+}
+
+// The schedule's stages: each value as DragAreaOpening needs it, cutter times from line
+// stretch (finite, ≥ 0; the last stage's +inf), a diameter wherever a fill constant is used.
+void ValidateCanopy(const CanopyInflation& c, const std::string& where) {
+  if (!c.scheduled()) return;
+  for (std::size_t k = 0; k < c.stages.size(); ++k) {
+    const CanopyStage& s = c.stages[k];
+    const std::string field = "aero.canopy.stages[" + std::to_string(k) + "].";
+    DragAreaOpening o;
+    o.to_m2 = s.drag_area_m2;
+    o.exponent = s.exponent;
+    o.overinflation = s.overinflation;
+    o.overinflation_fraction = s.overinflation_fraction;
+    ValidateDragArea(o, where + " (" + field + ")");
+    if (!(s.fill_constant >= 0.0) || !std::isfinite(s.fill_constant)) {
+      Fail(where, field + "fill_constant", Num(s.fill_constant), "must be >= 0 and finite");
+    }
+    if (s.fill_constant > 0.0 && (!(c.diameter_m > 0.0) || !std::isfinite(c.diameter_m))) {
+      Fail(where, "aero.canopy.diameter_m", Num(c.diameter_m),
+           "must be > 0 and finite: a fill time n·D0/v needs the nominal diameter");
+    }
+    const bool last = k + 1 == c.stages.size();
+    if (last ? s.cutter_time_s != std::numeric_limits<double>::infinity()
+             : !(s.cutter_time_s >= 0.0 && std::isfinite(s.cutter_time_s))) {
+      Fail(where, field + "cutter_time_s", Num(s.cutter_time_s),
+           last ? "must be +inf: the last stage is the full-open one, no cutter ends it"
+                : "must be >= 0 and finite (from line stretch)");
+    }
   }
 }
 
@@ -73,6 +114,7 @@ void ValidateNode(const Model& model, std::size_t i) {
       break;
     case NodeAero::Kind::kDragArea:
       ValidateDragArea(a.drag_area, where);
+      ValidateCanopy(a.canopy, where);
       break;
     case NodeAero::Kind::kRiserCrossflow:
       if (!(a.crossflow_area_m2 >= 0.0)) {

@@ -20,24 +20,9 @@
 #include "core/models/aero_loads.h"
 #include "core/models/environment.h"
 #include "core/models/gravity.h"
+#include "core/multibody/canopy_inflation.h"
 
 namespace drogue::core::multibody {
-
-/// A drag area that moves linearly from `from_m2` to `to_m2` over `fill_s` seconds from
-/// `start_s` (a reefing stage's opening; fill_s = 0: a step at start_s, which the integrator
-/// must end a step on). Constant when from_m2 == to_m2.
-struct DragAreaRamp {
-  double from_m2 = 0.0;  ///< [m²] CdS before start_s
-  double to_m2 = 0.0;    ///< [m²] CdS from start_s + fill_s on
-  double start_s = 0.0;  ///< [s]
-  double fill_s = 0.0;   ///< [s] ≥ 0
-  /// CdS [m²] at time t [s].
-  double At(double t) const {
-    if (t <= start_s) return from_m2;
-    if (fill_s <= 0.0 || t >= start_s + fill_s) return to_m2;
-    return from_m2 + (to_m2 - from_m2) * (t - start_s) / fill_s;
-  }
-};
 
 /// The 1974 forebody aerodynamics (coefficient tables over Mach and α), as a booster node's
 /// model: the case's tables, shared read-only by every phase and thread.
@@ -52,7 +37,8 @@ struct NodeAero {
   enum class Kind {
     kNone,
     /// Drag ½ρ|u|² CdS along −u (u: air-relative velocity of the c.g.), at the c.g.: a canopy
-    /// or a pilot chute given by its drag area.
+    /// or a pilot chute given by its drag area, CdS(t) = drag_area.At(t) (a canopy's
+    /// inflation schedule, `canopy`, sets drag_area stage by stage).
     kDragArea,
     /// Cross-flow drag of a riser element: ½ρ Cd d ℓ |u_n| u_n opposing the velocity
     /// component u_n normal to the local riser direction (the chord between the two
@@ -62,7 +48,8 @@ struct NodeAero {
     kForebodyTables,
   };
   Kind kind = Kind::kNone;
-  DragAreaRamp drag_area;              ///< kDragArea
+  DragAreaOpening drag_area;           ///< kDragArea: the opening in progress (or a constant)
+  CanopyInflation canopy;              ///< kDragArea: the inflation schedule (none: no stages)
   double crossflow_area_m2 = 0.0;      ///< kRiserCrossflow: Cd·d·ℓ [m²]
   int tangent_links[2] = {-1, -1};     ///< kRiserCrossflow: the links on either side
   ForebodyTablesAero forebody;         ///< kForebodyTables

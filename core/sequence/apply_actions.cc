@@ -19,6 +19,7 @@ std::string ActionKindName(Action::Kind kind) {
     case Action::Kind::kRemoveLink: return "remove_link";
     case Action::Kind::kRemoveNode: return "remove_node";
     case Action::Kind::kSetDragArea: return "set_drag_area";
+    case Action::Kind::kStartInflation: return "start_inflation";
   }
   return "?";
 }
@@ -229,6 +230,10 @@ void SetDragArea(const Event& event, std::size_t index, const Action& action, do
     Fail(event, index, action, "node '" + action.name + "' has no drag area (its aerodynamics "
                                "are not given by a drag area)");
   }
+  if (aero.canopy.scheduled()) {
+    Fail(event, index, action, "node '" + action.name + "' is a canopy with inflation stages "
+                               "(its cutter timers open it; a set_drag_area would fight them)");
+  }
   if (!(std::isfinite(action.drag_area_m2) && action.drag_area_m2 >= 0.0)) {
     std::ostringstream s;
     s << "drag area " << action.drag_area_m2 << " m² (must be finite and ≥ 0)";
@@ -239,12 +244,31 @@ void SetDragArea(const Event& event, std::size_t index, const Action& action, do
     s << "fill time " << action.fill_s << " s (must be finite and ≥ 0)";
     Fail(event, index, action, s.str());
   }
-  DragAreaRamp ramp;
+  DragAreaOpening ramp;  // linear: exponent 1, no overinflation
   ramp.from_m2 = aero.drag_area.At(t_s);
   ramp.to_m2 = action.drag_area_m2;
   ramp.start_s = t_s;
   ramp.fill_s = action.fill_s;
   aero.drag_area = ramp;
+}
+
+// Line stretch: the runner begins the first stage where the phase starts (it needs the
+// canopy's speed there: core/sequence/drag_area_steps.h).
+void StartInflation(const Event& event, std::size_t index, const Action& action, double t_s,
+                    PhaseState* phase) {
+  const int node = FindNode(phase->model, action.name);
+  if (node < 0) Fail(event, index, action, "unknown node '" + action.name + "'");
+  NodeAero& aero = phase->model.nodes[static_cast<std::size_t>(node)].aero;
+  if (aero.kind != NodeAero::Kind::kDragArea || !aero.canopy.scheduled()) {
+    Fail(event, index, action, "node '" + action.name + "' is not a canopy with inflation stages");
+  }
+  if (!std::isnan(aero.canopy.line_stretch_s)) {
+    std::ostringstream s;
+    s << "canopy '" << action.name << "' reached line stretch already, at T = "
+      << aero.canopy.line_stretch_s << " s";
+    Fail(event, index, action, s.str());
+  }
+  aero.canopy.line_stretch_s = t_s;
 }
 
 }  // namespace
@@ -273,6 +297,7 @@ PhaseState ApplyEvent(const PhaseState& phase, const Event& event, double t_s) {
       case Action::Kind::kRemoveLink:
       case Action::Kind::kRemoveNode: Remove(event, i, a, &next); break;
       case Action::Kind::kSetDragArea: SetDragArea(event, i, a, t_s, &next); break;
+      case Action::Kind::kStartInflation: StartInflation(event, i, a, t_s, &next); break;
     }
   }
   return next;

@@ -26,9 +26,11 @@ namespace drogue::core::multibody {
 ///     ends, moving with the velocity interpolated linearly between the ends' points;
 ///   kRemoveLink: the link, or every segment and bead of the riser, named `name`;
 ///   kRemoveNode: the node, every link to it, and every riser to it with its beads;
-///   kSetDragArea: the node's DragAreaRamp from its CdS at t_s to drag_area_m2 over fill_s
+///   kSetDragArea: the node's DragAreaOpening from its CdS at t_s to drag_area_m2 over fill_s
 ///     (fill_s = 0: a step at t_s, which the runner settles so that its phase sees the new
-///     value from t_s on; core/sequence/drag_area_steps.h).
+///     value from t_s on; core/sequence/drag_area_steps.h); refused for a scheduled canopy;
+///   kStartInflation: the canopy's line stretch at t_s (the runner begins its first stage
+///     where the next phase starts, knowing its speed).
 /// Throws InputError naming the event, the action (number and kind) and the unknown or
 /// duplicate name, the value that does not fit, or the body whose removal leaves none.
 PhaseState ApplyEvent(const PhaseState& phase, const Event& event, double t_s);

@@ -49,6 +49,8 @@ struct Action {
     kRemoveNode,     ///< the node `name` and every link to it leave the run
     kSetDragArea,    ///< node `name`'s CdS ramps from its present value to `drag_area_m2`
                      ///< over `fill_s` (disreef; a fill_s = 0 step)
+    kStartInflation,  ///< canopy `name`'s line stretch: its first stage begins, its reefing
+                      ///< cutter timers start (core/multibody/canopy_inflation.h)
   };
   Kind kind = Kind::kSetDragArea;
   std::string name;

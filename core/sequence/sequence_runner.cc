@@ -86,10 +86,11 @@ class Runner {
     last_row_t_ = t;
   }
 
-  // The phase from t_ on (a drag area step at t_ already at its new value).
+  // The phase from t_ on (a drag area step at t_ already at its new value, a canopy stage
+  // due at t_ begun).
   void StartPhase(PhaseState phase) {
     phase_ = std::move(phase);
-    SettleDragAreaJumps(t_, &phase_.model);
+    SettleDragAreas(t_, phase_.nodes, &phase_.model);
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
   }
@@ -136,11 +137,12 @@ class Runner {
     Emit(SequenceRow::Kind::kEvent, t, x_, event.name);
   }
 
-  // At a drag area jump (a segment end): the same phase from here with the new value.
+  // At a drag area jump or a canopy stage's start (a segment end): the same phase from here
+  // with the new value.
   void SettleJumps() {
     PhaseState settled = phase_;
-    if (!SettleDragAreaJumps(t_, &settled.model)) return;
     settled.nodes = system_->UnpackState(x_);
+    if (!SettleDragAreas(t_, settled.nodes, &settled.model)) return;
     StartPhase(std::move(settled));
   }
 
@@ -159,7 +161,7 @@ class Runner {
       if (t_ >= t_final_) break;
       const double t_next_event = NextScheduled(t_);
       const double t_seg =
-          std::min({t_final_, t_next_event, NextDragAreaJump(phase_.model, t_)});
+          std::min({t_final_, t_next_event, NextDragAreaChange(phase_.model, t_)});
       // The grid rows this segment may write are next_row, next_row + 1, …; a state event
       // can end it before some of them, which the next segment then writes.
       const long first_row = next_row;

@@ -1,5 +1,6 @@
 #include "core/sweep/sequence_overlay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -88,22 +89,72 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
   };
 
   if (k->table == "bodies") {
+    // "NAME" or "NAME.reefingK": the body, or its canopy's reefed stage K (from 1).
+    const std::size_t dot = k->name.find('.');
+    const std::string body = k->name.substr(0, dot);
+    const std::string stage = dot == std::string::npos ? std::string() : k->name.substr(dot + 1);
     const auto at = Locate(base, base.initial.nodes, mb::Action::Kind::kAddNode,
-                           [](const mb::Action& a) -> const mb::Node& { return a.node; }, k->name);
-    if (!at) fail("the base case has no body " + Quoted(k->name));
+                           [](const mb::Action& a) -> const mb::Node& { return a.node; }, body);
+    if (!at) fail("the base case has no body " + Quoted(body));
     place(*at, Item::kInitialNode, Item::kAddedNode);
     const mb::Node& node = at->added ? base.events[at->event].actions[at->index].node
                                      : base.initial.nodes[at->index];
-    if (k->field == "mass") {
+    const mb::CanopyInflation& canopy = node.aero.canopy;
+    const bool is_canopy = node.aero.kind == mb::NodeAero::Kind::kDragArea && canopy.scheduled();
+    if (!stage.empty()) {
+      constexpr std::string_view kReefing = "reefing";
+      const std::string number = stage.substr(std::min(stage.size(), kReefing.size()));
+      const bool digits = !number.empty() && number.size() <= 4 &&
+                          std::all_of(number.begin(), number.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+      const std::size_t reefed = is_canopy ? canopy.stages.size() - 1 : 0;
+      const int kth = digits ? std::stoi(number) : 0;
+      if (stage.compare(0, kReefing.size(), kReefing) != 0 || kth < 1 || static_cast<std::size_t>(kth) > reefed) {
+        fail("body " + Quoted(body) + " has no reefed stage " + Quoted(stage) + " (it has " + std::to_string(reefed) +
+             ": \"reefing1\" … in the order of its canopy.reefing)");
+      }
+      t.stage_ = static_cast<std::size_t>(kth - 1);
+    } else if (is_canopy) {
+      t.stage_ = canopy.stages.size() - 1;  // the full-open stage
+    }
+    const std::string& f = k->field;
+    const auto canopy_field = [&](Field field, Dimension d, bool positive) {
+      if (!is_canopy) fail("body " + Quoted(body) + " has no canopy table (no inflation stages)");
+      t.field_ = field;
+      t.to_si_ = factor(d);
+      t.positive_ = positive;
+    };
+    if (f == "mass" || f == "diameter" || f == "initial_drag_area") {
+      if (!stage.empty()) fail("a reefed stage has no " + f + " (the body's: \"bodies." + body + "." + f + "\")");
+    }
+    if (f == "cutter_time" && stage.empty()) {
+      fail("the full-open stage has no cutter (a reefed stage's: \"bodies." + body + ".reefing1.cutter_time\")");
+    }
+    if (f == "mass") {
       t.field_ = Field::kMass;
       t.to_si_ = factor(Dimension::kMass);
       t.positive_ = true;
-    } else {
+    } else if (f == "drag_area" && !is_canopy) {
       if (node.aero.kind != mb::NodeAero::Kind::kDragArea) {
-        fail("body " + Quoted(k->name) + " has no drag_area");
+        fail("body " + Quoted(body) + " has no drag_area");
       }
       t.field_ = Field::kDragArea;
       t.to_si_ = factor(Dimension::kArea);
+    } else if (f == "drag_area") {
+      canopy_field(Field::kStageDragArea, Dimension::kArea, false);
+    } else if (f == "diameter") {
+      canopy_field(Field::kDiameter, Dimension::kLength, true);
+    } else if (f == "initial_drag_area") {
+      canopy_field(Field::kInitialDragArea, Dimension::kArea, false);
+    } else if (f == "fill_constant") {
+      canopy_field(Field::kFillConstant, Dimension::kNone, false);
+    } else if (f == "opening_exponent") {
+      canopy_field(Field::kOpeningExponent, Dimension::kNone, true);
+    } else if (f == "overinflation") {
+      canopy_field(Field::kOverinflation, Dimension::kNone, true);
+    } else if (f == "overinflation_time") {
+      canopy_field(Field::kOverinflationTime, Dimension::kNone, true);
+    } else {
+      canopy_field(Field::kCutterTime, Dimension::kTime, false);
     }
     return t;
   }
@@ -213,10 +264,24 @@ void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
   if (why.empty() && !signed_) {
     why = io::CheckMessage(value, positive_ ? io::Check::kPositive : io::Check::kNonNegative);
   }
+  if (why.empty() && field_ == Field::kOverinflation && !(value >= 1.0)) {
+    why = "must not be less than 1 (the peak CdS is overinflation × the stage's)";
+  }
+  if (why.empty() && field_ == Field::kOverinflationTime && !(value < 1.0)) {
+    why = "must be less than 1 (a fraction of the fill time)";
+  }
   if (!why.empty()) throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + why);
   const double si = value * to_si_;
   switch (field_) {
     case Field::kMass: NodeIn(c).mass_kg = si; return;
+    case Field::kDiameter: NodeIn(c).aero.canopy.diameter_m = si; return;
+    case Field::kInitialDragArea: NodeIn(c).aero.drag_area = {si, si, 0.0, 0.0}; return;
+    case Field::kStageDragArea: StageIn(c).drag_area_m2 = si; return;
+    case Field::kFillConstant: StageIn(c).fill_constant = si; return;
+    case Field::kOpeningExponent: StageIn(c).exponent = si; return;
+    case Field::kOverinflation: StageIn(c).overinflation = si; return;
+    case Field::kOverinflationTime: StageIn(c).overinflation_fraction = si; return;
+    case Field::kCutterTime: StageIn(c).cutter_time_s = si; return;
     case Field::kDragArea: NodeIn(c).aero.drag_area = {si, si, 0.0, 0.0}; return;
     case Field::kTriggerValue: EventIn(c).trigger.value = si; return;
     case Field::kDelay: EventIn(c).trigger.delay_s = si; return;
@@ -249,6 +314,14 @@ double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
   double si = 0;
   switch (field_) {
     case Field::kMass: si = NodeIn(base).mass_kg; break;
+    case Field::kDiameter: si = NodeIn(base).aero.canopy.diameter_m; break;
+    case Field::kInitialDragArea: si = NodeIn(base).aero.drag_area.from_m2; break;
+    case Field::kStageDragArea: si = StageIn(base).drag_area_m2; break;
+    case Field::kFillConstant: si = StageIn(base).fill_constant; break;
+    case Field::kOpeningExponent: si = StageIn(base).exponent; break;
+    case Field::kOverinflation: si = StageIn(base).overinflation; break;
+    case Field::kOverinflationTime: si = StageIn(base).overinflation_fraction; break;
+    case Field::kCutterTime: si = StageIn(base).cutter_time_s; break;
     case Field::kDragArea: si = NodeIn(base).aero.drag_area.from_m2; break;
     case Field::kTriggerValue: si = EventIn(base).trigger.value; break;
     case Field::kDelay: si = EventIn(base).trigger.delay_s; break;

@@ -9,7 +9,15 @@
 /// additions, by its name):
 /// - bodies.NAME.mass [mass] > 0: the node's mass;
 /// - bodies.NAME.drag_area [area] ≥ 0: the drag area the body starts with (constant until an
-///   event's set_drag_area changes it; events.NAME.drag_area disperses those);
+///   event's set_drag_area changes it; events.NAME.drag_area disperses those); of a canopy
+///   with a [canopy] table (inflation stages, core/multibody/canopy_inflation.h): its
+///   full-open CdS;
+/// - a canopy's bodies.NAME.diameter [length] > 0 (D₀), bodies.NAME.initial_drag_area [area]
+///   ≥ 0 (before line stretch), and of its full-open stage bodies.NAME.fill_constant ≥ 0,
+///   bodies.NAME.opening_exponent > 0, bodies.NAME.overinflation ≥ 1,
+///   bodies.NAME.overinflation_time in (0, 1); of its reefed stage K (from 1, in the order of
+///   canopy.reefing) the same four and bodies.NAME.reefingK.drag_area [area] ≥ 0 and
+///   bodies.NAME.reefingK.cutter_time [time] ≥ 0 (from line stretch);
 /// - links.NAME.stiffness [force/length] > 0: k, a linear law's own (the case file's
 ///   `stiffness`), or a load–strain table's first-segment slope k = load₁ / (strain₁ · L0),
 ///   the whole table scaled with it so that it keeps its shape;
@@ -64,6 +72,8 @@ class SequenceOverlayTarget {
   enum class Field {
     kMass, kDragArea, kStiffness, kDamping, kRestLength, kMassPerLength,
     kTriggerValue, kDelay, kSetDragArea, kFillTime,
+    kDiameter, kInitialDragArea, kStageDragArea, kFillConstant, kOpeningExponent,
+    kOverinflation, kOverinflationTime, kCutterTime,
   };
   enum class Item {
     kInitialNode, kAddedNode, kInitialLink, kAddedLink, kInitialRiser, kAddedRiser, kEvent
@@ -74,12 +84,14 @@ class SequenceOverlayTarget {
   template <typename C> auto& LawIn(C& c) const;
   template <typename C> auto& EventIn(C& c) const { return c.events[event_]; }
   template <typename C> auto& ActionIn(C& c) const { return c.events[event_].actions[index_]; }
+  template <typename C> auto& StageIn(C& c) const { return NodeIn(c).aero.canopy.stages[stage_]; }
 
   std::string key_;
   Field field_ = Field::kMass;
   Item item_ = Item::kInitialNode;
   std::size_t event_ = 0;   ///< the event holding the action (kAdded*, kEvent)
   std::size_t index_ = 0;   ///< initial node / link / riser index, or the action's in the event
+  std::size_t stage_ = 0;   ///< a canopy's stage (kStageDragArea … kCutterTime)
   double to_si_ = 1;        ///< SI = to_si_ × case units
   double force_to_si_ = 1;  ///< SI force = force_to_si_ × case units (the scaled loads' check)
   bool positive_ = false;   ///< the sign check: > 0 (else ≥ 0; a time or altitude: any)

@@ -77,7 +77,7 @@ inline DrogueRiserCase MakeDrogueRiserCase(int bead_count, RiserDamping damping)
   const TetheredSystemParameters pair = TetheredPairParameters();
   c.model = mb::test::PairModel(pair, TetheredPairTether());
   c.model.nodes[1].aero.kind = mb::NodeAero::Kind::kDragArea;
-  c.model.nodes[1].aero.drag_area = mb::DragAreaRamp{kChuteDragArea, kChuteDragArea, 0.0, 0.0};
+  c.model.nodes[1].aero.drag_area = mb::DragAreaOpening{kChuteDragArea, kChuteDragArea, 0.0, 0.0};
   const double pair_rest_length = c.model.links[0].law.rest_length_m;
   c.riser.name = "riser";
   c.riser.a = c.model.links[0].a;

@@ -58,9 +58,9 @@ TEST(MultibodyEnergy, WorkOfAirEqualsEnergyChangePlusDissipation) {
   m.environment.wind.model = WindModel::kSteady;
   m.environment.wind.velocity = {6.0, -3.0, 0.0};
   m.nodes[0].aero.kind = NodeAero::Kind::kDragArea;  // the booster's drag
-  m.nodes[0].aero.drag_area = DragAreaRamp{0.8, 0.8, 0.0, 0.0};
+  m.nodes[0].aero.drag_area = DragAreaOpening{0.8, 0.8, 0.0, 0.0};
   m.nodes[2].aero.kind = NodeAero::Kind::kDragArea;  // the canopy opens
-  m.nodes[2].aero.drag_area = DragAreaRamp{0.5, 12.0, 0.3, 0.6};
+  m.nodes[2].aero.drag_area = DragAreaOpening{0.5, 12.0, 0.3, 0.6};
   for (Node& n : m.nodes) {
     if (n.kind != Node::Kind::kPointMass) continue;
     n.aero.kind = NodeAero::Kind::kRiserCrossflow;  // the riser's cross-flow drag

@@ -37,7 +37,7 @@ Pair MakePair(int beads, double mass_per_length) {
   canopy.kind = Node::Kind::kPointMass;
   canopy.mass_kg = 6.0;
   canopy.aero.kind = NodeAero::Kind::kDragArea;
-  canopy.aero.drag_area = DragAreaRamp{4.0, 4.0, 0.0, 0.0};
+  canopy.aero.drag_area = DragAreaOpening{4.0, 4.0, 0.0, 0.0};
   p.model.nodes = {booster, canopy};
   p.model.gravity.law = GravityData::Law::kConstant;
   p.model.gravity.g = 9.80665;

@@ -158,7 +158,7 @@ TEST(MultibodySystem, JetDerivativeMatchesTheDoubleOne) {
   using J = ceres::Jet<double, 2>;
   test::ChainCase c = test::MakeChain(2, 9.81, 5.0);
   c.model.nodes[2].aero.kind = NodeAero::Kind::kDragArea;
-  c.model.nodes[2].aero.drag_area = DragAreaRamp{3.0, 3.0, 0.0, 0.0};
+  c.model.nodes[2].aero.drag_area = DragAreaOpening{3.0, 3.0, 0.0, 0.0};
   const MultibodySystem system(c.model);
   Eigen::VectorXd x = system.PackState(c.initial);
   x(system.layout().offset(1) + 2) += 0.5;  // the riser taut
@@ -198,7 +198,7 @@ TEST(NodeAero, DragAreaAndCrossflowByHand) {
   canopy.kind = Node::Kind::kPointMass;
   canopy.mass_kg = 10.0;
   canopy.aero.kind = NodeAero::Kind::kDragArea;
-  canopy.aero.drag_area = DragAreaRamp{2.0, 6.0, 1.0, 2.0};  // 4 m² at t = 2 s
+  canopy.aero.drag_area = DragAreaOpening{2.0, 6.0, 1.0, 2.0};  // 4 m² at t = 2 s
   Node end = canopy;
   end.name = "end";
   end.aero = NodeAero{};

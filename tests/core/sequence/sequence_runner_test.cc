@@ -30,7 +30,7 @@ struct Row {
   std::vector<std::string> nodes, links;
   std::vector<NodeInitialState> states;
   std::vector<LinkState> link_states;
-  std::vector<DragAreaRamp> ramps;
+  std::vector<DragAreaOpening> ramps;
 };
 
 std::vector<Row> Collect(const SequenceCase& c, SequenceResult* result,
@@ -156,7 +156,7 @@ TEST(SequenceRunner, DisreefRampsFromThePresentDragArea) {
   SequenceCase c = PairOnSpring();
   c.initial.links.clear();
   c.initial.nodes[1].aero.kind = NodeAero::Kind::kDragArea;
-  c.initial.nodes[1].aero.drag_area = DragAreaRamp{1.0, 1.0, 0.0, 0.0};
+  c.initial.nodes[1].aero.drag_area = DragAreaOpening{1.0, 1.0, 0.0, 0.0};
   const auto disreef = [](const std::string& name, double t, double to, double fill) {
     Action open;
     open.kind = Action::Kind::kSetDragArea;
@@ -173,7 +173,7 @@ TEST(SequenceRunner, DisreefRampsFromThePresentDragArea) {
   SequenceResult result;
   const std::vector<Row> rows = Collect(c, &result);
   ASSERT_EQ(result.end, SequenceEnd::kEndTime) << result.error;
-  std::vector<DragAreaRamp> after;
+  std::vector<DragAreaOpening> after;
   for (const Row& r : rows) {
     if (r.kind == SequenceRow::Kind::kEvent) after.push_back(r.ramps[1]);
   }
@@ -197,14 +197,14 @@ TEST(DragAreaSteps, KinksJumpsAndSettling) {
   m.nodes = {seqtest::PointMass("a", 1.0), seqtest::PointMass("b", 1.0),
              seqtest::PointMass("c", 1.0)};
   for (Node& n : m.nodes) n.aero.kind = NodeAero::Kind::kDragArea;
-  m.nodes[0].aero.drag_area = DragAreaRamp{1.0, 3.0, 0.5, 0.4};  // ramp: kinks 0.5, 0.9
-  m.nodes[1].aero.drag_area = DragAreaRamp{1.0, 2.0, 0.7, 0.0};  // step at 0.7
-  m.nodes[2].aero.drag_area = DragAreaRamp{2.0, 2.0, 0.3, 0.0};  // constant
+  m.nodes[0].aero.drag_area = DragAreaOpening{1.0, 3.0, 0.5, 0.4};  // ramp: kinks 0.5, 0.9
+  m.nodes[1].aero.drag_area = DragAreaOpening{1.0, 2.0, 0.7, 0.0};  // step at 0.7
+  m.nodes[2].aero.drag_area = DragAreaOpening{2.0, 2.0, 0.3, 0.0};  // constant
   EXPECT_EQ(DragAreaKinks(m, 0.0, 2.0), (std::vector<double>{0.5, 0.9}));
   EXPECT_EQ(DragAreaKinks(m, 0.5, 2.0), std::vector<double>{0.9});  // open interval
   EXPECT_TRUE(DragAreaKinks(m, 0.9, 2.0).empty());
-  EXPECT_EQ(NextDragAreaJump(m, 0.0), 0.7);
-  EXPECT_TRUE(std::isinf(NextDragAreaJump(m, 0.7)));
+  EXPECT_EQ(NextDragAreaChange(m, 0.0), 0.7);
+  EXPECT_TRUE(std::isinf(NextDragAreaChange(m, 0.7)));
   EXPECT_FALSE(SettleDragAreaJumps(0.69, &m));
   EXPECT_EQ(m.nodes[1].aero.drag_area.At(0.7), 1.0);  // At(start) is the value before
   EXPECT_TRUE(SettleDragAreaJumps(0.7, &m));
@@ -220,7 +220,7 @@ TEST(SequenceRunner, DragAreaKinksAreStepEnds) {
   c.initial = seqtest::EmptyModel();
   Node canopy = seqtest::PointMass("canopy", 5.0);
   canopy.aero.kind = NodeAero::Kind::kDragArea;
-  canopy.aero.drag_area = DragAreaRamp{0.5, 1.0, 0.4, 0.0};
+  canopy.aero.drag_area = DragAreaOpening{0.5, 1.0, 0.4, 0.0};
   c.initial.nodes = {canopy};
   c.initial_state = {At({0.0, 0.0, 3000.0}, {0.0, 0.0, -60.0})};
   Action open;
@@ -235,7 +235,7 @@ TEST(SequenceRunner, DragAreaKinksAreStepEnds) {
   c.output_interval_s = 0.5;
   SequenceResult smooth, kinked;
   Collect(c, &kinked);
-  c.initial.nodes[0].aero.drag_area = DragAreaRamp{0.5, 0.5, 0.0, 0.0};
+  c.initial.nodes[0].aero.drag_area = DragAreaOpening{0.5, 0.5, 0.0, 0.0};
   c.events.clear();
   Collect(c, &smooth);
   ASSERT_EQ(kinked.end, SequenceEnd::kEndTime) << kinked.error;
@@ -254,7 +254,7 @@ TEST(SequenceRunner, RunErrorKeepsTheRowsAndEvents) {
   c.initial.environment.atmosphere.altitude = {900.0, 1100.0};
   Node canopy = seqtest::PointMass("canopy", 5.0);
   canopy.aero.kind = NodeAero::Kind::kDragArea;
-  canopy.aero.drag_area = DragAreaRamp{0.01, 0.01, 0.0, 0.0};
+  canopy.aero.drag_area = DragAreaOpening{0.01, 0.01, 0.0, 0.0};
   c.initial.nodes = {canopy};
   c.initial_state = {At({0.0, 0.0, 1000.0}, {0.0, 0.0, -100.0})};
   c.t_end_s = 3.0;

@@ -148,7 +148,7 @@ TEST(SequenceOverlay, SetsEveryFieldInSiFromTheCaseUnits) {
               20 * kSlug * kRelRoundTrip);
   EXPECT_NEAR(ActionOf(Applied("bodies.drogue.mass", 2.0), "deploy", 0).node.mass_kg, 2 * kSlug,
               2 * kSlug * kRelRoundTrip);
-  const mb::DragAreaRamp ramp = ActionOf(Applied("bodies.drogue.drag_area", 12.0), "deploy", 0).node.aero.drag_area;
+  const mb::DragAreaOpening ramp = ActionOf(Applied("bodies.drogue.drag_area", 12.0), "deploy", 0).node.aero.drag_area;
   EXPECT_NEAR(ramp.from_m2, 12 * kFt * kFt, 12 * kFt * kFt * kRelRoundTrip);
   EXPECT_EQ(ramp.to_m2, ramp.from_m2);
   EXPECT_NEAR(ActionOf(Applied("links.riser.damping", 5.0), "deploy", 1).link.law.damping_Ns_per_m,

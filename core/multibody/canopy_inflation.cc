@@ -1,0 +1,65 @@
+#include "core/multibody/canopy_inflation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drogue::core::multibody {
+
+double DragAreaOpening::At(double t) const {
+  if (t <= start_s) return from_m2;
+  if (!(fill_s > 0.0) || t >= start_s + fill_s) return to_m2;
+  const double tau = t - start_s;
+  if (!(overinflation > 1.0)) {
+    return from_m2 + (to_m2 - from_m2) * std::pow(tau / fill_s, exponent);
+  }
+  const double t_peak = overinflation_fraction * fill_s;
+  const double peak_m2 = overinflation * to_m2;
+  if (tau <= t_peak) return from_m2 + (peak_m2 - from_m2) * std::pow(tau / t_peak, exponent);
+  return peak_m2 + (to_m2 - peak_m2) * (tau - t_peak) / (fill_s - t_peak);
+}
+
+std::vector<double> DragAreaOpening::Kinks() const {
+  if (!(fill_s > 0.0)) return {};
+  if (overinflation > 1.0) {
+    return {start_s, start_s + overinflation_fraction * fill_s, start_s + fill_s};
+  }
+  if (from_m2 == to_m2) return {};
+  return {start_s, start_s + fill_s};
+}
+
+double CanopyInflation::StageStart(int k) const {
+  double latest_cut = 0.0;
+  for (int i = 0; i < k; ++i) {
+    latest_cut = std::max(latest_cut, stages[static_cast<std::size_t>(i)].cutter_time_s);
+  }
+  return line_stretch_s + latest_cut;
+}
+
+int CanopyInflation::StageAt(double t) const {
+  if (std::isnan(line_stretch_s) || t < line_stretch_s) return -1;
+  int k = 0;
+  while (k + 1 < static_cast<int>(stages.size()) && StageStart(k + 1) <= t) ++k;
+  return k;
+}
+
+double CanopyInflation::NextStageStart() const {
+  if (std::isnan(line_stretch_s) || stage + 1 >= static_cast<int>(stages.size())) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return StageStart(stage + 1);
+}
+
+DragAreaOpening BeginStageOpening(const CanopyStage& stage, double diameter_m, double from_m2,
+                                  double t_s, double speed_m_per_s) {
+  DragAreaOpening o;
+  o.from_m2 = from_m2;
+  o.to_m2 = stage.drag_area_m2;
+  o.start_s = t_s;
+  o.fill_s = stage.fill_constant > 0.0 ? stage.fill_constant * diameter_m / speed_m_per_s : 0.0;
+  o.exponent = stage.exponent;
+  o.overinflation = stage.overinflation;
+  o.overinflation_fraction = stage.overinflation_fraction;
+  return o;
+}
+
+}  // namespace drogue::core::multibody

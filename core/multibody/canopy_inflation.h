@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// How a canopy's drag area opens in time (issue 22 item 3): the parametrization recovery
+/// analysts use today (CPAS/DSS style; docs/inflation.md gives the shapes, their sources and
+/// limits). A canopy is a schedule of stages — reefed stages, each ended by its reefing cutter
+/// a given time after line stretch, then the full-open stage — and each stage opens by the
+/// power law with optional overinflation (DragAreaOpening) over its fill time t_f = n·D₀/v,
+/// n the stage's fill constant, D₀ the canopy's nominal diameter, v its air-relative speed
+/// when the stage begins. The model holds the opening in progress; the sequence runner begins
+/// each stage at its start time (core/sequence/drag_area_steps.h), where it knows v.
+
+#include <limits>
+#include <vector>
+
+namespace drogue::core::multibody {
+
+/// The opening of one stage: CdS from `from_m2` (the canopy's CdS when the stage begins, at
+/// `start_s`) to `to_m2` (the stage's steady CdS) over the fill time `fill_s`. With
+/// τ = t − start_s, k = overinflation and t_p = overinflation_fraction·fill_s:
+///   k = 1:  CdS = from + (to − from)·(τ/fill)^exponent          0 ≤ τ ≤ fill
+///   k > 1:  CdS = from + (k·to − from)·(τ/t_p)^exponent         0 ≤ τ ≤ t_p (the peak k·to)
+///           CdS = k·to + (to − k·to)·(τ − t_p)/(fill − t_p)     t_p ≤ τ ≤ fill (back to to)
+/// and `from_m2` before (and at) start_s, `to_m2` after start_s + fill_s. fill_s = 0 is a
+/// step at start_s (which the runner must end a phase on). exponent = 1 and k = 1 is the
+/// linear ramp of a set_drag_area action.
+struct DragAreaOpening {
+  double from_m2 = 0.0;   ///< [m²] CdS before and at start_s
+  double to_m2 = 0.0;     ///< [m²] CdS from start_s + fill_s on (the stage's steady CdS)
+  double start_s = 0.0;   ///< [s]
+  double fill_s = 0.0;    ///< [s] t_f ≥ 0
+  double exponent = 1.0;  ///< the opening-profile exponent, > 0
+  double overinflation = 1.0;           ///< k ≥ 1: peak CdS = k·to_m2 (1: none)
+  double overinflation_fraction = 1.0;  ///< t_p/t_f, in (0, 1) when k > 1 (unused at k = 1)
+
+  /// CdS [m²] at time t [s].
+  double At(double t) const;
+  /// Whether CdS jumps at start_s (fill_s = 0 and from ≠ to).
+  bool IsJump() const { return !(fill_s > 0.0) && from_m2 != to_m2; }
+  /// The times where CdS is continuous but its slope jumps (the start, the overinflation
+  /// peak, the end of the fill), ascending; none for a step or a constant.
+  std::vector<double> Kinks() const;
+};
+
+/// One stage of a canopy's schedule.
+struct CanopyStage {
+  double drag_area_m2 = 0.0;  ///< [m²] the stage's steady CdS
+  double fill_constant = 0.0;  ///< n ≥ 0: t_f = n·D₀/v at the stage's start (0: a step)
+  double exponent = 1.0;      ///< DragAreaOpening::exponent
+  double overinflation = 1.0;            ///< DragAreaOpening::overinflation
+  double overinflation_fraction = 1.0;   ///< DragAreaOpening::overinflation_fraction
+  /// [s] from line stretch: the reefing cutter that ends this stage (the next begins at the
+  /// latest cutter time so far); +inf for the last (full-open) stage.
+  double cutter_time_s = std::numeric_limits<double>::infinity();
+};
+
+/// A canopy's inflation: the law and its schedule, and where the run is in it.
+struct CanopyInflation {
+  /// The law of the stages' openings. kOpeningProfile: DragAreaOpening (CPAS/DSS). The 1974
+  /// program's inflation law (core/models/parachute_inflation.h) is to sit beside it.
+  enum class Law { kOpeningProfile };
+  Law law = Law::kOpeningProfile;
+  double diameter_m = 0.0;  ///< [m] D₀, nominal diameter (> 0 when a fill constant is)
+  /// Reefed stages in order, then the full-open stage (its cutter time +inf). Empty: the
+  /// node is not a scheduled canopy (its CdS changes only by set_drag_area actions).
+  std::vector<CanopyStage> stages;
+  /// Run state carried by the phase's model: [s] line stretch (NaN: not yet) and the stage
+  /// whose opening is the node's DragAreaOpening (−1: none begun).
+  double line_stretch_s = std::numeric_limits<double>::quiet_NaN();
+  int stage = -1;
+
+  bool scheduled() const { return !stages.empty(); }
+  /// [s] When stage k begins: line stretch plus the latest cutter time of the stages
+  /// before it (stage 0: line stretch). A stage whose successor begins when it does is
+  /// skipped (a cutter time ≤ an earlier stage's). NaN before line stretch.
+  double StageStart(int k) const;
+  /// The stage in progress at time t (the last whose start ≤ t), −1 before line stretch.
+  int StageAt(double t) const;
+  /// [s] The start of the first stage after the current one (+inf: none, or before line
+  /// stretch).
+  double NextStageStart() const;
+};
+
+/// The opening of `stage` beginning at t_s [s] from the present CdS `from_m2`, the canopy of
+/// nominal diameter `diameter_m` moving at air-relative speed `speed_m_per_s`:
+/// t_f = n·D₀/v (the caller ensures v > 0 when n > 0).
+DragAreaOpening BeginStageOpening(const CanopyStage& stage, double diameter_m, double from_m2,
+                                  double t_s, double speed_m_per_s);
+
+}  // namespace drogue::core::multibody
