@@ -129,6 +129,28 @@ TEST(TomlCanopy, RunsWithTheSkippedStageSkipped) {
   EXPECT_EQ(t_full, r.events[1].time_s + 2.0);
 }
 
+// data/sequences/reefed_main_inflation.toml reads and runs to t_end: line stretch when its
+// riser is taut, both reefed stages and the full one begun, the full one at the second cutter
+// (8 s from line stretch). The law itself is checked in tests/core/sequence/canopy_stages_test.cc.
+TEST(TomlCanopy, TheDataCaseRunsThroughEveryStage) {
+  const mb::SequenceCase s =
+      ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/reefed_main_inflation.toml").sequence;
+  std::set<int> stages;
+  double full_start = -1.0;
+  const mb::SequenceResult r = mb::RunSequence(s, mb::SequenceOptions{}, [&](const mb::SequenceRow& row) {
+    for (const mb::Node& n : row.system->model().nodes) {
+      if (n.name != "main") continue;
+      stages.insert(n.aero.canopy.stage);
+      if (n.aero.canopy.stage == 2) full_start = n.aero.drag_area.start_s;
+    }
+  });
+  ASSERT_EQ(r.end, mb::SequenceEnd::kEndTime) << r.error;
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.events[1].name, "main_line_stretch");
+  EXPECT_EQ(stages, (std::set<int>{-1, 0, 1, 2}));
+  EXPECT_EQ(full_start, r.events[1].time_s + 8.0);
+}
+
 struct Refusal {
   const char* from;
   const char* to;
