@@ -41,6 +41,21 @@ std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::Uni
       }
     }
   }
+  // Each canopy's reefed stages, initial or added, against its full-open stage.
+  const auto add_stages = [&](const mb::Node& n) {
+    if (n.aero.kind != mb::NodeAero::Kind::kDragArea) return;
+    const std::string body = "bodies." + n.name;
+    for (std::size_t k = 0; k + 1 < n.aero.canopy.stages.size(); ++k) {
+      openings.push_back({SequenceOverlayTarget::Resolve(body + ".reefing" + std::to_string(k + 1) + ".drag_area", base, units),
+                          SequenceOverlayTarget::Resolve(body + ".drag_area", base, units), true});
+    }
+  };
+  for (const mb::Node& n : base.initial.nodes) add_stages(n);
+  for (const mb::Event& e : base.events) {
+    for (const mb::Action& a : e.actions) {
+      if (a.kind == mb::Action::Kind::kAddNode) add_stages(a.node);
+    }
+  }
   return openings;
 }
 
@@ -110,8 +125,11 @@ mb::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int6
     const double start = o.start.BaseValue(sample), opened = o.opened.BaseValue(sample);
     if (start > opened) {
       throw InputError(o.start.key() + " = " + Show(start) + " exceeds " + o.opened.key() + " = " +
-                       Show(opened) + ", the area its disreef opens it to (a case file refuses a "
-                       "reefed_drag_area above the drag_area)");
+                       Show(opened) + (o.canopy_stage
+                                           ? ", the canopy's full-open drag area (a case file refuses a "
+                                             "reefed stage above it)"
+                                           : ", the area its disreef opens it to (a case file refuses a "
+                                             "reefed_drag_area above the drag_area)"));
     }
   }
   return sample;

@@ -28,10 +28,12 @@
 namespace drogue::core::sweep {
 
 /// A body's starting drag area and a set_drag_area that opens it in the base (a reefed
-/// canopy and its disreef: the file's reefed_drag_area ≤ drag_area).
+/// canopy and its disreef: the file's reefed_drag_area ≤ drag_area), or a canopy's reefed
+/// stage and its full-open stage (canopy.reefing[K].drag_area ≤ drag_area).
 struct OpeningDragArea {
-  SequenceOverlayTarget start;   ///< bodies.NAME.drag_area
-  SequenceOverlayTarget opened;  ///< events.EVENT.drag_area
+  SequenceOverlayTarget start;   ///< bodies.NAME.drag_area | bodies.NAME.reefingK.drag_area
+  SequenceOverlayTarget opened;  ///< events.EVENT.drag_area | bodies.NAME.drag_area
+  bool canopy_stage = false;     ///< the second kind
 };
 
 /// The immutable inputs of a sequence sweep.
@@ -40,9 +42,9 @@ struct PreparedSequenceSweep {
   std::vector<SequenceOverlayTarget> targets;  ///< one per spec parameter, same order
   SampleDesign design;
   SequenceMetricSet metrics;                   ///< named from `base`
-  /// Every set_drag_area of the base that opens its body (its area ≥ the body's start):
-  /// each sample must keep it so (SampleSequence), as the case reader refuses a reefed
-  /// drag area above the full one.
+  /// Every set_drag_area of the base that opens its body (its area ≥ the body's start), and
+  /// every canopy's reefed stage against its full-open one: each sample must keep it so
+  /// (SampleSequence), as the case reader refuses a reefed drag area above the full one.
   std::vector<OpeningDragArea> openings;
 };
 

@@ -160,5 +160,20 @@ TEST(CanopyOverlay, ASweepOfTheFillConstantReachesTheRun) {
   EXPECT_GT((*r[0].metrics)[peak], (*r[1].metrics)[peak] * 1.05);
 }
 
+// A reefed stage drawn above the full-open one is a rejected sample, as the case reader
+// refuses such a file; the other samples run.
+TEST(CanopyOverlay, AReefedStageDrawnAboveTheFullOneIsARejectedSample) {
+  const io::SweepSpec spec = io::ParseSweepSpec(
+      "[sweep]\nbase = \"unused.toml\"\nmethod = \"full-factorial\"\n[[sweep.parameters]]\n"
+      "key = \"bodies.drogue.reefing1.drag_area\"\nvalues = [30.0, 70.0]\n",
+      "", "spec.toml");
+  const std::vector<SequenceSampleResult> r = RunSequenceSweep(PrepareSequenceSweep(spec, Base()), {});
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[0].ok) << r[0].error;
+  ASSERT_FALSE(r[1].ok);
+  EXPECT_EQ(r[1].error.rfind("rejected: bodies.drogue.reefing1.drag_area = 70 exceeds bodies.drogue.drag_area = 60, "
+                             "the canopy's full-open drag area", 0), 0u) << r[1].error;
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
