@@ -133,6 +133,24 @@ TEST(CanopyStages, StageStartsAndKinksAreWhereTheRunnerStops) {
   EXPECT_TRUE(std::isinf(NextDragAreaChange(m, kStretch + 1.0)));
 }
 
+// A first reefed stage whose cutter fires at line stretch (0 s) lasts no time: the canopy
+// opens from its packed CdS straight to the next stage's.
+TEST(CanopyStages, ACutterAtLineStretchSkipsTheFirstStage) {
+  Model m = CanopyCase().initial;
+  CanopyInflation& inf = m.nodes[0].aero.canopy;
+  inf.stages[0].cutter_time_s = 0.0;
+  inf.stages[1].cutter_time_s = 0.7;
+  inf.line_stretch_s = kStretch;
+  const std::vector<NodeInitialState> states = {seqtest::At({0.0, 0.0, 100.0}, {0.0, 0.0, -20.0})};
+  ASSERT_TRUE(BeginDueStages(kStretch, states, &m));
+  EXPECT_EQ(inf.stage, 1);
+  const DragAreaOpening& o = m.nodes[0].aero.drag_area;
+  EXPECT_EQ(o.from_m2, kInitial);
+  EXPECT_EQ(o.to_m2, 4.0);
+  EXPECT_EQ(o.fill_s, 3.0 * kDiameter / 20.0);
+  EXPECT_EQ(NextDragAreaChange(m, kStretch), kStretch + 0.7);
+}
+
 TEST(CanopyStages, AStageWithAFillConstantAtZeroAirSpeedStopsTheRunNamingTheCanopy) {
   SequenceCase c = CanopyCase();
   c.initial.gravity.g = 0.0;
