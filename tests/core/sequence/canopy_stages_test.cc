@@ -161,13 +161,23 @@ TEST(CanopyStages, AStageWithAFillConstantAtZeroAirSpeedStopsTheRunNamingTheCano
       << r.error;
 }
 
-TEST(CanopyStages, LineStretchOfANodeWithoutStagesOrTwiceIsRefused) {
+TEST(CanopyStages, LineStretchTwiceOrWithoutStagesAndASetDragAreaOnACanopyAreRefused) {
   SequenceCase c = CanopyCase();
   Event again = seqtest::TimeEvent("again", 1.0);
   again.actions = c.events[0].actions;
   c.events.push_back(again);
   seqtest::ExpectInputError([&] { ValidateSequence(c); },
                             {"event 'again'", "start_inflation", "reached line stretch already"});
+  c.events.pop_back();
+  Event reef = seqtest::TimeEvent("reef", 1.0);
+  Action set;
+  set.kind = Action::Kind::kSetDragArea;
+  set.name = "canopy";
+  set.drag_area_m2 = 3.0;
+  reef.actions = {set};
+  c.events.push_back(reef);
+  seqtest::ExpectInputError([&] { ValidateSequence(c); },
+                            {"event 'reef'", "set_drag_area", "'canopy' is a canopy with inflation stages"});
   c.events.pop_back();
   c.initial.nodes[0].aero.canopy.stages.clear();
   seqtest::ExpectInputError([&] { ValidateSequence(c); },
