@@ -30,9 +30,11 @@ namespace drogue::core::multibody {
 ///   kRemoveLink: the link named `name`; a riser with beads is cut at its end away from
 ///     kept_by (default: end b keeps it), its beads and other segments staying;
 ///   kRemoveNode: the node, every link to it, and every riser to it with its beads;
-///   kSetDragArea: the node's DragAreaRamp from its CdS at t_s to drag_area_m2 over fill_s
+///   kSetDragArea: the node's DragAreaOpening from its CdS at t_s to drag_area_m2 over fill_s
 ///     (fill_s = 0: a step at t_s, which the runner settles so that its phase sees the new
-///     value from t_s on; core/sequence/drag_area_steps.h).
+///     value from t_s on; core/sequence/drag_area_steps.h); refused for a scheduled canopy;
+///   kStartInflation: the canopy's line stretch at t_s (the runner begins its first stage
+///     where the next phase starts, knowing its speed).
 /// Throws InputError naming the event, the action (number and kind) and the unknown or
 /// duplicate name, the value that does not fit, the body whose removal leaves none, or a
 /// pack not lighter than its host or leaving it an unphysical inertia.
