@@ -15,8 +15,11 @@ add_library(drogue_sweep
   sample_pool.cc
   sampling.cc
   sensitivity.cc
+  sequence_envelopes.cc
+  sequence_kept_trajectories.cc
   sequence_metrics.cc
   sequence_overlay.cc
+  sequence_sensitivity.cc
   sequence_sweep.cc
   statistics.cc
   sweep_checkpoint.cc

@@ -71,6 +71,14 @@ void EnvelopeTrace::Observe(const OutputRow& row) {
   }
 }
 
+void EnvelopeTrace::ObserveValues(double t, const std::vector<double>& values) {
+  const std::size_t k = grid_.IndexOf(t);
+  if (k == grid_.points) return;
+  for (std::size_t j = 0; j < columns_.size() && j < values.size(); ++j) {
+    values_[k * columns_.size() + j] = values[j];
+  }
+}
+
 Envelopes CalcEnvelopes(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns,
                         const std::vector<const EnvelopeTrace*>& traces) {
   Envelopes e;
@@ -107,25 +115,37 @@ Envelopes CalcEnvelopes(const EnvelopeGrid& grid, const std::vector<std::size_t>
   return e;
 }
 
-void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e, units::UnitSystem system) {
+void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e,
+                       const std::vector<EnvelopeColumnInfo>& columns, units::UnitSystem system) {
+  if (columns.size() != e.bands.size()) {
+    throw InputError("envelopes: " + std::to_string(columns.size()) + " column names for " +
+                     std::to_string(e.bands.size()) + " bands");
+  }
   out << "T,n";
-  for (const EnvelopeBand& b : e.bands) {
-    const std::string name(OutputColumns()[b.column].name);
-    for (const char* s : {"_min", "_P50", "_P99", "_max"}) out << ',' << name << s;
+  for (const EnvelopeColumnInfo& c : columns) {
+    for (const char* s : {"_min", "_P50", "_P99", "_max"}) out << ',' << c.name << s;
   }
   out << '\n';
   const auto number = [](double v) { return std::isfinite(v) ? io::FormatNumber(v) : std::string(); };
   for (std::size_t k = 0; k < e.grid.points; ++k) {
     out << io::FormatNumber(e.grid.t0 + static_cast<double>(k) * e.grid.interval) << ','
         << e.count[k];
-    for (const EnvelopeBand& b : e.bands) {
-      const units::Dimension d = OutputColumns()[b.column].dimension;
+    for (std::size_t j = 0; j < e.bands.size(); ++j) {
+      const EnvelopeBand& b = e.bands[j];
       for (const std::vector<double>* v : {&b.min, &b.p50, &b.p99, &b.max}) {
-        out << ',' << number(units::FromSi((*v)[k], d, system));
+        out << ',' << number(units::FromSi((*v)[k], columns[j].dimension, system));
       }
     }
     out << '\n';
   }
+}
+
+void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e, units::UnitSystem system) {
+  std::vector<EnvelopeColumnInfo> columns;
+  for (const EnvelopeBand& b : e.bands) {
+    columns.push_back({std::string(OutputColumns()[b.column].name), OutputColumns()[b.column].dimension});
+  }
+  WriteEnvelopesCsv(out, e, columns, system);
 }
 
 }  // namespace drogue::core::sweep

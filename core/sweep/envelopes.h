@@ -44,6 +44,9 @@ class EnvelopeTrace {
                 std::vector<double> values);
   /// Takes one output row (SI, radians).
   void Observe(const OutputRow& row);
+  /// Takes the columns' values at time t (one per column, SI): a row of another kind of run
+  /// (a sequence's, sequence_envelopes.h). A later call at the same grid point replaces it.
+  void ObserveValues(double t, const std::vector<double>& values);
   const std::vector<double>& values() const { return values_; }
 
  private:
@@ -69,8 +72,18 @@ struct Envelopes {
 Envelopes CalcEnvelopes(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns,
                         const std::vector<const EnvelopeTrace*>& traces);
 
+/// An enveloped column as envelopes.csv names it, and its dimension.
+struct EnvelopeColumnInfo {
+  std::string name;
+  units::Dimension dimension = units::Dimension::kNone;
+};
+
 /// envelopes.csv: T, n, then per column <NAME>_min, <NAME>_P50, <NAME>_P99, <NAME>_max in
-/// the case's units (angles in degrees); empty where no sample has a value.
+/// the case's units (angles in degrees); empty where no sample has a value. `columns` names
+/// each band (in e.bands' order).
+void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e,
+                       const std::vector<EnvelopeColumnInfo>& columns, units::UnitSystem system);
+/// As above for the output row's columns (bands' column: an OutputColumns() index).
 void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e, units::UnitSystem system);
 
 }  // namespace drogue::core::sweep

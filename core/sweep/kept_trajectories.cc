@@ -43,15 +43,13 @@ void CheckKeptIndices(const std::vector<std::int64_t>& indices, std::int64_t sam
   }
 }
 
-std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& results,
-                                            SweepModel model, std::int64_t k,
-                                            const std::vector<std::int64_t>& indices) {
-  const auto n = static_cast<std::int64_t>(results.size());
+std::vector<std::int64_t> SelectHighest(const std::vector<double>& values, std::int64_t k,
+                                        const std::vector<std::int64_t>& indices) {
+  const auto n = static_cast<std::int64_t>(values.size());
   std::vector<std::pair<double, std::int64_t>> peaks;
   for (std::int64_t i = 0; i < n; ++i) {
-    const SampleResult& r = results[static_cast<std::size_t>(i)];
-    const std::optional<MetricValues>& v = RunsQuaternion(model) ? r.quaternion : r.legacy;
-    if (v && std::isfinite((*v)[kPeakTens])) peaks.emplace_back((*v)[kPeakTens], i);
+    const double v = values[static_cast<std::size_t>(i)];
+    if (std::isfinite(v)) peaks.emplace_back(v, i);
   }
   std::stable_sort(peaks.begin(), peaks.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -64,6 +62,17 @@ std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& res
     if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
   }
   return out;
+}
+
+std::vector<std::int64_t> SelectKeptSamples(const std::vector<SampleResult>& results,
+                                            SweepModel model, std::int64_t k,
+                                            const std::vector<std::int64_t>& indices) {
+  std::vector<double> peaks;
+  for (const SampleResult& r : results) {
+    const std::optional<MetricValues>& v = RunsQuaternion(model) ? r.quaternion : r.legacy;
+    peaks.push_back(v ? (*v)[kPeakTens] : std::nan(""));
+  }
+  return SelectHighest(peaks, k, indices);
 }
 
 std::vector<std::string> WriteKeptTrajectories(const PreparedSweep& p,

@@ -18,6 +18,12 @@ namespace drogue::core::sweep {
 /// sweep of `samples` samples (checked before the sweep runs, and by SelectKeptSamples).
 void CheckKeptIndices(const std::vector<std::int64_t>& indices, std::int64_t samples);
 
+/// The K samples with the highest `peaks` (one per sample; NaN: the sample has none and is
+/// skipped; ties by index), then `indices` not already chosen, in that order. Throws
+/// InputError for an index outside the sweep. Both kinds of sweep select by it.
+std::vector<std::int64_t> SelectHighest(const std::vector<double>& peaks, std::int64_t k,
+                                        const std::vector<std::int64_t>& indices);
+
 /// The K samples with the highest peak TENS (the quaternion run's when it ran, else the
 /// legacy's; ties by index; samples without it skipped), then `indices` not already chosen,
 /// in that order. Throws InputError for an index outside the sweep.

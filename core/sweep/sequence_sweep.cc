@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/io/decimal_format.h"
 #include "core/models/error.h"
 #include "core/sequence/sequence_validation.h"
+#include "core/sweep/sequence_sensitivity.h"
 #include "core/sweep/sweep_memory.h"
 
 namespace drogue::core::sweep {
@@ -82,12 +87,18 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
                        e.what());
     }
   }
-  if (!spec.sensitivities.empty()) {
-    throw InputError(Prefix(spec) + "sweep.sensitivities: the exact derivatives are for a 1974 pair "
-                     "case (the base is a sequence case)");
+  for (std::size_t k = 0; k < spec.sensitivities.size(); ++k) {
+    try {
+      prepared.sensitivity_targets.push_back(
+          SequenceOverlayTarget::Resolve(spec.sensitivities[k], sequence, base.units));
+    } catch (const InputError& e) {
+      throw InputError(Prefix(spec) + "sweep.sensitivities[" + std::to_string(k + 1) + "]: " + e.what());
+    }
   }
+  if (spec.sensitivities.empty()) prepared.sensitivity_targets = prepared.targets;
   prepared.design = DesignSamples(spec);
   prepared.metrics = SequenceMetricSet(sequence);
+  prepared.envelopes = SequenceEnvelopeSet(prepared.metrics);
   prepared.openings = OpeningsOf(sequence, base.units);
   return prepared;
 }
@@ -117,6 +128,15 @@ mb::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int6
   return sample;
 }
 
+SequenceSweepOptions SequenceSweepOptionsFor(const PreparedSequenceSweep& prepared, int threads,
+                                             bool envelopes) {
+  SequenceSweepOptions o;
+  o.threads = threads;
+  o.envelopes = envelopes;
+  if (envelopes) o.envelope_grid = SequenceGridOf(prepared.base.sequence);
+  return o;
+}
+
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
                                        const SequenceSweepOptions& options) {
   SequenceSampleResult result;
@@ -130,8 +150,13 @@ SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, st
   }
   try {
     SequenceMetricsAccumulator acc(prepared.metrics);
-    const mb::SequenceResult r =
-        mb::RunSequence(sequence, options.run, [&](const mb::SequenceRow& row) { acc.Observe(row); });
+    if (options.envelopes) {
+      result.envelope = EnvelopeTrace(options.envelope_grid, prepared.envelopes.ColumnIds());
+    }
+    const mb::SequenceResult r = mb::RunSequence(sequence, options.run, [&](const mb::SequenceRow& row) {
+      acc.Observe(row);
+      if (options.envelopes) result.envelope.ObserveValues(row.t_s, prepared.envelopes.ValuesOf(row));
+    });
     if (r.end == mb::SequenceEnd::kError) {
       result.ok = false;
       result.error = "sequence: " + r.error;
@@ -150,9 +175,11 @@ std::vector<SequenceSampleResult> RunSequenceSweep(const PreparedSequenceSweep& 
                                                    const SequenceSweepOptions& options,
                                                    std::int64_t first) {
   const std::int64_t total = prepared.design.samples - std::clamp<std::int64_t>(first, 0, prepared.design.samples);
+  const std::size_t trace = options.envelopes
+      ? options.envelope_grid.points * prepared.envelopes.columns().size() * sizeof(double) : 0;
   CheckSweepMemory(total,
-                   sizeof(SequenceSampleResult) + prepared.metrics.metrics().size() * sizeof(double),
-                   "run fewer samples");
+                   sizeof(SequenceSampleResult) + prepared.metrics.metrics().size() * sizeof(double) + trace,
+                   options.envelopes ? "run fewer samples, or --no-envelopes" : "run fewer samples");
   std::vector<SequenceSampleResult> results(static_cast<std::size_t>(total));
   const PoolOutcome ran = RunOnPool(
       total, options.threads,
@@ -196,9 +223,84 @@ SweepTable SequenceTableOf(const io::SweepSpec& spec, const PreparedSequenceSwee
   return t;
 }
 
-SweepTexts RenderSequenceSweepOutputs(const io::SweepSpec& spec,
-                                      const PreparedSequenceSweep& prepared,
-                                      const std::vector<SequenceSampleResult>& results) {
+namespace {
+
+/// summary.txt's section of the sequence sensitivities.
+void WriteSequenceSensitivityText(std::ostream& out, const PreparedSequenceSweep& p,
+                                  const SequenceSensitivities& s) {
+  const units::UnitSystem system = p.base.units;
+  out << "\nSensitivities at the base case by CENTRAL DIFFERENCES of perturbed runs (not exact "
+         "derivatives: a sequence runs adaptive DP5(4) with located events, which has no Jet "
+         "path); h = " << io::FormatNumber(kSequenceRelativeStep) << " x |base value|; "
+         "\"FLAGGED\": the estimates at h and 2h differ by more than "
+      << io::FormatNumber(100 * kSequenceStepAgreement) << " % (not smooth over the step):\n";
+  char line[320];
+  std::snprintf(line, sizeof line, "%-34s %12s %-6s  %-42s %14s %14s\n", "metric", "value", "unit",
+                "parameter (value)", "d/dp (h)", "d/dp (2h)");
+  out << line;
+  for (const SequenceMetricSensitivity& m : s.metrics) {
+    const SequenceMetricInfo& info = p.metrics.metrics()[m.metric];
+    const std::string unit(units::UnitSymbol(info.dimension, system));
+    for (std::size_t i = 0; i < s.keys.size(); ++i) {
+      const std::string param = s.keys[i] + " (" + io::FormatNumber(s.base_values[i]) + ")";
+      std::snprintf(line, sizeof line, "%-34s %12.6g %-6s  %-42s %14.7g %14.7g%s\n",
+                    i == 0 ? info.name.c_str() : "", units::FromSi(m.value, info.dimension, system),
+                    unit.c_str(), param.c_str(), units::FromSi(m.at_h[i], info.dimension, system),
+                    units::FromSi(m.at_2h[i], info.dimension, system),
+                    m.flagged[i] ? "  FLAGGED" : "");
+      out << line;
+    }
+  }
+  for (const std::string& f : s.failures) {
+    if (!f.empty()) out << "  no derivative: " << f << "\n";
+  }
+}
+
+/// summary.json's "sensitivities" of a sequence sweep, added to the rendered document.
+std::string WithSequenceSensitivityJson(const std::string& json, const PreparedSequenceSweep& p,
+                                        const SequenceSensitivities& s) {
+  using Json = nlohmann::ordered_json;
+  Json j = Json::parse(json);
+  const units::UnitSystem system = p.base.units;
+  const auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  Json js;
+  js["method"] = "central differences of perturbed runs (not exact derivatives)";
+  js["relative_step"] = kSequenceRelativeStep;
+  js["agreement"] = kSequenceStepAgreement;
+  js["keys"] = s.keys;
+  js["base_values"] = s.base_values;
+  js["steps"] = s.steps;
+  Json failures = Json::array();
+  for (const std::string& f : s.failures) failures.push_back(f.empty() ? Json(nullptr) : Json(f));
+  js["failures"] = failures;
+  Json metrics = Json::object();
+  for (const SequenceMetricSensitivity& m : s.metrics) {
+    const SequenceMetricInfo& info = p.metrics.metrics()[m.metric];
+    Json e;
+    e["value"] = number(units::FromSi(m.value, info.dimension, system));
+    e["unit"] = std::string(units::UnitSymbol(info.dimension, system));
+    Json h = Json::array(), h2 = Json::array(), flagged = Json::array();
+    for (std::size_t i = 0; i < s.keys.size(); ++i) {
+      h.push_back(number(units::FromSi(m.at_h[i], info.dimension, system)));
+      h2.push_back(number(units::FromSi(m.at_2h[i], info.dimension, system)));
+      flagged.push_back(static_cast<bool>(m.flagged[i]));
+    }
+    e["d_at_h"] = h;
+    e["d_at_2h"] = h2;
+    e["flagged"] = flagged;
+    metrics["sequence." + info.name] = e;
+  }
+  js["metrics"] = metrics;
+  j["sensitivities"] = js;
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace
+
+SweepTexts RenderSequenceSweepOutputs(const SequenceSweepOutcome& o) {
+  const io::SweepSpec& spec = *o.spec;
+  const PreparedSequenceSweep& prepared = *o.prepared;
+  const std::vector<SequenceSampleResult>& results = *o.results;
   const SweepTable table = SequenceTableOf(spec, prepared, results);
   const SweepHeader header{prepared.base.sequence.title, UnitsName(prepared.base.units), kSequenceModel};
   std::ostringstream csv, json, txt;
@@ -208,8 +310,30 @@ SweepTexts RenderSequenceSweepOutputs(const io::SweepSpec& spec,
   SweepTexts texts;
   texts.samples_csv = csv.str();
   texts.summary_json = json.str();
+  if (o.sensitivities != nullptr) {
+    WriteSequenceSensitivityText(txt, prepared, *o.sensitivities);
+    texts.summary_json = WithSequenceSensitivityJson(texts.summary_json, prepared, *o.sensitivities);
+  }
   texts.summary_txt = txt.str();
+  if (o.run != nullptr && o.run->envelopes) {
+    std::vector<const EnvelopeTrace*> traces;
+    for (const SequenceSampleResult& r : results) traces.push_back(&r.envelope);
+    const Envelopes e = CalcEnvelopes(o.run->envelope_grid, prepared.envelopes.ColumnIds(), traces);
+    std::ostringstream env;
+    WriteEnvelopesCsv(env, e, prepared.envelopes.columns(), prepared.base.units);
+    texts.envelopes_csv = env.str();
+  }
   return texts;
+}
+
+SweepTexts RenderSequenceSweepOutputs(const io::SweepSpec& spec,
+                                      const PreparedSequenceSweep& prepared,
+                                      const std::vector<SequenceSampleResult>& results) {
+  SequenceSweepOutcome o;
+  o.spec = &spec;
+  o.prepared = &prepared;
+  o.results = &results;
+  return RenderSequenceSweepOutputs(o);
 }
 
 }  // namespace drogue::core::sweep

@@ -18,8 +18,10 @@
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_sequence.h"
 #include "core/sequence/sequence_runner.h"
+#include "core/sweep/envelopes.h"
 #include "core/sweep/sample_pool.h"
 #include "core/sweep/sampling.h"
+#include "core/sweep/sequence_envelopes.h"
 #include "core/sweep/sequence_metrics.h"
 #include "core/sweep/sequence_overlay.h"
 #include "core/sweep/sweep_outputs.h"
@@ -44,6 +46,10 @@ struct PreparedSequenceSweep {
   /// each sample must keep it so (SampleSequence), as the case reader refuses a reefed
   /// drag area above the full one.
   std::vector<OpeningDragArea> openings;
+  SequenceEnvelopeSet envelopes;  ///< the enveloped columns (sequence_envelopes.h)
+  /// What --sensitivities differentiates by: the spec's sensitivities keys, or its
+  /// parameters' when it names none (sequence_sensitivity.h).
+  std::vector<SequenceOverlayTarget> sensitivity_targets;
 };
 
 /// Reads the base (a sequence case file), applies [sweep.set] (the result validated once:
@@ -63,7 +69,16 @@ struct SequenceSweepOptions {
   std::function<void(std::int64_t, std::int64_t)> progress;
   /// A stop request (an interrupted sweep) and the notice of a short pool (sample_pool.h).
   PoolControl pool;
+  /// Each sample keeps its envelope trace on this grid (SequenceSweepOptionsFor); false:
+  /// metrics only (--no-envelopes).
+  bool envelopes = false;
+  EnvelopeGrid envelope_grid;
 };
+
+/// The options of `drogue sweep` of a sequence spec on `threads` threads: with `envelopes`
+/// the base case's output grid (SequenceGridOf), without none.
+SequenceSweepOptions SequenceSweepOptionsFor(const PreparedSequenceSweep& prepared, int threads,
+                                             bool envelopes);
 
 /// One sample's outcome.
 struct SequenceSampleResult {
@@ -72,6 +87,7 @@ struct SequenceSampleResult {
   /// "sequence: …" (the validation of the sample's case, or a run that failed part-way).
   std::string error;
   std::optional<SequenceMetricValues> metrics;  ///< when the run reached its end
+  EnvelopeTrace envelope;  ///< with SequenceSweepOptions::envelopes (else empty)
 };
 
 /// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused,
@@ -98,5 +114,21 @@ SweepTable SequenceTableOf(const io::SweepSpec& spec, const PreparedSequenceSwee
 SweepTexts RenderSequenceSweepOutputs(const io::SweepSpec& spec,
                                       const PreparedSequenceSweep& prepared,
                                       const std::vector<SequenceSampleResult>& results);
+
+struct SequenceSensitivities;  // sequence_sensitivity.h
+
+/// What a sequence sweep's outputs are made of.
+struct SequenceSweepOutcome {
+  const io::SweepSpec* spec = nullptr;
+  const PreparedSequenceSweep* prepared = nullptr;
+  const std::vector<SequenceSampleResult>* results = nullptr;
+  const SequenceSweepOptions* run = nullptr;  ///< the options the results ran with
+  const SequenceSensitivities* sensitivities = nullptr;  ///< --sensitivities, or none
+};
+
+/// samples.csv, summary.json, summary.txt and, when run->envelopes, envelopes.csv (the bands
+/// of sequence_envelopes.h's columns); with sensitivities, their section in summary.txt and
+/// "sensitivities" in summary.json (said to be central differences).
+SweepTexts RenderSequenceSweepOutputs(const SequenceSweepOutcome& outcome);
 
 }  // namespace drogue::core::sweep

@@ -264,7 +264,23 @@ StoredSample StoreSample(const SequenceSampleResult& r) {
   s.ok = r.ok;
   s.error = r.error;
   s.arrays.push_back(r.metrics);
+  // A sweep with envelopes: the trace as a second array (a sweep without has one array).
+  if (!r.envelope.values().empty()) s.arrays.emplace_back(r.envelope.values());
   return s;
+}
+
+SequenceSampleResult RestoreSequenceSample(const StoredSample& s, std::size_t metric_count,
+                                           const SequenceSweepOptions& run,
+                                           std::size_t envelope_columns) {
+  SequenceSampleResult r = RestoreSequenceSample(
+      s.arrays.size() == 2 ? StoredSample{s.ok, s.error, {s.arrays[0]}} : s, metric_count);
+  if (s.arrays.size() == 2) {
+    if (!run.envelopes || !s.arrays[1]) {
+      throw InputError("checkpoint: a sequence sample holds an envelope trace; this sweep has no envelopes");
+    }
+    r.envelope = EnvelopeTrace(run.envelope_grid, std::vector<std::size_t>(envelope_columns), *s.arrays[1]);
+  }
+  return r;
 }
 
 SequenceSampleResult RestoreSequenceSample(const StoredSample& s, std::size_t metric_count) {

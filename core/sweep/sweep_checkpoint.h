@@ -65,5 +65,11 @@ SampleResult RestoreSample(const StoredSample& s, const SweepRunOptions& run);
 StoredSample StoreSample(const SequenceSampleResult& r);
 /// Back; InputError unless the metrics are `metric_count` values.
 SequenceSampleResult RestoreSequenceSample(const StoredSample& s, std::size_t metric_count);
+/// As above for a sweep run with `run` (its envelope grid) over `envelope_columns` columns: a
+/// stored trace (a second array) is restored on that grid; InputError when the sweep has no
+/// envelopes or the trace's size does not fit.
+SequenceSampleResult RestoreSequenceSample(const StoredSample& s, std::size_t metric_count,
+                                           const SequenceSweepOptions& run,
+                                           std::size_t envelope_columns);
 
 }  // namespace drogue::core::sweep

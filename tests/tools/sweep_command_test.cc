@@ -4,6 +4,7 @@
 #include "tools/drogue/sweep_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -202,7 +203,6 @@ TEST(SweepCommand, SequenceCaseBase) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);  // header + 24 samples
   EXPECT_EQ(csv.find("index,status,events.drogue_release.value,"), 0u);
   EXPECT_NE(csv.find(",sequence.peak_tension.main_riser,"), std::string::npos) << "a riser is one metric";
-  EXPECT_FALSE(fs::exists(out / "envelopes.csv"));
   const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
   EXPECT_EQ(j.at("model").get<std::string>(), "sequence");
   EXPECT_EQ(j.at("failed").get<int>(), 0);
@@ -210,16 +210,123 @@ TEST(SweepCommand, SequenceCaseBase) {
   EXPECT_EQ(j.at("metrics").at("sequence.peak_tension.drogue_riser").at("unit").get<std::string>(), "N");
   // The release time drives its own event time exactly: ρ = 1.
   EXPECT_EQ(j.at("rank_correlations").at("sequence.t_event.drogue_release").at("events.drogue_release.value").get<double>(), 1.0);
+  EXPECT_FALSE(j.contains("sensitivities"));
+  EXPECT_FALSE(fs::exists(out / "trajectories")) << "nothing kept unless asked";
 
-  for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{"--model", "legacy"}, {"--keep", "2"}, {"--sensitivities"}}) {
-    std::vector<std::string> args = {spec, "-o", Temp("sequence_refused").string()};
-    args.insert(args.end(), extra.begin(), extra.end());
+  // Issue 21: envelopes of every link's tension and the first body's altitude on the base's
+  // grid (12 s every 0.02 s: 601 points), each point over the 24 samples that have a row.
+  const std::string env = ReadText(out / "envelopes.csv");
+  EXPECT_EQ(env.find("T,n,vehicle.z_min,vehicle.z_P50,vehicle.z_P99,vehicle.z_max,drogue_riser.T_min,"), 0u)
+      << env.substr(0, 200);
+  EXPECT_NE(env.find(",main_riser.T_max\n"), std::string::npos) << "a riser is one column";
+  EXPECT_EQ(std::count(env.begin(), env.end(), '\n'), 1 + 601);
+  EXPECT_EQ(env.find("\n0,24,"), env.find('\n')) << "every sample has the first row";
+
+  // The model stays the multibody one.
+  {
     ::testing::internal::CaptureStderr();
-    EXPECT_EQ(Sweep(args), 2) << extra[0];
+    EXPECT_EQ(Sweep({spec, "-o", Temp("sequence_refused").string(), "--model", "legacy"}), 2);
     const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("--model legacy: a sequence case runs the multibody (quaternion) formulation only"),
+              std::string::npos) << err;
     EXPECT_NE(err.find("is a sequence case"), std::string::npos) << err;
   }
+}
+
+/// The samples.csv column `name` as numbers (one per sample).
+std::vector<double> CsvColumn(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream head(line);
+  int at = -1;
+  for (int k = 0; std::getline(head, cell, ','); ++k) {
+    if (cell == name) at = k;
+  }
+  EXPECT_GE(at, 0) << name;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int k = 0; std::getline(row, cell, ','); ++k) {
+      if (k == at) values.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    }
+  }
+  return values;
+}
+
+TEST(SweepCommand, SequenceKeepAndSensitivities) {
+  // Issue 21: --keep and --sensitivities of a sequence spec: 8 samples of data/sweeps'
+  // sequence spec's base, the spec's own sensitivities keys (4 perturbed runs each), 3 kept
+  // reruns (about 2 s).
+  const std::string spec = Temp("sequence_keep.toml").string();
+  std::ofstream(spec) << "[sweep]\nbase = \"" << DROGUE_DATA_DIR
+                      << "/sequences/drogue_release_sequence.toml\"\nsamples = 8\nseed = 3\n"
+                      << "sensitivities = [\"events.drogue_release.value\", \"events.disreef.delay\"]\n"
+                      << "[[sweep.parameters]]\nkey = \"events.drogue_release.value\"\n"
+                      << "distribution = \"uniform\"\nmin = 6.0\nmax = 8.0\n"
+                      << "[[sweep.parameters]]\nkey = \"links.drogue_riser.stiffness\"\n"
+                      << "distribution = \"lognormal\"\nmedian = 40000.0\nsigma = 0.1\n";
+  const fs::path out = Temp("sequence_keep_out");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(Sweep({spec, "-o", out.string(), "--threads", "2", "-q", "--keep", "2", "--keep-index",
+                   "5", "--sensitivities", "--no-envelopes"}),
+            0);
+  ::testing::internal::GetCapturedStdout();
+  EXPECT_FALSE(fs::exists(out / "envelopes.csv"));
+
+  // The two kept by load: the samples whose largest link peak is the largest, found here from
+  // samples.csv; then sample 5.
+  const std::string csv = ReadText(out / "samples.csv");
+  const std::vector<double> a = CsvColumn(csv, "sequence.peak_tension.drogue_riser");
+  const std::vector<double> b = CsvColumn(csv, "sequence.peak_tension.main_riser");
+  ASSERT_EQ(a.size(), 8u);
+  std::vector<std::pair<double, int>> largest;
+  for (int i = 0; i < 8; ++i) {
+    double v = a[static_cast<std::size_t>(i)];
+    for (const std::vector<double>* c : {&b}) v = std::max(v, (*c)[static_cast<std::size_t>(i)]);
+    largest.emplace_back(-v, i);
+  }
+  std::sort(largest.begin(), largest.end());
+  for (int i : {largest[0].second, largest[1].second, 5}) {
+    const fs::path kept = out / "trajectories" / ("sample_" + std::to_string(i) + "_sequence.csv");
+    ASSERT_TRUE(fs::exists(kept)) << kept;
+    EXPECT_TRUE(fs::exists(kept.string() + ".units"));
+    // The kept run is the sample's: its drogue riser's largest tension is the sample's peak
+    // (both "%.10g": within 1e-9 of it).
+    const std::vector<double> t = CsvColumn(ReadText(kept), "drogue_riser.T");
+    double peak = 0;
+    for (double v : t) {
+      if (std::isfinite(v)) peak = std::max(peak, v);
+    }
+    EXPECT_NEAR(peak, a[static_cast<std::size_t>(i)], 1e-9 * a[static_cast<std::size_t>(i)]) << i;
+  }
+
+  // Sensitivities by central differences, said so. A time-triggered release happens at its
+  // trigger's value: d t_event / d value = 1; the main deploys 0.5 s after the release
+  // (an `after` trigger): also 1; the release does not depend on the disreef's delay: 0.
+  // Tolerance 1e-6: both runs' event times are located to the step-end arithmetic (1e-12 s)
+  // over a step of 2·h = 2e-3 × 7 s.
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out / "summary.json"));
+  const nlohmann::json& s = j.at("sensitivities");
+  EXPECT_NE(s.at("method").get<std::string>().find("central differences"), std::string::npos);
+  const std::vector<std::string> keys = s.at("keys").get<std::vector<std::string>>();
+  ASSERT_EQ(keys, (std::vector<std::string>{"events.drogue_release.value", "events.disreef.delay"}));
+  const auto index = [&](const std::string& key) {
+    return static_cast<std::size_t>(std::find(keys.begin(), keys.end(), key) - keys.begin());
+  };
+  const std::size_t release = index("events.drogue_release.value");
+  const std::size_t delay = index("events.disreef.delay");
+  ASSERT_LT(release, keys.size());
+  ASSERT_LT(delay, keys.size());
+  const nlohmann::json& m = s.at("metrics");
+  EXPECT_NEAR(m.at("sequence.t_event.drogue_release").at("d_at_h")[release].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(m.at("sequence.t_event.drogue_release").at("d_at_2h")[release].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(m.at("sequence.t_event.main_deploy").at("d_at_h")[release].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(m.at("sequence.t_event.drogue_release").at("d_at_h")[delay].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(m.at("sequence.t_event.disreef").at("d_at_h")[delay].get<double>(), 1.0, 1e-6);
+  EXPECT_FALSE(m.contains("sequence.t_peak_tension.drogue_riser")) << "a row time is not differentiated";
+  const std::string txt = ReadText(out / "summary.txt");
+  EXPECT_NE(txt.find("by CENTRAL DIFFERENCES of perturbed runs (not exact derivatives"), std::string::npos);
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/app/compare_request.h"
 #include "core/app/option_checks.h"
-#include "core/app/run_request.h"
 #include "core/compare/compare_report.h"
 #include "core/compare/divergence.h"
 #include "core/models/error.h"
@@ -106,20 +106,19 @@ int RunCompareCommand(const CompareOptions& options) {
                 << " cases; comparing case " << options.case_index << " (--case N picks another)\n";
     }
     core::compare::CheckConvertible(c);
-    if (options.t_end) {
-      if (!(*options.t_end > c.control.t0)) {
-        throw core::InputError("--t-end " + std::to_string(*options.t_end) +
-                               " must be after TO = " + std::to_string(c.control.t0));
-      }
-      c.control.ttt = *options.t_end;
-    }
-    if (options.epsi) {
-      if (!(*options.epsi > 0 && *options.epsi < 1)) {
-        throw core::InputError("--epsi " + std::to_string(*options.epsi) +
-                               " must be in (0, 1) (1 - |sin THEE| < EPSI)");
-      }
-      c.control.epsi = *options.epsi;
-    }
+    core::app::CompareRequest request;
+    request.rtol = options.rtol;
+    request.atol = options.atol;
+    request.error_factor = options.error_factor;
+    request.double_trig = options.double_trig;
+    request.dt1 = options.dt1;
+    request.thresholds = options.thresholds;
+    request.limits = options.limits;
+    request.euler = options.euler;
+    request.decelerator_damping = options.decelerator_damping;
+    request.t_end = options.t_end;
+    request.epsi = options.epsi;
+    core::app::ApplyCompareOverrides(request, &c, core::app::OptionStyle::kCommandLine);
     std::optional<core::compare::ExactReference> exact;
     const std::optional<core::compare::ExactFrame> frame =
         core::compare::ExactFrameByName(options.exact_frame);
@@ -135,25 +134,10 @@ int RunCompareCommand(const CompareOptions& options) {
     if (!options.exact_path.empty()) {
       exact = core::compare::ReadExactReference(options.exact_path, *frame);
     }
-    core::app::CheckComparisonTolerances(options.rtol, options.atol, options.error_factor,
-                                         options.dt1, core::app::OptionStyle::kCommandLine);
-    core::compare::Thresholds thresholds = core::compare::DefaultThresholds();
-    for (const std::string& spec : options.thresholds) {
-      core::compare::SetThreshold(spec, c.units, &thresholds);
-    }
-    core::compare::ComparisonSettings settings;
-    settings.rtol = options.rtol;
-    settings.atol = options.atol;
-    settings.error_factor = options.error_factor;
-    settings.legacy.single_precision_trig = !options.double_trig;
-    settings.legacy.limits = options.limits;
-    settings.legacy.dt1_override = options.dt1;
-    settings.thresholds = thresholds;
+    core::compare::ComparisonSettings settings =
+        core::app::ComparisonSettingsOf(request, c, core::app::OptionStyle::kCommandLine);
     settings.exact = exact ? &*exact : nullptr;
     settings.exact_interpolation = *interp;
-    settings.euler_branch = options.euler == "principal" ? core::EulerBranch::kPrincipal
-                                                         : core::EulerBranch::kContinuous;
-    settings.reference_damping = core::DeceleratorDampingFromName(options.decelerator_damping);
     // Before any output exists and before the legacy run (RunComparison checks it again).
     core::compare::CheckReferenceRows(c, settings);
     const fs::path dir(options.output_dir);

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/app/sweep_request.h"
 #include "core/io/input_file.h"
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_case.h"
@@ -69,11 +70,19 @@ class ProgressBar {
   Clock::time_point last_{};
 };
 
-core::sweep::SweepModel ParseModel(const std::string& name) {
-  if (name == "quaternion") return core::sweep::SweepModel::kQuaternion;
-  if (name == "legacy") return core::sweep::SweepModel::kLegacy;
-  if (name == "both") return core::sweep::SweepModel::kBoth;
-  throw core::InputError("--model " + name + ": expected quaternion, legacy or both");
+constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kCommandLine;
+
+/// The options core/app checks and the pipelines take.
+core::app::SweepRequest SweepRequestOf(const SweepOptions& o) {
+  core::app::SweepRequest r;
+  r.model = o.model;
+  r.threads = o.threads;
+  r.envelopes = !o.no_envelopes;
+  r.sensitivities = o.sensitivities;
+  r.keep = o.keep;
+  r.keep_index = o.keep_index;
+  r.limits = o.limits;
+  return r;
 }
 
 bool ProgressWanted(const std::string& mode) {
@@ -267,42 +276,52 @@ int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::str
   return 0;
 }
 
-/// A sweep whose base is a recovery-sequence case (core/sweep/sequence_sweep.h): the
-/// multibody formulation only, metrics without envelopes, kept trajectories or sensitivities.
+/// A sweep whose base is a recovery-sequence case: core/app/sweep_request.h's stages, the
+/// command line's checkpoint, signals and plots around them.
 int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
                             bool progress) {
-  const auto refuse = [&](const std::string& option, const std::string& why) {
-    throw core::InputError(option + ": " + why + " (the base " + spec.base_case_path +
+  if (!options.until.empty()) {
+    throw core::InputError("--until: for a 1974 pair case (the base " + spec.base_case_path +
                            " is a sequence case)");
-  };
-  if (options.model != "quaternion") refuse("--model " + options.model, "a sequence case runs the multibody (quaternion) formulation only");
-  if (options.keep != 0 || !options.keep_index.empty()) refuse("--keep", "kept trajectories are for a 1974 pair case");
-  if (options.sensitivities) refuse("--sensitivities", "the exact derivatives are for a 1974 pair case");
-  const core::sweep::PreparedSequenceSweep prepared = core::sweep::PrepareSequenceSweep(spec);
+  }
+  const core::app::SweepRequest request = SweepRequestOf(options);
+  core::app::SequenceSweepPlan plan = core::app::PrepareSequenceSweepRequest(spec, request, kStyle);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
-  const std::int64_t total = prepared.design.samples;
+  const std::int64_t total = plan.prepared.design.samples;
   const core::sweep::CheckpointKey key = SweepKey(
-      options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, false);
+      options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, request.envelopes);
   SweepSession session;
-  core::sweep::SequenceSweepOptions run;
-  run.threads = options.threads;
-  run.run.limits = options.limits;
-  run.pool = session.Control();
+  plan.run.pool = session.Control();
   ProgressBar bar(progress);
-  run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
-  const std::size_t metric_count = prepared.metrics.metrics().size();
+  plan.run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
+  const std::size_t metric_count = plan.prepared.metrics.metrics().size();
+  const std::size_t envelope_columns = plan.prepared.envelopes.columns().size();
   const std::vector<core::sweep::SequenceSampleResult> results =
       RunOrResume<core::sweep::SequenceSampleResult>(
           options, dir, key, total,
-          [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSequenceSample(s, metric_count); },
-          [&](std::int64_t first) { return core::sweep::RunSequenceSweep(prepared, run, first); });
-  const core::sweep::SweepTexts texts = core::sweep::RenderSequenceSweepOutputs(spec, prepared, results);
-  if (static_cast<std::int64_t>(results.size()) < total) {
+          [&](const core::sweep::StoredSample& s) {
+            return core::sweep::RestoreSequenceSample(s, metric_count, plan.run, envelope_columns);
+          },
+          [&](std::int64_t first) { return core::sweep::RunSequenceSweep(plan.prepared, plan.run, first); });
+  const bool interrupted = static_cast<std::int64_t>(results.size()) < total;
+  // An interrupted sweep's outputs: no sensitivities (their runs would delay the checkpoint).
+  core::app::SweepRequest render = request;
+  render.sensitivities = request.sensitivities && !interrupted;
+  const core::sweep::SweepTexts texts =
+      core::app::RenderSequenceSweepRequest(spec, plan, results, render);
+  if (interrupted) {
     return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
   }
   WriteSweepTexts(dir, texts);
   RemoveCheckpoint(dir);
+  if (request.keep > 0 || !request.keep_index.empty()) {
+    const fs::path tdir = dir / "trajectories";
+    CreateOutputDirectory(tdir.string());
+    const std::vector<std::string> paths =
+        core::app::KeepSequenceTrajectories(plan, results, request, tdir.string());
+    if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
+  }
   std::size_t failed = 0;
   for (const core::sweep::SequenceSampleResult& r : results) failed += r.ok ? 0 : 1;
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
@@ -320,7 +339,6 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
                         core::sweep::SweepModel model, bool progress) {
   const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
   const std::int64_t total = prepared.design.samples;
-  if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
   core::sweep::CheckKeptIndices(options.keep_index, total);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
@@ -388,17 +406,11 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
 
 int RunSweepCommand(const SweepOptions& options) {
   try {
-    const core::sweep::SweepModel model = ParseModel(options.model);
-    core::sweep::CheckThreadCount(options.threads, "--threads");
+    core::app::CheckSweepRequest(SweepRequestOf(options), kStyle);
+    const core::sweep::SweepModel model = core::app::SweepModelOf(options.model, kStyle);
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
-    bool sequence = false;
-    try {
-      sequence = core::io::IsSequenceCaseFile(spec.base_case_path);
-    } catch (const core::InputError&) {
-      // An unreadable base is reported by the pair-case reader, as before sequence cases.
-    }
-    if (sequence) return RunSequenceSweepCommand(options, spec, progress);
+    if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);
     return RunPairSweepCommand(options, spec, model, progress);
   } catch (...) {
     return ReportFailure("drogue sweep");

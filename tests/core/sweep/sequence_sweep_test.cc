@@ -134,6 +134,61 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheRowsLargest) {
   }
 }
 
+// Issue 21: each sample's envelope trace holds, at every grid point, the first body's
+// altitude and each link's tension of its row there (recomputed here from a run of the
+// sample's case); a link released or never added has none; the bands are over the samples.
+TEST(SequenceSweep, EnvelopesHoldEachSamplesGridRows) {
+  const PreparedSequenceSweep p = PrepareSequenceSweep(
+      Spec("method = \"full-factorial\"\n[[sweep.parameters]]\nkey = \"events.release.value\"\n"
+           "values = [0.5, 0.8, 1.1]\n"),
+      Base());
+  const SequenceSweepOptions options = SequenceSweepOptionsFor(p, 1, true);
+  ASSERT_EQ(options.envelope_grid.points, 41u);  // 2 s every 0.05 s
+  std::vector<std::string> names;
+  for (const EnvelopeColumnInfo& c : p.envelopes.columns()) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"vehicle.z", "line.T", "spare.T"}));
+  const std::vector<SequenceSampleResult> results = RunSequenceSweep(p, options);
+  ASSERT_EQ(results.size(), 3u);
+  std::vector<double> largest(41, -1.0);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    ASSERT_TRUE(results[i].ok) << results[i].error;
+    const std::vector<double>& v = results[i].envelope.values();
+    ASSERT_EQ(v.size(), 41u * 3u);
+    int grid_rows = 0;
+    mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
+      // The grid rows; at a scheduled event on the grid (each release time here) the event's
+      // second row stands for the grid row (core/sequence/sequence_runner.h).
+      const double on = row.t_s / 0.05;
+      const bool grid = row.kind == mb::SequenceRow::Kind::kGrid ||
+                        (row.kind == mb::SequenceRow::Kind::kEvent && std::abs(on - std::round(on)) < 1e-9);
+      if (!grid) return;
+      const auto k = static_cast<std::size_t>(std::lround(on));
+      ++grid_rows;
+      EXPECT_EQ(v[k * 3], (*row.x)[row.system->layout().offset(0) + 2]) << k;
+      double line = std::nan("");
+      const mb::Model& m = row.system->model();
+      for (std::size_t l = 0; l < m.links.size(); ++l) {
+        if (m.links[l].name == "line") line = row.links[l].tension_N;
+      }
+      if (std::isnan(line)) {
+        EXPECT_TRUE(std::isnan(v[k * 3 + 1])) << "released: no tension at " << row.t_s;
+      } else {
+        EXPECT_EQ(v[k * 3 + 1], line) << k;
+        largest[k] = std::max(largest[k], line);
+      }
+      EXPECT_TRUE(std::isnan(v[k * 3 + 2])) << "never added";
+    });
+    EXPECT_EQ(grid_rows, 41);
+  }
+  std::vector<const EnvelopeTrace*> traces;
+  for (const SequenceSampleResult& r : results) traces.push_back(&r.envelope);
+  const Envelopes e = CalcEnvelopes(options.envelope_grid, p.envelopes.ColumnIds(), traces);
+  for (std::size_t k = 0; k < 41; ++k) {
+    EXPECT_EQ(e.count[k], 3u);
+    if (largest[k] >= 0) EXPECT_EQ(e.bands[1].max[k], largest[k]) << k;
+  }
+}
+
 // 12 Monte Carlo samples over the release time, the line's stiffness and the canopy's
 // drag area, one sample forced to fail (below).
 const char* kMonteCarlo = R"(
