@@ -17,7 +17,9 @@ sweep::SweepModel SweepModelOf(const std::string& name, OptionStyle style) {
        {sweep::SweepModel::kQuaternion, sweep::SweepModel::kLegacy, sweep::SweepModel::kBoth}) {
     if (sweep::ModelName(m) == name) return m;
   }
-  throw InputError(OptionLabel("model", style) + " " + name + ": expected quaternion, legacy or both");
+  // Each front end's own quoting, as its messages have always had it.
+  const std::string shown = style == OptionStyle::kPython ? "'" + name + "'" : name;
+  throw InputError(OptionLabel("model", style) + " " + shown + ": expected quaternion, legacy or both");
 }
 
 void CheckSweepRequest(const SweepRequest& request, OptionStyle style) {

@@ -31,7 +31,8 @@ struct SweepRequest {
   WorkLimits limits;                 ///< each sample's run
 };
 
-/// The sweep model named `name`; InputError "LABEL NAME: expected quaternion, legacy or both".
+/// The sweep model named `name`; InputError "--model NAME: expected quaternion, legacy or
+/// both" (Python: "model 'NAME': …").
 sweep::SweepModel SweepModelOf(const std::string& name, OptionStyle style);
 
 /// Throws InputError naming the first option of `request` out of its range (the model, the

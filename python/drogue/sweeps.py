@@ -56,8 +56,14 @@ def sweep_frames(spec_path, model, chunks, output_dir=None, sensitivities=False,
         os.makedirs(trajectories, exist_ok=True)
     texts = _drogue.sweep_outputs(os.path.abspath(spec_path), model, chunks, sensitivities,
                                   keep, list(keep_index), trajectories)
-    samples = _read_csv(texts["samples.csv"])
     first = min((c.first for c in chunks), default=0)
+    return _frames(texts, first, output_dir)
+
+
+def _frames(texts, first, output_dir):
+    """The SweepResult of a sweep's output texts (first: the index of its first sample),
+    written to output_dir when given."""
+    samples = _read_csv(texts["samples.csv"])
     if first:
         samples["index"] += first
     samples["error"] = samples["error"].fillna("").astype(str)
@@ -84,13 +90,28 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     """Runs a dispersion spec like `drogue sweep SPEC --threads N --model M` (the C++ thread
     pool, the GIL released). indices: None (all samples) or a contiguous part, range(a, b)
     or (a, b); sample i is the same whichever part it is run in. envelopes=False is
-    --no-envelopes. Returns a SweepResult (samples, summary, envelopes): see sweep_frames."""
+    --no-envelopes. Returns a SweepResult (samples, summary, envelopes): see sweep_frames.
+
+    A spec whose base is a sequence case runs whole (indices None, model "quaternion": the
+    multibody formulation) by the command line's stages: its envelopes are the first body's
+    altitude and every link's tension; sensitivities are central differences of perturbed
+    runs (summary["sensitivities"]["method"] says so); keep as --keep."""
     spec_path = _args.path("spec_path", spec_path)
     threads = _args.integer("threads", threads)
     model = _args.text("model", model)
     envelopes = _args.flag("envelopes", envelopes)
     sensitivities = _args.flag("sensitivities", sensitivities)
     keep = _args.integer("keep", keep)
+    if _drogue.is_sequence_sweep(os.path.abspath(spec_path)):
+        if indices is not None:
+            raise _drogue.InputError("indices: a sequence spec's sweep runs whole (indices=None)")
+        trajectories = os.path.join(output_dir, "trajectories") if output_dir is not None else ""
+        if trajectories and (keep or keep_index):
+            os.makedirs(trajectories, exist_ok=True)
+        texts = _drogue.sequence_sweep(os.path.abspath(spec_path), model, threads, envelopes,
+                                       sensitivities, keep, [int(i) for i in keep_index],
+                                       trajectories)
+        return _frames(texts, 0, output_dir)
     total = _drogue.sweep_sample_count(os.path.abspath(spec_path))
     first, last = _range(indices, total)
     chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)

@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/app/compare_request.h"
 #include "core/app/run_request.h"
 #include "core/app/sequence_case_run.h"
 #include "core/compare/compare_report.h"
@@ -113,16 +114,15 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
 py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol, double atol,
                   double error_factor, bool double_trig, std::optional<double> dt1,
                   const std::vector<std::string>& thresholds) {
-  core::app::CheckComparisonTolerances(rtol, atol, error_factor, dt1, kStyle);
-  core::compare::ComparisonSettings settings;
-  settings.rtol = rtol;
-  settings.atol = atol;
-  settings.error_factor = error_factor;
-  settings.legacy.single_precision_trig = !double_trig;
-  settings.legacy.dt1_override = dt1;
-  for (const std::string& t : thresholds) {
-    core::compare::SetThreshold(t, c.units, &settings.thresholds);
-  }
+  // The command line's checks and settings (core/app/compare_request.h).
+  core::app::CompareRequest request;
+  request.rtol = rtol;
+  request.atol = atol;
+  request.error_factor = error_factor;
+  request.double_trig = double_trig;
+  request.dt1 = dt1;
+  request.thresholds = thresholds;
+  const core::compare::ComparisonSettings settings = core::app::ComparisonSettingsOf(request, c, kStyle);
   std::ostringstream json, csv;
   bool failed = false;
   {

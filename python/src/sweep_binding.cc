@@ -13,6 +13,7 @@
 
 #include <pybind11/stl.h>
 
+#include "core/app/sweep_request.h"
 #include "core/io/sweep_spec.h"
 #include "core/models/error.h"
 #include "core/sweep/kept_trajectories.h"
@@ -32,12 +33,10 @@ using core::sweep::MetricValues;
 using core::sweep::SampleResult;
 using core::sweep::SweepModel;
 
-SweepModel ModelByName(const std::string& name) {
-  for (SweepModel m : {SweepModel::kQuaternion, SweepModel::kLegacy, SweepModel::kBoth}) {
-    if (core::sweep::ModelName(m) == name) return m;
-  }
-  throw core::InputError("model '" + name + "': expected quaternion, legacy or both");
-}
+/// Messages name the options as drogue.sweep's keywords.
+constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kPython;
+
+SweepModel ModelByName(const std::string& name) { return core::app::SweepModelOf(name, kStyle); }
 
 /// Samples first … first + results.size() − 1 of a sweep, and the envelope grid and columns
 /// their traces are on (none: no envelopes).
@@ -147,8 +146,10 @@ core::sweep::SweepRunOptions RunOptions(const core::sweep::PreparedSweep& p,
 /// Runs samples [first, last) of the spec (last < 0: to the end) on `threads` threads.
 SweepChunk RunChunk(const std::string& spec_path, const std::string& model, int threads,
                     std::int64_t first, std::int64_t last, bool envelopes) {
-  if (threads < 1) throw core::InputError("threads " + std::to_string(threads) + ": must be at least 1");
-  ModelByName(model);  // a bad name before the spec is read, as the CLI checks --model first
+  core::app::SweepRequest request;  // a bad option before the spec is read, as the CLI does
+  request.model = model;
+  request.threads = threads;
+  core::app::CheckSweepRequest(request, kStyle);
   py::gil_scoped_release release;
   const core::io::SweepSpec spec = core::io::ReadSweepSpec(spec_path);
   const core::sweep::PreparedSweep p = core::sweep::PrepareSweep(spec);
@@ -178,7 +179,10 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
                  std::vector<const SweepChunk*> chunks, bool sensitivities, std::int64_t keep,
                  const std::vector<std::int64_t>& keep_index, const std::string& trajectories_dir) {
   const SweepModel m = ModelByName(model);
-  if (keep < 0) throw core::InputError("keep " + std::to_string(keep) + ": must not be negative");
+  core::app::SweepRequest request;
+  request.model = model;
+  request.keep = keep;
+  core::app::CheckSweepRequest(request, kStyle);
   std::sort(chunks.begin(), chunks.end(),
             [](const SweepChunk* a, const SweepChunk* b) { return a->first < b->first; });
   core::sweep::SweepTexts texts;
@@ -240,6 +244,51 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
   return out;
 }
 
+/// A whole sweep of a sequence spec in-process, by the command line's stages
+/// (core/app/sweep_request.h): the outputs as Outputs gives them.
+py::dict SequenceSweep(const std::string& spec_path, const std::string& model, int threads,
+                       bool envelopes,
+                       bool sensitivities, std::int64_t keep,
+                       const std::vector<std::int64_t>& keep_index,
+                       const std::string& trajectories_dir) {
+  core::app::SweepRequest request;
+  request.model = model;
+  request.threads = threads;
+  request.envelopes = envelopes;
+  request.sensitivities = sensitivities;
+  request.keep = keep;
+  request.keep_index = keep_index;
+  core::app::CheckSweepRequest(request, kStyle);
+  core::sweep::SweepTexts texts;
+  std::vector<std::string> kept_paths;
+  {
+    py::gil_scoped_release release;
+    const core::io::SweepSpec spec = core::io::ReadSweepSpec(spec_path);
+    const core::app::SequenceSweepPlan plan =
+        core::app::PrepareSequenceSweepRequest(spec, request, kStyle);
+    const std::vector<core::sweep::SequenceSampleResult> results =
+        core::sweep::RunSequenceSweep(plan.prepared, plan.run);
+    texts = core::app::RenderSequenceSweepRequest(spec, plan, results, request);
+    if (keep > 0 || !keep_index.empty()) {
+      if (trajectories_dir.empty()) throw core::InputError("keep, keep_index: need output_dir");
+      kept_paths = core::app::KeepSequenceTrajectories(plan, results, request, trajectories_dir);
+    }
+  }
+  py::dict out;
+  out["samples.csv"] = texts.samples_csv;
+  out["summary.json"] = texts.summary_json;
+  out["summary.txt"] = texts.summary_txt;
+  out["envelopes.csv"] = texts.envelopes_csv.empty() ? py::object(py::none())
+                                                     : py::object(py::str(texts.envelopes_csv));
+  out["kept"] = kept_paths;
+  return out;
+}
+
+/// Whether a spec's base is a sequence case (drogue.sweep runs it whole, SequenceSweep).
+bool IsSequenceSweep(const std::string& spec_path) {
+  return core::app::IsSequenceSweep(core::io::ReadSweepSpec(spec_path));
+}
+
 }  // namespace
 
 void RegisterSweep(py::module_& m) {
@@ -254,6 +303,10 @@ void RegisterSweep(py::module_& m) {
   m.def("run_sweep_chunk", &RunChunk, py::arg("spec_path"), py::arg("model"), py::arg("threads"),
         py::arg("first"), py::arg("last"), py::arg("envelopes"));
   m.def("sweep_sample_count", &SampleCount, py::arg("spec_path"));
+  m.def("is_sequence_sweep", &IsSequenceSweep, py::arg("spec_path"));
+  m.def("sequence_sweep", &SequenceSweep, py::arg("spec_path"), py::arg("model"), py::arg("threads"),
+        py::arg("envelopes"), py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
+        py::arg("trajectories_dir"));
   m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"),
         py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
         py::arg("trajectories_dir"));

@@ -148,3 +148,27 @@ def test_design_bound_is_the_order_statistic_the_binomial_picks(whole):
     assert _wilks_order(n, "0.99", "0.95") is None
     value, percentile = drogue.design_bound(stats, "95%")
     assert (percentile, value) == ("P95", values[_wilks_order(n, "0.95", "0.95") - 1])
+
+
+SEQUENCE_SWEEP = os.path.join(REPO, "data", "sweeps", "sequence_release_dispersion.toml")
+
+
+def test_a_sequence_sweep_is_the_cli_s(tmp_path):
+    # Issue 21: a sequence spec from Python, by the command line's stages (core/app): the same
+    # bytes, envelopes of every link, kept trajectories, central-difference sensitivities.
+    cli = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+    subprocess.run([cli, "sweep", SEQUENCE_SWEEP, "-o", str(tmp_path / "cli"), "--threads", "2",
+                    "-q", "--progress", "never", "--no-plots", "--keep", "1"], check=True)
+    samples, summary, envelopes = drogue.sweep(SEQUENCE_SWEEP, threads=2, keep=1,
+                                               output_dir=str(tmp_path / "py"))
+    assert len(samples) == 24 and summary["model"] == "sequence"
+    for name in ("samples.csv", "summary.json", "summary.txt", "envelopes.csv"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    assert list(envelopes.columns[:2]) == ["T", "n"]
+    assert "drogue_riser.T_max" in envelopes and "main_riser.T_max" in envelopes
+    kept = os.listdir(tmp_path / "py" / "trajectories")
+    assert kept == os.listdir(tmp_path / "cli" / "trajectories") and len(kept) == 2  # + .units
+    with pytest.raises(drogue.InputError, match="formulation only"):
+        drogue.sweep(SEQUENCE_SWEEP, model="legacy")
+    with pytest.raises(drogue.InputError, match="runs whole"):
+        drogue.sweep(SEQUENCE_SWEEP, indices=(0, 2))
