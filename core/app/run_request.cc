@@ -63,6 +63,29 @@ legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& r, OptionStyle
   return lo;
 }
 
+bool PairRun::failed() const {
+  if (quaternion) return quaternion->reason == QuaternionEndReason::kError;
+  return legacy && legacy->reason == legacy_euler::EndReason::kError;
+}
+
+std::string PairRun::error() const {
+  if (quaternion) return quaternion->error;
+  return legacy ? legacy->error : std::string();
+}
+
+PairRun RunPairCase(const Case& c, const PairRunRequest& request, OptionStyle style,
+                    const QuaternionRowSink& sink) {
+  CheckPairRunRequest(request, style);
+  PairRun run;
+  run.model = ModelToRun(request, c);
+  if (run.model == "quaternion") {
+    run.quaternion = RunQuaternion(c, QuaternionOptionsOf(request, style), sink);
+  } else {
+    run.legacy = legacy_euler::RunLegacy(c, LegacyOptionsOf(request, style), sink);
+  }
+  return run;
+}
+
 void CheckComparisonTolerances(double rtol, double atol, double error_factor,
                                std::optional<double> dt1, OptionStyle style) {
   RequirePositiveFinite(rtol, "rtol", style);

@@ -13,7 +13,9 @@
 #include "core/models/case.h"
 #include "core/models/work_limits.h"
 #include "core/quaternion/quaternion_options.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/legacy_model.h"
+#include "legacy_euler/simulation.h"
 
 namespace drogue::core::app {
 
@@ -45,6 +47,23 @@ QuaternionOptions QuaternionOptionsOf(const PairRunRequest& request, OptionStyle
 
 /// The legacy run's options (CheckPairRunRequest first).
 legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& request, OptionStyle style);
+
+/// One run of a pair case as requested: which model ran and its summary.
+struct PairRun {
+  std::string model;  ///< "quaternion" or "legacy" (ModelToRun)
+  std::optional<QuaternionRunSummary> quaternion;  ///< when model is quaternion
+  std::optional<legacy_euler::RunSummary> legacy;  ///< when model is legacy
+  /// The run failed part-way (its rows so far reached the sink).
+  bool failed() const;
+  /// The failure's message ("" when none).
+  std::string error() const;
+};
+
+/// `drogue run` / drogue.run of `c`: the request checked (InputError naming the option in
+/// `style`), the model it names (or c's default) run with its options, every row to `sink`
+/// (empty: no rows are assembled). The one dispatch of both front ends.
+PairRun RunPairCase(const Case& c, const PairRunRequest& request, OptionStyle style,
+                    const QuaternionRowSink& sink);
 
 /// A comparison's tolerances (`drogue compare --rtol --atol --error-factor --dt1`,
 /// drogue.compare's): rtol, atol and dt1 positive finite, error_factor finite and above 1

@@ -69,14 +69,14 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
   request.euler = euler;
   request.added_mass_terms = added_mass_terms;
   core::app::CheckPairRunRequest(request, kStyle);
+  std::optional<core::app::PairRun> run;
+  {
+    py::gil_scoped_release release;
+    run = core::app::RunPairCase(c, request, kStyle, sink);
+  }
   py::dict summary;
-  if (model == "quaternion") {
-    const core::QuaternionOptions qo = core::app::QuaternionOptionsOf(request, kStyle);
-    core::QuaternionRunSummary s;
-    {
-      py::gil_scoped_release release;
-      s = core::RunQuaternion(c, qo, sink);
-    }
+  if (run->quaternion) {
+    const core::QuaternionRunSummary& s = *run->quaternion;
     summary["end"] = EndName(s.reason == core::QuaternionEndReason::kError,
                              s.reason == core::QuaternionEndReason::kAltitude);
     summary["error"] = s.error;
@@ -85,13 +85,8 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["steps"] = s.steps;
     summary["rejected_steps"] = s.rejected_steps;
     summary["clamping"] = s.clamping;
-  } else if (model == "legacy") {
-    const legacy_euler::LegacyOptions lo = core::app::LegacyOptionsOf(request, kStyle);
-    legacy_euler::RunSummary s;
-    {
-      py::gil_scoped_release release;
-      s = legacy_euler::RunLegacy(c, lo, sink);
-    }
+  } else {
+    const legacy_euler::RunSummary& s = *run->legacy;
     summary["end"] = EndName(s.reason == legacy_euler::EndReason::kError,
                              s.reason == legacy_euler::EndReason::kAltitude);
     summary["error"] = s.error;
@@ -102,7 +97,7 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["freeze_windows"] = s.windows.size();
     summary["clamping"] = s.clamping;
   }
-  summary["model"] = model;
+  summary["model"] = run->model;
   summary["rows"] = rows.size();
   py::dict out;
   out["rows"] = RowsArray(rows);

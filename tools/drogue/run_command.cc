@@ -146,24 +146,15 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         core::io::CheckWritten(report_file, report_path);
       }
     };
-    const core::app::PairRunRequest request = PairRunRequestOf(options);
-    if (core::app::ModelToRun(request, c) == "quaternion") {
-      const core::QuaternionOptions qo =
-          core::app::QuaternionOptionsOf(request, core::app::OptionStyle::kCommandLine);
-      const core::QuaternionRunSummary s = core::RunQuaternion(c, qo, write_row);
-      const bool failed = s.reason == core::QuaternionEndReason::kError;
-      close_outputs(failed ? "RUN FAILED: " + s.error : "RUN ENDED BY CONSTRAINTS.");
-      PrintQuaternionRunSummary(std::cout, c, s);
-      return failed ? 3 : 0;
+    const core::app::PairRun run = core::app::RunPairCase(
+        c, PairRunRequestOf(options), core::app::OptionStyle::kCommandLine, write_row);
+    close_outputs(run.failed() ? "RUN FAILED: " + run.error() : "RUN ENDED BY CONSTRAINTS.");
+    if (run.quaternion) {
+      PrintQuaternionRunSummary(std::cout, c, *run.quaternion);
+    } else {
+      PrintRunSummary(std::cout, c, *run.legacy);
     }
-    const legacy_euler::LegacyOptions lo =
-        core::app::LegacyOptionsOf(request, core::app::OptionStyle::kCommandLine);
-    const legacy_euler::RunSummary s =
-        legacy_euler::RunLegacy(c, lo, write_row);
-    close_outputs(s.reason == legacy_euler::EndReason::kError ? "RUN FAILED: " + s.error
-                                                              : "RUN ENDED BY CONSTRAINTS.");
-    PrintRunSummary(std::cout, c, s);
-    return s.reason == legacy_euler::EndReason::kError ? 3 : 0;
+    return run.failed() ? kExitRun : kExitOk;
   } catch (...) {
     return ReportFailure("drogue run");
   }
