@@ -5,6 +5,7 @@
 add_library(drogue_app
   case_loading.cc
   compare_request.cc
+  linearize_request.cc
   option_checks.cc
   run_request.cc
   sequence_case_run.cc

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/decimal_format.h"
+#include "core/io/case_fields.h"
 #include "core/models/error.h"
 #include "core/sequence/sequence_validation.h"
 #include "core/sweep/sequence_sensitivity.h"

@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "core/app/compare_request.h"
+#include "core/app/linearize_request.h"
 #include "core/app/run_request.h"
 #include "core/app/sequence_case_run.h"
 #include "core/compare/compare_report.h"
@@ -192,7 +193,7 @@ py::dict Linearize(const core::Case& c, double at) {
   std::optional<core::Linearization> lin;
   {
     py::gil_scoped_release release;
-    lin.emplace(core::LinearizeAt(c, at));
+    lin.emplace(core::app::LinearizeCase(c, at, kStyle));
   }
   py::list modes;
   for (const core::Mode& mode : lin->modes) {

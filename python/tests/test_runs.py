@@ -67,6 +67,12 @@ def test_linearize_outside_the_case_is_an_input_error(fast_case):
         drogue.linearize(fast_case, at=9.0)
 
 
+def test_linearize_at_nan_names_the_keyword(fast_case):
+    # core/app/linearize_request.h: the check `drogue linearize --at nan` gets, in Python's words.
+    with pytest.raises(drogue.InputError, match=r"^at nan: must be a finite number"):
+        drogue.linearize(fast_case, at=float("nan"))
+
+
 def test_run_euler_branch_and_decelerator_damping_options(fast_case):
     # The sample's drogue starts at THEPE = 275 deg: the continuous branch keeps the case's
     # angle, the principal one reads the same axis as -85 deg.

@@ -1,5 +1,7 @@
 #include "tools/drogue/linearize_command.h"
 
+#include "core/app/linearize_request.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -68,7 +70,8 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
     if (!options.csv_path.empty()) {
       core::io::CheckOutputPaths({{options.csv_path, "-o"}}, {options.case_path});
     }
-    const core::Linearization lin = core::LinearizeAt(c, options.at);
+    const core::Linearization lin =
+        core::app::LinearizeCase(c, options.at, core::app::OptionStyle::kCommandLine);
     const core::QuaternionModel& model = lin.model;
     const core::QuaternionRunSummary& s = lin.run;
     const core::OutputRow& last = lin.last_row;

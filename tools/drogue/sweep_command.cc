@@ -121,7 +121,9 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--sensitivities", options.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
                 "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
-                "sensitivities keys (default: scale.tether.spring, tether.CCRIT)");
+                "sensitivities keys (default: scale.tether.spring, tether.CCRIT); a sequence "
+                "spec: central differences of perturbed runs of every sequence metric (default: "
+                "the spec's parameters)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");

@@ -12,8 +12,11 @@
 /// into a pipe or a file.
 ///
 /// A spec whose base is a recovery-sequence case (core/io/toml_sequence.h) runs the
-/// multibody formulation (core/sweep/sequence_sweep.h): the same files without envelopes.csv
-/// and trajectories; --model legacy|both, --keep, --keep-index and --sensitivities are
+/// multibody formulation (core/sweep/sequence_sweep.h) by core/app/sweep_request.h's stages:
+/// the same files, envelopes.csv of the first body's altitude and every link's tension
+/// (core/sweep/sequence_envelopes.h), --keep/--keep-index by the largest link peak into
+/// DIR/trajectories/sample_<i>_sequence.csv, --sensitivities by central differences of
+/// perturbed runs (core/sweep/sequence_sensitivity.h); --model legacy|both and --until are
 /// refused (exit 2).
 ///
 /// Exit codes: 0 every sample ran to its end; 2 bad use (a spec or base case that cannot be

@@ -123,5 +123,27 @@ TEST(SweepCheckpoint, ResultsOfBothKindsOfSweepRoundTrip) {
   EXPECT_THROW(RestoreSequenceSample(StoreSample(pair), 3), InputError);
 }
 
+TEST(SweepCheckpoint, SequenceEnvelopeTracesRoundTrip) {
+  // Issue 21: a sequence sweep with envelopes resumes with each sample's trace (2 points x
+  // 2 columns here), bit for bit; a trace in a sweep without envelopes is refused.
+  SequenceSweepOptions run;
+  run.envelopes = true;
+  run.envelope_grid.t0 = 0.0;
+  run.envelope_grid.interval = 0.5;
+  run.envelope_grid.points = 2;
+  SequenceSampleResult sample;
+  sample.metrics = std::vector<double>{1.0, 2.0, 3.0};
+  sample.envelope = EnvelopeTrace(run.envelope_grid, {0, 1});
+  sample.envelope.ObserveValues(0.0, {10.0, std::nan("")});
+  sample.envelope.ObserveValues(0.5, {9.5, 1.0 / 3.0});
+  const SequenceSampleResult back = RestoreSequenceSample(StoreSample(sample), 3, run, 2);
+  ASSERT_EQ(back.envelope.values().size(), 4u);
+  EXPECT_EQ(std::memcmp(back.envelope.values().data(), sample.envelope.values().data(),
+                        4 * sizeof(double)), 0);
+  EXPECT_EQ(*back.metrics, *sample.metrics);
+  EXPECT_THROW(RestoreSequenceSample(StoreSample(sample), 3, SequenceSweepOptions{}, 2), InputError);
+  EXPECT_THROW(RestoreSequenceSample(StoreSample(sample), 3, run, 3), InputError) << "3 columns";
+}
+
 }  // namespace
 }  // namespace drogue::core::sweep
