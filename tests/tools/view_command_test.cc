@@ -236,6 +236,19 @@ TEST(ViewCommand, ExitCodesOfBadInputAndMissingViewer) {
   }
 }
 
+TEST(ViewCommand, ASequenceCsvIsRefusedNamingWhatItIs) {
+  // Was: "column event: 'before:drogue_deploy' is not a number", at the first event row.
+  const fs::path csv = TempDir() / "sequence.csv";
+  std::ofstream(csv) << "t,event,vehicle.x\n0,,1\n0.5,before:release,2\n";
+  std::ofstream(csv.string() + ".units") << "column,unit\nt,s\nevent,\nvehicle.x,m\n";
+  try {
+    ViewDataForRuns({csv.string()}, "", 1, false);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find(csv.string() + ": a recovery-sequence run's CSV"), 0u) << e.what();
+  }
+}
+
 TEST(CompareView, WritesViewHtmlOfBothRunsUnlessNoView) {
   const ViewerDirGuard guard(FakeViewerDir(true));
   // The plots are not what this tests: an interpreter that is not there skips them fast

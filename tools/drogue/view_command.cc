@@ -1,6 +1,7 @@
 #include "tools/drogue/view_command.h"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -30,6 +31,24 @@ CLI::App* RegisterViewCommand(CLI::App& app, ViewOptions& options) {
   return sub;
 }
 
+namespace {
+
+/// A sequence run's CSV (core/io/sequence_csv.h: its header starts "t,event,") is refused
+/// naming what it is: the viewer draws the 1974 pair only (a sequence's bodies and links are
+/// not drawn yet). A file that cannot be read is left to ReadRunTable's message.
+void RefuseSequenceCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, sizeof head);
+  if (in.gcount() == sizeof head && std::string(head, sizeof head) == "t,event,") {
+    throw core::InputError(path + ": a recovery-sequence run's CSV (t, event, NODE.x …, "
+                           "LINK.T): drogue view replays a 1974-pair run only (its bodies and "
+                           "links are not drawn yet; scripts/plot_sequence.py plots its tensions)");
+  }
+}
+
+}  // namespace
+
 nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::string& case_path,
                                int case_index, bool allow_any_table_path) {
   if (runs.empty() || runs.size() > 2) {
@@ -37,7 +56,10 @@ nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::
                            std::to_string(runs.size()));
   }
   std::vector<core::io::RunTable> tables;
-  for (const std::string& path : runs) tables.push_back(core::io::ReadRunTable(path));
+  for (const std::string& path : runs) {
+    RefuseSequenceCsv(path);
+    tables.push_back(core::io::ReadRunTable(path));
+  }
   const std::string length_unit = tables.front().Unit("X");
   for (const core::io::RunTable& t : tables) {
     if (t.Unit("X") != length_unit) {
