@@ -41,19 +41,19 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "report.txt, report.json, compare_*.png")
       ->capture_default_str();
   sub->add_option("--case", options.case_index, "Which case of a stacked deck (1-based)");
-  sub->add_option("--t-end", options.t_end, "Compare up to T [s] instead of the case's TTT")
+  sub->add_option("--t-end", options.request.t_end, "Compare up to T [s] instead of the case's TTT")
       ->check(FiniteNumber());
-  sub->add_option("--rtol", options.rtol, "Reference DP5(4) relative tolerance")
+  sub->add_option("--rtol", options.request.rtol, "Reference DP5(4) relative tolerance")
       ->check(PositiveFinite())
       ->capture_default_str();
-  sub->add_option("--atol", options.atol, "Reference DP5(4) absolute tolerance (SI state)")
+  sub->add_option("--atol", options.request.atol, "Reference DP5(4) absolute tolerance (SI state)")
       ->check(PositiveFinite())
       ->capture_default_str();
-  sub->add_option("--error-factor", options.error_factor,
+  sub->add_option("--error-factor", options.request.error_factor,
                   "The reference's error estimate reruns it this much looser")
       ->check(NonNegativeFinite())
       ->capture_default_str();
-  sub->add_option("--threshold", options.thresholds,
+  sub->add_option("--threshold", options.request.thresholds,
                   "KEY=VALUE agreement threshold (repeatable): attitude, decelerator_axis [deg], "
                   "body_rates [deg/s], position [ft|m], velocity [ft/s|m/s], tension, force, "
                   "moment [% of the reference peak]. Defaults 0.1 deg, 0.1 deg/s, 0.1 ft, "
@@ -63,18 +63,18 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");
-  sub->add_flag("--double-trig", options.double_trig,
+  sub->add_flag("--double-trig", options.request.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
-  sub->add_option("--dt1", options.dt1,
+  sub->add_option("--dt1", options.request.dt1,
                   "Legacy step DT1 [s] instead of the case's (to tell its step error from the "
                   "formulation's)")
       ->check(PositiveFinite());
   sub->add_flag("-q,--quiet", options.quiet, "Do not print the text report");
-  sub->add_option("--euler", options.euler,
+  sub->add_option("--euler", options.request.euler,
                   "Reference rows' Euler angles: continuous (nearest the previous row's) or "
                   "principal (theta in [-90, 90] deg)")
       ->check(CLI::IsMember(core::app::EulerChoices()));
-  sub->add_option("--epsi", options.epsi,
+  sub->add_option("--epsi", options.request.epsi,
                   "Legacy freeze window EPSI (1 - |sin THEE| < EPSI) instead of the case's");
   sub->add_option("--exact", options.exact_path,
                   "Exact attitude/body-rate history (time_s, p_rad_s q_rad_s r_rad_s, "
@@ -83,14 +83,14 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
                   "Axes of the --exact file: nesc (NESC/JSBSim, mapped by T = diag(1,-1,-1)) or "
                   "1974")
       ->capture_default_str();
-  sub->add_option("--decelerator-damping", options.decelerator_damping,
+  sub->add_option("--decelerator-damping", options.request.decelerator_damping,
                   "Reference decelerator damping: listing (default, as legacy) or roll-invariant")
       ->check(CLI::IsMember(core::app::DeceleratorDampingChoices()));
   sub->add_option("--exact-interp", options.exact_interp,
                   "Between the --exact samples: torque-free (propagate with the case's inertia) "
                   "or slerp (slerp / linear rates)")
       ->capture_default_str();
-  AddWorkLimitOptions(sub, &options.limits);
+  AddWorkLimitOptions(sub, &options.request.limits);
   return sub;
 }
 
@@ -106,18 +106,7 @@ int RunCompareCommand(const CompareOptions& options) {
                 << " cases; comparing case " << options.case_index << " (--case N picks another)\n";
     }
     core::compare::CheckConvertible(c);
-    core::app::CompareRequest request;
-    request.rtol = options.rtol;
-    request.atol = options.atol;
-    request.error_factor = options.error_factor;
-    request.double_trig = options.double_trig;
-    request.dt1 = options.dt1;
-    request.thresholds = options.thresholds;
-    request.limits = options.limits;
-    request.euler = options.euler;
-    request.decelerator_damping = options.decelerator_damping;
-    request.t_end = options.t_end;
-    request.epsi = options.epsi;
+    const core::app::CompareRequest& request = options.request;
     core::app::ApplyCompareOverrides(request, &c, core::app::OptionStyle::kCommandLine);
     std::optional<core::compare::ExactReference> exact;
     const std::optional<core::compare::ExactFrame> frame =

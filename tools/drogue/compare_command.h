@@ -43,38 +43,29 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/models/work_limits.h"
+#include "core/app/compare_request.h"
 
 namespace drogue::tools {
 
-/// Options of `drogue compare`.
+/// Options of `drogue compare`: the comparison's own (core/app/compare_request.h, shared with
+/// drogue.compare, defaults there) and the command line's files, plots and output.
 struct CompareOptions {
   std::string case_path;
   bool allow_any_table_path = false;  ///< --allow-any-table-path
   std::string output_dir = "compare_out";
   int case_index = 1;              ///< which case of a stacked deck (1-based)
-  std::optional<double> t_end;     ///< [s] compare up to here instead of TTT
-  double rtol = 1e-10;             ///< reference DP5(4) relative tolerance
-  double atol = 1e-10;             ///< reference DP5(4) absolute tolerance (SI state)
-  double error_factor = 100.0;     ///< the error-estimate run is this much looser
-  std::vector<std::string> thresholds;  ///< KEY=VALUE overrides (report units)
+  /// --rtol, --atol, --error-factor, --threshold, --double-trig, --dt1, --t-end, --epsi,
+  /// --euler, --decelerator-damping, --max-steps, --max-rows.
+  core::app::CompareRequest request;
   bool no_plots = false;           ///< neither the PNG plots nor view.html
   bool no_view = false;            ///< no view.html (tools/drogue/view_command.h)
   /// Interpreter for the plot script; empty: $DROGUE_PYTHON, then the first of
   /// /usr/bin/python3, python3 that has matplotlib (tools/drogue/plotting.h).
   std::string python;
-  bool double_trig = false;        ///< legacy trigonometry in double precision
-  std::optional<double> dt1;       ///< [s] legacy step override (is a divergence step error?)
   bool quiet = false;              ///< do not print the text report on stdout
-  std::optional<double> epsi;      ///< [-] legacy freeze window EPSI instead of the case's
   std::string exact_path;          ///< exact single-body history (empty: none)
   std::string exact_frame = "nesc";           ///< its axes: nesc (mapped by T) or 1974
   std::string exact_interp = "torque-free";   ///< between its samples: torque-free or slerp
-  std::string euler = "continuous";  ///< the reference rows' Euler angles: continuous | principal
-  /// The reference's decelerator damping: listing (default, like for like with legacy_euler)
-  /// or roll-invariant (the quaternion formulation's own default).
-  std::string decelerator_damping = "listing";
-  core::WorkLimits limits;  ///< --max-steps, --max-rows (each run: legacy and reference)
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -30,34 +30,34 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* sub = app.add_subcommand("run", "Run one case with one formulation");
   sub->add_option("CASE", options.case_path, "Case file (*.deck or *.toml)")->required();
   AddTablePathFlag(sub, &options.allow_any_table_path);
-  sub->add_option("--model", options.model,
+  sub->add_option("--model", options.request.model,
                   "Formulation (default: legacy; quaternion for a case with a body given directly)")
       ->check(CLI::IsMember(core::app::ModelChoices()));
   sub->add_option("-o,--output", options.csv_path, "Output CSV (1974 names, case units)");
   sub->add_option("--report", options.report_path, "1974 block report (text)");
-  sub->add_option("--dt1", options.dt1, "Override the step DT1 [s] (step-refinement studies)")
+  sub->add_option("--dt1", options.request.dt1, "Override the step DT1 [s] (step-refinement studies)")
       ->check(PositiveFinite());
-  sub->add_flag("--double-trig", options.double_trig,
+  sub->add_flag("--double-trig", options.request.double_trig,
                 "Legacy trigonometry in double instead of the 1974 single precision");
   sub->add_option("--case", options.case_index,
                   "Which case of a stacked deck (1-based); default: every case in turn");
-  sub->add_option("--integrator", options.integrator, "Quaternion integrator")
+  sub->add_option("--integrator", options.request.integrator, "Quaternion integrator")
       ->check(CLI::IsMember(core::app::IntegratorChoices()));
-  sub->add_option("--rtol", options.rtol, "Quaternion DP5(4) relative tolerance")
+  sub->add_option("--rtol", options.request.rtol, "Quaternion DP5(4) relative tolerance")
       ->check(PositiveFinite());
-  sub->add_option("--atol", options.atol, "Quaternion DP5(4) absolute tolerance (SI state)")
+  sub->add_option("--atol", options.request.atol, "Quaternion DP5(4) absolute tolerance (SI state)")
       ->check(PositiveFinite());
-  sub->add_option("--apparent-mass-rates", options.mass_rates,
+  sub->add_option("--apparent-mass-rates", options.request.apparent_mass_rates,
                   "Quaternion: legacy (QMAXPB, frozen apparent mass) or kirchhoff (Mdot v, Jdot w)")
       ->check(CLI::IsMember(core::app::MassRatesChoices()));
-  sub->add_option("--euler", options.euler,
+  sub->add_option("--euler", options.request.euler,
                   "Quaternion rows' Euler angles: continuous (nearest the previous row's, as the "
                   "legacy's pass +-90 deg) or principal (theta in [-90, 90] deg)")
       ->check(CLI::IsMember(core::app::EulerChoices()));
-  sub->add_option("--decelerator-damping", options.decelerator_damping,
+  sub->add_option("--decelerator-damping", options.request.decelerator_damping,
                   "Quaternion decelerator damping: roll-invariant (default) or listing (1974)")
       ->check(CLI::IsMember(core::app::DeceleratorDampingChoices()));
-  sub->add_option("--added-mass-terms", options.added_mass_terms,
+  sub->add_option("--added-mass-terms", options.request.added_mass_terms,
                   "Quaternion decelerator added-mass terms: listing (1974, default), complete, "
                   "or a comma-separated set of coupling (v-w block of the lateral added mass "
                   "at the canopy c.m.), density-rate (DMD with MPAL rhodot/rho), "
@@ -70,7 +70,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
           return std::string(e.what());
         }
       });
-  AddWorkLimitOptions(sub, &options.limits);
+  AddWorkLimitOptions(sub, &options.request.limits);
   for (const char* key : {"integrator", "apparent_mass_rates", "euler", "decelerator_damping",
                           "added_mass_terms"}) {
     sub->get_option(core::app::OptionLabel(key, core::app::OptionStyle::kCommandLine))
@@ -80,23 +80,6 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
 }
 
 namespace {
-
-/// The options of the pair's run, as core/app checks and translates them.
-core::app::PairRunRequest PairRunRequestOf(const RunOptions& o) {
-  core::app::PairRunRequest r;
-  r.model = o.model;
-  r.integrator = o.integrator;
-  r.rtol = o.rtol;
-  r.atol = o.atol;
-  r.dt1 = o.dt1;
-  r.double_trig = o.double_trig;
-  r.apparent_mass_rates = o.mass_rates;
-  r.euler = o.euler;
-  r.decelerator_damping = o.decelerator_damping;
-  r.added_mass_terms = o.added_mass_terms;
-  r.limits = o.limits;
-  return r;
-}
 
 // One case's run, its outputs at `csv_path` and `report_path` (empty: none); the exit code.
 int RunOneCase(const RunOptions& options, const core::Case& c, const std::string& csv_path,
@@ -147,7 +130,7 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
       }
     };
     const core::app::PairRun run = core::app::RunPairCase(
-        c, PairRunRequestOf(options), core::app::OptionStyle::kCommandLine, write_row);
+        c, options.request, core::app::OptionStyle::kCommandLine, write_row);
     close_outputs(run.failed() ? "RUN FAILED: " + run.error() : "RUN ENDED BY CONSTRAINTS.");
     if (run.quaternion) {
       PrintQuaternionRunSummary(std::cout, c, *run.quaternion);

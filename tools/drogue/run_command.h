@@ -14,33 +14,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/models/work_limits.h"
+#include "core/app/run_request.h"
 
 namespace drogue::tools {
 
-/// Options of `drogue run`.
+/// Options of `drogue run`: the run's own (core/app/run_request.h, shared with drogue.run,
+/// defaults there; a sequence case takes its rtol, atol and limits) and the command line's
+/// case, outputs and stack.
 struct RunOptions {
   std::string case_path;
   bool allow_any_table_path = false;  ///< --allow-any-table-path
-  /// Empty: legacy, or quaternion for a case with a body given directly (which the legacy
-  /// formulation cannot run).
-  std::string model;
+  /// --model, --integrator, --rtol, --atol, --dt1, --double-trig, --apparent-mass-rates,
+  /// --euler, --decelerator-damping, --added-mass-terms, --max-steps, --max-rows, --max-work.
+  core::app::PairRunRequest request;
   std::string csv_path;
   std::string report_path;
-  std::optional<double> dt1;   ///< [s] DT1 override for step studies (legacy)
-  bool double_trig = false;    ///< evaluate the legacy trigonometry in double precision
   std::optional<int> case_index;  ///< --case: one case of a stacked deck (1-based); else all
-  std::string integrator = "rk4";  ///< quaternion: rk4 | dopri5
-  double rtol = 1e-8;          ///< quaternion DP5(4) relative tolerance
-  double atol = 1e-8;          ///< quaternion DP5(4) absolute tolerance (SI state)
-  core::WorkLimits limits;     ///< --max-steps, --max-rows, --max-work
-  std::string mass_rates = "legacy";  ///< quaternion apparent-mass rates: legacy | kirchhoff
-  std::string euler = "continuous";   ///< quaternion rows' Euler angles: continuous | principal
-  /// quaternion decelerator damping law: roll-invariant | listing
-  std::string decelerator_damping = "roll-invariant";
-  /// quaternion added-mass terms: listing | complete | a set of coupling, density-rate,
-  /// inertia-rates (core::AddedMassTermsFromName)
-  std::string added_mass_terms = "listing";
   /// The quaternion-pair options given on the command line, by key ("integrator", "euler" …,
   /// core/app/option_checks.h): a sequence case refuses them rather than ignore them.
   std::vector<std::string> pair_options_given;

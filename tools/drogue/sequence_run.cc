@@ -15,16 +15,16 @@ namespace drogue::tools {
 int RunSequenceCase(const RunOptions& options) {
   try {
     std::vector<std::string> given;
-    if (options.dt1) given.push_back("dt1");
+    if (options.request.dt1) given.push_back("dt1");
     if (options.case_index) given.push_back("case");
-    if (options.double_trig) given.push_back("double_trig");
+    if (options.request.double_trig) given.push_back("double_trig");
     given.insert(given.end(), options.pair_options_given.begin(), options.pair_options_given.end());
-    core::app::RefusePairOptions(options.case_path, options.model, given,
+    core::app::RefusePairOptions(options.case_path, options.request.model, given,
                                  core::app::OptionStyle::kCommandLine);
     core::app::SequenceRunRequest request;
-    request.rtol = options.rtol;
-    request.atol = options.atol;
-    request.limits = options.limits;
+    request.rtol = options.request.rtol;
+    request.atol = options.request.atol;
+    request.limits = options.request.limits;
     request.allow_any_table_path = options.allow_any_table_path;
     const core::app::SequenceCaseRun run =
         core::app::RunSequenceCaseFile(options.case_path, request, options.csv_path,

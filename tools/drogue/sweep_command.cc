@@ -72,16 +72,10 @@ class ProgressBar {
 
 constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kCommandLine;
 
-/// The options core/app checks and the pipelines take.
+/// The sweep's options as core/app checks them and the pipelines take them.
 core::app::SweepRequest SweepRequestOf(const SweepOptions& o) {
-  core::app::SweepRequest r;
-  r.model = o.model;
-  r.threads = o.threads;
+  core::app::SweepRequest r = o.request;
   r.envelopes = !o.no_envelopes;
-  r.sensitivities = o.sensitivities;
-  r.keep = o.keep;
-  r.keep_index = o.keep_index;
-  r.limits = o.limits;
   return r;
 }
 
@@ -101,16 +95,16 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("-o,--output", options.output_dir,
                   "Output directory (created): samples.csv, summary.json, summary.txt")
       ->capture_default_str();
-  sub->add_option("--threads", options.threads, "Worker threads")->capture_default_str();
-  sub->add_option("--model", options.model, "quaternion, legacy or both")->capture_default_str();
+  sub->add_option("--threads", options.request.threads, "Worker threads")->capture_default_str();
+  sub->add_option("--model", options.request.model, "quaternion, legacy or both")->capture_default_str();
   sub->add_option("--progress", options.progress,
                   "Progress bar on stderr: auto (when stderr is a terminal), always, never")
       ->capture_default_str();
   sub->add_flag("-q,--quiet", options.quiet, "Do not print summary.txt");
-  sub->add_option("--keep", options.keep,
+  sub->add_option("--keep", options.request.keep,
                   "Write the full trajectories of the K samples with the highest peak TENS "
                   "(DIR/trajectories/sample_<i>_<model>.csv)");
-  sub->add_option("--keep-index", options.keep_index, "Also keep these samples (I,J,...)")
+  sub->add_option("--keep-index", options.request.keep_index, "Also keep these samples (I,J,...)")
       ->delimiter(',');
   sub->add_flag("--no-envelopes", options.no_envelopes,
                 "Metrics only: no envelopes.csv (the samples keep no time series)");
@@ -118,7 +112,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--resume", options.resume,
                 "Continue an interrupted sweep in DIR (same spec, base case and options): run "
                 "only the samples its checkpoint does not hold");
-  sub->add_flag("--sensitivities", options.sensitivities,
+  sub->add_flag("--sensitivities", options.request.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
                 "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
                 "sensitivities keys (default: scale.tether.spring, tether.CCRIT); a sequence "
@@ -133,7 +127,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
                   "P99.865:0.9:2% (the spec's samples are the budget)");
   sub->add_option("--until-block", options.until_block, "Samples per block with --until")
       ->capture_default_str();
-  AddWorkLimitOptions(sub, &options.limits);
+  AddWorkLimitOptions(sub, &options.request.limits);
   return sub;
 }
 
@@ -177,10 +171,10 @@ core::sweep::CheckpointKey SweepKey(const SweepOptions& options, const std::stri
            core::sweep::TextHash(core::io::ReadInputFile(options.spec_path, "the sweep spec"))},
           {"the base case (FNV-1a)", core::sweep::TextHash(base_text)},
           {"samples", std::to_string(samples)},
-          {"--model", options.model},
+          {"--model", options.request.model},
           {"--no-envelopes", envelopes ? "no" : "yes"},
-          {"--max-steps", Number(options.limits.max_steps)},
-          {"--max-rows", Number(options.limits.max_rows)}};
+          {"--max-steps", Number(options.request.limits.max_steps)},
+          {"--max-rows", Number(options.request.limits.max_rows)}};
 }
 
 /// The interruption and the pool's notices of one sweep command.
@@ -341,17 +335,17 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
                         core::sweep::SweepModel model, bool progress) {
   const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
   const std::int64_t total = prepared.design.samples;
-  core::sweep::CheckKeptIndices(options.keep_index, total);
+  core::sweep::CheckKeptIndices(options.request.keep_index, total);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
   // Before the samples: its errors (a case without a decelerator) cost no sweep.
   std::optional<core::sweep::Sensitivities> sensitivities;
-  if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
+  if (options.request.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
 
   core::sweep::SweepRunOptions run =
-      core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
-  run.quaternion.limits = options.limits;
-  run.legacy.limits = options.limits;
+      core::sweep::SweepRunOptionsFor(prepared, model, options.request.threads, !options.no_envelopes);
+  run.quaternion.limits = options.request.limits;
+  run.legacy.limits = options.request.limits;
   // The base as read and overridden (every table it refers to included), written out.
   const core::sweep::CheckpointKey key =
       SweepKey(options, core::io::WriteTomlCase(prepared.base).toml, total, !options.no_envelopes);
@@ -390,7 +384,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   WriteSweepTexts(dir, texts);
   RemoveCheckpoint(dir);
   const std::vector<std::int64_t> kept =
-      core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
+      core::sweep::SelectKeptSamples(results, model, options.request.keep, options.request.keep_index);
   if (!kept.empty()) {
     const fs::path tdir = dir / "trajectories";
     CreateOutputDirectory(tdir.string());
@@ -409,7 +403,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
 int RunSweepCommand(const SweepOptions& options) {
   try {
     core::app::CheckSweepRequest(SweepRequestOf(options), kStyle);
-    const core::sweep::SweepModel model = core::app::SweepModelOf(options.model, kStyle);
+    const core::sweep::SweepModel model = core::app::SweepModelOf(options.request.model, kStyle);
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);

@@ -37,26 +37,24 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/models/work_limits.h"
+#include "core/app/sweep_request.h"
 
 namespace drogue::tools {
 
-/// Options of `drogue sweep`.
+/// Options of `drogue sweep`: the sweep's own (core/app/sweep_request.h, shared with
+/// drogue.sweep, defaults there) and the command line's output, progress, signals and plots.
 struct SweepOptions {
   std::string spec_path;
   std::string output_dir = "sweep_out";
-  int threads = 1;
-  std::string model = "quaternion";   ///< quaternion | legacy | both
+  /// --model, --threads, --sensitivities, --keep, --keep-index, --max-steps, --max-rows,
+  /// --max-work (its `envelopes` is !no_envelopes, set by RunSweepCommand).
+  core::app::SweepRequest request;
   std::string progress = "auto";      ///< auto (stderr is a terminal) | always | never
   bool quiet = false;                 ///< do not print summary.txt
   bool no_envelopes = false;          ///< metrics only: no envelopes.csv (and no band plot)
   bool no_plots = false;
   std::string python;                 ///< interpreter with matplotlib (plotting.h)
-  std::int64_t keep = 0;              ///< trajectories of the K highest peak TENS
-  std::vector<std::int64_t> keep_index;  ///< and of these samples
   bool resume = false;         ///< continue the interrupted sweep in output_dir
-  bool sensitivities = false;  ///< exact derivatives at the base (the spec's keys, or all)
-  core::WorkLimits limits;     ///< --max-steps, --max-rows of each sample's run
   std::string until;           ///< --until P:CONF:WIDTH (core/sweep/sweep_until.h); "" none
   std::int64_t until_block = 500;  ///< --until-block: samples per block
 };
