@@ -35,8 +35,11 @@ namespace {
 
 /// A sequence run's CSV (core/io/sequence_csv.h: its header starts "t,event,") is refused
 /// naming what it is: the viewer draws the 1974 pair only (a sequence's bodies and links are
-/// not drawn yet). A file that cannot be read is left to ReadRunTable's message.
+/// not drawn yet). A file that cannot be read, or is not a regular file (a FIFO would block
+/// the read here), is left to ReadRunTable's message.
 void RefuseSequenceCsv(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return;
   std::ifstream in(path, std::ios::binary);
   char head[8] = {};
   in.read(head, sizeof head);
