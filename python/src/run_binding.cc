@@ -10,6 +10,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/app/compare_request.h"
+#include "core/app/linearize_request.h"
 #include "core/app/run_request.h"
 #include "core/app/sequence_case_run.h"
 #include "core/compare/compare_report.h"
@@ -68,14 +70,14 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
   request.euler = euler;
   request.added_mass_terms = added_mass_terms;
   core::app::CheckPairRunRequest(request, kStyle);
+  std::optional<core::app::PairRun> run;
+  {
+    py::gil_scoped_release release;
+    run = core::app::RunPairCase(c, request, kStyle, sink);
+  }
   py::dict summary;
-  if (model == "quaternion") {
-    const core::QuaternionOptions qo = core::app::QuaternionOptionsOf(request, kStyle);
-    core::QuaternionRunSummary s;
-    {
-      py::gil_scoped_release release;
-      s = core::RunQuaternion(c, qo, sink);
-    }
+  if (run->quaternion) {
+    const core::QuaternionRunSummary& s = *run->quaternion;
     summary["end"] = EndName(s.reason == core::QuaternionEndReason::kError,
                              s.reason == core::QuaternionEndReason::kAltitude);
     summary["error"] = s.error;
@@ -84,13 +86,8 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["steps"] = s.steps;
     summary["rejected_steps"] = s.rejected_steps;
     summary["clamping"] = s.clamping;
-  } else if (model == "legacy") {
-    const legacy_euler::LegacyOptions lo = core::app::LegacyOptionsOf(request, kStyle);
-    legacy_euler::RunSummary s;
-    {
-      py::gil_scoped_release release;
-      s = legacy_euler::RunLegacy(c, lo, sink);
-    }
+  } else {
+    const legacy_euler::RunSummary& s = *run->legacy;
     summary["end"] = EndName(s.reason == legacy_euler::EndReason::kError,
                              s.reason == legacy_euler::EndReason::kAltitude);
     summary["error"] = s.error;
@@ -101,7 +98,7 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
     summary["freeze_windows"] = s.windows.size();
     summary["clamping"] = s.clamping;
   }
-  summary["model"] = model;
+  summary["model"] = run->model;
   summary["rows"] = rows.size();
   py::dict out;
   out["rows"] = RowsArray(rows);
@@ -113,16 +110,15 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
 py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol, double atol,
                   double error_factor, bool double_trig, std::optional<double> dt1,
                   const std::vector<std::string>& thresholds) {
-  core::app::CheckComparisonTolerances(rtol, atol, error_factor, dt1, kStyle);
-  core::compare::ComparisonSettings settings;
-  settings.rtol = rtol;
-  settings.atol = atol;
-  settings.error_factor = error_factor;
-  settings.legacy.single_precision_trig = !double_trig;
-  settings.legacy.dt1_override = dt1;
-  for (const std::string& t : thresholds) {
-    core::compare::SetThreshold(t, c.units, &settings.thresholds);
-  }
+  // The command line's checks and settings (core/app/compare_request.h).
+  core::app::CompareRequest request;
+  request.rtol = rtol;
+  request.atol = atol;
+  request.error_factor = error_factor;
+  request.double_trig = double_trig;
+  request.dt1 = dt1;
+  request.thresholds = thresholds;
+  const core::compare::ComparisonSettings settings = core::app::ComparisonSettingsOf(request, c, kStyle);
   std::ostringstream json, csv;
   bool failed = false;
   {
@@ -197,7 +193,7 @@ py::dict Linearize(const core::Case& c, double at) {
   std::optional<core::Linearization> lin;
   {
     py::gil_scoped_release release;
-    lin.emplace(core::LinearizeAt(c, at));
+    lin.emplace(core::app::LinearizeCase(c, at, kStyle));
   }
   py::list modes;
   for (const core::Mode& mode : lin->modes) {

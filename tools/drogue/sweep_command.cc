@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/app/sweep_request.h"
 #include "core/io/input_file.h"
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_case.h"
@@ -69,11 +70,13 @@ class ProgressBar {
   Clock::time_point last_{};
 };
 
-core::sweep::SweepModel ParseModel(const std::string& name) {
-  if (name == "quaternion") return core::sweep::SweepModel::kQuaternion;
-  if (name == "legacy") return core::sweep::SweepModel::kLegacy;
-  if (name == "both") return core::sweep::SweepModel::kBoth;
-  throw core::InputError("--model " + name + ": expected quaternion, legacy or both");
+constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kCommandLine;
+
+/// The sweep's options as core/app checks them and the pipelines take them.
+core::app::SweepRequest SweepRequestOf(const SweepOptions& o) {
+  core::app::SweepRequest r = o.request;
+  r.envelopes = !o.no_envelopes;
+  return r;
 }
 
 bool ProgressWanted(const std::string& mode) {
@@ -92,16 +95,16 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("-o,--output", options.output_dir,
                   "Output directory (created): samples.csv, summary.json, summary.txt")
       ->capture_default_str();
-  sub->add_option("--threads", options.threads, "Worker threads")->capture_default_str();
-  sub->add_option("--model", options.model, "quaternion, legacy or both")->capture_default_str();
+  sub->add_option("--threads", options.request.threads, "Worker threads")->capture_default_str();
+  sub->add_option("--model", options.request.model, "quaternion, legacy or both")->capture_default_str();
   sub->add_option("--progress", options.progress,
                   "Progress bar on stderr: auto (when stderr is a terminal), always, never")
       ->capture_default_str();
   sub->add_flag("-q,--quiet", options.quiet, "Do not print summary.txt");
-  sub->add_option("--keep", options.keep,
+  sub->add_option("--keep", options.request.keep,
                   "Write the full trajectories of the K samples with the highest peak TENS "
                   "(DIR/trajectories/sample_<i>_<model>.csv)");
-  sub->add_option("--keep-index", options.keep_index, "Also keep these samples (I,J,...)")
+  sub->add_option("--keep-index", options.request.keep_index, "Also keep these samples (I,J,...)")
       ->delimiter(',');
   sub->add_flag("--no-envelopes", options.no_envelopes,
                 "Metrics only: no envelopes.csv (the samples keep no time series)");
@@ -109,10 +112,12 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--resume", options.resume,
                 "Continue an interrupted sweep in DIR (same spec, base case and options): run "
                 "only the samples its checkpoint does not hold");
-  sub->add_flag("--sensitivities", options.sensitivities,
+  sub->add_flag("--sensitivities", options.request.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
                 "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
-                "sensitivities keys (default: scale.tether.spring, tether.CCRIT)");
+                "sensitivities keys (default: scale.tether.spring, tether.CCRIT); a sequence "
+                "spec: central differences of perturbed runs of every sequence metric (default: "
+                "the spec's parameters)");
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");
@@ -122,7 +127,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
                   "P99.865:0.9:2% (the spec's samples are the budget)");
   sub->add_option("--until-block", options.until_block, "Samples per block with --until")
       ->capture_default_str();
-  AddWorkLimitOptions(sub, &options.limits);
+  AddWorkLimitOptions(sub, &options.request.limits);
   return sub;
 }
 
@@ -166,10 +171,10 @@ core::sweep::CheckpointKey SweepKey(const SweepOptions& options, const std::stri
            core::sweep::TextHash(core::io::ReadInputFile(options.spec_path, "the sweep spec"))},
           {"the base case (FNV-1a)", core::sweep::TextHash(base_text)},
           {"samples", std::to_string(samples)},
-          {"--model", options.model},
+          {"--model", options.request.model},
           {"--no-envelopes", envelopes ? "no" : "yes"},
-          {"--max-steps", Number(options.limits.max_steps)},
-          {"--max-rows", Number(options.limits.max_rows)}};
+          {"--max-steps", Number(options.request.limits.max_steps)},
+          {"--max-rows", Number(options.request.limits.max_rows)}};
 }
 
 /// The interruption and the pool's notices of one sweep command.
@@ -267,42 +272,52 @@ int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::str
   return 0;
 }
 
-/// A sweep whose base is a recovery-sequence case (core/sweep/sequence_sweep.h): the
-/// multibody formulation only, metrics without envelopes, kept trajectories or sensitivities.
+/// A sweep whose base is a recovery-sequence case: core/app/sweep_request.h's stages, the
+/// command line's checkpoint, signals and plots around them.
 int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
                             bool progress) {
-  const auto refuse = [&](const std::string& option, const std::string& why) {
-    throw core::InputError(option + ": " + why + " (the base " + spec.base_case_path +
+  if (!options.until.empty()) {
+    throw core::InputError("--until: for a 1974 pair case (the base " + spec.base_case_path +
                            " is a sequence case)");
-  };
-  if (options.model != "quaternion") refuse("--model " + options.model, "a sequence case runs the multibody (quaternion) formulation only");
-  if (options.keep != 0 || !options.keep_index.empty()) refuse("--keep", "kept trajectories are for a 1974 pair case");
-  if (options.sensitivities) refuse("--sensitivities", "the exact derivatives are for a 1974 pair case");
-  const core::sweep::PreparedSequenceSweep prepared = core::sweep::PrepareSequenceSweep(spec);
+  }
+  const core::app::SweepRequest request = SweepRequestOf(options);
+  core::app::SequenceSweepPlan plan = core::app::PrepareSequenceSweepRequest(spec, request, kStyle);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
-  const std::int64_t total = prepared.design.samples;
+  const std::int64_t total = plan.prepared.design.samples;
   const core::sweep::CheckpointKey key = SweepKey(
-      options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, false);
+      options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, request.envelopes);
   SweepSession session;
-  core::sweep::SequenceSweepOptions run;
-  run.threads = options.threads;
-  run.run.limits = options.limits;
-  run.pool = session.Control();
+  plan.run.pool = session.Control();
   ProgressBar bar(progress);
-  run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
-  const std::size_t metric_count = prepared.metrics.metrics().size();
+  plan.run.progress = [&bar](std::int64_t done, std::int64_t count) { bar.Update(done, count); };
+  const std::size_t metric_count = plan.prepared.metrics.metrics().size();
+  const std::size_t envelope_columns = plan.prepared.envelopes.columns().size();
   const std::vector<core::sweep::SequenceSampleResult> results =
       RunOrResume<core::sweep::SequenceSampleResult>(
           options, dir, key, total,
-          [&](const core::sweep::StoredSample& s) { return core::sweep::RestoreSequenceSample(s, metric_count); },
-          [&](std::int64_t first) { return core::sweep::RunSequenceSweep(prepared, run, first); });
-  const core::sweep::SweepTexts texts = core::sweep::RenderSequenceSweepOutputs(spec, prepared, results);
-  if (static_cast<std::int64_t>(results.size()) < total) {
+          [&](const core::sweep::StoredSample& s) {
+            return core::sweep::RestoreSequenceSample(s, metric_count, plan.run, envelope_columns);
+          },
+          [&](std::int64_t first) { return core::sweep::RunSequenceSweep(plan.prepared, plan.run, first); });
+  const bool interrupted = static_cast<std::int64_t>(results.size()) < total;
+  // An interrupted sweep's outputs: no sensitivities (their runs would delay the checkpoint).
+  core::app::SweepRequest render = request;
+  render.sensitivities = request.sensitivities && !interrupted;
+  const core::sweep::SweepTexts texts =
+      core::app::RenderSequenceSweepRequest(spec, plan, results, render);
+  if (interrupted) {
     return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
   }
   WriteSweepTexts(dir, texts);
   RemoveCheckpoint(dir);
+  if (request.keep > 0 || !request.keep_index.empty()) {
+    const fs::path tdir = dir / "trajectories";
+    CreateOutputDirectory(tdir.string());
+    const std::vector<std::string> paths =
+        core::app::KeepSequenceTrajectories(plan, results, request, tdir.string());
+    if (!options.quiet) std::cout << "kept " << paths.size() << " trajectories in " << tdir.string() << "\n";
+  }
   std::size_t failed = 0;
   for (const core::sweep::SequenceSampleResult& r : results) failed += r.ok ? 0 : 1;
   return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
@@ -320,18 +335,17 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
                         core::sweep::SweepModel model, bool progress) {
   const core::sweep::PreparedSweep prepared = core::sweep::PrepareSweep(spec);
   const std::int64_t total = prepared.design.samples;
-  if (options.keep < 0) throw core::InputError("--keep " + std::to_string(options.keep) + ": must not be negative");
-  core::sweep::CheckKeptIndices(options.keep_index, total);
+  core::sweep::CheckKeptIndices(options.request.keep_index, total);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
   // Before the samples: its errors (a case without a decelerator) cost no sweep.
   std::optional<core::sweep::Sensitivities> sensitivities;
-  if (options.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
+  if (options.request.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
 
   core::sweep::SweepRunOptions run =
-      core::sweep::SweepRunOptionsFor(prepared, model, options.threads, !options.no_envelopes);
-  run.quaternion.limits = options.limits;
-  run.legacy.limits = options.limits;
+      core::sweep::SweepRunOptionsFor(prepared, model, options.request.threads, !options.no_envelopes);
+  run.quaternion.limits = options.request.limits;
+  run.legacy.limits = options.request.limits;
   // The base as read and overridden (every table it refers to included), written out.
   const core::sweep::CheckpointKey key =
       SweepKey(options, core::io::WriteTomlCase(prepared.base).toml, total, !options.no_envelopes);
@@ -370,7 +384,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   WriteSweepTexts(dir, texts);
   RemoveCheckpoint(dir);
   const std::vector<std::int64_t> kept =
-      core::sweep::SelectKeptSamples(results, model, options.keep, options.keep_index);
+      core::sweep::SelectKeptSamples(results, model, options.request.keep, options.request.keep_index);
   if (!kept.empty()) {
     const fs::path tdir = dir / "trajectories";
     CreateOutputDirectory(tdir.string());
@@ -388,17 +402,11 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
 
 int RunSweepCommand(const SweepOptions& options) {
   try {
-    const core::sweep::SweepModel model = ParseModel(options.model);
-    core::sweep::CheckThreadCount(options.threads, "--threads");
+    core::app::CheckSweepRequest(SweepRequestOf(options), kStyle);
+    const core::sweep::SweepModel model = core::app::SweepModelOf(options.request.model, kStyle);
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
-    bool sequence = false;
-    try {
-      sequence = core::io::IsSequenceCaseFile(spec.base_case_path);
-    } catch (const core::InputError&) {
-      // An unreadable base is reported by the pair-case reader, as before sequence cases.
-    }
-    if (sequence) return RunSequenceSweepCommand(options, spec, progress);
+    if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);
     return RunPairSweepCommand(options, spec, model, progress);
   } catch (...) {
     return ReportFailure("drogue sweep");
