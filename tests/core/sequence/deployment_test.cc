@@ -198,7 +198,9 @@ TEST(Deployment, AReleasedRiserKeepsItsBeadsWithTheSideThatKeepsIt) {
   ASSERT_EQ(kept_by_drogue.model.links.size(), 3u);   // bridle, riser/seg2, riser/seg3
   EXPECT_EQ(FindLink(kept_by_drogue.model, "riser/seg1"), -1);
   for (const Link& l : kept_by_drogue.model.links) {
-    if (l.name != "bridle") EXPECT_NE(kept_by_drogue.model.nodes[static_cast<std::size_t>(l.a.node)].name, "booster");
+    if (l.name != "bridle") {
+      EXPECT_NE(kept_by_drogue.model.nodes[static_cast<std::size_t>(l.a.node)].name, "booster");
+    }
   }
   // Removing the drogue later takes its riser with it; removing the booster does not.
   Action drop;
