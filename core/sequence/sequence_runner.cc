@@ -94,16 +94,32 @@ class Runner {
     x_ = system_->PackState(phase_.nodes);
   }
 
-  // The unfired event scheduled earliest at or before t (ties: listed first), or −1.
-  int DueEvent(double t) const {
-    int due = -1;
-    for (std::size_t i = 0; i < scheduled_.size(); ++i) {
-      if (fired_[i] || !(scheduled_[i] <= t)) continue;
-      if (due < 0 || scheduled_[i] < scheduled_[static_cast<std::size_t>(due)]) {
-        due = static_cast<int>(i);
-      }
+  // Whether event i is due at t on the present phase: its scheduled time is reached, or its
+  // state trigger holds (a root located at t, or already past when the phase began).
+  bool IsDue(std::size_t i, double t) const {
+    if (fired_[i]) return false;
+    if (scheduled_[i] <= t) return true;
+    TriggerFunction f;
+    if (!IsStateTrigger(c_.events[i].trigger) ||
+        !MakeTriggerFunction(c_.events[i].trigger, *system_, phase_, &f)) {
+      return false;
     }
-    return due;
+    return TriggerHolds(f, t, x_);
+  }
+
+  // Fires, in the case's order, every event due at t_, each judged on the model the events
+  // fired before it left (one that removed its node or link stops it); an `after` event of
+  // delay 0 follows its cause. Each event fires at most once and `after` cycles are refused
+  // by ValidateSequence, so this ends after at most events.size() firings.
+  void FireDue() {
+    for (;;) {
+      int due = -1;
+      for (std::size_t i = 0; i < c_.events.size() && due < 0; ++i) {
+        if (IsDue(i, t_)) due = static_cast<int>(i);
+      }
+      if (due < 0) return;
+      Fire(due, t_);
+    }
   }
 
   // The earliest unfired scheduled time after t (+inf: none).
@@ -136,6 +152,11 @@ class Runner {
     Emit(SequenceRow::Kind::kEvent, t, x_, event.name);
   }
 
+  // The first node's c.g. at or below the floor (ValidateSequence puts the start above it).
+  bool FloorReached() const {
+    return t_ > c_.t0_s && x_[system_->layout().offset(0) + 2] <= c_.floor_altitude_m;
+  }
+
   // At a drag area jump (a segment end): the same phase from here with the new value.
   void SettleJumps() {
     PhaseState settled = phase_;
@@ -155,7 +176,12 @@ class Runner {
     const double max_work = std::min(o_.limits.max_work, kMaxWorkLimit);
     const double slack = kGridSlack * c_.output_interval_s;
     for (;;) {
-      for (int due = DueEvent(t_); due >= 0; due = DueEvent(t_)) Fire(due, t_);
+      FireDue();
+      if (FloorReached()) {  // an event at the floor's root stopped the step first
+        Emit(SequenceRow::Kind::kEnd, t_, x_, "");
+        result_.end = SequenceEnd::kFloor;
+        return;
+      }
       if (t_ >= t_final_) break;
       const double t_next_event = NextScheduled(t_);
       const double t_seg =
@@ -246,13 +272,13 @@ class Runner {
         throw RunError(msg.str());
       }
       if (st.terminated_by_event) {
-        const int which = event_of[static_cast<std::size_t>(st.events.back().index)];
-        if (which < 0) {
+        // The earliest root; every trigger that holds there fires at the loop's top, in the
+        // case's order (equal roots together), the later ones on the next phase.
+        if (event_of[static_cast<std::size_t>(st.events.back().index)] < 0) {
           Emit(SequenceRow::Kind::kEnd, t_, x_, "");
           result_.end = SequenceEnd::kFloor;
           return;
         }
-        Fire(which, t_);
       } else {
         SettleJumps();
       }

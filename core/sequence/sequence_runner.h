@@ -4,6 +4,10 @@
 /// multibody::Model integrated by DP5(4) (core/numerics/integrators.h) until the next event,
 /// which is located exactly (scheduled times are step ends; state triggers are roots of the
 /// dense output), applied (core/sequence/apply_actions.h), logged, and written as rows.
+/// At each stop (the earliest root, a scheduled time, a phase start) every event due there
+/// fires, in the case's order, each judged on the model the events before it left: a
+/// scheduled time reached, or a state trigger that holds (TriggerHolds) — equal roots, and
+/// triggers already true when their phase begins (issue 22).
 ///
 /// Rows, in time order:
 ///   - kGrid: every output_interval_s on the absolute grid t0 + k·interval (k = 0, 1, …),

@@ -75,6 +75,11 @@ bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
   return false;
 }
 
+bool TriggerHolds(const TriggerFunction& f, double t, const Eigen::VectorXd& x) {
+  const double g = f.g(t, x);
+  return f.direction >= 0 ? g >= 0.0 : g <= 0.0;
+}
+
 std::string DescribeTrigger(const Trigger& trigger) {
   std::ostringstream s;
   s.precision(12);

@@ -30,11 +30,15 @@ struct TriggerFunction {
 /// node or link it watches is not part of this phase (the event cannot fire in it, and is
 /// armed again in the phases that have it). For kLinkStretch on a riser, the length is the
 /// chord between the riser's two end points and the rest length the whole riser's.
-/// `system` must outlive the function. A trigger fires on a crossing inside a phase: one
-/// already past when its phase begins (a link added taut, a node added below the altitude)
-/// does not fire.
+/// `system` must outlive the function. A trigger fires on a crossing inside a phase, and
+/// when it already holds as its phase begins (a link added taut, a node added below the
+/// altitude, an equal root of another trigger): TriggerHolds, which the runner checks there.
 bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
                          const PhaseState& phase, TriggerFunction* out);
+
+/// Whether the trigger's condition holds at (t, x): g on the side a crossing leaves it on
+/// (≥ 0 for a rising trigger, ≤ 0 for a falling one), as at the located root's far bracket end.
+bool TriggerHolds(const TriggerFunction& f, double t, const Eigen::VectorXd& x);
 
 /// The trigger in words for the event log, e.g. "altitude of booster fell to 3000 m".
 std::string DescribeTrigger(const Trigger& trigger);

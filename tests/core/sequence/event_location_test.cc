@@ -59,14 +59,15 @@ double EventTime(const SequenceResult& r, const std::string& name) {
 }
 
 TEST(EventLocation, AltitudeFallingInVacuum) {
-  // Thrown up from z = 100 m at 30 m/s: it rises through 300 m and falls through it later;
-  // the altitude trigger is the falling crossing only.
-  SequenceCase c = Ballistic(100.0, 30.0, 10.0);
+  // Thrown up from z = 130 m at 30 m/s: it rises and falls through 120 m later. (Started
+  // below 120 m, the trigger would hold at t0 and fire there: issue 22, tests/core/sequence/
+  // simultaneous_events_test.cc.)
+  SequenceCase c = Ballistic(130.0, 30.0, 10.0);
   c.events = {seqtest::AltitudeEvent("low", "body", 120.0)};
   const RunLog run = RunCase(c);
   ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
-  // z(t) = z0 + v0 t − g t²/2 = 120 m, the later root.
-  const double t_exact = (30.0 + std::sqrt(30.0 * 30.0 - 2.0 * kG * 20.0)) / kG;
+  // z(t) = z0 + v0 t − g t²/2 = 120 m, the positive root.
+  const double t_exact = (30.0 + std::sqrt(30.0 * 30.0 + 2.0 * kG * 10.0)) / kG;
   EXPECT_NEAR(EventTime(run.result, "low"), t_exact, kEventTimeTolerance);
   EXPECT_EQ(run.result.events.size(), 1u);
   EXPECT_EQ(run.result.events[0].trigger, "altitude of body fell to 120 m");
