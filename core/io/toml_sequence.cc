@@ -282,6 +282,10 @@ class Reader {
                     linear ? t.Get("strain") : nullptr);
     }
     if (linear) {
+      if (t.Has("extrapolate")) {
+        t.Fail("extrapolate", "applies to a strain/load table only (a stiffness has no last point)",
+               t.Get("extrapolate"));
+      }
       // k [N/m] between the ends: T = k·(L − L0) + c·L̇.
       law.form = mb::LinkLaw::Form::kLinear;
       law.stiffness_N_per_m = Quantity(t, "stiffness", Dimension::kStiffness, 0.0, true);
@@ -305,6 +309,8 @@ class Reader {
       t.Fail("load", "has " + std::to_string(law.load_N.size()) + " entries but strain has " +
                          std::to_string(law.strain.size()), t.Get("load"));
     }
+    // Past the last point the run stops unless the case asks for the last slope (issue 22).
+    law.extrapolate = t.Bool("extrapolate", false);
     return law;
   }
 

@@ -4,6 +4,9 @@
 /// templated on the scalar (double, ceres::Jet). Table segments are chosen from scalar parts
 /// and interpolated by the tether spring's own helpers (core/models/tether_spring.h).
 
+#include <sstream>
+
+#include "core/models/error.h"
 #include "core/models/scalar_part.h"
 #include "core/models/tether_spring.h"
 #include "core/multibody/multibody_model.h"
@@ -20,9 +23,29 @@ T CalcLinkTension(const LinkLaw& law, const T& length, const T& length_rate) {
            law.damping_Ns_per_m * length_rate;
   }
   const T strain = (length - law.rest_length_m) / law.rest_length_m;
-  // FindSegment clamps to the last segment: past the last point F goes on with its slope.
+  // FindSegment clamps to the last segment: past the last point F goes on with its slope
+  // (CheckLinkStrain refuses that unless the law extrapolates).
   return tether_internal::Interpolate(law.strain, law.load_N, strain) +
          law.damping_Ns_per_m * length_rate;
+}
+
+/// Throws RunError when a kTable law that does not extrapolate is strained past its table's
+/// last point: the link's name, the strain and that point (issue 22, item 6). The integrator
+/// refuses such a trial step and retries a shorter one, so the run stops only when the
+/// solution itself reaches the end of the table.
+template <typename T>
+void CheckLinkStrain(const Link& link, const T& length) {
+  const LinkLaw& law = link.law;
+  if (law.form != LinkLaw::Form::kTable || law.extrapolate) return;
+  const double strain = (ScalarPart(length) - law.rest_length_m) / law.rest_length_m;
+  if (!(strain > law.strain.back())) return;
+  std::ostringstream s;
+  s.precision(6);
+  s << "link " << link.name << ": strain " << strain
+    << " is past the last point of its load-strain table (strain " << law.strain.back()
+    << ", load " << law.load_N.back() << " N; " << law.strain.size()
+    << " points); extend the table or give the link extrapolate = true";
+  throw RunError(s.str());
 }
 
 /// [J] The spring's strain energy at length L: ∫ F dL from L0, i.e. ½k(L − L0)² (kLinear) or

@@ -94,8 +94,9 @@ struct LinkEnd {
 
 /// The tension of a link, the quasilinear form of core/models/tether_spring.h per unit
 /// length: T = F(ε) + c·L̇ with ε = (L − L0)/L0 and F piecewise linear through
-/// (strain[i], load_N[i]) from (0, 0), continued past the last point with the last slope;
-/// tension only: T = 0 when L ≤ L0 or when F + c·L̇ ≤ 0 (a damper cannot push).
+/// (strain[i], load_N[i]) from (0, 0); past the last point a RunError naming the link, the
+/// strain and the table's last point (as the 1974 pair's TableOverrun::kError), unless
+/// `extrapolate` continues the last slope; tension only: T = 0 when L ≤ L0 or when F + c·L̇ ≤ 0 (a damper cannot push).
 /// Form::kLinear is the constant spring T = k·(L − L0) + c·L̇ instead (the table unused),
 /// evaluated in exactly the operations of core/quaternion's LinearTetherLaw, so that a pair
 /// reproduces TetheredSystem bit for bit (a 2-point table gives the same spring but rounds
@@ -109,6 +110,8 @@ struct LinkLaw {
   double stiffness_N_per_m = 0.0;        ///< [N/m] kLinear: k ≥ 0 (EA/L0)
   double rest_length_m = 1.0;            ///< [m] L0 > 0
   double damping_Ns_per_m = 0.0;         ///< [N s/m] c ≥ 0
+  /// kTable: past the last strain, continue the last slope (true) or stop the run (false).
+  bool extrapolate = false;
 };
 
 /// A tension-only link between two attachment points.

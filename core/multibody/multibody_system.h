@@ -154,6 +154,7 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
         return Vector3<T>(kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B));
       },
       [&](const T& length, const T& length_rate) {
+        CheckLinkStrain(link, length);
         return CalcLinkTension(link.law, length, length_rate);
       });
 }

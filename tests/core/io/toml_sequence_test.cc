@@ -366,7 +366,26 @@ const Refusal kRefusals[] = {
     {"[[events.actions]]\ntype = \"remove_body\"\nbody = \"drogue\"", "", "events[5].actions is missing"},
     {"[[events.actions]]\ntype = \"add_body\"", "[[events.actions]]\ntype = \"add_body\"\nhost = 1", "events[1].actions[1].host is not a known key"},
     {"mass = 1000.0", "mass = 1e11", "bodies[1].mass = 100000000000 is beyond"},
+    {"stiffness = 4000.0", "stiffness = 4000.0\nextrapolate = true", "links[1].extrapolate applies to a strain/load table only"},
+    {"load = [0.0, 1000.0, 3000.0]", "load = [0.0, 1000.0, 3000.0], extrapolate = \"yes\"", "link.extrapolate = \"yes\" must be true or false"},
 };
+
+TEST(TomlSequence, ATableLawExtrapolatesOnlyWhenTheCaseSaysSo) {
+  // issue 22 item 6: past its last point a table stops the run unless extrapolate = true.
+  const auto drogue_line = [](const SequenceCaseFile& f) {
+    for (const mb::Event& e : f.sequence.events) {
+      for (const mb::Action& a : e.actions) {
+        if (a.kind == mb::Action::Kind::kAddLink) return a.link.law;
+      }
+    }
+    ADD_FAILURE() << "no add_link";
+    return mb::LinkLaw{};
+  };
+  EXPECT_FALSE(drogue_line(Read(kCase)).extrapolate);
+  EXPECT_TRUE(drogue_line(Read(With("load = [0.0, 1000.0, 3000.0]",
+                                     "load = [0.0, 1000.0, 3000.0], extrapolate = true")))
+                  .extrapolate);
+}
 
 TEST(TomlSequence, EveryMalformedItemIsRefusedNamingTheKeyAndValue) {
   for (const Refusal& r : kRefusals) {
