@@ -14,6 +14,7 @@ packages=(
   libcli11-dev           # the drogue command line
   libtomlplusplus-dev    # TOML case files
   nlohmann-json3-dev     # JSON reports of `drogue compare`
+  libboost-dev           # Boost.Math (header-only): Brent's method for the exact peak loads
   python3 python3-matplotlib  # plots of `drogue compare` / `drogue study`
   pybind11-dev python3-dev    # the Python module `import drogue` (python/)
   python3-numpy python3-pandas python3-distributed  # its arrays, frames, Dask sweeps

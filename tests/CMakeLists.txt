@@ -77,6 +77,7 @@ drogue_add_test(sequence_validation_test core/sequence/sequence_validation_test.
 drogue_add_test(sequence_hardening_test core/sequence/sequence_hardening_test.cc drogue::sequence)
 drogue_add_test(sequence_simultaneous_events_test core/sequence/simultaneous_events_test.cc drogue::sequence)
 drogue_add_test(sequence_table_overrun_test core/sequence/table_overrun_test.cc drogue::sequence)
+drogue_add_test(sequence_load_peaks_test core/sequence/load_peaks_test.cc drogue::sequence)
 drogue_add_test(direct_bodies_test core/quaternion/direct_bodies_test.cc drogue::tools nlohmann_json::nlohmann_json)
 drogue_add_test(apparent_mass_rates_test core/quaternion/apparent_mass_rates_test.cc)
 drogue_add_test(mass_flux_closed_form_test core/quaternion/mass_flux_closed_form_test.cc)

@@ -58,23 +58,11 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
 
   io::CheckOutputPaths(io::RunOutputPaths(csv_path, report_path), {path});
   std::unique_ptr<io::SequenceCsvWriter> csv;
-  for (const std::string& link : mb::ListSequenceNames(sequence).links) run.peaks.push_back({link});
   const auto on_row = [&](const mb::SequenceRow& row) {
     if (!csv_path.empty() && !csv) {
       csv = std::make_unique<io::SequenceCsvWriter>(csv_path, sequence, run.file.units);
     }
     if (csv) csv->Write(row);
-    const mb::Model& model = row.system->model();
-    for (std::size_t l = 0; l < model.links.size() && l < row.links.size(); ++l) {
-      for (LinkPeak& p : run.peaks) {
-        if (p.link != model.links[l].name) continue;
-        if (!p.seen || row.links[l].tension_N > p.tension_N) {
-          p.tension_N = row.links[l].tension_N;
-          p.t_s = row.t_s;
-        }
-        p.seen = true;
-      }
-    }
   };
   run.options.rtol = request.rtol;
   run.options.atol = request.atol;
@@ -107,16 +95,26 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
     for (const mb::EventRecord& f : r.events) fired = fired || f.name == e.name;
     if (!fired) out << "  " << std::left << std::setw(20) << e.name << std::right << " did not fire\n";
   }
-  out << "peak tension (at output rows):\n";
-  for (const LinkPeak& p : run.peaks) {
-    out << "  " << std::left << std::setw(24) << p.link << std::right;
-    if (!p.seen) {
-      out << " never present\n";
-      continue;
-    }
+  const mb::SequencePeaks& peaks = r.peaks;
+  const auto print = [&](const mb::LoadPeak& p) {
     out << std::fixed << std::setprecision(1) << std::setw(14)
         << units::FromSi(p.tension_N, Dimension::kForce, units) << ' ' << force << " at t = "
         << std::setprecision(4) << p.t_s << " s\n" << std::defaultfloat;
+  };
+  out << "peak tension (on the integration: every step, refined on its dense output), overall "
+         "and per phase (named by the event that began it):\n";
+  for (std::size_t l = 0; l < peaks.links.size(); ++l) {
+    out << "  " << std::left << std::setw(24) << peaks.links[l] << std::right;
+    if (!peaks.overall[l].seen) {
+      out << " never present\n";
+      continue;
+    }
+    print(peaks.overall[l]);
+    for (const mb::PhasePeaks& phase : peaks.phases) {
+      if (!phase.links[l].seen) continue;
+      out << "    " << std::left << std::setw(22) << phase.name << std::right;
+      print(phase.links[l]);
+    }
   }
 }
 

@@ -3,8 +3,8 @@
 /// A run of a sequence case file (docs/multibody-case.md), as `drogue run CASE` and
 /// drogue.run do it: the file read and validated, RunSequence (core/sequence/
 /// sequence_runner.h) on it, the CSV of every node's state and every link's tension
-/// (core/io/sequence_csv.h), the peak tension of each link, and the summary text — the end,
-/// every event with its located time and trigger, the peaks — in the case's units.
+/// (core/io/sequence_csv.h), and the summary text — the end, every event with its located
+/// time and trigger, each link's peak tension overall and per phase — in the case's units.
 
 #include <ostream>
 #include <string>
@@ -17,14 +17,6 @@
 
 namespace drogue::core::app {
 
-/// The largest tension of one link over the output rows, and when.
-struct LinkPeak {
-  std::string link;
-  double tension_N = 0.0;
-  double t_s = 0.0;
-  bool seen = false;  ///< the link existed at some row
-};
-
 /// The options of a sequence run that a front end takes.
 struct SequenceRunRequest {
   double rtol = 1e-8;  ///< DP5(4) relative tolerance
@@ -33,13 +25,12 @@ struct SequenceRunRequest {
   bool allow_any_table_path = false;  ///< table files anywhere (core/io/input_file.h)
 };
 
-/// What a sequence run gives: the case as read, the options it ran with, how it ended, the
-/// link peaks (in ListSequenceNames' order).
+/// What a sequence run gives: the case as read, the options it ran with, how it ended (the
+/// link peaks on the integration in result.peaks, ListSequenceNames' order).
 struct SequenceCaseRun {
   io::SequenceCaseFile file;
   multibody::SequenceOptions options;
   multibody::SequenceResult result;
-  std::vector<LinkPeak> peaks;
 };
 
 /// Refuses the options of the 1974 pair, which a sequence run has no use for, naming the
@@ -59,7 +50,8 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
                                     OptionStyle style);
 
 /// The summary of a sequence run, in the case's units: the end, every event with its time
-/// and trigger, the peak tension of each link.
+/// and trigger, the peak tension of each link (found on the integration, not at rows) and its
+/// time, overall and in each phase it was present in.
 void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run);
 
 /// The end's name in the summary: "t_end", "floor altitude" or "error".

@@ -121,6 +121,9 @@ struct IntegrationStats {
   struct EventRecord {
     double t;   ///< [s] located time (the bracket end past the root)
     int index;  ///< index of the event in AddEvent order
+    /// [s] the bracket end before the root (g not yet crossed; = t for a root hit exactly):
+    /// the last time of the solution before the event, within event_time_tolerance of t
+    double t_before = 0.0;
   };
   std::vector<EventRecord> events;
   bool terminated_by_event{false};
@@ -169,6 +172,13 @@ class DormandPrince54 {
     std::sort(times.begin(), times.end());
     stop_times_ = std::move(times);
     on_stop_ = std::move(on_stop);
+  }
+
+  /// Called after each accepted step with the interval it covers, [t_old, t_new] or, when a
+  /// root ends it, [t_old, the root's t_before]: DenseOutput gives the solution there (the
+  /// peak loads between step ends, core/sequence/load_peaks.h). Empty: none.
+  void SetStepObserver(std::function<void(double, double)> on_step) {
+    on_step_ = std::move(on_step);
   }
 
   /// Integrates from (t0, *x) to t_end or a terminal event. observer(t, x) is called at each
@@ -270,18 +280,22 @@ class DormandPrince54 {
       // Events: first sign change in [t, t_new] over all events, located on the dense output.
       int fired = -1;
       double t_event = t_new;
+      double t_event_before = t_new;
       for (std::size_t i = 0; i < events_.size(); ++i) {
         const double g_new = events_[i].g(t_new, y_new_);
         if (Crossed(events_[i].direction, g_old[i], g_new)) {
-          const double te = LocateRoot(events_[i], g_old[i], g_new);
+          double before = t_new;
+          const double te = LocateRoot(events_[i], g_old[i], g_new, &before);
           if (te < t_event || fired < 0) {
             t_event = te;
+            t_event_before = before;
             fired = static_cast<int>(i);
           }
         }
       }
 
       const double t_reached = fired >= 0 ? t_event : t_new;
+      if (on_step_) on_step_(t_old_, fired >= 0 ? t_event_before : t_new);
       while (next_output < output_times.size() && output_times[next_output] <= t_reached &&
              output_times[next_output] <= t_end) {
         const double to = output_times[next_output];
@@ -297,7 +311,7 @@ class DormandPrince54 {
         system_.Project(&y);
         t = t_event;
         stats.t_final = t;
-        stats.events.push_back({t_event, fired});
+        stats.events.push_back({t_event, fired, t_event_before});
         if (events_[static_cast<std::size_t>(fired)].on_event) {
           events_[static_cast<std::size_t>(fired)].on_event(t, &y);
         }
@@ -359,8 +373,10 @@ class DormandPrince54 {
   }
 
   // Illinois false position on the dense output; returns the bracket end past the root, so
-  // that the event function has its new sign there and the restart does not re-detect it.
-  double LocateRoot(const StateEvent<State>& event, double g_a, double g_b) const {
+  // that the event function has its new sign there and the restart does not re-detect it,
+  // and sets *before to the other end (the root itself when g is 0 there).
+  double LocateRoot(const StateEvent<State>& event, double g_a, double g_b,
+                    double* before) const {
     double a = t_old_, b = t_old_ + h_;
     double fa = g_a, fb = g_b;
     int side = 0;
@@ -379,8 +395,12 @@ class DormandPrince54 {
         if (side == +1) fb *= 0.5;
         side = +1;
       }
-      if (fc == 0.0) return c;
+      if (fc == 0.0) {
+        *before = c;
+        return c;
+      }
     }
+    *before = a;
     return b;
   }
 
@@ -460,6 +480,7 @@ class DormandPrince54 {
   std::vector<StateEvent<State>> events_;
   std::vector<double> stop_times_;
   std::function<void(double, State*)> on_stop_;
+  std::function<void(double, double)> on_step_;
   State k_[7];
   State y_old_, y_new_;
   double t_old_{0.0}, h_{1.0};

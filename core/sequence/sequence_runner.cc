@@ -5,6 +5,8 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <sstream>
 
 #include "core/models/error.h"
@@ -32,7 +34,7 @@ class Runner {
  public:
   Runner(const SequenceCase& c, const SequenceOptions& o, const SequenceRowCallback& on_row)
       : c_(c), o_(o), on_row_(on_row), fired_(c.events.size(), false),
-        scheduled_(c.events.size(), kNotScheduled) {
+        scheduled_(c.events.size(), kNotScheduled), peaks_(ListSequenceNames(c).links) {
     interval_count_ = OutputIntervalCount(c.t0_s, c.t_end_s, c.output_interval_s);
     t_final_ = std::max(c.t_end_s, RowTime(static_cast<long>(interval_count_)));
     for (std::size_t i = 0; i < c.events.size(); ++i) {
@@ -52,6 +54,7 @@ class Runner {
       result_.error = e.what();
     }
     result_.t_final_s = t_;
+    result_.peaks = peaks_.peaks();
     return result_;
   }
 
@@ -76,6 +79,7 @@ class Runner {
     const int n_links = static_cast<int>(system_->model().links.size());
     row.links.reserve(static_cast<std::size_t>(n_links));
     for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, x, i));
+    peaks_.ObserveLinks(t, row.links);
     try {
       on_row_(row);
     } catch (...) {
@@ -92,6 +96,7 @@ class Runner {
     SettleDragAreaJumps(t_, &phase_.model);
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
+    peaks_.SetSystem(*system_);
   }
 
   // Whether event i is due at t on the present phase: its scheduled time is reached, or its
@@ -133,7 +138,12 @@ class Runner {
 
   void Fire(int index, double t) {
     const Event& event = c_.events[static_cast<std::size_t>(index)];
-    Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
+    if (before_root_) {  // the first event at a located root: the state just before it
+      Emit(SequenceRow::Kind::kBeforeEvent, before_root_->first, before_root_->second, event.name);
+      before_root_.reset();
+    } else {
+      Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
+    }
     phase_.nodes = system_->UnpackState(x_);
     try {
       StartPhase(ApplyEvent(phase_, event, t));
@@ -141,6 +151,7 @@ class Runner {
       throw RunError("at T = " + FormatCount(t) + " s: " + e.what());
     }
     fired_[static_cast<std::size_t>(index)] = true;
+    peaks_.BeginPhase(event.name, t);
     ++result_.phases;
     result_.events.push_back({event.name, t, DescribeTrigger(event.trigger)});
     for (std::size_t j = 0; j < c_.events.size(); ++j) {
@@ -167,6 +178,7 @@ class Runner {
 
   void RunPhases() {
     t_ = c_.t0_s;
+    peaks_.BeginPhase("", t_);
     StartPhase(InitialPhase(c_));
     result_.phases = 1;
     Emit(SequenceRow::Kind::kGrid, t_, x_, "");
@@ -177,6 +189,7 @@ class Runner {
     const double slack = kGridSlack * c_.output_interval_s;
     for (;;) {
       FireDue();
+      before_root_.reset();
       if (FloorReached()) {  // an event at the floor's root stopped the step first
         Emit(SequenceRow::Kind::kEnd, t_, x_, "");
         result_.end = SequenceEnd::kFloor;
@@ -238,6 +251,13 @@ class Runner {
         event_of.push_back(-1);
       }
       stepper.SetStopTimes(DragAreaKinks(phase_.model, t_, t_seg), {});
+      stepper.SetStepObserver([&](double t0, double t1) {
+        peaks_.ObserveStep(t0, t1, [&](double t) {
+          State y = stepper.DenseOutput(t);
+          system_->Project(&y);
+          return y;
+        });
+      });
       IntegrationStats st;
       try {
         st = stepper.Integrate(t_, &x_, t_seg, row_times, [&](double t_row, const State& xs) {
@@ -274,11 +294,15 @@ class Runner {
       if (st.terminated_by_event) {
         // The earliest root; every trigger that holds there fires at the loop's top, in the
         // case's order (equal roots together), the later ones on the next phase.
-        if (event_of[static_cast<std::size_t>(st.events.back().index)] < 0) {
+        const IntegrationStats::EventRecord& root = st.events.back();
+        if (event_of[static_cast<std::size_t>(root.index)] < 0) {
           Emit(SequenceRow::Kind::kEnd, t_, x_, "");
           result_.end = SequenceEnd::kFloor;
           return;
         }
+        State before = stepper.DenseOutput(root.t_before);
+        system_->Project(&before);
+        before_root_.emplace(root.t_before, std::move(before));
       } else {
         SettleJumps();
       }
@@ -309,6 +333,10 @@ class Runner {
   SequenceResult result_;
   double work_ = 0.0;  // state-steps so far (WorkLimits::max_work)
   std::exception_ptr row_failure_;
+  PeakTracker peaks_;
+  // (t, x) at the near bracket end of the root that ended the last segment, until the first
+  // event there fires.
+  std::optional<std::pair<double, State>> before_root_;
 };
 
 }  // namespace

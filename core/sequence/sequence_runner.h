@@ -12,10 +12,13 @@
 /// Rows, in time order:
 ///   - kGrid: every output_interval_s on the absolute grid t0 + k·interval (k = 0, 1, …),
 ///     up to t_end (the grid's last point within kGridSlack of t_end counts);
-///   - at each event, two rows at the located time: kBeforeEvent, the state with the old
-///     phase's model (the loads just before the event: the tension of a link at its release),
-///     then kEvent, the same state with the new phase's model (the loads just after). Both
-///     carry the event's name. A grid time that is a scheduled event's time (kTime, kAfterEvent;
+///   - at each event, two rows: kBeforeEvent, the state with the old phase's model (the
+///     loads just before the event: the tension of a link at its release), then kEvent, the
+///     state with the new phase's model (the loads just after), at the event's time. Both
+///     carry the event's name. For a located root the kBeforeEvent row is at the root's near
+///     bracket end (within event_time_tolerance_s before it, where the trigger does not hold
+///     yet: a line at its stretch carries no load), the kEvent row at its far end; for a
+///     scheduled time, and for the later events fired at one stop, both rows share the state. A grid time that is a scheduled event's time (kTime, kAfterEvent;
 ///     within kGridSlack·interval, as 3 × 0.1 is 0.3) is written only as these two rows;
 ///   - kEnd: the last row, at t_end when it is not a grid time, or where the floor altitude
 ///     was reached by the phase's first node (located like an event).
@@ -31,6 +34,7 @@
 
 #include "core/models/work_limits.h"
 #include "core/multibody/multibody_system.h"
+#include "core/sequence/load_peaks.h"
 #include "core/sequence/sequence_case.h"
 #include "core/sequence/sequence_validation.h"
 
@@ -65,6 +69,9 @@ enum class SequenceEnd { kEndTime, kFloor, kError };
 /// What a run did.
 struct SequenceResult {
   std::vector<EventRecord> events;  ///< fired events in time order
+  /// Every link's peak tension on the integration (every step, refined on the dense output;
+  /// core/sequence/load_peaks.h), overall and per phase; up to the failure on kError.
+  SequencePeaks peaks;
   SequenceEnd end = SequenceEnd::kEndTime;
   std::string error;      ///< kError: the message (InputError or RunError text)
   double t_final_s = 0.0;  ///< [s] where the run ended (kError: where the failure was met)

@@ -61,17 +61,6 @@ SequenceMetricsAccumulator::SequenceMetricsAccumulator(const SequenceMetricSet& 
 
 void SequenceMetricsAccumulator::Observe(const mb::SequenceRow& row) {
   const mb::Model& model = row.system->model();
-  for (std::size_t i = 0; i < row.links.size() && i < model.links.size(); ++i) {
-    const int m = set_->LinkMetric(model.links[i].name);
-    if (m < 0) continue;
-    const double tension = row.links[i].tension_N;
-    double& peak = values_[static_cast<std::size_t>(m)];
-    // Strictly greater: the first row of a plateau is the peak's time.
-    if (std::isnan(peak) || tension > peak) {
-      peak = tension;
-      values_[static_cast<std::size_t>(m) + 1] = row.t_s;
-    }
-  }
   double altitude = kNaN;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     if (model.nodes[n].name != set_->altitude_node()) continue;
@@ -84,6 +73,20 @@ void SequenceMetricsAccumulator::Observe(const mb::SequenceRow& row) {
 }
 
 void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
+  // The peaks found on the integration (SequenceResult::peaks), a riser's the largest of its
+  // segments' (the earliest on a tie: links are in the order they appear).
+  const mb::SequencePeaks& peaks = result.peaks;
+  for (std::size_t l = 0; l < peaks.links.size(); ++l) {
+    const int m = set_->LinkMetric(peaks.links[l]);
+    const mb::LoadPeak& p = peaks.overall[l];
+    if (m < 0 || !p.seen) continue;
+    double& peak = values_[static_cast<std::size_t>(m)];
+    double& t_peak = values_[static_cast<std::size_t>(m) + 1];
+    if (std::isnan(peak) || p.tension_N > peak || (p.tension_N == peak && p.t_s < t_peak)) {
+      peak = p.tension_N;
+      t_peak = p.t_s;
+    }
+  }
   for (const mb::EventRecord& e : result.events) {
     const int m = set_->EventMetric(e.name);
     if (m >= 0) values_[static_cast<std::size_t>(m)] = e.time_s;

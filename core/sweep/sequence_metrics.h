@@ -8,9 +8,9 @@
 /// - peak_tension.LINK, t_peak_tension.LINK: for every link of the case (the initial ones
 ///   and those events add, in the case's order) and every riser (the largest over its
 ///   segments "RISER/seg<j>", or the massless link of a riser without beads), the largest
-///   tension of any row and the first row's time with it; NaN when the link never existed in
-///   a row (an event that adds it did not fire). The rows sample the run every
-///   output_interval_s (and at events): a peak between rows is seen at its neighbours;
+///   tension found on the integration (SequenceResult::peaks: every step, refined on the
+///   dense output, not the output rows) and its time; NaN when the link never existed (an
+///   event that adds it did not fire);
 /// - t_event.EVENT: every event's located time (SequenceResult::events), NaN when it did not
 ///   fire;
 /// - t_end: the run's last time; Z_end: the altitude of the first initial body's c.g. at
@@ -64,9 +64,9 @@ using SequenceMetricValues = std::vector<double>;
 class SequenceMetricsAccumulator {
  public:
   explicit SequenceMetricsAccumulator(const SequenceMetricSet& set);
-  /// Takes one row, in time order.
+  /// Takes one row, in time order (the end altitude and time).
   void Observe(const multibody::SequenceRow& row);
-  /// Takes the run's result (event times, end time).
+  /// Takes the run's result (the link peaks, event times, end time).
   void Finish(const multibody::SequenceResult& result);
   const SequenceMetricValues& values() const { return values_; }
 

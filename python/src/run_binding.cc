@@ -141,7 +141,8 @@ py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol
 
 /// `drogue run` of a sequence case, its CSV written to `csv_path` (which the Python side reads
 /// back, so its columns are the command line's): {"summary": dict, "events": [dict …],
-/// "peaks": [dict …], "text": the command line's summary}.
+/// "peaks": [{link, present, tension, t, phases: [{phase, t_begin, tension, t} …]} …],
+/// "text": the command line's summary}.
 py::dict RunSequence(const std::string& path, const std::string& csv_path, double rtol,
                      double atol, bool allow_any_table_path) {
   core::app::SequenceRunRequest request;
@@ -173,13 +174,29 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     d["trigger"] = e.trigger;
     events.append(d);
   }
+  // Peaks on the integration (core/sequence/load_peaks.h): overall, and per phase present.
+  const core::multibody::SequencePeaks& sp = r.peaks;
+  const auto force = [&](double f) {
+    return core::units::FromSi(f, core::units::Dimension::kForce, run->file.units);
+  };
   py::list peaks;
-  for (const core::app::LinkPeak& p : run->peaks) {
+  for (std::size_t l = 0; l < sp.links.size(); ++l) {
     py::dict d;
-    d["link"] = p.link;
-    d["present"] = p.seen;
-    d["tension"] = core::units::FromSi(p.tension_N, core::units::Dimension::kForce, run->file.units);
-    d["t"] = p.t_s;
+    d["link"] = sp.links[l];
+    d["present"] = sp.overall[l].seen;
+    d["tension"] = force(sp.overall[l].tension_N);
+    d["t"] = sp.overall[l].t_s;
+    py::list phases;
+    for (const core::multibody::PhasePeaks& phase : sp.phases) {
+      if (!phase.links[l].seen) continue;
+      py::dict ph;
+      ph["phase"] = phase.name;
+      ph["t_begin"] = phase.t_begin_s;
+      ph["tension"] = force(phase.links[l].tension_N);
+      ph["t"] = phase.links[l].t_s;
+      phases.append(ph);
+    }
+    d["phases"] = phases;
     peaks.append(d);
   }
   std::ostringstream text;

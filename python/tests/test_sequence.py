@@ -42,6 +42,22 @@ def test_sequence_rows_are_the_cli_csv_bit_for_bit(srb, tmp_path):
     assert [p["link"] for p in srb.attrs["peaks"]]
 
 
+def test_sequence_peaks_are_found_on_the_integration(srb):
+    """issue 22 item 5: each link's peak overall and per phase, from the integration. The pilot
+    bridle is released at its own line stretch and carries nothing (main reported its
+    damper's c*Ldot there, 9118 lbf); the drogue riser's snatch lies between output rows, so
+    its peak exceeds every row's tension."""
+    peaks = {p["link"]: p for p in srb.attrs["peaks"]}
+    bridle = peaks["pilot_bridle"]
+    assert bridle["present"] and bridle["tension"] == 0.0
+    assert [ph["phase"] for ph in bridle["phases"]] == ["start"]
+    seg = peaks["drogue_riser/seg1"]
+    assert seg["tension"] > srb["drogue_riser/seg1.T"].max()
+    assert [ph["phase"] for ph in seg["phases"]] == ["drogue_deploy", "drogue_disreef"]
+    assert max(ph["tension"] for ph in seg["phases"]) == seg["tension"]
+    assert not peaks["main1_lines"]["phases"][0]["t"] < peaks["main1_lines"]["phases"][0]["t_begin"]
+
+
 def test_sequence_refuses_the_pair_options():
     seq = drogue.load_case(SRB)
     with pytest.raises(drogue.InputError, match="dt1 does not apply"):

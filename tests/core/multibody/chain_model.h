@@ -12,9 +12,12 @@
 
 namespace drogue::core::multibody::test {
 
-/// A kTable law through (0, 0) with a stiffening second segment.
+/// A kTable law through (0, 0) with a stiffening second segment, continued past its last
+/// point (the motions here strain it to ~40 %: these tests are of conservation, not of the
+/// table's end, which stops a run unless the law extrapolates, issue 22).
 inline LinkLaw TableLaw(double rest_length, double load_at_1pct, double damping) {
   LinkLaw law;
+  law.extrapolate = true;
   law.strain = {0.0, 0.01, 0.05};
   law.load_N = {0.0, load_at_1pct, 8.0 * load_at_1pct};
   law.rest_length_m = rest_length;

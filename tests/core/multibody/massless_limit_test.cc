@@ -46,6 +46,7 @@ Pair MakePair(int beads, double mass_per_length) {
   p.riser.b = LinkEnd{1, Eigen::Vector3d::Zero()};
   p.riser.law.strain = {0.0, 0.02, 0.1};
   p.riser.law.load_N = {0.0, 800.0, 9000.0};
+  p.riser.law.extrapolate = true;  // the snatch passes 10 %: a test of the limit, not the table's end
   p.riser.law.rest_length_m = 5.0;
   p.riser.mass_per_length_kg_per_m = mass_per_length;
   p.riser.bead_count = beads;

@@ -97,7 +97,7 @@ TEST(SequenceSweep, MetricNamesFollowTheBase) {
   EXPECT_EQ(p.metrics.altitude_node(), "vehicle");
 }
 
-TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheRowsLargest) {
+TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheIntegrations) {
   const std::vector<double> times = {0.5, 0.8, 1.1, 1.35};
   const PreparedSequenceSweep p = PrepareSequenceSweep(
       Spec("method = \"full-factorial\"\n[[sweep.parameters]]\nkey = \"events.release.value\"\n"
@@ -113,10 +113,10 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheRowsLargest) {
     EXPECT_TRUE(std::isnan(v[MetricIndex(p, "t_event.late")]));
     EXPECT_TRUE(std::isnan(v[MetricIndex(p, "peak_tension.spare")])) << "never added";
     EXPECT_EQ(v[MetricIndex(p, "t_end")], 2.0);
-    // The peak and its time are those of the rows, recomputed here from a run of the same
-    // sample's case: first row of the largest tension of link "line".
+    // The peak and its time are those found on the integration (issue 22: not the rows'),
+    // recomputed here from a run of the same sample's case; no row exceeds it.
     double peak = -1, at = -1, z = 0;
-    mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
+    const mb::SequenceResult run = mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
       const mb::Model& m = row.system->model();
       for (std::size_t k = 0; k < m.links.size(); ++k) {
         if (m.links[k].name == "line" && row.links[k].tension_N > peak) {
@@ -127,8 +127,11 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheRowsLargest) {
       z = (*row.x)[row.system->layout().offset(0) + 2];
     });
     EXPECT_GT(peak, 0.0);
-    EXPECT_EQ(v[MetricIndex(p, "peak_tension.line")], peak);
-    EXPECT_EQ(v[MetricIndex(p, "t_peak_tension.line")], at);
+    ASSERT_EQ(run.peaks.links.front(), "line");
+    EXPECT_EQ(v[MetricIndex(p, "peak_tension.line")], run.peaks.overall.front().tension_N);
+    EXPECT_EQ(v[MetricIndex(p, "t_peak_tension.line")], run.peaks.overall.front().t_s);
+    EXPECT_GE(v[MetricIndex(p, "peak_tension.line")], peak);
+    EXPECT_LE(v[MetricIndex(p, "t_peak_tension.line")], times[i]) << "no tension after the release";
     EXPECT_LE(at, times[i]) << "no tension after the release";
     EXPECT_EQ(v[MetricIndex(p, "Z_end")], z);
   }
