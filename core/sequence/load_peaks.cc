@@ -37,6 +37,7 @@ void PeakTracker::BeginPhase(const std::string& event, double t) {
 
 void PeakTracker::SetSystem(const MultibodySystem& system) {
   system_ = &system;
+  end_tensions_.clear();
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < peaks_.links.size(); ++i) index[peaks_.links[i]] = static_cast<int>(i);
   name_of_.clear();
@@ -68,20 +69,34 @@ void PeakTracker::ObserveStep(double t0, double t1,
   if (system_ == nullptr || !(t1 > t0) || peaks_.phases.empty()) return;
   const double h = t1 - t0;
   const double t[3] = {t0, t0 + 0.5 * h, t1};
-  const Eigen::VectorXd x[3] = {state_at(t[0]), state_at(t[1]), state_at(t[2])};
+  // The step's start is the last one's end (the same system, no event between): reused.
+  const bool reuse = end_tensions_.size() == name_of_.size() && end_t_ == t0;
+  const Eigen::VectorXd x_mid = state_at(t[1]), x_end = state_at(t[2]);
+  const Eigen::VectorXd x_start = reuse ? Eigen::VectorXd() : state_at(t[0]);
+  std::vector<double> next_end(name_of_.size(), 0.0);
   for (std::size_t l = 0; l < name_of_.size(); ++l) {
     const int n = name_of_[l];
     if (n < 0) continue;
     const int link = static_cast<int>(l);
-    double tension[3];
+    const double tension[3] = {reuse ? end_tensions_[l] : system_->CalcLink(t[0], x_start, link).tension_N,
+                               system_->CalcLink(t[1], x_mid, link).tension_N,
+                               system_->CalcLink(t[2], x_end, link).tension_N};
+    next_end[l] = tension[2];
     int best = 0;
-    for (int j = 0; j < 3; ++j) {
-      tension[j] = system_->CalcLink(t[j], x[j], link).tension_N;
+    for (int j = 1; j < 3; ++j) {
       if (tension[j] > tension[best]) best = j;
     }
     const LoadPeak& phase = peaks_.phases.back().links[static_cast<std::size_t>(n)];
-    // Only a step that may hold a new peak is refined (so the cost is a few steps per peak).
-    const bool refine = tension[best] > 0.0 && (!phase.seen || tension[best] >= phase.tension_N);
+    // Refined only where the step may hold a new peak inside it: the best sample at least the
+    // phase's peak so far, and the parabola through the three samples concave with its
+    // vertex within a quarter step of the step (a load rising or falling through the step,
+    // or convex, peaks at a sample, or in the next step, which is refined then).
+    const double curvature = 2.0 * (tension[0] - 2.0 * tension[1] + tension[2]);
+    const double slope = -3.0 * tension[0] + 4.0 * tension[1] - tension[2];
+    const double vertex = curvature < 0.0 ? -slope / (2.0 * curvature) : -1.0;
+    const bool refine = tension[best] > 0.0 &&
+                        (!phase.seen || tension[best] >= phase.tension_N) &&
+                        vertex > -0.25 && vertex < 1.25;
     for (int j = 0; j < 3; ++j) Update(n, tension[j], t[j]);
     if (!refine) continue;
     // The maximum lies within half a step of the best sample (one maximum per step).
@@ -96,6 +111,8 @@ void PeakTracker::ObserveStep(double t0, double t1,
         boost::math::tools::brent_find_minima(minus_tension, lo, hi, kBrentBits, iterations);
     Update(n, -m.second, t0 + m.first * h);
   }
+  end_tensions_ = std::move(next_end);
+  end_t_ = t1;
 }
 
 }  // namespace drogue::core::multibody

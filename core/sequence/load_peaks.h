@@ -2,10 +2,11 @@
 /// @file
 /// The peak loads of a sequence run found on the integration itself (issue 22, item 5), not
 /// at output rows: every link's (and so every riser segment's) tension is sampled at each
-/// accepted step's start, middle and end on the DP5(4) dense output, and where a sample beats
-/// the peak so far the maximum is refined on the dense output around it (Brent's method,
-/// boost::math::tools::brent_find_minima); the rows (events' two rows included) are observed
-/// too. A peak is kept overall and per phase, a phase being named after the event(s) that
+/// accepted step's start, middle and end on the DP5(4) dense output, and where the best
+/// sample reaches the phase's peak so far and the parabola through the samples has its
+/// maximum within the step (±¼ step) the maximum is refined on the dense output around it
+/// (Brent's method, boost::math::tools::brent_find_minima); the rows (events' two rows
+/// included) are observed too. A peak is kept overall and per phase, a phase being named after the event(s) that
 /// began it ("start" for the first; events fired at one instant joined by '+').
 ///
 /// Limits: within one step the load is taken as having at most one maximum near the best of
@@ -70,6 +71,8 @@ class PeakTracker {
   const MultibodySystem* system_ = nullptr;
   std::vector<int> name_of_;  ///< per model link of system_: its index in peaks_.links, or −1
   bool phase_began_by_event_ = false;
+  std::vector<double> end_tensions_;  ///< [N] per model link at the last step's end
+  double end_t_ = 0.0;                ///< [s] that end
 };
 
 }  // namespace drogue::core::multibody
