@@ -370,6 +370,8 @@ const Refusal kRefusals[] = {
     {"offset = [0.0, 0.0, 1.0]", "offset = [0.0, 0.0, 1.0]\ncarried = \"yes\"", "events[1].actions[1].carried = \"yes\" must be true or false"},
     {"type = \"add_riser\"", "type = \"add_riser\"\ncarried_by = \"boster\"", "events[3].actions[2].carried_by = \"boster\" is not the name of any body"},
     {"link = \"bridle\"", "link = \"bridle\"\nkept_by = \"nobody\"", "events[1].actions[3].kept_by = \"nobody\" is not the name of any body"},
+    {"stiffness = 4000.0", "stiffness = 4000.0\nextrapolate = true", "links[1].extrapolate applies to a strain/load table only"},
+    {"load = [0.0, 1000.0, 3000.0]", "load = [0.0, 1000.0, 3000.0], extrapolate = \"yes\"", "link.extrapolate = \"yes\" must be true or false"},
 };
 
 TEST(TomlSequence, DeploymentKeysAreRead) {
@@ -382,6 +384,23 @@ TEST(TomlSequence, DeploymentKeysAreRead) {
   EXPECT_EQ(s.events[0].actions[2].kept_by, "booster");
   EXPECT_EQ(s.events[2].actions[1].carried_by, "booster");
   EXPECT_FALSE(Read(kCase).sequence.events[0].actions[0].carried);  // default: new mass
+}
+
+TEST(TomlSequence, ATableLawExtrapolatesOnlyWhenTheCaseSaysSo) {
+  // issue 22 item 6: past its last point a table stops the run unless extrapolate = true.
+  const auto drogue_line = [](const SequenceCaseFile& f) {
+    for (const mb::Event& e : f.sequence.events) {
+      for (const mb::Action& a : e.actions) {
+        if (a.kind == mb::Action::Kind::kAddLink) return a.link.law;
+      }
+    }
+    ADD_FAILURE() << "no add_link";
+    return mb::LinkLaw{};
+  };
+  EXPECT_FALSE(drogue_line(Read(kCase)).extrapolate);
+  EXPECT_TRUE(drogue_line(Read(With("load = [0.0, 1000.0, 3000.0]",
+                                     "load = [0.0, 1000.0, 3000.0], extrapolate = true")))
+                  .extrapolate);
 }
 
 TEST(TomlSequence, EveryMalformedItemIsRefusedNamingTheKeyAndValue) {
