@@ -120,7 +120,7 @@ TEST(LoadPeaks, ALineReleasedAtItsOwnStretchCarriesNothing) {
   // kBeforeEvent row is at the root's near side), not the damper's c·L̇ alone.
   SequenceCase c = Snatch();
   c.initial.nodes[1].aero.kind = NodeAero::Kind::kDragArea;
-  c.initial.nodes[1].aero.drag_area = DragAreaRamp{1.0, 1.0, 0.0, 0.0};  // [m²]
+  c.initial.nodes[1].aero.drag_area = DragAreaOpening{1.0, 1.0, 0.0, 0.0};  // [m²]
   Event stretch;
   stretch.name = "stretch";
   stretch.trigger.kind = Trigger::Kind::kLinkStretch;
