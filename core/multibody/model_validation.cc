@@ -95,6 +95,20 @@ void ValidateNode(const Model& model, std::size_t i) {
       if (!rigid) Fail(where, "aero.kind", "forebody tables", "only a rigid body has them");
       if (!a.forebody.tables) Fail(where, "aero.forebody.tables", "none", "must be given");
       break;
+    case NodeAero::Kind::kForebody1974:
+    case NodeAero::Kind::kDecelerator1974: {
+      const int self = static_cast<int>(i);
+      const bool bound = model.case_1974 && (a.kind == NodeAero::Kind::kForebody1974
+                                                 ? model.case_1974->forebody == self
+                                                 : model.case_1974->decelerator == self);
+      if (!rigid || !bound) {
+        Fail(where, "aero.kind", "1974 pair law", "needs model.case_1974 naming this rigid body");
+      }
+      break;
+    }
+  }
+  if (n.kirchhoff && !(a.kind == NodeAero::Kind::kDecelerator1974)) {
+    Fail(where, "kirchhoff", "engaged", "only the 1974 decelerator (aero.kind) moves so");
   }
 }
 
@@ -121,6 +135,7 @@ void ValidateLinkLaw(const LinkLaw& law, const std::string& where) {
   if (!(law.damping_Ns_per_m >= 0.0) || !std::isfinite(law.damping_Ns_per_m)) {
     Fail(where, "law.damping_Ns_per_m", Num(law.damping_Ns_per_m), "must be >= 0 and finite");
   }
+  if (law.form == LinkLaw::Form::kCase1974) return;  // the case's law, checked when read
   if (law.form == LinkLaw::Form::kLinear) {
     if (!(law.stiffness_N_per_m >= 0.0) || !std::isfinite(law.stiffness_N_per_m)) {
       Fail(where, "law.stiffness_N_per_m", Num(law.stiffness_N_per_m),
@@ -172,6 +187,10 @@ void ValidateModel(const Model& model) {
       Fail(where, "b.node", std::to_string(link.b.node), "must differ from a.node");
     }
     ValidateLinkLaw(link.law, where);
+    if (link.law.form == LinkLaw::Form::kCase1974 &&
+        !(model.case_1974 && model.case_1974->decelerator >= 0)) {
+      Fail(where, "law.form", "1974 tether", "needs model.case_1974 with a decelerator");
+    }
   }
   for (std::size_t i = 0; i < model.nodes.size(); ++i) ValidateNode(model, i);
 }

@@ -4,13 +4,14 @@
 /// and point masses (a riser's lumped masses, a confluence), each with its aerodynamics, and
 /// links between attachment points. This is the immutable model of one phase of a recovery
 /// sequence; core/multibody/multibody_system.h gives its equations of motion (the quaternion
-/// Newton–Euler formulation, generalized from core/quaternion/tethered_system.h), and
+/// Newton–Euler formulation of every quaternion run, the 1974 pair's included), and
 /// core/sequence/sequence_case.h the events that change it during a run.
 ///
 /// Units SI, frames as docs/conventions.md §1: I inertial (Z up), each rigid body's axes at its c.g.
 /// Names are free text chosen by the case (unique among nodes, and among links).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@
 #include "core/models/aero_loads.h"
 #include "core/models/environment.h"
 #include "core/models/gravity.h"
+#include "core/multibody/kirchhoff_decelerator.h"
+
+namespace drogue::core {
+struct QuaternionModel;  // core/multibody/case_1974_laws.h
+struct InflationState;   // core/models/parachute_inflation.h
+class ClampLog;          // core/models/aero_table.h
+}  // namespace drogue::core
 
 namespace drogue::core::multibody {
 
@@ -60,6 +68,15 @@ struct NodeAero {
     kRiserCrossflow,
     /// The 1974 forebody tables (ForebodyTablesAero), force and moment at O.
     kForebodyTables,
+    /// The 1974 pair's forebody (Model::case_1974's `forebody`): CaseLoads' tables at O with
+    /// the air at O, and its weight with g at O's altitude moved to O, as the listing puts
+    /// it (the node's own gravity at its c.g. is then not applied).
+    kForebody1974,
+    /// The 1974 pair's decelerator (Model::case_1974's `decelerator`): CaseLoads' decelerator
+    /// tables and damping law, the mass-flux load and its weight with g at O (the listing's
+    /// one DENS(Z) call per evaluation), or a direct decelerator's drag and weight at its own
+    /// c.g. (the node's own gravity is then not applied).
+    kDecelerator1974,
   };
   Kind kind = Kind::kNone;
   DragAreaRamp drag_area;              ///< kDragArea
@@ -78,11 +95,15 @@ struct Node {
   Eigen::Matrix3d I_Bcm_B{Eigen::Matrix3d::Identity()};  ///< [kg m²] rigid bodies: about c.g.
   NodeAero aero;
   /// Rigid bodies with a diagonal I_Bcm_B only: Euler's equations by division by the
-  /// principal moments, ω̇ = (τ − ω × Jω) ./ J, as core/quaternion/TetheredSystem moves its
-  /// plain (1974 axisymmetric) decelerator, instead of the product with the precomputed
-  /// inverse used for general bodies (and TetheredSystem's forebody). The two differ in the
-  /// last bit; set it on a pair's decelerator to reproduce TetheredSystem bit for bit.
+  /// principal moments, ω̇ = (τ − ω × Jω) ./ J (an axisymmetric body such as the 1974
+  /// decelerator without apparent mass), instead of the product with the precomputed
+  /// inverse used for general bodies (and the 1974 forebody). The two differ in the
+  /// last bit.
   bool principal_axes_division = false;
+  /// Engaged: the 1974 decelerator, moving by the Kirchhoff equations with the apparent mass
+  /// of Model::case_1974 (core/multibody/kirchhoff_decelerator.h); mass_kg and I_Bcm_B then
+  /// hold its rigid part (the same values) for the energy and momentum diagnostics.
+  std::optional<KirchhoffDecelerator> kirchhoff;
 };
 
 /// A point of a node where a link is attached: from its c.g., in its axes (zero for a point
@@ -97,12 +118,16 @@ struct LinkEnd {
 /// (strain[i], load_N[i]) from (0, 0), continued past the last point with the last slope;
 /// tension only: T = 0 when L ≤ L0 or when F + c·L̇ ≤ 0 (a damper cannot push).
 /// Form::kLinear is the constant spring T = k·(L − L0) + c·L̇ instead (the table unused),
-/// evaluated in exactly the operations of core/quaternion's LinearTetherLaw, so that a pair
-/// reproduces TetheredSystem bit for bit (a 2-point table gives the same spring but rounds
+/// evaluated in the operations of the former pair's linear tether law, so that a pair
+/// case's constant spring keeps its digits (a 2-point table gives the same spring but rounds
 /// differently: F1·((L − L0)/L0)/ε1 is not k·(L − L0) in floating point).
 /// core/multibody/link_law.h evaluates both forms.
+/// Form::kCase1974 is the 1974 pair's tether (CaseTetherLaw of Model::case_1974: the
+/// quasilinear lines + tether in series with the inflation-dependent cone angle and damping
+/// and the two load–strain tables, or the case's constant spring); only rest_length_m is
+/// read then.
 struct LinkLaw {
-  enum class Form { kTable, kLinear };
+  enum class Form { kTable, kLinear, kCase1974 };
   Form form = Form::kTable;
   std::vector<double> strain{0.0, 1.0};  ///< [-] kTable: strictly increasing, from 0
   std::vector<double> load_N{0.0, 0.0};  ///< [N] kTable: strictly increasing, from 0
@@ -142,12 +167,32 @@ struct NodeInitialState {
   Eigen::Vector3d w_IB_B{Eigen::Vector3d::Zero()};    ///< [rad/s] rigid bodies
 };
 
-/// One phase's model: immutable once built, shared by integrators and threads.
+/// The 1974 pair's models composed into a multibody model (core/multibody/case_1974_laws.h):
+/// the case's QuaternionModel and the run state its laws read and write. A model holding it
+/// belongs to that run (the latch is the run's); the pointers must outlive it.
+struct Case1974Binding {
+  const QuaternionModel* model = nullptr;
+  const InflationState* inflation = nullptr;  ///< the run's latch, read
+  ClampLog* clamp = nullptr;                  ///< the run's clamping log, written
+  int forebody = 0;                           ///< node index (kForebody1974)
+  int decelerator = -1;                       ///< node index (kDecelerator1974); -1: none
+  /// The differentiable parameters' values (CaseParametersOf): the tether's stiffness scale
+  /// and damping ratio, as CaseParameters (MultibodySystem::CalcDerivative can take Jets).
+  double tether_stiffness_scale = 1.0;
+  double tether_damping_ratio = 0.0;
+};
+
+/// One phase's model: immutable once built, shared by integrators and threads (unless it
+/// holds a Case1974Binding: then it is one run's).
 struct Model {
   std::vector<Node> nodes;
   std::vector<Link> links;
   Environment environment;  ///< atmosphere and wind
   GravityData gravity;      ///< along −Z of I
+  /// Engaged when nodes or links use the 1974 laws (kForebody1974, kDecelerator1974,
+  /// Node::kirchhoff, LinkLaw::Form::kCase1974): their shared per-evaluation environment is
+  /// computed once per derivative from these two nodes.
+  std::optional<Case1974Binding> case_1974;
 };
 
 }  // namespace drogue::core::multibody

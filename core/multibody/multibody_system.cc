@@ -26,30 +26,23 @@ MultibodySystem::MultibodySystem(Model model)
   }
 }
 
-void MultibodySystem::Project(Eigen::VectorXd* x) const {
-  for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
-    if (model_.nodes[i].kind == Node::Kind::kRigidBody) {
-      NormalizeQuaternionAt(x, layout_.offset(static_cast<int>(i)));
-    }
-  }
-}
-
-multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(const Eigen::VectorXd& x,
+multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
+                                                                    const Eigen::VectorXd& x,
                                                                     int link) const {
   if (link < 0 || link >= static_cast<int>(model_.links.size())) {
     throw InputError("link index " + std::to_string(link) + " out of range [0, " +
                      std::to_string(model_.links.size()) + ")");
   }
+  if (model_.case_1974) return Evaluate<double>(t, x).links[static_cast<std::size_t>(link)];
   const Link& l = model_.links[static_cast<std::size_t>(link)];
   std::vector<NodeKinematics<double>> nodes(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
   nodes[static_cast<std::size_t>(l.b.node)] = UnpackNode<double>(model_, layout_, l.b.node, x);
-  return CalcLinkGeometry(l, nodes);
+  return CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{});
 }
 
 LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
-  static_cast<void>(t);  // no law reads t yet; kept for laws that will (as TetheredSystem's)
-  const multibody_internal::LinkGeometry<double> g = CalcLinkAt(x, link);
+  const multibody_internal::LinkGeometry<double> g = CalcLinkAt(t, x, link);
   LinkState s;
   s.length_m = std::sqrt(g.length_squared);
   s.length_rate_m_s = g.length_rate;
@@ -60,8 +53,7 @@ LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link
 
 double MultibodySystem::CalcLinkStretchFunction(double t, const Eigen::VectorXd& x,
                                                 int link) const {
-  static_cast<void>(t);
-  const double l2 = CalcLinkAt(x, link).length_squared;  // checks the index
+  const double l2 = CalcLinkAt(t, x, link).length_squared;  // checks the index
   const double rest = model_.links[static_cast<std::size_t>(link)].law.rest_length_m;
   return l2 - rest * rest;
 }

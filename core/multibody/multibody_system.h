@@ -1,23 +1,27 @@
 #pragma once
 /// @file
 /// The equations of motion of a multibody::Model — the quaternion Newton–Euler formulation of
-/// core/quaternion/tethered_system.h generalized to a tree of rigid bodies and point masses
-/// joined by tension-only links. The class holds only the immutable model (ẋ is a pure
-/// function of t and x), so one instance may be shared by integrators and threads.
-/// Everything on the path to ẋ is templated on the scalar T.
+/// a tree of rigid bodies and point masses joined by tension-only links. The class holds
+/// only the model (ẋ is a pure function of t and x), so one instance may be shared by
+/// integrators and threads — unless the model holds a Case1974Binding, whose laws read one
+/// run's inflation latch (then it is that run's). Everything on the path to ẋ is templated
+/// on the scalar T.
 ///
 /// Per node, in this order: gravity at its c.g. (CalcGravity(model.gravity, Z) along −Z of
 /// I), its aerodynamics (core/multibody/node_aero.h), then every link's tension in link order
 /// at its two ends (T/L·p_ab on end a, the opposite on end b). Rigid bodies move by
 /// core/quaternion/rigid_body_dynamics.h (WriteRigidBodyDerivative, or by division by the
-/// principal moments for Node::principal_axes_division), point masses by F/m.
+/// principal moments for Node::principal_axes_division), point masses by F/m, the 1974
+/// decelerator (Node::kirchhoff) by the Kirchhoff equations with its apparent mass.
 ///
-/// The pair as a special case: two rigid bodies (the second with principal_axes_division),
-/// one LinkLaw::Form::kLinear link, constant gravity and no aerodynamics give
-/// TetheredSystem<LinearTetherLaw>'s derivative bit for bit (tests/core/multibody/
-/// pair_equivalence_test.cc). Not covered: the 1974 decelerator with inflation, apparent
-/// mass, the quasilinear two-table tether and its case loads stays on TetheredSystem
-/// (core/quaternion/quaternion_model.h); the legacy formulation stays the 1974 pair.
+/// The 1974 pair (Model::case_1974, core/multibody/case_1974_laws.h): once per derivative,
+/// before the links, the pair's environment (air and g at the forebody's O, the drag-area
+/// history, the decelerator's mass properties) and CaseLoads' two body loads are computed;
+/// the kForebody1974 and kDecelerator1974 nodes take those loads in place of gravity and
+/// aerodynamics (the listing puts both bodies' weight with g at O), the kCase1974 link its
+/// tension from CaseTetherLaw with the same environment. This is every quaternion run of a
+/// 1974 deck or pair case (core/quaternion/quaternion_simulation.cc), term for term in the
+/// operation order the pair's own system had. The legacy formulation stays the 1974 pair.
 
 #include <cmath>
 #include <vector>
@@ -26,13 +30,15 @@
 
 #include "core/models/gravity.h"
 #include "core/models/scalar_part.h"
+#include "core/multibody/case_1974_laws.h"
+#include "core/multibody/kirchhoff_decelerator.h"
 #include "core/multibody/link_law.h"
 #include "core/multibody/multibody_model.h"
 #include "core/multibody/node_aero.h"
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/state_layout.h"
+#include "core/multibody/tension_only_link.h"
 #include "core/quaternion/rigid_body_dynamics.h"
-#include "core/quaternion/tethered_system.h"
 
 namespace drogue::core::multibody {
 
@@ -60,10 +66,19 @@ struct PowerBreakdown {
 
 namespace multibody_internal {
 
-/// One link's geometry and tension at one evaluation: TetheredSystem's TetherState, with
-/// p_BtPc_I read as from end a's point to end b's (CalcTensionOnlyLink fills both).
+/// One link's geometry and tension at one evaluation: a TetherState, with p_BtPc_I read as
+/// from end a's point to end b's (CalcTensionOnlyLink fills both).
 template <typename T>
 using LinkGeometry = TetherState<T>;
+
+/// What the 1974 pair's laws share in one evaluation (Model::case_1974).
+template <typename T>
+struct Case1974Evaluation {
+  CaseParameters<T> parameters;      ///< the tether law's stiffness scale and damping ratio
+  DeceleratorEnvironment<T> env;     ///< set when the pair has a decelerator
+  BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
+  BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
+};
 
 /// Everything one evaluation computes before the derivative is written.
 template <typename T>
@@ -72,6 +87,7 @@ struct Evaluation {
   std::vector<LinkGeometry<T>> links;
   std::vector<ForceTorqueAboutCm<T>> aero;   ///< per node, node axes (about the c.g.)
   std::vector<ForceTorqueAboutCm<T>> total;  ///< per node, node axes (about the c.g.)
+  Case1974Evaluation<T> pair;                ///< with Model::case_1974 only
 };
 
 }  // namespace multibody_internal
@@ -85,21 +101,42 @@ class MultibodySystem {
   const StateLayout& layout() const { return layout_; }
   int state_size() const { return layout_.size(); }
 
-  /// ẋ = f(t, x); *xdot is resized to state_size().
-  template <typename T>
-  void CalcDerivative(double t, const VectorX<T>& x, VectorX<T>* xdot) const;
+  /// ẋ = f(t, x); *xdot is resized to state_size(). N: Eigen::Dynamic, or the state size
+  /// fixed at compile time (the 1974 pair's 26 or 13, whose integrator norms then reduce as
+  /// they always have).
+  template <typename T, int N>
+  void CalcDerivative(double t, const Eigen::Matrix<T, N, 1>& x,
+                      Eigen::Matrix<T, N, 1>* xdot) const {
+    CalcDerivativeWith(t, x, static_cast<const CaseParameters<T>*>(nullptr), xdot);
+  }
+  /// As above with the 1974 tether law's parameters `p` (e.g. Jets for ∂ẋ/∂p) in place of
+  /// the binding's values (Model::case_1974).
+  template <typename T, int N>
+  void CalcDerivative(double t, const Eigen::Matrix<T, N, 1>& x, const CaseParameters<T>& p,
+                      Eigen::Matrix<T, N, 1>* xdot) const {
+    CalcDerivativeWith(t, x, &p, xdot);
+  }
   /// The form the integrators call.
-  void operator()(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const {
+  template <int N>
+  void operator()(double t, const Eigen::Matrix<double, N, 1>& x,
+                  Eigen::Matrix<double, N, 1>& xdot) const {
     CalcDerivative(t, x, &xdot);
   }
   /// Renormalizes every rigid body's quaternion (after each accepted step).
-  void Project(Eigen::VectorXd* x) const;
+  template <int N>
+  void Project(Eigen::Matrix<double, N, 1>* x) const {
+    for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+      if (model_.nodes[i].kind == Node::Kind::kRigidBody) {
+        NormalizeQuaternionAt(x, layout_.offset(static_cast<int>(i)));
+      }
+    }
+  }
 
   /// Link `link`'s length, rate and tension at (t, x).
   LinkState CalcLink(double t, const Eigen::VectorXd& x, int link) const;
   /// [m²] L² − L0² of link `link` at (t, x): the event function of line stretch (rises
-  /// through 0 when the link's length reaches its rest length; as TetheredSystem's
-  /// CalcTetherStretchFunction, with L² as computed for the slack test).
+  /// through 0 when the link's length reaches its rest length, with L² as computed for the
+  /// slack test: the 1974 pair's slack/taut event).
   double CalcLinkStretchFunction(double t, const Eigen::VectorXd& x, int link) const;
   /// [Pa] ½ρ|u|² of node `node` (u air-relative, at its c.g.).
   double CalcDynamicPressure(double t, const Eigen::VectorXd& x, int node) const;
@@ -123,15 +160,28 @@ class MultibodySystem {
   Eigen::Vector3d CalcAngularMomentum(const Eigen::VectorXd& x) const;
 
  private:
+  template <typename T, int N>
+  void CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
+                          const CaseParameters<T>* p, Eigen::Matrix<T, N, 1>* xdot) const;
+  // `p`: the 1974 tether's parameters (nullptr: the binding's values).
+  template <typename T, int N>
+  multibody_internal::Evaluation<T> Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
+                                             const CaseParameters<T>* p = nullptr) const;
+  // The 1974 pair's shared environment and body loads (Model::case_1974) into e->pair.
   template <typename T>
-  multibody_internal::Evaluation<T> Evaluate(double t, const VectorX<T>& x) const;
+  void EvaluateCase1974(double t, const CaseParameters<T>* p,
+                        multibody_internal::Evaluation<T>* e) const;
+  // `pair`: read by a kCase1974 law only (the evaluation's environment).
   template <typename T>
   multibody_internal::LinkGeometry<T> CalcLinkGeometry(
-      const Link& link, const std::vector<NodeKinematics<T>>& nodes) const;
+      const Link& link, const std::vector<NodeKinematics<T>>& nodes, double t,
+      const multibody_internal::Case1974Evaluation<T>& pair) const;
+  // Link `link`'s geometry at (t, x) (its two nodes unpacked; the whole evaluation with the
+  // 1974 laws, whose tether reads the pair's environment).
+  multibody_internal::LinkGeometry<double> CalcLinkAt(double t, const Eigen::VectorXd& x,
+                                                     int link) const;
   // The unit chord between the far ends of a cross-flow node's two tangent links (false when
   // they coincide).
-  // Link `link`'s geometry at x (its two nodes unpacked; t is unused by every law yet).
-  multibody_internal::LinkGeometry<double> CalcLinkAt(const Eigen::VectorXd& x, int link) const;
   template <typename T>
   bool CalcChord(int node, const std::vector<NodeKinematics<T>>& nodes, Vector3<T>* e_I) const;
 
@@ -144,7 +194,8 @@ class MultibodySystem {
 
 template <typename T>
 multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
-    const Link& link, const std::vector<NodeKinematics<T>>& nodes) const {
+    const Link& link, const std::vector<NodeKinematics<T>>& nodes, double t,
+    const multibody_internal::Case1974Evaluation<T>& pair) const {
   const NodeKinematics<T>& ka = nodes[static_cast<std::size_t>(link.a.node)];
   const NodeKinematics<T>& kb = nodes[static_cast<std::size_t>(link.b.node)];
   return CalcTensionOnlyLink<T>(
@@ -153,9 +204,37 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
       [&] {
         return Vector3<T>(kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B));
       },
-      [&](const T& length, const T& length_rate) {
+      [&](const T& length, const T& length_rate) -> T {
+        if (link.law.form == LinkLaw::Form::kCase1974) {
+          const Case1974Binding& b = *model_.case_1974;
+          const CaseTetherLaw<T> law{b.model, b.inflation, pair.parameters};
+          return law.CalcTension(t, ka.body, kb.body, length, length_rate, pair.env);
+        }
         return CalcLinkTension(link.law, length, length_rate);
       });
+}
+
+template <typename T>
+void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p,
+                                       multibody_internal::Evaluation<T>* e) const {
+  const Case1974Binding& b = *model_.case_1974;
+  multibody_internal::Case1974Evaluation<T>& pair = e->pair;
+  if (p != nullptr) {
+    pair.parameters = *p;
+  } else {
+    pair.parameters.tether_stiffness_scale = T(b.tether_stiffness_scale);
+    pair.parameters.tether_damping_ratio = T(b.tether_damping_ratio);
+  }
+  const CaseLoads loads{b.model, b.inflation, b.clamp};
+  const RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
+  if (b.decelerator < 0) {  // the forebody alone: its air only
+    loads.CalcLoads(t, fb, static_cast<const RigidBodyKinematics<T>*>(nullptr),
+                    &pair.forebody_load, &pair.decelerator_load);
+    return;
+  }
+  const RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
+  pair.env = loads.CalcEnvironment(t, fb, dc);
+  loads.CalcLoads(t, fb, &dc, &pair.forebody_load, &pair.decelerator_load, pair.env);
 }
 
 template <typename T>
@@ -176,23 +255,39 @@ bool MultibodySystem::CalcChord(int node, const std::vector<NodeKinematics<T>>& 
   return true;
 }
 
-template <typename T>
+template <typename T, int N>
 multibody_internal::Evaluation<T> MultibodySystem::Evaluate(double t,
-                                                            const VectorX<T>& x) const {
+                                                            const Eigen::Matrix<T, N, 1>& x,
+                                                            const CaseParameters<T>* p) const {
   const std::size_t n = model_.nodes.size();
   multibody_internal::Evaluation<T> e;
   e.nodes.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     e.nodes.push_back(UnpackNode<T>(model_, layout_, static_cast<int>(i), x));
   }
+  if (model_.case_1974) EvaluateCase1974(t, p, &e);
   e.links.reserve(model_.links.size());
-  for (const Link& link : model_.links) e.links.push_back(CalcLinkGeometry(link, e.nodes));
+  for (const Link& link : model_.links) {
+    e.links.push_back(CalcLinkGeometry(link, e.nodes, t, e.pair));
+  }
 
   e.aero.resize(n);
   e.total.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Node& node = model_.nodes[i];
     const NodeKinematics<T>& k = e.nodes[i];
+    if (node.aero.kind == NodeAero::Kind::kForebody1974) {  // weight included, at O
+      e.aero[i].Add(e.pair.forebody_load, model_.case_1974->model->p_BoBcm_B);
+      e.total[i].f_B += e.aero[i].f_B;
+      e.total[i].tau_Bcm_B += e.aero[i].tau_Bcm_B;
+      continue;
+    }
+    if (node.aero.kind == NodeAero::Kind::kDecelerator1974) {  // weight included, at Po
+      e.aero[i].Add(e.pair.decelerator_load, Eigen::Vector3d::Zero());
+      e.total[i].f_B += e.aero[i].f_B;
+      e.total[i].tau_Bcm_B += e.aero[i].tau_Bcm_B;
+      continue;
+    }
     // Gravity at the c.g., along −Z.
     const T g = CalcGravity(model_.gravity, k.body.p_IBcm_I.z());
     const Vector3<T> w_I(T(0.0), T(0.0), -(node.mass_kg * g));
@@ -230,13 +325,15 @@ multibody_internal::Evaluation<T> MultibodySystem::Evaluate(double t,
   return e;
 }
 
-template <typename T>
-void MultibodySystem::CalcDerivative(double t, const VectorX<T>& x, VectorX<T>* xdot) const {
+template <typename T, int N>
+void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
+                                         const CaseParameters<T>* p,
+                                         Eigen::Matrix<T, N, 1>* xdot) const {
   using RIdx = RigidBodyStateIndex;
   using PIdx = PointMassStateIndex;
-  const multibody_internal::Evaluation<T> e = Evaluate(t, x);
+  const multibody_internal::Evaluation<T> e = Evaluate(t, x, p);
   xdot->resize(layout_.size());
-  VectorX<T>& d = *xdot;
+  Eigen::Matrix<T, N, 1>& d = *xdot;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
     const Node& node = model_.nodes[i];
     const int o = layout_.offset(static_cast<int>(i));
@@ -245,8 +342,13 @@ void MultibodySystem::CalcDerivative(double t, const VectorX<T>& x, VectorX<T>* 
     if (!k.rigid) {
       d.template segment<3>(o + PIdx::kPx) = k.body.v_IBcm_I;
       d.template segment<3>(o + PIdx::kVx) = total.f_B / node.mass_kg;
+    } else if (node.kirchhoff) {
+      const Case1974Binding& b = *model_.case_1974;
+      const ApparentMass<T> a = CaseApparentMass{b.model, b.inflation}.template Calc<T>(
+          t, e.nodes[static_cast<std::size_t>(b.forebody)].body, k.body, e.pair.env);
+      WriteKirchhoffDeceleratorDerivative(*node.kirchhoff, k.body, total, a, &d, o);
     } else if (node.principal_axes_division) {
-      // TetheredSystem's plain decelerator (no apparent mass), term for term.
+      // An axisymmetric body in principal axes (the 1974 decelerator without apparent mass).
       d.template segment<3>(o + RIdx::kPx) = k.body.v_IBcm_I;
       d.template segment<4>(o + RIdx::kQ0) = CalcQuaternionRate(k.body.q_IB, k.body.w_IB_B);
       d.template segment<3>(o + RIdx::kVx) = (k.body.R_IB * total.f_B) / node.mass_kg;

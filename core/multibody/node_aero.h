@@ -70,6 +70,9 @@ void AddNodeAero(const Node& node, const Environment& environment, double t,
       total->tau_Bcm_B += loads.t_Bo_B;
       return;
     }
+    case NodeAero::Kind::kForebody1974:
+    case NodeAero::Kind::kDecelerator1974:
+      return;  // the pair's CaseLoads, evaluated once for both (MultibodySystem::Evaluate)
   }
 }
 

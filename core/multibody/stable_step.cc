@@ -10,6 +10,7 @@ namespace drogue::core::multibody {
 
 double LinkLawMaxStiffness(const LinkLaw& law) {
   if (law.form == LinkLaw::Form::kLinear) return law.stiffness_N_per_m;
+  if (law.form == LinkLaw::Form::kCase1974) return 0.0;  // the pair's RK4 step is the case's
   double ea = 0.0;  // [N] the steepest dF/dε (the last slope also continues past the table)
   for (std::size_t i = 1; i < law.strain.size() && i < law.load_N.size(); ++i) {
     ea = std::max(ea, (law.load_N[i] - law.load_N[i - 1]) / (law.strain[i] - law.strain[i - 1]));

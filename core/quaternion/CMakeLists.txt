@@ -1,4 +1,5 @@
-# drogue_quaternion: the Newton-Euler formulation of both bodies with unit quaternions.
+# drogue_quaternion: the 1974 pair in the Newton-Euler formulation with unit quaternions: its
+# model from a Case, its run loop and Jacobians, on the multibody engine.
 add_library(drogue_quaternion
   linearization.cc
   quaternion_jacobian.cc
@@ -8,5 +9,5 @@ add_library(drogue_quaternion
 )
 add_library(drogue::quaternion ALIAS drogue_quaternion)
 set_target_properties(drogue_quaternion PROPERTIES EXPORT_NAME quaternion)
-target_link_libraries(drogue_quaternion PUBLIC drogue::models drogue::output drogue::numerics)
+target_link_libraries(drogue_quaternion PUBLIC drogue::models drogue::output drogue::numerics drogue::multibody)
 target_compile_options(drogue_quaternion PRIVATE ${DROGUE_WARNINGS})

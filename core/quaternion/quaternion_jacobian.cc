@@ -61,7 +61,7 @@ Eigen::MatrixXd TangentJacobian(const QuaternionModel& m, QuaternionRunState& ru
 }  // namespace
 
 int StateSize(const QuaternionModel& m) {
-  return m.has_decelerator ? TetheredStateIndex::kSize : RigidBodyStateIndex::kSize;
+  return (m.has_decelerator ? 2 : 1) * RigidBodyStateIndex::kSize;
 }
 
 int TangentSize(const QuaternionModel& m) {
@@ -75,7 +75,7 @@ Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState&
 
 Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
                                      const Eigen::VectorXd& x) {
-  return m.has_decelerator ? RawJacobian<TetheredStateIndex::kSize>(m, run, t, x)
+  return m.has_decelerator ? RawJacobian<2 * RigidBodyStateIndex::kSize>(m, run, t, x)
                            : RawJacobian<RigidBodyStateIndex::kSize>(m, run, t, x);
 }
 
@@ -108,11 +108,10 @@ TetherLineJacobian CalcTetherLineJacobian(const QuaternionModel& m, const Eigen:
   for (int i = 0; i < N; ++i) delta(i) = J(0.0, i);
   const VectorX<J> y = RetractState(x, delta);
   // The pair's geometry only (Bt and Pc); no law is evaluated, so no run state is needed.
-  const TetheredSystem<> system(MakePairParameters(m), LinearTetherLaw{});
-  const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(y, TetheredStateIndex::kForebody);
-  const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(y, TetheredStateIndex::kDecelerator);
-  const Vector3<J> p_BtPc_I = dc.PointPosition(system.p_PoPc_P().cast<J>()) -
-                              fb.PointPosition(system.p_BcmBt_B().cast<J>());
+  const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(y, 0);
+  const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(y, RigidBodyStateIndex::kSize);
+  const Vector3<J> p_BtPc_I = dc.PointPosition(TetherPointOnDecelerator(m).cast<J>()) -
+                              fb.PointPosition(TetherPointOnForebody(m).cast<J>());
   TetherLineJacobian out;
   out.G.resize(3, N);
   Eigen::Vector3d p;

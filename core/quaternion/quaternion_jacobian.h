@@ -5,7 +5,7 @@
 ///
 /// Spaces (docs/conventions.md §5):
 /// - raw: ∂ẋ/∂x, n × n with n = 26 (pair) or 13 (forebody alone), each quaternion as its four
-///   components Q0..Q3 (core/quaternion/tethered_system.h order);
+///   components Q0..Q3 (the multibody state's order, CaseMultibodyIndex);
 /// - tangent: m × m with m = 24 or 12; per body, in this order, δp_I (3), δv_I (3), δθ_B (3),
 ///   δω_B (3), the attitude perturbed on the right, q = q̄ ⊗ exp(δθ/2). The attitude rows are
 ///   δθ̇ = 2·vec(q⁻¹ ⊗ q̇)(x̄ ⊕ δ) − ω̄ − ω̄ × δθ (to first order; derivation in
@@ -21,12 +21,12 @@
 
 #include <Eigen/Core>
 
+#include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_model.h"
 
 namespace drogue::core {
 
-template <typename T>
-using VectorX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+using multibody::VectorX;
 
 /// Elements of the tangent space per body: δp, δv, δθ, δω.
 inline constexpr int kTangentPerBody = 12;
@@ -40,20 +40,9 @@ int TangentSize(const QuaternionModel& m);
 template <typename T>
 VectorX<T> CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
                               const VectorX<T>& x, const CaseParameters<T>& p) {
-  VectorX<T> out(x.size());
-  if (m.has_decelerator) {
-    const CasePairSystem<T> system = MakeCasePairSystem(m, run, p);
-    const TetheredState<T> xs = x;
-    TetheredState<T> xdot;
-    system.CalcDerivative(t, xs, &xdot);
-    out = xdot;
-  } else {
-    const AloneSystem system = MakeCaseAloneSystem(m, run);
-    const RigidBodyState<T> xs = x;
-    RigidBodyState<T> xdot;
-    system.CalcDerivative(t, xs, &xdot);
-    out = xdot;
-  }
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
+  VectorX<T> out;
+  system.CalcDerivative(t, x, p, &out);
   return out;
 }
 

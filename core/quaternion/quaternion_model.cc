@@ -126,12 +126,12 @@ QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o) {
   // given Euler angles).
   if (c.bodies.forebody) {
     const BodyInitialData& in = c.bodies.forebody->initial;
-    const auto fb0 = UnpackRigidBody<double>(m.initial_state, TetheredStateIndex::kForebody);
+    const auto fb0 = UnpackRigidBody<double>(m.initial_state, CaseMultibodyIndex::kForebodyState);
     m.initial_euler = in.euler ? EulerAngles1974{(*in.euler)[0], (*in.euler)[1], (*in.euler)[2]}
                                : ExtractEulerAngles1974(fb0.R_IB.transpose());
   }
   if (c.bodies.decelerator) {
-    const auto dc0 = UnpackRigidBody<double>(m.initial_state, TetheredStateIndex::kDecelerator);
+    const auto dc0 = UnpackRigidBody<double>(m.initial_state, CaseMultibodyIndex::kDeceleratorState);
     m.initial_decelerator_angles = ExtractDeceleratorAngles1974(Eigen::Vector3d(dc0.R_IB.col(0)));
   }
   return m;
@@ -184,7 +184,7 @@ void PlaceDecelerator1974(const Case& c, const QuaternionModel& m, const Eigen::
                                 ic.vp * std::sin(ic.gam_p));
   // No roll of its own at the start (eq. 15–17).
   const Eigen::Vector3d w_P = DeceleratorBodyRates(sp, ic.psi_p_dot, ic.theta_p_dot);
-  WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, TetheredStateIndex::kDecelerator, x_out);
+  WriteBody(p_IPo_I, v_IPo_I, Cp.transpose(), w_P, CaseMultibodyIndex::kDeceleratorState, x_out);
 }
 
 }  // namespace
@@ -194,12 +194,12 @@ Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m.has_decelerator ? 26 : 13);
   if (c.bodies.forebody) WriteDirectBody(c.bodies.forebody->initial, 0, &x);
   if (c.bodies.decelerator) {
-    WriteDirectBody(c.bodies.decelerator->initial, TetheredStateIndex::kDecelerator, &x);
+    WriteDirectBody(c.bodies.decelerator->initial, CaseMultibodyIndex::kDeceleratorState, &x);
   }
   if (c.bodies.forebody && (c.bodies.decelerator || !m.has_decelerator)) return x;
   if (c.bodies.forebody) {
     // A 1974 decelerator behind a direct forebody: placed from the attachment as below.
-    const auto fb = UnpackRigidBody<double>(x, TetheredStateIndex::kForebody);
+    const auto fb = UnpackRigidBody<double>(x, CaseMultibodyIndex::kForebodyState);
     PlaceDecelerator1974(c, m, fb.PointPosition(Eigen::Vector3d(m.p_BoBt_B - m.p_BoBcm_B)), &x);
     return x;
   }
@@ -220,25 +220,6 @@ Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
   return x;
 }
 
-TetheredSystemParameters MakePairParameters(const QuaternionModel& m) {
-  TetheredSystemParameters p;
-  p.forebody.mass = m.forebody_mass;
-  p.forebody.I_Bcm_B = m.I_Bcm_B;
-  p.forebody.p_BoBcm_B = m.p_BoBcm_B;
-  p.p_BoBt_B = m.p_BoBt_B;
-  p.decelerator.mass = m.mass_model.real_mass;
-  p.decelerator.axial_inertia = m.ixpb0;
-  p.decelerator.transverse_inertia = m.iypb0;
-  p.decelerator.confluence_distance = m.mass_model.confluence_distance;
-  if (m.direct_decelerator) {
-    p.decelerator.mass = m.direct_decelerator->mass;
-    p.decelerator.general = GeneralDeceleratorParameters{m.direct_decelerator->I_Po_P,
-                                                         m.direct_decelerator->p_PoPc_P};
-  }
-  p.g_I = Eigen::Vector3d::Zero();  // gravity g(Z) comes through CaseLoads
-  return p;
-}
-
 CaseParameters<double> CaseParametersOf(const QuaternionModel& m) {
   CaseParameters<double> p;
   p.tether_stiffness_scale = 1.0;
@@ -246,12 +227,66 @@ CaseParameters<double> CaseParametersOf(const QuaternionModel& m) {
   return p;
 }
 
-AloneSystem MakeCaseAloneSystem(const QuaternionModel& m, QuaternionRunState& run) {
-  RigidBodyParameters body;
-  body.mass = m.forebody_mass;
-  body.I_Bcm_B = m.I_Bcm_B;
-  body.p_BoBcm_B = m.p_BoBcm_B;
-  return AloneSystem(body, Eigen::Vector3d::Zero(), CaseLoads{&m, &run.inflation, &run.clamp});
+Eigen::Vector3d TetherPointOnForebody(const QuaternionModel& m) {
+  return m.p_BoBt_B - m.p_BoBcm_B;
+}
+
+Eigen::Vector3d TetherPointOnDecelerator(const QuaternionModel& m) {
+  if (m.direct_decelerator) return m.direct_decelerator->p_PoPc_P;
+  return Eigen::Vector3d(m.mass_model.confluence_distance, 0.0, 0.0);
+}
+
+multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m, QuaternionRunState& run) {
+  using Idx = CaseMultibodyIndex;
+  multibody::Model model;
+  model.environment = m.environment;
+  model.gravity = m.gravity;  // not applied: CaseLoads puts g(Z) at O on both bodies
+  multibody::Case1974Binding b;
+  b.model = &m;
+  b.inflation = &run.inflation;
+  b.clamp = &run.clamp;
+  b.forebody = Idx::kForebody;
+  const CaseParameters<double> p = CaseParametersOf(m);
+  b.tether_stiffness_scale = p.tether_stiffness_scale;
+  b.tether_damping_ratio = p.tether_damping_ratio;
+
+  multibody::Node forebody;
+  forebody.name = "forebody";
+  forebody.mass_kg = m.forebody_mass;
+  forebody.I_Bcm_B = m.I_Bcm_B;
+  forebody.aero.kind = multibody::NodeAero::Kind::kForebody1974;
+  model.nodes.push_back(forebody);
+  if (m.has_decelerator) {
+    b.decelerator = Idx::kDecelerator;
+    multibody::Node decelerator;
+    decelerator.name = "decelerator";
+    decelerator.aero.kind = multibody::NodeAero::Kind::kDecelerator1974;
+    if (m.direct_decelerator) {  // a general rigid body: Newton–Euler, full tensor
+      decelerator.mass_kg = m.direct_decelerator->mass;
+      decelerator.I_Bcm_B = m.direct_decelerator->I_Po_P;
+    } else {
+      KirchhoffDecelerator k;
+      k.mass = m.mass_model.real_mass;
+      k.axial_inertia = m.ixpb0;
+      k.transverse_inertia = m.iypb0;
+      decelerator.kirchhoff = k;
+      decelerator.mass_kg = k.mass;
+      decelerator.I_Bcm_B = Eigen::Vector3d(m.ixpb0, m.iypb0, m.iypb0).asDiagonal();
+    }
+    model.nodes.push_back(decelerator);
+    multibody::Link tether;
+    tether.name = "tether";
+    tether.a.node = Idx::kForebody;
+    tether.a.p_BcmQ_B = TetherPointOnForebody(m);
+    tether.b.node = Idx::kDecelerator;
+    tether.b.p_BcmQ_B = TetherPointOnDecelerator(m);
+    tether.law.form = multibody::LinkLaw::Form::kCase1974;
+    tether.law.rest_length_m =
+        m.tether_q ? m.tether_q->tether_rest_length : m.tether_lin->rest_length;
+    model.links.push_back(tether);
+  }
+  model.case_1974 = b;
+  return model;
 }
 
 }  // namespace drogue::core

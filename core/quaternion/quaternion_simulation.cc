@@ -23,7 +23,8 @@
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/rigid_body_dynamics.h"
 #include "core/models/tether_spring.h"
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
+#include "core/multibody/tension_only_link.h"
 
 namespace drogue::core {
 
@@ -37,9 +38,14 @@ constexpr double kLatchAtBoundaryWindow = 1e-9;
 // Output rows.
 // ---------------------------------------------------------------------------------------
 
+// The pair's multibody state (CaseMultibodyIndex) is held at its size fixed at compile time,
+// 26 or 13 (Eigen::Matrix<double, N, 1>): the DP5(4) error norm then reduces as it always has.
+using multibody::MultibodySystem;
+constexpr int kDeceleratorOffset = RigidBodyStateIndex::kSize;  // node 1's 13 states
+
 /// Altitude Z of O, the row's Z.
-template <class System>
-double AltitudeOfO(const QuaternionModel& m, const typename System::State& x) {
+template <class State>
+double AltitudeOfO(const QuaternionModel& m, const State& x) {
   const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
   return fb.PointPosition(Eigen::Vector3d(-m.p_BoBcm_B)).z();
 }
@@ -53,45 +59,53 @@ struct RowTether {
   double tens = 0;
 };
 
-/// With `env` the row's decelerator environment (FillRow has it): the tether and its law
-/// read it instead of recomputing it (the same values); without, they compute it.
-template <class System, class... Env>
-RowTether CalcRowTether(const System& system, double t, const RigidBodyKinematics<double>& fb,
-                        const RigidBodyKinematics<double>& dc, const Env&... env) {
-  static_assert(sizeof...(Env) <= 1, "at most one environment");
+/// With `env` the row's decelerator environment: the tether the derivative sees (the
+/// engine's kCase1974 link, CalcTensionOnlyLink with CaseTetherLaw) and the law's load at LT.
+RowTether CalcRowTether(const QuaternionModel& m, const InflationState& inflation, double t,
+                        const RigidBodyKinematics<double>& fb,
+                        const RigidBodyKinematics<double>& dc,
+                        const DeceleratorEnvironment<double>& env) {
+  const CaseTetherLaw<double> law{&m, &inflation, CaseParametersOf(m)};
+  const Eigen::Vector3d p_BcmBt_B = TetherPointOnForebody(m);
+  const Eigen::Vector3d p_PoPc_P = TetherPointOnDecelerator(m);
   RowTether out;
-  out.tether = system.CalcTether(t, fb, dc, env...);
+  out.tether = CalcTensionOnlyLink<double>(
+      dc.PointPosition(p_PoPc_P) - fb.PointPosition(p_BcmBt_B), law.unstretched_length(),
+      [&] { return Eigen::Vector3d(dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B)); },
+      [&](double length, double length_rate) {
+        return law.CalcTension(t, fb, dc, length, length_rate, env);
+      });
   out.length = std::sqrt(out.tether.length_squared);
   const double lt = out.length;
-  const Eigen::Vector3d v_BtPc_I =
-      dc.PointVelocity(system.p_PoPc_P()) - fb.PointVelocity(system.p_BcmBt_B());
+  const Eigen::Vector3d v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
   const double ltd = lt > 0 ? out.tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
-  out.load = system.tension_law().CalcLoad(t, fb, dc, lt, ltd, env...);
+  out.load = law.CalcLoad(t, fb, dc, lt, ltd, env);
   out.tens = out.tether.slack ? 0.0 : out.load.tension;
   return out;
 }
 
 /// What the run summary and the altitude stop need of an output row (Z, TENS), without
 /// assembling it: for a run whose rows nobody consumes. The same arithmetic as FillRow's.
-template <class System>
-void RowSummaryValues(const QuaternionModel& m, const System& system, double t,
-                      const typename System::State& x, double* z, double* tens) {
-  *z = AltitudeOfO<System>(m, x);
+template <class State>
+void RowSummaryValues(const QuaternionModel& m, const InflationState& inflation, double t,
+                      const State& x, double* z, double* tens) {
+  *z = AltitudeOfO(m, x);
   *tens = std::numeric_limits<double>::quiet_NaN();  // no tether: TENS is empty
-  if constexpr (System::kSize == TetheredStateIndex::kSize) {
+  if (m.has_decelerator) {
     const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
-    const RigidBodyKinematics<double> dc =
-        UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
-    *tens = CalcRowTether(system, t, fb, dc).tens;
+    const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, kDeceleratorOffset);
+    const DeceleratorEnvironment<double> env =
+        CalcDeceleratorEnvironment(m, inflation, t, fb, dc);
+    *tens = CalcRowTether(m, inflation, t, fb, dc, env).tens;
   }
 }
 
 /// Fills the columns of o.row_columns that the quaternion state defines; the rest are NaN
 /// (documented "empty"). Reads the run's inflation latch; keeps in `run` KS while slack and
 /// the row's Euler angles (the next row's branch, o.euler_branch).
-template <class System>
-void FillRow(const QuaternionModel& m, const System& system, const QuaternionOptions& o,
-             double t, const typename System::State& x, QuaternionRunState* run,
+template <class State>
+void FillRow(const QuaternionModel& m, const MultibodySystem& system,
+             const QuaternionOptions& o, double t, const State& x, QuaternionRunState* run,
              OutputRow* row_out) {
   using RIdx = RigidBodyStateIndex;
   OutputRow& r = *row_out;
@@ -99,7 +113,7 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
   const InflationState& inflation = run->inflation;
   const bool all = o.row_columns == RowColumns::kAll;
   const bool continuous = o.euler_branch == EulerBranch::kContinuous;
-  typename System::State xdot;
+  State xdot;
   if (all) system(t, x, xdot);  // the accelerations' columns only
   const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, 0);
   const Eigen::Matrix3d R_BI = fb.R_IB.transpose();
@@ -168,9 +182,8 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
   r[c::Q2] = fb.q_IB.y();
   r[c::Q3] = fb.q_IB.z();
 
-  if constexpr (System::kSize == TetheredStateIndex::kSize) {
-    using Idx = TetheredStateIndex;
-    const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
+  if (m.has_decelerator) {
+    const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, kDeceleratorOffset);
     const DeceleratorKinematics<double> P = AsDecelerator(dc);
     const DeceleratorEnvironment<double> env =
         CalcDeceleratorEnvironment(m, inflation, t, fb, dc);
@@ -182,7 +195,7 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
     r[c::YPD] = P.v_IPo_I.y();
     r[c::ZPD] = P.v_IPo_I.z();
     if (all) {
-      const Eigen::Vector3d a_P = xdot.template segment<3>(Idx::kVpx);
+      const Eigen::Vector3d a_P = xdot.template segment<3>(kDeceleratorOffset + RIdx::kVx);
       r[c::XPDD] = a_P.x();
       r[c::YPDD] = a_P.y();
       r[c::ZPDD] = a_P.z();
@@ -227,13 +240,13 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
     }
 
     // Tether: the same geometry and law as the derivative.
-    const RowTether rt = CalcRowTether(system, t, fb, dc, env);
+    const RowTether rt = CalcRowTether(m, inflation, t, fb, dc, env);
     const TetherState<double>& tether = rt.tether;
     const double lt = rt.length;
     run->reported_stiffness = ReportedStiffness(rt.load, run->reported_stiffness);
     TetherColumnsInput tin;
     tin.length = lt;
-    tin.unstretched_length = system.tension_law().unstretched_length();
+    tin.unstretched_length = system.model().links[CaseMultibodyIndex::kTether].law.rest_length_m;
     tin.tension = rt.tens;
     tin.total = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
     tin.stiffness = run->reported_stiffness;
@@ -253,17 +266,11 @@ void FillRow(const QuaternionModel& m, const System& system, const QuaternionOpt
 // ---------------------------------------------------------------------------------------
 
 /// The decelerator's axial velocity relative to the air (XPBD), which latches the inflation.
-template <class System>
-double AxialVelocity(const QuaternionModel& m, const typename System::State& x) {
-  if constexpr (System::kSize == TetheredStateIndex::kSize) {
-    const RigidBodyKinematics<double> dc =
-        UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator);
-    return DeceleratorAirVelocity(m, dc).x();
-  } else {
-    static_cast<void>(m);
-    static_cast<void>(x);
-    return 0.0;
-  }
+template <class State>
+double AxialVelocity(const QuaternionModel& m, const State& x) {
+  if (!m.has_decelerator) return 0.0;
+  const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, kDeceleratorOffset);
+  return DeceleratorAirVelocity(m, dc).x();
 }
 
 /// Times after t where the drag-area history has a kink or jump (given the latched state).
@@ -288,13 +295,15 @@ std::vector<double> InflationBreakpoints(const QuaternionModel& m, const Inflati
   return out;
 }
 
-/// One run of the model m with `system` (bound to `run`, MakeCasePairSystem): the run loop
-/// latches run.inflation between steps, the derivative records clamping in run.clamp.
-template <class System>
+/// One run of the model m with `system` (the multibody engine on MakeCaseMultibodyModel,
+/// bound to `run`): the run loop latches run.inflation between steps, the derivative records
+/// clamping in run.clamp. The pair's segment driver (rows on the DT1·DTP grid, the inflation
+/// breakpoints and the slack/taut event for DP5(4), the altitude stop, the work limits).
+template <int N>
 QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
-                         const System& system, QuaternionRunState& run,
+                         const MultibodySystem& system, QuaternionRunState& run,
                          const QuaternionRowSink& sink) {
-  using State = typename System::State;
+  using State = Eigen::Matrix<double, N, 1>;
   QuaternionRunSummary summary;
   const double dt1 = m.step;
   const double dtp = m.output_steps;
@@ -323,7 +332,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
       z = row[col::Z];
       tens = row[col::TENS];
     } else {
-      RowSummaryValues(m, system, t, xs, &z, &tens);
+      RowSummaryValues(m, run.inflation, t, xs, &z, &tens);
     }
     ++summary.rows;
     if (tens > summary.peak_tens) {
@@ -334,7 +343,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   };
   const auto latch = [&](double t, double window, const State& xs) {
     if (m.has_decelerator && !m.direct_decelerator) {
-      LatchInflationState(m.inflation, t, window, AxialVelocity<System>(m, xs), &run.inflation);
+      LatchInflationState(m.inflation, t, window, AxialVelocity(m, xs), &run.inflation);
     }
   };
   double t = t0;
@@ -412,16 +421,16 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
         DormandPrinceOptions seg = dpo;
         seg.max_steps = static_cast<long>(max_steps - steps_so_far());
         seg.initial_step = std::min(h_guess, t_seg - t);
-        DormandPrince54<System, State> stepper(system, seg);
-        if constexpr (System::kSize == TetheredStateIndex::kSize) {
+        DormandPrince54<MultibodySystem, State> stepper(system, seg);
+        if (m.has_decelerator) {
           StateEvent<State> stretch;
           stretch.g = [&](double, const State& xs) {
-            using Idx = TetheredStateIndex;
-            const auto fb = UnpackRigidBody<double>(xs, Idx::kForebody);
-            const auto dc = UnpackRigidBody<double>(xs, Idx::kDecelerator);
-            const Eigen::Vector3d p =
-                dc.PointPosition(system.p_PoPc_P()) - fb.PointPosition(system.p_BcmBt_B());
-            const double l0 = system.tension_law().unstretched_length();
+            const auto fb = UnpackRigidBody<double>(xs, 0);
+            const auto dc = UnpackRigidBody<double>(xs, kDeceleratorOffset);
+            const Eigen::Vector3d p = dc.PointPosition(TetherPointOnDecelerator(m)) -
+                                      fb.PointPosition(TetherPointOnForebody(m));
+            const double l0 =
+                system.model().links[CaseMultibodyIndex::kTether].law.rest_length_m;
             return p.squaredNorm() - l0 * l0;
           };
           stepper.AddEvent(stretch);
@@ -529,12 +538,11 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
   QuaternionRunState run;  // everything this run changes; the model stays untouched
   run.row_euler = m.initial_euler;  // the first row's branch: the case's angles
   run.row_decelerator_angles = m.initial_decelerator_angles;
+  const MultibodySystem system(MakeCaseMultibodyModel(m, run));
   if (m.has_decelerator) {
-    const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
-    return Run(m, options, system, run, sink);
+    return Run<CaseMultibodyIndex::kPairStateSize>(m, options, system, run, sink);
   }
-  const AloneSystem system = MakeCaseAloneSystem(m, run);
-  return Run(m, options, system, run, sink);
+  return Run<RigidBodyStateIndex::kSize>(m, options, system, run, sink);
 }
 
 QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The quaternion formulation run from a Case: the forebody (c.g. offset, full inertia) and
-/// the decelerator as two rigid bodies with unit quaternions (core/quaternion/tethered_system.h), wired to
+/// the decelerator as two rigid bodies with unit quaternions (on the multibody engine, MakeCaseMultibodyModel), wired to
 /// the shared models exactly as legacy_euler/subr.cc wires them for the 1974 formulation:
 ///
 /// - the 1962 atmosphere and the listing's gravity g(Z) at the forebody's altitude Z (of O),
@@ -62,7 +62,7 @@ struct QuaternionRunSummary {
   double peak_tens = 0;       ///< [N] peak TENS over the output rows
   double peak_tens_time = 0;  ///< [s]
   std::vector<std::string> clamping;  ///< table-edge clamping, one line per table/axis
-  /// The state at t_end (26 or 13 elements, core/quaternion/tethered_system.h order) and the inflation
+  /// The state at t_end (26 or 13 elements, CaseMultibodyIndex order) and the inflation
   /// latch (XPBDI) then: with them core/quaternion/quaternion_jacobian.h linearizes at t_end.
   Eigen::VectorXd final_state;
   InflationState final_inflation_state;

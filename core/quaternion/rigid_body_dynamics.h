@@ -149,7 +149,7 @@ Vector3<T> CalcAngularAcceleration(const RigidBodyModel& model, const Vector3<T>
 
 /// Euler's equation in principal axes by division, ω̇ = (τ − ω × (J ∘ ω)) ./ J, with the
 /// principal moments J [kg m²]: the form of the 1974 pair's plain decelerator
-/// (TetheredSystem) and of a multibody node with principal_axes_division, which must agree
+/// and of a multibody node with principal_axes_division, which must agree
 /// bit for bit (CalcAngularAcceleration's product with the inverse rounds differently).
 template <typename T>
 Vector3<T> CalcPrincipalAngularAcceleration(const Eigen::Vector3d& J, const Vector3<T>& w_IB_B,
@@ -182,7 +182,7 @@ struct RigidBodyKinematics {
 
 /// The decelerator's kinematics under its own names (docs/conventions.md §3: frame P, c.g. Po).
 /// RigidBodyKinematics calls the body it describes B, whichever body that is; this is a view
-/// of one unpacked at TetheredStateIndex::kDecelerator (references: nothing is copied, and
+/// of one unpacked at CaseMultibodyIndex::kDeceleratorState (references: nothing is copied, and
 /// the kinematics viewed must outlive it).
 template <typename T>
 struct DeceleratorKinematics {

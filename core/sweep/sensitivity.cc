@@ -9,6 +9,8 @@
 #include "core/models/error.h"
 #include "core/models/work_limits.h"
 #include "core/models/scalar_part.h"
+#include "core/multibody/multibody_system.h"
+#include "core/multibody/tension_only_link.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_run_state.h"
 #include "core/quaternion/quaternion_simulation.h"
@@ -39,7 +41,7 @@ Field FieldOf(const std::string& key) {
 }
 
 template <typename T>
-void NormalizeQuaternion(TetheredState<T>* x, int offset) {
+void NormalizeQuaternion(multibody::VectorX<T>* x, int offset) {
   using std::sqrt;
   auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
   const T n2 = q.squaredNorm();
@@ -109,9 +111,12 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
                   : p.tether_damping_ratio;
     slot.v[i] = 1.0;
   }
-  const CasePairSystem<J> system = MakeCasePairSystem(m, run, p);
-  using X = TetheredState<J>;
-  using Idx = TetheredStateIndex;
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
+  const CaseTetherLaw<J> law{&m, &run.inflation, p};
+  using X = multibody::VectorX<J>;
+  constexpr int kForebody = 0, kDecelerator = RigidBodyStateIndex::kSize;  // state offsets
+  const Eigen::Vector3d p_BcmBt_B = TetherPointOnForebody(m);
+  const Eigen::Vector3d p_PoPc_P = TetherPointOnDecelerator(m);
   X x = m.initial_state.template cast<J>();
 
   const long per_row = std::lround(m.output_steps);  // RK4 at DT1: DTP steps per row
@@ -130,14 +135,23 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   LocalMaxima<J> tens_maxima, w_maxima;
   const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();
   const auto observe = [&](double t) -> bool {
-    const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, Idx::kForebody);
-    const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, Idx::kDecelerator);
-    const TetherState<J> tether = system.CalcTether(t, fb, dc);
+    const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, kForebody);
+    const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, kDecelerator);
+    // The tether the derivative sees (the engine's kCase1974 link).
+    const Vector3<J> p_Bt = fb.PointPosition(p_BcmBt_B.cast<J>());
+    const Vector3<J> p_Pc = dc.PointPosition(p_PoPc_P.cast<J>());
+    const TetherState<J> tether = CalcTensionOnlyLink<J>(
+        Vector3<J>(p_Pc - p_Bt), law.unstretched_length(),
+        [&] {
+          return Vector3<J>(dc.PointVelocity(p_PoPc_P.cast<J>()) -
+                            fb.PointVelocity(p_BcmBt_B.cast<J>()));
+        },
+        [&](const J& length, const J& length_rate) {
+          return law.CalcTension(t, fb, dc, length, length_rate);
+        });
     J tens(0.0);
     if (!tether.slack) {
-      tens = system.tension_law()
-                 .CalcLoad(t, fb, dc, tether.length, tether.length_rate)
-                 .tension;
+      tens = law.CalcLoad(t, fb, dc, tether.length, tether.length_rate).tension;
     }
     // As the row's TENS: the spring part of a taut tether (FillRow), 0 when slack.
     if (!peak.set || tens.a > peak.value.a) peak = {tens, t, true};
@@ -151,7 +165,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   };
   const auto f = [&](double t, const X& xs) {
     X xdot;
-    system.CalcDerivative(t, xs, &xdot);
+    system.CalcDerivative(t, xs, p, &xdot);
     return xdot;
   };
   double t = t0;
@@ -161,8 +175,8 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
       const double ts = t0 + static_cast<double>((k - 1) * per_row + i) * h;
       {  // XPBDI at step starts, from the state's value (held constant in the derivative)
         const RigidBodyKinematics<double> dc =
-            UnpackRigidBody<double>(TetheredState<double>(x.unaryExpr([](const J& v) { return v.a; })),
-                                    Idx::kDecelerator);
+            UnpackRigidBody<double>(Eigen::VectorXd(x.unaryExpr([](const J& v) { return v.a; })),
+                                    kDecelerator);
         LatchInflationState(m.inflation, ts, h, DeceleratorAirVelocity(m, dc).x(),
                             &run.inflation);
       }
@@ -172,8 +186,8 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
       const X k3 = f(ts + 0.5 * h, X(x + (0.5 * h) * k2));
       const X k4 = f(ts + h, X(x + h * k3));
       x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-      NormalizeQuaternion(&x, Idx::kForebody);
-      NormalizeQuaternion(&x, Idx::kDecelerator);
+      NormalizeQuaternion(&x, kForebody);
+      NormalizeQuaternion(&x, kDecelerator);
     }
     t = t0 + static_cast<double>(k) * interval;
     stop = observe(t);

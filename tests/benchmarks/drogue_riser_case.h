@@ -2,7 +2,7 @@
 /// @file
 /// A drogue-like pair on a 30 m riser, for the riser speed benchmark (issue 14, item 4):
 /// the bodies of the benchmark pair (tests/benchmarks/tethered_pair_case.h, as a
-/// multibody::Model by tests/core/multibody/pair_model.h), the chute given a drag area, and
+/// multibody::Model by PairModel), the chute given a drag area, and
 /// the 2 m tether replaced by a riser of the same material 30 m long, either massless
 /// (bead_count 0: one link) or as `bead_count` lumped masses (core/multibody/riser.h).
 ///
@@ -31,7 +31,6 @@
 #include "core/multibody/multibody_system.h"
 #include "core/multibody/riser.h"
 #include "tests/benchmarks/tethered_pair_case.h"
-#include "tests/core/multibody/pair_model.h"
 
 namespace drogue::core::bench {
 
@@ -74,8 +73,8 @@ inline double RiserViscosity(RiserDamping damping) {
 inline DrogueRiserCase MakeDrogueRiserCase(int bead_count, RiserDamping damping) {
   namespace mb = multibody;
   DrogueRiserCase c;
-  const TetheredSystemParameters pair = TetheredPairParameters();
-  c.model = mb::test::PairModel(pair, TetheredPairTether());
+  const bench::PairParameters pair = TetheredPairParameters();
+  c.model = PairModel(pair, TetheredPairTether());
   c.model.nodes[1].aero.kind = mb::NodeAero::Kind::kDragArea;
   c.model.nodes[1].aero.drag_area = mb::DragAreaRamp{kChuteDragArea, kChuteDragArea, 0.0, 0.0};
   const double pair_rest_length = c.model.links[0].law.rest_length_m;
@@ -92,8 +91,8 @@ inline DrogueRiserCase MakeDrogueRiserCase(int bead_count, RiserDamping damping)
   const mb::ExpandedRiser expanded = mb::ExpandRiser(c.riser, &c.model);
 
   // The pair's initial state, the chute raised by the riser's extra length.
-  using Idx = TetheredStateIndex;
-  const TetheredStated x = TetheredPairInitialState();
+  using Idx = bench::PairStateIndex;
+  const bench::PairState x = TetheredPairInitialState();
   std::vector<mb::NodeInitialState> states(2);
   states[0].p_IBcm_I = x.segment<3>(Idx::kPx);
   states[0].v_IBcm_I = x.segment<3>(Idx::kVx);

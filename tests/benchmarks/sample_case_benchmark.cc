@@ -12,12 +12,14 @@
 #include <array>
 #include <string>
 
+#include "core/multibody/multibody_system.h"
 #include "core/numerics/integrators.h"
 #include "core/io/read_case.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "legacy_euler/subr.h"
+#include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue {
 namespace {
@@ -36,17 +38,17 @@ struct QuaternionFixture {
   core::QuaternionModel model;
   core::QuaternionRunState run;
   QuaternionFixture() : model(core::MakeQuaternionModel(SampleCase(), core::QuaternionOptions{})) {}
-  core::TetheredStated Initial() const { return model.initial_state; }
-  double AxialVelocity(const core::TetheredStated& x) const {
-    const auto dc = core::UnpackRigidBody<double>(x, core::TetheredStateIndex::kDecelerator);
+  core::bench::PairState Initial() const { return model.initial_state; }
+  double AxialVelocity(const core::bench::PairState& x) const {
+    const auto dc = core::UnpackRigidBody<double>(x, core::bench::PairStateIndex::kDecelerator);
     return (dc.R_IB.transpose() * dc.v_IBcm_I).x();
   }
 };
 
 void BM_QuaternionRhs(benchmark::State& state) {
   QuaternionFixture f;
-  const core::PairSystem system = core::MakeCasePairSystem(f.model, f.run, core::CaseParametersOf(f.model));
-  core::TetheredStated x = f.Initial(), xdot;
+  const core::multibody::MultibodySystem system(core::MakeCaseMultibodyModel(f.model, f.run));
+  core::bench::PairState x = f.Initial(), xdot;
   // A state in the inflated, taut part of the run (t = 1 s).
   double t = 0;
   for (; t < 1.0 - 1e-9; t += kDt) {
@@ -64,8 +66,8 @@ BENCHMARK(BM_QuaternionRhs);
 
 void BM_QuaternionRk4Step(benchmark::State& state) {
   QuaternionFixture f;
-  const core::PairSystem system = core::MakeCasePairSystem(f.model, f.run, core::CaseParametersOf(f.model));
-  core::TetheredStated x = f.Initial();
+  const core::multibody::MultibodySystem system(core::MakeCaseMultibodyModel(f.model, f.run));
+  core::bench::PairState x = f.Initial();
   long k = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(k) * kDt;

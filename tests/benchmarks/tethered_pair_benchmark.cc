@@ -9,25 +9,26 @@
 #include <vector>
 
 #include "core/numerics/integrators.h"
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue::core {
 namespace {
 
-using System = TetheredSystem<>;
-using Idx = TetheredStateIndex;
+using System = multibody::MultibodySystem;
+using Idx = bench::PairStateIndex;
 constexpr double kDuration = 10.0;  // [s] the case's length
 
 const System& PairSystem() {
-  static const System system(bench::TetheredPairParameters(), bench::TetheredPairTether());
+  static const System system(
+      bench::PairModel(bench::TetheredPairParameters(), bench::TetheredPairTether()));
   return system;
 }
 
 void BM_RightHandSide(benchmark::State& state) {
   const System& system = PairSystem();
-  TetheredStated x = bench::TetheredPairInitialState();
-  TetheredStated xdot;
+  bench::PairState x = bench::TetheredPairInitialState();
+  bench::PairState xdot;
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
     system(0.0, x, xdot);
@@ -42,7 +43,7 @@ BENCHMARK(BM_RightHandSide);
 void BM_Rk4Step(benchmark::State& state) {
   const double dt = 1e-6 * static_cast<double>(state.range(0));  // range in µs
   const System& system = PairSystem();
-  TetheredStated x = bench::TetheredPairInitialState();
+  bench::PairState x = bench::TetheredPairInitialState();
   double t = 0.0;
   for (auto _ : state) {
     Rk4Step(system, t, dt, &x);
@@ -60,21 +61,21 @@ void BM_Rk4Step(benchmark::State& state) {
 BENCHMARK(BM_Rk4Step)->Arg(1000)->Arg(200);
 
 /// Full 10 s run with RK4 (one iteration = the whole case), final-position error reported.
-TetheredStated RunDp5(double rtol, bool events, long* evaluations) {
+bench::PairState RunDp5(double rtol, bool events, long* evaluations) {
   const System& system = PairSystem();
   DormandPrinceOptions options;
   options.rtol = rtol;
   options.atol = rtol;
-  DormandPrince54<System, TetheredStated> dp(system, options);
+  DormandPrince54<System, bench::PairState> dp(system, options);
   if (events) {
-    StateEvent<TetheredStated> e;
-    e.g = [&system](double t, const TetheredStated& y) {
-      return system.CalcTetherStretchFunction(t, y);
+    StateEvent<bench::PairState> e;
+    e.g = [&system](double t, const bench::PairState& y) {
+      return system.CalcLinkStretchFunction(t, y, 0);
     };
     dp.AddEvent(e);
   }
-  TetheredStated x = bench::TetheredPairInitialState();
-  const IntegrationStats stats = dp.Integrate(0.0, &x, kDuration, {}, [](double, const TetheredStated&) {});
+  bench::PairState x = bench::TetheredPairInitialState();
+  const IntegrationStats stats = dp.Integrate(0.0, &x, kDuration, {}, [](double, const bench::PairState&) {});
   if (evaluations != nullptr) *evaluations = stats.rhs_evaluations;
   return x;
 }
@@ -89,7 +90,7 @@ const Eigen::Vector3d& ReferenceFinalPosition() {
 void BM_Rk4FullCase(benchmark::State& state) {
   const double dt = 1e-6 * static_cast<double>(state.range(0));
   const System& system = PairSystem();
-  TetheredStated x;
+  bench::PairState x;
   for (auto _ : state) {
     x = bench::TetheredPairInitialState();
     IntegrateRk4(system, 0.0, kDuration, dt, &x);
@@ -113,7 +114,7 @@ void BM_Dp5EvaluationsForAccuracy(benchmark::State& state) {
   for (int k = 8; k <= 52; ++k) {
     const double rtol = std::pow(10.0, -k / 4.0);
     long evals = 0;
-    const TetheredStated x = RunDp5(rtol, events, &evals);
+    const bench::PairState x = RunDp5(rtol, events, &evals);
     const double error = (x.segment<3>(Idx::kPpx) - p_ref).norm();
     if (error <= target) {
       chosen_rtol = rtol;

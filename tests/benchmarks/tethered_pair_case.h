@@ -1,16 +1,67 @@
 #pragma once
 /// @file
-/// The bare tethered pair of the speed benchmark (data/benchmarks/tethered_pair.toml; SI, Z up): shared by
-/// the benchmark and the tethered-system tests.
+/// The bare tethered pair of the speed benchmark (data/benchmarks/tethered_pair.toml; SI, Z up):
+/// its parameters, its tether and its initial state, and the pair as a multibody::Model
+/// (PairModel: the booster and the chute as rigid bodies, the tether as one kLinear link),
+/// shared by the benchmarks and the pair tests.
 
 #include <cmath>
+#include <optional>
 
-#include "core/quaternion/tethered_system.h"
+#include <Eigen/Core>
+
+#include "core/multibody/multibody_model.h"
+#include "core/quaternion/rigid_body_dynamics.h"
 
 namespace drogue::core::bench {
 
-inline TetheredSystemParameters TetheredPairParameters() {
-  TetheredSystemParameters p;
+/// Element order of the pair's 26 states (node 0 the booster, node 1 the chute, 13 each).
+struct PairStateIndex {
+  static constexpr int kForebody = 0;
+  static constexpr int kDecelerator = RigidBodyStateIndex::kSize;
+  static constexpr int kSize = 2 * RigidBodyStateIndex::kSize;
+  static constexpr int kPx = kForebody + RigidBodyStateIndex::kPx;
+  static constexpr int kVx = kForebody + RigidBodyStateIndex::kVx;
+  static constexpr int kQ0 = kForebody + RigidBodyStateIndex::kQ0;
+  static constexpr int kWx = kForebody + RigidBodyStateIndex::kWx;
+  static constexpr int kPpx = kDecelerator + RigidBodyStateIndex::kPx;
+  static constexpr int kVpx = kDecelerator + RigidBodyStateIndex::kVx;
+  static constexpr int kQp0 = kDecelerator + RigidBodyStateIndex::kQ0;
+  static constexpr int kWpx = kDecelerator + RigidBodyStateIndex::kWx;
+};
+template <typename T>
+using PairStateOf = Eigen::Matrix<T, PairStateIndex::kSize, 1>;
+using PairState = PairStateOf<double>;
+
+/// A decelerator given as a general rigid body: full inertia, attachment anywhere.
+struct GeneralDecelerator {
+  Eigen::Matrix3d I_Po_P{Eigen::Matrix3d::Identity()};  ///< [kg m²] about its c.g. Po
+  Eigen::Vector3d p_PoPc_P{Eigen::Vector3d::Zero()};    ///< [m] tether attachment from Po
+};
+
+/// The pair's constant data (the 1974 axisymmetric decelerator, or a general one).
+struct PairParameters {
+  RigidBodyParameters forebody;                       ///< p_BoBcm_B from O
+  Eigen::Vector3d p_BoBt_B{Eigen::Vector3d::Zero()};  ///< [m] tether attachment from O
+  struct {
+    double mass = 1.0;                ///< [kg]
+    double axial_inertia = 1.0;       ///< [kg m²] about X_pb
+    double transverse_inertia = 1.0;  ///< [kg m²] about Y_pb = Z_pb
+    double confluence_distance = 0.0; ///< [m] Po to Pc along X_pb
+    std::optional<GeneralDecelerator> general;
+  } decelerator;
+  Eigen::Vector3d g_I{0.0, 0.0, -9.80665};  ///< [m/s²] uniform gravity (along Z only)
+};
+
+/// T = k (L − L0) + c L̇ (a multibody kLinear link).
+struct LinearTether {
+  double stiffness = 0.0;    ///< [N/m]
+  double damping = 0.0;      ///< [N s/m]
+  double rest_length = 1.0;  ///< [m]
+};
+
+inline PairParameters TetheredPairParameters() {
+  PairParameters p;
   p.forebody.mass = 65000.0;
   p.forebody.I_Bcm_B = Eigen::Vector3d(232000.0, 11577000.0, 11577000.0).asDiagonal();
   p.forebody.p_BoBcm_B = Eigen::Vector3d::Zero();  // the case gives points from the c.g.
@@ -23,12 +74,12 @@ inline TetheredSystemParameters TetheredPairParameters() {
   return p;
 }
 
-inline LinearTetherLaw TetheredPairTether() { return LinearTetherLaw{1.5e6, 1e4, 2.0}; }
+inline LinearTether TetheredPairTether() { return LinearTether{1.5e6, 1e4, 2.0}; }
 
-inline TetheredStated TetheredPairInitialState() {
-  using Idx = TetheredStateIndex;
+inline PairState TetheredPairInitialState() {
+  using Idx = PairStateIndex;
   const double h = std::sqrt(0.5);
-  TetheredStated x;
+  PairState x;
   x.segment<3>(Idx::kPx) << 0.0, 0.0, 3000.0;
   x.segment<3>(Idx::kVx) << 4.0, -1.5, -168.0;
   x.segment<4>(Idx::kQ0) << h, 0.0, -h, 0.0;  // body +x up
@@ -38,6 +89,45 @@ inline TetheredStated TetheredPairInitialState() {
   x.segment<4>(Idx::kQp0) << h, 0.0, h, 0.0;  // body +x down
   x.segment<3>(Idx::kWpx) << 0.2, 0.0, 0.1;
   return x;
+}
+
+/// The pair of `p` with tether `law` as a multibody model: the axisymmetric decelerator
+/// divides by its principal moments (as the 1974 decelerator without apparent mass), a
+/// general one moves as a general rigid body.
+inline multibody::Model PairModel(const PairParameters& p, const LinearTether& law) {
+  using namespace multibody;
+  Model m;
+  Node booster;
+  booster.name = "booster";
+  booster.mass_kg = p.forebody.mass;
+  booster.I_Bcm_B = p.forebody.I_Bcm_B;
+  Node chute;
+  chute.name = "chute";
+  chute.mass_kg = p.decelerator.mass;
+  Eigen::Vector3d p_PoPc_P(p.decelerator.confluence_distance, 0.0, 0.0);
+  if (p.decelerator.general) {
+    chute.I_Bcm_B = p.decelerator.general->I_Po_P;
+    p_PoPc_P = p.decelerator.general->p_PoPc_P;
+  } else {
+    chute.I_Bcm_B = Eigen::Vector3d(p.decelerator.axial_inertia, p.decelerator.transverse_inertia,
+                                    p.decelerator.transverse_inertia)
+                        .asDiagonal();
+    chute.principal_axes_division = true;
+  }
+  m.nodes = {booster, chute};
+  Link tether;
+  tether.name = "tether";
+  tether.a = LinkEnd{0, p.p_BoBt_B - p.forebody.p_BoBcm_B};
+  tether.b = LinkEnd{1, p_PoPc_P};
+  tether.law.form = LinkLaw::Form::kLinear;
+  tether.law.stiffness_N_per_m = law.stiffness;
+  tether.law.damping_Ns_per_m = law.damping;
+  tether.law.rest_length_m = law.rest_length;
+  m.links = {tether};
+  // The pair's g_I = (0, 0, −g).
+  m.gravity.law = GravityData::Law::kConstant;
+  m.gravity.g = -p.g_I.z();
+  return m;
 }
 
 }  // namespace drogue::core::bench

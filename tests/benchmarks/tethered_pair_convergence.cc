@@ -22,15 +22,17 @@
 #include <vector>
 
 #include "core/io/read_case.h"
+#include "core/multibody/multibody_system.h"
 #include "core/numerics/integrators.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_run_state.h"
+#include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue::core {
 namespace {
 
-using Idx = TetheredStateIndex;
-using State = TetheredStated;
+using Idx = bench::PairStateIndex;
+using State = bench::PairState;
 
 constexpr double kDuration = 10.0;              // [s] the case's TTT
 constexpr double kReferenceTolerance = 1e-13;   // DP5(4) rtol = atol of the reference
@@ -52,12 +54,12 @@ const char* Name(Events e) {
 
 /// The event function of `events` at x: its sign changes where the tether's force law does.
 /// kSwitch: min(L − L0, T_law / k), positive exactly while the tether pulls (T > 0, L > L0).
-double Switch(const PairSystem& system, const State& x, Events events) {
-  if (events == Events::kStretch) return system.CalcTetherStretchFunction(0.0, x);
+double Switch(const multibody::MultibodySystem& system, const State& x, Events events) {
+  if (events == Events::kStretch) return system.CalcLinkStretchFunction(0.0, x, 0);
   const auto fb = UnpackRigidBody<double>(x, Idx::kForebody);
   const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
-  const Eigen::Vector3d p = dc.PointPosition(system.p_PoPc_P()) - fb.PointPosition(system.p_BcmBt_B());
-  const Eigen::Vector3d v = dc.PointVelocity(system.p_PoPc_P()) - fb.PointVelocity(system.p_BcmBt_B());
+  const Eigen::Vector3d p = dc.PointPosition(system.model().links[0].b.p_BcmQ_B) - fb.PointPosition(system.model().links[0].a.p_BcmQ_B);
+  const Eigen::Vector3d v = dc.PointVelocity(system.model().links[0].b.p_BcmQ_B) - fb.PointVelocity(system.model().links[0].a.p_BcmQ_B);
   const double length = p.norm();
   const double elongation = length - kRestLength;
   return std::min(elongation, elongation + kDampingOverStiffness * p.dot(v) / length);
@@ -71,11 +73,11 @@ struct Result {
   double error;  // [m]
 };
 
-State RunDp5(const PairSystem& system, const State& x0, double tol, Events events, long* evals) {
+State RunDp5(const multibody::MultibodySystem& system, const State& x0, double tol, Events events, long* evals) {
   DormandPrinceOptions o;
   o.rtol = tol;
   o.atol = tol;
-  DormandPrince54<PairSystem, State> dp(system, o);
+  DormandPrince54<multibody::MultibodySystem, State> dp(system, o);
   if (events != Events::kNone) {
     StateEvent<State> e;
     e.g = [&system, events](double, const State& y) { return Switch(system, y, events); };
@@ -88,14 +90,14 @@ State RunDp5(const PairSystem& system, const State& x0, double tol, Events event
 }
 
 // One RK4 step of length h from (t, x), projected as the runs project.
-State Rk4(const PairSystem& system, double t, const State& x, double h, long* evals) {
+State Rk4(const multibody::MultibodySystem& system, double t, const State& x, double h, long* evals) {
   State y = x;
   *evals += Rk4Step(system, t, h, &y);
   system.Project(&y);
   return y;
 }
 
-State RunRk4(const PairSystem& system, const State& x0, double h, Events events, long* evals) {
+State RunRk4(const multibody::MultibodySystem& system, const State& x0, double h, Events events, long* evals) {
   State x = x0;
   *evals = 0;
   const long n = std::lround(kDuration / h);
@@ -147,7 +149,7 @@ int main(int argc, char** argv) {
   const Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/benchmarks/tethered_pair.toml");
   const QuaternionModel model = MakeQuaternionModel(c, QuaternionOptions{});
   QuaternionRunState run;
-  const PairSystem system = MakeCasePairSystem(model, run, CaseParametersOf(model));
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(model, run));
   const State x0 = model.initial_state;
   long evals = 0;
   const Eigen::Vector3d p_ref =

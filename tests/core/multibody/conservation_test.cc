@@ -12,7 +12,7 @@
 #include "core/numerics/integrators.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/multibody/chain_model.h"
-#include "tests/core/multibody/pair_model.h"
+#include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue::core::multibody {
 namespace {
@@ -65,7 +65,7 @@ TEST(MultibodyConservation, RolledAxisymmetricBodyKeepsItsRoll) {
   /// Positions after 2 s agree to the rounding of ~10⁴ RK4 steps on 3 km: ~1e-9 m measured.
   constexpr double kPositionTol = 1e-7;  // [m]
   const MultibodySystem system(
-      test::PairModel(bench::TetheredPairParameters(), bench::TetheredPairTether()));
+      bench::PairModel(bench::TetheredPairParameters(), bench::TetheredPairTether()));
   const Eigen::VectorXd x0(bench::TetheredPairInitialState());
   std::vector<NodeInitialState> rolled = system.UnpackState(x0);
   const Eigen::Quaterniond roll(Eigen::AngleAxisd(kRoll, Eigen::Vector3d::UnitX()));

@@ -14,12 +14,16 @@
 
 #include "core/models/error.h"
 
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
+#include "tests/core/quaternion/single_body_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/quaternion/quat_test_util.h"
 
 namespace drogue::core {
 namespace {
+
+using test::RigidBodyStated;
+using test::SingleBodySystem;
 
 using Vec2 = Eigen::Vector2d;
 
@@ -217,22 +221,23 @@ TEST(Integrators, TerminalEventStopsAtAltitudeFloor) {
 }
 
 TEST(Integrators, SlackTautEventsAreLocatedOnTheTetherKink) {
-  const TetheredSystem<> system(bench::TetheredPairParameters(), bench::TetheredPairTether());
-  TetheredStated x = bench::TetheredPairInitialState();
+  const multibody::MultibodySystem system(
+      bench::PairModel(bench::TetheredPairParameters(), bench::TetheredPairTether()));
+  bench::PairState x = bench::TetheredPairInitialState();
   DormandPrinceOptions options;
   options.rtol = 1e-9;
   options.atol = 1e-9;
-  DormandPrince54<TetheredSystem<>, TetheredStated> dp(system, options);
-  StateEvent<TetheredStated> event;
+  DormandPrince54<multibody::MultibodySystem, bench::PairState> dp(system, options);
+  StateEvent<bench::PairState> event;
   double max_residual = 0.0;
-  event.g = [&](double t, const TetheredStated& y) {
-    return system.CalcTetherStretchFunction(t, y);
+  event.g = [&](double t, const bench::PairState& y) {
+    return system.CalcLinkStretchFunction(t, y, 0);
   };
-  event.on_event = [&](double t, TetheredStated* y) {
-    max_residual = std::max(max_residual, std::abs(system.CalcTetherStretchFunction(t, *y)));
+  event.on_event = [&](double t, bench::PairState* y) {
+    max_residual = std::max(max_residual, std::abs(system.CalcLinkStretchFunction(t, *y, 0)));
   };
   dp.AddEvent(event);
-  const auto stats = dp.Integrate(0.0, &x, 10.0, {}, [](double, const TetheredStated&) {});
+  const auto stats = dp.Integrate(0.0, &x, 10.0, {}, [](double, const bench::PairState&) {});
   std::printf("tethered pair: %zu slack/taut events, first at %.6f s, max |L²−L0²| there %.2e m²\n",
               stats.events.size(), stats.events.empty() ? -1.0 : stats.events[0].t, max_residual);
   ASSERT_GE(stats.events.size(), 2u);

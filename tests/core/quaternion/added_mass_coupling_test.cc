@@ -17,13 +17,13 @@
 #include <gtest/gtest.h>
 
 #include "core/numerics/integrators.h"
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
 #include "tests/core/quaternion/lone_decelerator.h"
 
 namespace drogue::core {
 namespace {
 
-using Idx = TetheredStateIndex;
+using Idx = bench::PairStateIndex;
 
 /// Apparent mass with the coupling block, each entry value0 + rate·t (t ≥ 0).
 struct CoupledApparentMass {
@@ -51,7 +51,7 @@ struct CoupledApparentMass {
   }
 };
 
-using CoupledSystem = TetheredSystem<LinearTetherLaw, NoExternalLoads, CoupledApparentMass>;
+using CoupledSystem = test::LoneDeceleratorSystem<CoupledApparentMass>;
 
 /// [s] duration: several turns at |ω| ~ 2 rad/s.
 constexpr double kDuration = 3.0;
@@ -77,6 +77,7 @@ constexpr double kConservationRelative = 1e-9;
 /// invariants do see the coupling (c·ω ~ 0.3 of M·v here).
 constexpr double kWrongSignDriftAtLeast = 1e-3;
 
+using test::ConstantApparentMass;
 using test::LoneDecelerator;
 constexpr auto StateWith = test::LoneDeceleratorState;
 
@@ -88,7 +89,7 @@ struct Invariants {
 };
 
 Invariants CalcInvariants(const CoupledSystem& system, const CoupledApparentMass& added,
-                          const TetheredStated& x, double t, double sign = 1.0) {
+                          const bench::PairState& x, double t, double sign = 1.0) {
   const auto dc = UnpackRigidBody<double>(x, Idx::kDecelerator);
   const DeceleratorKinematics<double> P = AsDecelerator(dc);
   const auto& d = system.parameters().decelerator;
@@ -113,9 +114,9 @@ double Relative(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 /// Integrates from x0 over kDuration and checks P_I and L_I; returns the final state.
-TetheredStated ExpectImpulsesKept(const CoupledSystem& system, const CoupledApparentMass& added,
-                                  const TetheredStated& x0) {
-  TetheredStated x = x0;
+bench::PairState ExpectImpulsesKept(const CoupledSystem& system, const CoupledApparentMass& added,
+                                  const bench::PairState& x0) {
+  bench::PairState x = x0;
   IntegrateRk4(system, 0.0, kDuration, kStep, &x);
   const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
   const Invariants i1 = CalcInvariants(system, added, x, kDuration);
@@ -129,9 +130,9 @@ TEST(AddedMassCoupling, ConstantMassKeepsImpulseAngularImpulseAndEnergy) {
   const CoupledSystem system = LoneDecelerator(added);
   // A "random" (fixed) state: all six components of ν nonzero, v and ω not aligned.
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.8).normalized()));
-  const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(60.0, -25.0, 40.0),
+  const bench::PairState x0 = StateWith(q_IP, Eigen::Vector3d(60.0, -25.0, 40.0),
                                       Eigen::Vector3d(0.7, -1.6, 2.1));
-  const TetheredStated x = ExpectImpulsesKept(system, added, x0);
+  const bench::PairState x = ExpectImpulsesKept(system, added, x0);
   const Invariants i0 = CalcInvariants(system, added, x0, 0.0);
   const Invariants i1 = CalcInvariants(system, added, x, kDuration);
   EXPECT_LT(std::abs(i1.energy - i0.energy) / i0.energy, kConservationRelative);
@@ -153,9 +154,9 @@ TEST(AddedMassCoupling, GrowingMassKeepsImpulseAndAngularImpulse) {
   added.transverse_inertia_rate = 400.0 * 36.0;
   const CoupledSystem system = LoneDecelerator(added);
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(1, 0.5, 0.2).normalized()));
-  const TetheredStated x0 = StateWith(q_IP, Eigen::Vector3d(-30.0, 45.0, 20.0),
+  const bench::PairState x0 = StateWith(q_IP, Eigen::Vector3d(-30.0, 45.0, 20.0),
                                       Eigen::Vector3d(-0.9, 1.3, 1.8));
-  const TetheredStated x = ExpectImpulsesKept(system, added, x0);
+  const bench::PairState x = ExpectImpulsesKept(system, added, x0);
   // Not trivial: the apparent mass grew by O(1), so the velocity changed by O(1).
   EXPECT_GT((x.segment<3>(Idx::kVpx) - x0.segment<3>(Idx::kVpx)).norm(),
             0.3 * x0.segment<3>(Idx::kVpx).norm());
@@ -176,17 +177,17 @@ TEST(AddedMassCoupling, ZeroCouplingIsTheDiagonalForm) {
   const CoupledSystem a = LoneDecelerator(coupled);
   const auto b = LoneDecelerator(diagonal);
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()));
-  const TetheredStated x = StateWith(q_IP, Eigen::Vector3d(50, 10, -20), Eigen::Vector3d(1, -2, 0.5));
-  TetheredStated da, db;
+  const bench::PairState x = StateWith(q_IP, Eigen::Vector3d(50, 10, -20), Eigen::Vector3d(1, -2, 0.5));
+  bench::PairState da, db;
   a.CalcDerivative(0.0, x, &da);
   b.CalcDerivative(0.0, x, &db);
   // Identities in rounding: (J·r − 0)/(M·J − 0) vs r/M, a few ulps of the largest entry.
   constexpr double kRoundingRelative = 1e-14;
   EXPECT_LT((da - db).norm(), kRoundingRelative * db.norm());
   using J6 = ceres::Jet<double, 6>;
-  TetheredState<J6> xj = x.cast<J6>();
+  bench::PairStateOf<J6> xj = x.cast<J6>();
   for (int k = 0; k < 6; ++k) xj(k < 3 ? Idx::kVpx + k : Idx::kWpx + k - 3).v[k] = 1.0;
-  TetheredState<J6> dj;
+  bench::PairStateOf<J6> dj;
   a.CalcDerivative(0.0, xj, &dj);
   for (int i = 0; i < Idx::kSize; ++i) EXPECT_NEAR(dj(i).a, da(i), kRoundingRelative * da.norm());
 }

@@ -11,13 +11,13 @@
 #include <gtest/gtest.h>
 
 #include "core/numerics/integrators.h"
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
 #include "tests/core/quaternion/lone_decelerator.h"
 
 namespace drogue::core {
 namespace {
 
-using Idx = TetheredStateIndex;
+using Idx = bench::PairStateIndex;
 
 /// Apparent mass and inertia growing linearly from zero, t ≥ 0: value = rate · t.
 struct LinearlyGrowingApparentMass {
@@ -39,7 +39,7 @@ struct LinearlyGrowingApparentMass {
   }
 };
 
-using GrowingSystem = TetheredSystem<LinearTetherLaw, NoExternalLoads, LinearlyGrowingApparentMass>;
+using GrowingSystem = test::LoneDeceleratorSystem<LinearlyGrowingApparentMass>;
 
 /// [s] duration: the apparent mass grows to several times the body's.
 constexpr double kDuration = 2.0;
@@ -51,7 +51,7 @@ constexpr double kClosedFormRelative = 1e-9;
 
 using test::LoneDecelerator;
 
-TetheredStated StateWith(const Eigen::Quaterniond& q_IP, const Eigen::Vector3d& v_P,
+bench::PairState StateWith(const Eigen::Quaterniond& q_IP, const Eigen::Vector3d& v_P,
                          const Eigen::Vector3d& w_IP_P) {
   return test::LoneDeceleratorState(q_IP, v_P, w_IP_P);
 }
@@ -64,7 +64,7 @@ void ExpectMomentumAlongAxis(int axis) {
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()));
   Eigen::Vector3d v_P = Eigen::Vector3d::Zero();
   v_P(axis) = 250.0;
-  TetheredStated x = StateWith(q_IP, v_P, Eigen::Vector3d::Zero());
+  bench::PairState x = StateWith(q_IP, v_P, Eigen::Vector3d::Zero());
   IntegrateRk4(system, 0.0, kDuration, kStep, &x);
   const double m = system.parameters().decelerator.mass;
   const double m_end = m + 1000.0 * kDuration;
@@ -90,9 +90,9 @@ TEST(ApparentMassRates, GrowingInertiaKeepsInertialAngularMomentum) {
   const GrowingSystem system = LoneDecelerator(added);
   const Eigen::Quaterniond q_IP(Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 1, -1).normalized()));
   const Eigen::Vector3d w0_P(1.5, 0.4, -0.6);  // [rad/s], at rest in the fluid
-  TetheredStated x = StateWith(q_IP, Eigen::Vector3d::Zero(), w0_P);
+  bench::PairState x = StateWith(q_IP, Eigen::Vector3d::Zero(), w0_P);
   const auto& d = system.parameters().decelerator;
-  const auto h_I = [&](const TetheredStated& y, double t) {
+  const auto h_I = [&](const bench::PairState& y, double t) {
     const auto dc = UnpackRigidBody<double>(y, Idx::kDecelerator);
     const Eigen::Vector3d J(d.axial_inertia + added.axial_inertia_rate * t,
                             d.transverse_inertia + added.transverse_inertia_rate * t,

@@ -18,7 +18,7 @@
 namespace drogue::core {
 namespace {
 
-using Idx = TetheredStateIndex;
+using Idx = CaseMultibodyIndex;
 
 /// Relative tolerance of equalities that hold exactly in real arithmetic and differ here only
 /// by the rounding of a few rotations and products (~1e-16 each).
@@ -48,7 +48,7 @@ RigidBodyKinematics<double> Decelerator(const QuaternionModel& m, const Eigen::V
                                         const Eigen::Quaterniond& q_IP,
                                         const Eigen::Vector3d& w_IP_P) {
   RigidBodyKinematics<double> k =
-      UnpackRigidBody<double>(m.initial_state, Idx::kDecelerator);
+      UnpackRigidBody<double>(m.initial_state, Idx::kDeceleratorState);
   k.v_IBcm_I = v_I;
   k.q_IB = q_IP;
   k.R_IB = RotationMatrixFromQuaternion(q_IP);
@@ -67,7 +67,7 @@ InertialLoad DeceleratorLoad(const QuaternionModel& m, const RigidBodyKinematics
   run.inflation.latched = {true, true, true};
   const CaseLoads loads{&m, &run.inflation, &run.clamp};
   const RigidBodyKinematics<double> fb =
-      UnpackRigidBody<double>(m.initial_state, Idx::kForebody);
+      UnpackRigidBody<double>(m.initial_state, Idx::kForebodyState);
   BodyLoad<double> fb_load, dc_load;
   loads.CalcLoads(kEvalTime, fb, &dc, &fb_load, &dc_load);
   return {dc.R_IB * dc_load.f_B, dc.R_IB * dc_load.tau_B};

@@ -22,6 +22,7 @@
 #include "core/numerics/integrators.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
+#include "core/multibody/multibody_system.h"
 #include "legacy_euler/simulation.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/tools/compare_test_util.h"
@@ -29,7 +30,7 @@
 namespace drogue::core {
 namespace {
 
-using Idx = TetheredStateIndex;
+using Idx = bench::PairStateIndex;
 using test::kPairPath;
 using test::PairText;
 using test::With;
@@ -43,17 +44,18 @@ QuaternionRunSummary RunCase(const Case& c, QuaternionIntegrator integrator = Qu
 
 TEST(DirectBodies, BenchmarkCaseIsTheHandBuiltPair) {
   const QuaternionModel m = MakeQuaternionModel(io::ReadCase(kPairPath), QuaternionOptions{});
-  const TetheredStated x_hand = bench::TetheredPairInitialState();
-  const TetheredStated x_case = m.initial_state;
+  const bench::PairState x_hand = bench::TetheredPairInitialState();
+  const bench::PairState x_case = m.initial_state;
   // The case's quaternions are normalized by the reader: one ulp at most.
   constexpr double kStateRounding = 1e-15;  // relative, of each element's magnitude
   for (int i = 0; i < Idx::kSize; ++i) {
     EXPECT_NEAR(x_case(i), x_hand(i), kStateRounding * std::max(1.0, std::abs(x_hand(i)))) << i;
   }
   QuaternionRunState run;
-  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
-  const TetheredSystem<> hand(bench::TetheredPairParameters(), bench::TetheredPairTether());
-  TetheredStated f_case, f_hand;
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
+  const multibody::MultibodySystem hand(
+      bench::PairModel(bench::TetheredPairParameters(), bench::TetheredPairTether()));
+  bench::PairState f_case, f_hand;
   system(0.0, x_hand, f_case);
   hand(0.0, x_hand, f_hand);
   // Gravity through CaseLoads (body axes) vs the system's inertial g, full tensor vs its
@@ -62,7 +64,7 @@ TEST(DirectBodies, BenchmarkCaseIsTheHandBuiltPair) {
   EXPECT_LE((f_case - f_hand).cwiseAbs().maxCoeff(), kDerivativeRounding * f_hand.cwiseAbs().maxCoeff());
 
   // The same trajectory: drogue run's RK4 (DT1 = 1 ms) against the hand-built pair's.
-  TetheredStated x = x_hand;
+  bench::PairState x = x_hand;
   IntegrateRk4(hand, 0.0, 10.0, 1e-3, &x);
   const QuaternionRunSummary s = RunCase(io::ReadCase(kPairPath));
   ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
@@ -137,15 +139,19 @@ TEST(DirectBodies, GeneralDeceleratorConservesMomentumAndEnergy) {
   // No gravity, no damping, a full inertia tensor and an attachment off the axis: the
   // general Euler equations and the tether's moment on the decelerator. A wrong sign of
   // ω × Iω or of the tether moment breaks the angular momentum.
-  TetheredSystemParameters p = bench::TetheredPairParameters();
+  bench::PairParameters p = bench::TetheredPairParameters();
   p.g_I.setZero();
-  p.decelerator.general = GeneralDeceleratorParameters{};
+  p.decelerator.general = bench::GeneralDecelerator{};
   p.decelerator.general->I_Po_P << 2400.0, 300.0, -200.0, 300.0, 51000.0, 500.0, -200.0, 500.0, 48000.0;
   p.decelerator.general->p_PoPc_P = Eigen::Vector3d(19.5, 1.5, -0.8);
-  const TetheredSystem<> system(p, LinearTetherLaw{1.5e6, 0.0, 2.0});
-  TetheredStated x = bench::TetheredPairInitialState();
+  const multibody::MultibodySystem system(bench::PairModel(p, bench::LinearTether{1.5e6, 0.0, 2.0}));
+  const auto total_energy = [&](const Eigen::VectorXd& y) {
+    return system.CalcKineticEnergy(y) + system.CalcGravityPotential(y) +
+           system.CalcElasticEnergy(y);
+  };
+  bench::PairState x = bench::TetheredPairInitialState();
   x.segment<3>(Idx::kPpx) += Eigen::Vector3d(0.3, -1.4, 0.0);  // taut, off the line
-  const double e0 = system.CalcTotalEnergy(0.0, x);
+  const double e0 = total_energy(x);
   const Eigen::Vector3d h0 = system.CalcAngularMomentum(x);
   const Eigen::Vector3d l0 = system.CalcLinearMomentum(x);
   IntegrateRk4(system, 0.0, 1.0, 1e-4, &x);
@@ -153,7 +159,7 @@ TEST(DirectBodies, GeneralDeceleratorConservesMomentumAndEnergy) {
   // The energy drifts more: the spring's kink at L0 (a C0 force) costs RK4 its order at each
   // snatch (2 J of 9.2e8 J); a wrong moment or gyroscopic sign costs ~1e3 J at once.
   constexpr double kRk4EnergyDrift = 1e-8;
-  EXPECT_NEAR(system.CalcTotalEnergy(1.0, x), e0, kRk4EnergyDrift * std::abs(e0));
+  EXPECT_NEAR(total_energy(x), e0, kRk4EnergyDrift * std::abs(e0));
   EXPECT_LE((system.CalcAngularMomentum(x) - h0).norm(), kRk4Drift * h0.norm());
   EXPECT_LE((system.CalcLinearMomentum(x) - l0).norm(), kRk4Drift * l0.norm());
   EXPECT_GT(std::abs(x(Idx::kWpx) - 0.2), 1e-3);  // the off-axis attachment did roll it

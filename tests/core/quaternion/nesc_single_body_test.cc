@@ -20,11 +20,15 @@
 #include <gtest/gtest.h>
 
 #include "core/numerics/integrators.h"
-#include "core/quaternion/tethered_system.h"
+#include "core/multibody/multibody_system.h"
+#include "tests/core/quaternion/single_body_system.h"
 #include "tests/core/quaternion/quat_test_util.h"
 
 namespace drogue::core {
 namespace {
+
+using test::RigidBodyStated;
+using test::SingleBodySystem;
 
 using Idx = RigidBodyStateIndex;
 using test::CsvTable;

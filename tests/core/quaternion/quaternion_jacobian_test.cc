@@ -15,6 +15,7 @@
 
 #include "core/io/read_case.h"
 #include "core/models/units.h"
+#include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_simulation.h"
 
 namespace drogue::core {
@@ -62,21 +63,32 @@ void RunTo(double t_end, Point* p) {
 /// Moves the decelerator along the tether so that the confluence point is at half the
 /// tether's rest length from the attachment: a slack tether.
 /// The tether at (t, x) (the case's law needs t: CSIGP and MPL follow the inflation).
+/// (The geometry: p_BtPc_I and L², as the engine's kCase1974 link has them.)
 TetherState<double> CalcTether(const QuaternionModel& m, QuaternionRunState& run, double t,
                                const Eigen::VectorXd& x) {
-  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
-  return system.CalcTether(t, UnpackRigidBody<double>(x, TetheredStateIndex::kForebody),
-                           UnpackRigidBody<double>(x, TetheredStateIndex::kDecelerator));
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
+  const multibody::LinkState link = system.CalcLink(t, x, CaseMultibodyIndex::kTether);
+  const auto fb = UnpackRigidBody<double>(x, CaseMultibodyIndex::kForebodyState);
+  const auto dc = UnpackRigidBody<double>(x, CaseMultibodyIndex::kDeceleratorState);
+  TetherState<double> s;
+  s.p_BtPc_I = dc.PointPosition(TetherPointOnDecelerator(m)) -
+               fb.PointPosition(TetherPointOnForebody(m));
+  s.length_squared = s.p_BtPc_I.squaredNorm();
+  s.length = link.slack ? 0.0 : link.length_m;
+  s.length_rate = link.length_rate_m_s;
+  s.tension = link.tension_N;
+  s.slack = link.slack;
+  return s;
 }
 
 Eigen::VectorXd MakeSlack(const QuaternionModel& m, QuaternionRunState& run, double t,
                           const Eigen::VectorXd& x) {
-  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
   const TetherState<double> tether = CalcTether(m, run, t, x);
   const double l = std::sqrt(tether.length_squared);
-  const double l0 = system.tension_law().unstretched_length();
+  const double l0 = system.model().links[CaseMultibodyIndex::kTether].law.rest_length_m;
   Eigen::VectorXd y = x;
-  y.segment<3>(TetheredStateIndex::kPpx) -= (1.0 - 0.5 * l0 / l) * tether.p_BtPc_I;
+  y.segment<3>((CaseMultibodyIndex::kDeceleratorState + RigidBodyStateIndex::kPx)) -= (1.0 - 0.5 * l0 / l) * tether.p_BtPc_I;
   return y;
 }
 
@@ -126,9 +138,9 @@ void CheckRawAndTangent(Point& p, const std::string& what) {
   const QuaternionModel& m = p.model;
   QuaternionRunState& run = p.run;
   // The double derivative is the integrator's: the same function RunQuaternion calls.
-  const PairSystem system = MakeCasePairSystem(m, run, CaseParametersOf(m));
-  TetheredStated xdot;
-  system(p.t, TetheredStated(p.x), xdot);
+  const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
+  Eigen::Matrix<double, CaseMultibodyIndex::kPairStateSize, 1> xdot;
+  system(p.t, Eigen::Matrix<double, CaseMultibodyIndex::kPairStateSize, 1>(p.x), xdot);
   EXPECT_EQ((CalcCaseDerivative(m, run, p.t, p.x) - Eigen::VectorXd(xdot)).cwiseAbs().maxCoeff(), 0.0);
 
   // Raw space.
@@ -193,7 +205,7 @@ TEST(QuaternionJacobian, TautInflatedStateMatchesCentralDifferences) {
   // Taut: the tether couples the bodies, and ∂ẋ/∂(stiffness scale) is the tension's share.
   const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.run, p.t, p.x);
   // Nothing but the tether reads the decelerator's position.
-  const double coupling = A.block<3, 3>(TetheredStateIndex::kVpx, TetheredStateIndex::kPpx).norm();
+  const double coupling = A.block<3, 3>((CaseMultibodyIndex::kDeceleratorState + RigidBodyStateIndex::kVx), (CaseMultibodyIndex::kDeceleratorState + RigidBodyStateIndex::kPx)).norm();
   EXPECT_GT(coupling, 1e2);
   const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.run, p.t, p.x, CaseParametersOf(p.model));
   EXPECT_GT(B.col(0).norm(), 1.0);
@@ -219,7 +231,7 @@ TEST(QuaternionJacobian, SlackTetherMatchesCentralDifferencesAndDecouples) {
   // Slack: the decelerator's position acts on nothing (only the tether reads it), and the
   // tether parameters act on nothing.
   const Eigen::MatrixXd A = CalcRawStateJacobian(p.model, p.run, p.t, p.x);
-  const double coupling = A.block<3, 3>(TetheredStateIndex::kVpx, TetheredStateIndex::kPpx).norm();
+  const double coupling = A.block<3, 3>((CaseMultibodyIndex::kDeceleratorState + RigidBodyStateIndex::kVx), (CaseMultibodyIndex::kDeceleratorState + RigidBodyStateIndex::kPx)).norm();
   EXPECT_EQ(coupling, 0.0);
   const Eigen::MatrixXd B = CalcParameterJacobian(p.model, p.run, p.t, p.x, CaseParametersOf(p.model));
   EXPECT_EQ(B.norm(), 0.0);
