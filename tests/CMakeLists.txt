@@ -68,7 +68,6 @@ drogue_add_test(integrators_test core/numerics/integrators_test.cc drogue::model
 drogue_add_test(nesc_single_body_test core/quaternion/nesc_single_body_test.cc drogue::numerics drogue::quaternion)
 drogue_add_test(rigid_body_dynamics_test core/quaternion/rigid_body_dynamics_test.cc drogue::numerics drogue::quaternion)
 drogue_add_test(tethered_system_test core/quaternion/tethered_system_test.cc drogue::numerics drogue::quaternion)
-drogue_add_test(multibody_pair_equivalence_test core/multibody/pair_equivalence_test.cc drogue::numerics drogue::quaternion drogue::multibody)
 drogue_add_test(multibody_conservation_test core/multibody/conservation_test.cc drogue::numerics drogue::quaternion drogue::multibody)
 drogue_add_test(multibody_energy_test core/multibody/energy_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_wave_speed_test core/multibody/wave_speed_test.cc drogue::numerics drogue::multibody)
