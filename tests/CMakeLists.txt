@@ -14,7 +14,11 @@ function(drogue_add_test name source)
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE DROGUE_DATA_DIR="${DROGUE_DATA_DIR}")
   target_compile_options(${name} PRIVATE ${DROGUE_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Each test binary writes under its own folder of this build tree (::testing::TempDir()),
+  # not the machine's shared /tmp, where another checkout's run leaves files of the same names.
+  set(tmp "${CMAKE_CURRENT_BINARY_DIR}/test_tmp/${name}")
+  file(MAKE_DIRECTORY "${tmp}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "TEST_TMPDIR=${tmp}/")
 endfunction()
 
 # (tests, one per line)

@@ -182,7 +182,10 @@ void FillRow(const QuaternionModel& m, const MultibodySystem& system,
   r[c::Q2] = fb.q_IB.y();
   r[c::Q3] = fb.q_IB.z();
 
-  if (m.has_decelerator) {
+  // A forebody-alone state (13 numbers) holds no decelerator: said at compile time too, so
+  // the compiler does not see reads past its end on the branch that never runs.
+  constexpr bool kHoldsDecelerator = State::RowsAtCompileTime != RIdx::kSize;
+  if (kHoldsDecelerator && m.has_decelerator) {
     const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, kDeceleratorOffset);
     const DeceleratorKinematics<double> P = AsDecelerator(dc);
     const DeceleratorEnvironment<double> env =

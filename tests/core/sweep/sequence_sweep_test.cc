@@ -188,7 +188,9 @@ TEST(SequenceSweep, EnvelopesHoldEachSamplesGridRows) {
   const Envelopes e = CalcEnvelopes(options.envelope_grid, p.envelopes.ColumnIds(), traces);
   for (std::size_t k = 0; k < 41; ++k) {
     EXPECT_EQ(e.count[k], 3u);
-    if (largest[k] >= 0) EXPECT_EQ(e.bands[1].max[k], largest[k]) << k;
+    if (largest[k] >= 0) {
+      EXPECT_EQ(e.bands[1].max[k], largest[k]) << k;
+    }
   }
 }
 
