@@ -43,6 +43,7 @@ struct Snapshot {
   std::map<std::string, mb::NodeInitialState> nodes;
   std::map<std::string, double> mass_kg;
   std::map<std::string, double> tension_N;
+  std::map<std::string, double> length_m;
   const mb::MultibodySystem* system = nullptr;
 };
 
@@ -56,7 +57,10 @@ Snapshot Take(const mb::SequenceRow& row) {
     s.nodes[m.nodes[i].name] = states[i];
     s.mass_kg[m.nodes[i].name] = m.nodes[i].mass_kg;
   }
-  for (std::size_t i = 0; i < m.links.size(); ++i) s.tension_N[m.links[i].name] = row.links[i].tension_N;
+  for (std::size_t i = 0; i < m.links.size(); ++i) {
+    s.tension_N[m.links[i].name] = row.links[i].tension_N;
+    s.length_m[m.links[i].name] = row.links[i].length_m;
+  }
   return s;
 }
 
@@ -120,14 +124,21 @@ TEST(SrbRecovery, EveryDeploymentConservesTheRunsMass) {
 
 TEST(SrbRecovery, ThePilotPullsTheDroguePackOutOfTheBooster) {
   // At the bridle's line stretch the pack leaves the booster at the bridle's end, moving with
-  // that point, and the bridle's end passes to it: the same tension on either side of the
-  // event (not a pack teleported to the pilot, 454 ft/s slower).
+  // that point, and the bridle's end passes to it: the same length on either side of the
+  // event (not a pack teleported to the pilot, 454 ft/s slower). The "before" row is the
+  // state just before the root (within 1e-12 s), where the bridle is not yet taut, so its
+  // tension there is 0 and the bag bridle's just after is its damper's c·L̇ (the
+  // Kelvin–Voigt step at line stretch, docs/multibody.md): the length is what carries over.
   const SrbRun& r = SrbCase();
   const Snapshot& before = r.before.at("drogue_deploy");
   const Snapshot& after = r.after.at("drogue_deploy");
-  const double t = before.tension_N.at("pilot_bridle");
-  EXPECT_GT(t, 0.0);
-  EXPECT_NEAR(after.tension_N.at("drogue_bag_bridle"), t, 1e-9 * t);
+  const double l = before.length_m.at("pilot_bridle");
+  EXPECT_GT(l, 0.0);
+  // 1e-6 m: the two rows are 1e-12 s apart at a relative speed of ~140 m/s (1e-10 m), and
+  // the lengths are of ~10 m, so rounding is ~1e-15 m; a handoff to another point would
+  // move the end by the pack's offset (metres).
+  EXPECT_NEAR(after.length_m.at("drogue_bag_bridle"), l, 1e-6);
+  EXPECT_EQ(before.tension_N.at("pilot_bridle"), 0.0) << "not yet taut just before the root";
   const Eigen::Vector3d v_pack = after.nodes.at("drogue").v_IBcm_I;
   const Eigen::Vector3d v_pilot = after.nodes.at("pilot").v_IBcm_I;
   const Eigen::Vector3d v_booster = before.nodes.at("booster").v_IBcm_I;

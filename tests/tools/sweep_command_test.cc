@@ -4,6 +4,7 @@
 #include "tools/drogue/sweep_command.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -291,14 +292,26 @@ TEST(SweepCommand, SequenceKeepAndSensitivities) {
     const fs::path kept = out / "trajectories" / ("sample_" + std::to_string(i) + "_sequence.csv");
     ASSERT_TRUE(fs::exists(kept)) << kept;
     EXPECT_TRUE(fs::exists(kept.string() + ".units"));
-    // The kept run is the sample's: its drogue riser's largest tension is the sample's peak
-    // (both "%.10g": within 1e-9 of it).
-    const std::vector<double> t = CsvColumn(ReadText(kept), "drogue_riser.T");
+    // The kept run is the sample's. Its drogue riser's largest row tension is at most the
+    // sample's peak (found on the integration, between rows too: issue 22 item 5) and, the
+    // rows being 0.02 s apart around a snatch of ~0.1 s, within 2 % of it (0.6 % measured);
+    // and its drogue release row is at the sample's drawn release time, which differs from
+    // sample to sample (both "%.10g": within 1e-9 of it).
+    const std::string kept_csv = ReadText(kept);
+    const std::vector<double> t = CsvColumn(kept_csv, "drogue_riser.T");
     double peak = 0;
     for (double v : t) {
       if (std::isfinite(v)) peak = std::max(peak, v);
     }
-    EXPECT_NEAR(peak, a[static_cast<std::size_t>(i)], 1e-9 * a[static_cast<std::size_t>(i)]) << i;
+    const double sample_peak = a[static_cast<std::size_t>(i)];
+    EXPECT_LE(peak, sample_peak * (1 + 1e-9)) << i;
+    EXPECT_GT(peak, 0.98 * sample_peak) << i;
+    const double release = CsvColumn(csv, "events.drogue_release.value")[static_cast<std::size_t>(i)];
+    char release_text[32];
+    std::snprintf(release_text, sizeof release_text, "%.10g", release);
+    EXPECT_NE(kept_csv.find("\n" + std::string(release_text) + ",before:drogue_release,"),
+              std::string::npos)
+        << i << " release " << release_text;
   }
 
   // Sensitivities by central differences, said so. A time-triggered release happens at its
