@@ -192,5 +192,115 @@ TEST(AddedMassCoupling, ZeroCouplingIsTheDiagonalForm) {
   for (int i = 0; i < Idx::kSize; ++i) EXPECT_NEAR(dj(i).a, da(i), kRoundingRelative * da.norm());
 }
 
+/// [kg] the sample-sized decelerator's mass (1974: XMP) in the unsteady-wind tests.
+constexpr double kWindBodyMass = 400.0;
+
+/// The decelerator's 13 rates, no loads, in air moving at wind_I [m/s] with rate
+/// wind_rate_I [m/s²] (an unsteady wind: ẇ ≠ 0), apparent mass `a` (its moving-air fields set
+/// here from the state, as core/multibody/case_1974_laws.h does). Sample-sized body (400 kg,
+/// IXPB 9 000, IYPB 51 000 kg m²).
+Eigen::Matrix<double, 13, 1> RatesInWind(ApparentMass<double> a, const Eigen::Quaterniond& q_IP,
+                                         const Eigen::Vector3d& v_IPo_I,
+                                         const Eigen::Vector3d& w_IP_P,
+                                         const Eigen::Vector3d& wind_I,
+                                         const Eigen::Vector3d& wind_rate_I) {
+  using RIdx = RigidBodyStateIndex;
+  Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
+  x.segment<3>(RIdx::kVx) = v_IPo_I;
+  x(RIdx::kQ0) = q_IP.w();
+  x.segment<3>(RIdx::kQ0 + 1) = q_IP.vec();
+  x.segment<3>(RIdx::kWx) = w_IP_P;
+  const RigidBodyKinematics<double> k = UnpackRigidBody<double>(x, 0);
+  const Eigen::Matrix3d R_PI = k.R_IB.transpose();
+  a.moving_air = true;
+  a.v_air_P = R_PI * (v_IPo_I - wind_I);
+  a.wind_rate_P = R_PI * wind_rate_I;
+  KirchhoffDecelerator d;
+  d.mass = kWindBodyMass;
+  d.axial_inertia = 9000.0;
+  d.transverse_inertia = 51000.0;
+  Eigen::Matrix<double, 13, 1> xdot;
+  WriteKirchhoffDeceleratorDerivative(d, k, ForceTorqueAboutCm<double>(), a, &xdot, 0);
+  return xdot;
+}
+
+/// A tumbling decelerator crossing a 12 m/s wind that changes at ~3 m/s² along its path (a
+/// shear of 0.05 1/s crossed at 60 m/s).
+const Eigen::Quaterniond kWindAttitude(Eigen::AngleAxisd(0.7,
+                                                         Eigen::Vector3d(1, -2, 2).normalized()));
+const Eigen::Vector3d kWindBodyVelocity_I(30.0, -8.0, 60.0);
+const Eigen::Vector3d kWindRates_P(0.4, -1.1, 0.9);
+const Eigen::Vector3d kWind_I(10.0, 6.0, 0.0);
+const Eigen::Vector3d kWindRate_I(2.5, 1.5, -0.4);
+
+/// The sample-like apparent mass as ApparentMass, with or without the coupling block.
+ApparentMass<double> SampleLikeApparentMass(bool coupled, double lateral_moment) {
+  ApparentMass<double> a = SampleLikeAddedMass().Calc<double>(0.0);
+  a.coupled = coupled;
+  a.lateral_moment = lateral_moment;
+  return a;
+}
+
+/// In an unsteady wind the coupled equations with c = 0 are the diagonal ones: both carry the
+/// moving-air terms (−m ẇ in the momentum balance, + ẇ from the air-relative frame), so the
+/// momentum is m v + M_a (v − w) in both. Element by element to rounding.
+TEST(AddedMassCoupling, ZeroCouplingIsTheDiagonalFormInAnUnsteadyWind) {
+  const auto rates = [](bool coupled) {
+    return RatesInWind(SampleLikeApparentMass(coupled, 0.0), kWindAttitude, kWindBodyVelocity_I,
+                       kWindRates_P, kWind_I, kWindRate_I);
+  };
+  const Eigen::Matrix<double, 13, 1> coupled = rates(true);
+  const Eigen::Matrix<double, 13, 1> diagonal = rates(false);
+  // The same sums in both; the coupled solve's (J·r − 0·r')/(M·J − 0) vs r/M adds ≤ 3
+  // roundings (~1e-15 relative) before R_IP's 3-term sums: ≲ 1e-15 of each rate vector's
+  // norm. 1e-14 of the norm leaves a tenfold margin; a missing m ẇ term moves v̇ by
+  // (M_a/M)·ẇ ~ 1 m/s² against a norm ~ 5 m/s².
+  constexpr double kRoundingRelative = 1e-14;
+  using RIdx = RigidBodyStateIndex;
+  for (int start : {RIdx::kPx, RIdx::kVx, RIdx::kWx}) {
+    const double tol = kRoundingRelative * diagonal.segment<3>(start).norm();
+    for (int i = start; i < start + 3; ++i) EXPECT_NEAR(coupled(i), diagonal(i), tol) << i;
+  }
+  for (int i = RIdx::kQ0; i < RIdx::kQ0 + 4; ++i) EXPECT_EQ(coupled(i), diagonal(i)) << i;
+}
+
+/// Newton for body plus carried air with no loads: their inertial momentum R_IP·P_B(u, ω) +
+/// m·w (P_B = M∘u + c·(ω × e_x), u = v − w in P axes, M including m) is constant, so
+///   R_IP (Ṗ_B + ω × P_B) + m ẇ = 0,  Ṗ_B = M∘u̇ + c·(ω̇ × e_x),  u̇ = R_PI (v̇ − ẇ) − ω × u,
+/// with v̇, ω̇ the computed rates. Checked for the diagonal form, the coupled one with c = 0,
+/// and the coupled one with the sample-like c = MPAS·d = 1 800 kg m.
+TEST(AddedMassCoupling, UnsteadyWindKeepsBodyPlusAirMomentum) {
+  using RIdx = RigidBodyStateIndex;
+  const CoupledApparentMass added = SampleLikeAddedMass();
+  const Eigen::Vector3d M(kWindBodyMass + added.axial_mass, kWindBodyMass + added.transverse_mass,
+                          kWindBodyMass + added.transverse_mass);
+  const Eigen::Matrix3d R_IP = kWindAttitude.toRotationMatrix();
+  const Eigen::Vector3d& w = kWindRates_P;
+  const Eigen::Vector3d u = R_IP.transpose() * (kWindBodyVelocity_I - kWind_I);
+  struct Form {
+    bool coupled;
+    double c;  // [kg m]
+  };
+  for (const Form f : {Form{false, 0.0}, Form{true, 0.0}, Form{true, added.lateral_moment}}) {
+    const Eigen::Matrix<double, 13, 1> xdot =
+        RatesInWind(SampleLikeApparentMass(f.coupled, f.c), kWindAttitude, kWindBodyVelocity_I,
+                    w, kWind_I, kWindRate_I);
+    const Eigen::Vector3d wdot = xdot.segment<3>(RIdx::kWx);
+    const Eigen::Vector3d udot =
+        R_IP.transpose() * (xdot.segment<3>(RIdx::kVx) - kWindRate_I) - w.cross(u);
+    const Eigen::Vector3d P_B = M.cwiseProduct(u) + f.c * Eigen::Vector3d(0.0, w.z(), -w.y());
+    const Eigen::Vector3d P_B_dot =
+        M.cwiseProduct(udot) + f.c * Eigen::Vector3d(0.0, wdot.z(), -wdot.y());
+    const Eigen::Vector3d residual = R_IP * (P_B_dot + w.cross(P_B)) + kWindBodyMass * kWindRate_I;
+    // The terms that cancel are ≲ |ω|·|P_B| + m|ẇ| ~ 6e4 N; each carries a few roundings
+    // (the solve, R_IP and its transpose): 1e-13 of that sum is a wide margin over ~1e-15,
+    // while a missing m ẇ leaves m|ẇ| ~ 1.2e3 N, 2e-2 of it.
+    const double scale = w.norm() * P_B.norm() + kWindBodyMass * kWindRate_I.norm();
+    constexpr double kRoundingRelative = 1e-13;
+    EXPECT_LT(residual.norm(), kRoundingRelative * scale)
+        << "coupled " << f.coupled << ", c = " << f.c << ": residual " << residual.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace drogue::core
