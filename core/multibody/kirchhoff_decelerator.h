@@ -75,9 +75,16 @@ void WriteKirchhoffDeceleratorDerivative(const KirchhoffDecelerator& d,
   const Vector3<T> J_dot(a.axial_inertia_rate, a.transverse_inertia_rate,
                          a.transverse_inertia_rate);
   if (a.coupled) {
+    // In a wind, as in the diagonal form below: the momentum m v + M_a (v − w) + c·(ω × e_x)
+    // balanced in the air's frame, where the body's mass alone feels −m ẇ (at Po: no moment;
+    // the air's own pressure gradient drives the carried air), and v̇ = R_IP (u̇ + ω × u) + ẇ.
+    ForceTorqueAboutCm<T> loads = total;
+    if (a.moving_air) loads.f_B -= d.mass * a.wind_rate_P;
     const DeceleratorAccelerations<T> acc = CalcCoupledDeceleratorAccelerations(
-        M, M_dot, J, J_dot, a.lateral_moment, a.lateral_moment_rate, v_B, w, total);
-    out.template segment<3>(o + RIdx::kVx) = P.R_IP * (acc.vdot_B + w.cross(v_B));
+        M, M_dot, J, J_dot, a.lateral_moment, a.lateral_moment_rate, v_B, w, loads);
+    Vector3<T> vdot_P = acc.vdot_B + w.cross(v_B);
+    if (a.moving_air) vdot_P += a.wind_rate_P;
+    out.template segment<3>(o + RIdx::kVx) = P.R_IP * vdot_P;
     out.template segment<3>(o + RIdx::kWx) = acc.wdot;
     return;
   }
