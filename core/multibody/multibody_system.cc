@@ -33,7 +33,11 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
     throw InputError("link index " + std::to_string(link) + " out of range [0, " +
                      std::to_string(model_.links.size()) + ")");
   }
-  if (model_.case_1974) return Evaluate<double>(t, x).links[static_cast<std::size_t>(link)];
+  if (model_.case_1974) {
+    multibody_internal::Evaluation<double>& e = ScratchEvaluation<double>();
+    Evaluate(t, x, static_cast<const CaseParameters<double>*>(nullptr), &e);
+    return e.links[static_cast<std::size_t>(link)];
+  }
   const Link& l = model_.links[static_cast<std::size_t>(link)];
   std::vector<NodeKinematics<double>> nodes(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
@@ -143,7 +147,8 @@ double MultibodySystem::CalcElasticEnergy(const Eigen::VectorXd& x) const {
 }
 
 PowerBreakdown MultibodySystem::CalcPowers(double t, const Eigen::VectorXd& x) const {
-  const multibody_internal::Evaluation<double> e = Evaluate<double>(t, x);
+  multibody_internal::Evaluation<double> e;
+  Evaluate(t, x, static_cast<const CaseParameters<double>*>(nullptr), &e);
   PowerBreakdown p;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
     const NodeKinematics<double>& k = e.nodes[i];

@@ -75,7 +75,7 @@ using LinkGeometry = TetherState<T>;
 template <typename T>
 struct Case1974Evaluation {
   CaseParameters<T> parameters;      ///< the tether law's stiffness scale and damping ratio
-  DeceleratorEnvironment<T> env;     ///< set when the pair has a decelerator
+  DeceleratorEnvironment<T> env;     ///< set (and read) when the pair has a decelerator
   BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
   BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
 };
@@ -164,9 +164,19 @@ class MultibodySystem {
   void CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
                           const CaseParameters<T>* p, Eigen::Matrix<T, N, 1>* xdot) const;
   // `p`: the 1974 tether's parameters (nullptr: the binding's values).
+  // Fills *e (every field overwritten; its vectors keep their capacity, so a reused *e
+  // allocates nothing).
   template <typename T, int N>
-  multibody_internal::Evaluation<T> Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
-                                             const CaseParameters<T>* p = nullptr) const;
+  void Evaluate(double t, const Eigen::Matrix<T, N, 1>& x, const CaseParameters<T>* p,
+                multibody_internal::Evaluation<T>* e) const;
+  // This thread's reusable Evaluation: ẋ allocates nothing after a thread's first call, and
+  // the system stays immutable (shared by sweep threads). Valid until the thread's next
+  // Evaluate into it (no evaluation nests another).
+  template <typename T>
+  static multibody_internal::Evaluation<T>& ScratchEvaluation() {
+    thread_local multibody_internal::Evaluation<T> e;
+    return e;
+  }
   // The 1974 pair's shared environment and body loads (Model::case_1974) into e->pair.
   template <typename T>
   void EvaluateCase1974(double t, const CaseParameters<T>* p,
@@ -228,7 +238,8 @@ void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p,
   }
   const CaseLoads loads{b.model, b.inflation, b.clamp};
   const RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
-  if (b.decelerator < 0) {  // the forebody alone: its air only
+  if (b.decelerator < 0) {  // the forebody alone: its air only (env unset: nothing reads it)
+    pair.decelerator_load = BodyLoad<T>{};  // unread too; no value left from another model
     loads.CalcLoads(t, fb, static_cast<const RigidBodyKinematics<T>*>(nullptr),
                     &pair.forebody_load, &pair.decelerator_load);
     return;
@@ -262,23 +273,23 @@ bool MultibodySystem::CalcChord(int node, const std::vector<NodeKinematics<T>>& 
 }
 
 template <typename T, int N>
-multibody_internal::Evaluation<T> MultibodySystem::Evaluate(double t,
-                                                            const Eigen::Matrix<T, N, 1>& x,
-                                                            const CaseParameters<T>* p) const {
+void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
+                               const CaseParameters<T>* p,
+                               multibody_internal::Evaluation<T>* out) const {
   const std::size_t n = model_.nodes.size();
-  multibody_internal::Evaluation<T> e;
-  e.nodes.reserve(n);
+  multibody_internal::Evaluation<T>& e = *out;
+  e.nodes.clear();
   for (std::size_t i = 0; i < n; ++i) {
     e.nodes.push_back(UnpackNode<T>(model_, layout_, static_cast<int>(i), x));
   }
   if (model_.case_1974) EvaluateCase1974(t, p, &e);
-  e.links.reserve(model_.links.size());
+  e.links.clear();
   for (const Link& link : model_.links) {
     e.links.push_back(CalcLinkGeometry(link, e.nodes, t, e.pair));
   }
 
-  e.aero.resize(n);
-  e.total.resize(n);
+  e.aero.assign(n, ForceTorqueAboutCm<T>{});
+  e.total.assign(n, ForceTorqueAboutCm<T>{});
   for (std::size_t i = 0; i < n; ++i) {
     const Node& node = model_.nodes[i];
     const NodeKinematics<T>& k = e.nodes[i];
@@ -328,7 +339,6 @@ multibody_internal::Evaluation<T> MultibodySystem::Evaluate(double t,
       e.total[b].f_B -= f_a_I;
     }
   }
-  return e;
 }
 
 template <typename T, int N>
@@ -337,7 +347,8 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
                                          Eigen::Matrix<T, N, 1>* xdot) const {
   using RIdx = RigidBodyStateIndex;
   using PIdx = PointMassStateIndex;
-  const multibody_internal::Evaluation<T> e = Evaluate(t, x, p);
+  multibody_internal::Evaluation<T>& e = ScratchEvaluation<T>();
+  Evaluate(t, x, p, &e);
   xdot->resize(layout_.size());
   Eigen::Matrix<T, N, 1>& d = *xdot;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
