@@ -174,6 +174,18 @@ std::int64_t SampleCount(const std::string& spec_path) {
 /// Chunks covering part of the sweep give the outputs of that part (samples.csv's index
 /// column then counts from 0; the caller renumbers). With `sensitivities` the derivatives
 /// at the base (`--sensitivities`); with keep > 0 or keep_index (the whole sweep only) the
+/// A whole sweep's outputs as Python sees them (envelopes.csv None when not drawn).
+py::dict OutputsDict(const core::sweep::SweepTexts& texts, const std::vector<std::string>& kept_paths) {
+  py::dict out;
+  out["samples.csv"] = texts.samples_csv;
+  out["summary.json"] = texts.summary_json;
+  out["summary.txt"] = texts.summary_txt;
+  out["envelopes.csv"] = texts.envelopes_csv.empty() ? py::object(py::none())
+                                                     : py::object(py::str(texts.envelopes_csv));
+  out["kept"] = kept_paths;
+  return out;
+}
+
 /// kept trajectories are rerun into `trajectories_dir` (`--keep`, `--keep-index`).
 py::dict Outputs(const std::string& spec_path, const std::string& model,
                  std::vector<const SweepChunk*> chunks, bool sensitivities, std::int64_t keep,
@@ -234,14 +246,7 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
       kept_paths = core::sweep::WriteKeptTrajectories(p, run, kept, trajectories_dir);
     }
   }
-  py::dict out;
-  out["samples.csv"] = texts.samples_csv;
-  out["summary.json"] = texts.summary_json;
-  out["summary.txt"] = texts.summary_txt;
-  out["envelopes.csv"] = texts.envelopes_csv.empty() ? py::object(py::none())
-                                                     : py::object(py::str(texts.envelopes_csv));
-  out["kept"] = kept_paths;
-  return out;
+  return OutputsDict(texts, kept_paths);
 }
 
 /// A whole sweep of a sequence spec in-process, by the command line's stages
@@ -274,14 +279,7 @@ py::dict SequenceSweep(const std::string& spec_path, const std::string& model, i
       kept_paths = core::app::KeepSequenceTrajectories(plan, results, request, trajectories_dir);
     }
   }
-  py::dict out;
-  out["samples.csv"] = texts.samples_csv;
-  out["summary.json"] = texts.summary_json;
-  out["summary.txt"] = texts.summary_txt;
-  out["envelopes.csv"] = texts.envelopes_csv.empty() ? py::object(py::none())
-                                                     : py::object(py::str(texts.envelopes_csv));
-  out["kept"] = kept_paths;
-  return out;
+  return OutputsDict(texts, kept_paths);
 }
 
 /// Whether a spec's base is a sequence case (drogue.sweep runs it whole, SequenceSweep).
