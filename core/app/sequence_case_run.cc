@@ -19,6 +19,7 @@ const char* SequenceEndName(mb::SequenceEnd end) {
     case mb::SequenceEnd::kEndTime: return "t_end";
     case mb::SequenceEnd::kFloor: return "floor altitude";
     case mb::SequenceEnd::kError: return "error";
+    case mb::SequenceEnd::kStopped: return "stopped at a row";
   }
   return "";
 }

@@ -3,6 +3,7 @@
 # with the 1974 pair's laws (case_1974_laws.h) that every quaternion pair run composes.
 add_library(drogue_multibody
   canopy_inflation.cc
+  case_1974_run.cc
   model_validation.cc
   multibody_system.cc
   riser.cc

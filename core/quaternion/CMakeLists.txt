@@ -9,5 +9,5 @@ add_library(drogue_quaternion
 )
 add_library(drogue::quaternion ALIAS drogue_quaternion)
 set_target_properties(drogue_quaternion PROPERTIES EXPORT_NAME quaternion)
-target_link_libraries(drogue_quaternion PUBLIC drogue::models drogue::output drogue::numerics drogue::multibody)
+target_link_libraries(drogue_quaternion PUBLIC drogue::models drogue::output drogue::numerics drogue::multibody drogue::sequence)
 target_compile_options(drogue_quaternion PRIVATE ${DROGUE_WARNINGS})

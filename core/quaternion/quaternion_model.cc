@@ -1,5 +1,7 @@
 #include "core/quaternion/quaternion_model.h"
 
+#include "core/multibody/multibody_system.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -237,14 +239,29 @@ Eigen::Vector3d TetherPointOnDecelerator(const QuaternionModel& m) {
 }
 
 multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m, QuaternionRunState& run) {
+  multibody::Model model = MakeCaseMultibodyModel(m);
+  model.case_1974->inflation = &run.inflation;
+  model.case_1974->clamp = &run.clamp;
+  return model;
+}
+
+multibody::SequenceCase MakeCaseSequence(const QuaternionModel& m, long rows) {
+  multibody::SequenceCase s;
+  s.initial = MakeCaseMultibodyModel(m);
+  s.initial_state = multibody::MultibodySystem(s.initial).UnpackState(m.initial_state);
+  s.t0_s = m.t0;
+  s.output_interval_s = m.step * m.output_steps;
+  s.t_end_s = s.t0_s + static_cast<double>(rows) * s.output_interval_s;  // the last row's time
+  return s;
+}
+
+multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m) {
   using Idx = CaseMultibodyIndex;
   multibody::Model model;
   model.environment = m.environment;
   model.gravity = m.gravity;  // not applied: CaseLoads puts g(Z) at O on both bodies
   multibody::Case1974Binding b;
   b.model = &m;
-  b.inflation = &run.inflation;
-  b.clamp = &run.clamp;
   b.forebody = Idx::kForebody;
   const CaseParameters<double> p = CaseParametersOf(m);
   b.tether_stiffness_scale = p.tether_stiffness_scale;

@@ -41,6 +41,7 @@
 #include "core/models/tether_spring.h"
 #include "core/multibody/case_1974_laws.h"
 #include "core/multibody/multibody_model.h"
+#include "core/sequence/sequence_case.h"
 
 namespace drogue::core {
 
@@ -88,5 +89,13 @@ struct CaseMultibodyIndex {
 /// in run.clamp, so it (and the MultibodySystem built from it) is that run's and must not
 /// outlive m or run.
 multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m, QuaternionRunState& run);
+/// As above, bound to no run's state yet (Case1974Binding's inflation and clamp are null):
+/// the run loop binds its own (RunSequence).
+multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m);
+
+/// The case's pair as the scenario of the one run loop (core/sequence/sequence_runner.h): its
+/// multibody model (unbound), the initial state of m, t0 = T0, rows every DT1·DTP up to row
+/// `rows` (≥ 1), no events, no floor (the altitude stop HHH is the run's, at rows).
+multibody::SequenceCase MakeCaseSequence(const QuaternionModel& m, long rows);
 
 }  // namespace drogue::core

@@ -25,14 +25,11 @@
 #include "core/models/tether_spring.h"
 #include "core/multibody/multibody_system.h"
 #include "core/multibody/tension_only_link.h"
+#include "core/sequence/sequence_runner.h"
 
 namespace drogue::core {
 
 namespace {
-
-/// Window handed to LatchInflationState when a DP5(4) segment ends exactly on TOTRk [s]:
-/// any positive width works there since t == TOTRk; tiny so no other boundary is caught.
-constexpr double kLatchAtBoundaryWindow = 1e-9;
 
 // ---------------------------------------------------------------------------------------
 // Output rows.
@@ -100,17 +97,25 @@ void RowSummaryValues(const QuaternionModel& m, const InflationState& inflation,
   }
 }
 
+/// What the rows of one run carry from row to row: KS kept while the tether is slack, and the
+/// last row's Euler angles of each body (EulerBranch::kContinuous takes the next row's
+/// nearest them; the case's initial angles before the first row).
+struct PairRowState {
+  double reported_stiffness = 0;  ///< [N/m]
+  EulerAngles1974 row_euler;
+  DeceleratorAngles1974 row_decelerator_angles;
+};
+
 /// Fills the columns of o.row_columns that the quaternion state defines; the rest are NaN
-/// (documented "empty"). Reads the run's inflation latch; keeps in `run` KS while slack and
-/// the row's Euler angles (the next row's branch, o.euler_branch).
+/// (documented "empty"). Reads the run's inflation latch `inflation`; keeps in `run` KS while
+/// slack and the row's Euler angles (the next row's branch, o.euler_branch).
 template <class State>
 void FillRow(const QuaternionModel& m, const MultibodySystem& system,
-             const QuaternionOptions& o, double t, const State& x, QuaternionRunState* run,
-             OutputRow* row_out) {
+             const QuaternionOptions& o, double t, const State& x,
+             const InflationState& inflation, PairRowState* run, OutputRow* row_out) {
   using RIdx = RigidBodyStateIndex;
   OutputRow& r = *row_out;
   r.fill(std::numeric_limits<double>::quiet_NaN());
-  const InflationState& inflation = run->inflation;
   const bool all = o.row_columns == RowColumns::kAll;
   const bool continuous = o.euler_branch == EulerBranch::kContinuous;
   State xdot;
@@ -265,46 +270,16 @@ void FillRow(const QuaternionModel& m, const MultibodySystem& system,
 }
 
 // ---------------------------------------------------------------------------------------
-// Integration.
+// The run: the case's pair as a scenario of the one run loop (RunSequenceOfSize).
 // ---------------------------------------------------------------------------------------
 
-/// The decelerator's axial velocity relative to the air (XPBD), which latches the inflation.
-template <class State>
-double AxialVelocity(const QuaternionModel& m, const State& x) {
-  if (!m.has_decelerator) return 0.0;
-  const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, kDeceleratorOffset);
-  return DeceleratorAirVelocity(m, dc).x();
-}
-
-/// Times after t where the drag-area history has a kink or jump (given the latched state).
-std::vector<double> InflationBreakpoints(const QuaternionModel& m, const InflationState& s) {
-  std::vector<double> out;
-  if (!m.has_decelerator || m.direct_decelerator) return out;  // no drag-area history
-  const InflationParams& p = m.inflation;
-  if (p.mode == InflationMode::kTable) return p.table_time;
-  for (int k = 0; k < kReefingBoundaryCount; ++k) out.push_back(p.start_time + p.stage_offset[k]);
-  for (int stage = 1; stage <= 3; ++stage) {
-    if (!s.latched[static_cast<std::size_t>(stage - 1)]) continue;
-    try {
-      const inflation_internal::StageTiming st = inflation_internal::CalcStageTiming(p, s, stage);
-      out.push_back(st.tinf);
-      out.push_back(st.toi);
-      out.push_back(st.toir);
-    } catch (const RunError&) {
-      // An empty or ill-timed stage: it throws again where it matters, in the derivative.
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-/// One run of the model m with `system` (the multibody engine on MakeCaseMultibodyModel,
-/// bound to `run`): the run loop latches run.inflation between steps, the derivative records
-/// clamping in run.clamp. The pair's segment driver (rows on the DT1·DTP grid, the inflation
-/// breakpoints and the slack/taut event for DP5(4), the altitude stop, the work limits).
+/// One run of the model m on the one run loop (core/sequence/sequence_runner.h) with the
+/// pair's particulars: the integrator (RK4 at DT1 with XPBDI at step starts, or DP5(4)
+/// restarting at the 1974 kinks and starting each segment with the previous one's mean
+/// step), rows on the DT1·DTP grid as the 1974 columns (FillRow), the altitude stop HHH at
+/// rows, the work limits' messages in the pair's inputs.
 template <int N>
 QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
-                         const MultibodySystem& system, QuaternionRunState& run,
                          const QuaternionRowSink& sink) {
   using State = Eigen::Matrix<double, N, 1>;
   QuaternionRunSummary summary;
@@ -323,188 +298,99 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
                            " s, DTP = " + FormatCount(dtp);
   CheckWorkCount(rows_needed, o.limits.max_rows, "output rows", grid, "--max-rows");
   const long n_rows = static_cast<long>(rows_needed);
-  State x = m.initial_state;
+
+  multibody::SequenceOptions so;
+  so.link_loads = false;  // the rows compute their own tether columns
+  so.limits.max_steps = o.limits.max_steps;
+  so.limits.max_rows = o.limits.max_rows;
+  so.limits.max_work = kMaxWorkLimit;  // the pair's bound is its steps
+  if (o.integrator == QuaternionIntegrator::kRk4) {
+    summary.integrator = "RK4";
+    const double h = o.dt.value_or(dt1);
+    if (!(h > 0)) throw InputError("--dt: the RK4 step must be positive");
+    const double ratio = interval / h;
+    // Every row interval is `ratio` steps (checked in double, before lround).
+    const std::string steps = grid + ", RK4 step " + FormatCount(h) + " s";
+    CheckWorkCount(rows_needed * ratio, o.limits.max_steps, "RK4 steps", steps, "--max-steps");
+    if (!(ratio <= kMaxWorkLimit)) {
+      throw InputError("DT1·DTP is " + FormatCount(ratio) + " RK4 steps (" + steps +
+                       "), more than " + FormatCount(kMaxWorkLimit) + ": lower DTP1");
+    }
+    const long per_row = std::lround(ratio);
+    // The output interval must be a whole number of steps (to rounding of decimal inputs).
+    constexpr double kWholeStepsTolerance = 1e-6;
+    if (per_row < 1 || std::abs(ratio - static_cast<double>(per_row)) > kWholeStepsTolerance) {
+      throw InputError("--dt: DT1·DTP = " + std::to_string(interval) +
+                       " s is not a whole number of RK4 steps of " + std::to_string(h) + " s");
+    }
+    summary.dt = interval / static_cast<double>(per_row);
+    so.integrator = multibody::SequenceIntegrator::kRk4;
+    so.rk4_steps_per_row = per_row;
+  } else {
+    summary.integrator = "DP5(4)";
+    so.rtol = o.rtol;
+    so.atol = o.atol;
+    so.first_step_s = std::min(dt1, interval);
+    so.carry_step = true;
+    so.run_label = "the DP5(4) run";
+  }
+
+  PairRowState rows;
+  rows.row_euler = m.initial_euler;  // the first row's branch: the case's angles
+  rows.row_decelerator_angles = m.initial_decelerator_angles;
   OutputRow row{};
+  std::string sink_error;  // a RunError of the sink (a failed write) ends the run there
+  double sink_tension = std::numeric_limits<double>::quiet_NaN();
+  double z = 0;
   // An output row: assembled only for a sink; the summary's peak TENS and the altitude
   // stop need only Z and TENS.
-  const auto emit = [&](double t, const State& xs) -> bool {
-    double z = 0, tens = 0;
+  const auto on_row = [&](const multibody::SequenceRow& r) {
+    const State xs = *r.x;
+    const InflationState& inflation = *r.system->model().case_1974->inflation;
+    double tens = 0;
     if (sink) {
-      FillRow(m, system, o, t, xs, &run, &row);
-      sink(row);
+      FillRow(m, *r.system, o, r.t_s, xs, inflation, &rows, &row);
+      try {
+        sink(row);
+      } catch (const RunError& e) {
+        sink_error = e.what();
+        sink_tension = e.tension_exceeded;
+      }
       z = row[col::Z];
       tens = row[col::TENS];
     } else {
-      RowSummaryValues(m, run.inflation, t, xs, &z, &tens);
+      RowSummaryValues(m, inflation, r.t_s, xs, &z, &tens);
     }
     ++summary.rows;
     if (tens > summary.peak_tens) {
       summary.peak_tens = tens;
-      summary.peak_tens_time = t;
-    }
-    return z < m.min_altitude;  // the listing's constraint, checked at rows
-  };
-  const auto latch = [&](double t, double window, const State& xs) {
-    if (m.has_decelerator && !m.direct_decelerator) {
-      LatchInflationState(m.inflation, t, window, AxialVelocity(m, xs), &run.inflation);
+      summary.peak_tens_time = r.t_s;
     }
   };
-  double t = t0;
-  try {
-    if (o.integrator == QuaternionIntegrator::kRk4) {
-      summary.integrator = "RK4";
-      const double h = o.dt.value_or(dt1);
-      if (!(h > 0)) throw InputError("--dt: the RK4 step must be positive");
-      const double ratio = interval / h;
-      // Every row interval is `ratio` steps (checked in double, before lround).
-      const std::string steps = grid + ", RK4 step " + FormatCount(h) + " s";
-      CheckWorkCount(rows_needed * ratio, o.limits.max_steps, "RK4 steps", steps, "--max-steps");
-      if (!(ratio <= kMaxWorkLimit)) {
-        throw InputError("DT1·DTP is " + FormatCount(ratio) + " RK4 steps (" + steps +
-                         "), more than " + FormatCount(kMaxWorkLimit) + ": lower DTP1");
-      }
-      const long per_row = std::lround(ratio);
-      // The output interval must be a whole number of steps (to rounding of decimal inputs).
-      constexpr double kWholeStepsTolerance = 1e-6;
-      if (per_row < 1 || std::abs(ratio - static_cast<double>(per_row)) > kWholeStepsTolerance) {
-        throw InputError("--dt: DT1·DTP = " + std::to_string(interval) +
-                         " s is not a whole number of RK4 steps of " + std::to_string(h) + " s");
-      }
-      summary.dt = interval / static_cast<double>(per_row);
-      const double hh = summary.dt;
-      bool stop = emit(t, x);
-      for (long k = 1; k <= n_rows && !stop; ++k) {
-        for (long i = 0; i < per_row; ++i) {
-          const double ts = t0 + (static_cast<double>((k - 1) * per_row + i)) * hh;
-          latch(ts, hh, x);  // XPBDI at step starts, as the listing
-          summary.rhs_evaluations += Rk4Step(system, ts, hh, &x);
-          ++summary.steps;
-        }
-        t = t0 + static_cast<double>(k) * interval;
-        if (!x.allFinite()) {
-          std::ostringstream msg;
-          msg << "state became non-finite at T = " << t << " s";
-          throw RunError(msg.str());
-        }
-        stop = emit(t, x);
-        if (stop) summary.reason = QuaternionEndReason::kAltitude;
-      }
-    } else {
-      summary.integrator = "DP5(4)";
-      DormandPrinceOptions dpo;
-      dpo.rtol = o.rtol;
-      dpo.atol = o.atol;
-      // The whole run's bound; each segment gets what is left of it.
-      const double max_steps = std::min(o.limits.max_steps, kMaxWorkLimit);
-      const auto steps_so_far = [&] {
-        return static_cast<double>(summary.steps + summary.rejected_steps);
-      };
-      double h_guess = std::min(dt1, interval);
-      latch(t, kLatchAtBoundaryWindow, x);
-      bool stop = emit(t, x);
-      const auto row_time = [&](long k) { return t0 + static_cast<double>(k) * interval; };
-      const double t_last = row_time(n_rows);
-      long next_row = 1;
-      std::vector<double> row_times;
-      // The steps run freely between the restarts the physics needs: the inflation
-      // breakpoints (reefing boundaries TOTRk, where XPBDI is latched, and the kinks TINF,
-      // TOI, TOIR of each latched stage), the slack/taut events (located inside a segment)
-      // and the last row. Rows in between are the dense output of the step that spans them.
-      while (!stop && next_row <= n_rows) {
-        double t_seg = t_last;
-        for (double b : InflationBreakpoints(m, run.inflation)) {
-          if (b > t && b < t_seg) t_seg = b;
-        }
-        // A row exactly at the segment's end is written after the latch there (below), as a
-        // row at TOTRk always was.
-        row_times.clear();
-        while (next_row <= n_rows && row_time(next_row) < t_seg) {
-          row_times.push_back(row_time(next_row++));
-        }
-        DormandPrinceOptions seg = dpo;
-        seg.max_steps = static_cast<long>(max_steps - steps_so_far());
-        seg.initial_step = std::min(h_guess, t_seg - t);
-        DormandPrince54<MultibodySystem, State> stepper(system, seg);
-        if (m.has_decelerator) {
-          StateEvent<State> stretch;
-          stretch.g = [&](double, const State& xs) {
-            const auto fb = UnpackRigidBody<double>(xs, 0);
-            const auto dc = UnpackRigidBody<double>(xs, kDeceleratorOffset);
-            const Eigen::Vector3d p = dc.PointPosition(TetherPointOnDecelerator(m)) -
-                                      fb.PointPosition(TetherPointOnForebody(m));
-            const double l0 =
-                system.model().links[CaseMultibodyIndex::kTether].law.rest_length_m;
-            return p.squaredNorm() - l0 * l0;
-          };
-          stepper.AddEvent(stretch);
-        }
-        const double t_start = t;
-        const auto count = [&](const IntegrationStats& st) {
-          summary.steps += st.accepted_steps;
-          summary.rejected_steps += st.rejected_steps;
-          summary.rhs_evaluations += st.rhs_evaluations;
-        };
-        IntegrationStats st;
-        try {
-          st = stepper.Integrate(
-              t_start, &x, t_seg, row_times, [&](double t_row, const State& xs) -> bool {
-                // The latest state known, should a later step fail (Integrate reads *x only on
-                // entry and writes it on exit).
-                t = t_row;
-                x = xs;
-                if (!xs.allFinite()) {
-                  std::ostringstream msg;
-                  msg << "state became non-finite at T = " << t_row << " s";
-                  throw RunError(msg.str());
-                }
-                return emit(t_row, xs);
-              });
-        } catch (const RunError&) {
-          count(stepper.stats());  // the work done up to the failure
-          if (steps_so_far() > max_steps) {
-            throw RunError("the DP5(4) run took more than " + FormatCount(max_steps) +
-                           " steps by T = " + FormatCount(t) +
-                           " s (the limit): raise it with --max-steps");
-          }
-          throw;
-        }
-        count(st);
-        if (st.stopped_by_observer) {  // a row below HHH; x is that row's state
-          t = st.t_final;
-          summary.reason = QuaternionEndReason::kAltitude;
-          break;
-        }
-        if (st.accepted_steps > 0) {
-          h_guess = (t_seg - t_start) / static_cast<double>(st.accepted_steps);
-        }
-        t = t_seg;
-        latch(t, kLatchAtBoundaryWindow, x);  // XPBDI exactly at TOTRk
-        if (!x.allFinite()) {
-          std::ostringstream msg;
-          msg << "state became non-finite at T = " << t << " s";
-          throw RunError(msg.str());
-        }
-        if (next_row <= n_rows && row_time(next_row) == t_seg) {
-          ++next_row;
-          stop = emit(t, x);
-          if (stop) summary.reason = QuaternionEndReason::kAltitude;
-        }
-      }
-    }
-  } catch (const RunError& e) {
+  so.stop_after_row = [&](const multibody::SequenceRow&) {
+    return !sink_error.empty() || z < m.min_altitude;  // the listing's constraint, at rows
+  };
+  const multibody::SequenceResult result =
+      multibody::RunSequenceOfSize<N>(MakeCaseSequence(m, n_rows), so, on_row);
+
+  summary.steps = result.accepted_steps;
+  summary.rejected_steps = result.rejected_steps;
+  summary.rhs_evaluations = result.rhs_evaluations;
+  if (!sink_error.empty()) {
     summary.reason = QuaternionEndReason::kError;
-    summary.error = e.what();
-    summary.error_tension_exceeded = e.tension_exceeded;
+    summary.error = sink_error;
+    summary.error_tension_exceeded = sink_tension;
+  } else if (result.end == multibody::SequenceEnd::kStopped) {
+    summary.reason = QuaternionEndReason::kAltitude;
+  } else if (result.end == multibody::SequenceEnd::kError) {
+    summary.reason = QuaternionEndReason::kError;
+    summary.error = result.error;
+    summary.error_tension_exceeded = result.error_tension_exceeded;
   }
-  summary.t_end = t;
-  summary.final_state = x;
-  summary.final_inflation_state = run.inflation;
-  if (!run.clamp.empty()) {
-    std::istringstream in(run.clamp.Summary());
-    for (std::string line; std::getline(in, line);) {
-      if (!line.empty()) summary.clamping.push_back(line);
-    }
-  }
+  summary.t_end = result.final_state_t_s;
+  summary.final_state = result.final_state;
+  summary.final_inflation_state = result.final_inflation;
+  summary.clamping = result.clamping;
   return summary;
 }
 
@@ -538,14 +424,9 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
     throw InputError("RunQuaternion: the options' added_mass_terms differ from the model's (a "
                      "model option: build the model with them)");
   }
-  QuaternionRunState run;  // everything this run changes; the model stays untouched
-  run.row_euler = m.initial_euler;  // the first row's branch: the case's angles
-  run.row_decelerator_angles = m.initial_decelerator_angles;
-  const MultibodySystem system(MakeCaseMultibodyModel(m, run));
-  if (m.has_decelerator) {
-    return Run<CaseMultibodyIndex::kPairStateSize>(m, options, system, run, sink);
-  }
-  return Run<RigidBodyStateIndex::kSize>(m, options, system, run, sink);
+  // Everything this run changes is the run loop's and the rows'; the model stays untouched.
+  if (m.has_decelerator) return Run<CaseMultibodyIndex::kPairStateSize>(m, options, sink);
+  return Run<RigidBodyStateIndex::kSize>(m, options, sink);
 }
 
 QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,

@@ -8,8 +8,10 @@
 #include <optional>
 #include <utility>
 #include <sstream>
+#include <type_traits>
 
 #include "core/models/error.h"
+#include "core/multibody/case_1974_run.h"
 #include "core/numerics/integrators.h"
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/drag_area_steps.h"
@@ -21,16 +23,18 @@ namespace drogue::core::multibody {
 
 namespace {
 
-using State = Eigen::VectorXd;
-using Stepper = DormandPrince54<MultibodySystem, State>;
-
 constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
 
 // Carries an exception of the row callback past the integrator (which treats a
 // std::runtime_error inside a trial step as a refused step): not a std::exception.
 struct RowCallbackFailure {};
 
+// The one run loop of every multibody run (sequence cases and the 1974 pair): State is
+// Eigen::VectorXd, or the pair's state at its size fixed at compile time (RunSequenceOfSize).
+template <class State>
 class Runner {
+  using Stepper = DormandPrince54<MultibodySystem, State>;
+
  public:
   Runner(const SequenceCase& c, const SequenceOptions& o, const SequenceRowCallback& on_row)
       : c_(c), o_(o), on_row_(on_row), fired_(c.events.size(), false),
@@ -46,15 +50,32 @@ class Runner {
 
   SequenceResult Run() {
     try {
-      RunPhases();
+      if (o_.integrator == SequenceIntegrator::kRk4) {
+        RunFixedStep();
+      } else {
+        RunPhases();
+      }
     } catch (const RowCallbackFailure&) {
       std::rethrow_exception(row_failure_);
+    } catch (const RunError& e) {
+      result_.end = SequenceEnd::kError;
+      result_.error = e.what();
+      result_.error_tension_exceeded = e.tension_exceeded;
     } catch (const std::runtime_error& e) {  // InputError at a firing, RunError, …
       result_.end = SequenceEnd::kError;
       result_.error = e.what();
     }
     result_.t_final_s = t_;
     result_.peaks = peaks_.peaks();
+    result_.final_state = Eigen::VectorXd(x_);
+    result_.final_state_t_s = t_state_;
+    result_.final_inflation = inflation_;
+    if (!clamp_.empty()) {
+      std::istringstream in(clamp_.Summary());
+      for (std::string line; std::getline(in, line);) {
+        if (!line.empty()) result_.clamping.push_back(line);
+      }
+    }
     return result_;
   }
 
@@ -63,7 +84,8 @@ class Runner {
     return c_.t0_s + static_cast<double>(k) * c_.output_interval_s;
   }
 
-  void Emit(SequenceRow::Kind kind, double t, const State& x, const std::string& event) {
+  // Writes a row; true when SequenceOptions::stop_after_row stops the run there.
+  bool Emit(SequenceRow::Kind kind, double t, const State& x, const std::string& event) {
     if (!x.allFinite()) {
       std::ostringstream msg;
       msg.precision(12);
@@ -74,30 +96,76 @@ class Runner {
     row.kind = kind;
     row.t_s = t;
     row.system = system_.get();
-    row.x = &x;
     row.event = event;
-    const int n_links = static_cast<int>(system_->model().links.size());
-    row.links.reserve(static_cast<std::size_t>(n_links));
-    for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, x, i));
-    peaks_.ObserveLinks(t, row.links);
+    if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
+      row.x = &x;
+    } else {
+      row_x_ = x;
+      row.x = &row_x_;
+    }
+    if (o_.link_loads) {
+      const int n_links = static_cast<int>(system_->model().links.size());
+      row.links.reserve(static_cast<std::size_t>(n_links));
+      for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, *row.x, i));
+      peaks_.ObserveLinks(t, row.links);
+    }
+    bool stop = false;
     try {
       on_row_(row);
+      stop = o_.stop_after_row && o_.stop_after_row(row);
     } catch (...) {
       row_failure_ = std::current_exception();
       throw RowCallbackFailure{};
     }
     ++result_.rows;
     last_row_t_ = t;
+    t_state_ = t;
+    return stop;
   }
+
+  // The run ends at a row stop_after_row chose.
+  void StopAtRow() { result_.end = SequenceEnd::kStopped; }
 
   // The phase from t_ on (a drag area step at t_ already at its new value, a canopy stage
   // due at t_ begun).
+  // With the 1974 laws (Model::case_1974) the phase's system reads this run's inflation
+  // latch and writes its clamping log: it is this run's.
   void StartPhase(PhaseState phase) {
     phase_ = std::move(phase);
     SettleDragAreas(t_, phase_.nodes, &phase_.model);
+    if (phase_.model.case_1974) {
+      phase_.model.case_1974->inflation = &inflation_;
+      phase_.model.case_1974->clamp = &clamp_;
+    }
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
-    peaks_.SetSystem(*system_);
+    if (o_.link_loads) peaks_.SetSystem(*system_);
+  }
+
+  // XPBDI of the 1974 laws at t (a step start with the step `window`, or a segment's end).
+  void Latch(double t, double window) {
+    LatchCase1974Inflation(phase_.model, system_->layout(), t, window, x_, &inflation_);
+  }
+
+  // The first kink or jump of the 1974 drag-area history after t (+inf: none).
+  double NextInflationBreakpoint(double t) const {
+    for (double b : Case1974InflationBreakpoints(phase_.model, inflation_)) {
+      if (b > t) return b;
+    }
+    return std::numeric_limits<double>::infinity();
+  }
+
+  // The phase's node states (for the next phase).
+  std::vector<NodeInitialState> Unpack() const { return system_->UnpackState(Dynamic()); }
+
+  // x_ as an Eigen::VectorXd (itself, or a copy in row_x_).
+  const Eigen::VectorXd& Dynamic() const {
+    if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
+      return x_;
+    } else {
+      row_x_ = x_;
+      return row_x_;
+    }
   }
 
   // Whether event i is due at t on the present phase: its scheduled time is reached, or its
@@ -110,7 +178,7 @@ class Runner {
         !MakeTriggerFunction(c_.events[i].trigger, *system_, phase_, &f)) {
       return false;
     }
-    return TriggerHolds(f, t, x_);
+    return TriggerHolds(f, t, Dynamic());
   }
 
   // Fires, in the case's order, every event due at t_, each judged on the model the events
@@ -145,7 +213,7 @@ class Runner {
     } else {
       Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
     }
-    phase_.nodes = system_->UnpackState(x_);
+    phase_.nodes = Unpack();
     try {
       StartPhase(ApplyEvent(phase_, event, t));
     } catch (const InputError& e) {  // fits the listed order (validated), not this one
@@ -173,9 +241,35 @@ class Runner {
   // with the new value.
   void SettleJumps() {
     PhaseState settled = phase_;
-    settled.nodes = system_->UnpackState(x_);
+    settled.nodes = Unpack();
     if (!SettleDragAreas(t_, settled.nodes, &settled.model)) return;
     StartPhase(std::move(settled));
+  }
+
+  // The 1974 pair's fixed-step run (SequenceIntegrator::kRk4): rk4_steps_per_row steps per
+  // output interval, XPBDI latched at each step start, rows on the absolute grid.
+  void RunFixedStep() {
+    t_ = c_.t0_s;
+    peaks_.BeginPhase("", t_);
+    StartPhase(InitialPhase(c_));
+    result_.phases = 1;
+    const long per_row = o_.rk4_steps_per_row;
+    const double interval = c_.output_interval_s;
+    const double h = interval / static_cast<double>(per_row);
+    const long last_row = static_cast<long>(interval_count_);
+    if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
+    for (long k = 1; k <= last_row; ++k) {
+      for (long i = 0; i < per_row; ++i) {
+        const double ts = c_.t0_s + (static_cast<double>((k - 1) * per_row + i)) * h;
+        Latch(ts, h);  // XPBDI at step starts, as the listing
+        result_.rhs_evaluations += Rk4Step(*system_, ts, h, &x_);
+        ++result_.accepted_steps;
+      }
+      t_ = RowTime(k);
+      t_state_ = t_;
+      if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
+    }
+    result_.end = SequenceEnd::kEndTime;
   }
 
   void RunPhases() {
@@ -183,12 +277,17 @@ class Runner {
     peaks_.BeginPhase("", t_);
     StartPhase(InitialPhase(c_));
     result_.phases = 1;
-    Emit(SequenceRow::Kind::kGrid, t_, x_, "");
+    // The 1974 laws: XPBDI at T0 (a reefing boundary there), and a row at a segment's end
+    // written after the latch there, as a row at TOTRk always was.
+    const bool latches = HasCase1974Inflation(phase_.model);
+    if (latches) Latch(t_, kLatchAtBoundaryWindow);
+    if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
     long next_row = 1;
     const long last_row = static_cast<long>(interval_count_);
     const double max_steps = std::min(o_.limits.max_steps, kMaxWorkLimit);
     const double max_work = std::min(o_.limits.max_work, kMaxWorkLimit);
     const double slack = kGridSlack * c_.output_interval_s;
+    double step_guess = o_.first_step_s;
     for (;;) {
       FireDue();
       before_root_.reset();
@@ -199,8 +298,8 @@ class Runner {
       }
       if (t_ >= t_final_) break;
       const double t_next_event = NextScheduled(t_);
-      const double t_seg =
-          std::min({t_final_, t_next_event, NextDragAreaChange(phase_.model, t_)});
+      const double t_seg = std::min({t_final_, t_next_event, NextDragAreaChange(phase_.model, t_),
+                                     NextInflationBreakpoint(t_)});
       // The grid rows this segment may write are next_row, next_row + 1, …; a state event
       // can end it before some of them, which the next segment then writes.
       const long first_row = next_row;
@@ -212,7 +311,7 @@ class Runner {
         const double t_row = RowTime(next_row);
         if (t_seg == t_next_event && std::abs(t_row - t_seg) <= slack) {
           ++next_row;
-        } else if (t_row < t_seg || (t_row == t_seg && t_seg < t_next_event)) {
+        } else if (t_row < t_seg || (t_row == t_seg && t_seg < t_next_event && !latches)) {
           row_times.push_back(t_row);
           ++next_row;
         } else {
@@ -228,6 +327,7 @@ class Runner {
       const double state_size = static_cast<double>(system_->state_size());
       dpo.max_steps = static_cast<long>(
           std::max(0.0, std::min(max_steps - used, (max_work - work_) / state_size)));
+      if (step_guess > 0.0) dpo.initial_step = std::min(step_guess, t_seg - t_);
       Stepper stepper(*system_, dpo);
       std::vector<int> event_of;  // the sequence event of each integrator event; −1: floor
       for (std::size_t i = 0; i < c_.events.size(); ++i) {
@@ -236,7 +336,11 @@ class Runner {
           continue;
         }
         StateEvent<State> e;
-        e.g = f.g;
+        if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
+          e.g = f.g;
+        } else {
+          e.g = [g = f.g](double t, const State& x) { return g(t, Eigen::VectorXd(x)); };
+        }
         e.direction = f.direction;
         e.terminal = true;  // the event changes the model: the phase ends there
         stepper.AddEvent(std::move(e));
@@ -252,31 +356,38 @@ class Runner {
         stepper.AddEvent(std::move(floor));
         event_of.push_back(-1);
       }
+      AddSlackTautEvents(&stepper);
       stepper.SetStopTimes(DragAreaKinks(phase_.model, t_, t_seg), {});
-      stepper.SetStepObserver([&](double t0, double t1) {
-        peaks_.ObserveStep(t0, t1, [&](double t) {
-          State y = stepper.DenseOutput(t);
-          system_->Project(&y);
-          return y;
+      if (o_.link_loads) {
+        stepper.SetStepObserver([&](double t0, double t1) {
+          peaks_.ObserveStep(t0, t1, [&](double t) {
+            Eigen::VectorXd y = stepper.DenseOutput(t);
+            system_->Project(&y);
+            return y;
+          });
         });
-      });
+      }
+      const double t_start = t_;
       IntegrationStats st;
       try {
         st = stepper.Integrate(t_, &x_, t_seg, row_times, [&](double t_row, const State& xs) {
+          // The latest state known, should a later step fail (Integrate reads x_ only on
+          // entry and writes it on exit).
           t_ = t_row;
+          x_ = xs;
           ++written_rows;
-          Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
+          return Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
         });
       } catch (const std::runtime_error&) {
         Count(stepper.stats(), state_size);
         t_ = std::max(t_, stepper.stats().t_final);  // the failure's time, not the last row's
         if (static_cast<double>(result_.accepted_steps + result_.rejected_steps) > max_steps) {
-          throw RunError("the sequence run took more than " + FormatCount(max_steps) +
+          throw RunError(o_.run_label + " took more than " + FormatCount(max_steps) +
                          " steps by T = " + FormatCount(t_) +
                          " s (the limit): raise it with --max-steps");
         }
         if (work_ > max_work) {
-          throw RunError("the sequence run took more than " + FormatCount(max_work) +
+          throw RunError(o_.run_label + " took more than " + FormatCount(max_work) +
                          " state-steps (steps × state size) by T = " + FormatCount(t_) +
                          " s (the limit): raise it with --max-work");
         }
@@ -284,9 +395,15 @@ class Runner {
       }
       Count(st, state_size);
       t_ = st.t_final;
+      if (st.stopped_by_observer) return StopAtRow();  // x_ is that row's state
       if (written_rows < static_cast<long>(row_times.size()) || st.t_final < t_seg) {
         next_row = first_row + written_rows;  // ended early: hand the rest to the next segment
       }
+      if (o_.carry_step && !st.terminated_by_event && st.accepted_steps > 0) {
+        step_guess = (t_seg - t_start) / static_cast<double>(st.accepted_steps);
+      }
+      t_state_ = t_;
+      if (latches && !st.terminated_by_event) Latch(t_, kLatchAtBoundaryWindow);  // XPBDI at TOTRk
       if (!x_.allFinite()) {
         std::ostringstream msg;
         msg.precision(12);
@@ -307,10 +424,35 @@ class Runner {
         before_root_.emplace(root.t_before, std::move(before));
       } else {
         SettleJumps();
+        if (latches && next_row <= last_row && RowTime(next_row) == t_seg &&
+            t_seg < t_next_event) {
+          ++next_row;
+          if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
+        }
       }
     }
     if (last_row_t_ != t_) Emit(SequenceRow::Kind::kEnd, t_, x_, "");
     result_.end = SequenceEnd::kEndTime;
+  }
+
+  // The 1974 tether's slack/taut transitions (a kink of the tension): the step restarts at
+  // each root of L² − L0² (not terminal).
+  void AddSlackTautEvents(Stepper* stepper) const {
+    const Model& model = system_->model();
+    for (const Link& link : model.links) {
+      if (link.law.form != LinkLaw::Form::kCase1974) continue;
+      StateEvent<State> stretch;
+      const int oa = system_->layout().offset(link.a.node);
+      const int ob = system_->layout().offset(link.b.node);
+      stretch.g = [oa, ob, &link](double, const State& xs) {
+        const auto ka = UnpackRigidBody<double>(xs, oa);
+        const auto kb = UnpackRigidBody<double>(xs, ob);
+        const Eigen::Vector3d p = kb.PointPosition(link.b.p_BcmQ_B) - ka.PointPosition(link.a.p_BcmQ_B);
+        const double l0 = link.law.rest_length_m;
+        return p.squaredNorm() - l0 * l0;
+      };
+      stepper->AddEvent(stretch);
+    }
   }
 
   void Count(const IntegrationStats& st, double state_size) {
@@ -332,6 +474,10 @@ class Runner {
   PhaseState phase_;
   std::unique_ptr<MultibodySystem> system_;
   State x_;
+  double t_state_ = 0.0;          // [s] the time of the last state known (a row, a segment end)
+  mutable Eigen::VectorXd row_x_;  // a fixed-size x_ as Eigen::VectorXd (rows, triggers)
+  InflationState inflation_;       // the 1974 laws' latch (Model::case_1974), this run's
+  ClampLog clamp_;                 // the 1974 laws' table-edge clamping, this run's
   SequenceResult result_;
   double work_ = 0.0;  // state-steps so far (WorkLimits::max_work)
   std::exception_ptr row_failure_;
@@ -343,9 +489,28 @@ class Runner {
 
 }  // namespace
 
-SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,
-                           const SequenceRowCallback& on_row) {
+namespace {
+
+// What a fixed-step run cannot do (nothing is located): InputError naming it.
+void CheckFixedStep(const SequenceCase& sequence, const SequenceOptions& options) {
+  if (options.integrator != SequenceIntegrator::kRk4) return;
+  const std::string why = ": the RK4 run locates nothing (DP5(4) does)";
+  if (options.rk4_steps_per_row < 1) {
+    throw InputError("RK4: " + std::to_string(options.rk4_steps_per_row) +
+                     " steps per output interval (at least 1)");
+  }
+  if (!sequence.events.empty()) throw InputError("RK4: the case has events" + why);
+  if (sequence.floor_altitude_m > -1e30) throw InputError("RK4: the case has a floor altitude" + why);
+  if (std::isfinite(NextDragAreaChange(sequence.initial, sequence.t0_s))) {
+    throw InputError("RK4: a body's drag area changes during the run" + why);
+  }
+}
+
+template <class State>
+SequenceResult RunSequenceAs(const SequenceCase& sequence, const SequenceOptions& options,
+                             const SequenceRowCallback& on_row) {
   ValidateSequence(sequence);
+  CheckFixedStep(sequence, options);
   const double rows = OutputIntervalCount(sequence.t0_s, sequence.t_end_s,
                                           sequence.output_interval_s) + 1.0;
   std::ostringstream inputs;
@@ -354,8 +519,25 @@ SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& 
          << FormatCount(sequence.output_interval_s) << " s";
   CheckWorkCount(rows, options.limits.max_rows, "output rows", inputs.str(), "--max-rows");
   CheckSequenceWork(sequence, options.limits);
-  Runner runner(sequence, options, on_row);
+  Runner<State> runner(sequence, options, on_row);
   return runner.Run();
 }
+
+}  // namespace
+
+SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,
+                           const SequenceRowCallback& on_row) {
+  return RunSequenceAs<Eigen::VectorXd>(sequence, options, on_row);
+}
+
+template <int N>
+SequenceResult RunSequenceOfSize(const SequenceCase& sequence, const SequenceOptions& options,
+                                 const SequenceRowCallback& on_row) {
+  return RunSequenceAs<Eigen::Matrix<double, N, 1>>(sequence, options, on_row);
+}
+template SequenceResult RunSequenceOfSize<13>(const SequenceCase&, const SequenceOptions&,
+                                              const SequenceRowCallback&);
+template SequenceResult RunSequenceOfSize<26>(const SequenceCase&, const SequenceOptions&,
+                                              const SequenceRowCallback&);
 
 }  // namespace drogue::core::multibody

@@ -27,11 +27,13 @@
 /// result says what happened (SequenceResult::error).
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/models/parachute_inflation.h"
 #include "core/models/work_limits.h"
 #include "core/multibody/multibody_system.h"
 #include "core/sequence/load_peaks.h"
@@ -40,8 +42,46 @@
 
 namespace drogue::core::multibody {
 
+/// One output row; references are valid during the callback only.
+struct SequenceRow {
+  enum class Kind { kGrid, kBeforeEvent, kEvent, kEnd };
+  Kind kind = Kind::kGrid;
+  double t_s = 0.0;
+  const MultibodySystem* system = nullptr;  ///< the phase's system (model, layout, loads)
+  const Eigen::VectorXd* x = nullptr;       ///< its state (system->layout())
+  /// One per system->model().links (empty when SequenceOptions::link_loads is false).
+  std::vector<LinkState> links;
+  std::string event;                        ///< kBeforeEvent / kEvent: the event's name
+};
+
+/// How a run steps (the one place a run's stepping is chosen).
+enum class SequenceIntegrator {
+  kDormandPrince54,  ///< adaptive, events located on the dense output
+  /// The 1974 pair's classical RK4 at a fixed step (rk4_steps_per_row steps per output
+  /// interval), the inflation latch at every step start; a case without events, floor or
+  /// drag-area changes (nothing to locate).
+  kRk4,
+};
+
 /// Settings of a sequence run.
 struct SequenceOptions {
+  SequenceIntegrator integrator = SequenceIntegrator::kDormandPrince54;
+  /// kRk4: steps per output interval (≥ 1); the step is output_interval_s / this.
+  long rk4_steps_per_row = 0;
+  /// [s] DP5(4): the first step (0: Hairer's starting-step heuristic at every segment).
+  double first_step_s = 0.0;
+  /// DP5(4): each later segment starts with the mean accepted step of the segment before
+  /// (the 1974 pair's restarts at its kinks), capped at the segment's length.
+  bool carry_step = false;
+  /// Every row carries each link's state (SequenceRow::links) and the result every link's
+  /// peak tension on the integration (load_peaks.h); false: neither (a 1974 pair run, whose
+  /// rows compute their own tether columns).
+  bool link_loads = true;
+  /// Called after each row: true stops the run there (SequenceEnd::kStopped), that row
+  /// written — the 1974 altitude stop HHH at output rows. Empty: never.
+  std::function<bool(const SequenceRow&)> stop_after_row;
+  /// The run as the work-limit messages name it.
+  std::string run_label = "the sequence run";
   double rtol = 1e-8;   ///< DP5(4) relative tolerance
   double atol = 1e-10;  ///< DP5(4) absolute tolerance, every state
   double max_step_s = 0.0;  ///< [s] largest step; 0: unbounded
@@ -52,19 +92,13 @@ struct SequenceOptions {
   WorkLimits limits;
 };
 
-/// One output row; references are valid during the callback only.
-struct SequenceRow {
-  enum class Kind { kGrid, kBeforeEvent, kEvent, kEnd };
-  Kind kind = Kind::kGrid;
-  double t_s = 0.0;
-  const MultibodySystem* system = nullptr;  ///< the phase's system (model, layout, loads)
-  const Eigen::VectorXd* x = nullptr;       ///< its state (system->layout())
-  std::vector<LinkState> links;             ///< one per system->model().links
-  std::string event;                        ///< kBeforeEvent / kEvent: the event's name
-};
-
 /// How the run ended.
-enum class SequenceEnd { kEndTime, kFloor, kError };
+enum class SequenceEnd {
+  kEndTime,
+  kFloor,
+  kError,
+  kStopped,  ///< SequenceOptions::stop_after_row said so at a row
+};
 
 /// What a run did.
 struct SequenceResult {
@@ -74,12 +108,22 @@ struct SequenceResult {
   SequencePeaks peaks;
   SequenceEnd end = SequenceEnd::kEndTime;
   std::string error;      ///< kError: the message (InputError or RunError text)
+  /// [N] kError: the tension the failure says was passed (RunError::tension_exceeded)
+  double error_tension_exceeded = std::numeric_limits<double>::quiet_NaN();
   double t_final_s = 0.0;  ///< [s] where the run ended (kError: where the failure was met)
   long rows = 0;
   int phases = 0;         ///< phases begun: 1 + the events fired
   long accepted_steps = 0;
   long rejected_steps = 0;
   long rhs_evaluations = 0;
+  /// The last state known and its time: at the end, or the last row's before a failure
+  /// (its phase's layout).
+  Eigen::VectorXd final_state;
+  double final_state_t_s = 0.0;
+  /// The 1974 laws' inflation latch at the end (Model::case_1974; else unset).
+  InflationState final_inflation;
+  /// The 1974 laws' table-edge clamping (ClampLog::Summary, one line per table/axis).
+  std::vector<std::string> clamping;
 };
 
 /// Row callback of RunSequence.
@@ -91,5 +135,12 @@ using SequenceRowCallback = std::function<void(const SequenceRow&)>;
 /// that the events and rows so far are reported; an exception from `on_row` propagates.
 SequenceResult RunSequence(const SequenceCase& sequence, const SequenceOptions& options,
                            const SequenceRowCallback& on_row);
+
+/// As RunSequence with the state held at its size N fixed at compile time (the 1974 pair's 26
+/// or 13, whose DP5(4) error norm then reduces as it always has; instantiated for those two):
+/// a case without events that change the state's size.
+template <int N>
+SequenceResult RunSequenceOfSize(const SequenceCase& sequence, const SequenceOptions& options,
+                                 const SequenceRowCallback& on_row);
 
 }  // namespace drogue::core::multibody
