@@ -27,7 +27,7 @@ add_library(drogue::io ALIAS drogue_io)
 set_target_properties(drogue_io PROPERTIES EXPORT_NAME io)
 # drogue::sequence: the sequence CSV (sequence_csv.h) writes its rows; the sequence reader
 # needs only its types.
-target_link_libraries(drogue_io PUBLIC drogue::models drogue::output drogue::sequence)
+target_link_libraries(drogue_io PUBLIC drogue::models drogue::output drogue::sequence drogue::quaternion)
 if(DROGUE_TOML_HEADER_ONLY)
   # toml++'s parser compiled into our code (with its assertions unless NDEBUG), so that the
   # sanitizers and libFuzzer see it: scripts/fuzz.sh and scripts/sanitize.sh.

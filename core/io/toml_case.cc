@@ -332,26 +332,36 @@ void ReadControl(Table& t, Case& c) {
   t.Finish();
 }
 
-Case ParseTable(const toml::table& root, const Context& context) {
+/// A pair case at `root` (named `path` in messages; "" the file's top). `embedded`: the pair
+/// inside another case (a sequence's [case_1974]) in that case's units, without the title,
+/// units, options, [environment] and [control] that case has itself.
+Case ParseTable(const toml::table& root, const Context& context, const std::string& path = "",
+                const UnitSystem* embedded = nullptr) {
   Case c;
-  Table top(&root, "", context);
-  c.title = top.String("title");
-  if (const std::string why = CheckTitle(c.title); !why.empty()) {
-    top.Fail("title", "= " + QuotedExcerpt((c.title)) + " " + why, top.Get("title"));
+  Table top(&root, path, context);
+  if (embedded != nullptr) {
+    c.units = *embedded;
+  } else {
+    c.title = top.String("title");
+    if (const std::string why = CheckTitle(c.title); !why.empty()) {
+      top.Fail("title", "= " + QuotedExcerpt((c.title)) + " " + why, top.Get("title"));
+    }
+    const std::string units = top.String("units");
+    if (units == "english") c.units = UnitSystem::kEnglish;
+    else if (units == "metric") c.units = UnitSystem::kMetric;
+    else top.Fail("units", "= " + QuotedExcerpt((units)) + " must be \"english\" or \"metric\"", top.Get("units"));
+    c.print_tables = top.Bool("OPPRIN", false);
+    c.plot = top.Bool("OPPLOT", false);
   }
-  const std::string units = top.String("units");
-  if (units == "english") c.units = UnitSystem::kEnglish;
-  else if (units == "metric") c.units = UnitSystem::kMetric;
-  else top.Fail("units", "= " + QuotedExcerpt((units)) + " must be \"english\" or \"metric\"", top.Get("units"));
-  c.print_tables = top.Bool("OPPRIN", false);
-  c.plot = top.Bool("OPPLOT", false);
 
   Table forebody = top.Sub("forebody");
-  if (!forebody.present()) context.Fail("forebody", "is missing (every case has a forebody)");
-  Table environment = top.Sub("environment");
-  ReadGravity(environment, c);
-  ReadEnvironment(environment, c);
-  environment.Finish();
+  if (!forebody.present()) context.Fail(top.Key("forebody"), "is missing (every case has a forebody)");
+  if (embedded == nullptr) {
+    Table environment = top.Sub("environment");
+    ReadGravity(environment, c);
+    ReadEnvironment(environment, c);
+    environment.Finish();
+  }
   if (GivesBodyDirectly(forebody)) {
     ReadDirectForebody(forebody, top.Has("decelerator"), c);
     // S and D: the aerodynamic reference, needed only by [forebody.aero].
@@ -390,20 +400,21 @@ Case ParseTable(const toml::table& root, const Context& context) {
     }
   }
 
-  Table control = top.Sub("control");
-  if (!control.present()) context.Fail("control", "is missing");
-  ReadControl(control, c);
-
-  if (c.control.automatic_step && (c.bodies.forebody || c.bodies.decelerator)) {
-    control.Fail("OPDT", "= true needs the 1974 items of both bodies (WT, LS, WTC, WTL); a body is given directly",
-                 control.Get("OPDT"));
+  if (embedded == nullptr) {
+    Table control = top.Sub("control");
+    if (!control.present()) context.Fail("control", "is missing");
+    ReadControl(control, c);
+    if (c.control.automatic_step && (c.bodies.forebody || c.bodies.decelerator)) {
+      control.Fail("OPDT", "= true needs the 1974 items of both bodies (WT, LS, WTC, WTL); a body is given directly",
+                   control.Get("OPDT"));
+    }
   }
 
   // Each body given directly has its own initial table; [initial] holds the others'.
   const bool forebody_in_initial = !c.bodies.forebody;
   const bool decelerator_in_initial = c.decelerator && !c.bodies.decelerator;
   Table initial = top.Sub("initial");
-  if (!initial.present() && (forebody_in_initial || decelerator_in_initial)) context.Fail("initial", "is missing");
+  if (!initial.present() && (forebody_in_initial || decelerator_in_initial)) context.Fail(top.Key("initial"), "is missing");
   for (const ScalarField& f : ScalarFields()) {
     if (f.section != Section::kInitial) continue;
     ReadScalar(initial, f.name, c, forebody_in_initial ? Need::kRequired : Need::kForbidden,
@@ -638,6 +649,11 @@ class Writer {
 };
 
 }  // namespace
+
+Case ReadEmbeddedPairCase(const toml::table& table, const std::string& path, const Context& context,
+                          UnitSystem units) {
+  return ParseTable(table, context, path, &units);
+}
 
 void ReadForebodyAeroWithReference(Table& aero, Case& c) {
   ReadScalar(aero, "S", c, Need::kRequired);

@@ -19,4 +19,12 @@ bool IsSequenceCaseRoot(const toml::table& root);
 /// c.forebody.ref_area / ref_length in c.units (ConvertCase converts them); finishes `aero`.
 void ReadForebodyAeroWithReference(Table& aero, Case& c);
 
+/// The 1974 pair inside another case (a sequence's [case_1974], core/io/toml_sequence.h): the
+/// pair case's tables under `table` ([forebody] [forebody.aero] [decelerator]
+/// [decelerator.aero] [tether] [inflation] [initial], keys as core/io/toml_case.h), read by
+/// the pair reader in `units`; the title, units, OPPRIN/OPPLOT, [environment] and [control]
+/// are the embedding case's (not read here: the returned Case, in SI, keeps their defaults).
+Case ReadEmbeddedPairCase(const toml::table& table, const std::string& path, const Context& context,
+                          units::UnitSystem units);
+
 }  // namespace drogue::core::io

@@ -18,6 +18,8 @@
 #include "core/io/toml_parse.h"
 #include "core/io/toml_table.h"
 #include "core/models/environment.h"
+#include "core/multibody/multibody_system.h"
+#include "core/quaternion/quaternion_model.h"
 
 namespace drogue::core::io {
 namespace {
@@ -28,7 +30,7 @@ using units::Dimension;
 using units::UnitSystem;
 
 /// The top-level tables that make a file a sequence case.
-constexpr const char* kSequenceTables[] = {"sequence", "bodies", "links", "risers", "events"};
+constexpr const char* kSequenceTables[] = {"sequence", "bodies", "links", "risers", "events"};  // [case_1974] only with them
 
 /// The longest name of a body, link or event: it heads CSV columns ("NAME.px").
 constexpr std::size_t kMaxNameChars = 40;
@@ -58,21 +60,28 @@ class Reader {
 
     ReadEnvironmentTable(s.initial);
     ReadSequenceTable(s);
+    ReadCase1974(s);
 
     std::vector<Table> bodies = ArrayOfTables(top_, "bodies");
     if (bodies.empty()) context_.Fail("bodies", "is missing (a sequence case starts with at least one [[bodies]])");
     for (Table& b : bodies) {
       mb::NodeInitialState initial;
-      s.initial.nodes.push_back(ReadNode(b, &initial));
+      const int index = static_cast<int>(s.initial.nodes.size());
+      s.initial.nodes.push_back(b.Has("law_1974") ? ReadPairBody(b, index, &initial) : ReadNode(b, &initial));
       s.initial_state.push_back(initial);
     }
     for (Table& l : ArrayOfTables(top_, "links")) {
+      if (l.Has("law_1974")) {
+        s.initial.links.push_back(ReadPairLink(l));
+        continue;
+      }
       std::string end_a, end_b;
       mb::Link link = ReadLink(l, &end_a, &end_b);
       link.a.node = InitialNode(l, "a", end_a, s.initial);
       link.b.node = InitialNode(l, "b", end_b, s.initial);
       s.initial.links.push_back(std::move(link));
     }
+    FinishCase1974(s);
     for (Table& r : ArrayOfTables(top_, "risers")) {
       std::string end_a, end_b;
       mb::Riser riser = ReadRiser(r, &end_a, &end_b);
@@ -180,6 +189,7 @@ class Reader {
     ConvertCase(scratch, units_, Direction::kToSi);
     model.environment = MakeEnvironment(scratch);
     model.gravity = scratch.gravity;
+    environment_ = scratch;
   }
 
   void ReadSequenceTable(mb::SequenceCase& s) {
@@ -191,6 +201,92 @@ class Reader {
       s.floor_altitude_m = *floor;
     }
     t.Finish();
+  }
+
+  // ---- the 1974 pair's laws ([case_1974], law_1974) -----------------------------------
+
+  /// [case_1974]: the 1974 pair's items as a pair TOML case has them (ReadEmbeddedPairCase),
+  /// with this case's units, [environment] and times; its model, whose laws the bodies and
+  /// the link marked law_1974 take.
+  void ReadCase1974(const mb::SequenceCase& s) {
+    const toml::node* node = top_.Get("case_1974");
+    if (node == nullptr) return;
+    if (!node->is_table()) top_.Fail("case_1974", "must be a table, not " + Show(*node), node);
+    Case c = ReadEmbeddedPairCase(*node->as_table(), "case_1974", context_, units_);
+    c.title = "case_1974";
+    c.gravity = environment_.gravity;  // SI, as c after ReadEmbeddedPairCase
+    c.atmosphere = environment_.atmosphere;
+    c.wind = environment_.wind;
+    // The schedule is the sequence's: DT1 the output interval (the RK4 step of a run that
+    // asks for one, and DP5(4)'s first step), no altitude stop (the floor is the sequence's).
+    c.control.t0 = s.t0_s;
+    c.control.ttt = s.t_end_s;
+    c.control.dt1 = s.output_interval_s;
+    c.control.dtp = 1;
+    c.control.hhh = -kMaxCaseMagnitude;
+    auto model = std::make_shared<QuaternionModel>(MakeQuaternionModel(c, QuaternionOptions{}));
+    pair_model_ = model;
+    pair_ = MakeCaseMultibodyModel(*model);
+    pair_initial_ = mb::MultibodySystem(pair_).UnpackState(model->initial_state);
+  }
+
+  /// A body with law_1974 = "forebody" | "decelerator": the pair's body of [case_1974], its
+  /// mass, inertia, aerodynamics and initial state all from there.
+  mb::Node ReadPairBody(Table& b, int index, mb::NodeInitialState* initial) {
+    if (!pair_model_) {
+      b.Fail("law_1974", "is given but the case has no [case_1974] (the 1974 items)", b.Get("law_1974"));
+    }
+    const std::string name = Name(b, "name");
+    const bool forebody = Choice(b, "law_1974", {"forebody", "decelerator"}) == "forebody";
+    int& slot = forebody ? pair_forebody_ : pair_decelerator_;
+    if (slot >= 0) b.Fail("law_1974", "= " + Show(*b.Get("law_1974")) + " is given to two bodies", b.Get("law_1974"));
+    if (!forebody && !pair_model_->has_decelerator) {
+      b.Fail("law_1974", "= \"decelerator\" but [case_1974] has no [decelerator]", b.Get("law_1974"));
+    }
+    slot = index;
+    const int pair_index = forebody ? CaseMultibodyIndex::kForebody : CaseMultibodyIndex::kDecelerator;
+    mb::Node n = pair_.nodes[static_cast<std::size_t>(pair_index)];
+    n.name = name;
+    *initial = pair_initial_[static_cast<std::size_t>(pair_index)];
+    b.Finish();  // every other key is [case_1974]'s
+    if (!kind_.emplace(n.name, n.kind).second) b.Fail("name", "= " + QuotedExcerpt(n.name) + " is already the name of a body", b.Get("name"));
+    return n;
+  }
+
+  /// A link with law_1974 = "tether": the pair's quasilinear lines + tether (or constant
+  /// spring) of [case_1974], from the forebody's attachment to the decelerator's confluence.
+  mb::Link ReadPairLink(Table& l) {
+    const std::string name = LinkName(l);
+    Choice(l, "law_1974", {"tether"});
+    if (pair_forebody_ < 0 || pair_decelerator_ < 0) {
+      l.Fail("law_1974", "= \"tether\" needs the bodies with law_1974 = \"forebody\" and \"decelerator\"", l.Get("law_1974"));
+    }
+    if (pair_tether_) l.Fail("law_1974", "= \"tether\" is given to two links", l.Get("law_1974"));
+    pair_tether_ = true;
+    mb::Link link = pair_.links[CaseMultibodyIndex::kTether];
+    link.name = name;
+    link.a.node = pair_forebody_;
+    link.b.node = pair_decelerator_;
+    l.Finish();  // the ends and the law are [case_1974]'s
+    return link;
+  }
+
+  /// The pair's laws bound to this case's bodies (Model::case_1974); every body and link of
+  /// [case_1974] must be given.
+  void FinishCase1974(mb::SequenceCase& s) {
+    if (!pair_model_) return;
+    if (pair_forebody_ < 0) context_.Fail("case_1974", "is given but no [[bodies]] has law_1974 = \"forebody\"");
+    if (pair_model_->has_decelerator && pair_decelerator_ < 0) {
+      context_.Fail("case_1974", "has a [decelerator] but no [[bodies]] has law_1974 = \"decelerator\"");
+    }
+    if (pair_model_->has_decelerator && !pair_tether_) {
+      context_.Fail("case_1974", "has a [tether] but no [[links]] has law_1974 = \"tether\"");
+    }
+    mb::Case1974Binding b = *pair_.case_1974;
+    b.forebody = pair_forebody_;
+    b.decelerator = pair_decelerator_;
+    s.initial.case_1974 = b;
+    s.case_1974_model = pair_model_;
   }
 
   /// A body: [[bodies]] (with `initial`) or an add_body action's `body` (without).
@@ -638,6 +734,12 @@ class Reader {
   std::map<std::string, double> full_drag_area_;   ///< [m²] drag_area of each body with one
   std::set<std::string> link_names_, event_names_;
   std::set<std::string> canopies_;  ///< bodies with a [canopy] table
+  Case environment_;  ///< [environment] as read (SI), for [case_1974]
+  std::shared_ptr<const QuaternionModel> pair_model_;  ///< [case_1974]'s model, if given
+  mb::Model pair_;  ///< its bodies and link (MakeCaseMultibodyModel, unbound)
+  std::vector<mb::NodeInitialState> pair_initial_;
+  int pair_forebody_ = -1, pair_decelerator_ = -1;  ///< node indices of the law_1974 bodies
+  bool pair_tether_ = false;
   std::vector<std::pair<std::string, std::string>> body_refs_, link_refs_, inflation_refs_;  ///< (key, name)
   std::vector<End> ends_;
   std::vector<DragRef> drag_refs_;

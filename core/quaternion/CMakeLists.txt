@@ -2,6 +2,7 @@
 # model from a Case, its run loop and Jacobians, on the multibody engine.
 add_library(drogue_quaternion
   linearization.cc
+  pair_rows.cc
   quaternion_jacobian.cc
   quaternion_model.cc
   quaternion_options.cc

@@ -8,6 +8,7 @@
 /// location on the dense output); the run is a chain of phases, each an immutable
 /// multibody::Model, and the event times go to the run summary and the CSV.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,9 @@ struct SequenceCase {
   double t_end_s = 0.0;          ///< > t0
   double output_interval_s = 0.01;  ///< rows every this [s], plus a row at each event
   double floor_altitude_m = -1e30;  ///< the run ends when the first node's c.g. falls to it
+  /// What initial.case_1974 (the 1974 pair's laws of law_1974 bodies and links) points at,
+  /// owned here and shared by the copies of the case; null without them.
+  std::shared_ptr<const QuaternionModel> case_1974_model;
 };
 
 /// One fired event, as the run summary and the CSV report it.
