@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots of a `drogue sweep` output directory (matplotlib, Agg backend).
 
-Usage: plot_sweep.py DIR [--all]
+Usage: plot_sweep.py DIR [--all] [--when-ready]
 
 Reads DIR/samples.csv, DIR/summary.json and (when present) DIR/envelopes.csv, and writes
 into DIR:
@@ -16,10 +16,14 @@ into DIR:
                           sample count (summary.json's "convergence")
   with --all, also sweep_scatter_<M>.png: every metric M against each input
 
-One figure at a time in one process: a default sweep draws four figures, not one per
-metric (the per-metric scatters were most of the plotting time).
+A default sweep draws four figures, not one per metric (the per-metric scatters were most
+of the plotting time). The histograms, the dearest figure, are drawn in a forked second
+process while this one draws the rest (the sweep is over: both cores are free). With
+--when-ready the script loads matplotlib, then waits for the line "draw" on its standard
+input (drogue starts it before the samples run, tools/drogue/plotting.h: PlotJob); end of
+input without it, or an interrupt while waiting, exits 0 having drawn nothing.
 
-Exit status 0 on success, 1 on bad use, 2 when matplotlib is missing.
+Exit status 0 on success, 1 on bad use, 10 when matplotlib is missing (plot_backend.py).
 """
 
 import csv
@@ -120,26 +124,13 @@ def grid(n):
     return (n + ncols - 1) // ncols, ncols
 
 
-def main():
-    if len(sys.argv) not in (2, 3) or (len(sys.argv) == 3 and sys.argv[2] != "--all"):
-        sys.stderr.write(__doc__)
-        return 1
-    out = sys.argv[1]
-    header, samples = read_csv(os.path.join(out, "samples.csv"))
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
-    metrics = list(summary["metrics"].keys())
-    inputs = [h for h in header[2:] if h not in metrics and h != "error"]
-    units = {m: summary["metrics"][m]["unit"] for m in metrics}
-    # Metrics with a spread (a constant or empty one has nothing to show; one below its
-    # resolution is rounding noise, summary.json's not_ranked_below_resolution).
-    noise = set(summary.get("not_ranked_below_resolution", []))
-    shown = [m for m in metrics if m not in noise and len(set(finite(samples[m]))) > 1]
-
+def histograms(out, samples, summary, shown, units):
+    """sweep_histograms.png: every shown metric's histogram."""
     rows, cols = grid(len(shown))
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 2.8 * rows), squeeze=False)
     for ax, m in zip(axes.flat, shown):
-        ax.hist(finite(samples[m]), bins=30, color="tab:blue", alpha=0.8)
+        # One filled outline, not 30 bars: a bar is an artist of its own to draw.
+        ax.hist(finite(samples[m]), bins=30, histtype="stepfilled", color="tab:blue", alpha=0.8)
         stats = summary["metrics"][m]
         title = m if not stats.get("failed") else "%s (%d failed)" % (m, stats["failed"])
         if m.endswith(".peak_TENS"):
@@ -157,42 +148,108 @@ def main():
     layout(fig, top=1 - 0.9 / (2.8 * rows))
     fig.savefig(os.path.join(out, "sweep_histograms.png"), dpi=90)
     plt.close(fig)
+    return ["sweep_histograms.png"]
 
+
+def envelopes(out):
+    """sweep_envelopes.png from envelopes.csv, when the sweep wrote one."""
     env_path = os.path.join(out, "envelopes.csv")
-    if os.path.exists(env_path):
-        eh, env = read_csv(env_path)
-        names = [h[:-4] for h in eh if h.endswith("_min")]
-        fig, axes = plt.subplots(len(names), 1, figsize=(8, 2.4 * len(names)), squeeze=False)
-        t = env["T"]
-        for ax, name in zip(axes.flat, names):
-            ax.fill_between(t, env[name + "_min"], env[name + "_max"], color="tab:blue",
-                            alpha=0.2, label="min-max")
-            ax.plot(t, env[name + "_P50"], color="tab:blue", lw=1, label="P50")
-            ax.plot(t, env[name + "_P99"], color="tab:red", lw=1, label="P99")
-            ax.set_ylabel(name)
-            ax.grid(alpha=0.3)
-        axes.flat[0].legend(fontsize=8, loc="upper right")
-        axes.flat[-1].set_xlabel("T [s]")
-        fig.suptitle("envelopes over the samples (each point: the samples with a row there)")
-        layout(fig, top=1 - 0.5 / (2.4 * len(names)))
-        fig.savefig(os.path.join(out, "sweep_envelopes.png"), dpi=90)
-        plt.close(fig)
+    if not os.path.exists(env_path):
+        return []
+    eh, env = read_csv(env_path)
+    names = [h[:-4] for h in eh if h.endswith("_min")]
+    fig, axes = plt.subplots(len(names), 1, figsize=(8, 2.4 * len(names)), squeeze=False)
+    t = env["T"]
+    for ax, name in zip(axes.flat, names):
+        ax.fill_between(t, env[name + "_min"], env[name + "_max"], color="tab:blue",
+                        alpha=0.2, label="min-max")
+        ax.plot(t, env[name + "_P50"], color="tab:blue", lw=1, label="P50")
+        ax.plot(t, env[name + "_P99"], color="tab:red", lw=1, label="P99")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=8, loc="upper right")
+    axes.flat[-1].set_xlabel("T [s]")
+    fig.suptitle("envelopes over the samples (each point: the samples with a row there)")
+    layout(fig, top=1 - 0.5 / (2.4 * len(names)))
+    fig.savefig(os.path.join(out, "sweep_envelopes.png"), dpi=90)
+    plt.close(fig)
+    return ["sweep_envelopes.png"]
 
+
+def in_two_processes(first, rest):
+    """Runs `first` in a forked child and `rest` here; their lists of drawn files, first's
+    before rest's. A failure of either is this script's failure (status 1)."""
+    if not hasattr(os, "fork"):
+        return first() + rest()
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: draw, report the names, and leave without Python's clean-up
+        os.close(read_end)
+        status = 1
+        try:
+            os.write(write_end, json.dumps(first()).encode())
+            status = 0
+        except BaseException as e:  # noqa: BLE001 (reported, then the status says it)
+            sys.stderr.write("plot_sweep.py: %s\n" % e)
+        finally:
+            os._exit(status)
+    os.close(write_end)
+    try:
+        drawn_here = rest()
+    finally:
+        with os.fdopen(read_end, "rb") as f:
+            reported = f.read()
+        _, raw = os.waitpid(pid, 0)
+    if os.waitstatus_to_exitcode(raw) != 0:
+        raise RuntimeError("the histograms could not be drawn")
+    return json.loads(reported.decode()) + drawn_here
+
+
+def wait_until_ready():
+    """--when-ready: True once the line "draw" arrives; False at end of input or interrupt."""
+    try:
+        return sys.stdin.readline().strip() == "draw"
+    except KeyboardInterrupt:
+        return False
+
+
+def main():
+    args = sys.argv[1:]
+    flags = [a for a in args[1:] if a in ("--all", "--when-ready")]
+    if not args or len(flags) != len(args) - 1 or len(set(flags)) != len(flags):
+        sys.stderr.write(__doc__)
+        return 1
+    if "--when-ready" in flags and not wait_until_ready():
+        return 0
+    out = args[0]
+    header, samples = read_csv(os.path.join(out, "samples.csv"))
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    metrics = list(summary["metrics"].keys())
+    inputs = [h for h in header[2:] if h not in metrics and h != "error"]
+    units = {m: summary["metrics"][m]["unit"] for m in metrics}
+    # Metrics with a spread (a constant or empty one has nothing to show; one below its
+    # resolution is rounding noise, summary.json's not_ranked_below_resolution).
+    noise = set(summary.get("not_ranked_below_resolution", []))
+    shown = [m for m in metrics if m not in noise and len(set(finite(samples[m]))) > 1]
     rho = summary.get("rank_correlations", {})
     tension = [m for m in shown if m.endswith(".peak_TENS")] or shown[:1]
-    drawn = ["sweep_histograms.png"]
-    if os.path.exists(env_path):
-        drawn.append("sweep_envelopes.png")
-    if tension and inputs:
-        scatter(out, samples, inputs, rho, tension, units, "sweep_scatter.png", 80)
-        drawn.append("sweep_scatter.png")
-    if convergence(out, summary):
-        drawn.append("sweep_convergence.png")
-    if "--all" in sys.argv[2:]:
-        for m in shown:
-            scatter(out, samples, inputs, rho, [m], units,
-                    "sweep_scatter_%s.png" % m.replace(".", "_"), 80)
-        drawn.append("sweep_scatter_*.png (%d)" % len(shown))
+
+    def rest():
+        drawn = envelopes(out)
+        if tension and inputs:
+            scatter(out, samples, inputs, rho, tension, units, "sweep_scatter.png", 80)
+            drawn.append("sweep_scatter.png")
+        if convergence(out, summary):
+            drawn.append("sweep_convergence.png")
+        if "--all" in flags:
+            for m in shown:
+                scatter(out, samples, inputs, rho, [m], units,
+                        "sweep_scatter_%s.png" % m.replace(".", "_"), 80)
+            drawn.append("sweep_scatter_*.png (%d)" % len(shown))
+        return drawn
+
+    drawn = in_two_processes(lambda: histograms(out, samples, summary, shown, units), rest)
     print("plots: %s/%s" % (out, ", ".join(drawn)))
     return 0
 

@@ -57,6 +57,28 @@ int Sweep(std::vector<std::string> args) {
   return RunSweepCommand(options);
 }
 
+TEST(SweepCommand, DrawsTheDefaultPlots) {
+  // The plot script is started before the samples (PlotJob) and draws once they are written:
+  // the four default figures, with Debian's matplotlib (scripts/install-deps.sh).
+  const std::string spec = WriteSpec("plots.toml");
+  const fs::path out = Temp("plots_out");
+  fs::remove_all(out);
+  CLI::App app;
+  SweepOptions options;
+  RegisterSweepCommand(app, options);
+  std::vector<std::string> args = {"sweep", spec, "-o", out.string(), "-q", "--python", "/usr/bin/python3"};
+  std::reverse(args.begin(), args.end());
+  app.parse(args);
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(RunSweepCommand(options), 0);
+  const std::string said = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(said.find("plots: "), std::string::npos) << said;
+  for (const char* png : {"sweep_histograms.png", "sweep_envelopes.png", "sweep_scatter.png",
+                          "sweep_convergence.png"}) {
+    EXPECT_GT(fs::file_size(out / png), 1000u) << png;
+  }
+}
+
 TEST(SweepCommand, WritesTheOutputs) {
   const std::string spec = WriteSpec("good.toml");
   const fs::path out = Temp("good_out");

@@ -3,6 +3,8 @@
 /// Plots are drawn by Python scripts in scripts/ with matplotlib (Agg backend): this runs a
 /// script on an output directory with the first interpreter that has matplotlib.
 
+#include <sys/types.h>
+
 #include <string>
 
 namespace drogue::tools {
@@ -25,5 +27,29 @@ enum class PlotOutcome {
 /// `command` receives the last command line run, for messages.
 PlotOutcome DrawPlots(const std::string& requested, const std::string& script,
                       const std::string& dir, std::string* command);
+
+/// A plot script started before its inputs exist, so that the interpreter and matplotlib
+/// load (~0.4 s) while the command computes: the first candidate of DrawPlots is started at
+/// once with `--when-ready` and waits on its standard input; Draw() tells it to draw and
+/// waits for it. A job destroyed without Draw() (the command failed, or decided to draw
+/// nothing) closes that input: the script exits without drawing, and is reaped.
+/// The script must accept `--when-ready` (scripts/plot_sweep.py does).
+class PlotJob {
+ public:
+  PlotJob(std::string requested, std::string script, std::string dir);
+  ~PlotJob();
+  PlotJob(const PlotJob&) = delete;
+  PlotJob& operator=(const PlotJob&) = delete;
+
+  /// Draws as DrawPlots would: the waiting script first, then, if it was not found or had
+  /// no matplotlib, the other candidates in turn (started then). Once only.
+  PlotOutcome Draw(std::string* command);
+
+ private:
+  std::string requested_, script_, dir_;
+  pid_t pid_ = -1;      ///< the waiting script, or -1 when it could not be started
+  int to_script_ = -1;  ///< our end of its standard input
+  int spawn_status_ = 0;  ///< the status a start that failed stands for (127: not found)
+};
 
 }  // namespace drogue::tools

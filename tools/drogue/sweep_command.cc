@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -240,9 +241,17 @@ void RemoveCheckpoint(const fs::path& dir) {
   if (ec) throw core::OutputError((dir / core::sweep::kCheckpointFileName).string() + ": cannot be removed (" + ec.message() + ")");
 }
 
+/// The plot script, started as soon as the output folder exists so that matplotlib loads
+/// while the samples run (PlotJob); none with --no-plots.
+std::unique_ptr<PlotJob> StartPlots(const SweepOptions& options, const fs::path& dir) {
+  if (options.no_plots) return nullptr;
+  return std::make_unique<PlotJob>(options.python, "plot_sweep.py", dir.string());
+}
+
 /// The end of either kind of sweep: summary.txt printed, the failures' exit code, the plots.
 int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::string& summary_txt,
-                std::size_t failed, std::size_t total, const InterruptSignals& signals) {
+                std::size_t failed, std::size_t total, const InterruptSignals& signals,
+                PlotJob* plot_job) {
   if (!options.quiet) std::cout << summary_txt;
   if (signals.requested()) {  // after the last sample: the outputs are whole
     std::cerr << "drogue sweep: interrupted by " << SignalName(signals.signal())
@@ -254,9 +263,9 @@ int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::str
               << " samples failed (listed in " << (dir / "summary.txt").string() << ")\n";
     return 3;
   }
-  if (options.no_plots) return 0;
+  if (plot_job == nullptr) return 0;  // --no-plots
   std::string cmd;
-  const PlotOutcome plots = DrawPlots(options.python, "plot_sweep.py", dir.string(), &cmd);
+  const PlotOutcome plots = plot_job->Draw(&cmd);
   if (plots == PlotOutcome::kNoBackend) {
     std::cerr << "drogue sweep: no plotting backend: "
               << (options.python.empty() ? std::string("python3") : options.python)
@@ -284,6 +293,7 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   core::app::SequenceSweepPlan plan = core::app::PrepareSequenceSweepRequest(spec, request, kStyle);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
+  const std::unique_ptr<PlotJob> plots = StartPlots(options, dir);
   const std::int64_t total = plan.prepared.design.samples;
   const core::sweep::CheckpointKey key = SweepKey(
       options, core::io::ReadInputFile(spec.base_case_path, "the base case"), total, request.envelopes);
@@ -320,7 +330,8 @@ int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSp
   }
   std::size_t failed = 0;
   for (const core::sweep::SequenceSampleResult& r : results) failed += r.ok ? 0 : 1;
-  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
+  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals,
+                     plots.get());
 }
 
 /// --until's rule, on the peak tension of the model the sweep runs first.
@@ -338,6 +349,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   core::sweep::CheckKeptIndices(options.request.keep_index, total);
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
+  const std::unique_ptr<PlotJob> plots = StartPlots(options, dir);
   // Before the samples: its errors (a case without a decelerator) cost no sweep.
   std::optional<core::sweep::Sensitivities> sensitivities;
   if (options.request.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
@@ -394,7 +406,8 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   }
   std::size_t failed = 0;
   for (const core::sweep::SampleResult& r : results) failed += r.ok ? 0 : 1;
-  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals);
+  return FinishSweep(options, dir, texts.summary_txt, failed, results.size(), session.signals,
+                     plots.get());
 }
 
 
