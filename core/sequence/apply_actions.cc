@@ -14,11 +14,11 @@ namespace drogue::core::multibody {
 
 std::string ActionKindName(Action::Kind kind) {
   switch (kind) {
-    case Action::Kind::kAddNode: return "add_node";
+    case Action::Kind::kAddNode: return "add_body";
     case Action::Kind::kAddLink: return "add_link";
     case Action::Kind::kAddRiser: return "add_riser";
-    case Action::Kind::kRemoveLink: return "remove_link";
-    case Action::Kind::kRemoveNode: return "remove_node";
+    case Action::Kind::kRemoveLink: return "release_link";
+    case Action::Kind::kRemoveNode: return "remove_body";
     case Action::Kind::kSetDragArea: return "set_drag_area";
     case Action::Kind::kStartInflation: return "start_inflation";
   }

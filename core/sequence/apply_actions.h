@@ -44,7 +44,8 @@ PhaseState ApplyEvent(const PhaseState& phase, const Event& event, double t_s);
 /// (InputError naming the riser when one does not fit).
 PhaseState InitialPhase(const SequenceCase& sequence);
 
-/// A short name of an action kind for messages ("add_node", "remove_link", …).
+/// An action kind for messages, as a case file names it (its `type`: "add_body",
+/// "release_link", …).
 std::string ActionKindName(Action::Kind kind);
 
 }  // namespace drogue::core::multibody

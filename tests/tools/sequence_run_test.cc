@@ -306,7 +306,7 @@ TEST(SequenceRun, AnEventThatRemovesTheLastBodyExitsTwoBeforeAnyOutput) {
   fs::remove(csv);
   std::string err;
   EXPECT_EQ(RunSeq({path, "-o", csv}, nullptr, &err), 2);  // was SIGSEGV, the CSV empty
-  EXPECT_NE(err.find("event 'drop', action 1 (remove_node): removes 'vehicle', the last body"),
+  EXPECT_NE(err.find("event 'drop', action 1 (remove_body): removes 'vehicle', the last body"),
             std::string::npos) << err;
   EXPECT_FALSE(fs::exists(csv));
 }
@@ -320,7 +320,7 @@ TEST(SequenceRun, RemovingTheLastBodyInFiringOrderExitsThreeWithWholeRowsKept) {
   std::string out, err;
   EXPECT_EQ(RunSeq({path, "-o", csv}, &out, &err), 3) << err;
   EXPECT_NE(out.find("end: error at t = 1 s"), std::string::npos) << out;
-  EXPECT_NE(out.find("error: at T = 1 s: event 'drop', action 1 (remove_node): removes 'vehicle', "
+  EXPECT_NE(out.find("error: at T = 1 s: event 'drop', action 1 (remove_body): removes 'vehicle', "
                      "the last body"), std::string::npos) << out;
   const Csv c = ReadCsv(csv);
   // Rows at 0 and 0.5 s and the one just before the event (1 s), each whole.

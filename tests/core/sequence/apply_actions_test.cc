@@ -215,7 +215,7 @@ TEST(ApplyActions, ErrorsNameTheEventTheActionAndTheName) {
   gone.kind = Action::Kind::kRemoveNode;
   gone.name = "main";
   seqtest::ExpectInputError([&] { ApplyEvent(p, OneAction("cut", gone), 0.0); },
-                            {"action 1 (remove_node)", "unknown node 'main'"});
+                            {"action 1 (remove_body)", "unknown node 'main'"});
 }
 
 }  // namespace

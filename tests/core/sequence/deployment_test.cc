@@ -229,12 +229,12 @@ TEST(Deployment, ErrorsNameThePackItsMassAndTheHost) {
   const PhaseState p = SpinningHost();
   seqtest::ExpectInputError(
       [&] { ApplyEvent(p, Deploy({Pack(seqtest::PointMass("drogue", 500.0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())}), 0.0); },
-      {"event 'deploy', action 1 (add_node)", "pack 'drogue' (body.mass) of mass 500 kg",
+      {"event 'deploy', action 1 (add_body)", "pack 'drogue' (body.mass) of mass 500 kg",
        "not lighter than its host 'booster' (500 kg there)"});
   Action unknown = Pack(seqtest::PointMass("drogue", 5.0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   unknown.at_node = "boster";
   seqtest::ExpectInputError([&] { ApplyEvent(p, Deploy({unknown}), 0.0); },
-                            {"action 1 (add_node)", "unknown host node 'boster'"});
+                            {"action 1 (add_body)", "unknown host node 'boster'"});
   // 400 kg at 10 m off the axis leaves the host's moments unphysical.
   seqtest::ExpectInputError(
       [&] { ApplyEvent(p, Deploy({Pack(seqtest::PointMass("drogue", 400.0), {0.0, 10.0, 0.0}, Eigen::Vector3d::Zero())}), 0.0); },

@@ -47,7 +47,7 @@ TEST(SequenceHardening, AnEventThatRemovesTheLastBodyIsRefusedBeforeTheRun) {
   gone.actions = {RemoveNode("vehicle")};
   c.events = {gone};
   ExpectInputError([&] { ValidateSequence(c); },
-                   {"event 'gone', action 1 (remove_node): removes 'vehicle', the last body"});
+                   {"event 'gone', action 1 (remove_body): removes 'vehicle', the last body"});
   long rows = 0;
   ExpectInputError([&] { RunSequence(c, SequenceOptions{}, [&](const SequenceRow&) { ++rows; }); },
                    {"the last body"});
@@ -68,7 +68,7 @@ TEST(SequenceHardening, RemovingTheLastBodyInFiringOrderIsARunErrorWithTheRowsKe
   const SequenceResult r =
       RunSequence(c, SequenceOptions{}, [&](const SequenceRow& row) { row_t.push_back(row.t_s); });
   EXPECT_EQ(r.end, SequenceEnd::kError);
-  EXPECT_NE(r.error.find("at T = 1 s: event 'drop', action 1 (remove_node): removes 'vehicle', "
+  EXPECT_NE(r.error.find("at T = 1 s: event 'drop', action 1 (remove_body): removes 'vehicle', "
                          "the last body"), std::string::npos) << r.error;
   EXPECT_EQ(r.t_final_s, 1.0);  // the event's scheduled time, a step end exactly
   // The grid rows at 0 and 0.5 s and the row just before the event, at 1 s.

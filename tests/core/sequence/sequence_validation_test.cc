@@ -58,7 +58,7 @@ TEST(SequenceValidation, UnknownNamesInTriggersAndActions) {
   c = Good();
   c.events[1].actions[0].name = "drogue_lin";
   ExpectInputError([&] { ValidateSequence(c); },
-                   {"event 'release'", "action 1 (remove_link)", "unknown link 'drogue_lin'"});
+                   {"event 'release'", "action 1 (release_link)", "unknown link 'drogue_lin'"});
   c = Good();
   c.events[0].actions[1].end_b_node = "main";
   ExpectInputError([&] { ValidateSequence(c); },
