@@ -343,7 +343,7 @@ body = "vehicle"
   const std::vector<SequenceSampleResult> r = RunSequenceSweep(p, options);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_FALSE(r[0].ok);
-  EXPECT_NE(r[0].error.find("sequence: at T = 0.5 s: event 'drop', action 1 (remove_node): removes "
+  EXPECT_NE(r[0].error.find("sequence: at T = 0.5 s: event 'drop', action 1 (remove_body): removes "
                             "'vehicle', the last body"), std::string::npos) << r[0].error;
   EXPECT_TRUE(r[1].ok) << r[1].error;
 }
