@@ -73,6 +73,7 @@ drogue_add_test(nesc_single_body_test core/quaternion/nesc_single_body_test.cc d
 drogue_add_test(rigid_body_dynamics_test core/quaternion/rigid_body_dynamics_test.cc drogue::numerics drogue::quaternion)
 drogue_add_test(tethered_system_test core/quaternion/tethered_system_test.cc drogue::numerics drogue::quaternion)
 drogue_add_test(multibody_conservation_test core/multibody/conservation_test.cc drogue::numerics drogue::quaternion drogue::multibody)
+drogue_add_test(multibody_link_states_test core/multibody/link_states_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_energy_test core/multibody/energy_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_wave_speed_test core/multibody/wave_speed_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_massless_limit_test core/multibody/massless_limit_test.cc drogue::numerics drogue::multibody)

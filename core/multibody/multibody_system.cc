@@ -39,20 +39,52 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
     return e.links[static_cast<std::size_t>(link)];
   }
   const Link& l = model_.links[static_cast<std::size_t>(link)];
-  std::vector<NodeKinematics<double>> nodes(model_.nodes.size());
+  // Only the link's two nodes are read: this thread's vector is reused (no allocation and no
+  // construction of every node's kinematics per call; the peak tracker's refinement calls
+  // this many times per step).
+  thread_local std::vector<NodeKinematics<double>> nodes;
+  if (nodes.size() < model_.nodes.size()) nodes.resize(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
   nodes[static_cast<std::size_t>(l.b.node)] = UnpackNode<double>(model_, layout_, l.b.node, x);
   return CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{});
 }
 
-LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
-  const multibody_internal::LinkGeometry<double> g = CalcLinkAt(t, x, link);
+namespace {
+
+LinkState ToLinkState(const multibody_internal::LinkGeometry<double>& g) {
   LinkState s;
   s.length_m = std::sqrt(g.length_squared);
   s.length_rate_m_s = g.length_rate;
   s.tension_N = g.tension;
   s.slack = g.slack;
   return s;
+}
+
+}  // namespace
+
+LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
+  return ToLinkState(CalcLinkAt(t, x, link));
+}
+
+void MultibodySystem::CalcLinks(double t, const Eigen::VectorXd& x,
+                                std::vector<LinkState>* links) const {
+  links->clear();
+  if (model_.case_1974) {
+    multibody_internal::Evaluation<double>& e = ScratchEvaluation<double>();
+    Evaluate(t, x, static_cast<const CaseParameters<double>*>(nullptr), &e);
+    for (const auto& g : e.links) links->push_back(ToLinkState(g));
+    return;
+  }
+  // Each node unpacked once (a rigid body's rotation matrix is most of a link's cost).
+  thread_local std::vector<NodeKinematics<double>> nodes;
+  nodes.resize(model_.nodes.size());
+  for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+    nodes[i] = UnpackNode<double>(model_, layout_, static_cast<int>(i), x);
+  }
+  for (const Link& l : model_.links) {
+    links->push_back(ToLinkState(
+        CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{})));
+  }
 }
 
 double MultibodySystem::CalcLinkStretchFunction(double t, const Eigen::VectorXd& x,

@@ -134,6 +134,9 @@ class MultibodySystem {
 
   /// Link `link`'s length, rate and tension at (t, x).
   LinkState CalcLink(double t, const Eigen::VectorXd& x, int link) const;
+  /// Every link's CalcLink at (t, x), in link order, into *links (its capacity reused): each
+  /// node unpacked once, the same values as CalcLink link by link.
+  void CalcLinks(double t, const Eigen::VectorXd& x, std::vector<LinkState>* links) const;
   /// [m²] L² − L0² of link `link` at (t, x): the event function of line stretch (rises
   /// through 0 when the link's length reaches its rest length, with L² as computed for the
   /// slack test: the 1974 pair's slack/taut event).

@@ -71,16 +71,18 @@ void PeakTracker::ObserveStep(double t0, double t1,
   const double t[3] = {t0, t0 + 0.5 * h, t1};
   // The step's start is the last one's end (the same system, no event between): reused.
   const bool reuse = end_tensions_.size() == name_of_.size() && end_t_ == t0;
-  const Eigen::VectorXd x_mid = state_at(t[1]), x_end = state_at(t[2]);
-  const Eigen::VectorXd x_start = reuse ? Eigen::VectorXd() : state_at(t[0]);
+  // Every link at once at each sample (each node unpacked once, not once per link).
+  thread_local std::vector<LinkState> at_start, at_mid, at_end;
+  if (!reuse) system_->CalcLinks(t[0], state_at(t[0]), &at_start);
+  system_->CalcLinks(t[1], state_at(t[1]), &at_mid);
+  system_->CalcLinks(t[2], state_at(t[2]), &at_end);
   std::vector<double> next_end(name_of_.size(), 0.0);
   for (std::size_t l = 0; l < name_of_.size(); ++l) {
     const int n = name_of_[l];
     if (n < 0) continue;
     const int link = static_cast<int>(l);
-    const double tension[3] = {reuse ? end_tensions_[l] : system_->CalcLink(t[0], x_start, link).tension_N,
-                               system_->CalcLink(t[1], x_mid, link).tension_N,
-                               system_->CalcLink(t[2], x_end, link).tension_N};
+    const double tension[3] = {reuse ? end_tensions_[l] : at_start[l].tension_N,
+                               at_mid[l].tension_N, at_end[l].tension_N};
     next_end[l] = tension[2];
     int best = 0;
     for (int j = 1; j < 3; ++j) {

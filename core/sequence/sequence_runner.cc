@@ -76,9 +76,7 @@ class Runner {
     row.system = system_.get();
     row.x = &x;
     row.event = event;
-    const int n_links = static_cast<int>(system_->model().links.size());
-    row.links.reserve(static_cast<std::size_t>(n_links));
-    for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, x, i));
+    system_->CalcLinks(t, x, &row.links);
     peaks_.ObserveLinks(t, row.links);
     try {
       on_row_(row);
