@@ -53,8 +53,6 @@ find_package(nlohmann_json 3 REQUIRED) # JSON reports of `drogue compare`
 # Header-only Boost.Math: Brent's method for the peak loads between step ends
 # (core/sequence/load_peaks.cc); included privately, so the installed package needs none.
 find_package(Boost 1.71 REQUIRED CONFIG)
-# SUNDIALS CVODE: BDF for a sequence's stiff phases (core/numerics/cvode_bdf.h, issue 25).
-find_package(SUNDIALS 6 REQUIRED CONFIG)
 
 # Strict warnings on our own code only (PRIVATE on each target).
 set(DROGUE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion

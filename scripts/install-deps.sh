@@ -10,7 +10,7 @@ packages=(
   libceres-dev           # ceres::Jet for exact autodiff Jacobians
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev       # Google Benchmark (speed is measured there, not in tests)
-  libsundials-dev        # CVODE BDF of the stiff sequence phases; CVODE/ARKODE in riser_benchmark
+  libsundials-dev        # CVODE/ARKODE beside DP5(4) in tests/benchmarks/riser_benchmark (optional)
   libcli11-dev           # the drogue command line
   libtomlplusplus-dev    # TOML case files
   nlohmann-json3-dev     # JSON reports of `drogue compare`

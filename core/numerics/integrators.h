@@ -140,49 +140,6 @@ struct StateEvent {
   std::function<void(double, State*)> on_event;  ///< optional: may change the state
 };
 
-/// Illinois false position for a root of event.g on a step's dense output dense(t) over
-/// [a, b] (g(a) = g_a, g(b) = g_b of opposite signs); returns the bracket end past the root,
-/// so that the event function has its new sign there and a restart does not re-detect it,
-/// and sets *before to the other end (the root itself when g is 0 there). Shared by every
-/// adaptive integrator here, so that events end where they end whatever the method.
-template <class State, class Dense>
-double LocateRootOnDenseOutput(const StateEvent<State>& event, double a, double b, double g_a,
-                               double g_b, double tolerance, const Dense& dense,
-                               double* before) {
-  double fa = g_a, fb = g_b;
-  int side = 0;
-  for (int iter = 0; iter < 100 && (b - a) > tolerance; ++iter) {
-    double c = b - fb * (b - a) / (fb - fa);
-    if (!(c > a && c < b)) c = 0.5 * (a + b);
-    const double fc = event.g(c, dense(c));
-    if ((fc < 0.0) == (fb < 0.0) && fc != 0.0) {
-      b = c;
-      fb = fc;
-      if (side == -1) fa *= 0.5;
-      side = -1;
-    } else {
-      a = c;
-      fa = fc;
-      if (side == +1) fb *= 0.5;
-      side = +1;
-    }
-    if (fc == 0.0) {
-      *before = c;
-      return c;
-    }
-  }
-  *before = a;
-  return b;
-}
-
-/// Whether g went from g0 to g1 through 0 in the event's direction (+1 rising, −1 falling,
-/// 0 both).
-inline bool EventCrossed(int direction, double g0, double g1) {
-  const bool rising = g0 < 0.0 && g1 >= 0.0;
-  const bool falling = g0 > 0.0 && g1 <= 0.0;
-  return (direction >= 0 && rising) || (direction <= 0 && falling);
-}
-
 /// Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Solving ODEs I, §II.5 and §II.6: tableau,
 /// error estimate, 4th-order dense output), with local extrapolation (the 5th-order solution
 /// is propagated), FSAL, and the standard step-size controller
@@ -326,7 +283,7 @@ class DormandPrince54 {
       double t_event_before = t_new;
       for (std::size_t i = 0; i < events_.size(); ++i) {
         const double g_new = events_[i].g(t_new, y_new_);
-        if (EventCrossed(events_[i].direction, g_old[i], g_new)) {
+        if (Crossed(events_[i].direction, g_old[i], g_new)) {
           double before = t_new;
           const double te = LocateRoot(events_[i], g_old[i], g_new, &before);
           if (te < t_event || fired < 0) {
@@ -409,11 +366,42 @@ class DormandPrince54 {
   }
 
  private:
+  static bool Crossed(int direction, double g0, double g1) {
+    const bool rising = g0 < 0.0 && g1 >= 0.0;
+    const bool falling = g0 > 0.0 && g1 <= 0.0;
+    return (direction >= 0 && rising) || (direction <= 0 && falling);
+  }
+
+  // Illinois false position on the dense output; returns the bracket end past the root, so
+  // that the event function has its new sign there and the restart does not re-detect it,
+  // and sets *before to the other end (the root itself when g is 0 there).
   double LocateRoot(const StateEvent<State>& event, double g_a, double g_b,
                     double* before) const {
-    return LocateRootOnDenseOutput(event, t_old_, t_old_ + h_, g_a, g_b,
-                                   options_.event_time_tolerance,
-                                   [this](double t) { return DenseOutput(t); }, before);
+    double a = t_old_, b = t_old_ + h_;
+    double fa = g_a, fb = g_b;
+    int side = 0;
+    for (int iter = 0; iter < 100 && (b - a) > options_.event_time_tolerance; ++iter) {
+      double c = b - fb * (b - a) / (fb - fa);
+      if (!(c > a && c < b)) c = 0.5 * (a + b);
+      const double fc = event.g(c, DenseOutput(c));
+      if ((fc < 0.0) == (fb < 0.0) && fc != 0.0) {
+        b = c;
+        fb = fc;
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      } else {
+        a = c;
+        fa = fc;
+        if (side == +1) fb *= 0.5;
+        side = +1;
+      }
+      if (fc == 0.0) {
+        *before = c;
+        return c;
+      }
+    }
+    *before = a;
+    return b;
   }
 
   double InitialStep(double t, const State& y, double t_end, IntegrationStats* stats) {

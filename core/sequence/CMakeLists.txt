@@ -13,9 +13,6 @@ add_library(drogue_sequence
 add_library(drogue::sequence ALIAS drogue_sequence)
 set_target_properties(drogue_sequence PROPERTIES EXPORT_NAME sequence)
 target_link_libraries(drogue_sequence PUBLIC drogue::multibody drogue::numerics)
-# CVODE BDF for the stiff phases (core/sequence/phase_stepper.h): used inside the runner only.
-target_link_libraries(drogue_sequence PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_options(drogue_sequence PRIVATE ${DROGUE_WARNINGS})
 # Boost.Math's headers only, not exported (no Boost target in the package's link interface).
 target_include_directories(drogue_sequence SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})

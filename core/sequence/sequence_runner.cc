@@ -14,7 +14,6 @@
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/drag_area_steps.h"
 #include "core/sequence/phase_state.h"
-#include "core/sequence/phase_stepper.h"
 #include "core/sequence/sequence_work.h"
 #include "core/sequence/triggers.h"
 
@@ -23,6 +22,7 @@ namespace drogue::core::multibody {
 namespace {
 
 using State = Eigen::VectorXd;
+using Stepper = DormandPrince54<MultibodySystem, State>;
 
 constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
 
@@ -226,7 +226,7 @@ class Runner {
       const double state_size = static_cast<double>(system_->state_size());
       dpo.max_steps = static_cast<long>(
           std::max(0.0, std::min(max_steps - used, (max_work - work_) / state_size)));
-      PhaseStepper stepper(*system_, dpo, ChoosePhaseMethod(system_->model()));
+      Stepper stepper(*system_, dpo);
       std::vector<int> event_of;  // the sequence event of each integrator event; −1: floor
       for (std::size_t i = 0; i < c_.events.size(); ++i) {
         TriggerFunction f;

@@ -22,7 +22,9 @@ target_compile_options(tethered_pair_convergence PRIVATE ${DROGUE_WARNINGS})
 add_executable(riser_wave_convergence riser_wave_convergence.cc)
 target_link_libraries(riser_wave_convergence PRIVATE drogue::multibody)
 target_compile_options(riser_wave_convergence PRIVATE ${DROGUE_WARNINGS})
-# The riser benchmark: DP5(4) beside SUNDIALS CVODE/ARKODE (found by the top level).
+# The riser benchmark: DP5(4) always; SUNDIALS CVODE/ARKODE beside it when SUNDIALS is found
+# (Debian libsundials-dev, scripts/install-deps.sh). Only this benchmark uses SUNDIALS.
+find_package(SUNDIALS 6 CONFIG QUIET)
 add_executable(riser_benchmark riser_benchmark.cc)
 target_link_libraries(riser_benchmark PRIVATE benchmark::benchmark drogue::multibody)
 target_compile_options(riser_benchmark PRIVATE ${DROGUE_WARNINGS})
