@@ -104,9 +104,7 @@ class Runner {
       row.x = &row_x_;
     }
     if (o_.link_loads) {
-      const int n_links = static_cast<int>(system_->model().links.size());
-      row.links.reserve(static_cast<std::size_t>(n_links));
-      for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, *row.x, i));
+      system_->CalcLinks(t, *row.x, &row.links);
       peaks_.ObserveLinks(t, row.links);
     }
     bool stop = false;
