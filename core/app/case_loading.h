@@ -23,6 +23,15 @@ std::vector<Case> LoadCases(const std::string& path, bool allow_any_table_path =
 /// file and the number of cases when there is no such case.
 Case PickCase(const std::vector<Case>& cases, const std::string& path, int index);
 
+/// The cases `drogue compare` runs both formulations on: every case of a deck or TOML pair
+/// case (LoadCases), or of a sequence case its 1974 pair — the [case_1974] items of its
+/// law_1974 bodies and tether, on the sequence's schedule (io::SequenceCaseFile::case_1974)
+/// — with `note` naming what of the sequence the comparison leaves out (its other bodies,
+/// links, risers and events; empty: nothing). A sequence case without a 1974 pair throws
+/// core::InputError saying why.
+std::vector<Case> LoadComparedCases(const std::string& path, bool allow_any_table_path,
+                                    std::string* note);
+
 /// Throws core::InputError "PATH: is a sequence case …: WHY" when `path` is a sequence case
 /// (core/io/toml_sequence.h), which only `drogue run` runs; `why` says what the command
 /// needs that such a case has not.

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -53,6 +54,9 @@ std::vector<SequenceColumn> SequenceCsvColumns(const mb::SequenceCase& sequence)
     }
   }
   for (const std::string& link : names.links) columns.push_back({link + ".T", Dimension::kForce});
+  if (sequence.case_1974_model) {
+    for (const OutputColumn& c : OutputColumns()) columns.push_back({"1974." + std::string(c.name), c.dimension});
+  }
   return columns;
 }
 
@@ -77,6 +81,10 @@ SequenceCsvWriter::SequenceCsvWriter(const std::string& path, const mb::Sequence
     column += IsRigid(sequence, node) ? kRigidColumns : kPointColumns;
   }
   for (const std::string& link : names.links) link_column_[link] = column++;
+  if (sequence.case_1974_model) {
+    pair_column_ = column;
+    pair_rows_.emplace(*sequence.case_1974_model, pair_options_);
+  }
   for (const SequenceColumn& c : columns_) si_per_case_unit_.push_back(units::ToSiFactor(c.dimension, system));
   values_.assign(columns_.size(), 0.0);
 
@@ -120,6 +128,11 @@ void SequenceCsvWriter::Write(const mb::SequenceRow& row) {
   for (std::size_t l = 0; l < model.links.size() && l < row.links.size(); ++l) {
     const auto at = link_column_.find(model.links[l].name);
     if (at != link_column_.end()) values_[static_cast<std::size_t>(at->second)] = row.links[l].tension_N;
+  }
+  if (pair_rows_ && model.case_1974) {
+    OutputRow r{};
+    pair_rows_->Fill(row, &r);
+    std::copy(r.begin(), r.end(), values_.begin() + pair_column_);
   }
   line_.clear();
   char number[kG10RoomChars];

@@ -9,16 +9,24 @@
 /// node or link does not exist in that row's phase. Values in the case's units (rates in
 /// deg/s), printed as "%.10g" (FormatG10); `<csv>.units` names each column's unit.
 ///
+/// With the 1974 pair's laws (SequenceCase::case_1974_model: [case_1974] and its law_1974
+/// bodies and tether) the columns end with the 1974 row of those bodies, `1974.NAME` for every
+/// column of the 1974 CSV (core/output/output_schema.h: T, X, … FROZEN, Q0 … QP3), filled by the
+/// same view of a row as a pair run's CSV (core/quaternion/pair_rows.h), in the same units:
+/// the two CSVs are two views of one row.
+///
 /// The event column: on the two rows at an event (core/sequence/sequence_runner.h), the row
 /// with the old phase's loads holds "before:NAME", the row with the new phase's "NAME";
 /// otherwise it is empty.
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "core/models/units.h"
+#include "core/quaternion/pair_rows.h"
 #include "core/sequence/sequence_case.h"
 #include "core/sequence/sequence_runner.h"
 
@@ -59,6 +67,9 @@ class SequenceCsvWriter {
   std::unordered_map<std::string, int> node_column_;  ///< first column of each node
   std::unordered_map<std::string, int> link_column_;
   std::vector<double> values_;                        ///< the row being written, SI
+  QuaternionOptions pair_options_;                    ///< the 1974 columns' (defaults: all)
+  std::optional<PairRows<Eigen::VectorXd>> pair_rows_;  ///< with the 1974 pair's laws
+  int pair_column_ = -1;                              ///< first 1974 column
   std::string line_;
   std::FILE* file_ = nullptr;
 };

@@ -61,6 +61,7 @@ class Reader {
     ReadEnvironmentTable(s.initial);
     ReadSequenceTable(s);
     ReadCase1974(s);
+    out.case_1974 = pair_case_;
 
     std::vector<Table> bodies = ArrayOfTables(top_, "bodies");
     if (bodies.empty()) context_.Fail("bodies", "is missing (a sequence case starts with at least one [[bodies]])");
@@ -224,6 +225,7 @@ class Reader {
     c.control.dt1 = s.output_interval_s;
     c.control.dtp = 1;
     c.control.hhh = -kMaxCaseMagnitude;
+    pair_case_ = c;
     auto model = std::make_shared<QuaternionModel>(MakeQuaternionModel(c, QuaternionOptions{}));
     pair_model_ = model;
     pair_ = MakeCaseMultibodyModel(*model);
@@ -735,6 +737,7 @@ class Reader {
   std::set<std::string> link_names_, event_names_;
   std::set<std::string> canopies_;  ///< bodies with a [canopy] table
   Case environment_;  ///< [environment] as read (SI), for [case_1974]
+  std::optional<Case> pair_case_;  ///< [case_1974] on the sequence's schedule
   std::shared_ptr<const QuaternionModel> pair_model_;  ///< [case_1974]'s model, if given
   mb::Model pair_;  ///< its bodies and link (MakeCaseMultibodyModel, unbound)
   std::vector<mb::NodeInitialState> pair_initial_;

@@ -13,11 +13,13 @@
 /// initial state: core/io/toml_bodies.h). Every malformed item throws InputError naming the
 /// key ("events[2].trigger.altitude") and the value.
 
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/io/toml_case.h"
 #include "core/models/units.h"
+#include "core/models/case.h"
 #include "core/sequence/sequence_case.h"
 
 namespace drogue::core::io {
@@ -27,6 +29,10 @@ namespace drogue::core::io {
 struct SequenceCaseFile {
   multibody::SequenceCase sequence;
   units::UnitSystem units = units::UnitSystem::kMetric;
+  /// [case_1974] as a pair Case (SI) on the sequence's schedule (T0 = t_start, TTT = t_end,
+  /// DT1 = output_interval, DTP1 = 1, no altitude stop, EPSI = ETA1 = 0), whose model the
+  /// law_1974 bodies and tether take; empty without [case_1974].
+  std::optional<Case> case_1974;
 };
 
 /// Whether the TOML file at `path` (a *.toml name) is a sequence case: false for another

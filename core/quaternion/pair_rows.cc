@@ -93,7 +93,7 @@ void RowSummaryValues(const QuaternionModel& m, const InflationState& inflation,
                       const State& x, const PairPlaces& at, double* z, double* tens) {
   *z = AltitudeOfO(m, x, at.forebody);
   *tens = std::numeric_limits<double>::quiet_NaN();  // no tether: TENS is empty
-  if (m.has_decelerator && at.decelerator >= 0) {
+  if (m.has_decelerator && at.decelerator >= 0 && at.tether >= 0) {
     const RigidBodyKinematics<double> fb = UnpackRigidBody<double>(x, at.forebody);
     const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, at.decelerator);
     const DeceleratorEnvironment<double> env =
@@ -244,22 +244,24 @@ void FillRow(const QuaternionModel& m, const MultibodySystem& system,
       WriteDeceleratorLoadColumns(pin, r);
     }
 
-    // Tether: the same geometry and law as the derivative.
-    const RowTether rt = CalcRowTether(m, inflation, t, fb, dc, env);
-    const TetherState<double>& tether = rt.tether;
-    const double lt = rt.length;
-    run->reported_stiffness = ReportedStiffness(rt.load, run->reported_stiffness);
-    TetherColumnsInput tin;
-    tin.length = lt;
-    tin.unstretched_length =
-        system.model().links[static_cast<std::size_t>(at.tether)].law.rest_length_m;
-    tin.tension = rt.tens;
-    tin.total = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
-    tin.stiffness = run->reported_stiffness;
-    tin.f_tether_I =
-        lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
-    tin.R_BI = R_BI;
-    WriteTetherColumns(tin, r);
+    // Tether: the same geometry and law as the derivative (none once a sequence released it).
+    if (at.tether >= 0) {
+      const RowTether rt = CalcRowTether(m, inflation, t, fb, dc, env);
+      const TetherState<double>& tether = rt.tether;
+      const double lt = rt.length;
+      run->reported_stiffness = ReportedStiffness(rt.load, run->reported_stiffness);
+      TetherColumnsInput tin;
+      tin.length = lt;
+      tin.unstretched_length =
+          system.model().links[static_cast<std::size_t>(at.tether)].law.rest_length_m;
+      tin.tension = rt.tens;
+      tin.total = tether.tension;  // what acts: TENS + DAMP, clamped at 0 (tension only)
+      tin.stiffness = run->reported_stiffness;
+      tin.f_tether_I =
+          lt > 0 ? Eigen::Vector3d(tether.tension / lt * tether.p_BtPc_I) : Eigen::Vector3d::Zero();
+      tin.R_BI = R_BI;
+      WriteTetherColumns(tin, r);
+    }
     r[c::QP0] = P.q_IP.w();
     r[c::QP1] = P.q_IP.x();
     r[c::QP2] = P.q_IP.y();

@@ -48,7 +48,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   multibody::SequenceOptions so;
   so.link_loads = false;  // the rows compute their own tether columns
   so.limits.max_steps = o.limits.max_steps;
-  so.limits.max_rows = o.limits.max_rows;
+  so.limits.max_rows = kMaxWorkLimit;  // the pair's rows are checked above, in its terms
   so.limits.max_work = kMaxWorkLimit;  // the pair's bound is its steps
   if (o.integrator == QuaternionIntegrator::kRk4) {
     summary.integrator = "RK4";

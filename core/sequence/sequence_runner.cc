@@ -286,7 +286,6 @@ class Runner {
     const long last_row = static_cast<long>(interval_count_);
     const double max_steps = std::min(o_.limits.max_steps, kMaxWorkLimit);
     const double max_work = std::min(o_.limits.max_work, kMaxWorkLimit);
-    const double slack = kGridSlack * c_.output_interval_s;
     double step_guess = o_.first_step_s;
     for (;;) {
       FireDue();
@@ -304,59 +303,11 @@ class Runner {
       // can end it before some of them, which the next segment then writes.
       const long first_row = next_row;
       long written_rows = 0;
-      // A grid time at a scheduled event's time (within the grid slack: 3 × 0.1 is not 0.3)
-      // is written as the event's two rows.
-      std::vector<double> row_times;
-      while (next_row <= last_row) {
-        const double t_row = RowTime(next_row);
-        if (t_seg == t_next_event && std::abs(t_row - t_seg) <= slack) {
-          ++next_row;
-        } else if (t_row < t_seg || (t_row == t_seg && t_seg < t_next_event && !latches)) {
-          row_times.push_back(t_row);
-          ++next_row;
-        } else {
-          break;
-        }
-      }
-      DormandPrinceOptions dpo;
-      dpo.rtol = o_.rtol;
-      dpo.atol = o_.atol;
-      if (o_.max_step_s > 0.0) dpo.max_step = o_.max_step_s;
-      dpo.event_time_tolerance = o_.event_time_tolerance_s;
-      const double used = static_cast<double>(result_.accepted_steps + result_.rejected_steps);
+      const std::vector<double> row_times =
+          SegmentRowTimes(t_seg, t_next_event, latches, last_row, &next_row);
       const double state_size = static_cast<double>(system_->state_size());
-      dpo.max_steps = static_cast<long>(
-          std::max(0.0, std::min(max_steps - used, (max_work - work_) / state_size)));
-      if (step_guess > 0.0) dpo.initial_step = std::min(step_guess, t_seg - t_);
-      Stepper stepper(*system_, dpo);
-      std::vector<int> event_of;  // the sequence event of each integrator event; −1: floor
-      for (std::size_t i = 0; i < c_.events.size(); ++i) {
-        TriggerFunction f;
-        if (fired_[i] || !MakeTriggerFunction(c_.events[i].trigger, *system_, phase_, &f)) {
-          continue;
-        }
-        StateEvent<State> e;
-        if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
-          e.g = f.g;
-        } else {
-          e.g = [g = f.g](double t, const State& x) { return g(t, Eigen::VectorXd(x)); };
-        }
-        e.direction = f.direction;
-        e.terminal = true;  // the event changes the model: the phase ends there
-        stepper.AddEvent(std::move(e));
-        event_of.push_back(static_cast<int>(i));
-      }
-      {
-        StateEvent<State> floor;
-        const int iz = system_->layout().offset(0) + 2;  // the first node's altitude
-        const double z_floor = c_.floor_altitude_m;
-        floor.g = [iz, z_floor](double, const State& x) { return x[iz] - z_floor; };
-        floor.direction = -1;
-        floor.terminal = true;
-        stepper.AddEvent(std::move(floor));
-        event_of.push_back(-1);
-      }
-      AddSlackTautEvents(&stepper);
+      Stepper stepper(*system_, SegmentOptions(t_seg, step_guess, max_steps, max_work));
+      const std::vector<int> event_of = ArmEvents(&stepper);
       stepper.SetStopTimes(DragAreaKinks(phase_.model, t_, t_seg), {});
       if (o_.link_loads) {
         stepper.SetStepObserver([&](double t0, double t1) {
@@ -381,16 +332,7 @@ class Runner {
       } catch (const std::runtime_error&) {
         Count(stepper.stats(), state_size);
         t_ = std::max(t_, stepper.stats().t_final);  // the failure's time, not the last row's
-        if (static_cast<double>(result_.accepted_steps + result_.rejected_steps) > max_steps) {
-          throw RunError(o_.run_label + " took more than " + FormatCount(max_steps) +
-                         " steps by T = " + FormatCount(t_) +
-                         " s (the limit): raise it with --max-steps");
-        }
-        if (work_ > max_work) {
-          throw RunError(o_.run_label + " took more than " + FormatCount(max_work) +
-                         " state-steps (steps × state size) by T = " + FormatCount(t_) +
-                         " s (the limit): raise it with --max-work");
-        }
+        CheckLimits(max_steps, max_work);  // a limit reached is the failure's cause
         throw;
       }
       Count(st, state_size);
@@ -433,6 +375,92 @@ class Runner {
     }
     if (last_row_t_ != t_) Emit(SequenceRow::Kind::kEnd, t_, x_, "");
     result_.end = SequenceEnd::kEndTime;
+  }
+
+  // The grid times from row *next_row on that the segment to t_seg writes (advancing
+  // *next_row past them). A grid time at a scheduled event's time (within the grid slack:
+  // 3 × 0.1 is not 0.3) is written as the event's two rows; with the 1974 latch (`latches`) a
+  // row at the segment's end is written after it (not here).
+  std::vector<double> SegmentRowTimes(double t_seg, double t_next_event, bool latches,
+                                      long last_row, long* next_row) const {
+    const double slack = kGridSlack * c_.output_interval_s;
+    std::vector<double> row_times;
+    while (*next_row <= last_row) {
+      const double t_row = RowTime(*next_row);
+      if (t_seg == t_next_event && std::abs(t_row - t_seg) <= slack) {
+        ++*next_row;
+      } else if (t_row < t_seg || (t_row == t_seg && t_seg < t_next_event && !latches)) {
+        row_times.push_back(t_row);
+        ++*next_row;
+      } else {
+        break;
+      }
+    }
+    return row_times;
+  }
+
+  // DP5(4)'s settings for the segment from t_ to t_seg: the tolerances, the steps and work
+  // left of the run's limits, the first step (`step_guess` > 0; else Hairer's heuristic).
+  DormandPrinceOptions SegmentOptions(double t_seg, double step_guess, double max_steps,
+                                      double max_work) const {
+    DormandPrinceOptions dpo;
+    dpo.rtol = o_.rtol;
+    dpo.atol = o_.atol;
+    if (o_.max_step_s > 0.0) dpo.max_step = o_.max_step_s;
+    dpo.event_time_tolerance = o_.event_time_tolerance_s;
+    const double used = static_cast<double>(result_.accepted_steps + result_.rejected_steps);
+    const double state_size = static_cast<double>(system_->state_size());
+    dpo.max_steps = static_cast<long>(
+        std::max(0.0, std::min(max_steps - used, (max_work - work_) / state_size)));
+    if (step_guess > 0.0) dpo.initial_step = std::min(step_guess, t_seg - t_);
+    return dpo;
+  }
+
+  // The phase's events on the stepper: every unfired state trigger it can fire (terminal),
+  // the floor (terminal), the 1974 tether's slack/taut roots (not terminal). Returns the
+  // sequence event of each terminal one in AddEvent order (−1: the floor).
+  std::vector<int> ArmEvents(Stepper* stepper) const {
+    std::vector<int> event_of;
+    for (std::size_t i = 0; i < c_.events.size(); ++i) {
+      TriggerFunction f;
+      if (fired_[i] || !MakeTriggerFunction(c_.events[i].trigger, *system_, phase_, &f)) {
+        continue;
+      }
+      StateEvent<State> e;
+      if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
+        e.g = f.g;
+      } else {
+        e.g = [g = f.g](double t, const State& x) { return g(t, Eigen::VectorXd(x)); };
+      }
+      e.direction = f.direction;
+      e.terminal = true;  // the event changes the model: the phase ends there
+      stepper->AddEvent(std::move(e));
+      event_of.push_back(static_cast<int>(i));
+    }
+    StateEvent<State> floor;
+    const int iz = system_->layout().offset(0) + 2;  // the first node's altitude
+    const double z_floor = c_.floor_altitude_m;
+    floor.g = [iz, z_floor](double, const State& x) { return x[iz] - z_floor; };
+    floor.direction = -1;
+    floor.terminal = true;
+    stepper->AddEvent(std::move(floor));
+    event_of.push_back(-1);
+    AddSlackTautEvents(stepper);
+    return event_of;
+  }
+
+  // After a failed segment: a RunError naming the limit when the run's steps or work passed it.
+  void CheckLimits(double max_steps, double max_work) const {
+    if (static_cast<double>(result_.accepted_steps + result_.rejected_steps) > max_steps) {
+      throw RunError(o_.run_label + " took more than " + FormatCount(max_steps) +
+                     " steps by T = " + FormatCount(t_) +
+                     " s (the limit): raise it with --max-steps");
+    }
+    if (work_ > max_work) {
+      throw RunError(o_.run_label + " took more than " + FormatCount(max_work) +
+                     " state-steps (steps × state size) by T = " + FormatCount(t_) +
+                     " s (the limit): raise it with --max-work");
+    }
   }
 
   // The 1974 tether's slack/taut transitions (a kink of the tension): the step restarts at

@@ -126,7 +126,9 @@ TEST(Sequence1974Drogue, Dp54ReproducesTheSamplesQuaternionRun) {
   ASSERT_EQ(seq.size(), pair.size());
   std::string where;
   const double worst = WorstRelativeDifference(pair, seq, &where);
-  RecordProperty("worst_relative_difference", std::to_string(worst));
+  std::ostringstream w;
+  w << worst;
+  RecordProperty("worst_relative_difference", w.str());
   EXPECT_LE(worst, kRelativeTolerance) << where;
 }
 

@@ -269,6 +269,40 @@ TEST(SequenceRun, ThePairCommandsRefuseASequenceCaseNamingWhy) {
   EXPECT_NE(err.find("a sequence case has no card-deck form"), std::string::npos) << err;
 }
 
+// A sequence case with the 1974 pair's laws (data/sequences/sample_drogue_1974.toml) is
+// compared on its pair part; with more than the pair, the note names what is left out.
+TEST(SequenceRun, CompareRunsBothFormulationsOnTheSequencesPair) {
+  const std::string data = DROGUE_DATA_DIR;
+  const std::string path = data + "/sequences/sample_drogue_1974.toml";
+  std::string out, err;
+  const int rc = RunCli(RegisterCompareCommand, RunCompareCommand, "compare",
+                        {path, "-o", Temp("cmp1974"), "--no-plots"}, &out, &err);
+  EXPECT_TRUE(rc == 0 || rc == 1) << rc << err;  // compared (within tolerance or not)
+  EXPECT_TRUE(fs::exists(Temp("cmp1974") + "/report.json")) << out << err;
+  EXPECT_EQ(out.find("note:"), std::string::npos) << out;  // the pair is the whole case
+
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string more = Temp("pair_and_ball.toml");
+  fs::copy_file(path, more, fs::copy_options::overwrite_existing);
+  fs::create_directories(Temp("sample_54ft_drogue_tables"));
+  for (const auto& f : fs::directory_iterator(data + "/sequences/sample_54ft_drogue_tables")) {
+    fs::copy_file(f.path(), Temp("sample_54ft_drogue_tables/" + f.path().filename().string()),
+                  fs::copy_options::overwrite_existing);
+  }
+  std::string t = text.str();
+  t.insert(t.find("[[links]]"),
+           "[[bodies]]\nname = \"ball\"\nkind = \"point\"\nmass = 1.0\n"
+           "[bodies.initial]\nposition = [0.0, 5000.0, 19000.0]\nvelocity = [0.0, 0.0, 0.0]\n\n");
+  std::ofstream(more) << t;
+  out.clear();
+  RunCli(RegisterCompareCommand, RunCompareCommand, "compare", {more, "-o", Temp("cmp_ball"), "--no-plots"}, &out, &err);
+  EXPECT_NE(out.find("comparing its 1974 pair only (the law_1974 bodies and tether); not in the "
+                     "comparison, as the legacy formulation has no such parts: body ball"),
+            std::string::npos) << out << err;
+}
+
 TEST(SequenceRun, ABadSequenceCaseExitsTwoBeforeAnyOutput) {
   const std::string path = Temp("bad.toml");
   std::string text = kCase;

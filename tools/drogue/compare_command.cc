@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/io/toml_sequence.h"
 #include "core/app/compare_request.h"
 #include "core/app/option_checks.h"
 #include "core/compare/compare_report.h"
@@ -96,10 +97,10 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 
 int RunCompareCommand(const CompareOptions& options) {
   try {
-    RefuseSequenceCase(options.case_path,
-                       "drogue compare runs both formulations, and the legacy one is the 1974 "
-                       "forebody-decelerator pair only");
-    const std::vector<core::Case> cases = LoadCases(options.case_path, options.allow_any_table_path);
+    std::string left_out;
+    const std::vector<core::Case> cases = core::app::LoadComparedCases(
+        options.case_path, options.allow_any_table_path, &left_out);
+    if (!left_out.empty()) std::cout << "note: " << left_out << "\n";
     core::Case c = PickCase(cases, options.case_path, options.case_index);
     if (cases.size() > 1) {  // compare takes one case: say which, so no case is missed unseen
       std::cout << "note: " << options.case_path << " stacks " << cases.size()
@@ -182,9 +183,12 @@ int RunCompareCommand(const CompareOptions& options) {
     } else {
       const std::string view_path = (dir / "view.html").string();  // checked with the others
       try {
+        // A sequence case's pair: the page's default geometry (the view reads pair cases).
+        const std::string geometry_case =
+            core::io::IsSequenceCaseFile(options.case_path) ? "" : options.case_path;
         WriteViewHtml(ViewDataForRuns({(dir / "legacy.csv").string(),
                                        (dir / "quaternion.csv").string()},
-                                      options.case_path, options.case_index,
+                                      geometry_case, options.case_index,
                                       options.allow_any_table_path),
                       view_path);
         std::cout << "wrote " << view_path << "\n";
