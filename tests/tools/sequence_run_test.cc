@@ -303,6 +303,45 @@ TEST(SequenceRun, CompareRunsBothFormulationsOnTheSequencesPair) {
             std::string::npos) << out << err;
 }
 
+// The sequence CSV of a case with the 1974 pair ends with the pair CSV's columns, filled by
+// the same code: at T = 0 (the same initial state, the same latch and derivative) the
+// `1974.*` fields equal the pair run's row byte for byte; later rows differ by the two runs'
+// DP5(4) step choices, not checked here (tests/acceptance/sequence_1974_drogue_test.cc
+// compares the runs themselves).
+TEST(SequenceRun, TheSequenceCsvCarriesThePairsColumns) {
+  const std::string data = DROGUE_DATA_DIR;
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    const auto split = [](const std::string& line) {
+      std::vector<std::string> out;
+      std::stringstream ss(line);
+      for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+      if (!line.empty() && line.back() == ',') out.push_back("");
+      return out;
+    };
+    return std::make_pair(split(header), split(first));
+  };
+  std::string err;
+  ASSERT_EQ(RunSeq({data + "/sequences/sample_drogue_1974.toml", "-o", Temp("seq1974.csv")}, nullptr, &err), 0) << err;
+  ASSERT_EQ(RunSeq({data + "/sample/sample_54ft_drogue.toml", "--model", "quaternion", "--integrator", "dopri5",
+                    "-o", Temp("pair1974.csv")}, nullptr, &err), 0) << err;
+  const auto [seq_header, seq_row] = read(Temp("seq1974.csv"));
+  const auto [pair_header, pair_row] = read(Temp("pair1974.csv"));
+  ASSERT_EQ(seq_header.size(), seq_row.size());
+  ASSERT_EQ(pair_header.size(), pair_row.size());
+  const auto first = std::find(seq_header.begin(), seq_header.end(), "1974.T");
+  ASSERT_NE(first, seq_header.end());
+  const std::size_t at = static_cast<std::size_t>(first - seq_header.begin());
+  ASSERT_EQ(seq_header.size() - at, pair_header.size());
+  for (std::size_t i = 0; i < pair_header.size(); ++i) {
+    EXPECT_EQ(seq_header[at + i], "1974." + pair_header[i]);
+    EXPECT_EQ(seq_row[at + i], pair_row[i]) << pair_header[i];
+  }
+}
+
 TEST(SequenceRun, ABadSequenceCaseExitsTwoBeforeAnyOutput) {
   const std::string path = Temp("bad.toml");
   std::string text = kCase;
