@@ -109,11 +109,15 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
       summary.peak_tens_time = r.t_s;
     }
   };
+  // No whole interval to run (t_end within one of T0, e.g. linearize --at T0): the row at T0
+  // alone, the loop's scenario reaching the first grid time but stopped after that row.
+  const bool first_row_only = n_rows == 0;
   so.stop_after_row = [&](const multibody::SequenceRow&) {
-    return !sink_error.empty() || z < m.min_altitude;  // the listing's constraint, at rows
+    // the listing's constraint, at rows
+    return !sink_error.empty() || z < m.min_altitude || first_row_only;
   };
-  const multibody::SequenceResult result =
-      multibody::RunSequenceOfSize<N>(MakeCaseSequence(m, n_rows), so, on_row);
+  const multibody::SequenceResult result = multibody::RunSequenceOfSize<N>(
+      MakeCaseSequence(m, std::max(n_rows, 1L)), so, on_row);
 
   summary.steps = result.accepted_steps;
   summary.rejected_steps = result.rejected_steps;
@@ -122,7 +126,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
     summary.reason = QuaternionEndReason::kError;
     summary.error = sink_error;
     summary.error_tension_exceeded = sink_tension;
-  } else if (result.end == multibody::SequenceEnd::kStopped) {
+  } else if (result.end == multibody::SequenceEnd::kStopped && z < m.min_altitude) {
     summary.reason = QuaternionEndReason::kAltitude;
   } else if (result.end == multibody::SequenceEnd::kError) {
     summary.reason = QuaternionEndReason::kError;

@@ -27,6 +27,7 @@
 #include "core/models/error.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/pair_rows.h"
+#include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sequence/sequence_runner.h"
 
@@ -200,6 +201,54 @@ TEST(Sequence1974Drogue, BadLaw1974InputsNameTheKey) {
   EXPECT_NE(error("[case_1974.initial]", "[case_1974.control]\nTTT = 5.0\n[case_1974.initial]")
                 .find("case_1974.control is not a known key"),
             std::string::npos);
+}
+
+// The pair's particulars the one loop composes, at their edges: a run of no whole interval
+// (t_end within one interval of T0, as linearize --at T0) writes the row at T0 alone and ends
+// by time with the state at T0; a fixed-step run refuses what it cannot locate.
+TEST(OneRunLoop, ARunOfNoIntervalWritesTheRowAtT0Only) {
+  const Case c = io::ReadTomlFile(kData + "/sample/sample_54ft_drogue.toml");
+  for (const QuaternionIntegrator integrator :
+       {QuaternionIntegrator::kRk4, QuaternionIntegrator::kDormandPrince54}) {
+    QuaternionOptions o;
+    o.integrator = integrator;
+    o.t_end = 0.0;
+    const QuaternionModel m = MakeQuaternionModel(c, o);
+    long rows = 0;
+    const QuaternionRunSummary s = RunQuaternion(m, o, [&](const OutputRow&) { ++rows; });
+    EXPECT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+    EXPECT_EQ(rows, 1);
+    EXPECT_EQ(s.t_end, 0.0);
+    EXPECT_EQ(s.steps, 0);
+    EXPECT_TRUE(s.final_state == m.initial_state);
+  }
+}
+
+TEST(OneRunLoop, TheFixedStepRunRefusesWhatItCannotLocate) {
+  io::SequenceCaseFile file = io::ReadSequenceFile(kSequencePath);
+  mb::SequenceOptions so;
+  so.integrator = mb::SequenceIntegrator::kRk4;
+  so.rk4_steps_per_row = 1;
+  const auto refusal = [&](const mb::SequenceCase& s) {
+    try {
+      mb::RunSequence(s, so, [](const mb::SequenceRow&) {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  mb::SequenceCase with_floor = file.sequence;
+  with_floor.floor_altitude_m = 0.0;
+  EXPECT_EQ(refusal(with_floor), "RK4: the case has a floor altitude: the RK4 run locates nothing (DP5(4) does)");
+  mb::SequenceCase with_event = file.sequence;
+  mb::Event release;
+  release.name = "release";
+  release.trigger.kind = mb::Trigger::Kind::kTime;
+  release.trigger.value = 0.2;
+  with_event.events.push_back(release);
+  EXPECT_EQ(refusal(with_event), "RK4: the case has events: the RK4 run locates nothing (DP5(4) does)");
+  so.rk4_steps_per_row = 0;
+  EXPECT_EQ(refusal(file.sequence), "RK4: 0 steps per output interval (at least 1)");
 }
 
 }  // namespace
