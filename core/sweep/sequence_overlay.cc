@@ -99,6 +99,11 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
     place(*at, Item::kInitialNode, Item::kAddedNode);
     const mb::Node& node = at->added ? base.events[at->event].actions[at->index].node
                                      : base.initial.nodes[at->index];
+    if (node.aero.kind == mb::NodeAero::Kind::kForebody1974 ||
+        node.aero.kind == mb::NodeAero::Kind::kDecelerator1974) {
+      fail("body " + Quoted(body) + " has the 1974 laws (law_1974): its items are [case_1974]'s, "
+           "which a sweep does not reach");
+    }
     const mb::CanopyInflation& canopy = node.aero.canopy;
     const bool is_canopy = node.aero.kind == mb::NodeAero::Kind::kDragArea && canopy.scheduled();
     if (!stage.empty()) {
@@ -176,6 +181,10 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
              (find_riser() ? " (it is a riser: \"risers." + k->name + "." + k->field + "\")" : ""));
       }
       place(*at, Item::kInitialLink, Item::kAddedLink);
+      if (!at->added && base.initial.links[at->index].law.form == mb::LinkLaw::Form::kCase1974) {
+        fail("link " + Quoted(k->name) + " has the 1974 laws (law_1974): its items are "
+             "[case_1974]'s, which a sweep does not reach");
+      }
     }
     if (k->field == "stiffness") {
       t.field_ = Field::kStiffness;

@@ -259,3 +259,30 @@ TEST(SequenceOverlay, RefusesValuesFailingTheirCheck) {
 
 }  // namespace
 }  // namespace drogue::core::sweep
+
+namespace drogue::core::sweep {
+namespace {
+
+// A body or link with the 1974 laws takes its items from [case_1974], which no sweep key
+// reaches: the key is refused, not applied to fields those laws do not read.
+TEST(SequenceOverlay, RefusesKeysOfThe1974PairsBodiesAndLink) {
+  const io::SequenceCaseFile file =
+      io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/sample_drogue_1974.toml");
+  const auto error = [&](const std::string& key) {
+    try {
+      SequenceOverlayTarget::Resolve(key, file.sequence, file.units);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("bodies.booster.mass").find("body \"booster\" has the 1974 laws (law_1974)"),
+            std::string::npos);
+  EXPECT_NE(error("bodies.drogue.mass").find("body \"drogue\" has the 1974 laws (law_1974)"),
+            std::string::npos);
+  EXPECT_NE(error("links.tether.damping").find("link \"tether\" has the 1974 laws (law_1974)"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace drogue::core::sweep
