@@ -269,6 +269,79 @@ TEST(SequenceRun, ThePairCommandsRefuseASequenceCaseNamingWhy) {
   EXPECT_NE(err.find("a sequence case has no card-deck form"), std::string::npos) << err;
 }
 
+// A sequence case with the 1974 pair's laws (data/sequences/sample_drogue_1974.toml) is
+// compared on its pair part; with more than the pair, the note names what is left out.
+TEST(SequenceRun, CompareRunsBothFormulationsOnTheSequencesPair) {
+  const std::string data = DROGUE_DATA_DIR;
+  const std::string path = data + "/sequences/sample_drogue_1974.toml";
+  std::string out, err;
+  const int rc = RunCli(RegisterCompareCommand, RunCompareCommand, "compare",
+                        {path, "-o", Temp("cmp1974"), "--no-plots"}, &out, &err);
+  EXPECT_TRUE(rc == 0 || rc == 1) << rc << err;  // compared (within tolerance or not)
+  EXPECT_TRUE(fs::exists(Temp("cmp1974") + "/report.json")) << out << err;
+  EXPECT_EQ(out.find("note:"), std::string::npos) << out;  // the pair is the whole case
+
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string more = Temp("pair_and_ball.toml");
+  fs::copy_file(path, more, fs::copy_options::overwrite_existing);
+  fs::create_directories(Temp("sample_54ft_drogue_tables"));
+  for (const auto& f : fs::directory_iterator(data + "/sequences/sample_54ft_drogue_tables")) {
+    fs::copy_file(f.path(), Temp("sample_54ft_drogue_tables/" + f.path().filename().string()),
+                  fs::copy_options::overwrite_existing);
+  }
+  std::string t = text.str();
+  t.insert(t.find("[[links]]"),
+           "[[bodies]]\nname = \"ball\"\nkind = \"point\"\nmass = 1.0\n"
+           "[bodies.initial]\nposition = [0.0, 5000.0, 19000.0]\nvelocity = [0.0, 0.0, 0.0]\n\n");
+  std::ofstream(more) << t;
+  out.clear();
+  RunCli(RegisterCompareCommand, RunCompareCommand, "compare", {more, "-o", Temp("cmp_ball"), "--no-plots"}, &out, &err);
+  EXPECT_NE(out.find("comparing its 1974 pair only (the law_1974 bodies and tether); not in the "
+                     "comparison, as the legacy formulation has no such parts: body ball"),
+            std::string::npos) << out << err;
+}
+
+// The sequence CSV of a case with the 1974 pair ends with the pair CSV's columns, filled by
+// the same code: at T = 0 (the same initial state, the same latch and derivative) the
+// `1974.*` fields equal the pair run's row byte for byte; later rows differ by the two runs'
+// DP5(4) step choices, not checked here (tests/acceptance/sequence_1974_drogue_test.cc
+// compares the runs themselves).
+TEST(SequenceRun, TheSequenceCsvCarriesThePairsColumns) {
+  const std::string data = DROGUE_DATA_DIR;
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    const auto split = [](const std::string& line) {
+      std::vector<std::string> out;
+      std::stringstream ss(line);
+      for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+      if (!line.empty() && line.back() == ',') out.push_back("");
+      return out;
+    };
+    return std::make_pair(split(header), split(first));
+  };
+  std::string err;
+  ASSERT_EQ(RunSeq({data + "/sequences/sample_drogue_1974.toml", "-o", Temp("seq1974.csv")}, nullptr, &err), 0) << err;
+  ASSERT_EQ(RunSeq({data + "/sample/sample_54ft_drogue.toml", "--model", "quaternion", "--integrator", "dopri5",
+                    "-o", Temp("pair1974.csv")}, nullptr, &err), 0) << err;
+  const auto [seq_header, seq_row] = read(Temp("seq1974.csv"));
+  const auto [pair_header, pair_row] = read(Temp("pair1974.csv"));
+  ASSERT_EQ(seq_header.size(), seq_row.size());
+  ASSERT_EQ(pair_header.size(), pair_row.size());
+  const auto first = std::find(seq_header.begin(), seq_header.end(), "1974.T");
+  ASSERT_NE(first, seq_header.end());
+  const std::size_t at = static_cast<std::size_t>(first - seq_header.begin());
+  ASSERT_EQ(seq_header.size() - at, pair_header.size());
+  for (std::size_t i = 0; i < pair_header.size(); ++i) {
+    EXPECT_EQ(seq_header[at + i], "1974." + pair_header[i]);
+    EXPECT_EQ(seq_row[at + i], pair_row[i]) << pair_header[i];
+  }
+}
+
 TEST(SequenceRun, ABadSequenceCaseExitsTwoBeforeAnyOutput) {
   const std::string path = Temp("bad.toml");
   std::string text = kCase;
