@@ -86,6 +86,7 @@ drogue_add_test(sequence_load_peaks_test core/sequence/load_peaks_test.cc drogue
 drogue_add_test(sequence_deployment_test core/sequence/deployment_test.cc drogue::models drogue::multibody drogue::sequence)
 drogue_add_test(pflanz_inflation_test core/sequence/pflanz_inflation_test.cc drogue::models drogue::sequence)
 drogue_add_test(canopy_stages_test core/sequence/canopy_stages_test.cc drogue::models drogue::sequence)
+drogue_add_test(canopy_apparent_mass_test core/sequence/canopy_apparent_mass_test.cc drogue::models drogue::sequence)
 drogue_add_test(sequence_validation_test core/sequence/sequence_validation_test.cc drogue::models drogue::sequence)
 drogue_add_test(sequence_hardening_test core/sequence/sequence_hardening_test.cc drogue::models drogue::multibody drogue::sequence)
 drogue_add_test(direct_bodies_test core/quaternion/direct_bodies_test.cc drogue::models drogue::numerics drogue::quaternion drogue::io drogue::legacy_euler drogue::tools nlohmann_json::nlohmann_json)

@@ -192,7 +192,7 @@ std::string_view DistributionName(Distribution::Kind kind) {
 const std::vector<std::string_view>& SequenceKeyFields(std::string_view table) {
   static const std::vector<std::string_view> kBodies = {
       "mass", "drag_area", "diameter", "initial_drag_area", "fill_constant", "opening_exponent",
-      "overinflation", "overinflation_time", "cutter_time"};
+      "overinflation", "overinflation_time", "cutter_time", "apparent_mass_coefficient"};
   static const std::vector<std::string_view> kLinks = {"stiffness", "damping", "rest_length"};
   static const std::vector<std::string_view> kRisers = {"mass_per_length", "stiffness", "damping",
                                                         "rest_length"};

@@ -51,7 +51,7 @@
 /// the case's units (core/sweep/sequence_overlay.h gives each field's meaning):
 /// "bodies.NAME.mass", "bodies.NAME.drag_area", a canopy's "bodies.NAME.diameter",
 /// "initial_drag_area", "fill_constant", "opening_exponent", "overinflation",
-/// "overinflation_time" and its reefed stages' "bodies.NAME.reefingK.drag_area" (and
+/// "overinflation_time", "apparent_mass_coefficient" and its reefed stages' "bodies.NAME.reefingK.drag_area" (and
 /// .fill_constant … .cutter_time), "links.NAME.stiffness", "links.NAME.damping",
 /// "links.NAME.rest_length", "risers.NAME.mass_per_length" (and the riser's stiffness,
 /// damping, rest_length), "events.NAME.value" (the trigger's time, altitude or dynamic

@@ -321,6 +321,26 @@ class Reader {
     full.drag_area_m2 = full_m2;
     ReadOpening(c, &full);
     canopy->stages.push_back(full);
+    // k_a of the air the canopy carries (core/multibody/canopy_apparent_mass.h); 0: none.
+    if (const toml::node* k = c.Get("apparent_mass_coefficient")) {
+      canopy->apparent_mass_coefficient =
+          CheckedQuantity(c, "apparent_mass_coefficient", *k, Dimension::kNone, 0.0, false);
+      if (canopy->apparent_mass_coefficient > 0.0) {
+        if (!(full_m2 > 0.0)) {
+          c.Fail("apparent_mass_coefficient", "= " + Show(*k) + " needs drag_area > 0 (the apparent mass's "
+                 "volume scales as (CdS/drag_area)^(3/2))", k);
+        }
+        for (std::size_t i = 0; i < canopy->stages.size(); ++i) {
+          const mb::CanopyStage& st = canopy->stages[i];
+          if (st.fill_constant > 0.0 && st.exponent < 1.0) {
+            const bool last = i + 1 == canopy->stages.size();
+            c.Fail("apparent_mass_coefficient", "= " + Show(*k) + " needs opening_exponent >= 1 (" +
+                   (last ? c.Key("opening_exponent") : c.Key("reefing") + "[" + std::to_string(i + 1) + "].opening_exponent") +
+                   " = " + Number(st.exponent) + ": dCdS/dt, and so dm_a/dt, is unbounded at the stage's start)", k);
+          }
+        }
+      }
+    }
     c.Finish();
     return initial;
   }

@@ -18,6 +18,21 @@ double DragAreaOpening::At(double t) const {
   return peak_m2 + (to_m2 - peak_m2) * (tau - t_peak) / (fill_s - t_peak);
 }
 
+double DragAreaOpening::Rate(double t) const {
+  if (t < start_s || !(fill_s > 0.0) || t > start_s + fill_s) return 0.0;
+  const double tau = t - start_s;
+  if (!(overinflation > 1.0)) {
+    if (from_m2 == to_m2) return 0.0;
+    return (to_m2 - from_m2) * exponent * std::pow(tau / fill_s, exponent - 1.0) / fill_s;
+  }
+  const double t_peak = overinflation_fraction * fill_s;
+  const double peak_m2 = overinflation * to_m2;
+  if (tau <= t_peak) {
+    return (peak_m2 - from_m2) * exponent * std::pow(tau / t_peak, exponent - 1.0) / t_peak;
+  }
+  return (to_m2 - peak_m2) / (fill_s - t_peak);
+}
+
 std::vector<double> DragAreaOpening::Kinks() const {
   if (!(fill_s > 0.0)) return {};
   if (overinflation > 1.0) {

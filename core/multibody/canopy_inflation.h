@@ -34,6 +34,10 @@ struct DragAreaOpening {
 
   /// CdS [m²] at time t [s].
   double At(double t) const;
+  /// dCdS/dt [m²/s] at time t [s]: the slope of the piece that holds just after t at
+  /// start_s (the opening begins there, a segment start), just before t elsewhere (a step
+  /// ending at a kink sees the piece it integrated over); 0 outside the fill and for a step.
+  double Rate(double t) const;
   /// Whether CdS jumps at start_s (fill_s = 0 and from ≠ to).
   bool IsJump() const { return !(fill_s > 0.0) && from_m2 != to_m2; }
   /// The times where CdS is continuous but its slope jumps (the start, the overinflation
@@ -63,12 +67,20 @@ struct CanopyInflation {
   /// Reefed stages in order, then the full-open stage (its cutter time +inf). Empty: the
   /// node is not a scheduled canopy (its CdS changes only by set_drag_area actions).
   std::vector<CanopyStage> stages;
+  /// k_a ≥ 0, the apparent-mass coefficient of the air the canopy carries (0: none; docs/
+  /// inflation.md, "Apparent mass"): m_a = k_a·ρ·(π/6)·D_p³, D_p = 0.638·D₀·√(CdS/CdS_full)
+  /// (core/multibody/canopy_apparent_mass.h).
+  double apparent_mass_coefficient = 0.0;
+  /// ṁ_a takes the density's rate too, m_a·ρ̇/ρ (`--added-mass-terms density-rate`; the
+  /// 1962 atmosphere). False: at constant density, as the 1974 listing's DMD.
+  bool apparent_mass_density_rate = false;
   /// Run state carried by the phase's model: [s] line stretch (NaN: not yet) and the stage
   /// whose opening is the node's DragAreaOpening (−1: none begun).
   double line_stretch_s = std::numeric_limits<double>::quiet_NaN();
   int stage = -1;
 
   bool scheduled() const { return !stages.empty(); }
+  bool has_apparent_mass() const { return scheduled() && apparent_mass_coefficient > 0.0; }
   /// [s] When stage k begins: line stretch plus the latest cutter time of the stages
   /// before it (stage 0: line stretch). A stage whose successor begins when it does is
   /// skipped (a cutter time ≤ an earlier stage's). NaN before line stretch.

@@ -53,7 +53,27 @@ void ValidateDragArea(const DragAreaOpening& r, const std::string& where) {
 // The schedule's stages: each value as DragAreaOpening needs it, cutter times from line
 // stretch (finite, ≥ 0; the last stage's +inf), a diameter wherever a fill constant is used.
 void ValidateCanopy(const CanopyInflation& c, const std::string& where) {
+  if (!(c.apparent_mass_coefficient >= 0.0) || !std::isfinite(c.apparent_mass_coefficient)) {
+    Fail(where, "aero.canopy.apparent_mass_coefficient", Num(c.apparent_mass_coefficient),
+         "must be >= 0 and finite");
+  }
+  if (c.apparent_mass_coefficient > 0.0 && !c.scheduled()) {
+    Fail(where, "aero.canopy.apparent_mass_coefficient", Num(c.apparent_mass_coefficient),
+         "needs the canopy's stages: its volume follows CdS/CdS_full");
+  }
   if (!c.scheduled()) return;
+  if (c.has_apparent_mass()) {
+    // m_a = k_a·ρ·(π/6)·(0.638·D0)³·(CdS/CdS_full)^(3/2) (canopy_apparent_mass.h).
+    if (!(c.diameter_m > 0.0) || !std::isfinite(c.diameter_m)) {
+      Fail(where, "aero.canopy.diameter_m", Num(c.diameter_m),
+           "must be > 0 and finite: the apparent mass's volume is that of 0.638·D0");
+    }
+    if (!(c.stages.back().drag_area_m2 > 0.0)) {
+      Fail(where, "aero.canopy.stages[" + std::to_string(c.stages.size() - 1) + "].drag_area_m2",
+           Num(c.stages.back().drag_area_m2),
+           "must be > 0 with an apparent mass: the volume scales as (CdS/CdS_full)^(3/2)");
+    }
+  }
   for (std::size_t k = 0; k < c.stages.size(); ++k) {
     const CanopyStage& s = c.stages[k];
     const std::string field = "aero.canopy.stages[" + std::to_string(k) + "].";
@@ -63,6 +83,12 @@ void ValidateCanopy(const CanopyInflation& c, const std::string& where) {
     o.overinflation = s.overinflation;
     o.overinflation_fraction = s.overinflation_fraction;
     ValidateDragArea(o, where + " (" + field + ")");
+    if (c.has_apparent_mass() && s.fill_constant > 0.0 && s.exponent < 1.0) {
+      // dCdS/dt ∝ τ^(e−1) is unbounded at the stage's start, and so is ṁ_a.
+      Fail(where, field + "exponent", Num(s.exponent),
+           "must be >= 1 with an apparent mass: the opening's rate, and so dm_a/dt, is "
+           "unbounded at the stage's start below 1");
+    }
     if (!(s.fill_constant >= 0.0) || !std::isfinite(s.fill_constant)) {
       Fail(where, field + "fill_constant", Num(s.fill_constant), "must be >= 0 and finite");
     }
@@ -109,6 +135,10 @@ void ValidateNode(const Model& model, std::size_t i) {
     }
   }
   const NodeAero& a = n.aero;
+  if (a.kind != NodeAero::Kind::kDragArea && a.canopy.apparent_mass_coefficient != 0.0) {
+    Fail(where, "aero.canopy.apparent_mass_coefficient", Num(a.canopy.apparent_mass_coefficient),
+         "is a drag-area canopy's only");
+  }
   switch (a.kind) {
     case NodeAero::Kind::kNone:
       break;

@@ -30,6 +30,7 @@
 
 #include "core/models/gravity.h"
 #include "core/models/scalar_part.h"
+#include "core/multibody/canopy_apparent_mass.h"
 #include "core/multibody/case_1974_laws.h"
 #include "core/multibody/kirchhoff_decelerator.h"
 #include "core/multibody/link_law.h"
@@ -373,6 +374,11 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
           Eigen::Vector3d(node.I_Bcm_B.diagonal()), k.body.w_IB_B, total.tau_Bcm_B);
     } else {
       WriteRigidBodyDerivative(bodies_[i], k.body, total, &d, o);
+    }
+    if (node.aero.canopy.has_apparent_mass()) {  // the air it carries (canopy_apparent_mass.h)
+      const Vector3<T> f_I = k.rigid ? Vector3<T>(k.body.R_IB * total.f_B) : total.f_B;
+      d.template segment<3>(o + (k.rigid ? int{RIdx::kVx} : int{PIdx::kVx})) =
+          CalcCanopyAcceleration(node, model_.environment, t, k.body, f_I);
     }
   }
 }

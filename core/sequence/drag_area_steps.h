@@ -20,11 +20,13 @@
 namespace drogue::core::multibody {
 
 /// The times in (after_s, before_s) where a drag area opening (fill_s > 0) of `model` has a
-/// kink (its start, its overinflation peak, its end), ascending, each once.
+/// kink (its start, its overinflation peak, its end), ascending, each once; not those of a
+/// canopy with apparent mass (segment ends: NextDragAreaChange).
 std::vector<double> DragAreaKinks(const Model& model, double after_s, double before_s);
 
 /// The earliest time after `after_s` where a drag area of `model` jumps (fill_s = 0 and
-/// from_m2 ≠ to_m2) or a canopy stage begins; +inf if none.
+/// from_m2 ≠ to_m2), a canopy stage begins or the opening of a canopy with apparent mass has a
+/// kink; +inf if none.
 double NextDragAreaChange(const Model& model, double after_s);
 
 /// Every canopy of `model` whose next stage has begun by t_s (the last one whose start is
@@ -40,8 +42,12 @@ bool BeginDueStages(double t_s, const std::vector<NodeInitialState>& states, Mod
 bool SettleDragAreaJumps(double t_s, Model* model);
 
 /// What the runner does where a phase begins or a segment ends at t_s: jumps settled, due
-/// stages begun (from the settled CdS), and a stage that is itself a step settled. Returns
-/// whether any drag area changed.
-bool SettleDragAreas(double t_s, const std::vector<NodeInitialState>& states, Model* model);
+/// stages begun (from the settled CdS), and a stage that is itself a step settled. For a
+/// canopy with apparent mass (core/multibody/canopy_apparent_mass.h) also: its opening's
+/// kinks end segments rather than steps (NextDragAreaChange, not DragAreaKinks), and at one
+/// the opening continues as its next piece begun there, so that dCdS/dt (in ṁ_a) is the
+/// piece's own on either side; and where its CdS jumps, its velocity in `states` changes so
+/// that canopy + air keep their momentum. Returns whether any drag area or state changed.
+bool SettleDragAreas(double t_s, std::vector<NodeInitialState>* states, Model* model);
 
 }  // namespace drogue::core::multibody

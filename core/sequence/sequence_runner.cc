@@ -94,7 +94,7 @@ class Runner {
   // due at t_ begun).
   void StartPhase(PhaseState phase) {
     phase_ = std::move(phase);
-    SettleDragAreas(t_, phase_.nodes, &phase_.model);
+    SettleDragAreas(t_, &phase_.nodes, &phase_.model);
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
     peaks_.SetSystem(*system_);
@@ -174,7 +174,7 @@ class Runner {
   void SettleJumps() {
     PhaseState settled = phase_;
     settled.nodes = system_->UnpackState(x_);
-    if (!SettleDragAreas(t_, settled.nodes, &settled.model)) return;
+    if (!SettleDragAreas(t_, &settled.nodes, &settled.model)) return;
     StartPhase(std::move(settled));
   }
 

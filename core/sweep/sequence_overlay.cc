@@ -123,7 +123,7 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
       t.to_si_ = factor(d);
       t.positive_ = positive;
     };
-    if (f == "mass" || f == "diameter" || f == "initial_drag_area") {
+    if (f == "mass" || f == "diameter" || f == "initial_drag_area" || f == "apparent_mass_coefficient") {
       if (!stage.empty()) fail("a reefed stage has no " + f + " (the body's: \"bodies." + body + "." + f + "\")");
     }
     if (f == "cutter_time" && stage.empty()) {
@@ -153,6 +153,8 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
       canopy_field(Field::kOverinflation, Dimension::kNone, true);
     } else if (f == "overinflation_time") {
       canopy_field(Field::kOverinflationTime, Dimension::kNone, true);
+    } else if (f == "apparent_mass_coefficient") {
+      canopy_field(Field::kApparentMass, Dimension::kNone, false);
     } else {
       canopy_field(Field::kCutterTime, Dimension::kTime, false);
     }
@@ -275,6 +277,7 @@ void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
   switch (field_) {
     case Field::kMass: NodeIn(c).mass_kg = si; return;
     case Field::kDiameter: NodeIn(c).aero.canopy.diameter_m = si; return;
+    case Field::kApparentMass: NodeIn(c).aero.canopy.apparent_mass_coefficient = si; return;
     case Field::kInitialDragArea: NodeIn(c).aero.drag_area = {si, si, 0.0, 0.0}; return;
     case Field::kStageDragArea: StageIn(c).drag_area_m2 = si; return;
     case Field::kFillConstant: StageIn(c).fill_constant = si; return;
@@ -315,6 +318,7 @@ double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
   switch (field_) {
     case Field::kMass: si = NodeIn(base).mass_kg; break;
     case Field::kDiameter: si = NodeIn(base).aero.canopy.diameter_m; break;
+    case Field::kApparentMass: si = NodeIn(base).aero.canopy.apparent_mass_coefficient; break;
     case Field::kInitialDragArea: si = NodeIn(base).aero.drag_area.from_m2; break;
     case Field::kStageDragArea: si = StageIn(base).drag_area_m2; break;
     case Field::kFillConstant: si = StageIn(base).fill_constant; break;

@@ -13,7 +13,8 @@
 ///   with a [canopy] table (inflation stages, core/multibody/canopy_inflation.h): its
 ///   full-open CdS;
 /// - a canopy's bodies.NAME.diameter [length] > 0 (D₀), bodies.NAME.initial_drag_area [area]
-///   ≥ 0 (before line stretch), and of its full-open stage bodies.NAME.fill_constant ≥ 0,
+///   ≥ 0 (before line stretch), bodies.NAME.apparent_mass_coefficient ≥ 0 (k_a of the air it
+///   carries, core/multibody/canopy_apparent_mass.h), and of its full-open stage bodies.NAME.fill_constant ≥ 0,
 ///   bodies.NAME.opening_exponent > 0, bodies.NAME.overinflation ≥ 1,
 ///   bodies.NAME.overinflation_time in (0, 1); of its reefed stage K (from 1, in the order of
 ///   canopy.reefing) the same four and bodies.NAME.reefingK.drag_area [area] ≥ 0 and
@@ -73,7 +74,7 @@ class SequenceOverlayTarget {
     kMass, kDragArea, kStiffness, kDamping, kRestLength, kMassPerLength,
     kTriggerValue, kDelay, kSetDragArea, kFillTime,
     kDiameter, kInitialDragArea, kStageDragArea, kFillConstant, kOpeningExponent,
-    kOverinflation, kOverinflationTime, kCutterTime,
+    kOverinflation, kOverinflationTime, kCutterTime, kApparentMass,
   };
   enum class Item {
     kInitialNode, kAddedNode, kInitialLink, kAddedLink, kInitialRiser, kAddedRiser, kEvent

@@ -103,6 +103,14 @@ TEST(TomlCanopy, ReadsTheStagesInOrderInSi) {
   EXPECT_EQ(inflate.name, "drogue");
 }
 
+// The apparent-mass coefficient k_a (core/multibody/canopy_apparent_mass.h): 0 unless given.
+TEST(TomlCanopy, ReadsTheApparentMassCoefficient) {
+  EXPECT_EQ(Read(kCase).sequence.events[0].actions[0].node.aero.canopy.apparent_mass_coefficient, 0.0);
+  const mb::SequenceCase s =
+      Read(With("diameter = 12.0", "diameter = 12.0, apparent_mass_coefficient = 0.75")).sequence;
+  EXPECT_EQ(s.events[0].actions[0].node.aero.canopy.apparent_mass_coefficient, 0.75);
+}
+
 // The engine: the first stage at line stretch, the second skipped (its cutter, 1.5 s, fires
 // before the first's, 2 s: both reefing lines are cut at 2 s), the full one 2 s after line
 // stretch; the drag area at every row the opening's (from its stage's start on).
@@ -167,6 +175,13 @@ const Refusal kRefusals[] = {
     {"overinflation = 1.2", "overinflation = 0.9", "body.canopy.overinflation = 0.9 must not be less than 1"},
     {"opening_exponent = 2.0", "opening_exponent = 0.0", "body.canopy.opening_exponent = 0 must be greater than 0"},
     {"diameter = 12.0", "diameter = 0.0", "body.canopy.diameter = 0 must be greater than 0"},
+    {"diameter = 12.0", "diameter = 12.0, apparent_mass_coefficient = -1.0",
+     "body.canopy.apparent_mass_coefficient = -1 must not be less than 0"},
+    {"diameter = 12.0", "diameter = 12.0, apparent_mass_coefficient = \"big\"",
+     "body.canopy.apparent_mass_coefficient = \"big\" is not a number"},
+    {"diameter = 12.0, initial_drag_area = 1.0, fill_constant = 6.0, opening_exponent = 2.0",
+     "diameter = 12.0, initial_drag_area = 1.0, fill_constant = 6.0, opening_exponent = 0.5, apparent_mass_coefficient = 1.5",
+     "body.canopy.apparent_mass_coefficient = 1.5 needs opening_exponent >= 1 (events[1].actions[1].body.canopy.opening_exponent = 0.5"},
     {"initial_drag_area = 1.0", "initial_drag_area = 200.0", "body.canopy.initial_drag_area = 200 exceeds drag_area = 100"},
     {"{ drag_area = 30.0", "{ drag_area = 130.0", "body.canopy.reefing[1].drag_area = 130 exceeds the canopy's drag_area = 100"},
     {"cutter_time = 2.0", "cutter_time = -2.0", "body.canopy.reefing[1].cutter_time = -2 must not be less than 0"},

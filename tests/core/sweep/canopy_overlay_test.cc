@@ -82,7 +82,7 @@ TEST(CanopyOverlay, EveryKeyIsAParameterKey) {
   for (const char* key : {"bodies.drogue.diameter", "bodies.drogue.initial_drag_area", "bodies.drogue.fill_constant",
                           "bodies.drogue.opening_exponent", "bodies.drogue.overinflation",
                           "bodies.drogue.overinflation_time", "bodies.drogue.reefing1.cutter_time",
-                          "bodies.drogue.reefing1.drag_area"}) {
+                          "bodies.drogue.reefing1.drag_area", "bodies.drogue.apparent_mass_coefficient"}) {
     EXPECT_EQ(io::CheckParameterKey(key), "") << key;
   }
 }
@@ -99,6 +99,7 @@ TEST(CanopyOverlay, SetsEachStageFieldInSi) {
   EXPECT_NEAR(Stage(Applied("bodies.drogue.reefing1.drag_area", 25.0), 0).drag_area_m2, 25 * ft2, 25 * ft2 * kRelRoundTrip);
   EXPECT_EQ(Stage(Applied("bodies.drogue.reefing1.cutter_time", 1.7), 0).cutter_time_s, 1.7);
   EXPECT_EQ(Stage(Applied("bodies.drogue.reefing1.fill_constant", 3.0), 0).fill_constant, 3.0);
+  EXPECT_EQ(Drogue(Applied("bodies.drogue.apparent_mass_coefficient", 0.6)).aero.canopy.apparent_mass_coefficient, 0.6);
   // Each key moves its own item only.
   EXPECT_EQ(Stage(Applied("bodies.drogue.reefing1.fill_constant", 3.0), 1).fill_constant, 6.0);
   const auto base = [](const std::string& key) {
@@ -112,6 +113,9 @@ TEST(CanopyOverlay, SetsEachStageFieldInSi) {
 }
 
 TEST(CanopyOverlay, RefusesWhatTheCanopyLacksAndValuesOutOfRange) {
+  const auto base_value = [](const std::string& key) {
+    return SequenceOverlayTarget::Resolve(key, Base().sequence, Base().units).BaseValue(Base().sequence);
+  };
   const auto resolve_error = [](const std::string& key) {
     try {
       SequenceOverlayTarget::Resolve(key, Base().sequence, Base().units);
@@ -125,6 +129,8 @@ TEST(CanopyOverlay, RefusesWhatTheCanopyLacksAndValuesOutOfRange) {
       {"bodies.drogue.stage1.cutter_time", "has no reefed stage \"stage1\""},
       {"bodies.drogue.cutter_time", "the full-open stage has no cutter"},
       {"bodies.drogue.reefing1.diameter", "a reefed stage has no diameter"},
+      {"bodies.drogue.reefing1.apparent_mass_coefficient", "a reefed stage has no apparent_mass_coefficient"},
+      {"bodies.vehicle.apparent_mass_coefficient", "body \"vehicle\" has no canopy table"},
       {"bodies.vehicle.fill_constant", "bodies.vehicle.fill_constant: body \"vehicle\" has no canopy table"},
       {"bodies.main.fill_constant", "the base case has no body \"main\""},
   };
@@ -138,6 +144,10 @@ TEST(CanopyOverlay, RefusesWhatTheCanopyLacksAndValuesOutOfRange) {
   EXPECT_EQ(Error("bodies.drogue.opening_exponent", 0.0), "bodies.drogue.opening_exponent = 0: must be positive");
   EXPECT_EQ(Error("bodies.drogue.reefing1.cutter_time", -1.0), "bodies.drogue.reefing1.cutter_time = -1: must not be negative");
   EXPECT_EQ(Error("bodies.drogue.diameter", 0.0), "bodies.drogue.diameter = 0: must be positive");
+  EXPECT_EQ(Error("bodies.drogue.apparent_mass_coefficient", -0.5),
+            "bodies.drogue.apparent_mass_coefficient = -0.5: must not be negative");
+  EXPECT_EQ(Error("bodies.drogue.apparent_mass_coefficient", 0.0), "");
+  EXPECT_EQ(base_value("bodies.drogue.apparent_mass_coefficient"), 0.0);
 }
 
 // The fill constant reaches the run: the full stage's opening 1 s after line stretch over
