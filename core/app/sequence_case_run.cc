@@ -116,6 +116,30 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
       print(phase.links[l]);
     }
   }
+  const auto cell = [&](const mb::LoadPeak& p) {
+    out << std::fixed << std::setprecision(1) << std::setw(14)
+        << units::FromSi(p.tension_N, Dimension::kForce, units) << ' ' << force << " at t = "
+        << std::setprecision(4) << std::setw(9) << p.t_s << " s" << std::defaultfloat;
+  };
+  out << "peak body loads (on the integration): |aerodynamic force|, |body load| (every external "
+         "load but the weight), overall and per phase:\n";
+  for (std::size_t b = 0; b < peaks.bodies.size(); ++b) {
+    out << "  " << std::left << std::setw(24) << peaks.bodies[b] << std::right;
+    if (!peaks.overall_aero[b].seen) {
+      out << " never present\n";
+      continue;
+    }
+    cell(peaks.overall_aero[b]);
+    cell(peaks.overall_body_load[b]);
+    out << '\n';
+    for (const mb::PhasePeaks& phase : peaks.phases) {
+      if (!phase.aero[b].seen) continue;
+      out << "    " << std::left << std::setw(22) << phase.name << std::right;
+      cell(phase.aero[b]);
+      cell(phase.body_load[b]);
+      out << '\n';
+    }
+  }
 }
 
 }  // namespace drogue::core::app

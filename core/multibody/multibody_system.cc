@@ -45,6 +45,27 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
   return CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{});
 }
 
+void MultibodySystem::CalcNodeLoads(double t, const Eigen::VectorXd& x,
+                                    std::vector<NodeLoads>* out) const {
+  multibody_internal::Evaluation<double>& e = ScratchEvaluation<double>();
+  Evaluate(t, x, static_cast<const CaseParameters<double>*>(nullptr), &e);
+  out->resize(model_.nodes.size());
+  for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+    const Node& node = model_.nodes[i];
+    NodeLoads& l = (*out)[i];
+    l.aero_N = e.aero[i].f_B.norm();
+    Eigen::Vector3d f = e.total[i].f_B;
+    if (node.aero.kind != NodeAero::Kind::kForebody1974 &&
+        node.aero.kind != NodeAero::Kind::kDecelerator1974) {
+      // Evaluate's weight at the c.g., taken out again (the 1974 nodes' is in CaseLoads').
+      const NodeKinematics<double>& k = e.nodes[i];
+      const double g = CalcGravity(model_.gravity, k.body.p_IBcm_I.z());
+      f -= k.ToNodeAxes(Eigen::Vector3d(0.0, 0.0, -(node.mass_kg * g)));
+    }
+    l.body_load_N = f.norm();
+  }
+}
+
 LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
   const multibody_internal::LinkGeometry<double> g = CalcLinkAt(t, x, link);
   LinkState s;

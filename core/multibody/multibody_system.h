@@ -54,6 +54,17 @@ struct LinkState {
   bool slack = true;
 };
 
+/// One node's loads at a state (the body loads of a sequence's peaks, load_peaks.h).
+struct NodeLoads {
+  /// [N] |F_aero|: the node's aerodynamic force (drag, riser cross-flow, the forebody tables'
+  /// force; the 1974 pair's nodes: CaseLoads', their weight included); not the inertia of
+  /// the air a canopy carries.
+  double aero_N = 0.0;
+  /// [N] |F − W|: the resultant of every external load but the node's weight at its c.g.
+  /// (aerodynamics + links; the 1974 pair's nodes: with their weight, which CaseLoads holds).
+  double body_load_N = 0.0;
+};
+
 /// Power balance terms at one state (tests of energy accounting; every term in watts).
 struct PowerBreakdown {
   /// [W] Σ over nodes of the aerodynamic force's power on the node's c.g. velocity plus its
@@ -139,6 +150,8 @@ class MultibodySystem {
   /// through 0 when the link's length reaches its rest length, with L² as computed for the
   /// slack test: the 1974 pair's slack/taut event).
   double CalcLinkStretchFunction(double t, const Eigen::VectorXd& x, int link) const;
+  /// Every node's loads at (t, x), one per node (*out resized).
+  void CalcNodeLoads(double t, const Eigen::VectorXd& x, std::vector<NodeLoads>* out) const;
   /// [Pa] ½ρ|u|² of node `node` (u air-relative, at its c.g.).
   double CalcDynamicPressure(double t, const Eigen::VectorXd& x, int node) const;
 

@@ -17,9 +17,12 @@ constexpr std::uintmax_t kBrentIterations = 60;
 
 }  // namespace
 
-PeakTracker::PeakTracker(std::vector<std::string> links) {
+PeakTracker::PeakTracker(std::vector<std::string> links, std::vector<std::string> bodies) {
   peaks_.links = std::move(links);
   peaks_.overall.resize(peaks_.links.size());
+  peaks_.bodies = std::move(bodies);
+  peaks_.overall_aero.resize(peaks_.bodies.size());
+  peaks_.overall_body_load.resize(peaks_.bodies.size());
 }
 
 void PeakTracker::BeginPhase(const std::string& event, double t) {
@@ -31,36 +34,94 @@ void PeakTracker::BeginPhase(const std::string& event, double t) {
   phase.name = event.empty() ? "start" : event;
   phase.t_begin_s = t;
   phase.links.resize(peaks_.links.size());
+  phase.aero.resize(peaks_.bodies.size());
+  phase.body_load.resize(peaks_.bodies.size());
   peaks_.phases.push_back(std::move(phase));
   phase_began_by_event_ = !event.empty();
 }
 
 void PeakTracker::SetSystem(const MultibodySystem& system) {
   system_ = &system;
-  end_tensions_.clear();
-  std::map<std::string, int> index;
-  for (std::size_t i = 0; i < peaks_.links.size(); ++i) index[peaks_.links[i]] = static_cast<int>(i);
+  end_loads_.clear();
+  const auto lookup = [](const std::vector<std::string>& names) {
+    std::map<std::string, int> index;
+    for (std::size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
+    return index;
+  };
+  const std::map<std::string, int> links = lookup(peaks_.links), bodies = lookup(peaks_.bodies);
   name_of_.clear();
   for (const Link& l : system.model().links) {
-    const auto it = index.find(l.name);
-    name_of_.push_back(it == index.end() ? -1 : it->second);
+    const auto it = links.find(l.name);
+    name_of_.push_back(it == links.end() ? -1 : it->second);
+  }
+  link_count_ = static_cast<int>(name_of_.size());
+  for (const Node& n : system.model().nodes) {
+    const auto it = bodies.find(n.name);
+    const int b = it == bodies.end() ? -1 : it->second;
+    name_of_.push_back(b);
+    name_of_.push_back(b);
   }
 }
 
-void PeakTracker::Update(int link, double tension_N, double t) {
-  for (LoadPeak* p : {&peaks_.overall[static_cast<std::size_t>(link)],
-                      &peaks_.phases.back().links[static_cast<std::size_t>(link)]}) {
-    if (!p->seen || tension_N > p->tension_N) {  // strictly: the first of a plateau
-      p->tension_N = tension_N;
+void PeakTracker::Update(int channel, double load_N, double t) {
+  const int n = name_of_[static_cast<std::size_t>(channel)];
+  PhasePeaks& phase = peaks_.phases.back();
+  LoadPeak* overall = nullptr;
+  LoadPeak* in_phase = nullptr;
+  const auto k = static_cast<std::size_t>(n);
+  if (channel < link_count_) {
+    overall = &peaks_.overall[k];
+    in_phase = &phase.links[k];
+  } else if ((channel - link_count_) % 2 == 0) {
+    overall = &peaks_.overall_aero[k];
+    in_phase = &phase.aero[k];
+  } else {
+    overall = &peaks_.overall_body_load[k];
+    in_phase = &phase.body_load[k];
+  }
+  for (LoadPeak* p : {overall, in_phase}) {
+    if (!p->seen || load_N > p->tension_N) {  // strictly: the first of a plateau
+      p->tension_N = load_N;
       p->t_s = t;
     }
     p->seen = true;
   }
 }
 
-void PeakTracker::ObserveLinks(double t, const std::vector<LinkState>& links) {
-  for (std::size_t l = 0; l < links.size() && l < name_of_.size(); ++l) {
-    if (name_of_[l] >= 0) Update(name_of_[l], links[l].tension_N, t);
+void PeakTracker::Sample(double t, const Eigen::VectorXd& x, std::vector<double>* loads) const {
+  loads->assign(name_of_.size(), 0.0);
+  for (int l = 0; l < link_count_; ++l) {
+    if (name_of_[static_cast<std::size_t>(l)] >= 0) (*loads)[static_cast<std::size_t>(l)] = system_->CalcLink(t, x, l).tension_N;
+  }
+  if (static_cast<int>(name_of_.size()) == link_count_) return;
+  system_->CalcNodeLoads(t, x, &node_loads_);
+  for (std::size_t i = 0; i < node_loads_.size(); ++i) {
+    const std::size_t c = static_cast<std::size_t>(link_count_) + 2 * i;
+    (*loads)[c] = node_loads_[i].aero_N;
+    (*loads)[c + 1] = node_loads_[i].body_load_N;
+  }
+}
+
+double PeakTracker::SampleOne(int channel, double t, const Eigen::VectorXd& x) const {
+  if (channel < link_count_) return system_->CalcLink(t, x, channel).tension_N;
+  system_->CalcNodeLoads(t, x, &node_loads_);
+  const int i = (channel - link_count_) / 2;
+  const NodeLoads& n = node_loads_[static_cast<std::size_t>(i)];
+  return (channel - link_count_) % 2 == 0 ? n.aero_N : n.body_load_N;
+}
+
+void PeakTracker::ObserveLinks(double t, const std::vector<LinkState>& links,
+                               const Eigen::VectorXd& x) {
+  for (std::size_t l = 0; l < links.size() && static_cast<int>(l) < link_count_; ++l) {
+    if (name_of_[l] >= 0) Update(static_cast<int>(l), links[l].tension_N, t);
+  }
+  if (system_ == nullptr || static_cast<int>(name_of_.size()) == link_count_) return;
+  system_->CalcNodeLoads(t, x, &node_loads_);
+  for (std::size_t i = 0; i < node_loads_.size(); ++i) {
+    const int c = link_count_ + 2 * static_cast<int>(i);
+    if (name_of_[static_cast<std::size_t>(c)] < 0) continue;
+    Update(c, node_loads_[i].aero_N, t);
+    Update(c + 1, node_loads_[i].body_load_N, t);
   }
 }
 
@@ -70,48 +131,53 @@ void PeakTracker::ObserveStep(double t0, double t1,
   const double h = t1 - t0;
   const double t[3] = {t0, t0 + 0.5 * h, t1};
   // The step's start is the last one's end (the same system, no event between): reused.
-  const bool reuse = end_tensions_.size() == name_of_.size() && end_t_ == t0;
-  const Eigen::VectorXd x_mid = state_at(t[1]), x_end = state_at(t[2]);
-  const Eigen::VectorXd x_start = reuse ? Eigen::VectorXd() : state_at(t[0]);
-  std::vector<double> next_end(name_of_.size(), 0.0);
-  for (std::size_t l = 0; l < name_of_.size(); ++l) {
-    const int n = name_of_[l];
-    if (n < 0) continue;
-    const int link = static_cast<int>(l);
-    const double tension[3] = {reuse ? end_tensions_[l] : system_->CalcLink(t[0], x_start, link).tension_N,
-                               system_->CalcLink(t[1], x_mid, link).tension_N,
-                               system_->CalcLink(t[2], x_end, link).tension_N};
-    next_end[l] = tension[2];
+  const bool reuse = end_loads_.size() == name_of_.size() && end_t_ == t0;
+  std::vector<double> samples[3];
+  if (reuse) {
+    samples[0] = end_loads_;
+  } else {
+    Sample(t[0], state_at(t[0]), &samples[0]);
+  }
+  Sample(t[1], state_at(t[1]), &samples[1]);
+  Sample(t[2], state_at(t[2]), &samples[2]);
+  for (std::size_t c = 0; c < name_of_.size(); ++c) {
+    if (name_of_[c] < 0) continue;
+    const int channel = static_cast<int>(c);
+    const double load[3] = {samples[0][c], samples[1][c], samples[2][c]};
     int best = 0;
     for (int j = 1; j < 3; ++j) {
-      if (tension[j] > tension[best]) best = j;
+      if (load[j] > load[best]) best = j;
     }
-    const LoadPeak& phase = peaks_.phases.back().links[static_cast<std::size_t>(n)];
+    const PhasePeaks& ph = peaks_.phases.back();
+    const auto k = static_cast<std::size_t>(name_of_[c]);
+    const LoadPeak& phase = channel < link_count_ ? ph.links[k]
+                            : (channel - link_count_) % 2 == 0 ? ph.aero[k]
+                                                               : ph.body_load[k];
     // Refined only where the step may hold a new peak inside it: the best sample at least the
     // phase's peak so far, and the parabola through the three samples concave with its
     // vertex within a quarter step of the step (a load rising or falling through the step,
     // or convex, peaks at a sample, or in the next step, which is refined then).
-    const double curvature = 2.0 * (tension[0] - 2.0 * tension[1] + tension[2]);
-    const double slope = -3.0 * tension[0] + 4.0 * tension[1] - tension[2];
+    const double curvature = 2.0 * (load[0] - 2.0 * load[1] + load[2]);
+    const double slope = -3.0 * load[0] + 4.0 * load[1] - load[2];
     const double vertex = curvature < 0.0 ? -slope / (2.0 * curvature) : -1.0;
-    const bool refine = tension[best] > 0.0 &&
-                        (!phase.seen || tension[best] >= phase.tension_N) &&
+    const bool refine = load[best] > 0.0 &&
+                        (!phase.seen || load[best] >= phase.tension_N) &&
                         vertex > -0.25 && vertex < 1.25;
-    for (int j = 0; j < 3; ++j) Update(n, tension[j], t[j]);
+    for (int j = 0; j < 3; ++j) Update(channel, load[j], t[j]);
     if (!refine) continue;
     // The maximum lies within half a step of the best sample (one maximum per step).
     const double lo = best == 2 ? 0.5 : 0.0;
     const double hi = best == 0 ? 0.5 : 1.0;
-    const auto minus_tension = [&](double sv) {
+    const auto minus_load = [&](double sv) {
       const double tv = t0 + sv * h;
-      return -system_->CalcLink(tv, state_at(tv), link).tension_N;
+      return -SampleOne(channel, tv, state_at(tv));
     };
     std::uintmax_t iterations = kBrentIterations;
     const std::pair<double, double> m =
-        boost::math::tools::brent_find_minima(minus_tension, lo, hi, kBrentBits, iterations);
-    Update(n, -m.second, t0 + m.first * h);
+        boost::math::tools::brent_find_minima(minus_load, lo, hi, kBrentBits, iterations);
+    Update(channel, -m.second, t0 + m.first * h);
   }
-  end_tensions_ = std::move(next_end);
+  end_loads_ = std::move(samples[2]);
   end_t_ = t1;
 }
 

@@ -30,11 +30,20 @@ constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
 // std::runtime_error inside a trial step as a refused step): not a std::exception.
 struct RowCallbackFailure {};
 
+// The bodies whose loads the peaks follow: every node but the riser beads ("R/bead<i>").
+std::vector<std::string> ListSequenceBodies(const SequenceCase& c) {
+  std::vector<std::string> bodies;
+  for (std::string& n : ListSequenceNames(c).nodes) {
+    if (n.find('/') == std::string::npos) bodies.push_back(std::move(n));
+  }
+  return bodies;
+}
+
 class Runner {
  public:
   Runner(const SequenceCase& c, const SequenceOptions& o, const SequenceRowCallback& on_row)
       : c_(c), o_(o), on_row_(on_row), fired_(c.events.size(), false),
-        scheduled_(c.events.size(), kNotScheduled), peaks_(ListSequenceNames(c).links) {
+        scheduled_(c.events.size(), kNotScheduled), peaks_(ListSequenceNames(c).links, ListSequenceBodies(c)) {
     interval_count_ = OutputIntervalCount(c.t0_s, c.t_end_s, c.output_interval_s);
     t_final_ = std::max(c.t_end_s, RowTime(static_cast<long>(interval_count_)));
     for (std::size_t i = 0; i < c.events.size(); ++i) {
@@ -79,7 +88,7 @@ class Runner {
     const int n_links = static_cast<int>(system_->model().links.size());
     row.links.reserve(static_cast<std::size_t>(n_links));
     for (int i = 0; i < n_links; ++i) row.links.push_back(system_->CalcLink(t, x, i));
-    peaks_.ObserveLinks(t, row.links);
+    peaks_.ObserveLinks(t, row.links, x);
     try {
       on_row_(row);
     } catch (...) {

@@ -27,7 +27,8 @@ SequenceEnvelopeSet::SequenceEnvelopeSet(const SequenceMetricSet& metrics) : met
   const std::string prefix(kPeakPrefix);
   const std::vector<SequenceMetricInfo>& m = metrics.metrics();
   for (std::size_t i = 0; i < m.size(); ++i) {
-    if (m[i].name.compare(0, prefix.size(), prefix) != 0) continue;
+    // A link's overall peak (not its per-phase peaks, "peak_tension.LINK@PHASE").
+    if (m[i].name.compare(0, prefix.size(), prefix) != 0 || m[i].name.find('@') != std::string::npos) continue;
     columns_.push_back({m[i].name.substr(prefix.size()) + ".T", units::Dimension::kForce});
     link_metric_.push_back(static_cast<int>(i));
   }

@@ -2,7 +2,10 @@
 
 #include <limits>
 
+#include <algorithm>
+
 #include "core/multibody/state_layout.h"
+#include "core/sequence/sequence_validation.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -35,6 +38,28 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
     metrics_.push_back({"peak_tension." + owner, D::kForce});
     metrics_.push_back({"t_peak_tension." + owner, D::kTime});
   }
+  // Per phase: the owners present in each phase of the base, events applied in listed order.
+  std::vector<std::string> phases{"start"};
+  for (const mb::Event& e : base.events) phases.push_back(e.name);
+  std::size_t phase = 0;
+  mb::ForEachSequencePhase(base, [&](const mb::PhaseState& state) {
+    const std::string& name = phases[std::min(phase++, phases.size() - 1)];
+    for (const mb::Link& l : state.model.links) {
+      const std::string owner = l.name.substr(0, l.name.find('/'));
+      const std::string key = owner + "@" + name;
+      if (links_.count(owner) == 0 || link_phases_.count(key) != 0) continue;
+      link_phases_[key] = static_cast<int>(metrics_.size());
+      metrics_.push_back({"peak_tension." + key, D::kForce});
+    }
+  });
+  for (const std::string& body : mb::ListSequenceNames(base).nodes) {
+    if (body.find('/') != std::string::npos) continue;  // a riser's bead
+    bodies_[body] = static_cast<int>(metrics_.size());
+    metrics_.push_back({"peak_aero." + body, D::kForce});
+    metrics_.push_back({"t_peak_aero." + body, D::kTime});
+    metrics_.push_back({"peak_body_load." + body, D::kForce});
+    metrics_.push_back({"t_peak_body_load." + body, D::kTime});
+  }
   for (const mb::Event& e : base.events) {
     events_[e.name] = static_cast<int>(metrics_.size());
     metrics_.push_back({"t_event." + e.name, D::kTime});
@@ -49,6 +74,17 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
 int SequenceMetricSet::LinkMetric(const std::string& link_name) const {
   const auto it = links_.find(link_name.substr(0, link_name.find('/')));
   return it == links_.end() ? -1 : it->second;
+}
+
+int SequenceMetricSet::LinkPhaseMetric(const std::string& link_name,
+                                       const std::string& phase) const {
+  const auto it = link_phases_.find(link_name.substr(0, link_name.find('/')) + "@" + phase);
+  return it == link_phases_.end() ? -1 : it->second;
+}
+
+int SequenceMetricSet::BodyMetric(const std::string& body) const {
+  const auto it = bodies_.find(body);
+  return it == bodies_.end() ? -1 : it->second;
 }
 
 int SequenceMetricSet::EventMetric(const std::string& event) const {
@@ -86,6 +122,34 @@ void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
       peak = p.tension_N;
       t_peak = p.t_s;
     }
+  }
+  // The largest of a pair (peak, time) so far and p: the earliest on a tie.
+  const auto keep = [&](int m, const mb::LoadPeak& p, bool with_time) {
+    if (m < 0 || !p.seen) return;
+    double& peak = values_[static_cast<std::size_t>(m)];
+    const double t_peak = with_time ? values_[static_cast<std::size_t>(m) + 1] : 0.0;
+    if (std::isnan(peak) || p.tension_N > peak || (with_time && p.tension_N == peak && p.t_s < t_peak)) {
+      peak = p.tension_N;
+      if (with_time) values_[static_cast<std::size_t>(m) + 1] = p.t_s;
+    }
+  };
+  for (const mb::PhasePeaks& phase : peaks.phases) {
+    // "a+b": events fired at one instant began one phase; it is each one's.
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t plus = phase.name.find('+', from);
+      const std::string event = phase.name.substr(from, plus - from);
+      for (std::size_t l = 0; l < peaks.links.size(); ++l) {
+        keep(set_->LinkPhaseMetric(peaks.links[l], event), phase.links[l], false);
+      }
+      if (plus == std::string::npos) break;
+      from = plus + 1;
+    }
+  }
+  for (std::size_t b = 0; b < peaks.bodies.size(); ++b) {
+    const int m = set_->BodyMetric(peaks.bodies[b]);
+    keep(m, peaks.overall_aero[b], true);
+    keep(m < 0 ? -1 : m + 2, peaks.overall_body_load[b], true);
   }
   for (const mb::EventRecord& e : result.events) {
     const int m = set_->EventMetric(e.name);

@@ -11,6 +11,13 @@
 ///   tension found on the integration (SequenceResult::peaks: every step, refined on the
 ///   dense output, not the output rows) and its time; NaN when the link never existed (an
 ///   event that adds it did not fire);
+/// - peak_tension.LINK@PHASE: the same link's (riser's) peak within one phase, PHASE "start"
+///   or the event that began it (a phase begun by events fired at one instant counts for
+///   each), for every phase in which the base case, its events applied in listed order, has
+///   the link; NaN when that phase did not occur or the link was not in it in the sample;
+/// - peak_aero.BODY, t_peak_aero.BODY, peak_body_load.BODY, t_peak_body_load.BODY: every
+///   body's (riser beads excepted) peak |aerodynamic force| and |body load| (every external
+///   load but its weight) on the integration (SequencePeaks) and their times;
 /// - t_event.EVENT: every event's located time (SequenceResult::events), NaN when it did not
 ///   fire;
 /// - t_end: the run's last time; Z_end: the altitude of the first initial body's c.g. at
@@ -42,6 +49,11 @@ class SequenceMetricSet {
   /// The link metric a row's link (by its name in the phase's model) belongs to: the index
   /// of its peak_tension metric, or −1 for a link the base does not name.
   int LinkMetric(const std::string& link_name) const;
+  /// The index of peak_tension.OWNER@PHASE for a link of owner OWNER (as LinkMetric) in
+  /// the phase begun by `phase` ("start" or an event), or −1.
+  int LinkPhaseMetric(const std::string& link_name, const std::string& phase) const;
+  /// The index of peak_aero.BODY (peak_body_load.BODY is 2 after it), or −1.
+  int BodyMetric(const std::string& body) const;
   /// The index of t_event.EVENT, or −1.
   int EventMetric(const std::string& event) const;
   int end_time_metric() const { return end_time_; }
@@ -53,6 +65,8 @@ class SequenceMetricSet {
   std::vector<SequenceMetricInfo> metrics_;
   std::map<std::string, int> links_;   ///< link or riser name → peak_tension index
   std::map<std::string, int> events_;  ///< event name → t_event index
+  std::map<std::string, int> link_phases_;  ///< "OWNER@PHASE" → peak_tension index
+  std::map<std::string, int> bodies_;  ///< body name → peak_aero index
   int end_time_ = -1, end_altitude_ = -1;
   std::string altitude_node_;
 };

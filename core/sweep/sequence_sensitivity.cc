@@ -30,7 +30,7 @@ std::optional<SequenceMetricValues> MetricsOf(const PreparedSequenceSweep& p,
   return acc.values();
 }
 
-bool Differentiated(const std::string& name) { return name.rfind("t_peak_tension.", 0) != 0; }
+bool Differentiated(const std::string& name) { return name.rfind("t_peak_", 0) != 0; }
 
 }  // namespace
 

@@ -13,8 +13,9 @@
 /// rtol·|m| / h; where they differ by more than kSequenceStepAgreement of the larger, the
 /// metric is not smooth over the step (a different row peaks, an event fires in one run
 /// only, a link is absent) and the derivative is flagged. The differentiated metrics are
-/// every peak_tension.LINK (at its row), t_event.EVENT, t_end and Z_end; t_peak_tension.* are
-/// times of output rows (piecewise constant) and are left out. A perturbed run that is
+/// every peak metric (peak_tension.LINK, its per-phase peaks, the bodies' peak_aero and
+/// peak_body_load), t_event.EVENT, t_end and Z_end; the peaks' times t_peak_* are left out
+/// (a peak's time moves in jumps where another local maximum takes over). A perturbed run that is
 /// refused or fails gives no derivative for that key; the message is kept.
 
 #include <string>

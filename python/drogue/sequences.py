@@ -39,7 +39,9 @@ def run_sequence(seq, rtol, atol, as_numpy, check):
     """drogue.run of a SequenceCase: a DataFrame of the sequence CSV's columns (t, event, each
     node's NAME.x … and each link's LINK.T, case units; empty where a node or link does not
     exist in that row's phase); attrs "units" {column: unit}, "summary" (how the run ended),
-    "events" [{name, t, trigger}], "peaks" [{link, present, tension, t}] and "summary_text"
+    "events" [{name, t, trigger}], "peaks" [{link, present, tension, t, phases}],
+    "body_peaks" [{body, present, aero, t_aero, load, t_load, phases}] (|aerodynamic force| and
+    |body load|, every external load but the weight, on the integration) and "summary_text"
     (what `drogue run` prints)."""
     pd = require("pandas")
     with tempfile.TemporaryDirectory(prefix="drogue-sequence-") as tmp:
@@ -63,5 +65,6 @@ def run_sequence(seq, rtol, atol, as_numpy, check):
     df.attrs["summary"] = summary
     df.attrs["events"] = result["events"]
     df.attrs["peaks"] = result["peaks"]
+    df.attrs["body_peaks"] = result["body_peaks"]
     df.attrs["summary_text"] = result["text"]
     return df

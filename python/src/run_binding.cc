@@ -138,6 +138,8 @@ py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol
 /// `drogue run` of a sequence case, its CSV written to `csv_path` (which the Python side reads
 /// back, so its columns are the command line's): {"summary": dict, "events": [dict …],
 /// "peaks": [{link, present, tension, t, phases: [{phase, t_begin, tension, t} …]} …],
+/// "body_peaks": [{body, present, aero, t_aero, load, t_load, phases: [{phase, t_begin, aero,
+/// t_aero, load, t_load} …]} …],
 /// "text": the command line's summary}.
 py::dict RunSequence(const std::string& path, const std::string& csv_path, double rtol,
                      double atol, bool allow_any_table_path) {
@@ -195,12 +197,40 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     d["phases"] = phases;
     peaks.append(d);
   }
+  // Body loads on the integration: |aerodynamic force| and |body load| (every external load
+  // but the weight), overall and per phase present.
+  py::list body_peaks;
+  for (std::size_t b = 0; b < sp.bodies.size(); ++b) {
+    const auto put = [&](py::dict& d, const core::multibody::LoadPeak& aero,
+                         const core::multibody::LoadPeak& load) {
+      d["aero"] = force(aero.tension_N);
+      d["t_aero"] = aero.t_s;
+      d["load"] = force(load.tension_N);
+      d["t_load"] = load.t_s;
+    };
+    py::dict d;
+    d["body"] = sp.bodies[b];
+    d["present"] = sp.overall_aero[b].seen;
+    put(d, sp.overall_aero[b], sp.overall_body_load[b]);
+    py::list phases;
+    for (const core::multibody::PhasePeaks& phase : sp.phases) {
+      if (!phase.aero[b].seen) continue;
+      py::dict ph;
+      ph["phase"] = phase.name;
+      ph["t_begin"] = phase.t_begin_s;
+      put(ph, phase.aero[b], phase.body_load[b]);
+      phases.append(ph);
+    }
+    d["phases"] = phases;
+    body_peaks.append(d);
+  }
   std::ostringstream text;
   core::app::PrintSequenceRunSummary(text, *run);
   py::dict out;
   out["summary"] = summary;
   out["events"] = events;
   out["peaks"] = peaks;
+  out["body_peaks"] = body_peaks;
   out["text"] = text.str();
   return out;
 }

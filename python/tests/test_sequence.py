@@ -59,6 +59,21 @@ def test_sequence_peaks_are_found_on_the_integration(srb):
     assert not peaks["main1_lines"]["phases"][0]["t"] < peaks["main1_lines"]["phases"][0]["t_begin"]
 
 
+def test_sequence_body_peaks_are_found_on_the_integration(srb):
+    """issue 22 item 5: each body's peak |aerodynamic force| and |body load| (every external
+    load but the weight), overall and per phase; the riser beads are not bodies. The drogue
+    is carried in its bag with no drag until its riser stretches, and the booster's load
+    exceeds its largest riser row (it carries the riser and its own drag)."""
+    bodies = {b["body"]: b for b in srb.attrs["body_peaks"]}
+    assert set(bodies) == {"booster", "pilot", "drogue", "confluence", "main1", "main2", "main3"}
+    drogue_pack = bodies["drogue"]
+    assert drogue_pack["phases"][0]["phase"] == "drogue_deploy" and drogue_pack["phases"][0]["aero"] == 0.0
+    for b in bodies.values():
+        assert max(ph["aero"] for ph in b["phases"]) == b["aero"]
+        assert max(ph["load"] for ph in b["phases"]) == b["load"]
+    assert bodies["booster"]["load"] > srb["main_riser/seg1.T"].max()
+
+
 def test_sequence_refuses_the_pair_options():
     seq = drogue.load_case(SRB)
     with pytest.raises(drogue.InputError, match="dt1 does not apply"):

@@ -1,5 +1,6 @@
 // Peak loads on the integration (issue 22, item 5): a snatch between output rows is found
-// where the solution peaks, against its closed form; each phase's peak beside the overall
+// where the solution peaks, against its closed form, in the line and in the body it pulls;
+// a canopy's opening drag at Pflanz's closed-form peak; each phase's peak beside the overall
 // one; a line released at its own stretch carries nothing (the damper alone at zero strain).
 
 #include <cmath>
@@ -89,6 +90,66 @@ TEST(LoadPeaks, ASnatchBetweenRowsIsFoundAtItsClosedFormPeak) {
   ASSERT_EQ(r.peaks.phases.size(), 1u);
   EXPECT_EQ(r.peaks.phases[0].name, "start");
   EXPECT_EQ(r.peaks.phases[0].links[0].tension_N, p.tension_N);
+}
+
+// The bodies' loads (SequencePeaks::bodies): the mass has no aerodynamics, so its body load
+// (every external load but its weight) is the line's tension, found at the same closed-form
+// peak between rows; its aerodynamic force is 0.
+TEST(LoadPeaks, TheSnatchedBodysLoadIsTheLinesTensionAtItsPeak) {
+  const SequenceResult r = RunSequence(Snatch(), Options(), [](const SequenceRow&) {});
+  ASSERT_EQ(r.end, SequenceEnd::kEndTime) << r.error;
+  ASSERT_EQ(r.peaks.bodies, (std::vector<std::string>{"anchor", "mass"}));
+  const Exact exact = ExactSnatchPeak();
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_NEAR(r.peaks.overall_body_load[b].tension_N, exact.tension_N,
+                kPeakRelativeTolerance * exact.tension_N) << r.peaks.bodies[b];
+    EXPECT_NEAR(r.peaks.overall_body_load[b].t_s, exact.t_s, kPeakTimeTolerance);
+    EXPECT_EQ(r.peaks.overall_aero[b].tension_N, 0.0);
+    EXPECT_TRUE(r.peaks.overall_aero[b].seen);
+    EXPECT_EQ(r.peaks.phases[0].body_load[b].tension_N, r.peaks.overall_body_load[b].tension_N);
+  }
+}
+
+// A canopy's opening drag (Pflanz's case, docs/inflation.md: no gravity, constant air, CdS
+// growing as S·(t/t_f)^2 from 0, ballistic parameter A = 2m/(ρ S v0 t_f) = 0.1): its peak
+// X1·½ρv0²S at τ* = (n(n+1)A/(n+2))^(1/(n+1)) t_f, inside the fill, with rows only at 0, t_f
+// and 2 t_f (the row at t_f reads 0.62 X1 of it). The test computes the closed form.
+TEST(LoadPeaks, ACanopysOpeningDragPeaksAtPflanzsPointBetweenRows) {
+  constexpr double kN = 2.0, kA = 0.1, kS = 10.0, kD0 = 4.0, kFill = 8.0, kV0 = 50.0;
+  const double t_f = kFill * kD0 / kV0;
+  SequenceCase c;
+  c.initial = seqtest::EmptyModel();
+  c.initial.gravity.g = 0.0;
+  Node body = seqtest::PointMass("body", kA * seqtest::kRho * kS * kV0 * t_f / 2.0);
+  body.aero.kind = NodeAero::Kind::kDragArea;
+  body.aero.canopy.diameter_m = kD0;
+  CanopyStage full;
+  full.drag_area_m2 = kS;
+  full.fill_constant = kFill;
+  full.exponent = kN;
+  body.aero.canopy.stages = {full};
+  c.initial.nodes = {body};
+  c.initial_state = {At({0.0, 0.0, 1000.0}, {kV0, 0.0, 0.0})};
+  Event stretch = seqtest::TimeEvent("stretch", 0.0);
+  Action inflate;
+  inflate.kind = Action::Kind::kStartInflation;
+  inflate.name = "body";
+  stretch.actions = {inflate};
+  c.events = {stretch};
+  c.t_end_s = 2.0 * t_f;
+  c.output_interval_s = t_f;
+  const SequenceResult r = RunSequence(c, Options(), [](const SequenceRow&) {});
+  ASSERT_EQ(r.end, SequenceEnd::kEndTime) << r.error;
+  const double tau = std::pow(kN * (kN + 1.0) * kA / (kN + 2.0), 1.0 / (kN + 1.0));
+  const double x1 = std::pow(tau, kN) * std::pow((kN + 2.0) / (2.0 * kN + 2.0), 2.0);
+  const double peak = x1 * 0.5 * seqtest::kRho * kV0 * kV0 * kS;
+  ASSERT_LT(tau, 1.0);
+  const LoadPeak& aero = r.peaks.overall_aero[0];
+  EXPECT_NEAR(aero.tension_N, peak, kPeakRelativeTolerance * peak);
+  // The flat maximum fixes its time to √(2·1e-7)·t_f: 1e-3 t_f.
+  EXPECT_NEAR(aero.t_s, tau * t_f, 1e-3 * t_f);
+  EXPECT_EQ(r.peaks.overall_body_load[0].tension_N, aero.tension_N);  // no link: its load is its drag
+  EXPECT_EQ(r.peaks.phases.back().name, "stretch");
 }
 
 TEST(LoadPeaks, EachPhaseHasItsPeakBesideTheOverallOne) {

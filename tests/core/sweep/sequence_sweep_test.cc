@@ -90,9 +90,15 @@ TEST(SequenceSweep, MetricNamesFollowTheBase) {
       Base());
   std::vector<std::string> names;
   for (const SequenceMetricInfo& m : p.metrics.metrics()) names.push_back(m.name);
+  // Per phase: the line in the first phase only (released by "release"), the spare added by
+  // "late"; then every body's two peaks (issue 22 item 5).
   EXPECT_EQ(names, (std::vector<std::string>{"peak_tension.line", "t_peak_tension.line", "peak_tension.spare",
-                                             "t_peak_tension.spare", "t_event.release", "t_event.late",
-                                             "t_end", "Z_end"}));
+                                             "t_peak_tension.spare", "peak_tension.line@start",
+                                             "peak_tension.spare@late", "peak_aero.vehicle",
+                                             "t_peak_aero.vehicle", "peak_body_load.vehicle",
+                                             "t_peak_body_load.vehicle", "peak_aero.canopy", "t_peak_aero.canopy",
+                                             "peak_body_load.canopy", "t_peak_body_load.canopy",
+                                             "t_event.release", "t_event.late", "t_end", "Z_end"}));
   EXPECT_EQ(p.metrics.LinkMetric("heavy/seg3"), -1);
   EXPECT_EQ(p.metrics.altitude_node(), "vehicle");
 }
@@ -134,6 +140,19 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheIntegrations) {
     EXPECT_LE(v[MetricIndex(p, "t_peak_tension.line")], times[i]) << "no tension after the release";
     EXPECT_LE(at, times[i]) << "no tension after the release";
     EXPECT_EQ(v[MetricIndex(p, "Z_end")], z);
+    // Per phase (issue 22 item 5): the line's peak in the phase before its release is the
+    // run's first phase's; the spare never came ("late" never fired): NaN.
+    ASSERT_EQ(run.peaks.phases.front().name, "start");
+    EXPECT_EQ(v[MetricIndex(p, "peak_tension.line@start")], run.peaks.phases.front().links.front().tension_N);
+    EXPECT_TRUE(std::isnan(v[MetricIndex(p, "peak_tension.spare@late")]));
+    // Body loads: the run's peaks of the canopy's drag and of its load (drag + line).
+    ASSERT_EQ(run.peaks.bodies, (std::vector<std::string>{"vehicle", "canopy"}));
+    EXPECT_EQ(v[MetricIndex(p, "peak_aero.canopy")], run.peaks.overall_aero[1].tension_N);
+    EXPECT_EQ(v[MetricIndex(p, "t_peak_aero.canopy")], run.peaks.overall_aero[1].t_s);
+    EXPECT_EQ(v[MetricIndex(p, "peak_body_load.canopy")], run.peaks.overall_body_load[1].tension_N);
+    EXPECT_EQ(v[MetricIndex(p, "t_peak_body_load.vehicle")], run.peaks.overall_body_load[0].t_s);
+    // At t = 0 the line is slack (9 m of 10): both peaks are the first instant's drag there.
+    EXPECT_GE(v[MetricIndex(p, "peak_body_load.canopy")], v[MetricIndex(p, "peak_aero.canopy")]);
   }
 }
 
