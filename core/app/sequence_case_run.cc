@@ -6,6 +6,7 @@
 #include "core/io/output_paths.h"
 #include "core/io/sequence_csv.h"
 #include "core/models/error.h"
+#include "core/quaternion/quaternion_options.h"
 #include "core/models/units.h"
 #include "core/sequence/sequence_validation.h"
 
@@ -21,6 +22,30 @@ const char* SequenceEndName(mb::SequenceEnd end) {
     case mb::SequenceEnd::kError: return "error";
   }
   return "";
+}
+
+void ApplyAddedMassTerms(const std::string& path, const std::string& name, OptionStyle style,
+                         mb::SequenceCase* sequence) {
+  const AddedMassTerms terms = AddedMassTermsFromName(name);
+  const std::string label = OptionLabel("added_mass_terms", style);
+  if (terms.coupling || terms.exact_inertia_rates) {
+    throw InputError(path + ": " + label + " " + name + " does not apply to a sequence case: "
+                     "a sequence canopy's apparent mass is isotropic (no lateral mass at an arm "
+                     "for coupling, no apparent inertias for inertia-rates); listing or "
+                     "density-rate apply");
+  }
+  if (!terms.density_rate) return;
+  if (sequence->initial.environment.atmosphere.model != AtmosphereModel::k1962) {
+    // ρ̇ is taken through the 1962 model's layers (CalcDensityRate1962) only, as the pair's.
+    throw InputError(path + ": " + label + " density-rate: needs the 1962 atmosphere (the case "
+                     "sets environment.atmosphere to another model)");
+  }
+  for (mb::Node& n : sequence->initial.nodes) n.aero.canopy.apparent_mass_density_rate = true;
+  for (mb::Event& e : sequence->events) {
+    for (mb::Action& a : e.actions) {
+      if (a.kind == mb::Action::Kind::kAddNode) a.node.aero.canopy.apparent_mass_density_rate = true;
+    }
+  }
 }
 
 void RefusePairOptions(const std::string& path, const std::string& model,
@@ -53,6 +78,7 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
   read.allow_any_table_path = request.allow_any_table_path;
   SequenceCaseRun run;
   run.file = io::ReadSequenceFile(path, read);
+  ApplyAddedMassTerms(path, request.added_mass_terms, style, &run.file.sequence);
   const mb::SequenceCase& sequence = run.file.sequence;
   mb::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
 

@@ -23,6 +23,12 @@ struct SequenceRunRequest {
   double atol = 1e-8;  ///< DP5(4) absolute tolerance
   WorkLimits limits;
   bool allow_any_table_path = false;  ///< table files anywhere (core/io/input_file.h)
+  /// The pair's --added-mass-terms (core::AddedMassTermsFromName's forms) where they apply to
+  /// a sequence canopy's apparent mass (core/multibody/canopy_apparent_mass.h): "listing"
+  /// (ṁ_a at constant density, the default) or "density-rate" (ṁ_a gains m_a·ρ̇/ρ; the 1962
+  /// atmosphere). coupling and inertia-rates (so complete) need a lateral mass at an arm and
+  /// apparent inertias, which an isotropic canopy has not: refused, naming the option.
+  std::string added_mass_terms = "listing";
 };
 
 /// What a sequence run gives: the case as read, the options it ran with, how it ended (the
@@ -39,6 +45,11 @@ struct SequenceCaseRun {
 /// in order. Throws InputError "PATH: OPTION does not apply …".
 void RefusePairOptions(const std::string& path, const std::string& model,
                        const std::vector<std::string>& given, OptionStyle style);
+
+/// Sets `--added-mass-terms` `name` on every canopy of `sequence` (SequenceRunRequest::
+/// added_mass_terms); InputError naming the option and the value where it does not apply.
+void ApplyAddedMassTerms(const std::string& path, const std::string& name, OptionStyle style,
+                         multibody::SequenceCase* sequence);
 
 /// Runs the sequence case at `path`, writing its CSV to `csv_path` (empty: none; created at
 /// the first row, so a case refused before its run leaves no file). InputError naming the

@@ -259,6 +259,14 @@ TEST(SequenceRun, ThePairCommandsRefuseASequenceCaseNamingWhy) {
   EXPECT_NE(err.find("--integrator does not apply"), std::string::npos) << err;
   EXPECT_EQ(RunSeq({path, "--euler", "principal"}, nullptr, &err), 2);
   EXPECT_NE(err.find("--euler does not apply"), std::string::npos) << err;
+  // --added-mass-terms reaches a sequence canopy's apparent mass where it applies (issue 22
+  // item 3): coupling and inertia-rates need what an isotropic canopy has not.
+  EXPECT_EQ(RunSeq({path, "--added-mass-terms", "coupling"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--added-mass-terms coupling does not apply to a sequence case: a sequence "
+                     "canopy's apparent mass is isotropic"), std::string::npos) << err;
+  EXPECT_EQ(RunSeq({path, "--added-mass-terms", "complete"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--added-mass-terms complete does not apply"), std::string::npos) << err;
+  EXPECT_EQ(RunSeq({path, "--added-mass-terms", "density-rate"}, nullptr, &err), 0) << err;  // 1962 air
 
   EXPECT_EQ(RunCli(RegisterCompareCommand, RunCompareCommand, "compare", {path, "-o", Temp("cmp")}, nullptr, &err), 2);
   EXPECT_NE(err.find("is a sequence case"), std::string::npos) << err;

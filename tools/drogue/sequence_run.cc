@@ -18,7 +18,10 @@ int RunSequenceCase(const RunOptions& options) {
     if (options.request.dt1) given.push_back("dt1");
     if (options.case_index) given.push_back("case");
     if (options.request.double_trig) given.push_back("double_trig");
-    given.insert(given.end(), options.pair_options_given.begin(), options.pair_options_given.end());
+    // --added-mass-terms reaches a sequence's canopies (its apparent mass); the rest are the pair's.
+    for (const std::string& key : options.pair_options_given) {
+      if (key != "added_mass_terms") given.push_back(key);
+    }
     core::app::RefusePairOptions(options.case_path, options.request.model, given,
                                  core::app::OptionStyle::kCommandLine);
     core::app::SequenceRunRequest request;
@@ -26,6 +29,7 @@ int RunSequenceCase(const RunOptions& options) {
     request.atol = options.request.atol;
     request.limits = options.request.limits;
     request.allow_any_table_path = options.allow_any_table_path;
+    request.added_mass_terms = options.request.added_mass_terms;
     const core::app::SequenceCaseRun run =
         core::app::RunSequenceCaseFile(options.case_path, request, options.csv_path,
                                        options.report_path, core::app::OptionStyle::kCommandLine);

@@ -196,6 +196,53 @@ TEST(CanopyApparentMass, RigidCanopyMovesAsThePointCanopy) {
   }
 }
 
+// `--added-mass-terms density-rate`: falling through the 1962 atmosphere at constant CdS,
+// m_a = k_a·ρ(Z)·V grows with ρ, and with the ρ̇ term the momentum of canopy + air changes by
+// the drag's and the weight's impulses alone; the listing form (ṁ_a at constant density)
+// misses that balance by the air it gains (the term is seen to matter).
+TEST(CanopyApparentMass, DensityRateKeepsTheBalanceThroughTheAtmosphere) {
+  constexpr double kS = 10.0, kT = 4.0;
+  constexpr int kRows = 4000;
+  const auto residual = [&](bool density_rate) {
+    SequenceCase c = CanopyCase(kS, 8.0, 1.0, 1.0, 1.0, /*stretch=*/false, false);
+    c.initial.environment.atmosphere.model = AtmosphereModel::k1962;
+    c.initial.gravity.g = seqtest::kG;
+    c.initial.nodes[0].aero.canopy.apparent_mass_density_rate = density_rate;
+    c.initial_state[0] = seqtest::At({0.0, 0.0, 9000.0}, {0.0, 0.0, -250.0});
+    c.t_end_s = kT;
+    c.output_interval_s = kT / kRows;
+    const Environment env = c.initial.environment;
+    std::vector<double> z, vz;
+    SequenceOptions o;
+    o.rtol = kRtol;
+    o.atol = 1e-11;
+    RunSequence(c, o, [&](const SequenceRow& row) {
+      z.push_back((*row.x)[2]);
+      vz.push_back((*row.x)[5]);
+    });
+    const auto air = [&](std::size_t i) {
+      return kCoefficient * env.Atmosphere(z[i]).density * kPi / 6.0 * std::pow(0.638 * kDiameter, 3) *
+             std::pow(kS / kFullDragArea, 1.5);
+    };
+    // The vertical force: drag −½ρ|v|v·S (up while falling) and the weight.
+    double impulse = 0.0;
+    const double h = kT / kRows;
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      const double f = -0.5 * env.Atmosphere(z[i]).density * std::abs(vz[i]) * vz[i] * kS - kMass * seqtest::kG;
+      impulse += (i == 0 || i + 1 == z.size() ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * f * h / 3.0;
+    }
+    const double p0 = (kMass + air(0)) * vz.front();
+    const double p1 = (kMass + air(z.size() - 1)) * vz.back();
+    EXPECT_EQ(z.size(), static_cast<std::size_t>(kRows + 1));
+    return (p1 - p0 - impulse) / std::abs(p0);
+  };
+  // Measured 3.2e-8 of P0: Simpson over 4000 rows is second order only where dρ/dZ of the
+  // 1962 model (22 layers) has a kink inside the fall; 1e-6 leaves a margin of 30. The
+  // listing form misses the balance by 3.5e-4 (the air gained as ρ grows): > 1e-4.
+  EXPECT_NEAR(residual(true), 0.0, 1e-6);
+  EXPECT_GT(std::abs(residual(false)), 1e-4);
+}
+
 TEST(CanopyApparentMass, CoefficientZeroIsTheCanopyWithoutAir) {
   // The default: the run of the canopy without the key, bit for bit.
   SequenceCase with = CanopyCase(0.0, 8.0, 2.0, 1.3, 0.6, true, false);
