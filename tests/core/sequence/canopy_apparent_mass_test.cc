@@ -75,6 +75,7 @@ SequenceCase CanopyCase(double initial_m2, double fill_constant, double exponent
 struct Row {
   double t, x, vx, vy, vz, wx, s;
   SequenceRow::Kind kind;
+  double z;
 };
 
 std::vector<Row> RunCanopy(const SequenceCase& c) {
@@ -86,7 +87,7 @@ std::vector<Row> RunCanopy(const SequenceCase& c) {
     const Eigen::VectorXd& x = *row.x;
     const bool rigid = row.system->model().nodes[0].kind == Node::Kind::kRigidBody;
     rows.push_back({row.t_s, x[0], x[3], x[4], x[5], rigid ? x[10] : 0.0,
-                    row.system->model().nodes[0].aero.drag_area.At(row.t_s), row.kind});
+                    row.system->model().nodes[0].aero.drag_area.At(row.t_s), row.kind, x[2]});
   });
   EXPECT_EQ(r.end, SequenceEnd::kEndTime) << r.error;
 
@@ -241,6 +242,46 @@ TEST(CanopyApparentMass, DensityRateKeepsTheBalanceThroughTheAtmosphere) {
   // listing form misses the balance by 3.5e-4 (the air gained as ρ grows): > 1e-4.
   EXPECT_NEAR(residual(true), 0.0, 1e-6);
   EXPECT_GT(std::abs(residual(false)), 1e-4);
+}
+
+// In a shear wind w(Z) the air carried moves with the air: d/dt[m·v + m_a·(v − w(Z))] = F,
+// which the m_a·ẇ term keeps (ẇ = dw/dZ·Ż). A canopy at constant CdS falls through a shear
+// of 0.5 1/s in X; the momentum of canopy + air changes by the drag impulse alone, in X and Z.
+TEST(CanopyApparentMass, ShearWindKeepsCanopyAndAirMomentumRelativeToTheAir) {
+  constexpr double kS = 10.0, kT = 3.0, kGradient = 0.5;
+  constexpr int kRows = 3000;
+  SequenceCase c = CanopyCase(kS, 8.0, 1.0, 1.0, 1.0, /*stretch=*/false, false);
+  WindData& w = c.initial.environment.wind;
+  w.model = WindModel::kShear;
+  w.velocity = {10.0, 0.0, 0.0};
+  w.altitude = 1000.0;
+  w.gradient = {kGradient, 0.0, 0.0};
+  c.initial_state[0] = seqtest::At({0.0, 0.0, 1000.0}, {10.0, 0.0, -80.0});  // still relative to the air in X
+  c.t_end_s = kT;
+  c.output_interval_s = kT / kRows;
+  const std::vector<Row> rows = RunCanopy(c);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(kRows + 1));
+  const double m_a = AirMass(kS);
+  const auto wind_x = [&](const Row& r) { return 10.0 + kGradient * (r.z - 1000.0); };
+  double impulse[2] = {0.0, 0.0};  // X, Z
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    const double ux = r.vx - wind_x(r), uz = r.vz;
+    const double q = -0.5 * kRho * std::hypot(ux, uz) * kS;
+    const double weight = (i == 0 || i + 1 == rows.size() ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * (kT / kRows) / 3.0;
+    impulse[0] += weight * q * ux;
+    impulse[1] += weight * q * uz;
+  }
+  const Row& a = rows.front();
+  const Row& b = rows.back();
+  const double px0 = kMass * a.vx + m_a * (a.vx - wind_x(a)), px1 = kMass * b.vx + m_a * (b.vx - wind_x(b));
+  const double pz0 = (kMass + m_a) * a.vz, pz1 = (kMass + m_a) * b.vz;
+  ASSERT_GT(std::abs(px1 - px0), 0.02 * std::abs(pz0));  // the shear drives it sideways
+  // Measured 6e-11 (X) and 4e-9 (Z) of |P_z(0)|: Simpson on 3000 rows of the first 0.1 s's
+  // steep deceleration (740 m/s² at the start) limits Z; 1e-7. The m_a·ẇ term's sign
+  // flipped fails it (tried); the X change checked is 5.8 % of |P_z(0)|.
+  EXPECT_NEAR((px1 - px0 - impulse[0]) / std::abs(pz0), 0.0, 1e-7);
+  EXPECT_NEAR((pz1 - pz0 - impulse[1]) / std::abs(pz0), 0.0, 1e-7);
 }
 
 TEST(CanopyApparentMass, CoefficientZeroIsTheCanopyWithoutAir) {
