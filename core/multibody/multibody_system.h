@@ -30,6 +30,7 @@
 
 #include "core/models/gravity.h"
 #include "core/models/scalar_part.h"
+#include "core/multibody/canopy_apparent_mass.h"
 #include "core/multibody/case_1974_laws.h"
 #include "core/multibody/kirchhoff_decelerator.h"
 #include "core/multibody/link_law.h"
@@ -51,6 +52,17 @@ struct LinkState {
   double length_rate_m_s = 0.0;  ///< [m/s] (0 while L ≤ L0: not evaluated)
   double tension_N = 0.0;      ///< [N] ≥ 0
   bool slack = true;
+};
+
+/// One node's loads at a state (the body loads of a sequence's peaks, load_peaks.h).
+struct NodeLoads {
+  /// [N] |F_aero|: the node's aerodynamic force (drag, riser cross-flow, the forebody tables'
+  /// force; the 1974 pair's nodes: CaseLoads', their weight included); not the inertia of
+  /// the air a canopy carries.
+  double aero_N = 0.0;
+  /// [N] |F − W|: the resultant of every external load but the node's weight at its c.g.
+  /// (aerodynamics + links; the 1974 pair's nodes: with their weight, which CaseLoads holds).
+  double body_load_N = 0.0;
 };
 
 /// Power balance terms at one state (tests of energy accounting; every term in watts).
@@ -141,6 +153,8 @@ class MultibodySystem {
   /// through 0 when the link's length reaches its rest length, with L² as computed for the
   /// slack test: the 1974 pair's slack/taut event).
   double CalcLinkStretchFunction(double t, const Eigen::VectorXd& x, int link) const;
+  /// Every node's loads at (t, x), one per node (*out resized).
+  void CalcNodeLoads(double t, const Eigen::VectorXd& x, std::vector<NodeLoads>* out) const;
   /// [Pa] ½ρ|u|² of node `node` (u air-relative, at its c.g.).
   double CalcDynamicPressure(double t, const Eigen::VectorXd& x, int node) const;
 
@@ -376,6 +390,11 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
           Eigen::Vector3d(node.I_Bcm_B.diagonal()), k.body.w_IB_B, total.tau_Bcm_B);
     } else {
       WriteRigidBodyDerivative(bodies_[i], k.body, total, &d, o);
+    }
+    if (node.aero.canopy.has_apparent_mass()) {  // the air it carries (canopy_apparent_mass.h)
+      const Vector3<T> f_I = k.rigid ? Vector3<T>(k.body.R_IB * total.f_B) : total.f_B;
+      d.template segment<3>(o + (k.rigid ? int{RIdx::kVx} : int{PIdx::kVx})) =
+          CalcCanopyAcceleration(node, model_.environment, t, k.body, f_I);
     }
   }
 }

@@ -29,6 +29,15 @@ constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
 // std::runtime_error inside a trial step as a refused step): not a std::exception.
 struct RowCallbackFailure {};
 
+// The bodies whose loads the peaks follow: every node but the riser beads ("R/bead<i>").
+std::vector<std::string> ListSequenceBodies(const SequenceCase& c) {
+  std::vector<std::string> bodies;
+  for (std::string& n : ListSequenceNames(c).nodes) {
+    if (n.find('/') == std::string::npos) bodies.push_back(std::move(n));
+  }
+  return bodies;
+}
+
 // The one run loop of every multibody run (sequence cases and the 1974 pair): State is
 // Eigen::VectorXd, or the pair's state at its size fixed at compile time (RunSequenceOfSize).
 template <class State>
@@ -38,7 +47,7 @@ class Runner {
  public:
   Runner(const SequenceCase& c, const SequenceOptions& o, const SequenceRowCallback& on_row)
       : c_(c), o_(o), on_row_(on_row), fired_(c.events.size(), false),
-        scheduled_(c.events.size(), kNotScheduled), peaks_(ListSequenceNames(c).links) {
+        scheduled_(c.events.size(), kNotScheduled), peaks_(ListSequenceNames(c).links, ListSequenceBodies(c)) {
     interval_count_ = OutputIntervalCount(c.t0_s, c.t_end_s, c.output_interval_s);
     t_final_ = std::max(c.t_end_s, RowTime(static_cast<long>(interval_count_)));
     for (std::size_t i = 0; i < c.events.size(); ++i) {
@@ -105,7 +114,7 @@ class Runner {
     }
     if (o_.link_loads) {
       system_->CalcLinks(t, *row.x, &row.links);
-      peaks_.ObserveLinks(t, row.links);
+      peaks_.ObserveLinks(t, row.links, *row.x);
     }
     bool stop = false;
     try {
@@ -130,7 +139,7 @@ class Runner {
   // latch and writes its clamping log: it is this run's.
   void StartPhase(PhaseState phase) {
     phase_ = std::move(phase);
-    SettleDragAreas(t_, phase_.nodes, &phase_.model);
+    SettleDragAreas(t_, &phase_.nodes, &phase_.model);
     if (phase_.model.case_1974) {
       phase_.model.case_1974->inflation = &inflation_;
       phase_.model.case_1974->clamp = &clamp_;
@@ -240,7 +249,7 @@ class Runner {
   void SettleJumps() {
     PhaseState settled = phase_;
     settled.nodes = Unpack();
-    if (!SettleDragAreas(t_, settled.nodes, &settled.model)) return;
+    if (!SettleDragAreas(t_, &settled.nodes, &settled.model)) return;
     StartPhase(std::move(settled));
   }
 
