@@ -9,6 +9,7 @@
 /// decelerator axes at its c.g. Po (X_pb toward the confluence point). Velocities are
 /// air-relative (the 1974 program has no wind: inertial velocity).
 
+#include <array>
 #include <optional>
 
 #include <Eigen/Core>
@@ -57,6 +58,15 @@ ForebodyAeroTables MakeForebodyAeroTables(const ForebodyAeroData& data);
 ForebodyAeroParams MakeForebodyAeroParams(const ForebodyAeroData& data, double reference_area,
                                           double reference_length);
 
+/// The forebody tables in the order of ForebodyTableScales (the 1974 array names).
+enum class ForebodyTable { kCA, kCN, kCLM, kCY, kCLL, kCLN, kCLLP, kCLMQ, kCLNR };
+inline constexpr int kForebodyTableCount = 9;
+/// Factors on the tables' values, 1 for the case's own. Interpolation is linear in the
+/// values, so a factor on the interpolated coefficient is the same factor on the whole table:
+/// a sensitivity run takes ∂/∂factor through these (Jets), not through rebuilt tables.
+template <typename T>
+using ForebodyTableScales = std::array<T, kForebodyTableCount>;
+
 /// Every intermediate the 1974 output prints for the forebody aerodynamics.
 template <typename T>
 struct ForebodyAeroLoads {
@@ -71,13 +81,15 @@ struct ForebodyAeroLoads {
 
 /// Forebody loads from its air-relative velocity `v_B` [m/s] (the listing's XBD, YBD, ZBD),
 /// body rates `w_IB_B` [rad/s] (OMXB, OMYB, OMZB), dynamic pressure `dynamic_pressure` [Pa]
-/// (DYPR) and Mach `mach` (AM). Eq. 128–132, 136–138. Table-edge clamping goes to `log`.
+/// (DYPR) and Mach `mach` (AM). Eq. 128–132, 136–138. Table-edge clamping goes to `log`;
+/// `scales` (optional) multiplies each table's coefficient.
 template <typename T>
 ForebodyAeroLoads<T> CalcForebodyAeroLoads(const ForebodyAeroParams& params,
                                            const ForebodyAeroTables& tables,
                                            const Vector3<T>& v_B, const Vector3<T>& w_IB_B,
                                            const T& dynamic_pressure, const T& mach,
-                                           ClampLog* log = nullptr) {
+                                           ClampLog* log = nullptr,
+                                           const ForebodyTableScales<T>* scales = nullptr) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -122,6 +134,20 @@ ForebodyAeroLoads<T> CalcForebodyAeroLoads(const ForebodyAeroParams& params,
     out.clmq = T(params.clmq);
     out.clnr = T(params.clnr);
   }
+  if (scales != nullptr) {
+    const auto factor = [&](ForebodyTable k) { return (*scales)[static_cast<std::size_t>(k)]; };
+    out.ca *= factor(ForebodyTable::kCA);
+    out.cn *= factor(ForebodyTable::kCN);
+    out.clm *= factor(ForebodyTable::kCLM);
+    out.cy *= factor(ForebodyTable::kCY);
+    out.cll *= factor(ForebodyTable::kCLL);
+    out.cln *= factor(ForebodyTable::kCLN);
+    if (params.tabulated_damping) {  // the constants CLLP, CLMQ, CLNR are scalar keys
+      out.cllp *= factor(ForebodyTable::kCLLP);
+      out.clmq *= factor(ForebodyTable::kCLMQ);
+      out.clnr *= factor(ForebodyTable::kCLNR);
+    }
+  }
   // Forces and torques use the unfolded φ_i (SPHII = SIN(PHII)).
   const T s_phi = sin(out.roll);
   const T c_phi = cos(out.roll);
@@ -152,13 +178,15 @@ ForebodyAeroLoads<T> CalcForebodyAeroLoadsInAir(const ForebodyAeroParams& params
                                                 const Vector3<T>& v_air_Bo_I,
                                                 const Vector3<T>& w_IB_B, const T& density,
                                                 const T& speed_of_sound,
-                                                ClampLog* log = nullptr) {
+                                                ClampLog* log = nullptr,
+                                                const ForebodyTableScales<T>* scales = nullptr) {
   using std::sqrt;
   const Vector3<T> v_B = R_BI * v_air_Bo_I;
   const T v2 = v_air_Bo_I.squaredNorm();
   const T v = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
   const T q = 0.5 * density * v2;
-  return CalcForebodyAeroLoads<T>(params, tables, v_B, w_IB_B, q, T(v / speed_of_sound), log);
+  return CalcForebodyAeroLoads<T>(params, tables, v_B, w_IB_B, q, T(v / speed_of_sound), log,
+                                  scales);
 }
 
 /// Decelerator aerodynamic parameters (immutable during a run).
@@ -177,6 +205,10 @@ struct DeceleratorAeroTables {
 };
 DeceleratorAeroTables MakeDeceleratorAeroTables(const DeceleratorAeroData& data);
 
+/// Factors on CAP, CNP, CMP (in that order), as ForebodyTableScales.
+template <typename T>
+using DeceleratorTableScales = std::array<T, 3>;
+
 /// Every intermediate the 1974 output prints for the decelerator aerodynamics.
 template <typename T>
 struct DeceleratorAeroLoads {
@@ -192,7 +224,8 @@ struct DeceleratorAeroLoads {
 /// Decelerator loads from its air-relative velocity `v_P` [m/s] (XPBD, YPBD, ZPBD), its
 /// pitch rate `pitch_rate` [rad/s] (1974: THEPD, dθp/dt), dynamic pressure [Pa] (DYPRP),
 /// Mach (AMP), current reference area `reference_area` [m²] (SP) and the apparent-mass drag
-/// `added_mass_drag` [N] (QMAXPB). Eq. 142–147 as the listing.
+/// `added_mass_drag` [N] (QMAXPB). Eq. 142–147 as the listing. `scales` (optional)
+/// multiplies CAP, CNP and the tabulated CMP.
 template <typename T>
 DeceleratorAeroLoads<T> CalcDeceleratorAeroLoads(const DeceleratorAeroParams& params,
                                                  const DeceleratorAeroTables& tables,
@@ -200,7 +233,8 @@ DeceleratorAeroLoads<T> CalcDeceleratorAeroLoads(const DeceleratorAeroParams& pa
                                                  const T& dynamic_pressure, const T& mach,
                                                  const T& reference_area,
                                                  const T& added_mass_drag,
-                                                 ClampLog* log = nullptr) {
+                                                 ClampLog* log = nullptr,
+                                                 const DeceleratorTableScales<T>* scales = nullptr) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -219,6 +253,11 @@ DeceleratorAeroLoads<T> CalcDeceleratorAeroLoads(const DeceleratorAeroParams& pa
   out.cmp_table = tables.cmp_shares_cap_axes
                       ? tables.cmp.InterpolateShared(at, mach, out.alpha, log)
                       : tables.cmp.Interpolate(mach, out.alpha, log);
+  if (scales != nullptr) {
+    out.cap *= (*scales)[0];
+    out.cnp *= (*scales)[1];
+    out.cmp_table *= (*scales)[2];
+  }
   const double dp = params.reference_length;
   out.cmp = out.cmp_table + out.cnp * (params.cg_to_confluence / dp);  // 2610
   const T s_phi = sin(out.roll);

@@ -70,12 +70,13 @@ DeceleratorAeroLoads<T> CalcDampedDeceleratorAeroLoads(
     DeceleratorDamping law, const DeceleratorAeroParams& params,
     const DeceleratorAeroTables& tables, const Vector3<T>& v_P, const Vector3<T>& w_IP_P,
     const T& dynamic_pressure, const T& mach, const T& reference_area,
-    const T& added_mass_drag, ClampLog* log = nullptr) {
+    const T& added_mass_drag, ClampLog* log = nullptr,
+    const DeceleratorTableScales<T>* scales = nullptr) {
   const bool listing = law == DeceleratorDamping::kListing;
   const T pitch_rate = listing ? T(-w_IP_P.y()) : T(0.0);
   DeceleratorAeroLoads<T> aero =
       CalcDeceleratorAeroLoads<T>(params, tables, v_P, pitch_rate, dynamic_pressure, mach,
-                                  reference_area, added_mass_drag, log);
+                                  reference_area, added_mass_drag, log, scales);
   if (!listing) {
     aero.t_Po_P += CalcDeceleratorDampingTorque<T>(params, v_P, w_IP_P, dynamic_pressure,
                                                    reference_area);

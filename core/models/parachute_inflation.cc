@@ -85,6 +85,16 @@ void LatchInflationState(const InflationParams& p, double t, double dt, double x
   }
 }
 
+InflationValues<double> InflationValuesOf(const InflationParams& p, const InflationState& state) {
+  InflationValues<double> v;
+  v.stage_offset = p.stage_offset;
+  v.stage_area = p.stage_area;
+  v.overinflation = p.overinflation;
+  v.porosity = p.porosity;
+  v.stage_start_velocity = state.stage_start_velocity;
+  return v;
+}
+
 namespace inflation_internal {
 
 int FindStage(const InflationParams& p, double t) {
@@ -99,46 +109,30 @@ int FindStage(const InflationParams& p, double t) {
 }
 
 StageTiming CalcStageTiming(const InflationParams& p, const InflationState& state, int stage) {
-  StageTiming s;
-  s.tint = Boundary(p, stage - 1);
-  s.tru = Boundary(p, stage);
-  s.sprl = p.stage_area[stage - 1];
-  s.spru = p.stage_area[stage];
-  s.spdel = s.spru - s.sprl;
-  const double pcto = p.overinflation[stage - 1];
-  s.tinf = s.toi = s.toir = s.tint;
-  if (!(s.spdel > 0)) return s;  // nothing to inflate: constant SPRU at once
+  return CalcStageTimingOf(p, InflationValuesOf(p, state), state, stage);
+}
 
-  if (!state.latched[stage - 1]) {
-    std::ostringstream m;
-    m << "inflation: stage " << stage << " started at TOTR" << stage - 1 << " = " << s.tint
-      << " s without a latched XPBDI (call LatchInflationState at every step start)";
-    throw RunError(m.str());
-  }
-  s.xpbdi = state.stage_start_velocity[stage - 1];
-  if (!(s.xpbdi > 0)) {
-    std::ostringstream m;
-    m << "inflation: XPBDI = " << s.xpbdi << " m/s at the start of stage " << stage
-      << " (t = " << s.tint << " s): the fill time needs a positive axial velocity";
-    throw RunError(m.str());
-  }
-  // Listing label 190, with the fill-time constant reconstructed (see the header).
-  s.tfi = p.fill_time_constant * std::sqrt(s.spdel) * p.porosity / s.xpbdi;
-  s.tinf = s.tint + s.tfi;
-  s.toif = 0.5 * pcto * s.tfi;  // the ramp at slope SPDINF reaches SPOI in TOIF
-  s.toi = s.tinf + s.toif;
-  s.toir = s.tinf + 2.0 * s.toif;
-  s.spoi = pcto * s.spdel;
-  s.spdinf = 2.0 * s.spdel / s.tfi;
-  if (s.tru - s.toir < 0.0) {
-    std::ostringstream m;
-    m << "inflation: TRU = TOTR" << stage << " = " << s.tru
-      << " s gives negative time on reefed stage " << stage << ": its inflation and "
-      << "overinflation end at TOIR = " << s.toir << " s (TFI = " << s.tfi
-      << " s); lengthen the stage or reduce PCT0" << stage;
-    throw RunError(m.str());
-  }
-  return s;
+void ThrowUnlatchedStage(int stage, double tint) {
+  std::ostringstream m;
+  m << "inflation: stage " << stage << " started at TOTR" << stage - 1 << " = " << tint
+    << " s without a latched XPBDI (call LatchInflationState at every step start)";
+  throw RunError(m.str());
+}
+
+void ThrowNonPositiveXpbdi(int stage, double xpbdi, double tint) {
+  std::ostringstream m;
+  m << "inflation: XPBDI = " << xpbdi << " m/s at the start of stage " << stage
+    << " (t = " << tint << " s): the fill time needs a positive axial velocity";
+  throw RunError(m.str());
+}
+
+void ThrowNegativeStageTime(int stage, double tru, double toir, double tfi) {
+  std::ostringstream m;
+  m << "inflation: TRU = TOTR" << stage << " = " << tru
+    << " s gives negative time on reefed stage " << stage << ": its inflation and "
+    << "overinflation end at TOIR = " << toir << " s (TFI = " << tfi
+    << " s); lengthen the stage or reduce PCT0" << stage;
+  throw RunError(m.str());
 }
 
 }  // namespace inflation_internal

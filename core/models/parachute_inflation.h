@@ -85,6 +85,21 @@ struct InflationState {
   std::array<bool, 3> latched{};                 ///< whether entry k has been set
 };
 
+/// The automatic model's quantities a sensitivity run differentiates, at scalar S (double,
+/// or a ceres::Jet seeded on some of them): the stage offsets TR, areas SPR, overinflations
+/// PCT0, the porosity and the latched XPBDI. InflationValuesOf gives a case's own values,
+/// with which the evaluation is the plain one. The stage, phase and table segment are still
+/// chosen from the double InflationParams and the scalar part of t: a TR moves a stage
+/// boundary (a kink of SP(t)) only through the values, not through those decisions.
+template <typename S>
+struct InflationValues {
+  std::array<S, kReefingBoundaryCount> stage_offset{};  ///< [s] TR0 … TR3
+  std::array<S, kReefingBoundaryCount> stage_area{};    ///< [m²] SPR0 … SPR3
+  std::array<S, 3> overinflation{};                     ///< [-] PCT01 … PCT03
+  S porosity{};                                         ///< [-] POROS
+  std::array<S, 3> stage_start_velocity{};              ///< [m/s] XPBDI per stage
+};
+
 /// Latches XPBDI as the listing does: when TOTRk − dt < t ≤ TOTRk, stage k + 1's XPBDI is the
 /// current axial velocity XPBD. Call it at the start of every step, with the step dt about to
 /// be taken (for a fixed step exactly one step start falls in each window). The listing
@@ -123,25 +138,116 @@ namespace inflation_internal {
 /// its area held; the listing would fall back to SPR0 there.
 int FindStage(const InflationParams& params, double t);
 
-/// Stage k's timing (all double: it depends on params and latched state only). Throws
-/// RunError when XPBDI is missing or not positive, or when the stage ends before its
-/// overinflation does (the listing's "TRU GIVES NEGATIVE TIME ON REEFED STAGE" stop).
-struct StageTiming {
-  double tint = 0, tinf = 0, tfi = 0, toif = 0, toi = 0, toir = 0, tru = 0;
-  double spru = 0, sprl = 0, spdel = 0, spoi = 0, spdinf = 0, xpbdi = 0;
+/// Stage k's timing, at scalar S (double: it depends on params and latched state only; a
+/// Jet in a sensitivity run). Throws RunError when XPBDI is missing or not positive, or when
+/// the stage ends before its overinflation does (the listing's "TRU GIVES NEGATIVE TIME ON
+/// REEFED STAGE" stop).
+template <typename S>
+struct StageTimingOf {
+  S tint{}, tinf{}, tfi{}, toif{}, toi{}, toir{}, tru{};
+  S spru{}, sprl{}, spdel{}, spoi{}, spdinf{}, xpbdi{};
 };
+using StageTiming = StageTimingOf<double>;
 StageTiming CalcStageTiming(const InflationParams& params, const InflationState& state,
                             int stage);
 
+[[noreturn]] void ThrowUnlatchedStage(int stage, double tint);
+[[noreturn]] void ThrowNonPositiveXpbdi(int stage, double xpbdi, double tint);
+[[noreturn]] void ThrowNegativeStageTime(int stage, double tru, double toir, double tfi);
+
+/// CalcStageTiming with the differentiable quantities `v` (InflationValuesOf for the case's
+/// own, the same arithmetic) and the latch flags of `state`.
+template <typename S>
+StageTimingOf<S> CalcStageTimingOf(const InflationParams& p, const InflationValues<S>& v,
+                                   const InflationState& state, int stage) {
+  using std::sqrt;
+  StageTimingOf<S> s;
+  s.tint = p.start_time + v.stage_offset[static_cast<std::size_t>(stage - 1)];
+  s.tru = p.start_time + v.stage_offset[static_cast<std::size_t>(stage)];
+  s.sprl = v.stage_area[static_cast<std::size_t>(stage - 1)];
+  s.spru = v.stage_area[static_cast<std::size_t>(stage)];
+  s.spdel = s.spru - s.sprl;
+  const S pcto = v.overinflation[static_cast<std::size_t>(stage - 1)];
+  s.tinf = s.toi = s.toir = s.tint;
+  if (!(ScalarPart(s.spdel) > 0)) return s;  // nothing to inflate: constant SPRU at once
+
+  if (!state.latched[static_cast<std::size_t>(stage - 1)]) {
+    ThrowUnlatchedStage(stage, ScalarPart(s.tint));
+  }
+  s.xpbdi = v.stage_start_velocity[static_cast<std::size_t>(stage - 1)];
+  if (!(ScalarPart(s.xpbdi) > 0)) {
+    ThrowNonPositiveXpbdi(stage, ScalarPart(s.xpbdi), ScalarPart(s.tint));
+  }
+  // Listing label 190, with the fill-time constant reconstructed (see the header).
+  s.tfi = p.fill_time_constant * sqrt(s.spdel) * v.porosity / s.xpbdi;
+  s.tinf = s.tint + s.tfi;
+  s.toif = 0.5 * pcto * s.tfi;  // the ramp at slope SPDINF reaches SPOI in TOIF
+  s.toi = s.tinf + s.toif;
+  s.toir = s.tinf + 2.0 * s.toif;
+  s.spoi = pcto * s.spdel;
+  s.spdinf = 2.0 * s.spdel / s.tfi;
+  if (ScalarPart(s.tru) - ScalarPart(s.toir) < 0.0) {
+    ThrowNegativeStageTime(stage, ScalarPart(s.tru), ScalarPart(s.toir), ScalarPart(s.tfi));
+  }
+  return s;
+}
+
+/// The automatic model's stage once its timing `s` is known (EvaluateInflation).
+template <typename T, typename S>
+void EvaluateStage(const StageTimingOf<S>& s, const T& t, const T& xpbd, InflationOutput<T>* o) {
+  InflationOutput<T>& out = *o;
+  const double ts = ScalarPart(t);
+  out.upper_area = ScalarPart(s.spru);
+  out.lower_area = ScalarPart(s.sprl);
+  out.stage_start_time = ScalarPart(s.tint);
+  out.fill_time = ScalarPart(s.tfi);
+  out.stage_start_velocity = ScalarPart(s.xpbdi);
+  out.inflated_time = ScalarPart(s.tinf);
+  out.overinflation_half_time = ScalarPart(s.toif);
+  out.overinflation_end = ScalarPart(s.toir);
+  if (ts > out.stage_start_time && ts <= out.inflated_time) {
+    // Label 191: quadratic growth SP = SPRL + ΔS (t − TINT)² / TFMTI² (TFMTI = TINF − TINT).
+    const T tau = t - s.tint;
+    const S tfmti2 = s.tfi * s.tfi;
+    out.phase = InflationPhase::kGrowth;
+    out.area = s.sprl + s.spdel * tau * tau / tfmti2;
+    out.area_rate = 2.0 * s.spdel * tau / tfmti2;
+    out.inflow_velocity = xpbd;
+  } else if (ts > out.inflated_time && ts <= ScalarPart(s.toi)) {
+    // Label 195: the area keeps the growth's final slope SPDINF = 2ΔS/TFMTI above SPRU.
+    out.phase = InflationPhase::kOverinflationUp;
+    out.area = s.spru + s.spdinf * (t - s.tinf);
+    out.area_rate = T(s.spdinf);
+    out.inflow_velocity = xpbd;
+  } else if (ts > ScalarPart(s.toi) && ts <= out.overinflation_end) {
+    // Label 197: back down at the same slope, reaching SPRU at TOIR.
+    out.phase = InflationPhase::kOverinflationDown;
+    out.area = s.spru + s.spoi - s.spdinf * (t - s.toi);
+    out.area_rate = T(-s.spdinf);
+    out.inflow_velocity = T(0.0);
+  } else {
+    out.phase = InflationPhase::kConstant;
+    out.area = T(s.spru);
+    out.area_rate = T(0.0);
+    out.inflow_velocity = T(0.0);
+  }
+}
+
 }  // namespace inflation_internal
+
+/// The case's own InflationValues: its params and the run's latched XPBDI.
+InflationValues<double> InflationValuesOf(const InflationParams& params,
+                                          const InflationState& state);
 
 /// Evaluates SP, SPD and XPBDR at time t for axial decelerator velocity xpbd (the velocity
 /// along X_pb, 1974: XPBD). Templated so that t and xpbd may be ceres::Jet; the stage, phase
-/// and table segment are chosen from the scalar part of t. Throws RunError as described for
-/// CalcStageTiming.
+/// and table segment are chosen from the scalar part of t. With `values` (a sensitivity
+/// run's), the automatic model's TR, SPR, PCT0, POROS and XPBDI are those, at T; without,
+/// the params' and the latch's. Throws RunError as described for CalcStageTiming.
 template <typename T>
 InflationOutput<T> EvaluateInflation(const InflationParams& params,
-                                     const InflationState& state, const T& t, const T& xpbd) {
+                                     const InflationState& state, const T& t, const T& xpbd,
+                                     const InflationValues<T>* values = nullptr) {
   InflationOutput<T> out;
   const double ts = ScalarPart(t);
   if (params.mode == InflationMode::kTable) {
@@ -173,46 +279,17 @@ InflationOutput<T> EvaluateInflation(const InflationParams& params,
   if (stage == 0) {
     // Listing label 160: before the first stage the area is SPR0 and everything else zero.
     out.phase = InflationPhase::kBeforeInflation;
-    out.area = T(params.stage_area[0]);
+    out.area = values != nullptr ? values->stage_area[0] : T(params.stage_area[0]);
     out.area_rate = T(0.0);
     out.inflow_velocity = T(0.0);
     return out;
   }
-  const inflation_internal::StageTiming s =
-      inflation_internal::CalcStageTiming(params, state, stage);
-  out.upper_area = s.spru;
-  out.lower_area = s.sprl;
-  out.stage_start_time = s.tint;
-  out.fill_time = s.tfi;
-  out.stage_start_velocity = s.xpbdi;
-  out.inflated_time = s.tinf;
-  out.overinflation_half_time = s.toif;
-  out.overinflation_end = s.toir;
-  if (ts > s.tint && ts <= s.tinf) {
-    // Label 191: quadratic growth SP = SPRL + ΔS (t − TINT)² / TFMTI² (TFMTI = TINF − TINT).
-    const T tau = t - s.tint;
-    const double tfmti2 = s.tfi * s.tfi;
-    out.phase = InflationPhase::kGrowth;
-    out.area = s.sprl + s.spdel * tau * tau / tfmti2;
-    out.area_rate = 2.0 * s.spdel * tau / tfmti2;
-    out.inflow_velocity = xpbd;
-  } else if (ts > s.tinf && ts <= s.toi) {
-    // Label 195: the area keeps the growth's final slope SPDINF = 2ΔS/TFMTI above SPRU.
-    out.phase = InflationPhase::kOverinflationUp;
-    out.area = s.spru + s.spdinf * (t - s.tinf);
-    out.area_rate = T(s.spdinf);
-    out.inflow_velocity = xpbd;
-  } else if (ts > s.toi && ts <= s.toir) {
-    // Label 197: back down at the same slope, reaching SPRU at TOIR.
-    out.phase = InflationPhase::kOverinflationDown;
-    out.area = s.spru + s.spoi - s.spdinf * (t - s.toi);
-    out.area_rate = T(-s.spdinf);
-    out.inflow_velocity = T(0.0);
+  if (values != nullptr) {
+    inflation_internal::EvaluateStage(
+        inflation_internal::CalcStageTimingOf(params, *values, state, stage), t, xpbd, &out);
   } else {
-    out.phase = InflationPhase::kConstant;
-    out.area = T(s.spru);
-    out.area_rate = T(0.0);
-    out.inflow_velocity = T(0.0);
+    inflation_internal::EvaluateStage(inflation_internal::CalcStageTiming(params, state, stage),
+                                      t, xpbd, &out);
   }
   return out;
 }

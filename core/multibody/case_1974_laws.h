@@ -128,6 +128,29 @@ Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinem
   return P.R_IP.transpose() * m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z());
 }
 
+/// The dispersible quantities the right-hand side reads, at scalar P (a sensitivity run's
+/// Jets): the automatic inflation's TR, SPR, PCT0, POROS and latched XPBDI, and factors on
+/// the forebody and decelerator tables. One block, so that a key is differentiated by
+/// seeding its slot (core/sweep/sensitivity.cc), not by a branch of its own.
+template <typename P>
+struct CaseDispersion {
+  InflationValues<P> inflation;
+  ForebodyTableScales<P> forebody_table_scale;
+  DeceleratorTableScales<P> decelerator_table_scale;
+};
+
+/// Parameters of the full-physics right-hand side for which ∂ẋ/∂p can be taken: they arrive
+/// as the scalar P (double, or a ceres::Jet seeded on them). CaseParametersOf(model) gives
+/// the case's values, which reproduce the plain run exactly; so does a disengaged
+/// `dispersion` (the model's own values, read as doubles: the plain run's path).
+template <typename P>
+struct CaseParameters {
+  P tether_stiffness_scale{1.0};  ///< [-] multiplies the spring part TENS (and so KS)
+  P tether_damping_ratio{0.0};    ///< [-] c/c_cr of the quasilinear law (1974: CCRIT)
+  std::optional<CaseDispersion<P>> dispersion;
+};
+inline constexpr int kCaseParameterCount = 2;  ///< number of scalar fields of CaseParameters
+
 /// Everything the decelerator models need at one instant.
 template <typename T>
 struct DeceleratorEnvironment {
@@ -142,15 +165,20 @@ struct DeceleratorEnvironment {
   /// the forebody's, as the listing's single DENS(Z) call).
   T own_density{};  ///< [kg/m³]
   T own_g{};        ///< [m/s²]
+  /// A sensitivity run's dispersed values (CaseParameters::dispersion), or null: read by the
+  /// laws that take this environment within the same evaluation.
+  const CaseDispersion<T>* dispersion = nullptr;
 };
 
-/// The environment at time t [s], with the run's inflation latch `inflation`.
+/// The environment at time t [s], with the run's inflation latch `inflation` and, in a
+/// sensitivity run, its dispersed values `dispersion` (null: the model's own).
 template <typename T>
-DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
-                                                     const InflationState& inflation, double t,
-                                                     const RigidBodyKinematics<T>& fb,
-                                                     const RigidBodyKinematics<T>& dc) {
+DeceleratorEnvironment<T> CalcDeceleratorEnvironment(
+    const QuaternionModel& m, const InflationState& inflation, double t,
+    const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
+    const CaseDispersion<T>* dispersion = nullptr) {
   DeceleratorEnvironment<T> e;
+  e.dispersion = dispersion;
   e.air = CalcForebodyAir(m, fb);
   e.v_P = DeceleratorAirVelocity(m, dc);
   if (m.direct_decelerator) {
@@ -159,7 +187,8 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
     if (m.direct_decelerator->drag_area > 0) e.own_density = m.environment.Atmosphere(z_P).density;
     return e;
   }
-  e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x());
+  e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x(),
+                                     dispersion != nullptr ? &dispersion->inflation : nullptr);
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
   e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
                                          e.inflation.area_rate, e.air.atm.density,
@@ -173,16 +202,6 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(const QuaternionModel& m,
   }
   return e;
 }
-
-/// Parameters of the full-physics right-hand side for which ∂ẋ/∂p can be taken: they arrive
-/// as the scalar P (double, or a ceres::Jet seeded on them). CaseParametersOf(model) gives
-/// the case's values, which reproduce the plain run exactly.
-template <typename P>
-struct CaseParameters {
-  P tether_stiffness_scale{1.0};  ///< [-] multiplies the spring part TENS (and so KS)
-  P tether_damping_ratio{0.0};    ///< [-] c/c_cr of the quasilinear law (1974: CCRIT)
-};
-inline constexpr int kCaseParameterCount = 2;  ///< number of fields of CaseParameters
 
 /// The tether law: quasilinear with CSIGP and MPL of the current evaluation, or constant;
 /// its stiffness scale and damping ratio are the P-valued CaseParameters. Reads the run's
@@ -205,8 +224,9 @@ struct CaseTetherLaw {
       const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
       return CalcLoadWith(length, length_rate, none);
     }
-    const DeceleratorEnvironment<T> e =
-        CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc);
+    const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(
+        *model, *inflation, t, fb, dc,
+        parameters.dispersion ? &*parameters.dispersion : nullptr);
     return CalcLoadWith(length, length_rate, &e);
   }
   /// As CalcLoad, with the evaluation's environment `e` (the same load, not recomputed).
@@ -302,8 +322,9 @@ struct CaseApparentMass {
       // İXPB, İYPB: central difference in time of the area-driven properties (same air).
       const double h = kInertiaRateTimeStep;
       auto at = [&](double ts) {
-        const InflationOutput<T> in =
-            EvaluateInflation<T>(m.inflation, *inflation, T(ts), e.v_P.x());
+        const InflationOutput<T> in = EvaluateInflation<T>(
+            m.inflation, *inflation, T(ts), e.v_P.x(),
+            e.dispersion != nullptr ? &e.dispersion->inflation : nullptr);
         return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
                                              e.air.atm.density, in.inflow_velocity);
       };
@@ -348,8 +369,9 @@ struct CaseLoads {
 
   template <typename T>
   DeceleratorEnvironment<T> CalcEnvironment(double t, const RigidBodyKinematics<T>& fb,
-                                            const RigidBodyKinematics<T>& dc) const {
-    return CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc);
+                                            const RigidBodyKinematics<T>& dc,
+                                            const CaseDispersion<T>* dispersion = nullptr) const {
+    return CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc, dispersion);
   }
 
   template <typename T>
@@ -406,7 +428,10 @@ struct CaseLoads {
       const ForebodyAeroLoads<T> aero =
           CalcForebodyAeroLoadsInAir<T>(m.f_params, *m.f_tables, R_BI, air.v_air_Bo_I,
                                         fb.w_IB_B, air.atm.density, air.atm.speed_of_sound,
-                                        clamp);
+                                        clamp,
+                                        env != nullptr && env->dispersion != nullptr
+                                            ? &env->dispersion->forebody_table_scale
+                                            : nullptr);
       fb_load->f_B = aero.f_Bo_B;
       fb_load->tau_B = aero.t_Bo_B;
     }
@@ -432,7 +457,8 @@ struct CaseLoads {
       const T qp = 0.5 * e.air.atm.density * vp2;
       const DeceleratorAeroLoads<T> aero = CalcDampedDeceleratorAeroLoads<T>(
           m.decelerator_damping, m.p_params, *m.p_tables, e.v_P, dc->w_IB_B, qp,
-          T(vp / e.air.atm.speed_of_sound), e.inflation.area, flux_load, clamp);
+          T(vp / e.air.atm.speed_of_sound), e.inflation.area, flux_load, clamp,
+          e.dispersion != nullptr ? &e.dispersion->decelerator_table_scale : nullptr);
       dc_load->f_B = aero.f_Po_P;
       dc_load->tau_B = aero.t_Po_P;
     }

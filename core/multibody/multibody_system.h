@@ -235,6 +235,7 @@ void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p,
   } else {
     pair.parameters.tether_stiffness_scale = T(b.tether_stiffness_scale);
     pair.parameters.tether_damping_ratio = T(b.tether_damping_ratio);
+    pair.parameters.dispersion.reset();  // the model's own values
   }
   const CaseLoads loads{b.model, b.inflation, b.clamp};
   const RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
@@ -245,7 +246,8 @@ void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p,
     return;
   }
   const RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
-  pair.env = loads.CalcEnvironment(t, fb, dc);
+  pair.env = loads.CalcEnvironment(
+      t, fb, dc, pair.parameters.dispersion ? &*pair.parameters.dispersion : nullptr);
   loads.CalcLoads(t, fb, &dc, &pair.forebody_load, &pair.decelerator_load, pair.env);
 }
 

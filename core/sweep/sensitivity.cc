@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <ceres/jet.h>
 
+#include "core/io/case_fields.h"
 #include "core/models/error.h"
+#include "core/models/units.h"
 #include "core/models/work_limits.h"
 #include "core/models/scalar_part.h"
 #include "core/multibody/multibody_system.h"
@@ -19,8 +22,9 @@
 namespace drogue::core::sweep {
 namespace {
 
-/// The most parameters one Jet carries (every CaseParameters field).
-constexpr int kMaxJetParameters = kCaseParameterCount;
+/// The slots of the parameter block: CaseParameters' two scalars, InflationValues' TR, SPR,
+/// PCT0 and POROS, and the 9 + 3 table factors.
+constexpr int kJetSlotCount = kCaseParameterCount + 4 + 4 + 3 + 1 + kForebodyTableCount + 3;
 
 /// Central-difference half-step, relative to the parameter's value (or absolute below
 /// kMinStepScale). The run's metrics carry ~1e-12 relative noise (rounding, amplified over
@@ -29,15 +33,102 @@ constexpr int kMaxJetParameters = kCaseParameterCount;
 /// methods agree to 5e-6 on the sample (measured at 1e-2, 1e-3, 1e-4).
 constexpr double kRelativeStep = 1e-3;
 constexpr double kMinStepScale = 1e-2;
+/// The inflation keys move the kinks of SP(t) (TINF, TOI, TOIR), where the right-hand side
+/// jumps; the fixed-step RK4 map is a sawtooth in them (it jumps whenever a kink crosses an
+/// RK4 stage time). At 1e-3 of SPR1 that sawtooth made d(peak_TENS)/dSPR1 479.9 lbf/ft²
+/// where 1e-5 (no crossing) gives the map's own 458.4 and 1e-2, 3e-2, 1e-1 give 459.0,
+/// 458.4, 460.5 (the sample, measured): 1e-2 averages over it, with an O(h²) truncation
+/// ~1e-4, and keeps the competing-peak reach (|Δd|·h) below the sample's 10 500 lbf gap.
+constexpr double kKinkRelativeStep = 1e-2;
 
-/// Which CaseParameters field a key is.
-enum class Field { kStiffnessScale, kDampingRatio };
-Field FieldOf(const std::string& key) {
-  if (key == "scale.tether.spring") return Field::kStiffnessScale;
-  if (key == "tether.CCRIT") return Field::kDampingRatio;
-  throw InputError("sensitivities: " + key + ": not differentiable (the keys are " +
-                   "scale.tether.spring and tether.CCRIT: the parameters the quaternion model "
-                   "takes as a ceres::Jet)");
+bool MovesKinks(const std::string& key) { return key.compare(0, 10, "inflation.") == 0; }
+double RelativeStepOf(const std::string& key) {
+  return MovesKinks(key) ? kKinkRelativeStep : kRelativeStep;
+}
+
+// The parameter block's slots (CaseParameters, CaseDispersion) under their keys' names.
+constexpr std::array<const char*, kForebodyTableCount> kForebodyTables = {
+    "CCA", "CCN", "CCLM", "CCY", "CCLL", "CCLN", "CCLLP", "CCLMQ", "CCLNR"};
+constexpr std::array<const char*, 3> kDeceleratorTables = {"CCAP", "CCNP", "CCMP"};
+
+template <std::size_t N>
+int IndexOf(const std::array<const char*, N>& names, const std::string& name) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (name == names[i]) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// The slot of the parameter block `p` that `key` (resolved against the case) sets, or null
+/// when the key enters the model elsewhere (then only central differences are taken).
+/// `p.dispersion` must be engaged.
+template <typename P>
+P* SlotOf(const std::string& key, CaseParameters<P>& p) {
+  CaseDispersion<P>& d = *p.dispersion;
+  if (key == "scale.tether.spring") return &p.tether_stiffness_scale;
+  if (key == "tether.CCRIT") return &p.tether_damping_ratio;
+  const std::string fore = "scale.forebody.", dec = "scale.decelerator.";
+  if (key.compare(0, fore.size(), fore) == 0) {
+    const int i = IndexOf(kForebodyTables, key.substr(fore.size()));
+    return i < 0 ? nullptr : &d.forebody_table_scale[static_cast<std::size_t>(i)];
+  }
+  if (key.compare(0, dec.size(), dec) == 0) {
+    const int i = IndexOf(kDeceleratorTables, key.substr(dec.size()));
+    return i < 0 ? nullptr : &d.decelerator_table_scale[static_cast<std::size_t>(i)];
+  }
+  if (key.compare(0, 10, "inflation.") != 0) return nullptr;
+  const std::string name = key.substr(10);
+  // SPR0…3, TR0…3, PCT01…03: a name and a stage digit.
+  const auto digit = [&](std::size_t at) { return name.size() == at + 1 ? name[at] - '0' : -1; };
+  if (name.compare(0, 3, "SPR") == 0 && digit(3) >= 0 && digit(3) <= 3) {
+    return &d.inflation.stage_area[static_cast<std::size_t>(digit(3))];
+  }
+  if (name.compare(0, 2, "TR") == 0 && digit(2) >= 0 && digit(2) <= 3) {
+    return &d.inflation.stage_offset[static_cast<std::size_t>(digit(2))];
+  }
+  if (name.compare(0, 4, "PCT0") == 0 && digit(4) >= 1 && digit(4) <= 3) {
+    return &d.inflation.overinflation[static_cast<std::size_t>(digit(4) - 1)];
+  }
+  if (name == "POROS") return &d.inflation.porosity;
+  return nullptr;
+}
+
+/// Whether `key` has a slot in the parameter block.
+bool HasSlot(const std::string& key) {
+  CaseParameters<double> p;
+  p.dispersion.emplace();
+  return SlotOf(key, p) != nullptr;
+}
+
+/// d(slot in SI)/d(key in case units): the unit factor of a scalar key, 1 for a factor.
+double SlotUnitFactor(const std::string& key, const Case& c) {
+  if (key.compare(0, 6, "scale.") == 0) return 1.0;
+  const io::ScalarField* f = io::FindScalarField(key.substr(key.rfind('.') + 1));
+  return f == nullptr ? 1.0 : units::ToSiFactor(f->dimension, c.units);
+}
+
+/// The case's own values in the parameter block (the plain run's), at P.
+template <typename P>
+CaseParameters<P> CaseParametersAt(const QuaternionModel& m, const InflationState& latch) {
+  const CaseParameters<double> p0 = CaseParametersOf(m);
+  CaseParameters<P> p;
+  p.tether_stiffness_scale = P(p0.tether_stiffness_scale);
+  p.tether_damping_ratio = P(p0.tether_damping_ratio);
+  CaseDispersion<P>& d = p.dispersion.emplace();
+  const InflationValues<double> v = InflationValuesOf(m.inflation, latch);
+  for (int k = 0; k < kReefingBoundaryCount; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    d.inflation.stage_offset[i] = P(v.stage_offset[i]);
+    d.inflation.stage_area[i] = P(v.stage_area[i]);
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    d.inflation.overinflation[i] = P(v.overinflation[i]);
+    d.inflation.stage_start_velocity[i] = P(v.stage_start_velocity[i]);
+  }
+  d.inflation.porosity = P(v.porosity);
+  d.forebody_table_scale.fill(P(1.0));
+  d.decelerator_table_scale.fill(P(1.0));
+  return p;
 }
 
 template <typename T>
@@ -46,6 +137,52 @@ void NormalizeQuaternion(multibody::VectorX<T>* x, int offset) {
   auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
   const T n2 = q.squaredNorm();
   if (ScalarPart(n2) > 0.0) q /= sqrt(n2);  // as NormalizeQuaternionAt, for any scalar
+}
+
+/// The times within which SP(t)'s history switches phase (TINT, TINF, TOI, TOIR of each
+/// latched stage), as Jets: they move with SPR, TR, PCT0, POROS and XPBDI.
+template <typename J>
+std::vector<J> InflationKinkTimes(const QuaternionModel& m, const InflationState& latch,
+                                  const InflationValues<J>& v) {
+  std::vector<J> out;
+  if (m.inflation.mode != InflationMode::kAutomatic) return out;
+  for (int stage = 1; stage <= 3; ++stage) {
+    if (!latch.latched[static_cast<std::size_t>(stage - 1)]) continue;
+    try {
+      const inflation_internal::StageTimingOf<J> st =
+          inflation_internal::CalcStageTimingOf(m.inflation, v, latch, stage);
+      for (const J& k : {st.tint, st.tinf, st.toi, st.toir}) out.push_back(k);
+    } catch (const RunError&) {
+      // An empty or ill-timed stage: it throws again where it matters, in the derivative.
+    }
+  }
+  return out;
+}
+
+/// The derivative's share of a kink of the right-hand side in time that moves with the
+/// parameters. At a kink time t*(p) where ẋ jumps from f⁻ to f⁺ (the mass-flux load QMAXPB
+/// switches off at TOI, DMD at TOIR), the solution's sensitivity jumps by (f⁻ − f⁺)·dt*/dp.
+/// A fixed-step RK4 map is piecewise constant in t* between its stage times (a sawtooth the
+/// sweep's samples average over), so its own derivative misses that term: it is added, once,
+/// for each kink inside the step (ts, ts + h], with f± at t* ± kKinkSide from the state
+/// extrapolated to t* along k1 (the term is first order; its O(h) error is that of the RK4
+/// map's own first-order treatment of the jump). Only the derivative parts change: the values
+/// stay the plain run's.
+template <typename J, typename X>
+void CorrectForMovingKinks(const QuaternionModel& m, const multibody::MultibodySystem& system,
+                           const InflationState& latch, const InflationValues<J>& v, double ts,
+                           double h, const X& k1, X* x) {
+  constexpr double kKinkSide = 1e-9;  // [s] ≪ DT1, ≫ the rounding of t (1e-16·TTT)
+  for (const J& kink : InflationKinkTimes(m, latch, v)) {
+    const double tk = kink.a;
+    if (!(tk > ts && tk <= ts + h) || kink.v.isZero()) continue;
+    const X xk = *x - (ts + h - tk) * k1;  // near x(t*): the step's end taken back along k1
+    const Eigen::VectorXd xd = xk.unaryExpr([](const J& e) { return e.a; });
+    Eigen::VectorXd before, after;
+    system.CalcDerivative(tk - kKinkSide, xd, &before);
+    system.CalcDerivative(tk + kKinkSide, xd, &after);
+    for (Eigen::Index j = 0; j < x->size(); ++j) (*x)[j].v += (before[j] - after[j]) * kink.v;
+  }
 }
 
 /// The metrics of one integration, with their derivatives (Jet) or values only (double).
@@ -95,24 +232,18 @@ std::vector<CompetingPeak> Competing(const std::vector<Tracked<J>>& all, const T
   return out;
 }
 
+/// The Jet run: `keys` (each with a slot) seeded in order, at Jet size N ≥ keys.size().
 template <int N>
-std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Field>& fields) {
+std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<std::string>& keys) {
   using J = ceres::Jet<double, N>;
   const QuaternionModel m = MakeQuaternionModel(c, QuaternionOptions{});
   if (!m.has_decelerator) throw InputError("sensitivities: the case has no decelerator");
   QuaternionRunState run;
-  const CaseParameters<double> p0 = CaseParametersOf(m);
-  CaseParameters<J> p;
-  p.tether_stiffness_scale = J(p0.tether_stiffness_scale);
-  p.tether_damping_ratio = J(p0.tether_damping_ratio);
-  for (int i = 0; i < static_cast<int>(fields.size()); ++i) {
-    J& slot = fields[static_cast<std::size_t>(i)] == Field::kStiffnessScale
-                  ? p.tether_stiffness_scale
-                  : p.tether_damping_ratio;
-    slot.v[i] = 1.0;
+  CaseParameters<J> p = CaseParametersAt<J>(m, run.inflation);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    SlotOf(keys[i], p)->v[static_cast<int>(i)] = SlotUnitFactor(keys[i], c);
   }
   const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
-  const CaseTetherLaw<J> law{&m, &run.inflation, p};
   using X = multibody::VectorX<J>;
   constexpr int kForebody = 0, kDecelerator = RigidBodyStateIndex::kSize;  // state offsets
   const Eigen::Vector3d p_BcmBt_B = TetherPointOnForebody(m);
@@ -137,6 +268,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   const auto observe = [&](double t) -> bool {
     const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, kForebody);
     const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, kDecelerator);
+    const CaseTetherLaw<J> law{&m, &run.inflation, p};  // with the latched XPBDI so far
     // The tether the derivative sees (the engine's kCase1974 link).
     const Vector3<J> p_Bt = fb.PointPosition(p_BcmBt_B.cast<J>());
     const Vector3<J> p_Pc = dc.PointPosition(p_PoPc_P.cast<J>());
@@ -173,12 +305,18 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
   for (long k = 1; k <= n_rows && !stop; ++k) {
     for (long i = 0; i < per_row; ++i) {
       const double ts = t0 + static_cast<double>((k - 1) * per_row + i) * h;
-      {  // XPBDI at step starts, from the state's value (held constant in the derivative)
-        const RigidBodyKinematics<double> dc =
-            UnpackRigidBody<double>(Eigen::VectorXd(x.unaryExpr([](const J& v) { return v.a; })),
-                                    kDecelerator);
-        LatchInflationState(m.inflation, ts, h, DeceleratorAirVelocity(m, dc).x(),
-                            &run.inflation);
+      {  // XPBDI at step starts: the latch's step is a decision (from the value), the
+         // latched velocity a Jet, so the fill time TFI carries its derivative
+        const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, kDecelerator);
+        const J xpbd = DeceleratorAirVelocity(m, dc).x();
+        const InflationState before = run.inflation;
+        LatchInflationState(m.inflation, ts, h, xpbd.a, &run.inflation);
+        for (std::size_t stage = 0; stage < 3; ++stage) {
+          if (run.inflation.latched[stage] != before.latched[stage] ||
+              run.inflation.stage_start_velocity[stage] != before.stage_start_velocity[stage]) {
+            p.dispersion->inflation.stage_start_velocity[stage] = xpbd;
+          }
+        }
       }
       // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.
       const X k1 = f(ts, x);
@@ -186,6 +324,7 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
       const X k3 = f(ts + 0.5 * h, X(x + (0.5 * h) * k2));
       const X k4 = f(ts + h, X(x + h * k3));
       x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      CorrectForMovingKinks(m, system, run.inflation, p.dispersion->inflation, ts, h, k1, &x);
       NormalizeQuaternion(&x, kForebody);
       NormalizeQuaternion(&x, kDecelerator);
     }
@@ -197,11 +336,11 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<Fi
     MetricSensitivity s;
     s.value = tr->value.a;
     s.time = tr->time;
-    for (std::size_t i = 0; i < fields.size(); ++i) s.exact.push_back(tr->value.v[static_cast<int>(i)]);
+    for (std::size_t i = 0; i < keys.size(); ++i) s.exact.push_back(tr->value.v[static_cast<int>(i)]);
     out.push_back(s);
   }
-  out[0].competing = Competing(tens_maxima.Finish(), peak, fields.size());
-  out[2].competing = Competing(w_maxima.Finish(), max_w, fields.size());
+  out[0].competing = Competing(tens_maxima.Finish(), peak, keys.size());
+  out[2].competing = Competing(w_maxima.Finish(), max_w, keys.size());
   return out;
 }
 
@@ -213,14 +352,21 @@ std::array<double, kSensitivityMetricCount> RunMetrics(const Case& c) {
   return {v[kPeakTens], v[kMinZ], v[kMaxOmy]};
 }
 
-/// Sets `m`'s disagree, within_reach and near_switch (steps: the central differences'
-/// half-steps, one per parameter).
-void FlagSwitch(const std::vector<double>& steps, MetricSensitivity* m) {
+/// Sets `m`'s disagree, within_reach and near_switch (keys and steps: the parameters and
+/// the central differences' half-steps).
+void FlagSwitch(const std::vector<std::string>& keys, const std::vector<double>& steps,
+                MetricSensitivity* m) {
   for (std::size_t i = 0; i < m->exact.size(); ++i) {
     const double e = m->exact[i], c = m->central[i];
+    if (std::isnan(e)) {  // central only: nothing to compare, no competing slope known
+      m->disagree.push_back(false);
+      m->within_reach.push_back(-1);
+      continue;
+    }
     // Below this the difference is the run's rounding (~1e-12 of the value) divided by 2h.
     const double noise = 1e-9 * std::abs(m->value) / steps[i];
-    const bool disagree = std::abs(e - c) > kDerivativeAgreement * std::max(std::abs(e), std::abs(c)) &&
+    const bool disagree = std::abs(e - c) > DerivativeAgreementOf(keys[i]) *
+                                                std::max(std::abs(e), std::abs(c)) &&
                           std::abs(e - c) > noise;
     int reach = -1;
     for (std::size_t j = 0; j < m->competing.size() && reach < 0; ++j) {
@@ -236,9 +382,20 @@ void FlagSwitch(const std::vector<double>& steps, MetricSensitivity* m) {
 }  // namespace
 
 const std::vector<std::string>& SensitivityKeys() {
-  static const std::vector<std::string> keys = {"scale.tether.spring", "tether.CCRIT"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"scale.tether.spring", "tether.CCRIT"};
+    for (int i = 0; i <= 3; ++i) k.push_back("inflation.SPR" + std::to_string(i));
+    for (int i = 0; i <= 3; ++i) k.push_back("inflation.TR" + std::to_string(i));
+    for (int i = 1; i <= 3; ++i) k.push_back("inflation.PCT0" + std::to_string(i));
+    k.push_back("inflation.POROS");
+    for (const char* t : kForebodyTables) k.push_back(std::string("scale.forebody.") + t);
+    for (const char* t : kDeceleratorTables) k.push_back(std::string("scale.decelerator.") + t);
+    return k;
+  }();
   return keys;
 }
+
+bool IsJetKey(const std::string& key) { return HasSlot(key); }
 
 const char* SensitivityMetricName(SensitivityMetric m) {
   switch (m) {
@@ -249,9 +406,13 @@ const char* SensitivityMetricName(SensitivityMetric m) {
   return "";
 }
 
-void CheckSensitivityKeys(const std::vector<std::string>& keys) {
+void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base) {
   for (const std::string& k : keys) {
-    FieldOf(k);
+    try {
+      CaseOverlayTarget::Resolve(k, base);
+    } catch (const InputError& e) {
+      throw InputError(std::string("sensitivities: ") + e.what());
+    }
     if (std::count(keys.begin(), keys.end(), k) > 1) throw InputError("sensitivities: " + k + " twice");
   }
 }
@@ -259,31 +420,86 @@ void CheckSensitivityKeys(const std::vector<std::string>& keys) {
 Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys) {
   Sensitivities s;
   s.keys = keys;
-  CheckSensitivityKeys(keys);
-  std::vector<Field> fields;
-  for (const std::string& k : keys) fields.push_back(FieldOf(k));
-  if (fields.empty()) return s;
-  static_assert(kMaxJetParameters == 2, "one Jet size per parameter count below");
-  s.metrics = fields.size() == 1 ? Differentiate<1>(c, fields) : Differentiate<2>(c, fields);
+  CheckSensitivityKeys(keys, c);
+  if (keys.empty()) return s;
+  std::vector<std::string> jet_keys;
+  for (const std::string& k : keys) {
+    s.jet.push_back(HasSlot(k));
+    if (s.jet.back()) jet_keys.push_back(k);
+  }
+  // The smallest of a few Jet sizes that holds the seeded keys: a 2-key call is not charged
+  // for 26 (the run's cost grows with N: each Jet operation carries N derivatives).
+  static_assert(kJetSlotCount == 26, "the Jet sizes below end at the slot count");
+  const std::size_t n = jet_keys.size();
+  const std::vector<MetricSensitivity> jet =
+      n <= 1   ? Differentiate<1>(c, jet_keys)
+      : n <= 2 ? Differentiate<2>(c, jet_keys)
+      : n <= 4 ? Differentiate<4>(c, jet_keys)
+      : n <= 8 ? Differentiate<8>(c, jet_keys)
+               : Differentiate<kJetSlotCount>(c, jet_keys);
+  // Back in the keys' order; a key without a slot has no exact derivative (NaN).
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  for (const MetricSensitivity& j : jet) {
+    MetricSensitivity m;
+    m.value = j.value;
+    m.time = j.time;
+    for (const CompetingPeak& cp : j.competing) m.competing.push_back({cp.value, cp.time, {}});
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const bool has = s.jet[i];
+      m.exact.push_back(has ? j.exact[next] : none);
+      for (std::size_t q = 0; q < j.competing.size(); ++q) {
+        m.competing[q].exact.push_back(has ? j.competing[q].exact[next] : none);
+      }
+      if (has) ++next;
+    }
+    s.metrics.push_back(m);
+  }
   // Central differences through the sweep's own overlay and run: an independent path (the
   // key's scaling of the case, RunQuaternion's integration and rows).
+  std::optional<std::array<double, kSensitivityMetricCount>> f0;  // for one-sided ones
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const CaseOverlayTarget target = CaseOverlayTarget::Resolve(keys[i], c);
     const double v0 = target.BaseValue(c);
-    const double step = kRelativeStep * std::max(std::abs(v0), kMinStepScale);
+    const double step = RelativeStepOf(keys[i]) * std::max(std::abs(v0), kMinStepScale);
     s.base_values.push_back(v0);
     s.steps.push_back(step);
-    Case plus = c, minus = c;
-    target.Apply(plus, v0 + step);
-    target.Apply(minus, v0 - step);
-    const auto fp = RunMetrics(plus), fm = RunMetrics(minus);
+    // A side whose case is invalid (the base on a bound: TR0 = 0, SPR3 = 0, TR2 = TR3)
+    // leaves the one-sided difference from the base.
+    const auto side = [&](double value) -> std::optional<std::array<double, kSensitivityMetricCount>> {
+      try {
+        Case x = c;
+        target.Apply(x, value);
+        return RunMetrics(x);
+      } catch (const InputError&) {
+        return std::nullopt;
+      }
+    };
+    std::optional<std::array<double, kSensitivityMetricCount>> fp = side(v0 + step);
+    std::optional<std::array<double, kSensitivityMetricCount>> fm = side(v0 - step);
+    double width = 2 * step;
+    s.forward.push_back(false);
+    if (!fp || !fm) {
+      if (!fp && !fm) {
+        throw InputError("sensitivities: " + keys[i] + " = " + io::FormatNumber(v0) + " ± " +
+                         io::FormatNumber(step) + ": neither side is a valid case");
+      }
+      if (!f0) f0 = RunMetrics(c);
+      width = step;
+      if (!fp) fp = f0; else fm = f0;
+      s.forward.back() = true;
+    }
     for (int k = 0; k < kSensitivityMetricCount; ++k) {
       s.metrics[static_cast<std::size_t>(k)].central.push_back(
-          (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * step));
+          ((*fp)[static_cast<std::size_t>(k)] - (*fm)[static_cast<std::size_t>(k)]) / width);
     }
   }
-  for (MetricSensitivity& m : s.metrics) FlagSwitch(s.steps, &m);
+  for (MetricSensitivity& m : s.metrics) FlagSwitch(s.keys, s.steps, &m);
   return s;
+}
+
+double DerivativeAgreementOf(const std::string& key) {
+  return MovesKinks(key) ? kKinkDerivativeAgreement : kDerivativeAgreement;
 }
 
 }  // namespace drogue::core::sweep

@@ -10,18 +10,27 @@
 /// is differentiated at its time of occurrence: d(peak_TENS)/dp is the derivative of TENS
 /// at the row of the peak (the discrete maximum's derivative, exact away from ties).
 ///
-/// Parameters: those the right-hand side takes as a Jet (CaseParameters,
-/// core/quaternion/quaternion_model.h) — a documented subset of the case keys:
-/// - "scale.tether.spring": the tether's spring part TENS scaled (the sweep's overlay scales
-///   the tether's PT and the lines' PS alike, or KS of a constant tether; not
-///   "scale.tether.load", which leaves PS, and scales CS);
-/// - "tether.CCRIT": the quasilinear law's damping ratio c/c_cr.
-/// Other keys (masses, aerodynamic tables) are not Jet inputs of the model yet.
+/// Parameters: every key a pair spec can disperse (CaseOverlayTarget). Those whose value the
+/// right-hand side reads through the one parameter block CaseParameters<P>
+/// (core/multibody/case_1974_laws.h) are differentiated exactly, by seeding their slot:
+/// - "scale.tether.spring" (the tether's spring part TENS scaled: PT and PS alike, or KS) and
+///   "tether.CCRIT" (the quasilinear law's damping ratio);
+/// - the automatic inflation's "inflation.SPR0…3", "inflation.TR0…3", "inflation.PCT01…03",
+///   "inflation.POROS" (InflationValues: the stage timing and SP(t) at P);
+/// - the table factors "scale.forebody.CCA … CCLNR" and "scale.decelerator.CCAP, CCNP, CCMP"
+///   (a factor on the interpolated coefficient, which interpolation's linearity makes the
+///   factor on the table).
+/// Every other key (masses WT, WTC, WTL, inertias, the reference area S, added-mass fits,
+/// lengths, the initial state, "scale.tether.load", "scale.lines.load", …) enters the model
+/// outside that block (the bodies' mass properties, the initial state, the tether tables):
+/// it gets a central difference only, labelled so (exact = NaN, Sensitivities::jet false).
 ///
-/// Held constant (value-dependent branches, docs/conventions.md §5): the slack/taut switch, table
-/// segments, and the inflation latch XPBDI (set from the axial velocity at step starts):
-/// exact as long as the derivative does not move those decisions, which the central
-/// differences check.
+/// Held constant (value-dependent branches, docs/conventions.md §5): the slack/taut switch,
+/// table segments, the inflation stage and phase chosen from t, and the step at which the
+/// latch XPBDI is set. The latched velocity itself is a Jet (so TFI carries its derivative).
+/// A TRk moves a kink of SP(t) continuously (TINT = T0 + TR is a Jet), but the step at which
+/// the latch fires and the stage FindStage picks are decisions: exact as long as the
+/// derivative does not move those decisions, which the central differences check.
 
 #include <string>
 #include <vector>
@@ -31,8 +40,10 @@
 
 namespace drogue::core::sweep {
 
-/// The keys sensitivities can be taken for.
+/// The keys with a slot in the parameter block (exact derivatives by Jet), in slot order.
 const std::vector<std::string>& SensitivityKeys();
+/// Whether `key` is one of SensitivityKeys().
+bool IsJetKey(const std::string& key);
 
 /// The differentiated metrics, in report order.
 enum class SensitivityMetric { kPeakTens, kMinZ, kMaxOmy };
@@ -47,19 +58,25 @@ inline constexpr double kCompetingFraction = 0.10;
 /// switch (kRelativeStep's comment in sensitivity.cc); beyond 1 % of the larger they do not
 /// describe the same maximum.
 inline constexpr double kDerivativeAgreement = 0.01;
+/// For the inflation keys, which move kinks of SP(t) in time: their central difference
+/// carries the fixed-step map's sawtooth (kKinkRelativeStep in sensitivity.cc), up to 1.4 %
+/// of d/dSPR1 on the sample (measured), so they disagree only beyond 2 %.
+inline constexpr double kKinkDerivativeAgreement = 0.02;
+/// kKinkDerivativeAgreement for an inflation key, else kDerivativeAgreement.
+double DerivativeAgreementOf(const std::string& key);
 
 /// A local maximum over the rows other than the global one, within kCompetingFraction of it.
 struct CompetingPeak {
   double value = 0;  ///< [SI]
   double time = 0;   ///< [s]
-  std::vector<double> exact;  ///< its own derivative, one per parameter (Jet)
+  std::vector<double> exact;  ///< its own derivative, one per parameter (Jet; NaN: none)
 };
 
 /// One metric's value and derivatives (SI per unit of each parameter in case units).
 struct MetricSensitivity {
   double value = 0;  ///< [SI]
   double time = 0;   ///< [s] its time of occurrence
-  std::vector<double> exact;    ///< one per parameter (Jet)
+  std::vector<double> exact;    ///< one per parameter (Jet; NaN: central only)
   std::vector<double> central;  ///< one per parameter (central difference)
   /// For a maximum over time (peak_TENS, max_OMYBE): the competing local maxima, by time.
   std::vector<CompetingPeak> competing;
@@ -76,18 +93,25 @@ struct MetricSensitivity {
 /// The sensitivities of a case.
 struct Sensitivities {
   std::vector<std::string> keys;     ///< the parameters, as given
+  /// Per key: differentiated by Jet (true), or by central differences only (false: its
+  /// `exact` entries are NaN, reported as "central only").
+  std::vector<bool> jet;
   std::vector<double> base_values;   ///< their values in the case (case units)
   std::vector<double> steps;         ///< the central differences' half-steps (case units)
+  /// Per key: a one-sided difference over `steps` (a side's case is invalid: the base value
+  /// on its bound, TR0 = 0, SPR3 = 0, TR2 = TR3) instead of the central one.
+  std::vector<bool> forward;
   std::vector<MetricSensitivity> metrics;  ///< indexed by SensitivityMetric
 };
 
-/// Throws InputError "sensitivities: KEY: …" unless every key is one of SensitivityKeys(),
-/// once. A sweep checks its spec's keys so before its first sample (sweep_setup.h).
-void CheckSensitivityKeys(const std::vector<std::string>& keys);
+/// Throws InputError "sensitivities: KEY: …" unless every key is a sweep key of `base`
+/// (CaseOverlayTarget::Resolve), once. A sweep checks its spec's keys so before its first
+/// sample (sweep_setup.h).
+void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base);
 
-/// Differentiates the metrics of `c` with respect to `keys` (each one of SensitivityKeys();
-/// throws InputError otherwise, or for a case without a decelerator). RK4 at the case's
-/// DT1 up to its TTT.
+/// Differentiates the metrics of `c` with respect to `keys` (sweep keys of `c`; throws
+/// InputError otherwise, or for a case without a decelerator): by Jet for those with a slot,
+/// central differences for all. RK4 at the case's DT1 up to its TTT.
 Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys);
 
 }  // namespace drogue::core::sweep

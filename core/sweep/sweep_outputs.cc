@@ -23,8 +23,11 @@ SweepRunOptions SweepRunOptionsFor(const PreparedSweep& prepared, SweepModel mod
 }
 
 Sensitivities SpecSensitivities(const io::SweepSpec& spec, const PreparedSweep& prepared) {
-  return CalcSensitivities(prepared.base,
-                           spec.sensitivities.empty() ? SensitivityKeys() : spec.sensitivities);
+  std::vector<std::string> keys = spec.sensitivities;
+  if (keys.empty()) {
+    for (const io::SweepParameter& p : spec.parameters) keys.push_back(p.key);
+  }
+  return CalcSensitivities(prepared.base, keys);
 }
 
 SweepTexts RenderSweepOutputs(const SweepOutcome& outcome, const SweepRunOptions& run) {

@@ -20,8 +20,8 @@ namespace drogue::core::sweep {
 SweepRunOptions SweepRunOptionsFor(const PreparedSweep& prepared, SweepModel model, int threads,
                                    bool envelopes);
 
-/// `--sensitivities`: the derivatives for the spec's sensitivities keys, or for every
-/// SensitivityKeys() when the spec names none.
+/// `--sensitivities`: the derivatives for the spec's sensitivities keys, or for every key it
+/// disperses when it names none (each by Jet where it has a slot, else central only).
 Sensitivities SpecSensitivities(const io::SweepSpec& spec, const PreparedSweep& prepared);
 
 /// A sweep's outputs as text.

@@ -45,7 +45,7 @@ PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base) {
     }
   }
   try {  // used after the samples (--sensitivities), checked before them
-    CheckSensitivityKeys(spec.sensitivities);
+    CheckSensitivityKeys(spec.sensitivities, prepared.base);
   } catch (const InputError& e) {
     throw InputError(Prefix(spec) + "sweep." + e.what());
   }

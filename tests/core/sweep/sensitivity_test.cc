@@ -1,14 +1,20 @@
 // Tests core/sweep/sensitivity.h: the Jet derivatives of the sample's metrics with respect to
-// the tether's load scale and CCRIT agree with central differences taken through the sweep's
-// own overlay and RunQuaternion, and the values are the plain run's.
+// every key of the parameter block agree with central differences taken through the sweep's
+// own overlay and RunQuaternion, and with central differences of perturbed case files
+// written and read back; the values are the plain run's; keys outside the block are central
+// only, labelled so.
 
 #include "core/sweep/sensitivity.h"
 
 #include <cmath>
+#include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
 #include "core/io/read_case.h"
+#include "core/io/toml_case.h"
+#include "core/models/units.h"
 #include "core/models/error.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/case_overlay.h"
@@ -34,9 +40,26 @@ Case Sample(double ttt) {
   return c;
 }
 
+/// The keys of the parameter block the sample case has (its forebody damping is constant:
+/// no CCLLP, CCLMQ, CCLNR tables), but the inflation ones (tested below: they move kinks).
+std::vector<std::string> SampleJetKeys(const Case& c) {
+  std::vector<std::string> keys;
+  for (const std::string& k : SensitivityKeys()) {
+    if (k.compare(0, 10, "inflation.") == 0) continue;
+    try {
+      CaseOverlayTarget::Resolve(k, c);
+      keys.push_back(k);
+    } catch (const InputError&) {
+    }
+  }
+  return keys;
+}
+
 TEST(SensitivityTest, JetAgreesWithCentralDifferences) {
   const Case c = Sample(1.0);
-  const Sensitivities s = CalcSensitivities(c, SensitivityKeys());
+  const std::vector<std::string> keys = SampleJetKeys(c);
+  ASSERT_EQ(keys.size(), 11u);  // the tether's 2, the forebody's 6 tables, the decelerator's 3
+  const Sensitivities s = CalcSensitivities(c, keys);
   ASSERT_EQ(s.metrics.size(), static_cast<std::size_t>(kSensitivityMetricCount));
   MetricsAccumulator acc;
   RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
@@ -61,7 +84,122 @@ TEST(SensitivityTest, JetAgreesWithCentralDifferences) {
 }
 
 TEST(SensitivityTest, UnsupportedKeyIsAnError) {
-  EXPECT_THROW(CalcSensitivities(Sample(0.1), {"forebody.WT"}), InputError);
+  EXPECT_THROW(CalcSensitivities(Sample(0.1), {"forebody.NOPE"}), InputError);
+  EXPECT_THROW(CalcSensitivities(Sample(0.1), {"scale.forebody.CCLLP"}), InputError);  // no table
+  EXPECT_THROW(CalcSensitivities(Sample(0.1), {"tether.CCRIT", "tether.CCRIT"}), InputError);
+}
+
+TEST(SensitivityTest, KeyOutsideTheBlockIsCentralOnlyAndLabelled) {
+  const Sensitivities s = CalcSensitivities(Sample(1.0), {"forebody.WT", "tether.CCRIT"});
+  ASSERT_EQ(s.jet.size(), 2u);
+  EXPECT_FALSE(s.jet[0]);
+  EXPECT_TRUE(s.jet[1]);
+  for (const MetricSensitivity& m : s.metrics) {
+    EXPECT_TRUE(std::isnan(m.exact[0]));
+    EXPECT_FALSE(std::isnan(m.exact[1]));
+    EXPECT_TRUE(std::isfinite(m.central[0]));
+  }
+  EXPECT_NE(s.metrics[0].central[0], 0.0);  // the weight drives the snatch
+}
+
+/// The sample with one quantity changed in the Case itself (not through the overlay),
+/// written as a TOML case file and read back.
+Case WrittenAndRead(Case c, const std::function<void(Case&)>& change, const std::string& name) {
+  change(c);
+  const io::TomlOutput out = io::WriteTomlCase(c);
+  const std::string path = testing::TempDir() + "sensitivity_" + name + ".toml";
+  std::ofstream(path) << out.toml;
+  return io::ReadCase(path);
+}
+
+std::array<double, kSensitivityMetricCount> Metrics(const Case& c) {
+  MetricsAccumulator acc;
+  RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
+  return {acc.values()[kPeakTens], acc.values()[kMinZ], acc.values()[kMaxOmy]};
+}
+
+TEST(SensitivityTest, AgreesWithCentralDifferencesOfPerturbedCaseFiles) {
+  // The whole sample run (TTT = 5 s: both tension maxima, the global one at ~2.1 s). Each
+  // key's quantity is changed by ±0.1 % in the Case (SI), the case written as TOML (its own
+  // units) and read back; the difference is taken over the values read back (the writer's
+  // rounding changes the step, not the quotient's meaning). 2 %: the acceptance figure; the
+  // O(h²) truncation at h = 1e-3 is ~1e-6 and rounding ~1e-9, so anything beyond 2 % is a
+  // missing or wrong term (a flipped seed is 200 %, a dropped one 100 %).
+  const Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
+  struct Perturbation {
+    std::string key;
+    std::function<double&(Case&)> at;  // the SI quantity (for a scale: a reference entry)
+    bool scale;                        // the key is a factor on a whole table
+  };
+  const auto cap = [](Case& x) -> std::vector<double>& { return x.decelerator->aero->cap.values; };
+  const std::vector<Perturbation> ps = {
+      {"inflation.SPR1", [](Case& x) -> double& { return x.decelerator->inflation.spr[1]; }, false},
+      {"scale.decelerator.CCAP", [&](Case& x) -> double& { return cap(x)[0]; }, true},
+      {"forebody.WT", [](Case& x) -> double& { return x.forebody.weight; }, false},
+      {"forebody.S", [](Case& x) -> double& { return x.forebody.ref_area; }, false},
+  };
+  std::vector<std::string> keys;
+  for (const Perturbation& p : ps) keys.push_back(p.key);
+  const Sensitivities s = CalcSensitivities(c, keys);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Perturbation& p = ps[i];
+    SCOPED_TRACE(p.key);
+    // The inflation keys' step (kKinkRelativeStep: it averages the fixed-step map's sawtooth
+    // in the kink times), the others' (kRelativeStep).
+    const double h = p.key.compare(0, 10, "inflation.") == 0 ? 1e-2 : 1e-3;
+    const auto perturbed = [&](double sign) {
+      return WrittenAndRead(c, [&](Case& x) {
+        if (p.scale) {
+          for (double& v : cap(x)) v *= 1 + sign * h;
+        } else {
+          p.at(x) *= 1 + sign * h;
+        }
+      }, p.key + (sign > 0 ? "_plus" : "_minus"));
+    };
+    Case plus = perturbed(+1), minus = perturbed(-1);
+    // The key's change in its own units, as read back: a factor, or SI over the unit factor.
+    Case base = c;
+    const double to_case = p.scale ? 1.0 / p.at(base) : 1.0;
+    const double si_per_case = p.scale ? 1.0 : [&] {
+      const io::ScalarField* f = io::FindScalarField(p.key.substr(p.key.rfind('.') + 1));
+      return units::ToSiFactor(f->dimension, c.units);
+    }();
+    const double dk = (p.at(plus) - p.at(minus)) * to_case / si_per_case;
+    const auto fp = Metrics(plus), fm = Metrics(minus);
+    for (int k = 0; k < kSensitivityMetricCount; ++k) {
+      SCOPED_TRACE(SensitivityMetricName(static_cast<SensitivityMetric>(k)));
+      const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
+      const double file_central = (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / dk;
+      // The derivative used: exact where the key has a slot, else the central difference.
+      const double d = s.jet[i] ? m.exact[i] : m.central[i];
+      const double floor = 1e-6 * std::abs(m.value);  // a derivative at the rounding level
+      EXPECT_NEAR(d, file_central, 0.02 * std::max(std::abs(file_central), floor))
+          << "sensitivity " << d << ", from the files " << file_central << " overlay central " << m.central[i];
+    }
+  }
+  EXPECT_TRUE(s.jet[0] && s.jet[1]);    // SPR1 and CCAP by Jet
+  EXPECT_FALSE(s.jet[2] || s.jet[3]);   // WT (a mass) and S (a drag area): central only
+  for (const MetricSensitivity& m : s.metrics) EXPECT_FALSE(m.near_switch);
+}
+
+TEST(SensitivityTest, InflationKeysCarryTheirMovingKinks) {
+  // SPR1 and PCT01 move TINF, TOI, TOIR, where the mass-flux load switches: the Jet adds
+  // the sensitivity's jump (f⁻ − f⁺)·dt*/dp there (CorrectForMovingKinks). Over the whole
+  // sample the global peak (2.13 s) and the other metrics then agree with the central
+  // difference at kKinkRelativeStep within kKinkDerivativeAgreement (measured for SPR1:
+  // 0.3 %, 0.8 %, 1.4 %); without the jump term min_Z and max_OMYBE were 3.5 % and 5.8 % off.
+  const Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
+  const Sensitivities s = CalcSensitivities(c, {"inflation.SPR1"});
+  for (const MetricSensitivity& m : s.metrics) {
+    EXPECT_NEAR(m.exact[0], m.central[0],
+                kKinkDerivativeAgreement * std::max(std::abs(m.exact[0]), std::abs(m.central[0])))
+        << "exact " << m.exact[0] << " central " << m.central[0];
+    EXPECT_FALSE(m.disagree[0]);
+  }
+  // A key on its bound gets a one-sided difference (TR0 = 0 cannot go below 0).
+  const Sensitivities tr0 = CalcSensitivities(c, {"inflation.TR0"});
+  EXPECT_TRUE(tr0.forward[0]);
+  EXPECT_TRUE(std::isfinite(tr0.metrics[0].central[0]));
 }
 
 
