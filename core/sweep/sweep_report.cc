@@ -191,8 +191,9 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
   const units::UnitSystem system = o.prepared->base.units;
   const std::vector<MetricCorrelations> rho = RankCorrelations(o);
   out << "\nExact sensitivities at the base case (quaternion, RK4 at DT1, forward-mode "
-         "ceres::Jet through the integration; central differences beside; rho: the sweep's "
-         "rank correlation where the parameter is dispersed):\n";
+         "ceres::Jet through the integration, with the jump terms of the inflation's moving "
+         "kinks; \"central only\": a key outside the Jet parameter block; central differences "
+         "beside; rho: the sweep's rank correlation where the parameter is dispersed):\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-10s %12s %-7s %8s  %-26s %14s %14s %7s\n", "metric",
                 "value", "unit", "at T", "parameter (value)", "d/dp exact", "central diff",
@@ -207,14 +208,18 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
       const double r = RhoOf(rho, o, SensitivityMetricName(sm), s.keys[i]);
       char rs[16] = "-";
       if (!std::isnan(r)) std::snprintf(rs, sizeof rs, "%+.3f", r);
-      const std::string param = s.keys[i] + " (" + io::FormatNumber(s.base_values[i]) + ")";
+      const std::string param = s.keys[i] + " (" + G6(s.base_values[i]) + ")";
       const bool flagged = i < m.disagree.size() && (m.disagree[i] || m.within_reach[i] >= 0);
-      std::snprintf(line, sizeof line, "%-10s %12.6g %-7s %8.3f  %-26s %14.7g %14.7g %7s%s\n",
+      // A key outside the Jet parameter block: no exact derivative, said so.
+      char exact[32] = "central only";
+      if (s.jet[i]) {
+        std::snprintf(exact, sizeof exact, "%.7g", units::FromSi(m.exact[i], info.dimension, system));
+      }
+      std::snprintf(line, sizeof line, "%-10s %12.6g %-7s %8.3f  %-26s %14s %14.7g%s %7s%s\n",
                     i == 0 ? SensitivityMetricName(sm) : "",
                     units::FromSi(m.value, info.dimension, system), unit.c_str(), m.time,
-                    param.c_str(), units::FromSi(m.exact[i], info.dimension, system),
-                    units::FromSi(m.central[i], info.dimension, system), rs,
-                    flagged ? "  NEAR A SWITCH" : "");
+                    param.c_str(), exact, units::FromSi(m.central[i], info.dimension, system),
+                    s.forward[i] ? " (one-sided)" : "", rs, flagged ? "  NEAR A SWITCH" : "");
       out << line;
     }
     for (const CompetingPeak& c : m.competing) {
@@ -222,7 +227,7 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
           << " " << unit << " at T = " << Fixed(c.time, 3) << " s (within "
           << Fixed(100 * kCompetingFraction, 0) << " % of the global one), d/dp exact:";
       for (std::size_t i = 0; i < s.keys.size(); ++i) {
-        out << " " << s.keys[i] << " " << G6(units::FromSi(c.exact[i], info.dimension, system));
+        if (s.jet[i]) out << " " << s.keys[i] << " " << G6(units::FromSi(c.exact[i], info.dimension, system));
       }
       out << "\n";
     }
@@ -232,7 +237,7 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
       for (std::size_t i = 0; i < s.keys.size(); ++i) {
         if (m.disagree[i]) {
           out << s.keys[i] << ": exact and central differ by more than "
-              << Fixed(100 * kDerivativeAgreement, 0) << " %; ";
+              << Fixed(100 * DerivativeAgreementOf(s.keys[i]), 0) << " %; ";
         }
         if (m.within_reach[i] >= 0) {
           out << s.keys[i] << ": the maximum at T = "
@@ -814,8 +819,12 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
       e["value"] = units::FromSi(m.value, info.dimension, system);
       e["t_s"] = m.time;
       for (std::size_t i = 0; i < sv.keys.size(); ++i) {
-        e["d_d"][sv.keys[i]] = {{"exact", units::FromSi(m.exact[i], info.dimension, system)},
+        e["d_d"][sv.keys[i]] = {{"method", sv.jet[i] ? "jet" : "central_only"},
+                                {"exact", sv.jet[i] ? nlohmann::ordered_json(units::FromSi(
+                                                          m.exact[i], info.dimension, system))
+                                                    : nlohmann::ordered_json(nullptr)},
                                 {"central_difference", units::FromSi(m.central[i], info.dimension, system)},
+                                {"one_sided", static_cast<bool>(sv.forward[i])},
                                 {"base_value", sv.base_values[i]},
                                 {"half_step", sv.steps[i]},
                                 {"disagree", i < m.disagree.size() && m.disagree[i]},
@@ -830,7 +839,9 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
         jc["value"] = units::FromSi(c.value, info.dimension, system);
         jc["t_s"] = c.time;
         for (std::size_t i = 0; i < sv.keys.size(); ++i) {
-          jc["d_d_exact"][sv.keys[i]] = units::FromSi(c.exact[i], info.dimension, system);
+          jc["d_d_exact"][sv.keys[i]] = sv.jet[i] ? nlohmann::ordered_json(units::FromSi(
+                                                        c.exact[i], info.dimension, system))
+                                                  : nlohmann::ordered_json(nullptr);
         }
         comp.push_back(jc);
       }

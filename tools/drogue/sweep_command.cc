@@ -115,7 +115,8 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--sensitivities", options.request.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
                 "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
-                "sensitivities keys (default: scale.tether.spring, tether.CCRIT); a sequence "
+                "sensitivities keys (default: the spec's parameters; keys outside the Jet "
+                "parameter block, e.g. masses, get central differences only, labelled so); a sequence "
                 "spec: central differences of perturbed runs of every sequence metric (default: "
                 "the spec's parameters)");
   sub->add_option("--python", options.python,
