@@ -411,7 +411,7 @@ void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base
     try {
       CaseOverlayTarget::Resolve(k, base);
     } catch (const InputError& e) {
-      throw InputError(std::string("sensitivities: ") + e.what());
+      throw InputError("sensitivities: " + k + ": not differentiable (" + e.what() + ")");
     }
     if (std::count(keys.begin(), keys.end(), k) > 1) throw InputError("sensitivities: " + k + " twice");
   }
