@@ -35,9 +35,9 @@ constexpr double kRelativeStep = 1e-3;
 constexpr double kMinStepScale = 1e-2;
 /// The inflation keys move the kinks of SP(t) (TINF, TOI, TOIR), where the right-hand side
 /// jumps; the fixed-step RK4 map is a sawtooth in them (it jumps whenever a kink crosses an
-/// RK4 stage time). At 1e-3 of SPR1 that sawtooth made d(peak_TENS)/dSPR1 479.9 lbf/ft²
+/// RK4 stage time). At 1e-3 of SPR1 that sawtooth made d(peak_TENS)/dSPR1 479.9 N/ft²
 /// where 1e-5 (no crossing) gives the map's own 458.4 and 1e-2, 3e-2, 1e-1 give 459.0,
-/// 458.4, 460.5 (the sample, measured): 1e-2 averages over it, with an O(h²) truncation
+/// 458.4, 460.5 (the sample, measured, SI per case unit): 1e-2 averages over it, with an O(h²) truncation
 /// ~1e-4, and keeps the competing-peak reach (|Δd|·h) below the sample's 10 500 lbf gap.
 constexpr double kKinkRelativeStep = 1e-2;
 
