@@ -56,7 +56,8 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     as_numpy a dict {column: numpy array}. A run that fails part-way raises drogue.RunError
     (check=False returns the rows written before the failure instead).
 
-    A sequence case runs in the multibody formulation (rtol, atol apply; the pair's options
+    A sequence case runs in the multibody formulation (rtol, atol and added_mass_terms apply,
+    this as `drogue run` applies it to the canopies' apparent mass; the pair's other options
     are refused): the columns of its CSV, attrs as drogue.sequences.run_sequence says.
     """
     if isinstance(case, (str, bytes)) or hasattr(case, "__fspath__"):
@@ -74,10 +75,12 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
             "decelerator_damping": _args.text("decelerator_damping", decelerator_damping),
             "added_mass_terms": _args.text("added_mass_terms", added_mass_terms)}
     if isinstance(case, SequenceCase):
-        given = [key for key, value in pair.items() if value != _PAIR_DEFAULTS[key]]
+        # added_mass_terms reaches the canopies' apparent mass, as `drogue run`'s option does.
+        given = [key for key, value in pair.items()
+                 if value != _PAIR_DEFAULTS[key] and key != "added_mass_terms"]
         _drogue.refuse_pair_options(case.path, "legacy" if model in ("legacy", "both") else "",
                                     given)
-        return run_sequence(case, rtol, atol, as_numpy, check)
+        return run_sequence(case, rtol, atol, as_numpy, check, pair["added_mass_terms"])
     if not isinstance(case, _drogue.Case):
         raise TypeError(f"case: expected a drogue.Case, a drogue.SequenceCase or a path, got "
                         f"{case!r} ({type(case).__name__})")

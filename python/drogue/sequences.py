@@ -35,18 +35,20 @@ def load_case(path, case=1, allow_any_table_path=False):
     return _drogue.load_case(path, case, allow_any_table_path)
 
 
-def run_sequence(seq, rtol, atol, as_numpy, check):
+def run_sequence(seq, rtol, atol, as_numpy, check, added_mass_terms="listing"):
     """drogue.run of a SequenceCase: a DataFrame of the sequence CSV's columns (t, event, each
     node's NAME.x … and each link's LINK.T, case units; empty where a node or link does not
     exist in that row's phase); attrs "units" {column: unit}, "summary" (how the run ended),
     "events" [{name, t, trigger}], "peaks" [{link, present, tension, t, phases}],
     "body_peaks" [{body, present, aero, t_aero, load, t_load, phases}] (|aerodynamic force| and
     |body load|, every external load but the weight, on the integration) and "summary_text"
-    (what `drogue run` prints)."""
+    (what `drogue run` prints). added_mass_terms: `drogue run --added-mass-terms` of a
+    sequence ("listing" or "density-rate", for the canopies' apparent mass)."""
     pd = require("pandas")
     with tempfile.TemporaryDirectory(prefix="drogue-sequence-") as tmp:
         csv = os.path.join(tmp, "sequence.csv")
-        result = _drogue.run_sequence(seq.path, csv, rtol, atol, seq.allow_any_table_path)
+        result = _drogue.run_sequence(seq.path, csv, rtol, atol, seq.allow_any_table_path,
+                                      added_mass_terms)
         if os.path.exists(csv):  # written from the first row on
             df = pd.read_csv(csv, float_precision="round_trip", keep_default_na=False,
                              na_values=[""], dtype={"event": str})

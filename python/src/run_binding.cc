@@ -142,11 +142,12 @@ py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol
 /// t_aero, load, t_load} …]} …],
 /// "text": the command line's summary}.
 py::dict RunSequence(const std::string& path, const std::string& csv_path, double rtol,
-                     double atol, bool allow_any_table_path) {
+                     double atol, bool allow_any_table_path, const std::string& added_mass_terms) {
   core::app::SequenceRunRequest request;
   request.rtol = rtol;
   request.atol = atol;
   request.allow_any_table_path = allow_any_table_path;
+  request.added_mass_terms = added_mass_terms;  // checked where it is applied, as for the CLI
   std::optional<core::app::SequenceCaseRun> run;
   {
     py::gil_scoped_release release;
@@ -290,7 +291,7 @@ void RegisterRuns(py::module_& m) {
       },
       py::arg("path"), py::arg("model"), py::arg("given"));
   m.def("run_sequence", &RunSequence, py::arg("path"), py::arg("csv_path"), py::arg("rtol"),
-        py::arg("atol"), py::arg("allow_any_table_path"));
+        py::arg("atol"), py::arg("allow_any_table_path"), py::arg("added_mass_terms") = "listing");
 }
 
 }  // namespace drogue::python

@@ -84,3 +84,30 @@ def test_sequence_refuses_the_pair_options():
         drogue.run(seq, model="legacy")
     with pytest.raises(drogue.InputError, match=r"^rtol = -1: must be a positive finite"):
         drogue.run(seq, rtol=-1.0)
+
+
+REEFED = os.path.join(REPO, "data", "sequences", "reefed_main_inflation.toml")
+
+
+def test_sequence_added_mass_terms_are_the_cli_option(tmp_path):
+    # The reefed main with apparent mass (k_a = 0.5): added_mass_terms="density-rate" gives
+    # the rows `drogue run --added-mass-terms density-rate` writes, and not the listing form's
+    # (dm_a/dt gains m_a*rho'/rho in the 1962 atmosphere); coupling is refused as by the CLI.
+    text = open(REEFED).read().replace("canopy = { diameter = 25.0,",
+                                       "canopy = { diameter = 25.0, apparent_mass_coefficient = 0.5,")
+    assert "apparent_mass_coefficient" in text
+    case = tmp_path / "reefed_apparent_mass.toml"
+    case.write_text(text)
+    out = tmp_path / "cli.csv"
+    cli = subprocess.run([CLI, "run", str(case), "--added-mass-terms", "density-rate", "-o",
+                          str(out)], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    expected = pd.read_csv(out, float_precision="round_trip", keep_default_na=False,
+                           na_values=[""], dtype={"event": str})
+    expected["event"] = expected["event"].fillna("")
+    rate = drogue.run(str(case), added_mass_terms="density-rate")
+    pd.testing.assert_frame_equal(rate, expected, check_exact=True)
+    listing = drogue.run(str(case))
+    assert not rate["main.vz"].equals(listing["main.vz"])
+    with pytest.raises(drogue.InputError, match="added_mass_terms coupling does not apply"):
+        drogue.run(str(case), added_mass_terms="coupling")
