@@ -7,8 +7,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "tests/core/io/replaced_text.h"
 
 namespace drogue::core::test {
 
@@ -24,10 +27,7 @@ inline std::string PairText() {
 
 /// `text` (the pair's by default) with `from` replaced by `to`; `from` must occur.
 inline std::string With(const std::string& from, const std::string& to, std::string text = PairText()) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+  return Replaced(from, to, std::move(text));
 }
 
 }  // namespace drogue::core::test

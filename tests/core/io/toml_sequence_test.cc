@@ -4,8 +4,11 @@
 // reader refuses a sequence case.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "tests/core/io/sequence_case_text.h"
 
 #include "core/io/toml_case.h"
 #include "core/io/toml_sequence.h"
@@ -107,24 +110,13 @@ type = "remove_body"
 body = "drogue"
 )";
 
-SequenceCaseFile Read(const std::string& text) { return ParseSequenceCase(text, ".", "case.toml"); }
+SequenceCaseFile Read(const std::string& text) { return test::ReadSequenceText(text); }
 
-/// The InputError message of reading `text` ("" when it reads).
-std::string Error(const std::string& text) {
-  try {
-    Read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string Error(const std::string& text) { return test::SequenceTextError(text); }
 
 /// kCase with `from` replaced by `to`; `from` must occur.
 std::string With(const std::string& from, const std::string& to, std::string text = kCase) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+  return test::Replaced(from, to, std::move(text));
 }
 
 TEST(TomlSequence, ReadsEveryItemInSi) {
