@@ -86,6 +86,7 @@ drogue_add_test(sequence_simultaneous_events_test core/sequence/simultaneous_eve
 drogue_add_test(sequence_table_overrun_test core/sequence/table_overrun_test.cc drogue::models drogue::sequence)
 drogue_add_test(sequence_load_peaks_test core/sequence/load_peaks_test.cc drogue::models drogue::sequence)
 drogue_add_test(sequence_deployment_test core/sequence/deployment_test.cc drogue::models drogue::multibody drogue::sequence)
+drogue_add_test(riser_reduction_test core/sequence/riser_reduction_test.cc drogue::models drogue::multibody drogue::sequence)
 drogue_add_test(pflanz_inflation_test core/sequence/pflanz_inflation_test.cc drogue::models drogue::sequence)
 drogue_add_test(canopy_stages_test core/sequence/canopy_stages_test.cc drogue::models drogue::sequence)
 drogue_add_test(canopy_apparent_mass_test core/sequence/canopy_apparent_mass_test.cc drogue::models drogue::sequence)

@@ -94,6 +94,7 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
   run.options.rtol = request.rtol;
   run.options.atol = request.atol;
   run.options.limits = request.limits;
+  run.options.reduce_risers = !request.resolve_risers;
   run.result = mb::RunSequence(sequence, run.options, on_row);
   if (csv) csv->Close();
   return run;
@@ -111,6 +112,14 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
       << r.accepted_steps << " steps (" << r.rejected_steps << " rejected, " << r.rhs_evaluations
       << " evaluations), " << r.phases << " phases, " << r.rows << " output rows every "
       << file.sequence.output_interval_s << " s\n";
+  if (!run.options.reduce_risers) {
+    out << "risers: resolved throughout (--resolve-risers)\n";
+  } else if (!r.reduced_spans_s.empty()) {
+    double reduced_s = 0.0;
+    for (const auto& span : r.reduced_spans_s) reduced_s += span[1] - span[0];
+    out << "risers: reduced to their massless chain " << r.reduced_spans_s.size()
+        << " times when settled, " << reduced_s << " s in all (docs/riser.md)\n";
+  }
   if (!r.error.empty()) out << "error: " << r.error << '\n';
   out << "events: " << r.events.size() << " of " << file.sequence.events.size() << " fired\n";
   for (const mb::EventRecord& e : r.events) {

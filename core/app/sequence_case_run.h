@@ -29,6 +29,8 @@ struct SequenceRunRequest {
   /// atmosphere). coupling and inertia-rates (so complete) need a lateral mass at an arm and
   /// apparent inertias, which an isotropic canopy has not: refused, naming the option.
   std::string added_mass_terms = "listing";
+  /// Every beaded riser resolved throughout (SequenceOptions::reduce_risers = false).
+  bool resolve_risers = false;
 };
 
 /// What a sequence run gives: the case as read, the options it ran with, how it ended (the

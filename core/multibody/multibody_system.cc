@@ -49,10 +49,28 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
   return CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{});
 }
 
+namespace {
+
+LinkState ToLinkState(const multibody_internal::LinkGeometry<double>& g) {
+  LinkState s;
+  s.length_m = std::sqrt(g.length_squared);
+  s.length_rate_m_s = g.length_rate;
+  s.tension_N = g.tension;
+  s.slack = g.slack;
+  return s;
+}
+
+}  // namespace
+
 void MultibodySystem::CalcNodeLoads(double t, const Eigen::VectorXd& x,
-                                    std::vector<NodeLoads>* out) const {
+                                    std::vector<NodeLoads>* out,
+                                    std::vector<LinkState>* links) const {
   multibody_internal::Evaluation<double>& e = ScratchEvaluation<double>();
   Evaluate(t, x, static_cast<const CaseParameters<double>*>(nullptr), &e);
+  if (links != nullptr) {
+    links->clear();
+    for (const auto& g : e.links) links->push_back(ToLinkState(g));
+  }
   out->resize(model_.nodes.size());
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
     const Node& node = model_.nodes[i];
@@ -69,19 +87,6 @@ void MultibodySystem::CalcNodeLoads(double t, const Eigen::VectorXd& x,
     l.body_load_N = f.norm();
   }
 }
-
-namespace {
-
-LinkState ToLinkState(const multibody_internal::LinkGeometry<double>& g) {
-  LinkState s;
-  s.length_m = std::sqrt(g.length_squared);
-  s.length_rate_m_s = g.length_rate;
-  s.tension_N = g.tension;
-  s.slack = g.slack;
-  return s;
-}
-
-}  // namespace
 
 LinkState MultibodySystem::CalcLink(double t, const Eigen::VectorXd& x, int link) const {
   return ToLinkState(CalcLinkAt(t, x, link));

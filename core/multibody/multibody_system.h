@@ -153,8 +153,10 @@ class MultibodySystem {
   /// through 0 when the link's length reaches its rest length, with L² as computed for the
   /// slack test: the 1974 pair's slack/taut event).
   double CalcLinkStretchFunction(double t, const Eigen::VectorXd& x, int link) const;
-  /// Every node's loads at (t, x), one per node (*out resized).
-  void CalcNodeLoads(double t, const Eigen::VectorXd& x, std::vector<NodeLoads>* out) const;
+  /// Every node's loads at (t, x), one per node (*out resized); with `links`, also every
+  /// link's CalcLinks from the same evaluation (the same values: one evaluation, not two).
+  void CalcNodeLoads(double t, const Eigen::VectorXd& x, std::vector<NodeLoads>* out,
+                     std::vector<LinkState>* links = nullptr) const;
   /// [Pa] ½ρ|u|² of node `node` (u air-relative, at its c.g.).
   double CalcDynamicPressure(double t, const Eigen::VectorXd& x, int node) const;
 

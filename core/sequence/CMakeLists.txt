@@ -5,6 +5,7 @@ add_library(drogue_sequence
   drag_area_steps.cc
   load_peaks.cc
   phase_state.cc
+  riser_reduction.cc
   sequence_runner.cc
   sequence_validation.cc
   sequence_work.cc

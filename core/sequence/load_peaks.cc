@@ -90,15 +90,20 @@ void PeakTracker::Update(int channel, double load_N, double t) {
 
 void PeakTracker::Sample(double t, const Eigen::VectorXd& x, std::vector<double>* loads) const {
   loads->assign(name_of_.size(), 0.0);
-  // Every link at once (each node unpacked once, not once per link).
+  // The links and the bodies' loads from one evaluation (the body loads need all of it; the
+  // links alone: every link at once, each node unpacked once).
   thread_local std::vector<LinkState> links;
-  system_->CalcLinks(t, x, &links);
+  const bool bodies = static_cast<int>(name_of_.size()) > link_count_;
+  if (bodies) {
+    system_->CalcNodeLoads(t, x, &node_loads_, &links);
+  } else {
+    system_->CalcLinks(t, x, &links);
+  }
   for (int l = 0; l < link_count_; ++l) {
     const auto i = static_cast<std::size_t>(l);
     if (name_of_[i] >= 0) (*loads)[i] = links[i].tension_N;
   }
-  if (static_cast<int>(name_of_.size()) == link_count_) return;
-  system_->CalcNodeLoads(t, x, &node_loads_);
+  if (!bodies) return;
   for (std::size_t i = 0; i < node_loads_.size(); ++i) {
     const std::size_t c = static_cast<std::size_t>(link_count_) + 2 * i;
     (*loads)[c] = node_loads_[i].aero_N;

@@ -16,6 +16,7 @@
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/drag_area_steps.h"
 #include "core/sequence/phase_state.h"
+#include "core/sequence/riser_reduction.h"
 #include "core/sequence/sequence_work.h"
 #include "core/sequence/triggers.h"
 
@@ -24,6 +25,8 @@ namespace drogue::core::multibody {
 namespace {
 
 constexpr double kNotScheduled = std::numeric_limits<double>::quiet_NaN();
+// ArmEvents' mark of a reduced riser's switch back (a slack/taut root, a fast load).
+constexpr int kSwitchBack = -2;
 
 // Carries an exception of the row callback past the integrator (which treats a
 // std::runtime_error inside a trial step as a refused step): not a std::exception.
@@ -74,9 +77,13 @@ class Runner {
       result_.end = SequenceEnd::kError;
       result_.error = e.what();
     }
+    if (reduced_) {
+      result_.final_state = Expanded(x_);
+      result_.reduced_spans_s.back()[1] = t_;
+    }
     result_.t_final_s = t_;
     result_.peaks = peaks_.peaks();
-    result_.final_state = Eigen::VectorXd(x_);
+    if (!reduced_) result_.final_state = Eigen::VectorXd(x_);
     result_.final_state_t_s = t_state_;
     result_.final_inflation = inflation_;
     if (!clamp_.empty()) {
@@ -106,14 +113,18 @@ class Runner {
     row.t_s = t;
     row.system = system_.get();
     row.event = event;
-    if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
+    if (reduced_) {  // the rows of a reduced phase: the beaded riser on its static shape
+      row.system = beaded_system_.get();
+      row_x_ = Expanded(x);
+      row.x = &row_x_;
+    } else if constexpr (std::is_same_v<State, Eigen::VectorXd>) {
       row.x = &x;
     } else {
       row_x_ = x;
       row.x = &row_x_;
     }
     if (o_.link_loads) {
-      system_->CalcLinks(t, *row.x, &row.links);
+      row.system->CalcLinks(t, *row.x, &row.links);
       peaks_.ObserveLinks(t, row.links, *row.x);
     }
     bool stop = false;
@@ -147,6 +158,55 @@ class Runner {
     system_ = std::make_unique<MultibodySystem>(phase_.model);
     x_ = system_->PackState(phase_.nodes);
     if (o_.link_loads) peaks_.SetSystem(*system_);
+    reduced_.reset();
+    beaded_system_.reset();
+    reducible_.clear();
+    settled_since_ = kNotScheduled;
+    if (o_.reduce_risers && !phase_.model.case_1974) reducible_ = FindReducibleRisers(phase_);
+  }
+
+  // The reduction of the phase's reducible risers (they have settled) from t_ on: the
+  // integration goes on with the reduced phase, rows and peaks see the beaded one expanded.
+  void ReduceRisers() {
+    phase_.nodes = Unpack();
+    auto reduced = std::make_unique<ReducedRisers>(phase_, reducible_);
+    std::unique_ptr<MultibodySystem> beaded = std::move(system_);
+    phase_ = reduced->reduced();
+    system_ = std::make_unique<MultibodySystem>(phase_.model);
+    x_ = system_->PackState(phase_.nodes);
+    reducible_.clear();
+    reduced_ = std::move(reduced);
+    beaded_system_ = std::move(beaded);
+    if (o_.link_loads) peaks_.SetSystem(*beaded_system_);
+    result_.reduced_spans_s.push_back({t_, t_final_});
+  }
+
+  // Back to the beaded risers at t_ (an event, a line stretch or slack, a fast load).
+  void ExpandRisers() {
+    const PhaseState beaded = reduced_->Expand(system_->UnpackState(Dynamic()));
+    result_.reduced_spans_s.back()[1] = t_;
+    StartPhase(beaded);
+  }
+
+  // A reduced phase's state as the beaded phase's (its rows, peaks and final state).
+  Eigen::VectorXd Expanded(const State& x) const {
+    return beaded_system_->PackState(reduced_->Expand(system_->UnpackState(Eigen::VectorXd(x))).nodes);
+  }
+
+  // At a row of a beaded phase with reducible risers: true when they have been settled at
+  // rows spanning the dwell (RiserReductionCriteria), so that the phase is reduced there.
+  bool SettledAtRow(double t, const State& x) {
+    if (reducible_.empty()) return false;
+    if (!RisersSettled(*system_, reducible_, criteria_, t, Eigen::VectorXd(x))) {
+      settled_since_ = kNotScheduled;
+      return false;
+    }
+    if (std::isnan(settled_since_)) settled_since_ = t;
+    double dwell = 0.0;
+    for (const ReducibleRiser& r : reducible_) {
+      dwell = std::max(dwell, criteria_.dwell_transit_times * r.transit_s);
+    }
+    return t - settled_since_ >= dwell;
   }
 
   // XPBDI of the 1974 laws at t (a step start with the step `window`, or a segment's end).
@@ -220,6 +280,7 @@ class Runner {
     } else {
       Emit(SequenceRow::Kind::kBeforeEvent, t, x_, event.name);
     }
+    if (reduced_) ExpandRisers();  // every event acts on the beaded risers
     phase_.nodes = Unpack();
     try {
       StartPhase(ApplyEvent(phase_, event, t));
@@ -250,6 +311,12 @@ class Runner {
     PhaseState settled = phase_;
     settled.nodes = Unpack();
     if (!SettleDragAreas(t_, &settled.nodes, &settled.model)) return;
+    if (reduced_) {  // a load's jump: back to the beads first
+      ExpandRisers();
+      settled = phase_;
+      settled.nodes = Unpack();
+      SettleDragAreas(t_, &settled.nodes, &settled.model);
+    }
     StartPhase(std::move(settled));
   }
 
@@ -321,7 +388,7 @@ class Runner {
           peaks_.ObserveStep(t0, t1, [&](double t) {
             Eigen::VectorXd y = stepper.DenseOutput(t);
             system_->Project(&y);
-            return y;
+            return reduced_ ? Expanded(y) : y;
           });
         });
       }
@@ -334,7 +401,9 @@ class Runner {
           t_ = t_row;
           x_ = xs;
           ++written_rows;
-          return Emit(SequenceRow::Kind::kGrid, t_row, xs, "");
+          if (Emit(SequenceRow::Kind::kGrid, t_row, xs, "")) return true;
+          reduce_now_ = SettledAtRow(t_row, xs);
+          return reduce_now_;
         });
       } catch (const std::runtime_error&) {
         Count(stepper.stats(), state_size);
@@ -344,7 +413,7 @@ class Runner {
       }
       Count(st, state_size);
       t_ = st.t_final;
-      if (st.stopped_by_observer) return StopAtRow();  // x_ is that row's state
+      if (st.stopped_by_observer && !reduce_now_) return StopAtRow();  // x_ is that row's state
       if (written_rows < static_cast<long>(row_times.size()) || st.t_final < t_seg) {
         next_row = first_row + written_rows;  // ended early: hand the rest to the next segment
       }
@@ -359,10 +428,19 @@ class Runner {
         msg << "state became non-finite at T = " << t_ << " s";
         throw RunError(msg.str());
       }
+      if (reduce_now_) {  // stopped at the row where the risers settled
+        reduce_now_ = false;
+        ReduceRisers();
+        continue;
+      }
       if (st.terminated_by_event) {
         // The earliest root; every trigger that holds there fires at the loop's top, in the
         // case's order (equal roots together), the later ones on the next phase.
         const IntegrationStats::EventRecord& root = st.events.back();
+        if (event_of[static_cast<std::size_t>(root.index)] == kSwitchBack) {
+          ExpandRisers();
+          continue;
+        }
         if (event_of[static_cast<std::size_t>(root.index)] < 0) {
           Emit(SequenceRow::Kind::kEnd, t_, x_, "");
           result_.end = SequenceEnd::kFloor;
@@ -452,8 +530,45 @@ class Runner {
     floor.terminal = true;
     stepper->AddEvent(std::move(floor));
     event_of.push_back(-1);
+    if (reduced_) AddSwitchBackEvents(stepper, &event_of);
     AddSlackTautEvents(stepper);
     return event_of;
+  }
+
+  // A reduced phase's ends (docs/riser.md): the line stretch or slack of any link joined to
+  // a reduced riser (L² − L0² through 0: a snatch, or the riser going slack), and a reduced riser's load changing within a few
+  // transit times (g = load_change·T − transit_times·τ·|Ṫ| falling through 0).
+  void AddSwitchBackEvents(Stepper* stepper, std::vector<int>* event_of) const {
+    const MultibodySystem* s = system_.get();
+    std::vector<int> ends;
+    for (const ReducibleRiser& r : reduced_->risers()) {
+      const int l = FindLink(s->model(), r.name);
+      const Link& link = s->model().links[static_cast<std::size_t>(l)];
+      ends.insert(ends.end(), {link.a.node, link.b.node});
+    }
+    for (int l : FindJoinedLinks(s->model(), ends)) {
+      StateEvent<State> stretch;
+      stretch.g = [s, l](double t, const State& x) {
+        return s->CalcLinkStretchFunction(t, Eigen::VectorXd(x), l);
+      };
+      stretch.terminal = true;
+      stepper->AddEvent(std::move(stretch));
+      event_of->push_back(kSwitchBack);
+    }
+    for (const ReducibleRiser& r : reduced_->risers()) {
+      const int l = FindLink(s->model(), r.name);
+      const double horizon = criteria_.transit_times * r.transit_s;
+      const double share = criteria_.load_change;
+      StateEvent<State> fast;
+      fast.g = [s, l, horizon, share](double t, const State& xs) {
+        const Eigen::VectorXd x(xs);
+        return share * s->CalcLink(t, x, l).tension_N - horizon * std::abs(CalcTensionRate(*s, l, t, x));
+      };
+      fast.direction = -1;
+      fast.terminal = true;
+      stepper->AddEvent(std::move(fast));
+      event_of->push_back(kSwitchBack);
+    }
   }
 
   // After a failed segment: a RunError naming the limit when the run's steps or work passed it.
@@ -517,6 +632,15 @@ class Runner {
   double work_ = 0.0;  // state-steps so far (WorkLimits::max_work)
   std::exception_ptr row_failure_;
   PeakTracker peaks_;
+  // The reduction of settled risers (riser_reduction.h): the present beaded phase's
+  // reducible risers and since when they are settled; in a reduced phase, the reduction and
+  // the beaded phase's system (rows, peaks).
+  RiserReductionCriteria criteria_;
+  std::vector<ReducibleRiser> reducible_;
+  double settled_since_ = kNotScheduled;
+  bool reduce_now_ = false;
+  std::unique_ptr<ReducedRisers> reduced_;
+  std::unique_ptr<MultibodySystem> beaded_system_;
   // (t, x) at the near bracket end of the root that ended the last segment, until the first
   // event there fires.
   std::optional<std::pair<double, State>> before_root_;

@@ -26,6 +26,7 @@
 /// longer fits at its firing time) ends the run: the rows written so far stay written and the
 /// result says what happened (SequenceResult::error).
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <string>
@@ -82,6 +83,10 @@ struct SequenceOptions {
   std::function<bool(const SequenceRow&)> stop_after_row;
   /// The run as the work-limit messages name it.
   std::string run_label = "the sequence run";
+  /// DP5(4): a beaded riser whose waves have died out is reduced to its massless chain, its
+  /// beads' mass at its ends, until a load on it changes fast again (core/sequence/
+  /// riser_reduction.h; docs/riser.md); false: every riser resolved throughout.
+  bool reduce_risers = true;
   double rtol = 1e-8;   ///< DP5(4) relative tolerance
   double atol = 1e-10;  ///< DP5(4) absolute tolerance, every state
   double max_step_s = 0.0;  ///< [s] largest step; 0: unbounded
@@ -116,6 +121,9 @@ struct SequenceResult {
   long accepted_steps = 0;
   long rejected_steps = 0;
   long rhs_evaluations = 0;
+  /// [s] Each span the risers were reduced (reduce_risers): from the row where they settled
+  /// to the switch back (the run's end if none).
+  std::vector<std::array<double, 2>> reduced_spans_s;
   /// The last state known and its time: at the end, or the last row's before a failure
   /// (its phase's layout).
   Eigen::VectorXd final_state;

@@ -70,6 +70,9 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
           return std::string(e.what());
         }
       });
+  sub->add_flag("--resolve-risers", options.resolve_risers,
+                "Sequence case: keep every beaded riser's beads throughout (no quasi-static "
+                "reduction of a settled riser; docs/riser.md)");
   AddWorkLimitOptions(sub, &options.request.limits);
   for (const char* key : {"integrator", "apparent_mass_rates", "euler", "decelerator_damping",
                           "added_mass_terms"}) {
@@ -150,6 +153,10 @@ int RunRunCommand(const RunOptions& options) {
   try {
     // A sequence case (bodies, links, events) runs in the multibody formulation.
     if (core::io::IsSequenceCaseFile(options.case_path)) return RunSequenceCase(options);
+    if (options.resolve_risers) {
+      throw core::InputError(options.case_path +
+                             ": --resolve-risers applies to a sequence case (it has no risers)");
+    }
     if (options.case_index) {
       cases.push_back(
           LoadCase(options.case_path, *options.case_index, options.allow_any_table_path));

@@ -33,6 +33,8 @@ struct RunOptions {
   /// The quaternion-pair options given on the command line, by key ("integrator", "euler" …,
   /// core/app/option_checks.h): a sequence case refuses them rather than ignore them.
   std::vector<std::string> pair_options_given;
+  /// --resolve-risers: a sequence case's beaded risers resolved throughout (no reduction).
+  bool resolve_risers = false;
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -28,6 +28,7 @@ int RunSequenceCase(const RunOptions& options) {
     request.rtol = options.request.rtol;
     request.atol = options.request.atol;
     request.limits = options.request.limits;
+    request.resolve_risers = options.resolve_risers;
     request.allow_any_table_path = options.allow_any_table_path;
     request.added_mass_terms = options.request.added_mass_terms;
     const core::app::SequenceCaseRun run =
