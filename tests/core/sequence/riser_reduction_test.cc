@@ -193,12 +193,12 @@ double WorstSpread(const SnatchRun& run, bool inside) {
   return worst;
 }
 
-SnatchRun RunSnatch(bool reduce) {
+SnatchRun RunSnatch(bool reduce, const SequenceCase& c = SnatchCase()) {
   SequenceOptions o;
   o.reduce_risers = reduce;
   SnatchRun out;
   double last_t = 0.0, last_l = 0.0;
-  out.result = RunSequence(SnatchCase(), o, [&](const SequenceRow& row) {
+  out.result = RunSequence(c, o, [&](const SequenceRow& row) {
     const Model& m = row.system->model();
     int tether = -1;
     std::vector<double> seg;
@@ -206,13 +206,16 @@ SnatchRun RunSnatch(bool reduce) {
       if (m.links[i].name == "tether") tether = static_cast<int>(i);
       if (m.links[i].name.rfind("riser/seg", 0) == 0) seg.push_back(row.links[i].tension_N);
     }
-    out.rows_have_beads = out.rows_have_beads && seg.size() == 7u && m.nodes.size() == 9u;
-    const double l = row.links[static_cast<std::size_t>(tether)].length_m;
-    if (std::isnan(out.t_stretch) && l >= 10.0 && last_t > 0.0) {
-      out.t_stretch = last_t + (10.0 - last_l) / (l - last_l) * (row.t_s - last_t);
+    out.rows_have_beads = out.rows_have_beads && seg.size() == 7u && m.nodes.size() == 9u &&
+                          m.links.size() == c.initial.links.size() + 7u;
+    if (tether >= 0) {
+      const double l = row.links[static_cast<std::size_t>(tether)].length_m;
+      if (std::isnan(out.t_stretch) && l >= 10.0 && last_t > 0.0) {
+        out.t_stretch = last_t + (10.0 - last_l) / (l - last_l) * (row.t_s - last_t);
+      }
+      last_t = row.t_s;
+      last_l = l;
     }
-    last_t = row.t_s;
-    last_l = l;
     double lo = seg[0], hi = seg[0], mean = 0.0;
     for (double s : seg) {
       lo = std::min(lo, s);
@@ -266,6 +269,37 @@ TEST(RiserReductionTest, SnatchOnAReducedRiserSwitchesBackAtTheLineStretch) {
   ASSERT_GT(peak, 1.05 * 1010.0 * seqtest::kG);  // above the hang's (the body, half the beads)
   ASSERT_GT(t_peak, resolved.t_stretch);          // the snatch's
   EXPECT_NEAR(RiserPeak(reduced.result, &t_peak), peak, 5e-3 * peak);
+}
+
+// An event expands the riser at its time; a load that changes within a few transit times
+// keeps it resolved: at 0.3 s the chute's drag area ramps up by 50 % over 0.4 s, its load
+// rising faster than the criterion's bound 0.01/(4·14.1 ms) = 0.18 T/s most of the way (with
+// that bound lifted the riser is reduced again at 0.42 s, mid-ramp: the rate, not the
+// segments' spread, keeps the beads).
+TEST(RiserReductionTest, AnEventExpandsAndAFastLoadKeepsTheBeads) {
+  SequenceCase c = SnatchCase();
+  c.initial.links.clear();  // no tether: no snatch
+  c.initial.nodes[2].name = "payload";
+  Event ramp = seqtest::TimeEvent("ramp", 0.3);
+  Action grow;
+  grow.kind = Action::Kind::kSetDragArea;
+  grow.name = "chute";
+  grow.drag_area_m2 = 1.5 * c.initial.nodes[1].aero.drag_area.to_m2;
+  grow.fill_s = 0.4;
+  ramp.actions.push_back(grow);
+  c.events.push_back(ramp);
+  c.t_end_s = 1.5;
+  const SnatchRun run = RunSnatch(true, c);
+  ASSERT_EQ(run.result.end, SequenceEnd::kEndTime) << run.result.error;
+  ASSERT_GE(run.result.reduced_spans_s.size(), 2u);
+  const auto& first = run.result.reduced_spans_s.front();
+  EXPECT_LT(first[0], 0.3);
+  EXPECT_EQ(first[1], 0.3);  // the event's time: expanded before its actions
+  for (const auto& span : run.result.reduced_spans_s) {
+    // None reduced while the drag area ramps (to 0.7 s).
+    EXPECT_FALSE(span[1] > 0.3 && span[0] < 0.7) << span[0] << " to " << span[1];
+  }
+  EXPECT_GT(run.result.reduced_spans_s.back()[0], 0.7);  // settled again after the ramp
 }
 
 }  // namespace
