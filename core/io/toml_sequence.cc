@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -17,7 +18,10 @@
 #include "core/io/toml_gravity.h"
 #include "core/io/toml_parse.h"
 #include "core/io/toml_table.h"
+#include "core/models/added_mass.h"
+#include "core/models/case.h"
 #include "core/models/environment.h"
+#include "core/models/parachute_inflation.h"
 #include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_model.h"
 
@@ -395,6 +399,13 @@ class Reader {
   /// [bodies.canopy] of a body whose drag_area is `full_m2`: its stages into `canopy`;
   /// returns the CdS before line stretch (initial_drag_area).
   double ReadCanopy(Table& c, double full_m2, mb::CanopyInflation* canopy) {
+    if (const toml::node* law = c.Get("law")) {
+      const std::string name = c.String("law");
+      if (name == "1974") return ReadCanopy1974(c, full_m2, canopy);
+      if (name != "opening_profile") {
+        c.Fail("law", "= " + QuotedExcerpt(name) + " must be \"opening_profile\" (the default) or \"1974\"", law);
+      }
+    }
     canopy->diameter_m = Quantity(c, "diameter", Dimension::kLength, 0.0, true);
     const double initial = OptionalQuantity(c, "initial_drag_area", Dimension::kArea, 0.0, false).value_or(0.0);
     const double area = Factor(Dimension::kArea);
@@ -437,6 +448,96 @@ class Reader {
                    " = " + Number(st.exponent) + ": dCdS/dt, and so dm_a/dt, is unbounded at the stage's start)", k);
           }
         }
+      }
+    }
+    c.Finish();
+    return initial;
+  }
+
+  /// [bodies.canopy] with law = "1974": the 1974 decelerator's inflation items (the pair's
+  /// [inflation] keys TR0–TR3, SPR0–SPR3, PCT01–PCT03, POROS), CCAP0 (CCAP at α = 0:
+  /// CdS = CCAP0·SP) and, with OPAM, its mass items (the pair's [decelerator] keys) for the
+  /// apparent mass MPAL. Stages from line stretch: SPR0 until TR0, then each stage k whose
+  /// interval (TR(k−1), TRk] is not empty; returns the CdS before line stretch (the bag's,
+  /// initial_drag_area, default 0).
+  double ReadCanopy1974(Table& c, double full_m2, mb::CanopyInflation* canopy) {
+    canopy->law = mb::CanopyInflation::Law::k1974;
+    mb::Canopy1974& l = canopy->law_1974.emplace();
+    l.drag_coefficient = Quantity(c, "CCAP0", Dimension::kNone, 0.0, true);
+    const double initial = OptionalQuantity(c, "initial_drag_area", Dimension::kArea, 0.0, false).value_or(0.0);
+    InflationParams p;  // the pair's own checks of the schedule (ValidateInflationParams)
+    p.mode = InflationMode::kAutomatic;
+    for (int k = 0; k < kReefingBoundaryCount; ++k) {
+      const std::string i = std::to_string(k);
+      p.stage_offset[k] = Quantity(c, "TR" + i, Dimension::kTime, 0.0, false);
+      p.stage_area[k] = Quantity(c, "SPR" + i, Dimension::kArea, 0.0, false);
+      if (k > 0) p.overinflation[k - 1] = Quantity(c, "PCT0" + i, Dimension::kNone, 0.0, false);
+    }
+    p.porosity = Quantity(c, "POROS", Dimension::kNone, 0.0, true);
+    l.porosity = p.porosity;
+    try {
+      ValidateInflationParams(p);
+    } catch (const InputError& e) {
+      c.Fail("law", "= \"1974\": " + std::string(e.what()), c.Get("law"));
+    }
+    const double area = Factor(Dimension::kArea);
+    l.line_stretch_drag_area_m2 = l.drag_coefficient * p.stage_area[0];
+    if (initial > full_m2) {
+      c.Fail("initial_drag_area", "= " + Number(initial / area) + " exceeds drag_area = " + Number(full_m2 / area),
+             c.Get("initial_drag_area"));
+    }
+    if (p.stage_offset[0] > 0.0) {  // SPR0 from line stretch until TR0
+      mb::CanopyStage before;
+      before.drag_area_m2 = l.drag_coefficient * p.stage_area[0];
+      before.cutter_time_s = p.stage_offset[0];
+      canopy->stages.push_back(before);
+    }
+    bool ended = false, inflating = false;
+    for (int k = 1; k < kReefingBoundaryCount; ++k) {
+      const std::string i = std::to_string(k);
+      if (!(p.stage_offset[k] > p.stage_offset[k - 1])) {
+        ended = true;
+        continue;
+      }
+      if (ended) {
+        c.Fail("TR" + i, "= " + Number(p.stage_offset[k] / Factor(Dimension::kTime)) + ": stage " + i +
+               " follows an empty stage (its SPRL would be an area the canopy never reached)", c.Get("TR" + i));
+      }
+      mb::CanopyStage stage;
+      stage.drag_area_m2 = l.drag_coefficient * p.stage_area[k];
+      stage.cutter_time_s = p.stage_offset[k];
+      stage.overinflation_1974 = p.overinflation[k - 1];
+      canopy->stages.push_back(stage);
+      inflating = true;
+    }
+    if (!inflating) {
+      c.Fail("TR1", "leaves no stage to inflate (TR1 must exceed TR0)", c.Get("TR1"));
+    }
+    canopy->stages.back().cutter_time_s = std::numeric_limits<double>::infinity();
+    const double full_1974 = canopy->stages.back().drag_area_m2;
+    if (std::abs(full_1974 - full_m2) > 1e-9 * full_m2) {
+      c.Fail("CCAP0", "times the last stage's SPR gives the full-open CdS " + Number(full_1974 / area) +
+             ", not the body's drag_area = " + Number(full_m2 / area), c.Get("CCAP0"));
+    }
+    if (c.Bool("OPAM", false)) {
+      DeceleratorMassParams m;
+      m.added_mass = true;
+      m.amax1 = Quantity(c, "AMAX1", Dimension::kMass, 0.0, true);
+      m.amax2 = Quantity(c, "AMAX2", Dimension::kMass, 0.0, true);
+      m.dsx1 = Quantity(c, "DSX1", Dimension::kLength, 0.0, true);
+      m.dsx2 = Quantity(c, "DSX2", Dimension::kLength, 0.0, true);
+      m.amay1 = Quantity(c, "AMAY1", Dimension::kMass, 0.0, true);
+      m.amay2 = Quantity(c, "AMAY2", Dimension::kMass, 0.0, true);
+      m.dsy1 = Quantity(c, "DSY1", Dimension::kLength, 0.0, true);
+      m.dsy2 = Quantity(c, "DSY2", Dimension::kLength, 0.0, true);
+      m.canopy_mass = Quantity(c, "WTC", Dimension::kForce, 0.0, true) / kListingG0;
+      m.line_mass = Quantity(c, "WTL", Dimension::kForce, 0.0, true) / kListingG0;
+      m.line_length = Quantity(c, "LS", Dimension::kLength, 0.0, true);
+      m.nominal_diameter = Quantity(c, "DP", Dimension::kLength, 0.0, true);
+      try {
+        l.mass_model = MakeDeceleratorMassModel(m);
+      } catch (const InputError& e) {
+        c.Fail("OPAM", "= true: " + std::string(e.what()), c.Get("OPAM"));
       }
     }
     c.Finish();

@@ -58,6 +58,19 @@ CanopyAirMass<T> CalcCanopyAirMass(const NodeAero& aero, double t, const T& rho,
                                    const T& rho_rate) {
   using std::sqrt;
   const CanopyInflation& c = aero.canopy;
+  if (c.law_1974 && c.law_1974->mass_model) {
+    // The 1974 MPAL and DMD of the reference area SP = CdS/CCAP0 (SUBR; core/models/
+    // added_mass.h), DMD at constant density, MPAL·ρ̇/ρ with the density's rate.
+    const Canopy1974& l = *c.law_1974;
+    const DeceleratorMassProperties<T> p = CalcDeceleratorMassProperties(
+        *l.mass_model, T(aero.drag_area.At(t) / l.drag_coefficient),
+        T(aero.drag_area.Rate(t) / l.drag_coefficient), rho, T(0.0));
+    CanopyAirMass<T> a;
+    a.mass = p.mpal;
+    a.rate = p.dmd;
+    if (c.apparent_mass_density_rate) a.rate += p.mpal * rho_rate / rho;
+    return a;
+  }
   const double full = c.stages.back().drag_area_m2;  // > 0 (ValidateModel)
   const double s = aero.drag_area.At(t) / full;
   const double root = s > 0.0 ? std::sqrt(s) : 0.0;

@@ -10,7 +10,11 @@
 /// each stage at its start time (core/sequence/drag_area_steps.h), where it knows v.
 
 #include <limits>
+#include <optional>
 #include <vector>
+
+#include "core/models/added_mass.h"
+#include "core/models/parachute_inflation.h"
 
 namespace drogue::core::multibody {
 
@@ -31,6 +35,11 @@ struct DragAreaOpening {
   double exponent = 1.0;  ///< the opening-profile exponent, > 0
   double overinflation = 1.0;           ///< k ≥ 1: peak CdS = k·to_m2 (1: none)
   double overinflation_fraction = 1.0;  ///< t_p/t_f, in (0, 1) when k > 1 (unused at k = 1)
+  /// The 1974 program's overinflation PCT0 (SUBR labels 195, 197; core/models/
+  /// parachute_inflation.h), with exponent 2 and k = 1: after the fill CdS keeps the growth's
+  /// final slope 2·(to − from)/fill up to to + PCT0·(to − from), reached PCT0·fill/2 later,
+  /// and comes back to `to` at the same slope. 0: none.
+  double overinflation_1974 = 0.0;
 
   /// CdS [m²] at time t [s].
   double At(double t) const;
@@ -43,6 +52,10 @@ struct DragAreaOpening {
   /// The times where CdS is continuous but its slope jumps (the start, the overinflation
   /// peak, the end of the fill), ascending; none for a step or a constant.
   std::vector<double> Kinks() const;
+  /// The 1974 overinflation's triangle that follows the growth (overinflation_1974 > 0) as
+  /// an opening of its own, begun at the end of the fill: from = to = `to`, peak
+  /// to + PCT0·(to − from) halfway through PCT0·fill, exponent 1.
+  DragAreaOpening OverinflationTriangle1974() const;
 };
 
 /// One stage of a canopy's schedule.
@@ -55,14 +68,35 @@ struct CanopyStage {
   /// [s] from line stretch: the reefing cutter that ends this stage (the next begins at the
   /// latest cutter time so far); +inf for the last (full-open) stage.
   double cutter_time_s = std::numeric_limits<double>::infinity();
+  /// The 1974 law only (CanopyInflation::Law::k1974): PCT0 of the stage, and whether the
+  /// stage inflates (the 1974 ΔS = SPRU − SPRL > 0; else its CdS is reached at once).
+  double overinflation_1974 = 0.0;
+};
+
+/// The 1974 program's inflation law for one canopy (NASA-CR-120261 SUBR; core/models/
+/// parachute_inflation.h), in drag area: CdS = CCAP0·SP, SP its reference area. Each stage
+/// grows quadratically from SPRL to SPRU over TFI = K·√(SPRU − SPRL)·POROS/XPBDI, XPBDI the
+/// canopy's air-relative speed at the stage's start (the 1974 XPBD latched at TOTRk), then
+/// overinflates by PCT0 (DragAreaOpening::overinflation_1974). Apparent mass: the 1974 MPAL
+/// of the decelerator's mass model (OPAM), isotropic (canopy_apparent_mass.h).
+struct Canopy1974 {
+  double drag_coefficient = 0.0;  ///< [-] CCAP at α = 0 (CCAP0): CdS = CCAP0·SP
+  /// [m²] CCAP0·SPR0, the CdS at line stretch (the first stage's SPRL; before line stretch
+  /// the canopy in its bag has CanopyInflation's initial CdS, and steps to this there).
+  double line_stretch_drag_area_m2 = 0.0;
+  double porosity = 0.0;          ///< [-] POROS
+  double fill_time_constant = kLegacyFillTimeConstant;  ///< [-] K of TFI (reconstructed)
+  /// The decelerator's mass model (the pair's [decelerator] items) when OPAM: MPAL, DMD.
+  std::optional<DeceleratorMassModel> mass_model;
 };
 
 /// A canopy's inflation: the law and its schedule, and where the run is in it.
 struct CanopyInflation {
-  /// The law of the stages' openings. kOpeningProfile: DragAreaOpening (CPAS/DSS). The 1974
-  /// program's inflation law (core/models/parachute_inflation.h) is to sit beside it.
-  enum class Law { kOpeningProfile };
+  /// The law of the stages' openings. kOpeningProfile: DragAreaOpening (CPAS/DSS). k1974: the
+  /// 1974 program's (law_1974 holds its items; the stages' fill constants are unused).
+  enum class Law { kOpeningProfile, k1974 };
   Law law = Law::kOpeningProfile;
+  std::optional<Canopy1974> law_1974;  ///< engaged with Law::k1974
   double diameter_m = 0.0;  ///< [m] D₀, nominal diameter (> 0 when a fill constant is)
   /// Reefed stages in order, then the full-open stage (its cutter time +inf). Empty: the
   /// node is not a scheduled canopy (its CdS changes only by set_drag_area actions).
@@ -80,7 +114,10 @@ struct CanopyInflation {
   int stage = -1;
 
   bool scheduled() const { return !stages.empty(); }
-  bool has_apparent_mass() const { return scheduled() && apparent_mass_coefficient > 0.0; }
+  bool has_apparent_mass() const {
+    return scheduled() && (apparent_mass_coefficient > 0.0 || (law_1974 && law_1974->mass_model &&
+                                                                law_1974->mass_model->params.added_mass));
+  }
   /// [s] When stage k begins: line stretch plus the latest cutter time of the stages
   /// before it (stage 0: line stretch). A stage whose successor begins when it does is
   /// skipped (a cutter time ≤ an earlier stage's). NaN before line stretch.
@@ -92,10 +129,15 @@ struct CanopyInflation {
   double NextStageStart() const;
 };
 
-/// The opening of `stage` beginning at t_s [s] from the present CdS `from_m2`, the canopy of
-/// nominal diameter `diameter_m` moving at air-relative speed `speed_m_per_s`:
-/// t_f = n·D₀/v (the caller ensures v > 0 when n > 0).
-DragAreaOpening BeginStageOpening(const CanopyStage& stage, double diameter_m, double from_m2,
-                                  double t_s, double speed_m_per_s);
+/// [m²] The 1974 law's CCAP0·SPRL of stage k: the previous stage's CdS, CCAP0·SPR0 for the
+/// first (the canopy's CdS there when the previous stage has filled: BeginDueStages checks).
+double LowerDragArea1974(const CanopyInflation& canopy, int k);
+
+/// The opening of `stage` of `canopy` beginning at t_s [s] from the present CdS `from_m2`, the
+/// canopy moving at air-relative speed `speed_m_per_s`: t_f = n·D₀/v (the caller ensures
+/// v > 0 when n > 0); with the 1974 law t_f = K·√((to − from)/CCAP0)·POROS/v, exponent 2 and
+/// the stage's PCT0, from_m2 the 1974 SPRL in drag area (LowerDragArea1974).
+DragAreaOpening BeginStageOpening(const CanopyInflation& canopy, const CanopyStage& stage,
+                                  double from_m2, double t_s, double speed_m_per_s);
 
 }  // namespace drogue::core::multibody

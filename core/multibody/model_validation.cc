@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -62,7 +63,30 @@ void ValidateCanopy(const CanopyInflation& c, const std::string& where) {
          "needs the canopy's stages: its volume follows CdS/CdS_full");
   }
   if (!c.scheduled()) return;
-  if (c.has_apparent_mass()) {
+  if ((c.law == CanopyInflation::Law::k1974) != c.law_1974.has_value()) {
+    Fail(where, "aero.canopy.law_1974", c.law_1974 ? "engaged" : "empty",
+         "must be engaged exactly when the canopy's law is the 1974 one");
+  }
+  if (c.law_1974) {
+    // TFI = K·√(ΔS)·POROS/XPBDI with ΔS = ΔCdS/CCAP0 (canopy_inflation.h).
+    const Canopy1974& l = *c.law_1974;
+    const std::pair<const char*, double> positive[] = {{"drag_coefficient", l.drag_coefficient},
+                                                       {"porosity", l.porosity},
+                                                       {"fill_time_constant", l.fill_time_constant}};
+    for (const auto& [name, value] : positive) {
+      if (!(value > 0.0) || !std::isfinite(value)) {
+        Fail(where, std::string("aero.canopy.law_1974.") + name, Num(value), "must be > 0 and finite");
+      }
+    }
+    for (std::size_t k = 0; k < c.stages.size(); ++k) {
+      const double pct = c.stages[k].overinflation_1974;
+      if (!(pct >= 0.0) || !std::isfinite(pct)) {
+        Fail(where, "aero.canopy.stages[" + std::to_string(k) + "].overinflation_1974", Num(pct),
+             "must be >= 0 and finite");
+      }
+    }
+  }
+  if (c.has_apparent_mass() && !c.law_1974) {
     // m_a = k_a·ρ·(π/6)·(0.638·D0)³·(CdS/CdS_full)^(3/2) (canopy_apparent_mass.h).
     if (!(c.diameter_m > 0.0) || !std::isfinite(c.diameter_m)) {
       Fail(where, "aero.canopy.diameter_m", Num(c.diameter_m),

@@ -1,6 +1,7 @@
 #include "core/sequence/drag_area_steps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -10,6 +11,13 @@
 namespace drogue::core::multibody {
 
 namespace {
+// [s] Kinks of apparent-mass canopies this close are one: a symmetric cluster's canopies
+// reach theirs apart only by the rounding of n·D0/v (a few ulps of t, under the DP5(4)
+// min_step of 1e-14 s, so a segment between them could not be integrated); each is rebased
+// at the first, which shifts its CdS history by ≤ 1e-12 s.
+constexpr double kKinkSlack_s = 1e-12;
+bool AtKink(double t_s, double kink) { return std::abs(t_s - kink) <= kKinkSlack_s; }
+
 bool HasDragArea(const Node& n) { return n.aero.kind == NodeAero::Kind::kDragArea; }
 bool HasApparentMass(const Node& n) { return HasDragArea(n) && n.aero.canopy.has_apparent_mass(); }
 
@@ -23,8 +31,13 @@ double AirMassAt(const Node& n, const Model& model, double t_s, const NodeInitia
 // (the peak → steady line, or the steady CdS), begun at t_s, so that DragAreaOpening::Rate
 // takes that piece's slope from t_s on. Whether it changed.
 bool RebaseAtKink(double t_s, DragAreaOpening* r) {
+  if (r->overinflation_1974 > 0.0 && r->fill_s > 0.0 && AtKink(t_s, r->start_s + r->fill_s)) {
+    *r = r->OverinflationTriangle1974();  // the 1974 growth's end: its overinflation follows
+    r->start_s = t_s;
+    return true;
+  }
   const std::vector<double> kinks = r->Kinks();
-  if (kinks.size() == 3 && t_s == kinks[1]) {  // the overinflation peak
+  if (kinks.size() == 3 && AtKink(t_s, kinks[1])) {  // the overinflation peak
     DragAreaOpening line;
     line.from_m2 = r->overinflation * r->to_m2;
     line.to_m2 = r->to_m2;
@@ -33,7 +46,7 @@ bool RebaseAtKink(double t_s, DragAreaOpening* r) {
     *r = line;
     return true;
   }
-  if (!kinks.empty() && t_s == kinks.back()) {  // the end of the fill
+  if (!kinks.empty() && AtKink(t_s, kinks.back())) {  // the end of the fill
     *r = DragAreaOpening{r->to_m2, r->to_m2, t_s, 0.0};
     return true;
   }
@@ -64,7 +77,7 @@ double NextDragAreaChange(const Model& model, double after_s) {
     if (stage > after_s) next = std::min(next, stage);
     if (HasApparentMass(n)) {
       for (double k : r.Kinks()) {
-        if (k > after_s) next = std::min(next, k);
+        if (k > after_s + kKinkSlack_s) next = std::min(next, k);
       }
     }
   }
@@ -92,8 +105,30 @@ bool BeginDueStages(double t_s, const std::vector<NodeInitialState>& states, Mod
           << ") is not finite";
       throw RunError(msg.str());
     }
-    n.aero.drag_area =
-        BeginStageOpening(stage, canopy.diameter_m, n.aero.drag_area.At(t_s), t_s, speed);
+    if (canopy.law == CanopyInflation::Law::k1974) {
+      if (!(speed > 0.0)) {
+        std::ostringstream msg;
+        msg.precision(12);
+        msg << "canopy '" << n.name << "' begins 1974 stage " << k + 1 << " at T = " << t_s
+            << " s at air speed " << speed << " m/s: its fill time TFI = K*sqrt(dS)*POROS/XPBDI is not finite";
+        throw RunError(msg.str());
+      }
+      const std::vector<double> kinks = n.aero.drag_area.Kinks();
+      if (!kinks.empty() && kinks.back() > t_s) {
+        // The listing's "TRU GIVES NEGATIVE TIME ON REEFED STAGE": a stage must have filled
+        // and overinflated before the next begins (its SPRL is the previous SPRU).
+        std::ostringstream msg;
+        msg.precision(12);
+        msg << "canopy '" << n.name << "' begins 1974 stage " << k + 1 << " at T = " << t_s
+            << " s before its previous stage has filled and overinflated (at T = " << kinks.back()
+            << " s): the 1974 TRU GIVES NEGATIVE TIME ON REEFED STAGE";
+        throw RunError(msg.str());
+      }
+    }
+    // The 1974 stage grows from its SPRL (at line stretch the bag's CdS steps to CCAP0·SPR0).
+    const double from = canopy.law == CanopyInflation::Law::k1974 ? LowerDragArea1974(canopy, k)
+                                                                    : n.aero.drag_area.At(t_s);
+    n.aero.drag_area = BeginStageOpening(canopy, stage, from, t_s, speed);
     canopy.stage = k;
     changed = true;
   }

@@ -246,11 +246,20 @@ class Runner {
 
   // At a drag area jump or a canopy stage's start (a segment end): the same phase from here
   // with the new value.
+  // A reefing cutter that begins a canopy's stage here begins a peak phase "NODE.cutterK".
   void SettleJumps() {
     PhaseState settled = phase_;
     settled.nodes = Unpack();
     if (!SettleDragAreas(t_, &settled.nodes, &settled.model)) return;
+    std::vector<std::string> cutters;
+    for (std::size_t i = 0; i < settled.model.nodes.size(); ++i) {
+      const int k = settled.model.nodes[i].aero.canopy.stage;
+      if (k >= 1 && k > phase_.model.nodes[i].aero.canopy.stage) {
+        cutters.push_back(settled.model.nodes[i].name + ".cutter" + std::to_string(k));
+      }
+    }
     StartPhase(std::move(settled));
+    for (const std::string& name : cutters) peaks_.BeginPhase(name, t_);
   }
 
   // The 1974 pair's fixed-step run (SequenceIntegrator::kRk4): rk4_steps_per_row steps per

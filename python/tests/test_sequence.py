@@ -53,8 +53,9 @@ def test_sequence_peaks_are_found_on_the_integration(srb):
     assert [ph["phase"] for ph in bridle["phases"]] == ["start"]
     seg = peaks["drogue_riser/seg1"]
     assert seg["tension"] > srb["drogue_riser/seg1.T"].max()
-    # the riser exists from the drogue's deployment: its phases are the events after it
-    assert [ph["phase"] for ph in seg["phases"]] == ["drogue_deploy", "drogue_inflate", "drogue_disreef"]
+    # the riser exists from the drogue's deployment: its phases are the events after it and
+    # the drogue's reefing cutter (its 1974 disreef at TR1)
+    assert [ph["phase"] for ph in seg["phases"]] == ["drogue_deploy", "drogue_inflate", "drogue.cutter1"]
     assert max(ph["tension"] for ph in seg["phases"]) == seg["tension"]
     assert not peaks["main1_lines"]["phases"][0]["t"] < peaks["main1_lines"]["phases"][0]["t_begin"]
 

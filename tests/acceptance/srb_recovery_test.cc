@@ -11,15 +11,26 @@
 //    the run and ΣCdS the three mains' full drag area; the booster's own drag (its tables,
 //    S = 116 ft² falling nose up) is left out: under 1 % of ΣCdS = 24,000 ft².
 //  - Every deployment conserves the run's mass (the packs were part of the booster).
+//  - The drogue's opening load (its snatch at the end of the reefed fill), the same canopy
+//    through the same 1974 law as the sample problem's, against the sample's at the same
+//    dynamic pressure: docs/multibody.md "The SRB example", and the test below.
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "core/io/toml_case.h"
 #include "core/io/toml_sequence.h"
+#include "core/output/output_schema.h"
+#include "core/quaternion/quaternion_simulation.h"
 #include "core/models/gravity.h"
 #include "core/models/units.h"
 #include "core/multibody/multibody_system.h"
@@ -32,7 +43,9 @@ namespace {
 namespace mb = multibody;
 
 constexpr double kSquareFoot = units::kMetrePerFoot * units::kMetrePerFoot;
-constexpr double kDrogueFullCdS = 1259.6 * kSquareFoot;  ///< [m²] 0.55·SPR2 (the case)
+constexpr double kDrogueCcap0 = 0.55;                    ///< CCAP at α = 0 (the case, the sample)
+constexpr double kDrogueSpr1 = 1879.1;                   ///< [ft²] SPR1 (the case, the sample)
+constexpr double kDrogueFullCdS = kDrogueCcap0 * 2290.203 * kSquareFoot;  ///< [m²] 0.55·SPR2
 constexpr double kMainFullCdS = 8000.0 * kSquareFoot;    ///< [m²] each (the case)
 constexpr double kPilotCdS = 57.0 * kSquareFoot;         ///< [m²] (the case)
 constexpr double kSteadyTolerance = 0.02;                ///< [-] the issue's 2 %
@@ -184,6 +197,113 @@ TEST(SrbRecovery, SplashdownSpeedIsTheTerminalSpeedUnderTheMains) {
   const double rho = Density(s, "booster");
   const double terminal = std::sqrt(2.0 * weight / (rho * 3.0 * kMainFullCdS));
   EXPECT_NEAR(s.nodes.at("booster").v_IBcm_I.norm(), terminal, kSteadyTolerance * terminal);
+}
+
+// The drogue's opening load against the 1974 sample problem's. The example's drogue is the
+// sample's 54-ft drogue through the same 1974 law and data (SPR0–SPR2, TR1, PCT01, POROS, the
+// TFI rule, CCAP(0) = 0.55, MPAL), towed by the same booster: its opening load scales with the
+// dynamic pressure (Pflanz: F = X·q·CdS, X fixed by the opening history and a ballistic
+// parameter that is large for both — a 5000-slug booster behind a 27-slug canopy). The
+// similarity is taken at the peak: X = F_peak/(q(t_peak)·CCAP0·SPR1), q the drogue's own
+// ½ρ|u|² there (the 1974 DYPRP), for
+//  - the sample's quaternion run (RunQuaternion of data/sample/sample_54ft_drogue.toml to
+//    1 s): its tether load TPD peaks at the end of the reefed fill and overinflation
+//    (0.58 s);
+//  - the sample's printed run (data/sample/printed_output_t0.42-0.47.csv): its rows end at
+//    0.47 s, before that peak, so its largest TPD/DYPRP is a lower bound of the sample's X;
+//  - this example: the drogue riser's segment at the drogue, its peak in the phase the line
+//    stretch begins (the reefed opening), q from a row within 0.5 ms of the peak.
+// Tolerance 5 % about the quaternion run's X: the example's riser is 100 ft of Kelvin–Voigt
+// segments with 5 slug of beads (the sample's: massless quasilinear lines in series with a
+// 6.5-ft tether), and its drogue reaches line stretch 190 ft/s slower than the booster (the
+// sample's at the booster's speed); the peak's dynamic part (above q·CdS at the overinflated
+// SP) is ~17 % of it, and 5 % allows a third of that to differ. q at the row: the drogue's
+// speed changes by < 1 ft/s per ms there (0.4 % of q).
+struct OpeningLoad {
+  double x = 0.0;     ///< [-] F_peak/(q·CCAP0·SPR1)
+  double t_s = 0.0;   ///< [s] the peak's time
+};
+
+// The sample's quaternion run to 1 s: its largest TPD, with DYPRP at that row (SI rows).
+OpeningLoad SampleQuaternionOpening() {
+  Case c = io::ReadTomlFile(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
+  c.control.ttt = 1.0;
+  const std::size_t tpd = ColumnIndex("TPD"), q = ColumnIndex("DYPRP"), t = ColumnIndex("T");
+  OpeningLoad best;
+  double peak = 0.0;
+  RunQuaternion(c, {}, [&](const OutputRow& r) {
+    if (r[tpd] > peak) {
+      peak = r[tpd];
+      best.x = r[tpd] / (r[q] * kDrogueCcap0 * kDrogueSpr1 * kSquareFoot);
+      best.t_s = r[t];
+    }
+  });
+  return best;
+}
+
+// The printed sample's rows (lbf, psf): the largest TPD/(DYPRP·CCAP0·SPR1).
+double PrintedSampleLowerBound() {
+  std::ifstream in(std::string(DROGUE_DATA_DIR) + "/sample/printed_output_t0.42-0.47.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::stringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  const auto col = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const std::size_t tpd = col("TPD"), q = col("DYPRP");
+  double best = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    for (std::stringstream r(line); std::getline(r, line, ',');) v.push_back(std::stod(line));
+    if (v.size() == names.size()) best = std::max(best, v[tpd] / (v[q] * kDrogueCcap0 * kDrogueSpr1));
+  }
+  return best;
+}
+
+TEST(SrbRecovery, DrogueOpeningLoadIsTheSampleProblemsAtTheSameDynamicPressure) {
+  // The example to 2.5 s (past the drogue's reefed opening), rows every 0.5 ms.
+  mb::SequenceCase c =
+      io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml").sequence;
+  c.t_end_s = 2.5;
+  c.output_interval_s = 0.0005;
+  std::vector<std::pair<double, double>> q_rows;  // (t, the drogue's ½ρ|u|²) per row
+  const mb::SequenceResult result = mb::RunSequence(c, {}, [&](const mb::SequenceRow& row) {
+    const Snapshot s = Take(row);  // its system is the row's: read it here
+    if (s.nodes.count("drogue") != 0) {
+      q_rows.emplace_back(s.t, 0.5 * Density(s, "drogue") * s.nodes.at("drogue").v_IBcm_I.squaredNorm());
+    }
+  });
+  ASSERT_EQ(result.end, mb::SequenceEnd::kEndTime) << result.error;
+  const mb::SequencePeaks& p = result.peaks;
+  const std::size_t seg = static_cast<std::size_t>(
+      std::find(p.links.begin(), p.links.end(), "drogue_riser/seg7") - p.links.begin());
+  ASSERT_LT(seg, p.links.size());
+  const mb::PhasePeaks* opening = nullptr;
+  for (const mb::PhasePeaks& ph : p.phases) {
+    if (ph.name == "drogue_inflate") opening = &ph;
+  }
+  ASSERT_NE(opening, nullptr);
+  const mb::LoadPeak& peak = opening->links[seg];
+  ASSERT_FALSE(q_rows.empty());
+  std::pair<double, double> at = q_rows.front();
+  for (const auto& r : q_rows) {
+    if (std::abs(r.first - peak.t_s) < std::abs(at.first - peak.t_s)) at = r;
+  }
+  ASSERT_LE(std::abs(at.first - peak.t_s), 0.00026);
+  const double q = at.second;
+  const double x = peak.tension_N / (q * kDrogueCcap0 * kDrogueSpr1 * kSquareFoot);
+
+  const OpeningLoad sample = SampleQuaternionOpening();
+  const double printed = PrintedSampleLowerBound();
+  EXPECT_NEAR(sample.t_s, 0.58, 0.015) << "the sample's reefed opening peak";
+  EXPECT_LT(printed, sample.x) << "the printed rows end before the sample's peak";
+  EXPECT_GT(x, printed);
+  EXPECT_NEAR(x, sample.x, 0.05 * sample.x)
+      << "example X = " << x << " (peak " << peak.tension_N / units::kNewtonPerPoundForce
+      << " lbf at t = " << peak.t_s << " s, q = " << q / (units::kNewtonPerPoundForce / kSquareFoot)
+      << " psf); sample quaternion X = " << sample.x << " at t = " << sample.t_s
+      << " s; printed lower bound " << printed;
 }
 
 }  // namespace
