@@ -53,6 +53,7 @@ drogue_add_test(toml_case_test core/io/toml_case_test.cc drogue::models drogue::
 drogue_add_test(toml_bodies_test core/io/toml_bodies_test.cc drogue::models drogue::io)
 drogue_add_test(toml_sequence_test core/io/toml_sequence_test.cc drogue::models drogue::io)
 drogue_add_test(toml_canopy_test core/io/toml_canopy_test.cc drogue::models drogue::io drogue::sequence)
+drogue_add_test(canopy_1974_test core/io/canopy_1974_test.cc drogue::models drogue::io drogue::sequence)
 drogue_add_test(toml_environment_test core/io/toml_environment_test.cc drogue::models drogue::io)
 drogue_add_test(trajectory_csv_test core/io/trajectory_csv_test.cc drogue::models drogue::io)
 drogue_add_test(decimal_format_test core/io/decimal_format_test.cc drogue::io)
