@@ -105,6 +105,11 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
            "which a sweep does not reach");
     }
     const mb::CanopyInflation& canopy = node.aero.canopy;
+    if (canopy.law == mb::CanopyInflation::Law::k1974 && k->field != "mass") {
+      // Its stages' CdS, fill times and apparent mass follow CCAP0, SPR, TR, PCT0, POROS, MPAL.
+      fail("body " + Quoted(body) + " is a canopy on the 1974 law (canopy.law = \"1974\"): its items "
+           "(CCAP0, SPR, TR, PCT0, POROS, the mass items) are not sweep keys");
+    }
     const bool is_canopy = node.aero.kind == mb::NodeAero::Kind::kDragArea && canopy.scheduled();
     if (!stage.empty()) {
       constexpr std::string_view kReefing = "reefing";

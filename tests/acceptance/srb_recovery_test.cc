@@ -31,6 +31,7 @@
 #include "core/io/toml_sequence.h"
 #include "core/output/output_schema.h"
 #include "core/quaternion/quaternion_simulation.h"
+#include "core/models/environment.h"
 #include "core/models/gravity.h"
 #include "core/models/units.h"
 #include "core/multibody/multibody_system.h"
@@ -57,14 +58,18 @@ struct Snapshot {
   std::map<std::string, double> mass_kg;
   std::map<std::string, double> tension_N;
   std::map<std::string, double> length_m;
-  const mb::MultibodySystem* system = nullptr;
+  // The row's air and gravity, copied: its system is gone once the run has ended (a pointer
+  // to it, read after the run, was a use after free).
+  Environment environment;
+  GravityData gravity;
 };
 
 Snapshot Take(const mb::SequenceRow& row) {
   Snapshot s;
   s.t = row.t_s;
-  s.system = row.system;
   const mb::Model& m = row.system->model();
+  s.environment = m.environment;
+  s.gravity = m.gravity;
   const std::vector<mb::NodeInitialState> states = row.system->UnpackState(*row.x);
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     s.nodes[m.nodes[i].name] = states[i];
@@ -108,10 +113,10 @@ const SrbRun& SrbCase() {
 }
 
 double Density(const Snapshot& s, const std::string& node) {
-  return s.system->model().environment.Atmosphere(s.nodes.at(node).p_IBcm_I.z()).density;
+  return s.environment.Atmosphere(s.nodes.at(node).p_IBcm_I.z()).density;
 }
 double Gravity(const Snapshot& s, const std::string& node) {
-  return CalcGravity(s.system->model().gravity, s.nodes.at(node).p_IBcm_I.z());
+  return CalcGravity(s.gravity, s.nodes.at(node).p_IBcm_I.z());
 }
 // [N] ½ρ|u|²·CdS of `node` (still air: u = v).
 double Drag(const Snapshot& s, const std::string& node, double cds_m2) {
@@ -269,7 +274,7 @@ TEST(SrbRecovery, DrogueOpeningLoadIsTheSampleProblemsAtTheSameDynamicPressure) 
   c.output_interval_s = 0.0005;
   std::vector<std::pair<double, double>> q_rows;  // (t, the drogue's ½ρ|u|²) per row
   const mb::SequenceResult result = mb::RunSequence(c, {}, [&](const mb::SequenceRow& row) {
-    const Snapshot s = Take(row);  // its system is the row's: read it here
+    const Snapshot s = Take(row);
     if (s.nodes.count("drogue") != 0) {
       q_rows.emplace_back(s.t, 0.5 * Density(s, "drogue") * s.nodes.at("drogue").v_IBcm_I.squaredNorm());
     }

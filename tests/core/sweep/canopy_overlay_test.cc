@@ -187,3 +187,28 @@ TEST(CanopyOverlay, AReefedStageDrawnAboveTheFullOneIsARejectedSample) {
 
 }  // namespace
 }  // namespace drogue::core::sweep
+
+namespace drogue::core::sweep {
+namespace {
+
+// A canopy on the 1974 law (canopy.law = "1974") follows its 1974 items, which are not sweep
+// keys: a key of the other law's stage fields would change nothing the law reads, so it is
+// refused (its mass is still a key).
+TEST(CanopyOverlay, RefusesTheStageKeysOfA1974LawCanopy) {
+  const io::SequenceCaseFile srb =
+      io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml");
+  for (const char* key : {"bodies.drogue.drag_area", "bodies.drogue.fill_constant",
+                          "bodies.drogue.apparent_mass_coefficient", "bodies.drogue.reefing1.drag_area"}) {
+    std::string error;
+    try {
+      SequenceOverlayTarget::Resolve(key, srb.sequence, srb.units);
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find("is a canopy on the 1974 law"), std::string::npos) << key << ": " << error;
+  }
+  EXPECT_NO_THROW(SequenceOverlayTarget::Resolve("bodies.drogue.mass", srb.sequence, srb.units));
+}
+
+}  // namespace
+}  // namespace drogue::core::sweep
