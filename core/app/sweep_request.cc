@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "core/app/sequence_case_run.h"
 #include "core/io/toml_sequence.h"
 #include "core/models/error.h"
 #include "core/sweep/kept_trajectories.h"
@@ -48,6 +49,9 @@ SequenceSweepPlan PrepareSequenceSweepRequest(const io::SweepSpec& spec,
   }
   SequenceSweepPlan plan;
   plan.prepared = sweep::PrepareSequenceSweep(spec);
+  // Every sample is the base overlaid, so its canopies carry the option too.
+  ApplyAddedMassTerms(spec.base_case_path, request.added_mass_terms, style,
+                      &plan.prepared.base.sequence);
   sweep::CheckKeptIndices(request.keep_index, plan.prepared.design.samples);
   plan.run = sweep::SequenceSweepOptionsFor(plan.prepared, request.threads, request.envelopes);
   plan.run.run.limits = request.limits;

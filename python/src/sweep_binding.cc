@@ -255,8 +255,9 @@ py::dict SequenceSweep(const std::string& spec_path, const std::string& model, i
                        bool envelopes,
                        bool sensitivities, std::int64_t keep,
                        const std::vector<std::int64_t>& keep_index,
-                       const std::string& trajectories_dir) {
+                       const std::string& trajectories_dir, const std::string& added_mass_terms) {
   core::app::SweepRequest request;
+  request.added_mass_terms = added_mass_terms;  // checked where it is applied, as for the CLI
   request.model = model;
   request.threads = threads;
   request.envelopes = envelopes;
@@ -304,7 +305,7 @@ void RegisterSweep(py::module_& m) {
   m.def("is_sequence_sweep", &IsSequenceSweep, py::arg("spec_path"));
   m.def("sequence_sweep", &SequenceSweep, py::arg("spec_path"), py::arg("model"), py::arg("threads"),
         py::arg("envelopes"), py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
-        py::arg("trajectories_dir"));
+        py::arg("trajectories_dir"), py::arg("added_mass_terms") = "listing");
   m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"),
         py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
         py::arg("trajectories_dir"));

@@ -172,3 +172,27 @@ def test_a_sequence_sweep_is_the_cli_s(tmp_path):
         drogue.sweep(SEQUENCE_SWEEP, model="legacy")
     with pytest.raises(drogue.InputError, match="runs whole"):
         drogue.sweep(SEQUENCE_SWEEP, indices=(0, 2))
+
+
+def test_a_sequence_sweep_takes_added_mass_terms(tmp_path):
+    # Issue 22: a sequence sweep's canopies take --added-mass-terms as `drogue run` does
+    # (density-rate adds m_a*rho_dot/rho to the apparent mass's rate), from the CLI and Python
+    # alike; a pair sweep refuses anything but the listing's terms.
+    spec = tmp_path / "spec.toml"
+    base = os.path.join(REPO, "data", "sequences", "reefed_main_inflation.toml")
+    spec.write_text(f'[sweep]\nbase = "{base}"\nsamples = 2\nseed = 1\n'
+                    '[sweep.set]\n"bodies.main.apparent_mass_coefficient" = 1.0\n'
+                    '[[sweep.parameters]]\nkey = "bodies.main.fill_constant"\n'
+                    'distribution = "uniform"\nmin = 5.0\nmax = 7.0\n')
+    cli = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+    subprocess.run([cli, "sweep", str(spec), "-o", str(tmp_path / "cli"), "-q", "--progress",
+                    "never", "--no-plots", "--added-mass-terms", "density-rate"], check=True)
+    rate, _, _ = drogue.sweep(str(spec), added_mass_terms="density-rate",
+                              output_dir=str(tmp_path / "py"))
+    listing, _, _ = drogue.sweep(str(spec))
+    for name in ("samples.csv", "summary.json"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    column = "sequence.peak_tension.main_riser"
+    assert (rate[column] != listing[column]).all()
+    with pytest.raises(drogue.InputError, match="pair sweep runs the listing"):
+        drogue.sweep(FAST_SWEEP, added_mass_terms="density-rate")

@@ -110,6 +110,9 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--no-envelopes", options.no_envelopes,
                 "Metrics only: no envelopes.csv (the samples keep no time series)");
   sub->add_flag("--no-plots", options.no_plots, "Do not draw the PNG plots");
+  sub->add_option("--added-mass-terms", options.request.added_mass_terms,
+                  "A sequence sweep's canopies: listing (default) or density-rate, as drogue run")
+      ->capture_default_str();
   sub->add_flag("--resume", options.resume,
                 "Continue an interrupted sweep in DIR (same spec, base case and options): run "
                 "only the samples its checkpoint does not hold");
@@ -421,6 +424,11 @@ int RunSweepCommand(const SweepOptions& options) {
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);
+    if (options.request.added_mass_terms != "listing") {
+      throw core::InputError("--added-mass-terms " + options.request.added_mass_terms +
+                             ": for a sequence sweep's canopies; a pair sweep runs the listing's "
+                             "terms (the base " + spec.base_case_path + " is a pair case)");
+    }
     return RunPairSweepCommand(options, spec, model, progress);
   } catch (...) {
     return ReportFailure("drogue sweep");
