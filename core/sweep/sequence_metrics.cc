@@ -50,6 +50,7 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
       if (links_.count(owner) == 0 || link_phases_.count(key) != 0) continue;
       link_phases_[key] = static_cast<int>(metrics_.size());
       metrics_.push_back({"peak_tension." + key, D::kForce});
+      metrics_.push_back({"t_peak_tension." + key, D::kTime});
     }
   });
   for (const std::string& body : mb::ListSequenceNames(base).nodes) {
@@ -133,14 +134,27 @@ void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
       if (with_time) values_[static_cast<std::size_t>(m) + 1] = p.t_s;
     }
   };
+  std::string by_events = "start";  // the phase's events (a cutter's phase counts for theirs)
   for (const mb::PhasePeaks& phase : peaks.phases) {
+    // A reefing cutter's phase "NODE.cutterK" (an event name has no '.') is part of the
+    // events' phase it split.
+    std::string events;
+    for (std::size_t from = 0;;) {
+      const std::size_t plus = phase.name.find('+', from);
+      const std::string part = phase.name.substr(from, plus - from);
+      if (part.find('.') == std::string::npos) events += (events.empty() ? "" : "+") + part;
+      if (plus == std::string::npos) break;
+      from = plus + 1;
+    }
+    if (!events.empty()) by_events = events;
     // "a+b": events fired at one instant began one phase; it is each one's.
+    const std::string& name = by_events;
     std::size_t from = 0;
     for (;;) {
-      const std::size_t plus = phase.name.find('+', from);
-      const std::string event = phase.name.substr(from, plus - from);
+      const std::size_t plus = name.find('+', from);
+      const std::string event = name.substr(from, plus - from);
       for (std::size_t l = 0; l < peaks.links.size(); ++l) {
-        keep(set_->LinkPhaseMetric(peaks.links[l], event), phase.links[l], false);
+        keep(set_->LinkPhaseMetric(peaks.links[l], event), phase.links[l], true);
       }
       if (plus == std::string::npos) break;
       from = plus + 1;

@@ -11,10 +11,12 @@
 ///   tension found on the integration (SequenceResult::peaks: every step, refined on the
 ///   dense output, not the output rows) and its time; NaN when the link never existed (an
 ///   event that adds it did not fire);
-/// - peak_tension.LINK@PHASE: the same link's (riser's) peak within one phase, PHASE "start"
+/// - peak_tension.LINK@PHASE, t_peak_tension.LINK@PHASE: the same link's (riser's) peak
+///   within one phase and its time, PHASE "start"
 ///   or the event that began it (a phase begun by events fired at one instant counts for
 ///   each), for every phase in which the base case, its events applied in listed order, has
-///   the link; NaN when that phase did not occur or the link was not in it in the sample;
+///   the link; NaN when that phase did not occur or the link was not in it in the sample (a
+///   reefing cutter's phase NODE.cutterK counts for the events' phase it split);
 /// - peak_aero.BODY, t_peak_aero.BODY, peak_body_load.BODY, t_peak_body_load.BODY: every
 ///   body's (riser beads excepted) peak |aerodynamic force| and |body load| (every external
 ///   load but its weight) on the integration (SequencePeaks) and their times;

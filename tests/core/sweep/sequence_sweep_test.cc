@@ -94,7 +94,8 @@ TEST(SequenceSweep, MetricNamesFollowTheBase) {
   // "late"; then every body's two peaks (issue 22 item 5).
   EXPECT_EQ(names, (std::vector<std::string>{"peak_tension.line", "t_peak_tension.line", "peak_tension.spare",
                                              "t_peak_tension.spare", "peak_tension.line@start",
-                                             "peak_tension.spare@late", "peak_aero.vehicle",
+                                             "t_peak_tension.line@start", "peak_tension.spare@late",
+                                             "t_peak_tension.spare@late", "peak_aero.vehicle",
                                              "t_peak_aero.vehicle", "peak_body_load.vehicle",
                                              "t_peak_body_load.vehicle", "peak_aero.canopy", "t_peak_aero.canopy",
                                              "peak_body_load.canopy", "t_peak_body_load.canopy",
@@ -144,6 +145,7 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheIntegrations) {
     // run's first phase's; the spare never came ("late" never fired): NaN.
     ASSERT_EQ(run.peaks.phases.front().name, "start");
     EXPECT_EQ(v[MetricIndex(p, "peak_tension.line@start")], run.peaks.phases.front().links.front().tension_N);
+    EXPECT_EQ(v[MetricIndex(p, "t_peak_tension.line@start")], run.peaks.phases.front().links.front().t_s);
     EXPECT_TRUE(std::isnan(v[MetricIndex(p, "peak_tension.spare@late")]));
     // Body loads: the run's peaks of the canopy's drag and of its load (drag + line).
     ASSERT_EQ(run.peaks.bodies, (std::vector<std::string>{"vehicle", "canopy"}));
