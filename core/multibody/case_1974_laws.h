@@ -128,15 +128,32 @@ Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinem
   return P.R_IP.transpose() * m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z());
 }
 
+/// The forebody's mass properties and the scale of its aerodynamic loads at P, as the model
+/// build leaves them (QuaternionModel's forebody_mass, I_Bcm_B; f_params' S, on which the
+/// tables' force and moment are both linear). A key the build maps onto them (WT, IXB …
+/// IYZB, S) is differentiated by seeding them with the build's derivative
+/// (core/sweep/sensitivity.cc).
+template <typename P>
+struct ForebodyMassDispersion {
+  P mass{0.0};                  ///< [kg] M = WT/G0
+  Matrix3<P> I_Bcm_B;           ///< [kg m²] about the c.g.
+  /// Its inverse: the value the RigidBodyModel's (the plain run's digits), the derivative
+  /// −I⁻¹ (dI/dp) I⁻¹.
+  Matrix3<P> I_Bcm_B_inverse;
+  P aero_scale{1.0};            ///< [-] on the tables' force and moment: S / S of the model
+};
+
 /// The dispersible quantities the right-hand side reads, at scalar P (a sensitivity run's
-/// Jets): the automatic inflation's TR, SPR, PCT0, POROS and latched XPBDI, and factors on
-/// the forebody and decelerator tables. One block, so that a key is differentiated by
-/// seeding its slot (core/sweep/sensitivity.cc), not by a branch of its own.
+/// Jets): the automatic inflation's TR, SPR, PCT0, POROS and latched XPBDI, factors on
+/// the forebody and decelerator tables, and the forebody's mass properties. One block, so
+/// that a key is differentiated by seeding it (core/sweep/sensitivity.cc), not by a branch
+/// of its own.
 template <typename P>
 struct CaseDispersion {
   InflationValues<P> inflation;
   ForebodyTableScales<P> forebody_table_scale;
   DeceleratorTableScales<P> decelerator_table_scale;
+  ForebodyMassDispersion<P> forebody;
 };
 
 /// Parameters of the full-physics right-hand side for which ∂ẋ/∂p can be taken: they arrive
@@ -419,6 +436,7 @@ struct CaseLoads {
                      BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
     using std::sqrt;
     const QuaternionModel& m = *model;
+    const CaseDispersion<T>* dispersed = env != nullptr ? env->dispersion : nullptr;
     const Matrix3<T> R_BI = fb.R_IB.transpose();
     // Aerodynamics at O: the force acts at O (p_BoQ_B = 0), its torque about O is a couple.
     fb_load->p_BoQ_B.setZero();
@@ -429,14 +447,18 @@ struct CaseLoads {
           CalcForebodyAeroLoadsInAir<T>(m.f_params, *m.f_tables, R_BI, air.v_air_Bo_I,
                                         fb.w_IB_B, air.atm.density, air.atm.speed_of_sound,
                                         clamp,
-                                        env != nullptr && env->dispersion != nullptr
-                                            ? &env->dispersion->forebody_table_scale
-                                            : nullptr);
+                                        dispersed != nullptr ? &dispersed->forebody_table_scale
+                                                             : nullptr);
       fb_load->f_B = aero.f_Bo_B;
       fb_load->tau_B = aero.t_Bo_B;
+      if (dispersed != nullptr) {  // ×1 in value: the plain run's digits
+        fb_load->f_B *= dispersed->forebody.aero_scale;
+        fb_load->tau_B *= dispersed->forebody.aero_scale;
+      }
     }
     // Weight at the c.g., moved to O: force plus the couple p_BoBcm × W.
-    const Vector3<T> w_B = R_BI * Vector3<T>(T(0.0), T(0.0), -m.forebody_mass * air.g);
+    const T mass = dispersed != nullptr ? dispersed->forebody.mass : T(m.forebody_mass);
+    const Vector3<T> w_B = R_BI * Vector3<T>(T(0.0), T(0.0), -mass * air.g);
     fb_load->f_B += w_B;
     fb_load->tau_B += m.p_BoBcm_B.template cast<T>().cross(w_B);
 

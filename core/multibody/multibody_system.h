@@ -198,6 +198,13 @@ class MultibodySystem {
   template <typename T>
   void EvaluateCase1974(double t, const CaseParameters<T>* p,
                         multibody_internal::Evaluation<T>* e) const;
+  // The dispersed values of `p` when node `i` is the 1974 forebody and `p` carries them
+  // (a sensitivity run), else null.
+  template <typename T>
+  const CaseDispersion<T>* DispersedForebody(const CaseParameters<T>* p, std::size_t i) const {
+    if (p == nullptr || !p->dispersion || !model_.case_1974) return nullptr;
+    return static_cast<int>(i) == model_.case_1974->forebody ? &*p->dispersion : nullptr;
+  }
   // `pair`: read by a kCase1974 law only (the evaluation's environment).
   template <typename T>
   multibody_internal::LinkGeometry<T> CalcLinkGeometry(
@@ -390,6 +397,10 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
       d.template segment<3>(o + RIdx::kVx) = (k.body.R_IB * total.f_B) / node.mass_kg;
       d.template segment<3>(o + RIdx::kWx) = CalcPrincipalAngularAcceleration(
           Eigen::Vector3d(node.I_Bcm_B.diagonal()), k.body.w_IB_B, total.tau_Bcm_B);
+    } else if (const CaseDispersion<T>* dispersed = DispersedForebody(p, i)) {
+      // A sensitivity run's forebody mass properties at T (their values: bodies_[i]'s).
+      const ForebodyMassDispersion<T>& f = dispersed->forebody;
+      WriteRigidBodyDerivative(f.mass, f.I_Bcm_B, f.I_Bcm_B_inverse, k.body, total, &d, o);
     } else {
       WriteRigidBodyDerivative(bodies_[i], k.body, total, &d, o);
     }

@@ -231,6 +231,23 @@ void WriteRigidBodyDerivative(const RigidBodyModel& model, const RigidBodyKinema
       CalcAngularAcceleration(model, k.w_IB_B, loads.tau_Bcm_B);
 }
 
+/// As above with the mass properties at T (a sensitivity run's Jets: mass, I_Bcm_B and its
+/// inverse), in the same operations: with their values a RigidBodyModel's, the same digits.
+template <typename T, typename Derived>
+void WriteRigidBodyDerivative(const T& mass, const Matrix3<T>& I_Bcm_B,
+                              const Matrix3<T>& I_Bcm_B_inverse, const RigidBodyKinematics<T>& k,
+                              const ForceTorqueAboutCm<T>& loads,
+                              Eigen::MatrixBase<Derived>* xdot, int offset) {
+  using Idx = RigidBodyStateIndex;
+  Eigen::MatrixBase<Derived>& d = *xdot;
+  d.template segment<3>(offset + Idx::kPx) = k.v_IBcm_I;
+  d.template segment<3>(offset + Idx::kVx) = (k.R_IB * loads.f_B) / mass;
+  d.template segment<4>(offset + Idx::kQ0) = CalcQuaternionRate(k.q_IB, k.w_IB_B);
+  const Vector3<T> h_B = I_Bcm_B * k.w_IB_B;  // as CalcAngularAcceleration
+  const Vector3<T> rhs = loads.tau_Bcm_B - k.w_IB_B.cross(h_B);
+  d.template segment<3>(offset + Idx::kWx) = I_Bcm_B_inverse * rhs;
+}
+
 /// Renormalizes the quaternion stored at `x[offset + kQ0]` (projection onto |q| = 1 after an
 /// integration step; see core/numerics/integrators.h for why projection was chosen).
 template <typename Derived>

@@ -100,6 +100,73 @@ bool HasSlot(const std::string& key) {
   return SlotOf(key, p) != nullptr;
 }
 
+/// Whether the model build maps `key` onto the forebody's mass properties and its
+/// aerodynamic scale only (ForebodyMassDispersion): WT (M and, by the parallel-axis theorem,
+/// I about the c.g.), IXB … IYZB and S. The Jet run's initial state is seeded from the build
+/// too (generic: zero for these keys). The initial-state items are not among them: they move
+/// the snatch (the tether's slack/taut switch, a state event), and on the sample the Jet's
+/// d peak_TENS/d VP (659 lbf per ft/s) disagrees with the converged central difference (1790
+/// at 1e-5 … 1e-6 of VP), so they stay central only (docs/design-loads.md).
+bool IsModelBuildKey(const std::string& key) {
+  if (key.compare(0, 6, "scale.") == 0) return false;
+  const io::ScalarField* f = io::FindScalarField(key.substr(key.rfind('.') + 1));
+  if (f == nullptr || f->section != io::Section::kForebody) return false;
+  for (const char* name : {"WT", "IXB", "IYB", "IZB", "IXYB", "IXZB", "IYZB", "S"}) {
+    if (f->name == name) return true;
+  }
+  return false;
+}
+
+/// What the model build gives the right-hand side for a key it maps (IsModelBuildKey), or
+/// its derivative with respect to the key.
+struct BuildValues {
+  double mass = 0;                                   ///< [kg]
+  Eigen::Matrix3d I_Bcm_B = Eigen::Matrix3d::Zero();  ///< [kg m²]
+  double reference_area = 0;                         ///< [m²] S
+  Eigen::VectorXd initial_state;
+};
+
+BuildValues BuildValuesOf(const Case& c) {
+  const QuaternionModel m = MakeQuaternionModel(c, QuaternionOptions{});
+  return {m.forebody_mass, m.I_Bcm_B, m.f_params.reference_area, m.initial_state};
+}
+
+/// The model build's step, relative to the key's value (absolute below 1 case unit). The
+/// build is algebraic and linear in every key it maps (M = WT/G0, I_cm = I_O − M(|r|²1 −
+/// rrᵀ), S), so a central difference is its derivative to rounding (~1e-16 of the value over
+/// 1e-4: ~1e-12). That is the only difference taken: the run is then the Jet's.
+constexpr double kBuildRelativeStep = 1e-4;
+
+/// d(BuildValues)/d(key in case units) by a central difference of the model build (one-sided
+/// where one side is not a valid case, as the metrics' differences).
+BuildValues BuildDerivative(const Case& c, const std::string& key) {
+  const CaseOverlayTarget target = CaseOverlayTarget::Resolve(key, c);
+  const double v0 = target.BaseValue(c);
+  const double h = kBuildRelativeStep * std::max(std::abs(v0), 1.0);
+  const auto at = [&](double value) -> std::optional<BuildValues> {
+    try {
+      Case x = c;
+      target.Apply(x, value);
+      return BuildValuesOf(x);
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  };
+  std::optional<BuildValues> hi = at(v0 + h), lo = at(v0 - h);
+  double width = 2 * h;
+  if (!hi || !lo) {
+    if (!hi && !lo) {
+      throw InputError("sensitivities: " + key + " = " + io::FormatNumber(v0) + " ± " +
+                       io::FormatNumber(h) + ": neither side is a valid case");
+    }
+    (hi ? lo : hi) = BuildValuesOf(c);
+    width = h;
+  }
+  return {(hi->mass - lo->mass) / width, (hi->I_Bcm_B - lo->I_Bcm_B) / width,
+          (hi->reference_area - lo->reference_area) / width,
+          (hi->initial_state - lo->initial_state) / width};
+}
+
 /// d(slot in SI)/d(key in case units): the unit factor of a scalar key, 1 for a factor.
 double SlotUnitFactor(const std::string& key, const Case& c) {
   if (key.compare(0, 6, "scale.") == 0) return 1.0;
@@ -128,7 +195,32 @@ CaseParameters<P> CaseParametersAt(const QuaternionModel& m, const InflationStat
   d.inflation.porosity = P(v.porosity);
   d.forebody_table_scale.fill(P(1.0));
   d.decelerator_table_scale.fill(P(1.0));
+  d.forebody.mass = P(m.forebody_mass);
+  d.forebody.I_Bcm_B = m.I_Bcm_B.template cast<P>();
+  RigidBodyParameters body;  // the inverse as the multibody system forms it (BodyOf)
+  body.mass = m.forebody_mass;
+  body.I_Bcm_B = m.I_Bcm_B;
+  d.forebody.I_Bcm_B_inverse = RigidBodyModel(body).I_Bcm_B_inverse().template cast<P>();
+  d.forebody.aero_scale = P(1.0);
   return p;
+}
+
+/// Seeds derivative `i` of the Jet run's forebody block and initial state `x0` with the model
+/// build's derivative `b` (BuildDerivative).
+template <typename J, typename X>
+void SeedBuildDerivative(const QuaternionModel& m, const BuildValues& b, int i,
+                         ForebodyMassDispersion<J>* f, X* x0) {
+  f->mass.v[i] = b.mass;
+  const Eigen::Matrix3d inv = f->I_Bcm_B_inverse.unaryExpr([](const J& e) { return e.a; });
+  const Eigen::Matrix3d d_inv = -inv * b.I_Bcm_B * inv;  // d(I⁻¹) = −I⁻¹ dI I⁻¹
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) {
+      f->I_Bcm_B(r, k).v[i] = b.I_Bcm_B(r, k);
+      f->I_Bcm_B_inverse(r, k).v[i] = d_inv(r, k);
+    }
+  }
+  if (m.f_params.reference_area > 0) f->aero_scale.v[i] = b.reference_area / m.f_params.reference_area;
+  for (Eigen::Index j = 0; j < x0->size(); ++j) (*x0)[j].v[i] = b.initial_state[j];
 }
 
 template <typename T>
@@ -240,15 +332,20 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<st
   if (!m.has_decelerator) throw InputError("sensitivities: the case has no decelerator");
   QuaternionRunState run;
   CaseParameters<J> p = CaseParametersAt<J>(m, run.inflation);
+  using X = multibody::VectorX<J>;
+  X x = m.initial_state.template cast<J>();
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    SlotOf(keys[i], p)->v[static_cast<int>(i)] = SlotUnitFactor(keys[i], c);
+    if (J* slot = SlotOf(keys[i], p)) {
+      slot->v[static_cast<int>(i)] = SlotUnitFactor(keys[i], c);
+    } else {  // IsModelBuildKey: through the model build's derivative
+      SeedBuildDerivative(m, BuildDerivative(c, keys[i]), static_cast<int>(i),
+                          &p.dispersion->forebody, &x);
+    }
   }
   const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
-  using X = multibody::VectorX<J>;
   constexpr int kForebody = 0, kDecelerator = RigidBodyStateIndex::kSize;  // state offsets
   const Eigen::Vector3d p_BcmBt_B = TetherPointOnForebody(m);
   const Eigen::Vector3d p_PoPc_P = TetherPointOnDecelerator(m);
-  X x = m.initial_state.template cast<J>();
 
   const long per_row = std::lround(m.output_steps);  // RK4 at DT1: DTP steps per row
   const double h = m.step;
@@ -344,6 +441,41 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<st
   return out;
 }
 
+/// Differentiate for any number of keys: in runs of at most kJetSlotCount keys, each at the
+/// smallest of a few Jet sizes that holds its keys (a 2-key call is not charged for 26: the
+/// run's cost grows with N, each Jet operation carrying N derivatives). The runs' values and
+/// competing maxima are the same plain run's; their derivatives are concatenated.
+std::vector<MetricSensitivity> DifferentiateInRuns(const Case& c,
+                                                   const std::vector<std::string>& keys) {
+  static_assert(kJetSlotCount == 26, "the Jet sizes below end at the slot count");
+  std::vector<MetricSensitivity> out;
+  for (std::size_t first = 0; first < keys.size() || first == 0; first += kJetSlotCount) {
+    const std::vector<std::string> run(
+        keys.begin() + static_cast<std::ptrdiff_t>(first),
+        keys.begin() + static_cast<std::ptrdiff_t>(std::min(keys.size(), first + kJetSlotCount)));
+    const std::size_t n = run.size();
+    std::vector<MetricSensitivity> part = n <= 1   ? Differentiate<1>(c, run)
+                                          : n <= 2 ? Differentiate<2>(c, run)
+                                          : n <= 4 ? Differentiate<4>(c, run)
+                                          : n <= 8 ? Differentiate<8>(c, run)
+                                                   : Differentiate<kJetSlotCount>(c, run);
+    if (out.empty()) {
+      out = std::move(part);
+      if (keys.empty()) break;
+      continue;
+    }
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      MetricSensitivity& m = out[k];
+      m.exact.insert(m.exact.end(), part[k].exact.begin(), part[k].exact.end());
+      for (std::size_t q = 0; q < m.competing.size(); ++q) {
+        const std::vector<double>& more = part[k].competing[q].exact;
+        m.competing[q].exact.insert(m.competing[q].exact.end(), more.begin(), more.end());
+      }
+    }
+  }
+  return out;
+}
+
 /// The metrics of a plain run (the sweep's own path: RunQuaternion and its rows).
 std::array<double, kSensitivityMetricCount> RunMetrics(const Case& c) {
   MetricsAccumulator acc;
@@ -395,7 +527,7 @@ const std::vector<std::string>& SensitivityKeys() {
   return keys;
 }
 
-bool IsJetKey(const std::string& key) { return HasSlot(key); }
+bool IsJetKey(const std::string& key) { return HasSlot(key) || IsModelBuildKey(key); }
 
 const char* SensitivityMetricName(SensitivityMetric m) {
   switch (m) {
@@ -424,19 +556,10 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
   if (keys.empty()) return s;
   std::vector<std::string> jet_keys;
   for (const std::string& k : keys) {
-    s.jet.push_back(HasSlot(k));
+    s.jet.push_back(IsJetKey(k));
     if (s.jet.back()) jet_keys.push_back(k);
   }
-  // The smallest of a few Jet sizes that holds the seeded keys: a 2-key call is not charged
-  // for 26 (the run's cost grows with N: each Jet operation carries N derivatives).
-  static_assert(kJetSlotCount == 26, "the Jet sizes below end at the slot count");
-  const std::size_t n = jet_keys.size();
-  const std::vector<MetricSensitivity> jet =
-      n <= 1   ? Differentiate<1>(c, jet_keys)
-      : n <= 2 ? Differentiate<2>(c, jet_keys)
-      : n <= 4 ? Differentiate<4>(c, jet_keys)
-      : n <= 8 ? Differentiate<8>(c, jet_keys)
-               : Differentiate<kJetSlotCount>(c, jet_keys);
+  const std::vector<MetricSensitivity> jet = DifferentiateInRuns(c, jet_keys);
   // Back in the keys' order; a key without a slot has no exact derivative (NaN).
   const double none = std::numeric_limits<double>::quiet_NaN();
   for (const MetricSensitivity& j : jet) {

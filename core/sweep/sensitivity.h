@@ -20,10 +20,15 @@
 /// - the table factors "scale.forebody.CCA … CCLNR" and "scale.decelerator.CCAP, CCNP, CCMP"
 ///   (a factor on the interpolated coefficient, which interpolation's linearity makes the
 ///   factor on the table).
-/// Every other key (masses WT, WTC, WTL, inertias, the reference area S, added-mass fits,
-/// lengths, the initial state, "scale.tether.load", "scale.lines.load", …) enters the model
-/// outside that block (the bodies' mass properties, the initial state, the tether tables):
-/// it gets a central difference only, labelled so (exact = NaN, Sensitivities::jet false).
+/// - through the model build: the forebody's WT, IXB … IYZB and S, which MakeQuaternionModel
+///   maps onto the forebody's mass properties and its aerodynamic scale only
+///   (ForebodyMassDispersion): the build is differenced (algebraic, linear: exact to
+///   rounding) and seeds those, the run is the Jet's.
+/// Every other key (WTC, WTL, added-mass fits, lengths, c.g. offsets, the initial state,
+/// "scale.tether.load", "scale.lines.load", …) enters the model through quantities read as
+/// doubles outside that
+/// block: it gets a central difference only, labelled so (exact = NaN, Sensitivities::jet
+/// false). docs/design-loads.md lists which and why.
 ///
 /// Held constant (value-dependent branches, docs/conventions.md §5): the slack/taut switch,
 /// table segments, the inflation stage and phase chosen from t, and the step at which the
@@ -42,7 +47,8 @@ namespace drogue::core::sweep {
 
 /// The keys with a slot in the parameter block (exact derivatives by Jet), in slot order.
 const std::vector<std::string>& SensitivityKeys();
-/// Whether `key` is one of SensitivityKeys().
+/// Whether `key` is differentiated by Jet: one of SensitivityKeys(), or a key the model build
+/// maps onto the forebody's mass properties and its aerodynamic scale (WT, IXB … IYZB, S).
 bool IsJetKey(const std::string& key);
 
 /// The differentiated metrics, in report order.

@@ -89,8 +89,66 @@ TEST(SensitivityTest, UnsupportedKeyIsAnError) {
   EXPECT_THROW(CalcSensitivities(Sample(0.1), {"tether.CCRIT", "tether.CCRIT"}), InputError);
 }
 
+TEST(SensitivityTest, ModelBuildKeysAgreeWithCentralDifferences) {
+  // The forebody's mass properties (WT: M and the inertia about the c.g. by the parallel-axis
+  // theorem; the inertias about O) and its reference area S (a drag area: the tables' force
+  // and moment are linear in it), differentiated by the Jet run seeded with the model build's
+  // derivative. Against the overlay's central differences at 1e-3 (kCentralDifferenceTolerance's
+  // reasoning; measured for WT: 0.527337 from 1e-2 to 1e-6 of WT, the Jet 0.527337).
+  const Case c = Sample(1.0);
+  const std::vector<std::string> keys = {"forebody.WT",  "forebody.IXB", "forebody.IYB",
+                                         "forebody.IZB", "forebody.IXZB", "forebody.S"};
+  const Sensitivities s = CalcSensitivities(c, keys);
+  for (int k = 0; k < kSensitivityMetricCount; ++k) {
+    const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
+    SCOPED_TRACE(SensitivityMetricName(static_cast<SensitivityMetric>(k)));
+    for (std::size_t i = 0; i < s.keys.size(); ++i) {
+      SCOPED_TRACE(s.keys[i]);
+      ASSERT_TRUE(s.jet[i]);
+      const double scale = std::max(std::abs(m.exact[i]), 1e-6 * std::abs(m.value));
+      EXPECT_NEAR(m.exact[i], m.central[i], kCentralDifferenceTolerance * scale)
+          << "exact " << m.exact[i] << " central " << m.central[i];
+    }
+  }
+  // Not vacuous: the weight and the area drive the peak tension, and differently.
+  const MetricSensitivity& peak = s.metrics[0];
+  EXPECT_GT(std::abs(peak.exact[0]) * s.base_values[0], 1e-3 * peak.value);  // WT
+  EXPECT_GT(std::abs(peak.exact[5]) * s.base_values[5], 1e-4 * peak.value);  // S
+}
+
+TEST(SensitivityTest, ModelBuildKeysAreSplitIntoJetRunsOfAtMost26) {
+  // 29 Jet keys (the sample's slots but TR2 = TR3, which no step can move either way, and
+  // the forebody's 8 build keys): two Jet runs, of 26 and 3 keys; the second run's
+  // derivatives are those of a run of its keys alone.
+  const Case c = Sample(0.3);
+  std::vector<std::string> keys;
+  for (const std::string& k : SensitivityKeys()) {
+    if (k == "inflation.TR2" || k == "inflation.TR3") continue;
+    try {
+      CaseOverlayTarget::Resolve(k, c);
+      keys.push_back(k);
+    } catch (const InputError&) {
+    }
+  }
+  for (const char* k : {"forebody.WT", "forebody.IXB", "forebody.IYB", "forebody.IZB",
+                        "forebody.IXYB", "forebody.IXZB", "forebody.IYZB", "forebody.S"}) {
+    keys.push_back(k);
+  }
+  ASSERT_EQ(keys.size(), 29u);
+  const Sensitivities all = CalcSensitivities(c, keys);
+  const Sensitivities last = CalcSensitivities(c, {keys[26], keys[27], keys[28]});
+  for (std::size_t k = 0; k < all.metrics.size(); ++k) {
+    ASSERT_EQ(all.metrics[k].exact.size(), 29u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(all.metrics[k].exact[26 + i], last.metrics[k].exact[i]);
+    EXPECT_NE(all.metrics[k].exact[26], all.metrics[k].exact[28]);
+  }
+}
+
 TEST(SensitivityTest, KeyOutsideTheBlockIsCentralOnlyAndLabelled) {
-  const Sensitivities s = CalcSensitivities(Sample(1.0), {"forebody.WT", "tether.CCRIT"});
+  // The canopy's weight WTC also moves the confluence distance AP (the tether point, the
+  // initial placement), which the right-hand side reads as a model double: central only.
+  const Sensitivities s = CalcSensitivities(Sample(1.0), {"decelerator.WTC", "tether.CCRIT"});
+  EXPECT_FALSE(CalcSensitivities(Sample(0.1), {"initial.VP"}).jet[0]);  // moves the snatch
   ASSERT_EQ(s.jet.size(), 2u);
   EXPECT_FALSE(s.jet[0]);
   EXPECT_TRUE(s.jet[1]);
@@ -99,7 +157,7 @@ TEST(SensitivityTest, KeyOutsideTheBlockIsCentralOnlyAndLabelled) {
     EXPECT_FALSE(std::isnan(m.exact[1]));
     EXPECT_TRUE(std::isfinite(m.central[0]));
   }
-  EXPECT_NE(s.metrics[0].central[0], 0.0);  // the weight drives the snatch
+  EXPECT_NE(s.metrics[0].central[0], 0.0);  // the canopy's weight moves the snatch
 }
 
 /// The sample with one quantity changed in the Case itself (not through the overlay),
@@ -178,7 +236,7 @@ TEST(SensitivityTest, AgreesWithCentralDifferencesOfPerturbedCaseFiles) {
     }
   }
   EXPECT_TRUE(s.jet[0] && s.jet[1]);    // SPR1 and CCAP by Jet
-  EXPECT_FALSE(s.jet[2] || s.jet[3]);   // WT (a mass) and S (a drag area): central only
+  EXPECT_TRUE(s.jet[2] && s.jet[3]);    // WT (a mass) and S (a drag area): by Jet too
   for (const MetricSensitivity& m : s.metrics) EXPECT_FALSE(m.near_switch);
 }
 
