@@ -9,6 +9,9 @@
 namespace drogue::core::multibody {
 namespace {
 
+// No 1974 pair evaluation: what CalcLinkGeometry takes for a model without Model::case_1974.
+constexpr const multibody_internal::Case1974Evaluation<double>* kNoPair = nullptr;
+
 RigidBodyModel BodyOf(const Node& node) {
   RigidBodyParameters p;
   p.mass = node.mass_kg;
@@ -23,6 +26,12 @@ MultibodySystem::MultibodySystem(Model model)
   bodies_.reserve(model_.nodes.size());
   for (const Node& node : model_.nodes) {
     bodies_.push_back(node.kind == Node::Kind::kRigidBody ? BodyOf(node) : RigidBodyModel());
+  }
+  bool all_rigid = true;
+  for (const Node& node : model_.nodes) all_rigid &= node.kind == Node::Kind::kRigidBody;
+  if (all_rigid && model_.nodes.size() <= 2 &&
+      model_.links.size() <= static_cast<std::size_t>(multibody_internal::kMaxPairLinks)) {
+    fixed_bodies_ = static_cast<int>(model_.nodes.size());
   }
 }
 
@@ -46,7 +55,7 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
   if (nodes.size() < model_.nodes.size()) nodes.resize(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
   nodes[static_cast<std::size_t>(l.b.node)] = UnpackNode<double>(model_, layout_, l.b.node, x);
-  return CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{});
+  return CalcLinkGeometry(l, nodes, t, kNoPair);
 }
 
 void MultibodySystem::CalcNodeLoads(double t, const Eigen::VectorXd& x,
@@ -104,7 +113,7 @@ void MultibodySystem::CalcLinks(double t, const Eigen::VectorXd& x,
   }
   for (const Link& l : model_.links) {
     links->push_back(ToLinkState(
-        CalcLinkGeometry(l, nodes, t, multibody_internal::Case1974Evaluation<double>{})));
+        CalcLinkGeometry(l, nodes, t, kNoPair)));
   }
 }
 

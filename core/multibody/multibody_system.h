@@ -23,7 +23,10 @@
 /// 1974 deck or pair case (core/quaternion/quaternion_simulation.cc), term for term in the
 /// operation order the pair's own system had. The legacy formulation stays the 1974 pair.
 
+#include <array>
 #include <cmath>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -90,17 +93,65 @@ struct Case1974Evaluation {
   DeceleratorEnvironment<T> env;     ///< set (and read) when the pair has a decelerator
   BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
   BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
+
+  /// The parameters `p` and the environment env_of(parameters), built in place (env_of's
+  /// result is not copied; it may point into `parameters`, as the environment's dispersion).
+  template <class EnvOf>
+  Case1974Evaluation(const CaseParameters<T>& p, EnvOf&& env_of)
+      : parameters(p), env(env_of(parameters)) {}
 };
 
-/// Everything one evaluation computes before the derivative is written.
-template <typename T>
+/// Everything one evaluation computes before the derivative is written, per node and per
+/// link. kBodies: Eigen::Dynamic, vectors sized to the model (a thread's reusable scratch:
+/// they keep their capacity); or a count of rigid bodies fixed at compile time with at most
+/// kMaxPairLinks links, arrays held on the stack (FixedEvaluation: the 1974 pair's 26 or 13
+/// states), so the pair's derivative reaches no thread-local storage, no vector and no
+/// allocation, and its loops over nodes have a fixed trip count and no point-mass branches.
+template <typename T, int kBodies = Eigen::Dynamic>
 struct Evaluation {
-  std::vector<NodeKinematics<T>> nodes;
-  std::vector<LinkGeometry<T>> links;
-  std::vector<ForceTorqueAboutCm<T>> aero;   ///< per node, node axes (about the c.g.)
-  std::vector<ForceTorqueAboutCm<T>> total;  ///< per node, node axes (about the c.g.)
-  Case1974Evaluation<T> pair;                ///< with Model::case_1974 only
+  static constexpr int kBodyCount = kBodies;
+  static constexpr bool kFixed = kBodies != Eigen::Dynamic;
+  template <class E, int kCount>
+  using Sequence =
+      std::conditional_t<kFixed, std::array<E, (kCount > 0 ? kCount : 1)>, std::vector<E>>;
+  using Kinematics = std::conditional_t<kFixed, RigidNodeKinematics<T>, NodeKinematics<T>>;
+  Sequence<Kinematics, kBodies> nodes;
+  Sequence<LinkGeometry<T>, 1> links;  ///< fixed: room for the pair's tether
+  Sequence<ForceTorqueAboutCm<T>, kBodies> aero;   ///< per node, node axes (about the c.g.)
+  Sequence<ForceTorqueAboutCm<T>, kBodies> total;  ///< per node, node axes (about the c.g.)
+  /// Engaged with Model::case_1974 only (built per evaluation: nothing of it for other models).
+  std::optional<Case1974Evaluation<T>> pair;
+
+  /// The number of nodes of a model of `model_nodes` nodes (fixed: kBodies, which the caller
+  /// has checked).
+  static std::size_t NodeCount(std::size_t model_nodes) {
+    if constexpr (kFixed) {
+      static_cast<void>(model_nodes);
+      return kBodies;
+    } else {
+      return model_nodes;
+    }
+  }
+  /// Room for `node_count` nodes and `link_count` links (arrays: their fixed counts, which
+  /// the caller has checked).
+  void Size(std::size_t node_count, std::size_t link_count) {
+    if constexpr (!kFixed) {
+      nodes.resize(node_count);
+      aero.resize(node_count);
+      total.resize(node_count);
+      links.resize(link_count);
+    }
+    static_cast<void>(node_count);
+    static_cast<void>(link_count);
+  }
 };
+
+/// The most links a FixedEvaluation holds: the 1974 pair's tether.
+inline constexpr int kMaxPairLinks = 1;
+/// The evaluation of a model of `kBodies` rigid bodies and at most one link (the 1974 pair,
+/// or the forebody alone), in arrays.
+template <typename T, int kBodies>
+using FixedEvaluation = Evaluation<T, kBodies>;
 
 }  // namespace multibody_internal
 
@@ -181,11 +232,14 @@ class MultibodySystem {
   void CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
                           const CaseParameters<T>* p, Eigen::Matrix<T, N, 1>* xdot) const;
   // `p`: the 1974 tether's parameters (nullptr: the binding's values).
-  // Fills *e (every field overwritten; its vectors keep their capacity, so a reused *e
-  // allocates nothing).
-  template <typename T, int N>
+  // Fills *e (every field overwritten; a reused vector evaluation keeps its capacity, so it
+  // allocates nothing). E: a multibody_internal::Evaluation<T, …> with room for the model.
+  template <typename T, int N, class E>
   void Evaluate(double t, const Eigen::Matrix<T, N, 1>& x, const CaseParameters<T>* p,
-                multibody_internal::Evaluation<T>* e) const;
+                E* e) const;
+  // ẋ from the evaluation e of (t, x).
+  template <typename T, int N, class E>
+  void WriteDerivative(double t, const E& e, Eigen::Matrix<T, N, 1>* xdot) const;
   // This thread's reusable Evaluation: ẋ allocates nothing after a thread's first call, and
   // the system stays immutable (shared by sweep threads). Valid until the thread's next
   // Evaluate into it (no evaluation nests another).
@@ -195,36 +249,40 @@ class MultibodySystem {
     return e;
   }
   // The 1974 pair's shared environment and body loads (Model::case_1974) into e->pair.
-  template <typename T>
-  void EvaluateCase1974(double t, const CaseParameters<T>* p,
-                        multibody_internal::Evaluation<T>* e) const;
-  // `pair`: read by a kCase1974 law only (the evaluation's environment).
-  template <typename T>
+  template <typename T, class E>
+  void EvaluateCase1974(double t, const CaseParameters<T>* p, E* e) const;
+  // `nodes`: every node's kinematics, indexed by node (a vector or an array); `pair`: read
+  // by a kCase1974 law only (the evaluation's environment).
+  template <typename T, class Nodes>
   multibody_internal::LinkGeometry<T> CalcLinkGeometry(
-      const Link& link, const std::vector<NodeKinematics<T>>& nodes, double t,
-      const multibody_internal::Case1974Evaluation<T>& pair) const;
+      const Link& link, const Nodes& nodes, double t,
+      const multibody_internal::Case1974Evaluation<T>* pair) const;
   // Link `link`'s geometry at (t, x) (its two nodes unpacked; the whole evaluation with the
   // 1974 laws, whose tether reads the pair's environment).
   multibody_internal::LinkGeometry<double> CalcLinkAt(double t, const Eigen::VectorXd& x,
                                                      int link) const;
   // The unit chord between the far ends of a cross-flow node's two tangent links (false when
   // they coincide).
-  template <typename T>
-  bool CalcChord(int node, const std::vector<NodeKinematics<T>>& nodes, Vector3<T>* e_I) const;
+  template <typename T, class Nodes>
+  bool CalcChord(int node, const Nodes& nodes, Vector3<T>* e_I) const;
 
   Model model_;
   StateLayout layout_;
   std::vector<RigidBodyModel> bodies_;  ///< per node (point masses: unused)
+  /// The number of rigid bodies when the model fits a multibody_internal::FixedEvaluation
+  /// (only rigid bodies, at most two, at most kMaxPairLinks links: the 1974 pair's shape);
+  /// 0 when it does not.
+  int fixed_bodies_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------
 
-template <typename T>
+template <typename T, class Nodes>
 multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
-    const Link& link, const std::vector<NodeKinematics<T>>& nodes, double t,
-    const multibody_internal::Case1974Evaluation<T>& pair) const {
-  const NodeKinematics<T>& ka = nodes[static_cast<std::size_t>(link.a.node)];
-  const NodeKinematics<T>& kb = nodes[static_cast<std::size_t>(link.b.node)];
+    const Link& link, const Nodes& nodes, double t,
+    const multibody_internal::Case1974Evaluation<T>* pair) const {
+  const auto& ka = nodes[static_cast<std::size_t>(link.a.node)];
+  const auto& kb = nodes[static_cast<std::size_t>(link.b.node)];
   return CalcTensionOnlyLink<T>(
       kb.PointPosition(link.b.p_BcmQ_B) - ka.PointPosition(link.a.p_BcmQ_B),
       link.law.rest_length_m,
@@ -234,43 +292,42 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
       [&](const T& length, const T& length_rate) -> T {
         if (link.law.form == LinkLaw::Form::kCase1974) {
           const Case1974Binding& b = *model_.case_1974;
-          const CaseTetherLaw<T> law{b.model, b.inflation, pair.parameters};
-          return law.CalcTension(t, ka.body, kb.body, length, length_rate, pair.env);
+          const CaseTetherLaw<T> law{b.model, b.inflation, pair->parameters};
+          return law.CalcTension(t, ka.body, kb.body, length, length_rate, pair->env);
         }
         CheckLinkStrain(link, length);
         return CalcLinkTension(link.law, length, length_rate);
       });
 }
 
-template <typename T>
-void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p,
-                                       multibody_internal::Evaluation<T>* e) const {
+template <typename T, class E>
+void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p, E* e) const {
   const Case1974Binding& b = *model_.case_1974;
-  multibody_internal::Case1974Evaluation<T>& pair = e->pair;
-  if (p != nullptr) {
-    pair.parameters = *p;
-  } else {
-    pair.parameters.tether_stiffness_scale = T(b.tether_stiffness_scale);
-    pair.parameters.tether_damping_ratio = T(b.tether_damping_ratio);
-    pair.parameters.dispersion.reset();  // the model's own values
+  CaseParameters<T> own;  // the binding's values, the model's own dispersion (disengaged)
+  if (p == nullptr) {
+    own.tether_stiffness_scale = T(b.tether_stiffness_scale);
+    own.tether_damping_ratio = T(b.tether_damping_ratio);
   }
   const CaseLoads loads{b.model, b.inflation, b.clamp};
   const RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
   if (b.decelerator < 0) {  // the forebody alone: its air only (env unset: nothing reads it)
-    pair.decelerator_load = BodyLoad<T>{};  // unread too; no value left from another model
+    multibody_internal::Case1974Evaluation<T>& pair =
+        e->pair.emplace(p != nullptr ? *p : own,
+                        [](const CaseParameters<T>&) { return DeceleratorEnvironment<T>{}; });
     loads.CalcLoads(t, fb, static_cast<const RigidBodyKinematics<T>*>(nullptr),
                     &pair.forebody_load, &pair.decelerator_load);
     return;
   }
   const RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
-  pair.env = loads.CalcEnvironment(
-      t, fb, dc, pair.parameters.dispersion ? &*pair.parameters.dispersion : nullptr);
+  multibody_internal::Case1974Evaluation<T>& pair =
+      e->pair.emplace(p != nullptr ? *p : own, [&](const CaseParameters<T>& q) {
+        return loads.CalcEnvironment(t, fb, dc, q.dispersion ? &*q.dispersion : nullptr);
+      });
   loads.CalcLoads(t, fb, &dc, &pair.forebody_load, &pair.decelerator_load, pair.env);
 }
 
-template <typename T>
-bool MultibodySystem::CalcChord(int node, const std::vector<NodeKinematics<T>>& nodes,
-                                Vector3<T>* e_I) const {
+template <typename T, class Nodes>
+bool MultibodySystem::CalcChord(int node, const Nodes& nodes, Vector3<T>* e_I) const {
   using std::sqrt;
   const NodeAero& aero = model_.nodes[static_cast<std::size_t>(node)].aero;
   Vector3<T> far[2];
@@ -291,35 +348,43 @@ bool MultibodySystem::CalcChord(int node, const std::vector<NodeKinematics<T>>& 
   return true;
 }
 
-template <typename T, int N>
+template <typename T, int N, class E>
 void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
-                               const CaseParameters<T>* p,
-                               multibody_internal::Evaluation<T>* out) const {
-  const std::size_t n = model_.nodes.size();
-  multibody_internal::Evaluation<T>& e = *out;
-  e.nodes.clear();
+                               const CaseParameters<T>* p, E* out) const {
+  const std::size_t n = E::NodeCount(model_.nodes.size());
+  E& e = *out;
+  e.Size(n, model_.links.size());
   for (std::size_t i = 0; i < n; ++i) {
-    e.nodes.push_back(UnpackNode<T>(model_, layout_, static_cast<int>(i), x));
+    if constexpr (E::kFixed) {  // rigid bodies only, in order: 13 states each
+      UnpackRigidNodeInto(static_cast<int>(i) * RigidBodyStateIndex::kSize, x, &e.nodes[i]);
+    } else {
+      UnpackNodeInto(model_, layout_, static_cast<int>(i), x, &e.nodes[i]);
+    }
   }
-  if (model_.case_1974) EvaluateCase1974(t, p, &e);
-  e.links.clear();
-  for (const Link& link : model_.links) {
-    e.links.push_back(CalcLinkGeometry(link, e.nodes, t, e.pair));
+  if (model_.case_1974) {
+    EvaluateCase1974(t, p, &e);
+  } else {
+    e.pair.reset();
+  }
+  for (std::size_t l = 0; l < model_.links.size(); ++l) {
+    e.links[l] = CalcLinkGeometry(model_.links[l], e.nodes, t, e.pair ? &*e.pair : nullptr);
   }
 
-  e.aero.assign(n, ForceTorqueAboutCm<T>{});
-  e.total.assign(n, ForceTorqueAboutCm<T>{});
   for (std::size_t i = 0; i < n; ++i) {
     const Node& node = model_.nodes[i];
-    const NodeKinematics<T>& k = e.nodes[i];
+    const auto& k = e.nodes[i];
+    if constexpr (!E::kFixed) {  // a reused vector's last values (arrays start at zero)
+      e.aero[i] = ForceTorqueAboutCm<T>{};
+      e.total[i] = ForceTorqueAboutCm<T>{};
+    }
     if (node.aero.kind == NodeAero::Kind::kForebody1974) {  // weight included, at O
-      e.aero[i].Add(e.pair.forebody_load, model_.case_1974->model->p_BoBcm_B);
+      e.aero[i].Add(e.pair->forebody_load, model_.case_1974->model->p_BoBcm_B);
       e.total[i].f_B += e.aero[i].f_B;
       e.total[i].tau_Bcm_B += e.aero[i].tau_Bcm_B;
       continue;
     }
     if (node.aero.kind == NodeAero::Kind::kDecelerator1974) {  // weight included, at Po
-      e.aero[i].Add(e.pair.decelerator_load, Eigen::Vector3d::Zero());
+      e.aero[i].Add(e.pair->decelerator_load, Eigen::Vector3d::Zero());
       e.total[i].f_B += e.aero[i].f_B;
       e.total[i].tau_Bcm_B += e.aero[i].tau_Bcm_B;
       continue;
@@ -345,13 +410,13 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
     const Vector3<T> f_a_I = (s.tension / s.length) * s.p_BtPc_I;
     const auto a = static_cast<std::size_t>(link.a.node);
     const auto b = static_cast<std::size_t>(link.b.node);
-    if (e.nodes[a].rigid) {
+    if (E::kFixed || e.nodes[a].rigid) {
       e.total[a].AddForceAt(Vector3<T>(e.nodes[a].R_BI * f_a_I),
                             link.a.p_BcmQ_B.template cast<T>());
     } else {
       e.total[a].f_B += f_a_I;
     }
-    if (e.nodes[b].rigid) {
+    if (E::kFixed || e.nodes[b].rigid) {
       e.total[b].AddForceAt(Vector3<T>(-(e.nodes[b].R_BI * f_a_I)),
                             link.b.p_BcmQ_B.template cast<T>());
     } else {
@@ -364,24 +429,41 @@ template <typename T, int N>
 void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
                                          const CaseParameters<T>* p,
                                          Eigen::Matrix<T, N, 1>* xdot) const {
-  using RIdx = RigidBodyStateIndex;
-  using PIdx = PointMassStateIndex;
+  constexpr int kBodies = N / RigidBodyStateIndex::kSize;
+  if constexpr (N != Eigen::Dynamic && (kBodies == 1 || kBodies == 2) &&
+                N % RigidBodyStateIndex::kSize == 0) {
+    if (fixed_bodies_ == kBodies) {  // the 1974 pair's 26 or 13 states: arrays on the stack
+      multibody_internal::FixedEvaluation<T, kBodies> e;
+      Evaluate(t, x, p, &e);
+      WriteDerivative(t, e, xdot);
+      return;
+    }
+  }
   multibody_internal::Evaluation<T>& e = ScratchEvaluation<T>();
   Evaluate(t, x, p, &e);
+  WriteDerivative(t, e, xdot);
+}
+
+template <typename T, int N, class E>
+void MultibodySystem::WriteDerivative(double t, const E& e,
+                                      Eigen::Matrix<T, N, 1>* xdot) const {
+  using RIdx = RigidBodyStateIndex;
+  using PIdx = PointMassStateIndex;
   xdot->resize(layout_.size());
   Eigen::Matrix<T, N, 1>& d = *xdot;
-  for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+  for (std::size_t i = 0; i < E::NodeCount(model_.nodes.size()); ++i) {
     const Node& node = model_.nodes[i];
-    const int o = layout_.offset(static_cast<int>(i));
-    const NodeKinematics<T>& k = e.nodes[i];
+    const int o = E::kFixed ? static_cast<int>(i) * RigidBodyStateIndex::kSize
+                            : layout_.offset(static_cast<int>(i));
+    const auto& k = e.nodes[i];
     const ForceTorqueAboutCm<T>& total = e.total[i];
-    if (!k.rigid) {
+    if (!E::kFixed && !k.rigid) {
       d.template segment<3>(o + PIdx::kPx) = k.body.v_IBcm_I;
       d.template segment<3>(o + PIdx::kVx) = total.f_B / node.mass_kg;
     } else if (node.kirchhoff) {
       const Case1974Binding& b = *model_.case_1974;
       const ApparentMass<T> a = CaseApparentMass{b.model, b.inflation}.template Calc<T>(
-          t, e.nodes[static_cast<std::size_t>(b.forebody)].body, k.body, e.pair.env);
+          t, e.nodes[static_cast<std::size_t>(b.forebody)].body, k.body, e.pair->env);
       WriteKirchhoffDeceleratorDerivative(*node.kirchhoff, k.body, total, a, &d, o);
     } else if (node.principal_axes_division) {
       // An axisymmetric body in principal axes (the 1974 decelerator without apparent mass).

@@ -37,20 +37,48 @@ struct NodeKinematics {
   }
 };
 
-/// Unpacks node `node` of `model` from x (at layout.offset(node)).
+/// The kinematics of a node known to be a rigid body (the 1974 pair's evaluation in arrays,
+/// multibody_internal::FixedEvaluation): the same values, without the point-mass branches.
+template <typename T>
+struct RigidNodeKinematics : NodeKinematics<T> {
+  Vector3<T> PointPosition(const Eigen::Vector3d& p_BcmQ_B) const {
+    return this->body.PointPosition(Vector3<T>(p_BcmQ_B.template cast<T>()));
+  }
+  Vector3<T> PointVelocity(const Eigen::Vector3d& p_BcmQ_B) const {
+    return this->body.PointVelocity(Vector3<T>(p_BcmQ_B.template cast<T>()));
+  }
+  Vector3<T> ToNodeAxes(const Vector3<T>& v_I) const { return this->R_BI * v_I; }
+};
+
+/// Unpacks the rigid body whose 13 states start at x[offset] into *k.
+template <typename T, typename Derived>
+void UnpackRigidNodeInto(int offset, const Eigen::MatrixBase<Derived>& x, NodeKinematics<T>* k) {
+  k->rigid = true;
+  UnpackRigidBodyInto(x, offset, &k->body);
+  k->R_BI = k->body.R_IB.transpose();
+}
+
+/// Unpacks node `node` of `model` from x (at layout.offset(node)) into *k (every field a
+/// node of its kind reads overwritten).
+template <typename T, typename Derived>
+void UnpackNodeInto(const Model& model, const StateLayout& layout, int node,
+                    const Eigen::MatrixBase<Derived>& x, NodeKinematics<T>* k) {
+  const int o = layout.offset(node);
+  k->rigid = model.nodes[static_cast<std::size_t>(node)].kind == Node::Kind::kRigidBody;
+  if (k->rigid) {
+    UnpackRigidNodeInto(o, x, k);
+  } else {
+    k->body.p_IBcm_I = x.template segment<3>(o + PointMassStateIndex::kPx);
+    k->body.v_IBcm_I = x.template segment<3>(o + PointMassStateIndex::kVx);
+  }
+}
+
+/// Node `node` of `model` unpacked from x (UnpackNodeInto).
 template <typename T, typename Derived>
 NodeKinematics<T> UnpackNode(const Model& model, const StateLayout& layout, int node,
                              const Eigen::MatrixBase<Derived>& x) {
   NodeKinematics<T> k;
-  const int o = layout.offset(node);
-  k.rigid = model.nodes[static_cast<std::size_t>(node)].kind == Node::Kind::kRigidBody;
-  if (k.rigid) {
-    k.body = UnpackRigidBody<T>(x, o);
-    k.R_BI = k.body.R_IB.transpose();
-  } else {
-    k.body.p_IBcm_I = x.template segment<3>(o + PointMassStateIndex::kPx);
-    k.body.v_IBcm_I = x.template segment<3>(o + PointMassStateIndex::kVx);
-  }
+  UnpackNodeInto(model, layout, node, x, &k);
   return k;
 }
 

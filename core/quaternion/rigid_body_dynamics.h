@@ -202,17 +202,25 @@ DeceleratorKinematics<T> AsDecelerator(const RigidBodyKinematics<T>& k) {
 template <typename T>
 DeceleratorKinematics<T> AsDecelerator(const RigidBodyKinematics<T>&&) = delete;  // dangling
 
-/// Unpacks the 13 state elements starting at `x[offset]`.
+/// Unpacks the 13 state elements starting at `x[offset]` into *k (in place: no copy of the
+/// kinematics).
+template <typename T, typename Derived>
+void UnpackRigidBodyInto(const Eigen::MatrixBase<Derived>& x, int offset,
+                         RigidBodyKinematics<T>* k) {
+  using Idx = RigidBodyStateIndex;
+  k->p_IBcm_I = x.template segment<3>(offset + Idx::kPx);
+  k->v_IBcm_I = x.template segment<3>(offset + Idx::kVx);
+  k->q_IB = Eigen::Quaternion<T>(x(offset + Idx::kQ0), x(offset + Idx::kQ0 + 1),
+                                 x(offset + Idx::kQ0 + 2), x(offset + Idx::kQ0 + 3));
+  k->R_IB = RotationMatrixFromQuaternion(k->q_IB);
+  k->w_IB_B = x.template segment<3>(offset + Idx::kWx);
+}
+
+/// The 13 state elements starting at `x[offset]`, unpacked.
 template <typename T, typename Derived>
 RigidBodyKinematics<T> UnpackRigidBody(const Eigen::MatrixBase<Derived>& x, int offset) {
-  using Idx = RigidBodyStateIndex;
   RigidBodyKinematics<T> k;
-  k.p_IBcm_I = x.template segment<3>(offset + Idx::kPx);
-  k.v_IBcm_I = x.template segment<3>(offset + Idx::kVx);
-  k.q_IB = Eigen::Quaternion<T>(x(offset + Idx::kQ0), x(offset + Idx::kQ0 + 1),
-                                x(offset + Idx::kQ0 + 2), x(offset + Idx::kQ0 + 3));
-  k.R_IB = RotationMatrixFromQuaternion(k.q_IB);
-  k.w_IB_B = x.template segment<3>(offset + Idx::kWx);
+  UnpackRigidBodyInto(x, offset, &k);
   return k;
 }
 
