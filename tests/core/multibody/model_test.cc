@@ -178,9 +178,9 @@ TEST(MultibodySystem, JetDerivativeMatchesTheDoubleOne) {
   }
   // The Jet's derivative against a central difference.
   constexpr double kDz = 1e-6;  // [m]
-  Eigen::VectorXd up = x, down = x, f_up, f_down;
-  up(2) += kDz;
-  down(2) -= kDz;
+  // (a unit vector, not up(2) += kDz: GCC's -Wnull-dereference cannot see x is not empty)
+  const Eigen::VectorXd e_z = Eigen::VectorXd::Unit(x.size(), 2);
+  Eigen::VectorXd up = x + kDz * e_z, down = x - kDz * e_z, f_up, f_down;
   system(0.0, up, f_up);
   system(0.0, down, f_down);
   for (int i = 0; i < x.size(); ++i) {
