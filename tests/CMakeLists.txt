@@ -160,6 +160,7 @@ drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drog
 drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::models drogue::quaternion drogue::io drogue::sweep)
 drogue_add_test(sequence_overlay_test core/sweep/sequence_overlay_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(canopy_overlay_test core/sweep/canopy_overlay_test.cc drogue::models drogue::io drogue::sweep)
+drogue_add_test(canopy_1974_sweep_test core/sweep/canopy_1974_sweep_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(sequence_sweep_test core/sweep/sequence_sweep_test.cc drogue::io drogue::sweep)
 drogue_add_test(sample_pool_test core/sweep/sample_pool_test.cc drogue::models drogue::sweep)
 drogue_add_test(sweep_checkpoint_test core/sweep/sweep_checkpoint_test.cc drogue::models drogue::sweep)

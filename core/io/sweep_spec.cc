@@ -192,7 +192,11 @@ std::string_view DistributionName(Distribution::Kind kind) {
 const std::vector<std::string_view>& SequenceKeyFields(std::string_view table) {
   static const std::vector<std::string_view> kBodies = {
       "mass", "drag_area", "diameter", "initial_drag_area", "fill_constant", "opening_exponent",
-      "overinflation", "overinflation_time", "cutter_time", "apparent_mass_coefficient"};
+      "overinflation", "overinflation_time", "cutter_time", "apparent_mass_coefficient",
+      // a canopy on the 1974 law (canopy.law = "1974"): its items, named as the case file does
+      "CCAP0", "TR0", "TR1", "TR2", "TR3", "SPR0", "SPR1", "SPR2", "SPR3", "PCT01", "PCT02",
+      "PCT03", "POROS", "AMAX1", "AMAX2", "DSX1", "DSX2", "AMAY1", "AMAY2", "DSY1", "DSY2",
+      "WTC", "WTL", "LS", "DP"};
   static const std::vector<std::string_view> kLinks = {"stiffness", "damping", "rest_length"};
   static const std::vector<std::string_view> kRisers = {"mass_per_length", "stiffness", "damping",
                                                         "rest_length"};

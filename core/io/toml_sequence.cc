@@ -22,6 +22,7 @@
 #include "core/models/case.h"
 #include "core/models/environment.h"
 #include "core/models/parachute_inflation.h"
+#include "core/multibody/canopy_1974_schedule.h"
 #include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_model.h"
 
@@ -465,7 +466,7 @@ class Reader {
     mb::Canopy1974& l = canopy->law_1974.emplace();
     l.drag_coefficient = Quantity(c, "CCAP0", Dimension::kNone, 0.0, true);
     const double initial = OptionalQuantity(c, "initial_drag_area", Dimension::kArea, 0.0, false).value_or(0.0);
-    InflationParams p;  // the pair's own checks of the schedule (ValidateInflationParams)
+    InflationParams& p = l.schedule;
     p.mode = InflationMode::kAutomatic;
     for (int k = 0; k < kReefingBoundaryCount; ++k) {
       const std::string i = std::to_string(k);
@@ -474,50 +475,10 @@ class Reader {
       if (k > 0) p.overinflation[k - 1] = Quantity(c, "PCT0" + i, Dimension::kNone, 0.0, false);
     }
     p.porosity = Quantity(c, "POROS", Dimension::kNone, 0.0, true);
-    l.porosity = p.porosity;
-    try {
-      ValidateInflationParams(p);
-    } catch (const InputError& e) {
-      c.Fail("law", "= \"1974\": " + std::string(e.what()), c.Get("law"));
-    }
     const double area = Factor(Dimension::kArea);
-    l.line_stretch_drag_area_m2 = l.drag_coefficient * p.stage_area[0];
     if (initial > full_m2) {
       c.Fail("initial_drag_area", "= " + Number(initial / area) + " exceeds drag_area = " + Number(full_m2 / area),
              c.Get("initial_drag_area"));
-    }
-    if (p.stage_offset[0] > 0.0) {  // SPR0 from line stretch until TR0
-      mb::CanopyStage before;
-      before.drag_area_m2 = l.drag_coefficient * p.stage_area[0];
-      before.cutter_time_s = p.stage_offset[0];
-      canopy->stages.push_back(before);
-    }
-    bool ended = false, inflating = false;
-    for (int k = 1; k < kReefingBoundaryCount; ++k) {
-      const std::string i = std::to_string(k);
-      if (!(p.stage_offset[k] > p.stage_offset[k - 1])) {
-        ended = true;
-        continue;
-      }
-      if (ended) {
-        c.Fail("TR" + i, "= " + Number(p.stage_offset[k] / Factor(Dimension::kTime)) + ": stage " + i +
-               " follows an empty stage (its SPRL would be an area the canopy never reached)", c.Get("TR" + i));
-      }
-      mb::CanopyStage stage;
-      stage.drag_area_m2 = l.drag_coefficient * p.stage_area[k];
-      stage.cutter_time_s = p.stage_offset[k];
-      stage.overinflation_1974 = p.overinflation[k - 1];
-      canopy->stages.push_back(stage);
-      inflating = true;
-    }
-    if (!inflating) {
-      c.Fail("TR1", "leaves no stage to inflate (TR1 must exceed TR0)", c.Get("TR1"));
-    }
-    canopy->stages.back().cutter_time_s = std::numeric_limits<double>::infinity();
-    const double full_1974 = canopy->stages.back().drag_area_m2;
-    if (std::abs(full_1974 - full_m2) > 1e-9 * full_m2) {
-      c.Fail("CCAP0", "times the last stage's SPR gives the full-open CdS " + Number(full_1974 / area) +
-             ", not the body's drag_area = " + Number(full_m2 / area), c.Get("CCAP0"));
     }
     if (c.Bool("OPAM", false)) {
       DeceleratorMassParams m;
@@ -534,11 +495,17 @@ class Reader {
       m.line_mass = Quantity(c, "WTL", Dimension::kForce, 0.0, true) / kListingG0;
       m.line_length = Quantity(c, "LS", Dimension::kLength, 0.0, true);
       m.nominal_diameter = Quantity(c, "DP", Dimension::kLength, 0.0, true);
-      try {
-        l.mass_model = MakeDeceleratorMassModel(m);
-      } catch (const InputError& e) {
-        c.Fail("OPAM", "= true: " + std::string(e.what()), c.Get("OPAM"));
-      }
+      l.mass_model.emplace().params = m;  // derived by BuildStages1974
+    }
+    // The checks and stages a sweep of these items applies too (canopy_1974_schedule.h).
+    if (const std::optional<mb::Canopy1974Refusal> no = mb::BuildStages1974(canopy, initial)) {
+      const toml::node* at = c.Get(no->item);
+      c.Fail(no->item, (at ? "= " + Show(*at) + ": " : std::string()) + no->why, at);
+    }
+    const double full_1974 = canopy->stages.back().drag_area_m2;
+    if (std::abs(full_1974 - full_m2) > 1e-9 * full_m2) {
+      c.Fail("CCAP0", "times the last stage's SPR gives the full-open CdS " + Number(full_1974 / area) +
+             ", not the body's drag_area = " + Number(full_m2 / area), c.Get("CCAP0"));
     }
     c.Finish();
     return initial;

@@ -2,6 +2,7 @@
 # (issue 14): the model types, its validation, riser expansion and the equations of motion,
 # with the 1974 pair's laws (case_1974_laws.h) that every quaternion pair run composes.
 add_library(drogue_multibody
+  canopy_1974_schedule.cc
   canopy_inflation.cc
   case_1974_run.cc
   model_validation.cc

@@ -6,6 +6,7 @@
 
 #include "core/io/case_fields.h"
 #include "core/io/sweep_spec.h"
+#include "core/models/case.h"
 #include "core/models/error.h"
 
 namespace drogue::core::sweep {
@@ -65,6 +66,54 @@ std::optional<Location> Locate(const mb::SequenceCase& c, const Items& initial,
   return std::nullopt;
 }
 
+/// A 1974 canopy item's key: its dimension in the case file, its sign check (> 0, else ≥ 0),
+/// whether it is an OPAM mass item.
+struct Item1974Key {
+  Dimension dimension = Dimension::kNone;
+  bool positive = false, mass = false;
+};
+std::optional<Item1974Key> FindItem1974(const std::string& f) {
+  const auto is = [&](std::string_view stem, int from, int to) {
+    for (int i = from; i <= to; ++i) {
+      if (f == std::string(stem) + std::to_string(i)) return true;
+    }
+    return false;
+  };
+  // As the reader's Quantity checks (core/io/toml_sequence.cc, ReadCanopy1974).
+  if (f == "CCAP0" || f == "POROS") return Item1974Key{Dimension::kNone, true, false};
+  if (is("TR", 0, 3)) return Item1974Key{Dimension::kTime, false, false};
+  if (is("SPR", 0, 3)) return Item1974Key{Dimension::kArea, false, false};
+  if (is("PCT0", 1, 3)) return Item1974Key{Dimension::kNone, false, false};
+  if (is("AMAX", 1, 2) || is("AMAY", 1, 2)) return Item1974Key{Dimension::kMass, true, true};
+  if (is("DSX", 1, 2) || is("DSY", 1, 2) || f == "LS" || f == "DP") return Item1974Key{Dimension::kLength, true, true};
+  if (f == "WTC" || f == "WTL") return Item1974Key{Dimension::kForce, true, true};
+  return std::nullopt;
+}
+
+/// The SI value of the 1974 item `f` (FindItem1974's) in `l`.
+template <typename L>
+auto& Item1974(L& l, const std::string& f) {
+  const int i = f.back() - '0';
+  if (f == "CCAP0") return l.drag_coefficient;
+  if (f == "POROS") return l.schedule.porosity;
+  if (f.rfind("TR", 0) == 0) return l.schedule.stage_offset[i];
+  if (f.rfind("SPR", 0) == 0) return l.schedule.stage_area[i];
+  if (f.rfind("PCT0", 0) == 0) return l.schedule.overinflation[i - 1];
+  auto& m = l.mass_model->params;
+  if (f == "AMAX1") return m.amax1;
+  if (f == "AMAX2") return m.amax2;
+  if (f == "DSX1") return m.dsx1;
+  if (f == "DSX2") return m.dsx2;
+  if (f == "AMAY1") return m.amay1;
+  if (f == "AMAY2") return m.amay2;
+  if (f == "DSY1") return m.dsy1;
+  if (f == "DSY2") return m.dsy2;
+  if (f == "WTC") return m.canopy_mass;
+  if (f == "WTL") return m.line_mass;
+  if (f == "LS") return m.line_length;
+  return m.nominal_diameter;  // DP
+}
+
 }  // namespace
 
 SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
@@ -105,10 +154,42 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
            "which a sweep does not reach");
     }
     const mb::CanopyInflation& canopy = node.aero.canopy;
-    if (canopy.law == mb::CanopyInflation::Law::k1974 && k->field != "mass") {
-      // Its stages' CdS, fill times and apparent mass follow CCAP0, SPR, TR, PCT0, POROS, MPAL.
-      fail("body " + Quoted(body) + " is a canopy on the 1974 law (canopy.law = \"1974\"): its items "
-           "(CCAP0, SPR, TR, PCT0, POROS, the mass items) are not sweep keys");
+    const std::string& f = k->field;
+    const std::optional<Item1974Key> item = FindItem1974(f);
+    if (canopy.law == mb::CanopyInflation::Law::k1974) {
+      if (!stage.empty()) {
+        fail("body " + Quoted(body) + " is a canopy on the 1974 law (canopy.law = \"1974\"): it has no "
+             "reefed-stage keys (its stages follow TR0–TR3, SPR0–SPR3: \"bodies." + body + ".SPR1\" …)");
+      }
+      if (f == "mass") {
+        t.field_ = Field::kMass;
+        t.to_si_ = factor(Dimension::kMass);
+        t.positive_ = true;
+        return t;
+      }
+      t.canopy_1974_ = true;
+      if (f == "initial_drag_area") {  // the bag's CdS, at most the full-open CCAP0·SPR
+        t.field_ = Field::kInitialDragArea;
+        t.item_1974_ = f;
+        t.to_si_ = factor(Dimension::kArea);
+        return t;
+      }
+      if (!item) {
+        fail("body " + Quoted(body) + " is a canopy on the 1974 law (canopy.law = \"1974\"): " + Quoted(f) +
+             " is the other law's; its keys are its items CCAP0, TR0–TR3, SPR0–SPR3, PCT01–PCT03, POROS, "
+             "initial_drag_area and, with OPAM, AMAX1 … DP");
+      }
+      if (item->mass && !canopy.law_1974->mass_model) {
+        fail("body " + Quoted(body) + "'s 1974 canopy has no OPAM mass model: no " + f);
+      }
+      t.field_ = Field::kItem1974;
+      t.item_1974_ = f;
+      t.to_si_ = factor(item->dimension) / (f == "WTC" || f == "WTL" ? kListingG0 : 1.0);  // weights → WTCM, WTLM
+      t.positive_ = item->positive;
+      return t;
+    }
+    if (item) {
+      fail("body " + Quoted(body) + " is not a canopy on the 1974 law (canopy.law = \"1974\"): no " + f);
     }
     const bool is_canopy = node.aero.kind == mb::NodeAero::Kind::kDragArea && canopy.scheduled();
     if (!stage.empty()) {
@@ -126,7 +207,6 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
     } else if (is_canopy) {
       t.stage_ = canopy.stages.size() - 1;  // the full-open stage
     }
-    const std::string& f = k->field;
     const auto canopy_field = [&](Field field, Dimension d, bool positive) {
       if (!is_canopy) fail("body " + Quoted(body) + " has no canopy table (no inflation stages)");
       t.field_ = field;
@@ -275,7 +355,25 @@ auto& SequenceOverlayTarget::LawIn(C& c) const {
   return RiserIn(c).law;
 }
 
+template <typename C>
+auto& SequenceOverlayTarget::Item1974In(C& c) const {
+  return Item1974(*NodeIn(c).aero.canopy.law_1974, item_1974_);
+}
+
+std::optional<mb::Canopy1974Refusal> SequenceOverlayTarget::RebuildCanopy1974(mb::SequenceCase& c) const {
+  mb::Node& node = NodeIn(c);
+  return mb::BuildStages1974(&node.aero.canopy, node.aero.drag_area.from_m2);
+}
+
 void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
+  Set(c, value);
+  if (!canopy_1974_) return;
+  if (const std::optional<mb::Canopy1974Refusal> no = RebuildCanopy1974(c)) {
+    throw InputError(key_ + " = " + io::FormatNumber(value) + ": " + no->why);
+  }
+}
+
+void SequenceOverlayTarget::Set(mb::SequenceCase& c, double value) const {
   std::string why = io::CheckMagnitude(value);  // as the case reader checks every number
   if (why.empty() && !signed_) {
     why = io::CheckMessage(value, positive_ ? io::Check::kPositive : io::Check::kNonNegative);
@@ -292,6 +390,7 @@ void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
     case Field::kMass: NodeIn(c).mass_kg = si; return;
     case Field::kDiameter: NodeIn(c).aero.canopy.diameter_m = si; return;
     case Field::kApparentMass: NodeIn(c).aero.canopy.apparent_mass_coefficient = si; return;
+    case Field::kItem1974: Item1974In(c) = si; return;
     case Field::kInitialDragArea: NodeIn(c).aero.drag_area = {si, si, 0.0, 0.0}; return;
     case Field::kStageDragArea: StageIn(c).drag_area_m2 = si; return;
     case Field::kFillConstant: StageIn(c).fill_constant = si; return;
@@ -333,6 +432,7 @@ double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
     case Field::kMass: si = NodeIn(base).mass_kg; break;
     case Field::kDiameter: si = NodeIn(base).aero.canopy.diameter_m; break;
     case Field::kApparentMass: si = NodeIn(base).aero.canopy.apparent_mass_coefficient; break;
+    case Field::kItem1974: si = Item1974In(base); break;
     case Field::kInitialDragArea: si = NodeIn(base).aero.drag_area.from_m2; break;
     case Field::kStageDragArea: si = StageIn(base).drag_area_m2; break;
     case Field::kFillConstant: si = StageIn(base).fill_constant; break;
@@ -366,10 +466,28 @@ mb::SequenceCase ApplySequenceTargets(const mb::SequenceCase& base,
                                       const std::vector<SequenceOverlayTarget>& targets,
                                       const std::vector<double>& values) {
   mb::SequenceCase c = base;
+  const auto drawn = [&](std::size_t p) { return !std::isnan(values[p]); };
   for (const bool first : {true, false}) {
     for (std::size_t p = 0; p < targets.size(); ++p) {
-      if (targets[p].first_pass() == first && !std::isnan(values[p])) targets[p].Apply(c, values[p]);
+      if (targets[p].first_pass() != first || !drawn(p)) continue;
+      if (targets[p].sets_canopy_1974()) {
+        targets[p].Set(c, values[p]);  // its stages below, once every item is set
+      } else {
+        targets[p].Apply(c, values[p]);
+      }
     }
+  }
+  // A 1974 canopy's stages from all its drawn items; a refusal names the key of the item it
+  // blames when that item is drawn, else the canopy's first drawn key.
+  for (std::size_t p = 0; p < targets.size(); ++p) {
+    if (!targets[p].sets_canopy_1974() || !drawn(p)) continue;
+    const std::optional<mb::Canopy1974Refusal> no = targets[p].RebuildCanopy1974(c);
+    if (!no) continue;
+    std::size_t blamed = p;
+    for (std::size_t q = p; q < targets.size(); ++q) {
+      if (drawn(q) && targets[q].same_body(targets[p]) && targets[q].item_1974() == no->item) blamed = q;
+    }
+    throw InputError(targets[blamed].key() + " = " + io::FormatNumber(values[blamed]) + ": " + no->why);
   }
   return c;
 }

@@ -19,6 +19,15 @@
 ///   bodies.NAME.overinflation_time in (0, 1); of its reefed stage K (from 1, in the order of
 ///   canopy.reefing) the same four and bodies.NAME.reefingK.drag_area [area] ≥ 0 and
 ///   bodies.NAME.reefingK.cutter_time [time] ≥ 0 (from line stretch);
+/// - of a canopy on the 1974 law (canopy.law = "1974"), its items under their case-file names:
+///   bodies.NAME.CCAP0 > 0, TR0–TR3 [time] ≥ 0, SPR0–SPR3 [area] ≥ 0, PCT01–PCT03 ≥ 0,
+///   POROS > 0, initial_drag_area [area] ≥ 0 and, with OPAM, AMAX1, AMAX2, AMAY1, AMAY2
+///   [mass], DSX1, DSX2, DSY1, DSY2, LS, DP [length], WTC, WTL [force] > 0. A sample's items
+///   of one canopy are set together, then its stages rebuilt with the case reader's checks
+///   (multibody::BuildStages1974): a value the reader would refuse fails the sample with the
+///   reader's reason. The full-open CdS follows CCAP0 × the last stage's SPR (the file's
+///   drag_area must equal it; here it is derived). The other law's keys (drag_area,
+///   fill_constant …, reefingK.*) are refused on such a canopy, its items on any other body;
 /// - links.NAME.stiffness [force/length] > 0: k, a linear law's own (the case file's
 ///   `stiffness`), or a load–strain table's first-segment slope k = load₁ / (strain₁ · L0),
 ///   the whole table scaled with it so that it keeps its shape;
@@ -39,10 +48,12 @@
 /// Relations between items (a drag area within a riser's beads, an event before t_end) are
 /// the sequence validation's (RunSequence checks before any row).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/models/units.h"
+#include "core/multibody/canopy_1974_schedule.h"
 #include "core/sequence/sequence_case.h"
 
 namespace drogue::core::sweep {
@@ -69,12 +80,29 @@ class SequenceOverlayTarget {
   /// Whether this target is applied in the first pass (rest lengths: see the file comment).
   bool first_pass() const { return field_ == Field::kRestLength; }
 
+  /// Sets the value like Apply but leaves a 1974 canopy's stages to RebuildCanopy1974
+  /// (ApplySequenceTargets sets every key of a sample before it rebuilds, so that TR1 and TR2
+  /// drawn together are checked as a pair, not one at a time).
+  void Set(multibody::SequenceCase& c, double value) const;
+  /// Whether the target sets a 1974 canopy's item (or its initial_drag_area): its stages
+  /// follow, rebuilt by RebuildCanopy1974.
+  bool sets_canopy_1974() const { return canopy_1974_; }
+  /// The 1974 item the target sets ("SPR1", "initial_drag_area" …; empty for another key).
+  const std::string& item_1974() const { return item_1974_; }
+  /// Whether `other` names the same body as this target.
+  bool same_body(const SequenceOverlayTarget& other) const {
+    return item_ == other.item_ && event_ == other.event_ && index_ == other.index_;
+  }
+  /// Rebuilds the stages of the 1974 canopy the target's body carries in `c` from its items
+  /// (multibody::BuildStages1974, the reader's checks); the refusal, if any.
+  std::optional<multibody::Canopy1974Refusal> RebuildCanopy1974(multibody::SequenceCase& c) const;
+
  private:
   enum class Field {
     kMass, kDragArea, kStiffness, kDamping, kRestLength, kMassPerLength,
     kTriggerValue, kDelay, kSetDragArea, kFillTime,
     kDiameter, kInitialDragArea, kStageDragArea, kFillConstant, kOpeningExponent,
-    kOverinflation, kOverinflationTime, kCutterTime, kApparentMass,
+    kOverinflation, kOverinflationTime, kCutterTime, kApparentMass, kItem1974,
   };
   enum class Item {
     kInitialNode, kAddedNode, kInitialLink, kAddedLink, kInitialRiser, kAddedRiser, kEvent
@@ -86,6 +114,8 @@ class SequenceOverlayTarget {
   template <typename C> auto& EventIn(C& c) const { return c.events[event_]; }
   template <typename C> auto& ActionIn(C& c) const { return c.events[event_].actions[index_]; }
   template <typename C> auto& StageIn(C& c) const { return NodeIn(c).aero.canopy.stages[stage_]; }
+  /// The 1974 item's value (SI; WTC and WTL as masses) in the canopy's law_1974.
+  template <typename C> auto& Item1974In(C& c) const;
 
   std::string key_;
   Field field_ = Field::kMass;
@@ -97,6 +127,8 @@ class SequenceOverlayTarget {
   double force_to_si_ = 1;  ///< SI force = force_to_si_ × case units (the scaled loads' check)
   bool positive_ = false;   ///< the sign check: > 0 (else ≥ 0; a time or altitude: any)
   bool signed_ = false;     ///< any sign (a trigger's time or altitude)
+  bool canopy_1974_ = false;  ///< the body is a 1974-law canopy whose stages the key moves
+  std::string item_1974_;     ///< the 1974 item (kItem1974; "initial_drag_area" on such a canopy)
 };
 
 /// Resolves every key; the errors name the key.

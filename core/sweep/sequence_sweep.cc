@@ -49,6 +49,9 @@ std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::Uni
   // Each canopy's reefed stages, initial or added, against its full-open stage.
   const auto add_stages = [&](const mb::Node& n) {
     if (n.aero.kind != mb::NodeAero::Kind::kDragArea) return;
+    // A 1974-law canopy's stages follow its items, whose order the overlay checks as the case
+    // reader does (SPR non-decreasing: BuildStages1974); it has no reefingK keys.
+    if (n.aero.canopy.law == mb::CanopyInflation::Law::k1974) return;
     const std::string body = "bodies." + n.name;
     for (std::size_t k = 0; k + 1 < n.aero.canopy.stages.size(); ++k) {
       openings.push_back({SequenceOverlayTarget::Resolve(body + ".reefing" + std::to_string(k + 1) + ".drag_area", base, units),
