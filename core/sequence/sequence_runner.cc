@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -309,6 +310,10 @@ class Runner {
   // with the new value.
   // A reefing cutter that begins a canopy's stage here begins a peak phase "NODE.cutterK".
   void SettleJumps() {
+    // Each canopy's stage before the jump, by name: a reduced phase numbers its nodes
+    // otherwise, and expanding it (StartPhase) already settles the beaded phase's areas.
+    std::map<std::string, int> stage_before;
+    for (const Node& n : phase_.model.nodes) stage_before[n.name] = n.aero.canopy.stage;
     PhaseState settled = phase_;
     settled.nodes = Unpack();
     if (!SettleDragAreas(t_, &settled.nodes, &settled.model)) return;
@@ -319,10 +324,11 @@ class Runner {
       SettleDragAreas(t_, &settled.nodes, &settled.model);
     }
     std::vector<std::string> cutters;
-    for (std::size_t i = 0; i < settled.model.nodes.size(); ++i) {
-      const int k = settled.model.nodes[i].aero.canopy.stage;
-      if (k >= 1 && k > phase_.model.nodes[i].aero.canopy.stage) {
-        cutters.push_back(settled.model.nodes[i].name + ".cutter" + std::to_string(k));
+    for (const Node& n : settled.model.nodes) {
+      const int k = n.aero.canopy.stage;
+      const auto before = stage_before.find(n.name);
+      if (k >= 1 && before != stage_before.end() && k > before->second) {
+        cutters.push_back(n.name + ".cutter" + std::to_string(k));
       }
     }
     StartPhase(std::move(settled));
