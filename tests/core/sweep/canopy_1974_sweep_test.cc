@@ -16,6 +16,7 @@
 #include "core/sequence/sequence_runner.h"
 #include "core/sweep/sequence_overlay.h"
 #include "core/sweep/sequence_sweep.h"
+#include "tests/core/io/replaced_text.h"
 
 namespace drogue::core::sweep {
 namespace {
@@ -52,11 +53,7 @@ type = "start_inflation"
 body = "drogue"
 )";
 
-std::string CaseWith(const std::string& spr1) {
-  std::string text = kCase;
-  text.replace(text.find("@SPR1@"), 6, spr1);
-  return text;
-}
+std::string CaseWith(const std::string& spr1) { return test::Replaced("@SPR1@", spr1, kCase); }
 
 const io::SequenceCaseFile& Base() {
   static const io::SequenceCaseFile file = io::ParseSequenceCase(CaseWith("1879.1"), "", "canopy1974.toml");
