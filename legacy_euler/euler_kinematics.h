@@ -12,19 +12,19 @@ namespace drogue::legacy_euler {
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
-using EulerSines = core::EulerSines1974<double>;    ///< SPSI … CPHI
-using EulerSinesP = core::EulerSinesP1974<double>;  ///< SPSIP … CTHEP
-using core::CalcC;
-using core::CalcCp;
-using core::CalcDCpDpsi;
-using core::CalcDCpDtheta;
-using core::CalcE;
-using core::CalcEdotTimesRates;
-using core::DeceleratorBodyRates;
-using core::EulerRatesFromBodyRates;
-using core::GeneralizedTorques;
-using core::SinesOf1974;
-using core::SinesOfP1974;
-using core::Trig74;
+using EulerSines = core::models::EulerSines1974<double>;    ///< SPSI … CPHI
+using EulerSinesP = core::models::EulerSinesP1974<double>;  ///< SPSIP … CTHEP
+using core::models::CalcC;
+using core::models::CalcCp;
+using core::models::CalcDCpDpsi;
+using core::models::CalcDCpDtheta;
+using core::models::CalcE;
+using core::models::CalcEdotTimesRates;
+using core::models::DeceleratorBodyRates;
+using core::models::EulerRatesFromBodyRates;
+using core::models::GeneralizedTorques;
+using core::models::SinesOf1974;
+using core::models::SinesOfP1974;
+using core::models::Trig74;
 
 }  // namespace drogue::legacy_euler

@@ -8,60 +8,60 @@
 
 namespace drogue::legacy_euler {
 
-LegacyModel MakeLegacyModel(const core::Case& c, const LegacyOptions& o) {
+LegacyModel MakeLegacyModel(const core::models::Case& c, const LegacyOptions& o) {
   if (c.bodies.forebody) {
-    throw core::InputError(
+    throw core::models::InputError(
         "forebody.mass: the forebody is given directly; the legacy (1974) formulation reads it "
         "from WT, IXB … XBAR … A, B, C (items z, aa, cc): run this case with --model quaternion");
   }
   if (c.bodies.decelerator) {
-    throw core::InputError(
+    throw core::models::InputError(
         "decelerator.mass: the decelerator is given directly; the legacy (1974) formulation "
         "has a 5-degree-of-freedom decelerator (no roll, attachment on its axis, inertia from "
         "canopy data LS, DP, WTC, WTL): run this case with --model quaternion");
   }
-  core::ValidateGravity(c.gravity, "environment: ");
+  core::models::ValidateGravity(c.gravity, "environment: ");
   LegacyModel m;
   m.gravity = c.gravity;
   m.options = o;
   m.trig.single_precision = o.single_precision_trig;
   m.control = c.control;
-  const core::ForebodyData& fb = c.forebody;
-  m.fmass.m = fb.weight / core::kListingG0;  // M = WT/GO
+  const core::models::ForebodyData& fb = c.forebody;
+  m.fmass.m = fb.weight / core::models::kListingG0;  // M = WT/GO
   m.fmass.inertia_O << fb.ixb, -fb.ixyb, -fb.ixzb, -fb.ixyb, fb.iyb, -fb.iyzb, -fb.ixzb,
       -fb.iyzb, fb.izb;
   m.fmass.p_BoBcm_B = Vector3(fb.p_BoBcm_B[0], fb.p_BoBcm_B[1], fb.p_BoBcm_B[2]);
   m.fmass.general = fb.general;
   if (!(m.fmass.m > 0)) {
-    throw core::InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
+    throw core::models::InputError("item z: WT = " + std::to_string(fb.weight) + " must be positive");
   }
   m.p_BoBt_B = Vector3(fb.p_BoBt_B[0], fb.p_BoBt_B[1], fb.p_BoBt_B[2]);
-  m.environment = core::MakeEnvironment(c);
+  m.environment = core::models::MakeEnvironment(c);
   if (c.forebody_aero) {
-    m.f_tables = core::MakeForebodyAeroTables(*c.forebody_aero);
-    m.f_params = core::MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
+    m.f_tables = core::models::MakeForebodyAeroTables(*c.forebody_aero);
+    m.f_params = core::models::MakeForebodyAeroParams(*c.forebody_aero, fb.ref_area, fb.ref_length);
   }
-  m.dt1 = core::CaseStep(c);
+  m.dt1 = core::models::CaseStep(c);
   if (c.decelerator) {
     m.has_decelerator = true;
-    m.inflation = core::MakeInflationParams(c);
-    m.mass_model = core::MakeDeceleratorMassModel(core::MakeDeceleratorMassParams(c));
+    m.inflation = core::models::MakeInflationParams(c);
+    m.mass_model = core::models::MakeDeceleratorMassModel(core::models::MakeDeceleratorMassParams(c));
     if (c.decelerator->aero) {
-      m.p_tables = core::MakeDeceleratorAeroTables(*c.decelerator->aero);
+      m.p_tables = core::models::MakeDeceleratorAeroTables(*c.decelerator->aero);
       m.p_params.reference_length = c.decelerator->body.dp;
       m.p_params.cg_to_confluence = m.mass_model.confluence_distance;
     }
     if (c.decelerator->tether.constant) {
-      m.tether_lin = core::MakeLinearTetherParams(c);
+      m.tether_lin = core::models::MakeLinearTetherParams(c);
     } else {
-      m.tether_q = core::MakeQuasilinearTetherParams(c);
+      m.tether_q = core::models::MakeQuasilinearTetherParams(c);
     }
     m.tether_rest_length = c.decelerator->tether.lto;
     m.added_mass = c.decelerator->body.added_mass;
   }
   if (o.dt1_override) m.dt1 = *o.dt1_override;
   if (!(m.dt1 > 0)) {
-    throw core::InputError("item mm: DT1 = " + std::to_string(m.dt1) + " must be positive");
+    throw core::models::InputError("item mm: DT1 = " + std::to_string(m.dt1) + " must be positive");
   }
   m.initial = InitialLegacyState(c, m);
   return m;
@@ -71,9 +71,9 @@ double ConfluenceDistance(const LegacyModel& m) {
   return m.has_decelerator ? m.mass_model.confluence_distance : 0.0;
 }
 
-LegacyState InitialLegacyState(const core::Case& c, const LegacyModel& m) {
+LegacyState InitialLegacyState(const core::models::Case& c, const LegacyModel& m) {
   const Trig74& trig = m.trig;
-  const core::InitialState& ic = c.initial;
+  const core::models::InitialState& ic = c.initial;
   LegacyState y;
   y.q[q::kPsi] = ic.psi;
   y.q[q::kTheta] = ic.theta;
@@ -88,7 +88,7 @@ LegacyState InitialLegacyState(const core::Case& c, const LegacyModel& m) {
   const EulerSines s{trig.sin(ic.psi), trig.cos(ic.psi), trig.sin(ic.theta),
                      trig.cos(ic.theta), trig.sin(ic.phi), trig.cos(ic.phi)};
   if (std::abs(s.cthe) < 1e-12) {
-    throw core::InputError("item bb: THEE = ±90 deg is the Euler singularity; the 1974 "
+    throw core::models::InputError("item bb: THEE = ±90 deg is the Euler singularity; the 1974 "
                            "formulation cannot start there");
   }
   const Vector3 rates = EulerRatesFromBodyRates(
@@ -97,7 +97,7 @@ LegacyState InitialLegacyState(const core::Case& c, const LegacyModel& m) {
   y.qd[q::kTheta] = rates.y();
   y.qd[q::kPhi] = rates.z();
   if (c.decelerator) {
-    const core::TetherData& tether = c.decelerator->tether;
+    const core::models::TetherData& tether = c.decelerator->tether;
     y.q[q::kPsiP] = ic.psi_p;
     y.q[q::kThetaP] = ic.theta_p;
     y.qd[q::kPsiP] = ic.psi_p_dot;

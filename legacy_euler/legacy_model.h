@@ -35,34 +35,34 @@ struct LegacyOptions {
   bool tension_only_tether = false;
   /// Steps and rows a run may take; a case needing more is refused before the run, and a
   /// run that takes more steps (DT1/5 cuts, halvings) ends with a RunError.
-  core::WorkLimits limits;
+  core::models::WorkLimits limits;
 };
 
 /// Everything a 1974 run reads and never changes (MakeLegacyModel).
 struct LegacyModel {
   LegacyOptions options;
   Trig74 trig;               ///< SIN/COS, single precision unless the options say otherwise
-  core::RunControl control;  ///< T0, TTT, HHH, DTP, EPSI, ETA1 of the case (item mm …)
+  core::models::RunControl control;  ///< T0, TTT, HHH, DTP, EPSI, ETA1 of the case (item mm …)
   double dt1 = 0;            ///< [s] the integration step: the override, the case's or OPDT's
   ForebodyMass fmass;
   Vector3 p_BoBt_B = Vector3::Zero();  ///< [m] tether attachment from O (1974: A, B, C)
-  std::optional<core::ForebodyAeroTables> f_tables;
-  core::ForebodyAeroParams f_params;
+  std::optional<core::models::ForebodyAeroTables> f_tables;
+  core::models::ForebodyAeroParams f_params;
   /// The atmosphere and the wind (an extension beyond the 1974 program, which had the 1962
   /// atmosphere and still air: docs/legacy-reconstruction.md, "Environment").
-  core::Environment environment;
+  core::models::Environment environment;
   // Decelerator models (present when the case has a decelerator).
   bool has_decelerator = false;
-  core::InflationParams inflation;
-  core::DeceleratorMassModel mass_model;
-  std::optional<core::DeceleratorAeroTables> p_tables;
-  core::DeceleratorAeroParams p_params;
-  std::optional<core::QuasilinearTetherParams> tether_q;
-  std::optional<core::LinearTetherParams> tether_lin;
+  core::models::InflationParams inflation;
+  core::models::DeceleratorMassModel mass_model;
+  std::optional<core::models::DeceleratorAeroTables> p_tables;
+  core::models::DeceleratorAeroParams p_params;
+  std::optional<core::models::QuasilinearTetherParams> tether_q;
+  std::optional<core::models::LinearTetherParams> tether_lin;
   double tether_rest_length = 0;  ///< [m] (1974: LTO) below it PULAN is listed as 180°
   bool added_mass = false;        ///< OPAM = 1: the decelerator's added-mass equations
   LegacyState initial;            ///< the state at T0 (InitialLegacyState)
-  core::GravityData gravity;      ///< the case's gravity law (the 1974 inverse-square default)
+  core::models::GravityData gravity;      ///< the case's gravity law (the 1974 inverse-square default)
 };
 
 /// Builds the model of a case: masses as the listing (M = WT/GO), tables, inflation, added
@@ -72,13 +72,13 @@ struct LegacyModel {
 /// canopy data; the forebody from WT, IXB … about O), so such a case is refused, naming the
 /// key, rather than mapped (a direct forebody could be, but one formulation of a pair could
 /// then not be compared with the other on the same case).
-LegacyModel MakeLegacyModel(const core::Case& c, const LegacyOptions& options);
+LegacyModel MakeLegacyModel(const core::models::Case& c, const LegacyOptions& options);
 
 /// Confluence distance AP [m] of the model (0 without decelerator).
 double ConfluenceDistance(const LegacyModel& m);
 
 /// Initial legacy state from the case (listing lines ~2230–2780), with the model's SIN/COS
 /// and confluence distance. Throws core::InputError at θ = ±90°.
-LegacyState InitialLegacyState(const core::Case& c, const LegacyModel& m);
+LegacyState InitialLegacyState(const core::models::Case& c, const LegacyModel& m);
 
 }  // namespace drogue::legacy_euler

@@ -16,14 +16,14 @@ namespace drogue::legacy_euler {
 
 /// The per-run mutable state of the 1974 formulation.
 struct LegacyRunState {
-  core::InflationState inflation;               ///< stage latches (XPBDI of each stage)
-  core::InflationOutput<double> inflation_prev; ///< the previous call's drag area (step control)
+  core::models::InflationState inflation;               ///< stage latches (XPBDI of each stage)
+  core::models::InflationOutput<double> inflation_prev; ///< the previous call's drag area (step control)
   ForebodyAccelerations held{};  ///< EE(1..6): kept while frozen
   double ks = 0;                 ///< [N/m] KS: kept while the tether is slack
   double tniny = 0;              ///< [s] TNINY: DT summed over the calls inside the window
   bool frozen = false;           ///< the last call held the forebody accelerations
-  core::ClampLog clamp;          ///< table lookups clamped at a table's edge
-  core::OutputRow record{};      ///< everything the last call computed, as the rows print it
+  core::models::ClampLog clamp;          ///< table lookups clamped at a table's edge
+  core::output::OutputRow record{};      ///< everything the last call computed, as the rows print it
 };
 
 /// Table lookups that fell outside a table and were clamped, one line per table/axis.

@@ -25,7 +25,7 @@ Eigen::Matrix<double, N, 1> Pivert(const Eigen::Matrix<double, N, N>& d,
   Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(d);
   lu.setThreshold(kPivertEps);
   if (lu.rank() < N) {
-    throw core::RunError(std::string("INCONSISTENT EQUATIONS ON ") + which + ", IERSW=" +
+    throw core::models::RunError(std::string("INCONSISTENT EQUATIONS ON ") + which + ", IERSW=" +
                          std::to_string(lu.rank()) + " (pivot below EPS = 1e-13 of the largest)");
   }
   return lu.solve(e);

@@ -30,7 +30,7 @@ void CheckFinite(const LegacyState& y, double t) {
       std::ostringstream msg;
       msg << "state became non-finite at T = " << t << " s: " << kNames[i] << " = " << y.q[i]
           << ", its rate = " << y.qd[i];
-      throw core::RunError(msg.str());
+      throw core::models::RunError(msg.str());
     }
   }
 }
@@ -42,7 +42,7 @@ double DistanceFromVertical(const LegacyState& y, const Trig74& trig) {
 
 }  // namespace
 
-RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink) {
+RunSummary RunLegacy(const core::models::Case& c, const LegacyOptions& options, const RowSink& sink) {
   return RunLegacy(MakeLegacyModel(c, options), sink);
 }
 
@@ -50,7 +50,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
   RunSummary summary;
   LegacyRunState run;  // everything this run changes; the model stays untouched
   const Trig74& trig = m.trig;
-  const core::RunControl& control = m.control;
+  const core::models::RunControl& control = m.control;
   const double dt1 = m.dt1;
   summary.dt1 = dt1;
 
@@ -58,17 +58,17 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
   // 5e300 steps, refused): the listing's steps at DT1 from T0 to TTT, and its rows.
   const double span = std::max(control.ttt - control.t0, 0.0);
   const double steps_needed = span / dt1;
-  const std::string grid = "TTT = " + core::FormatCount(control.ttt) +
-                           " s, T0 = " + core::FormatCount(control.t0) +
-                           " s, DT1 = " + core::FormatCount(dt1) + " s";
-  const core::WorkLimits& limits = m.options.limits;
-  core::CheckWorkCount(steps_needed, limits.max_steps, "legacy steps", grid, "--max-steps");
-  core::CheckWorkCount(steps_needed / std::max(control.dtp, 1.0), limits.max_rows,
-                       "legacy output rows", grid + ", DTP = " + core::FormatCount(control.dtp),
+  const std::string grid = "TTT = " + core::models::FormatCount(control.ttt) +
+                           " s, T0 = " + core::models::FormatCount(control.t0) +
+                           " s, DT1 = " + core::models::FormatCount(dt1) + " s";
+  const core::models::WorkLimits& limits = m.options.limits;
+  core::models::CheckWorkCount(steps_needed, limits.max_steps, "legacy steps", grid, "--max-steps");
+  core::models::CheckWorkCount(steps_needed / std::max(control.dtp, 1.0), limits.max_rows,
+                       "legacy output rows", grid + ", DTP = " + core::models::FormatCount(control.dtp),
                        "--max-rows");
   // Bound of the steps actually taken (DT1/5 near θ = ±90°, the inflation's halvings), and
   // of a step that no longer advances T (T + DT == T).
-  const double max_steps = std::min(limits.max_steps, core::kMaxWorkLimit);
+  const double max_steps = std::min(limits.max_steps, core::models::kMaxWorkLimit);
   // Departure from the listing (docs/legacy-reconstruction.md, "Termination"): it acts on
   // TTT and HHH at output rows only, so with an output interval longer than the whole run
   // (DTP1 = 1e300) it would never stop. Then the constraint ends the run at the step where
@@ -83,7 +83,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
 
   int dtpc = 0;  // integrations since the last output row (DTPC)
   bool first = true;
-  core::OutputRow row{};
+  core::output::OutputRow row{};
   bool in_window = false;
   FreezeWindow window;
   double tniny_at_enter = 0;
@@ -128,7 +128,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
       };
       // Label 101: CALL SUBR and write the row; its evaluation serves RK4's first stage.
       k1 = eval(t, y);
-      const double tens = run.record[core::col::TENS];
+      const double tens = run.record[core::output::col::TENS];
       if (tens > summary.peak_tens) {
         summary.peak_tens = tens;
         summary.peak_tens_time = t;
@@ -164,7 +164,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
         std::ostringstream msg;
         msg << "the legacy run took " << summary.steps << " steps by T = " << t
             << " s (TTT = " << control.ttt << " s), the limit: raise it with --max-steps";
-        throw core::RunError(msg.str());
+        throw core::models::RunError(msg.str());
       }
       // The true window, from the sign of 1 − |sin θ| − EPSI between step ends.
       const double w = DistanceFromVertical(y, trig) - control.epsi;
@@ -181,7 +181,7 @@ RunSummary RunLegacy(const LegacyModel& m, const RowSink& sink) {
       // Lines 659–660: DT1/5 within ETA1 of the singularity, else DT1.
       dt = DistanceFromVertical(y, trig) < control.eta1 ? dt1 / 5.0 : dt1;
     }
-  } catch (const core::RunError& e) {
+  } catch (const core::models::RunError& e) {
     summary.reason = EndReason::kError;
     summary.error = e.what();
     summary.error_tension_exceeded = e.tension_exceeded;

@@ -56,13 +56,13 @@ struct RunSummary {
 
 /// Receives each output row as soon as it is computed (SI, radians). An empty sink means
 /// "no rows": none is assembled (the summary is the same either way).
-using RowSink = std::function<void(const core::OutputRow&)>;
+using RowSink = std::function<void(const core::output::OutputRow&)>;
 
 /// Runs one case with the 1974 formulation: MakeLegacyModel, then the run below. Throws
 /// core::InputError for a case it cannot build; never throws core::RunError: a failure
 /// part-way (also a RunError the sink throws, e.g. a failed write) ends the run with reason
 /// kError after the rows already written.
-RunSummary RunLegacy(const core::Case& c, const LegacyOptions& options, const RowSink& sink);
+RunSummary RunLegacy(const core::models::Case& c, const LegacyOptions& options, const RowSink& sink);
 
 /// Runs a built model. The model is only read (each run owns its LegacyRunState), so several
 /// threads may run one shared model at once, each bit-identical to a serial run.

@@ -15,12 +15,12 @@
 #include "core/models/tether_spring.h"
 
 namespace drogue::legacy_euler {
-using core::col::FROZEN;
+using core::output::col::FROZEN;
 
 LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacyState& y,
                                  double& dt, LegacyRunState& run) {
-  namespace col = core::col;
-  core::OutputRow& r = run.record;
+  namespace col = core::output::col;
+  core::output::OutputRow& r = run.record;
   const EulerSines s = SinesOf1974(y.q[q::kPsi], y.q[q::kTheta], y.q[q::kPhi], m.trig);
   const EulerSinesP sp = SinesOfP1974(y.q[q::kPsiP], y.q[q::kThetaP], m.trig);
   const Matrix3 cc = CalcC(s);
@@ -28,8 +28,8 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   const double z = y.q[q::kZ];
 
   // Gravity and the atmosphere at the forebody's altitude (DENS(Z), used for both).
-  const double g = core::CalcGravity(m.gravity, z);
-  const core::AtmosphereSample<double> atm = m.environment.Atmosphere(z);
+  const double g = core::models::CalcGravity(m.gravity, z);
+  const core::models::AtmosphereSample<double> atm = m.environment.Atmosphere(z);
   const Vector3 v_I(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]);
   const Vector3 vp_I(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]);
   // The aerodynamic loads read the velocities relative to the air (v − w(Z) at O and at Po;
@@ -45,7 +45,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   if (run.frozen) run.tniny += dt;
 
   // Forebody aerodynamics at O and the forebody's load columns (XBD, YBD, ZBD = [C] v_I).
-  core::ForebodyLoadInput fin;
+  core::output::ForebodyLoadInput fin;
   fin.params = &m.f_params;
   fin.tables = m.f_tables ? &*m.f_tables : nullptr;
   fin.atm = atm;
@@ -56,7 +56,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   fin.R_BI = cc;
   fin.sines = s;
   fin.clamp = &run.clamp;
-  const core::ForebodyLoadBreakdown floads = core::WriteForebodyLoadColumns(fin, r);
+  const core::output::ForebodyLoadBreakdown floads = core::output::WriteForebodyLoadColumns(fin, r);
   const Vector3& f_I = floads.f_I;
   const Vector3& t_aero_B = floads.t_aero_B;
 
@@ -65,19 +65,19 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   if (m.has_decelerator) {
     // Decelerator kinematics and the drag-area history.
     const Vector3 vp_P = ccp * vp_air_I;  // XPBD, YPBD, ZPBD (air-relative)
-    core::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
-    if (core::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
-    const core::InflationOutput<double> infl =
-        core::EvaluateInflation<double>(m.inflation, run.inflation, t, vp_P.x());
+    core::models::LatchInflationState(m.inflation, t, dt, vp_P.x(), &run.inflation);
+    if (core::models::InflationStepControl(m.inflation, t, dt, run.inflation_prev).halve) dt /= 2.0;
+    const core::models::InflationOutput<double> infl =
+        core::models::EvaluateInflation<double>(m.inflation, run.inflation, t, vp_P.x());
     run.inflation_prev = infl;
 
     // Added mass and apparent inertias.
-    const core::DeceleratorMassProperties<double> mp = core::CalcDeceleratorMassProperties(
+    const core::models::DeceleratorMassProperties<double> mp = core::models::CalcDeceleratorMassProperties(
         m.mass_model, infl.area, infl.area_rate, atm.density, infl.inflow_velocity);
 
     // Decelerator aerodynamics at its c.g. and its load columns.
     const Vector3 w_P = DeceleratorBodyRates(sp, y.qd[q::kPsiP], y.qd[q::kThetaP]);
-    core::DeceleratorLoadInput pin;
+    core::output::DeceleratorLoadInput pin;
     pin.params = &m.p_params;
     pin.tables = m.p_tables ? &*m.p_tables : nullptr;
     pin.atm = atm;
@@ -91,7 +91,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     pin.mass_properties = mp;
     pin.flux_load = mp.qmaxpb;
     pin.clamp = &run.clamp;
-    const core::DeceleratorLoadBreakdown ploads = core::WriteDeceleratorLoadColumns(pin, r);
+    const core::output::DeceleratorLoadBreakdown ploads = core::output::WriteDeceleratorLoadColumns(pin, r);
     const Vector3& fp_I = ploads.f_I;
 
     // Tether geometry (eq. 20–33): Ā, B̄, C̄ from the forebody point to the confluence point.
@@ -104,21 +104,21 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     const Vector3 v2 = vp_I + ccp.transpose() * w_P.cross(r_c);
     const Vector3 abar = p2 - p1;
     const double lt = abar.norm();
-    if (!(lt > 0)) throw core::RunError("tether length LT = 0 at T = " + std::to_string(t));
+    if (!(lt > 0)) throw core::models::RunError("tether length LT = 0 at T = " + std::to_string(t));
     const double ltd = abar.dot(v2 - v1) / lt;
-    core::TetherLoad<double> load;
+    core::models::TetherLoad<double> load;
     if (m.tether_q) {
-      load = core::CalcQuasilinearTetherLoad(*m.tether_q, mp.csigp, lt, ltd, mp.mpl);
+      load = core::models::CalcQuasilinearTetherLoad(*m.tether_q, mp.csigp, lt, ltd, mp.mpl);
     } else {
-      load = core::CalcLinearTetherLoad(*m.tether_lin, lt, ltd);
+      load = core::models::CalcLinearTetherLoad(*m.tether_lin, lt, ltd);
     }
-    run.ks = core::ReportedStiffness(load, run.ks);  // KS holds while slack, as the listing
+    run.ks = core::models::ReportedStiffness(load, run.ks);  // KS holds while slack, as the listing
     if (m.options.tension_only_tether && load.total <= 0.0) {
       load.tension = 0.0;  // reported as the quaternion pair does: slack
       load.total = 0.0;
     }
     f_tether_I = load.total * abar / lt;  // on the forebody, toward the confluence point
-    core::TetherColumnsInput tin;
+    core::output::TetherColumnsInput tin;
     tin.length = lt;
     tin.unstretched_length = m.tether_rest_length;
     tin.tension = load.tension;
@@ -126,7 +126,7 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
     tin.stiffness = run.ks;
     tin.f_tether_I = f_tether_I;
     tin.R_BI = cc;
-    core::WriteTetherColumns(tin, r);
+    core::output::WriteTetherColumns(tin, r);
 
     // The decelerator equations (FF(1..5)).
     DeceleratorMass dm;
@@ -192,8 +192,8 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
   return acc;
 }
 
-void FillRow(const LegacyRunState& run, double t, const LegacyState& y, core::OutputRow& row) {
-  namespace col = core::col;
+void FillRow(const LegacyRunState& run, double t, const LegacyState& y, core::output::OutputRow& row) {
+  namespace col = core::output::col;
   row = run.record;
   row[col::T] = t;
   row[col::X] = y.q[q::kX];
@@ -227,11 +227,11 @@ void FillRow(const LegacyRunState& run, double t, const LegacyState& y, core::Ou
   row[col::ZDD] = h.a_IBo_I.z();
   row[col::TNINY] = run.tniny;
   // The listing's π (3.14159265) in GAM.
-  core::CalcPathAngles(Vector3(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]), core::kListingPathAnglePi,
+  core::output::CalcPathAngles(Vector3(y.qd[q::kX], y.qd[q::kY], y.qd[q::kZ]), core::output::kListingPathAnglePi,
                        &row[col::GAME], &row[col::CHIE]);
   double chip = 0;
-  core::CalcPathAngles(Vector3(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]),
-                       core::kListingPathAnglePi, &row[col::GAMPE], &chip);
+  core::output::CalcPathAngles(Vector3(y.qd[q::kXp], y.qd[q::kYp], y.qd[q::kZp]),
+                       core::output::kListingPathAnglePi, &row[col::GAMPE], &chip);
   for (auto i : {col::Q0, col::Q1, col::Q2, col::Q3, col::QP0, col::QP1, col::QP2, col::QP3}) {
     row[i] = std::nan("");
   }

@@ -23,6 +23,6 @@ LegacyAccelerations EvaluateSubr(const LegacyModel& m, double t, const LegacySta
 
 /// Fills the 98 output variables (SI, radians) of the run's last evaluation, plus FROZEN.
 void FillRow(const LegacyRunState& run, double t, const LegacyState& state,
-             core::OutputRow& row);
+             core::output::OutputRow& row);
 
 }  // namespace drogue::legacy_euler

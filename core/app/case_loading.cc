@@ -4,6 +4,9 @@
 #include "core/io/toml_sequence.h"
 #include "core/models/error.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 namespace drogue::core::app {
 
 std::vector<Case> LoadCases(const std::string& path, bool allow_any_table_path) {
@@ -37,7 +40,7 @@ std::vector<Case> LoadComparedCases(const std::string& path, bool allow_any_tabl
                      "formulations, and the legacy one is the 1974 forebody-decelerator pair "
                      "only; `drogue run` runs it");
   }
-  const multibody::SequenceCase& s = file.sequence;
+  const sequence::SequenceCase& s = file.sequence;
   std::string left;
   for (const multibody::Node& n : s.initial.nodes) {
     if (s.initial.case_1974->forebody == &n - s.initial.nodes.data() ||
@@ -50,7 +53,7 @@ std::vector<Case> LoadComparedCases(const std::string& path, bool allow_any_tabl
     if (l.law.form != multibody::LinkLaw::Form::kCase1974) left += (left.empty() ? "" : ", ") + ("link " + l.name);
   }
   for (const multibody::Riser& r : s.initial_risers) left += (left.empty() ? "" : ", ") + ("riser " + r.name);
-  for (const multibody::Event& e : s.events) left += (left.empty() ? "" : ", ") + ("event " + e.name);
+  for (const sequence::Event& e : s.events) left += (left.empty() ? "" : ", ") + ("event " + e.name);
   if (!left.empty()) {
     *note = path + ": comparing its 1974 pair only (the law_1974 bodies and tether); not in the "
             "comparison, as the legacy formulation has no such parts: " + left;

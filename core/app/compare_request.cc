@@ -4,6 +4,11 @@
 #include "core/compare/divergence.h"
 #include "core/models/error.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorDampingFromName;
+using drogue::core::quaternion::EulerBranch;
+using drogue::core::models::InputError;
+
 namespace drogue::core::app {
 
 void ApplyCompareOverrides(const CompareRequest& request, Case* c, OptionStyle style) {

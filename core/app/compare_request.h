@@ -24,7 +24,7 @@ struct CompareRequest {
   bool double_trig = false;     ///< legacy trigonometry in double precision
   std::optional<double> dt1;    ///< [s] legacy step override
   std::vector<std::string> thresholds;  ///< KEY=VALUE (report units)
-  WorkLimits limits;            ///< each run's
+  models::WorkLimits limits;            ///< each run's
   std::string euler = "continuous";  ///< the reference rows' Euler angles
   /// The reference's damping law: listing (like for like with legacy_euler) or roll-invariant.
   std::string decelerator_damping = "listing";
@@ -34,11 +34,11 @@ struct CompareRequest {
 
 /// `c` with request.t_end (after TO) and request.epsi (in (0, 1)) applied; InputError naming
 /// the option and the value otherwise.
-void ApplyCompareOverrides(const CompareRequest& request, Case* c, OptionStyle style);
+void ApplyCompareOverrides(const CompareRequest& request, models::Case* c, OptionStyle style);
 
 /// The settings of the comparison of `c` (its units read the thresholds). Throws InputError
 /// naming the first option out of its range or choices, or a bad threshold.
-compare::ComparisonSettings ComparisonSettingsOf(const CompareRequest& request, const Case& c,
+compare::ComparisonSettings ComparisonSettingsOf(const CompareRequest& request, const models::Case& c,
                                                  OptionStyle style);
 
 }  // namespace drogue::core::app

@@ -3,6 +3,11 @@
 #include "core/io/case_fields.h"
 #include "core/models/error.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::quaternion::Linearization;
+using drogue::core::quaternion::LinearizeAt;
+
 namespace drogue::core::app {
 
 Linearization LinearizeCase(const Case& c, double at, OptionStyle style) {

@@ -11,6 +11,6 @@
 namespace drogue::core::app {
 
 /// LinearizeAt(c, at) after InputError "LABEL T: must be a finite number".
-Linearization LinearizeCase(const Case& c, double at, OptionStyle style);
+quaternion::Linearization LinearizeCase(const models::Case& c, double at, OptionStyle style);
 
 }  // namespace drogue::core::app

@@ -7,6 +7,10 @@
 #include "core/models/error.h"
 #include "core/models/work_limits.h"
 
+using drogue::core::models::FormatCount;
+using drogue::core::models::InputError;
+using drogue::core::models::kMaxWorkLimit;
+
 namespace drogue::core::app {
 
 std::string OptionLabel(std::string_view key, OptionStyle style) {

@@ -6,6 +6,18 @@
 #include "core/models/decelerator_damping.h"
 #include "core/models/error.h"
 
+using drogue::core::quaternion::AddedMassTermsFromName;
+using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorDampingFromName;
+using drogue::core::quaternion::EulerBranch;
+using drogue::core::models::InputError;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionIntegrator;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRowSink;
+using drogue::core::quaternion::RunQuaternion;
+
 namespace drogue::core::app {
 
 void CheckPairRunRequest(const PairRunRequest& r, OptionStyle style) {

@@ -33,17 +33,17 @@ struct PairRunRequest {
   std::string euler = "continuous";            ///< quaternion rows: continuous | principal
   std::string decelerator_damping = "roll-invariant";  ///< quaternion: roll-invariant | listing
   std::string added_mass_terms = "listing";  ///< core::AddedMassTermsFromName's forms
-  WorkLimits limits;
+  models::WorkLimits limits;
 };
 
 /// Throws InputError naming the first option of `request` out of its range or choices.
 void CheckPairRunRequest(const PairRunRequest& request, OptionStyle style);
 
 /// The model that runs `c`: request.model, or its default for `c`.
-std::string ModelToRun(const PairRunRequest& request, const Case& c);
+std::string ModelToRun(const PairRunRequest& request, const models::Case& c);
 
 /// The quaternion run's options (CheckPairRunRequest first).
-QuaternionOptions QuaternionOptionsOf(const PairRunRequest& request, OptionStyle style);
+quaternion::QuaternionOptions QuaternionOptionsOf(const PairRunRequest& request, OptionStyle style);
 
 /// The legacy run's options (CheckPairRunRequest first).
 legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& request, OptionStyle style);
@@ -51,7 +51,7 @@ legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& request, Optio
 /// One run of a pair case as requested: which model ran and its summary.
 struct PairRun {
   std::string model;  ///< "quaternion" or "legacy" (ModelToRun)
-  std::optional<QuaternionRunSummary> quaternion;  ///< when model is quaternion
+  std::optional<quaternion::QuaternionRunSummary> quaternion;  ///< when model is quaternion
   std::optional<legacy_euler::RunSummary> legacy;  ///< when model is legacy
   /// The run failed part-way (its rows so far reached the sink).
   bool failed() const;
@@ -62,8 +62,8 @@ struct PairRun {
 /// `drogue run` / drogue.run of `c`: the request checked (InputError naming the option in
 /// `style`), the model it names (or c's default) run with its options, every row to `sink`
 /// (empty: no rows are assembled). The one dispatch of both front ends.
-PairRun RunPairCase(const Case& c, const PairRunRequest& request, OptionStyle style,
-                    const QuaternionRowSink& sink);
+PairRun RunPairCase(const models::Case& c, const PairRunRequest& request, OptionStyle style,
+                    const quaternion::QuaternionRowSink& sink);
 
 /// A comparison's tolerances (`drogue compare --rtol --atol --error-factor --dt1`,
 /// drogue.compare's): rtol, atol and dt1 positive finite, error_factor finite and above 1

@@ -10,23 +10,29 @@
 #include "core/models/units.h"
 #include "core/sequence/sequence_validation.h"
 
+using drogue::core::quaternion::AddedMassTerms;
+using drogue::core::quaternion::AddedMassTermsFromName;
+using drogue::core::models::AtmosphereModel;
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::app {
 
 namespace mb = multibody;
 using units::Dimension;
 
-const char* SequenceEndName(mb::SequenceEnd end) {
+const char* SequenceEndName(sequence::SequenceEnd end) {
   switch (end) {
-    case mb::SequenceEnd::kEndTime: return "t_end";
-    case mb::SequenceEnd::kFloor: return "floor altitude";
-    case mb::SequenceEnd::kError: return "error";
-    case mb::SequenceEnd::kStopped: return "stopped at a row";
+    case sequence::SequenceEnd::kEndTime: return "t_end";
+    case sequence::SequenceEnd::kFloor: return "floor altitude";
+    case sequence::SequenceEnd::kError: return "error";
+    case sequence::SequenceEnd::kStopped: return "stopped at a row";
   }
   return "";
 }
 
 void ApplyAddedMassTerms(const std::string& path, const std::string& name, OptionStyle style,
-                         mb::SequenceCase* sequence) {
+                         sequence::SequenceCase* sequence) {
   const AddedMassTerms terms = AddedMassTermsFromName(name);
   const std::string label = OptionLabel("added_mass_terms", style);
   if (terms.coupling || terms.exact_inertia_rates) {
@@ -42,9 +48,9 @@ void ApplyAddedMassTerms(const std::string& path, const std::string& name, Optio
                      "sets environment.atmosphere to another model)");
   }
   for (mb::Node& n : sequence->initial.nodes) n.aero.canopy.apparent_mass_density_rate = true;
-  for (mb::Event& e : sequence->events) {
-    for (mb::Action& a : e.actions) {
-      if (a.kind == mb::Action::Kind::kAddNode) a.node.aero.canopy.apparent_mass_density_rate = true;
+  for (sequence::Event& e : sequence->events) {
+    for (sequence::Action& a : e.actions) {
+      if (a.kind == sequence::Action::Kind::kAddNode) a.node.aero.canopy.apparent_mass_density_rate = true;
     }
   }
 }
@@ -80,12 +86,12 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
   SequenceCaseRun run;
   run.file = io::ReadSequenceFile(path, read);
   ApplyAddedMassTerms(path, request.added_mass_terms, style, &run.file.sequence);
-  const mb::SequenceCase& sequence = run.file.sequence;
-  mb::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
+  const sequence::SequenceCase& sequence = run.file.sequence;
+  sequence::ValidateSequence(sequence);  // InputError (exit 2) before any file is made
 
   io::CheckOutputPaths(io::RunOutputPaths(csv_path, report_path), {path});
   std::unique_ptr<io::SequenceCsvWriter> csv;
-  const auto on_row = [&](const mb::SequenceRow& row) {
+  const auto on_row = [&](const sequence::SequenceRow& row) {
     if (!csv_path.empty() && !csv) {
       csv = std::make_unique<io::SequenceCsvWriter>(csv_path, sequence, run.file.units);
     }
@@ -95,14 +101,14 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
   run.options.atol = request.atol;
   run.options.limits = request.limits;
   run.options.reduce_risers = !request.resolve_risers;
-  run.result = mb::RunSequence(sequence, run.options, on_row);
+  run.result = sequence::RunSequence(sequence, run.options, on_row);
   if (csv) csv->Close();
   return run;
 }
 
 void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
   const io::SequenceCaseFile& file = run.file;
-  const mb::SequenceResult& r = run.result;
+  const sequence::SequenceResult& r = run.result;
   const auto units = file.units;
   const std::string_view force = units::UnitSymbol(Dimension::kForce, units);
   out << "case: " << file.sequence.title << '\n'
@@ -122,17 +128,17 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
   }
   if (!r.error.empty()) out << "error: " << r.error << '\n';
   out << "events: " << r.events.size() << " of " << file.sequence.events.size() << " fired\n";
-  for (const mb::EventRecord& e : r.events) {
+  for (const sequence::EventRecord& e : r.events) {
     out << "  " << std::left << std::setw(20) << e.name << std::right << " t = " << std::fixed
         << std::setprecision(6) << std::setw(12) << e.time_s << " s  " << std::defaultfloat << e.trigger << '\n';
   }
-  for (const mb::Event& e : file.sequence.events) {
+  for (const sequence::Event& e : file.sequence.events) {
     bool fired = false;
-    for (const mb::EventRecord& f : r.events) fired = fired || f.name == e.name;
+    for (const sequence::EventRecord& f : r.events) fired = fired || f.name == e.name;
     if (!fired) out << "  " << std::left << std::setw(20) << e.name << std::right << " did not fire\n";
   }
-  const mb::SequencePeaks& peaks = r.peaks;
-  const auto print = [&](const mb::LoadPeak& p) {
+  const sequence::SequencePeaks& peaks = r.peaks;
+  const auto print = [&](const sequence::LoadPeak& p) {
     out << std::fixed << std::setprecision(1) << std::setw(14)
         << units::FromSi(p.tension_N, Dimension::kForce, units) << ' ' << force << " at t = "
         << std::setprecision(4) << p.t_s << " s\n" << std::defaultfloat;
@@ -146,13 +152,13 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
       continue;
     }
     print(peaks.overall[l]);
-    for (const mb::PhasePeaks& phase : peaks.phases) {
+    for (const sequence::PhasePeaks& phase : peaks.phases) {
       if (!phase.links[l].seen) continue;
       out << "    " << std::left << std::setw(22) << phase.name << std::right;
       print(phase.links[l]);
     }
   }
-  const auto cell = [&](const mb::LoadPeak& p) {
+  const auto cell = [&](const sequence::LoadPeak& p) {
     out << std::fixed << std::setprecision(1) << std::setw(14)
         << units::FromSi(p.tension_N, Dimension::kForce, units) << ' ' << force << " at t = "
         << std::setprecision(4) << std::setw(9) << p.t_s << " s" << std::defaultfloat;
@@ -168,7 +174,7 @@ void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run) {
     cell(peaks.overall_aero[b]);
     cell(peaks.overall_body_load[b]);
     out << '\n';
-    for (const mb::PhasePeaks& phase : peaks.phases) {
+    for (const sequence::PhasePeaks& phase : peaks.phases) {
       if (!phase.aero[b].seen) continue;
       out << "    " << std::left << std::setw(22) << phase.name << std::right;
       cell(phase.aero[b]);

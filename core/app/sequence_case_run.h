@@ -21,7 +21,7 @@ namespace drogue::core::app {
 struct SequenceRunRequest {
   double rtol = 1e-8;  ///< DP5(4) relative tolerance
   double atol = 1e-8;  ///< DP5(4) absolute tolerance
-  WorkLimits limits;
+  models::WorkLimits limits;
   bool allow_any_table_path = false;  ///< table files anywhere (core/io/input_file.h)
   /// The pair's --added-mass-terms (core::AddedMassTermsFromName's forms) where they apply to
   /// a sequence canopy's apparent mass (core/multibody/canopy_apparent_mass.h): "listing"
@@ -37,8 +37,8 @@ struct SequenceRunRequest {
 /// link peaks on the integration in result.peaks, ListSequenceNames' order).
 struct SequenceCaseRun {
   io::SequenceCaseFile file;
-  multibody::SequenceOptions options;
-  multibody::SequenceResult result;
+  sequence::SequenceOptions options;
+  sequence::SequenceResult result;
 };
 
 /// Refuses the options of the 1974 pair, which a sequence run has no use for, naming the
@@ -51,7 +51,7 @@ void RefusePairOptions(const std::string& path, const std::string& model,
 /// Sets `--added-mass-terms` `name` on every canopy of `sequence` (SequenceRunRequest::
 /// added_mass_terms); InputError naming the option and the value where it does not apply.
 void ApplyAddedMassTerms(const std::string& path, const std::string& name, OptionStyle style,
-                         multibody::SequenceCase* sequence);
+                         sequence::SequenceCase* sequence);
 
 /// Runs the sequence case at `path`, writing its CSV to `csv_path` (empty: none; created at
 /// the first row, so a case refused before its run leaves no file). InputError naming the
@@ -68,6 +68,6 @@ SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRe
 void PrintSequenceRunSummary(std::ostream& out, const SequenceCaseRun& run);
 
 /// The end's name in the summary: "t_end", "floor altitude" or "error".
-const char* SequenceEndName(multibody::SequenceEnd end);
+const char* SequenceEndName(sequence::SequenceEnd end);
 
 }  // namespace drogue::core::app

@@ -11,6 +11,8 @@
 #include "core/sweep/sequence_sensitivity.h"
 #include "core/sweep/sweep_report.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::app {
 
 sweep::SweepModel SweepModelOf(const std::string& name, OptionStyle style) {

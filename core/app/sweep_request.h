@@ -28,7 +28,7 @@ struct SweepRequest {
   bool sensitivities = false;        ///< --sensitivities
   std::int64_t keep = 0;             ///< --keep K (≥ 0)
   std::vector<std::int64_t> keep_index;  ///< --keep-index I,J
-  WorkLimits limits;                 ///< each sample's run
+  models::WorkLimits limits;                 ///< each sample's run
   /// --added-mass-terms: a sequence sweep's canopies (ApplyAddedMassTerms, as `drogue run`);
   /// a pair sweep runs the listing's terms and refuses any other.
   std::string added_mass_terms = "listing";

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::compare {
 namespace {
 

@@ -18,7 +18,7 @@ namespace drogue::core::compare {
 struct CompareContext {
   std::string title;                ///< case title (COM)
   std::string case_path;
-  units::UnitSystem units = units::UnitSystem::kEnglish;
+  models::units::UnitSystem units = models::units::UnitSystem::kEnglish;
   double t_end = 0;                 ///< [s] end time compared (TTT or --t-end)
   double legacy_dt1 = 0;            ///< [s] the legacy step DT1
   double legacy_t_end = 0;          ///< [s] time of the legacy run's last state
@@ -57,7 +57,7 @@ void WriteJsonReport(std::ostream& out, const CompareContext& c, const Divergenc
 /// CSV of the differences at the compared rows: T, FROZEN, then one column per quantity in
 /// the case's units, headed `<key>[<unit>]`; "nan" where a quantity does not apply. With
 /// `exact`, then `exact_<series>[<unit>]` (ExactSeriesKey) and `exact_interpolated` (0/1).
-void WriteDifferencesCsv(std::ostream& out, units::UnitSystem system, const Divergence& d,
+void WriteDifferencesCsv(std::ostream& out, models::units::UnitSystem system, const Divergence& d,
                          const ExactErrors* exact = nullptr);
 
 /// One verdict word per quantity: "agree", "DIVERGE" or "n/a".

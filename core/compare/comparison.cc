@@ -6,7 +6,7 @@
 #include "core/models/case_models.h"
 #include "core/models/error.h"
 #include "core/models/work_limits.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::compare {
 namespace {
@@ -26,25 +26,25 @@ constexpr double kVerticalStartCosine = 1e-12;
 
 /// The reference: DP5(4) at `rtol`, `atol` with the decelerator damping law `damping`, rows
 /// every DT1/(5·`refine`) up to `t_end`.
-core::QuaternionRunSummary RunReference(const core::Case& c, double dt1, double t_end,
+core::quaternion::QuaternionRunSummary RunReference(const core::models::Case& c, double dt1, double t_end,
                                         double rtol, double atol,
-                                        core::DeceleratorDamping damping, core::EulerBranch euler,
-                                        const core::WorkLimits& limits,
-                                        std::vector<core::OutputRow>* rows,
+                                        core::models::DeceleratorDamping damping, core::quaternion::EulerBranch euler,
+                                        const core::models::WorkLimits& limits,
+                                        std::vector<core::output::OutputRow>* rows,
                                         core::io::TrajectoryCsvWriter* csv, int refine = 1) {
-  core::Case rc = c;
+  core::models::Case rc = c;
   rc.control.automatic_step = false;  // the grid only: DP5(4) physics does not read DT1
   rc.control.dt1 = dt1 / (kReferenceGridDivisor * refine);
   rc.control.dtp = 1;
-  core::QuaternionOptions qo;
-  qo.integrator = core::QuaternionIntegrator::kDormandPrince54;
+  core::quaternion::QuaternionOptions qo;
+  qo.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   qo.rtol = rtol;
   qo.atol = atol;
   qo.t_end = t_end;
   qo.euler_branch = euler;
   qo.decelerator_damping = damping;
   qo.limits = limits;
-  return core::RunQuaternion(rc, qo, [&](const core::OutputRow& r) {
+  return core::quaternion::RunQuaternion(rc, qo, [&](const core::output::OutputRow& r) {
     rows->push_back(r);
     if (csv != nullptr) csv->Write(r);
   });
@@ -64,18 +64,18 @@ std::vector<core::compare::FreezeWindowInput> WindowInputs(const legacy_euler::R
 
 bool Comparison::failed() const {
   return legacy.reason == legacy_euler::EndReason::kError ||
-         reference.reason == core::QuaternionEndReason::kError ||
-         loose.reason == core::QuaternionEndReason::kError ||
+         reference.reason == core::quaternion::QuaternionEndReason::kError ||
+         loose.reason == core::quaternion::QuaternionEndReason::kError ||
          (half_step_legacy && half_step_legacy->reason == legacy_euler::EndReason::kError);
 }
 
 std::string FailedRunMessage(const Comparison& c) {
-  const auto at = [](double t) { return " failed at T = " + core::FormatCount(t) + " s: "; };
+  const auto at = [](double t) { return " failed at T = " + core::models::FormatCount(t) + " s: "; };
   if (c.legacy.reason == legacy_euler::EndReason::kError) return "the legacy run" + at(c.legacy.t_end) + c.legacy.error;
-  if (c.reference.reason == core::QuaternionEndReason::kError) {
+  if (c.reference.reason == core::quaternion::QuaternionEndReason::kError) {
     return "the quaternion reference (DP5(4))" + at(c.reference.t_end) + c.reference.error;
   }
-  if (c.loose.reason == core::QuaternionEndReason::kError) {
+  if (c.loose.reason == core::quaternion::QuaternionEndReason::kError) {
     return "the reference's error-estimate rerun" + at(c.loose.t_end) + c.loose.error;
   }
   if (c.half_step_legacy && c.half_step_legacy->reason == legacy_euler::EndReason::kError) {
@@ -85,35 +85,35 @@ std::string FailedRunMessage(const Comparison& c) {
   return "";
 }
 
-void CheckConvertible(const core::Case& c) {
+void CheckConvertible(const core::models::Case& c) {
   if (std::abs(std::cos(c.initial.theta)) < kVerticalStartCosine) {
-    throw core::InputError(
+    throw core::models::InputError(
         "initial.THEE = ±90 deg: the case cannot be converted; at the Euler singularity the "
         "1974 rates (PSIDE, PHIDE) of the initial body rates are undefined, so the legacy "
         "run cannot start and the quaternion start cannot be matched to it");
   }
 }
 
-void CheckReferenceRows(const core::Case& c, const ComparisonSettings& settings) {
-  const double dt1 = settings.legacy.dt1_override.value_or(core::CaseStep(c));
+void CheckReferenceRows(const core::models::Case& c, const ComparisonSettings& settings) {
+  const double dt1 = settings.legacy.dt1_override.value_or(core::models::CaseStep(c));
   const int refine = settings.error_factor > 0 ? 2 : 1;  // RunComparison's finest reference
   const double spacing = dt1 / (kReferenceGridDivisor * refine);
-  const std::string grid = "TTT = " + core::FormatCount(c.control.ttt) + " s, T0 = " +
-                           core::FormatCount(c.control.t0) + " s, reference grid DT1/" +
+  const std::string grid = "TTT = " + core::models::FormatCount(c.control.ttt) + " s, T0 = " +
+                           core::models::FormatCount(c.control.t0) + " s, reference grid DT1/" +
                            std::to_string(static_cast<int>(kReferenceGridDivisor) * refine) +
-                           " = " + core::FormatCount(spacing) + " s";
-  core::CheckWorkCount(core::OutputIntervalCount(c.control.t0, c.control.ttt, spacing),
+                           " = " + core::models::FormatCount(spacing) + " s";
+  core::models::CheckWorkCount(core::models::OutputIntervalCount(c.control.t0, c.control.ttt, spacing),
                        settings.legacy.limits.max_rows, "reference rows", grid, "--max-rows");
 }
 
-Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
+Comparison RunComparison(const core::models::Case& c, const ComparisonSettings& settings,
                          core::io::TrajectoryCsvWriter* legacy_csv,
                          core::io::TrajectoryCsvWriter* reference_csv) {
   CheckConvertible(c);
   CheckReferenceRows(c, settings);
   Comparison out;
   // Legacy run, every row kept (its FROZEN column is what the windows are checked against).
-  out.legacy = legacy_euler::RunLegacy(c, settings.legacy, [&](const core::OutputRow& r) {
+  out.legacy = legacy_euler::RunLegacy(c, settings.legacy, [&](const core::output::OutputRow& r) {
     out.legacy_rows.push_back(r);
     if (legacy_csv != nullptr) legacy_csv->Write(r);
   });
@@ -133,9 +133,9 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
     if (core::compare::NeedsHalfStepRun(out.divergence)) {
       legacy_euler::LegacyOptions lo = settings.legacy;
       lo.dt1_override = dt1 / 2;
-      std::vector<core::OutputRow> half_rows;
+      std::vector<core::output::OutputRow> half_rows;
       out.half_step_legacy = legacy_euler::RunLegacy(
-          c, lo, [&](const core::OutputRow& r) { half_rows.push_back(r); });
+          c, lo, [&](const core::output::OutputRow& r) { half_rows.push_back(r); });
       if (out.half_step_legacy->reason == legacy_euler::EndReason::kError) {
         half_failed_at = out.half_step_legacy->t_end;  // a truncated rerun attributes nothing
       } else {
@@ -148,16 +148,16 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
                                                          half ? &*half : nullptr, half_failed_at);
   }
   if (settings.exact != nullptr) {
-    const core::ForebodyData& fb = c.forebody;
+    const core::models::ForebodyData& fb = c.forebody;
     // Torque-free about O: the validation cases put the c.g. at O (no offsets).
     const Eigen::Matrix3d I_B =
-        core::InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
+        core::models::InertiaTensorFrom1974(fb.ixb, fb.iyb, fb.izb, fb.ixyb, fb.ixzb, fb.iyzb);
     out.exact = core::compare::CalcExactErrors(*settings.exact, settings.exact_interpolation,
                                                I_B, out.legacy_rows, out.reference_rows,
                                                out.divergence, time_tolerance);
   }
   if (settings.error_factor > 0) {
-    std::vector<core::OutputRow> loose_rows;
+    std::vector<core::output::OutputRow> loose_rows;
     out.loose = RunReference(c, dt1, out.t_end, settings.rtol * settings.error_factor,
                              settings.atol * settings.error_factor, settings.reference_damping,
                              settings.euler_branch, settings.legacy.limits,
@@ -166,12 +166,12 @@ Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings
     re.loose_difference =
         core::compare::MaxDifferences(loose_rows, out.reference_rows, time_tolerance);
     re.tolerance_ratio = 1.0 / settings.error_factor;
-    std::vector<core::OutputRow> fine_rows;
-    const core::QuaternionRunSummary fine = RunReference(
+    std::vector<core::output::OutputRow> fine_rows;
+    const core::quaternion::QuaternionRunSummary fine = RunReference(
         c, dt1, out.t_end, settings.rtol, settings.atol, settings.reference_damping,
         settings.euler_branch, settings.legacy.limits, &fine_rows,
         nullptr, /*refine=*/2);
-    if (fine.reason == core::QuaternionEndReason::kError) out.loose = fine;  // report it
+    if (fine.reason == core::quaternion::QuaternionEndReason::kError) out.loose = fine;  // report it
     re.grid_difference =
         core::compare::MaxDifferences(fine_rows, out.reference_rows, time_tolerance);
     out.divergence.reference_error = re;
@@ -193,21 +193,21 @@ const char* LegacyEnd(const legacy_euler::RunSummary& s) {
   return "";
 }
 
-const char* QuaternionEnd(const core::QuaternionRunSummary& s) {
+const char* QuaternionEnd(const core::quaternion::QuaternionRunSummary& s) {
   switch (s.reason) {
-    case core::QuaternionEndReason::kTime: return "time";
-    case core::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
-    case core::QuaternionEndReason::kError: return "FAILED";
+    case core::quaternion::QuaternionEndReason::kTime: return "time";
+    case core::quaternion::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
+    case core::quaternion::QuaternionEndReason::kError: return "FAILED";
   }
   return "";
 }
 
 }  // namespace
 
-CompareContext MakeCompareContext(const core::Case& c, const std::string& case_path,
+CompareContext MakeCompareContext(const core::models::Case& c, const std::string& case_path,
                                   const ComparisonSettings& settings, const Comparison& cmp) {
   const legacy_euler::RunSummary& ls = cmp.legacy;
-  const core::QuaternionRunSummary& qs = cmp.reference;
+  const core::quaternion::QuaternionRunSummary& qs = cmp.reference;
   CompareContext ctx;
   ctx.title = c.title;
   ctx.case_path = case_path;

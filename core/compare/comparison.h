@@ -37,18 +37,18 @@ struct ComparisonSettings {
   /// when a quantity diverges outside every freeze window.
   bool attribute = true;
   /// The reference rows' Euler angles (the divergence compares attitudes, not angles).
-  core::EulerBranch euler_branch = core::EulerBranch::kContinuous;
+  core::quaternion::EulerBranch euler_branch = core::quaternion::EulerBranch::kContinuous;
   /// The reference's decelerator damping law. The listing's by default: a comparison measures
   /// the formulations, so both share the physics (the 1974 program has only that law).
-  core::DeceleratorDamping reference_damping = core::DeceleratorDamping::kListing;
+  core::models::DeceleratorDamping reference_damping = core::models::DeceleratorDamping::kListing;
 };
 
 /// What a comparison produced.
 struct Comparison {
   legacy_euler::RunSummary legacy;
-  core::QuaternionRunSummary reference;
-  core::QuaternionRunSummary loose;  ///< the error-estimate rerun (empty when not run)
-  std::vector<core::OutputRow> legacy_rows, reference_rows;
+  core::quaternion::QuaternionRunSummary reference;
+  core::quaternion::QuaternionRunSummary loose;  ///< the error-estimate rerun (empty when not run)
+  std::vector<core::output::OutputRow> legacy_rows, reference_rows;
   core::compare::Divergence divergence;
   std::optional<core::compare::ExactErrors> exact;  ///< with ComparisonSettings::exact
   /// With ComparisonSettings::attribute: what each divergence is.
@@ -66,24 +66,24 @@ std::string FailedRunMessage(const Comparison& c);
 
 /// Throws core::InputError when the case cannot be converted between the formulations: a
 /// start at θ = ±90°, where the 1974 Euler rates of the initial body rates are undefined.
-void CheckConvertible(const core::Case& c);
+void CheckConvertible(const core::models::Case& c);
 
 /// Throws core::InputError when the reference's finest row grid (DT1/5, DT1/10 with the
 /// error estimate) from T0 to TTT needs more rows than `settings.legacy.limits.max_rows`
 /// allows: the check the reference runs make, done before anything runs (the legacy run
 /// comes first and may take minutes). TTT bounds it, as every work limit
 /// (docs/reliability.md): a legacy run that HHH ends early is not foreseen.
-void CheckReferenceRows(const core::Case& c, const ComparisonSettings& settings);
+void CheckReferenceRows(const core::models::Case& c, const ComparisonSettings& settings);
 
 /// Runs both formulations on `c` and compares them. Rows also go to the CSV writers when
 /// given. Calls CheckConvertible and CheckReferenceRows first.
-Comparison RunComparison(const core::Case& c, const ComparisonSettings& settings,
+Comparison RunComparison(const core::models::Case& c, const ComparisonSettings& settings,
                          core::io::TrajectoryCsvWriter* legacy_csv = nullptr,
                          core::io::TrajectoryCsvWriter* reference_csv = nullptr);
 
 /// What the reports say about the runs of `cmp` (made from `c`, read from `case_path`, with
 /// `settings`) besides the divergence: how each run ended, steps, tolerances, peak tensions.
-CompareContext MakeCompareContext(const core::Case& c, const std::string& case_path,
+CompareContext MakeCompareContext(const core::models::Case& c, const std::string& case_path,
                                   const ComparisonSettings& settings, const Comparison& cmp);
 
 }  // namespace drogue::core::compare

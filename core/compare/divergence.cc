@@ -10,6 +10,14 @@
 #include "core/models/error.h"
 #include "core/models/euler_kinematics_1974.h"
 
+using drogue::core::models::CalcCp;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RotationBIFrom1974;
+using drogue::core::models::SinesOfP1974;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::compare {
 namespace {
 

@@ -40,7 +40,7 @@ inline constexpr std::size_t kQuantityCount = 8;
 struct QuantityInfo {
   std::string_view key;          ///< name in reports, CSV, JSON and --threshold (e.g. "attitude")
   std::string_view description;  ///< one line for the text report
-  units::Dimension dimension;    ///< of the difference (SI inside, case units outside)
+  models::units::Dimension dimension;    ///< of the difference (SI inside, case units outside)
   /// true: the threshold is a fraction of the reference run's peak magnitude (printed in %);
   /// false: an absolute value in `dimension`.
   bool relative;
@@ -69,11 +69,11 @@ Thresholds DefaultThresholds();
 /// Applies one override "key=value", the value in the unit the report prints for that
 /// quantity: deg, deg/s, the case's length and velocity unit, % for the relative ones.
 /// Throws InputError naming the key for an unknown key, a bad number or a value ≤ 0.
-void SetThreshold(std::string_view spec, units::UnitSystem system, Thresholds* thresholds);
+void SetThreshold(std::string_view spec, models::units::UnitSystem system, Thresholds* thresholds);
 
 /// A threshold in the unit the report prints (deg, ft, %, …), and that unit's symbol.
-double ThresholdForDisplay(Quantity q, double value, units::UnitSystem system);
-std::string DisplayUnit(Quantity q, units::UnitSystem system);
+double ThresholdForDisplay(Quantity q, double value, models::units::UnitSystem system);
+std::string DisplayUnit(Quantity q, models::units::UnitSystem system);
 
 /// Where the attitudes of the first row of Difference come from.
 enum class AttitudeSource {
@@ -84,7 +84,7 @@ enum class AttitudeSource {
 /// The difference measure of one quantity between two rows (SI): `a` a legacy row (or, with
 /// kQuaternion, another quaternion run's), `reference` a quaternion row. NaN when either row
 /// does not have the quantity (e.g. no decelerator).
-double Difference(Quantity q, const OutputRow& a, const OutputRow& reference,
+double Difference(Quantity q, const output::OutputRow& a, const output::OutputRow& reference,
                   AttitudeSource a_source = AttitudeSource::kEuler);
 
 /// Angle [rad] of the rotation taking attitude b to attitude a, |∠(q_a⁻¹ q_b)|, in [0, π];
@@ -92,8 +92,8 @@ double Difference(Quantity q, const OutputRow& a, const OutputRow& reference,
 double RelativeRotationAngle(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b);
 
 /// R_IB of the forebody from a row: the 1974 angles (legacy) or Q0..Q3 (reference).
-Eigen::Matrix3d ForebodyRotationFromEuler(const OutputRow& row);
-Eigen::Matrix3d ForebodyRotationFromQuaternion(const OutputRow& row);
+Eigen::Matrix3d ForebodyRotationFromEuler(const output::OutputRow& row);
+Eigen::Matrix3d ForebodyRotationFromQuaternion(const output::OutputRow& row);
 
 /// One freeze window of the legacy run, as legacy_euler::FreezeWindow reports it.
 struct FreezeWindowInput {
@@ -179,22 +179,22 @@ inline constexpr double kReferenceErrorFraction = 0.01;
 /// Rows of the two runs at the same times: a legacy row and the reference row within
 /// `time_tolerance` of it (legacy rows with no such reference row are skipped).
 struct AlignedRows {
-  std::vector<OutputRow> legacy, reference;
+  std::vector<output::OutputRow> legacy, reference;
 };
-AlignedRows AlignRows(const std::vector<OutputRow>& legacy,
-                      const std::vector<OutputRow>& reference, double time_tolerance);
+AlignedRows AlignRows(const std::vector<output::OutputRow>& legacy,
+                      const std::vector<output::OutputRow>& reference, double time_tolerance);
 
 /// Compares the runs. `legacy` holds every legacy row (the FROZEN column is read from them),
 /// `reference` every reference row; `windows` are the legacy run's freeze windows.
-Divergence CalcDivergence(const std::vector<OutputRow>& legacy,
-                          const std::vector<OutputRow>& reference,
+Divergence CalcDivergence(const std::vector<output::OutputRow>& legacy,
+                          const std::vector<output::OutputRow>& reference,
                           const std::vector<FreezeWindowInput>& windows,
                           const Thresholds& thresholds, double time_tolerance);
 
 /// max over rows of Difference(q, a, b, kQuaternion) for every quantity (0 when n/a), on
 /// rows aligned within `time_tolerance`: the reference-vs-loose measure of ReferenceError.
-std::array<double, kQuantityCount> MaxDifferences(const std::vector<OutputRow>& a,
-                                                  const std::vector<OutputRow>& b,
+std::array<double, kQuantityCount> MaxDifferences(const std::vector<output::OutputRow>& a,
+                                                  const std::vector<output::OutputRow>& b,
                                                   double time_tolerance);
 
 }  // namespace drogue::core::compare

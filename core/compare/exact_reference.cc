@@ -12,6 +12,11 @@
 #include "core/io/input_file.h"
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RunError;
+namespace col = drogue::core::output::col;
+
 namespace drogue::core::compare {
 namespace {
 

@@ -124,8 +124,8 @@ struct ExactErrors {
 /// Errors of the legacy and reference rows (all of both runs, aligned as CalcDivergence
 /// aligns them, `time_tolerance` the same) against `exact`, at the rows of `d`.
 ExactErrors CalcExactErrors(const ExactReference& exact, ExactInterpolation method,
-                            const Eigen::Matrix3d& I_B, const std::vector<OutputRow>& legacy,
-                            const std::vector<OutputRow>& reference, const Divergence& d,
+                            const Eigen::Matrix3d& I_B, const std::vector<output::OutputRow>& legacy,
+                            const std::vector<output::OutputRow>& reference, const Divergence& d,
                             double time_tolerance);
 
 }  // namespace drogue::core::compare

@@ -11,18 +11,18 @@ namespace drogue::core::compare {
 namespace {
 
 using core::compare::Quantity;
-using core::units::Dimension;
-using core::units::FromSi;
+using core::models::units::Dimension;
+using core::models::units::FromSi;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::size_t Index(Quantity q) { return static_cast<std::size_t>(q); }
 
 // The reference row nearest t (rows are on a regular grid, so a linear scan is enough here).
-const core::OutputRow* NearestRow(const std::vector<core::OutputRow>& rows, double t) {
-  const core::OutputRow* best = nullptr;
+const core::output::OutputRow* NearestRow(const std::vector<core::output::OutputRow>& rows, double t) {
+  const core::output::OutputRow* best = nullptr;
   for (const auto& r : rows) {
-    if (best == nullptr || std::abs(r[core::col::T] - t) < std::abs((*best)[core::col::T] - t)) {
+    if (best == nullptr || std::abs(r[core::output::col::T] - t) < std::abs((*best)[core::output::col::T] - t)) {
       best = &r;
     }
   }
@@ -36,7 +36,7 @@ std::vector<T> OrDefault(const std::vector<T>& values, T fallback) {
 
 }  // namespace
 
-std::vector<FreezeStudyRow> RunFreezeStudy(const core::Case& c, const FreezeStudySweep& sweep,
+std::vector<FreezeStudyRow> RunFreezeStudy(const core::models::Case& c, const FreezeStudySweep& sweep,
                                            const ComparisonSettings& settings) {
   std::vector<FreezeStudyRow> out;
   // θ̇ = −ωy cφ + ωz sφ; with φ = ωz = 0 at the start, ωy = −θ̇.
@@ -44,7 +44,7 @@ std::vector<FreezeStudyRow> RunFreezeStudy(const core::Case& c, const FreezeStud
   for (double rate : OrDefault(sweep.pitch_rates, case_rate)) {
     for (double epsi : OrDefault(sweep.epsi, c.control.epsi)) {
       for (double dt1 : OrDefault(sweep.dt1, 0.0)) {
-        core::Case sc = c;
+        core::models::Case sc = c;
         sc.initial.w_IB_B[1] = -rate;
         sc.control.epsi = epsi;
         ComparisonSettings s = settings;
@@ -71,9 +71,9 @@ std::vector<FreezeStudyRow> RunFreezeStudy(const core::Case& c, const FreezeStud
         for (const auto& w : cmp.divergence.windows) {
           FreezeStudyRow row = base;
           row.window = ++k;
-          const core::OutputRow* at = NearestRow(cmp.reference_rows, w.window.true_enter);
+          const core::output::OutputRow* at = NearestRow(cmp.reference_rows, w.window.true_enter);
           row.passage_rate =
-              at ? std::hypot((*at)[core::col::OMYBE], (*at)[core::col::OMZBE]) : kNaN;
+              at ? std::hypot((*at)[core::output::col::OMYBE], (*at)[core::output::col::OMZBE]) : kNaN;
           row.true_duration = w.window.true_exit - w.window.true_enter;
           row.tniny = w.window.tniny;
           row.attitude_after = w.errors[Index(Quantity::kAttitude)].at_exit;
@@ -115,11 +115,11 @@ const Column kColumns[] = {
 }  // namespace
 
 void WriteFreezeStudyCsv(std::ostream& out, const std::vector<FreezeStudyRow>& rows,
-                         core::units::UnitSystem system) {
+                         core::models::units::UnitSystem system) {
   out << "window";
   for (const Column& col : kColumns) {
     out << ',' << col.name;
-    const auto unit = core::units::UnitSymbol(col.dimension, system);
+    const auto unit = core::models::units::UnitSymbol(col.dimension, system);
     if (!unit.empty()) out << '[' << unit << ']';
   }
   out << '\n';
@@ -136,10 +136,10 @@ void WriteFreezeStudyCsv(std::ostream& out, const std::vector<FreezeStudyRow>& r
 }
 
 void WriteFreezeStudyTable(std::ostream& out, const std::vector<FreezeStudyRow>& rows,
-                           core::units::UnitSystem system) {
+                           core::models::units::UnitSystem system) {
   char buf[256];
-  const auto len = core::units::UnitSymbol(Dimension::kLength, system);
-  const auto vel = core::units::UnitSymbol(Dimension::kVelocity, system);
+  const auto len = core::models::units::UnitSymbol(Dimension::kLength, system);
+  const auto vel = core::models::units::UnitSymbol(Dimension::kVelocity, system);
   std::snprintf(buf, sizeof buf,
                 "%9s %9s %7s %3s %9s %9s %8s %11s %11s %11s %11s %11s %9s\n", "rate0", "EPSI",
                 "DT1", "win", "passage", "duration", "TNINY", "att_after", "att_growth",

@@ -41,15 +41,15 @@ struct FreezeStudyRow {
 };
 
 /// Runs the sweep (the Cartesian product of the lists) on `c`.
-std::vector<FreezeStudyRow> RunFreezeStudy(const core::Case& c, const FreezeStudySweep& sweep,
+std::vector<FreezeStudyRow> RunFreezeStudy(const core::models::Case& c, const FreezeStudySweep& sweep,
                                            const ComparisonSettings& settings);
 
 /// Writes the rows as CSV (case units: deg, deg/s, ft or m; EPSI and the effect unitless).
 void WriteFreezeStudyCsv(std::ostream& out, const std::vector<FreezeStudyRow>& rows,
-                         core::units::UnitSystem system);
+                         core::models::units::UnitSystem system);
 
 /// Writes the rows as an aligned text table.
 void WriteFreezeStudyTable(std::ostream& out, const std::vector<FreezeStudyRow>& rows,
-                           core::units::UnitSystem system);
+                           core::models::units::UnitSystem system);
 
 }  // namespace drogue::core::compare

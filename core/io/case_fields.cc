@@ -6,6 +6,14 @@
 #include <cmath>
 #include <cstdio>
 
+using drogue::core::models::AtmosphereData;
+using drogue::core::models::Case;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+using drogue::core::models::WindData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

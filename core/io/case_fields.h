@@ -37,7 +37,7 @@ std::string_view SectionName(Section section);
 
 /// Whether `c` has the sub-struct that holds a section's quantities (a decelerator for
 /// [decelerator], [tether], [inflation] and its initial state; [forebody.aero]).
-bool SectionPresent(const Case& c, Section section);
+bool SectionPresent(const models::Case& c, Section section);
 
 /// The sign check a value must pass, in boundary units (the factors are positive).
 enum class Check {
@@ -51,10 +51,10 @@ enum class Check {
 struct ScalarField {
   std::string_view name;        ///< 1974 name: the deck variable and the TOML key
   Section section;              ///< TOML table holding it
-  units::Dimension dimension;   ///< boundary unit
+  models::units::Dimension dimension;   ///< boundary unit
   Check check;                  ///< sign check
   bool required;                ///< TOML: must be given (otherwise 0)
-  double* (*ref)(Case&);        ///< its place in a Case; sub-structs must be engaged
+  double* (*ref)(models::Case&);        ///< its place in a Case; sub-structs must be engaged
 };
 
 /// All scalar quantities, in deck order (items y … mm, then item l).
@@ -92,7 +92,7 @@ enum class Direction { kToSi, kFromSi };
 
 /// Converts every dimensioned quantity of `c` (scalars, axes in degrees, load arrays, drag
 /// areas, constant tether) between boundary units of `system` and SI.
-void ConvertCase(Case& c, units::UnitSystem system, Direction direction);
+void ConvertCase(models::Case& c, models::units::UnitSystem system, Direction direction);
 
 /// Index of the first entry of `values` that is not greater than its predecessor, or
 /// values.size() when they strictly increase.

@@ -6,7 +6,15 @@
 #include "core/io/case_fields.h"
 #include "core/models/error.h"
 #include "core/models/inertia_check.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
+
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorData;
+using drogue::core::models::ForebodyData;
+using drogue::core::models::InertiaTensorFault;
+using drogue::core::models::InertiaTensorFrom1974;
+using drogue::core::models::InputError;
+using drogue::core::models::RunControl;
 
 namespace drogue::core::io {
 namespace {

@@ -33,11 +33,11 @@ struct BrokenRelation {
 };
 
 /// TTT > TO (a run needs time to run).
-std::optional<BrokenRelation> CheckRunInterval(const RunControl& control);
+std::optional<BrokenRelation> CheckRunInterval(const models::RunControl& control);
 
 /// With OPOS off, zero c.g. offsets and products of inertia (the simplified equations
 /// assume them). Points at OPOS.
-std::optional<BrokenRelation> CheckSimplifiedForebody(const ForebodyData& forebody,
+std::optional<BrokenRelation> CheckSimplifiedForebody(const models::ForebodyData& forebody,
                                                       OptionSpelling spelling);
 
 /// The 1974 items IXB IYB IZB IXYB IXZB IYZB (tensor [[IXB, −IXYB, −IXZB], …]) positive
@@ -45,24 +45,24 @@ std::optional<BrokenRelation> CheckSimplifiedForebody(const ForebodyData& forebo
 /// given directly (core/models/inertia_check.h). Points at the largest moment when the
 /// triangle inequality fails, at the largest product when the tensor is not positive definite
 /// (the moments alone are positive: case_fields.h), and quotes all six items.
-std::optional<BrokenRelation> CheckForebodyInertia(const ForebodyData& forebody);
+std::optional<BrokenRelation> CheckForebodyInertia(const models::ForebodyData& forebody);
 
 /// LS² > 0.10176 DP², the listing's LSCLO = SQRT(LS*LS − .10176*DP*DP) (line 2180).
-std::optional<BrokenRelation> CheckLineLength(const DeceleratorData& body);
+std::optional<BrokenRelation> CheckLineLength(const models::DeceleratorData& body);
 
 /// With OPAM on, the log–log added-mass fit's points: AMAX1 … DSY2 positive, DSX1 ≠ DSX2
 /// and DSY1 ≠ DSY2.
-std::optional<BrokenRelation> CheckAddedMassFit(const DeceleratorData& body,
+std::optional<BrokenRelation> CheckAddedMassFit(const models::DeceleratorData& body,
                                                 OptionSpelling spelling);
 
 /// The first of the relations above that `c` breaks (those of its 1974 bodies; a body given
 /// directly has no such items), in the readers' order; nullopt when it breaks none.
-std::optional<BrokenRelation> FirstBrokenRelation(const Case& c, OptionSpelling spelling);
+std::optional<BrokenRelation> FirstBrokenRelation(const models::Case& c, OptionSpelling spelling);
 
 /// For a case changed after it was read (a sweep's sample, drogue's Case.override): throws
 /// InputError "FIELD WHAT" when `si_case` (SI, as the readers return it) breaks one of the
 /// relations, quoting its numbers in the case's units, as a case file holding it would be
 /// refused.
-void CheckRelationsOfSiCase(const Case& si_case);
+void CheckRelationsOfSiCase(const models::Case& si_case);
 
 }  // namespace drogue::core::io

@@ -15,6 +15,16 @@
 #include "core/io/case_relations.h"
 #include "core/io/input_file.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorAeroData;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+using drogue::core::models::TetherData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

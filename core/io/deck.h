@@ -53,14 +53,14 @@ bool ParseFortranReal(std::string_view field, double* value, std::string* why);
 std::string FormatFortranReal(double value);
 
 /// Reads every case of a deck's text. `source` (a file name) prefixes error messages.
-std::vector<Case> ParseDeck(std::string_view text, const std::string& source = "");
+std::vector<models::Case> ParseDeck(std::string_view text, const std::string& source = "");
 
 /// Reads every case of a deck file.
-std::vector<Case> ReadDeckFile(const std::string& path);
+std::vector<models::Case> ReadDeckFile(const std::string& path);
 
 /// Writes cases as one deck. Stacked cases must share items a–x (tables, load–strain
 /// arrays, OPSYM/OPDA); a case a deck cannot express (no decelerator, no aerodynamic
 /// tables, a constant-stiffness tether) throws InputError.
-std::string WriteDeck(const std::vector<Case>& cases);
+std::string WriteDeck(const std::vector<models::Case>& cases);
 
 }  // namespace drogue::core::io

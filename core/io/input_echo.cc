@@ -10,6 +10,19 @@
 #include "core/io/case_fields.h"
 #include "core/models/case_models.h"
 
+using drogue::core::models::CalcAutomaticStep;
+using drogue::core::models::Case;
+using drogue::core::models::CaseStep;
+using drogue::core::models::ConfluenceDistance;
+using drogue::core::models::DeceleratorAeroData;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::MakeAutomaticStepParams;
+using drogue::core::models::MakeDeceleratorMassParams;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+using drogue::core::models::TetherData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

@@ -25,6 +25,6 @@ std::string FortranFixed(double value, int width, int decimals);
 
 /// Writes the input listing of `c` (SI inside; printed in the case's units). The title
 /// lines are the report's own (TextReportWriter); this is what follows them.
-void WriteInputEcho(std::ostream& out, const Case& c);
+void WriteInputEcho(std::ostream& out, const models::Case& c);
 
 }  // namespace drogue::core::io

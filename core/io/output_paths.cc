@@ -5,6 +5,9 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::models::OutputError;
+
 namespace drogue::core::io {
 
 namespace fs = std::filesystem;

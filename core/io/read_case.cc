@@ -10,6 +10,10 @@
 #include "core/io/output_paths.h"
 #include "core/io/toml_case.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::models::OutputError;
+
 namespace drogue::core::io {
 namespace {
 

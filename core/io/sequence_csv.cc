@@ -12,6 +12,12 @@
 #include "core/multibody/state_layout.h"
 #include "core/sequence/sequence_validation.h"
 
+using drogue::core::output::OutputColumn;
+using drogue::core::output::OutputColumns;
+using drogue::core::models::OutputError;
+using drogue::core::output::OutputRow;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 
@@ -20,13 +26,13 @@ using units::Dimension;
 
 /// Whether node `name` of `sequence` is a rigid body: an initial node or one an event adds
 /// (a riser's beads are point masses).
-bool IsRigid(const mb::SequenceCase& sequence, const std::string& name) {
+bool IsRigid(const sequence::SequenceCase& sequence, const std::string& name) {
   for (const mb::Node& n : sequence.initial.nodes) {
     if (n.name == name) return n.kind == mb::Node::Kind::kRigidBody;
   }
-  for (const mb::Event& e : sequence.events) {
-    for (const mb::Action& a : e.actions) {
-      if (a.kind == mb::Action::Kind::kAddNode && a.node.name == name) {
+  for (const sequence::Event& e : sequence.events) {
+    for (const sequence::Action& a : e.actions) {
+      if (a.kind == sequence::Action::Kind::kAddNode && a.node.name == name) {
         return a.node.kind == mb::Node::Kind::kRigidBody;
       }
     }
@@ -41,9 +47,9 @@ constexpr int kPointColumns = mb::PointMassStateIndex::kSize;
 
 }  // namespace
 
-std::vector<SequenceColumn> SequenceCsvColumns(const mb::SequenceCase& sequence) {
+std::vector<SequenceColumn> SequenceCsvColumns(const sequence::SequenceCase& sequence) {
   std::vector<SequenceColumn> columns{{"t", Dimension::kTime}, {"event", Dimension::kNone}};
-  const mb::SequenceNames names = mb::ListSequenceNames(sequence);
+  const sequence::SequenceNames names = sequence::ListSequenceNames(sequence);
   for (const std::string& node : names.nodes) {
     for (int i = 0; i < 6; ++i) {
       columns.push_back({node + "." + kPositionVelocity[i], i < 3 ? Dimension::kLength : Dimension::kVelocity});
@@ -60,21 +66,21 @@ std::vector<SequenceColumn> SequenceCsvColumns(const mb::SequenceCase& sequence)
   return columns;
 }
 
-std::string SequenceEventField(const mb::SequenceRow& row) {
+std::string SequenceEventField(const sequence::SequenceRow& row) {
   switch (row.kind) {
-    case mb::SequenceRow::Kind::kBeforeEvent:
+    case sequence::SequenceRow::Kind::kBeforeEvent:
       return "before:" + row.event;
-    case mb::SequenceRow::Kind::kEvent:
+    case sequence::SequenceRow::Kind::kEvent:
       return row.event;
     default:
       return "";
   }
 }
 
-SequenceCsvWriter::SequenceCsvWriter(const std::string& path, const mb::SequenceCase& sequence,
+SequenceCsvWriter::SequenceCsvWriter(const std::string& path, const sequence::SequenceCase& sequence,
                                      units::UnitSystem system)
     : path_(path), columns_(SequenceCsvColumns(sequence)) {
-  const mb::SequenceNames names = mb::ListSequenceNames(sequence);
+  const sequence::SequenceNames names = sequence::ListSequenceNames(sequence);
   int column = 2;
   for (const std::string& node : names.nodes) {
     node_column_[node] = column;
@@ -111,7 +117,7 @@ SequenceCsvWriter::~SequenceCsvWriter() {
   }
 }
 
-void SequenceCsvWriter::Write(const mb::SequenceRow& row) {
+void SequenceCsvWriter::Write(const sequence::SequenceRow& row) {
   if (file_ == nullptr) throw OutputError(path_ + ": the output CSV is closed");
   std::fill(values_.begin(), values_.end(), std::numeric_limits<double>::quiet_NaN());
   values_[0] = row.t_s;

@@ -35,28 +35,28 @@ namespace drogue::core::io {
 /// One column of a sequence CSV.
 struct SequenceColumn {
   std::string name;
-  units::Dimension dimension = units::Dimension::kNone;
+  models::units::Dimension dimension = models::units::Dimension::kNone;
 };
 
 /// The fixed columns of a run of `sequence` (t and event first; event has kNone).
-std::vector<SequenceColumn> SequenceCsvColumns(const multibody::SequenceCase& sequence);
+std::vector<SequenceColumn> SequenceCsvColumns(const sequence::SequenceCase& sequence);
 
 /// The event column's text for `row`.
-std::string SequenceEventField(const multibody::SequenceRow& row);
+std::string SequenceEventField(const sequence::SequenceRow& row);
 
 /// Writes the rows of one sequence run.
 class SequenceCsvWriter {
  public:
   /// Opens `path` and writes `path`.units and the header; OutputError naming the path when
   /// either cannot be written.
-  SequenceCsvWriter(const std::string& path, const multibody::SequenceCase& sequence,
-                    units::UnitSystem system);
+  SequenceCsvWriter(const std::string& path, const sequence::SequenceCase& sequence,
+                    models::units::UnitSystem system);
   ~SequenceCsvWriter();
   SequenceCsvWriter(const SequenceCsvWriter&) = delete;
   SequenceCsvWriter& operator=(const SequenceCsvWriter&) = delete;
 
   /// Appends one row (SI in, case units out); OutputError naming the path on failure.
-  void Write(const multibody::SequenceRow& row);
+  void Write(const sequence::SequenceRow& row);
   /// Writes what is buffered and closes the file (OutputError on failure). Idempotent.
   void Close();
 
@@ -67,8 +67,8 @@ class SequenceCsvWriter {
   std::unordered_map<std::string, int> node_column_;  ///< first column of each node
   std::unordered_map<std::string, int> link_column_;
   std::vector<double> values_;                        ///< the row being written, SI
-  QuaternionOptions pair_options_;                    ///< the 1974 columns' (defaults: all)
-  std::optional<PairRows<Eigen::VectorXd>> pair_rows_;  ///< with the 1974 pair's laws
+  quaternion::QuaternionOptions pair_options_;                    ///< the 1974 columns' (defaults: all)
+  std::optional<quaternion::PairRows<Eigen::VectorXd>> pair_rows_;  ///< with the 1974 pair's laws
   int pair_column_ = -1;                              ///< first 1974 column
   std::string line_;
   std::FILE* file_ = nullptr;

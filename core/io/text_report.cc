@@ -5,6 +5,11 @@
 
 #include "core/io/trajectory_csv.h"
 
+using drogue::core::output::OutputColumns;
+using drogue::core::output::OutputRow;
+using drogue::core::output::kNumLegacyColumns;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 
 const std::array<int, kNumLegacyColumns>& PrintedDecimals() {

@@ -11,6 +11,13 @@
 #include "core/models/inertia_check.h"
 #include "core/models/units.h"
 
+using drogue::core::models::BodyInitialData;
+using drogue::core::models::Case;
+using drogue::core::models::DirectBodyData;
+using drogue::core::models::InertiaTensorFault;
+using drogue::core::models::RotationBIFrom1974;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

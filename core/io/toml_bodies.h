@@ -53,19 +53,19 @@ inline constexpr double kInertiaSymmetryTolerance = 1e-12;
 /// The pieces of a body given directly, also read by the sequence case's [[bodies]]
 /// (core/io/toml_sequence.h); each in SI, from values in `system`, with the checks above.
 /// `mass` (> 0).
-double ReadBodyMass(Table& body, units::UnitSystem system);
+double ReadBodyMass(Table& body, models::units::UnitSystem system);
 /// `inertia` about the c.g., body axes (symmetric, positive definite, triangle inequality).
-std::array<std::array<double, 3>, 3> ReadBodyInertia(Table& body, units::UnitSystem system);
+std::array<std::array<double, 3>, 3> ReadBodyInertia(Table& body, models::units::UnitSystem system);
 /// A 3-vector key of dimension `d` (absent and not `required`: zero).
 std::array<double, 3> ReadVector3(Table& t, std::string_view key, bool required,
-                                  units::Dimension d, units::UnitSystem system);
+                                  models::units::Dimension d, models::units::UnitSystem system);
 /// The attitude keys of `t`: one of quaternion (unit to kQuaternionUnitTolerance, then
 /// normalized) | euler (the 1974 sequence, kept in out->euler) into out->q_IB. Neither:
 /// an InputError when `required`, else false (out untouched).
-bool ReadAttitude(Table& t, units::UnitSystem system, bool required, BodyInitialData* out);
+bool ReadAttitude(Table& t, models::units::UnitSystem system, bool required, models::BodyInitialData* out);
 /// The table `initial` of `body`: position and velocity, and with `attitude` (a rigid body)
 /// the rates and one of quaternion | euler; without (a point mass) those are refused.
-BodyInitialData ReadBodyInitial(Table& body, units::UnitSystem system, bool attitude = true);
+models::BodyInitialData ReadBodyInitial(Table& body, models::units::UnitSystem system, bool attitude = true);
 
 /// Whether [forebody] / [decelerator] gives its body directly (mass, inertia, cg or
 /// attachment present).
@@ -74,16 +74,16 @@ bool GivesBodyDirectly(const Table& body);
 /// Reads a directly given forebody ([forebody] mass inertia cg attachment, and
 /// [forebody.initial]) into c.bodies.forebody, in SI. `tethered`: the case has a decelerator
 /// (the attachment is then required).
-void ReadDirectForebody(Table& forebody, bool tethered, Case& c);
+void ReadDirectForebody(Table& forebody, bool tethered, models::Case& c);
 
 /// Reads a directly given decelerator ([decelerator] mass inertia attachment drag_area, and
 /// [decelerator.initial]) into c.bodies.decelerator and c.bodies.decelerator_drag_area.
-void ReadDirectDecelerator(Table& decelerator, Case& c);
+void ReadDirectDecelerator(Table& decelerator, models::Case& c);
 
 /// The key lines of a directly given body in `system` (cg only for the forebody), and of
 /// its initial table (without the header).
-std::string WriteDirectBodyLines(const DirectBodyData& body, bool forebody,
-                                 units::UnitSystem system);
-std::string WriteBodyInitialLines(const BodyInitialData& initial, units::UnitSystem system);
+std::string WriteDirectBodyLines(const models::DirectBodyData& body, bool forebody,
+                                 models::units::UnitSystem system);
+std::string WriteBodyInitialLines(const models::BodyInitialData& initial, models::units::UnitSystem system);
 
 }  // namespace drogue::core::io

@@ -24,6 +24,16 @@
 #include "core/io/toml_table.h"
 #include "core/io/toml_parse.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorAeroData;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::InflationData;
+using drogue::core::models::InputError;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+using drogue::core::models::TetherData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

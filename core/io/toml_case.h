@@ -61,11 +61,11 @@ struct TomlReadOptions {
 };
 
 /// Reads a TOML case file (at most kMaxInputFileBytes).
-Case ReadTomlFile(const std::string& path, const TomlReadOptions& options = {});
+models::Case ReadTomlFile(const std::string& path, const TomlReadOptions& options = {});
 
 /// Parses TOML text. CSV table paths are resolved against `base_dir`; `source` (a file name)
 /// prefixes error messages. The text is screened first (core/io/toml_screen.h).
-Case ParseTomlCase(std::string_view text, const std::string& base_dir,
+models::Case ParseTomlCase(std::string_view text, const std::string& base_dir,
                    const std::string& source = "", const TomlReadOptions& options = {});
 
 /// How WriteTomlCase lays tables out.
@@ -90,6 +90,6 @@ struct TomlOutput {
 };
 
 /// Writes a case in its own unit system (Case::units).
-TomlOutput WriteTomlCase(const Case& c, const TomlWriteOptions& options = {});
+TomlOutput WriteTomlCase(const models::Case& c, const TomlWriteOptions& options = {});
 
 }  // namespace drogue::core::io

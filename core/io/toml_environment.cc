@@ -8,6 +8,12 @@
 #include "core/io/input_file.h"
 #include "core/io/toml_table.h"
 
+using drogue::core::models::AtmosphereData;
+using drogue::core::models::AtmosphereModel;
+using drogue::core::models::Case;
+using drogue::core::models::WindData;
+using drogue::core::models::WindModel;
+
 namespace drogue::core::io {
 namespace {
 

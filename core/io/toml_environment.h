@@ -17,18 +17,18 @@ class Table;
 /// air) into c.atmosphere and c.wind, in the case's units (ConvertCase converts them); marks
 /// them used, and leaves the table's Finish to the caller (other keys share the table).
 /// Throws InputError naming the key and the value.
-void ReadEnvironment(Table& environment, Case& c);
+void ReadEnvironment(Table& environment, models::Case& c);
 
 /// The atmosphere lines of [environment] and the [environment.wind] table of case `c` (in
 /// its units: after ConvertCase kFromSi), numbers written by `number`; empty for the
 /// defaults. The caller writes the [environment] header (gravity shares it). Tables are
 /// written inline (the reader takes an array of rows as well as a CSV file name).
-std::string WriteEnvironmentLines(const Case& c,
+std::string WriteEnvironmentLines(const models::Case& c,
                                   const std::function<std::string(double)>& number);
 
 /// The first environment key of `c` (SI) that a 1974 deck cannot express, with its value
 /// ("environment.atmosphere = \"1976\""), or empty when the environment is the deck's own
 /// (the 1962 atmosphere, still air).
-std::string EnvironmentKeyNotInDeck(const Case& c);
+std::string EnvironmentKeyNotInDeck(const models::Case& c);
 
 }  // namespace drogue::core::io

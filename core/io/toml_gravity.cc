@@ -5,6 +5,10 @@
 #include "core/io/input_file.h"
 #include "core/models/units.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::GravityData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 
 void ReadGravity(Table& environment, Case& c) {

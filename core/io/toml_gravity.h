@@ -19,10 +19,10 @@ namespace drogue::core::io {
 
 /// Reads gravity, g and gravity_table of [environment] (which may be absent) into c.gravity,
 /// in SI (c.units gives the case's units). Marks only its own keys used.
-void ReadGravity(Table& environment, Case& c);
+void ReadGravity(Table& environment, models::Case& c);
 
 /// The [environment] lines of c.gravity in c.units (empty for the default law); a table law
 /// names its CSV file again and its text is returned in `csv_text`.
-std::string WriteGravityLines(const Case& c, std::string* csv_text);
+std::string WriteGravityLines(const models::Case& c, std::string* csv_text);
 
 }  // namespace drogue::core::io

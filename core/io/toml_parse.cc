@@ -3,6 +3,8 @@
 #include "core/io/toml_screen.h"
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::io {
 
 toml::table ParseScreenedToml(std::string_view text, const std::string& source) {

@@ -5,6 +5,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::io {
 namespace {
 

@@ -26,6 +26,24 @@
 #include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_model.h"
 
+using drogue::core::models::BodyInitialData;
+using drogue::core::models::Case;
+using drogue::core::quaternion::CaseMultibodyIndex;
+using drogue::core::models::DeceleratorMassParams;
+using drogue::core::models::ForebodyAeroTables;
+using drogue::core::models::InflationMode;
+using drogue::core::models::InflationParams;
+using drogue::core::quaternion::MakeCaseMultibodyModel;
+using drogue::core::models::MakeEnvironment;
+using drogue::core::models::MakeForebodyAeroParams;
+using drogue::core::models::MakeForebodyAeroTables;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::models::kListingG0;
+using drogue::core::models::kReefingBoundaryCount;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 
@@ -52,7 +70,7 @@ class Reader {
 
   SequenceCaseFile Read() {
     SequenceCaseFile out;
-    mb::SequenceCase& s = out.sequence;
+    sequence::SequenceCase& s = out.sequence;
     s.title = top_.String("title");
     if (const std::string why = CheckTitle(s.title); !why.empty()) {
       top_.Fail("title", "= " + QuotedExcerpt(s.title) + " " + why, top_.Get("title"));
@@ -198,7 +216,7 @@ class Reader {
     environment_ = scratch;
   }
 
-  void ReadSequenceTable(mb::SequenceCase& s) {
+  void ReadSequenceTable(sequence::SequenceCase& s) {
     Table t = RequireSub(top_, "sequence", "t_end, output_interval");
     s.t0_s = OptionalQuantity(t, "t_start", Dimension::kTime, -kMaxCaseMagnitude, false).value_or(0.0);
     s.t_end_s = Quantity(t, "t_end", Dimension::kTime, s.t0_s, true);
@@ -214,7 +232,7 @@ class Reader {
   /// [case_1974]: the 1974 pair's items as a pair TOML case has them (ReadEmbeddedPairCase),
   /// with this case's units, [environment] and times; its model, whose laws the bodies and
   /// the link marked law_1974 take.
-  void ReadCase1974(const mb::SequenceCase& s) {
+  void ReadCase1974(const sequence::SequenceCase& s) {
     const toml::node* node = top_.Get("case_1974");
     if (node == nullptr) return;
     if (!node->is_table()) top_.Fail("case_1974", "must be a table, not " + Show(*node), node);
@@ -280,7 +298,7 @@ class Reader {
 
   /// The pair's laws bound to this case's bodies (Model::case_1974); every body and link of
   /// [case_1974] must be given.
-  void FinishCase1974(mb::SequenceCase& s) {
+  void FinishCase1974(sequence::SequenceCase& s) {
     if (!pair_model_) return;
     if (pair_forebody_ < 0) context_.Fail("case_1974", "is given but no [[bodies]] has law_1974 = \"forebody\"");
     if (pair_model_->has_decelerator && pair_decelerator_ < 0) {
@@ -624,8 +642,8 @@ class Reader {
 
   // ---- events --------------------------------------------------------------------------
 
-  mb::Event ReadEvent(Table& e) {
-    mb::Event event;
+  sequence::Event ReadEvent(Table& e) {
+    sequence::Event event;
     event.name = Name(e, "name");
     if (!event_names_.insert(event.name).second) {
       e.Fail("name", "= " + QuotedExcerpt(event.name) + " is already the name of an event", e.Get("name"));
@@ -639,8 +657,8 @@ class Reader {
     return event;
   }
 
-  mb::Trigger ReadTrigger(Table& t) {
-    mb::Trigger tr;
+  sequence::Trigger ReadTrigger(Table& t) {
+    sequence::Trigger tr;
     constexpr const char* kKinds[] = {"time", "altitude", "dynamic_pressure", "line_stretch", "after"};
     std::vector<std::string> given;
     for (const char* k : kKinds) {
@@ -652,25 +670,25 @@ class Reader {
     }
     const std::string& kind = given.front();
     if (kind == "time") {
-      tr.kind = mb::Trigger::Kind::kTime;
+      tr.kind = sequence::Trigger::Kind::kTime;
       tr.value = Quantity(t, "time", Dimension::kTime, -kMaxCaseMagnitude, false);
     } else if (kind == "altitude") {
-      tr.kind = mb::Trigger::Kind::kAltitude;
+      tr.kind = sequence::Trigger::Kind::kAltitude;
       tr.value = Quantity(t, "altitude", Dimension::kLength, -kMaxCaseMagnitude, false);
       tr.node = t.String("body");
       body_refs_.push_back({t.Key("body"), tr.node});
     } else if (kind == "dynamic_pressure") {
-      tr.kind = mb::Trigger::Kind::kDynamicPressure;
+      tr.kind = sequence::Trigger::Kind::kDynamicPressure;
       tr.value = Quantity(t, "dynamic_pressure", Dimension::kPressure, 0.0, true);
       tr.node = t.String("body");
       body_refs_.push_back({t.Key("body"), tr.node});
       tr.direction = Choice(t, "direction", {"rising", "falling"}) == "rising" ? +1 : -1;
     } else if (kind == "line_stretch") {
-      tr.kind = mb::Trigger::Kind::kLinkStretch;
+      tr.kind = sequence::Trigger::Kind::kLinkStretch;
       tr.link = t.String("line_stretch");
       link_refs_.push_back({t.Key("line_stretch"), tr.link});
     } else {
-      tr.kind = mb::Trigger::Kind::kAfterEvent;
+      tr.kind = sequence::Trigger::Kind::kAfterEvent;
       tr.event = t.String("after");
       tr.delay_s = OptionalQuantity(t, "delay", Dimension::kTime, 0.0, false).value_or(0.0);
     }
@@ -678,13 +696,13 @@ class Reader {
     return tr;
   }
 
-  mb::Action ReadAction(Table& a) {
-    mb::Action act;
+  sequence::Action ReadAction(Table& a) {
+    sequence::Action act;
     const std::string type =
         Choice(a, "type", {"add_body", "add_link", "add_riser", "release_link", "remove_body", "set_drag_area",
                            "start_inflation"});
     if (type == "add_body") {
-      act.kind = mb::Action::Kind::kAddNode;
+      act.kind = sequence::Action::Kind::kAddNode;
       Table body = RequireSub(a, "body", "the body an event adds, as a [[bodies]] entry without initial");
       act.node = ReadNode(body, nullptr);
       act.name = act.node.name;
@@ -702,7 +720,7 @@ class Reader {
       act.q_IB = Eigen::Quaterniond(attitude.q_IB[0], attitude.q_IB[1], attitude.q_IB[2], attitude.q_IB[3]);
     } else if (type == "add_link" || type == "add_riser") {
       const bool riser = type == "add_riser";
-      act.kind = riser ? mb::Action::Kind::kAddRiser : mb::Action::Kind::kAddLink;
+      act.kind = riser ? sequence::Action::Kind::kAddRiser : sequence::Action::Kind::kAddLink;
       Table t = RequireSub(a, riser ? "riser" : "link", riser ? "a [[risers]] entry" : "a [[links]] entry");
       if (riser) {
         act.riser = ReadRiser(t, &act.end_a_node, &act.end_b_node);
@@ -716,7 +734,7 @@ class Reader {
         act.name = act.link.name;
       }
     } else if (type == "release_link") {
-      act.kind = mb::Action::Kind::kRemoveLink;
+      act.kind = sequence::Action::Kind::kRemoveLink;
       act.name = a.String("link");
       link_refs_.push_back({a.Key("link"), act.name});
       if (a.Has("kept_by")) {  // a riser with beads: the end body that keeps it (default end b)
@@ -724,15 +742,15 @@ class Reader {
         body_refs_.push_back({a.Key("kept_by"), act.kept_by});
       }
     } else if (type == "remove_body") {
-      act.kind = mb::Action::Kind::kRemoveNode;
+      act.kind = sequence::Action::Kind::kRemoveNode;
       act.name = a.String("body");
       body_refs_.push_back({a.Key("body"), act.name});
     } else if (type == "start_inflation") {
-      act.kind = mb::Action::Kind::kStartInflation;
+      act.kind = sequence::Action::Kind::kStartInflation;
       act.name = a.String("body");
       inflation_refs_.push_back({a.Key("body"), act.name});
     } else {
-      act.kind = mb::Action::Kind::kSetDragArea;
+      act.kind = sequence::Action::Kind::kSetDragArea;
       act.name = a.String("body");
       act.fill_s = OptionalQuantity(a, "fill_time", Dimension::kTime, 0.0, false).value_or(0.0);
       const toml::node* given = a.Get("drag_area");
@@ -747,7 +765,7 @@ class Reader {
 
   /// Every name a trigger or action gives exists; set_drag_area without a value takes the
   /// body's full drag_area; `after` chains have no cycle.
-  void CheckReferences(mb::SequenceCase& s, std::vector<Table>& events) {
+  void CheckReferences(sequence::SequenceCase& s, std::vector<Table>& events) {
     for (const auto& [key, name] : body_refs_) {
       if (kind_.count(name) == 0) context_.Fail(key, "= " + QuotedExcerpt(name) + " is not the name of any body");
     }
@@ -768,9 +786,9 @@ class Reader {
     }
     // drag_refs_ hold pointers into actions since moved into s.events: resolve by position.
     std::size_t k = 0;
-    for (mb::Event& e : s.events) {
-      for (mb::Action& a : e.actions) {
-        if (a.kind != mb::Action::Kind::kSetDragArea) continue;
+    for (sequence::Event& e : s.events) {
+      for (sequence::Action& a : e.actions) {
+        if (a.kind != sequence::Action::Kind::kSetDragArea) continue;
         const DragRef& ref = drag_refs_[k++];
         const auto full = full_drag_area_.find(a.name);
         if (full == full_drag_area_.end()) {
@@ -786,14 +804,14 @@ class Reader {
     // Every 'after' name first: a chain is followed only through events that exist (one
     // listed earlier may lead to an unknown name listed later).
     for (std::size_t i = 0; i < s.events.size(); ++i) {
-      const mb::Trigger& tr = s.events[i].trigger;
-      if (tr.kind == mb::Trigger::Kind::kAfterEvent && event_names_.count(tr.event) == 0) {
+      const sequence::Trigger& tr = s.events[i].trigger;
+      if (tr.kind == sequence::Trigger::Kind::kAfterEvent && event_names_.count(tr.event) == 0) {
         context_.Fail(events[i].Key("trigger.after"), "= " + QuotedExcerpt(tr.event) + " is not the name of any event");
       }
     }
     for (std::size_t i = 0; i < s.events.size(); ++i) {
-      const mb::Trigger& tr = s.events[i].trigger;
-      if (tr.kind != mb::Trigger::Kind::kAfterEvent) continue;
+      const sequence::Trigger& tr = s.events[i].trigger;
+      if (tr.kind != sequence::Trigger::Kind::kAfterEvent) continue;
       const std::string key = events[i].Key("trigger.after");
       // Follow the chain: it must end at an event with another trigger.
       std::string at = tr.event;
@@ -801,8 +819,8 @@ class Reader {
         if (at == s.events[i].name || steps > s.events.size()) {
           context_.Fail(key, "= " + QuotedExcerpt(tr.event) + " makes a cycle of 'after' triggers (no event of it can fire)");
         }
-        const auto next = std::find_if(s.events.begin(), s.events.end(), [&](const mb::Event& e) { return e.name == at; });
-        if (next->trigger.kind != mb::Trigger::Kind::kAfterEvent) break;
+        const auto next = std::find_if(s.events.begin(), s.events.end(), [&](const sequence::Event& e) { return e.name == at; });
+        if (next->trigger.kind != sequence::Trigger::Kind::kAfterEvent) break;
         at = next->trigger.event;
       }
     }

@@ -27,12 +27,12 @@ namespace drogue::core::io {
 /// A sequence case as read: the SequenceCase (SI) and the unit system of its file, in which
 /// the outputs are written.
 struct SequenceCaseFile {
-  multibody::SequenceCase sequence;
-  units::UnitSystem units = units::UnitSystem::kMetric;
+  sequence::SequenceCase sequence;
+  models::units::UnitSystem units = models::units::UnitSystem::kMetric;
   /// [case_1974] as a pair Case (SI) on the sequence's schedule (T0 = t_start, TTT = t_end,
   /// DT1 = output_interval, DTP1 = 1, no altitude stop, EPSI = ETA1 = 0), whose model the
   /// law_1974 bodies and tether take; empty without [case_1974].
-  std::optional<Case> case_1974;
+  std::optional<models::Case> case_1974;
 };
 
 /// Whether the TOML file at `path` (a *.toml name) is a sequence case: false for another

@@ -7,6 +7,8 @@
 
 #include "core/io/input_file.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::io {
 
 /// Input text as a message quotes it: a short printable excerpt in double quotes.

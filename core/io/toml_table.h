@@ -39,7 +39,7 @@ class Context {
     if (node != nullptr && node->source().begin.line > 0) {
       message += " (line " + std::to_string(node->source().begin.line) + ")";
     }
-    throw InputError(message);
+    throw models::InputError(message);
   }
   const std::string& base_dir() const { return base_dir_; }
   bool allow_any_table_path() const { return allow_any_table_path_; }

@@ -7,6 +7,13 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::output::OutputColumns;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RunError;
+using drogue::core::output::kNumColumns;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 
 namespace {

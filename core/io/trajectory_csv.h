@@ -25,21 +25,21 @@ inline constexpr std::size_t kMaxCsvFieldChars = kMaxG10Chars + 1;
 /// Room FormatCsvLine needs: every field at its longest, the newline, and the scratch
 /// FormatG10 may leave past the last field.
 inline constexpr std::size_t kMaxCsvLineChars =
-    kNumColumns * kMaxCsvFieldChars + 1 + (kG10RoomChars - kMaxG10Chars);
+    output::kNumColumns * kMaxCsvFieldChars + 1 + (kG10RoomChars - kMaxG10Chars);
 /// Size of the blocks the writer hands to the file: large enough that the write calls cost
 /// nothing against the formatting, small enough to lose little if the process is killed.
 inline constexpr std::size_t kCsvBlockBytes = 64 * 1024;
 
 /// Formats one row that is already in case units as a CSV line ("%.10g" values, NaN empty,
 /// '\n' at the end) at `out`, which must hold kMaxCsvLineChars; returns the end.
-char* FormatCsvLine(const OutputRow& row_case_units, char* out);
+char* FormatCsvLine(const output::OutputRow& row_case_units, char* out);
 
 /// Writes output rows to a CSV file in blocks.
 class TrajectoryCsvWriter {
  public:
   /// Opens `path`, writes `path`.units and buffers the header; throws InputError naming the
   /// path when either file cannot be opened or the units file cannot be written.
-  TrajectoryCsvWriter(const std::string& path, units::UnitSystem system);
+  TrajectoryCsvWriter(const std::string& path, models::units::UnitSystem system);
   /// Writes what is buffered; a failure here is lost (call Close to see it).
   ~TrajectoryCsvWriter();
   TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
@@ -48,7 +48,7 @@ class TrajectoryCsvWriter {
   /// Appends one row (SI in, case units out); writes a block when the buffer is full.
   /// Throws RunError naming the path when a block cannot be written; the writer then stays
   /// failed and every later call throws the same error.
-  void Write(const OutputRow& row);
+  void Write(const output::OutputRow& row);
   /// Writes every buffered row to the file (RunError naming the path on failure).
   void Flush();
   /// Flush, then close the file (RunError naming the path on failure). Idempotent.
@@ -57,7 +57,7 @@ class TrajectoryCsvWriter {
  private:
   void WriteBlock();
   std::string path_;
-  OutputRow si_per_case_unit_;  ///< ToSiFactor per column, looked up once (not per row)
+  output::OutputRow si_per_case_unit_;  ///< ToSiFactor per column, looked up once (not per row)
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
@@ -65,6 +65,6 @@ class TrajectoryCsvWriter {
 };
 
 /// One row converted to case units (angles in degrees).
-OutputRow ToCaseUnits(const OutputRow& row, units::UnitSystem system);
+output::OutputRow ToCaseUnits(const output::OutputRow& row, models::units::UnitSystem system);
 
 }  // namespace drogue::core::io

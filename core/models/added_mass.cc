@@ -6,7 +6,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace {
 
 [[noreturn]] void ThrowInput(const std::string& field, double value, const std::string& why) {
@@ -80,4 +80,4 @@ DeceleratorMassModel MakeDeceleratorMassModel(const DeceleratorMassParams& p) {
   return m;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

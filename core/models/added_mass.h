@@ -18,7 +18,7 @@
 #include "core/models/scalar_part.h"
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// The listing's reference density RHO0 = 0.002378 slug/ft³ (metric branch: 1.22557 kg/m³),
 /// the divisor of the added-mass density ratio RHO000 [kg/m³]. Not the 1962 sea-level value
@@ -179,4 +179,4 @@ DeceleratorMassProperties<T> CalcDeceleratorMassProperties(const DeceleratorMass
   return out;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -10,7 +10,7 @@
 #include "core/models/added_mass.h"
 #include "core/models/time_dual.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Time rates of DeceleratorMassProperties' fields (the same names, per second).
 template <typename T>
@@ -45,4 +45,4 @@ DeceleratorMassRates<T> CalcDeceleratorMassRates(const DeceleratorMassModel& mod
   return r;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

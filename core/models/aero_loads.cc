@@ -2,7 +2,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 ForebodyAeroTables MakeForebodyAeroTables(const ForebodyAeroData& data) {
   ForebodyAeroTables t{AeroTable3("CA", data.ca), AeroTable3("CN", data.cn),
@@ -57,4 +57,4 @@ DeceleratorAeroTables MakeDeceleratorAeroTables(const DeceleratorAeroData& data)
   return t;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

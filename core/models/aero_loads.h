@@ -18,7 +18,7 @@
 #include "core/models/case.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 template <typename T>
 using Vector3 = Eigen::Matrix<T, 3, 1>;
@@ -276,4 +276,4 @@ DeceleratorAeroLoads<T> CalcDeceleratorAeroLoads(const DeceleratorAeroParams& pa
   return out;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

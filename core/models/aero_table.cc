@@ -6,7 +6,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 AeroAxis::AeroAxis(const std::string& table, std::string axis_name, std::vector<double> nodes)
     : name_(std::move(axis_name)), nodes_(std::move(nodes)) {
@@ -97,4 +97,4 @@ AeroTable2::AeroTable2(std::string name, const Table2& data)
   CheckSize(name_, mach_.size() * alpha_.size(), values_.size());
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -20,7 +20,7 @@
 #include "core/models/case.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// One strictly increasing axis of a table.
 class AeroAxis {
@@ -253,4 +253,4 @@ class AeroTable2 {
   std::vector<double> values_;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -5,7 +5,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core::atmosphere_1962 {
+namespace drogue::core::models::atmosphere_1962 {
 
 void CheckAltitude(double altitude) {
   if (std::isnan(altitude) || altitude < kMinAltitude || altitude > kMaxAltitude) {
@@ -27,4 +27,4 @@ int FindLayer(double geopotential_altitude) {
   return i - 1;
 }
 
-}  // namespace drogue::core::atmosphere_1962
+}  // namespace drogue::core::models::atmosphere_1962

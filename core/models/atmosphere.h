@@ -22,7 +22,7 @@
 #include "core/models/time_dual.h"
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// One layer of the 1962 atmosphere, SI.
 struct AtmosphereLayer1962 {
@@ -173,4 +173,4 @@ T CalcGravity(const T& altitude) {
   return kListingGravity * ratio * ratio;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -6,7 +6,7 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
-namespace drogue::core::atmosphere_1976 {
+namespace drogue::core::models::atmosphere_1976 {
 
 const std::array<Layer, kLayerCount>& Layers() {
   static const std::array<Layer, kLayerCount> layers = [] {
@@ -46,4 +46,4 @@ int FindLayer(double geopotential_altitude) {
   return i;
 }
 
-}  // namespace drogue::core::atmosphere_1976
+}  // namespace drogue::core::models::atmosphere_1976

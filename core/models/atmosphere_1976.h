@@ -18,7 +18,7 @@
 #include "core/models/atmosphere.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace atmosphere_1976 {
 
 inline constexpr int kLayerCount = 7;
@@ -86,4 +86,4 @@ AtmosphereSample<T> CalcAtmosphere1976(const T& altitude) {
   return AtmosphereSample<T>{temperature, pressure, density, speed_of_sound, h, layer};
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -7,7 +7,7 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace {
 
 void RequirePositive(const char* field, double value) {
@@ -50,4 +50,4 @@ AutomaticStep CalcAutomaticStep(const AutomaticStepParams& p) {
   return step;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

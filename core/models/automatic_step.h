@@ -12,7 +12,7 @@
 /// reconstructed as WT = 163,300 lb it gives the printed FREQP = 7.234 exactly
 /// (docs/legacy-reconstruction.md, "Sample forebody weight").
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// C of DTT = C·√(LS[ft]·WTP/(GLOAD·WT·FSULT·AERATO)) [s/√ft] (the listing's .04735).
 inline constexpr double kListingPeriodConstant = 0.04735;
@@ -42,4 +42,4 @@ AutomaticStep CalcAutomaticStep(const AutomaticStepParams& params);
 /// least 1, keep that integer part, divide back (0.0115 → 0.01; 2.7 → 2; 23.7 → 23).
 double TruncateToOneSignificantDigit(double dtt);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -17,7 +17,7 @@
 #include "core/models/gravity.h"
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// A tabulated coefficient over (aerodynamic roll angle φ_i, angle of attack α, Mach), as the
 /// 1974 arrays CCA(I,J,K): I roll, J α, K Mach. Axes hold only the used, strictly increasing
@@ -208,4 +208,4 @@ struct Case {
 /// Standard gravity at the surface as the listing sets it (GO = 32.17 ft/s²).
 inline constexpr double kListingG0 = 32.17 * units::kMetrePerFoot;  ///< [m/s²]
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

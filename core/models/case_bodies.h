@@ -7,7 +7,7 @@
 #include <array>
 #include <optional>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// A body's own initial state (TOML [forebody.initial] / [decelerator.initial]).
 struct BodyInitialData {
@@ -47,4 +47,4 @@ struct DirectBodies {
   std::optional<double> decelerator_drag_area;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

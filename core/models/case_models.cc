@@ -1,6 +1,6 @@
 #include "core/models/case_models.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 InflationParams MakeInflationParams(const Case& c) {
   const InflationData& d = c.decelerator->inflation;
@@ -82,4 +82,4 @@ double CaseStep(const Case& c) {
   return CalcAutomaticStep(MakeAutomaticStepParams(c)).dt1;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

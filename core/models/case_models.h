@@ -9,7 +9,7 @@
 #include "core/models/parachute_inflation.h"
 #include "core/models/tether_spring.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Drag-area history of the case's decelerator (TTIP/SSP used prefix, or the reefed stages);
 /// validated. Requires c.decelerator.
@@ -33,4 +33,4 @@ AutomaticStepParams MakeAutomaticStepParams(const Case& c);
 /// decelerator. Not checked for sign: callers apply their override first.
 double CaseStep(const Case& c);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -15,7 +15,7 @@
 #include "core/models/error.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Which law gives the decelerator's aerodynamic damping torque.
 enum class DeceleratorDamping {
@@ -84,4 +84,4 @@ DeceleratorAeroLoads<T> CalcDampedDeceleratorAeroLoads(
   return aero;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

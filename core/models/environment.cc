@@ -7,7 +7,7 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace environment_internal {
 
 void ThrowOutsideTable(const std::string& what, double altitude, double lowest, double highest) {
@@ -33,4 +33,4 @@ std::size_t FindSegment(const std::vector<double>& nodes, double z, const std::s
 
 Environment MakeEnvironment(const Case& c) { return Environment{c.atmosphere, c.wind}; }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -21,7 +21,7 @@
 #include "core/models/case.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 namespace environment_internal {
 
@@ -143,4 +143,4 @@ struct Environment {
 /// The environment of a case (its atmosphere and wind, SI).
 Environment MakeEnvironment(const Case& c);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Malformed or non-physical input: a deck card, a TOML key, a table axis, an array size.
 struct InputError : std::runtime_error {
@@ -32,4 +32,4 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

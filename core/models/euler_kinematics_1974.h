@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// sin and cos as the 1974 listing evaluates them: SIN(SNGL(X)), i.e. in single precision
 /// when `single_precision` (the 1974 default), else in double. For double only.
@@ -308,4 +308,4 @@ inline Eigen::Vector2d DeceleratorRatesFromAxis1974(const Eigen::Vector3d& x_P_I
                          x_P_dot_I.z() / std::sqrt(horizontal2));
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

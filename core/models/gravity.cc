@@ -6,7 +6,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 void ValidateGravity(const GravityData& d, const std::string& where) {
   const auto fail = [&](const std::string& what) { throw InputError(where + what); };
@@ -74,4 +74,4 @@ double CalcGravityPotential(const GravityData& d, double altitude) {
   return phi;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

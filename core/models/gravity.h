@@ -11,7 +11,7 @@
 #include "core/models/atmosphere.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// The gravity choice of a case (TOML [environment] gravity, g, gravity_table), SI.
 struct GravityData {
@@ -64,4 +64,4 @@ T CalcGravity(const GravityData& d, const T& altitude) {
 /// m·Φ(Z) + ½mv² is conserved under gravity alone (the energy checks of core/multibody).
 double CalcGravityPotential(const GravityData& d, double altitude);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -2,7 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 std::optional<std::string> InertiaTensorFault(const Eigen::Matrix3d& I,
                                               std::string (*format)(double)) {
@@ -21,4 +21,4 @@ std::optional<std::string> InertiaTensorFault(const Eigen::Matrix3d& I,
   return std::nullopt;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -15,7 +15,7 @@
 
 #include <Eigen/Core>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// [-] relative slack of the triangle inequality: a thin rod or plate sits on it exactly, up
 /// to rounding of its printed moments.
@@ -29,4 +29,4 @@ inline constexpr double kInertiaTriangleTolerance = 1e-9;
 std::optional<std::string> InertiaTensorFault(const Eigen::Matrix3d& I,
                                               std::string (*format)(double));
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

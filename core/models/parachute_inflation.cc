@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace {
 
 std::string Field(const char* name, int index) {
@@ -153,4 +153,4 @@ InflationStepRequest InflationStepControl(const InflationParams& p, double t, do
   return r;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -22,7 +22,7 @@
 #include "core/models/error.h"
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Which drag-area model a case uses (1974: OPSP).
 enum class InflationMode {
@@ -312,4 +312,4 @@ struct InflationStepRequest {
 InflationStepRequest InflationStepControl(const InflationParams& params, double t, double dt,
                                           const InflationOutput<double>& previous);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -6,7 +6,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 namespace {
 
 [[noreturn]] void ThrowInput(const std::string& field, double value, const std::string& why) {
@@ -84,4 +84,4 @@ void ThrowOverrun(double dlt, double dlx_end, double px_end) {
 }
 
 }  // namespace tether_internal
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -25,7 +25,7 @@
 
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// What to do when the elongation runs past the effective table's last point.
 enum class TableOverrun {
@@ -332,4 +332,4 @@ TetherLoad<T> CalcLinearTetherLoad(const LinearTetherParams& p, const T& lt, con
   return out;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -14,7 +14,7 @@
 
 #include "core/models/scalar_part.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// x + ẋ·ε: `a` the value, `d` its time rate (units of a per second).
 template <typename T>
@@ -111,4 +111,4 @@ TimeDual<T> exp(const TimeDual<T>& x) {
   return {y, y * x.d};
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -1,6 +1,6 @@
 #include "core/models/units.h"
 
-namespace drogue::core::units {
+namespace drogue::core::models::units {
 namespace {
 
 struct UnitRow {
@@ -57,4 +57,4 @@ std::string_view UnitSymbol(Dimension dimension, UnitSystem system) {
   return system == UnitSystem::kEnglish ? row.english : row.metric;
 }
 
-}  // namespace drogue::core::units
+}  // namespace drogue::core::models::units

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace drogue::core::units {
+namespace drogue::core::models::units {
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kMetrePerFoot = 0.3048;                 ///< exact
@@ -62,4 +62,4 @@ inline double FromSi(double value, Dimension dimension, UnitSystem system) {
 /// The unit's symbol as written in headers and metadata ("ft", "lbf", "deg" …).
 std::string_view UnitSymbol(Dimension dimension, UnitSystem system);
 
-}  // namespace drogue::core::units
+}  // namespace drogue::core::models::units

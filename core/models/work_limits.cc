@@ -6,7 +6,7 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 double OutputIntervalCount(double t0, double t_end, double interval) {
   const double n = std::floor((t_end - t0) / interval + kGridSlack);
@@ -29,4 +29,4 @@ void CheckWorkCount(double count, double limit, const std::string& what,
                    option);
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

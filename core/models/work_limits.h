@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Default bound on the integration steps of one run: 10⁸ steps take 3–8 minutes at the
 /// measured 1.7–4.2 µs per step (docs/performance.md), far beyond every case in data/
@@ -56,4 +56,4 @@ void CheckWorkCount(double count, double limit, const std::string& what,
 /// A number for a message, with the shortest round-trip-ish form ("0.01", "1e+300").
 std::string FormatCount(double value);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -4,6 +4,12 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InflationParams;
+using drogue::core::models::InputError;
+using drogue::core::models::MakeDeceleratorMassModel;
+using drogue::core::models::ValidateInflationParams;
+using drogue::core::models::kReefingBoundaryCount;
+
 namespace drogue::core::multibody {
 
 std::optional<Canopy1974Refusal> BuildStages1974(CanopyInflation* canopy, double initial_m2) {

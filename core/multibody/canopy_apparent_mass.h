@@ -34,14 +34,14 @@
 #include "core/models/scalar_part.h"
 #include "core/models/units.h"
 #include "core/multibody/multibody_model.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
 
 /// [m³] V_full = (π/6)·(0.638·D₀)³: the volume of the full-open canopy's projected sphere.
 inline double CanopyFullVolume(const CanopyInflation& canopy) {
-  const double d_p = added_mass_constants::kProjectedDiameterRatio * canopy.diameter_m;
-  return units::kPi / 6.0 * d_p * d_p * d_p;
+  const double d_p = models::added_mass_constants::kProjectedDiameterRatio * canopy.diameter_m;
+  return models::units::kPi / 6.0 * d_p * d_p * d_p;
 }
 
 /// The apparent mass and its rate at one instant.
@@ -62,7 +62,7 @@ CanopyAirMass<T> CalcCanopyAirMass(const NodeAero& aero, double t, const T& rho,
     // The 1974 MPAL and DMD of the reference area SP = CdS/CCAP0 (SUBR; core/models/
     // added_mass.h), DMD at constant density, MPAL·ρ̇/ρ with the density's rate.
     const Canopy1974& l = *c.law_1974;
-    const DeceleratorMassProperties<T> p = CalcDeceleratorMassProperties(
+    const models::DeceleratorMassProperties<T> p = models::CalcDeceleratorMassProperties(
         *l.mass_model, T(aero.drag_area.At(t) / l.drag_coefficient),
         T(aero.drag_area.Rate(t) / l.drag_coefficient), rho, T(0.0));
     CanopyAirMass<T> a;
@@ -86,17 +86,17 @@ CanopyAirMass<T> CalcCanopyAirMass(const NodeAero& aero, double t, const T& rho,
 /// (F − ṁ_a·u + m_a·ẇ)/(m + m_a), F_I the resultant of every other load (inertial axes),
 /// `body` the node's kinematics.
 template <typename T>
-Vector3<T> CalcCanopyAcceleration(const Node& node, const Environment& environment, double t,
-                                  const RigidBodyKinematics<T>& body, const Vector3<T>& F_I) {
+models::Vector3<T> CalcCanopyAcceleration(const Node& node, const models::Environment& environment, double t,
+                                  const models::RigidBodyKinematics<T>& body, const models::Vector3<T>& F_I) {
   const T z = body.p_IBcm_I.z();
   const T climb = body.v_IBcm_I.z();
   const T rho = environment.Atmosphere(z).density;
   const T rho_rate = node.aero.canopy.apparent_mass_density_rate
-                         ? T(CalcDensityRate1962(z, climb))
+                         ? T(models::CalcDensityRate1962(z, climb))
                          : T(0.0);
   const CanopyAirMass<T> a = CalcCanopyAirMass(node.aero, t, rho, rho_rate);
-  const Vector3<T> u = environment.AirRelative(body.v_IBcm_I, z);
-  Vector3<T> rhs = F_I - a.rate * u;
+  const models::Vector3<T> u = environment.AirRelative(body.v_IBcm_I, z);
+  models::Vector3<T> rhs = F_I - a.rate * u;
   if (environment.has_wind()) rhs += a.mass * environment.WindRate(z, climb);
   return rhs / (node.mass_kg + a.mass);
 }

@@ -85,13 +85,13 @@ struct Canopy1974 {
   /// the canopy in its bag has CanopyInflation's initial CdS, and steps to this there).
   double line_stretch_drag_area_m2 = 0.0;
   double porosity = 0.0;          ///< [-] POROS
-  double fill_time_constant = kLegacyFillTimeConstant;  ///< [-] K of TFI (reconstructed)
+  double fill_time_constant = models::kLegacyFillTimeConstant;  ///< [-] K of TFI (reconstructed)
   /// The items as the case gives them (SI): TR0–3, SPR0–3 (reference areas), PCT01–03, POROS.
   /// The stages, line_stretch_drag_area_m2 and porosity follow from them (BuildStages1974,
   /// canopy_1974_schedule.h), so a sweep that sets an item rebuilds those.
-  InflationParams schedule;
+  models::InflationParams schedule;
   /// The decelerator's mass model (the pair's [decelerator] items) when OPAM: MPAL, DMD.
-  std::optional<DeceleratorMassModel> mass_model;
+  std::optional<models::DeceleratorMassModel> mass_model;
 };
 
 /// A canopy's inflation: the law and its schedule, and where the run is in it.

@@ -34,9 +34,9 @@
 #include "core/models/tether_spring.h"
 #include "core/multibody/kirchhoff_decelerator.h"
 #include "core/quaternion/quaternion_options.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core {
+namespace drogue::core::multibody {
 
 /// Half-width of the central time difference for İXPB, İYPB (kKirchhoff) [s]: the mass
 /// properties are smooth in t within an inflation phase on a scale of TFI ~ 0.1–1 s, so the
@@ -63,25 +63,25 @@ struct QuaternionModel {
   Eigen::Vector3d p_BoBcm_B;         ///< [m]
   Eigen::Vector3d p_BoBt_B;          ///< [m]
   Eigen::Matrix3d I_Bcm_B;           ///< [kg m²] about the c.g.
-  std::optional<ForebodyAeroTables> f_tables;
-  ForebodyAeroParams f_params;
-  Environment environment;           ///< the atmosphere and the wind
+  std::optional<models::ForebodyAeroTables> f_tables;
+  models::ForebodyAeroParams f_params;
+  models::Environment environment;           ///< the atmosphere and the wind
 
   bool has_decelerator = false;
-  InflationParams inflation;
-  DeceleratorMassModel mass_model;
-  std::optional<DeceleratorAeroTables> p_tables;
-  DeceleratorAeroParams p_params;
-  std::optional<QuasilinearTetherParams> tether_q;
-  std::optional<LinearTetherParams> tether_lin;
+  models::InflationParams inflation;
+  models::DeceleratorMassModel mass_model;
+  std::optional<models::DeceleratorAeroTables> p_tables;
+  models::DeceleratorAeroParams p_params;
+  std::optional<models::QuasilinearTetherParams> tether_q;
+  std::optional<models::LinearTetherParams> tether_lin;
   double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
-  ApparentMassRates mass_rates = ApparentMassRates::kLegacyMassFlux;
-  DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
-  AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
+  quaternion::ApparentMassRates mass_rates = quaternion::ApparentMassRates::kLegacyMassFlux;
+  models::DeceleratorDamping decelerator_damping = models::DeceleratorDamping::kRollInvariant;
+  quaternion::AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
   /// Engaged for a decelerator given directly: then inflation, mass_model (but its
   /// real_mass), p_tables and tether_q are unused.
   std::optional<DirectDeceleratorModel> direct_decelerator;
-  GravityData gravity;  ///< the case's gravity law (both bodies)
+  models::GravityData gravity;  ///< the case's gravity law (both bodies)
 
   // The case's schedule and initial state (items mm, bb…), read by RunQuaternion.
   double t0 = 0;            ///< [s] start time (1974: T0)
@@ -92,38 +92,38 @@ struct QuaternionModel {
   Eigen::VectorXd initial_state;  ///< 26 or 13 elements at T0 (MakeInitialState)
   /// [rad] the case's initial 1974 angles (PSIE, THEE, PHIE; PSIPE, THEPE): the branch the
   /// first output row's angles are nearest (EulerBranch::kContinuous).
-  EulerAngles1974 initial_euler;
-  DeceleratorAngles1974 initial_decelerator_angles;
+  models::EulerAngles1974 initial_euler;
+  models::DeceleratorAngles1974 initial_decelerator_angles;
 };
 
 /// Altitude, air and gravity at O, and O's velocity.
 template <typename T>
 struct ForebodyAir {
-  Vector3<T> v_IBo_I;  ///< [m/s]
+  models::Vector3<T> v_IBo_I;  ///< [m/s]
   /// [m/s] O's velocity relative to the air, v_IBo_I − w(Z) (= v_IBo_I without a wind).
-  Vector3<T> v_air_Bo_I;
+  models::Vector3<T> v_air_Bo_I;
   T altitude;          ///< [m] Z of O
-  AtmosphereSample<T> atm;
+  models::AtmosphereSample<T> atm;
   T g;                 ///< [m/s²]
 };
 
 template <typename T>
-ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const RigidBodyKinematics<T>& fb) {
+ForebodyAir<T> CalcForebodyAir(const QuaternionModel& m, const models::RigidBodyKinematics<T>& fb) {
   ForebodyAir<T> out;
-  const Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
+  const models::Vector3<T> p_BcmBo_B = (-m.p_BoBcm_B).template cast<T>();
   out.v_IBo_I = fb.PointVelocity(p_BcmBo_B);
   out.altitude = fb.PointPosition(p_BcmBo_B).z();
   out.v_air_Bo_I = m.environment.AirRelative(out.v_IBo_I, out.altitude);
   out.atm = m.environment.Atmosphere(out.altitude);
-  out.g = CalcGravity(m.gravity, out.altitude);
+  out.g = models::CalcGravity(m.gravity, out.altitude);
   return out;
 }
 
 /// The velocity of the decelerator's Po relative to the air, decelerator axes (the 1974
 /// XPBD, YPBD, ZPBD): with a wind at Po's altitude; without one exactly R_PI v_IPo_I.
 template <typename T>
-Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinematics<T>& dc) {
-  const DeceleratorKinematics<T> P = AsDecelerator(dc);
+models::Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const models::RigidBodyKinematics<T>& dc) {
+  const models::DeceleratorKinematics<T> P = models::AsDecelerator(dc);
   if (!m.environment.has_wind()) return P.v_IPo_P();
   return P.R_IP.transpose() * m.environment.AirRelative(P.v_IPo_I, P.p_IPo_I.z());
 }
@@ -136,10 +136,10 @@ Vector3<T> DeceleratorAirVelocity(const QuaternionModel& m, const RigidBodyKinem
 template <typename P>
 struct ForebodyMassDispersion {
   P mass{0.0};                  ///< [kg] M = WT/G0
-  Matrix3<P> I_Bcm_B;           ///< [kg m²] about the c.g.
+  models::Matrix3<P> I_Bcm_B;           ///< [kg m²] about the c.g.
   /// Its inverse: the value the RigidBodyModel's (the plain run's digits), the derivative
   /// −I⁻¹ (dI/dp) I⁻¹.
-  Matrix3<P> I_Bcm_B_inverse;
+  models::Matrix3<P> I_Bcm_B_inverse;
   P aero_scale{1.0};            ///< [-] on the tables' force and moment: S / S of the model
 };
 
@@ -150,9 +150,9 @@ struct ForebodyMassDispersion {
 /// of its own.
 template <typename P>
 struct CaseDispersion {
-  InflationValues<P> inflation;
-  ForebodyTableScales<P> forebody_table_scale;
-  DeceleratorTableScales<P> decelerator_table_scale;
+  models::InflationValues<P> inflation;
+  models::ForebodyTableScales<P> forebody_table_scale;
+  models::DeceleratorTableScales<P> decelerator_table_scale;
   ForebodyMassDispersion<P> forebody;
 };
 
@@ -172,10 +172,10 @@ inline constexpr int kCaseParameterCount = 2;  ///< number of scalar fields of C
 template <typename T>
 struct DeceleratorEnvironment {
   ForebodyAir<T> air;
-  Vector3<T> v_P;  ///< [m/s] air-relative velocity of Po, decelerator axes (XPBD, YPBD, ZPBD)
-  InflationOutput<T> inflation;
+  models::Vector3<T> v_P;  ///< [m/s] air-relative velocity of Po, decelerator axes (XPBD, YPBD, ZPBD)
+  models::InflationOutput<T> inflation;
   /// DMD and QMAXPB include MPAL·ρ̇/ρ when AddedMassTerms::density_rate is on.
-  DeceleratorMassProperties<T> mass;
+  models::DeceleratorMassProperties<T> mass;
   /// [kg/m³/s] dρ/dt of the density at O (AddedMassTerms::density_rate; else 0)
   T density_rate{};
   /// A direct decelerator only: the density and gravity at its own c.g. (the 1974 one reads
@@ -191,8 +191,8 @@ struct DeceleratorEnvironment {
 /// sensitivity run, its dispersed values `dispersion` (null: the model's own).
 template <typename T>
 DeceleratorEnvironment<T> CalcDeceleratorEnvironment(
-    const QuaternionModel& m, const InflationState& inflation, double t,
-    const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
+    const QuaternionModel& m, const models::InflationState& inflation, double t,
+    const models::RigidBodyKinematics<T>& fb, const models::RigidBodyKinematics<T>& dc,
     const CaseDispersion<T>* dispersion = nullptr) {
   DeceleratorEnvironment<T> e;
   e.dispersion = dispersion;
@@ -200,20 +200,20 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(
   e.v_P = DeceleratorAirVelocity(m, dc);
   if (m.direct_decelerator) {
     const T z_P = dc.p_IBcm_I.z();
-    e.own_g = CalcGravity(m.gravity, z_P);
+    e.own_g = models::CalcGravity(m.gravity, z_P);
     if (m.direct_decelerator->drag_area > 0) e.own_density = m.environment.Atmosphere(z_P).density;
     return e;
   }
-  e.inflation = EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x(),
+  e.inflation = models::EvaluateInflation<T>(m.inflation, inflation, T(t), e.v_P.x(),
                                      dispersion != nullptr ? &dispersion->inflation : nullptr);
   // Density at the forebody's altitude, as the listing (one DENS(Z) call per evaluation).
-  e.mass = CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
+  e.mass = models::CalcDeceleratorMassProperties(m.mass_model, e.inflation.area,
                                          e.inflation.area_rate, e.air.atm.density,
                                          e.inflation.inflow_velocity);
   e.density_rate = T(0.0);
   if (m.added_mass_terms.density_rate) {
     // ρ̇ = dρ/dZ·Ż at O, where the density is taken; DMD = dMPAL/dt then has MPAL·ρ̇/ρ too.
-    e.density_rate = CalcDensityRate1962(e.air.altitude, T(e.air.v_IBo_I.z()));
+    e.density_rate = models::CalcDensityRate1962(e.air.altitude, T(e.air.v_IBo_I.z()));
     e.mass.dmd += e.mass.mpal * e.density_rate / e.air.atm.density;
     e.mass.qmaxpb = e.mass.dmd * e.inflation.inflow_velocity;
   }
@@ -226,7 +226,7 @@ DeceleratorEnvironment<T> CalcDeceleratorEnvironment(
 template <typename P = double>
 struct CaseTetherLaw {
   const QuaternionModel* model = nullptr;
-  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
+  const models::InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
   CaseParameters<P> parameters;
 
   double unstretched_length() const {
@@ -234,8 +234,8 @@ struct CaseTetherLaw {
                            : model->tether_lin->rest_length;
   }
   template <typename T>
-  TetherLoad<T> CalcLoad(double t, const RigidBodyKinematics<T>& fb,
-                         const RigidBodyKinematics<T>& dc, const T& length,
+  models::TetherLoad<T> CalcLoad(double t, const models::RigidBodyKinematics<T>& fb,
+                         const models::RigidBodyKinematics<T>& dc, const T& length,
                          const T& length_rate) const {
     if (model->tether_lin) {
       const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
@@ -248,19 +248,19 @@ struct CaseTetherLaw {
   }
   /// As CalcLoad, with the evaluation's environment `e` (the same load, not recomputed).
   template <typename T>
-  TetherLoad<T> CalcLoad(double, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+  models::TetherLoad<T> CalcLoad(double, const models::RigidBodyKinematics<T>&, const models::RigidBodyKinematics<T>&,
                          const T& length, const T& length_rate,
                          const DeceleratorEnvironment<T>& e) const {
     return CalcLoadWith(length, length_rate, &e);
   }
   template <typename T>
-  T CalcTension(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>& dc,
+  T CalcTension(double t, const models::RigidBodyKinematics<T>& fb, const models::RigidBodyKinematics<T>& dc,
                 const T& length, const T& length_rate) const {
     return CalcLoad(t, fb, dc, length, length_rate).total;  // TPD = TENS + DAMP
   }
   /// As CalcTension, with the evaluation's environment (CaseLoads::CalcEnvironment).
   template <typename T>
-  T CalcTension(double, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>&,
+  T CalcTension(double, const models::RigidBodyKinematics<T>&, const models::RigidBodyKinematics<T>&,
                 const T& length, const T& length_rate,
                 const DeceleratorEnvironment<T>& e) const {
     return CalcLoadWith(length, length_rate, &e).total;
@@ -270,13 +270,13 @@ struct CaseTetherLaw {
   // The law given the environment `e` (read only by the quasilinear law; may be null for the
   // constant one).
   template <typename T>
-  TetherLoad<T> CalcLoadWith(const T& length, const T& length_rate,
+  models::TetherLoad<T> CalcLoadWith(const T& length, const T& length_rate,
                              const DeceleratorEnvironment<T>* e) const {
     const T scale(parameters.tether_stiffness_scale);
     if (model->tether_lin) {
-      return CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
+      return models::CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
     }
-    return CalcQuasilinearTetherLoad(*model->tether_q, e->mass.csigp, length, length_rate,
+    return models::CalcQuasilinearTetherLoad(*model->tether_q, e->mass.csigp, length, length_rate,
                                      e->mass.mpl, scale, T(parameters.tether_damping_ratio));
   }
 };
@@ -287,22 +287,22 @@ struct CaseTetherLaw {
 /// Reads the run's inflation latch.
 struct CaseApparentMass {
   const QuaternionModel* model = nullptr;
-  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
+  const models::InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
 
   template <typename T>
-  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>& fb,
-                       const RigidBodyKinematics<T>& dc) const {
+  ApparentMass<T> Calc(double t, const models::RigidBodyKinematics<T>& fb,
+                       const models::RigidBodyKinematics<T>& dc) const {
     return Calc<T>(t, fb, dc, CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc));
   }
   /// As above, with the evaluation's environment (CaseLoads::CalcEnvironment).
   template <typename T>
-  ApparentMass<T> Calc(double t, const RigidBodyKinematics<T>&, const RigidBodyKinematics<T>& dc,
+  ApparentMass<T> Calc(double t, const models::RigidBodyKinematics<T>&, const models::RigidBodyKinematics<T>& dc,
                        const DeceleratorEnvironment<T>& e) const {
     const QuaternionModel& m = *model;
     ApparentMass<T> a;
     if (m.direct_decelerator) return a;  // none (and not called: a general decelerator)
     if (m.environment.has_wind()) {
-      const DeceleratorKinematics<T> P = AsDecelerator(dc);
+      const models::DeceleratorKinematics<T> P = models::AsDecelerator(dc);
       a.moving_air = true;
       a.v_air_P = e.v_P;
       a.wind_rate_P = P.R_IP.transpose() * m.environment.WindRate(P.p_IPo_I.z(), P.v_IPo_I.z());
@@ -311,14 +311,14 @@ struct CaseApparentMass {
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;
     a.transverse_inertia = e.mass.iypb - m.iypb0;
-    const AddedMassTerms& terms = m.added_mass_terms;
+    const quaternion::AddedMassTerms& terms = m.added_mass_terms;
     if (terms.coupling) {
       a.coupled = true;
       a.lateral_moment = e.mass.mpas * e.mass.canopy_arm;
     }
-    if (m.mass_rates == ApparentMassRates::kKirchhoff) {
+    if (m.mass_rates == quaternion::ApparentMassRates::kKirchhoff) {
       a.axial_mass_rate = e.mass.dmd;
-      const double sp = ScalarPart(e.inflation.area);
+      const double sp = models::ScalarPart(e.inflation.area);
       a.transverse_mass_rate =
           sp > 0 ? T(0.5 * m.mass_model.ay * e.mass.mpas * e.inflation.area_rate /
                      e.inflation.area)
@@ -328,8 +328,8 @@ struct CaseApparentMass {
       }
       if (terms.exact_inertia_rates) {
         // ∂/∂SP·SPD (+ ∂/∂ρ·ρ̇): the chain rule, exact (core/models/added_mass_rates.h).
-        const DeceleratorMassRates<T> r =
-            CalcDeceleratorMassRates(m.mass_model, e.inflation.area, e.inflation.area_rate,
+        const models::DeceleratorMassRates<T> r =
+            models::CalcDeceleratorMassRates(m.mass_model, e.inflation.area, e.inflation.area_rate,
                                      e.air.atm.density, e.density_rate);
         a.axial_inertia_rate = r.ixpb;
         a.transverse_inertia_rate = r.iypb;
@@ -339,21 +339,21 @@ struct CaseApparentMass {
       // İXPB, İYPB: central difference in time of the area-driven properties (same air).
       const double h = kInertiaRateTimeStep;
       auto at = [&](double ts) {
-        const InflationOutput<T> in = EvaluateInflation<T>(
+        const models::InflationOutput<T> in = models::EvaluateInflation<T>(
             m.inflation, *inflation, T(ts), e.v_P.x(),
             e.dispersion != nullptr ? &e.dispersion->inflation : nullptr);
-        return CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
+        return models::CalcDeceleratorMassProperties(m.mass_model, in.area, in.area_rate,
                                              e.air.atm.density, in.inflow_velocity);
       };
       // Stay inside t's reefing stage: across a stage boundary the area history has a kink
       // (and the next stage's XPBDI is not latched yet), so take the one-sided difference.
       double t_hi = t + h, t_lo = t - h;
-      if (m.inflation.mode == InflationMode::kAutomatic) {
-        const int stage = inflation_internal::FindStage(m.inflation, t);
-        if (inflation_internal::FindStage(m.inflation, t_hi) != stage) t_hi = t;
-        if (inflation_internal::FindStage(m.inflation, t_lo) != stage) t_lo = t;
+      if (m.inflation.mode == models::InflationMode::kAutomatic) {
+        const int stage = models::inflation_internal::FindStage(m.inflation, t);
+        if (models::inflation_internal::FindStage(m.inflation, t_hi) != stage) t_hi = t;
+        if (models::inflation_internal::FindStage(m.inflation, t_lo) != stage) t_lo = t;
       }
-      const DeceleratorMassProperties<T> plus = at(t_hi), minus = at(t_lo);
+      const models::DeceleratorMassProperties<T> plus = at(t_hi), minus = at(t_lo);
       a.axial_inertia_rate = (plus.ixpb - minus.ixpb) / (t_hi - t_lo);
       a.transverse_inertia_rate = (plus.iypb - minus.iypb) / (t_hi - t_lo);
       if (terms.coupling) {
@@ -362,7 +362,7 @@ struct CaseApparentMass {
       }
       if (terms.density_rate) {
         // The density's part, which the time difference (same air) does not see.
-        const DeceleratorMassRates<T> r = CalcDeceleratorMassRates(
+        const models::DeceleratorMassRates<T> r = models::CalcDeceleratorMassRates(
             m.mass_model, e.inflation.area, T(0.0), e.air.atm.density, e.density_rate);
         a.axial_inertia_rate += r.ixpb;
         a.transverse_inertia_rate += r.iypb;
@@ -381,19 +381,19 @@ struct CaseApparentMass {
 /// table-edge clamping in the run's log.
 struct CaseLoads {
   const QuaternionModel* model = nullptr;
-  const InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
-  ClampLog* clamp = nullptr;                  ///< the run's log (QuaternionRunState)
+  const models::InflationState* inflation = nullptr;  ///< the run's latch (QuaternionRunState)
+  models::ClampLog* clamp = nullptr;                  ///< the run's log (QuaternionRunState)
 
   template <typename T>
-  DeceleratorEnvironment<T> CalcEnvironment(double t, const RigidBodyKinematics<T>& fb,
-                                            const RigidBodyKinematics<T>& dc,
+  DeceleratorEnvironment<T> CalcEnvironment(double t, const models::RigidBodyKinematics<T>& fb,
+                                            const models::RigidBodyKinematics<T>& dc,
                                             const CaseDispersion<T>* dispersion = nullptr) const {
     return CalcDeceleratorEnvironment(*model, *inflation, t, fb, dc, dispersion);
   }
 
   template <typename T>
-  void CalcLoads(double t, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
-                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
+  void CalcLoads(double t, const models::RigidBodyKinematics<T>& fb, const models::RigidBodyKinematics<T>* dc,
+                 models::BodyLoad<T>* fb_load, models::BodyLoad<T>* dc_load) const {
     if (dc == nullptr) {  // the forebody alone: its air only
       const DeceleratorEnvironment<T>* none = nullptr;
       CalcLoadsWith(CalcForebodyAir(*model, fb), fb, dc, none, fb_load, dc_load);
@@ -405,8 +405,8 @@ struct CaseLoads {
   }
   /// As above, with the evaluation's environment `e` (of CalcEnvironment; dc is not null).
   template <typename T>
-  void CalcLoads(double, const RigidBodyKinematics<T>& fb, const RigidBodyKinematics<T>* dc,
-                 BodyLoad<T>* fb_load, BodyLoad<T>* dc_load,
+  void CalcLoads(double, const models::RigidBodyKinematics<T>& fb, const models::RigidBodyKinematics<T>* dc,
+                 models::BodyLoad<T>* fb_load, models::BodyLoad<T>* dc_load,
                  const DeceleratorEnvironment<T>& e) const {
     CalcLoadsWith(e.air, fb, dc, &e, fb_load, dc_load);
   }
@@ -416,35 +416,35 @@ struct CaseLoads {
   // air-relative velocity of Po, decelerator axes), ρ and g at its own altitude.
   template <typename T>
   void CalcDirectDeceleratorLoad(const DeceleratorEnvironment<T>& e,
-                                 const RigidBodyKinematics<T>& dc, BodyLoad<T>* load) const {
+                                 const models::RigidBodyKinematics<T>& dc, models::BodyLoad<T>* load) const {
     using std::sqrt;
     const DirectDeceleratorModel& d = *model->direct_decelerator;
     load->p_BoQ_B.setZero();
     load->tau_B.setZero();
-    load->f_B = dc.R_IB.transpose() * Vector3<T>(T(0.0), T(0.0), -d.mass * e.own_g);
+    load->f_B = dc.R_IB.transpose() * models::Vector3<T>(T(0.0), T(0.0), -d.mass * e.own_g);
     if (d.drag_area > 0) {
       const T v2 = e.v_P.squaredNorm();
-      const T speed = ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
+      const T speed = models::ScalarPart(v2) > 0 ? T(sqrt(v2)) : T(0.0);
       load->f_B -= (0.5 * d.drag_area) * e.own_density * speed * e.v_P;
     }
   }
 
   // The loads given the air at O and, with a decelerator, its environment.
   template <typename T>
-  void CalcLoadsWith(const ForebodyAir<T>& air, const RigidBodyKinematics<T>& fb,
-                     const RigidBodyKinematics<T>* dc, const DeceleratorEnvironment<T>* env,
-                     BodyLoad<T>* fb_load, BodyLoad<T>* dc_load) const {
+  void CalcLoadsWith(const ForebodyAir<T>& air, const models::RigidBodyKinematics<T>& fb,
+                     const models::RigidBodyKinematics<T>* dc, const DeceleratorEnvironment<T>* env,
+                     models::BodyLoad<T>* fb_load, models::BodyLoad<T>* dc_load) const {
     using std::sqrt;
     const QuaternionModel& m = *model;
     const CaseDispersion<T>* dispersed = env != nullptr ? env->dispersion : nullptr;
-    const Matrix3<T> R_BI = fb.R_IB.transpose();
+    const models::Matrix3<T> R_BI = fb.R_IB.transpose();
     // Aerodynamics at O: the force acts at O (p_BoQ_B = 0), its torque about O is a couple.
     fb_load->p_BoQ_B.setZero();
     fb_load->f_B.setZero();
     fb_load->tau_B.setZero();
     if (m.f_tables) {
-      const ForebodyAeroLoads<T> aero =
-          CalcForebodyAeroLoadsInAir<T>(m.f_params, *m.f_tables, R_BI, air.v_air_Bo_I,
+      const models::ForebodyAeroLoads<T> aero =
+          models::CalcForebodyAeroLoadsInAir<T>(m.f_params, *m.f_tables, R_BI, air.v_air_Bo_I,
                                         fb.w_IB_B, air.atm.density, air.atm.speed_of_sound,
                                         clamp,
                                         dispersed != nullptr ? &dispersed->forebody_table_scale
@@ -458,7 +458,7 @@ struct CaseLoads {
     }
     // Weight at the c.g., moved to O: force plus the couple p_BoBcm × W.
     const T mass = dispersed != nullptr ? dispersed->forebody.mass : T(m.forebody_mass);
-    const Vector3<T> w_B = R_BI * Vector3<T>(T(0.0), T(0.0), -mass * air.g);
+    const models::Vector3<T> w_B = R_BI * models::Vector3<T>(T(0.0), T(0.0), -mass * air.g);
     fb_load->f_B += w_B;
     fb_load->tau_B += m.p_BoBcm_B.template cast<T>().cross(w_B);
 
@@ -468,26 +468,26 @@ struct CaseLoads {
       CalcDirectDeceleratorLoad(e, *dc, dc_load);
       return;
     }
-    const bool legacy_flux = m.mass_rates == ApparentMassRates::kLegacyMassFlux;
+    const bool legacy_flux = m.mass_rates == quaternion::ApparentMassRates::kLegacyMassFlux;
     const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
     dc_load->p_BoQ_B.setZero();
-    dc_load->f_B = Vector3<T>(-flux_load, T(0.0), T(0.0));
+    dc_load->f_B = models::Vector3<T>(-flux_load, T(0.0), T(0.0));
     dc_load->tau_B.setZero();
     if (m.p_tables) {
       const T vp2 = e.v_P.squaredNorm();
-      const T vp = ScalarPart(vp2) > 0 ? T(sqrt(vp2)) : T(0.0);
+      const T vp = models::ScalarPart(vp2) > 0 ? T(sqrt(vp2)) : T(0.0);
       const T qp = 0.5 * e.air.atm.density * vp2;
-      const DeceleratorAeroLoads<T> aero = CalcDampedDeceleratorAeroLoads<T>(
+      const models::DeceleratorAeroLoads<T> aero = models::CalcDampedDeceleratorAeroLoads<T>(
           m.decelerator_damping, m.p_params, *m.p_tables, e.v_P, dc->w_IB_B, qp,
           T(vp / e.air.atm.speed_of_sound), e.inflation.area, flux_load, clamp,
           e.dispersion != nullptr ? &e.dispersion->decelerator_table_scale : nullptr);
       dc_load->f_B = aero.f_Po_P;
       dc_load->tau_B = aero.t_Po_P;
     }
-    const Matrix3<T> R_PI = dc->R_IB.transpose();
+    const models::Matrix3<T> R_PI = dc->R_IB.transpose();
     dc_load->f_B +=
-        R_PI * Vector3<T>(T(0.0), T(0.0), -m.mass_model.real_mass * e.air.g);
+        R_PI * models::Vector3<T>(T(0.0), T(0.0), -m.mass_model.real_mass * e.air.g);
   }
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::multibody

@@ -4,6 +4,13 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InflationMode;
+using drogue::core::models::InflationParams;
+using drogue::core::models::InflationState;
+using drogue::core::models::RunError;
+namespace inflation_internal = drogue::core::models::inflation_internal;
+using drogue::core::models::kReefingBoundaryCount;
+
 namespace drogue::core::multibody {
 
 std::vector<double> Case1974InflationBreakpoints(const Model& model, const InflationState& s) {

@@ -14,7 +14,7 @@
 #include "core/multibody/case_1974_laws.h"
 #include "core/multibody/multibody_model.h"
 #include "core/multibody/state_layout.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
 
@@ -34,16 +34,16 @@ inline bool HasCase1974Inflation(const Model& model) {
 /// air at state x (laid out as `layout`), when the model has a drag-area history.
 template <class State>
 void LatchCase1974Inflation(const Model& model, const StateLayout& layout, double t,
-                            double window, const State& x, InflationState* state) {
+                            double window, const State& x, models::InflationState* state) {
   if (!HasCase1974Inflation(model)) return;
   const Case1974Binding& b = *model.case_1974;
-  const RigidBodyKinematics<double> dc = UnpackRigidBody<double>(x, layout.offset(b.decelerator));
-  LatchInflationState(b.model->inflation, t, window, DeceleratorAirVelocity(*b.model, dc).x(),
+  const models::RigidBodyKinematics<double> dc = models::UnpackRigidBody<double>(x, layout.offset(b.decelerator));
+  models::LatchInflationState(b.model->inflation, t, window, DeceleratorAirVelocity(*b.model, dc).x(),
                       state);
 }
 
 /// Times where the drag-area history has a kink or a jump (given the latch `s`), sorted; empty
 /// without a drag-area history.
-std::vector<double> Case1974InflationBreakpoints(const Model& model, const InflationState& s);
+std::vector<double> Case1974InflationBreakpoints(const Model& model, const models::InflationState& s);
 
 }  // namespace drogue::core::multibody

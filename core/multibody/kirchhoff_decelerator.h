@@ -13,10 +13,10 @@
 
 #include <Eigen/Core>
 
-#include "core/quaternion/coupled_added_mass.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/coupled_added_mass.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core {
+namespace drogue::core::multibody {
 
 /// Apparent mass and inertia of the decelerator at one instant, decelerator axes.
 template <typename T>
@@ -29,8 +29,8 @@ struct ApparentMass {
   /// equations take the velocity of Po relative to it, v_air_P (P axes), and the air's own
   /// acceleration along the path, wind_rate_P = R_PI dw/dt [m/s²] (zero in a steady wind).
   bool moving_air = false;
-  Vector3<T> v_air_P = Vector3<T>::Zero();
-  Vector3<T> wind_rate_P = Vector3<T>::Zero();
+  models::Vector3<T> v_air_P = models::Vector3<T>::Zero();
+  models::Vector3<T> wind_rate_P = models::Vector3<T>::Zero();
   T axial_mass_rate{0.0};       ///< [kg/s]
   T transverse_mass_rate{0.0};  ///< [kg/s]
   T axial_inertia_rate{0.0};    ///< [kg m²/s]
@@ -54,58 +54,58 @@ struct KirchhoffDecelerator {
 /// resultant `total` about Po (its axes; gravity included) and its apparent mass `a`.
 template <typename T, typename Derived>
 void WriteKirchhoffDeceleratorDerivative(const KirchhoffDecelerator& d,
-                                         const RigidBodyKinematics<T>& dc,
-                                         const ForceTorqueAboutCm<T>& total,
+                                         const models::RigidBodyKinematics<T>& dc,
+                                         const models::ForceTorqueAboutCm<T>& total,
                                          const ApparentMass<T>& a,
                                          Eigen::MatrixBase<Derived>* xdot, int o) {
-  using RIdx = RigidBodyStateIndex;
+  using RIdx = models::RigidBodyStateIndex;
   Eigen::MatrixBase<Derived>& out = *xdot;
-  const DeceleratorKinematics<T> P = AsDecelerator(dc);
+  const models::DeceleratorKinematics<T> P = models::AsDecelerator(dc);
   out.template segment<3>(o + RIdx::kPx) = P.v_IPo_I;
-  out.template segment<4>(o + RIdx::kQ0) = CalcQuaternionRate(P.q_IP, P.w_IP_P);
-  const Vector3<T>& w = P.w_IP_P;
+  out.template segment<4>(o + RIdx::kQ0) = models::CalcQuaternionRate(P.q_IP, P.w_IP_P);
+  const models::Vector3<T>& w = P.w_IP_P;
   // v_B: the Kirchhoff equations' velocity, relative to the fluid (v_IPo_P in still air).
-  const Vector3<T> v_B = a.moving_air ? a.v_air_P : P.v_IPo_P();
-  const Vector3<T> M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
+  const models::Vector3<T> v_B = a.moving_air ? a.v_air_P : P.v_IPo_P();
+  const models::Vector3<T> M(d.mass + a.axial_mass, d.mass + a.transverse_mass,
                      d.mass + a.transverse_mass);
-  const Vector3<T> M_dot(a.axial_mass_rate, a.transverse_mass_rate, a.transverse_mass_rate);
-  const Vector3<T> J(d.axial_inertia + a.axial_inertia,
+  const models::Vector3<T> M_dot(a.axial_mass_rate, a.transverse_mass_rate, a.transverse_mass_rate);
+  const models::Vector3<T> J(d.axial_inertia + a.axial_inertia,
                      d.transverse_inertia + a.transverse_inertia,
                      d.transverse_inertia + a.transverse_inertia);
-  const Vector3<T> J_dot(a.axial_inertia_rate, a.transverse_inertia_rate,
+  const models::Vector3<T> J_dot(a.axial_inertia_rate, a.transverse_inertia_rate,
                          a.transverse_inertia_rate);
   if (a.coupled) {
     // In a wind, as in the diagonal form below: the momentum m v + M_a (v − w) + c·(ω × e_x)
     // balanced in the air's frame, where the body's mass alone feels −m ẇ (at Po: no moment;
     // the air's own pressure gradient drives the carried air), and v̇ = R_IP (u̇ + ω × u) + ẇ.
-    ForceTorqueAboutCm<T> loads = total;
+    models::ForceTorqueAboutCm<T> loads = total;
     if (a.moving_air) loads.f_B -= d.mass * a.wind_rate_P;
-    const DeceleratorAccelerations<T> acc = CalcCoupledDeceleratorAccelerations(
+    const models::DeceleratorAccelerations<T> acc = models::CalcCoupledDeceleratorAccelerations(
         M, M_dot, J, J_dot, a.lateral_moment, a.lateral_moment_rate, v_B, w, loads);
-    Vector3<T> vdot_P = acc.vdot_B + w.cross(v_B);
+    models::Vector3<T> vdot_P = acc.vdot_B + w.cross(v_B);
     if (a.moving_air) vdot_P += a.wind_rate_P;
     out.template segment<3>(o + RIdx::kVx) = P.R_IP * vdot_P;
     out.template segment<3>(o + RIdx::kWx) = acc.wdot;
     return;
   }
-  const Vector3<T> P_B = M.cwiseProduct(v_B);  // fluid + body momentum
-  const Vector3<T> H_B = J.cwiseProduct(w);
-  const Vector3<T> wdot =
+  const models::Vector3<T> P_B = M.cwiseProduct(v_B);  // fluid + body momentum
+  const models::Vector3<T> H_B = J.cwiseProduct(w);
+  const models::Vector3<T> wdot =
       (total.tau_Bcm_B - w.cross(H_B) - v_B.cross(P_B) - J_dot.cwiseProduct(w))
           .cwiseQuotient(J);
   out.template segment<3>(o + RIdx::kWx) = wdot;
   if (!a.moving_air) {
-    const Vector3<T> vdot_B =
+    const models::Vector3<T> vdot_B =
         (total.f_B - w.cross(P_B) - M_dot.cwiseProduct(v_B)).cwiseQuotient(M);
     out.template segment<3>(o + RIdx::kVx) = P.R_IP * (vdot_B + w.cross(v_B));
   } else {
     // Momentum m v + M_a (v − w): with u = v − w in P axes, M u̇ = f − ω × (M u) − Ṁ u
     // − m ẇ_P, and the body's acceleration is R_IP (u̇ + ω × u) + ẇ.
-    const Vector3<T> udot_B =
+    const models::Vector3<T> udot_B =
         (total.f_B - w.cross(P_B) - M_dot.cwiseProduct(v_B) - d.mass * a.wind_rate_P)
             .cwiseQuotient(M);
     out.template segment<3>(o + RIdx::kVx) = P.R_IP * (udot_B + w.cross(v_B) + a.wind_rate_P);
   }
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::multibody

@@ -25,7 +25,7 @@ T CalcLinkTension(const LinkLaw& law, const T& length, const T& length_rate) {
   const T strain = (length - law.rest_length_m) / law.rest_length_m;
   // FindSegment clamps to the last segment: past the last point F goes on with its slope
   // (CheckLinkStrain refuses that unless the law extrapolates).
-  return tether_internal::Interpolate(law.strain, law.load_N, strain) +
+  return models::tether_internal::Interpolate(law.strain, law.load_N, strain) +
          law.damping_Ns_per_m * length_rate;
 }
 
@@ -37,7 +37,7 @@ template <typename T>
 void CheckLinkStrain(const Link& link, const T& length) {
   const LinkLaw& law = link.law;
   if (law.form != LinkLaw::Form::kTable || law.extrapolate) return;
-  const double strain = (ScalarPart(length) - law.rest_length_m) / law.rest_length_m;
+  const double strain = (models::ScalarPart(length) - law.rest_length_m) / law.rest_length_m;
   if (!(strain > law.strain.back())) return;
   std::ostringstream s;
   s.precision(6);
@@ -45,7 +45,7 @@ void CheckLinkStrain(const Link& link, const T& length) {
     << " is past the last point of its load-strain table (strain " << law.strain.back()
     << ", load " << law.load_N.back() << " N; " << law.strain.size()
     << " points); extend the table or give the link extrapolate = true";
-  throw RunError(s.str());
+  throw models::RunError(s.str());
 }
 
 /// [J] The spring's strain energy at length L: ∫ F dL from L0, i.e. ½k(L − L0)² (kLinear) or
@@ -53,18 +53,18 @@ void CheckLinkStrain(const Link& link, const T& length) {
 /// stores none.
 template <typename T>
 T CalcLinkStrainEnergy(const LinkLaw& law, const T& length) {
-  if (!(ScalarPart(length) > law.rest_length_m)) return T(0.0);
+  if (!(models::ScalarPart(length) > law.rest_length_m)) return T(0.0);
   const T stretch = length - law.rest_length_m;
   if (law.form == LinkLaw::Form::kLinear) {
     return 0.5 * law.stiffness_N_per_m * stretch * stretch;
   }
   const T strain = stretch / law.rest_length_m;
-  const std::size_t i = tether_internal::FindSegment(law.strain, strain);
+  const std::size_t i = models::tether_internal::FindSegment(law.strain, strain);
   double full = 0.0;  // [N] ∫ F de over the whole segments before i (trapezoids: F is linear)
   for (std::size_t j = 1; j < i; ++j) {
     full += 0.5 * (law.load_N[j - 1] + law.load_N[j]) * (law.strain[j] - law.strain[j - 1]);
   }
-  const T f = tether_internal::OnSegment(law.strain, law.load_N, strain, i);
+  const T f = models::tether_internal::OnSegment(law.strain, law.load_N, strain, i);
   const T partial = 0.5 * (law.load_N[i - 1] + f) * (strain - law.strain[i - 1]);
   return law.rest_length_m * (full + partial);
 }

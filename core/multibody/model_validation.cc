@@ -13,6 +13,10 @@
 #include "core/models/error.h"
 #include "core/models/gravity.h"
 
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+using drogue::core::models::ValidateGravity;
+
 namespace drogue::core::multibody {
 namespace {
 

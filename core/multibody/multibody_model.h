@@ -24,19 +24,22 @@
 #include "core/multibody/canopy_inflation.h"
 #include "core/multibody/kirchhoff_decelerator.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
+struct InflationState;  // core/models/parachute_inflation.h
+class ClampLog;         // core/models/aero_table.h
+}  // namespace drogue::core::models
+
+namespace drogue::core::multibody {
 struct QuaternionModel;  // core/multibody/case_1974_laws.h
-struct InflationState;   // core/models/parachute_inflation.h
-class ClampLog;          // core/models/aero_table.h
-}  // namespace drogue::core
+}  // namespace drogue::core::multibody
 
 namespace drogue::core::multibody {
 
 /// The 1974 forebody aerodynamics (coefficient tables over Mach and α), as a booster node's
 /// model: the case's tables, shared read-only by every phase and thread.
 struct ForebodyTablesAero {
-  ForebodyAeroParams params;
-  std::shared_ptr<const ForebodyAeroTables> tables;
+  models::ForebodyAeroParams params;
+  std::shared_ptr<const models::ForebodyAeroTables> tables;
   Eigen::Vector3d p_BcmBo_B{Eigen::Vector3d::Zero()};  ///< [m] the tables' reference point O
 };
 
@@ -162,8 +165,8 @@ struct NodeInitialState {
 /// belongs to that run (the latch is the run's); the pointers must outlive it.
 struct Case1974Binding {
   const QuaternionModel* model = nullptr;
-  const InflationState* inflation = nullptr;  ///< the run's latch, read
-  ClampLog* clamp = nullptr;                  ///< the run's clamping log, written
+  const models::InflationState* inflation = nullptr;  ///< the run's latch, read
+  models::ClampLog* clamp = nullptr;                  ///< the run's clamping log, written
   int forebody = 0;                           ///< node index (kForebody1974)
   int decelerator = -1;                       ///< node index (kDecelerator1974); -1: none
   /// The differentiable parameters' values (CaseParametersOf): the tether's stiffness scale
@@ -177,8 +180,8 @@ struct Case1974Binding {
 struct Model {
   std::vector<Node> nodes;
   std::vector<Link> links;
-  Environment environment;  ///< atmosphere and wind
-  GravityData gravity;      ///< along −Z of I
+  models::Environment environment;  ///< atmosphere and wind
+  models::GravityData gravity;      ///< along −Z of I
   /// Engaged when nodes or links use the 1974 laws (kForebody1974, kDecelerator1974,
   /// Node::kirchhoff, LinkLaw::Form::kCase1974): their shared per-evaluation environment is
   /// computed once per derivative from these two nodes.

@@ -6,6 +6,14 @@
 #include "core/models/error.h"
 #include "core/multibody/model_validation.h"
 
+using drogue::core::models::CalcGravity;
+using drogue::core::models::ForceTorqueAboutCm;
+using drogue::core::models::InputError;
+using drogue::core::models::RigidBodyModel;
+using drogue::core::models::RigidBodyParameters;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::ScalarPart;
+
 namespace drogue::core::multibody {
 namespace {
 
@@ -200,7 +208,7 @@ double MultibodySystem::CalcGravityPotential(const Eigen::VectorXd& x) const {
   double e = 0.0;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
     const int o = layout_.offset(static_cast<int>(i));  // p is first for both kinds
-    e += model_.nodes[i].mass_kg * core::CalcGravityPotential(model_.gravity, x(o + 2));
+    e += model_.nodes[i].mass_kg * core::models::CalcGravityPotential(model_.gravity, x(o + 2));
   }
   return e;
 }

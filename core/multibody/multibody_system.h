@@ -42,7 +42,7 @@
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/state_layout.h"
 #include "core/multibody/tension_only_link.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
 
@@ -91,8 +91,8 @@ template <typename T>
 struct Case1974Evaluation {
   CaseParameters<T> parameters;      ///< the tether law's stiffness scale and damping ratio
   DeceleratorEnvironment<T> env;     ///< set (and read) when the pair has a decelerator
-  BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
-  BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
+  models::BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
+  models::BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
 
   /// The parameters `p` and the environment env_of(parameters), built in place (env_of's
   /// result is not copied; it may point into `parameters`, as the environment's dispersion).
@@ -117,8 +117,8 @@ struct Evaluation {
   using Kinematics = std::conditional_t<kFixed, RigidNodeKinematics<T>, NodeKinematics<T>>;
   Sequence<Kinematics, kBodies> nodes;
   Sequence<LinkGeometry<T>, 1> links;  ///< fixed: room for the pair's tether
-  Sequence<ForceTorqueAboutCm<T>, kBodies> aero;   ///< per node, node axes (about the c.g.)
-  Sequence<ForceTorqueAboutCm<T>, kBodies> total;  ///< per node, node axes (about the c.g.)
+  Sequence<models::ForceTorqueAboutCm<T>, kBodies> aero;   ///< per node, node axes (about the c.g.)
+  Sequence<models::ForceTorqueAboutCm<T>, kBodies> total;  ///< per node, node axes (about the c.g.)
   /// Engaged with Model::case_1974 only (built per evaluation: nothing of it for other models).
   std::optional<Case1974Evaluation<T>> pair;
 
@@ -190,7 +190,7 @@ class MultibodySystem {
   void Project(Eigen::Matrix<double, N, 1>* x) const {
     for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
       if (model_.nodes[i].kind == Node::Kind::kRigidBody) {
-        NormalizeQuaternionAt(x, layout_.offset(static_cast<int>(i)));
+        models::NormalizeQuaternionAt(x, layout_.offset(static_cast<int>(i)));
       }
     }
   }
@@ -275,11 +275,11 @@ class MultibodySystem {
   // The unit chord between the far ends of a cross-flow node's two tangent links (false when
   // they coincide).
   template <typename T, class Nodes>
-  bool CalcChord(int node, const Nodes& nodes, Vector3<T>* e_I) const;
+  bool CalcChord(int node, const Nodes& nodes, models::Vector3<T>* e_I) const;
 
   Model model_;
   StateLayout layout_;
-  std::vector<RigidBodyModel> bodies_;  ///< per node (point masses: unused)
+  std::vector<models::RigidBodyModel> bodies_;  ///< per node (point masses: unused)
   /// The number of rigid bodies when the model fits a multibody_internal::FixedEvaluation
   /// (only rigid bodies, at most two, at most kMaxPairLinks links: the 1974 pair's shape);
   /// 0 when it does not.
@@ -298,7 +298,7 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
       kb.PointPosition(link.b.p_BcmQ_B) - ka.PointPosition(link.a.p_BcmQ_B),
       link.law.rest_length_m,
       [&] {
-        return Vector3<T>(kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B));
+        return models::Vector3<T>(kb.PointVelocity(link.b.p_BcmQ_B) - ka.PointVelocity(link.a.p_BcmQ_B));
       },
       [&](const T& length, const T& length_rate) -> T {
         if (link.law.form == LinkLaw::Form::kCase1974) {
@@ -320,16 +320,16 @@ void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p, E* 
     own.tether_damping_ratio = T(b.tether_damping_ratio);
   }
   const CaseLoads loads{b.model, b.inflation, b.clamp};
-  const RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
+  const models::RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
   if (b.decelerator < 0) {  // the forebody alone: its air only (env unset: nothing reads it)
     multibody_internal::Case1974Evaluation<T>& pair =
         e->pair.emplace(p != nullptr ? *p : own,
                         [](const CaseParameters<T>&) { return DeceleratorEnvironment<T>{}; });
-    loads.CalcLoads(t, fb, static_cast<const RigidBodyKinematics<T>*>(nullptr),
+    loads.CalcLoads(t, fb, static_cast<const models::RigidBodyKinematics<T>*>(nullptr),
                     &pair.forebody_load, &pair.decelerator_load);
     return;
   }
-  const RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
+  const models::RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
   multibody_internal::Case1974Evaluation<T>& pair =
       e->pair.emplace(p != nullptr ? *p : own, [&](const CaseParameters<T>& q) {
         return loads.CalcEnvironment(t, fb, dc, q.dispersion ? &*q.dispersion : nullptr);
@@ -338,10 +338,10 @@ void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p, E* 
 }
 
 template <typename T, class Nodes>
-bool MultibodySystem::CalcChord(int node, const Nodes& nodes, Vector3<T>* e_I) const {
+bool MultibodySystem::CalcChord(int node, const Nodes& nodes, models::Vector3<T>* e_I) const {
   using std::sqrt;
   const NodeAero& aero = model_.nodes[static_cast<std::size_t>(node)].aero;
-  Vector3<T> far[2];
+  models::Vector3<T> far[2];
   for (int s = 0; s < 2; ++s) {
     const Link& l = model_.links[static_cast<std::size_t>(aero.tangent_links[s])];
     const LinkEnd& end = l.a.node == node ? l.b : l.a;
@@ -352,9 +352,9 @@ bool MultibodySystem::CalcChord(int node, const Nodes& nodes, Vector3<T>* e_I) c
   if (aero.tangent_links[0] == aero.tangent_links[1]) {
     far[0] = nodes[static_cast<std::size_t>(node)].body.p_IBcm_I;
   }
-  const Vector3<T> d = far[1] - far[0];
+  const models::Vector3<T> d = far[1] - far[0];
   const T d2 = d.squaredNorm();
-  if (!(ScalarPart(d2) > 0.0)) return false;
+  if (!(models::ScalarPart(d2) > 0.0)) return false;
   *e_I = d / T(sqrt(d2));
   return true;
 }
@@ -367,7 +367,7 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
   e.Size(n, model_.links.size());
   for (std::size_t i = 0; i < n; ++i) {
     if constexpr (E::kFixed) {  // rigid bodies only, in order: 13 states each
-      UnpackRigidNodeInto(static_cast<int>(i) * RigidBodyStateIndex::kSize, x, &e.nodes[i]);
+      UnpackRigidNodeInto(static_cast<int>(i) * models::RigidBodyStateIndex::kSize, x, &e.nodes[i]);
     } else {
       UnpackNodeInto(model_, layout_, static_cast<int>(i), x, &e.nodes[i]);
     }
@@ -385,8 +385,8 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
     const Node& node = model_.nodes[i];
     const auto& k = e.nodes[i];
     if constexpr (!E::kFixed) {  // a reused vector's last values (arrays start at zero)
-      e.aero[i] = ForceTorqueAboutCm<T>{};
-      e.total[i] = ForceTorqueAboutCm<T>{};
+      e.aero[i] = models::ForceTorqueAboutCm<T>{};
+      e.total[i] = models::ForceTorqueAboutCm<T>{};
     }
     if (node.aero.kind == NodeAero::Kind::kForebody1974) {  // weight included, at O
       e.aero[i].Add(e.pair->forebody_load, model_.case_1974->model->p_BoBcm_B);
@@ -401,11 +401,11 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
       continue;
     }
     // Gravity at the c.g., along −Z.
-    const T g = CalcGravity(model_.gravity, k.body.p_IBcm_I.z());
-    const Vector3<T> w_I(T(0.0), T(0.0), -(node.mass_kg * g));
+    const T g = models::CalcGravity(model_.gravity, k.body.p_IBcm_I.z());
+    const models::Vector3<T> w_I(T(0.0), T(0.0), -(node.mass_kg * g));
     e.total[i].f_B = k.ToNodeAxes(w_I);
     if (node.aero.kind == NodeAero::Kind::kNone) continue;
-    Vector3<T> chord_I;
+    models::Vector3<T> chord_I;
     const bool has_chord = node.aero.kind == NodeAero::Kind::kRiserCrossflow &&
                            CalcChord(static_cast<int>(i), e.nodes, &chord_I);
     AddNodeAero(node, model_.environment, t, k, has_chord ? &chord_I : nullptr, &e.aero[i]);
@@ -418,17 +418,17 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
     if (s.slack) continue;
     const Link& link = model_.links[l];
     // On a's point toward b: +T u, u = p_ab/L; on b's point, −T u.
-    const Vector3<T> f_a_I = (s.tension / s.length) * s.p_BtPc_I;
+    const models::Vector3<T> f_a_I = (s.tension / s.length) * s.p_BtPc_I;
     const auto a = static_cast<std::size_t>(link.a.node);
     const auto b = static_cast<std::size_t>(link.b.node);
     if (E::kFixed || e.nodes[a].rigid) {
-      e.total[a].AddForceAt(Vector3<T>(e.nodes[a].R_BI * f_a_I),
+      e.total[a].AddForceAt(models::Vector3<T>(e.nodes[a].R_BI * f_a_I),
                             link.a.p_BcmQ_B.template cast<T>());
     } else {
       e.total[a].f_B += f_a_I;
     }
     if (E::kFixed || e.nodes[b].rigid) {
-      e.total[b].AddForceAt(Vector3<T>(-(e.nodes[b].R_BI * f_a_I)),
+      e.total[b].AddForceAt(models::Vector3<T>(-(e.nodes[b].R_BI * f_a_I)),
                             link.b.p_BcmQ_B.template cast<T>());
     } else {
       e.total[b].f_B -= f_a_I;
@@ -440,9 +440,9 @@ template <typename T, int N>
 void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
                                          const CaseParameters<T>* p,
                                          Eigen::Matrix<T, N, 1>* xdot) const {
-  constexpr int kBodies = N / RigidBodyStateIndex::kSize;
+  constexpr int kBodies = N / models::RigidBodyStateIndex::kSize;
   if constexpr (N != Eigen::Dynamic && (kBodies == 1 || kBodies == 2) &&
-                N % RigidBodyStateIndex::kSize == 0) {
+                N % models::RigidBodyStateIndex::kSize == 0) {
     if (fixed_bodies_ == kBodies) {  // the 1974 pair's 26 or 13 states: arrays on the stack
       multibody_internal::FixedEvaluation<T, kBodies> e;
       Evaluate(t, x, p, &e);
@@ -458,16 +458,16 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
 template <typename T, int N, class E>
 void MultibodySystem::WriteDerivative(double t, const CaseParameters<T>* p, const E& e,
                                       Eigen::Matrix<T, N, 1>* xdot) const {
-  using RIdx = RigidBodyStateIndex;
+  using RIdx = models::RigidBodyStateIndex;
   using PIdx = PointMassStateIndex;
   xdot->resize(layout_.size());
   Eigen::Matrix<T, N, 1>& d = *xdot;
   for (std::size_t i = 0; i < E::NodeCount(model_.nodes.size()); ++i) {
     const Node& node = model_.nodes[i];
-    const int o = E::kFixed ? static_cast<int>(i) * RigidBodyStateIndex::kSize
+    const int o = E::kFixed ? static_cast<int>(i) * models::RigidBodyStateIndex::kSize
                             : layout_.offset(static_cast<int>(i));
     const auto& k = e.nodes[i];
-    const ForceTorqueAboutCm<T>& total = e.total[i];
+    const models::ForceTorqueAboutCm<T>& total = e.total[i];
     if (!E::kFixed && !k.rigid) {
       d.template segment<3>(o + PIdx::kPx) = k.body.v_IBcm_I;
       d.template segment<3>(o + PIdx::kVx) = total.f_B / node.mass_kg;
@@ -479,19 +479,19 @@ void MultibodySystem::WriteDerivative(double t, const CaseParameters<T>* p, cons
     } else if (node.principal_axes_division) {
       // An axisymmetric body in principal axes (the 1974 decelerator without apparent mass).
       d.template segment<3>(o + RIdx::kPx) = k.body.v_IBcm_I;
-      d.template segment<4>(o + RIdx::kQ0) = CalcQuaternionRate(k.body.q_IB, k.body.w_IB_B);
+      d.template segment<4>(o + RIdx::kQ0) = models::CalcQuaternionRate(k.body.q_IB, k.body.w_IB_B);
       d.template segment<3>(o + RIdx::kVx) = (k.body.R_IB * total.f_B) / node.mass_kg;
-      d.template segment<3>(o + RIdx::kWx) = CalcPrincipalAngularAcceleration(
+      d.template segment<3>(o + RIdx::kWx) = models::CalcPrincipalAngularAcceleration(
           Eigen::Vector3d(node.I_Bcm_B.diagonal()), k.body.w_IB_B, total.tau_Bcm_B);
     } else if (const CaseDispersion<T>* dispersed = DispersedForebody(p, i)) {
       // A sensitivity run's forebody mass properties at T (their values: bodies_[i]'s).
       const ForebodyMassDispersion<T>& f = dispersed->forebody;
-      WriteRigidBodyDerivative(f.mass, f.I_Bcm_B, f.I_Bcm_B_inverse, k.body, total, &d, o);
+      models::WriteRigidBodyDerivative(f.mass, f.I_Bcm_B, f.I_Bcm_B_inverse, k.body, total, &d, o);
     } else {
-      WriteRigidBodyDerivative(bodies_[i], k.body, total, &d, o);
+      models::WriteRigidBodyDerivative(bodies_[i], k.body, total, &d, o);
     }
     if (node.aero.canopy.has_apparent_mass()) {  // the air it carries (canopy_apparent_mass.h)
-      const Vector3<T> f_I = k.rigid ? Vector3<T>(k.body.R_IB * total.f_B) : total.f_B;
+      const models::Vector3<T> f_I = k.rigid ? models::Vector3<T>(k.body.R_IB * total.f_B) : total.f_B;
       d.template segment<3>(o + (k.rigid ? int{RIdx::kVx} : int{PIdx::kVx})) =
           CalcCanopyAcceleration(node, model_.environment, t, k.body, f_I);
     }

@@ -14,25 +14,25 @@
 #include "core/models/scalar_part.h"
 #include "core/multibody/multibody_model.h"
 #include "core/multibody/node_kinematics.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
 
 /// [m/s] |u| guarded so that a Jet never takes the square root of 0.
 template <typename T>
-T GuardedNorm(const Vector3<T>& u) {
+T GuardedNorm(const models::Vector3<T>& u) {
   using std::sqrt;
   const T u2 = u.squaredNorm();
-  return ScalarPart(u2) > 0.0 ? T(sqrt(u2)) : T(0.0);
+  return models::ScalarPart(u2) > 0.0 ? T(sqrt(u2)) : T(0.0);
 }
 
 /// Adds node `node`'s aerodynamic load at time t [s] to `total` (node axes: body axes for a
 /// rigid body — moment about its c.g. —, inertial for a point mass). `chord_I` is the unit
 /// local riser direction of a kRiserCrossflow node (nullptr: none known, no cross-flow load).
 template <typename T>
-void AddNodeAero(const Node& node, const Environment& environment, double t,
-                 const NodeKinematics<T>& k, const Vector3<T>* chord_I,
-                 ForceTorqueAboutCm<T>* total) {
+void AddNodeAero(const Node& node, const models::Environment& environment, double t,
+                 const NodeKinematics<T>& k, const models::Vector3<T>* chord_I,
+                 models::ForceTorqueAboutCm<T>* total) {
   const NodeAero& aero = node.aero;
   switch (aero.kind) {
     case NodeAero::Kind::kNone:
@@ -40,33 +40,33 @@ void AddNodeAero(const Node& node, const Environment& environment, double t,
     case NodeAero::Kind::kDragArea: {
       // ½ρ|u|² CdS along −u, at the c.g.
       const T z = k.body.p_IBcm_I.z();
-      const Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
+      const models::Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
       const T rho = environment.Atmosphere(z).density;
       const T scale = 0.5 * rho * aero.drag_area.At(t) * GuardedNorm(u_I);
-      total->f_B += k.ToNodeAxes(Vector3<T>(-scale * u_I));
+      total->f_B += k.ToNodeAxes(models::Vector3<T>(-scale * u_I));
       return;
     }
     case NodeAero::Kind::kRiserCrossflow: {
       if (chord_I == nullptr) return;
       // ½ρ (Cd d ℓ) |u_n| u_n against the velocity normal to the riser; no axial friction.
       const T z = k.body.p_IBcm_I.z();
-      const Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
-      const Vector3<T> u_n = u_I - u_I.dot(*chord_I) * (*chord_I);
+      const models::Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
+      const models::Vector3<T> u_n = u_I - u_I.dot(*chord_I) * (*chord_I);
       const T rho = environment.Atmosphere(z).density;
       const T scale = 0.5 * rho * aero.crossflow_area_m2 * GuardedNorm(u_n);
-      total->f_B += k.ToNodeAxes(Vector3<T>(-scale * u_n));
+      total->f_B += k.ToNodeAxes(models::Vector3<T>(-scale * u_n));
       return;
     }
     case NodeAero::Kind::kForebodyTables: {
       // The tables' force acts at O, their moment about O is a couple; air taken at O.
       const ForebodyTablesAero& f = aero.forebody;
-      const Vector3<T> v_IBo_I = k.PointVelocity(f.p_BcmBo_B);
+      const models::Vector3<T> v_IBo_I = k.PointVelocity(f.p_BcmBo_B);
       const T z = k.PointPosition(f.p_BcmBo_B).z();
-      const Vector3<T> u_I = environment.AirRelative(v_IBo_I, z);
-      const AtmosphereSample<T> atm = environment.Atmosphere(z);
-      const ForebodyAeroLoads<T> loads = CalcForebodyAeroLoadsInAir<T>(
+      const models::Vector3<T> u_I = environment.AirRelative(v_IBo_I, z);
+      const models::AtmosphereSample<T> atm = environment.Atmosphere(z);
+      const models::ForebodyAeroLoads<T> loads = models::CalcForebodyAeroLoadsInAir<T>(
           f.params, *f.tables, k.R_BI, u_I, k.body.w_IB_B, atm.density, atm.speed_of_sound);
-      total->AddForceAt(loads.f_Bo_B, Vector3<T>(f.p_BcmBo_B.template cast<T>()));
+      total->AddForceAt(loads.f_Bo_B, models::Vector3<T>(f.p_BcmBo_B.template cast<T>()));
       total->tau_Bcm_B += loads.t_Bo_B;
       return;
     }
@@ -78,9 +78,9 @@ void AddNodeAero(const Node& node, const Environment& environment, double t,
 
 /// [Pa] ½ρ|u|² at node's c.g. (u air-relative).
 template <typename T>
-T CalcNodeDynamicPressure(const Environment& environment, const NodeKinematics<T>& k) {
+T CalcNodeDynamicPressure(const models::Environment& environment, const NodeKinematics<T>& k) {
   const T z = k.body.p_IBcm_I.z();
-  const Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
+  const models::Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
   return 0.5 * environment.Atmosphere(z).density * u_I.squaredNorm();
 }
 

@@ -8,7 +8,7 @@
 
 #include "core/multibody/multibody_model.h"
 #include "core/multibody/state_layout.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::multibody {
 
@@ -17,21 +17,21 @@ template <typename T>
 struct NodeKinematics {
   bool rigid = true;
   /// Rigid body: all of it; point mass: p_IBcm_I and v_IBcm_I only (the point's p, v).
-  RigidBodyKinematics<T> body;
-  Matrix3<T> R_BI;  ///< rigid body: R_IB transposed (inertial → body axes)
+  models::RigidBodyKinematics<T> body;
+  models::Matrix3<T> R_BI;  ///< rigid body: R_IB transposed (inertial → body axes)
 
   /// [m] Position of the node point Q given p_BcmQ_B (a point mass is its own point).
-  Vector3<T> PointPosition(const Eigen::Vector3d& p_BcmQ_B) const {
+  models::Vector3<T> PointPosition(const Eigen::Vector3d& p_BcmQ_B) const {
     if (!rigid) return body.p_IBcm_I;
-    return body.PointPosition(Vector3<T>(p_BcmQ_B.template cast<T>()));
+    return body.PointPosition(models::Vector3<T>(p_BcmQ_B.template cast<T>()));
   }
   /// [m/s] Velocity of the node point Q given p_BcmQ_B.
-  Vector3<T> PointVelocity(const Eigen::Vector3d& p_BcmQ_B) const {
+  models::Vector3<T> PointVelocity(const Eigen::Vector3d& p_BcmQ_B) const {
     if (!rigid) return body.v_IBcm_I;
-    return body.PointVelocity(Vector3<T>(p_BcmQ_B.template cast<T>()));
+    return body.PointVelocity(models::Vector3<T>(p_BcmQ_B.template cast<T>()));
   }
   /// An inertial vector in the node's axes (body axes; a point mass's are inertial).
-  Vector3<T> ToNodeAxes(const Vector3<T>& v_I) const {
+  models::Vector3<T> ToNodeAxes(const models::Vector3<T>& v_I) const {
     if (!rigid) return v_I;
     return R_BI * v_I;
   }
@@ -41,20 +41,20 @@ struct NodeKinematics {
 /// multibody_internal::FixedEvaluation): the same values, without the point-mass branches.
 template <typename T>
 struct RigidNodeKinematics : NodeKinematics<T> {
-  Vector3<T> PointPosition(const Eigen::Vector3d& p_BcmQ_B) const {
-    return this->body.PointPosition(Vector3<T>(p_BcmQ_B.template cast<T>()));
+  models::Vector3<T> PointPosition(const Eigen::Vector3d& p_BcmQ_B) const {
+    return this->body.PointPosition(models::Vector3<T>(p_BcmQ_B.template cast<T>()));
   }
-  Vector3<T> PointVelocity(const Eigen::Vector3d& p_BcmQ_B) const {
-    return this->body.PointVelocity(Vector3<T>(p_BcmQ_B.template cast<T>()));
+  models::Vector3<T> PointVelocity(const Eigen::Vector3d& p_BcmQ_B) const {
+    return this->body.PointVelocity(models::Vector3<T>(p_BcmQ_B.template cast<T>()));
   }
-  Vector3<T> ToNodeAxes(const Vector3<T>& v_I) const { return this->R_BI * v_I; }
+  models::Vector3<T> ToNodeAxes(const models::Vector3<T>& v_I) const { return this->R_BI * v_I; }
 };
 
 /// Unpacks the rigid body whose 13 states start at x[offset] into *k.
 template <typename T, typename Derived>
 void UnpackRigidNodeInto(int offset, const Eigen::MatrixBase<Derived>& x, NodeKinematics<T>* k) {
   k->rigid = true;
-  UnpackRigidBodyInto(x, offset, &k->body);
+  models::UnpackRigidBodyInto(x, offset, &k->body);
   k->R_BI = k->body.R_IB.transpose();
 }
 

@@ -6,6 +6,8 @@
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/model_validation.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::multibody {
 namespace {
 

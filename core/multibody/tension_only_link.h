@@ -7,14 +7,14 @@
 #include <cmath>
 
 #include "core/models/scalar_part.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core {
+namespace drogue::core::multibody {
 
 /// Tether geometry and tension at one state (diagnostics and event functions).
 template <typename T>
 struct TetherState {
-  Vector3<T> p_BtPc_I;   ///< [m] from attachment Bt to confluence point Pc, inertial
+  models::Vector3<T> p_BtPc_I;   ///< [m] from attachment Bt to confluence point Pc, inertial
   T length_squared;      ///< [m²]
   T length;              ///< [m] (0 when slack: not computed there)
   T length_rate;         ///< [m/s] (0 when slack)
@@ -29,7 +29,7 @@ struct TetherState {
 /// the points' relative velocity `v_BtPc_I()` (called only while L > L0) and the tension
 /// `tension_of(L, L̇)` (likewise), which is clamped: T ≤ 0 leaves the link slack.
 template <typename T, class RelativeVelocity, class Tension>
-TetherState<T> CalcTensionOnlyLink(const Vector3<T>& p_BtPc_I, double rest,
+TetherState<T> CalcTensionOnlyLink(const models::Vector3<T>& p_BtPc_I, double rest,
                                    RelativeVelocity&& v_BtPc_I, Tension&& tension_of) {
   using std::sqrt;
   TetherState<T> s;
@@ -38,13 +38,13 @@ TetherState<T> CalcTensionOnlyLink(const Vector3<T>& p_BtPc_I, double rest,
   s.length = T(0.0);
   s.length_rate = T(0.0);
   s.tension = T(0.0);
-  s.slack = ScalarPart(s.length_squared) <= rest * rest;
+  s.slack = models::ScalarPart(s.length_squared) <= rest * rest;
   if (s.slack) return s;
   s.length = sqrt(s.length_squared);
-  const Vector3<T> v = v_BtPc_I();
+  const models::Vector3<T> v = v_BtPc_I();
   s.length_rate = s.p_BtPc_I.dot(v) / s.length;
   const T tension = tension_of(s.length, s.length_rate);
-  if (ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
+  if (models::ScalarPart(tension) <= 0.0) {  // tension only: a damper cannot push
     s.slack = true;
     return s;
   }
@@ -52,4 +52,4 @@ TetherState<T> CalcTensionOnlyLink(const Vector3<T>& p_BtPc_I, double rest,
   return s;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::multibody

@@ -40,7 +40,7 @@
 
 #include "core/models/error.h"  // header-only: the run failure type
 
-namespace drogue::core {
+namespace drogue::core::numerics {
 
 namespace integrators_internal {
 
@@ -235,7 +235,7 @@ class DormandPrince54 {
 
     while (t < t_end) {
       if (stats.accepted_steps + stats.rejected_steps > options_.max_steps) {
-        throw core::RunError("DormandPrince54: max_steps exceeded");
+        throw core::models::RunError("DormandPrince54: max_steps exceeded");
       }
       double t_target = t_end;
       if (next_stop < stop_times_.size() && stop_times_[next_stop] < t_target) {
@@ -252,7 +252,7 @@ class DormandPrince54 {
         // A trial the derivative refused all the way down: its failure is the run's.
         if (trial_failure) std::rethrow_exception(trial_failure);
         // A run failure like any other (RunError): rows written so far are kept.
-        throw core::RunError("DormandPrince54: step underflow at T = " + std::to_string(t) +
+        throw core::models::RunError("DormandPrince54: step underflow at T = " + std::to_string(t) +
                              " s (h = " + std::to_string(h) + " s; the tolerances may be too tight)");
       }
 
@@ -490,4 +490,4 @@ class DormandPrince54 {
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::numerics

@@ -5,7 +5,14 @@
 #include "core/models/units.h"
 #include "core/output/output_columns.h"
 
-namespace drogue::core {
+using drogue::core::models::CalcDampedDeceleratorAeroLoads;
+using drogue::core::models::CalcForebodyAeroLoads;
+using drogue::core::models::DeceleratorAeroLoads;
+using drogue::core::models::ForebodyAeroLoads;
+using drogue::core::models::GeneralizedTorques;
+namespace units = drogue::core::models::units;
+
+namespace drogue::core::output {
 
 void CalcPathAngles(const Eigen::Vector3d& v_I, double pi, double* gam, double* chi) {
   *chi = std::atan2(v_I.y(), v_I.x());
@@ -96,4 +103,4 @@ void WriteTetherColumns(const TetherColumnsInput& in, OutputRow& r) {
                                                      : std::atan2(r[col::TPDRB], r[col::TPDXB]);
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::output

@@ -22,7 +22,7 @@
 #include "core/models/parachute_inflation.h"
 #include "core/output/output_schema.h"
 
-namespace drogue::core {
+namespace drogue::core::output {
 
 /// The listing's π in the path angle (GAM = 3.14159265 − GAM when XD < 0), which the legacy
 /// rows keep; the quaternion rows use units::kPi (they differ by 3.6e-9 rad).
@@ -41,16 +41,16 @@ struct ForebodyLoadBreakdown {
 
 /// What the forebody's load breakdown needs.
 struct ForebodyLoadInput {
-  const ForebodyAeroParams* params = nullptr;
-  const ForebodyAeroTables* tables = nullptr;  ///< null: no forebody aerodynamics (all zero)
-  AtmosphereSample<double> atm;                ///< at the forebody's altitude
+  const models::ForebodyAeroParams* params = nullptr;
+  const models::ForebodyAeroTables* tables = nullptr;  ///< null: no forebody aerodynamics (all zero)
+  models::AtmosphereSample<double> atm;                ///< at the forebody's altitude
   double g = 0;                                ///< [m/s²] gravity there
   double mass = 0;                             ///< [kg] (1974: M = WT/GO)
   Eigen::Vector3d v_IBo_I;                     ///< [m/s] air-relative velocity of O, inertial
   Eigen::Vector3d w_IB_B;                      ///< [rad/s] body rates
   Eigen::Matrix3d R_BI;                        ///< [C]: inertial → body components
-  EulerSines1974<double> sines;                ///< of the 1974 angles (for Eᵀ τ)
-  ClampLog* clamp = nullptr;                   ///< table-edge clamping log (null: none)
+  models::EulerSines1974<double> sines;                ///< of the 1974 angles (for Eᵀ τ)
+  models::ClampLog* clamp = nullptr;                   ///< table-edge clamping log (null: none)
 };
 
 /// Writes V, AM, DYPR, the forebody aerodynamic columns (CA … PHIAE), TXB … TZB, FX … FZ and
@@ -68,21 +68,21 @@ struct DeceleratorLoadBreakdown {
 
 /// What the decelerator's load breakdown needs.
 struct DeceleratorLoadInput {
-  const DeceleratorAeroParams* params = nullptr;
-  const DeceleratorAeroTables* tables = nullptr;  ///< null: only the flux load (and weight)
-  AtmosphereSample<double> atm;  ///< the atmosphere it flies in (1974: the forebody's DENS(Z))
+  const models::DeceleratorAeroParams* params = nullptr;
+  const models::DeceleratorAeroTables* tables = nullptr;  ///< null: only the flux load (and weight)
+  models::AtmosphereSample<double> atm;  ///< the atmosphere it flies in (1974: the forebody's DENS(Z))
   double g = 0;                  ///< [m/s²]
   double mass = 0;               ///< [kg] real mass (1974: MP)
   double speed = 0;              ///< [m/s] |v_IPo_I| (for AMP, DYPRP)
   Eigen::Vector3d v_P;           ///< [m/s] air-relative velocity of Po, P axes (XPBD …)
   Eigen::Vector3d w_IP_P = Eigen::Vector3d::Zero();  ///< [rad/s] decelerator body rates
   /// The damping law (the legacy port: always the listing's, θ̇p = −ω_P,y).
-  DeceleratorDamping damping = DeceleratorDamping::kListing;
+  models::DeceleratorDamping damping = models::DeceleratorDamping::kListing;
   Eigen::Matrix3d R_PI;          ///< [Cp]: inertial → decelerator components
-  InflationOutput<double> inflation;
-  DeceleratorMassProperties<double> mass_properties;
+  models::InflationOutput<double> inflation;
+  models::DeceleratorMassProperties<double> mass_properties;
   double flux_load = 0;  ///< [N] axial load of the mass flux applied (QMAXPB, or 0)
-  ClampLog* clamp = nullptr;
+  models::ClampLog* clamp = nullptr;
 };
 
 /// Writes AMP, DYPRP, the inflation columns, the mass columns, CDAP, CNP, CMP, ALPPE,
@@ -105,4 +105,4 @@ struct TetherColumnsInput {
 /// forebody centerline).
 void WriteTetherColumns(const TetherColumnsInput& in, OutputRow& r);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::output

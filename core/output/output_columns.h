@@ -8,10 +8,10 @@
 #include "core/output/output_schema.h"
 #include "core/models/parachute_inflation.h"
 
-namespace drogue::core {
+namespace drogue::core::output {
 
 /// CA, CN, CY, CLM, CLL, CLN, CLLP, CLMQ, CLNR, ALPE, PHIIE, PHIAE.
-inline void WriteForebodyAeroColumns(const ForebodyAeroLoads<double>& fl, OutputRow& r) {
+inline void WriteForebodyAeroColumns(const models::ForebodyAeroLoads<double>& fl, OutputRow& r) {
   r[col::CA] = fl.ca;
   r[col::CN] = fl.cn;
   r[col::CY] = fl.cy;
@@ -27,7 +27,7 @@ inline void WriteForebodyAeroColumns(const ForebodyAeroLoads<double>& fl, Output
 }
 
 /// SP, SPD, SPRU, SPRL, TINT, TFI, XPBDI.
-inline void WriteInflationColumns(const InflationOutput<double>& in, OutputRow& r) {
+inline void WriteInflationColumns(const models::InflationOutput<double>& in, OutputRow& r) {
   r[col::SP] = in.area;
   r[col::SPD] = in.area_rate;
   r[col::SPRU] = in.upper_area;
@@ -38,7 +38,7 @@ inline void WriteInflationColumns(const InflationOutput<double>& in, OutputRow& 
 }
 
 /// MPAL, MPAS, DMD, QMAXPB, IXPB, IYPB.
-inline void WriteDeceleratorMassColumns(const DeceleratorMassProperties<double>& mp,
+inline void WriteDeceleratorMassColumns(const models::DeceleratorMassProperties<double>& mp,
                                         OutputRow& r) {
   r[col::MPAL] = mp.mpal;
   r[col::MPAS] = mp.mpas;
@@ -48,4 +48,4 @@ inline void WriteDeceleratorMassColumns(const DeceleratorMassProperties<double>&
   r[col::IYPB] = mp.iypb;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::output

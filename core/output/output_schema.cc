@@ -3,7 +3,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace drogue::core {
+namespace units = drogue::core::models::units;
+
+namespace drogue::core::output {
 namespace {
 
 using units::Dimension;
@@ -59,4 +61,4 @@ std::size_t ColumnIndex(std::string_view name) {
   throw std::out_of_range("no output column named '" + std::string(name) + "'");
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::output

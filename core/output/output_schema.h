@@ -11,12 +11,12 @@
 
 #include "core/models/units.h"
 
-namespace drogue::core {
+namespace drogue::core::output {
 
 /// One output column.
 struct OutputColumn {
   std::string_view name;   ///< 1974 name (or FROZEN, Q0 …)
-  units::Dimension dimension;
+  models::units::Dimension dimension;
 };
 
 /// Number of 1974 output variables.
@@ -49,4 +49,4 @@ enum : std::size_t {
 /// One output row, SI and radians.
 using OutputRow = std::array<double, kNumColumns>;
 
-}  // namespace drogue::core
+}  // namespace drogue::core::output

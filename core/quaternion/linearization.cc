@@ -5,7 +5,12 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RunError;
+
+namespace drogue::core::quaternion {
 
 Linearization LinearizeAt(const Case& c, double at) {
   const double t0 = c.control.t0, ttt = c.control.ttt;
@@ -34,4 +39,4 @@ Linearization LinearizeAt(const Case& c, double at) {
   return out;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

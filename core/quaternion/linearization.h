@@ -15,13 +15,13 @@
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_simulation.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 /// The linearization of a case at one time.
 struct Linearization {
-  QuaternionModel model;          ///< the case's model (default options)
+  multibody::QuaternionModel model;          ///< the case's model (default options)
   QuaternionRunSummary run;       ///< the run to the linearization time run.t_end
-  OutputRow last_row{};           ///< its last output row (SI)
+  output::OutputRow last_row{};           ///< its last output row (SI)
   Eigen::MatrixXd jacobian;       ///< tangent space, SI (quaternion_jacobian.h)
   std::optional<TetherLineJacobian> tether;  ///< with a decelerator
   std::vector<Mode> modes;        ///< CalcModes of the Jacobian (tether shares filled)
@@ -30,6 +30,6 @@ struct Linearization {
 /// Runs `c` with the quaternion model (default options) to `at` and linearizes there.
 /// Throws InputError "--at T: T must lie in [T0, TTT] …" for a time outside the case, and
 /// RunError when the run stops before `at` (altitude HHH or a failure part-way).
-Linearization LinearizeAt(const Case& c, double at);
+Linearization LinearizeAt(const models::Case& c, double at);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

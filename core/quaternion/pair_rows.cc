@@ -12,9 +12,48 @@
 #include "core/multibody/multibody_system.h"
 #include "core/multibody/tension_only_link.h"
 #include "core/output/load_columns.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core {
+using drogue::core::models::AsDecelerator;
+using drogue::core::multibody::CalcDeceleratorEnvironment;
+using drogue::core::models::CalcEdotTimesRates;
+using drogue::core::multibody::CalcForebodyAir;
+using drogue::core::output::CalcPathAngles;
+using drogue::core::multibody::CalcTensionOnlyLink;
+using drogue::core::multibody::CaseTetherLaw;
+using drogue::core::models::DeceleratorAngles1974;
+using drogue::core::multibody::DeceleratorEnvironment;
+using drogue::core::models::DeceleratorKinematics;
+using drogue::core::output::DeceleratorLoadInput;
+using drogue::core::models::DeceleratorRatesFromAxis1974;
+using drogue::core::models::EulerAngles1974;
+using drogue::core::models::EulerRatesFromBodyRates1974;
+using drogue::core::models::EulerSines1974;
+using drogue::core::models::ExtractDeceleratorAngles1974;
+using drogue::core::models::ExtractDeceleratorAnglesNear1974;
+using drogue::core::models::ExtractEulerAngles1974;
+using drogue::core::models::ExtractEulerAnglesNear1974;
+using drogue::core::multibody::ForebodyAir;
+using drogue::core::output::ForebodyLoadInput;
+using drogue::core::models::InflationState;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::output::OutputRow;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::models::ReportedStiffness;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::SinesOf1974;
+using drogue::core::output::TetherColumnsInput;
+using drogue::core::models::TetherLoad;
+using drogue::core::multibody::TetherState;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::output::WriteDeceleratorLoadColumns;
+using drogue::core::output::WriteForebodyLoadColumns;
+using drogue::core::output::WriteTetherColumns;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
+namespace drogue::core::quaternion {
 
 namespace {
 
@@ -278,14 +317,14 @@ PairRows<State>::PairRows(const QuaternionModel& m, const QuaternionOptions& o) 
 }
 
 template <class State>
-void PairRows<State>::Fill(const multibody::SequenceRow& row, OutputRow* out) {
+void PairRows<State>::Fill(const sequence::SequenceRow& row, OutputRow* out) {
   const State x = *row.x;
   FillRow(m_, *row.system, o_, row.t_s, x, *row.system->model().case_1974->inflation,
           PlacesOf(*row.system), &state_, out);
 }
 
 template <class State>
-void PairRows<State>::SummaryValues(const multibody::SequenceRow& row, double* z,
+void PairRows<State>::SummaryValues(const sequence::SequenceRow& row, double* z,
                                     double* tens) const {
   const State x = *row.x;
   RowSummaryValues(m_, *row.system->model().case_1974->inflation, row.t_s, x,
@@ -296,4 +335,4 @@ template class PairRows<Eigen::Matrix<double, CaseMultibodyIndex::kPairStateSize
 template class PairRows<Eigen::Matrix<double, RigidBodyStateIndex::kSize, 1>>;
 template class PairRows<Eigen::VectorXd>;
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -12,15 +12,15 @@
 #include "core/quaternion/quaternion_options.h"
 #include "core/sequence/sequence_runner.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 /// What the rows of one run carry from row to row: KS kept while the tether is slack, and the
 /// last row's Euler angles of each body (EulerBranch::kContinuous takes the next row's
 /// nearest them; the case's initial angles before the first row).
 struct PairRowState {
   double reported_stiffness = 0;  ///< [N/m]
-  EulerAngles1974 row_euler;
-  DeceleratorAngles1974 row_decelerator_angles;
+  models::EulerAngles1974 row_euler;
+  models::DeceleratorAngles1974 row_decelerator_angles;
 };
 
 /// The 1974 columns of the rows of one run, in row order. State: the type the derivative is
@@ -29,16 +29,16 @@ template <class State>
 class PairRows {
  public:
   /// `m`: the model the run's laws bind; o.row_columns, o.euler_branch are read.
-  PairRows(const QuaternionModel& m, const QuaternionOptions& o);
+  PairRows(const multibody::QuaternionModel& m, const QuaternionOptions& o);
   /// Fills the columns of o.row_columns that the state defines; the rest are NaN.
-  void Fill(const multibody::SequenceRow& row, OutputRow* out);
+  void Fill(const sequence::SequenceRow& row, output::OutputRow* out);
   /// Z (of O) and TENS of the row without assembling it (the same arithmetic as Fill's).
-  void SummaryValues(const multibody::SequenceRow& row, double* z, double* tens) const;
+  void SummaryValues(const sequence::SequenceRow& row, double* z, double* tens) const;
 
  private:
-  const QuaternionModel& m_;
+  const multibody::QuaternionModel& m_;
   const QuaternionOptions& o_;
   PairRowState state_;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -10,7 +10,17 @@
 
 #include "core/models/units.h"
 
-namespace drogue::core {
+using drogue::core::multibody::CaseParameters;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::models::Vector3;
+using drogue::core::multibody::VectorX;
+using drogue::core::multibody::kCaseParameterCount;
+namespace units = drogue::core::models::units;
+
+namespace drogue::core::quaternion {
 namespace {
 
 // Jet sizes are fixed at compile time: one per state or tangent size.
@@ -157,4 +167,4 @@ std::vector<Mode> CalcModes(const Eigen::MatrixXd& A, const TetherLineJacobian* 
   return oscillatory;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -24,7 +24,7 @@
 #include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_model.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 using multibody::VectorX;
 
@@ -32,43 +32,43 @@ using multibody::VectorX;
 inline constexpr int kTangentPerBody = 12;
 
 /// The state size (26 or 13) and tangent size (24 or 12) of the model.
-int StateSize(const QuaternionModel& m);
-int TangentSize(const QuaternionModel& m);
+int StateSize(const multibody::QuaternionModel& m);
+int TangentSize(const multibody::QuaternionModel& m);
 
 /// ẋ = f(t, x; p) of the case for any scalar T, x in the raw layout (StateSize elements).
 /// With p = CaseParametersOf(m) and T = double it is the derivative RunQuaternion integrates.
 template <typename T>
-VectorX<T> CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
-                              const VectorX<T>& x, const CaseParameters<T>& p) {
+multibody::VectorX<T> CalcCaseDerivative(const multibody::QuaternionModel& m, QuaternionRunState& run, double t,
+                              const multibody::VectorX<T>& x, const multibody::CaseParameters<T>& p) {
   const multibody::MultibodySystem system(MakeCaseMultibodyModel(m, run));
-  VectorX<T> out;
+  multibody::VectorX<T> out;
   system.CalcDerivative(t, x, p, &out);
   return out;
 }
 
 /// ẋ at the case's parameters, double.
-Eigen::VectorXd CalcCaseDerivative(const QuaternionModel& m, QuaternionRunState& run, double t,
+Eigen::VectorXd CalcCaseDerivative(const multibody::QuaternionModel& m, QuaternionRunState& run, double t,
                                    const Eigen::VectorXd& x);
 
 /// ∂ẋ/∂x, raw space (n × n), exact (ceres::Jet).
-Eigen::MatrixXd CalcRawStateJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+Eigen::MatrixXd CalcRawStateJacobian(const multibody::QuaternionModel& m, QuaternionRunState& run, double t,
                                      const Eigen::VectorXd& x);
 
 /// ∂ẋ/∂p (n × kCaseParameterCount; columns tether_stiffness_scale, tether_damping_ratio) at p,
 /// exact. Only the v̇ and ω̇ rows can be non-zero, so it is also ∂δ̇/∂p in the tangent space.
-Eigen::MatrixXd CalcParameterJacobian(const QuaternionModel& m, QuaternionRunState& run,
+Eigen::MatrixXd CalcParameterJacobian(const multibody::QuaternionModel& m, QuaternionRunState& run,
                                       double t, const Eigen::VectorXd& x,
-                                      const CaseParameters<double>& p);
+                                      const multibody::CaseParameters<double>& p);
 
 /// x̄ ⊕ δ: positions, velocities and rates add; each attitude q̄ ⊗ (1, δθ/2)/√(1 + |δθ|²/4),
 /// which agrees with q̄ ⊗ exp(δθ/2) to first order (all a first derivative sees) and needs no
 /// guard at δθ = 0. x̄ raw (n), δ tangent (m).
 template <typename T>
-VectorX<T> RetractState(const Eigen::VectorXd& x_bar, const VectorX<T>& delta) {
+multibody::VectorX<T> RetractState(const Eigen::VectorXd& x_bar, const multibody::VectorX<T>& delta) {
   using std::sqrt;
-  using RIdx = RigidBodyStateIndex;
+  using RIdx = models::RigidBodyStateIndex;
   const int bodies = static_cast<int>(x_bar.size()) / RIdx::kSize;
-  VectorX<T> y(x_bar.size());
+  multibody::VectorX<T> y(x_bar.size());
   for (int b = 0; b < bodies; ++b) {
     const int o = b * RIdx::kSize, d = b * kTangentPerBody;
     for (int i = 0; i < 3; ++i) {
@@ -93,10 +93,10 @@ VectorX<T> RetractState(const Eigen::VectorXd& x_bar, const VectorX<T>& delta) {
 /// The tangent rate τ(y) of ẋ at a raw state y: per body (ṗ, v̇, 2·vec(q⁻¹ ⊗ q̇), ω̇) (m
 /// elements). The attitude part is the body rate the derivative's q̇ encodes.
 template <typename T>
-VectorX<T> TangentRate(const VectorX<T>& y, const VectorX<T>& ydot) {
-  using RIdx = RigidBodyStateIndex;
+multibody::VectorX<T> TangentRate(const multibody::VectorX<T>& y, const multibody::VectorX<T>& ydot) {
+  using RIdx = models::RigidBodyStateIndex;
   const int bodies = static_cast<int>(y.size()) / RIdx::kSize;
-  VectorX<T> tau(bodies * kTangentPerBody);
+  multibody::VectorX<T> tau(bodies * kTangentPerBody);
   for (int b = 0; b < bodies; ++b) {
     const int o = b * RIdx::kSize, d = b * kTangentPerBody;
     for (int i = 0; i < 3; ++i) {
@@ -120,7 +120,7 @@ VectorX<T> TangentRate(const VectorX<T>& y, const VectorX<T>& ydot) {
 
 /// The tangent-space Jacobian A (m × m) at (t, x̄): δ̇ = A δ for the frozen-time linearization
 /// about x̄ (x̄ raw, unit quaternions), exact (ceres::Jet).
-Eigen::MatrixXd CalcTangentJacobian(const QuaternionModel& m, QuaternionRunState& run, double t,
+Eigen::MatrixXd CalcTangentJacobian(const multibody::QuaternionModel& m, QuaternionRunState& run, double t,
                                     const Eigen::VectorXd& x);
 
 /// One eigenvalue of a tangent Jacobian; an oscillatory pair is reported once (Im λ > 0).
@@ -147,7 +147,7 @@ struct TetherLineJacobian {
 
 /// Throws std::invalid_argument for a model without decelerator; exact (ceres::Jet). The
 /// geometry alone: it reads no run state.
-TetherLineJacobian CalcTetherLineJacobian(const QuaternionModel& m, const Eigen::VectorXd& x);
+TetherLineJacobian CalcTetherLineJacobian(const multibody::QuaternionModel& m, const Eigen::VectorXd& x);
 
 /// Eigenvalues of A as modes: oscillatory pairs first, by increasing frequency, then the real
 /// eigenvalues by increasing Re λ. An eigenvalue counts as oscillatory when
@@ -158,4 +158,4 @@ inline constexpr double kOscillatoryImagTolerance = 1e-9;
 /// With `tether`, each mode's tether_stretch_share is filled from its eigenvector.
 std::vector<Mode> CalcModes(const Eigen::MatrixXd& A, const TetherLineJacobian* tether = nullptr);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -13,7 +13,46 @@
 #include "core/models/error.h"
 #include "core/models/euler_kinematics_1974.h"
 
-namespace drogue::core {
+using drogue::core::models::AtmosphereModel;
+using drogue::core::models::BodyInitialData;
+using drogue::core::models::CalcCp;
+using drogue::core::models::CalcDeceleratorMassProperties;
+using drogue::core::models::Case;
+using drogue::core::multibody::CaseParameters;
+using drogue::core::models::CaseStep;
+using drogue::core::models::DeceleratorBodyRates;
+using drogue::core::models::DeceleratorMassProperties;
+using drogue::core::models::DirectBodyData;
+using drogue::core::multibody::DirectDeceleratorModel;
+using drogue::core::models::EulerAngles1974;
+using drogue::core::models::EulerSinesP1974;
+using drogue::core::models::EvaluateInflation;
+using drogue::core::models::ExtractDeceleratorAngles1974;
+using drogue::core::models::ExtractEulerAngles1974;
+using drogue::core::models::ForebodyData;
+using drogue::core::models::InertiaTensorFrom1974;
+using drogue::core::models::InflationOutput;
+using drogue::core::models::InflationState;
+using drogue::core::models::InputError;
+using drogue::core::multibody::KirchhoffDecelerator;
+using drogue::core::models::MakeDeceleratorAeroTables;
+using drogue::core::models::MakeDeceleratorMassModel;
+using drogue::core::models::MakeDeceleratorMassParams;
+using drogue::core::models::MakeEnvironment;
+using drogue::core::models::MakeForebodyAeroParams;
+using drogue::core::models::MakeForebodyAeroTables;
+using drogue::core::models::MakeInflationParams;
+using drogue::core::models::MakeLinearTetherParams;
+using drogue::core::models::MakeQuasilinearTetherParams;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::RotationBIFrom1974;
+using drogue::core::models::SinesOfP1974;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::models::ValidateGravity;
+using drogue::core::models::kListingG0;
+
+namespace drogue::core::quaternion {
 namespace {
 
 Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
@@ -175,7 +214,7 @@ void WriteDirectBody(const BodyInitialData& in, int offset, Eigen::VectorXd* x) 
 /// listing's XP = X + A·CC(1,1) … − (LTO + DLTO + AP)·CCP(1,1)).
 void PlaceDecelerator1974(const Case& c, const QuaternionModel& m, const Eigen::Vector3d& p_IBt_I,
                           Eigen::VectorXd* x_out) {
-  const core::InitialState& ic = c.initial;
+  const core::models::InitialState& ic = c.initial;
   const EulerSinesP1974<double> sp = SinesOfP1974(ic.psi_p, ic.theta_p);
   const Eigen::Matrix3d Cp = CalcCp(sp);  // [Cp] of eq. (6): R_PI
   const double reach = c.decelerator->tether.lto + c.decelerator->tether.dlto +
@@ -192,7 +231,7 @@ void PlaceDecelerator1974(const Case& c, const QuaternionModel& m, const Eigen::
 }  // namespace
 
 Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m) {
-  const core::InitialState& ic = c.initial;
+  const core::models::InitialState& ic = c.initial;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m.has_decelerator ? 26 : 13);
   if (c.bodies.forebody) WriteDirectBody(c.bodies.forebody->initial, 0, &x);
   if (c.bodies.decelerator) {
@@ -245,8 +284,8 @@ multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m, QuaternionRunS
   return model;
 }
 
-multibody::SequenceCase MakeCaseSequence(const QuaternionModel& m, long rows) {
-  multibody::SequenceCase s;
+sequence::SequenceCase MakeCaseSequence(const QuaternionModel& m, long rows) {
+  sequence::SequenceCase s;
   s.initial = MakeCaseMultibodyModel(m);
   s.initial_state = multibody::MultibodySystem(s.initial).UnpackState(m.initial_state);
   s.t0_s = m.t0;
@@ -306,4 +345,4 @@ multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m) {
   return model;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

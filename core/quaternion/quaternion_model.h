@@ -36,14 +36,14 @@
 #include "core/models/parachute_inflation.h"
 #include "core/quaternion/quaternion_options.h"
 #include "core/quaternion/quaternion_run_state.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 #include "core/models/scalar_part.h"
 #include "core/models/tether_spring.h"
 #include "core/multibody/case_1974_laws.h"
 #include "core/multibody/multibody_model.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 // ---------------------------------------------------------------------------------------
 // Building the model and the initial state.
@@ -53,23 +53,23 @@ namespace drogue::core {
 /// apparent mass, tether law, IXPB, IYPB at T0 as the rigid decelerator's inertia, the
 /// schedule and the initial state); of the options only mass_rates, decelerator_damping and
 /// added_mass_terms are read. Throws InputError.
-QuaternionModel MakeQuaternionModel(const Case& c, const QuaternionOptions& o);
+multibody::QuaternionModel MakeQuaternionModel(const models::Case& c, const QuaternionOptions& o);
 
 /// The RK4 step DT1 [s] of the case (automatic when OPDT = 1); throws InputError unless > 0.
-double RunStep(const Case& c);
+double RunStep(const models::Case& c);
 
 /// Initial state (26 or 13 elements) from the case's 1974 initial conditions; the
 /// decelerator is placed as legacy_euler::InitialLegacyState places it.
-Eigen::VectorXd MakeInitialState(const Case& c, const QuaternionModel& m);
+Eigen::VectorXd MakeInitialState(const models::Case& c, const multibody::QuaternionModel& m);
 
 /// The case's values of the differentiable parameters (scale 1, CCRIT of the case).
-CaseParameters<double> CaseParametersOf(const QuaternionModel& m);
+multibody::CaseParameters<double> CaseParametersOf(const multibody::QuaternionModel& m);
 
 /// [m] The tether's attachment Bt from the forebody c.g., forebody axes, and the confluence
 /// point Pc from the decelerator c.g. Po, decelerator axes (AP along X_pb, or where a direct
 /// decelerator has it).
-Eigen::Vector3d TetherPointOnForebody(const QuaternionModel& m);
-Eigen::Vector3d TetherPointOnDecelerator(const QuaternionModel& m);
+Eigen::Vector3d TetherPointOnForebody(const multibody::QuaternionModel& m);
+Eigen::Vector3d TetherPointOnDecelerator(const multibody::QuaternionModel& m);
 
 /// Node and link indices of the pair's multibody model (MakeCaseMultibodyModel).
 struct CaseMultibodyIndex {
@@ -78,8 +78,8 @@ struct CaseMultibodyIndex {
   static constexpr int kTether = 0;       ///< link
   // Offsets in the flattened state (RigidBodyStateIndex within each body).
   static constexpr int kForebodyState = 0;
-  static constexpr int kDeceleratorState = RigidBodyStateIndex::kSize;
-  static constexpr int kPairStateSize = 2 * RigidBodyStateIndex::kSize;
+  static constexpr int kDeceleratorState = models::RigidBodyStateIndex::kSize;
+  static constexpr int kPairStateSize = 2 * models::RigidBodyStateIndex::kSize;
 };
 
 /// The case as a multibody model: the forebody (node 0, kForebody1974), with a decelerator
@@ -88,14 +88,14 @@ struct CaseMultibodyIndex {
 /// m.initial_state. Bound to one run's state: it reads run.inflation and records clamping
 /// in run.clamp, so it (and the MultibodySystem built from it) is that run's and must not
 /// outlive m or run.
-multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m, QuaternionRunState& run);
+multibody::Model MakeCaseMultibodyModel(const multibody::QuaternionModel& m, QuaternionRunState& run);
 /// As above, bound to no run's state yet (Case1974Binding's inflation and clamp are null):
 /// the run loop binds its own (RunSequence).
-multibody::Model MakeCaseMultibodyModel(const QuaternionModel& m);
+multibody::Model MakeCaseMultibodyModel(const multibody::QuaternionModel& m);
 
 /// The case's pair as the scenario of the one run loop (core/sequence/sequence_runner.h): its
 /// multibody model (unbound), the initial state of m, t0 = T0, rows every DT1·DTP up to row
 /// `rows` (≥ 1), no events, no floor (the altitude stop HHH is the run's, at rows).
-multibody::SequenceCase MakeCaseSequence(const QuaternionModel& m, long rows);
+sequence::SequenceCase MakeCaseSequence(const multibody::QuaternionModel& m, long rows);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

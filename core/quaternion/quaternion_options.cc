@@ -4,7 +4,9 @@
 
 #include "core/models/error.h"
 
-namespace drogue::core {
+using drogue::core::models::InputError;
+
+namespace drogue::core::quaternion {
 
 std::string AddedMassTermsName(const AddedMassTerms& terms) {
   if (terms == AddedMassTerms{}) return "listing";
@@ -49,4 +51,4 @@ AddedMassTerms AddedMassTermsFromName(const std::string& name) {
   return terms;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

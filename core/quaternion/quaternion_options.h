@@ -12,7 +12,7 @@
 #include "core/models/decelerator_damping.h"
 #include "core/models/work_limits.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 /// Which integrator advances the quaternion state.
 enum class QuaternionIntegrator {
@@ -108,11 +108,11 @@ struct QuaternionOptions {
   RowColumns row_columns = RowColumns::kAll;  ///< what the sink's rows hold
   EulerBranch euler_branch = EulerBranch::kContinuous;  ///< the rows' Euler angles
   /// A model option, as mass_rates.
-  DeceleratorDamping decelerator_damping = DeceleratorDamping::kRollInvariant;
+  models::DeceleratorDamping decelerator_damping = models::DeceleratorDamping::kRollInvariant;
   /// A model option, as mass_rates: the listing's forms unless switched.
   AddedMassTerms added_mass_terms;
   /// Steps and rows a run may take; a case needing more is refused before the run.
-  WorkLimits limits;
+  models::WorkLimits limits;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

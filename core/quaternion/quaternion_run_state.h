@@ -10,15 +10,15 @@
 #include "core/models/aero_table.h"
 #include "core/models/parachute_inflation.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 /// The per-run mutable state of the pair's laws.
 struct QuaternionRunState {
   /// The drag-area history's latch (XPBDI of each reefing stage), set between steps
   /// (LatchInflationState) and read by every derivative evaluation.
-  InflationState inflation;
+  models::InflationState inflation;
   /// Table lookups that fell outside a table and were clamped, written by the derivative.
-  ClampLog clamp;
+  models::ClampLog clamp;
 };
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

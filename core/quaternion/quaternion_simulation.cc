@@ -11,7 +11,19 @@
 #include "core/quaternion/quaternion_model.h"
 #include "core/sequence/sequence_runner.h"
 
-namespace drogue::core {
+using drogue::core::models::Case;
+using drogue::core::models::CheckWorkCount;
+using drogue::core::models::FormatCount;
+using drogue::core::models::InputError;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::output::OutputRow;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::RunError;
+namespace col = drogue::core::output::col;
+using drogue::core::models::kMaxWorkLimit;
+
+namespace drogue::core::quaternion {
 
 namespace {
 
@@ -45,7 +57,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   CheckWorkCount(rows_needed, o.limits.max_rows, "output rows", grid, "--max-rows");
   const long n_rows = static_cast<long>(rows_needed);
 
-  multibody::SequenceOptions so;
+  sequence::SequenceOptions so;
   so.link_loads = false;  // the rows compute their own tether columns
   so.limits.max_steps = o.limits.max_steps;
   so.limits.max_rows = kMaxWorkLimit;  // the pair's rows are checked above, in its terms
@@ -70,7 +82,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
                        " s is not a whole number of RK4 steps of " + std::to_string(h) + " s");
     }
     summary.dt = interval / static_cast<double>(per_row);
-    so.integrator = multibody::SequenceIntegrator::kRk4;
+    so.integrator = sequence::SequenceIntegrator::kRk4;
     so.rk4_steps_per_row = per_row;
   } else {
     summary.integrator = "DP5(4)";
@@ -88,7 +100,7 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   double z = 0;
   // An output row: assembled only for a sink; the summary's peak TENS and the altitude
   // stop need only Z and TENS.
-  const auto on_row = [&](const multibody::SequenceRow& r) {
+  const auto on_row = [&](const sequence::SequenceRow& r) {
     double tens = 0;
     if (sink) {
       rows.Fill(r, &row);
@@ -112,11 +124,11 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   // No whole interval to run (t_end within one of T0, e.g. linearize --at T0): the row at T0
   // alone, the loop's scenario reaching the first grid time but stopped after that row.
   const bool first_row_only = n_rows == 0;
-  so.stop_after_row = [&](const multibody::SequenceRow&) {
+  so.stop_after_row = [&](const sequence::SequenceRow&) {
     // the listing's constraint, at rows
     return !sink_error.empty() || z < m.min_altitude || first_row_only;
   };
-  const multibody::SequenceResult result = multibody::RunSequenceOfSize<N>(
+  const sequence::SequenceResult result = sequence::RunSequenceOfSize<N>(
       MakeCaseSequence(m, std::max(n_rows, 1L)), so, on_row);
 
   summary.steps = result.accepted_steps;
@@ -126,9 +138,9 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
     summary.reason = QuaternionEndReason::kError;
     summary.error = sink_error;
     summary.error_tension_exceeded = sink_tension;
-  } else if (result.end == multibody::SequenceEnd::kStopped && z < m.min_altitude) {
+  } else if (result.end == sequence::SequenceEnd::kStopped && z < m.min_altitude) {
     summary.reason = QuaternionEndReason::kAltitude;
-  } else if (result.end == multibody::SequenceEnd::kError) {
+  } else if (result.end == sequence::SequenceEnd::kError) {
     summary.reason = QuaternionEndReason::kError;
     summary.error = result.error;
     summary.error_tension_exceeded = result.error_tension_exceeded;
@@ -180,4 +192,4 @@ QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& optio
   return RunQuaternion(MakeQuaternionModel(c, options), options, sink);
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -36,7 +36,7 @@
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_options.h"
 
-namespace drogue::core {
+namespace drogue::core::quaternion {
 
 /// Why a quaternion run stopped.
 enum class QuaternionEndReason {
@@ -65,13 +65,13 @@ struct QuaternionRunSummary {
   /// The state at t_end (26 or 13 elements, CaseMultibodyIndex order) and the inflation
   /// latch (XPBDI) then: with them core/quaternion/quaternion_jacobian.h linearizes at t_end.
   Eigen::VectorXd final_state;
-  InflationState final_inflation_state;
+  models::InflationState final_inflation_state;
 };
 
 /// Receives each output row as soon as it is computed (SI, radians). An empty sink means
 /// "no rows": the run then does not assemble them (the summary's rows, peak TENS and the
 /// altitude stop are the same either way).
-using QuaternionRowSink = std::function<void(const OutputRow&)>;
+using QuaternionRowSink = std::function<void(const output::OutputRow&)>;
 
 /// Whether rows of `columns` fill output column `column` (col:: index) where the quaternion
 /// state defines it (RowColumns::kStateAndLoads leaves the derivative's columns NaN).
@@ -80,7 +80,7 @@ bool FillsColumn(RowColumns columns, std::size_t column);
 /// Runs one case with the quaternion formulation: MakeQuaternionModel, then the run below.
 /// Throws InputError for a case it cannot build; a RunError part-way (also one the sink
 /// throws, e.g. a failed write) ends the run with reason kError after the rows written.
-QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
+QuaternionRunSummary RunQuaternion(const models::Case& c, const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);
 
 /// Runs a built model. The model is only read (each run owns its QuaternionRunState), so
@@ -88,8 +88,8 @@ QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& optio
 /// each run's rows are bit-identical to a serial run's. options.mass_rates and
 /// options.decelerator_damping must be the model's (InputError otherwise); the other options
 /// are the run's.
-QuaternionRunSummary RunQuaternion(const QuaternionModel& model,
+QuaternionRunSummary RunQuaternion(const multibody::QuaternionModel& model,
                                    const QuaternionOptions& options,
                                    const QuaternionRowSink& sink);
 
-}  // namespace drogue::core
+}  // namespace drogue::core::quaternion

@@ -10,7 +10,23 @@
 #include "core/multibody/node_kinematics.h"
 #include "core/multibody/riser.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::CalcPointMotion;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::multibody::ExpandRiser;
+using drogue::core::multibody::ExpandedRiser;
+using drogue::core::models::InertiaTensorFault;
+using drogue::core::models::InputError;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::multibody::PlaceRiserBeads;
+using drogue::core::multibody::Riser;
+using drogue::core::multibody::RiserBeadName;
+
+namespace drogue::core::sequence {
 
 std::string ActionKindName(Action::Kind kind) {
   switch (kind) {
@@ -441,4 +457,4 @@ PhaseState ApplyEvent(const PhaseState& phase, const Event& event, double t_s) {
   return next;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

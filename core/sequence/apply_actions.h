@@ -16,7 +16,7 @@
 #include "core/sequence/phase_state.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// Applies `event`'s actions in order at time t_s [s] to `phase`; returns the next phase.
 /// Each action, in the order given:
@@ -48,4 +48,4 @@ PhaseState InitialPhase(const SequenceCase& sequence);
 /// "release_link", …).
 std::string ActionKindName(Action::Kind kind);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -8,7 +8,19 @@
 #include "core/models/error.h"
 #include "core/multibody/canopy_apparent_mass.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::BeginStageOpening;
+using drogue::core::multibody::CalcCanopyAirMass;
+using drogue::core::multibody::CanopyInflation;
+using drogue::core::multibody::CanopyStage;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::multibody::LowerDragArea1974;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::models::RunError;
+
+namespace drogue::core::sequence {
 
 namespace {
 // [s] Kinks of apparent-mass canopies this close are one: a symmetric cluster's canopies
@@ -175,4 +187,4 @@ bool SettleDragAreas(double t_s, std::vector<NodeInitialState>* states, Model* m
   return changed;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

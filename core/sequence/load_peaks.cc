@@ -6,7 +6,13 @@
 
 #include <boost/math/tools/minima.hpp>
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkState;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeLoads;
+
+namespace drogue::core::sequence {
 namespace {
 
 /// Brent's bracket is resolved to 2^(1 − 26) ≈ 3e-8 of the step (half the double's digits,
@@ -190,4 +196,4 @@ void PeakTracker::ObserveStep(double t0, double t1,
   end_t_ = t1;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

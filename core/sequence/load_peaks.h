@@ -23,7 +23,7 @@
 
 #include "core/multibody/multibody_system.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// The largest load of one link (its tension) or body (a force magnitude) over an interval,
 /// and when.
@@ -67,10 +67,10 @@ class PeakTracker {
   /// fired at the instant another began the present phase joins that phase's name.
   void BeginPhase(const std::string& event, double t);
   /// The system whose links the next observations evaluate (it must outlive them).
-  void SetSystem(const MultibodySystem& system);
+  void SetSystem(const multibody::MultibodySystem& system);
   /// The links at one state (a row): their tensions as computed there (one per model link),
   /// and the bodies' loads at x.
-  void ObserveLinks(double t, const std::vector<LinkState>& links, const Eigen::VectorXd& x);
+  void ObserveLinks(double t, const std::vector<multibody::LinkState>& links, const Eigen::VectorXd& x);
   /// One accepted step [t0, t1]; state_at(t) is the (projected) dense output there.
   void ObserveStep(double t0, double t1,
                    const std::function<Eigen::VectorXd(double)>& state_at);
@@ -87,14 +87,14 @@ class PeakTracker {
   double SampleOne(int channel, double t, const Eigen::VectorXd& x) const;
 
   SequencePeaks peaks_;
-  const MultibodySystem* system_ = nullptr;
+  const multibody::MultibodySystem* system_ = nullptr;
   /// Per channel of system_: its index in peaks_.links (links) or peaks_.bodies, or −1.
   std::vector<int> name_of_;
   int link_count_ = 0;  ///< links of system_
   bool phase_began_by_event_ = false;
   std::vector<double> end_loads_;  ///< [N] per channel at the last step's end
   double end_t_ = 0.0;             ///< [s] that end
-  mutable std::vector<NodeLoads> node_loads_;  ///< scratch of Sample
+  mutable std::vector<multibody::NodeLoads> node_loads_;  ///< scratch of Sample
 };
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -1,6 +1,8 @@
 #include "core/sequence/phase_state.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::Model;
+
+namespace drogue::core::sequence {
 
 int FindNode(const Model& model, const std::string& name) {
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
@@ -29,4 +31,4 @@ int FindRiser(const PhaseState& phase, const std::string& name) {
   return -1;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

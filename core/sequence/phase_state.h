@@ -11,7 +11,7 @@
 
 #include "core/multibody/multibody_model.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// The parts a riser was expanded into, by name.
 struct RiserParts {
@@ -25,8 +25,8 @@ struct RiserParts {
 /// A phase: the model, one state per node (nodes[i] is the state of model.nodes[i]) and the
 /// risers present.
 struct PhaseState {
-  Model model;
-  std::vector<NodeInitialState> nodes;
+  multibody::Model model;
+  std::vector<multibody::NodeInitialState> nodes;
   std::vector<RiserParts> risers;
   /// [m] Of each rigid body a pack left: its present c.g. from the c.g. the case gives it
   /// (the reference the case's points on it are given from), body axes; absent: zero.
@@ -39,10 +39,10 @@ Eigen::Vector3d FromPresentCg(const PhaseState& phase, const std::string& node,
                               const Eigen::Vector3d& p_BrefQ_B);
 
 /// Index of the node named `name` in `model`, or −1.
-int FindNode(const Model& model, const std::string& name);
+int FindNode(const multibody::Model& model, const std::string& name);
 /// Index of the link named `name` in `model`, or −1.
-int FindLink(const Model& model, const std::string& name);
+int FindLink(const multibody::Model& model, const std::string& name);
 /// Index of the riser named `name` in `phase`, or −1.
 int FindRiser(const PhaseState& phase, const std::string& name);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

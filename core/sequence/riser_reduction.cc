@@ -12,7 +12,20 @@
 #include "core/multibody/link_law.h"
 #include "core/multibody/node_kinematics.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::CalcLinkTension;
+using drogue::core::multibody::CalcPointMotion;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::LinkState;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::multibody::UnpackNode;
+
+namespace drogue::core::sequence {
 namespace {
 
 Eigen::Matrix3d Parallel(const Eigen::Vector3d& r) {
@@ -376,4 +389,4 @@ bool RisersSettled(const MultibodySystem& system, const std::vector<ReducibleRis
   return true;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -26,7 +26,7 @@
 #include "core/multibody/multibody_system.h"
 #include "core/sequence/phase_state.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// When a riser is reduced and when it is expanded again (docs/riser.md). τ = L0/c is the
 /// riser's wave transit time, c = √(EA/μ) with EA the smallest slope of its law (the slowest
@@ -46,8 +46,8 @@ struct ReducibleRiser {
   std::string name;
   std::vector<int> beads;     ///< node indices, from end a
   std::vector<int> segments;  ///< link indices, from end a
-  LinkEnd a, b;               ///< the riser's ends (first segment's a, last segment's b)
-  LinkLaw law;                ///< of the whole riser (the massless link's)
+  multibody::LinkEnd a, b;               ///< the riser's ends (first segment's a, last segment's b)
+  multibody::LinkLaw law;                ///< of the whole riser (the massless link's)
   double transit_s = 0.0;     ///< [s] τ = L0/c
 };
 
@@ -72,7 +72,7 @@ class ReducedRisers {
 
   /// The beaded phase at the reduced phase's node states `reduced_nodes` (the switch back,
   /// and the rows and peaks of a reduced phase).
-  PhaseState Expand(const std::vector<NodeInitialState>& reduced_nodes) const;
+  PhaseState Expand(const std::vector<multibody::NodeInitialState>& reduced_nodes) const;
 
  private:
   // Of each end that carries lumped mass: the node in the beaded and the reduced model, the
@@ -93,17 +93,17 @@ class ReducedRisers {
 
 /// The links of `model` joined through links to any of `nodes` (its connected part): the ones
 /// whose stretch or slack can load those nodes.
-std::vector<int> FindJoinedLinks(const Model& model, const std::vector<int>& nodes);
+std::vector<int> FindJoinedLinks(const multibody::Model& model, const std::vector<int>& nodes);
 
 /// The settled test on a beaded phase: every reducible riser's segment tensions within
 /// tension_spread of their mean and of the tension of the chord between its ends (the reduced
 /// riser's), that tension changing slowly (load_change), every segment taut (another link's
 /// stretch or slack ends the reduced phase: FindJoinedLinks). `system` is the phase's.
-bool RisersSettled(const MultibodySystem& system, const std::vector<ReducibleRiser>& risers,
+bool RisersSettled(const multibody::MultibodySystem& system, const std::vector<ReducibleRiser>& risers,
                    const RiserReductionCriteria& criteria, double t, const Eigen::VectorXd& x);
 
 /// [N/s] Ṫ of `link` at (t, x): the tension's derivative along the motion ẋ = f(t, x)
 /// (a central difference over ±1e-7 s).
-double CalcTensionRate(const MultibodySystem& system, int link, double t, const Eigen::VectorXd& x);
+double CalcTensionRate(const multibody::MultibodySystem& system, int link, double t, const Eigen::VectorXd& x);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -17,7 +17,7 @@
 
 #include "core/multibody/multibody_model.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// When an event fires. Located as the first root after the previous phase began (or at the
 /// time itself for kTime / kAfterEvent, which are scheduled stop times).
@@ -59,7 +59,7 @@ struct Action {
   };
   Kind kind = Kind::kSetDragArea;
   std::string name;
-  Node node;
+  multibody::Node node;
   std::string at_node;                 ///< kAddNode: the host
   /// [m] host point from its c.g. as the case gives the host (before any pack left it:
   /// PhaseState::p_BrefBcm_B); so are the host points of link and riser ends.
@@ -69,8 +69,8 @@ struct Action {
   Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
   /// kAddLink / kAddRiser: ends given by node names (resolved to indices when applied).
   std::string end_a_node, end_b_node;
-  Link link;    ///< kAddLink (link.a.node / link.b.node ignored: the names above)
-  Riser riser;  ///< kAddRiser (likewise)
+  multibody::Link link;    ///< kAddLink (link.a.node / link.b.node ignored: the names above)
+  multibody::Riser riser;  ///< kAddRiser (likewise)
   /// kAddNode: the node is a pack the host carried at the point it appears at: its mass (a
   /// point mass's, or a rigid body's with its inertia about its c.g.) leaves the host, whose
   /// mass, c.g. and inertia change by the parallel-axis theorem; total mass, momentum and
@@ -95,13 +95,13 @@ struct Event {
 /// A whole sequence case.
 struct SequenceCase {
   std::string title;
-  Model initial;                             ///< the first phase (risers already expanded)
-  std::vector<NodeInitialState> initial_state;  ///< one per initial node
+  multibody::Model initial;                             ///< the first phase (risers already expanded)
+  std::vector<multibody::NodeInitialState> initial_state;  ///< one per initial node
   /// Risers of the first phase not yet expanded (ends: node indices of `initial`): the run
   /// expands them (ExpandRiser, beads on the chord) after `initial`'s nodes and links, and
   /// knows them as risers, so that kRemoveLink of the riser's name releases all of it. A
   /// riser expanded by the reader into `initial` is a set of plain links and nodes.
-  std::vector<Riser> initial_risers;
+  std::vector<multibody::Riser> initial_risers;
   std::vector<Event> events;
   double t0_s = 0.0;
   double t_end_s = 0.0;          ///< > t0
@@ -109,7 +109,7 @@ struct SequenceCase {
   double floor_altitude_m = -1e30;  ///< the run ends when the first node's c.g. falls to it
   /// What initial.case_1974 (the 1974 pair's laws of law_1974 bodies and links) points at,
   /// owned here and shared by the copies of the case; null without them.
-  std::shared_ptr<const QuaternionModel> case_1974_model;
+  std::shared_ptr<const multibody::QuaternionModel> case_1974_model;
 };
 
 /// One fired event, as the run summary and the CSV report it.
@@ -119,4 +119,4 @@ struct EventRecord {
   std::string trigger;  ///< e.g. "altitude of booster fell to 3000 m"
 };
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

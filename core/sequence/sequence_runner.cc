@@ -21,7 +21,33 @@
 #include "core/sequence/sequence_work.h"
 #include "core/sequence/triggers.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::Case1974InflationBreakpoints;
+using drogue::core::models::CheckWorkCount;
+using drogue::core::models::ClampLog;
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::models::FormatCount;
+using drogue::core::multibody::HasCase1974Inflation;
+using drogue::core::models::InflationState;
+using drogue::core::models::InputError;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::multibody::LatchCase1974Inflation;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::models::RunError;
+using drogue::core::numerics::StateEvent;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::models::kGridSlack;
+using drogue::core::multibody::kLatchAtBoundaryWindow;
+using drogue::core::models::kMaxWorkLimit;
+
+namespace drogue::core::sequence {
 
 namespace {
 
@@ -714,4 +740,4 @@ template SequenceResult RunSequenceOfSize<13>(const SequenceCase&, const Sequenc
 template SequenceResult RunSequenceOfSize<26>(const SequenceCase&, const SequenceOptions&,
                                               const SequenceRowCallback&);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

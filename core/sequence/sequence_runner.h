@@ -41,17 +41,17 @@
 #include "core/sequence/sequence_case.h"
 #include "core/sequence/sequence_validation.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// One output row; references are valid during the callback only.
 struct SequenceRow {
   enum class Kind { kGrid, kBeforeEvent, kEvent, kEnd };
   Kind kind = Kind::kGrid;
   double t_s = 0.0;
-  const MultibodySystem* system = nullptr;  ///< the phase's system (model, layout, loads)
+  const multibody::MultibodySystem* system = nullptr;  ///< the phase's system (model, layout, loads)
   const Eigen::VectorXd* x = nullptr;       ///< its state (system->layout())
   /// One per system->model().links (empty when SequenceOptions::link_loads is false).
-  std::vector<LinkState> links;
+  std::vector<multibody::LinkState> links;
   std::string event;                        ///< kBeforeEvent / kEvent: the event's name
 };
 
@@ -94,7 +94,7 @@ struct SequenceOptions {
   double event_time_tolerance_s = 1e-12;
   /// max_steps: accepted + rejected steps of the whole run; max_work: those steps × the state
   /// size of their phase (both estimated before the run too: core/sequence/sequence_work.h)
-  WorkLimits limits;
+  models::WorkLimits limits;
 };
 
 /// How the run ended.
@@ -129,7 +129,7 @@ struct SequenceResult {
   Eigen::VectorXd final_state;
   double final_state_t_s = 0.0;
   /// The 1974 laws' inflation latch at the end (Model::case_1974; else unset).
-  InflationState final_inflation;
+  models::InflationState final_inflation;
   /// The 1974 laws' table-edge clamping (ClampLog::Summary, one line per table/axis).
   std::vector<std::string> clamping;
 };
@@ -151,4 +151,4 @@ template <int N>
 SequenceResult RunSequenceOfSize(const SequenceCase& sequence, const SequenceOptions& options,
                                  const SequenceRowCallback& on_row);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -10,7 +10,12 @@
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/phase_state.h"
 
-namespace drogue::core::multibody {
+using drogue::core::models::InputError;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+
+namespace drogue::core::sequence {
 
 namespace {
 
@@ -174,4 +179,4 @@ SequenceNames ListSequenceNames(const SequenceCase& sequence) {
   return out;
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

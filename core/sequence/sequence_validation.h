@@ -10,7 +10,7 @@
 #include "core/sequence/phase_state.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// Throws InputError unless the case can run: the times and interval are finite and ordered,
 /// the initial model has a body, one state per node and is valid, the floor altitude is below
@@ -38,4 +38,4 @@ struct SequenceNames {
 };
 SequenceNames ListSequenceNames(const SequenceCase& sequence);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

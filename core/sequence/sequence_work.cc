@@ -10,7 +10,17 @@
 #include "core/sequence/phase_state.h"
 #include "core/sequence/sequence_validation.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::CalcModeRate;
+using drogue::core::models::CheckWorkCount;
+using drogue::core::multibody::FastestLinkMode;
+using drogue::core::multibody::FindFastestLinkMode;
+using drogue::core::models::FormatCount;
+using drogue::core::multibody::StateLayout;
+using drogue::core::models::WorkLimits;
+using drogue::core::multibody::kDormandPrinceStabilityRadius;
+using drogue::core::models::kMaxWorkLimit;
+
+namespace drogue::core::sequence {
 namespace {
 
 // An estimate for a message: three digits.
@@ -80,4 +90,4 @@ void CheckSequenceWork(const SequenceCase& sequence, const WorkLimits& limits) {
   ForEachSequencePhase(sequence, [&](const PhaseState& phase) { CheckPhase(phase, run_s, limits); });
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -10,12 +10,12 @@
 #include "core/models/work_limits.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// Throws InputError when a phase of `sequence` (each as ForEachSequencePhase makes it),
 /// charged for the whole run t_end − t0 at its stable step, needs more steps or state-steps
 /// than `limits` allow. The estimate is the fewest steps at any tolerance (the step can only
 /// be shorter than the stability limit), exact for a riser's chain (stable_step.h).
-void CheckSequenceWork(const SequenceCase& sequence, const WorkLimits& limits);
+void CheckSequenceWork(const SequenceCase& sequence, const models::WorkLimits& limits);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

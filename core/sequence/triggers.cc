@@ -3,9 +3,15 @@
 #include <sstream>
 
 #include "core/multibody/node_kinematics.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core::multibody {
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::multibody::UnpackNode;
+
+namespace drogue::core::sequence {
 
 bool IsStateTrigger(const Trigger& trigger) {
   return trigger.kind == Trigger::Kind::kAltitude ||
@@ -103,4 +109,4 @@ std::string DescribeTrigger(const Trigger& trigger) {
   return s.str();
 }
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

@@ -14,7 +14,7 @@
 #include "core/sequence/phase_state.h"
 #include "core/sequence/sequence_case.h"
 
-namespace drogue::core::multibody {
+namespace drogue::core::sequence {
 
 /// True for the triggers located as state events (altitude, dynamic pressure, link stretch).
 bool IsStateTrigger(const Trigger& trigger);
@@ -33,7 +33,7 @@ struct TriggerFunction {
 /// `system` must outlive the function. A trigger fires on a crossing inside a phase, and
 /// when it already holds as its phase begins (a link added taut, a node added below the
 /// altitude, an equal root of another trigger): TriggerHolds, which the runner checks there.
-bool MakeTriggerFunction(const Trigger& trigger, const MultibodySystem& system,
+bool MakeTriggerFunction(const Trigger& trigger, const multibody::MultibodySystem& system,
                          const PhaseState& phase, TriggerFunction* out);
 
 /// Whether the trigger's condition holds at (t, x): g on the side a crossing leaves it on
@@ -44,7 +44,7 @@ bool TriggerHolds(const TriggerFunction& f, double t, const Eigen::VectorXd& x);
 std::string DescribeTrigger(const Trigger& trigger);
 
 /// The inertial position [m] of the attachment point `end` of the state x of `system`.
-Eigen::Vector3d EndPosition(const MultibodySystem& system, const Eigen::VectorXd& x,
-                            const LinkEnd& end);
+Eigen::Vector3d EndPosition(const multibody::MultibodySystem& system, const Eigen::VectorXd& x,
+                            const multibody::LinkEnd& end);
 
-}  // namespace drogue::core::multibody
+}  // namespace drogue::core::sequence

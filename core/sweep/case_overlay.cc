@@ -6,6 +6,15 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorAeroData;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::InputError;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+using drogue::core::models::TetherData;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -18,7 +18,7 @@ class CaseOverlayTarget {
   /// Resolves `key` (checked for form by io::CheckParameterKey) against `base`; throws
   /// InputError "KEY: …" when the base has no such quantity (e.g. a decelerator key on a
   /// single-body case, a scale on an empty table).
-  static CaseOverlayTarget Resolve(const std::string& key, const Case& base);
+  static CaseOverlayTarget Resolve(const std::string& key, const models::Case& base);
 
   const std::string& key() const { return key_; }
 
@@ -26,10 +26,10 @@ class CaseOverlayTarget {
   /// Throws InputError "KEY = VALUE: must be positive" when the field's check rejects it,
   /// and when the value, or an entry it scales, is beyond io::kMaxCaseMagnitude in the
   /// case's units: a sample is always a case that a case file could hold.
-  void Apply(Case& c, double value) const;
+  void Apply(models::Case& c, double value) const;
 
   /// The base case's own value in case units (1 for a scale factor).
-  double BaseValue(const Case& base) const;
+  double BaseValue(const models::Case& base) const;
 
  private:
   enum class Kind {
@@ -44,6 +44,6 @@ class CaseOverlayTarget {
 
 /// Resolves every key; the errors name the spec entry.
 std::vector<CaseOverlayTarget> ResolveTargets(const std::vector<std::string>& keys,
-                                              const Case& base);
+                                              const models::Case& base);
 
 }  // namespace drogue::core::sweep

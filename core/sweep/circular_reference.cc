@@ -5,6 +5,14 @@
 
 #include "core/quaternion/quaternion_simulation.h"
 
+using drogue::core::models::Case;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RowColumns;
+using drogue::core::quaternion::RunQuaternion;
+
 namespace drogue::core::sweep {
 
 MetricValues BaseCaseMetrics(const Case& base) {

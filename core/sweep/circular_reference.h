@@ -12,6 +12,6 @@
 namespace drogue::core::sweep {
 
 /// The base case's metrics [SI, rad]; NaN throughout when its run fails.
-MetricValues BaseCaseMetrics(const Case& base);
+MetricValues BaseCaseMetrics(const models::Case& base);
 
 }  // namespace drogue::core::sweep

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 
 const std::array<MetricInfo, kNumDivergenceMetrics>& DivergenceMetrics() {

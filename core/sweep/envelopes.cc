@@ -12,6 +12,19 @@
 #include "core/quaternion/quaternion_model.h"
 #include "core/sweep/statistics.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::CheckWorkCount;
+using drogue::core::models::FormatCount;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputColumns;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::RunStep;
+namespace col = drogue::core::output::col;
+using drogue::core::models::kDefaultMaxRows;
+using drogue::core::models::kGridSlack;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

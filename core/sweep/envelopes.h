@@ -30,7 +30,7 @@ struct EnvelopeGrid {
 };
 
 /// The grid of a base case (its rows, as RunQuaternion and RunLegacy write them).
-EnvelopeGrid GridOf(const Case& base);
+EnvelopeGrid GridOf(const models::Case& base);
 
 /// One sample's values of the columns at the grid points (NaN where it has no row):
 /// values[k · columns + j] is column j at point k.
@@ -43,7 +43,7 @@ class EnvelopeTrace {
   EnvelopeTrace(const EnvelopeGrid& grid, const std::vector<std::size_t>& columns,
                 std::vector<double> values);
   /// Takes one output row (SI, radians).
-  void Observe(const OutputRow& row);
+  void Observe(const output::OutputRow& row);
   /// Takes the columns' values at time t (one per column, SI): a row of another kind of run
   /// (a sequence's, sequence_envelopes.h). A later call at the same grid point replaces it.
   void ObserveValues(double t, const std::vector<double>& values);
@@ -75,15 +75,15 @@ Envelopes CalcEnvelopes(const EnvelopeGrid& grid, const std::vector<std::size_t>
 /// An enveloped column as envelopes.csv names it, and its dimension.
 struct EnvelopeColumnInfo {
   std::string name;
-  units::Dimension dimension = units::Dimension::kNone;
+  models::units::Dimension dimension = models::units::Dimension::kNone;
 };
 
 /// envelopes.csv: T, n, then per column <NAME>_min, <NAME>_P50, <NAME>_P99, <NAME>_max in
 /// the case's units (angles in degrees); empty where no sample has a value. `columns` names
 /// each band (in e.bands' order).
 void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e,
-                       const std::vector<EnvelopeColumnInfo>& columns, units::UnitSystem system);
+                       const std::vector<EnvelopeColumnInfo>& columns, models::units::UnitSystem system);
 /// As above for the output row's columns (bands' column: an OutputColumns() index).
-void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e, units::UnitSystem system);
+void WriteEnvelopesCsv(std::ostream& out, const Envelopes& e, models::units::UnitSystem system);
 
 }  // namespace drogue::core::sweep

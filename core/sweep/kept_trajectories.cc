@@ -9,6 +9,14 @@
 #include "core/models/error.h"
 #include "legacy_euler/simulation.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::models::OutputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RunError;
+using drogue::core::quaternion::RunQuaternion;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

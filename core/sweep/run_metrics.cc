@@ -3,6 +3,10 @@
 #include <cmath>
 #include <limits>
 
+using drogue::core::output::OutputRow;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

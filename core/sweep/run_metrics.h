@@ -41,7 +41,7 @@ enum Metric : std::size_t {
 /// A metric's name and dimension.
 struct MetricInfo {
   std::string_view name;
-  units::Dimension dimension;
+  models::units::Dimension dimension;
   /// An angle defined modulo 2π whose samples can straddle ±180° (ψ, φ: a planar case's
   /// 180° is printed as +180 or −180 by rounding). The outputs unwrap it about the samples'
   /// circular mean (sweep_report.h).
@@ -59,7 +59,7 @@ class MetricsAccumulator {
  public:
   MetricsAccumulator();
   /// Takes one output row (SI, radians), in time order.
-  void Observe(const OutputRow& row);
+  void Observe(const output::OutputRow& row);
   /// Sets the legacy freeze metrics (count of windows, TNINY at the last row).
   void SetFreeze(double windows);
   /// The values so far; TNINY is the last row's.

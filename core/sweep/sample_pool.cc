@@ -11,6 +11,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 
 void CheckThreadCount(int threads, std::string_view option) {

@@ -19,6 +19,48 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/run_metrics.h"
 
+using drogue::core::multibody::CalcTensionOnlyLink;
+using drogue::core::models::Case;
+using drogue::core::multibody::CaseDispersion;
+using drogue::core::multibody::CaseParameters;
+using drogue::core::quaternion::CaseParametersOf;
+using drogue::core::multibody::CaseTetherLaw;
+using drogue::core::models::CheckWorkCount;
+using drogue::core::multibody::DeceleratorAirVelocity;
+using drogue::core::multibody::ForebodyMassDispersion;
+using drogue::core::models::FormatCount;
+using drogue::core::models::InflationMode;
+using drogue::core::models::InflationState;
+using drogue::core::models::InflationValues;
+using drogue::core::models::InflationValuesOf;
+using drogue::core::models::InputError;
+using drogue::core::models::LatchInflationState;
+using drogue::core::quaternion::MakeCaseMultibodyModel;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::output::OutputRow;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunState;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyModel;
+using drogue::core::models::RigidBodyParameters;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::RunError;
+using drogue::core::quaternion::RunQuaternion;
+using drogue::core::models::ScalarPart;
+using drogue::core::quaternion::TetherPointOnDecelerator;
+using drogue::core::quaternion::TetherPointOnForebody;
+using drogue::core::multibody::TetherState;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::models::Vector3;
+namespace inflation_internal = drogue::core::models::inflation_internal;
+using drogue::core::multibody::kCaseParameterCount;
+using drogue::core::models::kDefaultMaxSteps;
+using drogue::core::models::kForebodyTableCount;
+using drogue::core::models::kReefingBoundaryCount;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -113,11 +113,11 @@ struct Sensitivities {
 /// Throws InputError "sensitivities: KEY: …" unless every key is a sweep key of `base`
 /// (CaseOverlayTarget::Resolve), once. A sweep checks its spec's keys so before its first
 /// sample (sweep_setup.h).
-void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base);
+void CheckSensitivityKeys(const std::vector<std::string>& keys, const models::Case& base);
 
 /// Differentiates the metrics of `c` with respect to `keys` (sweep keys of `c`; throws
 /// InputError otherwise, or for a case without a decelerator): by Jet for those with a slot,
 /// central differences for all. RK4 at the case's DT1 up to its TTT.
-Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys);
+Sensitivities CalcSensitivities(const models::Case& c, const std::vector<std::string>& keys);
 
 }  // namespace drogue::core::sweep

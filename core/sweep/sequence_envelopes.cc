@@ -6,6 +6,12 @@
 #include "core/models/work_limits.h"
 #include "core/multibody/state_layout.h"
 
+using drogue::core::models::CheckWorkCount;
+using drogue::core::models::FormatCount;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::models::kDefaultMaxRows;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -40,7 +46,7 @@ std::vector<std::size_t> SequenceEnvelopeSet::ColumnIds() const {
   return ids;
 }
 
-std::vector<double> SequenceEnvelopeSet::ValuesOf(const mb::SequenceRow& row) const {
+std::vector<double> SequenceEnvelopeSet::ValuesOf(const sequence::SequenceRow& row) const {
   std::vector<double> values(columns_.size(), kNaN);
   const mb::Model& model = row.system->model();
   const std::size_t first_link = columns_.size() - link_metric_.size();  // after the altitude
@@ -64,7 +70,7 @@ std::vector<double> SequenceEnvelopeSet::ValuesOf(const mb::SequenceRow& row) co
   return values;
 }
 
-EnvelopeGrid SequenceGridOf(const mb::SequenceCase& base) {
+EnvelopeGrid SequenceGridOf(const sequence::SequenceCase& base) {
   EnvelopeGrid g;
   g.t0 = base.t0_s;
   g.interval = base.output_interval_s;

@@ -33,7 +33,7 @@ class SequenceEnvelopeSet {
   /// Column ids as EnvelopeTrace takes them (0 … n−1).
   std::vector<std::size_t> ColumnIds() const;
   /// One row's values, one per column (NaN where the link or node is absent).
-  std::vector<double> ValuesOf(const multibody::SequenceRow& row) const;
+  std::vector<double> ValuesOf(const sequence::SequenceRow& row) const;
 
  private:
   SequenceMetricSet metrics_;  ///< a copy: the set travels with the prepared sweep
@@ -42,6 +42,6 @@ class SequenceEnvelopeSet {
 };
 
 /// The output grid of `base` (checked against the default row limit, as GridOf).
-EnvelopeGrid SequenceGridOf(const multibody::SequenceCase& base);
+EnvelopeGrid SequenceGridOf(const sequence::SequenceCase& base);
 
 }  // namespace drogue::core::sweep

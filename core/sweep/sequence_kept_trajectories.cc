@@ -8,6 +8,8 @@
 #include "core/models/error.h"
 #include "core/sweep/kept_trajectories.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 
 namespace mb = multibody;
@@ -46,7 +48,7 @@ std::vector<std::string> WriteKeptSequenceTrajectories(const PreparedSequenceSwe
   namespace fs = std::filesystem;
   std::vector<std::string> paths;
   for (std::int64_t i : samples) {
-    mb::SequenceCase c;
+    sequence::SequenceCase c;
     try {
       c = SampleSequence(p, i);
     } catch (const InputError&) {
@@ -57,7 +59,7 @@ std::vector<std::string> WriteKeptSequenceTrajectories(const PreparedSequenceSwe
     io::SequenceCsvWriter csv(path, c, p.base.units);
     try {
       // A failure part-way is in the result; the rows so far stay written.
-      mb::RunSequence(c, options.run, [&](const mb::SequenceRow& row) { csv.Write(row); });
+      sequence::RunSequence(c, options.run, [&](const sequence::SequenceRow& row) { csv.Write(row); });
     } catch (const InputError&) {  // refused by the validation: the header only
     }
     csv.Close();

@@ -7,6 +7,8 @@
 #include "core/multibody/state_layout.h"
 #include "core/sequence/sequence_validation.h"
 
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -19,15 +21,15 @@ constexpr int kAltitudeState = 2;
 
 }  // namespace
 
-SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
+SequenceMetricSet::SequenceMetricSet(const sequence::SequenceCase& base) {
   using D = units::Dimension;
   std::vector<std::string> links;
   for (const mb::Link& l : base.initial.links) links.push_back(l.name);
   for (const mb::Riser& r : base.initial_risers) links.push_back(r.name);
-  for (const mb::Event& e : base.events) {
-    for (const mb::Action& a : e.actions) {
-      if (a.kind == mb::Action::Kind::kAddLink) links.push_back(a.link.name);
-      if (a.kind == mb::Action::Kind::kAddRiser) links.push_back(a.riser.name);
+  for (const sequence::Event& e : base.events) {
+    for (const sequence::Action& a : e.actions) {
+      if (a.kind == sequence::Action::Kind::kAddLink) links.push_back(a.link.name);
+      if (a.kind == sequence::Action::Kind::kAddRiser) links.push_back(a.riser.name);
     }
   }
   for (const std::string& name : links) {
@@ -40,9 +42,9 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
   }
   // Per phase: the owners present in each phase of the base, events applied in listed order.
   std::vector<std::string> phases{"start"};
-  for (const mb::Event& e : base.events) phases.push_back(e.name);
+  for (const sequence::Event& e : base.events) phases.push_back(e.name);
   std::size_t phase = 0;
-  mb::ForEachSequencePhase(base, [&](const mb::PhaseState& state) {
+  sequence::ForEachSequencePhase(base, [&](const sequence::PhaseState& state) {
     const std::string& name = phases[std::min(phase++, phases.size() - 1)];
     for (const mb::Link& l : state.model.links) {
       const std::string owner = l.name.substr(0, l.name.find('/'));
@@ -53,7 +55,7 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
       metrics_.push_back({"t_peak_tension." + key, D::kTime});
     }
   });
-  for (const std::string& body : mb::ListSequenceNames(base).nodes) {
+  for (const std::string& body : sequence::ListSequenceNames(base).nodes) {
     if (body.find('/') != std::string::npos) continue;  // a riser's bead
     bodies_[body] = static_cast<int>(metrics_.size());
     metrics_.push_back({"peak_aero." + body, D::kForce});
@@ -61,7 +63,7 @@ SequenceMetricSet::SequenceMetricSet(const mb::SequenceCase& base) {
     metrics_.push_back({"peak_body_load." + body, D::kForce});
     metrics_.push_back({"t_peak_body_load." + body, D::kTime});
   }
-  for (const mb::Event& e : base.events) {
+  for (const sequence::Event& e : base.events) {
     events_[e.name] = static_cast<int>(metrics_.size());
     metrics_.push_back({"t_event." + e.name, D::kTime});
   }
@@ -96,7 +98,7 @@ int SequenceMetricSet::EventMetric(const std::string& event) const {
 SequenceMetricsAccumulator::SequenceMetricsAccumulator(const SequenceMetricSet& set)
     : set_(&set), values_(set.metrics().size(), kNaN) {}
 
-void SequenceMetricsAccumulator::Observe(const mb::SequenceRow& row) {
+void SequenceMetricsAccumulator::Observe(const sequence::SequenceRow& row) {
   const mb::Model& model = row.system->model();
   double altitude = kNaN;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
@@ -109,13 +111,13 @@ void SequenceMetricsAccumulator::Observe(const mb::SequenceRow& row) {
   values_[static_cast<std::size_t>(set_->end_time_metric())] = row.t_s;
 }
 
-void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
+void SequenceMetricsAccumulator::Finish(const sequence::SequenceResult& result) {
   // The peaks found on the integration (SequenceResult::peaks), a riser's the largest of its
   // segments' (the earliest on a tie: links are in the order they appear).
-  const mb::SequencePeaks& peaks = result.peaks;
+  const sequence::SequencePeaks& peaks = result.peaks;
   for (std::size_t l = 0; l < peaks.links.size(); ++l) {
     const int m = set_->LinkMetric(peaks.links[l]);
-    const mb::LoadPeak& p = peaks.overall[l];
+    const sequence::LoadPeak& p = peaks.overall[l];
     if (m < 0 || !p.seen) continue;
     double& peak = values_[static_cast<std::size_t>(m)];
     double& t_peak = values_[static_cast<std::size_t>(m) + 1];
@@ -125,7 +127,7 @@ void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
     }
   }
   // The largest of a pair (peak, time) so far and p: the earliest on a tie.
-  const auto keep = [&](int m, const mb::LoadPeak& p, bool with_time) {
+  const auto keep = [&](int m, const sequence::LoadPeak& p, bool with_time) {
     if (m < 0 || !p.seen) return;
     double& peak = values_[static_cast<std::size_t>(m)];
     const double t_peak = with_time ? values_[static_cast<std::size_t>(m) + 1] : 0.0;
@@ -135,7 +137,7 @@ void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
     }
   };
   std::string by_events = "start";  // the phase's events (a cutter's phase counts for theirs)
-  for (const mb::PhasePeaks& phase : peaks.phases) {
+  for (const sequence::PhasePeaks& phase : peaks.phases) {
     // A reefing cutter's phase "NODE.cutterK" (an event name has no '.') is part of the
     // events' phase it split.
     std::string events;
@@ -165,7 +167,7 @@ void SequenceMetricsAccumulator::Finish(const mb::SequenceResult& result) {
     keep(m, peaks.overall_aero[b], true);
     keep(m < 0 ? -1 : m + 2, peaks.overall_body_load[b], true);
   }
-  for (const mb::EventRecord& e : result.events) {
+  for (const sequence::EventRecord& e : result.events) {
     const int m = set_->EventMetric(e.name);
     if (m >= 0) values_[static_cast<std::size_t>(m)] = e.time_s;
   }

@@ -38,14 +38,14 @@ namespace drogue::core::sweep {
 /// A sequence metric's name and dimension.
 struct SequenceMetricInfo {
   std::string name;  ///< "peak_tension.riser", "t_event.drogue_release", "t_end"
-  units::Dimension dimension;
+  models::units::Dimension dimension;
 };
 
 /// The metrics of a sequence sweep, named from its base case.
 class SequenceMetricSet {
  public:
   SequenceMetricSet() = default;
-  explicit SequenceMetricSet(const multibody::SequenceCase& base);
+  explicit SequenceMetricSet(const sequence::SequenceCase& base);
   /// In report order: per link peak and time, per event time, t_end, Z_end.
   const std::vector<SequenceMetricInfo>& metrics() const { return metrics_; }
   /// The link metric a row's link (by its name in the phase's model) belongs to: the index
@@ -81,9 +81,9 @@ class SequenceMetricsAccumulator {
  public:
   explicit SequenceMetricsAccumulator(const SequenceMetricSet& set);
   /// Takes one row, in time order (the end altitude and time).
-  void Observe(const multibody::SequenceRow& row);
+  void Observe(const sequence::SequenceRow& row);
   /// Takes the run's result (the link peaks, event times, end time).
-  void Finish(const multibody::SequenceResult& result);
+  void Finish(const sequence::SequenceResult& result);
   const SequenceMetricValues& values() const { return values_; }
 
  private:

@@ -9,6 +9,10 @@
 #include "core/models/case.h"
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::models::kListingG0;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -30,7 +34,7 @@ struct ActionAt {
   std::size_t event = 0, action = 0;
 };
 template <typename Match>
-std::optional<ActionAt> FindAction(const mb::SequenceCase& c, Match match) {
+std::optional<ActionAt> FindAction(const sequence::SequenceCase& c, Match match) {
   for (std::size_t e = 0; e < c.events.size(); ++e) {
     for (std::size_t a = 0; a < c.events[e].actions.size(); ++a) {
       if (match(c.events[e].actions[a])) return ActionAt{e, a};
@@ -55,10 +59,10 @@ struct Location {
   std::size_t event = 0, index = 0;
 };
 template <typename Items, typename ItemOf>
-std::optional<Location> Locate(const mb::SequenceCase& c, const Items& initial,
-                               mb::Action::Kind kind, ItemOf item_of, const std::string& name) {
+std::optional<Location> Locate(const sequence::SequenceCase& c, const Items& initial,
+                               sequence::Action::Kind kind, ItemOf item_of, const std::string& name) {
   if (const auto i = FindByName(initial, name)) return Location{false, 0, *i};
-  if (const auto at = FindAction(c, [&](const mb::Action& a) {
+  if (const auto at = FindAction(c, [&](const sequence::Action& a) {
         return a.kind == kind && item_of(a).name == name;
       })) {
     return Location{true, at->event, at->action};
@@ -117,7 +121,7 @@ auto& Item1974(L& l, const std::string& f) {
 }  // namespace
 
 SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
-                                                     const mb::SequenceCase& base,
+                                                     const sequence::SequenceCase& base,
                                                      units::UnitSystem units) {
   const std::optional<io::SequenceKey> k = io::ParseSequenceKey(key);
   if (!k) {
@@ -142,8 +146,8 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
     const std::size_t dot = k->name.find('.');
     const std::string body = k->name.substr(0, dot);
     const std::string stage = dot == std::string::npos ? std::string() : k->name.substr(dot + 1);
-    const auto at = Locate(base, base.initial.nodes, mb::Action::Kind::kAddNode,
-                           [](const mb::Action& a) -> const mb::Node& { return a.node; }, body);
+    const auto at = Locate(base, base.initial.nodes, sequence::Action::Kind::kAddNode,
+                           [](const sequence::Action& a) -> const mb::Node& { return a.node; }, body);
     if (!at) fail("the base case has no body " + Quoted(body));
     place(*at, Item::kInitialNode, Item::kAddedNode);
     const mb::Node& node = at->added ? base.events[at->event].actions[at->index].node
@@ -253,16 +257,16 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
 
   if (k->table == "links" || k->table == "risers") {
     const auto find_riser = [&] {
-      return Locate(base, base.initial_risers, mb::Action::Kind::kAddRiser,
-                    [](const mb::Action& a) -> const mb::Riser& { return a.riser; }, k->name);
+      return Locate(base, base.initial_risers, sequence::Action::Kind::kAddRiser,
+                    [](const sequence::Action& a) -> const mb::Riser& { return a.riser; }, k->name);
     };
     if (k->table == "risers") {
       const auto at = find_riser();
       if (!at) fail("the base case has no riser " + Quoted(k->name));
       place(*at, Item::kInitialRiser, Item::kAddedRiser);
     } else {
-      const auto at = Locate(base, base.initial.links, mb::Action::Kind::kAddLink,
-                             [](const mb::Action& a) -> const mb::Link& { return a.link; }, k->name);
+      const auto at = Locate(base, base.initial.links, sequence::Action::Kind::kAddLink,
+                             [](const sequence::Action& a) -> const mb::Link& { return a.link; }, k->name);
       if (!at) {
         fail("the base case has no link " + Quoted(k->name) +
              (find_riser() ? " (it is a riser: \"risers." + k->name + "." + k->field + "\")" : ""));
@@ -296,8 +300,8 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
   if (!e) fail("the base case has no event " + Quoted(k->name));
   t.item_ = Item::kEvent;
   t.event_ = *e;
-  const mb::Event& event = base.events[*e];
-  using TK = mb::Trigger::Kind;
+  const sequence::Event& event = base.events[*e];
+  using TK = sequence::Trigger::Kind;
   const TK kind = event.trigger.kind;
   if (k->field == "value") {
     t.field_ = Field::kTriggerValue;
@@ -326,7 +330,7 @@ SequenceOverlayTarget SequenceOverlayTarget::Resolve(const std::string& key,
   // drag_area, fill_time: of the event's one set_drag_area action.
   std::size_t found = 0;
   for (std::size_t a = 0; a < event.actions.size(); ++a) {
-    if (event.actions[a].kind != mb::Action::Kind::kSetDragArea) continue;
+    if (event.actions[a].kind != sequence::Action::Kind::kSetDragArea) continue;
     if (found++ == 0) t.index_ = a;
   }
   if (found != 1) {
@@ -360,12 +364,12 @@ auto& SequenceOverlayTarget::Item1974In(C& c) const {
   return Item1974(*NodeIn(c).aero.canopy.law_1974, item_1974_);
 }
 
-std::optional<mb::Canopy1974Refusal> SequenceOverlayTarget::RebuildCanopy1974(mb::SequenceCase& c) const {
+std::optional<mb::Canopy1974Refusal> SequenceOverlayTarget::RebuildCanopy1974(sequence::SequenceCase& c) const {
   mb::Node& node = NodeIn(c);
   return mb::BuildStages1974(&node.aero.canopy, node.aero.drag_area.from_m2);
 }
 
-void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
+void SequenceOverlayTarget::Apply(sequence::SequenceCase& c, double value) const {
   Set(c, value);
   if (!canopy_1974_) return;
   if (const std::optional<mb::Canopy1974Refusal> no = RebuildCanopy1974(c)) {
@@ -373,7 +377,7 @@ void SequenceOverlayTarget::Apply(mb::SequenceCase& c, double value) const {
   }
 }
 
-void SequenceOverlayTarget::Set(mb::SequenceCase& c, double value) const {
+void SequenceOverlayTarget::Set(sequence::SequenceCase& c, double value) const {
   std::string why = io::CheckMagnitude(value);  // as the case reader checks every number
   if (why.empty() && !signed_) {
     why = io::CheckMessage(value, positive_ ? io::Check::kPositive : io::Check::kNonNegative);
@@ -426,7 +430,7 @@ void SequenceOverlayTarget::Set(mb::SequenceCase& c, double value) const {
   for (double& load : law.load_N) load *= scale;
 }
 
-double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
+double SequenceOverlayTarget::BaseValue(const sequence::SequenceCase& base) const {
   double si = 0;
   switch (field_) {
     case Field::kMass: si = NodeIn(base).mass_kg; break;
@@ -454,7 +458,7 @@ double SequenceOverlayTarget::BaseValue(const mb::SequenceCase& base) const {
 }
 
 std::vector<SequenceOverlayTarget> ResolveSequenceTargets(const std::vector<std::string>& keys,
-                                                          const mb::SequenceCase& base,
+                                                          const sequence::SequenceCase& base,
                                                           units::UnitSystem units) {
   std::vector<SequenceOverlayTarget> targets;
   targets.reserve(keys.size());
@@ -462,10 +466,10 @@ std::vector<SequenceOverlayTarget> ResolveSequenceTargets(const std::vector<std:
   return targets;
 }
 
-mb::SequenceCase ApplySequenceTargets(const mb::SequenceCase& base,
+sequence::SequenceCase ApplySequenceTargets(const sequence::SequenceCase& base,
                                       const std::vector<SequenceOverlayTarget>& targets,
                                       const std::vector<double>& values) {
-  mb::SequenceCase c = base;
+  sequence::SequenceCase c = base;
   const auto drawn = [&](std::size_t p) { return !std::isnan(values[p]); };
   for (const bool first : {true, false}) {
     for (std::size_t p = 0; p < targets.size(); ++p) {

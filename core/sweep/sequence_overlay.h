@@ -65,17 +65,17 @@ class SequenceOverlayTarget {
   /// naming what the base lacks ("the base case has no link \"x\"", "… event \"e\" has an
   /// altitude trigger: no delay") or a key that is not of a sequence case.
   static SequenceOverlayTarget Resolve(const std::string& key,
-                                       const multibody::SequenceCase& base,
-                                       units::UnitSystem units);
+                                       const sequence::SequenceCase& base,
+                                       models::units::UnitSystem units);
 
   const std::string& key() const { return key_; }
 
   /// Sets the value (case units) in `c`, a copy of the base. Throws InputError "KEY = VALUE:
   /// …" when the value fails the field's sign check or exceeds io::kMaxCaseMagnitude.
-  void Apply(multibody::SequenceCase& c, double value) const;
+  void Apply(sequence::SequenceCase& c, double value) const;
 
   /// The base case's own value in case units.
-  double BaseValue(const multibody::SequenceCase& base) const;
+  double BaseValue(const sequence::SequenceCase& base) const;
 
   /// Whether this target is applied in the first pass (rest lengths: see the file comment).
   bool first_pass() const { return field_ == Field::kRestLength; }
@@ -83,7 +83,7 @@ class SequenceOverlayTarget {
   /// Sets the value like Apply but leaves a 1974 canopy's stages to RebuildCanopy1974
   /// (ApplySequenceTargets sets every key of a sample before it rebuilds, so that TR1 and TR2
   /// drawn together are checked as a pair, not one at a time).
-  void Set(multibody::SequenceCase& c, double value) const;
+  void Set(sequence::SequenceCase& c, double value) const;
   /// Whether the target sets a 1974 canopy's item (or its initial_drag_area): its stages
   /// follow, rebuilt by RebuildCanopy1974.
   bool sets_canopy_1974() const { return canopy_1974_; }
@@ -95,7 +95,7 @@ class SequenceOverlayTarget {
   }
   /// Rebuilds the stages of the 1974 canopy the target's body carries in `c` from its items
   /// (multibody::BuildStages1974, the reader's checks); the refusal, if any.
-  std::optional<multibody::Canopy1974Refusal> RebuildCanopy1974(multibody::SequenceCase& c) const;
+  std::optional<multibody::Canopy1974Refusal> RebuildCanopy1974(sequence::SequenceCase& c) const;
 
  private:
   enum class Field {
@@ -133,12 +133,12 @@ class SequenceOverlayTarget {
 
 /// Resolves every key; the errors name the key.
 std::vector<SequenceOverlayTarget> ResolveSequenceTargets(const std::vector<std::string>& keys,
-                                                          const multibody::SequenceCase& base,
-                                                          units::UnitSystem units);
+                                                          const sequence::SequenceCase& base,
+                                                          models::units::UnitSystem units);
 
 /// `base` with every target set to its value (values[p] for targets[p]; NaN: left at the
 /// base), rest lengths first. Throws InputError "KEY = VALUE: …" when a value is rejected.
-multibody::SequenceCase ApplySequenceTargets(const multibody::SequenceCase& base,
+sequence::SequenceCase ApplySequenceTargets(const sequence::SequenceCase& base,
                                              const std::vector<SequenceOverlayTarget>& targets,
                                              const std::vector<double>& values);
 

@@ -8,6 +8,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::RunError;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -16,13 +18,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The metrics of one run of `c`, or the reason it gave none.
 std::optional<SequenceMetricValues> MetricsOf(const PreparedSequenceSweep& p,
-                                              const mb::SequenceCase& c,
-                                              const mb::SequenceOptions& options,
+                                              const sequence::SequenceCase& c,
+                                              const sequence::SequenceOptions& options,
                                               std::string* why) {
   SequenceMetricsAccumulator acc(p.metrics);
-  const mb::SequenceResult r =
-      mb::RunSequence(c, options, [&](const mb::SequenceRow& row) { acc.Observe(row); });
-  if (r.end == mb::SequenceEnd::kError) {
+  const sequence::SequenceResult r =
+      sequence::RunSequence(c, options, [&](const sequence::SequenceRow& row) { acc.Observe(row); });
+  if (r.end == sequence::SequenceEnd::kError) {
     *why = r.error;
     return std::nullopt;
   }
@@ -35,7 +37,7 @@ bool Differentiated(const std::string& name) { return name.rfind("t_peak_", 0) !
 }  // namespace
 
 SequenceSensitivities CalcSequenceSensitivities(const PreparedSequenceSweep& p,
-                                                const mb::SequenceOptions& options) {
+                                                const sequence::SequenceOptions& options) {
   SequenceSensitivities s;
   std::string why;
   const std::optional<SequenceMetricValues> base = MetricsOf(p, p.base.sequence, options, &why);
@@ -58,7 +60,7 @@ SequenceSensitivities CalcSequenceSensitivities(const PreparedSequenceSweep& p,
     std::vector<std::optional<SequenceMetricValues>> runs;
     std::string failure;
     for (const double offset : {-2.0, -1.0, 1.0, 2.0}) {
-      mb::SequenceCase c = p.base.sequence;
+      sequence::SequenceCase c = p.base.sequence;
       std::string run_why;
       try {
         target.Apply(c, b + offset * h);

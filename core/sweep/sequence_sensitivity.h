@@ -52,6 +52,6 @@ struct SequenceSensitivities {
 /// `options` (the sweep's tolerances and limits). Throws RunError when the base run itself
 /// fails (no derivative can be taken about it).
 SequenceSensitivities CalcSequenceSensitivities(const PreparedSequenceSweep& prepared,
-                                                const multibody::SequenceOptions& options);
+                                                const sequence::SequenceOptions& options);
 
 }  // namespace drogue::core::sweep

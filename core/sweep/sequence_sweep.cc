@@ -14,6 +14,9 @@
 #include "core/sweep/sequence_sensitivity.h"
 #include "core/sweep/sweep_memory.h"
 
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -33,11 +36,11 @@ constexpr const char* kSequenceModel = "sequence";
 /// The set_drag_area actions of `base` that open their body (see PreparedSequenceSweep), as
 /// the overlay's keys: an event with several such actions has no events.NAME.drag_area key
 /// and no sweep can move it.
-std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::UnitSystem units) {
+std::vector<OpeningDragArea> OpeningsOf(const sequence::SequenceCase& base, units::UnitSystem units) {
   std::vector<OpeningDragArea> openings;
-  for (const mb::Event& e : base.events) {
-    for (const mb::Action& a : e.actions) {
-      if (a.kind != mb::Action::Kind::kSetDragArea) continue;
+  for (const sequence::Event& e : base.events) {
+    for (const sequence::Action& a : e.actions) {
+      if (a.kind != sequence::Action::Kind::kSetDragArea) continue;
       try {
         OpeningDragArea o{SequenceOverlayTarget::Resolve("bodies." + a.name + ".drag_area", base, units),
                           SequenceOverlayTarget::Resolve("events." + e.name + ".drag_area", base, units)};
@@ -59,9 +62,9 @@ std::vector<OpeningDragArea> OpeningsOf(const mb::SequenceCase& base, units::Uni
     }
   };
   for (const mb::Node& n : base.initial.nodes) add_stages(n);
-  for (const mb::Event& e : base.events) {
-    for (const mb::Action& a : e.actions) {
-      if (a.kind == mb::Action::Kind::kAddNode) add_stages(a.node);
+  for (const sequence::Event& e : base.events) {
+    for (const sequence::Action& a : e.actions) {
+      if (a.kind == sequence::Action::Kind::kAddNode) add_stages(a.node);
     }
   }
   return openings;
@@ -79,7 +82,7 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
                                            const io::SequenceCaseFile& base) {
   PreparedSequenceSweep prepared;
   prepared.base = base;
-  mb::SequenceCase& sequence = prepared.base.sequence;
+  sequence::SequenceCase& sequence = prepared.base.sequence;
   for (const io::SweepSetting& s : spec.settings) {
     try {
       SequenceOverlayTarget::Resolve(s.key, sequence, base.units).Apply(sequence, s.value);
@@ -91,7 +94,7 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
     // Each value passed its own checks; together they may still break a relation of the
     // case (a riser's beads without mass, …): the base must stay a case that can run.
     try {
-      mb::ValidateSequence(sequence);
+      sequence::ValidateSequence(sequence);
     } catch (const InputError& e) {
       throw InputError(Prefix(spec) + "sweep.set: the base case with these values is not a valid case: " +
                        e.what());
@@ -131,10 +134,10 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec) {
   return PrepareSequenceSweep(spec, base);
 }
 
-mb::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index) {
+sequence::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index) {
   std::vector<double> values(prepared.targets.size());
   for (std::size_t p = 0; p < values.size(); ++p) values[p] = prepared.design.value(index, p);
-  mb::SequenceCase sample = ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
+  sequence::SequenceCase sample = ApplySequenceTargets(prepared.base.sequence, prepared.targets, values);
   for (const OpeningDragArea& o : prepared.openings) {
     const double start = o.start.BaseValue(sample), opened = o.opened.BaseValue(sample);
     if (start > opened) {
@@ -161,7 +164,7 @@ SequenceSweepOptions SequenceSweepOptionsFor(const PreparedSequenceSweep& prepar
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,
                                        const SequenceSweepOptions& options) {
   SequenceSampleResult result;
-  mb::SequenceCase sequence;
+  sequence::SequenceCase sequence;
   try {
     sequence = SampleSequence(prepared, index);
   } catch (const InputError& e) {
@@ -174,11 +177,11 @@ SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, st
     if (options.envelopes) {
       result.envelope = EnvelopeTrace(options.envelope_grid, prepared.envelopes.ColumnIds());
     }
-    const mb::SequenceResult r = mb::RunSequence(sequence, options.run, [&](const mb::SequenceRow& row) {
+    const sequence::SequenceResult r = sequence::RunSequence(sequence, options.run, [&](const sequence::SequenceRow& row) {
       acc.Observe(row);
       if (options.envelopes) result.envelope.ObserveValues(row.t_s, prepared.envelopes.ValuesOf(row));
     });
-    if (r.end == mb::SequenceEnd::kError) {
+    if (r.end == sequence::SequenceEnd::kError) {
       result.ok = false;
       result.error = "sequence: " + r.error;
     } else {

@@ -65,7 +65,7 @@ PreparedSequenceSweep PrepareSequenceSweep(const io::SweepSpec& spec,
 
 /// Options of a sequence sweep.
 struct SequenceSweepOptions {
-  multibody::SequenceOptions run;  ///< every sample's (tolerances, work limits)
+  sequence::SequenceOptions run;  ///< every sample's (tolerances, work limits)
   int threads = 1;                 ///< worker threads (≥ 1)
   /// Called after each sample with (done, total), serialized; may be empty.
   std::function<void(std::int64_t, std::int64_t)> progress;
@@ -94,7 +94,7 @@ struct SequenceSampleResult {
 
 /// The SequenceCase of sample `index` (InputError "KEY = VALUE: …" when a value is refused,
 /// or naming both keys when the sample starts a body above the area its disreef opens it to).
-multibody::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index);
+sequence::SequenceCase SampleSequence(const PreparedSequenceSweep& prepared, std::int64_t index);
 
 /// Runs one sample (never throws: failures are recorded in the result).
 SequenceSampleResult RunSequenceSample(const PreparedSequenceSweep& prepared, std::int64_t index,

@@ -10,6 +10,9 @@
 #include "core/io/input_file.h"
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::models::OutputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -9,6 +9,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -17,6 +17,8 @@
 #include "core/sweep/random_stream.h"
 #include "core/sweep/rank_correlation.h"
 
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

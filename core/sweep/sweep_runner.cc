@@ -12,6 +12,17 @@
 #include "core/sweep/sweep_memory.h"
 #include "legacy_euler/simulation.h"
 
+using drogue::core::models::Case;
+using drogue::core::quaternion::FillsColumn;
+using drogue::core::models::InputError;
+using drogue::core::models::MakeInflationParams;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RowColumns;
+using drogue::core::quaternion::RunQuaternion;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -36,7 +36,7 @@ enum class SweepModel { kQuaternion, kLegacy, kBoth };
 struct SweepRunOptions {
   SweepModel model = SweepModel::kQuaternion;
   int threads = 1;                        ///< worker threads (≥ 1)
-  QuaternionOptions quaternion;           ///< as `drogue run --model quaternion`
+  quaternion::QuaternionOptions quaternion;           ///< as `drogue run --model quaternion`
   legacy_euler::LegacyOptions legacy;     ///< as `drogue run --model legacy`
   /// Output columns each sample keeps on `envelope_grid` (envelopes.h), from its quaternion
   /// run (its legacy run with kLegacy); empty: none kept.
@@ -80,18 +80,18 @@ inline bool RunsLegacy(SweepModel m) { return m != SweepModel::kQuaternion; }
 /// message ("TTT = 1 must be greater than TO = 2") when the values together break a relation
 /// between fields (core/io/case_relations.h), or the inflation stages' (ValidateInflationParams:
 /// "inflation: SPR[2] = …: a reefed stage must not end smaller than it starts").
-Case SampleCase(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+models::Case SampleCase(const models::Case& base, const std::vector<CaseOverlayTarget>& targets,
                 const SampleDesign& design, std::int64_t index);
 
 /// Runs one sample (never throws: failures are recorded in the result).
-SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+SampleResult RunSample(const models::Case& base, const std::vector<CaseOverlayTarget>& targets,
                        const SampleDesign& design, std::int64_t index,
                        const SweepRunOptions& options);
 
 /// Runs every sample of `design` on options.threads threads; result i is sample i's. When
 /// options.pool.stop cuts the sweep short, the results are those of samples 0 … k − 1 only
 /// (k < design.samples), each as it would be in the whole sweep.
-std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverlayTarget>& targets,
+std::vector<SampleResult> RunSweep(const models::Case& base, const std::vector<CaseOverlayTarget>& targets,
                                    const SampleDesign& design, const SweepRunOptions& options);
 
 /// Runs samples first … last − 1 only (0 ≤ first ≤ last ≤ design.samples; InputError
@@ -99,7 +99,7 @@ std::vector<SampleResult> RunSweep(const Case& base, const std::vector<CaseOverl
 /// (a sample depends only on the seed and its index). A chunk of a distributed sweep;
 /// options.progress counts the chunk's samples. Stopped (options.pool.stop), the chunk's
 /// first k results only.
-std::vector<SampleResult> RunSweepRange(const Case& base,
+std::vector<SampleResult> RunSweepRange(const models::Case& base,
                                         const std::vector<CaseOverlayTarget>& targets,
                                         const SampleDesign& design, std::int64_t first,
                                         std::int64_t last, const SweepRunOptions& options);

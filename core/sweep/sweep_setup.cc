@@ -5,6 +5,9 @@
 #include "core/models/error.h"
 #include "core/sweep/sensitivity.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -14,7 +14,7 @@ namespace drogue::core::sweep {
 
 /// The immutable inputs of a sweep run.
 struct PreparedSweep {
-  Case base;                               ///< SI, overrides applied
+  models::Case base;                               ///< SI, overrides applied
   std::vector<CaseOverlayTarget> targets;  ///< one per spec parameter, same order
   SampleDesign design;
 };
@@ -25,6 +25,6 @@ struct PreparedSweep {
 PreparedSweep PrepareSweep(const io::SweepSpec& spec);
 
 /// As PrepareSweep, with the base case given (tests, or a base read elsewhere).
-PreparedSweep PrepareSweep(const io::SweepSpec& spec, const Case& base);
+PreparedSweep PrepareSweep(const io::SweepSpec& spec, const models::Case& base);
 
 }  // namespace drogue::core::sweep

@@ -8,6 +8,8 @@
 #include "core/sweep/statistics.h"
 #include "core/sweep/sweep_report.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

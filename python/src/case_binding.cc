@@ -19,8 +19,8 @@ namespace py = pybind11;
 namespace drogue::python {
 namespace {
 
-core::Case WithOverrides(const core::Case& base, const py::dict& overrides) {
-  core::Case c = base;
+core::models::Case WithOverrides(const core::models::Case& base, const py::dict& overrides) {
+  core::models::Case c = base;
   for (const auto& item : overrides) {
     // A TypeError naming the key, not pybind11's "Unable to cast Python instance".
     if (!py::isinstance<py::str>(item.first)) {
@@ -48,25 +48,25 @@ core::Case WithOverrides(const core::Case& base, const py::dict& overrides) {
 }  // namespace
 
 void RegisterCase(py::module_& m) {
-  py::class_<core::Case>(m, "Case", "One case (immutable from Python; overrides copy it)")
-      .def_readonly("title", &core::Case::title)
+  py::class_<core::models::Case>(m, "Case", "One case (immutable from Python; overrides copy it)")
+      .def_readonly("title", &core::models::Case::title)
       .def_property_readonly("units",
-                             [](const core::Case& c) {
-                               return c.units == core::units::UnitSystem::kMetric ? "metric" : "english";
+                             [](const core::models::Case& c) {
+                               return c.units == core::models::units::UnitSystem::kMetric ? "metric" : "english";
                              })
       .def_property_readonly("has_decelerator",
-                             [](const core::Case& c) { return c.decelerator.has_value(); })
+                             [](const core::models::Case& c) { return c.decelerator.has_value(); })
       .def("with_overrides", &WithOverrides, py::arg("overrides"),
            "A copy with {key: value} applied (case units; scale keys take a factor). Raises "
            "InputError naming the key and value.")
       .def("override", &WithOverrides, py::arg("overrides"), "Same as with_overrides.")
       .def(
           "value",
-          [](const core::Case& c, const std::string& key) {
+          [](const core::models::Case& c, const std::string& key) {
             return core::sweep::CaseOverlayTarget::Resolve(key, c).BaseValue(c);
           },
           py::arg("key"), "The case's value of a key, in case units (1 for a scale key).")
-      .def("__repr__", [](const core::Case& c) { return "<drogue.Case '" + c.title + "'>"; });
+      .def("__repr__", [](const core::models::Case& c) { return "<drogue.Case '" + c.title + "'>"; });
 
   m.def("is_sequence_case", &core::io::IsSequenceCaseFile, py::arg("path"),
         "Whether the file is a sequence case (bodies, links, events: docs/multibody-case.md).");

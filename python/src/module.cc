@@ -8,8 +8,8 @@
 
 PYBIND11_MODULE(_drogue, m) {
   m.doc() = "drogue: the C++ engine (cases, runs, comparisons, linearization, sweeps)";
-  pybind11::register_exception<drogue::core::InputError>(m, "InputError", PyExc_ValueError);
-  pybind11::register_exception<drogue::core::RunError>(m, "RunError", PyExc_RuntimeError);
+  pybind11::register_exception<drogue::core::models::InputError>(m, "InputError", PyExc_ValueError);
+  pybind11::register_exception<drogue::core::models::RunError>(m, "RunError", PyExc_RuntimeError);
   drogue::python::RegisterCase(m);
   drogue::python::RegisterRuns(m);
   drogue::python::RegisterSweep(m);

@@ -34,12 +34,12 @@ namespace {
 constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kPython;
 
 /// Rows (n × kNumColumns) in case units.
-py::array_t<double> RowsArray(const std::vector<core::OutputRow>& rows) {
+py::array_t<double> RowsArray(const std::vector<core::output::OutputRow>& rows) {
   py::array_t<double> out({static_cast<py::ssize_t>(rows.size()),
-                           static_cast<py::ssize_t>(core::kNumColumns)});
+                           static_cast<py::ssize_t>(core::output::kNumColumns)});
   double* data = out.mutable_data();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::copy(rows[i].begin(), rows[i].end(), data + i * core::kNumColumns);
+    std::copy(rows[i].begin(), rows[i].end(), data + i * core::output::kNumColumns);
   }
   return out;
 }
@@ -49,12 +49,12 @@ const char* EndName(bool error, bool altitude) {
 }
 
 /// One formulation's run: {"rows": array, "summary": dict}.
-py::dict Run(const core::Case& c, const std::string& model, const std::string& integrator,
+py::dict Run(const core::models::Case& c, const std::string& model, const std::string& integrator,
              double rtol, double atol, std::optional<double> dt1, bool double_trig,
              const std::string& mass_rates, const std::string& decelerator_damping,
              const std::string& euler, const std::string& added_mass_terms) {
-  std::vector<core::OutputRow> rows;
-  const auto sink = [&rows, &c](const core::OutputRow& r) {
+  std::vector<core::output::OutputRow> rows;
+  const auto sink = [&rows, &c](const core::output::OutputRow& r) {
     rows.push_back(core::io::ToCaseUnits(r, c.units));
   };
   // The command line's checks and translation of each option (core/app/run_request.h).
@@ -77,9 +77,9 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
   }
   py::dict summary;
   if (run->quaternion) {
-    const core::QuaternionRunSummary& s = *run->quaternion;
-    summary["end"] = EndName(s.reason == core::QuaternionEndReason::kError,
-                             s.reason == core::QuaternionEndReason::kAltitude);
+    const core::quaternion::QuaternionRunSummary& s = *run->quaternion;
+    summary["end"] = EndName(s.reason == core::quaternion::QuaternionEndReason::kError,
+                             s.reason == core::quaternion::QuaternionEndReason::kAltitude);
     summary["error"] = s.error;
     summary["integrator"] = s.integrator;
     summary["t_end"] = s.t_end;
@@ -107,7 +107,7 @@ py::dict Run(const core::Case& c, const std::string& model, const std::string& i
 }
 
 /// `drogue compare` without files: (report.json text, differences.csv text, failed).
-py::tuple Compare(const core::Case& c, const std::string& case_path, double rtol, double atol,
+py::tuple Compare(const core::models::Case& c, const std::string& case_path, double rtol, double atol,
                   double error_factor, bool double_trig, std::optional<double> dt1,
                   const std::vector<std::string>& thresholds) {
   // The command line's checks and settings (core/app/compare_request.h).
@@ -153,10 +153,10 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     py::gil_scoped_release release;
     run.emplace(core::app::RunSequenceCaseFile(path, request, csv_path, "", kStyle));
   }
-  const core::multibody::SequenceResult& r = run->result;
+  const core::sequence::SequenceResult& r = run->result;
   py::dict summary;
   summary["title"] = run->file.sequence.title;
-  summary["units"] = run->file.units == core::units::UnitSystem::kMetric ? "metric" : "english";
+  summary["units"] = run->file.units == core::models::units::UnitSystem::kMetric ? "metric" : "english";
   summary["model"] = "multibody";
   summary["end"] = core::app::SequenceEndName(r.end);
   summary["error"] = r.error;
@@ -166,7 +166,7 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
   summary["steps"] = r.accepted_steps;
   summary["rejected_steps"] = r.rejected_steps;
   py::list events;
-  for (const core::multibody::EventRecord& e : r.events) {
+  for (const core::sequence::EventRecord& e : r.events) {
     py::dict d;
     d["name"] = e.name;
     d["t"] = e.time_s;
@@ -174,9 +174,9 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     events.append(d);
   }
   // Peaks on the integration (core/sequence/load_peaks.h): overall, and per phase present.
-  const core::multibody::SequencePeaks& sp = r.peaks;
+  const core::sequence::SequencePeaks& sp = r.peaks;
   const auto force = [&](double f) {
-    return core::units::FromSi(f, core::units::Dimension::kForce, run->file.units);
+    return core::models::units::FromSi(f, core::models::units::Dimension::kForce, run->file.units);
   };
   py::list peaks;
   for (std::size_t l = 0; l < sp.links.size(); ++l) {
@@ -186,7 +186,7 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     d["tension"] = force(sp.overall[l].tension_N);
     d["t"] = sp.overall[l].t_s;
     py::list phases;
-    for (const core::multibody::PhasePeaks& phase : sp.phases) {
+    for (const core::sequence::PhasePeaks& phase : sp.phases) {
       if (!phase.links[l].seen) continue;
       py::dict ph;
       ph["phase"] = phase.name;
@@ -202,8 +202,8 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
   // but the weight), overall and per phase present.
   py::list body_peaks;
   for (std::size_t b = 0; b < sp.bodies.size(); ++b) {
-    const auto put = [&](py::dict& d, const core::multibody::LoadPeak& aero,
-                         const core::multibody::LoadPeak& load) {
+    const auto put = [&](py::dict& d, const core::sequence::LoadPeak& aero,
+                         const core::sequence::LoadPeak& load) {
       d["aero"] = force(aero.tension_N);
       d["t_aero"] = aero.t_s;
       d["load"] = force(load.tension_N);
@@ -214,7 +214,7 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
     d["present"] = sp.overall_aero[b].seen;
     put(d, sp.overall_aero[b], sp.overall_body_load[b]);
     py::list phases;
-    for (const core::multibody::PhasePeaks& phase : sp.phases) {
+    for (const core::sequence::PhasePeaks& phase : sp.phases) {
       if (!phase.aero[b].seen) continue;
       py::dict ph;
       ph["phase"] = phase.name;
@@ -237,14 +237,14 @@ py::dict RunSequence(const std::string& path, const std::string& csv_path, doubl
 }
 
 /// `drogue linearize`: {"jacobian", "t", "modes": [dict …]}.
-py::dict Linearize(const core::Case& c, double at) {
-  std::optional<core::Linearization> lin;
+py::dict Linearize(const core::models::Case& c, double at) {
+  std::optional<core::quaternion::Linearization> lin;
   {
     py::gil_scoped_release release;
     lin.emplace(core::app::LinearizeCase(c, at, kStyle));
   }
   py::list modes;
-  for (const core::Mode& mode : lin->modes) {
+  for (const core::quaternion::Mode& mode : lin->modes) {
     py::dict d;
     d["real"] = mode.real;
     d["imag"] = mode.imag;
@@ -268,11 +268,11 @@ void RegisterRuns(py::module_& m) {
   m.def(
       "output_columns",
       [](const std::string& system) {
-        const core::units::UnitSystem u =
-            system == "metric" ? core::units::UnitSystem::kMetric : core::units::UnitSystem::kEnglish;
+        const core::models::units::UnitSystem u =
+            system == "metric" ? core::models::units::UnitSystem::kMetric : core::models::units::UnitSystem::kEnglish;
         std::vector<std::pair<std::string, std::string>> out;
-        for (const core::OutputColumn& col : core::OutputColumns()) {
-          out.emplace_back(std::string(col.name), std::string(core::units::UnitSymbol(col.dimension, u)));
+        for (const core::output::OutputColumn& col : core::output::OutputColumns()) {
+          out.emplace_back(std::string(col.name), std::string(core::models::units::UnitSymbol(col.dimension, u)));
         }
         return out;
       },

@@ -208,21 +208,21 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
     const bool envelopes = !chunks.empty() && !chunks.front()->columns.empty();
     for (const SweepChunk* c : chunks) {
       if (c->first != first + static_cast<std::int64_t>(results.size())) {
-        throw core::InputError("sweep chunks are not contiguous: a chunk starts at sample " +
+        throw core::models::InputError("sweep chunks are not contiguous: a chunk starts at sample " +
                                std::to_string(c->first) + ", expected " +
                                std::to_string(first + static_cast<std::int64_t>(results.size())));
       }
       if (c->columns.empty() == envelopes) {
-        throw core::InputError("sweep chunks mix runs with and without envelopes");
+        throw core::models::InputError("sweep chunks mix runs with and without envelopes");
       }
       results.insert(results.end(), c->results.begin(), c->results.end());
     }
     const core::sweep::SweepRunOptions run = RunOptions(p, model, 1, envelopes);
     const auto n = static_cast<std::int64_t>(results.size());
-    if (first + n > p.design.samples) throw core::InputError("sweep chunks beyond the spec's samples");
+    if (first + n > p.design.samples) throw core::models::InputError("sweep chunks beyond the spec's samples");
     const bool whole = first == 0 && n == p.design.samples;
     if ((keep > 0 || !keep_index.empty()) && !whole) {
-      throw core::InputError("keep, keep_index: only for the whole sweep (samples 0 to " +
+      throw core::models::InputError("keep, keep_index: only for the whole sweep (samples 0 to " +
                              std::to_string(p.design.samples - 1) + ")");
     }
     if (!whole) {  // a part: its rows of the design only
@@ -242,7 +242,7 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
     texts = core::sweep::RenderSweepOutputs(o, run);
     const std::vector<std::int64_t> kept = core::sweep::SelectKeptSamples(results, m, keep, keep_index);
     if (!kept.empty()) {
-      if (trajectories_dir.empty()) throw core::InputError("keep, keep_index: need output_dir");
+      if (trajectories_dir.empty()) throw core::models::InputError("keep, keep_index: need output_dir");
       kept_paths = core::sweep::WriteKeptTrajectories(p, run, kept, trajectories_dir);
     }
   }
@@ -276,7 +276,7 @@ py::dict SequenceSweep(const std::string& spec_path, const std::string& model, i
         core::sweep::RunSequenceSweep(plan.prepared, plan.run);
     texts = core::app::RenderSequenceSweepRequest(spec, plan, results, request);
     if (keep > 0 || !keep_index.empty()) {
-      if (trajectories_dir.empty()) throw core::InputError("keep, keep_index: need output_dir");
+      if (trajectories_dir.empty()) throw core::models::InputError("keep, keep_index: need output_dir");
       kept_paths = core::app::KeepSequenceTrajectories(plan, results, request, trajectories_dir);
     }
   }

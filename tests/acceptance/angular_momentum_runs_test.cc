@@ -32,11 +32,11 @@
 namespace drogue {
 namespace {
 
-namespace c = core::col;
-using core::Case;
-using core::OutputRow;
+namespace c = core::output::col;
+using core::models::Case;
+using core::output::OutputRow;
 
-constexpr double kDeg = core::units::kRadianPerDegree;
+constexpr double kDeg = core::models::units::kRadianPerDegree;
 
 std::vector<OutputRow> RunLegacyRows(const Case& k) {
   legacy_euler::LegacyOptions o;
@@ -50,14 +50,14 @@ std::vector<OutputRow> RunLegacyRows(const Case& k) {
 
 std::vector<OutputRow> RunQuaternionRows(const Case& k) {
   std::vector<OutputRow> rows;
-  const core::QuaternionRunSummary s = core::RunQuaternion(
-      k, core::QuaternionOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::QuaternionEndReason::kTime) << s.error;
+  const core::quaternion::QuaternionRunSummary s = core::quaternion::RunQuaternion(
+      k, core::quaternion::QuaternionOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
+  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
   return rows;
 }
 
 Eigen::Matrix3d RotationIB(const OutputRow& r) {  // body → inertial, from the 1974 angles
-  return core::CalcC(core::SinesOf1974(r[c::PSIE], r[c::THEE], r[c::PHIE])).transpose();
+  return core::models::CalcC(core::models::SinesOf1974(r[c::PSIE], r[c::THEE], r[c::PHIE])).transpose();
 }
 
 // ------------------------------------------------------------------------------------------
@@ -78,16 +78,16 @@ constexpr double kTumbleAxisMotion = 0.05;
 Case TorqueFreeGeneralBody() {
   Case k;
   k.title = "TORQUE-FREE GENERAL BODY";
-  k.forebody.weight = 32.17 * core::units::kNewtonPerPoundForce;  // 1 slug
-  const double slug_ft2 = core::units::kKilogramPerSlug * core::units::kMetrePerFoot *
-                          core::units::kMetrePerFoot;
+  k.forebody.weight = 32.17 * core::models::units::kNewtonPerPoundForce;  // 1 slug
+  const double slug_ft2 = core::models::units::kKilogramPerSlug * core::models::units::kMetrePerFoot *
+                          core::models::units::kMetrePerFoot;
   k.forebody.ixb = 10.0 * slug_ft2;
   k.forebody.iyb = 20.0 * slug_ft2;
   k.forebody.izb = 26.0 * slug_ft2;
   k.forebody.ixyb = 0.6 * slug_ft2;
   k.forebody.ixzb = -0.9 * slug_ft2;
   k.forebody.iyzb = 0.4 * slug_ft2;
-  const double ft = core::units::kMetrePerFoot;
+  const double ft = core::models::units::kMetrePerFoot;
   k.forebody.p_BoBcm_B = {0.5 * ft, -0.3 * ft, 0.2 * ft};
   k.forebody.general = true;
   k.forebody.ref_area = 1.0;
@@ -131,7 +131,7 @@ void ExpectTorqueFree(const std::vector<OutputRow>& rows, const char* formulatio
   const Case k = TorqueFreeGeneralBody();
   // I about the c.g. as the quaternion model moves it there (one copy: the parallel-axis
   // transfer of the Case's I about O); the legacy formulation integrates about O itself.
-  const core::QuaternionModel m = core::MakeQuaternionModel(k, {});
+  const core::multibody::QuaternionModel m = core::quaternion::MakeQuaternionModel(k, {});
   const Eigen::Vector3d p_cm_B = m.p_BoBcm_B;
   ASSERT_GE(rows.size(), 10u) << formulation;
   // The legacy run ends at the first row past TTT (the listing's T > TTT).
@@ -183,7 +183,7 @@ Case PlanarPair() {
   d.aero.reset();
   d.body.added_mass = false;  // OPAM = 0
   const double sp = d.inflation.spr[1];
-  d.inflation = core::InflationData{};
+  d.inflation = core::models::InflationData{};
   d.inflation.ttip = {0.0, 10.0};  // constant area: IXPB, IYPB constant
   d.inflation.ssp = {sp, sp};
   k.control.automatic_step = false;
@@ -199,7 +199,7 @@ Case PlanarPair() {
 }
 
 /// The pair's angular momentum about its combined c.m., inertial axes.
-Eigen::Vector3d PairMomentum(const OutputRow& r, const core::QuaternionModel& m) {
+Eigen::Vector3d PairMomentum(const OutputRow& r, const core::multibody::QuaternionModel& m) {
   const Eigen::Matrix3d R_IB = RotationIB(r);
   const Eigen::Vector3d w_B(r[c::OMXBE], r[c::OMYBE], r[c::OMZBE]);
   const Eigen::Vector3d p_O(r[c::X], r[c::Y], r[c::Z]);
@@ -208,10 +208,10 @@ Eigen::Vector3d PairMomentum(const OutputRow& r, const core::QuaternionModel& m)
   const Eigen::Vector3d v_B = v_O + R_IB * w_B.cross(m.p_BoBcm_B);
   const Eigen::Vector3d p_P(r[c::XP], r[c::YP], r[c::ZP]);
   const Eigen::Vector3d v_P(r[c::XPD], r[c::YPD], r[c::ZPD]);
-  const core::EulerSinesP1974<double> sp = core::SinesOfP1974(r[c::PSIPE], r[c::THEPE]);
-  const Eigen::Matrix3d R_IP = core::CalcCp(sp).transpose();
+  const core::models::EulerSinesP1974<double> sp = core::models::SinesOfP1974(r[c::PSIPE], r[c::THEPE]);
+  const Eigen::Matrix3d R_IP = core::models::CalcCp(sp).transpose();
   // Planar motion: the decelerator's own roll stays 0 in both formulations.
-  const Eigen::Vector3d w_P = core::DeceleratorBodyRates(sp, r[c::PSIPDE], r[c::THEPDE]);
+  const Eigen::Vector3d w_P = core::models::DeceleratorBodyRates(sp, r[c::PSIPDE], r[c::THEPDE]);
   const Eigen::Vector3d J_P(r[c::IXPB], r[c::IYPB], r[c::IYPB]);
   const double mb = m.forebody_mass, mp = m.mass_model.real_mass;
   const Eigen::Vector3d p_c = (mb * p_B + mp * p_P) / (mb + mp);
@@ -221,7 +221,7 @@ Eigen::Vector3d PairMomentum(const OutputRow& r, const core::QuaternionModel& m)
 }
 
 void ExpectPairMomentum(const std::vector<OutputRow>& rows, const char* formulation) {
-  const core::QuaternionModel m = core::MakeQuaternionModel(PlanarPair(), {});
+  const core::multibody::QuaternionModel m = core::quaternion::MakeQuaternionModel(PlanarPair(), {});
   ASSERT_GE(rows.size(), 10u) << formulation;
   const Eigen::Vector3d h0 = PairMomentum(rows.front(), m);
   double drift = 0, peak_tens = 0, min_tens = 1e300, max_orbital_turn = 0;

@@ -33,15 +33,15 @@
 namespace drogue {
 namespace {
 
-namespace col = core::col;
-using core::OutputRow;
+namespace col = core::output::col;
+using core::output::OutputRow;
 
 constexpr double kEnd = 0.5;            ///< [s] end of the smooth interval
 constexpr double kRowInterval = 0.01;   ///< [s] the sample's DT1·DTP: rows compared there
 constexpr int kRowsCompared = 50;       ///< rows at 0.01 … 0.50 s
 
-core::Case SampleCase() {
-  core::Case c =
+core::models::Case SampleCase() {
+  core::models::Case c =
       core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck")
           .at(0);
   c.control.ttt = kEnd;
@@ -68,7 +68,7 @@ struct LegacyRun {
 };
 
 LegacyRun RunLegacy(double h, bool tension_only, bool single_trig = false) {
-  core::Case c = SampleCase();
+  core::models::Case c = SampleCase();
   c.control.dtp = 1;  // a row every step: the push impulse is summed at step resolution
   legacy_euler::LegacyOptions o;
   o.single_precision_trig = single_trig;
@@ -96,22 +96,22 @@ LegacyRun RunLegacy(double h, bool tension_only, bool single_trig = false) {
   return run;
 }
 
-Rows RunQuaternion(const core::QuaternionOptions& base) {
-  core::QuaternionOptions o = base;
+Rows RunQuaternion(const core::quaternion::QuaternionOptions& base) {
+  core::quaternion::QuaternionOptions o = base;
   o.t_end = kEnd;
   // Like for like: the 1974 program has only the listing's decelerator damping law (the
   // roll-invariant default is a named physics difference, docs/quaternion-formulation.md).
-  o.decelerator_damping = core::DeceleratorDamping::kListing;
+  o.decelerator_damping = core::models::DeceleratorDamping::kListing;
   Rows rows;
-  const core::QuaternionRunSummary s =
-      core::RunQuaternion(SampleCase(), o, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::QuaternionEndReason::kTime) << s.error;
+  const core::quaternion::QuaternionRunSummary s =
+      core::quaternion::RunQuaternion(SampleCase(), o, [&](const OutputRow& r) { rows.push_back(r); });
+  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
   EXPECT_EQ(rows.size(), static_cast<std::size_t>(kRowsCompared + 1));
   return rows;
 }
 
 Rows RunQuaternionRk4(double h) {
-  core::QuaternionOptions o;
+  core::quaternion::QuaternionOptions o;
   o.dt = h;
   return RunQuaternion(o);
 }
@@ -135,7 +135,7 @@ Eigen::Vector3d Rates(const OutputRow& r) { return Vec(r, col::OMXBE, col::OMYBE
 /// R_BI of either model: the legacy rows carry the 1974 angles (Q0 … are NaN).
 Eigen::Matrix3d RotationBI(const OutputRow& r) {
   if (std::isnan(r[col::Q0])) {
-    return core::RotationBIFrom1974({r[col::PSIE], r[col::THEE], r[col::PHIE]});
+    return core::models::RotationBIFrom1974({r[col::PSIE], r[col::THEE], r[col::PHIE]});
   }
   return Eigen::Quaterniond(r[col::Q0], r[col::Q1], r[col::Q2], r[col::Q3])
       .normalized()
@@ -210,8 +210,8 @@ constexpr double kFinestLegacyStep = 2e-5;
 /// rtol; quaternion components (≤ 1) and rates (≤ 0.4 rad/s) get atol = rtol × their unit
 /// scale.
 Rows RunQuaternionDp5() {
-  core::QuaternionOptions o;
-  o.integrator = core::QuaternionIntegrator::kDormandPrince54;
+  core::quaternion::QuaternionOptions o;
+  o.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   o.rtol = 1e-10;
   o.atol = 1e-10;
   return RunQuaternion(o);
@@ -276,9 +276,9 @@ TEST(CrossFormulation, LegacyPushingDamperIsAStepIndependentDifference) {
   const LegacyRun l_finest = RunLegacy(kFinestLegacyStep, false);
   const Diffs d_free =
       Difference(RunQuaternionDp5()[kFreeFlightRow], l_finest.rows[kFreeFlightRow]);
-  const core::Case c = SampleCase();
-  const double m = c.forebody.weight / core::kListingG0;
-  const double mp = (c.decelerator->body.wtc + c.decelerator->body.wtl) / core::kListingG0;
+  const core::models::Case c = SampleCase();
+  const double m = c.forebody.weight / core::models::kListingG0;
+  const double mp = (c.decelerator->body.wtc + c.decelerator->body.wtl) / core::models::kListingG0;
   const double x_cg = c.forebody.p_BoBcm_B[0];
   const double lever = std::abs(c.forebody.p_BoBt_B[0] - x_cg);
   const double iy_cg = c.forebody.iyb - m * x_cg * x_cg;

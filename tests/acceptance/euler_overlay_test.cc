@@ -20,19 +20,19 @@
 namespace drogue {
 namespace {
 
-namespace col = core::col;
-using core::OutputRow;
+namespace col = core::output::col;
+using core::output::OutputRow;
 
 /// Row times of the two runs are t0 + k·0.01 s up to the rounding of their sums.
 constexpr double kSameTime = 1e-6;
 
-core::Case Sample() {
+core::models::Case Sample() {
   return core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml")
       .at(0);
 }
 
 /// Every legacy row (after the ETA1 step cut at ~1.73 s its rows leave the 0.01 s grid).
-std::vector<OutputRow> LegacyRows(const core::Case& c) {
+std::vector<OutputRow> LegacyRows(const core::models::Case& c) {
   std::vector<OutputRow> rows;
   const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
       c, legacy_euler::LegacyOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
@@ -40,15 +40,15 @@ std::vector<OutputRow> LegacyRows(const core::Case& c) {
   return rows;
 }
 
-std::vector<OutputRow> QuaternionRows(const core::Case& c, core::EulerBranch branch) {
-  core::QuaternionOptions o;
+std::vector<OutputRow> QuaternionRows(const core::models::Case& c, core::quaternion::EulerBranch branch) {
+  core::quaternion::QuaternionOptions o;
   o.euler_branch = branch;
   // The listing's decelerator damping, like for like with legacy_euler (the roll-invariant
   // default differs from it by up to 0.6° in θ on the sample: a physics difference, not the
   // branch this test is about).
-  o.decelerator_damping = core::DeceleratorDamping::kListing;
+  o.decelerator_damping = core::models::DeceleratorDamping::kListing;
   std::vector<OutputRow> rows;
-  core::RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
+  core::quaternion::RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
   return rows;
 }
 
@@ -77,8 +77,8 @@ std::map<std::string, double> LargestDifferences(const std::vector<OutputRow>& q
 }
 
 TEST(EulerOverlay, SampleEulerColumnsOverlayTheLegacyThroughBothPassages) {
-  const core::Case c = Sample();
-  const std::vector<OutputRow> q = QuaternionRows(c, core::EulerBranch::kContinuous);
+  const core::models::Case c = Sample();
+  const std::vector<OutputRow> q = QuaternionRows(c, core::quaternion::EulerBranch::kContinuous);
   ASSERT_EQ(q.size(), 501u);
   const std::vector<OutputRow> legacy = LegacyRows(c);
   ASSERT_GT(legacy.size(), 500u);
@@ -100,7 +100,7 @@ TEST(EulerOverlay, SampleEulerColumnsOverlayTheLegacyThroughBothPassages) {
   // The principal branch: θ turns back at 90° while the legacy's goes on, ψ and φ jump by
   // 180°, θp reads −85° for 275°.
   const std::map<std::string, double> principal = LargestDifferences(
-      QuaternionRows(c, core::EulerBranch::kPrincipal), legacy);
+      QuaternionRows(c, core::quaternion::EulerBranch::kPrincipal), legacy);
   EXPECT_GT(principal.at("THEE"), M_PI / 4);
   EXPECT_GT(principal.at("PSIE"), M_PI / 2);
   EXPECT_GT(principal.at("THEPE"), M_PI);

@@ -22,8 +22,8 @@ inline double NescEquatorGravitation(double r) {
 /// [m/s²] J2 gravitation at the equator less the centrifugal term (rotating WGS-84: cases
 /// 1–3 and 6–8 start on the equator and fall along its vertical), at altitude z [m].
 inline double NescEquatorGravity(double z) {
-  const double r = kWgs84A + z / core::units::kMetrePerFoot;
-  return (NescEquatorGravitation(r) - kEarthRate * kEarthRate * r) * core::units::kMetrePerFoot;
+  const double r = kWgs84A + z / core::models::units::kMetrePerFoot;
+  return (NescEquatorGravitation(r) - kEarthRate * kEarthRate * r) * core::models::units::kMetrePerFoot;
 }
 
 }  // namespace drogue::test

@@ -38,13 +38,13 @@
 namespace drogue {
 namespace {
 
-namespace col = core::col;
-using core::OutputRow;
+namespace col = core::output::col;
+using core::output::OutputRow;
 using core::test::CsvTable;
 using core::test::NescSimRow;
 using core::test::ReferencePath;
 
-constexpr double kFt = core::units::kMetrePerFoot;
+constexpr double kFt = core::models::units::kMetrePerFoot;
 constexpr double kSphereCd = 0.1;  ///< [-] the sphere's drag coefficient (nesc_common/README.md)
 /// DP5(4) tolerance of the quaternion runs: integration error far below every difference.
 constexpr double kQuaternionTolerance = 1e-11;
@@ -66,7 +66,7 @@ Quantities FromRow(const OutputRow& r) { return {r[col::Z] / kFt, -r[col::YD] / 
 /// The sphere as a point mass over drogue's Earth, in its axes (SI): the 1974 g(Z) along −z,
 /// drag −(ρ/2)(CD S/m) |v − w| (v − w) with drogue's atmosphere and wind. State (p, v).
 struct PointMass {
-  const core::Environment* environment = nullptr;
+  const core::models::Environment* environment = nullptr;
   double cds_over_m = 0;  ///< [m²/kg]
   using State = Eigen::Matrix<double, 6, 1>;
   void operator()(double, const State& x, State& xdot) const {
@@ -76,7 +76,7 @@ struct PointMass {
     const Eigen::Vector3d v_air = v - environment->Wind(z);
     const double rho = environment->Atmosphere(z).density;
     Eigen::Vector3d a = -0.5 * rho * cds_over_m * v_air.norm() * v_air;
-    a.z() -= core::CalcGravity(z);
+    a.z() -= core::models::CalcGravity(z);
     xdot.head<3>() = v;
     xdot.tail<3>() = a;
   }
@@ -92,7 +92,7 @@ std::vector<Quantities> RunPointMass(const PointMass& model, double z0) {
   for (int row = 0; row < kRows; ++row) {
     out.push_back({x(2) / kFt, -x(4) / kFt, -x(5) / kFt});
     for (int k = 0; k < kStepsPerRow; ++k, t += kPointMassStep) {
-      core::Rk4Step(model, t, kPointMassStep, &x);
+      core::numerics::Rk4Step(model, t, kPointMassStep, &x);
     }
   }
   return out;
@@ -105,7 +105,7 @@ std::vector<Quantities> RunPointMass(const PointMass& model, double z0) {
 /// drogue's environment at the height |r| − a). It has what drogue's flat model lacks: the
 /// rotation and the curvature (the local vertical turns as the sphere drifts east).
 struct NescPointMass {
-  const core::Environment* environment = nullptr;
+  const core::models::Environment* environment = nullptr;
   double cds_over_m = 0;  ///< [m²/kg]
   using State = Eigen::Matrix<double, 6, 1>;
   static constexpr double kA = test::kWgs84A * kFt;  ///< [m]
@@ -145,25 +145,25 @@ std::vector<Quantities> RunNescPointMass(const NescPointMass& model, double z0) 
     const Eigen::Vector3d v = x.tail<3>();
     out.push_back({l.height / kFt, v.dot(l.east) / kFt, -v.dot(l.up) / kFt});
     for (int k = 0; k < kStepsPerRow; ++k, t += kPointMassStep) {
-      core::Rk4Step(model, t, kPointMassStep, &x);
+      core::numerics::Rk4Step(model, t, kPointMassStep, &x);
     }
   }
   return out;
 }
 
 
-std::vector<Quantities> QuaternionRun(const core::Case& c) {
-  core::QuaternionOptions o;
-  o.integrator = core::QuaternionIntegrator::kDormandPrince54;
+std::vector<Quantities> QuaternionRun(const core::models::Case& c) {
+  core::quaternion::QuaternionOptions o;
+  o.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   o.rtol = o.atol = kQuaternionTolerance;
   std::vector<Quantities> out;
-  const core::QuaternionRunSummary s =
-      core::RunQuaternion(c, o, [&](const OutputRow& r) { out.push_back(FromRow(r)); });
-  EXPECT_EQ(s.reason, core::QuaternionEndReason::kTime) << s.error;
+  const core::quaternion::QuaternionRunSummary s =
+      core::quaternion::RunQuaternion(c, o, [&](const OutputRow& r) { out.push_back(FromRow(r)); });
+  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
   return out;
 }
 
-std::vector<Quantities> LegacyRun(const core::Case& c) {
+std::vector<Quantities> LegacyRun(const core::models::Case& c) {
   legacy_euler::LegacyOptions o;
   o.single_precision_trig = false;  // the formulation, not the 1974 REAL*4 trigonometry
   o.dt1_override = kLegacyDt1;
@@ -236,18 +236,18 @@ constexpr Quantities kPrintedDigits = {2e-5, 2e-8, 2e-8};
 constexpr double kTableShortening = (0.5 * M_PI / 180.0) * (0.5 * M_PI / 180.0) / 8.0;
 
 void CheckWindCase(const WindCase& wc) {
-  const core::Case windy = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/validation/" + wc.toml);
-  core::Case calm = windy;
-  calm.wind = core::WindData{};  // the same case in still air: NESC case 6's counterpart
+  const core::models::Case windy = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/validation/" + wc.toml);
+  core::models::Case calm = windy;
+  calm.wind = core::models::WindData{};  // the same case in still air: NESC case 6's counterpart
   const std::vector<CsvTable> sims = LoadCase(wc.folder, wc.number);
   const std::vector<CsvTable> case6 = LoadCase("nesc_atmos06_sphere_drag_ellipsoidal_earth", 6);
 
   // What drogue's flat, fixed Earth changes in the wind's effect: the point mass under
   // drogue's Earth and under NESC's, with and without the wind.
-  const core::Environment env_windy = core::MakeEnvironment(windy), env_calm = core::MakeEnvironment(calm);
-  const double cds_over_m = kSphereCd * windy.forebody.ref_area / (windy.forebody.weight / core::kListingG0);
+  const core::models::Environment env_windy = core::models::MakeEnvironment(windy), env_calm = core::models::MakeEnvironment(calm);
+  const double cds_over_m = kSphereCd * windy.forebody.ref_area / (windy.forebody.weight / core::models::kListingG0);
   const double z0 = windy.initial.p_IBo_I[2];
-  const auto point_mass = [&](const core::Environment& e, bool nesc_earth) {
+  const auto point_mass = [&](const core::models::Environment& e, bool nesc_earth) {
     return nesc_earth ? RunNescPointMass(NescPointMass{&e, cds_over_m}, z0)
                       : RunPointMass(PointMass{&e, cds_over_m}, z0);
   };

@@ -44,11 +44,11 @@
 namespace drogue {
 namespace {
 
-namespace c = core::col;
-using core::Case;
-using core::OutputRow;
-using core::units::Dimension;
-using core::units::UnitSystem;
+namespace c = core::output::col;
+using core::models::Case;
+using core::output::OutputRow;
+using core::models::units::Dimension;
+using core::models::units::UnitSystem;
 
 enum class Formulation { kLegacy, kQuaternion };
 
@@ -71,8 +71,8 @@ std::vector<OutputRow> RunRows(const Case& k, Formulation f, bool sngl = true) {
     const legacy_euler::RunSummary s = legacy_euler::RunLegacy(k, o, sink);
     EXPECT_EQ(s.reason, legacy_euler::EndReason::kTime) << s.error;
   } else {
-    const core::QuaternionRunSummary s = core::RunQuaternion(k, core::QuaternionOptions{}, sink);
-    EXPECT_EQ(s.reason, core::QuaternionEndReason::kTime) << s.error;
+    const core::quaternion::QuaternionRunSummary s = core::quaternion::RunQuaternion(k, core::quaternion::QuaternionOptions{}, sink);
+    EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
   }
   return rows;
 }
@@ -141,7 +141,7 @@ TEST_P(Options1974Runs, OpamZeroIsTheVanishingAddedMassLimit) {
   Case without = sample;
   without.decelerator->body.added_mass = false;  // OPAM = 0
   Case vanishing = sample;                       // OPAM = 1, ε·(AMAX1, AMAX2, AMAY1, AMAY2)
-  core::DeceleratorData& d = vanishing.decelerator->body;
+  core::models::DeceleratorData& d = vanishing.decelerator->body;
   d.amax1 *= kVanishingAddedMass;
   d.amax2 *= kVanishingAddedMass;
   d.amay1 *= kVanishingAddedMass;
@@ -163,7 +163,7 @@ TEST_P(Options1974Runs, OpamZeroIsTheVanishingAddedMassLimit) {
   double worst = 0, effect = 0;
   for (std::size_t col : StateColumns()) {
     const double rel = RelativeColumnDifference(r0, re, col);
-    EXPECT_LE(rel, kOpamLimitTolerance) << core::OutputColumns()[col].name;
+    EXPECT_LE(rel, kOpamLimitTolerance) << core::output::OutputColumns()[col].name;
     worst = std::max(worst, rel);
     effect = std::max(effect, RelativeColumnDifference(r0, r1, col));
   }
@@ -178,12 +178,12 @@ TEST_P(Options1974Runs, OpamZeroIsTheVanishingAddedMassLimit) {
 /// The automatic law of the sample's first stage tabulated with `growth_intervals` equal
 /// intervals over the growth, then the ramp ends TOI, TOIR and the run's end (≤ 16 nodes).
 Case TabulatedSample(const Case& sample, double xpbdi, int growth_intervals) {
-  const core::InflationParams automatic = core::MakeInflationParams(sample);
-  core::InflationState state;
+  const core::models::InflationParams automatic = core::models::MakeInflationParams(sample);
+  core::models::InflationState state;
   state.stage_start_velocity[0] = xpbdi;
   state.latched[0] = true;
-  const core::inflation_internal::StageTiming st =
-      core::inflation_internal::CalcStageTiming(automatic, state, 1);
+  const core::models::inflation_internal::StageTiming st =
+      core::models::inflation_internal::CalcStageTiming(automatic, state, 1);
   std::vector<double> nodes;
   for (int k = 0; k <= growth_intervals; ++k) nodes.push_back(st.tint + st.tfi * k / growth_intervals);
   nodes.push_back(st.toi);
@@ -194,19 +194,19 @@ Case TabulatedSample(const Case& sample, double xpbdi, int growth_intervals) {
   EXPECT_LT(sample.control.ttt, st.tru);   // one stage only
 
   Case table = sample;
-  core::InflationData& inf = table.decelerator->inflation;
+  core::models::InflationData& inf = table.decelerator->inflation;
   inf.automatic = false;  // OPSP = 0
   inf.ttip.fill(0.0);
   inf.ssp.fill(0.0);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     inf.ttip[i] = nodes[i];
-    inf.ssp[i] = core::EvaluateInflation<double>(automatic, state, nodes[i], xpbdi).area;
+    inf.ssp[i] = core::models::EvaluateInflation<double>(automatic, state, nodes[i], xpbdi).area;
   }
   return table;
 }
 
 /// The table's own linear interpolation, written out independently of the model.
-double Interpolate(const core::InflationData& inf, double t) {
+double Interpolate(const core::models::InflationData& inf, double t) {
   std::size_t n = 1;
   while (n < inf.ttip.size() && inf.ttip[n] > inf.ttip[n - 1]) ++n;
   if (t <= inf.ttip[0]) return inf.ssp[0];
@@ -267,17 +267,17 @@ TEST_P(Options1974Runs, OpspZeroTableOfTheAutomaticLawGivesTheAutomaticRun) {
     EXPECT_NEAR(r[c::SP], expected, kTableReadTolerance * expected) << "T = " << r[c::T];
   }
 
-  const core::inflation_internal::StageTiming st = [&] {
-    core::InflationState s;
+  const core::models::inflation_internal::StageTiming st = [&] {
+    core::models::InflationState s;
     s.stage_start_velocity[0] = xpbdi;
     s.latched[0] = true;
-    return core::inflation_internal::CalcStageTiming(core::MakeInflationParams(sample), s, 1);
+    return core::models::inflation_internal::CalcStageTiming(core::models::MakeInflationParams(sample), s, 1);
   }();
   const double resolution = st.spdel / (4.0 * kFineIntervals * kFineIntervals) / st.spru;
   double sum_fine = 0, sum_coarse = 0, worst_fine = 0;
   for (std::size_t col : IntegratedColumns()) {
     const double df = RelativeColumnDifference(ra, rf, col);
-    EXPECT_LE(df, kTableGain * resolution) << core::OutputColumns()[col].name;
+    EXPECT_LE(df, kTableGain * resolution) << core::output::OutputColumns()[col].name;
     worst_fine = std::max(worst_fine, df);
     sum_fine += df;
     sum_coarse += RelativeColumnDifference(ra, rc, col);
@@ -307,7 +307,7 @@ bool BitIdentical(const OutputRow& a, const OutputRow& b) {
 TEST_P(Options1974Runs, OpdtZeroWithTheAutomaticStepGivesTheSameRows) {
   const Case sample = Sample();
   ASSERT_TRUE(sample.control.automatic_step);
-  const double dt_auto = core::CaseStep(sample);
+  const double dt_auto = core::models::CaseStep(sample);
   Case fixed = sample;
   fixed.control.automatic_step = false;  // OPDT = 0
   fixed.control.dt1 = dt_auto;
@@ -391,8 +391,8 @@ TEST_P(Options1974Runs, OmetrcOneGivesTheEnglishResultsTimesTheReportFactors) {
   for (const OutputRow& r : rm) m_out.push_back(core::io::ToCaseUnits(r, UnitSystem::kMetric));
 
   int compared = 0;
-  for (std::size_t col = 0; col < core::kNumLegacyColumns; ++col) {
-    const double f = ReportFactor(core::OutputColumns()[col].dimension);
+  for (std::size_t col = 0; col < core::output::kNumLegacyColumns; ++col) {
+    const double f = ReportFactor(core::output::OutputColumns()[col].dimension);
     double scale = 0;
     for (const OutputRow& r : e_out) scale = std::max(scale, std::abs(r[col]));
     if (!(scale > kRoundoffColumn)) continue;
@@ -401,7 +401,7 @@ TEST_P(Options1974Runs, OmetrcOneGivesTheEnglishResultsTimesTheReportFactors) {
       const double expected = e_out[i][col] * f;
       EXPECT_NEAR(m_out[i][col], expected,
                   kReportFactorRounding * std::abs(expected) + kMetricRunTolerance * scale * f)
-          << core::OutputColumns()[col].name << " at T = " << e_out[i][c::T];
+          << core::output::OutputColumns()[col].name << " at T = " << e_out[i][c::T];
     }
   }
   EXPECT_GT(compared, 60);

@@ -179,11 +179,11 @@ TEST(SampleRunTest, CorrectedPitchRatesSatisfyTheTrapezoidRuleOnThePrintedRows) 
 }
 
 TEST(SampleRunTest, ReproducesThePrintedBlocksAtT042To047) {
-  const std::vector<core::Case> cases =
+  const std::vector<core::models::Case> cases =
       core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck");
   ASSERT_EQ(cases.size(), 1u);
-  std::vector<core::OutputRow> rows;
-  const RunSummary summary = RunLegacy(cases[0], LegacyOptions{}, [&](const core::OutputRow& r) {
+  std::vector<core::output::OutputRow> rows;
+  const RunSummary summary = RunLegacy(cases[0], LegacyOptions{}, [&](const core::output::OutputRow& r) {
     rows.push_back(core::io::ToCaseUnits(r, cases[0].units));
   });
   ASSERT_EQ(summary.reason, EndReason::kTime) << summary.error;
@@ -195,14 +195,14 @@ TEST(SampleRunTest, ReproducesThePrintedBlocksAtT042To047) {
   std::vector<std::string> outside;
   for (const auto& p : printed) {
     const double t = std::stod(p.at("T"));
-    const core::OutputRow* ours = nullptr;
+    const core::output::OutputRow* ours = nullptr;
     for (const auto& r : rows) {
-      if (std::abs(r[core::col::T] - t) < 1e-6) ours = &r;
+      if (std::abs(r[core::output::col::T] - t) < 1e-6) ours = &r;
     }
     ASSERT_NE(ours, nullptr) << "no output row at T = " << t;
     for (const auto& [name, text] : p) {
       const double expected = PrintedValue(p, t, name);
-      const double actual = (*ours)[core::ColumnIndex(name)];
+      const double actual = (*ours)[core::output::ColumnIndex(name)];
       const Tolerance tol = ClassOf(name);
       const double allowed =
           std::max({tol.rel * std::abs(expected), tol.abs_floor, PrintedHalfUnit(text)});

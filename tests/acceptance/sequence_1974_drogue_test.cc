@@ -31,6 +31,20 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sequence/sequence_runner.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::output::OutputColumns;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::PairRows;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionIntegrator;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RunQuaternion;
+using drogue::core::output::kNumColumns;
+
 namespace drogue::core {
 namespace {
 
@@ -49,16 +63,16 @@ std::vector<OutputRow> PairRun(const QuaternionOptions& o) {
   return rows;
 }
 
-std::vector<OutputRow> SequenceRun(const mb::SequenceCase& s, const mb::SequenceOptions& so,
+std::vector<OutputRow> SequenceRun(const sequence::SequenceCase& s, const sequence::SequenceOptions& so,
                                    const QuaternionOptions& o) {
   PairRows<Eigen::VectorXd> view(*s.case_1974_model, o);
   std::vector<OutputRow> rows;
-  const mb::SequenceResult r = mb::RunSequence(s, so, [&](const mb::SequenceRow& row) {
+  const sequence::SequenceResult r = sequence::RunSequence(s, so, [&](const sequence::SequenceRow& row) {
     OutputRow out{};
     view.Fill(row, &out);
     rows.push_back(out);
   });
-  EXPECT_EQ(r.end, mb::SequenceEnd::kEndTime) << r.error;
+  EXPECT_EQ(r.end, sequence::SequenceEnd::kEndTime) << r.error;
   return rows;
 }
 
@@ -104,8 +118,8 @@ TEST(Sequence1974Drogue, Rk4ReproducesTheSamplesQuaternionRun) {
   // The sequence's rows every 0.01 s are the sample's DT1·DTP (its automatic DT1).
   ASSERT_EQ(file.sequence.output_interval_s,
             file.sequence.case_1974_model->step * file.sequence.case_1974_model->output_steps);
-  mb::SequenceOptions so;
-  so.integrator = mb::SequenceIntegrator::kRk4;
+  sequence::SequenceOptions so;
+  so.integrator = sequence::SequenceIntegrator::kRk4;
   so.rk4_steps_per_row = 1;
   const std::vector<OutputRow> seq = SequenceRun(file.sequence, so, o);
   ASSERT_EQ(pair.size(), 51u);
@@ -118,7 +132,7 @@ TEST(Sequence1974Drogue, Dp54ReproducesTheSamplesQuaternionRun) {
   const QuaternionOptions o = PairOptions(QuaternionIntegrator::kDormandPrince54);
   const std::vector<OutputRow> pair = PairRun(o);
   const io::SequenceCaseFile file = io::ReadSequenceFile(kSequencePath);
-  mb::SequenceOptions so;  // as RunQuaternion steps the pair
+  sequence::SequenceOptions so;  // as RunQuaternion steps the pair
   so.rtol = o.rtol;
   so.atol = o.atol;
   so.first_step_s = file.sequence.output_interval_s;  // min(DT1, DT1·DTP)
@@ -159,8 +173,8 @@ TEST(Sequence1974Drogue, ThePairsBodiesMayBeAnywhereInTheSequence) {
       io::ParseSequenceCase(text, kData + "/sequences", "reordered.toml");
   ASSERT_EQ(file.sequence.initial.case_1974->forebody, 2);
   ASSERT_EQ(file.sequence.initial.case_1974->decelerator, 1);
-  mb::SequenceOptions so;
-  so.integrator = mb::SequenceIntegrator::kRk4;
+  sequence::SequenceOptions so;
+  so.integrator = sequence::SequenceIntegrator::kRk4;
   so.rk4_steps_per_row = 1;
   const std::vector<OutputRow> seq = SequenceRun(file.sequence, so, o);
   ASSERT_EQ(seq.size(), pair.size());
@@ -226,24 +240,24 @@ TEST(OneRunLoop, ARunOfNoIntervalWritesTheRowAtT0Only) {
 
 TEST(OneRunLoop, TheFixedStepRunRefusesWhatItCannotLocate) {
   io::SequenceCaseFile file = io::ReadSequenceFile(kSequencePath);
-  mb::SequenceOptions so;
-  so.integrator = mb::SequenceIntegrator::kRk4;
+  sequence::SequenceOptions so;
+  so.integrator = sequence::SequenceIntegrator::kRk4;
   so.rk4_steps_per_row = 1;
-  const auto refusal = [&](const mb::SequenceCase& s) {
+  const auto refusal = [&](const sequence::SequenceCase& s) {
     try {
-      mb::RunSequence(s, so, [](const mb::SequenceRow&) {});
+      sequence::RunSequence(s, so, [](const sequence::SequenceRow&) {});
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  mb::SequenceCase with_floor = file.sequence;
+  sequence::SequenceCase with_floor = file.sequence;
   with_floor.floor_altitude_m = 0.0;
   EXPECT_EQ(refusal(with_floor), "RK4: the case has a floor altitude: the RK4 run locates nothing (DP5(4) does)");
-  mb::SequenceCase with_event = file.sequence;
-  mb::Event release;
+  sequence::SequenceCase with_event = file.sequence;
+  sequence::Event release;
   release.name = "release";
-  release.trigger.kind = mb::Trigger::Kind::kTime;
+  release.trigger.kind = sequence::Trigger::Kind::kTime;
   release.trigger.value = 0.2;
   with_event.events.push_back(release);
   EXPECT_EQ(refusal(with_event), "RK4: the case has events: the RK4 run locates nothing (DP5(4) does)");

@@ -23,7 +23,7 @@
 namespace drogue {
 namespace {
 
-using Rows = std::vector<core::OutputRow>;
+using Rows = std::vector<core::output::OutputRow>;
 
 /// Threads per shared model: more than the two cores of the reference machine, so that the
 /// runs interleave.
@@ -34,9 +34,9 @@ constexpr int kThreadsPerModel = 4;
 /// the suite fast.
 constexpr double kEndTime = 1.0;
 
-std::vector<core::Case> TestCases() {
+std::vector<core::models::Case> TestCases() {
   const std::string data = DROGUE_DATA_DIR;
-  std::vector<core::Case> cases;
+  std::vector<core::models::Case> cases;
   cases.push_back(core::io::ReadCases(data + "/sample/sample_54ft_drogue.deck").at(0));
   std::vector<std::string> tomls;
   for (const auto& entry : std::filesystem::directory_iterator(data + "/cases")) {
@@ -44,14 +44,14 @@ std::vector<core::Case> TestCases() {
   }
   std::sort(tomls.begin(), tomls.end());
   for (const std::string& path : tomls) cases.push_back(core::io::ReadCase(path));
-  for (core::Case& c : cases) c.control.ttt = std::min(c.control.ttt, kEndTime);
+  for (core::models::Case& c : cases) c.control.ttt = std::min(c.control.ttt, kEndTime);
   return cases;
 }
 
 /// True when both row sets have the same number of rows with the same bits.
 bool BitIdentical(const Rows& a, const Rows& b) {
   return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(core::OutputRow)) == 0);
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(core::output::OutputRow)) == 0);
 }
 
 bool BitIdentical(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -60,37 +60,37 @@ bool BitIdentical(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 struct QuaternionResult {
-  core::QuaternionRunSummary summary;
+  core::quaternion::QuaternionRunSummary summary;
   Rows rows;
 };
 
-core::QuaternionOptions QuaternionOptionsFor(int thread) {
-  core::QuaternionOptions o;
-  o.integrator = thread % 2 == 0 ? core::QuaternionIntegrator::kRk4
-                                 : core::QuaternionIntegrator::kDormandPrince54;
+core::quaternion::QuaternionOptions QuaternionOptionsFor(int thread) {
+  core::quaternion::QuaternionOptions o;
+  o.integrator = thread % 2 == 0 ? core::quaternion::QuaternionIntegrator::kRk4
+                                 : core::quaternion::QuaternionIntegrator::kDormandPrince54;
   return o;
 }
 
 TEST(SharedModelThreads, QuaternionRunsOfOneModelAreBitIdenticalToSerialRuns) {
-  for (const core::Case& c : TestCases()) {
+  for (const core::models::Case& c : TestCases()) {
     SCOPED_TRACE(c.title);
     // Serial references, from the Case (a model of their own).
     std::vector<QuaternionResult> serial(2);
     for (int k = 0; k < 2; ++k) {
-      serial[k].summary = core::RunQuaternion(
-          c, QuaternionOptionsFor(k), [&](const core::OutputRow& r) { serial[k].rows.push_back(r); });
-      ASSERT_NE(serial[k].summary.reason, core::QuaternionEndReason::kError)
+      serial[k].summary = core::quaternion::RunQuaternion(
+          c, QuaternionOptionsFor(k), [&](const core::output::OutputRow& r) { serial[k].rows.push_back(r); });
+      ASSERT_NE(serial[k].summary.reason, core::quaternion::QuaternionEndReason::kError)
           << serial[k].summary.error;
       ASSERT_GT(serial[k].rows.size(), 1u);
     }
-    const core::QuaternionModel model = core::MakeQuaternionModel(c, core::QuaternionOptions{});
+    const core::multibody::QuaternionModel model = core::quaternion::MakeQuaternionModel(c, core::quaternion::QuaternionOptions{});
     std::vector<QuaternionResult> results(kThreadsPerModel);
     std::vector<std::thread> threads;
     for (int i = 0; i < kThreadsPerModel; ++i) {
       threads.emplace_back([&model, &results, i] {
         QuaternionResult& out = results[static_cast<std::size_t>(i)];
-        out.summary = core::RunQuaternion(model, QuaternionOptionsFor(i),
-                                          [&out](const core::OutputRow& r) { out.rows.push_back(r); });
+        out.summary = core::quaternion::RunQuaternion(model, QuaternionOptionsFor(i),
+                                          [&out](const core::output::OutputRow& r) { out.rows.push_back(r); });
       });
     }
     for (std::thread& t : threads) t.join();
@@ -112,12 +112,12 @@ TEST(SharedModelThreads, QuaternionRunsOfOneModelAreBitIdenticalToSerialRuns) {
 }
 
 TEST(SharedModelThreads, RunOfABuiltModelRejectsOtherMassRates) {
-  const core::Case c = TestCases().at(0);
-  const core::QuaternionModel model = core::MakeQuaternionModel(c, core::QuaternionOptions{});
-  core::QuaternionOptions kirchhoff;
-  kirchhoff.mass_rates = core::ApparentMassRates::kKirchhoff;
-  EXPECT_THROW(core::RunQuaternion(model, kirchhoff, [](const core::OutputRow&) {}),
-               core::InputError);
+  const core::models::Case c = TestCases().at(0);
+  const core::multibody::QuaternionModel model = core::quaternion::MakeQuaternionModel(c, core::quaternion::QuaternionOptions{});
+  core::quaternion::QuaternionOptions kirchhoff;
+  kirchhoff.mass_rates = core::quaternion::ApparentMassRates::kKirchhoff;
+  EXPECT_THROW(core::quaternion::RunQuaternion(model, kirchhoff, [](const core::output::OutputRow&) {}),
+               core::models::InputError);
 }
 
 struct LegacyResult {
@@ -126,11 +126,11 @@ struct LegacyResult {
 };
 
 TEST(SharedModelThreads, LegacyRunsOfOneModelAreBitIdenticalToSerialRuns) {
-  for (const core::Case& c : TestCases()) {
+  for (const core::models::Case& c : TestCases()) {
     SCOPED_TRACE(c.title);
     LegacyResult serial;
     serial.summary = legacy_euler::RunLegacy(
-        c, legacy_euler::LegacyOptions{}, [&](const core::OutputRow& r) { serial.rows.push_back(r); });
+        c, legacy_euler::LegacyOptions{}, [&](const core::output::OutputRow& r) { serial.rows.push_back(r); });
     ASSERT_NE(serial.summary.reason, legacy_euler::EndReason::kError) << serial.summary.error;
     ASSERT_GT(serial.rows.size(), 1u);
     const legacy_euler::LegacyModel model =
@@ -141,7 +141,7 @@ TEST(SharedModelThreads, LegacyRunsOfOneModelAreBitIdenticalToSerialRuns) {
       threads.emplace_back([&model, &results, i] {
         LegacyResult& out = results[static_cast<std::size_t>(i)];
         out.summary = legacy_euler::RunLegacy(
-            model, [&out](const core::OutputRow& r) { out.rows.push_back(r); });
+            model, [&out](const core::output::OutputRow& r) { out.rows.push_back(r); });
       });
     }
     for (std::thread& t : threads) t.join();

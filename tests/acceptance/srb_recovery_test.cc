@@ -38,6 +38,15 @@
 #include "core/sequence/phase_state.h"
 #include "core/sequence/sequence_runner.h"
 
+using drogue::core::models::CalcGravity;
+using drogue::core::models::Case;
+using drogue::core::output::ColumnIndex;
+using drogue::core::models::Environment;
+using drogue::core::models::GravityData;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::RunQuaternion;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 
@@ -64,7 +73,7 @@ struct Snapshot {
   GravityData gravity;
 };
 
-Snapshot Take(const mb::SequenceRow& row) {
+Snapshot Take(const sequence::SequenceRow& row) {
   Snapshot s;
   s.t = row.t_s;
   const mb::Model& m = row.system->model();
@@ -89,8 +98,8 @@ double TotalMass(const Snapshot& s) {
 }
 
 struct SrbRun {
-  mb::SequenceCase c;
-  mb::SequenceResult result;
+  sequence::SequenceCase c;
+  sequence::SequenceResult result;
   std::map<std::string, Snapshot> before, after;  ///< by event: its two rows
   Snapshot last_grid, end;
 };
@@ -99,12 +108,12 @@ const SrbRun& SrbCase() {
   static const SrbRun run = [] {
     SrbRun r;
     r.c = io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml").sequence;
-    r.result = mb::RunSequence(r.c, {}, [&](const mb::SequenceRow& row) {
+    r.result = sequence::RunSequence(r.c, {}, [&](const sequence::SequenceRow& row) {
       switch (row.kind) {
-        case mb::SequenceRow::Kind::kBeforeEvent: r.before[row.event] = Take(row); break;
-        case mb::SequenceRow::Kind::kEvent: r.after[row.event] = Take(row); break;
-        case mb::SequenceRow::Kind::kGrid: r.last_grid = Take(row); break;
-        case mb::SequenceRow::Kind::kEnd: r.end = Take(row); break;
+        case sequence::SequenceRow::Kind::kBeforeEvent: r.before[row.event] = Take(row); break;
+        case sequence::SequenceRow::Kind::kEvent: r.after[row.event] = Take(row); break;
+        case sequence::SequenceRow::Kind::kGrid: r.last_grid = Take(row); break;
+        case sequence::SequenceRow::Kind::kEnd: r.end = Take(row); break;
       }
     });
     return r;
@@ -125,7 +134,7 @@ double Drag(const Snapshot& s, const std::string& node, double cds_m2) {
 
 TEST(SrbRecovery, RunsToSplashdownWithEveryEvent) {
   const SrbRun& r = SrbCase();
-  ASSERT_EQ(r.result.end, mb::SequenceEnd::kFloor) << r.result.error;
+  ASSERT_EQ(r.result.end, sequence::SequenceEnd::kFloor) << r.result.error;
   EXPECT_EQ(r.result.events.size(), r.c.events.size());
 }
 
@@ -268,28 +277,28 @@ double PrintedSampleLowerBound() {
 
 TEST(SrbRecovery, DrogueOpeningLoadIsTheSampleProblemsAtTheSameDynamicPressure) {
   // The example to 2.5 s (past the drogue's reefed opening), rows every 0.5 ms.
-  mb::SequenceCase c =
+  sequence::SequenceCase c =
       io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml").sequence;
   c.t_end_s = 2.5;
   c.output_interval_s = 0.0005;
   std::vector<std::pair<double, double>> q_rows;  // (t, the drogue's ½ρ|u|²) per row
-  const mb::SequenceResult result = mb::RunSequence(c, {}, [&](const mb::SequenceRow& row) {
+  const sequence::SequenceResult result = sequence::RunSequence(c, {}, [&](const sequence::SequenceRow& row) {
     const Snapshot s = Take(row);
     if (s.nodes.count("drogue") != 0) {
       q_rows.emplace_back(s.t, 0.5 * Density(s, "drogue") * s.nodes.at("drogue").v_IBcm_I.squaredNorm());
     }
   });
-  ASSERT_EQ(result.end, mb::SequenceEnd::kEndTime) << result.error;
-  const mb::SequencePeaks& p = result.peaks;
+  ASSERT_EQ(result.end, sequence::SequenceEnd::kEndTime) << result.error;
+  const sequence::SequencePeaks& p = result.peaks;
   const std::size_t seg = static_cast<std::size_t>(
       std::find(p.links.begin(), p.links.end(), "drogue_riser/seg7") - p.links.begin());
   ASSERT_LT(seg, p.links.size());
-  const mb::PhasePeaks* opening = nullptr;
-  for (const mb::PhasePeaks& ph : p.phases) {
+  const sequence::PhasePeaks* opening = nullptr;
+  for (const sequence::PhasePeaks& ph : p.phases) {
     if (ph.name == "drogue_inflate") opening = &ph;
   }
   ASSERT_NE(opening, nullptr);
-  const mb::LoadPeak& peak = opening->links[seg];
+  const sequence::LoadPeak& peak = opening->links[seg];
   ASSERT_FALSE(q_rows.empty());
   std::pair<double, double> at = q_rows.front();
   for (const auto& r : q_rows) {

@@ -31,11 +31,11 @@
 namespace drogue {
 namespace {
 
-using core::OutputRow;
+using core::output::OutputRow;
 using core::test::CsvTable;
 using core::test::NescSimRow;
 using core::test::ReferencePath;
-namespace col = core::col;
+namespace col = core::output::col;
 
 constexpr double kFt = 0.3048;  // [m/ft], exact
 constexpr double kDeg = M_PI / 180.0;
@@ -48,23 +48,23 @@ using test::NescEquatorGravity;
 /// integration error (≲ 1e-9 relative over the runs) is far below every difference compared.
 constexpr double kQuaternionTolerance = 1e-11;
 
-core::Case ReadValidationCase(const std::string& name) {
+core::models::Case ReadValidationCase(const std::string& name) {
   return core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/validation/" + name);
 }
 
-std::vector<OutputRow> RunQuaternionRows(const core::Case& c) {
-  core::QuaternionOptions options;
-  options.integrator = core::QuaternionIntegrator::kDormandPrince54;
+std::vector<OutputRow> RunQuaternionRows(const core::models::Case& c) {
+  core::quaternion::QuaternionOptions options;
+  options.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   options.rtol = kQuaternionTolerance;
   options.atol = kQuaternionTolerance;
   std::vector<OutputRow> rows;
-  const core::QuaternionRunSummary s =
-      core::RunQuaternion(c, options, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::QuaternionEndReason::kTime) << s.error;
+  const core::quaternion::QuaternionRunSummary s =
+      core::quaternion::RunQuaternion(c, options, [&](const OutputRow& r) { rows.push_back(r); });
+  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
   return rows;
 }
 
-std::vector<OutputRow> RunLegacyRows(const core::Case& c, double dt1,
+std::vector<OutputRow> RunLegacyRows(const core::models::Case& c, double dt1,
                                      legacy_euler::RunSummary* summary = nullptr,
                                      bool may_fail = false) {
   legacy_euler::LegacyOptions options;
@@ -88,7 +88,7 @@ Eigen::Matrix3d RotationIB(const OutputRow& r) {
         .normalized()
         .toRotationMatrix();
   }
-  return core::RotationBIFrom1974({r[col::PSIE], r[col::THEE], r[col::PHIE]}).transpose();
+  return core::models::RotationBIFrom1974({r[col::PSIE], r[col::THEE], r[col::PHIE]}).transpose();
 }
 
 /// Rotation angle [rad] between two attitudes; atan2 form, no sqrt of zero.
@@ -168,7 +168,7 @@ constexpr double kLegacyBrickDt1 = 1e-3;       // [s]
 constexpr double kLegacyBrickAttitudeTol = 1e-8;  // [rad]
 
 TEST(ValidationCases, TorqueFreeBrickBothFormulations) {
-  const core::Case c = ReadValidationCase("torque_free_brick.toml");
+  const core::models::Case c = ReadValidationCase("torque_free_brick.toml");
   const CsvTable ref(ReferencePath(kTorqueFree + "brick_torque_free_reference_nesc_case2_inertia.csv"));
   const double w0 = std::sqrt(10.0 * 10.0 + 20.0 * 20.0 + 30.0 * 30.0) * kDeg;
   const auto all = [](const OutputRow&) { return true; };
@@ -188,7 +188,7 @@ TEST(ValidationCases, TorqueFreeBrickBothFormulations) {
 }
 
 TEST(ValidationCases, TorqueFreeCylinderWithGravity) {
-  const core::Case c = ReadValidationCase("torque_free_cylinder.toml");
+  const core::models::Case c = ReadValidationCase("torque_free_cylinder.toml");
   const CsvTable ref(ReferencePath(kTorqueFree + "axisymmetric_cylinder_free_body_reference_drake_case.csv"));
   const std::vector<OutputRow> rows = RunQuaternionRows(c);
   const TorqueFreeErrors q = CompareTorqueFree(rows, ref, 0.01, Eigen::Matrix3d::Identity(),
@@ -202,7 +202,7 @@ TEST(ValidationCases, TorqueFreeCylinderWithGravity) {
   const std::vector<const OutputRow*> on_grid = OnGrid(rows, 0.01, ref.rows());
   double z = 3.0, vz = 6.1, t = 0.0, err_xy = 0.0, err_z = 0.0, gravity_effect = 0.0;
   constexpr double kH = 1e-4;
-  const auto acc = [](double zz) { return -core::CalcGravity(zz); };
+  const auto acc = [](double zz) { return -core::models::CalcGravity(zz); };
   for (std::size_t i = 0; i < ref.rows(); ++i) {
     const double t_i = ref(i, "time_s");
     while (t < t_i - 0.5 * kH) {
@@ -227,8 +227,8 @@ TEST(ValidationCases, TorqueFreeCylinderWithGravity) {
   // Position and velocity: DP5(4) at 1e-11 relative on ~400 m, ~100 m/s.
   constexpr double kPositionTol = 1e-6;  // [m, m/s]
   // ½·Δg·t² with Δg = 9.81 − G0 = 4.58e-3 m/s², plus ½·(2 G0 |Z|max/RE)·t² for Z ≥ −426 m.
-  constexpr double kGravityEffectBound = 0.5 * (9.81 - core::kListingGravity) * 100.0 +
-                                         0.5 * (2.0 * 9.81 * 430.0 / core::kListingEarthRadius) * 100.0;
+  constexpr double kGravityEffectBound = 0.5 * (9.81 - core::models::kListingGravity) * 100.0 +
+                                         0.5 * (2.0 * 9.81 * 430.0 / core::models::kListingEarthRadius) * 100.0;
   EXPECT_LT(q.attitude, kQuatAttitudeTol);
   EXPECT_LT(q.rate, kQuatRateRelTol * std::sqrt(56.0));
   EXPECT_LT(err_xy, kPositionTol);
@@ -248,7 +248,7 @@ constexpr double kTopWideEpsi = 3.8e-3;
 constexpr double kLegacyTopAttitudeTol = 1e-6;  // [rad]
 
 TEST(ValidationCases, TorqueFreeTopThroughVerticalBothFormulations) {
-  const core::Case c = ReadValidationCase("torque_free_top_intermediate_axis.toml");
+  const core::models::Case c = ReadValidationCase("torque_free_top_intermediate_axis.toml");
   const CsvTable ref(ReferencePath(kTorqueFree + "asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv"));
   const double grid = 1.0 / 60.0;
   const double w0 = std::sqrt(1.0 + 225.0 + 1.0);
@@ -266,7 +266,7 @@ TEST(ValidationCases, TorqueFreeTopThroughVerticalBothFormulations) {
 
   // The true closest approach, from a dense (1e-4 s) quaternion output.
   {
-    core::Case dense = c;
+    core::models::Case dense = c;
     dense.control.dt1 = 1e-4;
     double d = 1.0, t_min = 0.0;
     for (const OutputRow& r : RunQuaternionRows(dense)) {
@@ -282,7 +282,7 @@ TEST(ValidationCases, TorqueFreeTopThroughVerticalBothFormulations) {
   // case's EPSI (0.2 deg) and with a window wide enough to be entered on every pass.
   for (const double epsi : {c.control.epsi, kTopWideEpsi})
   for (const double dt1 : {grid / 100.0, grid / 400.0}) {
-    core::Case lc = c;
+    core::models::Case lc = c;
     lc.control.epsi = epsi;
     legacy_euler::RunSummary s;
     const bool wide = epsi == kTopWideEpsi;
@@ -333,7 +333,7 @@ struct VerticalDrop {
 VerticalDrop RunVerticalDrop(const std::function<double(double)>& gravity, double cds_over_2m,
                              double z0) {
   const auto acc = [&](double z, double vz) {
-    const double rho = cds_over_2m > 0 ? core::CalcAtmosphere1962(z).density : 0.0;
+    const double rho = cds_over_2m > 0 ? core::models::CalcAtmosphere1962(z).density : 0.0;
     return -gravity(z) + rho * vz * vz * cds_over_2m;
   };
   VerticalDrop out;
@@ -355,7 +355,7 @@ VerticalDrop RunVerticalDrop(const std::function<double(double)>& gravity, doubl
   return out;
 }
 
-double OurGravity(double z) { return core::CalcGravity(z); }
+double OurGravity(double z) { return core::models::CalcGravity(z); }
 /// NESC case 4: inverse-square gravity of the round non-rotating earth.
 double NescRoundGravity(double z) {
   const double r = kRoundEarthRadius + z / kFt;
@@ -429,7 +429,7 @@ constexpr double kCase4SinkMarginFtS = 0.002;
 constexpr double kPipelineTolM = 1e-5;
 
 TEST(ValidationCases, Nesc01DroppedSphere) {
-  const core::Case c = ReadValidationCase("nesc_case01_dropped_sphere.toml");
+  const core::models::Case c = ReadValidationCase("nesc_case01_dropped_sphere.toml");
   const std::vector<OutputRow> rows = RunQuaternionRows(c);
   const double z0 = 30000.0 * kFt;
   const DropComparison d =
@@ -448,10 +448,10 @@ TEST(ValidationCases, Nesc01DroppedSphere) {
 }
 
 TEST(ValidationCases, Nesc04SphereWithDrag) {
-  const core::Case c = ReadValidationCase("nesc_case04_sphere_drag.toml");
+  const core::models::Case c = ReadValidationCase("nesc_case04_sphere_drag.toml");
   const std::vector<OutputRow> rows = RunQuaternionRows(c);
   const double z0 = 30000.0 * kFt;
-  const double cds_over_2m = 0.1 * c.forebody.ref_area / (2.0 * c.forebody.weight / core::kListingG0);
+  const double cds_over_2m = 0.1 * c.forebody.ref_area / (2.0 * c.forebody.weight / core::models::kListingG0);
   const VerticalDrop ours1d = RunVerticalDrop(OurGravity, cds_over_2m, z0);
   const VerticalDrop nodrag = RunVerticalDrop(OurGravity, 0.0, z0);
   // SIM 02 is left out: it starts with vN = 0.01 ft/s and ends ≈ 18 ft above SIM 04/05/06,
@@ -538,7 +538,7 @@ BrickComparison CompareBrick(const std::vector<OutputRow>& rows, const std::vect
 }
 
 TEST(ValidationCases, Nesc02TumblingBrickBothFormulations) {
-  const core::Case c = ReadValidationCase("nesc_case02_tumbling_brick.toml");
+  const core::models::Case c = ReadValidationCase("nesc_case02_tumbling_brick.toml");
   const std::vector<CsvTable> sims =
       LoadSims("nesc_atmos02_tumbling_brick_no_damping", 2, {1, 2, 4, 5, 6});
   // SIM 02's attitude deviates up to 3.7° from the closed form (README); its rates are kept.
@@ -558,7 +558,7 @@ TEST(ValidationCases, Nesc02TumblingBrickBothFormulations) {
 }
 
 TEST(ValidationCases, Nesc03TumblingBrickWithDamping) {
-  const core::Case c = ReadValidationCase("nesc_case03_tumbling_brick_damping.toml");
+  const core::models::Case c = ReadValidationCase("nesc_case03_tumbling_brick_damping.toml");
   const std::vector<CsvTable> sims =
       LoadSims("nesc_atmos03_tumbling_brick_with_damping", 3, {1, 2, 4, 5, 6});
   const std::vector<std::size_t> attitude_sims = {0, 1, 2, 3, 4};
@@ -572,11 +572,11 @@ TEST(ValidationCases, Nesc03TumblingBrickWithDamping) {
   const VerticalDrop nesc1d = RunVerticalDrop(NescEquatorGravity, 0.0, z0);
   double eps = 0.0;
   for (std::size_t i = 100; i < ours1d.z.size(); ++i) {
-    const double rv_ours = core::CalcAtmosphere1962(ours1d.z[i]).density * std::abs(ours1d.vz[i]);
-    const double rv_nesc = core::CalcAtmosphere1962(nesc1d.z[i]).density * std::abs(nesc1d.vz[i]);
+    const double rv_ours = core::models::CalcAtmosphere1962(ours1d.z[i]).density * std::abs(ours1d.vz[i]);
+    const double rv_nesc = core::models::CalcAtmosphere1962(nesc1d.z[i]).density * std::abs(nesc1d.vz[i]);
     eps = std::max(eps, std::abs(rv_ours / rv_nesc - 1.0));
   }
-  core::Case scaled = c;
+  core::models::Case scaled = c;
   scaled.forebody_aero->cllp *= 1.0 + eps;
   scaled.forebody_aero->clmq *= 1.0 + eps;
   scaled.forebody_aero->clnr *= 1.0 + eps;

@@ -22,8 +22,8 @@
 namespace drogue {
 namespace {
 
-using core::OutputRow;
-namespace col = core::col;
+using core::output::OutputRow;
+namespace col = core::output::col;
 
 /// [s] the first second of the sample case: inflation, first tether snatch and the tumble.
 constexpr double kDuration = 1.0;
@@ -35,8 +35,8 @@ constexpr double kWindX = 9.0, kWindY = -12.0;
 /// term makes (15 m/s on ~170 m/s → the loads change by ~10 %).
 constexpr double kFrameRel = 1e-9;
 
-core::Case Sample() {
-  core::Case c = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
+core::models::Case Sample() {
+  core::models::Case c = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
   c.control.ttt = c.control.t0 + kDuration;
   return c;
 }
@@ -49,9 +49,9 @@ void SetVelocity(double vx, double vy, double vz, double* v, double* gam, double
 }
 
 /// The still-air case started at v − w for both bodies.
-core::Case StillAirAtRelativeVelocities(const core::Case& c) {
-  core::Case s = c;
-  core::InitialState& i = s.initial;
+core::models::Case StillAirAtRelativeVelocities(const core::models::Case& c) {
+  core::models::Case s = c;
+  core::models::InitialState& i = s.initial;
   const auto shift = [](double v, double gam, double chi, double* vo, double* gamo, double* chio) {
     SetVelocity(v * std::cos(gam) * std::cos(chi) - kWindX, v * std::cos(gam) * std::sin(chi) - kWindY,
                 v * std::sin(gam), vo, gamo, chio);
@@ -61,22 +61,22 @@ core::Case StillAirAtRelativeVelocities(const core::Case& c) {
   return s;
 }
 
-core::Case Windy(const core::Case& c) {
-  core::Case w = c;
-  w.wind.model = core::WindModel::kSteady;
+core::models::Case Windy(const core::models::Case& c) {
+  core::models::Case w = c;
+  w.wind.model = core::models::WindModel::kSteady;
   w.wind.velocity = {kWindX, kWindY, 0.0};
   return w;
 }
 
-using Runner = std::function<std::vector<OutputRow>(const core::Case&)>;
+using Runner = std::function<std::vector<OutputRow>(const core::models::Case&)>;
 
-std::vector<OutputRow> Quaternion(const core::Case& c) {
+std::vector<OutputRow> Quaternion(const core::models::Case& c) {
   std::vector<OutputRow> rows;
-  core::RunQuaternion(c, core::QuaternionOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
+  core::quaternion::RunQuaternion(c, core::quaternion::QuaternionOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
   return rows;
 }
 
-std::vector<OutputRow> Legacy(const core::Case& c) {
+std::vector<OutputRow> Legacy(const core::models::Case& c) {
   legacy_euler::LegacyOptions o;
   o.single_precision_trig = false;  // single-precision SIN/COS would round the two differently
   std::vector<OutputRow> rows;
@@ -85,7 +85,7 @@ std::vector<OutputRow> Legacy(const core::Case& c) {
 }
 
 void ExpectFrameChange(const Runner& run) {
-  const core::Case base = Sample();
+  const core::models::Case base = Sample();
   const std::vector<OutputRow> windy = run(Windy(base));
   const std::vector<OutputRow> still = run(StillAirAtRelativeVelocities(base));
   ASSERT_EQ(windy.size(), still.size());

@@ -30,18 +30,18 @@
 namespace drogue {
 namespace {
 
-const core::Case& SampleCase() {
-  static const core::Case c =
+const core::models::Case& SampleCase() {
+  static const core::models::Case c =
       core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck").at(0);
   return c;
 }
 
 /// The sample run's 501 rows (quaternion RK4), what the writers are fed.
-const std::vector<core::OutputRow>& SampleRows() {
-  static const std::vector<core::OutputRow> rows = [] {
-    std::vector<core::OutputRow> out;
-    core::RunQuaternion(SampleCase(), core::QuaternionOptions{},
-                        [&](const core::OutputRow& r) { out.push_back(r); });
+const std::vector<core::output::OutputRow>& SampleRows() {
+  static const std::vector<core::output::OutputRow> rows = [] {
+    std::vector<core::output::OutputRow> out;
+    core::quaternion::RunQuaternion(SampleCase(), core::quaternion::QuaternionOptions{},
+                        [&](const core::output::OutputRow& r) { out.push_back(r); });
     return out;
   }();
   return rows;
@@ -54,13 +54,13 @@ std::string TempCsv(const char* name) { return std::string("/tmp/drogue_output_b
 // anywhere else.
 class BaselineOstreamCsvWriter {
  public:
-  BaselineOstreamCsvWriter(const std::string& path, core::units::UnitSystem system)
+  BaselineOstreamCsvWriter(const std::string& path, core::models::units::UnitSystem system)
       : out_(path), system_(system) {
     out_ << std::setprecision(10);
   }
-  void Write(const core::OutputRow& row) {
-    const core::OutputRow r = core::io::ToCaseUnits(row, system_);
-    for (std::size_t i = 0; i < core::kNumColumns; ++i) {
+  void Write(const core::output::OutputRow& row) {
+    const core::output::OutputRow r = core::io::ToCaseUnits(row, system_);
+    for (std::size_t i = 0; i < core::output::kNumColumns; ++i) {
       if (i) out_ << ',';
       if (!std::isnan(r[i])) out_ << r[i];
     }
@@ -70,7 +70,7 @@ class BaselineOstreamCsvWriter {
 
  private:
   std::ofstream out_;
-  core::units::UnitSystem system_;
+  core::models::units::UnitSystem system_;
 };
 
 // ---- BASELINE ONLY: core/io/trajectory_csv.cc before core/io/decimal_format: each field by
@@ -78,7 +78,7 @@ class BaselineOstreamCsvWriter {
 // FILE (error handling left out: it costs nothing per row).
 class BaselineToCharsCsvWriter {
  public:
-  BaselineToCharsCsvWriter(const std::string& path, core::units::UnitSystem system)
+  BaselineToCharsCsvWriter(const std::string& path, core::models::units::UnitSystem system)
       : file_(std::fopen(path.c_str(), "w")), system_(system), buffer_(core::io::kCsvBlockBytes) {
     std::setvbuf(file_, nullptr, _IONBF, 0);
   }
@@ -88,12 +88,12 @@ class BaselineToCharsCsvWriter {
   }
   BaselineToCharsCsvWriter(const BaselineToCharsCsvWriter&) = delete;
   BaselineToCharsCsvWriter& operator=(const BaselineToCharsCsvWriter&) = delete;
-  void Write(const core::OutputRow& row) {
+  void Write(const core::output::OutputRow& row) {
     if (used_ + core::io::kMaxCsvLineChars > buffer_.size()) WriteBlock();
-    const core::OutputRow r = core::io::ToCaseUnits(row, system_);
+    const core::output::OutputRow r = core::io::ToCaseUnits(row, system_);
     char* out = buffer_.data() + used_;
     char* const end = out + core::io::kMaxCsvLineChars;
-    for (std::size_t i = 0; i < core::kNumColumns; ++i) {
+    for (std::size_t i = 0; i < core::output::kNumColumns; ++i) {
       if (i) *out++ = ',';
       if (std::isnan(r[i])) continue;
       out = std::to_chars(out, end, r[i], std::chars_format::general, 10).ptr;
@@ -109,7 +109,7 @@ class BaselineToCharsCsvWriter {
     used_ = 0;
   }
   std::FILE* file_;
-  core::units::UnitSystem system_;
+  core::models::units::UnitSystem system_;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
 };
@@ -151,7 +151,7 @@ BENCHMARK(BM_CsvRowWriter);
 const std::vector<double>& SampleValues() {
   static const std::vector<double> values = [] {
     std::vector<double> out;
-    for (const core::OutputRow& row : SampleRows()) {
+    for (const core::output::OutputRow& row : SampleRows()) {
       for (const double v : core::io::ToCaseUnits(row, SampleCase().units)) {
         if (!std::isnan(v)) out.push_back(v);
       }
@@ -196,16 +196,16 @@ BENCHMARK(BM_ValueToCharsShortestScientific);
 
 /// DP5(4) on the sample (rtol = atol = arg·1e-9), DT1 = 1 ms, rows every DTP steps.
 void RunDp5(benchmark::State& state, double dtp) {
-  core::Case c = SampleCase();
+  core::models::Case c = SampleCase();
   c.control.automatic_step = false;
   c.control.dt1 = 0.001;
   c.control.dtp = dtp;
-  core::QuaternionOptions o;
-  o.integrator = core::QuaternionIntegrator::kDormandPrince54;
+  core::quaternion::QuaternionOptions o;
+  o.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   o.rtol = o.atol = static_cast<double>(state.range(0)) * 1e-9;
-  core::QuaternionRunSummary s;
+  core::quaternion::QuaternionRunSummary s;
   for (auto _ : state) {
-    s = core::RunQuaternion(c, o, [](const core::OutputRow& r) { benchmark::DoNotOptimize(r); });
+    s = core::quaternion::RunQuaternion(c, o, [](const core::output::OutputRow& r) { benchmark::DoNotOptimize(r); });
   }
   state.counters["rhs_evaluations"] = static_cast<double>(s.rhs_evaluations);
   state.counters["rows"] = static_cast<double>(s.rows);
@@ -220,9 +220,9 @@ BENCHMARK(BM_Dp5OneRowAtEnd)->Arg(1000)->Arg(10)->Unit(benchmark::kMillisecond);
 /// The sample's 5 s quaternion RK4 run with rows assembled (and discarded) or not at all.
 void BM_QuaternionRunRowsAssembled(benchmark::State& state) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(core::RunQuaternion(
-        SampleCase(), core::QuaternionOptions{},
-        [](const core::OutputRow& r) { benchmark::DoNotOptimize(r); }));
+    benchmark::DoNotOptimize(core::quaternion::RunQuaternion(
+        SampleCase(), core::quaternion::QuaternionOptions{},
+        [](const core::output::OutputRow& r) { benchmark::DoNotOptimize(r); }));
   }
 }
 BENCHMARK(BM_QuaternionRunRowsAssembled)->Unit(benchmark::kMillisecond);
@@ -230,7 +230,7 @@ BENCHMARK(BM_QuaternionRunRowsAssembled)->Unit(benchmark::kMillisecond);
 void BM_QuaternionRunNoSink(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        core::RunQuaternion(SampleCase(), core::QuaternionOptions{}, core::QuaternionRowSink{}));
+        core::quaternion::RunQuaternion(SampleCase(), core::quaternion::QuaternionOptions{}, core::quaternion::QuaternionRowSink{}));
   }
 }
 BENCHMARK(BM_QuaternionRunNoSink)->Unit(benchmark::kMillisecond);

@@ -25,6 +25,11 @@
 #include "tests/benchmarks/drogue_riser_case.h"
 #ifdef DROGUE_HAVE_SUNDIALS
 #include "tests/benchmarks/sundials_integration.h"
+
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::multibody::MultibodySystem;
 #endif
 
 namespace drogue::core::bench {

@@ -21,6 +21,12 @@
 #include "core/numerics/integrators.h"
 #include "tests/benchmarks/drogue_riser_case.h"
 
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::models::GravityData;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::numerics::StateEvent;
+
 namespace drogue::core::bench {
 namespace {
 

@@ -24,8 +24,8 @@
 namespace drogue {
 namespace {
 
-const core::Case& SampleCase() {
-  static const core::Case c =
+const core::models::Case& SampleCase() {
+  static const core::models::Case c =
       core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck").at(0);
   return c;
 }
@@ -35,25 +35,25 @@ constexpr double kDuration = 5.0; // [s] TTT
 
 /// The quaternion model and one run's state (latch, clamp log).
 struct QuaternionFixture {
-  core::QuaternionModel model;
-  core::QuaternionRunState run;
-  QuaternionFixture() : model(core::MakeQuaternionModel(SampleCase(), core::QuaternionOptions{})) {}
+  core::multibody::QuaternionModel model;
+  core::quaternion::QuaternionRunState run;
+  QuaternionFixture() : model(core::quaternion::MakeQuaternionModel(SampleCase(), core::quaternion::QuaternionOptions{})) {}
   core::bench::PairState Initial() const { return model.initial_state; }
   double AxialVelocity(const core::bench::PairState& x) const {
-    const auto dc = core::UnpackRigidBody<double>(x, core::bench::PairStateIndex::kDecelerator);
+    const auto dc = core::models::UnpackRigidBody<double>(x, core::bench::PairStateIndex::kDecelerator);
     return (dc.R_IB.transpose() * dc.v_IBcm_I).x();
   }
 };
 
 void BM_QuaternionRhs(benchmark::State& state) {
   QuaternionFixture f;
-  const core::multibody::MultibodySystem system(core::MakeCaseMultibodyModel(f.model, f.run));
+  const core::multibody::MultibodySystem system(core::quaternion::MakeCaseMultibodyModel(f.model, f.run));
   core::bench::PairState x = f.Initial(), xdot;
   // A state in the inflated, taut part of the run (t = 1 s).
   double t = 0;
   for (; t < 1.0 - 1e-9; t += kDt) {
-    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
-    core::Rk4Step(system, t, kDt, &x);
+    core::models::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
+    core::numerics::Rk4Step(system, t, kDt, &x);
   }
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
@@ -66,18 +66,18 @@ BENCHMARK(BM_QuaternionRhs);
 
 void BM_QuaternionRk4Step(benchmark::State& state) {
   QuaternionFixture f;
-  const core::multibody::MultibodySystem system(core::MakeCaseMultibodyModel(f.model, f.run));
+  const core::multibody::MultibodySystem system(core::quaternion::MakeCaseMultibodyModel(f.model, f.run));
   core::bench::PairState x = f.Initial();
   long k = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(k) * kDt;
-    core::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
-    core::Rk4Step(system, t, kDt, &x);
+    core::models::LatchInflationState(f.model.inflation, t, kDt, f.AxialVelocity(x), &f.run.inflation);
+    core::numerics::Rk4Step(system, t, kDt, &x);
     benchmark::DoNotOptimize(x);
     if (static_cast<double>(++k) * kDt >= kDuration) {
       state.PauseTiming();
       x = f.Initial();
-      f.run.inflation = core::InflationState{};
+      f.run.inflation = core::models::InflationState{};
       k = 0;
       state.ResumeTiming();
     }
@@ -89,8 +89,8 @@ BENCHMARK(BM_QuaternionRk4Step);
 void BM_QuaternionWholeRun(benchmark::State& state) {
   long evaluations = 0;
   for (auto _ : state) {
-    const core::QuaternionRunSummary s =
-        core::RunQuaternion(SampleCase(), core::QuaternionOptions{}, [](const core::OutputRow&) {});
+    const core::quaternion::QuaternionRunSummary s =
+        core::quaternion::RunQuaternion(SampleCase(), core::quaternion::QuaternionOptions{}, [](const core::output::OutputRow&) {});
     evaluations = s.rhs_evaluations;
     benchmark::DoNotOptimize(s.t_end);
   }
@@ -190,7 +190,7 @@ BENCHMARK(BM_LegacyRk4Step);
 void BM_LegacyWholeRun(benchmark::State& state) {
   for (auto _ : state) {
     const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
-        SampleCase(), legacy_euler::LegacyOptions{}, [](const core::OutputRow&) {});
+        SampleCase(), legacy_euler::LegacyOptions{}, [](const core::output::OutputRow&) {});
     benchmark::DoNotOptimize(s);
   }
 }

@@ -9,6 +9,12 @@
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
 
+using drogue::core::models::Case;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RunQuaternion;
+
 namespace {
 
 using namespace drogue::core;

@@ -12,6 +12,13 @@
 #include "core/multibody/multibody_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::numerics::IntegrateRk4;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::numerics::StateEvent;
+
 namespace drogue::core {
 namespace {
 

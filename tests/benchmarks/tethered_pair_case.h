@@ -11,23 +11,23 @@
 #include <Eigen/Core>
 
 #include "core/multibody/multibody_model.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 namespace drogue::core::bench {
 
 /// Element order of the pair's 26 states (node 0 the booster, node 1 the chute, 13 each).
 struct PairStateIndex {
   static constexpr int kForebody = 0;
-  static constexpr int kDecelerator = RigidBodyStateIndex::kSize;
-  static constexpr int kSize = 2 * RigidBodyStateIndex::kSize;
-  static constexpr int kPx = kForebody + RigidBodyStateIndex::kPx;
-  static constexpr int kVx = kForebody + RigidBodyStateIndex::kVx;
-  static constexpr int kQ0 = kForebody + RigidBodyStateIndex::kQ0;
-  static constexpr int kWx = kForebody + RigidBodyStateIndex::kWx;
-  static constexpr int kPpx = kDecelerator + RigidBodyStateIndex::kPx;
-  static constexpr int kVpx = kDecelerator + RigidBodyStateIndex::kVx;
-  static constexpr int kQp0 = kDecelerator + RigidBodyStateIndex::kQ0;
-  static constexpr int kWpx = kDecelerator + RigidBodyStateIndex::kWx;
+  static constexpr int kDecelerator = models::RigidBodyStateIndex::kSize;
+  static constexpr int kSize = 2 * models::RigidBodyStateIndex::kSize;
+  static constexpr int kPx = kForebody + models::RigidBodyStateIndex::kPx;
+  static constexpr int kVx = kForebody + models::RigidBodyStateIndex::kVx;
+  static constexpr int kQ0 = kForebody + models::RigidBodyStateIndex::kQ0;
+  static constexpr int kWx = kForebody + models::RigidBodyStateIndex::kWx;
+  static constexpr int kPpx = kDecelerator + models::RigidBodyStateIndex::kPx;
+  static constexpr int kVpx = kDecelerator + models::RigidBodyStateIndex::kVx;
+  static constexpr int kQp0 = kDecelerator + models::RigidBodyStateIndex::kQ0;
+  static constexpr int kWpx = kDecelerator + models::RigidBodyStateIndex::kWx;
 };
 template <typename T>
 using PairStateOf = Eigen::Matrix<T, PairStateIndex::kSize, 1>;
@@ -41,7 +41,7 @@ struct GeneralDecelerator {
 
 /// The pair's constant data (the 1974 axisymmetric decelerator, or a general one).
 struct PairParameters {
-  RigidBodyParameters forebody;                       ///< p_BoBcm_B from O
+  models::RigidBodyParameters forebody;                       ///< p_BoBcm_B from O
   Eigen::Vector3d p_BoBt_B{Eigen::Vector3d::Zero()};  ///< [m] tether attachment from O
   struct {
     double mass = 1.0;                ///< [kg]
@@ -96,12 +96,12 @@ inline PairState TetheredPairInitialState() {
 /// general one moves as a general rigid body.
 inline multibody::Model PairModel(const PairParameters& p, const LinearTether& law) {
   using namespace multibody;
-  Model m;
-  Node booster;
+  multibody::Model m;
+  multibody::Node booster;
   booster.name = "booster";
   booster.mass_kg = p.forebody.mass;
   booster.I_Bcm_B = p.forebody.I_Bcm_B;
-  Node chute;
+  multibody::Node chute;
   chute.name = "chute";
   chute.mass_kg = p.decelerator.mass;
   Eigen::Vector3d p_PoPc_P(p.decelerator.confluence_distance, 0.0, 0.0);
@@ -115,17 +115,17 @@ inline multibody::Model PairModel(const PairParameters& p, const LinearTether& l
     chute.principal_axes_division = true;
   }
   m.nodes = {booster, chute};
-  Link tether;
+  multibody::Link tether;
   tether.name = "tether";
-  tether.a = LinkEnd{0, p.p_BoBt_B - p.forebody.p_BoBcm_B};
-  tether.b = LinkEnd{1, p_PoPc_P};
-  tether.law.form = LinkLaw::Form::kLinear;
+  tether.a = multibody::LinkEnd{0, p.p_BoBt_B - p.forebody.p_BoBcm_B};
+  tether.b = multibody::LinkEnd{1, p_PoPc_P};
+  tether.law.form = multibody::LinkLaw::Form::kLinear;
   tether.law.stiffness_N_per_m = law.stiffness;
   tether.law.damping_Ns_per_m = law.damping;
   tether.law.rest_length_m = law.rest_length;
   m.links = {tether};
   // The pair's g_I = (0, 0, −g).
-  m.gravity.law = GravityData::Law::kConstant;
+  m.gravity.law = models::GravityData::Law::kConstant;
   m.gravity.g = -p.g_I.z();
   return m;
 }

@@ -28,6 +28,19 @@
 #include "core/quaternion/quaternion_run_state.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
+using drogue::core::models::Case;
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::quaternion::MakeCaseMultibodyModel;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunState;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::numerics::StateEvent;
+using drogue::core::models::UnpackRigidBody;
+
 namespace drogue::core {
 namespace {
 

@@ -14,11 +14,14 @@
 #include "core/models/error.h"
 #include "tests/fuzz/fuzz_check.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 namespace {
 
-std::string TomlText(const std::vector<drogue::core::Case>& cases) {
+std::string TomlText(const std::vector<drogue::core::models::Case>& cases) {
   std::string out;
-  for (const drogue::core::Case& c : cases) out += drogue::core::io::WriteTomlCase(c).toml;
+  for (const drogue::core::models::Case& c : cases) out += drogue::core::io::WriteTomlCase(c).toml;
   return out;
 }
 

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   core::io::RunTable run;
   try {
     run = core::io::ParseRunTable(csv, units, "fuzz.csv", "fuzz.csv.units");
-  } catch (const core::InputError&) {
+  } catch (const core::models::InputError&) {
     return 0;  // refused: the expected outcome for most inputs
   }
   fuzz::Require(run.rows() > 0, "an accepted run has no row");
@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     view = {{"title", "fuzz.csv"},
             {"runs", {tools::ViewRunJson(run, tools::DefaultGeometry(run), "fuzz")}}};
-  } catch (const core::InputError&) {
+  } catch (const core::models::InputError&) {
     return 0;  // a column the view needs is absent
   }
   const std::string page_json = tools::ScriptSafeJson(view);  // throws nothing

@@ -13,6 +13,8 @@
 #include "core/sequence/sequence_validation.h"
 #include "tests/fuzz/fuzz_check.h"
 
+using drogue::core::models::InputError;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace drogue::core;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -23,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    multibody::ValidateSequence(file.sequence);
+    sequence::ValidateSequence(file.sequence);
   } catch (const InputError&) {
     return 0;  // refused before the run with a message naming the event or name
   }

@@ -19,6 +19,8 @@
 #include "core/sweep/sequence_sweep.h"
 #include "tests/fuzz/fuzz_check.h"
 
+using drogue::core::models::InputError;
+
 namespace {
 
 using namespace drogue::core;
@@ -32,20 +34,20 @@ constexpr double kMaxSteps = 1e3;
 constexpr double kMaxWork = 2e4;        ///< state-steps: well under a ms of derivatives
 constexpr double kMaxRows = 200;
 
-mb::SequenceOptions BoundedOptions() {
-  mb::SequenceOptions o;
+sequence::SequenceOptions BoundedOptions() {
+  sequence::SequenceOptions o;
   o.limits.max_steps = kMaxSteps;
   o.limits.max_work = kMaxWork;
   o.limits.max_rows = kMaxRows;
   return o;
 }
 
-void CheckRun(const mb::SequenceCase& c) {
+void CheckRun(const sequence::SequenceCase& c) {
   long rows = 0;
   double last_t = c.t0_s;
-  mb::SequenceResult r;
+  sequence::SequenceResult r;
   try {
-    r = mb::RunSequence(c, BoundedOptions(), [&](const mb::SequenceRow& row) {
+    r = sequence::RunSequence(c, BoundedOptions(), [&](const sequence::SequenceRow& row) {
       drogue::fuzz::Require(row.t_s >= last_t && row.t_s <= c.t_end_s + 1e-9 * (c.t_end_s - c.t0_s),
                             "a row out of time order or past t_end");
       drogue::fuzz::Require(row.system != nullptr && row.x != nullptr &&
@@ -60,7 +62,7 @@ void CheckRun(const mb::SequenceCase& c) {
     return;  // refused before the run, with a message
   }
   drogue::fuzz::Require(r.rows == rows, "the result miscounts the rows");
-  drogue::fuzz::Require((r.end == mb::SequenceEnd::kError) == !r.error.empty(),
+  drogue::fuzz::Require((r.end == sequence::SequenceEnd::kError) == !r.error.empty(),
                         "an error without a message, or a message without an error");
   drogue::fuzz::Require(r.t_final_s >= c.t0_s && r.t_final_s <= c.t_end_s + 1.0,
                         "the run ended outside [t0, t_end]");
@@ -100,7 +102,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const InputError&) {
     return 0;
   }
-  mb::SequenceCase& c = file.sequence;
+  sequence::SequenceCase& c = file.sequence;
   if (c.t_end_s > c.t0_s + kMaxRunSeconds) c.t_end_s = c.t0_s + kMaxRunSeconds;
   CheckRun(c);
   CheckSweep(file);

@@ -25,6 +25,9 @@
 #include "core/sweep/sweep_setup.h"
 #include "tests/fuzz/fuzz_check.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 namespace {
 
 using namespace drogue::core;

@@ -13,6 +13,9 @@
 #include "core/models/error.h"
 #include "tests/fuzz/fuzz_check.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace drogue::core;
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -15,15 +15,15 @@
 namespace drogue::legacy_euler {
 namespace {
 
-core::Case SampleCase() {
+core::models::Case SampleCase() {
   return core::io::ReadCases(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck")
       .at(0);
 }
 
 TEST(FreezeWindowTest, SampleRunPassesVerticalWithHeldAccelerations) {
-  const core::Case c = SampleCase();
-  std::vector<core::OutputRow> rows;
-  const RunSummary s = RunLegacy(c, LegacyOptions{}, [&](const core::OutputRow& r) {
+  const core::models::Case c = SampleCase();
+  std::vector<core::output::OutputRow> rows;
+  const RunSummary s = RunLegacy(c, LegacyOptions{}, [&](const core::output::OutputRow& r) {
     rows.push_back(r);
   });
   ASSERT_EQ(s.reason, EndReason::kTime) << s.error;
@@ -47,27 +47,27 @@ TEST(FreezeWindowTest, SampleRunPassesVerticalWithHeldAccelerations) {
   // Rows flagged FROZEN are those inside the window (1974 single-precision sine).
   int frozen_rows = 0;
   for (const auto& r : rows) {
-    const double w = 1.0 - std::abs(std::sin(static_cast<float>(r[core::col::THEE])));
-    if (r[core::col::FROZEN] == 1.0) {
+    const double w = 1.0 - std::abs(std::sin(static_cast<float>(r[core::output::col::THEE])));
+    if (r[core::output::col::FROZEN] == 1.0) {
       ++frozen_rows;
-      EXPECT_LT(w, c.control.epsi) << "T = " << r[core::col::T];
+      EXPECT_LT(w, c.control.epsi) << "T = " << r[core::output::col::T];
     } else {
-      EXPECT_GE(w, c.control.epsi) << "T = " << r[core::col::T];
+      EXPECT_GE(w, c.control.epsi) << "T = " << r[core::output::col::T];
     }
   }
   EXPECT_GT(frozen_rows, 0);
 }
 
 TEST(FreezeWindowTest, HeldEulerAccelerationsStayConstantInsideTheWindow) {
-  const core::Case c = SampleCase();
-  std::vector<core::OutputRow> rows;
-  RunLegacy(c, LegacyOptions{}, [&](const core::OutputRow& r) { rows.push_back(r); });
+  const core::models::Case c = SampleCase();
+  std::vector<core::output::OutputRow> rows;
+  RunLegacy(c, LegacyOptions{}, [&](const core::output::OutputRow& r) { rows.push_back(r); });
   // Consecutive FROZEN rows print the same held θ̈ (OPOS = 1 holds all six accelerations).
   int pairs = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    if (rows[i][core::col::FROZEN] == 1.0 && rows[i - 1][core::col::FROZEN] == 1.0) {
-      EXPECT_EQ(rows[i][core::col::THEDDE], rows[i - 1][core::col::THEDDE]);
-      EXPECT_EQ(rows[i][core::col::ZDD], rows[i - 1][core::col::ZDD]);
+    if (rows[i][core::output::col::FROZEN] == 1.0 && rows[i - 1][core::output::col::FROZEN] == 1.0) {
+      EXPECT_EQ(rows[i][core::output::col::THEDDE], rows[i - 1][core::output::col::THEDDE]);
+      EXPECT_EQ(rows[i][core::output::col::ZDD], rows[i - 1][core::output::col::ZDD]);
       ++pairs;
     }
   }
@@ -75,9 +75,9 @@ TEST(FreezeWindowTest, HeldEulerAccelerationsStayConstantInsideTheWindow) {
 }
 
 TEST(FreezeWindowTest, WithoutTheWindowTheRunStillPassesButNothingIsHeld) {
-  core::Case c = SampleCase();
+  core::models::Case c = SampleCase();
   c.control.epsi = 0.0;  // 1 − |sin θ| < 0 never holds
-  const RunSummary s = RunLegacy(c, LegacyOptions{}, [](const core::OutputRow&) {});
+  const RunSummary s = RunLegacy(c, LegacyOptions{}, [](const core::output::OutputRow&) {});
   EXPECT_TRUE(s.windows.empty());
   EXPECT_EQ(s.tniny, 0.0);
 }

@@ -19,25 +19,25 @@ namespace drogue::legacy_euler {
 namespace {
 
 struct Runs {
-  core::Case c;
+  core::models::Case c;
   RunSummary legacy;
-  std::vector<core::OutputRow> rows;
-  core::QuaternionRunSummary quaternion;
+  std::vector<core::output::OutputRow> rows;
+  core::quaternion::QuaternionRunSummary quaternion;
 };
 
 Runs RunBoth(const std::string& name) {
   Runs r;
   r.c = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/cases/" + name);
-  r.legacy = RunLegacy(r.c, LegacyOptions{}, [&](const core::OutputRow& row) {
+  r.legacy = RunLegacy(r.c, LegacyOptions{}, [&](const core::output::OutputRow& row) {
     r.rows.push_back(row);
   });
-  r.quaternion = core::RunQuaternion(r.c, core::QuaternionOptions{}, [](const core::OutputRow&) {});
+  r.quaternion = core::quaternion::RunQuaternion(r.c, core::quaternion::QuaternionOptions{}, [](const core::output::OutputRow&) {});
   return r;
 }
 
 void ExpectCompleteRuns(const Runs& r) {
   EXPECT_EQ(r.legacy.reason, EndReason::kTime) << r.legacy.error;
-  EXPECT_EQ(r.quaternion.reason, core::QuaternionEndReason::kTime) << r.quaternion.error;
+  EXPECT_EQ(r.quaternion.reason, core::quaternion::QuaternionEndReason::kTime) << r.quaternion.error;
   EXPECT_GE(r.legacy.windows.size(), 1u) << r.c.title << ": no passage through vertical";
 }
 
@@ -47,8 +47,8 @@ TEST(ThroughVerticalCasesTest, DrogueLoadedPassage) {
   ASSERT_TRUE(r.c.decelerator.has_value());
   // The tether carries the drogue load through the passage.
   for (const auto& row : r.rows) {
-    if (row[core::col::FROZEN] == 1.0) {
-      EXPECT_GT(row[core::col::TENS], 0.0);
+    if (row[core::output::col::FROZEN] == 1.0) {
+      EXPECT_GT(row[core::output::col::TENS], 0.0);
     }
   }
 }
@@ -64,7 +64,7 @@ TEST(ThroughVerticalCasesTest, SlowAndFastPlanarFreeTumbles) {
   for (const Runs* r : {&slow, &fast}) {
     // Planar: Y stays zero up to rounding of terms like sin(0)·1e5 m.
     constexpr double kPlanarRoundingTol = 1e-9;  // [m]
-    for (const auto& row : r->rows) EXPECT_NEAR(row[core::col::Y], 0.0, kPlanarRoundingTol);
+    for (const auto& row : r->rows) EXPECT_NEAR(row[core::output::col::Y], 0.0, kPlanarRoundingTol);
   }
 }
 
@@ -79,22 +79,22 @@ TEST(ThroughVerticalCasesTest, NonPlanarPassageSwingsPsiAndPhi) {
   ExpectCompleteRuns(r);
   double psi_max = 0, phi_max = 0;
   for (const auto& row : r.rows) {
-    psi_max = std::max(psi_max, std::abs(row[core::col::PSIE]));
-    phi_max = std::max(phi_max, std::abs(row[core::col::PHIE]));
+    psi_max = std::max(psi_max, std::abs(row[core::output::col::PSIE]));
+    phi_max = std::max(phi_max, std::abs(row[core::output::col::PHIE]));
   }
   // Near vertical ψ and φ are ill-defined and swing by large angles: > 90° each.
-  EXPECT_GT(psi_max, core::units::kPi / 2);
-  EXPECT_GT(phi_max, core::units::kPi / 2);
+  EXPECT_GT(psi_max, core::models::units::kPi / 2);
+  EXPECT_GT(phi_max, core::models::units::kPi / 2);
 }
 
 TEST(ThroughVerticalCasesTest, SlackTetherGoesTautAndSlack) {
   const Runs r = RunBoth("slack_tether_tumble.toml");
   ExpectCompleteRuns(r);
   int slack = 0, taut = 0;
-  for (const auto& row : r.rows) (row[core::col::TENS] == 0.0 ? slack : taut)++;
+  for (const auto& row : r.rows) (row[core::output::col::TENS] == 0.0 ? slack : taut)++;
   EXPECT_GT(slack, 0);
   EXPECT_GT(taut, 0);
-  EXPECT_EQ(r.rows.front()[core::col::TENS], 0.0) << "slack at the start";
+  EXPECT_EQ(r.rows.front()[core::output::col::TENS], 0.0) << "slack at the start";
 }
 
 }  // namespace

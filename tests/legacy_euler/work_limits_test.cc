@@ -20,24 +20,24 @@ namespace {
 const std::string kFreeTumble =
     std::string(DROGUE_DATA_DIR) + "/cases/free_tumble_through_vertical.toml";
 
-core::Case FreeTumble() { return core::io::ReadCases(kFreeTumble).at(0); }
+core::models::Case FreeTumble() { return core::io::ReadCases(kFreeTumble).at(0); }
 
 bool Has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
 /// The InputError message of a run, or "" when it is not refused.
-std::string Refusal(const core::Case& c, const LegacyOptions& o) {
+std::string Refusal(const core::models::Case& c, const LegacyOptions& o) {
   try {
     RunLegacy(c, o, nullptr);
-  } catch (const core::InputError& e) {
+  } catch (const core::models::InputError& e) {
     return e.what();
   }
   return "";
 }
 
 TEST(LegacyWorkLimits, TinyDt1IsRefusedBeforeTheRun) {
-  core::Case c = FreeTumble();  // OPDT = 0
+  core::models::Case c = FreeTumble();  // OPDT = 0
   c.control.dt1 = 1e-300;
   const std::string m = Refusal(c, LegacyOptions{});
   EXPECT_TRUE(Has(m, "DT1 = 1e-300")) << m;
@@ -45,7 +45,7 @@ TEST(LegacyWorkLimits, TinyDt1IsRefusedBeforeTheRun) {
 }
 
 TEST(LegacyWorkLimits, HugeTttIsRefusedBeforeTheRun) {
-  core::Case c = FreeTumble();
+  core::models::Case c = FreeTumble();
   c.control.ttt = 1e300;
   const std::string m = Refusal(c, LegacyOptions{});
   EXPECT_TRUE(Has(m, "TTT = 1e+300")) << m;
@@ -53,7 +53,7 @@ TEST(LegacyWorkLimits, HugeTttIsRefusedBeforeTheRun) {
 }
 
 TEST(LegacyWorkLimits, TheLimitRaisesAndLowers) {
-  const core::Case c = FreeTumble();  // TTT/DT1 = 200 nominal steps
+  const core::models::Case c = FreeTumble();  // TTT/DT1 = 200 nominal steps
   LegacyOptions o;
   o.limits.max_steps = 199;
   EXPECT_TRUE(Has(Refusal(c, o), "200 legacy steps")) << Refusal(c, o);
@@ -66,11 +66,11 @@ TEST(LegacyWorkLimits, TheLimitRaisesAndLowers) {
 TEST(LegacyWorkLimits, StepsBeyondTheLimitEndTheRunNamingTheOption) {
   // 200 nominal steps pass the check before the run, but the DT1/5 cut near θ = 90° takes
   // 252: the run ends with an error at the limit, its rows kept.
-  const core::Case c = FreeTumble();
+  const core::models::Case c = FreeTumble();
   LegacyOptions o;
   o.limits.max_steps = 200;
   std::size_t rows = 0;
-  const RunSummary s = RunLegacy(c, o, [&](const core::OutputRow&) { ++rows; });
+  const RunSummary s = RunLegacy(c, o, [&](const core::output::OutputRow&) { ++rows; });
   EXPECT_EQ(s.reason, EndReason::kError);
   EXPECT_TRUE(Has(s.error, "--max-steps")) << s.error;
   EXPECT_EQ(s.steps, 201);
@@ -78,11 +78,11 @@ TEST(LegacyWorkLimits, StepsBeyondTheLimitEndTheRunNamingTheOption) {
 }
 
 TEST(LegacyWorkLimits, HugeDtp1EndsAtTheFirstStepPastTtt) {
-  core::Case c = FreeTumble();  // TTT = 2 s, DT1 = 0.01 s
+  core::models::Case c = FreeTumble();  // TTT = 2 s, DT1 = 0.01 s
   c.control.dtp = 1e300;
   std::vector<double> t;
   const RunSummary s =
-      RunLegacy(c, LegacyOptions{}, [&](const core::OutputRow& r) { t.push_back(r[core::col::T]); });
+      RunLegacy(c, LegacyOptions{}, [&](const core::output::OutputRow& r) { t.push_back(r[core::output::col::T]); });
   EXPECT_EQ(s.reason, EndReason::kTime) << s.error;
   ASSERT_EQ(t.size(), 2u);  // T0 and the step where T > TTT first holds
   EXPECT_EQ(t.front(), c.control.t0);
@@ -91,7 +91,7 @@ TEST(LegacyWorkLimits, HugeDtp1EndsAtTheFirstStepPastTtt) {
 }
 
 TEST(LegacyWorkLimits, HugeDtp1EndsAtTheFirstStepBelowHhh) {
-  core::Case c = FreeTumble();
+  core::models::Case c = FreeTumble();
   c.control.dtp = 1e300;
   c.control.ttt = 100.0;   // falls below HHH first (Z = 0 at about T = 21 s)
   c.control.hhh = 5000.0;  // [m] (SI in a Case): reached at about T = 9 s
@@ -103,11 +103,11 @@ TEST(LegacyWorkLimits, HugeDtp1EndsAtTheFirstStepBelowHhh) {
 TEST(LegacyWorkLimits, ACoarseGridWithinTheRunKeepsTheListingsRowRule) {
   // DTP1 = 7: the interval 0.07 s ≤ TTT − T0, so the listing's rule holds: the run ends at
   // the first output row after T > TTT, a whole number of DTP1 steps from the last row.
-  core::Case c = FreeTumble();
+  core::models::Case c = FreeTumble();
   c.control.dtp = 7;
   std::vector<double> t;
   const RunSummary s =
-      RunLegacy(c, LegacyOptions{}, [&](const core::OutputRow& r) { t.push_back(r[core::col::T]); });
+      RunLegacy(c, LegacyOptions{}, [&](const core::output::OutputRow& r) { t.push_back(r[core::output::col::T]); });
   EXPECT_EQ(s.reason, EndReason::kTime) << s.error;
   EXPECT_EQ(s.steps % 7, 0);
   EXPECT_EQ(static_cast<std::size_t>(s.steps / 7 + 1), t.size());

@@ -98,7 +98,7 @@ TEST(CompareCommand, ReportedErrorsAreReproducibleFromTheCsvs) {
   const CsvTable legacy((dir / "legacy.csv").string());
   const CsvTable reference((dir / "quaternion.csv").string());
   // Recompute the attitude and position differences at every common time.
-  constexpr double kDeg = core::units::kPi / 180.0;
+  constexpr double kDeg = core::models::units::kPi / 180.0;
   double max_attitude = 0, max_position = 0;
   std::size_t common = 0, j = 0;
   for (std::size_t k = 0; k < legacy.rows(); ++k) {
@@ -106,7 +106,7 @@ TEST(CompareCommand, ReportedErrorsAreReproducibleFromTheCsvs) {
     while (j < reference.rows() && reference(j, "T") < t - kPrintedTime) ++j;
     if (j == reference.rows() || std::abs(reference(j, "T") - t) > kPrintedTime) continue;
     ++common;
-    const Eigen::Matrix3d C = core::RotationBIFrom1974(
+    const Eigen::Matrix3d C = core::models::RotationBIFrom1974(
         {legacy(k, "PSIE") * kDeg, legacy(k, "THEE") * kDeg, legacy(k, "PHIE") * kDeg});
     const Eigen::Quaterniond q_legacy(C.transpose());
     const Eigen::Quaterniond q_ref(reference(j, "Q0"), reference(j, "Q1"), reference(j, "Q2"),

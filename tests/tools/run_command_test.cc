@@ -43,7 +43,7 @@ std::vector<std::string> ReadLines(const std::string& path) {
   return lines;
 }
 
-std::string CsvLine(const core::OutputRow& si, core::units::UnitSystem system) {
+std::string CsvLine(const core::output::OutputRow& si, core::models::units::UnitSystem system) {
   char buf[core::io::kMaxCsvLineChars];
   return std::string(buf, core::io::FormatCsvLine(core::io::ToCaseUnits(si, system), buf));
 }
@@ -66,10 +66,10 @@ int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::strin
 }
 
 TEST(RunCommand, FailedLegacyRunKeepsEveryRowBeforeTheFailure) {
-  const core::Case c = core::io::ReadCases(kTopCase).at(0);
-  std::vector<core::OutputRow> rows;
+  const core::models::Case c = core::io::ReadCases(kTopCase).at(0);
+  std::vector<core::output::OutputRow> rows;
   const legacy_euler::RunSummary s = legacy_euler::RunLegacy(
-      c, legacy_euler::LegacyOptions{}, [&](const core::OutputRow& r) { rows.push_back(r); });
+      c, legacy_euler::LegacyOptions{}, [&](const core::output::OutputRow& r) { rows.push_back(r); });
   ASSERT_EQ(s.reason, legacy_euler::EndReason::kError);
   ASSERT_NE(s.error.find("INCONSISTENT EQUATIONS"), std::string::npos) << s.error;
   ASSERT_GT(rows.size(), 1u);
@@ -84,21 +84,21 @@ TEST(RunCommand, FailedLegacyRunKeepsEveryRowBeforeTheFailure) {
 }
 
 TEST(RunCommand, RowsBeforeAThrowingSinkAreKept) {
-  const core::Case c = core::io::ReadCases(kSampleDeck).at(0);
+  const core::models::Case c = core::io::ReadCases(kSampleDeck).at(0);
   const std::string path = Temp("sample_throwing_sink.csv");
   constexpr std::size_t kRowsBeforeFailure = 7;
-  std::vector<core::OutputRow> rows;
-  core::QuaternionRunSummary s;
+  std::vector<core::output::OutputRow> rows;
+  core::quaternion::QuaternionRunSummary s;
   {
     core::io::TrajectoryCsvWriter csv(path, c.units);
-    s = core::RunQuaternion(c, core::QuaternionOptions{}, [&](const core::OutputRow& r) {
-      if (rows.size() == kRowsBeforeFailure) throw core::RunError("sink refuses the row");
+    s = core::quaternion::RunQuaternion(c, core::quaternion::QuaternionOptions{}, [&](const core::output::OutputRow& r) {
+      if (rows.size() == kRowsBeforeFailure) throw core::models::RunError("sink refuses the row");
       csv.Write(r);
       rows.push_back(r);
     });
     csv.Close();
   }
-  EXPECT_EQ(s.reason, core::QuaternionEndReason::kError);
+  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kError);
   EXPECT_EQ(s.error, "sink refuses the row");
   const std::vector<std::string> lines = ReadLines(path);
   ASSERT_EQ(lines.size(), kRowsBeforeFailure + 1);

@@ -93,7 +93,7 @@ TEST(ViewData, EulerAttitudeIsThe1974Sequence) {
   g.p_BoBt_B = {5.0, 0.0, 0.0};
   g.confluence_distance = 3.0;
   const nlohmann::json j = ViewRunJson(run, g, "legacy");
-  const double k = core::units::kRadianPerDegree;
+  const double k = core::models::units::kRadianPerDegree;
   const Eigen::Vector3d nose0 = QuaternionAt(j["booster"]["q"], 0) * Eigen::Vector3d::UnitX();
   EXPECT_LT((nose0 - Eigen::Vector3d(std::cos(30 * k), -std::sin(30 * k), 0)).norm(),
             kRotationTolerance) << nose0.transpose();
@@ -204,14 +204,14 @@ TEST(ViewCommand, UnitsInMessagesAreExcerpts) {
   const std::vector<Row> rows = {{0.0, 0, 0, 0, 1, 0, 0, 5, 1, 0, 0, 0, 0, 0, 0}};
   const std::string ft = WriteRun("ft.csv", rows);
   const std::string huge = WriteRun("huge.csv", rows, {}, std::string(100000, 'm'));
-  const core::Case sample = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck");
+  const core::models::Case sample = core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck");
   for (const auto& call : std::vector<std::function<void()>>{
            [&] { ViewDataForRuns({ft, huge}, "", 1, false); },
            [&] { GeometryFromCase(sample, std::string(100000, 'm')); }}) {
     try {
       call();
       ADD_FAILURE() << "no error";
-    } catch (const core::InputError& e) {
+    } catch (const core::models::InputError& e) {
       // Two paths and two 40-character excerpts: 600 bytes is far beyond them.
       EXPECT_LT(std::string(e.what()).size(), 600u) << std::string(e.what()).substr(0, 200);
     }
@@ -227,7 +227,7 @@ TEST(ViewCommand, ExitCodesOfBadInputAndMissingViewer) {
     const ViewerDirGuard guard(FakeViewerDir(true));
     EXPECT_EQ(View({(TempDir() / "absent.csv").string(), out}), 2);
     EXPECT_EQ(View({ft, m, out}), 2) << "runs in different length units";
-    EXPECT_THROW(ViewDataForRuns({ft, m}, "", 1, false), core::InputError);
+    EXPECT_THROW(ViewDataForRuns({ft, m}, "", 1, false), core::models::InputError);
   }
   {
     const ViewerDirGuard guard(FakeViewerDir(false));
@@ -244,7 +244,7 @@ TEST(ViewCommand, ASequenceCsvIsRefusedNamingWhatItIs) {
   try {
     ViewDataForRuns({csv.string()}, "", 1, false);
     ADD_FAILURE() << "no error";
-  } catch (const core::InputError& e) {
+  } catch (const core::models::InputError& e) {
     EXPECT_EQ(std::string(e.what()).find(csv.string() + ": a recovery-sequence run's CSV"), 0u) << e.what();
   }
 }

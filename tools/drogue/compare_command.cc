@@ -98,10 +98,10 @@ CLI::App* RegisterCompareCommand(CLI::App& app, CompareOptions& options) {
 int RunCompareCommand(const CompareOptions& options) {
   try {
     std::string left_out;
-    const std::vector<core::Case> cases = core::app::LoadComparedCases(
+    const std::vector<core::models::Case> cases = core::app::LoadComparedCases(
         options.case_path, options.allow_any_table_path, &left_out);
     if (!left_out.empty()) std::cout << "note: " << left_out << "\n";
-    core::Case c = PickCase(cases, options.case_path, options.case_index);
+    core::models::Case c = PickCase(cases, options.case_path, options.case_index);
     if (cases.size() > 1) {  // compare takes one case: say which, so no case is missed unseen
       std::cout << "note: " << options.case_path << " stacks " << cases.size()
                 << " cases; comparing case " << options.case_index << " (--case N picks another)\n";
@@ -115,10 +115,10 @@ int RunCompareCommand(const CompareOptions& options) {
     const std::optional<core::compare::ExactInterpolation> interp =
         core::compare::ExactInterpolationByName(options.exact_interp);
     if (!frame) {
-      throw core::InputError("--exact-frame '" + options.exact_frame + "': expected nesc or 1974");
+      throw core::models::InputError("--exact-frame '" + options.exact_frame + "': expected nesc or 1974");
     }
     if (!interp) {
-      throw core::InputError("--exact-interp '" + options.exact_interp +
+      throw core::models::InputError("--exact-interp '" + options.exact_interp +
                              "': expected torque-free or slerp");
     }
     if (!options.exact_path.empty()) {

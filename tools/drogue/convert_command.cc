@@ -28,7 +28,7 @@ int RunConvertCommand(const ConvertOptions& options) {
                        "deck and TOML, and a sequence case has no card-deck form");
     core::io::TomlReadOptions read_options;
     read_options.allow_any_table_path = options.allow_any_table_path;
-    const std::vector<core::Case> cases = core::io::ReadCases(options.input_path, read_options);
+    const std::vector<core::models::Case> cases = core::io::ReadCases(options.input_path, read_options);
     const std::vector<std::string> written =
         core::io::WriteCases(cases, options.output_path, options.tables_csv,
                              {options.input_path});

@@ -17,13 +17,13 @@ int ReportFailure(std::string_view command) noexcept {
   };
   try {
     throw;
-  } catch (const core::InputError& e) {
+  } catch (const core::models::InputError& e) {
     say("", e.what());
     return kExitInput;
-  } catch (const core::RunError& e) {
+  } catch (const core::models::RunError& e) {
     say("", e.what());
     return kExitRun;
-  } catch (const core::OutputError& e) {
+  } catch (const core::models::OutputError& e) {
     say("", e.what());
     return kExitOutput;
   } catch (const std::bad_alloc&) {

@@ -29,7 +29,7 @@ namespace {
 std::string TangentName(int i) {
   static const char* kPart[] = {"dpx_I", "dpy_I", "dpz_I", "dvx_I", "dvy_I", "dvz_I",
                                 "dthx",  "dthy",  "dthz",  "dwx",   "dwy",   "dwz"};
-  return std::string(i < core::kTangentPerBody ? "B." : "P.") + kPart[i % core::kTangentPerBody];
+  return std::string(i < core::quaternion::kTangentPerBody ? "B." : "P.") + kPart[i % core::quaternion::kTangentPerBody];
 }
 
 void WriteJacobian(std::ostream& out, const Eigen::MatrixXd& A, const char* sep) {
@@ -66,15 +66,15 @@ CLI::App* RegisterLinearizeCommand(CLI::App& app, LinearizeOptions& options) {
 
 int RunLinearizeCommand(const LinearizeOptions& options) {
   try {
-    const core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
+    const core::models::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     if (!options.csv_path.empty()) {
       core::io::CheckOutputPaths({{options.csv_path, "-o"}}, {options.case_path});
     }
-    const core::Linearization lin =
+    const core::quaternion::Linearization lin =
         core::app::LinearizeCase(c, options.at, core::app::OptionStyle::kCommandLine);
-    const core::QuaternionModel& model = lin.model;
-    const core::QuaternionRunSummary& s = lin.run;
-    const core::OutputRow& last = lin.last_row;
+    const core::multibody::QuaternionModel& model = lin.model;
+    const core::quaternion::QuaternionRunSummary& s = lin.run;
+    const core::output::OutputRow& last = lin.last_row;
     const Eigen::MatrixXd& A = lin.jacobian;
     std::cout << "case: " << c.title << '\n'
               << "model: quaternion, RK4 (h = " << s.dt << " s) to t = " << s.t_end
@@ -82,7 +82,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
               << "Jacobian: tangent space " << A.rows() << " x " << A.cols()
               << " (per body dp_I [m], dv_I [m/s], dth_B [rad], dw_B [rad/s]; SI)\n";
     if (model.has_decelerator) {
-      namespace col = core::col;
+      namespace col = core::output::col;
       std::cout << "tether (SI, from the output row): LT = " << last[col::LT]
                 << " m, TENS = " << last[col::TENS] << " N, KS = TENS/DLT = " << last[col::KS]
                 << " N/m (secant)\n"
@@ -93,18 +93,18 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
     }
     // The 1974 program's estimate of the system frequency (OPDT = 1 inputs).
     if (c.decelerator && c.control.gload > 0 && c.control.fsult > 0 && c.control.aerato > 0) {
-      const core::AutomaticStep st = core::CalcAutomaticStep(core::MakeAutomaticStepParams(c));
+      const core::models::AutomaticStep st = core::models::CalcAutomaticStep(core::models::MakeAutomaticStepParams(c));
       std::cout << "legacy estimate: FREQP = 1/(12 DTT) = " << st.frequency
                 << " Hz (DTT = " << st.dtt << " s)\n";
     } else {
       std::cout << "legacy estimate: FREQP not defined (needs a decelerator and GLOAD, FSULT, "
                    "AERATO > 0)\n";
     }
-    const std::vector<core::Mode>& modes = lin.modes;
+    const std::vector<core::quaternion::Mode>& modes = lin.modes;
     std::cout << "\noscillatory modes (eigenvalue pairs, by frequency):\n"
               << "  freq [Hz]   natural [Hz]   damping ratio   Re(lambda) [1/s]   tether stretch\n";
     char buf[160];
-    for (const core::Mode& m : modes) {
+    for (const core::quaternion::Mode& m : modes) {
       if (!m.oscillatory) continue;
       std::snprintf(buf, sizeof buf, "  %9.4f   %12.4f   %13.5f   %16.6g   %14.3f\n",
                     m.frequency, m.natural_frequency, m.damping_ratio, m.real,
@@ -112,7 +112,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
       std::cout << buf;
     }
     std::cout << "real eigenvalues [1/s]:";
-    for (const core::Mode& m : modes) {
+    for (const core::quaternion::Mode& m : modes) {
       if (m.oscillatory) continue;
       std::snprintf(buf, sizeof buf, " %.6g", m.real);
       std::cout << buf;
@@ -123,7 +123,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
       WriteJacobian(std::cout, A, " ");
     } else {
       std::ofstream csv(options.csv_path);
-      if (!csv) throw core::InputError("-o " + options.csv_path + ": cannot write the file");
+      if (!csv) throw core::models::InputError("-o " + options.csv_path + ": cannot write the file");
       WriteJacobian(csv, A, ",");
       std::cout << "Jacobian written to " << options.csv_path << '\n';
     }

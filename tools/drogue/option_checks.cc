@@ -39,7 +39,7 @@ const CLI::Validator& NonNegativeFinite() {
   return v;
 }
 
-void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits) {
+void AddWorkLimitOptions(CLI::App* sub, core::models::WorkLimits* limits) {
   const CLI::Validator in_range =
       NumberCheck(core::app::WorkLimitDescription(), core::app::IsWorkLimit);
   sub->add_option("--max-steps", limits->max_steps,

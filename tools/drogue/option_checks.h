@@ -20,6 +20,6 @@ const CLI::Validator& NonNegativeFinite();
 
 /// Adds `--max-steps`, `--max-rows` and `--max-work` (core/models/work_limits.h), each in
 /// [1, kMaxWorkLimit], writing into *limits.
-void AddWorkLimitOptions(CLI::App* sub, core::WorkLimits* limits);
+void AddWorkLimitOptions(CLI::App* sub, core::models::WorkLimits* limits);
 
 }  // namespace drogue::tools

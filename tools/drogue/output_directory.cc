@@ -17,7 +17,7 @@ void CreateOutputDirectory(const std::string& dir, const std::vector<std::string
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw core::InputError("-o " + dir + ": cannot create the output directory (" +
+    throw core::models::InputError("-o " + dir + ": cannot create the output directory (" +
                            (ec ? ec.message() : std::string("not a directory")) + ")");
   }
 }

@@ -64,9 +64,9 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
                   "inertia-rates (exact IXPB, IYPB rates; kirchhoff only)")
       ->check([](const std::string& name) {
         try {
-          core::AddedMassTermsFromName(name);
+          core::quaternion::AddedMassTermsFromName(name);
           return std::string();
-        } catch (const core::InputError& e) {
+        } catch (const core::models::InputError& e) {
           return std::string(e.what());
         }
       });
@@ -85,7 +85,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
 namespace {
 
 // One case's run, its outputs at `csv_path` and `report_path` (empty: none); the exit code.
-int RunOneCase(const RunOptions& options, const core::Case& c, const std::string& csv_path,
+int RunOneCase(const RunOptions& options, const core::models::Case& c, const std::string& csv_path,
                const std::string& report_path) {
   try {
     core::io::CheckOutputPaths(core::io::RunOutputPaths(csv_path, report_path), {options.case_path});
@@ -101,7 +101,7 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
       if (!report_path.empty()) {
         report_file.open(report_path);
         if (!report_file) {
-          throw core::OutputError(report_path + ": cannot open the report for writing");
+          throw core::models::OutputError(report_path + ": cannot open the report for writing");
         }
         report = std::make_unique<core::io::TextReportWriter>(report_file, c.title, c.units);
         core::io::WriteInputEcho(report_file, c);  // the 1974 input listing, then the blocks
@@ -110,9 +110,9 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
     // No output file: an empty sink, so the runs do not assemble rows at all. A failed
     // report write stops the run at once (OutputError, exit 5, naming the path).
     bool opened = false;
-    core::QuaternionRowSink write_row;
+    core::quaternion::QuaternionRowSink write_row;
     if (!csv_path.empty() || !report_path.empty()) {
-      write_row = [&](const core::OutputRow& row) {
+      write_row = [&](const core::output::OutputRow& row) {
         if (!opened) {
           opened = true;
           open_outputs();
@@ -120,7 +120,7 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
         if (csv) csv->Write(row);
         if (report) {
           report->Write(row);
-          if (!report_file) throw core::OutputError(report_path + ": write failed");
+          if (!report_file) throw core::models::OutputError(report_path + ": write failed");
         }
       };
     }
@@ -149,12 +149,12 @@ int RunOneCase(const RunOptions& options, const core::Case& c, const std::string
 }  // namespace
 
 int RunRunCommand(const RunOptions& options) {
-  std::vector<core::Case> cases;
+  std::vector<core::models::Case> cases;
   try {
     // A sequence case (bodies, links, events) runs in the multibody formulation.
     if (core::io::IsSequenceCaseFile(options.case_path)) return RunSequenceCase(options);
     if (options.resolve_risers) {
-      throw core::InputError(options.case_path +
+      throw core::models::InputError(options.case_path +
                              ": --resolve-risers applies to a sequence case (it has no risers)");
     }
     if (options.case_index) {

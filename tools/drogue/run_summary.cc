@@ -6,11 +6,11 @@
 
 namespace drogue::tools {
 
-void PrintRunSummary(std::ostream& out, const core::Case& c,
+void PrintRunSummary(std::ostream& out, const core::models::Case& c,
                      const legacy_euler::RunSummary& s) {
-  using core::units::Dimension;
-  const auto force = core::units::UnitSymbol(Dimension::kForce, c.units);
-  const double tens = core::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
+  using core::models::units::Dimension;
+  const auto force = core::models::units::UnitSymbol(Dimension::kForce, c.units);
+  const double tens = core::models::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
   const char* reason = s.reason == legacy_euler::EndReason::kTime       ? "time T > TTT"
                        : s.reason == legacy_euler::EndReason::kAltitude ? "altitude Z < HHH"
                                                                         : "error";
@@ -34,13 +34,13 @@ void PrintRunSummary(std::ostream& out, const core::Case& c,
   }
 }
 
-void PrintQuaternionRunSummary(std::ostream& out, const core::Case& c,
-                               const core::QuaternionRunSummary& s) {
-  using core::units::Dimension;
-  const auto force = core::units::UnitSymbol(Dimension::kForce, c.units);
-  const double tens = core::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
-  const char* reason = s.reason == core::QuaternionEndReason::kTime       ? "time T = TTT"
-                       : s.reason == core::QuaternionEndReason::kAltitude ? "altitude Z < HHH"
+void PrintQuaternionRunSummary(std::ostream& out, const core::models::Case& c,
+                               const core::quaternion::QuaternionRunSummary& s) {
+  using core::models::units::Dimension;
+  const auto force = core::models::units::UnitSymbol(Dimension::kForce, c.units);
+  const double tens = core::models::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
+  const char* reason = s.reason == core::quaternion::QuaternionEndReason::kTime       ? "time T = TTT"
+                       : s.reason == core::quaternion::QuaternionEndReason::kAltitude ? "altitude Z < HHH"
                                                                           : "error";
   out << "case: " << c.title << '\n'
       << "model: quaternion, " << s.integrator;

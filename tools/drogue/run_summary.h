@@ -12,11 +12,11 @@ namespace drogue::tools {
 
 /// End reason, peak TENS and its time, TNINY (as counted and true), frozen steps, windows,
 /// table-edge clamping — in the case's units.
-void PrintRunSummary(std::ostream& out, const core::Case& c,
+void PrintRunSummary(std::ostream& out, const core::models::Case& c,
                      const legacy_euler::RunSummary& s);
 
 /// End reason, integrator and its work, peak TENS and its time, table-edge clamping.
-void PrintQuaternionRunSummary(std::ostream& out, const core::Case& c,
-                               const core::QuaternionRunSummary& s);
+void PrintQuaternionRunSummary(std::ostream& out, const core::models::Case& c,
+                               const core::quaternion::QuaternionRunSummary& s);
 
 }  // namespace drogue::tools

@@ -42,7 +42,7 @@ int RunSequenceCase(const RunOptions& options) {
       report << summary.str();
       core::io::CheckWritten(report, options.report_path);
     }
-    return run.result.end == core::multibody::SequenceEnd::kError ? kExitRun : kExitOk;
+    return run.result.end == core::sequence::SequenceEnd::kError ? kExitRun : kExitOk;
   } catch (...) {
     return ReportFailure("drogue run");
   }

@@ -55,19 +55,19 @@ CLI::App* RegisterStudyCommand(CLI::App& app, StudyFreezeOptions& options) {
 
 int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
   try {
-    core::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
+    core::models::Case c = LoadCase(options.case_path, options.case_index, options.allow_any_table_path);
     core::compare::CheckConvertible(c);
     for (double e : options.epsi) {
       if (!(e >= 0 && e < 1)) {
-        throw core::InputError("--epsi " + std::to_string(e) + ": EPSI must lie in [0, 1)");
+        throw core::models::InputError("--epsi " + std::to_string(e) + ": EPSI must lie in [0, 1)");
       }
     }
     for (double h : options.dt1) {
-      if (!(h > 0)) throw core::InputError("--dt1 " + std::to_string(h) + " must be positive");
+      if (!(h > 0)) throw core::models::InputError("--dt1 " + std::to_string(h) + " must be positive");
     }
     if (options.t_end) {
       if (!(*options.t_end > c.control.t0)) {
-        throw core::InputError("--t-end " + std::to_string(*options.t_end) +
+        throw core::models::InputError("--t-end " + std::to_string(*options.t_end) +
                                " must be after TO = " + std::to_string(c.control.t0));
       }
       c.control.ttt = *options.t_end;
@@ -76,7 +76,7 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     CreateOutputDirectory(options.output_dir, {"freeze_study.txt", "freeze_study.csv"},
                           {options.case_path});
     core::compare::FreezeStudySweep sweep;
-    for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::units::kRadianPerDegree);
+    for (double r : options.rates_deg_s) sweep.pitch_rates.push_back(r * core::models::units::kRadianPerDegree);
     sweep.epsi = options.epsi;
     sweep.dt1 = options.dt1;
     core::compare::ComparisonSettings settings;
@@ -99,7 +99,7 @@ int RunStudyFreezeCommand(const StudyFreezeOptions& options) {
     core::io::CheckWritten(csv, (dir / "freeze_study.csv").string());
     txt.close();
     csv.close();  // complete on disk before the plot script reads it
-    if (!txt || !csv) throw core::OutputError("-o " + options.output_dir + ": cannot write");
+    if (!txt || !csv) throw core::models::OutputError("-o " + options.output_dir + ": cannot write");
     std::cout << text.str() << "wrote " << (dir / "freeze_study.csv").string()
               << ", freeze_study.txt\n";
     if (options.no_plots) return 0;

@@ -84,7 +84,7 @@ bool ProgressWanted(const std::string& mode) {
   if (mode == "always") return true;
   if (mode == "never") return false;
   if (mode == "auto") return isatty(fileno(stderr)) != 0;
-  throw core::InputError("--progress " + mode + ": expected auto, always or never");
+  throw core::models::InputError("--progress " + mode + ": expected auto, always or never");
 }
 
 }  // namespace
@@ -142,10 +142,10 @@ namespace {
 /// the close makes. OutputError naming the path.
 void WriteOutputFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw core::OutputError(path.string() + ": cannot be opened for writing");
+  if (!out) throw core::models::OutputError(path.string() + ": cannot be opened for writing");
   out << text;
   out.close();
-  if (!out) throw core::OutputError(path.string() + ": write failed (disk full or I/O error)");
+  if (!out) throw core::models::OutputError(path.string() + ": write failed (disk full or I/O error)");
 }
 
 /// The files a sweep writes into -o DIR (checked against the spec and the base before the run).
@@ -242,7 +242,7 @@ int FinishInterrupted(const fs::path& dir, const core::sweep::CheckpointKey& key
 void RemoveCheckpoint(const fs::path& dir) {
   std::error_code ec;
   fs::remove(dir / core::sweep::kCheckpointFileName, ec);
-  if (ec) throw core::OutputError((dir / core::sweep::kCheckpointFileName).string() + ": cannot be removed (" + ec.message() + ")");
+  if (ec) throw core::models::OutputError((dir / core::sweep::kCheckpointFileName).string() + ": cannot be removed (" + ec.message() + ")");
 }
 
 /// The plot script, started as soon as the output folder exists so that matplotlib loads
@@ -290,7 +290,7 @@ int FinishSweep(const SweepOptions& options, const fs::path& dir, const std::str
 int RunSequenceSweepCommand(const SweepOptions& options, const core::io::SweepSpec& spec,
                             bool progress) {
   if (!options.until.empty()) {
-    throw core::InputError("--until: for a 1974 pair case (the base " + spec.base_case_path +
+    throw core::models::InputError("--until: for a 1974 pair case (the base " + spec.base_case_path +
                            " is a sequence case)");
   }
   const core::app::SweepRequest request = SweepRequestOf(options);
@@ -380,7 +380,7 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
         });
   } else {
     // --until decides the sample count as it goes; a cut-short one resumes without it.
-    if (options.resume) throw core::InputError("--resume: not with --until (resume the interrupted sweep without --until)");
+    if (options.resume) throw core::models::InputError("--resume: not with --until (resume the interrupted sweep without --until)");
     until = core::sweep::RunSweepUntil(spec, prepared, run, model, UntilRule(options.until, model),
                                        options.until_block);
   }
@@ -425,7 +425,7 @@ int RunSweepCommand(const SweepOptions& options) {
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);
     if (options.request.added_mass_terms != "listing") {
-      throw core::InputError("--added-mass-terms " + options.request.added_mass_terms +
+      throw core::models::InputError("--added-mass-terms " + options.request.added_mass_terms +
                              ": for a sequence sweep's canopies; a pair sweep runs the listing's "
                              "terms (the base " + spec.base_case_path + " is a pair case)");
     }

@@ -44,7 +44,7 @@ void RefuseSequenceCsv(const std::string& path) {
   char head[8] = {};
   in.read(head, sizeof head);
   if (in.gcount() == sizeof head && std::string(head, sizeof head) == "t,event,") {
-    throw core::InputError(path + ": a recovery-sequence run's CSV (t, event, NODE.x …, "
+    throw core::models::InputError(path + ": a recovery-sequence run's CSV (t, event, NODE.x …, "
                            "LINK.T): drogue view replays a 1974-pair run only (its bodies and "
                            "links are not drawn yet; scripts/plot_sequence.py plots its tensions)");
   }
@@ -55,7 +55,7 @@ void RefuseSequenceCsv(const std::string& path) {
 nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::string& case_path,
                                int case_index, bool allow_any_table_path) {
   if (runs.empty() || runs.size() > 2) {
-    throw core::InputError("view: expected one or two run CSVs, got " +
+    throw core::models::InputError("view: expected one or two run CSVs, got " +
                            std::to_string(runs.size()));
   }
   std::vector<core::io::RunTable> tables;
@@ -66,7 +66,7 @@ nlohmann::json ViewDataForRuns(const std::vector<std::string>& runs, const std::
   const std::string length_unit = tables.front().Unit("X");
   for (const core::io::RunTable& t : tables) {
     if (t.Unit("X") != length_unit) {
-      throw core::InputError(t.path + ": X is in " + core::io::Excerpt(t.Unit("X")) + ", " +
+      throw core::models::InputError(t.path + ": X is in " + core::io::Excerpt(t.Unit("X")) + ", " +
                              tables.front().path + " in " + core::io::Excerpt(length_unit) +
                              ": runs of one case are in one unit system");
     }

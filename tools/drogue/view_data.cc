@@ -18,9 +18,9 @@ namespace {
 using core::io::RunTable;
 
 double MetresPer(const std::string& length_unit) {
-  if (length_unit == "ft") return core::units::kMetrePerFoot;
+  if (length_unit == "ft") return core::models::units::kMetrePerFoot;
   if (length_unit == "m") return 1.0;
-  throw core::InputError("unit of X is '" + core::io::Excerpt(length_unit) + "': expected ft or m");
+  throw core::models::InputError("unit of X is '" + core::io::Excerpt(length_unit) + "': expected ft or m");
 }
 
 bool HasAll(const RunTable& run, std::initializer_list<const char*> names) {
@@ -38,18 +38,18 @@ Eigen::Quaterniond QuaternionOfRow(const RunTable& run, std::size_t i,
 /// R_IB per row: from Q0..Q3 when present (and not empty), else from PSIE, THEE, PHIE.
 Eigen::Quaterniond BoosterAttitude(const RunTable& run, std::size_t i, bool quaternion) {
   if (quaternion) return QuaternionOfRow(run, i, {"Q0", "Q1", "Q2", "Q3"});
-  const double k = core::units::kRadianPerDegree;
-  const core::EulerAngles1974 a{run.Column("PSIE")[i] * k, run.Column("THEE")[i] * k,
+  const double k = core::models::units::kRadianPerDegree;
+  const core::models::EulerAngles1974 a{run.Column("PSIE")[i] * k, run.Column("THEE")[i] * k,
                                 run.Column("PHIE")[i] * k};
-  return Eigen::Quaterniond(core::RotationBIFrom1974(a).transpose()).normalized();
+  return Eigen::Quaterniond(core::models::RotationBIFrom1974(a).transpose()).normalized();
 }
 
 /// R_IP per row: from QP0..QP3, else from PSIPE, THEPE ([Cp] of eq. 6, no roll).
 Eigen::Quaterniond DrogueAttitude(const RunTable& run, std::size_t i, bool quaternion) {
   if (quaternion) return QuaternionOfRow(run, i, {"QP0", "QP1", "QP2", "QP3"});
-  const double k = core::units::kRadianPerDegree;
-  const Eigen::Matrix3d R_PI = core::CalcCp(
-      core::SinesOfP1974(run.Column("PSIPE")[i] * k, run.Column("THEPE")[i] * k));
+  const double k = core::models::units::kRadianPerDegree;
+  const Eigen::Matrix3d R_PI = core::models::CalcCp(
+      core::models::SinesOfP1974(run.Column("PSIPE")[i] * k, run.Column("THEPE")[i] * k));
   return Eigen::Quaterniond(Eigen::Matrix3d(R_PI.transpose())).normalized();
 }
 
@@ -77,7 +77,7 @@ void Push(nlohmann::json& flat, const Eigen::Quaterniond& q) {
 
 }  // namespace
 
-ViewGeometry GeometryFromCase(const core::Case& c, const std::string& length_unit) {
+ViewGeometry GeometryFromCase(const core::models::Case& c, const std::string& length_unit) {
   const double per = 1.0 / MetresPer(length_unit);
   ViewGeometry g;
   g.from_case = true;
@@ -86,7 +86,7 @@ ViewGeometry GeometryFromCase(const core::Case& c, const std::string& length_uni
   g.booster_length = std::max(2.0 * std::abs(g.p_BoBt_B[0]), 2.0 * g.booster_diameter);
   if (c.decelerator) {
     g.confluence_distance =
-        core::ConfluenceDistance(core::MakeDeceleratorMassParams(c)) * per;
+        core::models::ConfluenceDistance(core::models::MakeDeceleratorMassParams(c)) * per;
   }
   return g;
 }

@@ -31,7 +31,7 @@ struct ViewGeometry {
 };
 
 /// The geometry of `c` in `length_unit` ("ft" or "m"; InputError otherwise).
-ViewGeometry GeometryFromCase(const core::Case& c, const std::string& length_unit);
+ViewGeometry GeometryFromCase(const core::models::Case& c, const std::string& length_unit);
 
 /// Without a case: a booster 1/2 of the initial separation long and 1/12 as wide, the tether
 /// drawn from O to the decelerator's c.g.

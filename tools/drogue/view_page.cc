@@ -121,7 +121,7 @@ std::string BuildViewHtml(const nlohmann::json& data) {
 void WriteViewHtml(const nlohmann::json& data, const std::string& path) {
   const std::string page = BuildViewHtml(data);
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::OutputError(path + ": cannot be written");
+  if (!out) throw core::models::OutputError(path + ": cannot be written");
   out << page;
   core::io::CheckWritten(out, path);
 }

@@ -17,7 +17,7 @@ namespace {
 
 using core::compare::Quantity;
 
-double MaxDifference(const core::Case& c, Quantity q) {
+double MaxDifference(const core::models::Case& c, Quantity q) {
   ComparisonSettings s;
   s.error_factor = 0;
   // Fine legacy step and double trig: what remains is formulation and physics.
@@ -29,15 +29,15 @@ double MaxDifference(const core::Case& c, Quantity q) {
 }
 
 TEST(DeceleratorRollTest, YawingDrogueShowsTheMissingRollDof) {
-  core::Case planar =
+  core::models::Case planar =
       core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
   planar.control.ttt = 1.0;
-  core::Case yawing = planar;
-  yawing.initial.psi_p_dot = 30.0 * core::units::kRadianPerDegree;
+  core::models::Case yawing = planar;
+  yawing.initial.psi_p_dot = 30.0 * core::models::units::kRadianPerDegree;
   const double planar_axis = MaxDifference(planar, Quantity::kDeceleratorAxis);
   const double yawing_axis = MaxDifference(yawing, Quantity::kDeceleratorAxis);
   // Measured when written: 5.1e-4° planar (step and the 1974 damper push), 0.27° yawing.
-  EXPECT_LT(planar_axis, 0.01 * core::units::kRadianPerDegree);
+  EXPECT_LT(planar_axis, 0.01 * core::models::units::kRadianPerDegree);
   EXPECT_GT(yawing_axis, 100.0 * planar_axis);
 }
 

@@ -16,6 +16,13 @@
 #include "core/models/euler_kinematics_1974.h"
 #include "core/quaternion/quaternion_simulation.h"
 
+using drogue::core::models::EulerAngles1974;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RotationBIFrom1974;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::compare {
 namespace {
 

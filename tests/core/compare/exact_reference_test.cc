@@ -38,7 +38,7 @@ const std::string kBrickExact = ReferencePath(
 const std::string kTopExact = ReferencePath(
     "torque_free_rigid_body/asymmetric_top_near_intermediate_axis_reference_jsbsim_case.csv");
 
-constexpr double kDeg = core::units::kPi / 180.0;
+constexpr double kDeg = core::models::units::kPi / 180.0;
 
 /// The quaternion reference (DP5(4) at compare's default 1e-10) against the exact solution:
 /// its global error after ~1e4 steps is ~1e-9 rad (docs/validation.md: 1.5e-9 rad on the top

@@ -22,7 +22,7 @@
 namespace drogue::core::compare {
 namespace {
 
-constexpr double kDeg = core::units::kRadianPerDegree;
+constexpr double kDeg = core::models::units::kRadianPerDegree;
 // Small enough that the window error is the freeze's, not the step's: halving DT1 below
 // 0.002 s changes the attitude growth by < 3 % (docs/freeze-window.md, step column).
 constexpr double kStudyStep = 0.002;  // [s]
@@ -42,7 +42,7 @@ double Slope(double x0, double y0, double x1, double y1) {
 
 std::vector<FreezeStudyRow> Sweep(const std::string& name, std::vector<double> rates_deg,
                                   std::vector<double> epsi) {
-  const core::Case c =
+  const core::models::Case c =
       core::io::ReadCase(std::string(DROGUE_DATA_DIR) + "/cases/" + name);
   FreezeStudySweep s;
   for (double r : rates_deg) s.pitch_rates.push_back(r * kDeg);

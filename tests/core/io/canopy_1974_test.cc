@@ -23,6 +23,17 @@
 #include "core/multibody/canopy_apparent_mass.h"
 #include "core/multibody/canopy_inflation.h"
 
+using drogue::core::models::CalcDeceleratorMassProperties;
+using drogue::core::multibody::Canopy1974;
+using drogue::core::models::DeceleratorMassProperties;
+using drogue::core::models::EvaluateInflation;
+using drogue::core::models::InflationMode;
+using drogue::core::models::InflationOutput;
+using drogue::core::models::InflationParams;
+using drogue::core::models::InflationState;
+namespace inflation_internal = drogue::core::models::inflation_internal;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

@@ -27,14 +27,14 @@ inline void ExpectSameVector(const std::vector<double>& a, const std::vector<dou
   }
 }
 
-inline void ExpectSameTable(const Table3& a, const Table3& b, const std::string& what, double rel) {
+inline void ExpectSameTable(const models::Table3& a, const models::Table3& b, const std::string& what, double rel) {
   ExpectSameVector(a.roll, b.roll, what + ".roll", rel);
   ExpectSameVector(a.alpha, b.alpha, what + ".alpha", rel);
   ExpectSameVector(a.mach, b.mach, what + ".mach", rel);
   ExpectSameVector(a.values, b.values, what + ".values", rel);
 }
 
-inline void ExpectSameTable(const Table2& a, const Table2& b, const std::string& what, double rel) {
+inline void ExpectSameTable(const models::Table2& a, const models::Table2& b, const std::string& what, double rel) {
   ExpectSameVector(a.alpha, b.alpha, what + ".alpha", rel);
   ExpectSameVector(a.mach, b.mach, what + ".mach", rel);
   ExpectSameVector(a.values, b.values, what + ".values", rel);
@@ -44,8 +44,8 @@ template <std::size_t N>
 std::vector<double> Vec(const std::array<double, N>& a) { return {a.begin(), a.end()}; }
 
 /// Expects `a` and `b` to be the same case; `rel` 0 demands bit-identical numbers.
-inline void ExpectSameCase(const Case& a_in, const Case& b_in, double rel = 0.0) {
-  Case a = a_in, b = b_in;  // accessors take Case&
+inline void ExpectSameCase(const models::Case& a_in, const models::Case& b_in, double rel = 0.0) {
+  models::Case a = a_in, b = b_in;  // accessors take Case&
   EXPECT_EQ(a.title, b.title);
   EXPECT_EQ(a.units, b.units);
   EXPECT_EQ(a.print_tables, b.print_tables);
@@ -60,8 +60,8 @@ inline void ExpectSameCase(const Case& a_in, const Case& b_in, double rel = 0.0)
     EXPECT_TRUE(Near(*f.ref(a), *f.ref(b), rel)) << f.name << ": " << *f.ref(a) << " vs " << *f.ref(b);
   }
   if (a.forebody_aero) {
-    const ForebodyAeroData& x = *a.forebody_aero;
-    const ForebodyAeroData& y = *b.forebody_aero;
+    const models::ForebodyAeroData& x = *a.forebody_aero;
+    const models::ForebodyAeroData& y = *b.forebody_aero;
     EXPECT_EQ(x.symmetric, y.symmetric);
     EXPECT_EQ(x.tabulated_damping, y.tabulated_damping);
     ExpectSameTable(x.ca, y.ca, "CCA", rel);
@@ -75,8 +75,8 @@ inline void ExpectSameCase(const Case& a_in, const Case& b_in, double rel = 0.0)
     ExpectSameTable(x.clnr_table, y.clnr_table, "CCLNR", rel);
   }
   if (a.decelerator) {
-    const Case::Decelerator& p = *a.decelerator;
-    const Case::Decelerator& q = *b.decelerator;
+    const models::Case::Decelerator& p = *a.decelerator;
+    const models::Case::Decelerator& q = *b.decelerator;
     EXPECT_EQ(p.body.added_mass, q.body.added_mass);
     EXPECT_EQ(p.inflation.automatic, q.inflation.automatic);
     ASSERT_EQ(p.aero.has_value(), q.aero.has_value());
@@ -121,7 +121,7 @@ inline void ExpectInputError(const std::function<void()>& f, std::initializer_li
   try {
     f();
     ADD_FAILURE() << "no error; expected one mentioning " << *parts.begin();
-  } catch (const InputError& e) {
+  } catch (const models::InputError& e) {
     const std::string message = e.what();
     for (const char* part : parts) {
       EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;

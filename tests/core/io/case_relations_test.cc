@@ -9,6 +9,9 @@
 #include "core/io/case_fields.h"
 #include "core/io/read_case.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorData;
+
 namespace drogue::core::io {
 namespace {
 

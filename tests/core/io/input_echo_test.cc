@@ -25,6 +25,9 @@
 
 #include "core/io/read_case.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::Table3;
+
 namespace drogue::core::io {
 namespace {
 

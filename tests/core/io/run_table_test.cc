@@ -11,6 +11,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::io {
 namespace {
 

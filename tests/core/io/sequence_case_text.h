@@ -22,7 +22,7 @@ inline io::SequenceCaseFile ReadSequenceText(const std::string& text) {
 inline std::string SequenceTextError(const std::string& text) {
   try {
     ReadSequenceText(text);
-  } catch (const InputError& e) {
+  } catch (const models::InputError& e) {
     return e.what();
   }
   return "";

@@ -8,6 +8,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::io {
 namespace {
 

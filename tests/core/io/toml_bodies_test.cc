@@ -17,6 +17,12 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::DirectBodyData;
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

@@ -69,7 +69,7 @@ std::string With(const std::string& from, const std::string& to, std::string tex
 }
 
 TEST(TomlCanopy, ReadsTheStagesInOrderInSi) {
-  const mb::SequenceCase s = Read(kCase).sequence;
+  const sequence::SequenceCase s = Read(kCase).sequence;
   const mb::Node& drogue = s.events[0].actions[0].node;
   ASSERT_EQ(drogue.aero.kind, mb::NodeAero::Kind::kDragArea);
   const mb::CanopyInflation& c = drogue.aero.canopy;
@@ -92,15 +92,15 @@ TEST(TomlCanopy, ReadsTheStagesInOrderInSi) {
   EXPECT_EQ(c.stages[2].overinflation, 1.2);
   EXPECT_EQ(c.stages[2].overinflation_fraction, 0.7);
   EXPECT_TRUE(std::isnan(c.line_stretch_s));
-  const mb::Action& inflate = s.events[1].actions[0];
-  EXPECT_EQ(inflate.kind, mb::Action::Kind::kStartInflation);
+  const sequence::Action& inflate = s.events[1].actions[0];
+  EXPECT_EQ(inflate.kind, sequence::Action::Kind::kStartInflation);
   EXPECT_EQ(inflate.name, "drogue");
 }
 
 // The apparent-mass coefficient k_a (core/multibody/canopy_apparent_mass.h): 0 unless given.
 TEST(TomlCanopy, ReadsTheApparentMassCoefficient) {
   EXPECT_EQ(Read(kCase).sequence.events[0].actions[0].node.aero.canopy.apparent_mass_coefficient, 0.0);
-  const mb::SequenceCase s =
+  const sequence::SequenceCase s =
       Read(With("diameter = 12.0", "diameter = 12.0, apparent_mass_coefficient = 0.75")).sequence;
   EXPECT_EQ(s.events[0].actions[0].node.aero.canopy.apparent_mass_coefficient, 0.75);
 }
@@ -109,10 +109,10 @@ TEST(TomlCanopy, ReadsTheApparentMassCoefficient) {
 // before the first's, 2 s: both reefing lines are cut at 2 s), the full one 2 s after line
 // stretch; the drag area at every row the opening's (from its stage's start on).
 TEST(TomlCanopy, RunsWithTheSkippedStageSkipped) {
-  const mb::SequenceCase s = Read(kCase).sequence;
+  const sequence::SequenceCase s = Read(kCase).sequence;
   std::set<int> stages;
   double t_full = -1.0;
-  const mb::SequenceResult r = mb::RunSequence(s, mb::SequenceOptions{}, [&](const mb::SequenceRow& row) {
+  const sequence::SequenceResult r = sequence::RunSequence(s, sequence::SequenceOptions{}, [&](const sequence::SequenceRow& row) {
     const int i = [&] {
       for (std::size_t n = 0; n < row.system->model().nodes.size(); ++n) {
         if (row.system->model().nodes[n].name == "drogue") return static_cast<int>(n);
@@ -124,7 +124,7 @@ TEST(TomlCanopy, RunsWithTheSkippedStageSkipped) {
     stages.insert(d.aero.canopy.stage);
     if (d.aero.canopy.stage == 2 && t_full < 0) t_full = d.aero.drag_area.start_s;
   });
-  ASSERT_EQ(r.end, mb::SequenceEnd::kEndTime) << r.error;
+  ASSERT_EQ(r.end, sequence::SequenceEnd::kEndTime) << r.error;
   ASSERT_EQ(r.events.size(), 2u);
   EXPECT_EQ(r.events[1].name, "stretch");
   EXPECT_EQ(stages, (std::set<int>{-1, 0, 2}));
@@ -135,18 +135,18 @@ TEST(TomlCanopy, RunsWithTheSkippedStageSkipped) {
 // riser is taut, both reefed stages and the full one begun, the full one at the second cutter
 // (8 s from line stretch). The law itself is checked in tests/core/sequence/canopy_stages_test.cc.
 TEST(TomlCanopy, TheDataCaseRunsThroughEveryStage) {
-  const mb::SequenceCase s =
+  const sequence::SequenceCase s =
       ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/reefed_main_inflation.toml").sequence;
   std::set<int> stages;
   double full_start = -1.0;
-  const mb::SequenceResult r = mb::RunSequence(s, mb::SequenceOptions{}, [&](const mb::SequenceRow& row) {
+  const sequence::SequenceResult r = sequence::RunSequence(s, sequence::SequenceOptions{}, [&](const sequence::SequenceRow& row) {
     for (const mb::Node& n : row.system->model().nodes) {
       if (n.name != "main") continue;
       stages.insert(n.aero.canopy.stage);
       if (n.aero.canopy.stage == 2) full_start = n.aero.drag_area.start_s;
     }
   });
-  ASSERT_EQ(r.end, mb::SequenceEnd::kEndTime) << r.error;
+  ASSERT_EQ(r.end, sequence::SequenceEnd::kEndTime) << r.error;
   ASSERT_EQ(r.events.size(), 2u);
   EXPECT_EQ(r.events[1].name, "main_line_stretch");
   EXPECT_EQ(stages, (std::set<int>{-1, 0, 1, 2}));

@@ -18,6 +18,13 @@
 #include "core/io/toml_screen.h"
 #include "tests/core/io/case_compare.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::InflationData;
+using drogue::core::models::InputError;
+using drogue::core::models::Table3;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

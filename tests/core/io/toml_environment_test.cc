@@ -14,6 +14,12 @@
 #include "core/models/error.h"
 #include "tests/core/io/case_compare.h"
 
+using drogue::core::models::AtmosphereModel;
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::models::WindModel;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

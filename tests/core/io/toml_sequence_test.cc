@@ -15,6 +15,10 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 
@@ -121,7 +125,7 @@ std::string With(const std::string& from, const std::string& to, std::string tex
 
 TEST(TomlSequence, ReadsEveryItemInSi) {
   const SequenceCaseFile f = Read(kCase);
-  const mb::SequenceCase& s = f.sequence;
+  const sequence::SequenceCase& s = f.sequence;
   EXPECT_EQ(f.units, UnitSystem::kMetric);
   EXPECT_EQ(s.title, "READER TEST");
   EXPECT_EQ(s.t0_s, 0.0);
@@ -162,12 +166,12 @@ TEST(TomlSequence, ReadsEveryItemInSi) {
   EXPECT_EQ(s.events[0].actions[1].link.law.form, mb::LinkLaw::Form::kTable);
 
   ASSERT_EQ(s.events.size(), 5u);
-  const mb::Event& stretch = s.events[0];
-  EXPECT_EQ(stretch.trigger.kind, mb::Trigger::Kind::kLinkStretch);
+  const sequence::Event& stretch = s.events[0];
+  EXPECT_EQ(stretch.trigger.kind, sequence::Trigger::Kind::kLinkStretch);
   EXPECT_EQ(stretch.trigger.link, "bridle");
   ASSERT_EQ(stretch.actions.size(), 3u);
-  const mb::Action& add = stretch.actions[0];
-  EXPECT_EQ(add.kind, mb::Action::Kind::kAddNode);
+  const sequence::Action& add = stretch.actions[0];
+  EXPECT_EQ(add.kind, sequence::Action::Kind::kAddNode);
   EXPECT_EQ(add.node.name, "drogue");
   EXPECT_EQ(add.node.mass_kg, 20.0);
   EXPECT_EQ(add.node.aero.drag_area.At(0.0), 10.0);  // starts reefed
@@ -175,48 +179,48 @@ TEST(TomlSequence, ReadsEveryItemInSi) {
   EXPECT_EQ(add.at_point_B.x(), 5.0);
   EXPECT_EQ(add.offset_I.z(), 1.0);
   EXPECT_TRUE(add.attitude_from_host);
-  const mb::Action& line = stretch.actions[1];
-  EXPECT_EQ(line.kind, mb::Action::Kind::kAddLink);
+  const sequence::Action& line = stretch.actions[1];
+  EXPECT_EQ(line.kind, sequence::Action::Kind::kAddLink);
   EXPECT_EQ(line.end_a_node, "booster");
   EXPECT_EQ(line.end_b_node, "drogue");
   EXPECT_EQ(line.link.law.strain, (std::vector<double>{0.0, 0.1, 0.2}));
   EXPECT_EQ(line.link.law.load_N, (std::vector<double>{0.0, 1000.0, 3000.0}));
-  EXPECT_EQ(stretch.actions[2].kind, mb::Action::Kind::kRemoveLink);
+  EXPECT_EQ(stretch.actions[2].kind, sequence::Action::Kind::kRemoveLink);
   EXPECT_EQ(stretch.actions[2].name, "bridle");
 
-  const mb::Event& disreef = s.events[1];
-  EXPECT_EQ(disreef.trigger.kind, mb::Trigger::Kind::kAfterEvent);
+  const sequence::Event& disreef = s.events[1];
+  EXPECT_EQ(disreef.trigger.kind, sequence::Trigger::Kind::kAfterEvent);
   EXPECT_EQ(disreef.trigger.event, "stretch");
   EXPECT_EQ(disreef.trigger.delay_s, 2.0);
-  EXPECT_EQ(disreef.actions[0].kind, mb::Action::Kind::kSetDragArea);
+  EXPECT_EQ(disreef.actions[0].kind, sequence::Action::Kind::kSetDragArea);
   EXPECT_EQ(disreef.actions[0].drag_area_m2, 40.0);  // no value: the body's full drag_area
   EXPECT_EQ(disreef.actions[0].fill_s, 0.5);
 
-  const mb::Event& low = s.events[2];
-  EXPECT_EQ(low.trigger.kind, mb::Trigger::Kind::kAltitude);
+  const sequence::Event& low = s.events[2];
+  EXPECT_EQ(low.trigger.kind, sequence::Trigger::Kind::kAltitude);
   EXPECT_EQ(low.trigger.node, "booster");
   EXPECT_EQ(low.trigger.value, 1000.0);
-  EXPECT_EQ(low.actions[0].kind, mb::Action::Kind::kRemoveNode);
-  const mb::Action& riser = low.actions[1];
-  EXPECT_EQ(riser.kind, mb::Action::Kind::kAddRiser);
+  EXPECT_EQ(low.actions[0].kind, sequence::Action::Kind::kRemoveNode);
+  const sequence::Action& riser = low.actions[1];
+  EXPECT_EQ(riser.kind, sequence::Action::Kind::kAddRiser);
   EXPECT_EQ(riser.riser.bead_count, 3);
   EXPECT_EQ(riser.riser.mass_per_length_kg_per_m, 0.5);
   EXPECT_EQ(riser.riser.drag_coefficient, 1.1);
   EXPECT_EQ(riser.riser.diameter_m, 0.05);
 
-  const mb::Trigger& slow = s.events[3].trigger;
-  EXPECT_EQ(slow.kind, mb::Trigger::Kind::kDynamicPressure);
+  const sequence::Trigger& slow = s.events[3].trigger;
+  EXPECT_EQ(slow.kind, sequence::Trigger::Kind::kDynamicPressure);
   EXPECT_EQ(slow.value, 500.0);
   EXPECT_EQ(slow.direction, -1);
   EXPECT_EQ(s.events[3].actions[0].drag_area_m2, 1.0);
-  EXPECT_EQ(s.events[4].trigger.kind, mb::Trigger::Kind::kTime);
+  EXPECT_EQ(s.events[4].trigger.kind, sequence::Trigger::Kind::kTime);
   EXPECT_EQ(s.events[4].trigger.value, 8.0);
 }
 
 TEST(TomlSequence, EnglishUnitsConvertByTheCaseFactors) {
   std::string text = With("units = \"metric\"", "units = \"english\"");
   text = With("g = 9.81", "g = 32.174", text);
-  const mb::SequenceCase s = Read(text).sequence;
+  const sequence::SequenceCase s = Read(text).sequence;
   const auto f = [](Dimension d) { return units::ToSiFactor(d, UnitSystem::kEnglish); };
   EXPECT_EQ(s.initial.nodes[0].mass_kg, 1000.0 * f(Dimension::kMass));
   EXPECT_EQ(s.initial.nodes[0].I_Bcm_B(1, 1), 2000.0 * f(Dimension::kInertia));
@@ -239,12 +243,12 @@ TEST(TomlSequence, EulerAttitudeOfAnAddedRigidBodyAndItsInitialState) {
   text = With("body = { name = \"drogue\", kind = \"point\", mass = 20.0,",
               "euler = [0.0, 90.0, 0.0]\nbody = { name = \"drogue\", kind = \"rigid\", inertia = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], mass = 20.0,",
               text);
-  const mb::SequenceCase s = Read(text).sequence;
+  const sequence::SequenceCase s = Read(text).sequence;
   // θ = 90° nose up: the body X axis along inertial Z.
   constexpr double kRotationRounding = 1e-15;
   const Eigen::Vector3d x_I = s.initial_state[0].q_IB * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(x_I.z(), 1.0, kRotationRounding);
-  const mb::Action& add = s.events[0].actions[0];
+  const sequence::Action& add = s.events[0].actions[0];
   EXPECT_FALSE(add.attitude_from_host);
   EXPECT_NEAR((add.q_IB * Eigen::Vector3d::UnitX()).z(), 1.0, kRotationRounding);
 }
@@ -262,7 +266,7 @@ damping = 3.0
 mass_per_length = 0.25
 beads = 4
 )";
-  const mb::SequenceCase s = Read(With("[[events]]\nname = \"stretch\"", riser + "[[events]]\nname = \"stretch\"")).sequence;
+  const sequence::SequenceCase s = Read(With("[[events]]\nname = \"stretch\"", riser + "[[events]]\nname = \"stretch\"")).sequence;
   ASSERT_EQ(s.initial_risers.size(), 1u);
   const mb::Riser& r = s.initial_risers[0];
   EXPECT_EQ(r.name, "tether");
@@ -367,7 +371,7 @@ const Refusal kRefusals[] = {
 };
 
 TEST(TomlSequence, DeploymentKeysAreRead) {
-  const mb::SequenceCase s =
+  const sequence::SequenceCase s =
       Read(With("type = \"add_riser\"", "type = \"add_riser\"\ncarried_by = \"booster\"",
                 With("offset = [0.0, 0.0, 1.0]", "offset = [0.0, 0.0, 1.0]\ncarried = true",
                      With("link = \"bridle\"", "link = \"bridle\"\nkept_by = \"booster\""))))
@@ -381,9 +385,9 @@ TEST(TomlSequence, DeploymentKeysAreRead) {
 TEST(TomlSequence, ATableLawExtrapolatesOnlyWhenTheCaseSaysSo) {
   // issue 22 item 6: past its last point a table stops the run unless extrapolate = true.
   const auto drogue_line = [](const SequenceCaseFile& f) {
-    for (const mb::Event& e : f.sequence.events) {
-      for (const mb::Action& a : e.actions) {
-        if (a.kind == mb::Action::Kind::kAddLink) return a.link.law;
+    for (const sequence::Event& e : f.sequence.events) {
+      for (const sequence::Action& a : e.actions) {
+        if (a.kind == sequence::Action::Kind::kAddLink) return a.link.law;
       }
     }
     ADD_FAILURE() << "no add_link";

@@ -17,6 +17,13 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::models::RunError;
+namespace col = drogue::core::output::col;
+using drogue::core::output::kNumColumns;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::io {
 namespace {
 

@@ -18,6 +18,23 @@
 #include "core/models/case_models.h"
 #include "core/models/parachute_inflation.h"
 
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::CalcDeceleratorMassProperties;
+using drogue::core::models::CalcDeceleratorMassRates;
+using drogue::core::models::CalcDensityRate1962;
+using drogue::core::models::Case;
+using drogue::core::models::DeceleratorMassModel;
+using drogue::core::models::DeceleratorMassProperties;
+using drogue::core::models::DeceleratorMassRates;
+using drogue::core::models::EvaluateInflation;
+using drogue::core::models::InflationOutput;
+using drogue::core::models::InflationParams;
+using drogue::core::models::InflationPhase;
+using drogue::core::models::InflationState;
+using drogue::core::models::MakeDeceleratorMassModel;
+using drogue::core::models::MakeDeceleratorMassParams;
+using drogue::core::models::MakeInflationParams;
+
 namespace drogue::core {
 namespace {
 

@@ -10,6 +10,15 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::CalcDeceleratorMassProperties;
+using drogue::core::models::DeceleratorMassModel;
+using drogue::core::models::DeceleratorMassParams;
+using drogue::core::models::DeceleratorMassProperties;
+using drogue::core::models::InputError;
+using drogue::core::models::MakeDeceleratorMassModel;
+using drogue::core::models::RunError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

@@ -8,6 +8,25 @@
 #include "core/models/atmosphere.h"
 #include "tests/core/models/sample_aero_tables.h"
 
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::CalcDeceleratorAeroLoads;
+using drogue::core::models::CalcForebodyAeroLoads;
+using drogue::core::models::ClampLog;
+using drogue::core::models::DeceleratorAeroData;
+using drogue::core::models::DeceleratorAeroLoads;
+using drogue::core::models::DeceleratorAeroParams;
+using drogue::core::models::DeceleratorAeroTables;
+using drogue::core::models::ForebodyAeroData;
+using drogue::core::models::ForebodyAeroLoads;
+using drogue::core::models::ForebodyAeroParams;
+using drogue::core::models::ForebodyAeroTables;
+using drogue::core::models::MakeDeceleratorAeroTables;
+using drogue::core::models::MakeForebodyAeroParams;
+using drogue::core::models::MakeForebodyAeroTables;
+using drogue::core::models::Table3;
+using drogue::core::models::Vector3;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

@@ -10,6 +10,18 @@
 #include "core/models/error.h"
 #include "tests/core/models/sample_aero_tables.h"
 
+using drogue::core::models::AeroPoint3;
+using drogue::core::models::AeroTable2;
+using drogue::core::models::AeroTable3;
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::ClampLog;
+using drogue::core::models::ClampRecord;
+using drogue::core::models::InputError;
+using drogue::core::models::RunError;
+using drogue::core::models::Table2;
+using drogue::core::models::Table3;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

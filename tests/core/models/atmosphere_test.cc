@@ -13,6 +13,18 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::AtmosphereLayer1962;
+using drogue::core::models::AtmosphereSample;
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::CalcAtmosphere1976;
+using drogue::core::models::CalcGravity;
+using drogue::core::models::RunError;
+namespace atmosphere_1962 = drogue::core::models::atmosphere_1962;
+namespace atmosphere_1976 = drogue::core::models::atmosphere_1976;
+using drogue::core::models::kListingEarthRadius;
+using drogue::core::models::kListingGravity;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

@@ -9,6 +9,13 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::AutomaticStep;
+using drogue::core::models::AutomaticStepParams;
+using drogue::core::models::CalcAutomaticStep;
+using drogue::core::models::InputError;
+using drogue::core::models::TruncateToOneSignificantDigit;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

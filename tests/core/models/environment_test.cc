@@ -11,6 +11,14 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::AtmosphereModel;
+using drogue::core::models::AtmosphereSample;
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::CalcAtmosphere1976;
+using drogue::core::models::Environment;
+using drogue::core::models::RunError;
+using drogue::core::models::WindModel;
+
 namespace drogue::core {
 namespace {
 

@@ -7,6 +7,30 @@
 #include <cmath>
 #include <vector>
 
+using drogue::core::models::CalcC;
+using drogue::core::models::CalcCp;
+using drogue::core::models::CalcDCpDpsi;
+using drogue::core::models::CalcDCpDtheta;
+using drogue::core::models::CalcE;
+using drogue::core::models::CalcEdotTimesRates;
+using drogue::core::models::DeceleratorAngles1974;
+using drogue::core::models::DeceleratorBodyRates;
+using drogue::core::models::DeceleratorRatesFromAxis1974;
+using drogue::core::models::EulerAngles1974;
+using drogue::core::models::EulerRatesFromBodyRates;
+using drogue::core::models::EulerRatesFromBodyRates1974;
+using drogue::core::models::EulerSines1974;
+using drogue::core::models::EulerSinesP1974;
+using drogue::core::models::ExtractDeceleratorAngles1974;
+using drogue::core::models::ExtractDeceleratorAnglesNear1974;
+using drogue::core::models::ExtractEulerAngles1974;
+using drogue::core::models::ExtractEulerAnglesNear1974;
+using drogue::core::models::GeneralizedTorques;
+using drogue::core::models::RotationBIFrom1974;
+using drogue::core::models::SinesOf1974;
+using drogue::core::models::SinesOfP1974;
+using drogue::core::models::Trig74;
+
 namespace drogue::core {
 namespace {
 

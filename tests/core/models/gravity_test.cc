@@ -8,6 +8,12 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::CalcGravity;
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+using drogue::core::models::RunError;
+using drogue::core::models::ValidateGravity;
+
 namespace drogue::core {
 namespace {
 

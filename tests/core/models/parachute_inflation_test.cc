@@ -10,6 +10,19 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::EvaluateInflation;
+using drogue::core::models::InflationMode;
+using drogue::core::models::InflationOutput;
+using drogue::core::models::InflationParams;
+using drogue::core::models::InflationPhase;
+using drogue::core::models::InflationState;
+using drogue::core::models::InflationStepControl;
+using drogue::core::models::InputError;
+using drogue::core::models::LatchInflationState;
+using drogue::core::models::RunError;
+using drogue::core::models::ValidateInflationParams;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

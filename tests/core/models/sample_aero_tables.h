@@ -16,15 +16,15 @@
 namespace drogue::core::testing {
 
 inline std::vector<double> Deg(std::vector<double> deg) {
-  for (double& d : deg) d *= units::kRadianPerDegree;
+  for (double& d : deg) d *= models::units::kRadianPerDegree;
   return deg;
 }
 
 /// Table3 with identical rows for each roll node; rows[k][j] = C(alpha j, mach k).
-inline Table3 MakeTable3(const std::vector<double>& roll_deg, const std::vector<double>& alpha_deg,
+inline models::Table3 MakeTable3(const std::vector<double>& roll_deg, const std::vector<double>& alpha_deg,
                          const std::vector<double>& mach,
                          const std::vector<std::vector<double>>& rows) {
-  Table3 t;
+  models::Table3 t;
   t.roll = Deg(roll_deg);
   t.alpha = Deg(alpha_deg);
   t.mach = mach;
@@ -37,7 +37,7 @@ inline Table3 MakeTable3(const std::vector<double>& roll_deg, const std::vector<
 inline const std::vector<double> kSampleAlphaDeg = {0, 30, 60, 80, 85, 90, 95, 100, 120, 150, 180};
 inline const std::vector<double> kSampleMach = {0, .4, .6, .9, 1.2, 1.96};
 
-inline Table3 SampleCn() {
+inline models::Table3 SampleCn() {
   return MakeTable3({0, 360}, kSampleAlphaDeg, kSampleMach,
                     {{0, 3.2, 7.6, 5.8, 5.7, 5.7, 5.7, 5.8, 8.2, 3.2, 0},
                      {0, 3.2, 7.6, 5.8, 5.7, 5.7, 5.7, 5.8, 9.2, 3.2, 0},
@@ -47,7 +47,7 @@ inline Table3 SampleCn() {
                      {0, 7.2, 16.1, 20.2, 20.6, 20.8, 20.5, 20.0, 15.7, 6.1, 0}});
 }
 
-inline Table3 SampleClm() {
+inline models::Table3 SampleClm() {
   return MakeTable3({0, 360}, kSampleAlphaDeg, kSampleMach,
                     {{0, 5.1, 10.0, 5.2, 4.3, 2.5, .2, -2.1, -8.2, -3.6, 0},
                      {0, 5.1, 10.0, 5.7, 4.3, 2.5, .2, -2.1, -8.2, -3.6, 0},
@@ -58,15 +58,15 @@ inline Table3 SampleClm() {
 }
 
 /// CA at Mach 0 and 0.4 as printed; the Mach 0.6 … 1.96 rows as printed where legible.
-inline Table3 SampleCa() {
+inline models::Table3 SampleCa() {
   return MakeTable3({0, 360}, kSampleAlphaDeg, {0, .4},
                     {{.8, .75, .2, .2, .35, .25, .05, -.2, -1.55, -2.4, -.8},
                      {.8, .75, .2, .2, .35, .25, .05, -.2, -1.55, -2.4, -.8}});
 }
 
 /// Decelerator tables: AALPPE 0 10 40 90 140 170 180 deg, AAMP 0 10; CCAP(I = Mach, J = α).
-inline Table2 MakeTable2(const std::vector<double>& by_alpha) {
-  Table2 t;
+inline models::Table2 MakeTable2(const std::vector<double>& by_alpha) {
+  models::Table2 t;
   t.mach = {0, 10};
   t.alpha = Deg({0, 10, 40, 90, 140, 170, 180});
   for (double c : by_alpha) {
@@ -75,8 +75,8 @@ inline Table2 MakeTable2(const std::vector<double>& by_alpha) {
   }
   return t;
 }
-inline Table2 SampleCap() { return MakeTable2({.55, .5, .3, .1, -.3, -.5, -.55}); }
-inline Table2 SampleCnp() { return MakeTable2({0, .05, .32, 1.0, .32, .05, 0}); }
-inline Table2 SampleCmp() { return MakeTable2({0, -.05, -.32, -1.0, -.32, -.05, 0}); }
+inline models::Table2 SampleCap() { return MakeTable2({.55, .5, .3, .1, -.3, -.5, -.55}); }
+inline models::Table2 SampleCnp() { return MakeTable2({0, .05, .32, 1.0, .32, .05, 0}); }
+inline models::Table2 SampleCmp() { return MakeTable2({0, -.05, -.32, -1.0, -.32, -.05, 0}); }
 
 }  // namespace drogue::core::testing

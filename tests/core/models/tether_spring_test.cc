@@ -11,6 +11,27 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::BuildCompositeSpringTable;
+using drogue::core::models::CalcDeceleratorMassProperties;
+using drogue::core::models::CalcLinearTetherLoad;
+using drogue::core::models::CalcQuasilinearTetherLoad;
+using drogue::core::models::CompositeKnots;
+using drogue::core::models::CompositeSpringTable;
+using drogue::core::models::DeceleratorMassModel;
+using drogue::core::models::DeceleratorMassParams;
+using drogue::core::models::DeceleratorMassProperties;
+using drogue::core::models::InputError;
+using drogue::core::models::LinearTetherParams;
+using drogue::core::models::MakeDeceleratorMassModel;
+using drogue::core::models::QuasilinearTetherParams;
+using drogue::core::models::ReportedStiffness;
+using drogue::core::models::RunError;
+using drogue::core::models::TableOverrun;
+using drogue::core::models::TetherLoad;
+using drogue::core::models::ValidateLinearTetherParams;
+using drogue::core::models::ValidateQuasilinearTetherParams;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

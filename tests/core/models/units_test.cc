@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace drogue::core::units {
+namespace drogue::core::models::units {
 namespace {
 
 // The report's printed factors (Ch. III §6) are cut after 8–14 significant digits, some

@@ -10,6 +10,11 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::CheckWorkCount;
+using drogue::core::models::InputError;
+using drogue::core::models::OutputIntervalCount;
+using drogue::core::models::kMaxWorkLimit;
+
 namespace drogue::core {
 namespace {
 

@@ -15,8 +15,8 @@ namespace drogue::core::multibody::test {
 /// A kTable law through (0, 0) with a stiffening second segment, continued past its last
 /// point (the motions here strain it to ~40 %: these tests are of conservation, not of the
 /// table's end, which stops a run unless the law extrapolates, issue 22).
-inline LinkLaw TableLaw(double rest_length, double load_at_1pct, double damping) {
-  LinkLaw law;
+inline multibody::LinkLaw TableLaw(double rest_length, double load_at_1pct, double damping) {
+  multibody::LinkLaw law;
   law.extrapolate = true;
   law.strain = {0.0, 0.01, 0.05};
   law.load_N = {0.0, load_at_1pct, 8.0 * load_at_1pct};
@@ -25,9 +25,9 @@ inline LinkLaw TableLaw(double rest_length, double load_at_1pct, double damping)
   return law;
 }
 
-inline Node Body(const char* name, double mass, const Eigen::Vector3d& inertia_diag,
+inline multibody::Node Body(const char* name, double mass, const Eigen::Vector3d& inertia_diag,
                  double product) {
-  Node n;
+  multibody::Node n;
   n.name = name;
   n.mass_kg = mass;
   n.I_Bcm_B = inertia_diag.asDiagonal();
@@ -38,32 +38,32 @@ inline Node Body(const char* name, double mass, const Eigen::Vector3d& inertia_d
 /// The tree and its initial state (beads placed along their chord). `gravity`: constant g
 /// [m/s²] (0: none).
 struct ChainCase {
-  Model model;
-  std::vector<NodeInitialState> initial;
+  multibody::Model model;
+  std::vector<multibody::NodeInitialState> initial;
 };
 
 inline ChainCase MakeChain(int beads, double gravity, double damping) {
   ChainCase c;
-  Model& m = c.model;
+  multibody::Model& m = c.model;
   m.nodes = {Body("booster", 300.0, {40.0, 300.0, 320.0}, 5.0),
              Body("confluence", 8.0, {0.5, 0.6, 0.7}, 0.05),
              Body("canopy", 20.0, {6.0, 4.0, 4.5}, -0.3)};
-  m.gravity.law = GravityData::Law::kConstant;
+  m.gravity.law = models::GravityData::Law::kConstant;
   m.gravity.g = gravity;
   // Booster → confluence: a riser with beads; confluence → canopy: a plain link; a second,
   // branch link from the booster's side to the canopy (a tree with a loop is allowed too).
-  Riser riser;
+  multibody::Riser riser;
   riser.name = "riser";
-  riser.a = LinkEnd{0, Eigen::Vector3d(2.0, 0.3, -0.1)};
-  riser.b = LinkEnd{1, Eigen::Vector3d(-0.2, 0.0, 0.05)};
+  riser.a = multibody::LinkEnd{0, Eigen::Vector3d(2.0, 0.3, -0.1)};
+  riser.b = multibody::LinkEnd{1, Eigen::Vector3d(-0.2, 0.0, 0.05)};
   riser.law = TableLaw(6.0, 2.0e3, damping);
   riser.mass_per_length_kg_per_m = 0.2;
   riser.bead_count = beads;
-  const ExpandedRiser expanded = ExpandRiser(riser, &m);
-  Link lines;
+  const multibody::ExpandedRiser expanded = multibody::ExpandRiser(riser, &m);
+  multibody::Link lines;
   lines.name = "lines";
-  lines.a = LinkEnd{1, Eigen::Vector3d(0.2, 0.0, 0.0)};
-  lines.b = LinkEnd{2, Eigen::Vector3d(-0.8, 0.1, 0.0)};
+  lines.a = multibody::LinkEnd{1, Eigen::Vector3d(0.2, 0.0, 0.0)};
+  lines.b = multibody::LinkEnd{2, Eigen::Vector3d(-0.8, 0.1, 0.0)};
   lines.law = TableLaw(3.0, 1.0e3, 0.5 * damping);
   m.links.push_back(lines);
 
@@ -81,7 +81,7 @@ inline ChainCase MakeChain(int beads, double gravity, double damping) {
   c.initial[2].v_IBcm_I = Eigen::Vector3d(0.5, 0.0, -12.0);
   c.initial[2].q_IB = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5).normalized();
   c.initial[2].w_IB_B = Eigen::Vector3d(0.8, -0.6, 1.2);
-  PlaceRiserBeads(m, riser, expanded, &c.initial);
+  multibody::PlaceRiserBeads(m, riser, expanded, &c.initial);
   // Give the beads a transverse velocity of their own: the riser whips.
   for (std::size_t i = 0; i < expanded.beads.size(); ++i) {
     c.initial[static_cast<std::size_t>(expanded.beads[i])].v_IBcm_I +=

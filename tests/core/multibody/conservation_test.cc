@@ -14,6 +14,11 @@
 #include "tests/core/multibody/chain_model.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::numerics::Rk4Step;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -15,6 +15,18 @@
 #include "core/numerics/integrators.h"
 #include "tests/core/multibody/chain_model.h"
 
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::models::GravityData;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::PowerBreakdown;
+using drogue::core::models::WindModel;
+
 namespace drogue::core::multibody {
 namespace {
 

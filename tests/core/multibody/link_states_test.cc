@@ -9,6 +9,10 @@
 #include "core/numerics/integrators.h"
 #include "tests/core/multibody/chain_model.h"
 
+using drogue::core::multibody::LinkState;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::numerics::Rk4Step;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -14,6 +14,27 @@
 #include "core/multibody/riser.h"
 #include "tests/core/multibody/chain_model.h"
 
+using drogue::core::multibody::CalcLinkStrainEnergy;
+using drogue::core::multibody::CalcLinkTension;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::multibody::ExpandRiser;
+using drogue::core::multibody::ExpandedRiser;
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::multibody::PlaceRiserBeads;
+using drogue::core::multibody::Riser;
+using drogue::core::multibody::ValidateModel;
+using drogue::core::multibody::VectorX;
+using drogue::core::models::WindModel;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -14,6 +14,19 @@
 #include "core/multibody/riser.h"
 #include "core/numerics/integrators.h"
 
+using drogue::core::multibody::ExpandRiser;
+using drogue::core::multibody::ExpandedRiser;
+using drogue::core::models::GravityData;
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::multibody::PlaceRiserBeads;
+using drogue::core::multibody::Riser;
+using drogue::core::numerics::Rk4Step;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -19,6 +19,15 @@
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/quaternion/quat_test_util.h"
 
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::numerics::IntegrateRk4;
+using drogue::core::numerics::IntegrateRk4OnSchedule;
+using drogue::core::models::RigidBodyParameters;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::numerics::StateEvent;
+
 namespace drogue::core {
 namespace {
 
@@ -70,7 +79,7 @@ TEST(Integrators, DormandPrinceStepUnderflowIsARunError) {
   options.rtol = std::nan("");
   DormandPrince54<Oscillator, Vec2> dp(system, options);
   Vec2 x(1.0, 0.0);
-  EXPECT_THROW(dp.Integrate(0.0, &x, 1.0, {}, [](double, const Vec2&) {}), core::RunError);
+  EXPECT_THROW(dp.Integrate(0.0, &x, 1.0, {}, [](double, const Vec2&) {}), core::models::RunError);
 }
 
 TEST(Integrators, DormandPrinceDenseOutputLandsOnRequestedTimes) {

@@ -20,6 +20,19 @@
 #include "core/multibody/multibody_system.h"
 #include "tests/core/quaternion/lone_decelerator.h"
 
+using drogue::core::multibody::ApparentMass;
+using drogue::core::models::AsDecelerator;
+using drogue::core::models::CalcDeceleratorImpulse;
+using drogue::core::models::DeceleratorImpulse;
+using drogue::core::models::DeceleratorKinematics;
+using drogue::core::models::ForceTorqueAboutCm;
+using drogue::core::numerics::IntegrateRk4;
+using drogue::core::multibody::KirchhoffDecelerator;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::UnpackRigidBody;
+using drogue::core::multibody::WriteKirchhoffDeceleratorDerivative;
+
 namespace drogue::core {
 namespace {
 

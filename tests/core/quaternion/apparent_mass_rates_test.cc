@@ -14,6 +14,11 @@
 #include "core/multibody/multibody_system.h"
 #include "tests/core/quaternion/lone_decelerator.h"
 
+using drogue::core::multibody::ApparentMass;
+using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::numerics::IntegrateRk4;
+using drogue::core::models::UnpackRigidBody;
+
 namespace drogue::core {
 namespace {
 

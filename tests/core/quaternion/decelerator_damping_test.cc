@@ -15,6 +15,20 @@
 #include "core/models/units.h"
 #include "core/quaternion/quaternion_model.h"
 
+using drogue::core::models::BodyLoad;
+using drogue::core::models::Case;
+using drogue::core::multibody::CaseLoads;
+using drogue::core::quaternion::CaseMultibodyIndex;
+using drogue::core::models::DeceleratorDamping;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunState;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RotationMatrixFromQuaternion;
+using drogue::core::models::UnpackRigidBody;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

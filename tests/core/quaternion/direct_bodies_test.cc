@@ -27,6 +27,27 @@
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/tools/compare_test_util.h"
 
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::Case;
+using drogue::core::models::DirectBodies;
+using drogue::core::models::GravityData;
+using drogue::core::models::InputError;
+using drogue::core::numerics::IntegrateRk4;
+using drogue::core::quaternion::MakeCaseMultibodyModel;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionIntegrator;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunState;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::models::RotationBIFrom1974;
+using drogue::core::quaternion::RunQuaternion;
+using drogue::core::models::UnpackRigidBody;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "core/multibody/kirchhoff_decelerator.h"
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 
 namespace drogue::core::test {
@@ -19,8 +19,8 @@ namespace drogue::core::test {
 struct ConstantApparentMass {
   double axial_mass{0.0}, transverse_mass{0.0}, axial_inertia{0.0}, transverse_inertia{0.0};
   template <typename T>
-  ApparentMass<T> Calc(double) const {
-    ApparentMass<T> a;
+  multibody::ApparentMass<T> Calc(double) const {
+    multibody::ApparentMass<T> a;
     a.axial_mass = T(axial_mass);
     a.transverse_mass = T(transverse_mass);
     a.axial_inertia = T(axial_inertia);
@@ -46,26 +46,26 @@ class LoneDeceleratorSystem {
   void CalcDerivative(double t, const Eigen::Matrix<T, bench::PairStateIndex::kSize, 1>& x,
                       Eigen::Matrix<T, bench::PairStateIndex::kSize, 1>* xdot) const {
     using Idx = bench::PairStateIndex;
-    const ForceTorqueAboutCm<T> none;
-    WriteRigidBodyDerivative(forebody_, UnpackRigidBody<T>(x, Idx::kForebody), none, xdot,
+    const models::ForceTorqueAboutCm<T> none;
+    models::WriteRigidBodyDerivative(forebody_, models::UnpackRigidBody<T>(x, Idx::kForebody), none, xdot,
                              Idx::kForebody);
-    KirchhoffDecelerator d;
+    multibody::KirchhoffDecelerator d;
     d.mass = parameters_.decelerator.mass;
     d.axial_inertia = parameters_.decelerator.axial_inertia;
     d.transverse_inertia = parameters_.decelerator.transverse_inertia;
-    WriteKirchhoffDeceleratorDerivative(d, UnpackRigidBody<T>(x, Idx::kDecelerator), none,
+    multibody::WriteKirchhoffDeceleratorDerivative(d, models::UnpackRigidBody<T>(x, Idx::kDecelerator), none,
                                         added_.template Calc<T>(t), xdot, Idx::kDecelerator);
   }
   void operator()(double t, const State& x, State& xdot) const { CalcDerivative(t, x, &xdot); }
   void Project(State* x) const {
-    NormalizeQuaternionAt(x, bench::PairStateIndex::kForebody);
-    NormalizeQuaternionAt(x, bench::PairStateIndex::kDecelerator);
+    models::NormalizeQuaternionAt(x, bench::PairStateIndex::kForebody);
+    models::NormalizeQuaternionAt(x, bench::PairStateIndex::kDecelerator);
   }
 
  private:
   bench::PairParameters parameters_;
   AddedMass added_;
-  RigidBodyModel forebody_;
+  models::RigidBodyModel forebody_;
 };
 
 template <class AddedMass>

@@ -33,6 +33,24 @@
 #include "core/models/units.h"
 #include "core/quaternion/quaternion_simulation.h"
 
+using drogue::core::quaternion::AddedMassTerms;
+using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::CalcAtmosphere1962;
+using drogue::core::models::CalcGravity;
+using drogue::core::models::Case;
+using drogue::core::models::InflationData;
+using drogue::core::models::InitialState;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::models::RunControl;
+using drogue::core::quaternion::RunQuaternion;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

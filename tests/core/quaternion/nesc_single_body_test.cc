@@ -24,6 +24,14 @@
 #include "tests/core/quaternion/single_body_system.h"
 #include "tests/core/quaternion/quat_test_util.h"
 
+using drogue::core::models::BodyLoad;
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyParameters;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::Vector3;
+
 namespace drogue::core {
 namespace {
 

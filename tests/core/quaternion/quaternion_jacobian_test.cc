@@ -18,6 +18,40 @@
 #include "core/multibody/multibody_system.h"
 #include "core/quaternion/quaternion_simulation.h"
 
+using drogue::core::quaternion::CalcCaseDerivative;
+using drogue::core::quaternion::CalcModes;
+using drogue::core::quaternion::CalcParameterJacobian;
+using drogue::core::quaternion::CalcRawStateJacobian;
+using drogue::core::quaternion::CalcTangentJacobian;
+using drogue::core::quaternion::CalcTetherLineJacobian;
+using drogue::core::models::Case;
+using drogue::core::quaternion::CaseMultibodyIndex;
+using drogue::core::multibody::CaseParameters;
+using drogue::core::quaternion::CaseParametersOf;
+using drogue::core::models::EvaluateInflation;
+using drogue::core::models::InflationOutput;
+using drogue::core::quaternion::MakeCaseMultibodyModel;
+using drogue::core::quaternion::MakeQuaternionModel;
+using drogue::core::quaternion::Mode;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::multibody::QuaternionModel;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunState;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RetractState;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::quaternion::RunQuaternion;
+using drogue::core::quaternion::TangentRate;
+using drogue::core::quaternion::TangentSize;
+using drogue::core::quaternion::TetherLineJacobian;
+using drogue::core::quaternion::TetherPointOnDecelerator;
+using drogue::core::quaternion::TetherPointOnForebody;
+using drogue::core::multibody::TetherState;
+using drogue::core::models::UnpackRigidBody;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core {
 namespace {
 

@@ -16,6 +16,24 @@
 #include "core/models/atmosphere.h"
 #include "core/io/read_case.h"
 
+using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::Case;
+using drogue::core::quaternion::FillsColumn;
+using drogue::core::models::ForebodyData;
+using drogue::core::output::OutputColumns;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionIntegrator;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RowColumns;
+using drogue::core::quaternion::RunQuaternion;
+namespace col = drogue::core::output::col;
+using drogue::core::models::kListingEarthRadius;
+using drogue::core::models::kListingG0;
+using drogue::core::models::kListingGravity;
+using drogue::core::output::kNumColumns;
+
 namespace drogue::core {
 namespace {
 

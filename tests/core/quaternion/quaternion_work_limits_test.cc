@@ -9,6 +9,16 @@
 #include "core/models/error.h"
 #include "core/quaternion/quaternion_simulation.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionEndReason;
+using drogue::core::quaternion::QuaternionIntegrator;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RunQuaternion;
+using drogue::core::models::kMaxWorkLimit;
+
 namespace drogue::core {
 namespace {
 

@@ -2,7 +2,7 @@
 /// convention, torque-free motion against the closed-form references of
 /// validation/torque_free_rigid_body/, conservation over 100 s, and tumbling through θ = ±90°.
 
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
 #include <cmath>
 #include <string>
@@ -14,6 +14,18 @@
 #include "core/multibody/multibody_system.h"
 #include "tests/core/quaternion/single_body_system.h"
 #include "tests/core/quaternion/quat_test_util.h"
+
+using drogue::core::models::BodyLoad;
+using drogue::core::models::CalcQuaternionRate;
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::models::InertiaTensorFrom1974;
+using drogue::core::models::RigidBodyKinematics;
+using drogue::core::models::RigidBodyParameters;
+using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::models::RotationMatrixFromQuaternion;
+using drogue::core::models::Vector3;
 
 namespace drogue::core {
 namespace {

@@ -18,6 +18,14 @@
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/quaternion/lone_decelerator.h"
 
+using drogue::core::numerics::DormandPrince54;
+using drogue::core::numerics::DormandPrinceOptions;
+using drogue::core::models::InertiaTensorFrom1974;
+using drogue::core::numerics::IntegrationStats;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::numerics::StateEvent;
+using drogue::core::models::UnpackRigidBody;
+
 namespace drogue::core {
 namespace {
 

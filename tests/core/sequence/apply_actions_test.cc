@@ -7,6 +7,12 @@
 #include "core/sequence/apply_actions.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::ApplyEvent;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::PhaseState;
+
 namespace drogue::core::multibody {
 namespace {
 

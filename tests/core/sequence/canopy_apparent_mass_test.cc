@@ -17,6 +17,24 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::models::AtmosphereModel;
+using drogue::core::multibody::CanopyInflation;
+using drogue::core::multibody::CanopyStage;
+using drogue::core::models::Environment;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::models::WindData;
+using drogue::core::models::WindModel;
+
 namespace drogue::core::multibody {
 namespace {
 

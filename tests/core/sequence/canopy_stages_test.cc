@@ -14,6 +14,26 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::BeginDueStages;
+using drogue::core::multibody::CanopyInflation;
+using drogue::core::multibody::CanopyStage;
+using drogue::core::sequence::DragAreaKinks;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::Model;
+using drogue::core::sequence::NextDragAreaChange;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::sequence::ValidateSequence;
+
 namespace drogue::core::multibody {
 namespace {
 

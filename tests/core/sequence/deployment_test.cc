@@ -13,6 +13,21 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::ApplyEvent;
+using drogue::core::multibody::CalcPointMotion;
+using drogue::core::sequence::Event;
+using drogue::core::sequence::FindLink;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkEnd;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::PhaseState;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceRow;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -10,6 +10,18 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Event;
+using drogue::core::sequence::EventRecord;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::Riser;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::sequence::Trigger;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -20,6 +20,18 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::multibody::CanopyStage;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+
 namespace drogue::core::multibody {
 namespace {
 

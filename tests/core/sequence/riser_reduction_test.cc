@@ -17,6 +17,28 @@
 #include "core/sequence/sequence_runner.h"
 #include "sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::Event;
+using drogue::core::sequence::FindReducibleRisers;
+using drogue::core::sequence::InitialPhase;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::multibody::LinkState;
+using drogue::core::multibody::Model;
+using drogue::core::multibody::MultibodySystem;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::PhaseState;
+using drogue::core::sequence::ReducedRisers;
+using drogue::core::sequence::ReducibleRiser;
+using drogue::core::multibody::Riser;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+
 namespace drogue::core::multibody {
 namespace {
 

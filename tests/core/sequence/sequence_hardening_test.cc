@@ -17,6 +17,24 @@
 #include "core/sequence/sequence_validation.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::multibody::CalcModeRate;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::FastestLinkMode;
+using drogue::core::multibody::FindFastestLinkMode;
+using drogue::core::models::FormatCount;
+using drogue::core::sequence::InitialPhase;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::sequence::PhaseState;
+using drogue::core::multibody::Riser;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::sequence::ValidateSequence;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -9,6 +9,27 @@
 #include "core/sequence/drag_area_steps.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::DragAreaKinks;
+using drogue::core::multibody::DragAreaOpening;
+using drogue::core::sequence::Event;
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkState;
+using drogue::core::sequence::ListSequenceNames;
+using drogue::core::multibody::Model;
+using drogue::core::sequence::NextDragAreaChange;
+using drogue::core::multibody::Node;
+using drogue::core::multibody::NodeAero;
+using drogue::core::multibody::NodeInitialState;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceNames;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::sequence::SettleDragAreaJumps;
+
 namespace drogue::core::multibody {
 namespace {
 

@@ -17,12 +17,12 @@ inline constexpr double kG = 9.81;          ///< [m/s²] constant gravity of the
 inline constexpr double kRho = 1.2;         ///< [kg/m³] constant air density
 
 /// Constant gravity kG, still air of density kRho from −10 km to 100 km.
-inline Model EmptyModel() {
-  Model m;
-  m.gravity.law = GravityData::Law::kConstant;
+inline multibody::Model EmptyModel() {
+  multibody::Model m;
+  m.gravity.law = models::GravityData::Law::kConstant;
   m.gravity.g = kG;
-  AtmosphereData& a = m.environment.atmosphere;
-  a.model = AtmosphereModel::kTable;
+  models::AtmosphereData& a = m.environment.atmosphere;
+  a.model = models::AtmosphereModel::kTable;
   a.table_name = "constant test air";
   a.altitude = {-1e4, 1e5};
   a.temperature = {288.15, 288.15};
@@ -32,58 +32,58 @@ inline Model EmptyModel() {
   return m;
 }
 
-inline Node PointMass(const std::string& name, double mass_kg) {
-  Node n;
+inline multibody::Node PointMass(const std::string& name, double mass_kg) {
+  multibody::Node n;
   n.name = name;
-  n.kind = Node::Kind::kPointMass;
+  n.kind = multibody::Node::Kind::kPointMass;
   n.mass_kg = mass_kg;
   return n;
 }
 
-inline Node RigidBody(const std::string& name, double mass_kg) {
-  Node n;
+inline multibody::Node RigidBody(const std::string& name, double mass_kg) {
+  multibody::Node n;
   n.name = name;
-  n.kind = Node::Kind::kRigidBody;
+  n.kind = multibody::Node::Kind::kRigidBody;
   n.mass_kg = mass_kg;
   n.I_Bcm_B = Eigen::Vector3d(2.0, 3.0, 4.0).asDiagonal();
   return n;
 }
 
 /// A linear spring of rest length l0 and stiffness k between nodes a and b (their c.g.).
-inline Link Spring(const std::string& name, int a, int b, double l0, double k) {
-  Link l;
+inline multibody::Link Spring(const std::string& name, int a, int b, double l0, double k) {
+  multibody::Link l;
   l.name = name;
   l.a.node = a;
   l.b.node = b;
-  l.law.form = LinkLaw::Form::kLinear;
+  l.law.form = multibody::LinkLaw::Form::kLinear;
   l.law.stiffness_N_per_m = k;
   l.law.rest_length_m = l0;
   return l;
 }
 
-inline NodeInitialState At(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-  NodeInitialState s;
+inline multibody::NodeInitialState At(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  multibody::NodeInitialState s;
   s.p_IBcm_I = p;
   s.v_IBcm_I = v;
   return s;
 }
 
 /// kAddNode: a point mass `name` at the c.g. of node `host`.
-inline Action AddPointMass(const std::string& name, double mass_kg, const std::string& host) {
-  Action a;
-  a.kind = Action::Kind::kAddNode;
+inline sequence::Action AddPointMass(const std::string& name, double mass_kg, const std::string& host) {
+  sequence::Action a;
+  a.kind = sequence::Action::Kind::kAddNode;
   a.node = PointMass(name, mass_kg);
   a.at_node = host;
   return a;
 }
 
 /// kAddRiser: riser `name` from node a to node b, rest length l0, 100 N/m, 2 beads.
-inline Action AddRiser(const std::string& name, const std::string& a, const std::string& b,
+inline sequence::Action AddRiser(const std::string& name, const std::string& a, const std::string& b,
                        double l0) {
-  Action r;
-  r.kind = Action::Kind::kAddRiser;
+  sequence::Action r;
+  r.kind = sequence::Action::Kind::kAddRiser;
   r.riser.name = name;
-  r.riser.law.form = LinkLaw::Form::kLinear;
+  r.riser.law.form = multibody::LinkLaw::Form::kLinear;
   r.riser.law.stiffness_N_per_m = 100.0;
   r.riser.law.rest_length_m = l0;
   r.riser.mass_per_length_kg_per_m = 0.1;
@@ -94,19 +94,19 @@ inline Action AddRiser(const std::string& name, const std::string& a, const std:
 }
 
 /// An event whose trigger is the altitude of `node` falling to z [m].
-inline Event AltitudeEvent(const std::string& name, const std::string& node, double z) {
-  Event e;
+inline sequence::Event AltitudeEvent(const std::string& name, const std::string& node, double z) {
+  sequence::Event e;
   e.name = name;
-  e.trigger.kind = Trigger::Kind::kAltitude;
+  e.trigger.kind = sequence::Trigger::Kind::kAltitude;
   e.trigger.node = node;
   e.trigger.value = z;
   return e;
 }
 
-inline Event TimeEvent(const std::string& name, double t_s) {
-  Event e;
+inline sequence::Event TimeEvent(const std::string& name, double t_s) {
+  sequence::Event e;
   e.name = name;
-  e.trigger.kind = Trigger::Kind::kTime;
+  e.trigger.kind = sequence::Trigger::Kind::kTime;
   e.trigger.value = t_s;
   return e;
 }
@@ -117,7 +117,7 @@ void ExpectInputError(F&& f, std::initializer_list<const char*> parts) {
   try {
     f();
     ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
+  } catch (const models::InputError& e) {
     const std::string msg = e.what();
     for (const char* p : parts) {
       EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;

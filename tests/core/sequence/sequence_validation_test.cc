@@ -10,6 +10,15 @@
 #include "core/sequence/sequence_validation.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::sequence::Action;
+using drogue::core::sequence::Event;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::sequence::Trigger;
+using drogue::core::sequence::ValidateSequence;
+
 namespace drogue::core::multibody {
 namespace {
 

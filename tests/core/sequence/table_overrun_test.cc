@@ -14,6 +14,16 @@
 #include "core/sequence/sequence_runner.h"
 #include "tests/core/sequence/sequence_test_models.h"
 
+using drogue::core::multibody::Link;
+using drogue::core::multibody::LinkLaw;
+using drogue::core::sequence::RunSequence;
+using drogue::core::sequence::SequenceCase;
+using drogue::core::sequence::SequenceEnd;
+using drogue::core::sequence::SequenceOptions;
+using drogue::core::sequence::SequenceResult;
+using drogue::core::sequence::SequenceRow;
+using drogue::core::models::TableOverrun;
+
 namespace drogue::core::multibody {
 namespace {
 

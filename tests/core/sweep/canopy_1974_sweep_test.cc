@@ -18,6 +18,9 @@
 #include "core/sweep/sequence_sweep.h"
 #include "tests/core/io/replaced_text.h"
 
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -61,9 +64,9 @@ const io::SequenceCaseFile& Base() {
 }
 
 /// Every row of a run, flattened: kind, t, the whole state, each link's tension.
-std::vector<double> Rows(const mb::SequenceCase& c) {
+std::vector<double> Rows(const sequence::SequenceCase& c) {
   std::vector<double> rows;
-  mb::RunSequence(c, {}, [&](const mb::SequenceRow& row) {
+  sequence::RunSequence(c, {}, [&](const sequence::SequenceRow& row) {
     rows.push_back(static_cast<double>(row.kind));
     rows.push_back(row.t_s);
     rows.insert(rows.end(), row.x->data(), row.x->data() + row.x->size());
@@ -151,7 +154,7 @@ TEST(Canopy1974Sweep, AValueTheReaderRefusesFailsThatSampleWithTheReadersReason)
 TEST(Canopy1974Sweep, ItemsDrawnTogetherAreCheckedTogether) {
   const auto resolve = [](const std::string& key) { return SequenceOverlayTarget::Resolve(key, Base().sequence, Base().units); };
   const std::vector<SequenceOverlayTarget> t = {resolve("bodies.drogue.SPR1"), resolve("bodies.drogue.SPR2")};
-  const mb::SequenceCase c = ApplySequenceTargets(Base().sequence, t, {2500.0, 2600.0});
+  const sequence::SequenceCase c = ApplySequenceTargets(Base().sequence, t, {2500.0, 2600.0});
   const mb::CanopyInflation& canopy = c.events[0].actions[0].node.aero.canopy;
   ASSERT_EQ(canopy.stages.size(), 2u);  // TR0 = 0: stage 1 until TR1, then stage 2
   constexpr double kFt2 = units::kMetrePerFoot * units::kMetrePerFoot;
@@ -198,7 +201,7 @@ TEST(Canopy1974Sweep, RefusesTheKeysOfTheOtherLawAndOfNoCanopy) {
 TEST(Canopy1974Sweep, TheSrbExampleSweepsItsDrogue) {
   const io::SequenceCaseFile srb = io::ReadSequenceFile(std::string(DROGUE_DATA_DIR) + "/sequences/srb_recovery.toml");
   const PreparedSequenceSweep p = PrepareSequenceSweep(Spec("bodies.drogue.SPR1", "1879.1"), srb);
-  const mb::SequenceCase sample = SampleSequence(p, 0);
+  const sequence::SequenceCase sample = SampleSequence(p, 0);
   ASSERT_EQ(p.targets.size(), 1u);
   EXPECT_EQ(p.targets[0].BaseValue(sample), p.targets[0].BaseValue(srb.sequence));
 }

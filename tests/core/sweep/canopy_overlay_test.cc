@@ -16,6 +16,9 @@
 #include "core/sweep/sequence_overlay.h"
 #include "core/sweep/sequence_sweep.h"
 
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -60,14 +63,14 @@ const io::SequenceCaseFile& Base() {
   return file;
 }
 
-mb::SequenceCase Applied(const std::string& key, double value) {
-  mb::SequenceCase c = Base().sequence;
+sequence::SequenceCase Applied(const std::string& key, double value) {
+  sequence::SequenceCase c = Base().sequence;
   SequenceOverlayTarget::Resolve(key, c, Base().units).Apply(c, value);
   return c;
 }
 
-const mb::Node& Drogue(const mb::SequenceCase& c) { return c.events[0].actions[0].node; }
-const mb::CanopyStage& Stage(const mb::SequenceCase& c, std::size_t k) { return Drogue(c).aero.canopy.stages[k]; }
+const mb::Node& Drogue(const sequence::SequenceCase& c) { return c.events[0].actions[0].node; }
+const mb::CanopyStage& Stage(const sequence::SequenceCase& c, std::size_t k) { return Drogue(c).aero.canopy.stages[k]; }
 
 std::string Error(const std::string& key, double value) {
   try {

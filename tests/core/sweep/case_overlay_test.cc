@@ -13,6 +13,9 @@
 #include "core/models/error.h"
 #include "core/sweep/sweep_setup.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -13,6 +13,9 @@
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
 
+using drogue::core::models::Case;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

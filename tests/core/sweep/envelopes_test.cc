@@ -18,6 +18,10 @@
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_setup.h"
 
+using drogue::core::output::OutputRow;
+namespace col = drogue::core::output::col;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

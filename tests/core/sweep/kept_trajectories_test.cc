@@ -14,6 +14,9 @@
 #include "core/io/sweep_spec.h"
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

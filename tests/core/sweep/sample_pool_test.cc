@@ -19,6 +19,8 @@
 
 #include "core/models/error.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -20,6 +20,13 @@
 #include "core/sweep/case_overlay.h"
 #include "core/sweep/run_metrics.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionOptions;
+using drogue::core::quaternion::RunQuaternion;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

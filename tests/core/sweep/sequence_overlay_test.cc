@@ -16,6 +16,9 @@
 #include "core/models/error.h"
 #include "core/models/units.h"
 
+using drogue::core::models::InputError;
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -106,8 +109,8 @@ const io::SequenceCaseFile& Base() {
   return file;
 }
 
-mb::SequenceCase Applied(const std::string& key, double value) {
-  mb::SequenceCase c = Base().sequence;
+sequence::SequenceCase Applied(const std::string& key, double value) {
+  sequence::SequenceCase c = Base().sequence;
   SequenceOverlayTarget::Resolve(key, c, Base().units).Apply(c, value);
   return c;
 }
@@ -121,8 +124,8 @@ std::string ResolveError(const std::string& key) {
   return "";
 }
 
-const mb::Action& ActionOf(const mb::SequenceCase& c, const std::string& event, std::size_t i) {
-  for (const mb::Event& e : c.events) {
+const sequence::Action& ActionOf(const sequence::SequenceCase& c, const std::string& event, std::size_t i) {
+  for (const sequence::Event& e : c.events) {
     if (e.name == event) return e.actions.at(i);
   }
   throw std::runtime_error("no event " + event);
@@ -169,7 +172,7 @@ TEST(SequenceOverlay, SetsEveryFieldInSiFromTheCaseUnits) {
 }
 
 TEST(SequenceOverlay, BaseValuesInCaseUnits) {
-  const mb::SequenceCase& c = Base().sequence;
+  const sequence::SequenceCase& c = Base().sequence;
   const auto base = [&](const std::string& key) {
     return SequenceOverlayTarget::Resolve(key, c, Base().units).BaseValue(c);
   };
@@ -195,7 +198,7 @@ TEST(SequenceOverlay, StiffnessScalesTheWholeTable) {
 }
 
 TEST(SequenceOverlay, RestLengthAppliesBeforeStiffnessWhateverTheOrder) {
-  const mb::SequenceCase& c = Base().sequence;
+  const sequence::SequenceCase& c = Base().sequence;
   const std::vector<SequenceOverlayTarget> stiffness_first =
       ResolveSequenceTargets({"links.bridle.stiffness", "links.bridle.rest_length"}, c, Base().units);
   const std::vector<SequenceOverlayTarget> length_first =

@@ -13,6 +13,8 @@
 #include "core/io/sweep_spec.h"
 #include "core/io/toml_sequence.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 
@@ -123,7 +125,7 @@ TEST(SequenceSweep, EventTimeIsTheSweptTriggerAndPeaksAreTheIntegrations) {
     // The peak and its time are those found on the integration (issue 22: not the rows'),
     // recomputed here from a run of the same sample's case; no row exceeds it.
     double peak = -1, at = -1, z = 0;
-    const mb::SequenceResult run = mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
+    const sequence::SequenceResult run = sequence::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const sequence::SequenceRow& row) {
       const mb::Model& m = row.system->model();
       for (std::size_t k = 0; k < m.links.size(); ++k) {
         if (m.links[k].name == "line" && row.links[k].tension_N > peak) {
@@ -179,12 +181,12 @@ TEST(SequenceSweep, EnvelopesHoldEachSamplesGridRows) {
     const std::vector<double>& v = results[i].envelope.values();
     ASSERT_EQ(v.size(), 41u * 3u);
     int grid_rows = 0;
-    mb::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const mb::SequenceRow& row) {
+    sequence::RunSequence(SampleSequence(p, static_cast<std::int64_t>(i)), {}, [&](const sequence::SequenceRow& row) {
       // The grid rows; at a scheduled event on the grid (each release time here) the event's
       // second row stands for the grid row (core/sequence/sequence_runner.h).
       const double on = row.t_s / 0.05;
-      const bool grid = row.kind == mb::SequenceRow::Kind::kGrid ||
-                        (row.kind == mb::SequenceRow::Kind::kEvent && std::abs(on - std::round(on)) < 1e-9);
+      const bool grid = row.kind == sequence::SequenceRow::Kind::kGrid ||
+                        (row.kind == sequence::SequenceRow::Kind::kEvent && std::abs(on - std::round(on)) < 1e-9);
       if (!grid) return;
       const auto k = static_cast<std::size_t>(std::lround(on));
       ++grid_rows;

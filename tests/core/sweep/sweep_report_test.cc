@@ -14,6 +14,8 @@
 #include "core/io/sweep_spec.h"
 #include "core/sweep/sweep_setup.h"
 
+namespace units = drogue::core::models::units;
+
 namespace drogue::core::sweep {
 namespace {
 

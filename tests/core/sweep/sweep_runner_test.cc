@@ -16,6 +16,13 @@
 #include "core/sweep/sequence_sweep.h"
 #include "core/sweep/sweep_setup.h"
 
+using drogue::core::models::Case;
+using drogue::core::models::InputError;
+using drogue::core::output::OutputRow;
+using drogue::core::quaternion::QuaternionRunSummary;
+using drogue::core::quaternion::RunQuaternion;
+namespace col = drogue::core::output::col;
+
 namespace drogue::core::sweep {
 namespace {
 

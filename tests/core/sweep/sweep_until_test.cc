@@ -10,6 +10,8 @@
 #include "core/models/error.h"
 #include "core/sweep/statistics.h"
 
+using drogue::core::models::InputError;
+
 namespace drogue::core::sweep {
 namespace {
 

@@ -23,8 +23,8 @@
 
 namespace {
 
-using drogue::core::OutputRow;
-namespace col = drogue::core::col;
+using drogue::core::output::OutputRow;
+namespace col = drogue::core::output::col;
 
 /// The printed time the consumer checks: the last row of the report's printed block.
 constexpr double kCheckTime = 0.47;  // [s]
@@ -61,7 +61,7 @@ double PrintedTensLbf(const std::string& path) {
 double TensAtCheckTimeLbf(const std::vector<OutputRow>& rows) {
   for (const OutputRow& r : rows) {
     if (std::abs(r[col::T] - kCheckTime) < kTimeMatch) {
-      return r[col::TENS] / drogue::core::units::kNewtonPerPoundForce;
+      return r[col::TENS] / drogue::core::models::units::kNewtonPerPoundForce;
     }
   }
   return NAN;
@@ -74,7 +74,7 @@ bool Check(const char* name, bool ended_at_time, std::size_t rows, double peak_t
   const bool ok = ended_at_time && rows > 0 && rel < kTensRelTol;
   std::printf("%-10s %5zu rows, peak TENS %.0f lbf at %.3f s; TENS(0.47 s) %.0f lbf, "
               "printed %.0f lbf, difference %.3f %% (limit %.1f %%): %s\n",
-              name, rows, peak_tens_n / drogue::core::units::kNewtonPerPoundForce, peak_time,
+              name, rows, peak_tens_n / drogue::core::models::units::kNewtonPerPoundForce, peak_time,
               tens_lbf, printed_lbf, 100.0 * rel, 100.0 * kTensRelTol, ok ? "ok" : "FAILED");
   return ok;
 }
@@ -99,7 +99,7 @@ bool CheckMultibody() {
   l.law.stiffness_N_per_m = 100.0;
   l.law.rest_length_m = 1.0;
   m.links.push_back(l);
-  m.gravity.law = drogue::core::GravityData::Law::kConstant;
+  m.gravity.law = drogue::core::models::GravityData::Law::kConstant;
   m.gravity.g = 0.0;
   const mb::MultibodySystem system(m);
   std::vector<mb::NodeInitialState> s(2);
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const drogue::core::Case c = drogue::core::io::ReadCase(argv[1]);
+    const drogue::core::models::Case c = drogue::core::io::ReadCase(argv[1]);
     const double printed = PrintedTensLbf(argv[2]);
 
     std::vector<OutputRow> legacy_rows;
@@ -129,15 +129,15 @@ int main(int argc, char** argv) {
         [&](const OutputRow& r) { legacy_rows.push_back(r); });
 
     std::vector<OutputRow> quaternion_rows;
-    const drogue::core::QuaternionRunSummary q = drogue::core::RunQuaternion(
-        c, drogue::core::QuaternionOptions{},
+    const drogue::core::quaternion::QuaternionRunSummary q = drogue::core::quaternion::RunQuaternion(
+        c, drogue::core::quaternion::QuaternionOptions{},
         [&](const OutputRow& r) { quaternion_rows.push_back(r); });
 
     const bool legacy_ok =
         Check("legacy", l.reason == drogue::legacy_euler::EndReason::kTime, legacy_rows.size(),
               l.peak_tens, l.peak_tens_time, TensAtCheckTimeLbf(legacy_rows), printed);
     const bool quaternion_ok =
-        Check("quaternion", q.reason == drogue::core::QuaternionEndReason::kTime,
+        Check("quaternion", q.reason == drogue::core::quaternion::QuaternionEndReason::kTime,
               quaternion_rows.size(), q.peak_tens, q.peak_tens_time,
               TensAtCheckTimeLbf(quaternion_rows), printed);
     const bool multibody_ok = CheckMultibody();

@@ -19,7 +19,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/Cholesky>
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 template <typename T>
 using Vector3 = Eigen::Matrix<T, 3, 1>;
@@ -265,4 +265,4 @@ void NormalizeQuaternionAt(Eigen::MatrixBase<Derived>* x, int offset) {
   if (n2 > 0.0) q /= std::sqrt(n2);  // guard: a zero quaternion is left for the caller to reject
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models

@@ -15,9 +15,9 @@
 /// determinant M_s·J_t − c² ≥ m·MPAS·d² > 0 (J_t ⊇ MPAS·d², M_s ⊇ m + MPAS): solved in
 /// closed form (no pivoting: Jet-clean).
 
-#include "core/quaternion/rigid_body_dynamics.h"
+#include "core/models/rigid_body_dynamics.h"
 
-namespace drogue::core {
+namespace drogue::core::models {
 
 /// Impulse of body plus fluid, decelerator axes about Po.
 template <typename T>
@@ -72,4 +72,4 @@ DeceleratorAccelerations<T> CalcCoupledDeceleratorAccelerations(
   return acc;
 }
 
-}  // namespace drogue::core
+}  // namespace drogue::core::models
