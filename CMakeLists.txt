@@ -74,7 +74,7 @@ set_target_properties(drogue_ceres_headers PROPERTIES EXPORT_NAME ceres_headers)
 target_include_directories(drogue_ceres_headers SYSTEM INTERFACE
   $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 
-add_subdirectory(core)          # models, output, numerics, quaternion, io
+add_subdirectory(core)          # models, output, numerics, multibody, sequence, quaternion, io
 add_subdirectory(legacy_euler)  # the 1974 formulation, on core/models
 add_subdirectory(core/compare)  # both formulations side by side
 add_subdirectory(core/sweep)    # dispersion analysis over both formulations

@@ -70,11 +70,11 @@ drogue_add_test(lagrangian_check_test legacy_euler/lagrangian_check_test.cc drog
 drogue_add_test(atmosphere_test core/models/atmosphere_test.cc drogue::models)
 drogue_add_test(gravity_test core/models/gravity_test.cc drogue::models)
 drogue_add_test(environment_test core/models/environment_test.cc drogue::models)
-drogue_add_test(integrators_test core/numerics/integrators_test.cc drogue::models drogue::numerics drogue::quaternion)
-drogue_add_test(nesc_single_body_test core/quaternion/nesc_single_body_test.cc drogue::numerics drogue::quaternion)
-drogue_add_test(rigid_body_dynamics_test core/quaternion/rigid_body_dynamics_test.cc drogue::numerics drogue::quaternion)
-drogue_add_test(tethered_system_test core/quaternion/tethered_system_test.cc drogue::numerics drogue::quaternion)
-drogue_add_test(multibody_conservation_test core/multibody/conservation_test.cc drogue::numerics drogue::quaternion drogue::multibody)
+drogue_add_test(integrators_test core/numerics/integrators_test.cc drogue::models drogue::numerics drogue::multibody)
+drogue_add_test(nesc_single_body_test core/multibody/nesc_single_body_test.cc drogue::numerics drogue::multibody)
+drogue_add_test(rigid_body_dynamics_test core/multibody/rigid_body_dynamics_test.cc drogue::numerics drogue::multibody)
+drogue_add_test(tethered_pair_test core/multibody/tethered_pair_test.cc drogue::numerics drogue::multibody)
+drogue_add_test(multibody_conservation_test core/multibody/conservation_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_link_states_test core/multibody/link_states_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_energy_test core/multibody/energy_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(multibody_wave_speed_test core/multibody/wave_speed_test.cc drogue::numerics drogue::multibody)
@@ -94,9 +94,9 @@ drogue_add_test(canopy_apparent_mass_test core/sequence/canopy_apparent_mass_tes
 drogue_add_test(sequence_validation_test core/sequence/sequence_validation_test.cc drogue::models drogue::sequence)
 drogue_add_test(sequence_hardening_test core/sequence/sequence_hardening_test.cc drogue::models drogue::multibody drogue::sequence)
 drogue_add_test(direct_bodies_test core/quaternion/direct_bodies_test.cc drogue::models drogue::numerics drogue::quaternion drogue::io drogue::legacy_euler drogue::tools nlohmann_json::nlohmann_json)
-drogue_add_test(apparent_mass_rates_test core/quaternion/apparent_mass_rates_test.cc drogue::numerics drogue::quaternion)
+drogue_add_test(apparent_mass_rates_test core/multibody/apparent_mass_rates_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(mass_flux_closed_form_test core/quaternion/mass_flux_closed_form_test.cc drogue::models drogue::quaternion drogue::io)
-drogue_add_test(added_mass_coupling_test core/quaternion/added_mass_coupling_test.cc drogue::numerics drogue::quaternion)
+drogue_add_test(added_mass_coupling_test core/multibody/added_mass_coupling_test.cc drogue::numerics drogue::multibody)
 drogue_add_test(units_test core/models/units_test.cc drogue::models)
 drogue_add_test(euler_kinematics_1974_test core/models/euler_kinematics_1974_test.cc drogue::models)
 drogue_add_test(parachute_inflation_test core/models/parachute_inflation_test.cc drogue::models)
@@ -116,6 +116,14 @@ drogue_add_test(sweep_hardening_test tools/sweep_hardening_test.cc nlohmann_json
 target_include_directories(sweep_hardening_test PRIVATE "${PROJECT_SOURCE_DIR}")  # tests/tools/cli_runner.h
 target_compile_definitions(sweep_hardening_test PRIVATE DROGUE_EXE="$<TARGET_FILE:drogue>")
 add_dependencies(sweep_hardening_test drogue)
+
+# The layout's rules (docs/architecture.md, "Dependencies"), read from the tree: includes
+# follow the targets' links, namespaces follow the folders, python/ includes nothing from tools/.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layout_check
+           COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/check_layers.py"
+                   "${PROJECT_SOURCE_DIR}")
+endif()
 
 # The Python module's pytest suite (python/tests), against build/python. pytest's exit
 # status 5 ("no tests collected") is non-zero, so CTest counts it as a failure.

@@ -6,16 +6,14 @@
 #include "core/models/decelerator_damping.h"
 #include "core/models/error.h"
 
-using drogue::core::quaternion::AddedMassTermsFromName;
-using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::AddedMassTermsFromName;
+using drogue::core::models::ApparentMassRates;
 using drogue::core::models::Case;
 using drogue::core::models::DeceleratorDampingFromName;
 using drogue::core::quaternion::EulerBranch;
 using drogue::core::models::InputError;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionIntegrator;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRowSink;
 using drogue::core::quaternion::RunQuaternion;
 
 namespace drogue::core::app {
@@ -76,7 +74,7 @@ legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& r, OptionStyle
 }
 
 bool PairRun::failed() const {
-  if (quaternion) return quaternion->reason == QuaternionEndReason::kError;
+  if (quaternion) return quaternion->reason == quaternion::EndReason::kError;
   return legacy && legacy->reason == legacy_euler::EndReason::kError;
 }
 
@@ -86,7 +84,7 @@ std::string PairRun::error() const {
 }
 
 PairRun RunPairCase(const Case& c, const PairRunRequest& request, OptionStyle style,
-                    const QuaternionRowSink& sink) {
+                    const quaternion::RowSink& sink) {
   CheckPairRunRequest(request, style);
   PairRun run;
   run.model = ModelToRun(request, c);

@@ -51,7 +51,7 @@ legacy_euler::LegacyOptions LegacyOptionsOf(const PairRunRequest& request, Optio
 /// One run of a pair case as requested: which model ran and its summary.
 struct PairRun {
   std::string model;  ///< "quaternion" or "legacy" (ModelToRun)
-  std::optional<quaternion::QuaternionRunSummary> quaternion;  ///< when model is quaternion
+  std::optional<quaternion::RunSummary> quaternion;  ///< when model is quaternion
   std::optional<legacy_euler::RunSummary> legacy;  ///< when model is legacy
   /// The run failed part-way (its rows so far reached the sink).
   bool failed() const;
@@ -63,7 +63,7 @@ struct PairRun {
 /// `style`), the model it names (or c's default) run with its options, every row to `sink`
 /// (empty: no rows are assembled). The one dispatch of both front ends.
 PairRun RunPairCase(const models::Case& c, const PairRunRequest& request, OptionStyle style,
-                    const quaternion::QuaternionRowSink& sink);
+                    const quaternion::RowSink& sink);
 
 /// A comparison's tolerances (`drogue compare --rtol --atol --error-factor --dt1`,
 /// drogue.compare's): rtol, atol and dt1 positive finite, error_factor finite and above 1

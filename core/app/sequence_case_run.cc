@@ -10,8 +10,8 @@
 #include "core/models/units.h"
 #include "core/sequence/sequence_validation.h"
 
-using drogue::core::quaternion::AddedMassTerms;
-using drogue::core::quaternion::AddedMassTermsFromName;
+using drogue::core::models::AddedMassTerms;
+using drogue::core::models::AddedMassTermsFromName;
 using drogue::core::models::AtmosphereModel;
 using drogue::core::models::InputError;
 namespace units = drogue::core::models::units;

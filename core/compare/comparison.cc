@@ -26,7 +26,7 @@ constexpr double kVerticalStartCosine = 1e-12;
 
 /// The reference: DP5(4) at `rtol`, `atol` with the decelerator damping law `damping`, rows
 /// every DT1/(5·`refine`) up to `t_end`.
-core::quaternion::QuaternionRunSummary RunReference(const core::models::Case& c, double dt1, double t_end,
+core::quaternion::RunSummary RunReference(const core::models::Case& c, double dt1, double t_end,
                                         double rtol, double atol,
                                         core::models::DeceleratorDamping damping, core::quaternion::EulerBranch euler,
                                         const core::models::WorkLimits& limits,
@@ -64,18 +64,18 @@ std::vector<core::compare::FreezeWindowInput> WindowInputs(const legacy_euler::R
 
 bool Comparison::failed() const {
   return legacy.reason == legacy_euler::EndReason::kError ||
-         reference.reason == core::quaternion::QuaternionEndReason::kError ||
-         loose.reason == core::quaternion::QuaternionEndReason::kError ||
+         reference.reason == core::quaternion::EndReason::kError ||
+         loose.reason == core::quaternion::EndReason::kError ||
          (half_step_legacy && half_step_legacy->reason == legacy_euler::EndReason::kError);
 }
 
 std::string FailedRunMessage(const Comparison& c) {
   const auto at = [](double t) { return " failed at T = " + core::models::FormatCount(t) + " s: "; };
   if (c.legacy.reason == legacy_euler::EndReason::kError) return "the legacy run" + at(c.legacy.t_end) + c.legacy.error;
-  if (c.reference.reason == core::quaternion::QuaternionEndReason::kError) {
+  if (c.reference.reason == core::quaternion::EndReason::kError) {
     return "the quaternion reference (DP5(4))" + at(c.reference.t_end) + c.reference.error;
   }
-  if (c.loose.reason == core::quaternion::QuaternionEndReason::kError) {
+  if (c.loose.reason == core::quaternion::EndReason::kError) {
     return "the reference's error-estimate rerun" + at(c.loose.t_end) + c.loose.error;
   }
   if (c.half_step_legacy && c.half_step_legacy->reason == legacy_euler::EndReason::kError) {
@@ -167,11 +167,11 @@ Comparison RunComparison(const core::models::Case& c, const ComparisonSettings& 
         core::compare::MaxDifferences(loose_rows, out.reference_rows, time_tolerance);
     re.tolerance_ratio = 1.0 / settings.error_factor;
     std::vector<core::output::OutputRow> fine_rows;
-    const core::quaternion::QuaternionRunSummary fine = RunReference(
+    const core::quaternion::RunSummary fine = RunReference(
         c, dt1, out.t_end, settings.rtol, settings.atol, settings.reference_damping,
         settings.euler_branch, settings.legacy.limits, &fine_rows,
         nullptr, /*refine=*/2);
-    if (fine.reason == core::quaternion::QuaternionEndReason::kError) out.loose = fine;  // report it
+    if (fine.reason == core::quaternion::EndReason::kError) out.loose = fine;  // report it
     re.grid_difference =
         core::compare::MaxDifferences(fine_rows, out.reference_rows, time_tolerance);
     out.divergence.reference_error = re;
@@ -193,11 +193,11 @@ const char* LegacyEnd(const legacy_euler::RunSummary& s) {
   return "";
 }
 
-const char* QuaternionEnd(const core::quaternion::QuaternionRunSummary& s) {
+const char* QuaternionEnd(const core::quaternion::RunSummary& s) {
   switch (s.reason) {
-    case core::quaternion::QuaternionEndReason::kTime: return "time";
-    case core::quaternion::QuaternionEndReason::kAltitude: return "altitude Z < HHH";
-    case core::quaternion::QuaternionEndReason::kError: return "FAILED";
+    case core::quaternion::EndReason::kTime: return "time";
+    case core::quaternion::EndReason::kAltitude: return "altitude Z < HHH";
+    case core::quaternion::EndReason::kError: return "FAILED";
   }
   return "";
 }
@@ -207,7 +207,7 @@ const char* QuaternionEnd(const core::quaternion::QuaternionRunSummary& s) {
 CompareContext MakeCompareContext(const core::models::Case& c, const std::string& case_path,
                                   const ComparisonSettings& settings, const Comparison& cmp) {
   const legacy_euler::RunSummary& ls = cmp.legacy;
-  const core::quaternion::QuaternionRunSummary& qs = cmp.reference;
+  const core::quaternion::RunSummary& qs = cmp.reference;
   CompareContext ctx;
   ctx.title = c.title;
   ctx.case_path = case_path;

@@ -46,8 +46,8 @@ struct ComparisonSettings {
 /// What a comparison produced.
 struct Comparison {
   legacy_euler::RunSummary legacy;
-  core::quaternion::QuaternionRunSummary reference;
-  core::quaternion::QuaternionRunSummary loose;  ///< the error-estimate rerun (empty when not run)
+  core::quaternion::RunSummary reference;
+  core::quaternion::RunSummary loose;  ///< the error-estimate rerun (empty when not run)
   std::vector<core::output::OutputRow> legacy_rows, reference_rows;
   core::compare::Divergence divergence;
   std::optional<core::compare::ExactErrors> exact;  ///< with ComparisonSettings::exact

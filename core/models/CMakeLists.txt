@@ -1,6 +1,7 @@
 # drogue_models: every physical model both formulations share.
 add_library(drogue_models
   added_mass.cc
+  added_mass_terms.cc
   aero_loads.cc
   aero_table.cc
   atmosphere.cc

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "core/models/added_mass.h"
+#include "core/models/added_mass_terms.h"
 #include "core/models/added_mass_rates.h"
 #include "core/models/aero_loads.h"
 #include "core/models/aero_table.h"
@@ -32,9 +33,8 @@
 #include "core/models/parachute_inflation.h"
 #include "core/models/scalar_part.h"
 #include "core/models/tether_spring.h"
-#include "core/multibody/kirchhoff_decelerator.h"
-#include "core/quaternion/quaternion_options.h"
 #include "core/models/rigid_body_dynamics.h"
+#include "core/multibody/kirchhoff_decelerator.h"
 
 namespace drogue::core::multibody {
 
@@ -75,9 +75,9 @@ struct QuaternionModel {
   std::optional<models::QuasilinearTetherParams> tether_q;
   std::optional<models::LinearTetherParams> tether_lin;
   double ixpb0 = 0, iypb0 = 0;       ///< [kg m²] IXPB, IYPB at T0: the rigid part's inertia
-  quaternion::ApparentMassRates mass_rates = quaternion::ApparentMassRates::kLegacyMassFlux;
+  models::ApparentMassRates mass_rates = models::ApparentMassRates::kLegacyMassFlux;
   models::DeceleratorDamping decelerator_damping = models::DeceleratorDamping::kRollInvariant;
-  quaternion::AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
+  models::AddedMassTerms added_mass_terms;  ///< the listing's forms unless switched
   /// Engaged for a decelerator given directly: then inflation, mass_model (but its
   /// real_mass), p_tables and tether_q are unused.
   std::optional<DirectDeceleratorModel> direct_decelerator;
@@ -311,12 +311,12 @@ struct CaseApparentMass {
     a.transverse_mass = e.mass.mpas;
     a.axial_inertia = e.mass.ixpb - m.ixpb0;
     a.transverse_inertia = e.mass.iypb - m.iypb0;
-    const quaternion::AddedMassTerms& terms = m.added_mass_terms;
+    const models::AddedMassTerms& terms = m.added_mass_terms;
     if (terms.coupling) {
       a.coupled = true;
       a.lateral_moment = e.mass.mpas * e.mass.canopy_arm;
     }
-    if (m.mass_rates == quaternion::ApparentMassRates::kKirchhoff) {
+    if (m.mass_rates == models::ApparentMassRates::kKirchhoff) {
       a.axial_mass_rate = e.mass.dmd;
       const double sp = models::ScalarPart(e.inflation.area);
       a.transverse_mass_rate =
@@ -468,7 +468,7 @@ struct CaseLoads {
       CalcDirectDeceleratorLoad(e, *dc, dc_load);
       return;
     }
-    const bool legacy_flux = m.mass_rates == quaternion::ApparentMassRates::kLegacyMassFlux;
+    const bool legacy_flux = m.mass_rates == models::ApparentMassRates::kLegacyMassFlux;
     const T flux_load = legacy_flux ? e.mass.qmaxpb : T(0.0);
     dc_load->p_BoQ_B.setZero();
     dc_load->f_B = models::Vector3<T>(-flux_load, T(0.0), T(0.0));

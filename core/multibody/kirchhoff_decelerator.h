@@ -9,7 +9,7 @@
 ///   J ω̇   = τ_B − ω × (J ω) − v_B × (M v_B) − J̇ ω,
 /// and the inertial c.g. acceleration is R_IP (v̇_B + ω × v_B). Gravity acts on the physical
 /// mass only (it is in F_B). With the coupling block (ApparentMass::coupled) the impulse gains
-/// its c terms and the 6×6 system is solved (core/quaternion/coupled_added_mass.h).
+/// its c terms and the 6×6 system is solved (core/models/coupled_added_mass.h).
 
 #include <Eigen/Core>
 

@@ -10,7 +10,7 @@
 /// Per node, in this order: gravity at its c.g. (CalcGravity(model.gravity, Z) along −Z of
 /// I), its aerodynamics (core/multibody/node_aero.h), then every link's tension in link order
 /// at its two ends (T/L·p_ab on end a, the opposite on end b). Rigid bodies move by
-/// core/quaternion/rigid_body_dynamics.h (WriteRigidBodyDerivative, or by division by the
+/// core/models/rigid_body_dynamics.h (WriteRigidBodyDerivative, or by division by the
 /// principal moments for Node::principal_axes_division), point masses by F/m, the 1974
 /// decelerator (Node::kirchhoff) by the Kirchhoff equations with its apparent mass.
 ///

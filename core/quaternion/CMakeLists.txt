@@ -5,7 +5,6 @@ add_library(drogue_quaternion
   pair_rows.cc
   quaternion_jacobian.cc
   quaternion_model.cc
-  quaternion_options.cc
   quaternion_simulation.cc
 )
 add_library(drogue::quaternion ALIAS drogue_quaternion)

@@ -24,8 +24,8 @@ Linearization LinearizeAt(const Case& c, double at) {
   qo.t_end = at;
   Linearization out{MakeQuaternionModel(c, qo), {}, {}, {}, {}, {}};
   out.run = RunQuaternion(out.model, qo, [&out](const OutputRow& r) { out.last_row = r; });
-  const QuaternionRunSummary& s = out.run;
-  if (s.reason != QuaternionEndReason::kTime) {
+  const RunSummary& s = out.run;
+  if (s.reason != EndReason::kTime) {
     std::ostringstream m;
     m << "the run stopped at T = " << s.t_end << " s before --at " << at << " s"
       << (s.error.empty() ? std::string(" (altitude HHH reached)") : ": " + s.error);

@@ -20,7 +20,7 @@ namespace drogue::core::quaternion {
 /// The linearization of a case at one time.
 struct Linearization {
   multibody::QuaternionModel model;          ///< the case's model (default options)
-  QuaternionRunSummary run;       ///< the run to the linearization time run.t_end
+  RunSummary run;       ///< the run to the linearization time run.t_end
   output::OutputRow last_row{};           ///< its last output row (SI)
   Eigen::MatrixXd jacobian;       ///< tangent space, SI (quaternion_jacobian.h)
   std::optional<TetherLineJacobian> tether;  ///< with a decelerator

@@ -279,7 +279,7 @@ void FillRow(const QuaternionModel& m, const MultibodySystem& system,
       pin.inflation = env.inflation;
       pin.mass_properties = env.mass;
       pin.flux_load =
-          m.mass_rates == ApparentMassRates::kLegacyMassFlux ? env.mass.qmaxpb : 0.0;
+          m.mass_rates == models::ApparentMassRates::kLegacyMassFlux ? env.mass.qmaxpb : 0.0;
       WriteDeceleratorLoadColumns(pin, r);
     }
 

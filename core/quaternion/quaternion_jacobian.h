@@ -13,7 +13,7 @@
 ///   Modes and eigenvalues are taken here.
 ///
 /// All evaluations read the inflation latch of the run state given (run.inflation: e.g. a
-/// run's QuaternionRunSummary::final_inflation_state), record table-edge clamping in
+/// run's RunSummary::final_inflation_state), record table-edge clamping in
 /// run.clamp, and use the time t given: during growth (t < TINF) SP, SPD, MPAL … follow t.
 
 #include <limits>

@@ -37,10 +37,10 @@ namespace {
 /// step), rows on the DT1·DTP grid as the 1974 columns (FillRow), the altitude stop HHH at
 /// rows, the work limits' messages in the pair's inputs.
 template <int N>
-QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
-                         const QuaternionRowSink& sink) {
+RunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
+                         const RowSink& sink) {
   using State = Eigen::Matrix<double, N, 1>;
-  QuaternionRunSummary summary;
+  RunSummary summary;
   const double dt1 = m.step;
   const double dtp = m.output_steps;
   const double interval = dt1 * dtp;
@@ -135,13 +135,13 @@ QuaternionRunSummary Run(const QuaternionModel& m, const QuaternionOptions& o,
   summary.rejected_steps = result.rejected_steps;
   summary.rhs_evaluations = result.rhs_evaluations;
   if (!sink_error.empty()) {
-    summary.reason = QuaternionEndReason::kError;
+    summary.reason = EndReason::kError;
     summary.error = sink_error;
     summary.error_tension_exceeded = sink_tension;
   } else if (result.end == sequence::SequenceEnd::kStopped && z < m.min_altitude) {
-    summary.reason = QuaternionEndReason::kAltitude;
+    summary.reason = EndReason::kAltitude;
   } else if (result.end == sequence::SequenceEnd::kError) {
-    summary.reason = QuaternionEndReason::kError;
+    summary.reason = EndReason::kError;
     summary.error = result.error;
     summary.error_tension_exceeded = result.error_tension_exceeded;
   }
@@ -168,8 +168,8 @@ bool FillsColumn(RowColumns columns, std::size_t column) {
   return true;
 }
 
-QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOptions& options,
-                                   const QuaternionRowSink& sink) {
+RunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOptions& options,
+                                   const RowSink& sink) {
   if (options.mass_rates != m.mass_rates) {
     throw InputError("RunQuaternion: the options' mass_rates differ from the model's (a model "
                      "option: build the model with them)");
@@ -187,8 +187,8 @@ QuaternionRunSummary RunQuaternion(const QuaternionModel& m, const QuaternionOpt
   return Run<RigidBodyStateIndex::kSize>(m, options, sink);
 }
 
-QuaternionRunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
-                                   const QuaternionRowSink& sink) {
+RunSummary RunQuaternion(const Case& c, const QuaternionOptions& options,
+                                   const RowSink& sink) {
   return RunQuaternion(MakeQuaternionModel(c, options), options, sink);
 }
 

@@ -39,15 +39,15 @@
 namespace drogue::core::quaternion {
 
 /// Why a quaternion run stopped.
-enum class QuaternionEndReason {
+enum class EndReason {
   kTime,      ///< reached TTT
   kAltitude,  ///< an output row had Z < HHH (that row is written, as the listing does)
   kError,     ///< a RunError part-way; rows so far are kept
 };
 
 /// What a quaternion run did.
-struct QuaternionRunSummary {
-  QuaternionEndReason reason = QuaternionEndReason::kTime;
+struct RunSummary {
+  EndReason reason = EndReason::kTime;
   std::string error;          ///< the RunError message when reason == kError
   /// [N] with kError: the tension the failure says was passed (RunError::tension_exceeded)
   double error_tension_exceeded = std::numeric_limits<double>::quiet_NaN();
@@ -71,7 +71,7 @@ struct QuaternionRunSummary {
 /// Receives each output row as soon as it is computed (SI, radians). An empty sink means
 /// "no rows": the run then does not assemble them (the summary's rows, peak TENS and the
 /// altitude stop are the same either way).
-using QuaternionRowSink = std::function<void(const output::OutputRow&)>;
+using RowSink = std::function<void(const output::OutputRow&)>;
 
 /// Whether rows of `columns` fill output column `column` (col:: index) where the quaternion
 /// state defines it (RowColumns::kStateAndLoads leaves the derivative's columns NaN).
@@ -80,16 +80,16 @@ bool FillsColumn(RowColumns columns, std::size_t column);
 /// Runs one case with the quaternion formulation: MakeQuaternionModel, then the run below.
 /// Throws InputError for a case it cannot build; a RunError part-way (also one the sink
 /// throws, e.g. a failed write) ends the run with reason kError after the rows written.
-QuaternionRunSummary RunQuaternion(const models::Case& c, const QuaternionOptions& options,
-                                   const QuaternionRowSink& sink);
+RunSummary RunQuaternion(const models::Case& c, const QuaternionOptions& options,
+                                   const RowSink& sink);
 
 /// Runs a built model. The model is only read (each run owns its QuaternionRunState), so
 /// several threads may run one shared model at once, with the same or different options;
 /// each run's rows are bit-identical to a serial run's. options.mass_rates and
 /// options.decelerator_damping must be the model's (InputError otherwise); the other options
 /// are the run's.
-QuaternionRunSummary RunQuaternion(const multibody::QuaternionModel& model,
+RunSummary RunQuaternion(const multibody::QuaternionModel& model,
                                    const QuaternionOptions& options,
-                                   const QuaternionRowSink& sink);
+                                   const RowSink& sink);
 
 }  // namespace drogue::core::quaternion

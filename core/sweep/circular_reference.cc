@@ -7,9 +7,7 @@
 
 using drogue::core::models::Case;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RowColumns;
 using drogue::core::quaternion::RunQuaternion;
 
@@ -22,9 +20,9 @@ MetricValues BaseCaseMetrics(const Case& base) {
     QuaternionOptions options;
     options.row_columns = RowColumns::kStateAndLoads;  // the metrics read loads and attitude
     MetricsAccumulator acc;
-    const QuaternionRunSummary s =
+    const quaternion::RunSummary s =
         RunQuaternion(base, options, [&](const OutputRow& row) { acc.Observe(row); });
-    return s.reason == QuaternionEndReason::kError ? none : acc.values();
+    return s.reason == quaternion::EndReason::kError ? none : acc.values();
   } catch (const std::exception&) {  // a base the model cannot build: no reference
     return none;
   }

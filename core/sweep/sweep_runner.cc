@@ -17,9 +17,7 @@ using drogue::core::quaternion::FillsColumn;
 using drogue::core::models::InputError;
 using drogue::core::models::MakeInflationParams;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RowColumns;
 using drogue::core::quaternion::RunQuaternion;
 
@@ -83,11 +81,12 @@ SampleResult RunSample(const Case& base, const std::vector<CaseOverlayTarget>& t
   if (RunsQuaternion(options.model)) {
     try {
       MetricsAccumulator acc;
-      const QuaternionRunSummary s = RunQuaternion(c, RowOptions(options), [&](const OutputRow& row) {
-        acc.Observe(row);
-        if (envelopes) result.envelope.Observe(row);
-      });
-      if (s.reason == QuaternionEndReason::kError) {
+      const quaternion::RunSummary s =
+          RunQuaternion(c, RowOptions(options), [&](const OutputRow& row) {
+            acc.Observe(row);
+            if (envelopes) result.envelope.Observe(row);
+          });
+      if (s.reason == quaternion::EndReason::kError) {
         Fail(result, "quaternion: " + s.error);
         result.quaternion_failure = RunFailure{s.t_end, s.error_tension_exceeded};
       } else {

@@ -101,12 +101,19 @@ def compare(case, rtol=1e-10, atol=1e-10, error_factor=100.0, double_trig=False,
     "control.TTT", "control.EPSI" on the case).
 
     thresholds: {quantity: value} in the report's units ("attitude": 0.2 …).
+    A drogue.SequenceCase compares its 1974 pair, as `drogue compare` does (report["note"]
+    names what of the sequence is left out); one without a 1974 pair raises InputError
+    saying why.
     Returns (report, differences): report.json as a dict, differences.csv as a DataFrame
     (T, FROZEN and one column per quantity, headed "<key>[<unit>]").
     """
     pd = require("pandas")
+    note = ""
+    if isinstance(case, SequenceCase):
+        case, note = _drogue.compared_case(case.path, case.allow_any_table_path)
     if not isinstance(case, _drogue.Case):
-        raise TypeError(f"case: expected a drogue.Case, got {case!r} ({type(case).__name__})")
+        raise TypeError(f"case: expected a drogue.Case or drogue.SequenceCase, got {case!r} "
+                        f"({type(case).__name__})")
     rtol = _args.number("rtol", rtol)
     atol = _args.number("atol", atol)
     error_factor = _args.number("error_factor", error_factor)
@@ -118,6 +125,8 @@ def compare(case, rtol=1e-10, atol=1e-10, error_factor=100.0, double_trig=False,
     report_json, differences_csv, _failed = _drogue.compare(
         case, case_path, rtol, atol, error_factor, double_trig, dt1, specs)
     report = json.loads(report_json)
+    if note:
+        report["note"] = note
     differences = pd.read_csv(io.StringIO(differences_csv), float_precision="round_trip")
     return report, differences
 

@@ -3,6 +3,7 @@
 // "scale.decelerator.CCAP" …) in the case's units, through the sweep's own overlay
 // (core/sweep/case_overlay.h) and relation check: one copy of key resolution and checks.
 #include <string>
+#include <vector>
 
 #include <pybind11/stl.h>
 
@@ -70,6 +71,18 @@ void RegisterCase(py::module_& m) {
 
   m.def("is_sequence_case", &core::io::IsSequenceCaseFile, py::arg("path"),
         "Whether the file is a sequence case (bodies, links, events: docs/multibody-case.md).");
+  m.def(
+      "compared_case",
+      [](const std::string& path, bool allow_any_table_path) {
+        std::string note;
+        std::vector<core::models::Case> cases =
+            core::app::LoadComparedCases(path, allow_any_table_path, &note);
+        return py::make_tuple(cases.front(), note);
+      },
+      py::arg("path"), py::arg("allow_any_table_path") = false,
+      "The pair `drogue compare` runs both formulations on for a sequence case file (its 1974 "
+      "pair: core/app/case_loading.h LoadComparedCases) and the note naming what of the "
+      "sequence the comparison leaves out; InputError saying why when it has no 1974 pair.");
   m.def("load_case", &core::app::LoadCase, py::arg("path"), py::arg("case") = 1,
         py::arg("allow_any_table_path") = false,
         "The case-th (1-based) case of a deck (*.deck) or TOML case (*.toml); a TOML case's "

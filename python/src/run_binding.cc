@@ -77,9 +77,9 @@ py::dict Run(const core::models::Case& c, const std::string& model, const std::s
   }
   py::dict summary;
   if (run->quaternion) {
-    const core::quaternion::QuaternionRunSummary& s = *run->quaternion;
-    summary["end"] = EndName(s.reason == core::quaternion::QuaternionEndReason::kError,
-                             s.reason == core::quaternion::QuaternionEndReason::kAltitude);
+    const core::quaternion::RunSummary& s = *run->quaternion;
+    summary["end"] = EndName(s.reason == core::quaternion::EndReason::kError,
+                             s.reason == core::quaternion::EndReason::kAltitude);
     summary["error"] = s.error;
     summary["integrator"] = s.integrator;
     summary["t_end"] = s.t_end;

@@ -112,3 +112,23 @@ def test_sequence_added_mass_terms_are_the_cli_option(tmp_path):
     assert not rate["main.vz"].equals(listing["main.vz"])
     with pytest.raises(drogue.InputError, match="added_mass_terms coupling does not apply"):
         drogue.run(str(case), added_mass_terms="coupling")
+
+
+SAMPLE_SEQUENCE = os.path.join(REPO, "data", "sequences", "sample_drogue_1974.toml")
+
+
+def test_compare_of_a_sequence_case_is_its_1974_pair_as_the_cli(tmp_path):
+    """issue 21 item 4: compare applies to a sequence case's 1974 pair, from Python as from the
+    command line (one loading: core/app/case_loading.h LoadComparedCases)."""
+    import json
+    report, differences = drogue.compare(drogue.load_case(SAMPLE_SEQUENCE))
+    out = tmp_path / "cmp"
+    cli = subprocess.run([CLI, "compare", SAMPLE_SEQUENCE, "-o", str(out), "--no-plots"],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    expected = json.loads((out / "report.json").read_text())
+    assert report["quantities"] == expected["quantities"]
+    assert report["verdict"] == expected["verdict"]
+    assert report["compared_rows"] == expected["compared_rows"] == len(differences)
+    with pytest.raises(drogue.InputError, match="without a 1974 pair"):
+        drogue.compare(drogue.load_case(SRB))

@@ -1,6 +1,6 @@
 // Run-level checks of the gyroscopic and tether-moment terms of both formulations
-// (legacy_euler/equations_of_motion.cc, core/quaternion/rigid_body_dynamics.h,
-// core/quaternion/tethered_system.h): whole runs of a Case, measured from their output rows
+// (legacy_euler/equations_of_motion.cc, core/models/rigid_body_dynamics.h,
+// core/multibody/multibody_system.h): whole runs of a Case, measured from their output rows
 // against what mechanics conserves.
 //
 // 1. A torque-free asymmetric forebody with a c.g. offset and products of inertia (the
@@ -50,9 +50,9 @@ std::vector<OutputRow> RunLegacyRows(const Case& k) {
 
 std::vector<OutputRow> RunQuaternionRows(const Case& k) {
   std::vector<OutputRow> rows;
-  const core::quaternion::QuaternionRunSummary s = core::quaternion::RunQuaternion(
+  const core::quaternion::RunSummary s = core::quaternion::RunQuaternion(
       k, core::quaternion::QuaternionOptions{}, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, core::quaternion::EndReason::kTime) << s.error;
   return rows;
 }
 

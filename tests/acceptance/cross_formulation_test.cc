@@ -103,9 +103,9 @@ Rows RunQuaternion(const core::quaternion::QuaternionOptions& base) {
   // roll-invariant default is a named physics difference, docs/quaternion-formulation.md).
   o.decelerator_damping = core::models::DeceleratorDamping::kListing;
   Rows rows;
-  const core::quaternion::QuaternionRunSummary s =
+  const core::quaternion::RunSummary s =
       core::quaternion::RunQuaternion(SampleCase(), o, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, core::quaternion::EndReason::kTime) << s.error;
   EXPECT_EQ(rows.size(), static_cast<std::size_t>(kRowsCompared + 1));
   return rows;
 }

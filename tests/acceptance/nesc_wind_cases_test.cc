@@ -33,7 +33,7 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tests/acceptance/nesc_environment.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 namespace drogue {
 namespace {
@@ -157,9 +157,9 @@ std::vector<Quantities> QuaternionRun(const core::models::Case& c) {
   o.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   o.rtol = o.atol = kQuaternionTolerance;
   std::vector<Quantities> out;
-  const core::quaternion::QuaternionRunSummary s =
+  const core::quaternion::RunSummary s =
       core::quaternion::RunQuaternion(c, o, [&](const OutputRow& r) { out.push_back(FromRow(r)); });
-  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, core::quaternion::EndReason::kTime) << s.error;
   return out;
 }
 

@@ -71,8 +71,9 @@ std::vector<OutputRow> RunRows(const Case& k, Formulation f, bool sngl = true) {
     const legacy_euler::RunSummary s = legacy_euler::RunLegacy(k, o, sink);
     EXPECT_EQ(s.reason, legacy_euler::EndReason::kTime) << s.error;
   } else {
-    const core::quaternion::QuaternionRunSummary s = core::quaternion::RunQuaternion(k, core::quaternion::QuaternionOptions{}, sink);
-    EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
+    const core::quaternion::RunSummary s =
+        core::quaternion::RunQuaternion(k, core::quaternion::QuaternionOptions{}, sink);
+    EXPECT_EQ(s.reason, core::quaternion::EndReason::kTime) << s.error;
   }
   return rows;
 }

@@ -37,11 +37,9 @@ using drogue::core::quaternion::MakeQuaternionModel;
 using drogue::core::output::OutputColumns;
 using drogue::core::output::OutputRow;
 using drogue::core::quaternion::PairRows;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionIntegrator;
 using drogue::core::multibody::QuaternionModel;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RunQuaternion;
 using drogue::core::output::kNumColumns;
 
@@ -57,9 +55,9 @@ constexpr double kRelativeTolerance = 1e-9;  // of each column's largest magnitu
 std::vector<OutputRow> PairRun(const QuaternionOptions& o) {
   const Case c = io::ReadTomlFile(kData + "/sample/sample_54ft_drogue.toml");
   std::vector<OutputRow> rows;
-  const QuaternionRunSummary s =
+  const quaternion::RunSummary s =
       RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   return rows;
 }
 
@@ -229,8 +227,8 @@ TEST(OneRunLoop, ARunOfNoIntervalWritesTheRowAtT0Only) {
     o.t_end = 0.0;
     const QuaternionModel m = MakeQuaternionModel(c, o);
     long rows = 0;
-    const QuaternionRunSummary s = RunQuaternion(m, o, [&](const OutputRow&) { ++rows; });
-    EXPECT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+    const quaternion::RunSummary s = RunQuaternion(m, o, [&](const OutputRow&) { ++rows; });
+    EXPECT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
     EXPECT_EQ(rows, 1);
     EXPECT_EQ(s.t_end, 0.0);
     EXPECT_EQ(s.steps, 0);

@@ -60,7 +60,7 @@ bool BitIdentical(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 struct QuaternionResult {
-  core::quaternion::QuaternionRunSummary summary;
+  core::quaternion::RunSummary summary;
   Rows rows;
 };
 
@@ -79,7 +79,7 @@ TEST(SharedModelThreads, QuaternionRunsOfOneModelAreBitIdenticalToSerialRuns) {
     for (int k = 0; k < 2; ++k) {
       serial[k].summary = core::quaternion::RunQuaternion(
           c, QuaternionOptionsFor(k), [&](const core::output::OutputRow& r) { serial[k].rows.push_back(r); });
-      ASSERT_NE(serial[k].summary.reason, core::quaternion::QuaternionEndReason::kError)
+      ASSERT_NE(serial[k].summary.reason, core::quaternion::EndReason::kError)
           << serial[k].summary.error;
       ASSERT_GT(serial[k].rows.size(), 1u);
     }
@@ -115,7 +115,7 @@ TEST(SharedModelThreads, RunOfABuiltModelRejectsOtherMassRates) {
   const core::models::Case c = TestCases().at(0);
   const core::multibody::QuaternionModel model = core::quaternion::MakeQuaternionModel(c, core::quaternion::QuaternionOptions{});
   core::quaternion::QuaternionOptions kirchhoff;
-  kirchhoff.mass_rates = core::quaternion::ApparentMassRates::kKirchhoff;
+  kirchhoff.mass_rates = core::models::ApparentMassRates::kKirchhoff;
   EXPECT_THROW(core::quaternion::RunQuaternion(model, kirchhoff, [](const core::output::OutputRow&) {}),
                core::models::InputError);
 }

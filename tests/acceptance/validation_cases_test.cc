@@ -26,7 +26,7 @@
 #include "core/quaternion/quaternion_simulation.h"
 #include "legacy_euler/simulation.h"
 #include "tests/acceptance/nesc_environment.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 namespace drogue {
 namespace {
@@ -58,9 +58,9 @@ std::vector<OutputRow> RunQuaternionRows(const core::models::Case& c) {
   options.rtol = kQuaternionTolerance;
   options.atol = kQuaternionTolerance;
   std::vector<OutputRow> rows;
-  const core::quaternion::QuaternionRunSummary s =
+  const core::quaternion::RunSummary s =
       core::quaternion::RunQuaternion(c, options, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, core::quaternion::EndReason::kTime) << s.error;
   return rows;
 }
 

@@ -203,7 +203,7 @@ void RunDp5(benchmark::State& state, double dtp) {
   core::quaternion::QuaternionOptions o;
   o.integrator = core::quaternion::QuaternionIntegrator::kDormandPrince54;
   o.rtol = o.atol = static_cast<double>(state.range(0)) * 1e-9;
-  core::quaternion::QuaternionRunSummary s;
+  core::quaternion::RunSummary s;
   for (auto _ : state) {
     s = core::quaternion::RunQuaternion(c, o, [](const core::output::OutputRow& r) { benchmark::DoNotOptimize(r); });
   }
@@ -229,8 +229,8 @@ BENCHMARK(BM_QuaternionRunRowsAssembled)->Unit(benchmark::kMillisecond);
 
 void BM_QuaternionRunNoSink(benchmark::State& state) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        core::quaternion::RunQuaternion(SampleCase(), core::quaternion::QuaternionOptions{}, core::quaternion::QuaternionRowSink{}));
+    benchmark::DoNotOptimize(core::quaternion::RunQuaternion(
+        SampleCase(), core::quaternion::QuaternionOptions{}, core::quaternion::RowSink{}));
   }
 }
 BENCHMARK(BM_QuaternionRunNoSink)->Unit(benchmark::kMillisecond);

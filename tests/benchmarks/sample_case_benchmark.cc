@@ -89,7 +89,7 @@ BENCHMARK(BM_QuaternionRk4Step);
 void BM_QuaternionWholeRun(benchmark::State& state) {
   long evaluations = 0;
   for (auto _ : state) {
-    const core::quaternion::QuaternionRunSummary s =
+    const core::quaternion::RunSummary s =
         core::quaternion::RunQuaternion(SampleCase(), core::quaternion::QuaternionOptions{}, [](const core::output::OutputRow&) {});
     evaluations = s.rhs_evaluations;
     benchmark::DoNotOptimize(s.t_end);

@@ -12,7 +12,6 @@
 using drogue::core::models::Case;
 using drogue::core::output::OutputRow;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RunQuaternion;
 
 namespace {
@@ -41,7 +40,7 @@ void BM_RunQuaternionDirect(benchmark::State& state) {
   const sweep::PreparedSweep& p = Prepared();
   const Case c = sweep::SampleCase(p.base, p.targets, p.design, 0);
   for (auto _ : state) {
-    QuaternionRunSummary s = RunQuaternion(c, QuaternionOptions{}, [](const OutputRow&) {});
+    quaternion::RunSummary s = RunQuaternion(c, QuaternionOptions{}, [](const OutputRow&) {});
     benchmark::DoNotOptimize(s.peak_tens);
   }
 }

@@ -22,7 +22,7 @@ struct Runs {
   core::models::Case c;
   RunSummary legacy;
   std::vector<core::output::OutputRow> rows;
-  core::quaternion::QuaternionRunSummary quaternion;
+  core::quaternion::RunSummary quaternion;
 };
 
 Runs RunBoth(const std::string& name) {
@@ -37,7 +37,7 @@ Runs RunBoth(const std::string& name) {
 
 void ExpectCompleteRuns(const Runs& r) {
   EXPECT_EQ(r.legacy.reason, EndReason::kTime) << r.legacy.error;
-  EXPECT_EQ(r.quaternion.reason, core::quaternion::QuaternionEndReason::kTime) << r.quaternion.error;
+  EXPECT_EQ(r.quaternion.reason, core::quaternion::EndReason::kTime) << r.quaternion.error;
   EXPECT_GE(r.legacy.windows.size(), 1u) << r.c.title << ": no passage through vertical";
 }
 

@@ -20,7 +20,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 namespace drogue::tools {
 namespace {

@@ -88,7 +88,7 @@ TEST(RunCommand, RowsBeforeAThrowingSinkAreKept) {
   const std::string path = Temp("sample_throwing_sink.csv");
   constexpr std::size_t kRowsBeforeFailure = 7;
   std::vector<core::output::OutputRow> rows;
-  core::quaternion::QuaternionRunSummary s;
+  core::quaternion::RunSummary s;
   {
     core::io::TrajectoryCsvWriter csv(path, c.units);
     s = core::quaternion::RunQuaternion(c, core::quaternion::QuaternionOptions{}, [&](const core::output::OutputRow& r) {
@@ -98,7 +98,7 @@ TEST(RunCommand, RowsBeforeAThrowingSinkAreKept) {
     });
     csv.Close();
   }
-  EXPECT_EQ(s.reason, core::quaternion::QuaternionEndReason::kError);
+  EXPECT_EQ(s.reason, core::quaternion::EndReason::kError);
   EXPECT_EQ(s.error, "sink refuses the row");
   const std::vector<std::string> lines = ReadLines(path);
   ASSERT_EQ(lines.size(), kRowsBeforeFailure + 1);

@@ -73,7 +73,7 @@ int RunLinearizeCommand(const LinearizeOptions& options) {
     const core::quaternion::Linearization lin =
         core::app::LinearizeCase(c, options.at, core::app::OptionStyle::kCommandLine);
     const core::multibody::QuaternionModel& model = lin.model;
-    const core::quaternion::QuaternionRunSummary& s = lin.run;
+    const core::quaternion::RunSummary& s = lin.run;
     const core::output::OutputRow& last = lin.last_row;
     const Eigen::MatrixXd& A = lin.jacobian;
     std::cout << "case: " << c.title << '\n'

@@ -64,7 +64,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
                   "inertia-rates (exact IXPB, IYPB rates; kirchhoff only)")
       ->check([](const std::string& name) {
         try {
-          core::quaternion::AddedMassTermsFromName(name);
+          core::models::AddedMassTermsFromName(name);
           return std::string();
         } catch (const core::models::InputError& e) {
           return std::string(e.what());
@@ -110,7 +110,7 @@ int RunOneCase(const RunOptions& options, const core::models::Case& c, const std
     // No output file: an empty sink, so the runs do not assemble rows at all. A failed
     // report write stops the run at once (OutputError, exit 5, naming the path).
     bool opened = false;
-    core::quaternion::QuaternionRowSink write_row;
+    core::quaternion::RowSink write_row;
     if (!csv_path.empty() || !report_path.empty()) {
       write_row = [&](const core::output::OutputRow& row) {
         if (!opened) {

@@ -35,12 +35,12 @@ void PrintRunSummary(std::ostream& out, const core::models::Case& c,
 }
 
 void PrintQuaternionRunSummary(std::ostream& out, const core::models::Case& c,
-                               const core::quaternion::QuaternionRunSummary& s) {
+                               const core::quaternion::RunSummary& s) {
   using core::models::units::Dimension;
   const auto force = core::models::units::UnitSymbol(Dimension::kForce, c.units);
   const double tens = core::models::units::FromSi(s.peak_tens, Dimension::kForce, c.units);
-  const char* reason = s.reason == core::quaternion::QuaternionEndReason::kTime       ? "time T = TTT"
-                       : s.reason == core::quaternion::QuaternionEndReason::kAltitude ? "altitude Z < HHH"
+  const char* reason = s.reason == core::quaternion::EndReason::kTime       ? "time T = TTT"
+                       : s.reason == core::quaternion::EndReason::kAltitude ? "altitude Z < HHH"
                                                                           : "error";
   out << "case: " << c.title << '\n'
       << "model: quaternion, " << s.integrator;

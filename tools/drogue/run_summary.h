@@ -17,6 +17,6 @@ void PrintRunSummary(std::ostream& out, const core::models::Case& c,
 
 /// End reason, integrator and its work, peak TENS and its time, table-edge clamping.
 void PrintQuaternionRunSummary(std::ostream& out, const core::models::Case& c,
-                               const core::quaternion::QuaternionRunSummary& s);
+                               const core::quaternion::RunSummary& s);
 
 }  // namespace drogue::tools

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/models/units.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/quat_test_util.h"
 #include "tools/drogue/compare_command.h"
 
 #include "tests/tools/compare_test_util.h"

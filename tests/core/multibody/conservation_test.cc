@@ -12,7 +12,6 @@
 #include "core/numerics/integrators.h"
 #include "tests/benchmarks/tethered_pair_case.h"
 #include "tests/core/multibody/chain_model.h"
-#include "tests/benchmarks/tethered_pair_case.h"
 
 using drogue::core::multibody::MultibodySystem;
 using drogue::core::multibody::NodeInitialState;

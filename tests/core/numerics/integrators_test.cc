@@ -15,9 +15,9 @@
 #include "core/models/error.h"
 
 #include "core/multibody/multibody_system.h"
-#include "tests/core/quaternion/single_body_system.h"
+#include "tests/core/multibody/single_body_system.h"
 #include "tests/benchmarks/tethered_pair_case.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 using drogue::core::numerics::DormandPrince54;
 using drogue::core::numerics::DormandPrinceOptions;

@@ -36,12 +36,10 @@ using drogue::core::numerics::IntegrateRk4;
 using drogue::core::quaternion::MakeCaseMultibodyModel;
 using drogue::core::quaternion::MakeQuaternionModel;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionIntegrator;
 using drogue::core::multibody::QuaternionModel;
 using drogue::core::quaternion::QuaternionOptions;
 using drogue::core::quaternion::QuaternionRunState;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::models::RotationBIFrom1974;
 using drogue::core::quaternion::RunQuaternion;
 using drogue::core::models::UnpackRigidBody;
@@ -57,7 +55,7 @@ using test::PairText;
 using test::With;
 Case Parse(const std::string& text) { return io::ParseTomlCase(text, "."); }
 
-QuaternionRunSummary RunCase(const Case& c, QuaternionIntegrator integrator = QuaternionIntegrator::kRk4) {
+quaternion::RunSummary RunCase(const Case& c, QuaternionIntegrator integrator = QuaternionIntegrator::kRk4) {
   QuaternionOptions o;
   o.integrator = integrator;
   return RunQuaternion(c, o, {});
@@ -87,8 +85,8 @@ TEST(DirectBodies, BenchmarkCaseIsTheHandBuiltPair) {
   // The same trajectory: drogue run's RK4 (DT1 = 1 ms) against the hand-built pair's.
   bench::PairState x = x_hand;
   IntegrateRk4(hand, 0.0, 10.0, 1e-3, &x);
-  const QuaternionRunSummary s = RunCase(io::ReadCase(kPairPath));
-  ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunCase(io::ReadCase(kPairPath));
+  ASSERT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   EXPECT_EQ(s.rhs_evaluations, 40000);
   // Rounding differences grow through the 10 s of snatches (the slack/taut switches
   // amplify them ~1e8: RK4's 1 ms truncation error of ~1e-12 per step ends at 4 mm).
@@ -132,8 +130,8 @@ TEST(DirectBodies, RolledDeceleratorKeepsItsRollAndRollRate) {
   Case c = Parse(RolledDecelerator(30.0, kRollRate, 100.0));
   c.control.ttt = 2.0;
   const QuaternionModel m = MakeQuaternionModel(c, QuaternionOptions{});
-  const QuaternionRunSummary s = RunQuaternion(m, QuaternionOptions{}, {});
-  ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunQuaternion(m, QuaternionOptions{}, {});
+  ASSERT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   const double p = kRollRate * units::kRadianPerDegree;
   const Eigen::Matrix3d R0 = UnpackRigidBody<double>(m.initial_state, Idx::kDecelerator).R_IB;
   const Eigen::Matrix3d R1 = UnpackRigidBody<double>(s.final_state, Idx::kDecelerator).R_IB;
@@ -149,8 +147,8 @@ TEST(DirectBodies, RolledDeceleratorKeepsItsRollAndRollRate) {
   taut.bodies.decelerator->initial.p_IBcm_I = {0.5, 0.2, 3047.5};
   taut.bodies.decelerator->initial.q_IB = {std::sqrt(0.5), 0.0, std::sqrt(0.5), 0.0};
   taut.control.ttt = 2.0;
-  const QuaternionRunSummary st = RunCase(taut);
-  ASSERT_EQ(st.reason, QuaternionEndReason::kTime) << st.error;
+  const quaternion::RunSummary st = RunCase(taut);
+  ASSERT_EQ(st.reason, quaternion::EndReason::kTime) << st.error;
   EXPECT_GT(st.peak_tens, 1e5);  // it was loaded
   constexpr double kLoadedRateRounding = 1e-12;  // [rad/s] 2000 steps of rounding
   EXPECT_NEAR(st.final_state(Idx::kWpx), p, kLoadedRateRounding);
@@ -195,8 +193,8 @@ TEST(DirectBodies, ConstantDragAreaReachesTheAnalyticTerminalVelocity) {
   t = With("LTO = 2.0", "LTO = 5000.0", t);
   t = With("TTT = 10.0", "TTT = 20.0", t);
   t = With("velocity = [4.0, -1.5, -168.0]", "velocity = [0.0, 0.0, 0.0]", t);  // stays above HHH
-  const QuaternionRunSummary s = RunCase(Parse(t));
-  ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunCase(Parse(t));
+  ASSERT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   const Eigen::Vector3d v = s.final_state.segment<3>(Idx::kVpx);
   const double z = s.final_state(Idx::kPpx + 2);
   const double rho = CalcAtmosphere1962(z).density;
@@ -219,8 +217,8 @@ std::string SingleBody(const std::string& environment) {
 }
 
 TEST(DirectBodies, ConstantGravityIsTheParabola) {
-  const QuaternionRunSummary s = RunCase(Parse(SingleBody("gravity = \"constant\"\ng = 9.5")));
-  ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunCase(Parse(SingleBody("gravity = \"constant\"\ng = 9.5")));
+  ASSERT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   constexpr double kT = 10.0;
   constexpr double kRk4Rounding = 1e-9;  // [m] RK4 integrates a parabola exactly; 1000 steps
   EXPECT_NEAR(s.final_state(Idx::kPx + 2), 3000.0 - 168.0 * kT - 0.5 * 9.5 * kT * kT, kRk4Rounding);
@@ -234,8 +232,8 @@ TEST(DirectBodies, TabulatedGravityIsTheClosedForm) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "g.csv") << "0, 9.8\n10000, 9.77\n";
   const Case c = io::ParseTomlCase(SingleBody("gravity = \"table\"\ngravity_table = \"g.csv\""), dir.string());
-  const QuaternionRunSummary s = RunCase(c);
-  ASSERT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunCase(c);
+  ASSERT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   const double a = 9.8, b = 0.03 / 10000.0, k = std::sqrt(b), t = 10.0;
   const double z = a / b + (3000.0 - a / b) * std::cosh(k * t) + (-168.0 / k) * std::sinh(k * t);
   constexpr double kRk4Error = 1e-8;  // [m] (√b h)^4 ~ 1e-22 per step: rounding of a/b ~ 3e6 m
@@ -243,8 +241,8 @@ TEST(DirectBodies, TabulatedGravityIsTheClosedForm) {
   // Below the table: a run error naming the table.
   Case low = c;
   low.control.ttt = 30.0;
-  const QuaternionRunSummary e = RunCase(low);
-  ASSERT_EQ(e.reason, QuaternionEndReason::kError);
+  const quaternion::RunSummary e = RunCase(low);
+  ASSERT_EQ(e.reason, quaternion::EndReason::kError);
   EXPECT_NE(e.error.find("gravity table 'g.csv': altitude Z = -"), std::string::npos) << e.error;
 }
 
@@ -268,8 +266,8 @@ TEST(DirectBodies, GravityChoiceAppliesToBothFormulations) {
       });
   ASSERT_EQ(ls.reason, legacy_euler::EndReason::kTime) << ls.error;
   ASSERT_GT(legacy_rows, 10);
-  const QuaternionRunSummary qs = RunCase(c);
-  ASSERT_EQ(qs.reason, QuaternionEndReason::kTime) << qs.error;
+  const quaternion::RunSummary qs = RunCase(c);
+  ASSERT_EQ(qs.reason, quaternion::EndReason::kTime) << qs.error;
   const double expected = parabola(t);
   constexpr double kIntegratorRounding = 1e-6;  // [m] both integrate a parabola exactly
   EXPECT_LE(legacy_error, kIntegratorRounding);

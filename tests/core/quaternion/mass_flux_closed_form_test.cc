@@ -1,7 +1,7 @@
 // The decelerator's growing apparent mass against the closed form each mass-rate model
 // implies, run through the whole quaternion path (RunQuaternion: CaseLoads, CaseApparentMass,
 // core/models/added_mass.h's DMD and QMAXPB, the Kirchhoff equations of
-// core/quaternion/tethered_system.h).
+// core/multibody/multibody_system.h).
 //
 // The case: the sample's decelerator with no aerodynamic tables and a slack tether, its axis
 // X_pb pointing straight down and falling along it at XPBD = v, its drag area growing by a
@@ -33,8 +33,8 @@
 #include "core/models/units.h"
 #include "core/quaternion/quaternion_simulation.h"
 
-using drogue::core::quaternion::AddedMassTerms;
-using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::AddedMassTerms;
+using drogue::core::models::ApparentMassRates;
 using drogue::core::models::CalcAtmosphere1962;
 using drogue::core::models::CalcGravity;
 using drogue::core::models::Case;
@@ -42,10 +42,8 @@ using drogue::core::models::InflationData;
 using drogue::core::models::InitialState;
 using drogue::core::quaternion::MakeQuaternionModel;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::multibody::QuaternionModel;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::models::RunControl;
 using drogue::core::quaternion::RunQuaternion;
 namespace col = drogue::core::output::col;
@@ -109,9 +107,9 @@ MomentumHistory Run(ApparentMassRates rates, const AddedMassTerms& terms = {}) {
   const Case k = FallingDecelerator();
   const QuaternionModel m = MakeQuaternionModel(k, o);
   std::vector<OutputRow> rows;
-  const QuaternionRunSummary s =
+  const quaternion::RunSummary s =
       RunQuaternion(m, o, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  EXPECT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   EXPECT_GE(rows.size(), 2u);
   MomentumHistory h;
   if (rows.size() < 2) return h;

@@ -16,16 +16,14 @@
 #include "core/models/atmosphere.h"
 #include "core/io/read_case.h"
 
-using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::ApparentMassRates;
 using drogue::core::models::Case;
 using drogue::core::quaternion::FillsColumn;
 using drogue::core::models::ForebodyData;
 using drogue::core::output::OutputColumns;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionIntegrator;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RowColumns;
 using drogue::core::quaternion::RunQuaternion;
 namespace col = drogue::core::output::col;
@@ -41,10 +39,10 @@ const std::string kSampleDeck =
     std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.deck";
 
 std::vector<OutputRow> RunRows(const Case& c, const QuaternionOptions& o,
-                           QuaternionRunSummary* summary = nullptr) {
+                           quaternion::RunSummary* summary = nullptr) {
   std::vector<OutputRow> rows;
-  const QuaternionRunSummary s = RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
-  EXPECT_EQ(s.reason, QuaternionEndReason::kTime) << s.error;
+  const quaternion::RunSummary s = RunQuaternion(c, o, [&](const OutputRow& r) { rows.push_back(r); });
+  EXPECT_EQ(s.reason, quaternion::EndReason::kTime) << s.error;
   if (summary != nullptr) *summary = s;
   return rows;
 }
@@ -55,7 +53,7 @@ TEST(QuaternionSimulation, SampleRunsWithRk4AndDormandPrince) {
   o.t_end = 0.5;
   const std::vector<OutputRow> rk4 = RunRows(c, o);
   o.integrator = QuaternionIntegrator::kDormandPrince54;
-  QuaternionRunSummary s;
+  quaternion::RunSummary s;
   const std::vector<OutputRow> dp5 = RunRows(c, o, &s);
   // Rows every DT1·DTP = 0.01 s from T0 = 0 through 0.5 s.
   ASSERT_EQ(rk4.size(), 51u);
@@ -128,10 +126,10 @@ TEST(QuaternionSimulation, DormandPrinceRowsCostNoRestarts) {
   o.integrator = QuaternionIntegrator::kDormandPrince54;
   o.rtol = o.atol = 1e-6;
   c.control.dtp = 1;
-  QuaternionRunSummary every_ms;
+  quaternion::RunSummary every_ms;
   const std::vector<OutputRow> rows = RunRows(c, o, &every_ms);
   c.control.dtp = std::round(c.control.ttt / c.control.dt1);
-  QuaternionRunSummary at_end;
+  quaternion::RunSummary at_end;
   const std::vector<OutputRow> end_rows = RunRows(c, o, &at_end);
   ASSERT_EQ(end_rows.size(), 2u);
   ASSERT_EQ(rows.size(), every_ms.rows);
@@ -154,7 +152,7 @@ TEST(QuaternionSimulation, KirchhoffApparentMassRunsFromTheFirstStageBoundary) {
   const Case c = io::ReadCases(kSampleDeck).at(0);
   QuaternionOptions o;
   o.t_end = 1.0;
-  QuaternionRunSummary legacy_flux, kirchhoff;
+  quaternion::RunSummary legacy_flux, kirchhoff;
   RunRows(c, o, &legacy_flux);
   o.mass_rates = ApparentMassRates::kKirchhoff;
   RunRows(c, o, &kirchhoff);

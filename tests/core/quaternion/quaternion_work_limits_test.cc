@@ -12,10 +12,8 @@
 using drogue::core::models::Case;
 using drogue::core::models::InputError;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionEndReason;
 using drogue::core::quaternion::QuaternionIntegrator;
 using drogue::core::quaternion::QuaternionOptions;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RunQuaternion;
 using drogue::core::models::kMaxWorkLimit;
 
@@ -89,8 +87,8 @@ TEST(QuaternionWorkLimits, DormandPrinceStopsAtTheStepLimitNamingTheOption) {
   o.integrator = QuaternionIntegrator::kDormandPrince54;
   o.limits.max_steps = 5;
   std::size_t rows = 0;
-  const QuaternionRunSummary s = RunQuaternion(c, o, [&](const OutputRow&) { ++rows; });
-  EXPECT_EQ(s.reason, QuaternionEndReason::kError);
+  const quaternion::RunSummary s = RunQuaternion(c, o, [&](const OutputRow&) { ++rows; });
+  EXPECT_EQ(s.reason, quaternion::EndReason::kError);
   EXPECT_TRUE(Has(s.error, "--max-steps")) << s.error;
   EXPECT_LE(s.steps + s.rejected_steps, 6);  // the limit, and the step that crossed it
   EXPECT_GE(rows, 1u);                       // the rows before it are kept

@@ -19,7 +19,6 @@
 using drogue::core::models::Case;
 using drogue::core::models::InputError;
 using drogue::core::output::OutputRow;
-using drogue::core::quaternion::QuaternionRunSummary;
 using drogue::core::quaternion::RunQuaternion;
 namespace col = drogue::core::output::col;
 
@@ -123,7 +122,7 @@ TEST(SweepRunner, MetricsOfASampleMatchItsOwnRun) {
   ASSERT_TRUE(r.ok) << r.error;
   // The same sample run directly: peak TENS and its time as RunQuaternion reports them.
   const Case c = SampleCase(p.base, p.targets, p.design, 5);
-  const QuaternionRunSummary s = RunQuaternion(c, options.quaternion, [](const OutputRow&) {});
+  const quaternion::RunSummary s = RunQuaternion(c, options.quaternion, [](const OutputRow&) {});
   EXPECT_EQ((*r.quaternion)[kPeakTens], s.peak_tens);
   EXPECT_EQ((*r.quaternion)[kPeakTensTime], s.peak_tens_time);
   EXPECT_EQ((*r.quaternion)[kEndTime], s.t_end);

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
         [&](const OutputRow& r) { legacy_rows.push_back(r); });
 
     std::vector<OutputRow> quaternion_rows;
-    const drogue::core::quaternion::QuaternionRunSummary q = drogue::core::quaternion::RunQuaternion(
+    const drogue::core::quaternion::RunSummary q = drogue::core::quaternion::RunQuaternion(
         c, drogue::core::quaternion::QuaternionOptions{},
         [&](const OutputRow& r) { quaternion_rows.push_back(r); });
 
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
         Check("legacy", l.reason == drogue::legacy_euler::EndReason::kTime, legacy_rows.size(),
               l.peak_tens, l.peak_tens_time, TensAtCheckTimeLbf(legacy_rows), printed);
     const bool quaternion_ok =
-        Check("quaternion", q.reason == drogue::core::quaternion::QuaternionEndReason::kTime,
+        Check("quaternion", q.reason == drogue::core::quaternion::EndReason::kTime,
               quaternion_rows.size(), q.peak_tens, q.peak_tens_time,
               TensAtCheckTimeLbf(quaternion_rows), printed);
     const bool multibody_ok = CheckMultibody();

@@ -21,8 +21,8 @@
 
 #include "core/numerics/integrators.h"
 #include "core/multibody/multibody_system.h"
-#include "tests/core/quaternion/single_body_system.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/single_body_system.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 using drogue::core::models::BodyLoad;
 using drogue::core::numerics::DormandPrince54;

@@ -16,7 +16,7 @@
 
 #include "core/numerics/integrators.h"
 #include "tests/benchmarks/tethered_pair_case.h"
-#include "tests/core/quaternion/lone_decelerator.h"
+#include "tests/core/multibody/lone_decelerator.h"
 
 using drogue::core::numerics::DormandPrince54;
 using drogue::core::numerics::DormandPrinceOptions;

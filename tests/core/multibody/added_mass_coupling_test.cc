@@ -1,5 +1,5 @@
 // The v–ω coupling block of the decelerator's lateral added mass (AddedMassTerms::coupling;
-// core/quaternion/coupled_added_mass.h) against the invariants of Kirchhoff's equations. A
+// core/models/coupled_added_mass.h) against the invariants of Kirchhoff's equations. A
 // lone decelerator (tether never taut, no gravity, no loads) in an ideal fluid at rest, with
 // MPAS riding at a distance d ahead of Po (c = MPAS·d), keeps
 //   the inertial impulse P_I = R_IP·P_B,
@@ -18,7 +18,7 @@
 
 #include "core/numerics/integrators.h"
 #include "core/multibody/multibody_system.h"
-#include "tests/core/quaternion/lone_decelerator.h"
+#include "tests/core/multibody/lone_decelerator.h"
 
 using drogue::core::multibody::ApparentMass;
 using drogue::core::models::AsDecelerator;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A single rigid body for the rigid-body tests: core/quaternion/rigid_body_dynamics.h's
+/// A single rigid body for the rigid-body tests: core/models/rigid_body_dynamics.h's
 /// equations (the ones every multibody rigid body moves by) with a test's loads type
 ///   template <typename T>
 ///   void CalcLoads(double t, const RigidBodyKinematics<T>& body,

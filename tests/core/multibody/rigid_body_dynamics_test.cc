@@ -1,5 +1,5 @@
-/// Tests of core/quaternion/rigid_body_dynamics.h through the single-body system: the 1974 inertia sign
-/// convention, torque-free motion against the closed-form references of
+/// Tests of core/models/rigid_body_dynamics.h through the engine's single-body system: the
+/// 1974 inertia sign convention, torque-free motion against the closed-form references of
 /// validation/torque_free_rigid_body/, conservation over 100 s, and tumbling through θ = ±90°.
 
 #include "core/models/rigid_body_dynamics.h"
@@ -12,8 +12,8 @@
 
 #include "core/numerics/integrators.h"
 #include "core/multibody/multibody_system.h"
-#include "tests/core/quaternion/single_body_system.h"
-#include "tests/core/quaternion/quat_test_util.h"
+#include "tests/core/multibody/single_body_system.h"
+#include "tests/core/multibody/quat_test_util.h"
 
 using drogue::core::models::BodyLoad;
 using drogue::core::models::CalcQuaternionRate;

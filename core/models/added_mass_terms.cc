@@ -1,12 +1,10 @@
-#include "core/quaternion/quaternion_options.h"
+#include "core/models/added_mass_terms.h"
 
 #include <sstream>
 
 #include "core/models/error.h"
 
-using drogue::core::models::InputError;
-
-namespace drogue::core::quaternion {
+namespace drogue::core::models {
 
 std::string AddedMassTermsName(const AddedMassTerms& terms) {
   if (terms == AddedMassTerms{}) return "listing";
@@ -51,4 +49,4 @@ AddedMassTerms AddedMassTermsFromName(const std::string& name) {
   return terms;
 }
 
-}  // namespace drogue::core::quaternion
+}  // namespace drogue::core::models

@@ -1,5 +1,5 @@
 // Closed-form checks of the time-varying apparent-mass terms of the decelerator's Kirchhoff
-// equations (core/quaternion/tethered_system.h: −Ṁ v_B and −J̇ ω). A lone decelerator (tether
+// equations (core/multibody/multibody_system.h: −Ṁ v_B and −J̇ ω). A lone decelerator (tether
 // never taut, no gravity, no loads) in an ideal fluid at rest whose apparent mass or inertia
 // grows linearly in time keeps the momentum of body plus fluid: along one body axis
 // M(t) v(t) = M₀ v₀, and about the c.g. the inertial angular momentum R_IP J(t) ω(t) is
@@ -12,10 +12,10 @@
 
 #include "core/numerics/integrators.h"
 #include "core/multibody/multibody_system.h"
-#include "tests/core/quaternion/lone_decelerator.h"
+#include "tests/core/multibody/lone_decelerator.h"
 
 using drogue::core::multibody::ApparentMass;
-using drogue::core::quaternion::ApparentMassRates;
+using drogue::core::models::ApparentMassRates;
 using drogue::core::numerics::IntegrateRk4;
 using drogue::core::models::UnpackRigidBody;
 
