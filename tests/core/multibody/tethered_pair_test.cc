@@ -46,7 +46,7 @@ double TotalEnergy(const MultibodySystem& system, const Eigen::VectorXd& x) {
          system.CalcElasticEnergy(x);
 }
 
-TEST(TetheredSystem, BenchmarkInitialTetherLength) {
+TEST(TetheredPair, BenchmarkInitialTetherLength) {
   const MultibodySystem system = Pair(TetheredPairParameters(), TetheredPairTether());
   const multibody::LinkState tether = system.CalcLink(0.0, TetheredPairInitialState(), 0);
   // The case states L = 2.557 m at t = 0 (4 printed digits): (0.5, 0.2, 2.5) m from Bt to Pc.
@@ -78,7 +78,7 @@ IntegrationStats RunPair(const System& system, bench::PairState* x, double t_end
   return dp.Integrate(0.0, x, t_end, out, f);
 }
 
-TEST(TetheredSystem, UndampedPairInVacuumConservesEnergyWithStrainEnergy) {
+TEST(TetheredPair, UndampedPairInVacuumConservesEnergyWithStrainEnergy) {
   bench::LinearTether law = TetheredPairTether();
   law.damping = 0.0;
   const MultibodySystem system = Pair(TetheredPairParameters(), law);
@@ -108,7 +108,7 @@ TEST(TetheredSystem, UndampedPairInVacuumConservesEnergyWithStrainEnergy) {
   EXPECT_LT(max_drift, kEnergyDriftTolerance);
 }
 
-TEST(TetheredSystem, DampedPairWithoutGravityConservesMomentum) {
+TEST(TetheredPair, DampedPairWithoutGravityConservesMomentum) {
   // The tether's damping dissipates energy but its force is internal (equal and opposite,
   // along the line Bt–Pc), so linear and angular momentum of the pair are conserved.
   bench::PairParameters p = TetheredPairParameters();
@@ -133,7 +133,7 @@ TEST(TetheredSystem, DampedPairWithoutGravityConservesMomentum) {
   EXPECT_LT(max_h, kAngularMomentumTolerance);
 }
 
-TEST(TetheredSystem, ConstantApparentMassConservesKirchhoffEnergyAndMomentum) {
+TEST(TetheredPair, ConstantApparentMassConservesKirchhoffEnergyAndMomentum) {
   // Kirchhoff's equations for a body in an ideal fluid at rest conserve the kinetic energy
   // ½ vᵀ M v + ½ ωᵀ J ω (M, J including the apparent parts) with no external load. A lone
   // decelerator (tether far from taut, no gravity) is such a body.
@@ -226,7 +226,7 @@ bench::PairParameters AsymmetricPairParameters() {
   return p;
 }
 
-TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesTaut) {
+TEST(TetheredPair, JetJacobianMatchesCentralDifferencesTaut) {
   const MultibodySystem system = Pair(AsymmetricPairParameters(), TetheredPairTether());
   bench::PairState x = TetheredPairInitialState();
   x.segment<3>(Idx::kWpx) << 0.2, -0.1, 0.3;
@@ -238,7 +238,7 @@ TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesTaut) {
   EXPECT_GT(coupling, 1e3);
 }
 
-TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesSlack) {
+TEST(TetheredPair, JetJacobianMatchesCentralDifferencesSlack) {
   const MultibodySystem system = Pair(AsymmetricPairParameters(), TetheredPairTether());
   bench::PairState x = TetheredPairInitialState();
   x(Idx::kPpx + 2) -= 1.5;  // decelerator 1.5 m lower: L ≈ 1.2 m < L0 = 2 m
@@ -252,7 +252,7 @@ TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesSlack) {
   EXPECT_EQ(upper, 0.0);
 }
 
-TEST(TetheredSystem, JetJacobianMatchesCentralDifferencesGeneralState) {
+TEST(TetheredPair, JetJacobianMatchesCentralDifferencesGeneralState) {
   // A tumbled, non-unit-quaternion state (the derivative must be right off the unit sphere
   // too, as RK stages are): the pair with a taut tether, and the lone decelerator with
   // apparent mass on (the engine's Kirchhoff equations; the engine's pair carries apparent
