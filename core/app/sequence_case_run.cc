@@ -74,6 +74,12 @@ void RefusePairOptions(const std::string& path, const std::string& model,
   }
 }
 
+void RefuseSequenceOptions(const std::string& path, bool resolve_risers, OptionStyle style) {
+  if (!resolve_risers) return;
+  throw InputError(path + ": " + OptionLabel("resolve_risers", style) +
+                   " applies to a sequence case (a pair case has no risers)");
+}
+
 SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRequest& request,
                                     const std::string& csv_path, const std::string& report_path,
                                     OptionStyle style) {

@@ -48,6 +48,10 @@ struct SequenceCaseRun {
 void RefusePairOptions(const std::string& path, const std::string& model,
                        const std::vector<std::string>& given, OptionStyle style);
 
+/// Refuses the options of a sequence run on the 1974 pair's case at `path`, which has no
+/// risers: `resolve_risers` set throws InputError "PATH: OPTION applies to a sequence case …".
+void RefuseSequenceOptions(const std::string& path, bool resolve_risers, OptionStyle style);
+
 /// Sets `--added-mass-terms` `name` on every canopy of `sequence` (SequenceRunRequest::
 /// added_mass_terms); InputError naming the option and the value where it does not apply.
 void ApplyAddedMassTerms(const std::string& path, const std::string& name, OptionStyle style,

@@ -39,7 +39,8 @@ def _frame(result, case, as_numpy, check):
 
 def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=None,
         double_trig=False, apparent_mass_rates="legacy", as_numpy=False, check=True,
-        decelerator_damping="roll-invariant", euler="continuous", added_mass_terms="listing"):
+        decelerator_damping="roll-invariant", euler="continuous", added_mass_terms="listing",
+        resolve_risers=False):
     """Runs `case` (a drogue.Case, a drogue.SequenceCase or a case file's path) like `drogue run`.
 
     model: "quaternion", "legacy" or "both" (a dict {"legacy": …, "quaternion": …}).
@@ -59,6 +60,8 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     A sequence case runs in the multibody formulation (rtol, atol and added_mass_terms apply,
     this as `drogue run` applies it to the canopies' apparent mass; the pair's other options
     are refused): the columns of its CSV, attrs as drogue.sequences.run_sequence says.
+    resolve_risers (a sequence case only, as `drogue run --resolve-risers`): every beaded
+    riser resolved throughout, without the quasi-static reduction of settled risers.
     """
     if isinstance(case, (str, bytes)) or hasattr(case, "__fspath__"):
         case = load_case(case)
@@ -67,6 +70,7 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     as_numpy = _args.flag("as_numpy", as_numpy)
     check = _args.flag("check", check)
     model = _args.text("model", model)
+    resolve_risers = _args.flag("resolve_risers", resolve_risers)
     pair = {"dt1": _args.optional_number("dt1", dt1),
             "double_trig": _args.flag("double_trig", double_trig),
             "integrator": _args.text("integrator", integrator),
@@ -80,10 +84,12 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
                  if value != _PAIR_DEFAULTS[key] and key != "added_mass_terms"]
         _drogue.refuse_pair_options(case.path, "legacy" if model in ("legacy", "both") else "",
                                     given)
-        return run_sequence(case, rtol, atol, as_numpy, check, pair["added_mass_terms"])
+        return run_sequence(case, rtol, atol, as_numpy, check, pair["added_mass_terms"],
+                            resolve_risers)
     if not isinstance(case, _drogue.Case):
         raise TypeError(f"case: expected a drogue.Case, a drogue.SequenceCase or a path, got "
                         f"{case!r} ({type(case).__name__})")
+    _drogue.refuse_sequence_options(f"case '{case.title}'", resolve_risers)
     if model == "both":
         return {m: run(case, m, integrator, rtol, atol, dt1, double_trig, apparent_mass_rates,
                        as_numpy, check, decelerator_damping, euler, added_mass_terms)

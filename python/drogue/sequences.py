@@ -35,7 +35,8 @@ def load_case(path, case=1, allow_any_table_path=False):
     return _drogue.load_case(path, case, allow_any_table_path)
 
 
-def run_sequence(seq, rtol, atol, as_numpy, check, added_mass_terms="listing"):
+def run_sequence(seq, rtol, atol, as_numpy, check, added_mass_terms="listing",
+                 resolve_risers=False):
     """drogue.run of a SequenceCase: a DataFrame of the sequence CSV's columns (t, event, each
     node's NAME.x … and each link's LINK.T, case units; empty where a node or link does not
     exist in that row's phase); attrs "units" {column: unit}, "summary" (how the run ended),
@@ -43,12 +44,14 @@ def run_sequence(seq, rtol, atol, as_numpy, check, added_mass_terms="listing"):
     "body_peaks" [{body, present, aero, t_aero, load, t_load, phases}] (|aerodynamic force| and
     |body load|, every external load but the weight, on the integration) and "summary_text"
     (what `drogue run` prints). added_mass_terms: `drogue run --added-mass-terms` of a
-    sequence ("listing" or "density-rate", for the canopies' apparent mass)."""
+    sequence ("listing" or "density-rate", for the canopies' apparent mass); resolve_risers:
+    `drogue run --resolve-risers` (every beaded riser resolved throughout, no quasi-static
+    reduction: docs/riser.md)."""
     pd = require("pandas")
     with tempfile.TemporaryDirectory(prefix="drogue-sequence-") as tmp:
         csv = os.path.join(tmp, "sequence.csv")
         result = _drogue.run_sequence(seq.path, csv, rtol, atol, seq.allow_any_table_path,
-                                      added_mass_terms)
+                                      added_mass_terms, resolve_risers)
         if os.path.exists(csv):  # written from the first row on
             df = pd.read_csv(csv, float_precision="round_trip", keep_default_na=False,
                              na_values=[""], dtype={"event": str})

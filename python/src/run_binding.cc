@@ -142,8 +142,10 @@ py::tuple Compare(const core::models::Case& c, const std::string& case_path, dou
 /// t_aero, load, t_load} …]} …],
 /// "text": the command line's summary}.
 py::dict RunSequence(const std::string& path, const std::string& csv_path, double rtol,
-                     double atol, bool allow_any_table_path, const std::string& added_mass_terms) {
+                     double atol, bool allow_any_table_path, const std::string& added_mass_terms,
+                     bool resolve_risers) {
   core::app::SequenceRunRequest request;
+  request.resolve_risers = resolve_risers;
   request.rtol = rtol;
   request.atol = atol;
   request.allow_any_table_path = allow_any_table_path;
@@ -291,7 +293,14 @@ void RegisterRuns(py::module_& m) {
       },
       py::arg("path"), py::arg("model"), py::arg("given"));
   m.def("run_sequence", &RunSequence, py::arg("path"), py::arg("csv_path"), py::arg("rtol"),
-        py::arg("atol"), py::arg("allow_any_table_path"), py::arg("added_mass_terms") = "listing");
+        py::arg("atol"), py::arg("allow_any_table_path"), py::arg("added_mass_terms") = "listing",
+        py::arg("resolve_risers") = false);
+  m.def(
+      "refuse_sequence_options",
+      [](const std::string& path, bool resolve_risers) {
+        core::app::RefuseSequenceOptions(path, resolve_risers, kStyle);
+      },
+      py::arg("path"), py::arg("resolve_risers"));
 }
 
 }  // namespace drogue::python

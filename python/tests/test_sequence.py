@@ -132,3 +132,22 @@ def test_compare_of_a_sequence_case_is_its_1974_pair_as_the_cli(tmp_path):
     assert report["compared_rows"] == expected["compared_rows"] == len(differences)
     with pytest.raises(drogue.InputError, match="without a 1974 pair"):
         drogue.compare(drogue.load_case(SRB))
+
+
+def test_resolve_risers_is_the_cli_option(tmp_path):
+    """issue 25: `drogue run --resolve-risers` from Python: every beaded riser resolved
+    throughout (more steps than the reduced run, the CLI's rows bit for bit); refused for a
+    pair case, naming the option."""
+    resolved = drogue.run(SRB, resolve_risers=True)
+    out = tmp_path / "srb_resolved.csv"
+    cli = subprocess.run([CLI, "run", SRB, "--resolve-risers", "-o", str(out)],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    assert resolved.attrs["summary_text"] == cli.stdout
+    assert "resolved throughout" in cli.stdout
+    expected = pd.read_csv(out, float_precision="round_trip", keep_default_na=False,
+                           na_values=[""], dtype={"event": str})
+    expected["event"] = expected["event"].fillna("")
+    pd.testing.assert_frame_equal(resolved, expected, check_exact=True)
+    with pytest.raises(drogue.InputError, match="resolve_risers applies to a sequence case"):
+        drogue.run(os.path.join(REPO, "data", "sample", "sample_54ft_drogue.deck"), resolve_risers=True)

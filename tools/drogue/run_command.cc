@@ -10,6 +10,7 @@
 
 #include "core/app/option_checks.h"
 #include "core/app/run_request.h"
+#include "core/app/sequence_case_run.h"
 #include "core/models/error.h"
 #include "core/io/output_paths.h"
 #include "core/io/input_echo.h"
@@ -153,10 +154,8 @@ int RunRunCommand(const RunOptions& options) {
   try {
     // A sequence case (bodies, links, events) runs in the multibody formulation.
     if (core::io::IsSequenceCaseFile(options.case_path)) return RunSequenceCase(options);
-    if (options.resolve_risers) {
-      throw core::models::InputError(options.case_path +
-                             ": --resolve-risers applies to a sequence case (it has no risers)");
-    }
+    core::app::RefuseSequenceOptions(options.case_path, options.resolve_risers,
+                                     core::app::OptionStyle::kCommandLine);
     if (options.case_index) {
       cases.push_back(
           LoadCase(options.case_path, *options.case_index, options.allow_any_table_path));
