@@ -98,15 +98,24 @@ Eigen::Vector3d CalcPhaseMomentum(const PhaseState& phase) {
   return p;
 }
 
-Eigen::Vector3d CalcPhaseAngularMomentum(const PhaseState& phase) {
+namespace {
+
+// [kg m²/s] CalcPhaseAngularMomentum of `model`'s nodes at the states `nodes`.
+Eigen::Vector3d CalcAngularMomentum(const Model& model, const std::vector<NodeInitialState>& nodes) {
   Eigen::Vector3d l = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < phase.nodes.size(); ++i) {
-    const Node& n = phase.model.nodes[i];
-    const NodeInitialState& s = phase.nodes[i];
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Node& n = model.nodes[i];
+    const NodeInitialState& s = nodes[i];
     l += n.mass_kg * s.p_IBcm_I.cross(s.v_IBcm_I);
     if (n.kind == Node::Kind::kRigidBody) l += s.q_IB.normalized() * (n.I_Bcm_B * s.w_IB_B);
   }
   return l;
+}
+
+}  // namespace
+
+Eigen::Vector3d CalcPhaseAngularMomentum(const PhaseState& phase) {
+  return CalcAngularMomentum(phase.model, phase.nodes);
 }
 
 ReducedRisers::ReducedRisers(const PhaseState& beaded, std::vector<ReducibleRiser> risers)
@@ -221,14 +230,22 @@ ReducedRisers::ReducedRisers(const PhaseState& beaded, std::vector<ReducibleRise
 
 PhaseState ReducedRisers::Expand(const std::vector<NodeInitialState>& reduced_nodes) const {
   PhaseState out = beaded_;
-  const Model& bm = out.model;
+  ExpandNodes(reduced_nodes, &out.nodes);
+  return out;
+}
+
+void ReducedRisers::ExpandNodes(const std::vector<NodeInitialState>& reduced_nodes,
+                                std::vector<NodeInitialState>* beaded_nodes) const {
+  const Model& bm = beaded_.model;
+  std::vector<NodeInitialState>& nodes = *beaded_nodes;
+  nodes.resize(bm.nodes.size());
   for (std::size_t i = 0; i < bm.nodes.size(); ++i) {
-    if (reduced_of_[i] >= 0) out.nodes[i] = reduced_nodes[static_cast<std::size_t>(reduced_of_[i])];
+    if (reduced_of_[i] >= 0) nodes[i] = reduced_nodes[static_cast<std::size_t>(reduced_of_[i])];
   }
   // A rigid end's c.g. back where the beaded body has it; the rigid motion is the same.
   for (const Lump& lump : lumps_) {
     if (bm.nodes[static_cast<std::size_t>(lump.beaded_node)].kind != Node::Kind::kRigidBody) continue;
-    NodeInitialState& s = out.nodes[static_cast<std::size_t>(lump.beaded_node)];
+    NodeInitialState& s = nodes[static_cast<std::size_t>(lump.beaded_node)];
     const Eigen::Quaterniond q = s.q_IB.normalized();
     s.p_IBcm_I -= q * lump.d_B;
     s.v_IBcm_I -= q * s.w_IB_B.cross(lump.d_B);
@@ -237,12 +254,12 @@ PhaseState ReducedRisers::Expand(const std::vector<NodeInitialState>& reduced_no
   for (const ReducibleRiser& r : risers_) {
     Eigen::Vector3d p_a, v_a, p_b, v_b;
     CalcPointMotion(bm.nodes[static_cast<std::size_t>(r.a.node)],
-                    out.nodes[static_cast<std::size_t>(r.a.node)], r.a.p_BcmQ_B, &p_a, &v_a);
+                    nodes[static_cast<std::size_t>(r.a.node)], r.a.p_BcmQ_B, &p_a, &v_a);
     CalcPointMotion(bm.nodes[static_cast<std::size_t>(r.b.node)],
-                    out.nodes[static_cast<std::size_t>(r.b.node)], r.b.p_BcmQ_B, &p_b, &v_b);
+                    nodes[static_cast<std::size_t>(r.b.node)], r.b.p_BcmQ_B, &p_b, &v_b);
     for (std::size_t i = 0; i < r.beads.size(); ++i) {
       const double s = Fraction(i, r.beads.size());
-      NodeInitialState& bead = out.nodes[static_cast<std::size_t>(r.beads[i])];
+      NodeInitialState& bead = nodes[static_cast<std::size_t>(r.beads[i])];
       bead = NodeInitialState{};
       bead.p_IBcm_I = p_a + s * (p_b - p_a);
       bead.v_IBcm_I = v_a + s * (v_b - v_a);
@@ -255,12 +272,11 @@ PhaseState ReducedRisers::Expand(const std::vector<NodeInitialState>& reduced_no
   //   (M + Σw)·Δv − Σ w·[r]×·Δω = 0,
   //   (M·[p]× + Σ[ρ]×)·Δv + (R I Rᵀ − Σ[ρ]×[r]×)·Δω = ΔL,
   // w = Σ m_i f_i, ρ = Σ m_i f_i p_i over each riser's beads at that end.
-  PhaseState at = reduced_;
-  at.nodes = reduced_nodes;
-  const Eigen::Vector3d dL = CalcPhaseAngularMomentum(at) - CalcPhaseAngularMomentum(out);
+  const Eigen::Vector3d dL =
+      CalcAngularMomentum(reduced_.model, reduced_nodes) - CalcAngularMomentum(bm, nodes);
   const auto spin = static_cast<std::size_t>(spin_node_);
   const Node& body = bm.nodes[spin];
-  NodeInitialState& bs = out.nodes[spin];
+  NodeInitialState& bs = nodes[spin];
   const Eigen::Matrix3d R = bs.q_IB.normalized().toRotationMatrix();
   const auto cross = [](const Eigen::Vector3d& a) {
     Eigen::Matrix3d m;
@@ -285,7 +301,7 @@ PhaseState ReducedRisers::Expand(const std::vector<NodeInitialState>& reduced_no
         const double f = at_a ? 1.0 - s : s;
         const auto b = static_cast<std::size_t>(r.beads[i]);
         w += bm.nodes[b].mass_kg * f;
-        rho += bm.nodes[b].mass_kg * f * out.nodes[b].p_IBcm_I;
+        rho += bm.nodes[b].mass_kg * f * nodes[b].p_IBcm_I;
         shares.push_back({r.beads[i], f, r_I});
       }
       A.topLeftCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
@@ -301,9 +317,8 @@ PhaseState ReducedRisers::Expand(const std::vector<NodeInitialState>& reduced_no
   bs.v_IBcm_I += dv;
   bs.w_IB_B += R.transpose() * dw;
   for (const Share& sh : shares) {
-    out.nodes[static_cast<std::size_t>(sh.bead)].v_IBcm_I += sh.f * (dv + dw.cross(sh.r_I));
+    nodes[static_cast<std::size_t>(sh.bead)].v_IBcm_I += sh.f * (dv + dw.cross(sh.r_I));
   }
-  return out;
 }
 
 double CalcTensionRate(const MultibodySystem& system, int link, double t, const Eigen::VectorXd& x) {

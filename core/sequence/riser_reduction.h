@@ -73,6 +73,10 @@ class ReducedRisers {
   /// The beaded phase at the reduced phase's node states `reduced_nodes` (the switch back,
   /// and the rows and peaks of a reduced phase).
   PhaseState Expand(const std::vector<multibody::NodeInitialState>& reduced_nodes) const;
+  /// Expand's node states only, into *beaded_nodes (resized; its capacity reused): the rows'
+  /// and peak samples' expansion, which copies no model.
+  void ExpandNodes(const std::vector<multibody::NodeInitialState>& reduced_nodes,
+                   std::vector<multibody::NodeInitialState>* beaded_nodes) const;
 
  private:
   // Of each end that carries lumped mass: the node in the beaded and the reduced model, the

@@ -217,7 +217,8 @@ class Runner {
 
   // A reduced phase's state as the beaded phase's (its rows, peaks and final state).
   Eigen::VectorXd Expanded(const State& x) const {
-    return beaded_system_->PackState(reduced_->Expand(system_->UnpackState(Eigen::VectorXd(x))).nodes);
+    reduced_->ExpandNodes(system_->UnpackState(Eigen::VectorXd(x)), &expanded_nodes_);
+    return beaded_system_->PackState(expanded_nodes_);
   }
 
   // At a row of a beaded phase with reducible risers: true when they have been settled at
@@ -682,6 +683,7 @@ class Runner {
   bool reduce_now_ = false;
   std::unique_ptr<ReducedRisers> reduced_;
   std::unique_ptr<MultibodySystem> beaded_system_;
+  mutable std::vector<NodeInitialState> expanded_nodes_;  // Expanded's scratch
   // (t, x) at the near bracket end of the root that ended the last segment, until the first
   // event there fires.
   std::optional<std::pair<double, State>> before_root_;
