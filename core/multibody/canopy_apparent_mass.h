@@ -84,13 +84,15 @@ CanopyAirMass<T> CalcCanopyAirMass(const NodeAero& aero, double t, const T& rho,
 
 /// [m/s²] The inertial c.g. acceleration of a canopy node with apparent mass:
 /// (F − ṁ_a·u + m_a·ẇ)/(m + m_a), F_I the resultant of every other load (inertial axes),
-/// `body` the node's kinematics.
+/// `body` the node's kinematics; `rho_cg`: the air density at its c.g. when the caller has it
+/// (AddNodeAero's), nullptr: taken here.
 template <typename T>
 models::Vector3<T> CalcCanopyAcceleration(const Node& node, const models::Environment& environment, double t,
-                                  const models::RigidBodyKinematics<T>& body, const models::Vector3<T>& F_I) {
+                                  const models::RigidBodyKinematics<T>& body, const models::Vector3<T>& F_I,
+                                  const T* rho_cg = nullptr) {
   const T z = body.p_IBcm_I.z();
   const T climb = body.v_IBcm_I.z();
-  const T rho = environment.Atmosphere(z).density;
+  const T rho = rho_cg != nullptr ? *rho_cg : environment.Atmosphere(z).density;
   const T rho_rate = node.aero.canopy.apparent_mass_density_rate
                          ? T(models::CalcDensityRate1962(z, climb))
                          : T(0.0);

@@ -119,6 +119,12 @@ struct Evaluation {
   Sequence<LinkGeometry<T>, 1> links;  ///< fixed: room for the pair's tether
   Sequence<models::ForceTorqueAboutCm<T>, kBodies> aero;   ///< per node, node axes (about the c.g.)
   Sequence<models::ForceTorqueAboutCm<T>, kBodies> total;  ///< per node, node axes (about the c.g.)
+  /// [kg/m³] per node: the air density at its c.g. where its aerodynamics took it
+  /// (has_rho_cg), for its canopy's apparent mass.
+  Sequence<T, kBodies> rho_cg;
+  Sequence<char, kBodies> has_rho_cg;
+  /// Node i's rho_cg, or nullptr.
+  const T* RhoAtCg(std::size_t i) const { return has_rho_cg[i] ? &rho_cg[i] : nullptr; }
   /// Engaged with Model::case_1974 only (built per evaluation: nothing of it for other models).
   std::optional<Case1974Evaluation<T>> pair;
 
@@ -139,6 +145,8 @@ struct Evaluation {
       nodes.resize(node_count);
       aero.resize(node_count);
       total.resize(node_count);
+      rho_cg.resize(node_count);
+      has_rho_cg.resize(node_count);
       links.resize(link_count);
     }
     static_cast<void>(node_count);
@@ -388,6 +396,7 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
       e.aero[i] = models::ForceTorqueAboutCm<T>{};
       e.total[i] = models::ForceTorqueAboutCm<T>{};
     }
+    e.has_rho_cg[i] = 0;
     if (node.aero.kind == NodeAero::Kind::kForebody1974) {  // weight included, at O
       e.aero[i].Add(e.pair->forebody_load, model_.case_1974->model->p_BoBcm_B);
       e.total[i].f_B += e.aero[i].f_B;
@@ -408,7 +417,8 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
     models::Vector3<T> chord_I;
     const bool has_chord = node.aero.kind == NodeAero::Kind::kRiserCrossflow &&
                            CalcChord(static_cast<int>(i), e.nodes, &chord_I);
-    AddNodeAero(node, model_.environment, t, k, has_chord ? &chord_I : nullptr, &e.aero[i]);
+    e.has_rho_cg[i] = AddNodeAero(node, model_.environment, t, k, has_chord ? &chord_I : nullptr,
+                                  &e.aero[i], &e.rho_cg[i]);
     e.total[i].f_B += e.aero[i].f_B;
     e.total[i].tau_Bcm_B += e.aero[i].tau_Bcm_B;
   }
@@ -493,7 +503,7 @@ void MultibodySystem::WriteDerivative(double t, const CaseParameters<T>* p, cons
     if (node.aero.canopy.has_apparent_mass()) {  // the air it carries (canopy_apparent_mass.h)
       const models::Vector3<T> f_I = k.rigid ? models::Vector3<T>(k.body.R_IB * total.f_B) : total.f_B;
       d.template segment<3>(o + (k.rigid ? int{RIdx::kVx} : int{PIdx::kVx})) =
-          CalcCanopyAcceleration(node, model_.environment, t, k.body, f_I);
+          CalcCanopyAcceleration(node, model_.environment, t, k.body, f_I, e.RhoAtCg(i));
     }
   }
 }

@@ -29,14 +29,16 @@ T GuardedNorm(const models::Vector3<T>& u) {
 /// Adds node `node`'s aerodynamic load at time t [s] to `total` (node axes: body axes for a
 /// rigid body — moment about its c.g. —, inertial for a point mass). `chord_I` is the unit
 /// local riser direction of a kRiserCrossflow node (nullptr: none known, no cross-flow load).
+/// Returns true when it took the air at the node's c.g., with its density in *rho_cg [kg/m³]
+/// (a canopy's apparent mass reads it there: one atmosphere per node and evaluation).
 template <typename T>
-void AddNodeAero(const Node& node, const models::Environment& environment, double t,
+bool AddNodeAero(const Node& node, const models::Environment& environment, double t,
                  const NodeKinematics<T>& k, const models::Vector3<T>* chord_I,
-                 models::ForceTorqueAboutCm<T>* total) {
+                 models::ForceTorqueAboutCm<T>* total, T* rho_cg) {
   const NodeAero& aero = node.aero;
   switch (aero.kind) {
     case NodeAero::Kind::kNone:
-      return;
+      return false;
     case NodeAero::Kind::kDragArea: {
       // ½ρ|u|² CdS along −u, at the c.g.
       const T z = k.body.p_IBcm_I.z();
@@ -44,10 +46,11 @@ void AddNodeAero(const Node& node, const models::Environment& environment, doubl
       const T rho = environment.Atmosphere(z).density;
       const T scale = 0.5 * rho * aero.drag_area.At(t) * GuardedNorm(u_I);
       total->f_B += k.ToNodeAxes(models::Vector3<T>(-scale * u_I));
-      return;
+      *rho_cg = rho;
+      return true;
     }
     case NodeAero::Kind::kRiserCrossflow: {
-      if (chord_I == nullptr) return;
+      if (chord_I == nullptr) return false;
       // ½ρ (Cd d ℓ) |u_n| u_n against the velocity normal to the riser; no axial friction.
       const T z = k.body.p_IBcm_I.z();
       const models::Vector3<T> u_I = environment.AirRelative(k.body.v_IBcm_I, z);
@@ -55,7 +58,8 @@ void AddNodeAero(const Node& node, const models::Environment& environment, doubl
       const T rho = environment.Atmosphere(z).density;
       const T scale = 0.5 * rho * aero.crossflow_area_m2 * GuardedNorm(u_n);
       total->f_B += k.ToNodeAxes(models::Vector3<T>(-scale * u_n));
-      return;
+      *rho_cg = rho;
+      return true;
     }
     case NodeAero::Kind::kForebodyTables: {
       // The tables' force acts at O, their moment about O is a couple; air taken at O.
@@ -68,12 +72,13 @@ void AddNodeAero(const Node& node, const models::Environment& environment, doubl
           f.params, *f.tables, k.R_BI, u_I, k.body.w_IB_B, atm.density, atm.speed_of_sound);
       total->AddForceAt(loads.f_Bo_B, models::Vector3<T>(f.p_BcmBo_B.template cast<T>()));
       total->tau_Bcm_B += loads.t_Bo_B;
-      return;
+      return false;  // the air at O, not at the c.g.
     }
     case NodeAero::Kind::kForebody1974:
     case NodeAero::Kind::kDecelerator1974:
-      return;  // the pair's CaseLoads, evaluated once for both (MultibodySystem::Evaluate)
+      return false;  // the pair's CaseLoads, evaluated once for both (MultibodySystem::Evaluate)
   }
+  return false;
 }
 
 /// [Pa] ½ρ|u|² at node's c.g. (u air-relative).
