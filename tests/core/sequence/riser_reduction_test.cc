@@ -118,6 +118,35 @@ TEST(RiserReductionTest, ConservesMassMomentumAndAngularMomentumBothWays) {
   ExpectConserved(Of(reduced), Of(back));
 }
 
+// The rows' and peak samples' expansion (ExpandNodes into one reused vector) leaves nothing of
+// an earlier call: into a vector holding another state's expansion (and one too long) it
+// gives, bit for bit, what Expand gives from scratch.
+TEST(RiserReductionTest, ExpandNodesIntoAReusedVectorOverwritesEveryNode) {
+  const PhaseState beaded = RingingPhase();
+  const ReducedRisers reduction(beaded, FindReducibleRisers(beaded));
+  std::vector<NodeInitialState> other = reduction.reduced().nodes;
+  for (NodeInitialState& n : other) {
+    n.p_IBcm_I += Eigen::Vector3d(3.0, -1.0, 2.0);
+    n.v_IBcm_I *= 1.5;
+    n.w_IB_B += Eigen::Vector3d(0.2, 0.1, -0.3);
+  }
+  std::vector<NodeInitialState> reused(beaded.nodes.size() + 3);
+  reduction.ExpandNodes(other, &reused);
+  reduction.ExpandNodes(reduction.reduced().nodes, &reused);
+  const PhaseState fresh = reduction.Expand(reduction.reduced().nodes);
+  ASSERT_EQ(reused.size(), fresh.nodes.size());
+  for (std::size_t i = 0; i < reused.size(); ++i) {
+    EXPECT_EQ(reused[i].p_IBcm_I, fresh.nodes[i].p_IBcm_I) << i;
+    EXPECT_EQ(reused[i].v_IBcm_I, fresh.nodes[i].v_IBcm_I) << i;
+    EXPECT_EQ(reused[i].q_IB.coeffs(), fresh.nodes[i].q_IB.coeffs()) << i;
+    EXPECT_EQ(reused[i].w_IB_B, fresh.nodes[i].w_IB_B) << i;
+  }
+  // And the expansion of the other state differs (the test sees a stale vector).
+  std::vector<NodeInitialState> stale;
+  reduction.ExpandNodes(other, &stale);
+  EXPECT_NE(stale[0].p_IBcm_I, fresh.nodes[0].p_IBcm_I);
+}
+
 TEST(RiserReductionTest, EndsCarryTheBeadsByTheLeverRule) {
   const PhaseState beaded = RingingPhase();
   const ReducedRisers reduction(beaded, FindReducibleRisers(beaded));
@@ -295,7 +324,7 @@ TEST(RiserReductionTest, SnatchOnAReducedRiserSwitchesBackAtTheLineStretch) {
 
 // An event expands the riser at its time; a load that changes within a few transit times
 // keeps it resolved: at 0.3 s the chute's drag area ramps up by 50 % over 0.4 s, its load
-// rising faster than the criterion's bound 0.01/(4·14.1 ms) = 0.18 T/s most of the way (with
+// rising faster than the criterion's bound 0.01/14.1 ms = 0.71 T/s most of the way (with
 // that bound lifted the riser is reduced again at 0.42 s, mid-ramp: the rate, not the
 // segments' spread, keeps the beads).
 TEST(RiserReductionTest, AnEventExpandsAndAFastLoadKeepsTheBeads) {
