@@ -34,9 +34,12 @@ namespace drogue::core::sequence {
 struct RiserReductionCriteria {
   /// Waves died out: every segment's tension within this fraction of their mean.
   double tension_spread = 0.01;
-  /// A slow load: |Ṫ|·(transit_times·τ) ≤ load_change·T (T the mean tension).
+  /// A slow load: |Ṫ|·(transit_times·τ) ≤ load_change·T (T the mean tension): the load
+  /// changes by at most 1 % during one transit, so the quasi-static lag (≈ Ṫ·τ/2) is at most
+  /// 0.5 % of it, the peak budget of issue 25 (measured on the SRB example: far less, its
+  /// risers' axial modes are overdamped; docs/riser.md).
   double load_change = 0.01;
-  double transit_times = 4.0;
+  double transit_times = 1.0;
   /// Both held, with every link of the phase taut, at output rows spanning this many τ.
   double dwell_transit_times = 8.0;
 };
