@@ -34,9 +34,12 @@ namespace drogue::core::sequence {
 struct RiserReductionCriteria {
   /// Waves died out: every segment's tension within this fraction of their mean.
   double tension_spread = 0.01;
-  /// A slow load: |Ṫ|·(transit_times·τ) ≤ load_change·T (T the mean tension).
+  /// A slow load: |Ṫ|·(transit_times·τ) ≤ load_change·T (T the mean tension): the load
+  /// changes by at most 1 % during one transit, so the quasi-static lag (≈ Ṫ·τ/2) is at most
+  /// 0.5 % of it, the peak budget of issue 25 (measured on the SRB example: far less, its
+  /// risers' axial modes are overdamped; docs/riser.md).
   double load_change = 0.01;
-  double transit_times = 4.0;
+  double transit_times = 1.0;
   /// Both held, with every link of the phase taut, at output rows spanning this many τ.
   double dwell_transit_times = 8.0;
 };
@@ -73,6 +76,10 @@ class ReducedRisers {
   /// The beaded phase at the reduced phase's node states `reduced_nodes` (the switch back,
   /// and the rows and peaks of a reduced phase).
   PhaseState Expand(const std::vector<multibody::NodeInitialState>& reduced_nodes) const;
+  /// Expand's node states only, into *beaded_nodes (resized; its capacity reused): the rows'
+  /// and peak samples' expansion, which copies no model.
+  void ExpandNodes(const std::vector<multibody::NodeInitialState>& reduced_nodes,
+                   std::vector<multibody::NodeInitialState>* beaded_nodes) const;
 
  private:
   // Of each end that carries lumped mass: the node in the beaded and the reduced model, the
