@@ -13,6 +13,7 @@
 
 #include "core/models/error.h"
 #include "core/multibody/case_1974_run.h"
+#include "core/numerics/fixed_step_grid.h"
 #include "core/numerics/integrators.h"
 #include "core/sequence/apply_actions.h"
 #include "core/sequence/drag_area_steps.h"
@@ -40,6 +41,7 @@ using drogue::core::multibody::Node;
 using drogue::core::multibody::NodeInitialState;
 using drogue::core::models::OutputIntervalCount;
 using drogue::core::numerics::Rk4Step;
+using drogue::core::numerics::RunFixedStepGrid;
 using drogue::core::models::RunError;
 using drogue::core::numerics::StateEvent;
 using drogue::core::models::UnpackRigidBody;
@@ -372,18 +374,21 @@ class Runner {
     const double interval = c_.output_interval_s;
     const double h = interval / static_cast<double>(per_row);
     const long last_row = static_cast<long>(interval_count_);
-    if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
-    for (long k = 1; k <= last_row; ++k) {
-      for (long i = 0; i < per_row; ++i) {
-        const double ts = c_.t0_s + (static_cast<double>((k - 1) * per_row + i)) * h;
-        Latch(ts, h);  // XPBDI at step starts, as the listing
-        result_.rhs_evaluations += Rk4Step(*system_, ts, h, &x_);
-        ++result_.accepted_steps;
-      }
-      t_ = RowTime(k);
-      t_state_ = t_;
-      if (Emit(SequenceRow::Kind::kGrid, t_, x_, "")) return StopAtRow();
-    }
+    const bool stopped = RunFixedStepGrid(
+        c_.t0_s, h, interval, per_row, last_row,
+        [&](double ts, double step) { Latch(ts, step); },  // XPBDI at step starts, as the listing
+        [&](double ts, double step) {
+          result_.rhs_evaluations += Rk4Step(*system_, ts, step, &x_);
+          ++result_.accepted_steps;
+        },
+        [&](long k, double t_row) {
+          if (k > 0) {
+            t_ = t_row;
+            t_state_ = t_;
+          }
+          return Emit(SequenceRow::Kind::kGrid, t_, x_, "");
+        });
+    if (stopped) return StopAtRow();
     result_.end = SequenceEnd::kEndTime;
   }
 

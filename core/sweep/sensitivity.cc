@@ -9,18 +9,29 @@
 
 #include "core/io/case_fields.h"
 #include "core/models/error.h"
+#include "core/models/euler_kinematics_1974.h"
+#include "core/models/rigid_body_dynamics.h"
 #include "core/models/units.h"
 #include "core/models/work_limits.h"
 #include "core/models/scalar_part.h"
 #include "core/multibody/multibody_system.h"
 #include "core/multibody/tension_only_link.h"
+#include "core/numerics/fixed_step_grid.h"
+#include "core/numerics/integrators.h"
+#include "core/output/output_schema.h"
 #include "core/quaternion/quaternion_model.h"
 #include "core/quaternion/quaternion_run_state.h"
 #include "core/quaternion/quaternion_simulation.h"
 #include "core/sweep/run_metrics.h"
 
 using drogue::core::multibody::CalcTensionOnlyLink;
+using drogue::core::models::BodyLoad;
 using drogue::core::models::Case;
+using drogue::core::multibody::CaseLoads;
+using drogue::core::multibody::DeceleratorEnvironment;
+using drogue::core::models::EulerAngles1974;
+using drogue::core::models::ExtractEulerAnglesNear1974;
+using drogue::core::models::Matrix3;
 using drogue::core::multibody::CaseDispersion;
 using drogue::core::multibody::CaseParameters;
 using drogue::core::quaternion::CaseParametersOf;
@@ -48,6 +59,8 @@ using drogue::core::models::RigidBodyParameters;
 using drogue::core::models::RigidBodyStateIndex;
 using drogue::core::models::RunError;
 using drogue::core::quaternion::RunQuaternion;
+using drogue::core::numerics::Rk4Step;
+using drogue::core::numerics::RunFixedStepGrid;
 using drogue::core::models::ScalarPart;
 using drogue::core::quaternion::TetherPointOnDecelerator;
 using drogue::core::quaternion::TetherPointOnForebody;
@@ -319,7 +332,36 @@ void CorrectForMovingKinks(const QuaternionModel& m, const multibody::MultibodyS
   }
 }
 
-/// The metrics of one integration, with their derivatives (Jet) or values only (double).
+/// The pair's right-hand side on a Jet state, as numerics' System concept (Rk4Step): the
+/// Jet run's step is Rk4Step's arithmetic itself. Its projection adds the moving kinks'
+/// share of the derivative (CorrectForMovingKinks, which needs the step's k1: the evaluation
+/// at the step's start, the only one at t = ts since h > 0) before renormalizing each
+/// quaternion, as the plain run's Project does.
+template <typename J>
+struct JetPairSystem {
+  using X = multibody::VectorX<J>;
+  const QuaternionModel* model = nullptr;
+  const multibody::MultibodySystem* system = nullptr;
+  const CaseParameters<J>* parameters = nullptr;
+  const InflationState* latch = nullptr;  ///< the run's XPBDI latch
+  int decelerator = 0;                    ///< its state offset (the forebody's is 0)
+  double step_start = 0;                  ///< [s] the present step's (ts, h), set per step
+  double step = 0;
+  mutable X k1 = X();
+
+  void operator()(double t, const X& x, X& xdot) const {
+    system->CalcDerivative(t, x, *parameters, &xdot);
+    if (t == step_start) k1 = xdot;
+  }
+  void Project(X* x) const {
+    CorrectForMovingKinks(*model, *system, *latch, parameters->dispersion->inflation, step_start,
+                          step, k1, x);
+    NormalizeQuaternion(x, 0);
+    NormalizeQuaternion(x, decelerator);
+  }
+};
+
+/// An extremum's value at a row, with its derivatives.
 template <typename J>
 struct Tracked {
   J value;
@@ -327,22 +369,26 @@ struct Tracked {
   bool set = false;
 };
 
-/// The local maxima of a series observed row by row (a plateau counts once, at its first
-/// row; the first and last rows count when the series falls after or rises into them).
+/// The local extrema of a series observed row by row: maxima for sign +1, minima for −1 (a
+/// plateau counts once, at its first row; the first and last rows count when the series
+/// moves away after or into them), and the global one (its first row, as the metric's).
 template <typename J>
-struct LocalMaxima {
+struct LocalExtrema {
+  int sign = 1;
   std::vector<Tracked<J>> found;
-  Tracked<J> last;
-  bool rising = true;
+  Tracked<J> last, global;
+  bool rising = true;  ///< towards the extremum's side
   void Observe(const J& v, double t) {
+    if (!global.set || sign * v.a > sign * global.value.a) global = {v, t, true};
     if (last.set) {
-      if (v.a > last.value.a) {
+      const double d = sign * (v.a - last.value.a);
+      if (d > 0) {
         rising = true;
-      } else if (v.a < last.value.a) {
+      } else if (d < 0) {
         if (rising) found.push_back(last);
         rising = false;
       }
-      if (!(v.a > last.value.a) && !(v.a < last.value.a)) return;  // a plateau keeps its first row
+      if (!(d > 0) && !(d < 0)) return;  // a plateau keeps its first row
     }
     last = {v, t, true};
   }
@@ -352,17 +398,47 @@ struct LocalMaxima {
   }
 };
 
-/// The local maxima of `all` within kCompetingFraction of `global`, other than it.
+/// The local extrema of `e` within kCompetingFraction of the global one's magnitude, other
+/// than it.
 template <typename J>
-std::vector<CompetingPeak> Competing(const std::vector<Tracked<J>>& all, const Tracked<J>& global,
-                                     std::size_t parameters) {
+std::vector<CompetingPeak> Competing(LocalExtrema<J>& e, std::size_t parameters) {
   std::vector<CompetingPeak> out;
-  for (const Tracked<J>& m : all) {
-    if (m.time == global.time || m.value.a < (1 - kCompetingFraction) * global.value.a) continue;
+  const Tracked<J>& global = e.global;
+  const double reach = kCompetingFraction * std::abs(global.value.a);
+  for (const Tracked<J>& m : e.Finish()) {
+    if (m.time == global.time || !(e.sign * m.value.a >= e.sign * global.value.a - reach)) continue;
     CompetingPeak c{m.value.a, m.time, {}};
     for (std::size_t i = 0; i < parameters; ++i) c.exact.push_back(m.value.v[static_cast<int>(i)]);
     out.push_back(c);
   }
+  return out;
+}
+
+/// The 1974 Euler angles (ψ, θ, φ) of a Jet attitude R_BI: the values the plain row gives
+/// (ExtractEulerAnglesNear1974 on the branch nearest `near`, which it advances), with the
+/// derivatives of the extraction's formulas on that branch (θ = asin C13, ψ = atan2(−C12, C11),
+/// φ = atan2(C23, C33); the second solution (ψ + π, π − θ, φ + π) flips θ's). At gimbal lock
+/// ψ and φ are not unique: no derivative (NaN).
+template <typename J>
+std::array<J, 3> EulerAnglesOf(const Matrix3<J>& R_BI, EulerAngles1974* near) {
+  using std::asin;
+  using std::atan2;
+  const Eigen::Matrix3d R = R_BI.unaryExpr([](const J& e) { return e.a; });
+  const EulerAngles1974 e = ExtractEulerAnglesNear1974(R, *near);
+  *near = e;
+  std::array<J, 3> out{J(e.psi), J(e.theta), J(e.phi)};
+  if (std::hypot(R(0, 0), R(0, 1)) < models::kGimbalLockCosine) {
+    for (J& a : out) a.v.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return out;
+  }
+  const J theta = asin(R_BI(0, 2));
+  const J psi = atan2(J(-R_BI(0, 1)), R_BI(0, 0));
+  const J phi = atan2(R_BI(1, 2), R_BI(2, 2));
+  // The principal θ, or π − θ (whole turns apart from e.theta): θ's sign on the branch.
+  const bool second = std::abs(std::remainder(e.theta - theta.a, 2 * units::kPi)) > 1e-6;
+  out[0].v = psi.v;
+  out[1].v = second ? Eigen::Matrix<double, J::DIMENSION, 1>(-theta.v) : theta.v;
+  out[2].v = phi.v;
   return out;
 }
 
@@ -401,13 +477,23 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<st
                  "a shorter TTT");
   const long n_rows = static_cast<long>(rows_needed);
 
-  Tracked<J> peak, min_z, max_w;
-  LocalMaxima<J> tens_maxima, w_maxima;
+  // The metrics' own definition on a Jet row of the columns they read (the plain row's
+  // quantities from the derivative's laws), and each extremum's local extrema.
+  using Row = typename BasicMetricsAccumulator<J>::Row;
+  BasicMetricsAccumulator<J> acc;
+  std::array<LocalExtrema<J>, kNumMetrics> extrema;
+  for (std::size_t k = 0; k < kNumMetrics; ++k) extrema[k].sign = ExtremumSign(static_cast<Metric>(k));
+  EulerAngles1974 row_euler = m.initial_euler;  // the rows' branch (QuaternionOptions{})
   const Vector3<J> p_BcmBo_B = (-m.p_BoBcm_B).template cast<J>();
+  const CaseLoads loads{&m, &run.inflation, nullptr};
+  const J nan(std::numeric_limits<double>::quiet_NaN());
+  Row row;
   const auto observe = [&](double t) -> bool {
+    namespace c = output::col;
     const RigidBodyKinematics<J> fb = UnpackRigidBody<J>(x, kForebody);
     const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, kDecelerator);
     const CaseTetherLaw<J> law{&m, &run.inflation, p};  // with the latched XPBDI so far
+    const DeceleratorEnvironment<J> env = loads.CalcEnvironment(t, fb, dc, &*p.dispersion);
     // The tether the derivative sees (the engine's kCase1974 link).
     const Vector3<J> p_Bt = fb.PointPosition(p_BcmBt_B.cast<J>());
     const Vector3<J> p_Pc = dc.PointPosition(p_PoPc_P.cast<J>());
@@ -418,68 +504,103 @@ std::vector<MetricSensitivity> Differentiate(const Case& c, const std::vector<st
                             fb.PointVelocity(p_BcmBt_B.cast<J>()));
         },
         [&](const J& length, const J& length_rate) {
-          return law.CalcTension(t, fb, dc, length, length_rate);
+          return law.CalcTension(t, fb, dc, length, length_rate, env);
         });
-    J tens(0.0);
-    if (!tether.slack) {
-      tens = law.CalcLoad(t, fb, dc, tether.length, tether.length_rate).tension;
-    }
+    row.fill(nan);
+    row[c::T] = J(t);
     // As the row's TENS: the spring part of a taut tether (FillRow), 0 when slack.
-    if (!peak.set || tens.a > peak.value.a) peak = {tens, t, true};
-    tens_maxima.Observe(tens, t);
+    row[c::TENS] = tether.slack
+                       ? J(0.0)
+                       : law.CalcLoad(t, fb, dc, tether.length, tether.length_rate, env).tension;
+    const Matrix3<J> R_BI = fb.R_IB.transpose();
+    // What acts on the forebody: TPD along the tether (TPDXB, TPDRB: body axes).
+    using std::sqrt;
+    const J lt = sqrt(tether.length_squared);
+    const Vector3<J> f_tether_B =
+        lt.a > 0 ? Vector3<J>(R_BI * (tether.tension / lt * tether.p_BtPc_I)) : Vector3<J>::Zero();
+    row[c::TPDXB] = f_tether_B.x();
+    row[c::TPDRB] = hypot(f_tether_B.y(), f_tether_B.z());
+    // The bodies' loads (CaseLoads, as the derivative): the forebody's aerodynamic force and
+    // weight (FX … FZ) and aerodynamic torque about O (TXB … TZB: its total less the
+    // weight's couple), the decelerator's force with its weight (FXP … FZP) and aerodynamic
+    // torque (TYPB, TZPB; a direct decelerator has none of these columns).
+    BodyLoad<J> fl, dl;
+    loads.CalcLoads(t, fb, &dc, &fl, &dl, env);
+    const J mass = p.dispersion->forebody.mass;
+    const Vector3<J> w_B = R_BI * Vector3<J>(J(0.0), J(0.0), -mass * env.air.g);
+    const Vector3<J> f_I = fb.R_IB * fl.f_B;
+    const Vector3<J> t_aero_B = fl.tau_B - m.p_BoBcm_B.template cast<J>().cross(w_B);
+    // The columns of each axis (not adjacent in the row).
+    constexpr std::array<std::size_t, 3> kF = {c::FX, c::FY, c::FZ}, kTB = {c::TXB, c::TYB, c::TZB},
+                                         kOm = {c::OMXBE, c::OMYBE, c::OMZBE},
+                                         kFP = {c::FXP, c::FYP, c::FZP};
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t a = static_cast<std::size_t>(i);
+      row[kF[a]] = f_I[i];
+      row[kTB[a]] = t_aero_B[i];
+      row[kOm[a]] = fb.w_IB_B[i];
+    }
+    if (!m.direct_decelerator) {
+      const Vector3<J> fp_I = dc.R_IB * dl.f_B;
+      for (int i = 0; i < 3; ++i) row[kFP[static_cast<std::size_t>(i)]] = fp_I[i];
+      row[c::TYPB] = dl.tau_B.y();
+      row[c::TZPB] = dl.tau_B.z();
+    }
     const J z = fb.PointPosition(p_BcmBo_B).z();
-    if (!min_z.set || z.a < min_z.value.a) min_z = {z, t, true};
-    const J w = fb.w_IB_B.y() < 0.0 ? -fb.w_IB_B.y() : fb.w_IB_B.y();
-    if (!max_w.set || w.a > max_w.value.a) max_w = {w, t, true};
-    w_maxima.Observe(w, t);
+    row[c::Z] = z;
+    const std::array<J, 3> e = EulerAnglesOf(R_BI, &row_euler);
+    row[c::PSIE] = e[0];
+    row[c::THEE] = e[1];
+    row[c::PHIE] = e[2];
+    row[c::TNINY] = J(0.0);
+    acc.Observe(row);
+    for (std::size_t k = 0; k < kNumMetrics; ++k) {
+      if (extrema[k].sign != 0) extrema[k].Observe(acc.row_series()[k], t);
+    }
     return z.a < m.min_altitude;  // the run stops at the listing's altitude, as RunQuaternion
   };
-  const auto f = [&](double t, const X& xs) {
-    X xdot;
-    system.CalcDerivative(t, xs, p, &xdot);
-    return xdot;
-  };
-  double t = t0;
-  bool stop = observe(t);
-  for (long k = 1; k <= n_rows && !stop; ++k) {
-    for (long i = 0; i < per_row; ++i) {
-      const double ts = t0 + static_cast<double>((k - 1) * per_row + i) * h;
-      {  // XPBDI at step starts: the latch's step is a decision (from the value), the
-         // latched velocity a Jet, so the fill time TFI carries its derivative
+  JetPairSystem<J> rhs{&m, &system, &p, &run.inflation, kDecelerator, 0.0, 0.0, X()};
+  RunFixedStepGrid(
+      t0, h, interval, per_row, n_rows,
+      [&](double ts, double step) {
+        // XPBDI at step starts: the latch's step is a decision (from the value), the latched
+        // velocity a Jet, so the fill time TFI carries its derivative
         const RigidBodyKinematics<J> dc = UnpackRigidBody<J>(x, kDecelerator);
         const J xpbd = DeceleratorAirVelocity(m, dc).x();
         const InflationState before = run.inflation;
-        LatchInflationState(m.inflation, ts, h, xpbd.a, &run.inflation);
+        LatchInflationState(m.inflation, ts, step, xpbd.a, &run.inflation);
         for (std::size_t stage = 0; stage < 3; ++stage) {
           if (run.inflation.latched[stage] != before.latched[stage] ||
               run.inflation.stage_start_velocity[stage] != before.stage_start_velocity[stage]) {
             p.dispersion->inflation.stage_start_velocity[stage] = xpbd;
           }
         }
-      }
-      // The arithmetic of core/numerics/integrators.h's Rk4Step, on a Jet state.
-      const X k1 = f(ts, x);
-      const X k2 = f(ts + 0.5 * h, X(x + (0.5 * h) * k1));
-      const X k3 = f(ts + 0.5 * h, X(x + (0.5 * h) * k2));
-      const X k4 = f(ts + h, X(x + h * k3));
-      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-      CorrectForMovingKinks(m, system, run.inflation, p.dispersion->inflation, ts, h, k1, &x);
-      NormalizeQuaternion(&x, kForebody);
-      NormalizeQuaternion(&x, kDecelerator);
+      },
+      [&](double ts, double step) {
+        rhs.step_start = ts;
+        rhs.step = step;
+        Rk4Step(rhs, ts, step, &x);
+      },
+      [&](long, double t_row) { return observe(t_row); });
+  std::vector<MetricSensitivity> out(kNumMetrics);
+  const BasicMetricValues<J>& v = acc.values();
+  for (std::size_t k = 0; k < kNumMetrics; ++k) {
+    MetricSensitivity& s = out[k];
+    s.value = v[k].a;
+    for (std::size_t i = 0; i < keys.size(); ++i) s.exact.push_back(v[k].v[static_cast<int>(i)]);
+    if (extrema[k].sign != 0) {
+      s.time = extrema[k].global.time;
+      s.competing = Competing(extrema[k], keys.size());
     }
-    t = t0 + static_cast<double>(k) * interval;
-    stop = observe(t);
   }
-  std::vector<MetricSensitivity> out;
-  for (const Tracked<J>* tr : {&peak, &min_z, &max_w}) {
-    MetricSensitivity s;
-    s.value = tr->value.a;
-    s.time = tr->time;
-    for (std::size_t i = 0; i < keys.size(); ++i) s.exact.push_back(tr->value.v[static_cast<int>(i)]);
-    out.push_back(s);
+  for (std::size_t k : {kPeakTheta, kPeakPsi, kPeakPhi}) out[k].time = v[kPeakTensTime].a;
+  for (std::size_t k : {kStretchTheta, kStretchPsi, kStretchPhi}) out[k].time = v[kStretchTime].a;
+  for (std::size_t k : {kPeakTensTime, kStretchTime, kEndTime}) out[k].time = v[k].a;
+  if (m.direct_decelerator) {
+    for (std::size_t k : {kPeakDecelForce, kPeakDecelMoment}) {
+      out[k].no_derivative = "a direct decelerator has no such columns";
+    }
   }
-  out[0].competing = Competing(tens_maxima.Finish(), peak, keys.size());
-  out[2].competing = Competing(w_maxima.Finish(), max_w, keys.size());
   return out;
 }
 
@@ -519,17 +640,59 @@ std::vector<MetricSensitivity> DifferentiateInRuns(const Case& c,
 }
 
 /// The metrics of a plain run (the sweep's own path: RunQuaternion and its rows).
-std::array<double, kSensitivityMetricCount> RunMetrics(const Case& c) {
+MetricValues RunMetrics(const Case& c) {
   MetricsAccumulator acc;
   RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
-  const MetricValues& v = acc.values();
-  return {v[kPeakTens], v[kMinZ], v[kMaxOmy]};
+  return acc.values();
+}
+
+/// A metric's difference between two runs: an angle defined modulo 2π (MetricInfo::circular)
+/// by the shorter way round, so that ±180° across the two is a small change.
+double MetricDifference(std::size_t k, double plus, double minus) {
+  const double d = plus - minus;
+  return Metrics()[k].circular ? std::remainder(d, 2 * units::kPi) : d;
+}
+
+/// The metrics' magnitude scale: per metric, the largest |value| among the metrics of its
+/// dimension (the scale BelowResolution of sweep_report.cc compares a spread with).
+std::array<double, kNumMetrics> MagnitudeScales(const std::vector<MetricSensitivity>& metrics) {
+  std::array<double, kNumMetrics> out{};
+  for (std::size_t k = 0; k < kNumMetrics; ++k) {
+    for (std::size_t j = 0; j < kNumMetrics; ++j) {
+      if (Metrics()[j].dimension == Metrics()[k].dimension && std::isfinite(metrics[j].value)) {
+        out[k] = std::max(out[k], std::abs(metrics[j].value));
+      }
+    }
+  }
+  return out;
+}
+
+/// Why metric k of a run with these values (Jet) has no derivative, or "".
+std::string NoDerivativeOf(std::size_t k, const std::vector<MetricSensitivity>& metrics,
+                           const std::array<double, kNumMetrics>& scale) {
+  const MetricSensitivity& m = metrics[k];
+  if (!m.no_derivative.empty()) return m.no_derivative;
+  if (k == kPeakTensTime || k == kStretchTime || k == kEndTime) {
+    return "a row time: piecewise constant in the parameters on the output grid";
+  }
+  if (k == kFreezeWindows || k == kTniny) return "the legacy model's (none in the quaternion run)";
+  if (!std::isfinite(m.value)) return "undefined in this run";
+  for (double e : m.exact) {
+    if (std::isnan(e)) return "not differentiable here (the attitude at gimbal lock)";
+  }
+  // Rounding noise (as max_OMZBE or PSIE_peak of a planar case, ~1e-18 rad/s, 1e-41 °): its
+  // derivative is noise.
+  // An altitude is an offset quantity, never noise.
+  if (std::abs(m.value) < kRoundingResolution * scale[k] && k != kMinZ) {
+    return "below its resolution (rounding noise)";
+  }
+  return "";
 }
 
 /// Sets `m`'s disagree, within_reach and near_switch (keys and steps: the parameters and
 /// the central differences' half-steps).
 void FlagSwitch(const std::vector<std::string>& keys, const std::vector<double>& steps,
-                MetricSensitivity* m) {
+                double scale, MetricSensitivity* m) {
   for (std::size_t i = 0; i < m->exact.size(); ++i) {
     const double e = m->exact[i], c = m->central[i];
     if (std::isnan(e)) {  // central only: nothing to compare, no competing slope known
@@ -537,8 +700,9 @@ void FlagSwitch(const std::vector<std::string>& keys, const std::vector<double>&
       m->within_reach.push_back(-1);
       continue;
     }
-    // Below this the difference is the run's rounding (~1e-12 of the value) divided by 2h.
-    const double noise = 1e-9 * std::abs(m->value) / steps[i];
+    // Below this the difference is the run's rounding (~1e-12 of the metric's magnitude
+    // scale, MagnitudeScales) divided by 2h.
+    const double noise = kRoundingResolution * scale / steps[i];
     const bool disagree = std::abs(e - c) > DerivativeAgreementOf(keys[i]) *
                                                 std::max(std::abs(e), std::abs(c)) &&
                           std::abs(e - c) > noise;
@@ -571,15 +735,6 @@ const std::vector<std::string>& SensitivityKeys() {
 
 bool IsJetKey(const std::string& key) { return HasSlot(key) || IsModelBuildKey(key); }
 
-const char* SensitivityMetricName(SensitivityMetric m) {
-  switch (m) {
-    case SensitivityMetric::kPeakTens: return "peak_TENS";
-    case SensitivityMetric::kMinZ: return "min_Z";
-    case SensitivityMetric::kMaxOmy: return "max_OMYBE";
-  }
-  return "";
-}
-
 void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base) {
   for (const std::string& k : keys) {
     try {
@@ -601,28 +756,37 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
     s.jet.push_back(IsJetKey(k));
     if (s.jet.back()) jet_keys.push_back(k);
   }
-  const std::vector<MetricSensitivity> jet = DifferentiateInRuns(c, jet_keys);
-  // Back in the keys' order; a key without a slot has no exact derivative (NaN).
+  std::vector<MetricSensitivity> jet = DifferentiateInRuns(c, jet_keys);
+  const std::array<double, kNumMetrics> jet_scale = MagnitudeScales(jet);
+  for (std::size_t k = 0; k < kNumMetrics; ++k) {
+    jet[k].no_derivative = NoDerivativeOf(k, jet, jet_scale);
+  }
+  // Back in the keys' order; a key without a slot has no exact derivative (NaN), nor any
+  // key a metric without one.
   const double none = std::numeric_limits<double>::quiet_NaN();
   for (const MetricSensitivity& j : jet) {
     MetricSensitivity m;
     m.value = j.value;
     m.time = j.time;
-    for (const CompetingPeak& cp : j.competing) m.competing.push_back({cp.value, cp.time, {}});
+    m.no_derivative = j.no_derivative;
+    const bool differentiated = m.no_derivative.empty();
+    if (differentiated) {
+      for (const CompetingPeak& cp : j.competing) m.competing.push_back({cp.value, cp.time, {}});
+    }
     std::size_t next = 0;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-      const bool has = s.jet[i];
+      const bool has = s.jet[i] && differentiated;
       m.exact.push_back(has ? j.exact[next] : none);
-      for (std::size_t q = 0; q < j.competing.size(); ++q) {
+      for (std::size_t q = 0; q < m.competing.size(); ++q) {
         m.competing[q].exact.push_back(has ? j.competing[q].exact[next] : none);
       }
-      if (has) ++next;
+      if (s.jet[i]) ++next;
     }
     s.metrics.push_back(m);
   }
   // Central differences through the sweep's own overlay and run: an independent path (the
   // key's scaling of the case, RunQuaternion's integration and rows).
-  std::optional<std::array<double, kSensitivityMetricCount>> f0;  // for one-sided ones
+  std::optional<MetricValues> f0;  // for one-sided ones
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const CaseOverlayTarget target = CaseOverlayTarget::Resolve(keys[i], c);
     const double v0 = target.BaseValue(c);
@@ -631,7 +795,7 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
     s.steps.push_back(step);
     // A side whose case is invalid (the base on a bound: TR0 = 0, SPR3 = 0, TR2 = TR3)
     // leaves the one-sided difference from the base.
-    const auto side = [&](double value) -> std::optional<std::array<double, kSensitivityMetricCount>> {
+    const auto side = [&](double value) -> std::optional<MetricValues> {
       try {
         Case x = c;
         target.Apply(x, value);
@@ -640,8 +804,8 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
         return std::nullopt;
       }
     };
-    std::optional<std::array<double, kSensitivityMetricCount>> fp = side(v0 + step);
-    std::optional<std::array<double, kSensitivityMetricCount>> fm = side(v0 - step);
+    std::optional<MetricValues> fp = side(v0 + step);
+    std::optional<MetricValues> fm = side(v0 - step);
     double width = 2 * step;
     s.forward.push_back(false);
     if (!fp || !fm) {
@@ -654,12 +818,27 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
       if (!fp) fp = f0; else fm = f0;
       s.forward.back() = true;
     }
-    for (int k = 0; k < kSensitivityMetricCount; ++k) {
-      s.metrics[static_cast<std::size_t>(k)].central.push_back(
-          ((*fp)[static_cast<std::size_t>(k)] - (*fm)[static_cast<std::size_t>(k)]) / width);
+    for (std::size_t k = 0; k < kNumMetrics; ++k) {
+      MetricSensitivity& m = s.metrics[k];
+      m.central.push_back(m.no_derivative.empty()
+                              ? MetricDifference(k, (*fp)[k], (*fm)[k]) / width
+                              : std::numeric_limits<double>::quiet_NaN());
     }
   }
-  for (MetricSensitivity& m : s.metrics) FlagSwitch(s.keys, s.steps, &m);
+  const std::array<double, kNumMetrics> scale = MagnitudeScales(s.metrics);
+  for (std::size_t k = 0; k < kNumMetrics; ++k) {
+    MetricSensitivity& m = s.metrics[k];
+    if (!m.no_derivative.empty()) {
+      m.disagree.assign(keys.size(), false);
+      m.within_reach.assign(keys.size(), -1);
+      continue;
+    }
+    FlagSwitch(s.keys, s.steps, scale[k], &m);
+  }
+  // The attitude at the peak row moves with the peak: near a switch when peak_TENS is.
+  for (std::size_t k : {kPeakTheta, kPeakPsi, kPeakPhi}) {
+    s.metrics[k].near_switch = s.metrics[k].near_switch || s.metrics[kPeakTens].near_switch;
+  }
   return s;
 }
 

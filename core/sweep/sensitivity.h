@@ -42,6 +42,7 @@
 
 #include "core/models/case.h"
 #include "core/sweep/case_overlay.h"
+#include "core/sweep/run_metrics.h"
 
 namespace drogue::core::sweep {
 
@@ -51,11 +52,21 @@ const std::vector<std::string>& SensitivityKeys();
 /// maps onto the forebody's mass properties and its aerodynamic scale (WT, IXB … IYZB, S).
 bool IsJetKey(const std::string& key);
 
-/// The differentiated metrics, in report order.
-enum class SensitivityMetric { kPeakTens, kMinZ, kMaxOmy };
-inline constexpr int kSensitivityMetricCount = 3;
-/// "peak_TENS", "min_Z", "max_OMYBE" (run_metrics.h's names).
-const char* SensitivityMetricName(SensitivityMetric m);
+/// The differentiated metrics: every metric of a pair sweep (run_metrics.h's Metric, by
+/// which Sensitivities::metrics is indexed). Each is the Jet of the same definition
+/// (BasicMetricsAccumulator<Jet>) on a Jet row holding the columns the metrics read, from
+/// the same laws as the derivative (CaseLoads, CaseTetherLaw): an extremum over time is
+/// differentiated at its row, an attitude at a row (THEE_peak, PSIE_stretch, …) at that row.
+/// Without an exact derivative, said why (MetricSensitivity::no_derivative): a row time
+/// (t_peak_TENS, t_stretch, t_end: piecewise constant in the parameters on the output grid),
+/// the legacy model's freeze metrics, a metric undefined in the run (no stretch), or one
+/// below its resolution (rounding noise, as max_OMZBE of a planar case).
+inline constexpr std::size_t kSensitivityMetricCount = kNumMetrics;
+
+/// A metric whose magnitude is below this fraction of the largest of its dimension's in the
+/// run is rounding noise (as sweep_report.h's kResolution for a spread); also the relative
+/// rounding level below which exact and central are not compared.
+inline constexpr double kRoundingResolution = 1e-9;
 
 /// Local maxima within this fraction of a maximum-over-time metric's global one compete
 /// with it: a parameter change can make one of them the global maximum.
@@ -71,7 +82,8 @@ inline constexpr double kKinkDerivativeAgreement = 0.02;
 /// kKinkDerivativeAgreement for an inflation key, else kDerivativeAgreement.
 double DerivativeAgreementOf(const std::string& key);
 
-/// A local maximum over the rows other than the global one, within kCompetingFraction of it.
+/// A local maximum (a minimum's: a local minimum) over the rows other than the global one,
+/// within kCompetingFraction of its magnitude.
 struct CompetingPeak {
   double value = 0;  ///< [SI]
   double time = 0;   ///< [s]
@@ -84,15 +96,20 @@ struct MetricSensitivity {
   double time = 0;   ///< [s] its time of occurrence
   std::vector<double> exact;    ///< one per parameter (Jet; NaN: central only)
   std::vector<double> central;  ///< one per parameter (central difference)
-  /// For a maximum over time (peak_TENS, max_OMYBE): the competing local maxima, by time.
+  /// For an extremum over time (ExtremumSign ≠ 0: peak_TENS, peak_F, …, max_OMZBE, min_Z):
+  /// the competing local extrema, by time.
   std::vector<CompetingPeak> competing;
+  /// Empty: differentiated (exact by Jet per key, or central only). Else why there is no
+  /// derivative (then `exact` and `central` are NaN and no flag is set).
+  std::string no_derivative;
   /// Per parameter: exact and central differ beyond kDerivativeAgreement.
   std::vector<bool> disagree;
   /// Per parameter: the competing peak within the central difference's reach (the gap to the
   /// global one at most |Δd|·h, so the ±h runs may peak elsewhere), or -1.
   std::vector<int> within_reach;
-  /// The global maximum is near a switch between maxima: some parameter disagrees or has a
-  /// competing peak within reach. Its derivative is then not the sweep's slope.
+  /// The global extremum is near a switch between extrema: some parameter disagrees or has a
+  /// competing peak within reach. Its derivative is then not the sweep's slope. An attitude
+  /// at the peak row (THEE_peak, …) is near a switch when peak_TENS is.
   bool near_switch = false;
 };
 
@@ -107,7 +124,7 @@ struct Sensitivities {
   /// Per key: a one-sided difference over `steps` (a side's case is invalid: the base value
   /// on its bound, TR0 = 0, SPR3 = 0, TR2 = TR3) instead of the central one.
   std::vector<bool> forward;
-  std::vector<MetricSensitivity> metrics;  ///< indexed by SensitivityMetric
+  std::vector<MetricSensitivity> metrics;  ///< indexed by Metric (run_metrics.h)
 };
 
 /// Throws InputError "sensitivities: KEY: …" unless every key is a sweep key of `base`

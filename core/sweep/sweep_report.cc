@@ -166,16 +166,6 @@ void WriteRankCorrelationText(std::ostream& out, const SweepTable& o) {
   }
 }
 
-/// The run_metrics.h metric a sensitivity is of.
-std::size_t MetricOf(SensitivityMetric m) {
-  switch (m) {
-    case SensitivityMetric::kPeakTens: return kPeakTens;
-    case SensitivityMetric::kMinZ: return kMinZ;
-    case SensitivityMetric::kMaxOmy: return kMaxOmy;
-  }
-  return kPeakTens;
-}
-
 /// ρ of quaternion.<metric> with the spec parameter `key`, NaN when it is not dispersed.
 double RhoOf(const std::vector<MetricCorrelations>& rho, const SweepOutcome& o,
              const std::string& metric, const std::string& key) {
@@ -201,13 +191,19 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
                 "value", "unit", "at T", "parameter (value)", "d/dp exact", "central diff",
                 "rho");
   out << line;
-  for (int k = 0; k < kSensitivityMetricCount; ++k) {
-    const auto sm = static_cast<SensitivityMetric>(k);
-    const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
-    const MetricInfo& info = Metrics()[MetricOf(sm)];
+  std::string none;  // the metrics without a derivative, with why
+  for (std::size_t k = 0; k < s.metrics.size(); ++k) {
+    const MetricSensitivity& m = s.metrics[k];
+    const MetricInfo& info = Metrics()[k];
+    const std::string name(info.name);
+    if (!m.no_derivative.empty()) {
+      none += "  " + name + ": " + m.no_derivative + "\n";
+      continue;
+    }
+    const char* metric_name = name.c_str();
     const std::string unit(units::UnitSymbol(info.dimension, system));
     for (std::size_t i = 0; i < s.keys.size(); ++i) {
-      const double r = RhoOf(rho, o, SensitivityMetricName(sm), s.keys[i]);
+      const double r = RhoOf(rho, o, name, s.keys[i]);
       char rs[16] = "-";
       if (!std::isnan(r)) std::snprintf(rs, sizeof rs, "%+.3f", r);
       const std::string param = s.keys[i] + " (" + G6(s.base_values[i]) + ")";
@@ -218,14 +214,14 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
         std::snprintf(exact, sizeof exact, "%.7g", units::FromSi(m.exact[i], info.dimension, system));
       }
       std::snprintf(line, sizeof line, "%-10s %12.6g %-7s %8.3f  %-26s %14s %14.7g%s %7s%s\n",
-                    i == 0 ? SensitivityMetricName(sm) : "",
+                    i == 0 ? metric_name : "",
                     units::FromSi(m.value, info.dimension, system), unit.c_str(), m.time,
                     param.c_str(), exact, units::FromSi(m.central[i], info.dimension, system),
                     s.forward[i] ? " (one-sided)" : "", rs, flagged ? "  NEAR A SWITCH" : "");
       out << line;
     }
     for (const CompetingPeak& c : m.competing) {
-      out << "           competing maximum " << G6(units::FromSi(c.value, info.dimension, system))
+      out << "           competing " << (k == kMinZ ? "minimum " : "maximum ") << G6(units::FromSi(c.value, info.dimension, system))
           << " " << unit << " at T = " << Fixed(c.time, 3) << " s (within "
           << Fixed(100 * kCompetingFraction, 0) << " % of the global one), d/dp exact:";
       for (std::size_t i = 0; i < s.keys.size(); ++i) {
@@ -234,8 +230,12 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
       out << "\n";
     }
     if (m.near_switch) {
-      out << "           NEAR A SWITCH: the global maximum may jump to a competing one; the "
-             "exact derivative is that of one maximum, not the slope the sweep sees (";
+      out << "           NEAR A SWITCH: the global " << (k == kMinZ ? "minimum" : "maximum")
+          << " may jump to a competing one; the exact derivative is that of one, not the "
+             "slope the sweep sees (";
+      if (k == kPeakTheta || k == kPeakPsi || k == kPeakPhi) {
+        out << "the attitude at the row of peak_TENS, which is near a switch; ";
+      }
       for (std::size_t i = 0; i < s.keys.size(); ++i) {
         if (m.disagree[i]) {
           out << s.keys[i] << ": exact and central differ by more than "
@@ -250,6 +250,7 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
       out << "a local linearization is not valid across the switch)\n";
     }
   }
+  if (!none.empty()) out << "No derivative:\n" << none;
 }
 
 }  // namespace
@@ -805,6 +806,11 @@ void WriteSummaryText(std::ostream& out, const SweepTable& t, const SweepHeader&
   WriteFailuresText(out, t);
 }
 
+/// A number, or null where it is not finite (JSON has no NaN).
+static nlohmann::ordered_json JsonNumber(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
 void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
   const SweepTable t = TableOf(o);
   nlohmann::ordered_json j = SummaryJsonHead(t, HeaderOf(o));
@@ -812,14 +818,18 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
     const Sensitivities& sv = *o.sensitivities;
     const units::UnitSystem system = o.prepared->base.units;
     nlohmann::ordered_json js = nlohmann::ordered_json::object();
-    for (int k = 0; k < kSensitivityMetricCount; ++k) {
-      const auto sm = static_cast<SensitivityMetric>(k);
-      const MetricSensitivity& m = sv.metrics[static_cast<std::size_t>(k)];
-      const MetricInfo& info = Metrics()[MetricOf(sm)];
+    for (std::size_t k = 0; k < sv.metrics.size(); ++k) {
+      const MetricSensitivity& m = sv.metrics[k];
+      const MetricInfo& info = Metrics()[k];
       nlohmann::ordered_json e;
       e["unit"] = std::string(units::UnitSymbol(info.dimension, system));
-      e["value"] = units::FromSi(m.value, info.dimension, system);
-      e["t_s"] = m.time;
+      e["value"] = JsonNumber(units::FromSi(m.value, info.dimension, system));
+      e["t_s"] = JsonNumber(m.time);
+      if (!m.no_derivative.empty()) {
+        e["no_derivative"] = m.no_derivative;
+        js[std::string(info.name)] = e;
+        continue;
+      }
       for (std::size_t i = 0; i < sv.keys.size(); ++i) {
         e["d_d"][sv.keys[i]] = {{"method", sv.jet[i] ? "jet" : "central_only"},
                                 {"exact", sv.jet[i] ? nlohmann::ordered_json(units::FromSi(
@@ -849,7 +859,7 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
       }
       e["competing_maxima"] = comp;
       e["near_switch"] = m.near_switch;
-      js[SensitivityMetricName(sm)] = e;
+      js[std::string(info.name)] = e;
     }
     j["sensitivities"] = js;
   }

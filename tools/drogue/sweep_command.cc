@@ -118,7 +118,7 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
                 "only the samples its checkpoint does not hold");
   sub->add_flag("--sensitivities", options.request.sensitivities,
                 "Exact derivatives (ceres::Jet through the RK4 run, central differences "
-                "beside) of peak_TENS, min_Z, max_OMYBE at the base case for the spec's "
+                "beside) of every metric at the base case for the spec's "
                 "sensitivities keys (default: the spec's parameters; keys outside the Jet "
                 "parameter block, e.g. masses, get central differences only, labelled so); a sequence "
                 "spec: central differences of perturbed runs of every sequence metric (default: "

@@ -41,6 +41,11 @@ constexpr double kCentralDifferenceTolerance = 1e-4;
 /// evaluation order of a few Jet operations.
 constexpr double kValueTolerance = 1e-9;
 
+/// The metrics first differentiated (the tests below keep their figures); every other
+/// metric's derivative is tested in sensitivity_metrics_test.cc.
+constexpr std::array<Metric, 3> kFirst = {kPeakTens, kMinZ, kMaxOmy};
+std::string NameOf(Metric m) { return std::string(sweep::Metrics()[m].name); }
+
 Case Sample(double ttt) {
   Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
   c.control.ttt = ttt;  // past the snatch and its first peak
@@ -67,13 +72,13 @@ TEST(SensitivityTest, JetAgreesWithCentralDifferences) {
   const std::vector<std::string> keys = SampleJetKeys(c);
   ASSERT_EQ(keys.size(), 11u);  // the tether's 2, the forebody's 6 tables, the decelerator's 3
   const Sensitivities s = CalcSensitivities(c, keys);
-  ASSERT_EQ(s.metrics.size(), static_cast<std::size_t>(kSensitivityMetricCount));
+  ASSERT_EQ(s.metrics.size(), kSensitivityMetricCount);
   MetricsAccumulator acc;
   RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
   const double values[] = {acc.values()[kPeakTens], acc.values()[kMinZ], acc.values()[kMaxOmy]};
-  for (int k = 0; k < kSensitivityMetricCount; ++k) {
-    const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
-    SCOPED_TRACE(SensitivityMetricName(static_cast<SensitivityMetric>(k)));
+  for (std::size_t k = 0; k < kFirst.size(); ++k) {
+    const MetricSensitivity& m = s.metrics[kFirst[k]];
+    SCOPED_TRACE(NameOf(kFirst[k]));
     EXPECT_NEAR(m.value, values[k], kValueTolerance * std::abs(values[k]));
     for (std::size_t i = 0; i < s.keys.size(); ++i) {
       SCOPED_TRACE(s.keys[i]);
@@ -106,9 +111,9 @@ TEST(SensitivityTest, ModelBuildKeysAgreeWithCentralDifferences) {
   const std::vector<std::string> keys = {"forebody.WT",  "forebody.IXB", "forebody.IYB",
                                          "forebody.IZB", "forebody.IXZB", "forebody.S"};
   const Sensitivities s = CalcSensitivities(c, keys);
-  for (int k = 0; k < kSensitivityMetricCount; ++k) {
-    const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
-    SCOPED_TRACE(SensitivityMetricName(static_cast<SensitivityMetric>(k)));
+  for (const Metric k : kFirst) {
+    const MetricSensitivity& m = s.metrics[k];
+    SCOPED_TRACE(NameOf(k));
     for (std::size_t i = 0; i < s.keys.size(); ++i) {
       SCOPED_TRACE(s.keys[i]);
       ASSERT_TRUE(s.jet[i]);
@@ -144,7 +149,7 @@ TEST(SensitivityTest, ModelBuildKeysAreSplitIntoJetRunsOfAtMost26) {
   ASSERT_EQ(keys.size(), 29u);
   const Sensitivities all = CalcSensitivities(c, keys);
   const Sensitivities last = CalcSensitivities(c, {keys[26], keys[27], keys[28]});
-  for (std::size_t k = 0; k < all.metrics.size(); ++k) {
+  for (const Metric k : kFirst) {
     ASSERT_EQ(all.metrics[k].exact.size(), 29u);
     for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(all.metrics[k].exact[26 + i], last.metrics[k].exact[i]);
     EXPECT_NE(all.metrics[k].exact[26], all.metrics[k].exact[28]);
@@ -159,7 +164,8 @@ TEST(SensitivityTest, KeyOutsideTheBlockIsCentralOnlyAndLabelled) {
   ASSERT_EQ(s.jet.size(), 2u);
   EXPECT_FALSE(s.jet[0]);
   EXPECT_TRUE(s.jet[1]);
-  for (const MetricSensitivity& m : s.metrics) {
+  for (const Metric k : kFirst) {
+    const MetricSensitivity& m = s.metrics[k];
     EXPECT_TRUE(std::isnan(m.exact[0]));
     EXPECT_FALSE(std::isnan(m.exact[1]));
     EXPECT_TRUE(std::isfinite(m.central[0]));
@@ -177,7 +183,7 @@ Case WrittenAndRead(Case c, const std::function<void(Case&)>& change, const std:
   return io::ReadCase(path);
 }
 
-std::array<double, kSensitivityMetricCount> Metrics(const Case& c) {
+std::array<double, kFirst.size()> FirstMetrics(const Case& c) {
   MetricsAccumulator acc;
   RunQuaternion(c, QuaternionOptions{}, [&](const OutputRow& r) { acc.Observe(r); });
   return {acc.values()[kPeakTens], acc.values()[kMinZ], acc.values()[kMaxOmy]};
@@ -230,10 +236,10 @@ TEST(SensitivityTest, AgreesWithCentralDifferencesOfPerturbedCaseFiles) {
       return units::ToSiFactor(f->dimension, c.units);
     }();
     const double dk = (p.at(plus) - p.at(minus)) * to_case / si_per_case;
-    const auto fp = Metrics(plus), fm = Metrics(minus);
-    for (int k = 0; k < kSensitivityMetricCount; ++k) {
-      SCOPED_TRACE(SensitivityMetricName(static_cast<SensitivityMetric>(k)));
-      const MetricSensitivity& m = s.metrics[static_cast<std::size_t>(k)];
+    const auto fp = FirstMetrics(plus), fm = FirstMetrics(minus);
+    for (std::size_t k = 0; k < kFirst.size(); ++k) {
+      SCOPED_TRACE(NameOf(kFirst[k]));
+      const MetricSensitivity& m = s.metrics[kFirst[k]];
       const double file_central = (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / dk;
       // The derivative used: exact where the key has a slot, else the central difference.
       const double d = s.jet[i] ? m.exact[i] : m.central[i];
@@ -244,7 +250,7 @@ TEST(SensitivityTest, AgreesWithCentralDifferencesOfPerturbedCaseFiles) {
   }
   EXPECT_TRUE(s.jet[0] && s.jet[1]);    // SPR1 and CCAP by Jet
   EXPECT_TRUE(s.jet[2] && s.jet[3]);    // WT (a mass) and S (a drag area): by Jet too
-  for (const MetricSensitivity& m : s.metrics) EXPECT_FALSE(m.near_switch);
+  for (const Metric k : kFirst) EXPECT_FALSE(s.metrics[k].near_switch);
 }
 
 TEST(SensitivityTest, InflationKeysCarryTheirMovingKinks) {
@@ -255,7 +261,8 @@ TEST(SensitivityTest, InflationKeysCarryTheirMovingKinks) {
   // 0.3 %, 0.8 %, 1.4 %); without the jump term min_Z and max_OMYBE were 3.5 % and 5.8 % off.
   const Case c = io::ReadCase(std::string(DROGUE_DATA_DIR) + "/sample/sample_54ft_drogue.toml");
   const Sensitivities s = CalcSensitivities(c, {"inflation.SPR1"});
-  for (const MetricSensitivity& m : s.metrics) {
+  for (const Metric k : kFirst) {
+    const MetricSensitivity& m = s.metrics[k];
     EXPECT_NEAR(m.exact[0], m.central[0],
                 kKinkDerivativeAgreement * std::max(std::abs(m.exact[0]), std::abs(m.central[0])))
         << "exact " << m.exact[0] << " central " << m.central[0];
