@@ -159,6 +159,7 @@ drogue_add_test(rank_correlation_test core/sweep/rank_correlation_test.cc drogue
 drogue_add_test(kept_trajectories_test core/sweep/kept_trajectories_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(sensitivity_test core/sweep/sensitivity_test.cc drogue::models drogue::quaternion drogue::io drogue::sweep)
 drogue_add_test(sensitivity_metrics_test core/sweep/sensitivity_metrics_test.cc drogue::models drogue::quaternion drogue::io drogue::sweep)
+drogue_add_test(sample_sensitivities_test core/sweep/sample_sensitivities_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(sequence_overlay_test core/sweep/sequence_overlay_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(canopy_overlay_test core/sweep/canopy_overlay_test.cc drogue::models drogue::io drogue::sweep)
 drogue_add_test(canopy_1974_sweep_test core/sweep/canopy_1974_sweep_test.cc drogue::models drogue::io drogue::sweep)

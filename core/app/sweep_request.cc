@@ -32,6 +32,10 @@ void CheckSweepRequest(const SweepRequest& request, OptionStyle style) {
     throw InputError(OptionLabel("keep", style) + " " + std::to_string(request.keep) +
                      ": must not be negative");
   }
+  if (request.sensitivities_all_samples && request.model == "legacy") {
+    throw InputError(OptionLabel("sensitivities", style) + " all-samples: the exact derivatives "
+                     "are the quaternion run's; " + OptionLabel("model", style) + " legacy runs none");
+  }
 }
 
 bool IsSequenceSweep(const io::SweepSpec& spec) {
@@ -48,6 +52,11 @@ SequenceSweepPlan PrepareSequenceSweepRequest(const io::SweepSpec& spec,
     throw InputError(OptionLabel("model", style) + " " + request.model +
                      ": a sequence case runs the multibody (quaternion) formulation only (the "
                      "base " + spec.base_case_path + " is a sequence case)");
+  }
+  if (request.sensitivities_all_samples) {
+    throw InputError(OptionLabel("sensitivities", style) + " all-samples: a sequence spec's "
+                     "sensitivities are central differences at the base case only (the base " +
+                     spec.base_case_path + " is a sequence case)");
   }
   SequenceSweepPlan plan;
   plan.prepared = sweep::PrepareSequenceSweep(spec);

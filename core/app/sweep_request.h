@@ -26,6 +26,10 @@ struct SweepRequest {
   int threads = 1;                   ///< 1 … kMaxSweepThreads
   bool envelopes = true;             ///< false: --no-envelopes / envelopes=False
   bool sensitivities = false;        ///< --sensitivities
+  /// --sensitivities all-samples (sensitivities too): the exact derivatives at every sample
+  /// and the linearized importance beside ρ (sweep/sample_sensitivities.h); a pair sweep
+  /// running the quaternion model only.
+  bool sensitivities_all_samples = false;
   std::int64_t keep = 0;             ///< --keep K (≥ 0)
   std::vector<std::int64_t> keep_index;  ///< --keep-index I,J
   models::WorkLimits limits;                 ///< each sample's run

@@ -14,6 +14,7 @@ add_library(drogue_sweep
   run_metrics.cc
   sample_pool.cc
   sampling.cc
+  sample_sensitivities.cc
   sensitivity.cc
   sequence_envelopes.cc
   sequence_kept_trajectories.cc

@@ -746,6 +746,19 @@ void CheckSensitivityKeys(const std::vector<std::string>& keys, const Case& base
   }
 }
 
+std::vector<MetricSensitivity> CalcExactSensitivities(const Case& c,
+                                                      const std::vector<std::string>& keys) {
+  std::vector<MetricSensitivity> jet = DifferentiateInRuns(c, keys);
+  const std::array<double, kNumMetrics> scale = MagnitudeScales(jet);
+  for (std::size_t k = 0; k < kNumMetrics; ++k) jet[k].no_derivative = NoDerivativeOf(k, jet, scale);
+  for (MetricSensitivity& m : jet) {
+    if (m.no_derivative.empty()) continue;
+    m.exact.assign(m.exact.size(), std::numeric_limits<double>::quiet_NaN());
+    m.competing.clear();
+  }
+  return jet;
+}
+
 Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& keys) {
   Sensitivities s;
   s.keys = keys;
@@ -756,11 +769,7 @@ Sensitivities CalcSensitivities(const Case& c, const std::vector<std::string>& k
     s.jet.push_back(IsJetKey(k));
     if (s.jet.back()) jet_keys.push_back(k);
   }
-  std::vector<MetricSensitivity> jet = DifferentiateInRuns(c, jet_keys);
-  const std::array<double, kNumMetrics> jet_scale = MagnitudeScales(jet);
-  for (std::size_t k = 0; k < kNumMetrics; ++k) {
-    jet[k].no_derivative = NoDerivativeOf(k, jet, jet_scale);
-  }
+  const std::vector<MetricSensitivity> jet = CalcExactSensitivities(c, jet_keys);
   // Back in the keys' order; a key without a slot has no exact derivative (NaN), nor any
   // key a metric without one.
   const double none = std::numeric_limits<double>::quiet_NaN();

@@ -137,4 +137,11 @@ void CheckSensitivityKeys(const std::vector<std::string>& keys, const models::Ca
 /// central differences for all. RK4 at the case's DT1 up to its TTT.
 Sensitivities CalcSensitivities(const models::Case& c, const std::vector<std::string>& keys);
 
+/// The exact part of CalcSensitivities alone (`--sensitivities all-samples`: one Jet run, no
+/// central differences): per metric its value, time, exact derivatives (one per key, each
+/// key a Jet key: IsJetKey; NaN where the metric has none), competing extrema and
+/// no_derivative; `central` and the flags empty.
+std::vector<MetricSensitivity> CalcExactSensitivities(const models::Case& c,
+                                                      const std::vector<std::string>& keys);
+
 }  // namespace drogue::core::sweep

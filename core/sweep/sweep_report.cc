@@ -253,6 +253,47 @@ void WriteSensitivityText(std::ostream& out, const SweepOutcome& o) {
   if (!none.empty()) out << "No derivative:\n" << none;
 }
 
+/// The linearized importance at every sample beside ρ (--sensitivities all-samples).
+void WriteSampleSensitivityText(std::ostream& out, const SweepOutcome& o) {
+  const SampleSensitivities& s = *o.sample_sensitivities;
+  const std::vector<MetricCorrelations> rho = RankCorrelations(o);
+  const std::size_t nk = s.keys.size();
+  out << "\nLinearized importance at every sample (--sensitivities all-samples: exact d/dp by "
+         "Jet at each completed sample, mean |dM/dp|*sigma_p over them, normalized per metric; "
+         "rho beside; a metric without derivative or near a switch is better read by rho):\n";
+  if (s.jet_failures > 0) {
+    out << "  (" << s.jet_failures << " completed samples' Jet runs failed: left out)\n";
+  }
+  std::vector<std::string> skipped;
+  for (std::size_t k = 0; k < kNumMetrics; ++k) {
+    const std::string name(Metrics()[k].name);
+    if (s.used[k] == 0) {
+      skipped.push_back(name);
+      continue;
+    }
+    std::vector<std::size_t> order(nk);
+    for (std::size_t q = 0; q < nk; ++q) order[q] = q;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return s.importance[k * nk + a] > s.importance[k * nk + b];
+    });
+    out << "  " << name << " (" << s.used[k] << " samples):";
+    for (std::size_t q : order) {
+      const double r = RhoOf(rho, o, name, s.keys[q]);
+      char line[160];
+      std::snprintf(line, sizeof line, " %s %.1f %% (rho %s);", s.keys[q].c_str(),
+                    100 * s.importance[k * nk + q],
+                    std::isnan(r) ? "-" : (r >= 0 ? "+" + Fixed(r, 3) : Fixed(r, 3)).c_str());
+      out << line;
+    }
+    out << "\n";
+  }
+  if (!skipped.empty()) {
+    out << "  not ranked (no derivative at any sample):";
+    for (const std::string& n : skipped) out << " " << n;
+    out << "\n";
+  }
+}
+
 }  // namespace
 
 std::string ModelName(SweepModel model) {
@@ -863,6 +904,40 @@ void WriteSummaryJson(std::ostream& out, const SweepOutcome& o) {
     }
     j["sensitivities"] = js;
   }
+  if (o.sample_sensitivities != nullptr) {
+    const SampleSensitivities& ss = *o.sample_sensitivities;
+    const std::vector<MetricCorrelations> rho = RankCorrelations(o);
+    const units::UnitSystem system = o.prepared->base.units;
+    const std::size_t nk = ss.keys.size();
+    nlohmann::ordered_json js;
+    js["method"] = "exact d/dp by Jet at every completed sample; importance = mean |dM/dp|*sigma_p, normalized per metric";
+    js["keys"] = ss.keys;
+    js["sigma"] = ss.sigma;
+    js["jet_failures"] = ss.jet_failures;
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (std::size_t k = 0; k < kNumMetrics; ++k) {
+      if (ss.used[k] == 0) continue;
+      const MetricInfo& info = Metrics()[k];
+      const std::string name(info.name);
+      nlohmann::ordered_json e;
+      e["samples"] = ss.used[k];
+      for (std::size_t q = 0; q < nk; ++q) {
+        double mean = 0;  // the mean derivative over the samples used, in report units
+        for (std::int64_t i = 0; i < ss.samples; ++i) {
+          bool all = true;
+          for (std::size_t r = 0; r < nk; ++r) all = all && std::isfinite(ss.at(i, k, r));
+          if (all) mean += ss.at(i, k, q);
+        }
+        mean /= static_cast<double>(ss.used[k]);
+        e["d_d"][ss.keys[q]] = {{"importance", ss.importance[k * nk + q]},
+                                {"mean_exact", JsonNumber(units::FromSi(mean, info.dimension, system))},
+                                {"rho", JsonNumber(RhoOf(rho, o, name, ss.keys[q]))}};
+      }
+      metrics[name] = e;
+    }
+    js["metrics"] = metrics;
+    j["sample_sensitivities"] = js;
+  }
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     j["divergence_causes"] = {{"compared", n.compared},       {"diverging", n.diverging},
@@ -876,6 +951,7 @@ void WriteSummaryText(std::ostream& out, const SweepOutcome& o) {
   const SweepTable t = TableOf(o);
   WriteSummaryTextHead(out, t, HeaderOf(o));
   if (o.sensitivities != nullptr) WriteSensitivityText(out, o);
+  if (o.sample_sensitivities != nullptr) WriteSampleSensitivityText(out, o);
   if (o.model == SweepModel::kBoth) {
     const CauseCounts n = CountCauses(o);
     out << "\ndivergence (legacy vs the quaternion reference, drogue compare's thresholds): "

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/io/sweep_spec.h"
+#include "core/sweep/sample_sensitivities.h"
 #include "core/sweep/sensitivity.h"
 #include "core/sweep/statistics.h"
 #include "core/sweep/sweep_runner.h"
@@ -108,6 +109,9 @@ struct SweepOutcome {
   const std::vector<SampleResult>* results = nullptr;
   /// With `--sensitivities`: the exact derivatives at the base case (sensitivity.h).
   const Sensitivities* sensitivities = nullptr;
+  /// With `--sensitivities all-samples`: the derivatives at every sample and the linearized
+  /// importance ranking (sample_sensitivities.h).
+  const SampleSensitivities* sample_sensitivities = nullptr;
   /// With `--until`: why the sweep stopped after results->size() samples (sweep_until.h).
   std::string stopped;
 };

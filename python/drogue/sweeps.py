@@ -44,18 +44,20 @@ def _read_csv(text):
 
 
 def sweep_frames(spec_path, model, chunks, output_dir=None, sensitivities=False, keep=0,
-                 keep_index=()):
+                 keep_index=(), sensitivities_all_samples=False):
     """The SweepResult of contiguous chunks, from the same report code as `drogue sweep`.
     With output_dir, writes samples.csv, summary.json, summary.txt and envelopes.csv there,
     byte-identical to the CLI's; sensitivities, keep and keep_index as `drogue sweep
     --sensitivities --keep K --keep-index I,J` (kept trajectories: the whole sweep only,
-    into output_dir/trajectories; summary["kept"] lists their paths)."""
+    into output_dir/trajectories; summary["kept"] lists their paths);
+    sensitivities_all_samples as `--sensitivities all-samples` (the whole sweep only:
+    summary["sample_sensitivities"] holds the linearized importance beside rho)."""
     chunks = list(chunks)
     trajectories = os.path.join(output_dir, "trajectories") if output_dir is not None else ""
     if trajectories and (keep or keep_index):
         os.makedirs(trajectories, exist_ok=True)
     texts = _drogue.sweep_outputs(os.path.abspath(spec_path), model, chunks, sensitivities,
-                                  keep, list(keep_index), trajectories)
+                                  keep, list(keep_index), trajectories, sensitivities_all_samples)
     first = min((c.first for c in chunks), default=0)
     return _frames(texts, first, output_dir)
 
@@ -102,12 +104,17 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     threads = _args.integer("threads", threads)
     model = _args.text("model", model)
     envelopes = _args.flag("envelopes", envelopes)
-    sensitivities = _args.flag("sensitivities", sensitivities)
+    # sensitivities: False, True (the base case's) or "all-samples" (every sample's too).
+    all_samples = isinstance(sensitivities, str) and sensitivities == "all-samples"
+    sensitivities = True if all_samples else _args.flag("sensitivities", sensitivities)
     keep = _args.integer("keep", keep)
     added_mass_terms = _args.text("added_mass_terms", added_mass_terms)
     if _drogue.is_sequence_sweep(os.path.abspath(spec_path)):
         if indices is not None:
             raise _drogue.InputError("indices: a sequence spec's sweep runs whole (indices=None)")
+        if all_samples:
+            raise _drogue.InputError("sensitivities 'all-samples': a sequence spec's sensitivities "
+                                     "are central differences at the base case only")
         trajectories = os.path.join(output_dir, "trajectories") if output_dir is not None else ""
         if trajectories and (keep or keep_index):
             os.makedirs(trajectories, exist_ok=True)
@@ -122,7 +129,8 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     total = _drogue.sweep_sample_count(os.path.abspath(spec_path))
     first, last = _range(indices, total)
     chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)
-    return sweep_frames(spec_path, model, [chunk], output_dir, sensitivities, keep, keep_index)
+    return sweep_frames(spec_path, model, [chunk], output_dir, sensitivities, keep, keep_index,
+                        all_samples)
 
 
 def design_bound(stats, confidence="90%"):

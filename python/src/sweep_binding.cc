@@ -173,7 +173,8 @@ std::int64_t SampleCount(const std::string& spec_path) {
 /// "summary.json", "summary.txt", "envelopes.csv" (None without envelopes), "kept" (paths)}.
 /// Chunks covering part of the sweep give the outputs of that part (samples.csv's index
 /// column then counts from 0; the caller renumbers). With `sensitivities` the derivatives
-/// at the base (`--sensitivities`); with keep > 0 or keep_index (the whole sweep only) the
+/// at the base (`--sensitivities`), with `all_samples` at every sample too (`--sensitivities
+/// all-samples`: the whole sweep only, on one thread here); with keep > 0 or keep_index (the whole sweep only) the
 /// A whole sweep's outputs as Python sees them (envelopes.csv None when not drawn).
 py::dict OutputsDict(const core::sweep::SweepTexts& texts, const std::vector<std::string>& kept_paths) {
   py::dict out;
@@ -189,11 +190,13 @@ py::dict OutputsDict(const core::sweep::SweepTexts& texts, const std::vector<std
 /// kept trajectories are rerun into `trajectories_dir` (`--keep`, `--keep-index`).
 py::dict Outputs(const std::string& spec_path, const std::string& model,
                  std::vector<const SweepChunk*> chunks, bool sensitivities, std::int64_t keep,
-                 const std::vector<std::int64_t>& keep_index, const std::string& trajectories_dir) {
+                 const std::vector<std::int64_t>& keep_index, const std::string& trajectories_dir,
+                 bool all_samples) {
   const SweepModel m = ModelByName(model);
   core::app::SweepRequest request;
   request.model = model;
   request.keep = keep;
+  request.sensitivities_all_samples = all_samples;
   core::app::CheckSweepRequest(request, kStyle);
   std::sort(chunks.begin(), chunks.end(),
             [](const SweepChunk* a, const SweepChunk* b) { return a->first < b->first; });
@@ -231,14 +234,21 @@ py::dict Outputs(const std::string& spec_path, const std::string& model,
                                             p.design.values.begin() + (first + n) * width);
       p.design.samples = n;
     }
+    if (all_samples && !whole) {
+      throw core::models::InputError("sensitivities 'all-samples': only for the whole sweep (samples 0 to " +
+                                     std::to_string(p.design.samples - 1) + ")");
+    }
     std::optional<core::sweep::Sensitivities> s;
-    if (sensitivities) s = core::sweep::SpecSensitivities(spec, p);
+    if (sensitivities || all_samples) s = core::sweep::SpecSensitivities(spec, p);
+    std::optional<core::sweep::SampleSensitivities> every;
+    if (all_samples) every = core::sweep::CalcSampleSensitivities(spec, p, results, 1);
     core::sweep::SweepOutcome o;
     o.spec = &spec;
     o.prepared = &p;
     o.model = m;
     o.results = &results;
     o.sensitivities = s ? &*s : nullptr;
+    o.sample_sensitivities = every ? &*every : nullptr;
     texts = core::sweep::RenderSweepOutputs(o, run);
     const std::vector<std::int64_t> kept = core::sweep::SelectKeptSamples(results, m, keep, keep_index);
     if (!kept.empty()) {
@@ -308,7 +318,7 @@ void RegisterSweep(py::module_& m) {
         py::arg("trajectories_dir"), py::arg("added_mass_terms") = "listing");
   m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"),
         py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
-        py::arg("trajectories_dir"));
+        py::arg("trajectories_dir"), py::arg("sensitivities_all_samples") = false);
 }
 
 }  // namespace drogue::python

@@ -77,6 +77,15 @@ constexpr core::app::OptionStyle kStyle = core::app::OptionStyle::kCommandLine;
 core::app::SweepRequest SweepRequestOf(const SweepOptions& o) {
   core::app::SweepRequest r = o.request;
   r.envelopes = !o.no_envelopes;
+  if (o.sensitivities != SweepOptions::kNotGiven) {
+    if (o.sensitivities == "all-samples") {
+      r.sensitivities_all_samples = true;
+    } else if (!o.sensitivities.empty() && o.sensitivities != "base") {
+      throw core::models::InputError("--sensitivities " + o.sensitivities +
+                                     ": expected all-samples, base or no value");
+    }
+    r.sensitivities = true;
+  }
   return r;
 }
 
@@ -116,13 +125,15 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_flag("--resume", options.resume,
                 "Continue an interrupted sweep in DIR (same spec, base case and options): run "
                 "only the samples its checkpoint does not hold");
-  sub->add_flag("--sensitivities", options.request.sensitivities,
-                "Exact derivatives (ceres::Jet through the RK4 run, central differences "
-                "beside) of every metric at the base case for the spec's "
+  sub->add_option("--sensitivities", options.sensitivities,
+                "[all-samples] Exact derivatives (ceres::Jet through the RK4 run, central differences "
+                "beside) of every metric at the base case (with all-samples: also at every "
+                "sample, exact only, and a linearized importance ranking beside rho) for the spec's "
                 "sensitivities keys (default: the spec's parameters; keys outside the Jet "
                 "parameter block, e.g. masses, get central differences only, labelled so); a sequence "
                 "spec: central differences of perturbed runs of every sequence metric (default: "
-                "the spec's parameters)");
+                "the spec's parameters)")
+      ->expected(0, 1);
   sub->add_option("--python", options.python,
                   "Python interpreter with matplotlib for the plots (default: $DROGUE_PYTHON, "
                   "/usr/bin/python3, python3)");
@@ -354,9 +365,10 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   const fs::path dir(options.output_dir);
   CreateOutputDirectory(options.output_dir, SweepFileNames(), {options.spec_path, spec.base_case_path});
   const std::unique_ptr<PlotJob> plots = StartPlots(options, dir);
+  const core::app::SweepRequest request = SweepRequestOf(options);
   // Before the samples: its errors (a case without a decelerator) cost no sweep.
   std::optional<core::sweep::Sensitivities> sensitivities;
-  if (options.request.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
+  if (request.sensitivities) sensitivities = core::sweep::SpecSensitivities(spec, prepared);
 
   core::sweep::SweepRunOptions run =
       core::sweep::SweepRunOptionsFor(prepared, model, options.request.threads, !options.no_envelopes);
@@ -386,17 +398,24 @@ int RunPairSweepCommand(const SweepOptions& options, const core::io::SweepSpec& 
   }
   const std::vector<core::sweep::SampleResult>& results = until.results;
 
+  const bool cut_short =
+      until.interrupted || (options.until.empty() && static_cast<std::int64_t>(results.size()) < total);
+  // Every sample's derivatives: not for an interrupted sweep (they would delay its checkpoint).
+  std::optional<core::sweep::SampleSensitivities> sample_sensitivities;
+  if (request.sensitivities_all_samples && !cut_short) {
+    sample_sensitivities = core::sweep::CalcSampleSensitivities(
+        spec, prepared, results, request.threads);
+  }
   core::sweep::SweepOutcome outcome;
   outcome.sensitivities = sensitivities ? &*sensitivities : nullptr;
+  outcome.sample_sensitivities = sample_sensitivities ? &*sample_sensitivities : nullptr;
   outcome.spec = &spec;
   outcome.prepared = &prepared;
   outcome.model = model;
   outcome.results = &results;
   outcome.stopped = until.stopped;
   const core::sweep::SweepTexts texts = core::sweep::RenderSweepOutputs(outcome, run);
-  if (until.interrupted || (options.until.empty() && static_cast<std::int64_t>(results.size()) < total)) {
-    return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
-  }
+  if (cut_short) return FinishInterrupted(dir, key, results, texts, session.signals.signal(), total);
   WriteSweepTexts(dir, texts);
   RemoveCheckpoint(dir);
   const std::vector<std::int64_t> kept =

@@ -57,6 +57,10 @@ struct SweepOptions {
   bool resume = false;         ///< continue the interrupted sweep in output_dir
   std::string until;           ///< --until P:CONF:WIDTH (core/sweep/sweep_until.h); "" none
   std::int64_t until_block = 500;  ///< --until-block: samples per block
+  /// --sensitivities [all-samples]: kNotGiven without the option, "" (or "base") for the
+  /// base case's, "all-samples" for every sample's too (SweepRequestOf sets the request).
+  std::string sensitivities = kNotGiven;
+  static constexpr const char* kNotGiven = "(not given)";
 };
 
 /// Registers the subcommand; `options` must outlive the app.
