@@ -98,6 +98,23 @@ def test_sensitivities_and_kept_trajectories(tmp_path):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
     with pytest.raises(drogue.InputError, match="keep -1"):
         drogue.sweep(FAST_SWEEP, indices=(0, 2), keep=-1)
+
+
+def test_sensitivities_at_all_samples(tmp_path):
+    # --sensitivities all-samples from Python: summary.txt and summary.json byte-identical to
+    # the CLI's (2 threads there, 1 here), the importance per metric beside rho.
+    cli = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+    subprocess.run([cli, "sweep", FAST_SWEEP, "-o", str(tmp_path / "cli"), "-q", "--progress",
+                    "never", "--no-plots", "--sensitivities", "all-samples", "--threads", "2"],
+                   check=True)
+    _, summary, _ = drogue.sweep(FAST_SWEEP, output_dir=str(tmp_path / "py"),
+                                 sensitivities="all-samples")
+    for name in ["summary.json", "summary.txt"]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    tens = summary["sample_sensitivities"]["metrics"]["peak_TENS"]
+    assert abs(sum(d["importance"] for d in tens["d_d"].values()) - 1.0) < 1e-12
+    with pytest.raises(drogue.InputError, match="all-samples': only for the whole sweep"):
+        drogue.sweep(FAST_SWEEP, indices=(0, 2), sensitivities="all-samples")
     with pytest.raises(drogue.InputError, match="only for the whole sweep"):
         drogue.sweep(FAST_SWEEP, indices=(0, 2), keep=1, output_dir=str(tmp_path / "part"))
 

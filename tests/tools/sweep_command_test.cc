@@ -137,6 +137,36 @@ TEST(SweepCommand, SensitivitiesEnvelopesAndKeptTrajectories) {
   EXPECT_TRUE(fs::exists(out / "trajectories" / "sample_7_quaternion.csv"));
 }
 
+TEST(SweepCommand, SensitivitiesAtAllSamplesSameForAnyThreadCount) {
+  // --sensitivities all-samples: every sample's exact derivatives and the linearized
+  // importance beside rho, the same bytes on 1 and 2 threads.
+  const std::string spec = WriteSpec("all.toml",
+                                     "[[sweep.parameters]]\nkey = \"tether.CCRIT\"\n"
+                                     "distribution = \"uniform\"\nmin = 0.04\nmax = 0.08\n");
+  std::string json[2], text[2];
+  for (int threads : {1, 2}) {
+    const fs::path out = Temp("all_out_" + std::to_string(threads));
+    ::testing::internal::CaptureStdout();
+    ASSERT_EQ(Sweep({spec, "-o", out.string(), "--sensitivities", "all-samples", "--threads",
+                     std::to_string(threads), "--no-envelopes"}),
+              0);
+    ::testing::internal::GetCapturedStdout();
+    json[threads - 1] = ReadText(out / "summary.json");
+    text[threads - 1] = ReadText(out / "summary.txt");
+  }
+  EXPECT_EQ(json[0], json[1]);
+  EXPECT_EQ(text[0], text[1]);
+  EXPECT_NE(text[0].find("Linearized importance at every sample"), std::string::npos);
+  EXPECT_NE(text[0].find("Exact sensitivities at the base case"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(json[0]);
+  const nlohmann::json& e = j.at("sample_sensitivities").at("metrics").at("peak_TENS");
+  EXPECT_EQ(e.at("samples").get<int>(), 30);
+  const double a = e.at("d_d").at("inflation.PCT01").at("importance").get<double>();
+  const double b = e.at("d_d").at("tether.CCRIT").at("importance").get<double>();
+  EXPECT_NEAR(a + b, 1.0, 1e-12);
+  EXPECT_GT(b, 0.0);
+}
+
 TEST(SweepCommand, ProgressBarOnRequest) {
   const std::string spec = WriteSpec("progress.toml");
   ::testing::internal::CaptureStderr();
@@ -191,6 +221,10 @@ TEST(SweepCommand, BadInputExits2NamingTheKey) {
       // options
       {{WriteSpec("opt.toml"), "--model", "euler"}, "--model euler: expected quaternion, legacy or both"},
       {{WriteSpec("opt.toml"), "--threads", "0"}, "--threads 0: must be at least 1"},
+      {{WriteSpec("opt.toml"), "--sensitivities", "every"},
+       "--sensitivities every: expected all-samples, base or no value"},
+      {{WriteSpec("opt.toml"), "--sensitivities", "all-samples", "--model", "legacy"},
+       "--sensitivities all-samples: the exact derivatives are the quaternion run's"},
       {{Temp("missing_spec.toml").string()}, "cannot open a sweep spec"},
   };
   for (const Bad& b : cases) {
