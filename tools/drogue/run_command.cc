@@ -10,6 +10,7 @@
 
 #include "core/app/option_checks.h"
 #include "core/app/run_request.h"
+#include "core/app/sequence_case_run.h"
 #include "core/models/error.h"
 #include "core/io/output_paths.h"
 #include "core/io/input_echo.h"
@@ -64,7 +65,7 @@ CLI::App* RegisterRunCommand(CLI::App& app, RunOptions& options) {
                   "inertia-rates (exact IXPB, IYPB rates; kirchhoff only)")
       ->check([](const std::string& name) {
         try {
-          core::quaternion::AddedMassTermsFromName(name);
+          core::models::AddedMassTermsFromName(name);
           return std::string();
         } catch (const core::models::InputError& e) {
           return std::string(e.what());
@@ -110,7 +111,7 @@ int RunOneCase(const RunOptions& options, const core::models::Case& c, const std
     // No output file: an empty sink, so the runs do not assemble rows at all. A failed
     // report write stops the run at once (OutputError, exit 5, naming the path).
     bool opened = false;
-    core::quaternion::QuaternionRowSink write_row;
+    core::quaternion::RowSink write_row;
     if (!csv_path.empty() || !report_path.empty()) {
       write_row = [&](const core::output::OutputRow& row) {
         if (!opened) {
@@ -153,10 +154,8 @@ int RunRunCommand(const RunOptions& options) {
   try {
     // A sequence case (bodies, links, events) runs in the multibody formulation.
     if (core::io::IsSequenceCaseFile(options.case_path)) return RunSequenceCase(options);
-    if (options.resolve_risers) {
-      throw core::models::InputError(options.case_path +
-                             ": --resolve-risers applies to a sequence case (it has no risers)");
-    }
+    core::app::RefuseSequenceOptions(options.case_path, options.resolve_risers,
+                                     core::app::OptionStyle::kCommandLine);
     if (options.case_index) {
       cases.push_back(
           LoadCase(options.case_path, *options.case_index, options.allow_any_table_path));
