@@ -105,7 +105,10 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     model = _args.text("model", model)
     envelopes = _args.flag("envelopes", envelopes)
     # sensitivities: False, True (the base case's) or "all-samples" (every sample's too).
-    all_samples = isinstance(sensitivities, str) and sensitivities == "all-samples"
+    if isinstance(sensitivities, str) and sensitivities != "all-samples":
+        raise _drogue.InputError(f"sensitivities {sensitivities!r}: expected False, True or "
+                                 "'all-samples'")
+    all_samples = sensitivities == "all-samples"
     sensitivities = True if all_samples else _args.flag("sensitivities", sensitivities)
     keep = _args.integer("keep", keep)
     added_mass_terms = _args.text("added_mass_terms", added_mass_terms)

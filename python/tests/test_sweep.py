@@ -117,6 +117,9 @@ def test_sensitivities_at_all_samples(tmp_path):
         drogue.sweep(FAST_SWEEP, indices=(0, 2), sensitivities="all-samples")
     with pytest.raises(drogue.InputError, match="only for the whole sweep"):
         drogue.sweep(FAST_SWEEP, indices=(0, 2), keep=1, output_dir=str(tmp_path / "part"))
+    with pytest.raises(drogue.InputError, match="sensitivities 'every': expected False, True or "
+                                                "'all-samples'"):
+        drogue.sweep(FAST_SWEEP, sensitivities="every")
 
 
 def test_bad_spec_and_bad_range():
