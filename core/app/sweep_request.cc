@@ -46,6 +46,20 @@ bool IsSequenceSweep(const io::SweepSpec& spec) {
   }
 }
 
+void RefusePairSweepOptions(const SweepRequest& request, const std::string& base_case_path,
+                            OptionStyle style) {
+  const std::string pair = " (the base " + base_case_path + " is a pair case)";
+  if (request.added_mass_terms != "listing") {
+    throw InputError(OptionLabel("added_mass_terms", style) + " '" + request.added_mass_terms +
+                     "': for a sequence sweep's canopies; a pair sweep runs the listing's terms" +
+                     pair);
+  }
+  if (request.resolve_risers) {
+    throw InputError(OptionLabel("resolve_risers", style) +
+                     ": for a sequence sweep's risers; a pair case has none" + pair);
+  }
+}
+
 SequenceSweepPlan PrepareSequenceSweepRequest(const io::SweepSpec& spec,
                                               const SweepRequest& request, OptionStyle style) {
   if (request.model != "quaternion") {
@@ -66,6 +80,7 @@ SequenceSweepPlan PrepareSequenceSweepRequest(const io::SweepSpec& spec,
   sweep::CheckKeptIndices(request.keep_index, plan.prepared.design.samples);
   plan.run = sweep::SequenceSweepOptionsFor(plan.prepared, request.threads, request.envelopes);
   plan.run.run.limits = request.limits;
+  plan.run.run.reduce_risers = !request.resolve_risers;
   return plan;
 }
 

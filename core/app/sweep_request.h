@@ -36,6 +36,10 @@ struct SweepRequest {
   /// --added-mass-terms: a sequence sweep's canopies (ApplyAddedMassTerms, as `drogue run`);
   /// a pair sweep runs the listing's terms and refuses any other.
   std::string added_mass_terms = "listing";
+  /// --resolve-risers: every sample's beaded risers resolved throughout, without the
+  /// quasi-static reduction of settled risers (a sequence sweep; as `drogue run
+  /// --resolve-risers`); a pair sweep refuses it.
+  bool resolve_risers = false;
 };
 
 /// The sweep model named `name`; InputError "--model NAME: expected quaternion, legacy or
@@ -45,6 +49,11 @@ sweep::SweepModel SweepModelOf(const std::string& name, OptionStyle style);
 /// Throws InputError naming the first option of `request` out of its range (the model, the
 /// thread count, a negative keep) before any file is read.
 void CheckSweepRequest(const SweepRequest& request, OptionStyle style);
+
+/// Refuses what only a sequence sweep takes (added_mass_terms other than "listing",
+/// resolve_risers) for the pair spec whose base is `base_case_path`, naming the option.
+void RefusePairSweepOptions(const SweepRequest& request, const std::string& base_case_path,
+                            OptionStyle style);
 
 /// Whether the spec's base is a recovery-sequence case (an unreadable base: false, so that
 /// the pair-case reader reports it, as before sequence cases).

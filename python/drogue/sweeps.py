@@ -88,7 +88,8 @@ def _frames(texts, first, output_dir):
 
 
 def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=None,
-          envelopes=True, sensitivities=False, keep=0, keep_index=(), added_mass_terms="listing"):
+          envelopes=True, sensitivities=False, keep=0, keep_index=(), added_mass_terms="listing",
+          resolve_risers=False):
     """Runs a dispersion spec like `drogue sweep SPEC --threads N --model M` (the C++ thread
     pool, the GIL released). indices: None (all samples) or a contiguous part, range(a, b)
     or (a, b); sample i is the same whichever part it is run in. envelopes=False is
@@ -99,7 +100,9 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     altitude and every link's tension; sensitivities are central differences of perturbed
     runs (summary["sensitivities"]["method"] says so); keep as --keep; added_mass_terms
     ("listing" or "density-rate") reaches its canopies' apparent mass as `drogue sweep
-    --added-mass-terms` does. A pair spec takes "listing" only."""
+    --added-mass-terms` does. A pair spec takes "listing" only. resolve_risers (a sequence
+    spec only) as `drogue sweep --resolve-risers`: every sample's beaded risers resolved
+    throughout."""
     spec_path = _args.path("spec_path", spec_path)
     threads = _args.integer("threads", threads)
     model = _args.text("model", model)
@@ -112,6 +115,7 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
     sensitivities = True if all_samples else _args.flag("sensitivities", sensitivities)
     keep = _args.integer("keep", keep)
     added_mass_terms = _args.text("added_mass_terms", added_mass_terms)
+    resolve_risers = _args.flag("resolve_risers", resolve_risers)
     if _drogue.is_sequence_sweep(os.path.abspath(spec_path)):
         if indices is not None:
             raise _drogue.InputError("indices: a sequence spec's sweep runs whole (indices=None)")
@@ -123,12 +127,10 @@ def sweep(spec_path, threads=1, model="quaternion", indices=None, output_dir=Non
             os.makedirs(trajectories, exist_ok=True)
         texts = _drogue.sequence_sweep(os.path.abspath(spec_path), model, threads, envelopes,
                                        sensitivities, keep, [int(i) for i in keep_index],
-                                       trajectories, added_mass_terms)
+                                       trajectories, added_mass_terms, resolve_risers)
         return _frames(texts, 0, output_dir)
-    if added_mass_terms != "listing":
-        raise _drogue.InputError(
-            f"added_mass_terms '{added_mass_terms}': for a sequence sweep's canopies; a pair "
-            "sweep runs the listing's terms")
+    _drogue.refuse_pair_sweep_options(os.path.abspath(spec_path), added_mass_terms,
+                                      resolve_risers)
     total = _drogue.sweep_sample_count(os.path.abspath(spec_path))
     first, last = _range(indices, total)
     chunk = sweep_chunks(spec_path, model, first, last, threads, envelopes)

@@ -265,9 +265,11 @@ py::dict SequenceSweep(const std::string& spec_path, const std::string& model, i
                        bool envelopes,
                        bool sensitivities, std::int64_t keep,
                        const std::vector<std::int64_t>& keep_index,
-                       const std::string& trajectories_dir, const std::string& added_mass_terms) {
+                       const std::string& trajectories_dir, const std::string& added_mass_terms,
+                       bool resolve_risers) {
   core::app::SweepRequest request;
   request.added_mass_terms = added_mass_terms;  // checked where it is applied, as for the CLI
+  request.resolve_risers = resolve_risers;
   request.model = model;
   request.threads = threads;
   request.envelopes = envelopes;
@@ -315,7 +317,18 @@ void RegisterSweep(py::module_& m) {
   m.def("is_sequence_sweep", &IsSequenceSweep, py::arg("spec_path"));
   m.def("sequence_sweep", &SequenceSweep, py::arg("spec_path"), py::arg("model"), py::arg("threads"),
         py::arg("envelopes"), py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
-        py::arg("trajectories_dir"), py::arg("added_mass_terms") = "listing");
+        py::arg("trajectories_dir"), py::arg("added_mass_terms") = "listing",
+        py::arg("resolve_risers") = false);
+  m.def(
+      "refuse_pair_sweep_options",
+      [](const std::string& spec_path, const std::string& added_mass_terms, bool resolve_risers) {
+        core::app::SweepRequest request;
+        request.added_mass_terms = added_mass_terms;
+        request.resolve_risers = resolve_risers;
+        core::app::RefusePairSweepOptions(request, core::io::ReadSweepSpec(spec_path).base_case_path,
+                                          kStyle);
+      },
+      py::arg("spec_path"), py::arg("added_mass_terms"), py::arg("resolve_risers"));
   m.def("sweep_outputs", &Outputs, py::arg("spec_path"), py::arg("model"), py::arg("chunks"),
         py::arg("sensitivities"), py::arg("keep"), py::arg("keep_index"),
         py::arg("trajectories_dir"), py::arg("sensitivities_all_samples") = false);

@@ -216,3 +216,27 @@ def test_a_sequence_sweep_takes_added_mass_terms(tmp_path):
     assert (rate[column] != listing[column]).all()
     with pytest.raises(drogue.InputError, match="pair sweep runs the listing"):
         drogue.sweep(FAST_SWEEP, added_mass_terms="density-rate")
+
+
+def test_a_sequence_sweep_takes_resolve_risers(tmp_path):
+    # Issue 25: `drogue sweep --resolve-risers` and drogue.sweep(resolve_risers=True) resolve
+    # every sample's beaded risers throughout, as `drogue run --resolve-risers` does (with the
+    # SRB example's risers reduced when settled the main riser's peak differs by ~1e-6 of
+    # itself: a change of the option shows); a pair sweep refuses it.
+    spec = tmp_path / "spec.toml"
+    base = os.path.join(REPO, "data", "sequences", "srb_recovery.toml")
+    spec.write_text(f'[sweep]\nbase = "{base}"\nsamples = 2\nseed = 3\n'
+                    '[[sweep.parameters]]\nkey = "events.main_deploy.value"\n'
+                    'distribution = "uniform"\nmin = 5900.0\nmax = 6100.0\n')
+    cli = os.environ.get("DROGUE_CLI", os.path.join(REPO, "build", "tools", "drogue", "drogue"))
+    subprocess.run([cli, "sweep", str(spec), "-o", str(tmp_path / "cli"), "-q", "--progress",
+                    "never", "--no-plots", "--no-envelopes", "--resolve-risers"], check=True)
+    resolved, _, _ = drogue.sweep(str(spec), resolve_risers=True, envelopes=False,
+                                  output_dir=str(tmp_path / "py"))
+    reduced, _, _ = drogue.sweep(str(spec), envelopes=False)
+    for name in ("samples.csv", "summary.json"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    column = "sequence.peak_tension.main_riser"
+    assert (resolved[column] != reduced[column]).all()
+    with pytest.raises(drogue.InputError, match="resolve_risers: for a sequence sweep's risers"):
+        drogue.sweep(FAST_SWEEP, resolve_risers=True)

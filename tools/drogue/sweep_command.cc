@@ -122,6 +122,9 @@ CLI::App* RegisterSweepCommand(CLI::App& app, SweepOptions& options) {
   sub->add_option("--added-mass-terms", options.request.added_mass_terms,
                   "A sequence sweep's canopies: listing (default) or density-rate, as drogue run")
       ->capture_default_str();
+  sub->add_flag("--resolve-risers", options.request.resolve_risers,
+                "A sequence sweep: every sample's beaded risers resolved throughout, as drogue "
+                "run --resolve-risers");
   sub->add_flag("--resume", options.resume,
                 "Continue an interrupted sweep in DIR (same spec, base case and options): run "
                 "only the samples its checkpoint does not hold");
@@ -443,11 +446,7 @@ int RunSweepCommand(const SweepOptions& options) {
     const bool progress = ProgressWanted(options.progress);
     const core::io::SweepSpec spec = core::io::ReadSweepSpec(options.spec_path);
     if (core::app::IsSequenceSweep(spec)) return RunSequenceSweepCommand(options, spec, progress);
-    if (options.request.added_mass_terms != "listing") {
-      throw core::models::InputError("--added-mass-terms " + options.request.added_mass_terms +
-                             ": for a sequence sweep's canopies; a pair sweep runs the listing's "
-                             "terms (the base " + spec.base_case_path + " is a pair case)");
-    }
+    core::app::RefusePairSweepOptions(options.request, spec.base_case_path, kStyle);
     return RunPairSweepCommand(options, spec, model, progress);
   } catch (...) {
     return ReportFailure("drogue sweep");
