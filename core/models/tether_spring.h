@@ -121,10 +121,7 @@ template <typename T, std::size_t kInline>
 class PointBuffer {
  public:
   explicit PointBuffer(std::size_t capacity) {
-    if (capacity > kInline) {
-      spill_.resize(capacity);
-      data_ = spill_.data();
-    }
+    if (capacity > kInline) Spill(capacity);
   }
   PointBuffer(const PointBuffer&) = delete;
   PointBuffer& operator=(const PointBuffer&) = delete;
@@ -136,6 +133,13 @@ class PointBuffer {
   const T& back() const { return data_[size_ - 1]; }
 
  private:
+  // The heap's room (a table larger than the deck's). Out of line: a flattened caller
+  // (MultibodySystem::CalcPairDerivative) keeps this cold path out of its code.
+  [[gnu::noinline]] void Spill(std::size_t capacity) {
+    spill_.resize(capacity);
+    data_ = spill_.data();
+  }
+
   std::array<T, kInline> inline_{};
   std::vector<T> spill_;
   T* data_ = inline_.data();

@@ -239,19 +239,19 @@ struct CaseTetherLaw {
                          const T& length_rate) const {
     if (model->tether_lin) {
       const DeceleratorEnvironment<T>* none = nullptr;  // the constant law reads no environment
-      return CalcLoadWith(length, length_rate, none);
+      return CalcLoadOf(*model, parameters, length, length_rate, none);
     }
     const DeceleratorEnvironment<T> e = CalcDeceleratorEnvironment(
         *model, *inflation, t, fb, dc,
         parameters.dispersion ? &*parameters.dispersion : nullptr);
-    return CalcLoadWith(length, length_rate, &e);
+    return CalcLoadOf(*model, parameters, length, length_rate, &e);
   }
   /// As CalcLoad, with the evaluation's environment `e` (the same load, not recomputed).
   template <typename T>
   models::TetherLoad<T> CalcLoad(double, const models::RigidBodyKinematics<T>&, const models::RigidBodyKinematics<T>&,
                          const T& length, const T& length_rate,
                          const DeceleratorEnvironment<T>& e) const {
-    return CalcLoadWith(length, length_rate, &e);
+    return CalcLoadOf(*model, parameters, length, length_rate, &e);
   }
   template <typename T>
   T CalcTension(double t, const models::RigidBodyKinematics<T>& fb, const models::RigidBodyKinematics<T>& dc,
@@ -263,21 +263,21 @@ struct CaseTetherLaw {
   T CalcTension(double, const models::RigidBodyKinematics<T>&, const models::RigidBodyKinematics<T>&,
                 const T& length, const T& length_rate,
                 const DeceleratorEnvironment<T>& e) const {
-    return CalcLoadWith(length, length_rate, &e).total;
+    return CalcLoadOf(*model, parameters, length, length_rate, &e).total;
   }
-
- private:
-  // The law given the environment `e` (read only by the quasilinear law; may be null for the
-  // constant one).
+  /// The law of model `m` with the parameters `q`, given the environment `e` (read only by
+  /// the quasilinear law; may be null for the constant one): what every member computes, for
+  /// a caller holding `q` elsewhere (MultibodySystem's evaluation, which does not copy it).
   template <typename T>
-  models::TetherLoad<T> CalcLoadWith(const T& length, const T& length_rate,
-                             const DeceleratorEnvironment<T>* e) const {
-    const T scale(parameters.tether_stiffness_scale);
-    if (model->tether_lin) {
-      return models::CalcLinearTetherLoad(*model->tether_lin, length, length_rate, scale);
+  static models::TetherLoad<T> CalcLoadOf(const QuaternionModel& m, const CaseParameters<P>& q,
+                                          const T& length, const T& length_rate,
+                                          const DeceleratorEnvironment<T>* e) {
+    const T scale(q.tether_stiffness_scale);
+    if (m.tether_lin) {
+      return models::CalcLinearTetherLoad(*m.tether_lin, length, length_rate, scale);
     }
-    return models::CalcQuasilinearTetherLoad(*model->tether_q, e->mass.csigp, length, length_rate,
-                                     e->mass.mpl, scale, T(parameters.tether_damping_ratio));
+    return models::CalcQuasilinearTetherLoad(*m.tether_q, e->mass.csigp, length, length_rate,
+                                             e->mass.mpl, scale, T(q.tether_damping_ratio));
   }
 };
 

@@ -41,6 +41,11 @@ MultibodySystem::MultibodySystem(Model model)
       model_.links.size() <= static_cast<std::size_t>(multibody_internal::kMaxPairLinks)) {
     fixed_bodies_ = static_cast<int>(model_.nodes.size());
   }
+  if (model_.case_1974) {
+    CaseParameters<double>& q = binding_parameters_.emplace();
+    q.tether_stiffness_scale = model_.case_1974->tether_stiffness_scale;
+    q.tether_damping_ratio = model_.case_1974->tether_damping_ratio;
+  }
 }
 
 multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
@@ -63,7 +68,7 @@ multibody_internal::LinkGeometry<double> MultibodySystem::CalcLinkAt(double t,
   if (nodes.size() < model_.nodes.size()) nodes.resize(model_.nodes.size());
   nodes[static_cast<std::size_t>(l.a.node)] = UnpackNode<double>(model_, layout_, l.a.node, x);
   nodes[static_cast<std::size_t>(l.b.node)] = UnpackNode<double>(model_, layout_, l.b.node, x);
-  return CalcLinkGeometry(l, nodes, t, kNoPair);
+  return CalcLinkGeometry(l, nodes, kNoPair);
 }
 
 namespace {
@@ -125,8 +130,7 @@ void MultibodySystem::CalcLinks(double t, const Eigen::VectorXd& x,
     nodes[i] = UnpackNode<double>(model_, layout_, static_cast<int>(i), x);
   }
   for (const Link& l : model_.links) {
-    links->push_back(ToLinkState(
-        CalcLinkGeometry(l, nodes, t, kNoPair)));
+    links->push_back(ToLinkState(CalcLinkGeometry(l, nodes, kNoPair)));
   }
 }
 

@@ -89,16 +89,19 @@ using LinkGeometry = TetherState<T>;
 /// What the 1974 pair's laws share in one evaluation (Model::case_1974).
 template <typename T>
 struct Case1974Evaluation {
-  CaseParameters<T> parameters;      ///< the tether law's stiffness scale and damping ratio
+  /// The tether law's stiffness scale and damping ratio: the caller's, or the binding's
+  /// values (not copied: a CaseParameters holds the dispersion block).
+  const CaseParameters<T>* parameters;
   DeceleratorEnvironment<T> env;     ///< set (and read) when the pair has a decelerator
   models::BodyLoad<T> forebody_load;         ///< CaseLoads' forebody load (at O, weight included)
   models::BodyLoad<T> decelerator_load;      ///< CaseLoads' decelerator load (at Po, weight included)
 
-  /// The parameters `p` and the environment env_of(parameters), built in place (env_of's
-  /// result is not copied; it may point into `parameters`, as the environment's dispersion).
+  /// The parameters `p` (which outlive the evaluation) and the environment env_of(p), built
+  /// in place (env_of's result is not copied; it may point into `p`, as the environment's
+  /// dispersion).
   template <class EnvOf>
   Case1974Evaluation(const CaseParameters<T>& p, EnvOf&& env_of)
-      : parameters(p), env(env_of(parameters)) {}
+      : parameters(&p), env(env_of(p)) {}
 };
 
 /// Everything one evaluation computes before the derivative is written, per node and per
@@ -121,6 +124,9 @@ struct Evaluation {
   Sequence<models::ForceTorqueAboutCm<T>, kBodies> total;  ///< per node, node axes (about the c.g.)
   /// Engaged with Model::case_1974 only (built per evaluation: nothing of it for other models).
   std::optional<Case1974Evaluation<T>> pair;
+  /// The binding's parameters at T when a Jet derivative takes none (pair->parameters then
+  /// points here; in double they are the system's own).
+  std::optional<CaseParameters<T>> own_parameters;
 
   /// The number of nodes of a model of `model_nodes` nodes (fixed: kBodies, which the caller
   /// has checked).
@@ -233,6 +239,19 @@ class MultibodySystem {
   template <typename T, int N>
   void CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>& x,
                           const CaseParameters<T>* p, Eigen::Matrix<T, N, 1>* xdot) const;
+  // The derivative of a model that fits a FixedEvaluation of kBodies bodies (fixed_bodies_).
+  template <int kBodies, typename T, int N>
+  void CalcFixedDerivative(double t, const Eigen::Matrix<T, N, 1>& x, const CaseParameters<T>* p,
+                           Eigen::Matrix<T, N, 1>* xdot) const;
+  // CalcFixedDerivative in double (every run of the 1974 pair) with every call inside it
+  // inlined ([[gnu::flatten]], GCC and Clang): the pair's own system had its laws inlined by
+  // its template arguments, while GCC leaves the engine's laws, the 1974 environment and
+  // Eigen's 3×3 products out of line (docs/performance.md, issue 21 item 7). The same
+  // operations, so the same digits. Jets are not flattened (large code, slow to compile).
+  template <int kBodies, int N>
+  [[gnu::flatten]] void CalcPairDerivative(double t, const Eigen::Matrix<double, N, 1>& x,
+                                           const CaseParameters<double>* p,
+                                           Eigen::Matrix<double, N, 1>* xdot) const;
   // `p`: the 1974 tether's parameters (nullptr: the binding's values).
   // Fills *e (every field overwritten; a reused vector evaluation keeps its capacity, so it
   // allocates nothing). E: a multibody_internal::Evaluation<T, …> with room for the model.
@@ -266,7 +285,7 @@ class MultibodySystem {
   // by a kCase1974 law only (the evaluation's environment).
   template <typename T, class Nodes>
   multibody_internal::LinkGeometry<T> CalcLinkGeometry(
-      const Link& link, const Nodes& nodes, double t,
+      const Link& link, const Nodes& nodes,
       const multibody_internal::Case1974Evaluation<T>* pair) const;
   // Link `link`'s geometry at (t, x) (its two nodes unpacked; the whole evaluation with the
   // 1974 laws, whose tether reads the pair's environment).
@@ -284,13 +303,16 @@ class MultibodySystem {
   /// (only rigid bodies, at most two, at most kMaxPairLinks links: the 1974 pair's shape);
   /// 0 when it does not.
   int fixed_bodies_ = 0;
+  /// With Model::case_1974: the binding's tether parameters as CaseParameters (a double
+  /// derivative without parameters of its own reads them).
+  std::optional<CaseParameters<double>> binding_parameters_;
 };
 
 // ---------------------------------------------------------------------------------------
 
 template <typename T, class Nodes>
 multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
-    const Link& link, const Nodes& nodes, double t,
+    const Link& link, const Nodes& nodes,
     const multibody_internal::Case1974Evaluation<T>* pair) const {
   const auto& ka = nodes[static_cast<std::size_t>(link.a.node)];
   const auto& kb = nodes[static_cast<std::size_t>(link.b.node)];
@@ -302,9 +324,9 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
       },
       [&](const T& length, const T& length_rate) -> T {
         if (link.law.form == LinkLaw::Form::kCase1974) {
-          const Case1974Binding& b = *model_.case_1974;
-          const CaseTetherLaw<T> law{b.model, b.inflation, pair->parameters};
-          return law.CalcTension(t, ka.body, kb.body, length, length_rate, pair->env);
+          return CaseTetherLaw<T>::CalcLoadOf(*model_.case_1974->model, *pair->parameters,
+                                              length, length_rate, &pair->env)
+              .total;  // TPD = TENS + DAMP
         }
         CheckLinkStrain(link, length);
         return CalcLinkTension(link.law, length, length_rate);
@@ -314,25 +336,31 @@ multibody_internal::LinkGeometry<T> MultibodySystem::CalcLinkGeometry(
 template <typename T, class E>
 void MultibodySystem::EvaluateCase1974(double t, const CaseParameters<T>* p, E* e) const {
   const Case1974Binding& b = *model_.case_1974;
-  CaseParameters<T> own;  // the binding's values, the model's own dispersion (disengaged)
-  if (p == nullptr) {
-    own.tether_stiffness_scale = T(b.tether_stiffness_scale);
-    own.tether_damping_ratio = T(b.tether_damping_ratio);
+  // The binding's values (the model's own dispersion: disengaged) when p is null.
+  const CaseParameters<T>* q = p;
+  if (q == nullptr) {
+    if constexpr (std::is_same_v<T, double>) {
+      q = &*binding_parameters_;
+    } else {
+      CaseParameters<T>& own = e->own_parameters.emplace();
+      own.tether_stiffness_scale = T(b.tether_stiffness_scale);
+      own.tether_damping_ratio = T(b.tether_damping_ratio);
+      q = &own;
+    }
   }
   const CaseLoads loads{b.model, b.inflation, b.clamp};
   const models::RigidBodyKinematics<T>& fb = e->nodes[static_cast<std::size_t>(b.forebody)].body;
   if (b.decelerator < 0) {  // the forebody alone: its air only (env unset: nothing reads it)
     multibody_internal::Case1974Evaluation<T>& pair =
-        e->pair.emplace(p != nullptr ? *p : own,
-                        [](const CaseParameters<T>&) { return DeceleratorEnvironment<T>{}; });
+        e->pair.emplace(*q, [](const CaseParameters<T>&) { return DeceleratorEnvironment<T>{}; });
     loads.CalcLoads(t, fb, static_cast<const models::RigidBodyKinematics<T>*>(nullptr),
                     &pair.forebody_load, &pair.decelerator_load);
     return;
   }
   const models::RigidBodyKinematics<T>& dc = e->nodes[static_cast<std::size_t>(b.decelerator)].body;
   multibody_internal::Case1974Evaluation<T>& pair =
-      e->pair.emplace(p != nullptr ? *p : own, [&](const CaseParameters<T>& q) {
-        return loads.CalcEnvironment(t, fb, dc, q.dispersion ? &*q.dispersion : nullptr);
+      e->pair.emplace(*q, [&](const CaseParameters<T>& with) {
+        return loads.CalcEnvironment(t, fb, dc, with.dispersion ? &*with.dispersion : nullptr);
       });
   loads.CalcLoads(t, fb, &dc, &pair.forebody_load, &pair.decelerator_load, pair.env);
 }
@@ -378,7 +406,7 @@ void MultibodySystem::Evaluate(double t, const Eigen::Matrix<T, N, 1>& x,
     e.pair.reset();
   }
   for (std::size_t l = 0; l < model_.links.size(); ++l) {
-    e.links[l] = CalcLinkGeometry(model_.links[l], e.nodes, t, e.pair ? &*e.pair : nullptr);
+    e.links[l] = CalcLinkGeometry(model_.links[l], e.nodes, e.pair ? &*e.pair : nullptr);
   }
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -444,15 +472,34 @@ void MultibodySystem::CalcDerivativeWith(double t, const Eigen::Matrix<T, N, 1>&
   if constexpr (N != Eigen::Dynamic && (kBodies == 1 || kBodies == 2) &&
                 N % models::RigidBodyStateIndex::kSize == 0) {
     if (fixed_bodies_ == kBodies) {  // the 1974 pair's 26 or 13 states: arrays on the stack
-      multibody_internal::FixedEvaluation<T, kBodies> e;
-      Evaluate(t, x, p, &e);
-      WriteDerivative(t, p, e, xdot);
+      if constexpr (std::is_same_v<T, double>) {
+        CalcPairDerivative<kBodies>(t, x, p, xdot);
+      } else {
+        CalcFixedDerivative<kBodies>(t, x, p, xdot);
+      }
       return;
     }
   }
   multibody_internal::Evaluation<T>& e = ScratchEvaluation<T>();
   Evaluate(t, x, p, &e);
   WriteDerivative(t, p, e, xdot);
+}
+
+template <int kBodies, typename T, int N>
+void MultibodySystem::CalcFixedDerivative(double t, const Eigen::Matrix<T, N, 1>& x,
+                                          const CaseParameters<T>* p,
+                                          Eigen::Matrix<T, N, 1>* xdot) const {
+  multibody_internal::FixedEvaluation<T, kBodies> e;
+  Evaluate(t, x, p, &e);
+  WriteDerivative(t, p, e, xdot);
+}
+
+template <int kBodies, int N>
+[[gnu::flatten]] void MultibodySystem::CalcPairDerivative(double t,
+                                                          const Eigen::Matrix<double, N, 1>& x,
+                                                          const CaseParameters<double>* p,
+                                                          Eigen::Matrix<double, N, 1>* xdot) const {
+  CalcFixedDerivative<kBodies>(t, x, p, xdot);
 }
 
 template <typename T, int N, class E>

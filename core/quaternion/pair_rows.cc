@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -110,17 +111,25 @@ RowTether CalcRowTether(const QuaternionModel& m, const InflationState& inflatio
   const Eigen::Vector3d p_BcmBt_B = TetherPointOnForebody(m);
   const Eigen::Vector3d p_PoPc_P = TetherPointOnDecelerator(m);
   RowTether out;
+  // The law's load where the link evaluated it (taut by length), kept for LT and its rate.
+  std::optional<TetherLoad<double>> at_link;
+  double link_length = 0, link_rate = 0;
   out.tether = CalcTensionOnlyLink<double>(
       dc.PointPosition(p_PoPc_P) - fb.PointPosition(p_BcmBt_B), law.unstretched_length(),
       [&] { return Eigen::Vector3d(dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B)); },
       [&](double length, double length_rate) {
-        return law.CalcTension(t, fb, dc, length, length_rate, env);
+        link_length = length;
+        link_rate = length_rate;
+        return at_link.emplace(law.CalcLoad(t, fb, dc, length, length_rate, env)).total;
       });
   out.length = std::sqrt(out.tether.length_squared);
   const double lt = out.length;
   const Eigen::Vector3d v_BtPc_I = dc.PointVelocity(p_PoPc_P) - fb.PointVelocity(p_BcmBt_B);
   const double ltd = lt > 0 ? out.tether.p_BtPc_I.dot(v_BtPc_I) / lt : 0.0;
-  out.load = law.CalcLoad(t, fb, dc, lt, ltd, env);
+  // The same operations give the same LT and rate as the link's (then its load, not a
+  // second evaluation of the law); a slack tether's load is evaluated here.
+  const bool same = at_link && link_length == lt && link_rate == ltd;
+  out.load = same ? *at_link : law.CalcLoad(t, fb, dc, lt, ltd, env);
   out.tens = out.tether.slack ? 0.0 : out.load.tension;
   return out;
 }
