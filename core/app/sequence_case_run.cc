@@ -10,8 +10,8 @@
 #include "core/models/units.h"
 #include "core/sequence/sequence_validation.h"
 
-using drogue::core::quaternion::AddedMassTerms;
-using drogue::core::quaternion::AddedMassTermsFromName;
+using drogue::core::models::AddedMassTerms;
+using drogue::core::models::AddedMassTermsFromName;
 using drogue::core::models::AtmosphereModel;
 using drogue::core::models::InputError;
 namespace units = drogue::core::models::units;
@@ -72,6 +72,12 @@ void RefusePairOptions(const std::string& path, const std::string& model,
                                    : " (an option of the forebody-decelerator pair)";
     throw InputError(path + ": " + label(key) + " does not apply" + detail + why);
   }
+}
+
+void RefuseSequenceOptions(const std::string& path, bool resolve_risers, OptionStyle style) {
+  if (!resolve_risers) return;
+  throw InputError(path + ": " + OptionLabel("resolve_risers", style) +
+                   " applies to a sequence case (a pair case has no risers)");
 }
 
 SequenceCaseRun RunSequenceCaseFile(const std::string& path, const SequenceRunRequest& request,

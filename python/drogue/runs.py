@@ -39,7 +39,8 @@ def _frame(result, case, as_numpy, check):
 
 def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=None,
         double_trig=False, apparent_mass_rates="legacy", as_numpy=False, check=True,
-        decelerator_damping="roll-invariant", euler="continuous", added_mass_terms="listing"):
+        decelerator_damping="roll-invariant", euler="continuous", added_mass_terms="listing",
+        resolve_risers=False):
     """Runs `case` (a drogue.Case, a drogue.SequenceCase or a case file's path) like `drogue run`.
 
     model: "quaternion", "legacy" or "both" (a dict {"legacy": …, "quaternion": …}).
@@ -59,6 +60,8 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     A sequence case runs in the multibody formulation (rtol, atol and added_mass_terms apply,
     this as `drogue run` applies it to the canopies' apparent mass; the pair's other options
     are refused): the columns of its CSV, attrs as drogue.sequences.run_sequence says.
+    resolve_risers (a sequence case only, as `drogue run --resolve-risers`): every beaded
+    riser resolved throughout, without the quasi-static reduction of settled risers.
     """
     if isinstance(case, (str, bytes)) or hasattr(case, "__fspath__"):
         case = load_case(case)
@@ -67,6 +70,7 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
     as_numpy = _args.flag("as_numpy", as_numpy)
     check = _args.flag("check", check)
     model = _args.text("model", model)
+    resolve_risers = _args.flag("resolve_risers", resolve_risers)
     pair = {"dt1": _args.optional_number("dt1", dt1),
             "double_trig": _args.flag("double_trig", double_trig),
             "integrator": _args.text("integrator", integrator),
@@ -80,10 +84,12 @@ def run(case, model="quaternion", integrator="rk4", rtol=1e-8, atol=1e-8, dt1=No
                  if value != _PAIR_DEFAULTS[key] and key != "added_mass_terms"]
         _drogue.refuse_pair_options(case.path, "legacy" if model in ("legacy", "both") else "",
                                     given)
-        return run_sequence(case, rtol, atol, as_numpy, check, pair["added_mass_terms"])
+        return run_sequence(case, rtol, atol, as_numpy, check, pair["added_mass_terms"],
+                            resolve_risers)
     if not isinstance(case, _drogue.Case):
         raise TypeError(f"case: expected a drogue.Case, a drogue.SequenceCase or a path, got "
                         f"{case!r} ({type(case).__name__})")
+    _drogue.refuse_sequence_options(f"case '{case.title}'", resolve_risers)
     if model == "both":
         return {m: run(case, m, integrator, rtol, atol, dt1, double_trig, apparent_mass_rates,
                        as_numpy, check, decelerator_damping, euler, added_mass_terms)
@@ -101,12 +107,19 @@ def compare(case, rtol=1e-10, atol=1e-10, error_factor=100.0, double_trig=False,
     "control.TTT", "control.EPSI" on the case).
 
     thresholds: {quantity: value} in the report's units ("attitude": 0.2 …).
+    A drogue.SequenceCase compares its 1974 pair, as `drogue compare` does (report["note"]
+    names what of the sequence is left out); one without a 1974 pair raises InputError
+    saying why.
     Returns (report, differences): report.json as a dict, differences.csv as a DataFrame
     (T, FROZEN and one column per quantity, headed "<key>[<unit>]").
     """
     pd = require("pandas")
+    note = ""
+    if isinstance(case, SequenceCase):
+        case, note = _drogue.compared_case(case.path, case.allow_any_table_path)
     if not isinstance(case, _drogue.Case):
-        raise TypeError(f"case: expected a drogue.Case, got {case!r} ({type(case).__name__})")
+        raise TypeError(f"case: expected a drogue.Case or drogue.SequenceCase, got {case!r} "
+                        f"({type(case).__name__})")
     rtol = _args.number("rtol", rtol)
     atol = _args.number("atol", atol)
     error_factor = _args.number("error_factor", error_factor)
@@ -118,6 +131,8 @@ def compare(case, rtol=1e-10, atol=1e-10, error_factor=100.0, double_trig=False,
     report_json, differences_csv, _failed = _drogue.compare(
         case, case_path, rtol, atol, error_factor, double_trig, dt1, specs)
     report = json.loads(report_json)
+    if note:
+        report["note"] = note
     differences = pd.read_csv(io.StringIO(differences_csv), float_precision="round_trip")
     return report, differences
 
