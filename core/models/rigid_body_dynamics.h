@@ -19,6 +19,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/Cholesky>
 
+#include "core/models/scalar_part.h"
+
 namespace drogue::core::models {
 
 template <typename T>
@@ -257,12 +259,16 @@ void WriteRigidBodyDerivative(const T& mass, const Matrix3<T>& I_Bcm_B,
 }
 
 /// Renormalizes the quaternion stored at `x[offset + kQ0]` (projection onto |q| = 1 after an
-/// integration step; see core/numerics/integrators.h for why projection was chosen).
+/// integration step; see core/numerics/integrators.h for why projection was chosen), for any
+/// scalar (a ceres::Jet state's derivatives are projected with it).
 template <typename Derived>
 void NormalizeQuaternionAt(Eigen::MatrixBase<Derived>* x, int offset) {
+  using std::sqrt;
+  using Scalar = typename Derived::Scalar;
   auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
-  const double n2 = q.squaredNorm();
-  if (n2 > 0.0) q /= std::sqrt(n2);  // guard: a zero quaternion is left for the caller to reject
+  const Scalar n2 = q.squaredNorm();
+  // guard: a zero quaternion is left for the caller to reject
+  if (ScalarPart(n2) > 0.0) q /= sqrt(n2);
 }
 
 }  // namespace drogue::core::models

@@ -57,11 +57,11 @@ using drogue::core::models::RigidBodyKinematics;
 using drogue::core::models::RigidBodyModel;
 using drogue::core::models::RigidBodyParameters;
 using drogue::core::models::RigidBodyStateIndex;
+using drogue::core::models::NormalizeQuaternionAt;
 using drogue::core::models::RunError;
 using drogue::core::quaternion::RunQuaternion;
 using drogue::core::numerics::Rk4Step;
 using drogue::core::numerics::RunFixedStepGrid;
-using drogue::core::models::ScalarPart;
 using drogue::core::quaternion::TetherPointOnDecelerator;
 using drogue::core::quaternion::TetherPointOnForebody;
 using drogue::core::multibody::TetherState;
@@ -278,14 +278,6 @@ void SeedBuildDerivative(const QuaternionModel& m, const BuildValues& b, int i,
   for (Eigen::Index j = 0; j < x0->size(); ++j) (*x0)[j].v[i] = b.initial_state[j];
 }
 
-template <typename T>
-void NormalizeQuaternion(multibody::VectorX<T>* x, int offset) {
-  using std::sqrt;
-  auto q = x->template segment<4>(offset + RigidBodyStateIndex::kQ0);
-  const T n2 = q.squaredNorm();
-  if (ScalarPart(n2) > 0.0) q /= sqrt(n2);  // as NormalizeQuaternionAt, for any scalar
-}
-
 /// The times within which SP(t)'s history switches phase (TINT, TINF, TOI, TOIR of each
 /// latched stage), as Jets: they move with SPR, TR, PCT0, POROS and XPBDI.
 template <typename J>
@@ -356,8 +348,8 @@ struct JetPairSystem {
   void Project(X* x) const {
     CorrectForMovingKinks(*model, *system, *latch, parameters->dispersion->inflation, step_start,
                           step, k1, x);
-    NormalizeQuaternion(x, 0);
-    NormalizeQuaternion(x, decelerator);
+    NormalizeQuaternionAt(x, 0);
+    NormalizeQuaternionAt(x, decelerator);
   }
 };
 
